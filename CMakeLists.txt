@@ -1,0 +1,141 @@
+cmake_minimum_required(VERSION 3.22)
+
+# One version source: cmake/version.h.in and the shared library's SOVERSION come from here.
+project(aerial VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Turbidity-based aerial perspective for outdoor mixed reality")
+set(AERIAL_ABI_VERSION 1)  # bump on any incompatible change of aerial.h; CHANGELOG.md says why
+
+include(CMakeDependentOption)
+include(FeatureSummary)
+include(GNUInstallDirs)
+
+set(AERIAL_WITH_LIBCAMERA "AUTO" CACHE STRING "Camera capture through libcamera: ON, OFF or AUTO")
+set_property(CACHE AERIAL_WITH_LIBCAMERA PROPERTY STRINGS ON OFF AUTO)
+set(AERIAL_SANITIZE "" CACHE STRING "Sanitizers for all targets, e.g. 'address;undefined'")
+option(AERIAL_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(AERIAL_BUILD_SAMPLES "Build the aerial CLI and C samples" ON)
+option(AERIAL_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(BUILD_TESTING "Build the tests" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(AERIAL_SANITIZE)
+  string(REPLACE ";" "," _aerial_san "${AERIAL_SANITIZE}")
+  add_compile_options(-fsanitize=${_aerial_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${_aerial_san})
+endif()
+
+# --- dependencies (Debian bookworm packages; .ci/setup installs them) ---------------------------
+find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(Ceres 2 CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(OpenEXR 3 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+set_package_properties(OpenCV PROPERTIES TYPE REQUIRED PURPOSE "image I/O, projections, fisheye model")
+set_package_properties(Ceres PROPERTIES TYPE REQUIRED PURPOSE "Levenberg–Marquardt turbidity fit")
+set_package_properties(glm PROPERTIES TYPE REQUIRED PURPOSE "vector maths of sky directions")
+set_package_properties(OpenEXR PROPERTIES TYPE REQUIRED PURPOSE "float images and textures")
+
+set(AERIAL_HAVE_LIBCAMERA OFF)
+if(NOT AERIAL_WITH_LIBCAMERA STREQUAL "OFF")
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(LIBCAMERA IMPORTED_TARGET libcamera)
+  endif()
+  if(LIBCAMERA_FOUND)
+    set(AERIAL_HAVE_LIBCAMERA ON)
+  elseif(AERIAL_WITH_LIBCAMERA STREQUAL "ON")
+    message(FATAL_ERROR "AERIAL_WITH_LIBCAMERA=ON but libcamera was not found (apt-get install libcamera-dev)")
+  endif()
+endif()
+add_feature_info(libcamera AERIAL_HAVE_LIBCAMERA "camera capture through libcamera")
+
+# --- generated headers (into the build tree, never the source tree) ------------------------------
+set(AERIAL_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+configure_file(cmake/version.h.in ${AERIAL_GENERATED_DIR}/aerial/version.h @ONLY)
+
+# --- core: C++17 implementation, no C ABI types ---------------------------------------------------
+include(cmake/embed_text.cmake)
+aerial_embed_text(${AERIAL_GENERATED_DIR}/embedded_tables.cpp aerial::embedded
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/cie1931_2deg_cmf_380_780_1nm.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/cie_d65_300_780_5nm.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/camera_canon_eos_5d_mark_ii_rawtoaces_380_780_5nm.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/camera_nikon_5100_npl_380_780_5nm.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/camera_sigma_sdmerill_npl_400_680_10nm.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/preetham_K_v4_300_800_1nm.csv)
+
+file(GLOB_RECURSE AERIAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+if(NOT AERIAL_HAVE_LIBCAMERA)
+  list(FILTER AERIAL_CORE_SOURCES EXCLUDE REGEX ".*/core/camera/libcamera_.*\\.cpp$")
+endif()
+add_library(aerial_core STATIC ${AERIAL_CORE_SOURCES} ${AERIAL_GENERATED_DIR}/embedded_tables.cpp)
+target_include_directories(aerial_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${AERIAL_GENERATED_DIR})
+target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
+  Ceres::ceres glm::glm OpenEXR::OpenEXR Threads::Threads)
+target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>)
+if(AERIAL_HAVE_LIBCAMERA)
+  target_link_libraries(aerial_core PUBLIC PkgConfig::LIBCAMERA)
+  target_compile_definitions(aerial_core PUBLIC AERIAL_HAVE_LIBCAMERA=1)
+endif()
+
+# --- capi: the shared library; validates and translates, computes nothing -------------------------
+file(GLOB AERIAL_CAPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/src/*.cpp)
+add_library(aerial SHARED ${AERIAL_CAPI_SOURCES})
+target_include_directories(aerial PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/capi/include>
+  $<BUILD_INTERFACE:${AERIAL_GENERATED_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(aerial PRIVATE aerial_core)
+target_compile_definitions(aerial PRIVATE AERIAL_BUILDING_LIBRARY=1)
+target_compile_options(aerial PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+set_target_properties(aerial PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  # Only aerial_* leaves the library: Debian's Ceres and glog are static archives whose symbols
+  # would otherwise be exported (and clash with an application's own copies).
+  set(_aerial_map ${CMAKE_CURRENT_SOURCE_DIR}/capi/src/export.linux.map)
+  target_link_options(aerial PRIVATE "LINKER:--version-script=${_aerial_map}" "LINKER:--exclude-libs,ALL"
+                      "LINKER:--no-undefined")
+  set_property(TARGET aerial APPEND PROPERTY LINK_DEPENDS ${_aerial_map})
+endif()
+add_library(aerial::aerial ALIAS aerial)
+
+install(TARGETS aerial EXPORT aerialTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES capi/include/aerial/aerial.h ${AERIAL_GENERATED_DIR}/aerial/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aerial)
+install(EXPORT aerialTargets NAMESPACE aerial:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/aerialConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/aerialConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/aerialConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aerialConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/aerialConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
+
+if(AERIAL_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AERIAL_BUILD_BENCH)
+  find_package(benchmark CONFIG)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is skipped (apt-get install libbenchmark-dev)")
+  endif()
+endif()
+
+feature_summary(WHAT ALL)

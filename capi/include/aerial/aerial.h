@@ -1,0 +1,587 @@
+/*
+ * aerial — turbidity-based aerial perspective for outdoor mixed reality.
+ *
+ * The only public header of libaerial. C99, no dependencies beyond <stddef.h> and <stdint.h>.
+ * Equation numbers (Eq. N) refer to Morales, Oishi, Ikeuchi, "Turbidity-based Aerial Perspective
+ * Rendering for Mixed Reality", IPSJ CVIM 2014.
+ *
+ * Conventions
+ *  - Every function returns aerial_status (AERIAL_OK = 0) unless it is a pure query (version, names);
+ *    results come back through out-pointers, which are left untouched on failure unless stated.
+ *  - On failure aerial_last_error() returns a message naming the argument and its value. The text is
+ *    thread-local and stays valid until the next aerial_* call on the same thread.
+ *  - Units are in names: _m metres, _nm nanometres, _rad radians, _deg degrees, _per_m per metre,
+ *    _s seconds. Zenith angle θ is measured from straight up; azimuth φ clockwise from north
+ *    (east = π/2), as in solar-position practice.
+ *  - Options and descriptor structs start with `uint32_t struct_size`; fill them with the matching
+ *    aerial_*_defaults() call, then change fields. Newer libraries accept older (smaller) structs.
+ *  - Booleans are int32_t (0 = false). Strings are UTF-8. Caller-owned output buffers come with a
+ *    capacity that is checked.
+ *  - Thread safety: a configured aerial_context is read-only during computation and all compute
+ *    calls on one context may run concurrently; calls documented "changes the context" need external
+ *    synchronisation. Functions without a context are thread-safe.
+ */
+#ifndef AERIAL_AERIAL_H
+#define AERIAL_AERIAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "aerial/version.h" /* generated: AERIAL_VERSION_MAJOR/MINOR/PATCH, AERIAL_ABI_VERSION */
+
+#if defined(_WIN32)
+#if defined(AERIAL_BUILDING_LIBRARY)
+#define AERIAL_API __declspec(dllexport)
+#else
+#define AERIAL_API __declspec(dllimport)
+#endif
+#elif defined(__GNUC__)
+#define AERIAL_API __attribute__((visibility("default")))
+#else
+#define AERIAL_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Status, errors, version                                                                        */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef enum aerial_status {
+  AERIAL_OK = 0,
+  AERIAL_ERROR_INVALID_ARGUMENT = 1,  /* NULL where not allowed, NaN/inf, wrong size or enum value */
+  AERIAL_ERROR_OUT_OF_DOMAIN = 2,     /* finite but outside the model's domain (T < 1, sun below horizon) */
+  AERIAL_ERROR_BUFFER_TOO_SMALL = 3,  /* a caller buffer's capacity is below what is needed */
+  AERIAL_ERROR_IO = 4,                /* a file could not be opened, read or written */
+  AERIAL_ERROR_PARSE = 5,             /* a file or string was read but is malformed */
+  AERIAL_ERROR_NOT_FOUND = 6,         /* unknown name (camera, model, layout) */
+  AERIAL_ERROR_NO_DATA = 7,           /* not enough usable input (no sky pixels, empty mask) */
+  AERIAL_ERROR_NOT_CONVERGED = 8,     /* a solver gave up; the result's fields say how far it got */
+  AERIAL_ERROR_UNSUPPORTED = 9,       /* a feature not built in (libcamera) or a format not handled */
+  AERIAL_ERROR_OUT_OF_MEMORY = 10,
+  AERIAL_ERROR_INTERNAL = 11          /* a bug: please report the message */
+} aerial_status;
+
+/* Name of a status ("AERIAL_ERROR_INVALID_ARGUMENT"); "AERIAL_STATUS_UNKNOWN" for other values. */
+AERIAL_API const char* aerial_status_name(aerial_status status);
+
+/* Message of the last failed call on this thread ("" if none). Valid until the next aerial_* call
+ * on this thread. */
+AERIAL_API const char* aerial_last_error(void);
+
+/* AERIAL_ABI_VERSION of the loaded library; compare with the header's macro. */
+AERIAL_API uint32_t aerial_abi_version(void);
+
+/* "MAJOR.MINOR.PATCH" of the loaded library. */
+AERIAL_API const char* aerial_version_string(void);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Atmosphere: scattering (SPEC §1, Eq. 3–5, 10–14)                                               */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef enum aerial_scattering_model {
+  AERIAL_MODEL_MORALES2014 = 0,   /* the paper's corrected model (K_R, K_M = 0.0092), default */
+  AERIAL_MODEL_ZHAO = 1,          /* c(T) = (0.6544T − 0.6510)e-18, Preetham's K(λ), no K_R */
+  AERIAL_MODEL_PREETHAM1999 = 2   /* c(T) as printed by Preetham: (0.6544T − 0.6510)e-16 */
+} aerial_scattering_model;
+
+/* Parse "morales2014" | "zhao" | "preetham1999" into *model (AERIAL_ERROR_NOT_FOUND otherwise). */
+AERIAL_API aerial_status aerial_scattering_model_from_name(const char* name, int32_t* model);
+/* Canonical name of a model, or NULL for an unknown value. */
+AERIAL_API const char* aerial_scattering_model_name(int32_t model);
+
+typedef struct aerial_atmosphere {
+  uint32_t struct_size;
+  double turbidity;          /* T ≥ 1 (T = 1: pure Rayleigh). Default 2.0 */
+  double observer_height_m;  /* h0 above sea level, [-500, 20000]. Default 0 */
+  int32_t model;             /* aerial_scattering_model. Default AERIAL_MODEL_MORALES2014 */
+} aerial_atmosphere;
+
+AERIAL_API aerial_status aerial_atmosphere_defaults(aerial_atmosphere* atmosphere);
+
+/* β_R and β_M (per metre) at one wavelength (nm, [300, 1000]) at the observer height. */
+AERIAL_API aerial_status aerial_scattering_coefficients(const aerial_atmosphere* atmosphere,
+                                                        double wavelength_nm,
+                                                        double* beta_rayleigh_per_m,
+                                                        double* beta_mie_per_m);
+
+/* Meteorological visibility (Koschmieder, 2 % contrast) V = 3.912 / β_sc(550 nm), in metres. */
+AERIAL_API aerial_status aerial_visibility_from_turbidity(const aerial_atmosphere* atmosphere,
+                                                          double* visibility_m);
+
+/* Inverse of aerial_visibility_from_turbidity: the T whose visibility at the atmosphere's height and
+ * model is visibility_m (atmosphere->turbidity is ignored). OUT_OF_DOMAIN when visibility_m exceeds
+ * the pure-Rayleigh visibility (T = 1). */
+AERIAL_API aerial_status aerial_turbidity_from_visibility(const aerial_atmosphere* atmosphere,
+                                                          double visibility_m, double* turbidity);
+
+typedef enum aerial_weather_class {
+  AERIAL_WEATHER_EXCEPTIONALLY_CLEAR = 0, /* β_M(550) ≤ 0.0639 km⁻¹ (McCartney, paper Table 3) */
+  AERIAL_WEATHER_VERY_CLEAR = 1,          /* ≤ 0.1819 */
+  AERIAL_WEATHER_CLEAR = 2,               /* ≤ 0.3769 */
+  AERIAL_WEATHER_LIGHT_HAZE = 3,          /* ≤ 0.9399 */
+  AERIAL_WEATHER_HAZE = 4,                /* ≤ 1.9459 */
+  AERIAL_WEATHER_FOG = 5                  /* > 1.9459 */
+} aerial_weather_class;
+
+/* McCartney weather class of the atmosphere from its β_M at 550 nm. */
+AERIAL_API aerial_status aerial_weather_class_of(const aerial_atmosphere* atmosphere,
+                                                 int32_t* weather_class);
+/* "exceptionally clear", "very clear", "clear", "light haze", "haze", "fog"; NULL if unknown. */
+AERIAL_API const char* aerial_weather_class_name(int32_t weather_class);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Sky model: Perez distribution and Preetham sky (SPEC §2, Eq. 6)                                */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef struct aerial_direction {
+  double zenith_rad;   /* θ from straight up, [0, π] */
+  double azimuth_rad;  /* φ clockwise from north, any finite value (taken modulo 2π) */
+} aerial_direction;
+
+/* Domain of the Preetham fit used here: T ∈ [AERIAL_SKY_TURBIDITY_MIN, AERIAL_SKY_TURBIDITY_MAX]
+ * (below 1.7 the Perez luminance F turns negative at the zenith; see core/sky/perez.hpp),
+ * view and sun above the horizon (θ < π/2). Outside it calls return AERIAL_ERROR_OUT_OF_DOMAIN. */
+#define AERIAL_SKY_TURBIDITY_MIN 1.7
+#define AERIAL_SKY_TURBIDITY_MAX 25.0
+
+/* Relative luminance Y(view)/Y(reference) = F(θ,γ)/F(θ_ref,γ_ref) (Eq. 6 and 9: Y_z cancels). */
+AERIAL_API aerial_status aerial_sky_luminance_ratio(double turbidity, aerial_direction sun,
+                                                    aerial_direction view,
+                                                    aerial_direction reference, double* ratio);
+
+/* Preetham sky colour in a view direction: CIE x, y and luminance Y in cd/m² (xyY[3]). */
+AERIAL_API aerial_status aerial_sky_xyY(double turbidity, aerial_direction sun,
+                                        aerial_direction view, double xyY[3]);
+
+/* Zenith chromaticity and luminance (x_z, y_z, Y_z in cd/m²) for a sun zenith angle. */
+AERIAL_API aerial_status aerial_sky_zenith_xyY(double turbidity, double sun_zenith_rad,
+                                               double xyY[3]);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Context: spectral integration grid and camera sensitivity                                      */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef struct aerial_context aerial_context;
+
+typedef struct aerial_context_options {
+  uint32_t struct_size;
+  double wavelength_step_nm;  /* integration step over 380–780 nm; must divide 400. Default 5 */
+  int32_t thread_count;       /* worker threads for image kernels; 0 = all cores. Default 0 */
+} aerial_context_options;
+
+AERIAL_API aerial_status aerial_context_options_defaults(aerial_context_options* options);
+
+/* Create a context with the default camera ("srgb"). options may be NULL (defaults). */
+AERIAL_API aerial_status aerial_context_create(const aerial_context_options* options,
+                                               aerial_context** context);
+/* Destroy a context; NULL is allowed. Always AERIAL_OK. */
+AERIAL_API aerial_status aerial_context_destroy(aerial_context* context);
+
+/* Select a built-in camera sensitivity by name (see aerial_camera_info). Changes the context. */
+AERIAL_API aerial_status aerial_context_set_camera(aerial_context* context, const char* name);
+
+/* Use caller sensitivities: count samples of wavelength_nm (strictly increasing, within [300, 1000])
+ * and rgb (count×3, interleaved r,g,b, ≥ 0, each channel with a positive integral over 380–780 nm).
+ * They are linearly interpolated onto the grid and taken as 0 outside their range. label may be NULL.
+ * Changes the context. */
+AERIAL_API aerial_status aerial_context_set_camera_sensitivity(aerial_context* context,
+                                                               const double* wavelength_nm,
+                                                               const double* rgb, int32_t count,
+                                                               const char* label);
+
+/* Load sensitivities from a CSV file: header "wavelength_nm,r,g,b" (any case), '#' comment lines.
+ * Changes the context. */
+AERIAL_API aerial_status aerial_context_load_camera_csv(aerial_context* context, const char* path);
+
+/* Name of the context's camera (built-in name, the label, or the CSV path) into buffer. */
+AERIAL_API aerial_status aerial_context_camera_name(const aerial_context* context, char* buffer,
+                                                    int32_t capacity);
+
+typedef struct aerial_camera_info {
+  char name[64];                 /* e.g. "canon-eos-5d-mark-ii" */
+  char source[192];              /* provenance of the data */
+  double wavelength_min_nm;      /* range of the measured data */
+  double wavelength_max_nm;
+} aerial_camera_info;
+
+/* Number of built-in cameras. */
+AERIAL_API aerial_status aerial_camera_count(int32_t* count);
+/* Description of built-in camera index ∈ [0, count). */
+AERIAL_API aerial_status aerial_camera_get_info(int32_t index, aerial_camera_info* info);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Attenuation Γ_c(s) (Eq. 17) and textures                                                        */
+/* ---------------------------------------------------------------------------------------------- */
+
+/* Γ_c(s) for count distances (m, ≥ 0, finite) along a path of elevation angle elevation_rad
+ * (0 = horizontal; [-π/2, π/2]) into gamma_rgb (count×3). Uses the context's grid (fast path). */
+AERIAL_API aerial_status aerial_attenuation(const aerial_context* context,
+                                            const aerial_atmosphere* atmosphere,
+                                            double elevation_rad, const double* distance_m,
+                                            int32_t count, double* gamma_rgb);
+
+/* As aerial_attenuation, but the double-precision reference: 1 nm trapezoid over 380–780 nm with
+ * per-wavelength exp, whatever the context's step. Slow; for tests and error tables. */
+AERIAL_API aerial_status aerial_attenuation_reference(const aerial_context* context,
+                                                      const aerial_atmosphere* atmosphere,
+                                                      double elevation_rad,
+                                                      const double* distance_m, int32_t count,
+                                                      double* gamma_rgb);
+
+typedef enum aerial_lut_layout {
+  AERIAL_LUT_DISTANCE = 0,             /* W×1: Γ(s) for the atmosphere's T and h0 */
+  AERIAL_LUT_DISTANCE_TURBIDITY = 1,   /* W×H: rows span [turbidity_min, turbidity_max] */
+  AERIAL_LUT_DISTANCE_ELEVATION = 2    /* W×H: rows span view elevation [elevation_min, _max] */
+} aerial_lut_layout;
+
+/* Parse "distance" | "distance-turbidity" | "distance-elevation". */
+AERIAL_API aerial_status aerial_lut_layout_from_name(const char* name, int32_t* layout);
+AERIAL_API const char* aerial_lut_layout_name(int32_t layout);
+
+typedef enum aerial_texel_format {
+  AERIAL_TEXEL_RGBA32F = 0,  /* 4 × float32 per texel: Γ_r, Γ_g, Γ_b, 1 */
+  AERIAL_TEXEL_RGBA16F = 1   /* 4 × IEEE half per texel */
+} aerial_texel_format;
+
+typedef struct aerial_lut_desc {
+  uint32_t struct_size;
+  int32_t layout;            /* aerial_lut_layout. Default AERIAL_LUT_DISTANCE */
+  int32_t width;             /* distance texels, [2, 16384]. Default 256 */
+  int32_t height;            /* rows, [1, 16384]; forced to 1 for AERIAL_LUT_DISTANCE. Default 64 */
+  int32_t texel_format;      /* aerial_texel_format. Default AERIAL_TEXEL_RGBA32F */
+  double max_distance_m;     /* s at the last texel column, > 0. Default 100000 */
+  double turbidity_min;      /* distance-turbidity rows. Default 1 */
+  double turbidity_max;      /* Default 20 */
+  double elevation_min_rad;  /* distance-elevation rows. Default 0 */
+  double elevation_max_rad;  /* Default π/2 */
+} aerial_lut_desc;
+
+AERIAL_API aerial_status aerial_lut_desc_defaults(aerial_lut_desc* desc);
+
+/* Bytes a LUT with this descriptor needs (width × height × 4 × 4 or 2; rows packed, no padding). */
+AERIAL_API aerial_status aerial_lut_size_bytes(const aerial_lut_desc* desc, uint64_t* size_bytes);
+
+/* Fill a LUT into texels (capacity_bytes checked). For AERIAL_LUT_DISTANCE_TURBIDITY the
+ * atmosphere's turbidity is ignored; for the other layouts it is used. Row-major, row 0 first.
+ *
+ * Texel mapping (the shader include's aerial_lut_uv() reproduces it):
+ *   column i ∈ [0, W−1] holds s_i = max_distance_m · (i / (W−1))³,  i.e.  u = cbrt(s / s_max);
+ *   row j ∈ [0, H−1], with v = j / (H−1):
+ *     distance-turbidity: T_j = T_min + ε·((1 + (T_max − T_min)/ε)^v − 1), ε = AERIAL_LUT_TURBIDITY_EPSILON,
+ *                         i.e. v = ln(1 + (T − T_min)/ε) / ln(1 + (T_max − T_min)/ε);
+ *     distance-elevation: α_j = α_min + (α_max − α_min)·v.
+ *   A bilinear sampler at normalised coordinates ((u·(W−1) + 0.5)/W, (v·(H−1) + 0.5)/H) returns Γ. */
+#define AERIAL_LUT_TURBIDITY_EPSILON 0.25
+AERIAL_API aerial_status aerial_lut_fill(const aerial_context* context,
+                                         const aerial_atmosphere* atmosphere,
+                                         const aerial_lut_desc* desc, void* texels,
+                                         uint64_t capacity_bytes);
+
+/* Parameters of a texel position: x ∈ [0, W−1] (column, may be fractional), y ∈ [0, H−1] (row).
+ * *distance_m gets s; *row_parameter gets T (distance-turbidity), α in rad (distance-elevation) or
+ * the atmosphere-independent 0 (distance). */
+AERIAL_API aerial_status aerial_lut_texel_to_params(const aerial_lut_desc* desc, double x, double y,
+                                                    double* distance_m, double* row_parameter);
+
+/* Inverse: normalised texture coordinates (u_tex, v_tex) ∈ [0,1]² to sample for (s, parameter),
+ * including the half-texel offsets; s and the parameter are clamped to the LUT's range. */
+AERIAL_API aerial_status aerial_lut_params_to_uv(const aerial_lut_desc* desc, double distance_m,
+                                                 double row_parameter, double* u_tex,
+                                                 double* v_tex);
+
+/* Write a filled LUT as an OpenEXR file (channels R, G, B, A; FLOAT or HALF as the texel format). */
+AERIAL_API aerial_status aerial_lut_write_exr(const aerial_lut_desc* desc, const void* texels,
+                                              const char* path);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Images                                                                                         */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef enum aerial_pixel_format {
+  AERIAL_PIXEL_RGB8 = 0,
+  AERIAL_PIXEL_RGBA8 = 1,
+  AERIAL_PIXEL_BGR8 = 2,
+  AERIAL_PIXEL_RGB32F = 3,
+  AERIAL_PIXEL_RGBA32F = 4,
+  AERIAL_PIXEL_R32F = 5,   /* depth (m) or luminance */
+  AERIAL_PIXEL_R8 = 6      /* masks: 0 = off, non-zero = on */
+} aerial_pixel_format;
+
+typedef enum aerial_transfer {
+  AERIAL_TRANSFER_LINEAR = 0,
+  AERIAL_TRANSFER_SRGB = 1  /* IEC 61966-2-1 encoding; the default meaning of 8-bit colour */
+} aerial_transfer;
+
+/* Non-owning view of pixels. stride_bytes ≥ width × bytes per pixel. */
+typedef struct aerial_image_view {
+  void* data;
+  int32_t width;
+  int32_t height;
+  int64_t stride_bytes;
+  int32_t format;    /* aerial_pixel_format */
+  int32_t transfer;  /* aerial_transfer; ignored for R32F and R8 */
+} aerial_image_view;
+
+/* Bytes per pixel of a format (0 for an unknown one). */
+AERIAL_API int32_t aerial_pixel_format_bytes(int32_t format);
+
+/* Load PNG/JPEG (8-bit sRGB → RGB8 or RGBA8) or EXR (linear → RGB32F, RGBA32F or R32F for one
+ * channel) by extension. The library allocates *image->data; free it with aerial_image_free. */
+AERIAL_API aerial_status aerial_image_load(const char* path, aerial_image_view* image);
+/* Save a view: PNG/JPEG (8-bit formats, or float encoded to sRGB 8-bit) or EXR (float, or 8-bit
+ * decoded to linear float) by extension. */
+AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image);
+/* Allocate a zeroed image of a format (free with aerial_image_free). */
+AERIAL_API aerial_status aerial_image_allocate(int32_t width, int32_t height, int32_t format,
+                                               int32_t transfer, aerial_image_view* image);
+/* Free pixels allocated by aerial_image_load/aerial_image_allocate; sets data to NULL. NULL ok. */
+AERIAL_API aerial_status aerial_image_free(aerial_image_view* image);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Camera projections (sky frames)                                                                 */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef enum aerial_projection_kind {
+  AERIAL_PROJECTION_FISHEYE_EQUIDISTANT = 0, /* r = f·θ; circle of radius min(W,H)/2 spans fov */
+  AERIAL_PROJECTION_FISHEYE_EQUISOLID = 1,   /* r = 2f·sin(θ/2) */
+  AERIAL_PROJECTION_EQUIRECTANGULAR = 2,     /* top row zenith, bottom nadir, left edge = north_rad */
+  AERIAL_PROJECTION_KANNALA_BRANDT = 3       /* OpenCV cv::fisheye with K and D */
+} aerial_projection_kind;
+
+/* Parse "fisheye-equidistant" | "fisheye-equisolid" | "equirectangular" | "kannala-brandt". */
+AERIAL_API aerial_status aerial_projection_from_name(const char* name, int32_t* kind);
+AERIAL_API const char* aerial_projection_name(int32_t kind);
+
+typedef struct aerial_projection {
+  uint32_t struct_size;
+  int32_t kind;            /* aerial_projection_kind. Default fisheye-equidistant */
+  int32_t width;           /* image size in pixels (must match the frame) */
+  int32_t height;
+  double fov_rad;          /* fisheye field of view across the image circle. Default π */
+  double north_rad;        /* fisheye: azimuth at the image top; equirectangular: at the left edge.
+                              Upward fisheye: north at top, east at the LEFT. Default 0 */
+  double camera_matrix[9]; /* Kannala–Brandt K (row-major fx 0 cx; 0 fy cy; 0 0 1) */
+  double distortion[4];    /* Kannala–Brandt D (k1..k4) */
+  double rotation[9];      /* camera→world (ENU-up frame) rotation for tilted rigs, row-major.
+                              Default identity (optical axis = zenith) */
+} aerial_projection;
+
+AERIAL_API aerial_status aerial_projection_defaults(aerial_projection* projection);
+
+/* Read K and D from an OpenCV YAML/JSON calibration file (keys "K"/"camera_matrix" and "D"/
+ * "distortion_coefficients") and set kind to Kannala–Brandt. */
+AERIAL_API aerial_status aerial_projection_load_calibration(aerial_projection* projection,
+                                                           const char* path);
+
+/* Sky direction seen at pixel (x, y) (pixel centres at integer + 0.5). *valid = 0 outside the
+ * image circle or the projection's domain (direction then untouched). */
+AERIAL_API aerial_status aerial_projection_pixel_to_direction(const aerial_projection* projection,
+                                                             double x, double y,
+                                                             aerial_direction* direction,
+                                                             int32_t* valid);
+/* Pixel where a direction lands; *valid = 0 when it is outside the image. */
+AERIAL_API aerial_status aerial_projection_direction_to_pixel(const aerial_projection* projection,
+                                                             aerial_direction direction,
+                                                             double* x, double* y,
+                                                             int32_t* valid);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Sun                                                                                            */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef struct aerial_sun_query {
+  uint32_t struct_size;
+  double unix_time_s;     /* UTC seconds since 1970-01-01T00:00:00Z (fractional allowed) */
+  double latitude_deg;    /* [-90, 90], north positive */
+  double longitude_deg;   /* [-180, 180], east positive */
+  double elevation_m;     /* observer elevation. Default 0 */
+  double pressure_mbar;   /* for refraction. Default 1013.25 */
+  double temperature_c;   /* for refraction. Default 12 */
+  double delta_t_s;       /* TT − UT1. Default 69.0 */
+} aerial_sun_query;
+
+AERIAL_API aerial_status aerial_sun_query_defaults(aerial_sun_query* query);
+
+typedef struct aerial_sun_position {
+  uint32_t struct_size;
+  double zenith_rad;           /* topocentric, without refraction */
+  double azimuth_rad;          /* clockwise from north */
+  double apparent_zenith_rad;  /* with atmospheric refraction */
+} aerial_sun_position;
+
+/* Solar position (NREL SPA, Reda & Andreas 2008). */
+AERIAL_API aerial_status aerial_sun_position_compute(const aerial_sun_query* query,
+                                                     aerial_sun_position* position);
+
+/* Parse an ISO 8601 UTC time ("2013-05-27T15:45:00Z") into seconds since the Unix epoch. */
+AERIAL_API aerial_status aerial_parse_utc(const char* text, double* unix_time_s);
+
+/* Find the sun in a sky frame (saturated disk, else brightest blob). *confidence ∈ [0,1]. */
+AERIAL_API aerial_status aerial_sun_detect(const aerial_image_view* sky,
+                                           const aerial_projection* projection,
+                                           aerial_direction* sun, double* confidence);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Turbidity estimation (Sect. 3, Eq. 9)                                                          */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef enum aerial_robust_mode {
+  AERIAL_ROBUST_AUTO = 0,    /* RANSAC only when the clean fit's residuals show outliers */
+  AERIAL_ROBUST_OFF = 1,
+  AERIAL_ROBUST_RANSAC = 2
+} aerial_robust_mode;
+
+typedef enum aerial_termination {
+  AERIAL_TERMINATION_CONVERGED = 0,      /* T is a minimum of Eq. 9; usable */
+  AERIAL_TERMINATION_NO_CONVERGENCE = 1, /* iteration limit; T is the best seen, usable with care */
+  AERIAL_TERMINATION_FAILURE = 2         /* T is not usable */
+} aerial_termination;
+
+/* Flags in aerial_estimate_result.flags */
+#define AERIAL_ESTIMATE_RANSAC_SKIPPED 0x1u  /* auto mode: clean fit had no outliers */
+#define AERIAL_ESTIMATE_RANSAC_USED 0x2u
+#define AERIAL_ESTIMATE_SUN_REFINED 0x4u
+#define AERIAL_ESTIMATE_AT_BOUND 0x8u        /* T ended on the domain bound */
+#define AERIAL_ESTIMATE_AIRLIGHT_SET 0x10u   /* airlight_rgb was measured */
+
+typedef struct aerial_estimate_options {
+  uint32_t struct_size;
+  int32_t sample_count;        /* N random sky pixels. Default 100 */
+  uint64_t seed;               /* Default 1; the same seed gives the same result */
+  int32_t robust_mode;         /* aerial_robust_mode. Default AUTO */
+  int32_t ransac_iterations;   /* Default 50 */
+  double ransac_threshold;     /* inlier threshold on |model ratio − image ratio|. Default 0.05 */
+  int32_t refine_sun;          /* refine the sun direction jointly with T. Default 0 */
+  double min_elevation_rad;    /* reject samples lower than this. Default 5° */
+  double sun_exclusion_rad;    /* reject samples within this angle of the sun. Default 5° */
+  double saturation_level;     /* reject samples with a channel ≥ this (normalised 0–1). Default 0.98 */
+  double dark_level;           /* reject samples with Y ≤ this (normalised). Default 0.002 */
+  double turbidity_min;        /* solver bounds. Default AERIAL_SKY_TURBIDITY_MIN */
+  double turbidity_max;        /* Default AERIAL_SKY_TURBIDITY_MAX */
+  double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix. Default Rec.709 */
+  const aerial_image_view* sky_mask; /* optional R8 mask, same size as the frame; NULL = all */
+} aerial_estimate_options;
+
+AERIAL_API aerial_status aerial_estimate_options_defaults(aerial_estimate_options* options);
+
+typedef struct aerial_estimate_result {
+  uint32_t struct_size;
+  double turbidity;
+  double turbidity_sigma;     /* 1σ from the fit's curvature and residuals */
+  int32_t termination;        /* aerial_termination */
+  int32_t iterations;         /* LM iterations of the final fit */
+  double initial_cost;        /* Eq. 9 / 2 at the start of the final LM */
+  double final_cost;
+  int32_t samples_used;
+  int32_t inliers;
+  int32_t robust_used;        /* 1 if RANSAC decided the result */
+  uint32_t flags;             /* AERIAL_ESTIMATE_* */
+  aerial_direction sun;       /* the sun used (refined if asked) */
+  double airlight_rgb[3];     /* linear, same scale as the frame; set when AIRLIGHT_SET */
+} aerial_estimate_result;
+
+AERIAL_API aerial_status aerial_estimate_result_defaults(aerial_estimate_result* result);
+
+/* Estimate T from a sky frame and the sun direction. */
+AERIAL_API aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
+                                                   const aerial_projection* projection,
+                                                   aerial_direction sun,
+                                                   const aerial_estimate_options* options,
+                                                   aerial_estimate_result* result);
+
+/* Estimate T from explicit samples (sky scanners, spectroradiometers): count directions and
+ * relative luminances (any positive scale). sample_count and the image filters are ignored. */
+AERIAL_API aerial_status aerial_estimate_turbidity_samples(const aerial_direction* directions,
+                                                           const double* luminance, int32_t count,
+                                                           aerial_direction sun,
+                                                           const aerial_estimate_options* options,
+                                                           aerial_estimate_result* result);
+
+/* Airlight I∞,c: a robust high percentile (percentile ∈ (0,100], default use 95) of the sky pixels in
+ * the band between elevation 0 and band_rad above the horizon, linear RGB. */
+AERIAL_API aerial_status aerial_airlight_estimate(const aerial_image_view* sky,
+                                                  const aerial_projection* projection,
+                                                  double band_rad, double percentile,
+                                                  double airlight_rgb[3]);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Sky synthesis                                                                                   */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef struct aerial_sky_render_desc {
+  uint32_t struct_size;
+  double turbidity;       /* Default 2.5 */
+  aerial_direction sun;   /* Default zenith 45°, azimuth 180° */
+  double exposure;        /* linear RGB = exposure · XYZ→sRGB(Preetham XYZ in kcd/m²). Default 0.05 */
+  const aerial_projection* projection; /* NULL: fisheye-equidistant of the image's size */
+} aerial_sky_render_desc;
+
+AERIAL_API aerial_status aerial_sky_render_desc_defaults(aerial_sky_render_desc* desc);
+
+/* Render a Preetham sky into image (RGB8/RGBA8 sRGB-encoded, or RGB32F/RGBA32F linear). Pixels
+ * outside the projection's domain are black. *luminance_max (may be NULL) gets the peak Y in cd/m². */
+AERIAL_API aerial_status aerial_sky_render(const aerial_sky_render_desc* desc,
+                                           aerial_image_view* image, double* luminance_max);
+
+/* ---------------------------------------------------------------------------------------------- */
+/* CPU rendering: Eq. 16, its inverse, Eq. 18                                                      */
+/* ---------------------------------------------------------------------------------------------- */
+
+typedef struct aerial_render_options {
+  uint32_t struct_size;
+  int32_t exact;                   /* 1: Γ per pixel from Eq. 17; 0: from the cached LUT. Default 0 */
+  int32_t thread_count;            /* 0: the context's. Default 0 */
+  double airlight_rgb[3];          /* I∞,c linear (0–1 for 8-bit images). Default (1,1,1) */
+  const float* airlight_ring_rgb;  /* optional: ring_count×3 linear RGB, sector k centred at
+                                      azimuth 2πk/ring_count; needs view_azimuth */
+  int32_t airlight_ring_count;
+  const aerial_image_view* view_azimuth; /* R32F azimuth (rad) of each pixel's view ray */
+  const aerial_image_view* mask;   /* optional R8: 0 = leave the pixel alone */
+  double remove_gamma_floor;       /* remove(): Γ is clamped to at least this. Default 0.05 */
+  /* transfer() only: the destination atmosphere's airlight (the source one is airlight_rgb) */
+  double target_airlight_rgb[3];
+} aerial_render_options;
+
+AERIAL_API aerial_status aerial_render_options_defaults(aerial_render_options* options);
+
+typedef struct aerial_render_report {
+  uint32_t struct_size;
+  int64_t pixels_processed;
+  int64_t pixels_skipped;          /* no geometry, masked, nearer than skip_distance_m, outside bbox */
+  double skip_distance_m;          /* below it 1 − Γ < 1/2048 in every channel: left unchanged */
+  int32_t pixels_below_floor;      /* remove(): pixels where Γ was clamped to the floor */
+} aerial_render_report;
+
+/* Eq. 16 on src with depth (R32F metres; 0 or +inf = no geometry, left bit-identical) into dst
+ * (dst may be src: in place). src/dst formats must match; alpha is untouched. report may be NULL. */
+AERIAL_API aerial_status aerial_apply(const aerial_context* context,
+                                      const aerial_atmosphere* atmosphere,
+                                      const aerial_image_view* src, const aerial_image_view* depth,
+                                      aerial_image_view* dst, const aerial_render_options* options,
+                                      aerial_render_report* report);
+
+/* Inverse Eq. 16 (haze removal), with Γ bounded below by options->remove_gamma_floor. */
+AERIAL_API aerial_status aerial_remove(const aerial_context* context,
+                                       const aerial_atmosphere* atmosphere,
+                                       const aerial_image_view* src, const aerial_image_view* depth,
+                                       aerial_image_view* dst, const aerial_render_options* options,
+                                       aerial_render_report* report);
+
+/* Eq. 18: re-render src seen through atmosphere `from` (airlight options->airlight_rgb) as if seen
+ * through `to` (airlight options->target_airlight_rgb). */
+AERIAL_API aerial_status aerial_transfer(const aerial_context* context,
+                                         const aerial_atmosphere* from,
+                                         const aerial_atmosphere* to,
+                                         const aerial_image_view* src,
+                                         const aerial_image_view* depth, aerial_image_view* dst,
+                                         const aerial_render_options* options,
+                                         aerial_render_report* report);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* AERIAL_AERIAL_H */

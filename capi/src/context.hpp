@@ -1,0 +1,19 @@
+// The opaque aerial_context: a thin shell around aerial::Context.
+#pragma once
+
+#include "aerial/aerial.h"
+#include "core/atmosphere/atmosphere.hpp"
+#include "core/common/context.hpp"
+
+struct aerial_context {
+  explicit aerial_context(double step_nm, int threads) : impl(step_nm, threads) {}
+  aerial::Context impl;
+};
+
+namespace aerial::capi {
+
+// Validated translation of the public atmosphere struct (NULL → error naming `name`).
+Atmosphere to_core_atmosphere(const aerial_atmosphere* a, const char* name);
+const Context& to_core_context(const aerial_context* c, const char* name);
+
+}  // namespace aerial::capi

@@ -1,0 +1,69 @@
+// The exception firewall and argument helpers shared by every extern "C" entry point.
+// Pattern (after OIDN's api.cpp):
+//   aerial_status aerial_x(...) {
+//     AERIAL_TRY
+//       check_not_null(out, "out");
+//       ...core call...
+//     AERIAL_CATCH
+//   }
+// AERIAL_TRY clears the thread-local error; AERIAL_CATCH maps aerial::Error kinds to statuses,
+// std::bad_alloc to AERIAL_ERROR_OUT_OF_MEMORY, cv::Exception and everything else to
+// AERIAL_ERROR_INTERNAL, keeping the message. Nothing escapes.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "aerial/aerial.h"
+#include "core/common/error.hpp"
+#include "core/common/image_view.hpp"
+
+namespace aerial::capi {
+
+void clear_error();
+const char* last_error_c_str();
+aerial_status set_error(aerial_status status, const std::string& message);
+aerial_status handle_current_exception();  // call only inside a catch block
+
+inline void check_not_null(const void* p, const char* name) {
+  if (p == nullptr) fail(ErrorKind::InvalidArgument, name, " is NULL");
+}
+
+// Options structs: non-NULL and struct_size at least the first version's size (the prefix up to
+// and including `min_field_end`). A larger struct_size (newer caller) is accepted.
+template <typename T>
+void check_struct(const T* p, const char* name, std::size_t min_size = sizeof(T)) {
+  check_not_null(p, name);
+  if (p->struct_size < min_size || p->struct_size > (1u << 20))
+    fail(ErrorKind::InvalidArgument, name, "->struct_size = ", p->struct_size,
+         ": expected ", sizeof(T), " (fill it with the matching aerial_*_defaults())");
+}
+
+// Copy a caller struct of possibly smaller (older) size over defaults.
+template <typename T>
+T read_struct(const T* p, const T& defaults) {
+  T out = defaults;
+  std::size_t n = p->struct_size < sizeof(T) ? p->struct_size : sizeof(T);
+  std::memcpy(&out, p, n);
+  out.struct_size = sizeof(T);
+  return out;
+}
+
+// aerial_image_view → aerial::ImageView with validation of every field.
+ImageView to_core_image(const aerial_image_view* v, const char* name);
+
+aerial_status copy_string(const std::string& s, char* buffer, std::int32_t capacity,
+                          const char* buffer_name);
+
+}  // namespace aerial::capi
+
+#define AERIAL_TRY \
+  try {            \
+    ::aerial::capi::clear_error();
+#define AERIAL_CATCH                                      \
+  return AERIAL_OK;                                       \
+  }                                                       \
+  catch (...) {                                           \
+    return ::aerial::capi::handle_current_exception();    \
+  }

@@ -1,0 +1,38 @@
+// The state behind aerial_context: integration grid, camera, thread count, render caches.
+// Read-only during computation (all const methods are safe to call concurrently); set_camera
+// needs external synchronisation.
+#pragma once
+
+#include <memory>
+
+#include "core/render/render_cache.hpp"
+#include "core/spectral/grid.hpp"
+#include "core/spectral/sensitivity.hpp"
+
+namespace aerial {
+
+class Context {
+ public:
+  Context(double wavelength_step_nm, int thread_count);
+
+  void set_camera(CameraSensitivity camera);  // recomputes the response, clears caches
+
+  const CameraSensitivity& camera() const { return camera_; }
+  const SpectralGrid& grid() const { return grid_; }
+  const CameraResponse& response() const { return response_; }
+  double wavelength_step_nm() const { return step_nm_; }
+  int thread_count() const { return thread_count_; }  // ≥ 1
+
+  // Per-atmosphere tables for the CPU render kernels (thread-safe, see render_cache.hpp).
+  RenderCache& render_cache() const { return *render_cache_; }
+
+ private:
+  double step_nm_;
+  int thread_count_;
+  SpectralGrid grid_;
+  CameraSensitivity camera_;
+  CameraResponse response_;
+  std::unique_ptr<RenderCache> render_cache_;
+};
+
+}  // namespace aerial

@@ -1,0 +1,41 @@
+// Attenuation Γ_c(s) (paper Eq. 17; SPEC §4):
+//   Γ_c(s) = ∫ exp(−β_sc(λ,T,h0)·s) q_c(λ) dλ / ∫ q_c(λ) dλ
+// with the slant-path optical depth of core/atmosphere/optical_depth.hpp for elevation α ≠ 0.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/atmosphere/atmosphere.hpp"
+#include "core/spectral/grid.hpp"
+
+namespace aerial {
+
+// β_R(λ_i, h0) and β_M(λ_i, T, h0) tabulated on a response's grid, for fast repeated Γ.
+class AttenuationModel {
+ public:
+  AttenuationModel(const CameraResponse& response, const Atmosphere& atmosphere);
+
+  // Γ_c for one distance (m, ≥ 0) along elevation α (rad). Double precision.
+  std::array<double, 3> gamma(double distance_m, double elevation_rad = 0.0) const;
+
+  // Smallest distance where 1 − Γ_c ≥ threshold in some channel (Γ is non-increasing in s, so
+  // nearer pixels change by less than threshold). +inf if never reached within 1e9 m.
+  double distance_where_haze_reaches(double threshold, double elevation_rad = 0.0) const;
+
+  const CameraResponse& response() const { return response_; }
+  const Atmosphere& atmosphere() const { return atmosphere_; }
+  const std::vector<double>& beta_rayleigh_per_m() const { return beta_r_; }
+  const std::vector<double>& beta_mie_per_m() const { return beta_m_; }
+
+ private:
+  CameraResponse response_;
+  Atmosphere atmosphere_;
+  std::vector<double> beta_r_, beta_m_;
+};
+
+// Reference path: 1 nm grid, double precision, independent of any context step.
+std::array<double, 3> gamma_reference(const CameraSensitivity& camera, const Atmosphere& atmosphere,
+                                      double distance_m, double elevation_rad = 0.0);
+
+}  // namespace aerial

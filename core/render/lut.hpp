@@ -1,0 +1,61 @@
+// Attenuation textures: Γ_c on a texel grid that engines sample bilinearly (Eq. 16 in a shader).
+//
+// Texel mapping (one formula, reproduced by bindings/shaders aerial_lut_uv()):
+//   column i ∈ [0, W−1]: s_i = s_max · (i/(W−1))³          (u = cbrt(s/s_max))
+//   row j ∈ [0, H−1], v = j/(H−1):
+//     distance-turbidity: T_j = T_min + ε·((1 + (T_max−T_min)/ε)^v − 1),  ε = kLutTurbidityEpsilon
+//     distance-elevation: α_j = α_min + (α_max − α_min)·v
+// Why: Γ ≈ exp(−β s) has its largest curvature near s = 0; with u = cbrt(s/s_max) the linear-
+// interpolation error |Γ''|h²/8 grows only like (β s_max)^(2/3) instead of β s_max (u = s) — 256
+// columns keep it below 1/1024 up to β·s_max ≈ 3600. Along T, ∂²Γ/∂T² ∝ (∂β/∂T · s)²·Γ peaks where
+// T is small; the logarithmic rows put ~T/ε-proportional spacing there (SPEC-checked by a test).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "core/atmosphere/atmosphere.hpp"
+#include "core/spectral/grid.hpp"
+
+namespace aerial {
+
+enum class LutLayout { Distance = 0, DistanceTurbidity = 1, DistanceElevation = 2 };
+enum class TexelFormat { Rgba32f = 0, Rgba16f = 1 };
+
+constexpr double kLutTurbidityEpsilon = 0.25;
+
+struct LutDesc {
+  LutLayout layout = LutLayout::Distance;
+  int width = 256;
+  int height = 64;
+  TexelFormat format = TexelFormat::Rgba32f;
+  double max_distance_m = 100000.0;
+  double turbidity_min = 1.0;
+  double turbidity_max = 20.0;
+  double elevation_min_rad = 0.0;
+  double elevation_max_rad = 1.5707963267948966;
+};
+
+void check_lut_desc(const LutDesc& d, const char* what = "desc");
+int lut_rows(const LutDesc& d);  // 1 for Distance
+std::uint64_t lut_size_bytes(const LutDesc& d);
+
+double lut_column_distance_m(const LutDesc& d, double x);      // x ∈ [0, W−1]
+double lut_distance_column(const LutDesc& d, double distance_m);  // inverse, clamped
+double lut_row_parameter(const LutDesc& d, double y);           // y ∈ [0, H−1]
+double lut_parameter_row(const LutDesc& d, double parameter);   // inverse, clamped
+
+// Fills texels (lut_size_bytes bytes, row-major RGBA). Distance/DistanceElevation use
+// atmosphere.turbidity; DistanceTurbidity ignores it.
+void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, const LutDesc& d,
+              void* texels);
+
+// Bilinear sample of a filled float LUT at (distance, parameter), as a GPU sampler does.
+std::array<double, 3> sample_lut(const LutDesc& d, const void* texels, double distance_m,
+                                 double parameter);
+
+// Writes an EXR (R, G, B, A; FLOAT or HALF per format).
+void write_lut_exr(const LutDesc& d, const void* texels, const std::string& path);
+
+}  // namespace aerial

@@ -1,0 +1,15 @@
+/* Subcommands of the aerial CLI: one file each (cmd_<name>.c), registered in main.c. */
+#ifndef AERIAL_COMMANDS_H
+#define AERIAL_COMMANDS_H
+
+typedef int (*aerial_command_fn)(int argc, char** argv); /* argv[0] = subcommand name */
+
+int cmd_attenuation(int argc, char** argv);
+int cmd_lut(int argc, char** argv);
+int cmd_visibility(int argc, char** argv);
+int cmd_cameras(int argc, char** argv);
+int cmd_demo(int argc, char** argv);
+/* estimation (issue 3): add cmd_estimate, cmd_estimate_samples, cmd_sun, cmd_sky here */
+/* CPU rendering (issue 4): add cmd_apply, cmd_remove, cmd_transfer here */
+
+#endif

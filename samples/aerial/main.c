@@ -1,0 +1,62 @@
+/* aerial — command-line tool over the public C ABI (contract: CLI.md, mirrored in docs/cli.md). */
+#include <stdio.h>
+#include <string.h>
+
+#include "aerial/aerial.h"
+#include "cli.h"
+#include "commands.h"
+
+typedef struct command {
+  const char* name;
+  aerial_command_fn fn;
+  const char* summary;
+} command;
+
+static const command k_commands[] = {
+    {"attenuation", cmd_attenuation, "Γ_c(s) for distances (Eq. 17)"},
+    {"lut", cmd_lut, "write an attenuation texture as EXR"},
+    {"visibility", cmd_visibility, "turbidity <-> meteorological visibility, weather class"},
+    {"cameras", cmd_cameras, "list built-in camera sensitivities"},
+    {"demo", cmd_demo, "synthesise a sky, estimate T, build the LUT, haze a scene"},
+    /* estimation (issue 3) and CPU rendering (issue 4) register here */
+    {NULL, NULL, NULL}};
+
+static void print_help(void) {
+  int i;
+  printf("aerial %s — turbidity-based aerial perspective for outdoor mixed reality\n\n",
+         aerial_version_string());
+  printf("usage: aerial SUBCOMMAND [flags] [--json]\n       aerial SUBCOMMAND --help\n\n");
+  for (i = 0; k_commands[i].name; ++i) printf("  %-18s %s\n", k_commands[i].name, k_commands[i].summary);
+  printf("\nAngles in degrees (_deg flags), lengths in metres, times as ISO 8601 UTC.\n");
+  printf("Exit status: 0 ok, 2 bad usage or input, 1 other failure.\n");
+}
+
+int main(int argc, char** argv) {
+  int i;
+  if (argc < 2) {
+    print_help();
+    return CLI_EXIT_USAGE;
+  }
+  if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "version") == 0) {
+    printf("aerial %s (ABI %u)\n", aerial_version_string(), aerial_abi_version());
+    return CLI_EXIT_OK;
+  }
+  if (strcmp(argv[1], "help") == 0 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+    if (argc >= 3) {
+      for (i = 0; k_commands[i].name; ++i)
+        if (strcmp(argv[2], k_commands[i].name) == 0) {
+          char* sub[3];
+          sub[0] = argv[2];
+          sub[1] = (char*)"--help";
+          sub[2] = NULL;
+          return k_commands[i].fn(2, sub);
+        }
+    }
+    print_help();
+    return CLI_EXIT_OK;
+  }
+  for (i = 0; k_commands[i].name; ++i)
+    if (strcmp(argv[1], k_commands[i].name) == 0) return k_commands[i].fn(argc - 1, argv + 1);
+  fprintf(stderr, "aerial: unknown subcommand '%s' (see 'aerial help')\n", argv[1]);
+  return CLI_EXIT_USAGE;
+}

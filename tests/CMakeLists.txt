@@ -1,0 +1,54 @@
+# Test registration. Drop a file in and it is built and registered:
+#   tests/cpp/<name>_test.cpp   GoogleTest unit test of core (links aerial_core)
+#   tests/capi/<name>_test.cpp  GoogleTest test of the C ABI (links only libaerial)
+#   tests/c/<name>_test.c       plain C test of the C ABI (exit 0 = pass)
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+function(aerial_add_gtest src link)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ${link} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE AERIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             AERIAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cpp")
+endfunction()
+
+file(GLOB AERIAL_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*_test.cpp)
+foreach(src ${AERIAL_CORE_TESTS})
+  aerial_add_gtest(${src} aerial_core)
+endforeach()
+file(GLOB AERIAL_CAPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/*_test.cpp)
+foreach(src ${AERIAL_CAPI_TESTS})
+  aerial_add_gtest(${src} aerial)
+endforeach()
+
+file(GLOB AERIAL_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c/*_test.c)
+foreach(src ${AERIAL_C_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(c_${name} ${src})
+  target_link_libraries(c_${name} PRIVATE aerial m)
+  target_compile_definitions(c_${name} PRIVATE AERIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(c_${name} PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
+  add_test(NAME c.${name} COMMAND c_${name})
+  set_tests_properties(c.${name} PROPERTIES LABELS "c")
+endforeach()
+
+# The public header compiles as strict C99 on its own.
+add_library(aerial_header_c99 OBJECT abi/header_c99.c)
+target_link_libraries(aerial_header_c99 PRIVATE aerial)
+target_compile_options(aerial_header_c99 PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
+
+# Only aerial_* symbols leave libaerial.
+add_test(NAME abi.exported_symbols
+         COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:aerial> -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.cmake)
+set_tests_properties(abi.exported_symbols PROPERTIES LABELS "c")
+
+# CLI contract tests (shell scripts driving bin/aerial).
+file(GLOB AERIAL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.sh)
+foreach(src ${AERIAL_CLI_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${src} $<TARGET_FILE:aerial_cli>)
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+endforeach()

@@ -1,0 +1,15 @@
+# Benchmarks: bench/<name>_bench.cpp → bin/<name>_bench (Google Benchmark, links aerial_core) and
+# bench/<name>_capi_bench.cpp → links only libaerial. Python comparison scripts sit beside them.
+file(GLOB AERIAL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${AERIAL_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  if(name MATCHES "_capi_bench$")
+    target_link_libraries(${name} PRIVATE aerial benchmark::benchmark)
+  else()
+    target_link_libraries(${name} PRIVATE aerial_core benchmark::benchmark)
+  endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE AERIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -82,7 +82,8 @@ add_library(aerial_core STATIC ${AERIAL_CORE_SOURCES} ${AERIAL_GENERATED_DIR}/em
 target_include_directories(aerial_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${AERIAL_GENERATED_DIR})
 target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
   Ceres::ceres glm::glm OpenEXR::OpenEXR Threads::Threads)
-target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>)
+target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>
+  $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O3>)
 if(AERIAL_HAVE_LIBCAMERA)
   target_link_libraries(aerial_core PUBLIC PkgConfig::LIBCAMERA)
   target_compile_definitions(aerial_core PUBLIC AERIAL_HAVE_LIBCAMERA=1)

@@ -35,8 +35,9 @@ inline void check_not_null(const void* p, const char* name) {
 template <typename T>
 void check_struct(const T* p, const char* name, std::size_t min_size = sizeof(T)) {
   check_not_null(p, name);
-  if (p->struct_size < min_size || p->struct_size > (1u << 20))
-    fail(ErrorKind::InvalidArgument, name, "->struct_size = ", p->struct_size,
+  const std::uint32_t size = p->struct_size;
+  if (size < min_size || size > (1u << 20))
+    fail(ErrorKind::InvalidArgument, name, "->struct_size = ", size,
          ": expected ", sizeof(T), " (fill it with the matching aerial_*_defaults())");
 }
 
@@ -44,7 +45,8 @@ void check_struct(const T* p, const char* name, std::size_t min_size = sizeof(T)
 template <typename T>
 T read_struct(const T* p, const T& defaults) {
   T out = defaults;
-  std::size_t n = p->struct_size < sizeof(T) ? p->struct_size : sizeof(T);
+  const std::size_t size = p->struct_size;
+  const std::size_t n = size < sizeof(T) ? size : sizeof(T);
   std::memcpy(&out, p, n);
   out.struct_size = sizeof(T);
   return out;

@@ -25,8 +25,8 @@ class AttenuationModel {
 
   const CameraResponse& response() const { return response_; }
   const Atmosphere& atmosphere() const { return atmosphere_; }
-  const std::vector<double>& beta_rayleigh_per_m() const { return beta_r_; }
-  const std::vector<double>& beta_mie_per_m() const { return beta_m_; }
+  const std::vector<double>& beta_rayleigh_per_m_table() const { return beta_r_; }
+  const std::vector<double>& beta_mie_per_m_table() const { return beta_m_; }
 
  private:
   CameraResponse response_;

@@ -310,10 +310,10 @@ typedef enum aerial_pixel_format {
   AERIAL_PIXEL_R8 = 6      /* masks: 0 = off, non-zero = on */
 } aerial_pixel_format;
 
-typedef enum aerial_transfer {
+typedef enum aerial_transfer_function {
   AERIAL_TRANSFER_LINEAR = 0,
   AERIAL_TRANSFER_SRGB = 1  /* IEC 61966-2-1 encoding; the default meaning of 8-bit colour */
-} aerial_transfer;
+} aerial_transfer_function;
 
 /* Non-owning view of pixels. stride_bytes ≥ width × bytes per pixel. */
 typedef struct aerial_image_view {
@@ -322,7 +322,7 @@ typedef struct aerial_image_view {
   int32_t height;
   int64_t stride_bytes;
   int32_t format;    /* aerial_pixel_format */
-  int32_t transfer;  /* aerial_transfer; ignored for R32F and R8 */
+  int32_t transfer;  /* aerial_transfer_function; ignored for R32F and R8 */
 } aerial_image_view;
 
 /* Bytes per pixel of a format (0 for an unknown one). */

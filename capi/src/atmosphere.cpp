@@ -1,0 +1,81 @@
+// Atmosphere: model names, scattering coefficients, visibility, weather class.
+#include "capi/src/context.hpp"
+#include "capi/src/firewall.hpp"
+#include "core/atmosphere/scattering.hpp"
+#include "core/atmosphere/visibility.hpp"
+#include "core/common/validate.hpp"
+
+using namespace aerial;
+using namespace aerial::capi;
+
+extern "C" {
+
+aerial_status aerial_scattering_model_from_name(const char* name, int32_t* model) {
+  AERIAL_TRY
+  check_not_null(name, "name");
+  check_not_null(model, "model");
+  *model = static_cast<int32_t>(scattering_model_from_name(name));
+  AERIAL_CATCH
+}
+
+const char* aerial_scattering_model_name(int32_t model) {
+  if (model < 0 || model > 2) return nullptr;
+  return scattering_model_name(static_cast<ScatteringModel>(model));
+}
+
+aerial_status aerial_atmosphere_defaults(aerial_atmosphere* a) {
+  AERIAL_TRY
+  check_not_null(a, "atmosphere");
+  a->struct_size = sizeof(*a);
+  a->turbidity = 2.0;
+  a->observer_height_m = 0.0;
+  a->model = AERIAL_MODEL_MORALES2014;
+  AERIAL_CATCH
+}
+
+aerial_status aerial_scattering_coefficients(const aerial_atmosphere* atmosphere, double wavelength_nm,
+                                             double* beta_rayleigh_per_m, double* beta_mie_per_m) {
+  AERIAL_TRY
+  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
+  require_range(wavelength_nm, 300.0, 1000.0, "wavelength_nm");
+  check_not_null(beta_rayleigh_per_m, "beta_rayleigh_per_m");
+  check_not_null(beta_mie_per_m, "beta_mie_per_m");
+  *beta_rayleigh_per_m = aerial::beta_rayleigh_per_m(wavelength_nm, a.observer_height_m, a.model);
+  *beta_mie_per_m = aerial::beta_mie_per_m(wavelength_nm, a.turbidity, a.observer_height_m, a.model);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_visibility_from_turbidity(const aerial_atmosphere* atmosphere, double* visibility) {
+  AERIAL_TRY
+  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
+  check_not_null(visibility, "visibility_m");
+  *visibility = visibility_m(a);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_turbidity_from_visibility(const aerial_atmosphere* atmosphere, double visibility,
+                                               double* turbidity) {
+  AERIAL_TRY
+  check_struct(atmosphere, "atmosphere");
+  aerial_atmosphere probe = *atmosphere;
+  probe.turbidity = 1.0;  // ignored on input; validate height and model
+  const Atmosphere a = to_core_atmosphere(&probe, "atmosphere");
+  check_not_null(turbidity, "turbidity");
+  *turbidity = turbidity_from_visibility(a, visibility);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_weather_class_of(const aerial_atmosphere* atmosphere, int32_t* weather_class) {
+  AERIAL_TRY
+  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
+  check_not_null(weather_class, "weather_class");
+  *weather_class = static_cast<int32_t>(aerial::weather_class(a));
+  AERIAL_CATCH
+}
+
+const char* aerial_weather_class_name(int32_t c) {
+  if (c < 0 || c > 5) return nullptr;
+  return weather_class_name(static_cast<WeatherClass>(c));
+}
+
+}  // extern "C"

@@ -1,0 +1,183 @@
+// Attenuation Γ_c(s) and LUTs.
+#include <cmath>
+
+#include "capi/src/context.hpp"
+#include "capi/src/firewall.hpp"
+#include "core/common/validate.hpp"
+#include "core/render/attenuation.hpp"
+#include "core/render/lut.hpp"
+
+using namespace aerial;
+using namespace aerial::capi;
+
+namespace {
+
+void check_distances(const double* distance_m, int32_t count, double* gamma_rgb) {
+  check_not_null(distance_m, "distance_m");
+  check_not_null(gamma_rgb, "gamma_rgb");
+  if (count < 0 || count > (1 << 28))
+    fail(ErrorKind::InvalidArgument, "count = ", count, ": must be in [0, 2^28]");
+  for (int32_t i = 0; i < count; ++i) {
+    if (!std::isfinite(distance_m[i]) || distance_m[i] < 0)
+      fail(ErrorKind::InvalidArgument, "distance_m[", i, "] = ", distance_m[i],
+           ": distances must be finite and >= 0");
+  }
+}
+
+void check_elevation(double e) {
+  require_range(e, -M_PI / 2 - 1e-12, M_PI / 2 + 1e-12, "elevation_rad");
+}
+
+LutDesc to_core_lut(const aerial_lut_desc* d) {
+  check_struct(d, "desc");
+  LutDesc o;
+  o.layout = static_cast<LutLayout>(d->layout);
+  o.width = d->width;
+  o.height = d->layout == AERIAL_LUT_DISTANCE ? 1 : d->height;
+  o.format = static_cast<TexelFormat>(d->texel_format);
+  o.max_distance_m = d->max_distance_m;
+  o.turbidity_min = d->turbidity_min;
+  o.turbidity_max = d->turbidity_max;
+  o.elevation_min_rad = d->elevation_min_rad;
+  o.elevation_max_rad = d->elevation_max_rad;
+  check_lut_desc(o);
+  return o;
+}
+
+}  // namespace
+
+extern "C" {
+
+aerial_status aerial_attenuation(const aerial_context* context, const aerial_atmosphere* atmosphere,
+                                 double elevation_rad, const double* distance_m, int32_t count,
+                                 double* gamma_rgb) {
+  AERIAL_TRY
+  const Context& c = to_core_context(context, "context");
+  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
+  check_elevation(elevation_rad);
+  check_distances(distance_m, count, gamma_rgb);
+  const AttenuationModel model(c.response(), a);
+  for (int32_t i = 0; i < count; ++i) {
+    const auto g = model.gamma(distance_m[i], elevation_rad);
+    for (int k = 0; k < 3; ++k) gamma_rgb[3 * i + k] = g[k];
+  }
+  AERIAL_CATCH
+}
+
+aerial_status aerial_attenuation_reference(const aerial_context* context, const aerial_atmosphere* atmosphere,
+                                           double elevation_rad, const double* distance_m, int32_t count,
+                                           double* gamma_rgb) {
+  AERIAL_TRY
+  const Context& c = to_core_context(context, "context");
+  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
+  check_elevation(elevation_rad);
+  check_distances(distance_m, count, gamma_rgb);
+  const AttenuationModel model(make_response(c.camera(), make_grid(1.0)), a);
+  for (int32_t i = 0; i < count; ++i) {
+    const auto g = model.gamma(distance_m[i], elevation_rad);
+    for (int k = 0; k < 3; ++k) gamma_rgb[3 * i + k] = g[k];
+  }
+  AERIAL_CATCH
+}
+
+aerial_status aerial_lut_layout_from_name(const char* name, int32_t* layout) {
+  AERIAL_TRY
+  check_not_null(name, "name");
+  check_not_null(layout, "layout");
+  const std::string n(name);
+  if (n == "distance") *layout = AERIAL_LUT_DISTANCE;
+  else if (n == "distance-turbidity") *layout = AERIAL_LUT_DISTANCE_TURBIDITY;
+  else if (n == "distance-elevation") *layout = AERIAL_LUT_DISTANCE_ELEVATION;
+  else fail(ErrorKind::NotFound, "layout '", n, "': expected distance, distance-turbidity or distance-elevation");
+  AERIAL_CATCH
+}
+
+const char* aerial_lut_layout_name(int32_t layout) {
+  switch (layout) {
+    case AERIAL_LUT_DISTANCE: return "distance";
+    case AERIAL_LUT_DISTANCE_TURBIDITY: return "distance-turbidity";
+    case AERIAL_LUT_DISTANCE_ELEVATION: return "distance-elevation";
+    default: return nullptr;
+  }
+}
+
+aerial_status aerial_lut_desc_defaults(aerial_lut_desc* d) {
+  AERIAL_TRY
+  check_not_null(d, "desc");
+  const LutDesc c;
+  d->struct_size = sizeof(*d);
+  d->layout = static_cast<int32_t>(c.layout);
+  d->width = c.width;
+  d->height = c.height;
+  d->texel_format = static_cast<int32_t>(c.format);
+  d->max_distance_m = c.max_distance_m;
+  d->turbidity_min = c.turbidity_min;
+  d->turbidity_max = c.turbidity_max;
+  d->elevation_min_rad = c.elevation_min_rad;
+  d->elevation_max_rad = c.elevation_max_rad;
+  AERIAL_CATCH
+}
+
+aerial_status aerial_lut_size_bytes(const aerial_lut_desc* desc, uint64_t* size_bytes) {
+  AERIAL_TRY
+  const LutDesc d = to_core_lut(desc);
+  check_not_null(size_bytes, "size_bytes");
+  *size_bytes = lut_size_bytes(d);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_lut_fill(const aerial_context* context, const aerial_atmosphere* atmosphere,
+                              const aerial_lut_desc* desc, void* texels, uint64_t capacity_bytes) {
+  AERIAL_TRY
+  const Context& c = to_core_context(context, "context");
+  const LutDesc d = to_core_lut(desc);
+  aerial_atmosphere probe;
+  check_struct(atmosphere, "atmosphere");
+  probe = *atmosphere;
+  if (d.layout == LutLayout::DistanceTurbidity) probe.turbidity = d.turbidity_min;  // ignored
+  const Atmosphere a = to_core_atmosphere(&probe, "atmosphere");
+  check_not_null(texels, "texels");
+  const std::uint64_t need = lut_size_bytes(d);
+  if (capacity_bytes < need)
+    fail(ErrorKind::BufferTooSmall, "capacity_bytes = ", capacity_bytes, ": the ", d.width, "x",
+         lut_rows(d), " LUT needs ", need, " bytes");
+  fill_lut(c.response(), a, d, texels);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_lut_texel_to_params(const aerial_lut_desc* desc, double x, double y,
+                                         double* distance_m, double* row_parameter) {
+  AERIAL_TRY
+  const LutDesc d = to_core_lut(desc);
+  require_range(x, 0.0, d.width - 1.0, "x");
+  require_range(y, 0.0, lut_rows(d) - 1.0, "y");
+  check_not_null(distance_m, "distance_m");
+  check_not_null(row_parameter, "row_parameter");
+  *distance_m = lut_column_distance_m(d, x);
+  *row_parameter = lut_row_parameter(d, y);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_lut_params_to_uv(const aerial_lut_desc* desc, double distance_m, double row_parameter,
+                                      double* u_tex, double* v_tex) {
+  AERIAL_TRY
+  const LutDesc d = to_core_lut(desc);
+  require_finite(distance_m, "distance_m");
+  require_finite(row_parameter, "row_parameter");
+  check_not_null(u_tex, "u_tex");
+  check_not_null(v_tex, "v_tex");
+  *u_tex = (lut_distance_column(d, distance_m) + 0.5) / d.width;
+  *v_tex = (lut_parameter_row(d, row_parameter) + 0.5) / lut_rows(d);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_lut_write_exr(const aerial_lut_desc* desc, const void* texels, const char* path) {
+  AERIAL_TRY
+  const LutDesc d = to_core_lut(desc);
+  check_not_null(texels, "texels");
+  check_not_null(path, "path");
+  write_lut_exr(d, texels, path);
+  AERIAL_CATCH
+}
+
+}  // extern "C"

@@ -1,0 +1,127 @@
+// aerial_context and camera selection.
+#include "capi/src/context.hpp"
+
+#include <new>
+
+#include "capi/src/firewall.hpp"
+#include "core/spectral/sensitivity.hpp"
+
+namespace aerial::capi {
+
+Atmosphere to_core_atmosphere(const aerial_atmosphere* a, const char* name) {
+  check_struct(a, name);
+  Atmosphere out;
+  out.turbidity = a->turbidity;
+  out.observer_height_m = a->observer_height_m;
+  if (a->model < 0 || a->model > 2)
+    fail(ErrorKind::InvalidArgument, name, "->model = ", a->model,
+         ": expected AERIAL_MODEL_MORALES2014 (0), _ZHAO (1) or _PREETHAM1999 (2)");
+  out.model = static_cast<ScatteringModel>(a->model);
+  check_atmosphere(out, name);
+  return out;
+}
+
+const Context& to_core_context(const aerial_context* c, const char* name) {
+  check_not_null(c, name);
+  return c->impl;
+}
+
+}  // namespace aerial::capi
+
+using namespace aerial;
+using namespace aerial::capi;
+
+extern "C" {
+
+aerial_status aerial_context_options_defaults(aerial_context_options* o) {
+  AERIAL_TRY
+  check_not_null(o, "options");
+  o->struct_size = sizeof(*o);
+  o->wavelength_step_nm = 5.0;
+  o->thread_count = 0;
+  AERIAL_CATCH
+}
+
+aerial_status aerial_context_create(const aerial_context_options* options, aerial_context** context) {
+  AERIAL_TRY
+  check_not_null(context, "context");
+  *context = nullptr;
+  aerial_context_options d;
+  aerial_context_options_defaults(&d);
+  aerial_context_options o = d;
+  if (options) {
+    check_struct(options, "options", offsetof(aerial_context_options, thread_count) + sizeof(int32_t));
+    o = read_struct(options, d);
+  }
+  *context = new aerial_context(o.wavelength_step_nm, o.thread_count);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_context_destroy(aerial_context* context) {
+  delete context;
+  return AERIAL_OK;
+}
+
+aerial_status aerial_context_set_camera(aerial_context* context, const char* name) {
+  AERIAL_TRY
+  check_not_null(context, "context");
+  check_not_null(name, "name");
+  context->impl.set_camera(builtin_camera(name));
+  AERIAL_CATCH
+}
+
+aerial_status aerial_context_set_camera_sensitivity(aerial_context* context, const double* wavelength_nm,
+                                                    const double* rgb, int32_t count, const char* label) {
+  AERIAL_TRY
+  check_not_null(context, "context");
+  check_not_null(wavelength_nm, "wavelength_nm");
+  check_not_null(rgb, "rgb");
+  if (count < 2 || count > 100000)
+    fail(ErrorKind::InvalidArgument, "count = ", count, ": must be in [2, 100000]");
+  std::vector<double> wl(wavelength_nm, wavelength_nm + count);
+  std::vector<std::array<double, 3>> v(count);
+  for (int32_t i = 0; i < count; ++i) v[i] = {rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]};
+  CameraSensitivity s = make_sensitivity(label ? label : "user", std::move(wl), std::move(v));
+  s.source = "caller array";
+  context->impl.set_camera(std::move(s));
+  AERIAL_CATCH
+}
+
+aerial_status aerial_context_load_camera_csv(aerial_context* context, const char* path) {
+  AERIAL_TRY
+  check_not_null(context, "context");
+  check_not_null(path, "path");
+  context->impl.set_camera(load_sensitivity_csv(path));
+  AERIAL_CATCH
+}
+
+aerial_status aerial_context_camera_name(const aerial_context* context, char* buffer, int32_t capacity) {
+  AERIAL_TRY
+  const Context& c = to_core_context(context, "context");
+  copy_string(c.camera().name, buffer, capacity, "buffer");
+  AERIAL_CATCH
+}
+
+aerial_status aerial_camera_count(int32_t* count) {
+  AERIAL_TRY
+  check_not_null(count, "count");
+  *count = static_cast<int32_t>(builtin_cameras().size());
+  AERIAL_CATCH
+}
+
+aerial_status aerial_camera_get_info(int32_t index, aerial_camera_info* info) {
+  AERIAL_TRY
+  check_not_null(info, "info");
+  const auto& all = builtin_cameras();
+  if (index < 0 || index >= static_cast<int32_t>(all.size()))
+    fail(ErrorKind::InvalidArgument, "index = ", index, ": must be in [0, ", all.size(), ")");
+  const CameraSensitivity& c = all[index];
+  std::memset(info, 0, sizeof(*info));
+  std::strncpy(info->name, c.name.c_str(), sizeof(info->name) - 1);
+  std::strncpy(info->source, c.source.c_str(), sizeof(info->source) - 1);
+  info->wavelength_min_nm = c.wavelength_nm.front();
+  info->wavelength_max_nm = c.wavelength_nm.back();
+  AERIAL_CATCH
+}
+
+}  // extern "C"

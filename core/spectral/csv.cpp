@@ -1,0 +1,73 @@
+// Numeric CSV reading shared by the embedded tables and user sensitivity files.
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/common/error.hpp"
+#include "core/spectral/sensitivity.hpp"
+
+namespace aerial {
+namespace {
+
+std::string trim(const std::string& s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return s.substr(b, e - b);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream is(line);
+  while (std::getline(is, cell, ',')) out.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> parse_numeric_csv(const std::string& text, const std::string& origin,
+                                                   std::size_t expected_columns,
+                                                   std::vector<std::string>* header) {
+  std::vector<std::vector<double>> columns(expected_columns);
+  std::istringstream is(text);
+  std::string line;
+  int line_no = 0;
+  bool have_header = false;
+  while (std::getline(is, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    std::vector<std::string> cells = split(t);
+    if (!have_header) {
+      if (cells.size() != expected_columns)
+        fail(ErrorKind::Parse, origin, ":", line_no, ": header has ", cells.size(),
+             " columns, expected ", expected_columns);
+      if (header) *header = cells;
+      have_header = true;
+      continue;
+    }
+    if (cells.size() != expected_columns)
+      fail(ErrorKind::Parse, origin, ":", line_no, ": ", cells.size(), " values, expected ",
+           expected_columns);
+    for (std::size_t c = 0; c < expected_columns; ++c) {
+      const char* begin = cells[c].c_str();
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(begin, &end);
+      if (cells[c].empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+        fail(ErrorKind::Parse, origin, ":", line_no, ": column ", c + 1, " '", cells[c],
+             "' is not a finite number");
+      columns[c].push_back(v);
+    }
+  }
+  if (!have_header) fail(ErrorKind::Parse, origin, ": no header row");
+  if (columns[0].empty()) fail(ErrorKind::Parse, origin, ": no data rows after the header");
+  return columns;
+}
+
+}  // namespace aerial

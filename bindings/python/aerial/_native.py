@@ -1,0 +1,454 @@
+"""ctypes mirror of capi/include/aerial/aerial.h and the loader of libaerial.
+
+Everything here is a 1:1 image of the public header: struct layouts, enum values and function
+prototypes. Symbols are resolved lazily, at call time, so a library that does not (yet) export a
+function still imports; calling that function raises SymbolNotAvailableError naming the symbol and
+the library file. `has_symbol(name)` lets callers (and the tests) ask first.
+"""
+
+import ctypes
+import glob
+import os
+import sys
+import threading
+
+from . import errors
+
+# ------------------------------------------------------------------------------------------------
+# Constants of the header (aerial.h); kept in one place.
+# ------------------------------------------------------------------------------------------------
+EXPECTED_ABI_VERSION = 1  # AERIAL_ABI_VERSION this binding was written against
+
+AERIAL_OK = 0
+
+MODEL_MORALES2014 = 0
+MODEL_ZHAO = 1
+MODEL_PREETHAM1999 = 2
+
+WEATHER_CLASS_NAMES = ("exceptionally clear", "very clear", "clear", "light haze", "haze", "fog")
+
+SKY_TURBIDITY_MIN = 1.7
+SKY_TURBIDITY_MAX = 25.0
+
+LUT_DISTANCE = 0
+LUT_DISTANCE_TURBIDITY = 1
+LUT_DISTANCE_ELEVATION = 2
+LUT_TURBIDITY_EPSILON = 0.25
+
+TEXEL_RGBA32F = 0
+TEXEL_RGBA16F = 1
+
+PIXEL_RGB8 = 0
+PIXEL_RGBA8 = 1
+PIXEL_BGR8 = 2
+PIXEL_RGB32F = 3
+PIXEL_RGBA32F = 4
+PIXEL_R32F = 5
+PIXEL_R8 = 6
+
+TRANSFER_LINEAR = 0
+TRANSFER_SRGB = 1
+
+PROJECTION_FISHEYE_EQUIDISTANT = 0
+PROJECTION_FISHEYE_EQUISOLID = 1
+PROJECTION_EQUIRECTANGULAR = 2
+PROJECTION_KANNALA_BRANDT = 3
+
+ROBUST_AUTO = 0
+ROBUST_OFF = 1
+ROBUST_RANSAC = 2
+
+TERMINATION_CONVERGED = 0
+TERMINATION_NO_CONVERGENCE = 1
+TERMINATION_FAILURE = 2
+
+ESTIMATE_RANSAC_SKIPPED = 0x1
+ESTIMATE_RANSAC_USED = 0x2
+ESTIMATE_SUN_REFINED = 0x4
+ESTIMATE_AT_BOUND = 0x8
+ESTIMATE_AIRLIGHT_SET = 0x10
+
+# ------------------------------------------------------------------------------------------------
+# Structs (same field order and types as the header; ctypes applies the C ABI's alignment).
+# ------------------------------------------------------------------------------------------------
+c_double_p = ctypes.POINTER(ctypes.c_double)
+c_float_p = ctypes.POINTER(ctypes.c_float)
+c_int32_p = ctypes.POINTER(ctypes.c_int32)
+
+
+class Atmosphere_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
+                ("observer_height_m", ctypes.c_double), ("model", ctypes.c_int32)]
+
+
+class Direction_c(ctypes.Structure):
+    _fields_ = [("zenith_rad", ctypes.c_double), ("azimuth_rad", ctypes.c_double)]
+
+
+class ContextOptions_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("wavelength_step_nm", ctypes.c_double),
+                ("thread_count", ctypes.c_int32)]
+
+
+class CameraInfo_c(ctypes.Structure):
+    _fields_ = [("name", ctypes.c_char * 64), ("source", ctypes.c_char * 192),
+                ("wavelength_min_nm", ctypes.c_double), ("wavelength_max_nm", ctypes.c_double)]
+
+
+class LutDesc_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("layout", ctypes.c_int32),
+                ("width", ctypes.c_int32), ("height", ctypes.c_int32),
+                ("texel_format", ctypes.c_int32), ("max_distance_m", ctypes.c_double),
+                ("turbidity_min", ctypes.c_double), ("turbidity_max", ctypes.c_double),
+                ("elevation_min_rad", ctypes.c_double), ("elevation_max_rad", ctypes.c_double)]
+
+
+class ImageView_c(ctypes.Structure):
+    _fields_ = [("data", ctypes.c_void_p), ("width", ctypes.c_int32), ("height", ctypes.c_int32),
+                ("stride_bytes", ctypes.c_int64), ("format", ctypes.c_int32),
+                ("transfer", ctypes.c_int32)]
+
+
+class Projection_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("kind", ctypes.c_int32),
+                ("width", ctypes.c_int32), ("height", ctypes.c_int32),
+                ("fov_rad", ctypes.c_double), ("north_rad", ctypes.c_double),
+                ("camera_matrix", ctypes.c_double * 9), ("distortion", ctypes.c_double * 4),
+                ("rotation", ctypes.c_double * 9)]
+
+
+class SunQuery_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("unix_time_s", ctypes.c_double),
+                ("latitude_deg", ctypes.c_double), ("longitude_deg", ctypes.c_double),
+                ("elevation_m", ctypes.c_double), ("pressure_mbar", ctypes.c_double),
+                ("temperature_c", ctypes.c_double), ("delta_t_s", ctypes.c_double)]
+
+
+class SunPosition_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("zenith_rad", ctypes.c_double),
+                ("azimuth_rad", ctypes.c_double), ("apparent_zenith_rad", ctypes.c_double)]
+
+
+class EstimateOptions_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("sample_count", ctypes.c_int32),
+                ("seed", ctypes.c_uint64), ("robust_mode", ctypes.c_int32),
+                ("ransac_iterations", ctypes.c_int32), ("ransac_threshold", ctypes.c_double),
+                ("refine_sun", ctypes.c_int32), ("min_elevation_rad", ctypes.c_double),
+                ("sun_exclusion_rad", ctypes.c_double), ("saturation_level", ctypes.c_double),
+                ("dark_level", ctypes.c_double), ("turbidity_min", ctypes.c_double),
+                ("turbidity_max", ctypes.c_double), ("luminance_weights", ctypes.c_double * 3),
+                ("sky_mask", ctypes.POINTER(ImageView_c))]
+
+
+class EstimateResult_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
+                ("turbidity_sigma", ctypes.c_double), ("termination", ctypes.c_int32),
+                ("iterations", ctypes.c_int32), ("initial_cost", ctypes.c_double),
+                ("final_cost", ctypes.c_double), ("samples_used", ctypes.c_int32),
+                ("inliers", ctypes.c_int32), ("robust_used", ctypes.c_int32),
+                ("flags", ctypes.c_uint32), ("sun", Direction_c),
+                ("airlight_rgb", ctypes.c_double * 3)]
+
+
+class SkyRenderDesc_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
+                ("sun", Direction_c), ("exposure", ctypes.c_double),
+                ("projection", ctypes.POINTER(Projection_c))]
+
+
+class RenderOptions_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("exact", ctypes.c_int32),
+                ("thread_count", ctypes.c_int32), ("airlight_rgb", ctypes.c_double * 3),
+                ("airlight_ring_rgb", c_float_p), ("airlight_ring_count", ctypes.c_int32),
+                ("view_azimuth", ctypes.POINTER(ImageView_c)),
+                ("mask", ctypes.POINTER(ImageView_c)), ("remove_gamma_floor", ctypes.c_double),
+                ("target_airlight_rgb", ctypes.c_double * 3)]
+
+
+class RenderReport_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("pixels_processed", ctypes.c_int64),
+                ("pixels_skipped", ctypes.c_int64), ("skip_distance_m", ctypes.c_double),
+                ("pixels_below_floor", ctypes.c_int32)]
+
+
+P = ctypes.POINTER
+_st = ctypes.c_int  # aerial_status (a C enum: int)
+_ctx = ctypes.c_void_p  # aerial_context*
+_str = ctypes.c_char_p
+
+# name: (restype, argtypes) — every function of aerial.h.
+PROTOTYPES = {
+    # status, errors, version
+    "aerial_status_name": (_str, [ctypes.c_int]),
+    "aerial_last_error": (_str, []),
+    "aerial_abi_version": (ctypes.c_uint32, []),
+    "aerial_version_string": (_str, []),
+    # atmosphere
+    "aerial_scattering_model_from_name": (_st, [_str, c_int32_p]),
+    "aerial_scattering_model_name": (_str, [ctypes.c_int32]),
+    "aerial_atmosphere_defaults": (_st, [P(Atmosphere_c)]),
+    "aerial_scattering_coefficients": (_st, [P(Atmosphere_c), ctypes.c_double, c_double_p,
+                                             c_double_p]),
+    "aerial_visibility_from_turbidity": (_st, [P(Atmosphere_c), c_double_p]),
+    "aerial_turbidity_from_visibility": (_st, [P(Atmosphere_c), ctypes.c_double, c_double_p]),
+    "aerial_weather_class_of": (_st, [P(Atmosphere_c), c_int32_p]),
+    "aerial_weather_class_name": (_str, [ctypes.c_int32]),
+    # sky model
+    "aerial_sky_luminance_ratio": (_st, [ctypes.c_double, Direction_c, Direction_c, Direction_c,
+                                         c_double_p]),
+    "aerial_sky_xyY": (_st, [ctypes.c_double, Direction_c, Direction_c, c_double_p]),
+    "aerial_sky_zenith_xyY": (_st, [ctypes.c_double, ctypes.c_double, c_double_p]),
+    # context and cameras
+    "aerial_context_options_defaults": (_st, [P(ContextOptions_c)]),
+    "aerial_context_create": (_st, [P(ContextOptions_c), P(_ctx)]),
+    "aerial_context_destroy": (_st, [_ctx]),
+    "aerial_context_set_camera": (_st, [_ctx, _str]),
+    "aerial_context_set_camera_sensitivity": (_st, [_ctx, c_double_p, c_double_p, ctypes.c_int32,
+                                                    _str]),
+    "aerial_context_load_camera_csv": (_st, [_ctx, _str]),
+    "aerial_context_camera_name": (_st, [_ctx, ctypes.c_char_p, ctypes.c_int32]),
+    "aerial_camera_count": (_st, [c_int32_p]),
+    "aerial_camera_get_info": (_st, [ctypes.c_int32, P(CameraInfo_c)]),
+    # attenuation and LUTs
+    "aerial_attenuation": (_st, [_ctx, P(Atmosphere_c), ctypes.c_double, c_double_p,
+                                 ctypes.c_int32, c_double_p]),
+    "aerial_attenuation_reference": (_st, [_ctx, P(Atmosphere_c), ctypes.c_double, c_double_p,
+                                           ctypes.c_int32, c_double_p]),
+    "aerial_lut_layout_from_name": (_st, [_str, c_int32_p]),
+    "aerial_lut_layout_name": (_str, [ctypes.c_int32]),
+    "aerial_lut_desc_defaults": (_st, [P(LutDesc_c)]),
+    "aerial_lut_size_bytes": (_st, [P(LutDesc_c), P(ctypes.c_uint64)]),
+    "aerial_lut_fill": (_st, [_ctx, P(Atmosphere_c), P(LutDesc_c), ctypes.c_void_p,
+                              ctypes.c_uint64]),
+    "aerial_lut_texel_to_params": (_st, [P(LutDesc_c), ctypes.c_double, ctypes.c_double,
+                                         c_double_p, c_double_p]),
+    "aerial_lut_params_to_uv": (_st, [P(LutDesc_c), ctypes.c_double, ctypes.c_double,
+                                      c_double_p, c_double_p]),
+    "aerial_lut_write_exr": (_st, [P(LutDesc_c), ctypes.c_void_p, _str]),
+    # images
+    "aerial_pixel_format_bytes": (ctypes.c_int32, [ctypes.c_int32]),
+    "aerial_image_load": (_st, [_str, P(ImageView_c)]),
+    "aerial_image_save": (_st, [_str, P(ImageView_c)]),
+    "aerial_image_allocate": (_st, [ctypes.c_int32, ctypes.c_int32, ctypes.c_int32,
+                                    ctypes.c_int32, P(ImageView_c)]),
+    "aerial_image_free": (_st, [P(ImageView_c)]),
+    # projections
+    "aerial_projection_from_name": (_st, [_str, c_int32_p]),
+    "aerial_projection_name": (_str, [ctypes.c_int32]),
+    "aerial_projection_defaults": (_st, [P(Projection_c)]),
+    "aerial_projection_load_calibration": (_st, [P(Projection_c), _str]),
+    "aerial_projection_pixel_to_direction": (_st, [P(Projection_c), ctypes.c_double,
+                                                   ctypes.c_double, P(Direction_c), c_int32_p]),
+    "aerial_projection_direction_to_pixel": (_st, [P(Projection_c), Direction_c, c_double_p,
+                                                   c_double_p, c_int32_p]),
+    # sun
+    "aerial_sun_query_defaults": (_st, [P(SunQuery_c)]),
+    "aerial_sun_position_compute": (_st, [P(SunQuery_c), P(SunPosition_c)]),
+    "aerial_parse_utc": (_st, [_str, c_double_p]),
+    "aerial_sun_detect": (_st, [P(ImageView_c), P(Projection_c), P(Direction_c), c_double_p]),
+    # estimation
+    "aerial_estimate_options_defaults": (_st, [P(EstimateOptions_c)]),
+    "aerial_estimate_result_defaults": (_st, [P(EstimateResult_c)]),
+    "aerial_estimate_turbidity": (_st, [P(ImageView_c), P(Projection_c), Direction_c,
+                                        P(EstimateOptions_c), P(EstimateResult_c)]),
+    "aerial_estimate_turbidity_samples": (_st, [P(Direction_c), c_double_p, ctypes.c_int32,
+                                                Direction_c, P(EstimateOptions_c),
+                                                P(EstimateResult_c)]),
+    "aerial_airlight_estimate": (_st, [P(ImageView_c), P(Projection_c), ctypes.c_double,
+                                       ctypes.c_double, c_double_p]),
+    # sky synthesis
+    "aerial_sky_render_desc_defaults": (_st, [P(SkyRenderDesc_c)]),
+    "aerial_sky_render": (_st, [P(SkyRenderDesc_c), P(ImageView_c), c_double_p]),
+    # CPU rendering
+    "aerial_render_options_defaults": (_st, [P(RenderOptions_c)]),
+    "aerial_apply": (_st, [_ctx, P(Atmosphere_c), P(ImageView_c), P(ImageView_c),
+                           P(ImageView_c), P(RenderOptions_c), P(RenderReport_c)]),
+    "aerial_remove": (_st, [_ctx, P(Atmosphere_c), P(ImageView_c), P(ImageView_c),
+                            P(ImageView_c), P(RenderOptions_c), P(RenderReport_c)]),
+    "aerial_transfer": (_st, [_ctx, P(Atmosphere_c), P(Atmosphere_c), P(ImageView_c),
+                              P(ImageView_c), P(ImageView_c), P(RenderOptions_c),
+                              P(RenderReport_c)]),
+}
+
+# ------------------------------------------------------------------------------------------------
+# Locating and loading the library
+# ------------------------------------------------------------------------------------------------
+if sys.platform.startswith("win"):
+    _LIB_PATTERNS = ("aerial.dll",)
+elif sys.platform == "darwin":
+    _LIB_PATTERNS = ("libaerial.dylib", "libaerial.*.dylib")
+else:
+    _LIB_PATTERNS = ("libaerial.so", "libaerial.so.*")
+
+_PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
+
+
+def _libraries_in(directory):
+    found = []
+    for pattern in _LIB_PATTERNS:
+        found.extend(glob.glob(os.path.join(directory, pattern)))
+    return sorted(found, key=len)  # the unversioned name or the shortest versioned link first
+
+
+def _repo_root():
+    """The source tree this package sits in (the directory holding capi/include/aerial/aerial.h)."""
+    d = _PACKAGE_DIR
+    for _ in range(6):
+        if os.path.isfile(os.path.join(d, "capi", "include", "aerial", "aerial.h")):
+            return d
+        parent = os.path.dirname(d)
+        if parent == d:
+            break
+        d = parent
+    return None
+
+
+def candidate_paths():
+    """Where the loader looks, in order: $AERIAL_LIBRARY, next to the package, the repo's build*/."""
+    candidates = []
+    env = os.environ.get("AERIAL_LIBRARY")
+    if env:
+        candidates.extend(_libraries_in(env) if os.path.isdir(env) else [env])
+        return candidates  # an explicit choice is not second-guessed
+    candidates.extend(_libraries_in(_PACKAGE_DIR))
+    root = _repo_root()
+    if root:
+        builds = []
+        for d in glob.glob(os.path.join(root, "build*")):
+            libs = _libraries_in(d)
+            if libs:
+                builds.append((max(os.path.getmtime(p) for p in libs), libs[0]))
+        # the most recently built library first
+        candidates.extend(p for _, p in sorted(builds, reverse=True))
+    return candidates
+
+
+class _Library:
+    def __init__(self):
+        self._lock = threading.Lock()
+        self._cdll = None
+        self.path = None
+        self._functions = {}
+
+    def cdll(self):
+        if self._cdll is None:
+            with self._lock:
+                if self._cdll is None:
+                    self._load()
+        return self._cdll
+
+    def _load(self):
+        tried = []
+        for path in candidate_paths():
+            try:
+                lib = ctypes.CDLL(path)
+            except OSError as e:
+                tried.append("%s (%s)" % (path, e))
+                continue
+            self.path = path
+            self._cdll = lib
+            self._check_abi()
+            return
+        raise errors.LibraryNotFoundError(
+            "libaerial not found: set AERIAL_LIBRARY to the shared library, put it next to the "
+            "aerial package, or build it into the repository's build*/ directory. Tried: %s"
+            % (", ".join(tried) if tried else "no candidate files"))
+
+    def _check_abi(self):
+        try:
+            fn = getattr(self._cdll, "aerial_abi_version")
+        except AttributeError:
+            return  # checked again by abi_version() when it exists
+        fn.restype = ctypes.c_uint32
+        fn.argtypes = []
+        abi = fn()
+        if abi != EXPECTED_ABI_VERSION:
+            path, self._cdll = self.path, None
+            raise errors.LibraryNotFoundError(
+                "%s has ABI version %d; this binding needs %d" % (path, abi, EXPECTED_ABI_VERSION))
+
+    def has(self, name):
+        try:
+            getattr(self.cdll(), name)
+            return True
+        except AttributeError:
+            return False
+
+    def function(self, name):
+        fn = self._functions.get(name)
+        if fn is not None:
+            return fn
+        restype, argtypes = PROTOTYPES[name]
+        try:
+            fn = getattr(self.cdll(), name)
+        except AttributeError:
+            raise errors.SymbolNotAvailableError(
+                "%s is declared in aerial.h but not exported by %s (not implemented in this build)"
+                % (name, self.path)) from None
+        fn.restype = restype
+        fn.argtypes = argtypes
+        self._functions[name] = fn
+        return fn
+
+
+LIB = _Library()
+
+
+def has_symbol(name):
+    """True when the loaded libaerial exports `name`."""
+    return LIB.has(name)
+
+
+def library_path():
+    LIB.cdll()
+    return LIB.path
+
+
+def last_error():
+    if not LIB.has("aerial_last_error"):
+        return ""
+    msg = LIB.function("aerial_last_error")()
+    return msg.decode("utf-8", "replace") if msg else ""
+
+
+def status_name(status):
+    if LIB.has("aerial_status_name"):
+        s = LIB.function("aerial_status_name")(int(status))
+        if s:
+            return s.decode("utf-8")
+    return errors.STATUS_NAMES.get(int(status), "AERIAL_STATUS_UNKNOWN")
+
+
+def call(name, *args):
+    """Call an aerial_* function returning aerial_status; raise the status's exception on failure."""
+    status = LIB.function(name)(*args)
+    if status != AERIAL_OK:
+        raise errors.from_status(status, last_error(), function=name)
+    return status
+
+
+def call_value(name, *args):
+    """Call a pure query (no status)."""
+    return LIB.function(name)(*args)
+
+
+def defaults(struct_type, defaults_function):
+    """A struct filled by its aerial_*_defaults() (which sets struct_size)."""
+    s = struct_type()
+    s.struct_size = ctypes.sizeof(struct_type)
+    call(defaults_function, ctypes.byref(s))
+    return s
+
+
+def decode(s):
+    return s.decode("utf-8", "replace") if s is not None else None
+
+
+def encode(s):
+    if s is None:
+        return None
+    if isinstance(s, os.PathLike):
+        s = os.fspath(s)
+    if isinstance(s, bytes):
+        return s
+    return str(s).encode("utf-8")

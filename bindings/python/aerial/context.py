@@ -1,0 +1,169 @@
+"""aerial_context: the spectral grid and the camera sensitivity; built-in camera list."""
+
+import ctypes
+import os
+from collections import namedtuple
+
+import numpy as np
+
+from . import _native as N
+from .errors import BufferTooSmallError, InvalidArgumentError
+
+CameraInfo = namedtuple("CameraInfo", "name source wavelength_min_nm wavelength_max_nm")
+
+
+def cameras():
+    """The built-in cameras as a list of CameraInfo."""
+    n = ctypes.c_int32()
+    N.call("aerial_camera_count", ctypes.byref(n))
+    out = []
+    for i in range(n.value):
+        info = N.CameraInfo_c()
+        N.call("aerial_camera_get_info", i, ctypes.byref(info))
+        out.append(CameraInfo(N.decode(info.name.value), N.decode(info.source.value),
+                              info.wavelength_min_nm, info.wavelength_max_nm))
+    return out
+
+
+def _looks_like_path(s):
+    return isinstance(s, os.PathLike) or (isinstance(s, str) and (
+        os.sep in s or s.lower().endswith(".csv") or os.path.isfile(s)))
+
+
+class Context:
+    """A configured aerial_context. Use as a context manager, or call close().
+
+    camera: None (the library default, "srgb"), a built-in name, a CSV path
+    (wavelength_nm,r,g,b), a (wavelength_nm, rgb) pair, or an N×4 array [λ, r, g, b].
+    A configured context is read-only during computation (safe to share across threads); the
+    set_* methods change it and need external synchronisation.
+    """
+
+    def __init__(self, camera=None, wavelength_step_nm=None, thread_count=None):
+        opts = N.defaults(N.ContextOptions_c, "aerial_context_options_defaults")
+        if wavelength_step_nm is not None:
+            opts.wavelength_step_nm = float(wavelength_step_nm)
+        if thread_count is not None:
+            opts.thread_count = int(thread_count)
+        handle = ctypes.c_void_p()
+        N.call("aerial_context_create", ctypes.byref(opts), ctypes.byref(handle))
+        self._handle = handle
+        self.wavelength_step_nm = opts.wavelength_step_nm
+        try:
+            if camera is not None:
+                self.camera = camera
+        except BaseException:
+            self.close()
+            raise
+
+    # lifetime -----------------------------------------------------------------------------------
+    @property
+    def handle(self):
+        """The aerial_context* (as a c_void_p); raises once closed."""
+        if self._handle is None or not self._handle.value:
+            raise InvalidArgumentError("context: used after close()")
+        return self._handle
+
+    def close(self):
+        h, self._handle = getattr(self, "_handle", None), None
+        if h is not None and h.value:
+            N.LIB.function("aerial_context_destroy")(h)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    # camera -------------------------------------------------------------------------------------
+    def set_camera(self, name):
+        """Select a built-in camera sensitivity by name."""
+        N.call("aerial_context_set_camera", self.handle, N.encode(name))
+
+    def set_camera_sensitivity(self, wavelength_nm, rgb, label=None):
+        """Caller sensitivities: wavelength_nm (N,), rgb (N, 3)."""
+        wl = np.ascontiguousarray(wavelength_nm, dtype=np.float64)
+        q = np.ascontiguousarray(rgb, dtype=np.float64)
+        if wl.ndim != 1 or q.shape != (wl.shape[0], 3):
+            raise InvalidArgumentError("rgb: shape %s does not match wavelength_nm %s (need N×3)"
+                                       % (q.shape, wl.shape))
+        N.call("aerial_context_set_camera_sensitivity", self.handle,
+               wl.ctypes.data_as(N.c_double_p), q.ctypes.data_as(N.c_double_p),
+               int(wl.shape[0]), N.encode(label))
+
+    def load_camera_csv(self, path):
+        """Sensitivities from a CSV file (header wavelength_nm,r,g,b; '#' comments)."""
+        N.call("aerial_context_load_camera_csv", self.handle, N.encode(path))
+
+    @property
+    def camera(self):
+        """Name of the context's camera (built-in name, label or CSV path)."""
+        cap = 256
+        while True:
+            buf = ctypes.create_string_buffer(cap)
+            try:
+                N.call("aerial_context_camera_name", self.handle, buf, cap)
+                return N.decode(buf.value)
+            except BufferTooSmallError:
+                if cap >= (1 << 20):
+                    raise
+                cap *= 4
+
+    @camera.setter
+    def camera(self, camera):
+        if isinstance(camera, np.ndarray) and camera.ndim == 2 and camera.shape[1] == 4:
+            self.set_camera_sensitivity(camera[:, 0], camera[:, 1:4])
+        elif isinstance(camera, (tuple, list)) and len(camera) in (2, 3) \
+                and not isinstance(camera[0], str):
+            self.set_camera_sensitivity(*camera)
+        elif _looks_like_path(camera):
+            self.load_camera_csv(camera)
+        else:
+            self.set_camera(camera)
+
+    # compute (thin forwards to the module functions) -------------------------------------------
+    def attenuation(self, distances_m, atmosphere=None, elevation_rad=0.0, **kw):
+        from .attenuation import attenuation
+        return attenuation(distances_m, atmosphere, elevation_rad=elevation_rad, context=self, **kw)
+
+    def attenuation_reference(self, distances_m, atmosphere=None, elevation_rad=0.0, **kw):
+        from .attenuation import attenuation_reference
+        return attenuation_reference(distances_m, atmosphere, elevation_rad=elevation_rad,
+                                     context=self, **kw)
+
+    def lut(self, desc=None, atmosphere=None, **kw):
+        from .attenuation import lut
+        return lut(desc, atmosphere, context=self, **kw)
+
+
+class _BorrowedOrTemporary:
+    """`with context_for(ctx, camera) as c:` — ctx itself, or a temporary default context."""
+
+    def __init__(self, context, camera=None):
+        self._given = context
+        self._camera = camera
+        self._own = None
+
+    def __enter__(self):
+        if self._given is not None:
+            if self._camera is not None:
+                raise InvalidArgumentError("camera: give it to the Context, not with context=")
+            return self._given
+        self._own = Context(camera=self._camera)
+        return self._own
+
+    def __exit__(self, *exc):
+        if self._own is not None:
+            self._own.close()
+        return False
+
+
+def context_for(context=None, camera=None):
+    return _BorrowedOrTemporary(context, camera)

@@ -1,0 +1,170 @@
+"""numpy arrays ↔ aerial_image_view, and the library's image load/save helpers.
+
+Mapping (no copy when the rows are laid out as the format needs: C-contiguous arrays, and also
+row-strided views such as a crop `a[10:50, 20:80]`, whose row stride becomes stride_bytes):
+    uint8   H×W×3 → RGB8 (sRGB unless transfer="linear"), H×W×4 → RGBA8, H×W → R8 (mask)
+    float32 H×W×3 → RGB32F (linear), H×W×4 → RGBA32F, H×W → R32F (depth in metres / luminance)
+BGR8 is chosen with format="bgr8" on a uint8 H×W×3 array.
+"""
+
+import ctypes
+
+import numpy as np
+
+from . import _native as N
+from .errors import InvalidArgumentError
+
+_FORMAT_NAMES = {"rgb8": N.PIXEL_RGB8, "rgba8": N.PIXEL_RGBA8, "bgr8": N.PIXEL_BGR8,
+                 "rgb32f": N.PIXEL_RGB32F, "rgba32f": N.PIXEL_RGBA32F, "r32f": N.PIXEL_R32F,
+                 "r8": N.PIXEL_R8}
+_FORMAT_LAYOUT = {N.PIXEL_RGB8: (np.uint8, 3), N.PIXEL_RGBA8: (np.uint8, 4),
+                  N.PIXEL_BGR8: (np.uint8, 3), N.PIXEL_RGB32F: (np.float32, 3),
+                  N.PIXEL_RGBA32F: (np.float32, 4), N.PIXEL_R32F: (np.float32, 1),
+                  N.PIXEL_R8: (np.uint8, 1)}
+
+
+def _transfer_code(transfer, fmt):
+    if transfer is None:
+        return N.TRANSFER_SRGB if fmt in (N.PIXEL_RGB8, N.PIXEL_RGBA8, N.PIXEL_BGR8) \
+            else N.TRANSFER_LINEAR
+    if isinstance(transfer, str):
+        t = transfer.lower()
+        if t == "srgb":
+            return N.TRANSFER_SRGB
+        if t == "linear":
+            return N.TRANSFER_LINEAR
+        raise InvalidArgumentError("transfer = %r: expected 'srgb' or 'linear'" % transfer)
+    return int(transfer)
+
+
+def format_of(array, format=None):
+    """The aerial_pixel_format an array maps onto."""
+    if format is not None:
+        if isinstance(format, str):
+            try:
+                return _FORMAT_NAMES[format.lower()]
+            except KeyError:
+                raise InvalidArgumentError("format = %r: expected one of %s"
+                                           % (format, ", ".join(_FORMAT_NAMES))) from None
+        return int(format)
+    a = array
+    channels = 1 if a.ndim == 2 else (a.shape[2] if a.ndim == 3 else None)
+    if a.dtype == np.uint8:
+        fmt = {1: N.PIXEL_R8, 3: N.PIXEL_RGB8, 4: N.PIXEL_RGBA8}.get(channels)
+    elif a.dtype == np.float32:
+        fmt = {1: N.PIXEL_R32F, 3: N.PIXEL_RGB32F, 4: N.PIXEL_RGBA32F}.get(channels)
+    else:
+        fmt = None
+    if fmt is None:
+        raise InvalidArgumentError(
+            "image of dtype %s and shape %s: expected uint8 or float32 arrays of shape H×W, H×W×3 "
+            "or H×W×4" % (a.dtype, a.shape))
+    return fmt
+
+
+def _rows_compatible(a, bpp, itemsize):
+    """Pixels contiguous inside each row (so one stride_bytes describes the array)."""
+    if a.ndim == 2:
+        return a.strides[1] == itemsize and a.strides[0] >= a.shape[1] * bpp
+    return (a.strides[2] == itemsize and a.strides[1] == a.shape[2] * itemsize
+            and a.strides[0] >= a.shape[1] * bpp)
+
+
+class View:
+    """An aerial_image_view over a numpy array; keeps the array alive while the view is used."""
+
+    def __init__(self, array, name, format=None, transfer=None, writable=False):
+        a = array
+        if not isinstance(a, np.ndarray):
+            if a is None:
+                raise InvalidArgumentError("%s is None: expected a numpy array" % name)
+            a = np.asarray(a)
+        fmt = format_of(a, format)
+        dtype, channels = _FORMAT_LAYOUT.get(fmt, (None, None))
+        if dtype is None:
+            raise InvalidArgumentError("%s: unknown pixel format %r" % (name, format))
+        expected_ndim = 2 if channels == 1 else 3
+        if a.dtype != dtype or a.ndim != expected_ndim or (channels > 1 and a.shape[2] != channels):
+            raise InvalidArgumentError("%s: dtype %s shape %s does not fit format %d (%s, %d channels)"
+                                       % (name, a.dtype, a.shape, fmt, np.dtype(dtype).name, channels))
+        itemsize = a.dtype.itemsize
+        bpp = itemsize * channels
+        if not _rows_compatible(a, bpp, itemsize) or a.size == 0:
+            if writable:
+                raise InvalidArgumentError(
+                    "%s: output array rows are not contiguous (strides %s); pass a C-contiguous array"
+                    % (name, a.strides))
+            a = np.ascontiguousarray(a)
+        if writable and not a.flags.writeable:
+            raise InvalidArgumentError("%s: the output array is read-only" % name)
+        self.array = a
+        self.c = N.ImageView_c()
+        self.c.data = a.ctypes.data if a.size else None
+        self.c.height = a.shape[0]
+        self.c.width = a.shape[1]
+        self.c.stride_bytes = a.strides[0] if a.size else 0
+        self.c.format = fmt
+        self.c.transfer = _transfer_code(transfer, fmt)
+
+    @property
+    def ref(self):
+        return ctypes.byref(self.c)
+
+    @property
+    def pointer(self):
+        return ctypes.pointer(self.c)
+
+
+def view(array, name="image", format=None, transfer=None, writable=False):
+    return View(array, name, format=format, transfer=transfer, writable=writable)
+
+
+def pixel_format_bytes(format):
+    """Bytes per pixel of a format (int code or name); 0 for an unknown one."""
+    if isinstance(format, str):
+        format = format_of(None, format)
+    return N.call_value("aerial_pixel_format_bytes", int(format))
+
+
+def _array_from_view(v):
+    """Copy a library-owned view into a fresh numpy array."""
+    dtype, channels = _FORMAT_LAYOUT[v.format]
+    itemsize = np.dtype(dtype).itemsize
+    row_bytes = v.width * channels * itemsize
+    buf = (ctypes.c_uint8 * (v.stride_bytes * (v.height - 1) + row_bytes)).from_address(v.data)
+    raw = np.frombuffer(buf, dtype=np.uint8)
+    rows = np.lib.stride_tricks.as_strided(raw, shape=(v.height, row_bytes),
+                                           strides=(v.stride_bytes, 1))
+    out = np.array(rows, copy=True).view(dtype)
+    shape = (v.height, v.width) if channels == 1 else (v.height, v.width, channels)
+    return out.reshape(shape)
+
+
+def image_load(path, return_transfer=False):
+    """Load PNG/JPEG (→ uint8, sRGB) or EXR (→ float32, linear) into a numpy array (a copy)."""
+    v = N.ImageView_c()
+    N.call("aerial_image_load", N.encode(path), ctypes.byref(v))
+    try:
+        a = _array_from_view(v)
+        transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
+    finally:
+        N.call("aerial_image_free", ctypes.byref(v))
+    return (a, transfer) if return_transfer else a
+
+
+def image_save(path, array, transfer=None, format=None):
+    """Save an array: PNG/JPEG or EXR by the path's extension."""
+    v = View(array, "image", format=format, transfer=transfer)
+    N.call("aerial_image_save", N.encode(path), v.ref)
+
+
+def image_allocate(width, height, format, transfer=None):
+    """A zeroed image allocated by the library, returned as a numpy copy (mainly for tests)."""
+    fmt = format_of(None, format) if isinstance(format, str) else int(format)
+    v = N.ImageView_c()
+    N.call("aerial_image_allocate", int(width), int(height), fmt, _transfer_code(transfer, fmt),
+           ctypes.byref(v))
+    try:
+        return _array_from_view(v)
+    finally:
+        N.call("aerial_image_free", ctypes.byref(v))

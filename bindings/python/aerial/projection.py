@@ -1,0 +1,116 @@
+"""Sky-frame projections: pixel ↔ sky direction (zenith from up, azimuth clockwise from north)."""
+
+import ctypes
+
+import numpy as np
+
+from . import _native as N
+from .sky import Direction, as_direction
+
+
+def projection_from_name(name):
+    out = ctypes.c_int32()
+    N.call("aerial_projection_from_name", N.encode(name), ctypes.byref(out))
+    return out.value
+
+
+def projection_name(kind):
+    return N.decode(N.call_value("aerial_projection_name", int(kind)))
+
+
+class Projection:
+    """aerial_projection. kind: name ('fisheye-equidistant', 'fisheye-equisolid',
+    'equirectangular', 'kannala-brandt') or enum value; None fields keep library defaults."""
+
+    _FIELDS = ("kind", "width", "height", "fov_rad", "north_rad", "camera_matrix", "distortion",
+               "rotation")
+
+    def __init__(self, kind=None, width=None, height=None, fov_rad=None, north_rad=None,
+                 camera_matrix=None, distortion=None, rotation=None):
+        self.kind = kind
+        self.width = width
+        self.height = height
+        self.fov_rad = fov_rad
+        self.north_rad = north_rad
+        self.camera_matrix = camera_matrix
+        self.distortion = distortion
+        self.rotation = rotation
+        self._calibration_c = None
+
+    def __repr__(self):
+        return "Projection(%s)" % ", ".join("%s=%r" % (f, getattr(self, f)) for f in self._FIELDS
+                                            if getattr(self, f) is not None)
+
+    @classmethod
+    def from_calibration(cls, path, width=None, height=None, **kw):
+        """Kannala–Brandt K and D from an OpenCV YAML/JSON calibration file."""
+        p = cls(width=width, height=height, **kw)
+        c = p.to_c()
+        N.call("aerial_projection_load_calibration", ctypes.byref(c), N.encode(path))
+        p.kind = c.kind
+        p.camera_matrix = list(c.camera_matrix)
+        p.distortion = list(c.distortion)
+        return p
+
+    def to_c(self):
+        c = N.defaults(N.Projection_c, "aerial_projection_defaults")
+        if self.kind is not None:
+            c.kind = projection_from_name(self.kind) if isinstance(self.kind, str) else int(self.kind)
+        for f in ("width", "height"):
+            if getattr(self, f) is not None:
+                setattr(c, f, int(getattr(self, f)))
+        for f in ("fov_rad", "north_rad"):
+            if getattr(self, f) is not None:
+                setattr(c, f, float(getattr(self, f)))
+        for f, n in (("camera_matrix", 9), ("distortion", 4), ("rotation", 9)):
+            v = getattr(self, f)
+            if v is not None:
+                a = np.asarray(v, dtype=np.float64).reshape(-1)
+                if a.shape[0] != n:
+                    from .errors import InvalidArgumentError
+                    raise InvalidArgumentError("%s: expected %d values, got %d" % (f, n, a.shape[0]))
+                setattr(c, f, (ctypes.c_double * n)(*a))
+        return c
+
+    def pixel_to_direction(self, x, y):
+        """Direction at pixel (x, y) (centres at integer + 0.5), or None outside the domain."""
+        c = self.to_c()
+        d = N.Direction_c()
+        valid = ctypes.c_int32()
+        N.call("aerial_projection_pixel_to_direction", ctypes.byref(c), float(x), float(y),
+               ctypes.byref(d), ctypes.byref(valid))
+        return Direction(d.zenith_rad, d.azimuth_rad) if valid.value else None
+
+    def direction_to_pixel(self, direction):
+        """(x, y) where a direction lands, or None outside the image."""
+        c = self.to_c()
+        x, y = ctypes.c_double(), ctypes.c_double()
+        valid = ctypes.c_int32()
+        N.call("aerial_projection_direction_to_pixel", ctypes.byref(c),
+               as_direction(direction), ctypes.byref(x), ctypes.byref(y), ctypes.byref(valid))
+        return (x.value, y.value) if valid.value else None
+
+
+def as_projection(projection=None, width=None, height=None):
+    """A Projection_c from a Projection / kind name / dict, with the image size filled in."""
+    if isinstance(projection, N.Projection_c):
+        return projection
+    if projection is None:
+        p = Projection()
+    elif isinstance(projection, Projection):
+        p = projection
+    elif isinstance(projection, str):
+        p = Projection(kind=projection)
+    elif isinstance(projection, dict):
+        p = Projection(**projection)
+    else:
+        raise TypeError("projection: expected a Projection, kind name, dict or None")
+    c = p.to_c()
+    if p.width is None and width is not None:
+        c.width = int(width)
+    if p.height is None and height is not None:
+        c.height = int(height)
+    return c
+
+
+__all__ = ["Projection", "as_projection", "projection_from_name", "projection_name"]

@@ -1,0 +1,133 @@
+#include "core/estimate/sky_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.hpp"
+#include "core/common/srgb.hpp"
+#include "core/common/validate.hpp"
+#include "core/estimate/random.hpp"
+
+namespace aerial {
+namespace {
+
+// 8-bit channel codes of a pixel in R, G, B order.
+inline void read_codes(const ImageView& f, int x, int y, int c[3]) {
+  const unsigned char* p = f.row<unsigned char>(y) + static_cast<std::ptrdiff_t>(x) *
+                                                         bytes_per_pixel(f.format);
+  if (f.format == PixelFormat::BGR8) {
+    c[0] = p[2], c[1] = p[1], c[2] = p[0];
+  } else {
+    c[0] = p[0], c[1] = p[1], c[2] = p[2];
+  }
+}
+
+}  // namespace
+
+void check_sky_frame(const ImageView& frame, const char* name) {
+  if (frame.data == nullptr) fail(ErrorKind::InvalidArgument, name, ".data is NULL");
+  if (frame.width <= 0 || frame.height <= 0)
+    fail(ErrorKind::InvalidArgument, name, " size ", frame.width, "x", frame.height,
+         ": must be positive");
+  if (frame.format == PixelFormat::R32F || frame.format == PixelFormat::R8)
+    fail(ErrorKind::InvalidArgument, name, ".format: a sky frame must be RGB8, RGBA8, BGR8, RGB32F "
+         "or RGBA32F");
+}
+
+std::array<double, 3> read_linear_rgb(const ImageView& f, int x, int y) {
+  if (is_float(f.format)) {
+    const float* p = f.row<float>(y) + static_cast<std::ptrdiff_t>(x) * channel_count(f.format);
+    return {p[0], p[1], p[2]};
+  }
+  int c[3];
+  read_codes(f, x, y, c);
+  if (f.transfer == Transfer::Srgb) {
+    const auto& t = srgb_decode_table();
+    return {t[c[0]], t[c[1]], t[c[2]]};
+  }
+  return {c[0] / 255.0, c[1] / 255.0, c[2] / 255.0};
+}
+
+std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& projector,
+                                  const Direction& sun, const SkySamplerOptions& o,
+                                  SkySamplerReport* report) {
+  check_sky_frame(frame, "sky");
+  const Projection& p = projector.projection();
+  if (p.width != frame.width || p.height != frame.height)
+    fail(ErrorKind::InvalidArgument, "projection size ", p.width, "x", p.height,
+         ": must equal the frame size ", frame.width, "x", frame.height);
+  if (o.sample_count <= 0 || o.sample_count > 1000000)
+    fail(ErrorKind::InvalidArgument, "sample_count = ", o.sample_count, ": must be in [1, 1000000]");
+  require_range(o.min_elevation_rad, -M_PI / 2, M_PI / 2, "min_elevation_rad");
+  require_range(o.sun_exclusion_rad, 0, M_PI, "sun_exclusion_rad");
+  require_finite(o.saturation_level, "saturation_level");
+  require_finite(o.dark_level, "dark_level");
+  for (int c = 0; c < 3; ++c) require_finite(o.luminance_weights[c], "luminance_weights");
+  if (o.mask) {
+    if (o.mask->data == nullptr) fail(ErrorKind::InvalidArgument, "sky_mask->data is NULL");
+    if (o.mask->format != PixelFormat::R8)
+      fail(ErrorKind::InvalidArgument, "sky_mask->format: expected R8 (0 = not sky)");
+    if (o.mask->width != frame.width || o.mask->height != frame.height)
+      fail(ErrorKind::InvalidArgument, "sky_mask size ", o.mask->width, "x", o.mask->height,
+           ": must equal the frame size ", frame.width, "x", frame.height);
+  }
+  const glm::dvec3 sun_v = to_vector(sun);
+  const double sin_min_elevation = std::sin(o.min_elevation_rad);
+  const double cos_exclusion = std::cos(o.sun_exclusion_rad);
+  const bool eight_bit = !is_float(frame.format);
+  const int saturation_code = static_cast<int>(std::ceil(o.saturation_level * 255.0 - 1e-9));
+  const long long budget = 1000LL * o.sample_count + 100000;
+
+  SkySamplerReport r;
+  std::vector<SkySample> out;
+  out.reserve(o.sample_count);
+  SplitMix64 rng(o.seed);
+  const int W = frame.width, H = frame.height;
+  while (static_cast<int>(out.size()) < o.sample_count && r.draws < budget) {
+    ++r.draws;
+    const int x = static_cast<int>(rng.below(W));
+    const int y = static_cast<int>(rng.below(H));
+    glm::dvec3 v;
+    if (!projector.pixel_to_vector(x + 0.5, y + 0.5, &v)) {
+      ++r.outside;
+      continue;
+    }
+    v = glm::normalize(v);
+    if (!(v.z > sin_min_elevation) || v.z <= 0) {
+      ++r.low;
+      continue;
+    }
+    if (o.mask && o.mask->row<unsigned char>(y)[x] == 0) {
+      ++r.masked;
+      continue;
+    }
+    if (glm::dot(v, sun_v) >= cos_exclusion) {
+      ++r.near_sun;
+      continue;
+    }
+    if (eight_bit) {
+      int c[3];
+      read_codes(frame, x, y, c);
+      if (std::max({c[0], c[1], c[2]}) >= saturation_code) {
+        ++r.saturated;
+        continue;
+      }
+    }
+    const std::array<double, 3> rgb = read_linear_rgb(frame, x, y);
+    const double Y = o.luminance_weights[0] * rgb[0] + o.luminance_weights[1] * rgb[1] +
+                     o.luminance_weights[2] * rgb[2];
+    if (!std::isfinite(Y)) {
+      ++r.not_finite;
+      continue;
+    }
+    if (!(Y > o.dark_level)) {
+      ++r.dark;
+      continue;
+    }
+    out.push_back({v, Y, rgb});
+  }
+  if (report) *report = r;
+  return out;
+}
+
+}  // namespace aerial

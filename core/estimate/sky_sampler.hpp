@@ -1,0 +1,59 @@
+// Sky sampler (paper Sect. 3): N random sky pixels of a frame with their directions and linear
+// luminance Y, the image side of Eq. 9. It reads only the pixels it draws (no whole-frame
+// conversion) and is deterministic for a seed.
+//
+// A drawn pixel is kept when it is inside the projection's image circle/domain, at least
+// min_elevation_rad above the horizon, inside the optional mask (R8, non-zero = sky), more than
+// sun_exclusion_rad from the sun, not saturated (8-bit frames: any channel code/255 ≥
+// saturation_level; float frames are taken as unclipped HDR), finite, and not dark (Y ≤ dark_level,
+// Y in the frame's linear units: 0–1 for 8-bit). 8-bit sRGB is decoded with the IEC 61966-2-1 curve;
+// Y = w·(R, G, B) with the caller's luminance weights (Rec.709 by default).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/camera/projection.hpp"
+#include "core/common/direction.hpp"
+#include "core/common/image_view.hpp"
+
+namespace aerial {
+
+struct SkySample {
+  glm::dvec3 direction;  // unit vector, world frame
+  double luminance;      // linear Y (frame units)
+  std::array<double, 3> rgb;  // linear RGB
+};
+
+struct SkySamplerOptions {
+  int sample_count = 100;
+  std::uint64_t seed = 1;
+  double min_elevation_rad = 5.0 * M_PI / 180.0;
+  double sun_exclusion_rad = 5.0 * M_PI / 180.0;
+  double saturation_level = 0.98;
+  double dark_level = 0.002;
+  std::array<double, 3> luminance_weights{0.2126, 0.7152, 0.0722};
+  const ImageView* mask = nullptr;
+};
+
+// Why drawn pixels were rejected (counts), for the report.
+struct SkySamplerReport {
+  long long draws = 0;
+  long long outside = 0, low = 0, masked = 0, near_sun = 0, saturated = 0, dark = 0, not_finite = 0;
+};
+
+// Validates the options (InvalidArgument naming the field). Draws until sample_count pixels are kept
+// or a draw budget (1000·N + 100000) is spent, whichever first, so an all-black frame ends quickly;
+// returns what it kept (possibly fewer than asked; the estimator decides whether that is enough).
+std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& projector,
+                                  const Direction& sun, const SkySamplerOptions& options,
+                                  SkySamplerReport* report = nullptr);
+
+// Linear RGB of one pixel (8-bit sRGB decoded, BGR reordered). No checks: the caller validated.
+std::array<double, 3> read_linear_rgb(const ImageView& frame, int x, int y);
+
+// Throws InvalidArgument unless frame is an RGB(A)/BGR colour view with data.
+void check_sky_frame(const ImageView& frame, const char* name);
+
+}  // namespace aerial

@@ -1,8 +1,9 @@
 // exp(x) for x ≤ 0 in float, written so compilers vectorise loops over it (no libm call, no
 // branches): 2^n · e^r with n = round(x·log2 e) by the 1.5·2²³ trick, r = x − n·ln 2 split into
 // two constants (Cody–Waite), e^r by a degree-6 Taylor polynomial on |r| ≤ ln2/2.
-// Relative error ≤ 2e-7 (polynomial remainder r⁷/7! ≤ 1.2e-7 plus float rounding); a test checks
-// it against std::exp over [−87, 0]. x below −87 returns exp(−87) ≈ 1.6e-38 (not 0): Γ users see
+// Relative error ≤ 3e-7: polynomial remainder r⁷/7! ≤ 1.2e-7, plus six float roundings in the
+// Horner steps and the reduction (≤ ~1.8e-7 together); 2^n is exact. A test checks the bound
+// against std::exp over [−87, 0]. x below −87 returns exp(−87) ≈ 1.6e-38 (not 0): Γ users see
 // no difference, and it avoids denormals.
 #pragma once
 

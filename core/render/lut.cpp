@@ -51,6 +51,13 @@ void check_lut_desc(const LutDesc& d, const char* what) {
   }
 }
 
+double elevation_warp(double alpha_rad) {
+  const double a = std::fabs(alpha_rad) / (M_PI / 2);
+  return std::copysign(std::sqrt(std::fmin(a, 1.0)), alpha_rad);
+}
+
+double elevation_unwarp(double w) { return std::copysign(w * w * (M_PI / 2), w); }
+
 int lut_rows(const LutDesc& d) { return d.layout == LutLayout::Distance ? 1 : d.height; }
 
 std::uint64_t lut_size_bytes(const LutDesc& d) {
@@ -77,8 +84,10 @@ double lut_row_parameter(const LutDesc& d, double y) {
       const double e = kLutTurbidityEpsilon;
       return d.turbidity_min + e * (std::pow(1.0 + (d.turbidity_max - d.turbidity_min) / e, v) - 1.0);
     }
-    case LutLayout::DistanceElevation:
-      return d.elevation_min_rad + (d.elevation_max_rad - d.elevation_min_rad) * v;
+    case LutLayout::DistanceElevation: {
+      const double w0 = elevation_warp(d.elevation_min_rad), w1 = elevation_warp(d.elevation_max_rad);
+      return elevation_unwarp(w0 + (w1 - w0) * v);
+    }
   }
   return 0.0;
 }
@@ -95,10 +104,11 @@ double lut_parameter_row(const LutDesc& d, double p) {
       v = std::log1p((t - d.turbidity_min) / e) / std::log1p((d.turbidity_max - d.turbidity_min) / e);
       break;
     }
-    case LutLayout::DistanceElevation:
-      v = (std::clamp(p, d.elevation_min_rad, d.elevation_max_rad) - d.elevation_min_rad) /
-          (d.elevation_max_rad - d.elevation_min_rad);
+    case LutLayout::DistanceElevation: {
+      const double w0 = elevation_warp(d.elevation_min_rad), w1 = elevation_warp(d.elevation_max_rad);
+      v = (elevation_warp(std::clamp(p, d.elevation_min_rad, d.elevation_max_rad)) - w0) / (w1 - w0);
       break;
+    }
   }
   return std::clamp(v, 0.0, 1.0) * (rows - 1);
 }

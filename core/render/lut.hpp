@@ -4,11 +4,13 @@
 //   column i ∈ [0, W−1]: s_i = s_max · (i/(W−1))³          (u = cbrt(s/s_max))
 //   row j ∈ [0, H−1], v = j/(H−1):
 //     distance-turbidity: T_j = T_min + ε·((1 + (T_max−T_min)/ε)^v − 1),  ε = kLutTurbidityEpsilon
-//     distance-elevation: α_j = α_min + (α_max − α_min)·v
+//     distance-elevation: w(α_j) = w(α_min) + (w(α_max) − w(α_min))·v,  w(α) = sign α·sqrt(|α|/(π/2))
 // Why: Γ ≈ exp(−β s) has its largest curvature near s = 0; with u = cbrt(s/s_max) the linear-
 // interpolation error |Γ''|h²/8 grows only like (β s_max)^(2/3) instead of β s_max (u = s) — 256
 // columns keep it below 1/1024 up to β·s_max ≈ 3600. Along T, ∂²Γ/∂T² ∝ (∂β/∂T · s)²·Γ peaks where
-// T is small; the logarithmic rows put ~T/ε-proportional spacing there (SPEC-checked by a test).
+// T is small; the logarithmic rows put ~T/ε-proportional spacing there. Along α, a long path's
+// optical depth changes fastest just above the horizon (s·sin α ~ H_M = 1.2 km, i.e. α ~ 1° at
+// 70 km); the square-root warp puts rows there. A test holds all three at 1/1024.
 #pragma once
 
 #include <array>
@@ -39,6 +41,8 @@ struct LutDesc {
 
 void check_lut_desc(const LutDesc& d, const char* what = "desc");
 int lut_rows(const LutDesc& d);  // 1 for Distance
+double elevation_warp(double alpha_rad);  // w(α) above
+double elevation_unwarp(double w);
 std::uint64_t lut_size_bytes(const LutDesc& d);
 
 double lut_column_distance_m(const LutDesc& d, double x);      // x ∈ [0, W−1]

@@ -78,6 +78,10 @@ const CameraSensitivity& builtin_camera(const std::string& name) {
   fail(ErrorKind::NotFound, "camera '", name, "' is not built in (known: ", names.str(), ")");
 }
 
+// Published tables carry rounding noise around zero (the CIE 1931 z̄ of colour-science has
+// −3.2e-22 at 651 nm): values in [−kNegativeNoise, 0) are taken as 0, anything below is an error.
+constexpr double kNegativeNoise = 1e-9;
+
 CameraSensitivity make_sensitivity(std::string name, std::vector<double> wl,
                                    std::vector<std::array<double, 3>> rgb) {
   if (wl.size() != rgb.size())
@@ -93,10 +97,12 @@ CameraSensitivity make_sensitivity(std::string name, std::vector<double> wl,
     if (i > 0 && !(wl[i] > wl[i - 1]))
       fail(ErrorKind::InvalidArgument, "wavelength_nm[", i, "] = ", wl[i],
            ": wavelengths must be strictly increasing (previous ", wl[i - 1], ")");
-    for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(rgb[i][c]) || rgb[i][c] < 0)
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(rgb[i][c]) || rgb[i][c] < -kNegativeNoise)
         fail(ErrorKind::InvalidArgument, "rgb[", i, "][", c, "] = ", rgb[i][c],
              ": sensitivities must be finite and >= 0");
+      rgb[i][c] = std::max(rgb[i][c], 0.0);
+    }
   }
   // Each channel needs a positive integral over the visible band (else Γ_c is 0/0).
   const SpectralGrid g = make_grid(1.0);

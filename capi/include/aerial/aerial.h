@@ -272,7 +272,7 @@ AERIAL_API aerial_status aerial_lut_size_bytes(const aerial_lut_desc* desc, uint
  *   row j ∈ [0, H−1], with v = j / (H−1):
  *     distance-turbidity: T_j = T_min + ε·((1 + (T_max − T_min)/ε)^v − 1), ε = AERIAL_LUT_TURBIDITY_EPSILON,
  *                         i.e. v = ln(1 + (T − T_min)/ε) / ln(1 + (T_max − T_min)/ε);
- *     distance-elevation: α_j = α_min + (α_max − α_min)·v.
+ *     distance-elevation: w(α_j) = w(α_min) + (w(α_max) − w(α_min))·v, w(α) = sign(α)·sqrt(|α|/(π/2)).
  *   A bilinear sampler at normalised coordinates ((u·(W−1) + 0.5)/W, (v·(H−1) + 0.5)/H) returns Γ. */
 #define AERIAL_LUT_TURBIDITY_EPSILON 0.25
 AERIAL_API aerial_status aerial_lut_fill(const aerial_context* context,

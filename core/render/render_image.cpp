@@ -1,0 +1,603 @@
+#include "core/render/render_image.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <opencv2/core.hpp>
+
+#include "core/common/error.hpp"
+#include "core/common/srgb.hpp"
+#include "core/render/srgb_codec.hpp"
+
+namespace aerial {
+
+namespace {
+
+constexpr int kChunk = 256;       // pixels per inner block: Γ, masks and airlight stay in L1
+constexpr int kMaxStripes = 256;  // parallel stripes per call (≤ thread_count)
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr double kTwoPi = 6.283185307179586;
+
+const char* format_name(PixelFormat f) {
+  switch (f) {
+    case PixelFormat::RGB8: return "RGB8";
+    case PixelFormat::RGBA8: return "RGBA8";
+    case PixelFormat::BGR8: return "BGR8";
+    case PixelFormat::RGB32F: return "RGB32F";
+    case PixelFormat::RGBA32F: return "RGBA32F";
+    case PixelFormat::R32F: return "R32F";
+    case PixelFormat::R8: return "R8";
+  }
+  return "unknown";
+}
+
+// Field checks for views that reach core without the capi translation.
+void check_view(const ImageView& v, const char* name) {
+  if (v.data == nullptr) fail(ErrorKind::InvalidArgument, name, ".data is NULL");
+  if (v.width <= 0 || v.height <= 0)
+    fail(ErrorKind::InvalidArgument, name, " size ", v.width, "x", v.height, ": must be positive");
+  const std::int64_t row = static_cast<std::int64_t>(v.width) * bytes_per_pixel(v.format);
+  if (v.stride_bytes < row)
+    fail(ErrorKind::InvalidArgument, name, ".stride_bytes = ", v.stride_bytes,
+         ": below width × bytes per pixel = ", row);
+}
+
+void check_same_size(const ImageView& v, const ImageView& src, const char* name) {
+  if (v.width != src.width || v.height != src.height)
+    fail(ErrorKind::InvalidArgument, name, " size ", v.width, "x", v.height,
+         ": must match src size ", src.width, "x", src.height);
+}
+
+// Byte range [first, last) a view touches.
+void view_range(const ImageView& v, const unsigned char** first, const unsigned char** last) {
+  *first = static_cast<const unsigned char*>(v.data);
+  *last = *first + v.stride_bytes * (v.height - 1) +
+          static_cast<std::int64_t>(v.width) * bytes_per_pixel(v.format);
+}
+
+bool overlaps(const ImageView& a, const ImageView& b) {
+  const unsigned char *a0, *a1, *b0, *b1;
+  view_range(a, &a0, &a1);
+  view_range(b, &b0, &b1);
+  return a0 < b1 && b0 < a1;
+}
+
+void check_airlight(const std::array<double, 3>& a, const char* name, bool positive) {
+  for (int c = 0; c < 3; ++c) {
+    if (!std::isfinite(a[c]) || a[c] < 0 || (positive && a[c] == 0))
+      fail(ErrorKind::InvalidArgument, name, "[", c, "] = ", a[c],
+           positive ? ": must be finite and > 0 (Eq. 18 divides by it)" : ": must be finite and ≥ 0");
+  }
+}
+
+// Per-call constants shared by all stripes.
+struct Plan {
+  RenderOp op;
+  const RenderAtmosphere* from;
+  const RenderAtmosphere* to;
+  const ImageView* src;
+  const ImageView* depth;
+  const ImageView* dst;
+  const ImageView* mask;
+  const ImageView* azimuth;
+  const float* ring;
+  int ring_count;
+  bool exact;
+  bool in_place;
+  float skip_m;        // process s > skip_m
+  float floor_m;       // remove/transfer: Γ¹ < floor beyond this
+  float gamma_floor;
+  float airlight[3];   // A (transfer: I∞¹), channel order R, G, B
+  float target[3];     // B (transfer: I∞²)
+  float ratio[3];      // transfer: I∞²/I∞¹
+  int lane[3];         // memory lane of channel c (BGR8: R is lane 2)
+  int channels;        // lanes per pixel (3 or 4)
+  // Processing bounding box [x0, x1) × [y0, y1) from the scan.
+  int x0, x1, y0, y1;
+};
+
+// ---- scan: validate depth (and azimuth), count, bounding box ---------------------------------
+struct StripeScan {
+  std::int64_t need = 0, below = 0;
+  int x0 = std::numeric_limits<int>::max(), x1 = -1, y0 = std::numeric_limits<int>::max(), y1 = -1;
+  int bad_kind = 0;  // 0 none, 1 depth, 2 azimuth
+  int bad_x = 0, bad_y = 0;
+  float bad_value = 0;
+};
+
+template <bool kMask, bool kAzimuth>
+void scan_row(const Plan& p, int y, StripeScan& out) {
+  const int w = p.src->width;
+  const float* d = p.depth->row<const float>(y);
+  const std::uint8_t* m = kMask ? p.mask->row<const std::uint8_t>(y) : nullptr;
+  const float* az = kAzimuth ? p.azimuth->row<const float>(y) : nullptr;
+  const float skip = p.skip_m, floor_m = p.floor_m;
+  int bad = 0, bad_az = 0, lo = w, hi = -1;
+  std::int64_t need_count = 0, below = 0;
+  for (int x = 0; x < w; ++x) {
+    const float v = d[x];
+    bad |= !(v >= 0.0f);  // NaN or negative
+    int need = (v > skip) & (v < kInf);
+    if (kMask) need &= (m[x] != 0);
+    if (kAzimuth) bad_az |= need & !(std::fabs(az[x]) <= FLT_MAX);
+    need_count += need;
+    below += need & (v > floor_m);
+    lo = std::min(lo, need ? x : w);
+    hi = std::max(hi, need ? x : -1);
+  }
+  if (bad | bad_az) {
+    for (int x = 0; x < w; ++x) {
+      const float v = d[x];
+      if (!(v >= 0.0f)) {
+        out.bad_kind = 1, out.bad_x = x, out.bad_y = y, out.bad_value = v;
+        return;
+      }
+      int need = (v > skip) & (v < kInf);
+      if (kMask) need &= (m[x] != 0);
+      if (kAzimuth && need && !(std::fabs(az[x]) <= FLT_MAX)) {
+        out.bad_kind = 2, out.bad_x = x, out.bad_y = y, out.bad_value = az[x];
+        return;
+      }
+    }
+  }
+  out.need += need_count;
+  out.below += below;
+  if (need_count > 0) {
+    out.x0 = std::min(out.x0, lo);
+    out.x1 = std::max(out.x1, hi + 1);
+    out.y0 = std::min(out.y0, y);
+    out.y1 = std::max(out.y1, y + 1);
+  }
+}
+
+void scan_rows(const Plan& p, int y_begin, int y_end, StripeScan& out) {
+  auto fn = p.mask ? (p.azimuth ? scan_row<true, true> : scan_row<true, false>)
+                   : (p.azimuth ? scan_row<false, true> : scan_row<false, false>);
+  for (int y = y_begin; y < y_end && out.bad_kind == 0; ++y) fn(p, y, out);
+}
+
+// ---- Γ block: K, the per-lane "process" flag and (ring) the per-pixel airlight ----------------
+struct Block {
+  alignas(64) float k[4 * kChunk];
+  alignas(64) float a[4 * kChunk];  // A per lane
+  alignas(64) float b[4 * kChunk];  // B per lane
+  alignas(64) std::uint8_t on[4 * kChunk];
+};
+
+template <RenderOp kOp>
+inline void k_of_gamma(const Plan& p, const float* g1, const float* g2, float* k3) {
+  for (int c = 0; c < 3; ++c) {
+    if (kOp == RenderOp::Apply) {
+      k3[c] = g1[c];
+    } else if (kOp == RenderOp::Remove) {
+      k3[c] = 1.0f / std::max(g1[c], p.gamma_floor);
+    } else {
+      k3[c] = p.ratio[c] * g2[c] / std::max(g1[c], p.gamma_floor);
+    }
+  }
+}
+
+template <RenderOp kOp, int kC>
+void gamma_block(const Plan& p, int y, int x, int n, Block& blk) {
+  const float* d = p.depth->row<const float>(y) + x;
+  const std::uint8_t* m = p.mask ? p.mask->row<const std::uint8_t>(y) + x : nullptr;
+  const GammaTable& t1 = p.from->table;
+  const GammaTable* t2 = kOp == RenderOp::Transfer ? &p.to->table : nullptr;
+  const int l0 = p.lane[0], l1 = p.lane[1], l2 = p.lane[2];
+  const float skip = p.skip_m;
+  for (int i = 0; i < n; ++i) {
+    const float s = d[i];
+    std::uint8_t need = (s > skip) & (s < kInf);
+    if (m) need &= (m[i] != 0);
+    float g1[3], g2[3] = {1.0f, 1.0f, 1.0f}, k3[3];
+    if (!p.exact) {
+      t1.lookup(s, g1);
+      if (kOp == RenderOp::Transfer) t2->lookup(s, g2);
+    } else if (need) {
+      const auto e1 = p.from->gamma_exact(s);
+      for (int c = 0; c < 3; ++c) g1[c] = static_cast<float>(e1[c]);
+      if (kOp == RenderOp::Transfer) {
+        const auto e2 = p.to->gamma_exact(s);
+        for (int c = 0; c < 3; ++c) g2[c] = static_cast<float>(e2[c]);
+      }
+    } else {
+      g1[0] = g1[1] = g1[2] = 1.0f;
+    }
+    k_of_gamma<kOp>(p, g1, g2, k3);
+    float* k = blk.k + kC * i;
+    std::uint8_t* on = blk.on + kC * i;
+    k[l0] = k3[0], k[l1] = k3[1], k[l2] = k3[2];
+    on[0] = on[1] = on[2] = need;
+    if (kC == 4) k[3] = 1.0f, on[3] = 0;  // alpha: never processed
+  }
+  if (p.ring) {  // per-pixel airlight from the view azimuth (apply/remove: B = A)
+    const float* az = p.azimuth->row<const float>(y) + x;
+    const int nr = p.ring_count;
+    for (int i = 0; i < n; ++i) {
+      double t = static_cast<double>(az[i]) * (nr / kTwoPi);
+      t -= nr * std::floor(t / nr);  // [0, nr) for any finite azimuth
+      if (!(t >= 0.0 && t < nr)) t = 0.0;
+      const int k0 = static_cast<int>(t);
+      const int k1 = k0 + 1 == nr ? 0 : k0 + 1;
+      const float f = static_cast<float>(t - k0);
+      float* a = blk.a + kC * i;
+      float* b = blk.b + kC * i;
+      for (int c = 0; c < 3; ++c) {
+        const float v = p.ring[3 * k0 + c] + f * (p.ring[3 * k1 + c] - p.ring[3 * k0 + c]);
+        a[p.lane[c]] = v;
+        b[p.lane[c]] = v;
+      }
+      if (kC == 4) a[3] = b[3] = 0.0f;
+    }
+  }
+}
+
+// ---- the flat per-lane update I' = on ? B + (I − A)·K : I ------------------------------------
+template <RenderOp kOp>
+void update_float(const float* in, float* out, const Block& blk, int lanes) {
+  const float* k = blk.k;
+  const float* a = blk.a;
+  const float* b = blk.b;
+  const std::uint8_t* on = blk.on;
+  for (int j = 0; j < lanes; ++j) {
+    const float v = in[j];
+    float r = b[j] + (v - a[j]) * k[j];
+    if (kOp != RenderOp::Apply) r = std::max(r, 0.0f);
+    out[j] = on[j] ? r : v;
+  }
+}
+
+template <bool kSrgb>
+void update_u8(const std::uint8_t* in, std::uint8_t* out, const Block& blk, int lanes,
+               const float* decode, const SrgbEncodeTable& enc) {
+  const float* k = blk.k;
+  const float* a = blk.a;
+  const float* b = blk.b;
+  const std::uint8_t* on = blk.on;
+  for (int j = 0; j < lanes; ++j) {
+    const std::uint8_t v = in[j];
+    const float r = b[j] + (decode[v] - a[j]) * k[j];
+    const std::uint8_t code = kSrgb ? srgb_encode_fast(enc, r) : linear_encode_u8(r);
+    out[j] = on[j] ? code : v;
+  }
+}
+
+const std::array<float, 256>& linear_u8_table() {
+  static const std::array<float, 256> t = [] {
+    std::array<float, 256> v{};
+    for (int i = 0; i < 256; ++i) v[i] = static_cast<float>(i / 255.0);
+    return v;
+  }();
+  return t;
+}
+
+template <RenderOp kOp, int kC, bool kFloat, bool kSrgb>
+void render_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
+  const int lanes_per_px = kC;
+  const std::int64_t px_bytes = kFloat ? 4 * kC : kC;
+  const float* decode = kSrgb ? srgb_decode_table().data() : linear_u8_table().data();
+  const SrgbEncodeTable& enc = srgb_encode_table();
+  const int w = p.src->width;
+  for (int y = y_begin; y < y_end; ++y) {
+    const unsigned char* srow = p.src->row<const unsigned char>(y);
+    unsigned char* drow = p.dst->row<unsigned char>(y);
+    if (y < p.y0 || y >= p.y1) {
+      if (!p.in_place) std::memcpy(drow, srow, w * px_bytes);
+      continue;
+    }
+    if (!p.in_place) {
+      std::memcpy(drow, srow, p.x0 * px_bytes);
+      std::memcpy(drow + p.x1 * px_bytes, srow + p.x1 * px_bytes, (w - p.x1) * px_bytes);
+    }
+    for (int x = p.x0; x < p.x1; x += kChunk) {
+      const int n = std::min(kChunk, p.x1 - x);
+      gamma_block<kOp, kC>(p, y, x, n, blk);
+      const int lanes = n * lanes_per_px;
+      if (kFloat) {
+        update_float<kOp>(reinterpret_cast<const float*>(srow) + x * kC,
+                          reinterpret_cast<float*>(drow) + x * kC, blk, lanes);
+      } else {
+        update_u8<kSrgb>(srow + x * kC, drow + x * kC, blk, lanes, decode, enc);
+      }
+    }
+  }
+}
+
+using RowsFn = void (*)(const Plan&, int, int, Block&);
+
+template <RenderOp kOp>
+RowsFn pick_rows(PixelFormat f, Transfer tr) {
+  const bool srgb = tr == Transfer::Srgb;
+  switch (f) {
+    case PixelFormat::RGB8:
+    case PixelFormat::BGR8:
+      return srgb ? render_rows<kOp, 3, false, true> : render_rows<kOp, 3, false, false>;
+    case PixelFormat::RGBA8:
+      return srgb ? render_rows<kOp, 4, false, true> : render_rows<kOp, 4, false, false>;
+    case PixelFormat::RGB32F: return render_rows<kOp, 3, true, false>;
+    case PixelFormat::RGBA32F: return render_rows<kOp, 4, true, false>;
+    default: return nullptr;
+  }
+}
+
+// Rows [begin, end) of `count` split into `parts` nearly equal pieces.
+void split(int begin, int end, int parts, int i, int* b, int* e) {
+  const std::int64_t n = end - begin;
+  *b = begin + static_cast<int>(n * i / parts);
+  *e = begin + static_cast<int>(n * (i + 1) / parts);
+}
+
+class ScanBody : public cv::ParallelLoopBody {
+ public:
+  ScanBody(const Plan& p, StripeScan* out, int stripes) : p_(p), out_(out), stripes_(stripes) {}
+  void operator()(const cv::Range& r) const override {
+    for (int i = r.start; i < r.end; ++i) {
+      int b, e;
+      split(0, p_.src->height, stripes_, i, &b, &e);
+      scan_rows(p_, b, e, out_[i]);
+    }
+  }
+
+ private:
+  const Plan& p_;
+  StripeScan* out_;
+  int stripes_;
+};
+
+class RenderBody : public cv::ParallelLoopBody {
+ public:
+  RenderBody(const Plan& p, RowsFn fn, int stripes) : p_(p), fn_(fn), stripes_(stripes) {}
+  void operator()(const cv::Range& r) const override {
+    Block blk;
+    // Constant airlight: fill the A/B lane patterns once (the ring overwrites them per block).
+    for (int i = 0; i < kChunk; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        blk.a[p_.channels * i + p_.lane[c]] = p_.airlight[c];
+        blk.b[p_.channels * i + p_.lane[c]] = p_.op == RenderOp::Transfer ? p_.target[c] : p_.airlight[c];
+      }
+      if (p_.channels == 4) blk.a[4 * i + 3] = blk.b[4 * i + 3] = 0.0f;
+    }
+    for (int i = r.start; i < r.end; ++i) {
+      // Each stripe takes an equal share of the bounding-box rows (the work) and of the others.
+      int b, e;
+      split(p_.y0, p_.y1, stripes_, i, &b, &e);
+      fn_(p_, b, e, blk);
+      if (!p_.in_place) {
+        const int outside = p_.y0 + (p_.src->height - p_.y1);
+        int ob, oe;
+        split(0, outside, stripes_, i, &ob, &oe);
+        // outside rows are [0, y0) ∪ [y1, H); map the index range onto them.
+        auto row_of = [&](int k) { return k < p_.y0 ? k : k - p_.y0 + p_.y1; };
+        for (int k = ob; k < oe; ++k) fn_(p_, row_of(k), row_of(k) + 1, blk);
+      }
+    }
+  }
+
+ private:
+  const Plan& p_;
+  RowsFn fn_;
+  int stripes_;
+};
+
+void run_parallel(const cv::ParallelLoopBody& body, int stripes) {
+  if (stripes <= 1) {
+    body(cv::Range(0, 1));
+  } else {
+    cv::parallel_for_(cv::Range(0, stripes), body, stripes);
+  }
+}
+
+}  // namespace
+
+RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from,
+                                       const RenderAtmosphere* to, const ImageView& src,
+                                       const ImageView& depth, const ImageView& dst,
+                                       const RenderOptions& o, int thread_count) {
+  // ---- validate everything before touching a pixel ----
+  check_view(src, "src");
+  check_view(dst, "dst");
+  check_view(depth, "depth");
+  switch (src.format) {
+    case PixelFormat::RGB8: case PixelFormat::RGBA8: case PixelFormat::BGR8:
+    case PixelFormat::RGB32F: case PixelFormat::RGBA32F: break;
+    default:
+      fail(ErrorKind::Unsupported, "src.format = ", format_name(src.format),
+           ": expected RGB8, RGBA8, BGR8, RGB32F or RGBA32F");
+  }
+  if (is_float(src.format) && src.transfer != Transfer::Linear)
+    fail(ErrorKind::Unsupported, "src.transfer = sRGB for ", format_name(src.format),
+         ": float images must be linear");
+  if (dst.format != src.format)
+    fail(ErrorKind::InvalidArgument, "dst.format = ", format_name(dst.format),
+         ": must match src.format = ", format_name(src.format));
+  if (!is_float(src.format) && dst.transfer != src.transfer)
+    fail(ErrorKind::InvalidArgument, "dst.transfer = ", static_cast<int>(dst.transfer),
+         ": must match src.transfer = ", static_cast<int>(src.transfer));
+  check_same_size(dst, src, "dst");
+  if (depth.format != PixelFormat::R32F)
+    fail(ErrorKind::InvalidArgument, "depth.format = ", format_name(depth.format),
+         ": expected R32F (metres)");
+  check_same_size(depth, src, "depth");
+  const bool in_place = dst.data == src.data && dst.stride_bytes == src.stride_bytes;
+  if (!in_place && overlaps(src, dst))
+    fail(ErrorKind::InvalidArgument, "dst overlaps src without being the same view: "
+         "pass dst = src for in-place rendering or separate memory");
+  if (overlaps(depth, dst)) fail(ErrorKind::InvalidArgument, "dst overlaps depth");
+  if (o.mask) {
+    check_view(*o.mask, "mask");
+    if (o.mask->format != PixelFormat::R8)
+      fail(ErrorKind::InvalidArgument, "mask.format = ", format_name(o.mask->format), ": expected R8");
+    check_same_size(*o.mask, src, "mask");
+    if (overlaps(*o.mask, dst)) fail(ErrorKind::InvalidArgument, "dst overlaps mask");
+  }
+  if (op == RenderOp::Transfer && to == nullptr)
+    fail(ErrorKind::InvalidArgument, "to is NULL: transfer needs a destination atmosphere");
+  check_airlight(o.airlight_rgb, "airlight_rgb", op == RenderOp::Transfer);
+  if (op == RenderOp::Transfer) check_airlight(o.target_airlight_rgb, "target_airlight_rgb", false);
+  if (op != RenderOp::Apply && !(o.remove_gamma_floor > 0.0 && o.remove_gamma_floor <= 1.0))
+    fail(ErrorKind::InvalidArgument, "remove_gamma_floor = ", o.remove_gamma_floor,
+         ": must be in (0, 1]");
+  const bool ring = o.airlight_ring_rgb != nullptr || o.airlight_ring_count != 0;
+  if (ring) {
+    if (op == RenderOp::Transfer)
+      fail(ErrorKind::Unsupported, "airlight_ring_rgb: transfer takes one airlight per atmosphere "
+           "(airlight_rgb, target_airlight_rgb); pass airlight_ring_rgb = NULL");
+    if (o.airlight_ring_rgb == nullptr)
+      fail(ErrorKind::InvalidArgument, "airlight_ring_rgb is NULL with airlight_ring_count = ",
+           o.airlight_ring_count);
+    if (o.airlight_ring_count < 1 || o.airlight_ring_count > 65536)
+      fail(ErrorKind::InvalidArgument, "airlight_ring_count = ", o.airlight_ring_count,
+           ": must be in [1, 65536]");
+    for (int i = 0; i < 3 * o.airlight_ring_count; ++i)
+      if (!(o.airlight_ring_rgb[i] >= 0.0f && o.airlight_ring_rgb[i] <= FLT_MAX))
+        fail(ErrorKind::InvalidArgument, "airlight_ring_rgb[", i, "] = ", o.airlight_ring_rgb[i],
+             ": must be finite and ≥ 0");
+    if (o.view_azimuth == nullptr)
+      fail(ErrorKind::InvalidArgument, "view_azimuth is NULL: the airlight ring needs each "
+           "pixel's view azimuth (R32F, rad)");
+    check_view(*o.view_azimuth, "view_azimuth");
+    if (o.view_azimuth->format != PixelFormat::R32F)
+      fail(ErrorKind::InvalidArgument, "view_azimuth.format = ", format_name(o.view_azimuth->format),
+           ": expected R32F (rad)");
+    check_same_size(*o.view_azimuth, src, "view_azimuth");
+    if (overlaps(*o.view_azimuth, dst)) fail(ErrorKind::InvalidArgument, "dst overlaps view_azimuth");
+  }
+  if (thread_count < 1 || thread_count > 1024)
+    fail(ErrorKind::InvalidArgument, "thread_count = ", thread_count, ": must be in [1, 1024]");
+
+  // ---- plan ----
+  Plan p{};
+  p.op = op;
+  p.from = &from;
+  p.to = to;
+  p.src = &src;
+  p.depth = &depth;
+  p.dst = &dst;
+  p.mask = o.mask;
+  p.azimuth = ring ? o.view_azimuth : nullptr;
+  p.ring = ring ? o.airlight_ring_rgb : nullptr;
+  p.ring_count = ring ? o.airlight_ring_count : 0;
+  p.exact = o.exact;
+  p.in_place = in_place;
+  p.gamma_floor = static_cast<float>(o.remove_gamma_floor);
+  for (int c = 0; c < 3; ++c) {
+    p.airlight[c] = static_cast<float>(o.airlight_rgb[c]);
+    p.target[c] = static_cast<float>(o.target_airlight_rgb[c]);
+    p.ratio[c] = op == RenderOp::Transfer ? static_cast<float>(o.target_airlight_rgb[c] / o.airlight_rgb[c])
+                                          : 1.0f;
+  }
+  const bool bgr = src.format == PixelFormat::BGR8;
+  p.lane[0] = bgr ? 2 : 0;
+  p.lane[1] = 1;
+  p.lane[2] = bgr ? 0 : 2;
+  p.channels = channel_count(src.format);
+
+  double skip = from.skip_distance_m;
+  if (op == RenderOp::Transfer) {
+    const bool same_airlight = o.airlight_rgb == o.target_airlight_rgb;
+    skip = same_airlight ? std::min(skip, to->skip_distance_m) : 0.0;
+  }
+  float skip_f = static_cast<float>(skip);
+  if (skip_f > skip) skip_f = std::nextafter(skip_f, 0.0f);  // never skip past the exact bound
+  p.skip_m = std::isfinite(skip_f) ? skip_f : FLT_MAX;
+  p.floor_m = kInf;
+  if (op != RenderOp::Apply) {
+    // Beyond floor_m, min_c Γ¹_c < floor: computed from the Γ the kernel uses (table or exact).
+    const GammaTable& t = from.table;
+    GammaFunction table_gamma = [&t](double s) {
+      float g[3];
+      t.lookup(static_cast<float>(s), g);
+      return std::array<double, 3>{g[0], g[1], g[2]};
+    };
+    const GammaFunction* used = o.exact ? &from.gamma_exact : &table_gamma;
+    const double fd = distance_where_gamma_falls_below(*used, o.remove_gamma_floor);
+    p.floor_m = std::isfinite(fd) ? static_cast<float>(fd) : kInf;
+  }
+
+  const int height = src.height;
+  const int stripes = std::max(1, std::min({thread_count, height, kMaxStripes}));
+
+  // ---- scan ----
+  StripeScan scans[kMaxStripes];
+  run_parallel(ScanBody(p, scans, stripes), stripes);
+  StripeScan total;
+  for (int i = 0; i < stripes; ++i) {
+    const StripeScan& s = scans[i];
+    if (s.bad_kind != 0) {  // stripes are in row order: the first bad one has the smallest y
+      if (s.bad_kind == 1)
+        fail(ErrorKind::InvalidArgument, "depth(", s.bad_x, ", ", s.bad_y, ") = ", s.bad_value,
+             ": expected metres ≥ 0 (0 or +inf = no geometry)");
+      fail(ErrorKind::InvalidArgument, "view_azimuth(", s.bad_x, ", ", s.bad_y, ") = ", s.bad_value,
+           ": must be finite (rad)");
+    }
+    total.need += s.need;
+    total.below += s.below;
+    total.x0 = std::min(total.x0, s.x0);
+    total.x1 = std::max(total.x1, s.x1);
+    total.y0 = std::min(total.y0, s.y0);
+    total.y1 = std::max(total.y1, s.y1);
+  }
+  if (o.fail_below_floor && total.below > 0)
+    fail(ErrorKind::OutOfDomain, "depth: ", total.below, " pixels lie beyond ", p.floor_m,
+         " m, where Γ < remove_gamma_floor = ", o.remove_gamma_floor,
+         " and the inverse of Eq. 16 is unstable (lower the floor, or let Γ be clamped)");
+
+  RenderReport report;
+  report.pixels_processed = total.need;
+  report.pixels_skipped = static_cast<std::int64_t>(src.width) * height - total.need;
+  report.skip_distance_m = skip;
+  report.pixels_below_floor = total.below;
+  if (total.need == 0) {
+    p.x0 = p.x1 = 0;
+    p.y0 = p.y1 = 0;
+  } else {
+    p.x0 = total.x0, p.x1 = total.x1, p.y0 = total.y0, p.y1 = total.y1;
+  }
+  if (total.need == 0 && in_place) return report;
+
+  // ---- render ----
+  RowsFn fn = op == RenderOp::Apply    ? pick_rows<RenderOp::Apply>(src.format, src.transfer)
+              : op == RenderOp::Remove ? pick_rows<RenderOp::Remove>(src.format, src.transfer)
+                                       : pick_rows<RenderOp::Transfer>(src.format, src.transfer);
+  run_parallel(RenderBody(p, fn, stripes), stripes);
+  return report;
+}
+
+namespace {
+int threads_of(const Context& context, const RenderOptions& o) {
+  if (o.thread_count < 0 || o.thread_count > 1024)
+    fail(ErrorKind::InvalidArgument, "thread_count = ", o.thread_count, ": must be in [0, 1024]");
+  return o.thread_count > 0 ? o.thread_count : context.thread_count();
+}
+}  // namespace
+
+RenderReport apply_aerial_perspective(const Context& context, const Atmosphere& atmosphere,
+                                      const ImageView& src, const ImageView& depth,
+                                      const ImageView& dst, const RenderOptions& options) {
+  const int threads = threads_of(context, options);
+  auto a = context.render_cache().get(context.response(), atmosphere);
+  return render_aerial_perspective(RenderOp::Apply, *a, nullptr, src, depth, dst, options, threads);
+}
+
+RenderReport remove_aerial_perspective(const Context& context, const Atmosphere& atmosphere,
+                                       const ImageView& src, const ImageView& depth,
+                                       const ImageView& dst, const RenderOptions& options) {
+  const int threads = threads_of(context, options);
+  auto a = context.render_cache().get(context.response(), atmosphere);
+  return render_aerial_perspective(RenderOp::Remove, *a, nullptr, src, depth, dst, options, threads);
+}
+
+RenderReport transfer_aerial_perspective(const Context& context, const Atmosphere& from,
+                                         const Atmosphere& to, const ImageView& src,
+                                         const ImageView& depth, const ImageView& dst,
+                                         const RenderOptions& options) {
+  const int threads = threads_of(context, options);
+  auto a = context.render_cache().get(context.response(), from);
+  auto b = context.render_cache().get(context.response(), to);
+  return render_aerial_perspective(RenderOp::Transfer, *a, b.get(), src, depth, dst, options,
+                                   threads);
+}
+
+}  // namespace aerial

@@ -1,0 +1,5 @@
+# Makes the in-tree package importable without installing it (pip install -e . also works).
+import os
+import sys
+
+sys.path.insert(0, os.path.abspath(os.path.join(os.path.dirname(__file__), "..")))

@@ -27,6 +27,8 @@ AttenuationModel::AttenuationModel(const CameraResponse& response, const Atmosph
 // Eq. 17 as a weighted sum: Γ_c(s) = Σ_i w_c,i · exp(−(β_R,i·s_R + β_M,i·s_M)), with w_c the
 // normalised trapezoid weights of q_c and s_R, s_M the effective path lengths (= s horizontally).
 std::array<double, 3> AttenuationModel::gamma(double distance_m, double elevation_rad) const {
+  // Exactly 1 at s = 0 (Eq. 17), not 1 − rounding of Σw: Eq. 16 then returns the object bit-exact.
+  if (distance_m == 0.0) return {1.0, 1.0, 1.0};
   const double sin_a = std::sin(elevation_rad);
   const double s_r = effective_path_m(distance_m, sin_a, kRayleighScaleHeight_m);
   const double s_m = effective_path_m(distance_m, sin_a, kMieScaleHeight_m);

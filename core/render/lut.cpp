@@ -200,6 +200,7 @@ void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, cons
       s_m[i] = static_cast<float>(effective_path_m(distance[i], sin_a, kMieScaleHeight_m));
     }
     fill_row(response, beta_r, beta_m, s_r, s_m, slanted, acc_r, acc_g, acc_b);
+    acc_r[0] = acc_g[0] = acc_b[0] = 1.0f;  // s = 0: exactly 1 (Σw rounds to 1 − 6e-8 in float)
     if (d.format == TexelFormat::Rgba32f)
       store_row(static_cast<float*>(texels) + 4 * w * j, acc_r, acc_g, acc_b);
     else

@@ -89,6 +89,7 @@ struct Plan {
   float skip_m;        // process s > skip_m
   float floor_m;       // remove/transfer: Γ¹ < floor beyond this
   float gamma_floor;
+  float inverse_floor;  // 1/gamma_floor
   float airlight[3];   // A (transfer: I∞¹), channel order R, G, B
   float target[3];     // B (transfer: I∞²)
   float ratio[3];      // transfer: I∞²/I∞¹
@@ -174,7 +175,8 @@ inline void k_of_gamma(const Plan& p, const float* g1, const float* g2, float* k
     } else if (kOp == RenderOp::Remove) {
       k3[c] = 1.0f / std::max(g1[c], p.gamma_floor);
     } else {
-      k3[c] = p.ratio[c] * g2[c] / std::max(g1[c], p.gamma_floor);
+      // Γ²/Γ¹ is stable while haze grows (≤ 1); only a clearer target can blow it up: bound it.
+      k3[c] = p.ratio[c] * std::min(g2[c] / std::max(g1[c], FLT_MIN), p.inverse_floor);
     }
   }
 }
@@ -482,6 +484,7 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   p.exact = o.exact;
   p.in_place = in_place;
   p.gamma_floor = static_cast<float>(o.remove_gamma_floor);
+  p.inverse_floor = static_cast<float>(1.0 / o.remove_gamma_floor);
   for (int c = 0; c < 3; ++c) {
     p.airlight[c] = static_cast<float>(o.airlight_rgb[c]);
     p.target[c] = static_cast<float>(o.target_airlight_rgb[c]);
@@ -504,15 +507,26 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   p.skip_m = std::isfinite(skip_f) ? skip_f : FLT_MAX;
   p.floor_m = kInf;
   if (op != RenderOp::Apply) {
-    // Beyond floor_m, min_c Γ¹_c < floor: computed from the Γ the kernel uses (table or exact).
-    const GammaTable& t = from.table;
-    GammaFunction table_gamma = [&t](double s) {
+    // Beyond floor_m the clamp acts: remove: min_c Γ_c < floor; transfer: max_c Γ²_c/Γ¹_c > 1/floor.
+    // Found from the Γ the kernel uses (table or exact) by bisection (Γ and Γ¹/Γ² non-increasing).
+    const GammaTable& t1 = from.table;
+    const GammaTable* t2 = op == RenderOp::Transfer ? &to->table : nullptr;
+    const bool exact = o.exact;
+    auto gamma_of = [&](const RenderAtmosphere& a, const GammaTable& t, double s) {
+      if (exact) return a.gamma_exact(s);
       float g[3];
       t.lookup(static_cast<float>(s), g);
       return std::array<double, 3>{g[0], g[1], g[2]};
     };
-    const GammaFunction* used = o.exact ? &from.gamma_exact : &table_gamma;
-    const double fd = distance_where_gamma_falls_below(*used, o.remove_gamma_floor);
+    GammaFunction clamped_quantity = [&](double s) {
+      std::array<double, 3> g = gamma_of(from, t1, s);
+      if (t2 != nullptr) {
+        const std::array<double, 3> g2 = gamma_of(*to, *t2, s);
+        for (int c = 0; c < 3; ++c) g[c] = g[c] / std::max(g2[c], 1e-300);
+      }
+      return g;
+    };
+    const double fd = distance_where_gamma_falls_below(clamped_quantity, o.remove_gamma_floor);
     p.floor_m = std::isfinite(fd) ? static_cast<float>(fd) : kInf;
   }
 

@@ -5,7 +5,8 @@
 //   apply    (Eq. 16)  I = I0·Γ + I∞(1 − Γ):  A = B = I∞, K = Γ(s)
 //   remove   (inverse) I0 = (I − I∞(1 − Γ))/Γ: A = B = I∞, K = 1/max(Γ(s), floor)
 //   transfer (Eq. 18)  I = I1·I∞²Γ²/(I∞¹Γ¹) + I∞²(1 − Γ²/Γ¹) = I∞² + (I1 − I∞¹)·(I∞²/I∞¹)·Γ²/Γ¹:
-//                      A = I∞¹, B = I∞², K = (I∞²/I∞¹)·Γ²(s)/max(Γ¹(s), floor)
+//                      A = I∞¹, B = I∞², K = (I∞²/I∞¹)·min(Γ²(s)/Γ¹(s), 1/floor)
+// (Γ²/Γ¹ ≤ 1 while the target is hazier; only a clearer target divides by a vanishing Γ¹.)
 // Pixel values are linear: 8-bit sRGB is decoded through a 256-entry table and re-encoded exactly
 // (srgb_codec.hpp); float images must be linear. remove and transfer clamp results below 0 to 0.
 //
@@ -40,8 +41,8 @@ struct RenderOptions {
   int airlight_ring_count = 0;
   const ImageView* view_azimuth = nullptr;
   const ImageView* mask = nullptr;  // R8, 0 = leave the pixel alone
-  double remove_gamma_floor = 0.05;  // remove, transfer: Γ (source) clamped to at least this
-  bool fail_below_floor = false;     // true: a pixel with Γ < floor is an OutOfDomain error
+  double remove_gamma_floor = 0.05;  // remove: Γ clamped to ≥ this; transfer: Γ²/Γ¹ to ≤ 1/this
+  bool fail_below_floor = false;     // true: a pixel the clamp would touch is an OutOfDomain error
   std::array<double, 3> target_airlight_rgb{1.0, 1.0, 1.0};  // transfer: I∞²
 };
 
@@ -49,7 +50,7 @@ struct RenderReport {
   std::int64_t pixels_processed = 0;
   std::int64_t pixels_skipped = 0;     // no geometry, masked, nearer than skip_distance_m
   double skip_distance_m = 0.0;
-  std::int64_t pixels_below_floor = 0; // remove, transfer: pixels where Γ was clamped
+  std::int64_t pixels_below_floor = 0; // remove, transfer: pixels beyond the clamp's distance
 };
 
 // Context-free form: atmospheres as RenderAtmosphere (to is used by Transfer only).

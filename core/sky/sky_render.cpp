@@ -42,6 +42,7 @@ double render_preetham_sky(const SkyRenderParams& params, const Projection& proj
   const bool is8 = !is_float(f);
   const int channels = channel_count(f);
   const bool bgr = f == PixelFormat::BGR8;
+  const bool srgb8 = image.transfer == Transfer::Srgb;
   double luminance_max = 0;
 
   for (int j = 0; j < image.height; ++j) {
@@ -67,7 +68,9 @@ double render_preetham_sky(const SkyRenderParams& params, const Projection& proj
       if (is8) {
         unsigned char* px = row8 + static_cast<std::ptrdiff_t>(i) * channels;
         for (int c = 0; c < 3; ++c)
-          px[bgr ? 2 - c : c] = srgb_encode_u8(static_cast<float>(std::min(rgb[c], 1.0)));
+          px[bgr ? 2 - c : c] =
+              srgb8 ? srgb_encode_u8(static_cast<float>(std::min(rgb[c], 1.0)))
+                    : static_cast<unsigned char>(std::lround(255.0 * std::min(rgb[c], 1.0)));
         if (channels == 4) px[3] = 255;
       } else {
         float* px = rowf + static_cast<std::ptrdiff_t>(i) * channels;

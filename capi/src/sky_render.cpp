@@ -1,0 +1,58 @@
+// C ABI: Preetham sky synthesis into a sky frame (shim over core/sky/sky_render).
+#include <cmath>
+#include <cstring>
+
+#include "capi/src/projection_convert.hpp"
+#include "core/sky/sky_render.hpp"
+
+namespace aerial::capi {
+namespace {
+aerial_sky_render_desc desc_defaults() {
+  aerial_sky_render_desc d;
+  std::memset(&d, 0, sizeof d);
+  d.struct_size = sizeof d;
+  d.turbidity = 2.5;
+  d.sun.zenith_rad = M_PI / 4;
+  d.sun.azimuth_rad = M_PI;
+  d.exposure = 0.05;
+  d.projection = nullptr;
+  return d;
+}
+}  // namespace
+}  // namespace aerial::capi
+
+using namespace aerial;
+using namespace aerial::capi;
+
+extern "C" {
+
+aerial_status aerial_sky_render_desc_defaults(aerial_sky_render_desc* desc) {
+  AERIAL_TRY
+  check_not_null(desc, "desc");
+  *desc = desc_defaults();
+  AERIAL_CATCH
+}
+
+aerial_status aerial_sky_render(const aerial_sky_render_desc* desc, aerial_image_view* image,
+                                double* luminance_max) {
+  AERIAL_TRY
+  check_struct(desc, "desc");
+  const aerial_sky_render_desc d = read_struct(desc, desc_defaults());
+  const ImageView view = to_core_image(image, "image");
+  Projection p;
+  if (d.projection) {
+    p = to_core_projection(d.projection, "desc->projection");
+  } else {
+    p.width = view.width;
+    p.height = view.height;
+  }
+  SkyRenderParams params;
+  params.turbidity = d.turbidity;
+  params.sun = {d.sun.zenith_rad, d.sun.azimuth_rad};
+  params.exposure = d.exposure;
+  const double lmax = render_preetham_sky(params, p, view);
+  if (luminance_max) *luminance_max = lmax;
+  AERIAL_CATCH
+}
+
+}  // extern "C"

@@ -1,0 +1,41 @@
+#include "core/estimate/frame_estimate.hpp"
+
+#include "core/common/error.hpp"
+#include "core/estimate/airlight.hpp"
+#include "core/sky/preetham.hpp"
+
+namespace aerial {
+
+FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& projector,
+                                       const Direction& sun, const SkySamplerOptions& sampling,
+                                       const TurbidityEstimateOptions& options) {
+  check_above_horizon(sun, "sun");
+  validate_estimate_options(options);
+  FrameEstimate out;
+  const std::vector<SkySample> samples = sample_sky(frame, projector, sun, sampling, &out.sampling);
+  if (samples.size() < 3) {
+    const SkySamplerReport& r = out.sampling;
+    fail(ErrorKind::NoData, "sky: ", samples.size(), " usable sky samples of ", sampling.sample_count,
+         " asked after ", r.draws, " draws (outside image circle ", r.outside, ", below ",
+         "min elevation ", r.low, ", masked ", r.masked, ", near sun ", r.near_sun, ", saturated ",
+         r.saturated, ", dark ", r.dark, ", not finite ", r.not_finite, ")");
+  }
+  std::vector<glm::dvec3> views(samples.size());
+  std::vector<double> luminance(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    views[i] = samples[i].direction;
+    luminance[i] = samples[i].luminance;
+  }
+  out.estimate = estimate_turbidity(views, luminance, sun, options);
+  try {
+    out.airlight_rgb = estimate_airlight(frame, projector, kAirlightBandRad, kAirlightPercentile,
+                                         sampling.mask, kAirlightSamples, sampling.seed);
+    out.airlight_set = true;
+    out.estimate.flags |= kEstimateAirlightSet;
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::NoData) throw;  // no horizon band in view: airlight stays unset
+  }
+  return out;
+}
+
+}  // namespace aerial

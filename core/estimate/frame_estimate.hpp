@@ -1,0 +1,28 @@
+// Turbidity from one sky frame: sample the sky (sky_sampler), fit (turbidity_estimator), and
+// measure the airlight of the horizon band (airlight) — the whole of paper Sect. 3 for a frame.
+#pragma once
+
+#include <array>
+
+#include "core/estimate/sky_sampler.hpp"
+#include "core/estimate/turbidity_estimator.hpp"
+
+namespace aerial {
+
+struct FrameEstimate {
+  TurbidityEstimate estimate;
+  SkySamplerReport sampling;
+  bool airlight_set = false;
+  std::array<double, 3> airlight_rgb{0, 0, 0};
+};
+
+constexpr double kAirlightBandRad = 10.0 * M_PI / 180.0;  // horizon band for the result's airlight
+constexpr double kAirlightPercentile = 95.0;
+constexpr int kAirlightSamples = 256;  // band pixels read for the result's airlight
+
+// NoData (with the rejection counts in the message) when fewer than 3 sky samples survive.
+FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& projector,
+                                       const Direction& sun, const SkySamplerOptions& sampling,
+                                       const TurbidityEstimateOptions& options);
+
+}  // namespace aerial

@@ -59,7 +59,9 @@ class _Call:
         self.src = View(image, "src", format=format, transfer=transfer)
         self.depth = View(depth, "depth", format="r32f")
         if out is None:
-            out = np.empty_like(self.src.array)
+            # Start from a copy so that pixels the library leaves alone (no geometry, masked) hold
+            # the source values whether or not it writes them into a separate dst.
+            out = np.array(self.src.array, copy=True)
         self.out_array = out
         self.dst = self.src if out is self.src.array else View(out, "dst", format=format,
                                                                 transfer=transfer, writable=True)

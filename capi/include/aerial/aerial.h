@@ -532,17 +532,24 @@ AERIAL_API aerial_status aerial_sky_render(const aerial_sky_render_desc* desc,
 
 typedef struct aerial_render_options {
   uint32_t struct_size;
-  int32_t exact;                   /* 1: Γ per pixel from Eq. 17; 0: from the cached LUT. Default 0 */
+  int32_t exact;                   /* 1: Γ per pixel from Eq. 17 (double); 0: from a cached float
+                                      table (≤ 1.8e-5 from exact). Default 0 */
   int32_t thread_count;            /* 0: the context's. Default 0 */
-  double airlight_rgb[3];          /* I∞,c linear (0–1 for 8-bit images). Default (1,1,1) */
+  double airlight_rgb[3];          /* I∞,c linear (0–1 for 8-bit images), finite, ≥ 0 (transfer:
+                                      > 0, the source atmosphere's). Default (1,1,1) */
   const float* airlight_ring_rgb;  /* optional: ring_count×3 linear RGB, sector k centred at
-                                      azimuth 2πk/ring_count; needs view_azimuth */
-  int32_t airlight_ring_count;
-  const aerial_image_view* view_azimuth; /* R32F azimuth (rad) of each pixel's view ray */
+                                      azimuth 2πk/ring_count, interpolated linearly between
+                                      sector centres; needs view_azimuth; apply/remove only */
+  int32_t airlight_ring_count;     /* [1, 65536] with a ring, 0 without */
+  const aerial_image_view* view_azimuth; /* R32F azimuth (rad, clockwise from north) of each
+                                      pixel's view ray; finite where a pixel is processed */
   const aerial_image_view* mask;   /* optional R8: 0 = leave the pixel alone */
-  double remove_gamma_floor;       /* remove(): Γ is clamped to at least this. Default 0.05 */
+  double remove_gamma_floor;       /* (0, 1]. remove(): Γ is clamped to at least this; transfer():
+                                      Γ²/Γ¹ to at most 1/this. Default 0.05 */
   /* transfer() only: the destination atmosphere's airlight (the source one is airlight_rgb) */
   double target_airlight_rgb[3];
+  int32_t remove_fail_below_floor; /* 1: where the floor would clamp, fail with
+                                      AERIAL_ERROR_OUT_OF_DOMAIN and write nothing. Default 0 */
 } aerial_render_options;
 
 AERIAL_API aerial_status aerial_render_options_defaults(aerial_render_options* options);
@@ -551,19 +558,37 @@ typedef struct aerial_render_report {
   uint32_t struct_size;
   int64_t pixels_processed;
   int64_t pixels_skipped;          /* no geometry, masked, nearer than skip_distance_m, outside bbox */
-  double skip_distance_m;          /* below it 1 − Γ < 1/2048 in every channel: left unchanged */
-  int32_t pixels_below_floor;      /* remove(): pixels where Γ was clamped to the floor */
+  double skip_distance_m;          /* below it 1 − Γ < 1/2048 in every channel: left unchanged
+                                      (transfer with different airlights: 0, nothing is skipped) */
+  int32_t pixels_below_floor;      /* remove()/transfer(): pixels beyond the distance where the
+                                      floor clamps (saturates at INT32_MAX) */
 } aerial_render_report;
 
-/* Eq. 16 on src with depth (R32F metres; 0 or +inf = no geometry, left bit-identical) into dst
- * (dst may be src: in place). src/dst formats must match; alpha is untouched. report may be NULL. */
+/* Zero a report and set its struct_size (a report passed to the calls below needs it). */
+AERIAL_API aerial_status aerial_render_report_defaults(aerial_render_report* report);
+
+/* Common to aerial_apply, aerial_remove, aerial_transfer:
+ *  - src: RGB8/RGBA8/BGR8 (sRGB: decoded to linear, processed, re-encoded exactly; linear 8-bit is
+ *    value/255) or RGB32F/RGBA32F (linear; sRGB float is AERIAL_ERROR_UNSUPPORTED). Alpha is untouched.
+ *  - depth: R32F metres, same size; 0 or +inf = no geometry; NaN or negative anywhere is
+ *    AERIAL_ERROR_INVALID_ARGUMENT (naming the pixel) and nothing is written.
+ *  - dst: same size, format and transfer as src; dst may be src (same data and stride: in place);
+ *    any other overlap with src, depth, mask or view_azimuth is an error.
+ *  - A pixel is processed where it has geometry, the mask is non-zero and its depth exceeds
+ *    skip_distance_m; every other pixel is left bit-identical (copied into dst when dst ≠ src).
+ *  - options may be NULL (defaults); report may be NULL. On failure report is untouched.
+ *  - Thread-safe on one context; per call nothing is allocated once the atmosphere's table is
+ *    cached (the context keeps the last 16 atmospheres). */
+
+/* Eq. 16: I = I0·Γ + I∞·(1 − Γ) over src into dst. */
 AERIAL_API aerial_status aerial_apply(const aerial_context* context,
                                       const aerial_atmosphere* atmosphere,
                                       const aerial_image_view* src, const aerial_image_view* depth,
                                       aerial_image_view* dst, const aerial_render_options* options,
                                       aerial_render_report* report);
 
-/* Inverse Eq. 16 (haze removal), with Γ bounded below by options->remove_gamma_floor. */
+/* Inverse Eq. 16 (haze removal): I0 = I∞ + (I − I∞)/max(Γ, remove_gamma_floor); results below 0
+ * are clamped to 0. */
 AERIAL_API aerial_status aerial_remove(const aerial_context* context,
                                        const aerial_atmosphere* atmosphere,
                                        const aerial_image_view* src, const aerial_image_view* depth,
@@ -571,7 +596,9 @@ AERIAL_API aerial_status aerial_remove(const aerial_context* context,
                                        aerial_render_report* report);
 
 /* Eq. 18: re-render src seen through atmosphere `from` (airlight options->airlight_rgb) as if seen
- * through `to` (airlight options->target_airlight_rgb). */
+ * through `to` (airlight options->target_airlight_rgb):
+ *   I = I∞² + (I − I∞¹)·(I∞²/I∞¹)·min(Γ²/Γ¹, 1/remove_gamma_floor), clamped below at 0.
+ * With different airlights every geometry pixel is processed (Eq. 18 rescales even near ones). */
 AERIAL_API aerial_status aerial_transfer(const aerial_context* context,
                                          const aerial_atmosphere* from,
                                          const aerial_atmosphere* to,

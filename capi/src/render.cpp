@@ -1,0 +1,160 @@
+// CPU rendering: Eq. 16, its inverse, Eq. 18 (core/render/render_image.hpp does the work).
+#include <climits>
+#include <cstddef>
+
+#include "capi/src/context.hpp"
+#include "capi/src/firewall.hpp"
+#include "core/render/render_image.hpp"
+
+namespace aerial::capi {
+namespace {
+
+// The first published aerial_render_options ended at target_airlight_rgb.
+constexpr std::size_t kRenderOptionsV1 =
+    offsetof(aerial_render_options, target_airlight_rgb) + sizeof(double[3]);
+constexpr std::size_t kRenderReportV1 =
+    offsetof(aerial_render_report, pixels_below_floor) + sizeof(std::int32_t);
+
+// Holds the translated optional views so RenderOptions can point at them.
+struct Options {
+  RenderOptions core;
+  ImageView mask, azimuth;
+};
+
+void translate_options(const aerial_render_options* options, Options* out) {
+  aerial_render_options d;
+  aerial_render_options_defaults(&d);
+  aerial_render_options o = d;
+  if (options) {
+    check_struct(options, "options", kRenderOptionsV1);
+    o = read_struct(options, d);
+  }
+  RenderOptions& c = out->core;
+  if (o.exact != 0 && o.exact != 1)
+    fail(ErrorKind::InvalidArgument, "options->exact = ", o.exact, ": expected 0 or 1");
+  if (o.remove_fail_below_floor != 0 && o.remove_fail_below_floor != 1)
+    fail(ErrorKind::InvalidArgument, "options->remove_fail_below_floor = ",
+         o.remove_fail_below_floor, ": expected 0 or 1");
+  c.exact = o.exact == 1;
+  c.thread_count = o.thread_count;
+  c.fail_below_floor = o.remove_fail_below_floor == 1;
+  for (int i = 0; i < 3; ++i) {
+    c.airlight_rgb[i] = o.airlight_rgb[i];
+    c.target_airlight_rgb[i] = o.target_airlight_rgb[i];
+  }
+  c.remove_gamma_floor = o.remove_gamma_floor;
+  c.airlight_ring_rgb = o.airlight_ring_rgb;
+  c.airlight_ring_count = o.airlight_ring_count;
+  if (o.mask) {
+    out->mask = to_core_image(o.mask, "options->mask");
+    c.mask = &out->mask;
+  }
+  if (o.view_azimuth) {
+    out->azimuth = to_core_image(o.view_azimuth, "options->view_azimuth");
+    c.view_azimuth = &out->azimuth;
+  }
+}
+
+void write_report(const RenderReport& r, aerial_render_report* report) {
+  if (report == nullptr) return;
+  aerial_render_report out{};
+  out.struct_size = report->struct_size;
+  out.pixels_processed = r.pixels_processed;
+  out.pixels_skipped = r.pixels_skipped;
+  out.skip_distance_m = r.skip_distance_m;
+  out.pixels_below_floor =
+      static_cast<std::int32_t>(r.pixels_below_floor > INT32_MAX ? INT32_MAX : r.pixels_below_floor);
+  const std::size_t n = report->struct_size < sizeof(out) ? report->struct_size : sizeof(out);
+  std::memcpy(report, &out, n);
+}
+
+void check_report(const aerial_render_report* report) {
+  if (report != nullptr) check_struct(report, "report", kRenderReportV1);
+}
+
+}  // namespace
+}  // namespace aerial::capi
+
+using namespace aerial;
+using namespace aerial::capi;
+
+extern "C" {
+
+aerial_status aerial_render_options_defaults(aerial_render_options* o) {
+  AERIAL_TRY
+  check_not_null(o, "options");
+  *o = aerial_render_options{};
+  o->struct_size = sizeof(*o);
+  o->exact = 0;
+  o->thread_count = 0;
+  for (int i = 0; i < 3; ++i) o->airlight_rgb[i] = o->target_airlight_rgb[i] = 1.0;
+  o->airlight_ring_rgb = nullptr;
+  o->airlight_ring_count = 0;
+  o->view_azimuth = nullptr;
+  o->mask = nullptr;
+  o->remove_gamma_floor = 0.05;
+  o->remove_fail_below_floor = 0;
+  AERIAL_CATCH
+}
+
+aerial_status aerial_render_report_defaults(aerial_render_report* report) {
+  AERIAL_TRY
+  check_not_null(report, "report");
+  *report = aerial_render_report{};
+  report->struct_size = sizeof(*report);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_apply(const aerial_context* context, const aerial_atmosphere* atmosphere,
+                           const aerial_image_view* src, const aerial_image_view* depth,
+                           aerial_image_view* dst, const aerial_render_options* options,
+                           aerial_render_report* report) {
+  AERIAL_TRY
+  const Context& ctx = to_core_context(context, "context");
+  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
+  const ImageView s = to_core_image(src, "src");
+  const ImageView d = to_core_image(depth, "depth");
+  const ImageView t = to_core_image(dst, "dst");
+  Options o;
+  translate_options(options, &o);
+  check_report(report);
+  write_report(apply_aerial_perspective(ctx, a, s, d, t, o.core), report);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_remove(const aerial_context* context, const aerial_atmosphere* atmosphere,
+                            const aerial_image_view* src, const aerial_image_view* depth,
+                            aerial_image_view* dst, const aerial_render_options* options,
+                            aerial_render_report* report) {
+  AERIAL_TRY
+  const Context& ctx = to_core_context(context, "context");
+  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
+  const ImageView s = to_core_image(src, "src");
+  const ImageView d = to_core_image(depth, "depth");
+  const ImageView t = to_core_image(dst, "dst");
+  Options o;
+  translate_options(options, &o);
+  check_report(report);
+  write_report(remove_aerial_perspective(ctx, a, s, d, t, o.core), report);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_transfer(const aerial_context* context, const aerial_atmosphere* from,
+                              const aerial_atmosphere* to, const aerial_image_view* src,
+                              const aerial_image_view* depth, aerial_image_view* dst,
+                              const aerial_render_options* options, aerial_render_report* report) {
+  AERIAL_TRY
+  const Context& ctx = to_core_context(context, "context");
+  const Atmosphere a = to_core_atmosphere(from, "from");
+  const Atmosphere b = to_core_atmosphere(to, "to");
+  const ImageView s = to_core_image(src, "src");
+  const ImageView d = to_core_image(depth, "depth");
+  const ImageView t = to_core_image(dst, "dst");
+  Options o;
+  translate_options(options, &o);
+  check_report(report);
+  write_report(transfer_aerial_perspective(ctx, a, b, s, d, t, o.core), report);
+  AERIAL_CATCH
+}
+
+}  // extern "C"

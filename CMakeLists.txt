@@ -83,7 +83,10 @@ target_include_directories(aerial_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${AERI
 target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
   Ceres::ceres glm::glm OpenEXR::OpenEXR Threads::Threads)
 target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>
-  $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O3>)
+  $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O3>
+  # No code here relies on floating-point traps; without this GCC will not vectorise loops whose
+  # float compares could trap (core/render/fast_exp.hpp).
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
 if(AERIAL_HAVE_LIBCAMERA)
   target_link_libraries(aerial_core PUBLIC PkgConfig::LIBCAMERA)
   target_compile_definitions(aerial_core PUBLIC AERIAL_HAVE_LIBCAMERA=1)

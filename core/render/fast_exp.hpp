@@ -3,8 +3,9 @@
 // two constants (Cody–Waite), e^r by a degree-6 Taylor polynomial on |r| ≤ ln2/2.
 // Relative error ≤ 3e-7: polynomial remainder r⁷/7! ≤ 1.2e-7, plus six float roundings in the
 // Horner steps and the reduction (≤ ~1.8e-7 together); 2^n is exact. A test checks the bound
-// against std::exp over [−87, 0]. x below −87 returns exp(−87) ≈ 1.6e-38 (not 0): Γ users see
-// no difference, and it avoids denormals.
+// against std::exp over [−60, 0]. x below −60 returns exp(−60) ≈ 8.8e-27 rather than a smaller
+// value: Γ never resolves that, and products with weights ≥ kMinWeight stay normal floats —
+// denormal arithmetic costs ~100 cycles per operation and made LUT fills 10× slower.
 #pragma once
 
 #include <cstdint>
@@ -12,8 +13,14 @@
 
 namespace aerial {
 
+constexpr float kFastExpFloor = -60.0f;
+constexpr float kMinWeight = 1e-10f;  // callers drop weights below this (contribution < 1e-10)
+
 inline float fast_exp_nonpositive(float x) {
-  x = x < -87.0f ? -87.0f : x;
+  // The clamps vectorise (maxps/minps blends) only with -fno-trapping-math, which aerial_core is
+  // built with (CMakeLists.txt): an ordered compare may raise FE_INVALID on NaN, and GCC will not
+  // if-convert a possibly trapping compare otherwise.
+  x = x < kFastExpFloor ? kFastExpFloor : x;
   x = x > 0.0f ? 0.0f : x;
   const float kLog2e = 1.44269504088896341f;
   const float kRound = 12582912.0f;  // 1.5·2²³: adding it rounds to an integer

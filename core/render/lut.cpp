@@ -116,7 +116,12 @@ double lut_parameter_row(const LutDesc& d, double p) {
 namespace {
 
 // One row of Γ: acc_c[i] = Σ_λ w_c,λ · exp(−(β_R,λ·sR_i + β_M,λ·sM_i)). λ outer, texels inner, so
-// the inner loop has independent lanes and vectorises without reassociating sums.
+// the inner loop has independent lanes and vectorises without reassociating sums. Cloned for
+// AVX2 (8 lanes) with a baseline x86-64 fallback, chosen at load time (ifunc); feature-based, not
+// "arch=": an arch= clone only matches CPUs that report that exact model.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void fill_row(const CameraResponse& r, const std::vector<float>& beta_r, const std::vector<float>& beta_m,
               const std::vector<float>& s_r, const std::vector<float>& s_m, bool slanted,
               std::vector<float>& acc_r, std::vector<float>& acc_g, std::vector<float>& acc_b) {
@@ -130,9 +135,11 @@ void fill_row(const CameraResponse& r, const std::vector<float>& beta_r, const s
   const float* __restrict sr = s_r.data();
   const float* __restrict sm = s_m.data();
   for (std::size_t l = 0; l < beta_r.size(); ++l) {
-    const float wr = static_cast<float>(r.weight[0][l]);
-    const float wg = static_cast<float>(r.weight[1][l]);
-    const float wb = static_cast<float>(r.weight[2][l]);
+    auto weight = [&](int c) {
+      const float v = static_cast<float>(r.weight[c][l]);
+      return v < kMinWeight ? 0.0f : v;  // keeps w·exp normal (see fast_exp.hpp)
+    };
+    const float wr = weight(0), wg = weight(1), wb = weight(2);
     if (wr == 0.0f && wg == 0.0f && wb == 0.0f) continue;  // outside the camera's band
     const float br = beta_r[l], bm = beta_m[l];
     if (!slanted) {

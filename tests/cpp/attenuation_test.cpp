@@ -120,14 +120,15 @@ TEST(Attenuation, HazeThresholdDistance) {
 TEST(FastExp, RelativeErrorBound) {
   // Documented bound in fast_exp.hpp: 3e-7 relative (remainder + float rounding).
   double worst = 0;
-  for (double x = -87.0; x <= 0.0; x += 1e-3) {
+  for (double x = kFastExpFloor; x <= 0.0; x += 1e-3) {
     const double ref = std::exp(static_cast<double>(static_cast<float>(x)));
     const double got = fast_exp_nonpositive(static_cast<float>(x));
     worst = std::max(worst, std::fabs(got - ref) / ref);
   }
   EXPECT_LT(worst, 3e-7);
   EXPECT_EQ(fast_exp_nonpositive(0.0f), 1.0f);
-  EXPECT_GT(fast_exp_nonpositive(-1000.0f), 0.0f);
+  EXPECT_EQ(fast_exp_nonpositive(-1000.0f), fast_exp_nonpositive(kFastExpFloor));
+  EXPECT_GT(fast_exp_nonpositive(-1000.0f), 1e-30f);  // a normal float: no denormal slow path
 }
 
 TEST(Spectral, CsvErrorsNameTheLine) {

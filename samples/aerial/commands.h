@@ -10,6 +10,9 @@ int cmd_visibility(int argc, char** argv);
 int cmd_cameras(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 /* estimation (issue 3): add cmd_estimate, cmd_estimate_samples, cmd_sun, cmd_sky here */
-/* CPU rendering (issue 4): add cmd_apply, cmd_remove, cmd_transfer here */
+/* CPU rendering (issue 4) */
+int cmd_apply(int argc, char** argv);
+int cmd_remove(int argc, char** argv);
+int cmd_transfer(int argc, char** argv);
 
 #endif

@@ -19,6 +19,9 @@ static const command k_commands[] = {
     {"cameras", cmd_cameras, "list built-in camera sensitivities"},
     {"demo", cmd_demo, "synthesise a sky, estimate T, build the LUT, haze a scene"},
     /* estimation (issue 3) and CPU rendering (issue 4) register here */
+    {"apply", cmd_apply, "add haze to an image with a depth map (Eq. 16)"},
+    {"remove", cmd_remove, "remove haze from an image with a depth map (inverse Eq. 16)"},
+    {"transfer", cmd_transfer, "re-render an image for another turbidity (Eq. 18)"},
     {NULL, NULL, NULL}};
 
 static void print_help(void) {

@@ -1,0 +1,243 @@
+/* aerial apply / remove / transfer: Eq. 16, its inverse and Eq. 18 on an image with a depth map. */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "commands.h"
+
+#define PI 3.14159265358979323846
+
+enum render_kind { RENDER_APPLY, RENDER_REMOVE, RENDER_TRANSFER };
+
+static const char* const k_apply_flags[] = {
+    "--depth", "--turbidity", "--height-m", "--model", "--camera", "--camera-csv", "--airlight",
+    "--sky", "--projection", "--fov-deg", "--north-deg", "--calib", "--sky-band-deg",
+    "--mask", "--exact", "--threads", "--gamma-floor", "--fail-below-floor", "-o", "--json",
+    "--help", NULL};
+static const char* const k_transfer_flags[] = {
+    "--depth", "--from-turbidity", "--to-turbidity", "--height-m", "--model", "--camera",
+    "--camera-csv", "--from-airlight", "--to-airlight", "--mask", "--exact", "--threads",
+    "--gamma-floor", "--fail-below-floor", "-o", "--json", "--help", NULL};
+/* Flags that take a value (for finding the positional IMAGE). */
+static const char* const k_value_flags[] = {
+    "--depth", "--turbidity", "--height-m", "--model", "--camera", "--camera-csv", "--airlight",
+    "--sky", "--projection", "--fov-deg", "--north-deg", "--calib", "--sky-band-deg", "--mask",
+    "--threads", "--gamma-floor", "-o", "--from-turbidity", "--to-turbidity", "--from-airlight",
+    "--to-airlight", NULL};
+
+static void print_help(enum render_kind kind) {
+  if (kind == RENDER_TRANSFER) {
+    printf("usage: aerial transfer IMAGE --depth DEPTH.exr --from-turbidity T1 --to-turbidity T2\n"
+           "       --from-airlight R,G,B --to-airlight R,G,B [--height-m H] [--model M]\n"
+           "       [--camera NAME | --camera-csv FILE] [--mask MASK] [--exact] [--threads N]\n"
+           "       [--gamma-floor F] [--fail-below-floor] -o OUT [--json]\n"
+           "Eq. 18: re-renders IMAGE, seen through turbidity T1, as if seen through T2.\n");
+  } else {
+    printf("usage: aerial %s IMAGE --depth DEPTH.exr --turbidity T [--height-m H] [--model M]\n"
+           "       [--camera NAME | --camera-csv FILE]\n"
+           "       (--airlight R,G,B | --sky SKYIMAGE [--projection P] [--fov-deg F] [--north-deg N]\n"
+           "        [--calib FILE] [--sky-band-deg B=10]) [--mask MASK] [--exact] [--threads N]\n"
+           "       %s-o OUT [--json]\n",
+           kind == RENDER_APPLY ? "apply" : "remove",
+           kind == RENDER_REMOVE ? "[--gamma-floor F=0.05] [--fail-below-floor] " : "");
+    printf("%s\n", kind == RENDER_APPLY
+                       ? "Eq. 16: adds the haze of turbidity T to IMAGE at the depths of DEPTH."
+                       : "Inverse of Eq. 16: removes the haze of turbidity T (Γ clamped to the floor).");
+  }
+  printf("Depth: EXR, metres (one channel or R of RGB); 0 or +inf = no geometry, left unchanged.\n"
+         "Airlight: linear RGB (0-1 for 8-bit images). MASK: image whose first channel is 0 where\n"
+         "pixels are left alone. PNG/JPEG are 8-bit sRGB, EXR linear float; OUT by extension.\n");
+}
+
+static double now_s(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* First channel of a loaded image as a new R32F (depth) or R8 (mask) image. */
+static aerial_status first_channel(const aerial_image_view* in, int32_t format, aerial_image_view* out) {
+  int x, y, bpp = aerial_pixel_format_bytes(in->format);
+  aerial_status s;
+  if (format == AERIAL_PIXEL_R32F && in->format == AERIAL_PIXEL_R32F) {
+    *out = *in;
+    return AERIAL_OK;
+  }
+  s = aerial_image_allocate(in->width, in->height, format, AERIAL_TRANSFER_LINEAR, out);
+  if (s != AERIAL_OK) return s;
+  for (y = 0; y < in->height; ++y) {
+    const unsigned char* row = (const unsigned char*)in->data + in->stride_bytes * y;
+    unsigned char* orow = (unsigned char*)out->data + out->stride_bytes * y;
+    for (x = 0; x < in->width; ++x) {
+      const unsigned char* px = row + (size_t)x * (size_t)bpp;
+      int is_float = in->format == AERIAL_PIXEL_RGB32F || in->format == AERIAL_PIXEL_RGBA32F ||
+                     in->format == AERIAL_PIXEL_R32F;
+      if (format == AERIAL_PIXEL_R32F) {
+        float v = 0.0f;
+        if (is_float) memcpy(&v, px, sizeof v);
+        else v = (float)px[0];
+        memcpy(orow + 4 * (size_t)x, &v, sizeof v);
+      } else {
+        float v = 0.0f;
+        if (is_float) memcpy(&v, px, sizeof v);
+        else v = (float)px[in->format == AERIAL_PIXEL_BGR8 ? 2 : 0];
+        orow[x] = v != 0.0f ? 255 : 0;
+      }
+    }
+  }
+  return AERIAL_OK;
+}
+
+static int parse_rgb(const char* cmd, int argc, char** argv, const char* flag, double rgb[3]) {
+  const char* text = cli_flag(argc, argv, flag);
+  int n = 0, rc;
+  if (!text) return cli_usage_error(cmd, "%s R,G,B is required (linear airlight)", flag);
+  if ((rc = cli_double_list(cmd, flag, text, rgb, 3, &n))) return rc;
+  if (n != 3) return cli_usage_error(cmd, "%s = '%s': expected three values R,G,B", flag, text);
+  return 0;
+}
+
+static int run(enum render_kind kind, int argc, char** argv) {
+  const char* cmd = kind == RENDER_APPLY ? "apply" : kind == RENDER_REMOVE ? "remove" : "transfer";
+  aerial_atmosphere atm, atm_to;
+  aerial_render_options opt;
+  aerial_render_report rep;
+  aerial_context* ctx = NULL;
+  aerial_context_options copt;
+  aerial_image_view img, depth_file, depth, mask_file, mask, out;
+  const char *path, *depth_path, *mask_path, *out_path, *sky_path;
+  int rc = 0, threads = 0, owns_depth = 0;
+  double t0, seconds, floor = 0.05;
+  aerial_status s;
+
+  memset(&img, 0, sizeof img);
+  memset(&depth_file, 0, sizeof depth_file);
+  memset(&depth, 0, sizeof depth);
+  memset(&mask_file, 0, sizeof mask_file);
+  memset(&mask, 0, sizeof mask);
+  memset(&out, 0, sizeof out);
+  if (cli_has(argc, argv, "--help")) {
+    print_help(kind);
+    return CLI_EXIT_OK;
+  }
+  if ((rc = cli_check_flags(cmd, argc, argv, kind == RENDER_TRANSFER ? k_transfer_flags : k_apply_flags)))
+    return rc;
+  path = cli_positional(argc, argv, k_value_flags);
+  depth_path = cli_flag(argc, argv, "--depth");
+  out_path = cli_flag(argc, argv, "-o");
+  mask_path = cli_flag(argc, argv, "--mask");
+  sky_path = kind == RENDER_TRANSFER ? NULL : cli_flag(argc, argv, "--sky");
+  if (!path) return cli_usage_error(cmd, "IMAGE is required (see 'aerial %s --help')", cmd);
+  if (!depth_path) return cli_usage_error(cmd, "--depth DEPTH.exr is required");
+  if (!out_path) return cli_usage_error(cmd, "-o OUT is required");
+
+  aerial_render_options_defaults(&opt);
+  aerial_render_report_defaults(&rep);
+  if (kind == RENDER_TRANSFER) {
+    if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
+    atm_to = atm;
+    if ((rc = cli_double(cmd, argc, argv, "--from-turbidity", 1, &atm.turbidity))) return rc;
+    if ((rc = cli_double(cmd, argc, argv, "--to-turbidity", 1, &atm_to.turbidity))) return rc;
+    if ((rc = parse_rgb(cmd, argc, argv, "--from-airlight", opt.airlight_rgb))) return rc;
+    if ((rc = parse_rgb(cmd, argc, argv, "--to-airlight", opt.target_airlight_rgb))) return rc;
+  } else {
+    if ((rc = cli_double(cmd, argc, argv, "--turbidity", 1, &atm.turbidity))) return rc;
+    if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
+    if (sky_path && cli_has(argc, argv, "--airlight"))
+      return cli_usage_error(cmd, "give --airlight or --sky, not both");
+    if (!sky_path && (rc = parse_rgb(cmd, argc, argv, "--airlight", opt.airlight_rgb))) return rc;
+  }
+  if ((rc = cli_int(cmd, argc, argv, "--threads", 0, &threads))) return rc;
+  if (threads < 0) return cli_usage_error(cmd, "--threads = %d: expected ≥ 0 (0 = all cores)", threads);
+  if ((rc = cli_double(cmd, argc, argv, "--gamma-floor", 0, &floor))) return rc;
+  opt.remove_gamma_floor = floor;
+  opt.exact = cli_has(argc, argv, "--exact") ? 1 : 0;
+  opt.remove_fail_below_floor = cli_has(argc, argv, "--fail-below-floor") ? 1 : 0;
+
+  aerial_context_options_defaults(&copt);
+  copt.thread_count = threads;
+  if ((s = aerial_context_create(&copt, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((rc = cli_apply_camera(cmd, argc, argv, ctx))) goto done;
+
+  if ((s = aerial_image_load(path, &img)) != AERIAL_OK) goto status_error;
+  if ((s = aerial_image_load(depth_path, &depth_file)) != AERIAL_OK) goto status_error;
+  if (depth_file.format != AERIAL_PIXEL_R32F && depth_file.format != AERIAL_PIXEL_RGB32F &&
+      depth_file.format != AERIAL_PIXEL_RGBA32F) {
+    rc = cli_usage_error(cmd, "--depth %s: expected a float EXR depth map in metres", depth_path);
+    goto done;
+  }
+  if ((s = first_channel(&depth_file, AERIAL_PIXEL_R32F, &depth)) != AERIAL_OK) goto status_error;
+  owns_depth = depth.data != depth_file.data;
+  if (mask_path) {
+    if ((s = aerial_image_load(mask_path, &mask_file)) != AERIAL_OK) goto status_error;
+    if ((s = first_channel(&mask_file, AERIAL_PIXEL_R8, &mask)) != AERIAL_OK) goto status_error;
+    opt.mask = &mask;
+  }
+  if (sky_path) {
+    aerial_image_view sky;
+    aerial_projection proj;
+    double band_deg = 10.0;
+    memset(&sky, 0, sizeof sky);
+    if ((rc = cli_double(cmd, argc, argv, "--sky-band-deg", 0, &band_deg))) goto done;
+    if ((s = aerial_image_load(sky_path, &sky)) != AERIAL_OK) goto status_error;
+    if ((rc = cli_parse_projection(cmd, argc, argv, sky.width, sky.height, &proj))) {
+      aerial_image_free(&sky);
+      goto done;
+    }
+    s = aerial_airlight_estimate(&sky, &proj, band_deg * PI / 180.0, 95.0, opt.airlight_rgb);
+    aerial_image_free(&sky);
+    if (s != AERIAL_OK) goto status_error;
+  }
+
+  if ((s = aerial_image_allocate(img.width, img.height, img.format, img.transfer, &out)) != AERIAL_OK)
+    goto status_error;
+  t0 = now_s();
+  if (kind == RENDER_APPLY) s = aerial_apply(ctx, &atm, &img, &depth, &out, &opt, &rep);
+  else if (kind == RENDER_REMOVE) s = aerial_remove(ctx, &atm, &img, &depth, &out, &opt, &rep);
+  else s = aerial_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
+  seconds = now_s() - t0;
+  if (s != AERIAL_OK) goto status_error;
+  if ((s = aerial_image_save(out_path, &out)) != AERIAL_OK) goto status_error;
+
+  if (cli_has(argc, argv, "--json")) {
+    cli_json j = {0, {0}};
+    json_begin_object(&j, NULL);
+    json_string(&j, "file", out_path);
+    json_int(&j, "pixels_processed", (long long)rep.pixels_processed);
+    json_int(&j, "pixels_skipped", (long long)rep.pixels_skipped);
+    json_number(&j, "seconds", seconds);
+    json_number(&j, "skip_distance_m", rep.skip_distance_m);
+    if (kind != RENDER_APPLY) json_int(&j, "pixels_below_floor", rep.pixels_below_floor);
+    json_numbers(&j, "airlight_rgb", opt.airlight_rgb, 3);
+    json_end_object(&j);
+    json_finish(&j);
+  } else {
+    printf("%s: wrote %s (%dx%d), %lld pixels processed, %lld skipped (nearer than %.2f m, no "
+           "geometry or masked), %.4f s\n",
+           cmd, out_path, img.width, img.height, (long long)rep.pixels_processed,
+           (long long)rep.pixels_skipped, rep.skip_distance_m, seconds);
+    if (kind != RENDER_APPLY && rep.pixels_below_floor > 0)
+      printf("%s: %d pixels were beyond the Γ floor %g and clamped\n", cmd, rep.pixels_below_floor,
+             opt.remove_gamma_floor);
+  }
+  goto done;
+
+status_error:
+  rc = cli_status_error(cmd, s);
+done:
+  aerial_image_free(&img);
+  if (owns_depth) aerial_image_free(&depth);
+  aerial_image_free(&depth_file);
+  aerial_image_free(&mask);
+  aerial_image_free(&mask_file);
+  aerial_image_free(&out);
+  aerial_context_destroy(ctx);
+  return rc;
+}
+
+int cmd_apply(int argc, char** argv) { return run(RENDER_APPLY, argc, argv); }
+int cmd_remove(int argc, char** argv) { return run(RENDER_REMOVE, argc, argv); }
+int cmd_transfer(int argc, char** argv) { return run(RENDER_TRANSFER, argc, argv); }

@@ -80,6 +80,17 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
     fail(ErrorKind::NoData, "samples = ", n, ": at least ", kMinSamples,
          " usable sky samples are needed");
 
+  {
+    // Repeated directions (a tiny frame drawn many times) carry no more information than one.
+    std::vector<glm::dvec3> sorted(views);
+    std::sort(sorted.begin(), sorted.end(), [](const glm::dvec3& a, const glm::dvec3& b) {
+      return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+    });
+    const int distinct = static_cast<int>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+    if (distinct < kMinSamples)
+      fail(ErrorKind::NoData, "samples: ", n, " samples but only ", distinct,
+           " distinct sky directions; at least ", kMinSamples, " are needed");
+  }
   const LuminanceSamples s = make_luminance_samples(views, luminance);
   TurbidityFitOptions fo;
   fo.turbidity_min = o.turbidity_min;

@@ -11,7 +11,7 @@ namespace aerial {
 namespace {
 constexpr long long kMaxVisited = 1 << 18;
 constexpr double kCapRad = 10.0 * M_PI / 180.0;
-constexpr double kCompactRad = 5.0 * M_PI / 180.0;
+constexpr double kCompactRad = 8.0 * M_PI / 180.0;
 struct Px {
   glm::dvec3 v;
   double Y;
@@ -78,7 +78,7 @@ SunDetection detect_sun(const ImageView& frame, const Projector& projector,
   const double rms = std::sqrt(spread2 / count);
   const double compact = std::clamp(1.0 - rms / kCompactRad, 0.0, 1.0);
   const double ratio = median > 0 ? peak / median : 1e9;
-  const double contrast = std::clamp((ratio - 1.5) / 8.0, 0.0, 1.0);
+  const double contrast = std::clamp((ratio - 1.5) / 4.0, 0.0, 1.0);
   SunDetection out;
   out.sun = to_direction(c);
   out.confidence = compact * contrast;

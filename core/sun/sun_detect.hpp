@@ -3,7 +3,7 @@
 // a 10° cap around the brightest pixel so that a bright cloud elsewhere does not pull the centroid.
 //
 // Confidence ∈ [0, 1] = compactness × contrast: compactness = 1 − (angular RMS radius of the blob /
-// 5°), clamped; contrast = (peak / median sky luminance − 1.5) / 8, clamped. A clear sun in a
+// 8°), clamped; contrast = (peak / median sky luminance − 1.5) / 4, clamped. A clear sun in a
 // clear sky gives ≈ 1; an overcast frame (no compact bright spot) gives ≈ 0.
 #pragma once
 

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Shader tests: compile aerial.glsl (GLSL ES 3.00/3.10, GLSL 3.30/4.50, both depth conventions) and
+# aerial.hlsl (HLSL → SPIR-V through glslang) with glslangValidator, then build and run the LUT
+# render test on Mesa llvmpipe headless (EGL surfaceless + OpenGL ES 3).
+# Usage: bindings/shaders/run_tests.sh BUILD_DIR     (BUILD_DIR holds libaerial.so)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "$here/../.." && pwd)"
+build="$(cd "${1:?usage: run_tests.sh BUILD_DIR}" && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail=0
+
+command -v glslangValidator >/dev/null || { echo "glslangValidator missing (apt-get install glslang-tools)"; exit 2; }
+
+echo "== GLSL compile (glslangValidator)"
+for version in "300 es" "310 es" "330" "450"; do
+  for define in "" "#define AERIAL_DEPTH_ZERO_TO_ONE"; do
+    f="$work/glsl_${version// /_}${define:+_zto}.frag"
+    { echo "#version $version"; echo "precision highp float; precision highp int;";
+      echo "$define"; cat "$here/aerial.glsl" "$here/tests/compile_wrapper.frag.in"; } > "$f"
+    if glslangValidator -S frag "$f" > "$work/log" 2>&1; then
+      echo "ok   GLSL $version ${define:+(zero-to-one depth)}"
+    else
+      echo "FAIL GLSL $version ${define}"; cat "$work/log"; fail=1
+    fi
+  done
+done
+
+echo "== HLSL compile (glslangValidator -D -e main -S frag, SPIR-V)"
+for define in "" "-DAERIAL_DEPTH_MINUS_ONE_TO_ONE"; do
+  if glslangValidator -D -V -e main -S frag $define "$here/tests/compile_wrapper.hlsl" \
+       -o "$work/hlsl.spv" > "$work/log" 2>&1; then
+    echo "ok   HLSL ${define}"
+  else
+    echo "FAIL HLSL ${define}"; cat "$work/log"; fail=1
+  fi
+done
+
+echo "== GLSL and HLSL declare the same functions"
+fns() { grep -oE '^[a-z0-9]+ aerial_[a-z0-9_]+\(' "$1" | sed -E 's/^[a-z0-9]+ //; s/\($//' | sort; }
+if diff <(fns "$here/aerial.glsl") <(fns "$here/aerial.hlsl") > "$work/log"; then
+  echo "ok   $(fns "$here/aerial.glsl" | tr '\n' ' ')"
+else
+  echo "FAIL function sets differ:"; cat "$work/log"; fail=1
+fi
+
+echo "== LUT render test (EGL + OpenGL ES 3 on Mesa)"
+lib="$(ls "$build"/libaerial.so 2>/dev/null || true)"
+if [ -z "$lib" ]; then echo "FAIL no libaerial.so in $build"; exit 1; fi
+cc -std=c99 -O1 -Wall -Wextra -o "$work/lut_render_test" "$here/tests/lut_render_test.c" \
+   -I"$repo/capi/include" -I"$build/generated" -L"$build" -laerial -Wl,-rpath,"$build" \
+   -lEGL -lGLESv2 -lm
+# Headless software GL: Mesa's surfaceless EGL platform and llvmpipe.
+export EGL_PLATFORM=surfaceless LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
+if "$work/lut_render_test" "$here/aerial.glsl"; then
+  echo "ok   LUT render test"
+else
+  rc=$?; echo "FAIL LUT render test (exit $rc)"; fail=1
+fi
+exit $fail

@@ -162,7 +162,8 @@ class RenderOptions_c(ctypes.Structure):
                 ("airlight_ring_rgb", c_float_p), ("airlight_ring_count", ctypes.c_int32),
                 ("view_azimuth", ctypes.POINTER(ImageView_c)),
                 ("mask", ctypes.POINTER(ImageView_c)), ("remove_gamma_floor", ctypes.c_double),
-                ("target_airlight_rgb", ctypes.c_double * 3)]
+                ("target_airlight_rgb", ctypes.c_double * 3),
+                ("remove_fail_below_floor", ctypes.c_int32)]
 
 
 class RenderReport_c(ctypes.Structure):
@@ -261,6 +262,7 @@ PROTOTYPES = {
     "aerial_sky_render": (_st, [P(SkyRenderDesc_c), P(ImageView_c), c_double_p]),
     # CPU rendering
     "aerial_render_options_defaults": (_st, [P(RenderOptions_c)]),
+    "aerial_render_report_defaults": (_st, [P(RenderReport_c)]),
     "aerial_apply": (_st, [_ctx, P(Atmosphere_c), P(ImageView_c), P(ImageView_c),
                            P(ImageView_c), P(RenderOptions_c), P(RenderReport_c)]),
     "aerial_remove": (_st, [_ctx, P(Atmosphere_c), P(ImageView_c), P(ImageView_c),

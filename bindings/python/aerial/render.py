@@ -26,8 +26,10 @@ class RenderReport:
 
 
 def render_options(airlight_rgb=None, *, exact=None, thread_count=None, remove_gamma_floor=None,
-                   target_airlight_rgb=None):
+                   target_airlight_rgb=None, remove_fail_below_floor=None):
     o = N.defaults(N.RenderOptions_c, "aerial_render_options_defaults")
+    if remove_fail_below_floor is not None:
+        o.remove_fail_below_floor = int(bool(remove_fail_below_floor))
     if exact is not None:
         o.exact = int(bool(exact))
     if thread_count is not None:
@@ -84,8 +86,7 @@ class _Call:
             self.keep.append(ring)
             options.airlight_ring_rgb = ring.ctypes.data_as(N.c_float_p)
             options.airlight_ring_count = ring.shape[0]
-        self.report = N.RenderReport_c()
-        self.report.struct_size = ctypes.sizeof(N.RenderReport_c)
+        self.report = N.defaults(N.RenderReport_c, "aerial_render_report_defaults")
 
     def result(self, return_report):
         r = self.report
@@ -114,23 +115,26 @@ def apply(image, depth, atmosphere=None, airlight_rgb=(1.0, 1.0, 1.0), *, out=No
 
 
 def remove(image, depth, atmosphere=None, airlight_rgb=(1.0, 1.0, 1.0), *, out=None,
-           context=None, exact=None, thread_count=None, remove_gamma_floor=None, mask=None,
-           view_azimuth=None, airlight_ring=None, format=None, transfer=None, return_report=False,
-           **atmosphere_fields):
-    """Inverse Eq. 16: I0 = (I − I∞·(1 − Γ)) / max(Γ, remove_gamma_floor)."""
+           context=None, exact=None, thread_count=None, remove_gamma_floor=None,
+           remove_fail_below_floor=None, mask=None, view_azimuth=None, airlight_ring=None,
+           format=None, transfer=None, return_report=False, **atmosphere_fields):
+    """Inverse Eq. 16: I0 = I∞ + (I − I∞) / max(Γ, remove_gamma_floor), clamped below at 0.
+    remove_fail_below_floor=True: OutOfDomainError (nothing written) where the floor would clamp."""
     o = render_options(airlight_rgb, exact=exact, thread_count=thread_count,
-                       remove_gamma_floor=remove_gamma_floor)
+                       remove_gamma_floor=remove_gamma_floor,
+                       remove_fail_below_floor=remove_fail_below_floor)
     return _run("aerial_remove", context, [as_atmosphere(atmosphere, **atmosphere_fields)], image,
                 depth, out, format, transfer, o, mask, view_azimuth, airlight_ring, return_report)
 
 
 def transfer(image, depth, from_atmosphere, to_atmosphere, from_airlight_rgb=(1.0, 1.0, 1.0),
              to_airlight_rgb=(1.0, 1.0, 1.0), *, out=None, context=None, exact=None,
-             thread_count=None, mask=None, view_azimuth=None, airlight_ring=None, format=None,
-             transfer=None, return_report=False):
-    """Eq. 18: re-render an image seen through `from_atmosphere` as seen through `to_atmosphere`."""
+             thread_count=None, remove_gamma_floor=None, mask=None, view_azimuth=None,
+             airlight_ring=None, format=None, transfer=None, return_report=False):
+    """Eq. 18: re-render an image seen through `from_atmosphere` as seen through `to_atmosphere`:
+    I = I∞² + (I − I∞¹)·(I∞²/I∞¹)·min(Γ²/Γ¹, 1/remove_gamma_floor), clamped below at 0."""
     o = render_options(from_airlight_rgb, exact=exact, thread_count=thread_count,
-                       target_airlight_rgb=to_airlight_rgb)
+                       target_airlight_rgb=to_airlight_rgb, remove_gamma_floor=remove_gamma_floor)
     return _run("aerial_transfer", context,
                 [as_atmosphere(from_atmosphere), as_atmosphere(to_atmosphere)], image, depth, out,
                 format, transfer, o, mask, view_azimuth, airlight_ring, return_report)

@@ -57,12 +57,18 @@ def test_apply_float_matches_eq16(ctx, exact, tolerance):
     out, report = aerial.apply(image, depth, atm, AIRLIGHT, context=ctx, exact=exact,
                                return_report=True)
     want = _eq16(image.astype(np.float64), _gamma_of(depth, atm, ctx), AIRLIGHT)
-    geo = ~no_geo
+    # aerial.h: pixels nearer than skip_distance_m (1 − Γ < 1/2048 in every channel) are left
+    # bit-identical; they must still be within 1/2048·|I0 − I∞| ≤ 1/2048 of Eq. 16.
+    near = ~no_geo & (depth <= report.skip_distance_m)
+    geo = ~no_geo & ~near
+    assert 0.0 <= report.skip_distance_m < 100.0
     err = np.abs(out[geo] - want[geo]).max()
     assert err <= tolerance, "max |Δ| = %.3g (exact=%d)" % (err, exact)
-    np.testing.assert_array_equal(out[no_geo], image[no_geo])
+    np.testing.assert_array_equal(out[no_geo | near], image[no_geo | near])
+    if near.any():
+        assert np.abs(out[near] - want[near]).max() <= 1.0 / 2048.0 + FLOAT_TOLERANCE
     assert report.pixels_processed + report.pixels_skipped == image.shape[0] * image.shape[1]
-    assert report.pixels_skipped >= int(no_geo.sum())
+    assert report.pixels_skipped == int((no_geo | near).sum())
 
 
 @requires(*RENDER_SYMBOLS, "aerial_apply")
@@ -162,12 +168,14 @@ def test_remove_inverts_apply_and_matches_numpy(ctx):
     # float32 rounding of the hazy image (≈ 6e-8) is amplified by 1/Γ ≤ 20
     err = np.abs(back - image)[np.broadcast_to(ok, image.shape)]
     assert err.max() <= 20 * FLOAT_TOLERANCE
-    # inverse Eq. 16 with the documented floor, computed in numpy on the same input
+    # inverse Eq. 16 with the documented floor (aerial.h: I0 = I∞ + (I − I∞)/max(Γ, floor),
+    # clamped below at 0), computed in numpy on the same input
     floor = 0.05
-    want = (hazy - AIRLIGHT * (1.0 - gamma)) / np.maximum(gamma, floor)
-    geo = ~no_geo
+    want = np.maximum(AIRLIGHT + (hazy - AIRLIGHT) / np.maximum(gamma, floor), 0.0)
+    geo = ~no_geo & (depth > report.skip_distance_m)
     np.testing.assert_allclose(back[geo], want[geo], atol=20 * FLOAT_TOLERANCE, rtol=1e-5)
-    np.testing.assert_array_equal(back[no_geo], hazy[no_geo])
+    untouched = ~geo
+    np.testing.assert_array_equal(back[untouched], hazy[untouched])
     assert report.pixels_below_floor == int(np.any(gamma < floor, axis=2)[geo].sum())
 
 

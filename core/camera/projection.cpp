@@ -84,6 +84,8 @@ Projector::Projector(const Projection& p) : p_(p) {
         break;
       }
   }
+  cos_north_ = std::cos(p.north_rad);
+  sin_north_ = std::sin(p.north_rad);
   static const std::array<double, 9> kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
   identity_rotation_ = p.rotation == kIdentity;
 }
@@ -145,7 +147,7 @@ bool Projector::pixel_to_vector(double x, double y, glm::dvec3* out) const {
   }
   {
     // Azimuth offset: φ = north_rad + φ_local (clockwise from north).
-    const double cn = std::cos(p_.north_rad), sn = std::sin(p_.north_rad);
+    const double cn = cos_north_, sn = sin_north_;
     const double e2 = e * cn + n * sn, n2 = n * cn - e * sn;
     e = e2;
     n = n2;
@@ -169,13 +171,18 @@ bool Projector::pixel_to_direction(double x, double y, Direction* d) const {
 
 bool Projector::direction_to_pixel(const Direction& d, double* x, double* y) const {
   if (!std::isfinite(d.zenith_rad) || !std::isfinite(d.azimuth_rad)) return false;
-  glm::dvec3 w = to_vector(d);
+  return vector_to_pixel(to_vector(d), x, y);
+}
+
+bool Projector::vector_to_pixel(const glm::dvec3& v, double* x, double* y) const {
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
+  glm::dvec3 w = v;
   if (!identity_rotation_) {
     const auto& R = p_.rotation;  // inverse of a rotation = its transpose
     w = glm::dvec3(R[0] * w.x + R[3] * w.y + R[6] * w.z, R[1] * w.x + R[4] * w.y + R[7] * w.z,
                    R[2] * w.x + R[5] * w.y + R[8] * w.z);
   }
-  const double cn = std::cos(p_.north_rad), sn = std::sin(p_.north_rad);
+  const double cn = cos_north_, sn = sin_north_;
   const glm::dvec3 local(w.x * cn - w.y * sn, w.y * cn + w.x * sn, w.z);
   return local_to_pixel(local, x, y);
 }

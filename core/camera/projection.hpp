@@ -53,6 +53,8 @@ class Projector {
   bool pixel_to_vector(double x, double y, glm::dvec3* v) const;
   // Pixel where d lands; false when it lands outside the image or outside the field of view.
   bool direction_to_pixel(const Direction& d, double* x, double* y) const;
+  // Same for a world unit vector.
+  bool vector_to_pixel(const glm::dvec3& v, double* x, double* y) const;
 
   const Projection& projection() const { return p_; }
 
@@ -60,6 +62,7 @@ class Projector {
   bool local_to_pixel(const glm::dvec3& local, double* x, double* y) const;
   Projection p_;
   double cx_ = 0, cy_ = 0, radius_ = 0, focal_ = 0;
+  double cos_north_ = 1, sin_north_ = 0;
   double kb_theta_max_ = M_PI;  // Kannala–Brandt: θ where θ_d(θ) stops increasing (or π)
   bool identity_rotation_ = true;
 };

@@ -49,9 +49,10 @@ std::vector<BandPixel> band_pixels(const ImageView& frame, const Projector& proj
   out.reserve(samples);
   for (int draw = 0; draw < 4 * samples && static_cast<int>(out.size()) < samples; ++draw) {
     const double az = 2 * M_PI * rng.uniform();
-    const double elevation = std::asin(sin_band * rng.uniform());
+    const double sin_e = sin_band * rng.uniform(), cos_e = std::sqrt(1 - sin_e * sin_e);
     double fx, fy;
-    if (!projector.direction_to_pixel({M_PI / 2 - elevation, az}, &fx, &fy)) continue;
+    if (!projector.vector_to_pixel({cos_e * std::sin(az), cos_e * std::cos(az), sin_e}, &fx, &fy))
+      continue;
     const int x = std::min(static_cast<int>(fx), frame.width - 1);
     const int y = std::min(static_cast<int>(fy), frame.height - 1);
     if (mask && mask->row<unsigned char>(y)[x] == 0) continue;

@@ -18,7 +18,7 @@ struct FrameEstimate {
 
 constexpr double kAirlightBandRad = 10.0 * M_PI / 180.0;  // horizon band for the result's airlight
 constexpr double kAirlightPercentile = 95.0;
-constexpr int kAirlightSamples = 256;  // band pixels read for the result's airlight
+constexpr int kAirlightSamples = 128;  // band pixels read for the result's airlight
 
 // NoData (with the rejection counts in the message) when fewer than 3 sky samples survive.
 FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& projector,

@@ -27,7 +27,7 @@ enum class FitTermination { Converged = 0, NoConvergence = 1, Failure = 2 };
 struct TurbidityFitOptions {
   double turbidity_min = 1.7;
   double turbidity_max = 25.0;
-  int scan_points = 64;       // coarse grid over [min, max]; ΔT ≈ 0.37 over the default domain
+  int scan_points = 32;       // coarse grid over [min, max]; ΔT ≈ 0.75 over the default domain
   int max_iterations = 50;    // LM
   bool refine_sun = false;
 };

@@ -1,0 +1,133 @@
+// aerial.hlsl — aerial perspective (Eq. 16) with libaerial's attenuation LUTs, for HLSL SM 4.0+
+// (Direct3D 11/12, Unity). The same functions as aerial.glsl, same names and arguments.
+//
+// Equation numbers refer to Morales, Oishi, Ikeuchi, "Turbidity-based Aerial Perspective Rendering
+// for Mixed Reality", IPSJ CVIM 2014. The texel mapping reproduces aerial_lut_fill() in
+// capi/include/aerial/aerial.h exactly:
+//   column i ∈ [0, W−1] holds s_i = s_max · (i / (W−1))³          ⇔ u = cbrt(s / s_max)
+//   row j ∈ [0, H−1], v = j / (H−1):
+//     distance-turbidity:  v = ln(1 + (T − T_min)/ε) / ln(1 + (T_max − T_min)/ε), ε = 0.25
+//     distance-elevation:  v = (w(α) − w(α_min)) / (w(α_max) − w(α_min)),
+//                          w(α) = sign(α)·sqrt(|α| / (π/2))  (rows dense near the horizon)
+//   sampled bilinearly at ((u·(W−1) + 0.5)/W, (v·(H−1) + 0.5)/H).
+// Row 0 of the LUT buffer is the first row uploaded, i.e. texture coordinate v ≈ 0 (top row in
+// D3D's convention): upload the buffer as is and sample with the coordinates returned here.
+// The texture holds Γ_r, Γ_g, Γ_b, 1 (R32G32B32A32_FLOAT or R16G16B16A16_FLOAT); use a linear
+// filter with clamp addressing.
+#ifndef AERIAL_HLSL_INCLUDED
+#define AERIAL_HLSL_INCLUDED
+
+// aerial_lut_layout values (aerial.h)
+#define AERIAL_LUT_DISTANCE 0
+#define AERIAL_LUT_DISTANCE_TURBIDITY 1
+#define AERIAL_LUT_DISTANCE_ELEVATION 2
+// AERIAL_LUT_TURBIDITY_EPSILON (aerial.h): spacing constant of the logarithmic turbidity rows
+#define AERIAL_LUT_TURBIDITY_EPSILON 0.25
+
+// Normalised LUT coordinate u ∈ [0, 1] of a distance (m), clamped to [0, max_distance_m].
+float aerial_lut_distance_coord(float distance_m, float max_distance_m) {
+  float x = saturate(distance_m / max_distance_m);
+  return pow(x, 1.0 / 3.0);  // cbrt (x ≥ 0)
+}
+
+// Normalised row coordinate v ∈ [0, 1] of a turbidity, clamped to [turbidity_min, turbidity_max].
+float aerial_lut_turbidity_coord(float turbidity, float turbidity_min, float turbidity_max) {
+  float eps = AERIAL_LUT_TURBIDITY_EPSILON;
+  float t = clamp(turbidity, turbidity_min, turbidity_max) - turbidity_min;
+  return log(1.0 + t / eps) / log(1.0 + (turbidity_max - turbidity_min) / eps);
+}
+
+// Elevation warp of the distance-elevation rows: w(α) = sign(α)·sqrt(|α| / (π/2)), which puts
+// more rows near the horizon, where Γ changes fastest with α (aerial_lut_fill).
+float aerial_lut_elevation_warp(float elevation_rad) {
+  float a = min(abs(elevation_rad) / 1.5707963267948966, 1.0);
+  return sign(elevation_rad) * sqrt(a);
+}
+
+// Normalised row coordinate v ∈ [0, 1] of a view elevation (rad), clamped to the LUT's range.
+float aerial_lut_elevation_coord(float elevation_rad, float elevation_min_rad,
+                                 float elevation_max_rad) {
+  float w0 = aerial_lut_elevation_warp(elevation_min_rad);
+  float w1 = aerial_lut_elevation_warp(elevation_max_rad);
+  float w = aerial_lut_elevation_warp(clamp(elevation_rad, elevation_min_rad, elevation_max_rad));
+  return saturate((w - w0) / (w1 - w0));
+}
+
+// Texture coordinates to sample the LUT at for (distance, row parameter), half-texel offsets
+// included (= aerial_lut_params_to_uv()).
+//   lut_layout:     AERIAL_LUT_DISTANCE | _DISTANCE_TURBIDITY | _DISTANCE_ELEVATION
+//   lut_size:       (W, H) in texels (H = 1 for AERIAL_LUT_DISTANCE)
+//   max_distance_m: aerial_lut_desc.max_distance_m
+//   row_range:      (turbidity_min, turbidity_max) or (elevation_min_rad, elevation_max_rad);
+//                   ignored for AERIAL_LUT_DISTANCE
+//   row_parameter:  T (distance-turbidity) or view elevation α in rad (distance-elevation)
+float2 aerial_lut_uv(float distance_m, float row_parameter, int lut_layout, float2 lut_size,
+                     float max_distance_m, float2 row_range) {
+  float u = aerial_lut_distance_coord(distance_m, max_distance_m);
+  float v = 0.0;
+  if (lut_layout == AERIAL_LUT_DISTANCE_TURBIDITY) {
+    v = aerial_lut_turbidity_coord(row_parameter, row_range.x, row_range.y);
+  } else if (lut_layout == AERIAL_LUT_DISTANCE_ELEVATION) {
+    v = aerial_lut_elevation_coord(row_parameter, row_range.x, row_range.y);
+  }
+  return (float2(u, v) * (lut_size - 1.0) + 0.5) / lut_size;
+}
+
+// Γ_c(s) for the given distance and row parameter from a LUT texture and a linear sampler.
+float3 aerial_lut_gamma(Texture2D<float4> lut, SamplerState lut_sampler, float distance_m,
+                        float row_parameter, int lut_layout, float max_distance_m,
+                        float2 row_range) {
+  uint w, h;
+  lut.GetDimensions(w, h);
+  float2 uv = aerial_lut_uv(distance_m, row_parameter, lut_layout, float2(w, h), max_distance_m,
+                            row_range);
+  return lut.SampleLevel(lut_sampler, uv, 0).rgb;
+}
+
+// Eq. 16: I = I0·Γ + I∞·(1 − Γ). Colours are linear; airlight I∞ as measured on the horizon.
+float3 aerial_apply_haze(float3 color, float3 gamma, float3 airlight) {
+  return color * gamma + airlight * (1.0 - gamma);
+}
+
+// Inverse Eq. 16 (haze removal), Γ bounded below by gamma_floor (aerial_render_options'
+// remove_gamma_floor, default 0.05) because the inverse blows up as Γ → 0.
+float3 aerial_remove_haze(float3 color, float3 gamma, float3 airlight, float gamma_floor) {
+  float3 g = max(gamma, gamma_floor.xxx);
+  return (color - airlight * (1.0 - gamma)) / g;
+}
+
+// Eye-space depth (positive distance along the view axis) from a depth-buffer value of a standard
+// perspective projection with near/far planes. Direct3D clip space by default (NDC z = depth01);
+// define AERIAL_DEPTH_MINUS_ONE_TO_ONE for OpenGL-style clip space (NDC z = 2·depth01 − 1).
+// Reversed-Z (Unity on D3D, UNITY_REVERSED_Z): pass near and far swapped.
+float aerial_linear_depth(float depth01, float near_plane, float far_plane) {
+#ifdef AERIAL_DEPTH_MINUS_ONE_TO_ONE
+  float z_ndc = 2.0 * depth01 - 1.0;
+  return 2.0 * near_plane * far_plane /
+         (far_plane + near_plane - z_ndc * (far_plane - near_plane));
+#else
+  return near_plane * far_plane / (far_plane - depth01 * (far_plane - near_plane));
+#endif
+}
+
+// Linear view distance (the s of Eq. 16/17, in scene units: multiply by metres per unit) of the
+// fragment at NDC-oriented screen coordinate uv ∈ [0,1]² (y up: pass float2(uv.x, 1 − uv.y) for
+// D3D texture coordinates) with depth-buffer value depth01, for any projection: unprojects with
+// the inverse projection matrix (column vectors: p_view = mul(M, p_ndc)).
+float aerial_view_distance(float depth01, float2 uv, float4x4 inverse_projection) {
+#ifdef AERIAL_DEPTH_MINUS_ONE_TO_ONE
+  float z_ndc = 2.0 * depth01 - 1.0;
+#else
+  float z_ndc = depth01;
+#endif
+  float4 p = mul(inverse_projection, float4(2.0 * uv - 1.0, z_ndc, 1.0));
+  return length(p.xyz / p.w);
+}
+
+// View distance from eye-space depth along the axis and the fragment's view ray: s = z / cos,
+// where cos is the cosine between the ray and the view axis (ray_view: view-space direction).
+float aerial_view_distance_from_linear_depth(float linear_depth, float3 ray_view) {
+  return linear_depth * length(ray_view) / abs(ray_view.z);
+}
+
+#endif  // AERIAL_HLSL_INCLUDED

@@ -1,0 +1,271 @@
+// NUnit 2.6 tests of the C# binding (run on Mono by bindings/csharp/run_tests.sh; the same
+// attributes work under Unity's NUnit 3 test runner).
+using System;
+using System.Globalization;
+using System.IO;
+using System.Runtime.InteropServices;
+using System.Text.RegularExpressions;
+using NUnit.Framework;
+
+namespace Aerial.Tests
+{
+    [TestFixture]
+    public class VersionAndLayoutTests
+    {
+        [Test]
+        public void AbiAndVersion()
+        {
+            Assert.AreEqual(Native.ExpectedAbiVersion, Api.AbiVersion);
+            StringAssert.IsMatch(@"^\d+\.\d+\.\d+$", Api.VersionString);
+            Assert.AreEqual("AERIAL_ERROR_NOT_FOUND", Api.StatusName(Status.NotFound));
+            Assert.AreEqual("AERIAL_STATUS_UNKNOWN", Api.StatusName((Status)999));
+        }
+
+        // Each *_defaults() writes struct_size = sizeof(the C struct) (checked by the library:
+        // it rejects a smaller size): equal to Marshal.SizeOf, so every layout matches the header.
+        [Test]
+        public void StructSizesMatchTheCStructs()
+        {
+            Assert.AreEqual(Marshal.SizeOf(typeof(Atmosphere)), (int)Atmosphere.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(ContextOptions)), (int)ContextOptions.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(LutDesc)), (int)LutDesc.Defaults().StructSize);
+            Assert.AreEqual(32, Marshal.SizeOf(typeof(Atmosphere)));
+            Assert.AreEqual(32, Marshal.SizeOf(typeof(ImageView)));
+            Assert.AreEqual(64 + 192 + 16, Marshal.SizeOf(typeof(CameraInfoNative)));
+        }
+
+        [Test]
+        public void DefaultsAreTheDocumentedOnes()
+        {
+            var a = Atmosphere.Defaults();
+            Assert.AreEqual(2.0, a.Turbidity);
+            Assert.AreEqual(0.0, a.ObserverHeightM);
+            Assert.AreEqual((int)ScatteringModel.Morales2014, a.Model);
+            var d = LutDesc.Defaults();
+            Assert.AreEqual(256, d.Width);
+            Assert.AreEqual(64, d.Height);
+            Assert.AreEqual(100000.0, d.MaxDistanceM);
+        }
+
+        [Test]
+        public void BuiltInCamerasListed()
+        {
+            var names = Array.ConvertAll(Api.Cameras(), c => c.Name);
+            CollectionAssert.Contains(names, "srgb");
+            CollectionAssert.Contains(names, "canon-eos-5d-mark-ii");
+            CollectionAssert.Contains(names, "nikon-d5100");
+        }
+    }
+
+    [TestFixture]
+    public class AttenuationTests
+    {
+        [Test]
+        public void GammaProperties()
+        {
+            using (var ctx = new Context("canon-eos-5d-mark-ii"))
+            {
+                var s = new double[201];
+                for (int i = 0; i < s.Length; ++i) s[i] = 500.0 * i;
+                double[] previous = null;
+                foreach (double t in new[] { 1.0, 1.8, 3.0, 6.0, 12.0, 20.0 })
+                {
+                    var g = ctx.Attenuation(Atmosphere.Create(t, 200.0), s);
+                    Assert.AreEqual(3 * s.Length, g.Length);
+                    for (int c = 0; c < 3; ++c) Assert.AreEqual(1.0, g[c], 1e-12, "Γ(0) = 1");
+                    for (int i = 0; i < g.Length; ++i)
+                    {
+                        Assert.That(g[i] >= 0.0 && g[i] <= 1.0, "Γ in [0,1]");
+                        if (i >= 3) Assert.That(g[i] <= g[i - 3] + 1e-12, "non-increasing in s");
+                        if (previous != null) Assert.That(g[i] <= previous[i] + 1e-12, "non-increasing in T");
+                    }
+                    previous = g;
+                }
+            }
+        }
+
+        // A camera that sees one wavelength per channel: Γ_c(s) = exp(−β(λ_c) s), with β from the
+        // library's own scattering coefficients (a homogeneous slab, Beer–Lambert).
+        [Test]
+        public void NarrowBandCameraIsBeerLambert()
+        {
+            double[] peaks = { 620.0, 550.0, 450.0 };
+            var wl = new double[401];
+            var rgb = new double[3 * 401];
+            for (int i = 0; i < wl.Length; ++i)
+            {
+                wl[i] = 380.0 + i;
+                for (int c = 0; c < 3; ++c) rgb[3 * i + c] = wl[i] == peaks[c] ? 1.0 : 0.0;
+            }
+            var atm = Atmosphere.Create(3.1, 250.0);
+            var s = new[] { 0.0, 1000.0, 20000.0, 90000.0 };
+            using (var ctx = new Context())
+            {
+                ctx.SetCameraSensitivity(wl, rgb, "narrow");
+                StringAssert.Contains("narrow", ctx.CameraName);
+                var g = ctx.AttenuationReference(atm, s);
+                for (int c = 0; c < 3; ++c)
+                {
+                    double br, bm;
+                    Api.ScatteringCoefficients(atm, peaks[c], out br, out bm);
+                    for (int i = 0; i < s.Length; ++i)
+                        Assert.AreEqual(Math.Exp(-(br + bm) * s[i]), g[3 * i + c], 1e-12);
+                }
+            }
+        }
+
+        // Values through P/Invoke equal the values the same library gives a C program
+        // (Tests/reference.c, written by run_tests.sh): bit-for-bit up to printing (%.17g).
+        [Test]
+        public void MatchesCReference()
+        {
+            string path = Environment.GetEnvironmentVariable("AERIAL_CSHARP_REFERENCE");
+            if (string.IsNullOrEmpty(path)) Assert.Ignore("AERIAL_CSHARP_REFERENCE not set (run_tests.sh sets it)");
+            var lines = File.ReadAllLines(path);
+            Assert.That(lines.Length > 100, "reference file too short");
+            var inv = CultureInfo.InvariantCulture;
+            int compared = 0;
+            using (var ctx = new Context())
+            {
+                string camera = null;
+                for (int k = 1; k < lines.Length; ++k)
+                {
+                    var f = lines[k].Split(',');
+                    if (f[4] != camera) { camera = f[4]; ctx.SetCamera(camera); }
+                    var atm = Atmosphere.Create(double.Parse(f[1], inv), double.Parse(f[2], inv), (ScatteringModel)int.Parse(f[0], inv));
+                    var g = ctx.Attenuation(atm, new[] { double.Parse(f[5], inv) }, double.Parse(f[3], inv));
+                    for (int c = 0; c < 3; ++c)
+                        Assert.AreEqual(double.Parse(f[6 + c], inv), g[c], 0.0, lines[k]);
+                    ++compared;
+                }
+            }
+            Assert.That(compared > 100);
+        }
+
+        [Test]
+        public void VisibilityRoundTrip()
+        {
+            var atm = Atmosphere.Create(4.0);
+            double v = Api.VisibilityM(atm);
+            double br, bm;
+            Api.ScatteringCoefficients(atm, 550.0, out br, out bm);
+            Assert.AreEqual(3.912 / (br + bm), v, 1e-9 * v);
+            Assert.AreEqual(4.0, Api.TurbidityFromVisibility(atm, v), 1e-7);
+        }
+    }
+
+    [TestFixture]
+    public class LutTests
+    {
+        [Test]
+        public void LutSizesAndFill()
+        {
+            var d = LutDesc.Defaults();
+            d.Layout = (int)LutLayout.DistanceTurbidity;
+            d.Width = 128;
+            d.Height = 16;
+            Assert.AreEqual(128UL * 16 * 4 * 4, Api.LutSizeBytes(d));
+            d.TexelFormat = (int)TexelFormat.Rgba16F;
+            Assert.AreEqual(128UL * 16 * 4 * 2, Api.LutSizeBytes(d));
+            d.TexelFormat = (int)TexelFormat.Rgba32F;
+            d.Layout = (int)LutLayout.Distance;
+            Assert.AreEqual(128UL * 1 * 4 * 4, Api.LutSizeBytes(d), "distance layout forces height 1");
+            using (var ctx = new Context("nikon-d5100"))
+            {
+                var atm = Atmosphere.Create(2.5);
+                var texels = ctx.LutFill(d, atm);
+                Assert.AreEqual(128 * 4, texels.Length);
+                // column i holds s_i = s_max (i/(W−1))³: compare with Γ(s_i) at float precision
+                for (int i = 0; i < 128; i += 9)
+                {
+                    double s = d.MaxDistanceM * Math.Pow(i / 127.0, 3);
+                    var g = ctx.Attenuation(atm, new[] { s });
+                    for (int c = 0; c < 3; ++c) Assert.AreEqual(g[c], texels[4 * i + c], 2e-5, "texel " + i);
+                    Assert.AreEqual(1.0f, texels[4 * i + 3]);
+                }
+                double u, v;
+                Api.LutParamsToUv(d, d.MaxDistanceM / 8.0, 0.0, out u, out v);
+                Assert.AreEqual((0.5 * 127 + 0.5) / 128.0, u, 1e-12, "u = (cbrt(1/8)(W−1) + 0.5)/W");
+                Assert.AreEqual(0.5, v, 1e-12);
+            }
+        }
+
+        [Test]
+        public void LutBufferTooSmall()
+        {
+            var d = LutDesc.Defaults();
+            using (var ctx = new Context())
+            {
+                var small = new float[d.Width * 4 - 1]; // default layout: distance, 1 row
+                var e = Assert.Throws<AerialBufferTooSmallException>(() => ctx.LutFill(d, Atmosphere.Defaults(), small));
+                Assert.AreEqual(Status.BufferTooSmall, e.Status);
+                StringAssert.Contains("capacity", e.LibraryMessage);
+            }
+        }
+    }
+
+    [TestFixture]
+    public class ErrorTests
+    {
+        [Test]
+        public void UnknownCameraThrowsNotFound()
+        {
+            using (var ctx = new Context())
+            {
+                var e = Assert.Throws<AerialNotFoundException>(() => ctx.SetCamera("no-such-camera"));
+                StringAssert.Contains("no-such-camera", e.LibraryMessage);
+                Assert.AreEqual("aerial_context_set_camera", e.Function);
+                Assert.AreEqual(e.LibraryMessage, Api.LastError());
+            }
+        }
+
+        [Test]
+        public void BadDistanceAndTurbidity()
+        {
+            using (var ctx = new Context())
+            {
+                var e = Assert.Throws<AerialInvalidArgumentException>(() => ctx.Attenuation(Atmosphere.Create(2.0), new[] { 1.0, double.NaN }));
+                StringAssert.IsMatch("(?i)distance", e.LibraryMessage);
+                var d = Assert.Throws<AerialOutOfDomainException>(() => ctx.Attenuation(Atmosphere.Create(0.5), new[] { 1.0 }));
+                StringAssert.IsMatch("(?i)turbidity", d.LibraryMessage);
+            }
+        }
+
+        [Test]
+        public void NullPointersGiveInvalidArgument()
+        {
+            var s = Native.aerial_attenuation_ptr(IntPtr.Zero, IntPtr.Zero, 0.0, IntPtr.Zero, 1, IntPtr.Zero);
+            Assert.AreEqual(Status.InvalidArgument, s);
+            StringAssert.Contains("context", Api.LastError());
+        }
+
+        [Test]
+        public void MissingCsvIsIoError()
+        {
+            using (var ctx = new Context())
+            {
+                var e = Assert.Throws<AerialIOException>(() => ctx.LoadCameraCsv("/nonexistent/camera.csv"));
+                StringAssert.Contains("camera.csv", e.LibraryMessage);
+            }
+        }
+
+        [Test]
+        public void DisposedContextThrows()
+        {
+            var ctx = new Context();
+            ctx.Dispose();
+            ctx.Dispose();
+            Assert.Throws<ObjectDisposedException>(() => ctx.SetCamera("srgb"));
+        }
+
+        [Test]
+        public void BadStructSizeRejected()
+        {
+            var a = Atmosphere.Defaults();
+            a.StructSize = 3;
+            double br, bm;
+            var e = Assert.Throws<AerialInvalidArgumentException>(() => Api.ScatteringCoefficients(a, 550.0, out br, out bm));
+            StringAssert.Contains("struct_size", e.LibraryMessage);
+        }
+    }
+}

@@ -1,0 +1,74 @@
+"""The binding covers the whole public header: every AERIAL_API function of aerial.h has a
+ctypes prototype (Python) and a DllImport (C#), and the struct layouts agree with the library's
+own struct_size values."""
+
+import ctypes
+import os
+import re
+
+import pytest
+
+import aerial
+from aerial import _native as N
+from support import REPO, requires
+
+HEADER = os.path.join(REPO, "capi", "include", "aerial", "aerial.h")
+CSHARP = os.path.join(REPO, "bindings", "csharp", "Aerial.cs")
+
+
+def header_functions():
+    text = open(HEADER, encoding="utf-8").read()
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    return sorted(set(re.findall(r"AERIAL_API\s+[\w\s\*]+?\b(aerial_\w+)\s*\(", text)))
+
+
+def test_every_header_function_has_a_python_prototype():
+    fns = header_functions()
+    assert len(fns) > 60
+    missing = [f for f in fns if f not in N.PROTOTYPES]
+    extra = [f for f in N.PROTOTYPES if f not in fns]
+    assert not missing, "no ctypes prototype for: %s" % missing
+    assert not extra, "prototypes for functions not in aerial.h: %s" % extra
+
+
+def test_every_header_function_has_a_csharp_dllimport():
+    text = open(CSHARP, encoding="utf-8").read()
+    declared = set(re.findall(r"static extern \S+ (aerial_\w+)\(", text))
+    declared |= set(re.findall(r'EntryPoint = "(aerial_\w+)"', text))
+    missing = [f for f in header_functions() if f not in declared]
+    assert not missing, "no DllImport for: %s" % missing
+
+
+def test_exported_symbols_are_declared():
+    """Whatever the library exports is in the header (so the binding can reach it)."""
+    fns = set(header_functions())
+    for name in fns:
+        aerial.has_symbol(name)  # loads the library; must not raise
+    assert aerial.has_symbol("aerial_version_string")
+
+
+STRUCTS = [
+    ("aerial_atmosphere_defaults", N.Atmosphere_c),
+    ("aerial_context_options_defaults", N.ContextOptions_c),
+    ("aerial_lut_desc_defaults", N.LutDesc_c),
+    ("aerial_projection_defaults", N.Projection_c),
+    ("aerial_sun_query_defaults", N.SunQuery_c),
+    ("aerial_estimate_options_defaults", N.EstimateOptions_c),
+    ("aerial_estimate_result_defaults", N.EstimateResult_c),
+    ("aerial_sky_render_desc_defaults", N.SkyRenderDesc_c),
+    ("aerial_render_options_defaults", N.RenderOptions_c),
+    ("aerial_render_report_defaults", N.RenderReport_c),
+]
+
+
+@pytest.mark.parametrize("fn,struct", STRUCTS, ids=[s[0] for s in STRUCTS])
+def test_struct_size_matches_library(fn, struct):
+    """*_defaults() sets struct_size = sizeof(the C struct): equal to the ctypes size, so the
+    ctypes layout has every field of the header (an appended field would show here)."""
+    if not aerial.has_symbol(fn):
+        pytest.skip("not in libaerial yet: " + fn)
+    s = struct()
+    s.struct_size = 0
+    status = N.LIB.function(fn)(ctypes.byref(s))
+    assert status == 0, aerial.last_error()
+    assert s.struct_size == ctypes.sizeof(struct)

@@ -29,7 +29,7 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
   out.estimate = estimate_turbidity(views, luminance, sun, options);
   try {
     out.airlight_rgb = estimate_airlight(frame, projector, kAirlightBandRad, kAirlightPercentile,
-                                         sampling.mask, kAirlightSamples, sampling.seed);
+                                         sampling.mask, kAirlightSamples, kAirlightSeed);
     out.airlight_set = true;
     out.estimate.flags |= kEstimateAirlightSet;
   } catch (const Error& e) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "core/estimate/sky_sampler.hpp"
 #include "core/estimate/turbidity_estimator.hpp"
@@ -19,6 +20,8 @@ struct FrameEstimate {
 constexpr double kAirlightBandRad = 10.0 * M_PI / 180.0;  // horizon band for the result's airlight
 constexpr double kAirlightPercentile = 95.0;
 constexpr int kAirlightSamples = 128;  // band pixels read for the result's airlight
+// A fixed seed: the airlight is a property of the frame, the same whatever the run's seed.
+constexpr std::uint64_t kAirlightSeed = 0xA1B1u;
 
 // NoData (with the rejection counts in the message) when fewer than 3 sky samples survive.
 FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& projector,

@@ -1,0 +1,275 @@
+/* aerial estimate: turbidity of a sky frame (paper Sect. 3, Eq. 9), per CLI.md. */
+#define _POSIX_C_SOURCE 199309L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "estimate_common.h"
+
+static double now_s(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+const char* est_termination_name(int32_t termination) {
+  switch (termination) {
+    case AERIAL_TERMINATION_CONVERGED: return "converged";
+    case AERIAL_TERMINATION_NO_CONVERGENCE: return "no_convergence";
+    default: return "failure";
+  }
+}
+
+int est_parse_options(const char* cmd, int argc, char** argv, aerial_estimate_options* o, int* runs,
+                      uint64_t* seed) {
+  int rc, n = o->sample_count;
+  double deg;
+  const char* robust = cli_flag(argc, argv, "--robust");
+  const char* seed_text = cli_flag(argc, argv, "--seed");
+  if ((rc = cli_int(cmd, argc, argv, "--samples", 0, &n))) return rc;
+  if (n < 1 || n > 1000000) return cli_usage_error(cmd, "--samples %d: expected 1..1000000", n);
+  o->sample_count = n;
+  *runs = 1;
+  if ((rc = cli_int(cmd, argc, argv, "--runs", 0, runs))) return rc;
+  if (*runs < 1 || *runs > EST_MAX_RUNS)
+    return cli_usage_error(cmd, "--runs %d: expected 1..%d", *runs, EST_MAX_RUNS);
+  *seed = 1;
+  if (seed_text) {
+    char* end;
+    unsigned long long v = strtoull(seed_text, &end, 10);
+    if (end == seed_text || *end != '\0' || seed_text[0] == '-')
+      return cli_usage_error(cmd, "--seed '%s': expected a non-negative integer", seed_text);
+    *seed = (uint64_t)v;
+  } else if (cli_has(argc, argv, "--seed")) {
+    return cli_usage_error(cmd, "--seed needs a value");
+  }
+  if (robust) {
+    if (strcmp(robust, "auto") == 0) o->robust_mode = AERIAL_ROBUST_AUTO;
+    else if (strcmp(robust, "off") == 0) o->robust_mode = AERIAL_ROBUST_OFF;
+    else if (strcmp(robust, "ransac") == 0) o->robust_mode = AERIAL_ROBUST_RANSAC;
+    else return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
+  } else if (cli_has(argc, argv, "--robust")) {
+    return cli_usage_error(cmd, "--robust needs a value (auto, off or ransac)");
+  }
+  o->refine_sun = cli_has(argc, argv, "--refine-sun") ? 1 : 0;
+  deg = o->min_elevation_rad * 180.0 / EST_PI;
+  if ((rc = cli_double(cmd, argc, argv, "--min-elevation-deg", 0, &deg))) return rc;
+  o->min_elevation_rad = deg * EST_PI / 180.0;
+  deg = o->sun_exclusion_rad * 180.0 / EST_PI;
+  if ((rc = cli_double(cmd, argc, argv, "--sun-exclusion-deg", 0, &deg))) return rc;
+  o->sun_exclusion_rad = deg * EST_PI / 180.0;
+  return 0;
+}
+
+int est_parse_sun_angles(const char* cmd, int argc, char** argv, aerial_direction* sun, int* given) {
+  int have_z = cli_has(argc, argv, "--sun-zenith-deg"), have_a = cli_has(argc, argv, "--sun-azimuth-deg");
+  double z = 0, a = 0;
+  int rc;
+  *given = 0;
+  if (!have_z && !have_a) return 0;
+  if (have_z != have_a) return cli_usage_error(cmd, "--sun-zenith-deg and --sun-azimuth-deg go together");
+  if ((rc = cli_double(cmd, argc, argv, "--sun-zenith-deg", 1, &z))) return rc;
+  if ((rc = cli_double(cmd, argc, argv, "--sun-azimuth-deg", 1, &a))) return rc;
+  sun->zenith_rad = z * EST_PI / 180.0;
+  sun->azimuth_rad = a * EST_PI / 180.0;
+  *given = 1;
+  return 0;
+}
+
+void est_print(int json, const aerial_estimate_result* r, int runs, double seconds_total,
+               int with_airlight) {
+  double sum = 0, sum2 = 0, mean, sd;
+  int i;
+  for (i = 0; i < runs; ++i) sum += r[i].turbidity, sum2 += r[i].turbidity * r[i].turbidity;
+  mean = sum / runs;
+  sd = runs > 1 ? sqrt(fmax(0.0, (sum2 - runs * mean * mean) / (runs - 1))) : 0.0;
+  if (json) {
+    cli_json j = {0, {0}};
+    json_begin_object(&j, NULL);
+    json_begin_array(&j, "runs");
+    for (i = 0; i < runs; ++i) {
+      json_begin_object(&j, NULL);
+      json_number(&j, "turbidity", r[i].turbidity);
+      json_number(&j, "turbidity_sigma", r[i].turbidity_sigma);
+      json_int(&j, "samples_used", r[i].samples_used);
+      json_int(&j, "inliers", r[i].inliers);
+      json_int(&j, "iterations", r[i].iterations);
+      json_number(&j, "cost", r[i].final_cost);
+      json_string(&j, "termination", est_termination_name(r[i].termination));
+      json_number(&j, "sun_zenith_deg", r[i].sun.zenith_rad * 180.0 / EST_PI);
+      json_number(&j, "sun_azimuth_deg", r[i].sun.azimuth_rad * 180.0 / EST_PI);
+      if (with_airlight) {
+        if (r[i].flags & AERIAL_ESTIMATE_AIRLIGHT_SET) {
+          json_numbers(&j, "airlight_rgb", r[i].airlight_rgb, 3);
+        } else {
+          double none[3] = {NAN, NAN, NAN}; /* no horizon band in view: nulls */
+          json_numbers(&j, "airlight_rgb", none, 3);
+        }
+      }
+      json_bool(&j, "robust_used", r[i].robust_used);
+      json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_number(&j, "turbidity_mean", mean);
+    json_number(&j, "turbidity_std", sd);
+    json_number(&j, "seconds_per_run", seconds_total / runs);
+    json_end_object(&j);
+    json_finish(&j);
+  } else {
+    printf("T = %.4f", mean);
+    if (runs > 1) printf(" ± %.4f (std of %d runs)", sd, runs);
+    else printf(" (σ_T %.4f)", r[0].turbidity_sigma);
+    printf(", %d samples, %d inliers, %s%s, sun zenith %.2f° azimuth %.2f°, %.1f µs/run\n",
+           r[0].samples_used, r[0].inliers, est_termination_name(r[0].termination),
+           r[0].robust_used ? ", RANSAC" : "", r[0].sun.zenith_rad * 180.0 / EST_PI,
+           r[0].sun.azimuth_rad * 180.0 / EST_PI, 1e6 * seconds_total / runs);
+    if (with_airlight && (r[0].flags & AERIAL_ESTIMATE_AIRLIGHT_SET))
+      printf("airlight (linear RGB) %.4f %.4f %.4f\n", r[0].airlight_rgb[0], r[0].airlight_rgb[1],
+             r[0].airlight_rgb[2]);
+  }
+}
+
+/* Mask image (any 8-bit format) → R8, non-zero first channel = sky. */
+static int load_mask(const char* cmd, const char* path, int w, int h, aerial_image_view* out,
+                     unsigned char** buffer) {
+  aerial_image_view m;
+  aerial_status s = aerial_image_load(path, &m);
+  int x, y, bpp;
+  if (s != AERIAL_OK) return cli_status_error(cmd, s);
+  if (m.width != w || m.height != h) {
+    aerial_image_free(&m);
+    return cli_usage_error(cmd, "--mask %s: %dx%d, expected the frame's size %dx%d", path, m.width,
+                           m.height, w, h);
+  }
+  bpp = aerial_pixel_format_bytes(m.format);
+  *buffer = (unsigned char*)malloc((size_t)w * h);
+  if (!*buffer) {
+    aerial_image_free(&m);
+    fprintf(stderr, "aerial %s: out of memory\n", cmd);
+    return CLI_EXIT_FAILURE;
+  }
+  for (y = 0; y < h; ++y) {
+    const unsigned char* row = (const unsigned char*)m.data + m.stride_bytes * y;
+    for (x = 0; x < w; ++x) {
+      const unsigned char* px = row + (size_t)x * bpp;
+      int on;
+      if (m.format == AERIAL_PIXEL_RGB32F || m.format == AERIAL_PIXEL_RGBA32F || m.format == AERIAL_PIXEL_R32F)
+        on = *(const float*)px > 0.0f;
+      else
+        on = px[0] != 0;
+      (*buffer)[(size_t)y * w + x] = on ? 255 : 0;
+    }
+  }
+  aerial_image_free(&m);
+  out->data = *buffer;
+  out->width = w;
+  out->height = h;
+  out->stride_bytes = w;
+  out->format = AERIAL_PIXEL_R8;
+  out->transfer = AERIAL_TRANSFER_LINEAR;
+  return 0;
+}
+
+int cmd_estimate(int argc, char** argv) {
+  const char* cmd = "estimate";
+  static const char* const flags[] = {
+      "--projection", "--fov-deg", "--north-deg", "--calib", "--sun-zenith-deg", "--sun-azimuth-deg",
+      "--utc", "--lat", "--lon", "--elevation-m", "--detect-sun", "--samples", "--seed", "--runs",
+      "--robust", "--refine-sun", "--mask", "--min-elevation-deg", "--sun-exclusion-deg", "--json",
+      "--help", NULL};
+  static const char* const value_flags[] = {
+      "--projection", "--fov-deg", "--north-deg", "--calib", "--sun-zenith-deg", "--sun-azimuth-deg",
+      "--utc", "--lat", "--lon", "--elevation-m", "--samples", "--seed", "--runs", "--robust", "--mask",
+      "--min-elevation-deg", "--sun-exclusion-deg", NULL};
+  const char* path;
+  const char* mask_path = cli_flag(argc, argv, "--mask");
+  aerial_image_view img, mask;
+  unsigned char* mask_buffer = NULL;
+  aerial_projection proj;
+  aerial_estimate_options o;
+  aerial_estimate_result* results = NULL;
+  aerial_direction sun = {0, 0};
+  aerial_status s;
+  uint64_t seed = 1;
+  int rc, runs = 1, k, given = 0, modes;
+  double t0;
+  if (cli_has(argc, argv, "--help")) {
+    printf("usage: aerial estimate IMAGE [--projection fisheye-equidistant|fisheye-equisolid|equirectangular|\n"
+           "       kannala-brandt --calib FILE] [--fov-deg F] [--north-deg A]\n"
+           "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc TIME --lat DEG --lon DEG [--elevation-m H] |\n"
+           "        --detect-sun) [--samples N=100] [--seed S=1] [--runs K=1] [--robust auto|off|ransac]\n"
+           "       [--refine-sun] [--mask FILE] [--min-elevation-deg E=5] [--sun-exclusion-deg R=5] [--json]\n"
+           "Turbidity from a sky frame (Eq. 9 against the Preetham sky); run k uses seed S + k.\n");
+    return 0;
+  }
+  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
+  path = cli_positional(argc, argv, value_flags);
+  if (!path) return cli_usage_error(cmd, "IMAGE is required");
+  aerial_estimate_options_defaults(&o);
+  if ((rc = est_parse_options(cmd, argc, argv, &o, &runs, &seed))) return rc;
+  if ((rc = est_parse_sun_angles(cmd, argc, argv, &sun, &given))) return rc;
+  modes = given + (cli_has(argc, argv, "--utc") ? 1 : 0) + (cli_has(argc, argv, "--detect-sun") ? 1 : 0);
+  if (modes != 1)
+    return cli_usage_error(cmd, "give exactly one sun: --sun-zenith-deg/--sun-azimuth-deg, --utc with "
+                                "--lat/--lon, or --detect-sun");
+  if (cli_has(argc, argv, "--utc")) {
+    aerial_sun_query q;
+    aerial_sun_position pos;
+    const char* utc = cli_flag(argc, argv, "--utc");
+    aerial_sun_query_defaults(&q);
+    if (!utc) return cli_usage_error(cmd, "--utc needs a value (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
+    if ((s = aerial_parse_utc(utc, &q.unix_time_s)) != AERIAL_OK) return cli_status_error(cmd, s);
+    if ((rc = cli_double(cmd, argc, argv, "--lat", 1, &q.latitude_deg))) return rc;
+    if ((rc = cli_double(cmd, argc, argv, "--lon", 1, &q.longitude_deg))) return rc;
+    if ((rc = cli_double(cmd, argc, argv, "--elevation-m", 0, &q.elevation_m))) return rc;
+    pos.struct_size = sizeof pos;
+    if ((s = aerial_sun_position_compute(&q, &pos)) != AERIAL_OK) return cli_status_error(cmd, s);
+    sun.zenith_rad = pos.apparent_zenith_rad; /* the sky camera sees the refracted sun */
+    sun.azimuth_rad = pos.azimuth_rad;
+  }
+  if ((s = aerial_image_load(path, &img)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((rc = cli_parse_projection(cmd, argc, argv, img.width, img.height, &proj))) goto done;
+  if (cli_has(argc, argv, "--detect-sun")) {
+    double confidence = 0;
+    if ((s = aerial_sun_detect(&img, &proj, &sun, &confidence)) != AERIAL_OK) {
+      rc = cli_status_error(cmd, s);
+      goto done;
+    }
+    if (!cli_has(argc, argv, "--json"))
+      printf("sun detected at zenith %.2f° azimuth %.2f° (confidence %.2f)\n", sun.zenith_rad * 180.0 / EST_PI,
+             sun.azimuth_rad * 180.0 / EST_PI, confidence);
+  }
+  if (mask_path) {
+    if ((rc = load_mask(cmd, mask_path, img.width, img.height, &mask, &mask_buffer))) goto done;
+    o.sky_mask = &mask;
+  } else if (cli_has(argc, argv, "--mask")) {
+    rc = cli_usage_error(cmd, "--mask needs a value");
+    goto done;
+  }
+  results = (aerial_estimate_result*)calloc((size_t)runs, sizeof *results);
+  if (!results) {
+    fprintf(stderr, "aerial %s: out of memory\n", cmd);
+    rc = CLI_EXIT_FAILURE;
+    goto done;
+  }
+  t0 = now_s();
+  for (k = 0; k < runs; ++k) {
+    o.seed = seed + (uint64_t)k;
+    aerial_estimate_result_defaults(&results[k]);
+    if ((s = aerial_estimate_turbidity(&img, &proj, sun, &o, &results[k])) != AERIAL_OK) {
+      rc = cli_status_error(cmd, s);
+      goto done;
+    }
+  }
+  est_print(cli_has(argc, argv, "--json"), results, runs, now_s() - t0, 1);
+  rc = 0;
+done:
+  free(results);
+  free(mask_buffer);
+  aerial_image_free(&img);
+  return rc;
+}

@@ -1,0 +1,88 @@
+/* aerial sky: render a Preetham sky into a projection (linear EXR or sRGB PNG/JPEG), per CLI.md. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+
+static int ends_with(const char* s, const char* suffix) {
+  size_t n = strlen(s), m = strlen(suffix), i;
+  if (m > n) return 0;
+  for (i = 0; i < m; ++i) {
+    char a = s[n - m + i], b = suffix[i];
+    if (a >= 'A' && a <= 'Z') a = (char)(a - 'A' + 'a');
+    if (a != b) return 0;
+  }
+  return 1;
+}
+
+int cmd_sky(int argc, char** argv) {
+  const char* cmd = "sky";
+  static const char* const flags[] = {"--turbidity", "--sun-zenith-deg", "--sun-azimuth-deg", "--projection",
+                                      "--fov-deg", "--north-deg", "--calib", "--size", "--exposure", "-o",
+                                      "--json", "--help", NULL};
+  const double deg_to_rad = 3.14159265358979323846 / 180.0;
+  const char* size = cli_flag(argc, argv, "--size");
+  const char* out = cli_flag(argc, argv, "-o");
+  aerial_sky_render_desc d;
+  aerial_projection proj;
+  aerial_image_view img;
+  aerial_status s;
+  double z = 0, a = 0, lmax = 0;
+  int rc, w = 0, h = 0, is_exr;
+  char* end;
+  if (cli_has(argc, argv, "--help")) {
+    printf("usage: aerial sky --turbidity T --sun-zenith-deg Z --sun-azimuth-deg A [--projection ...]\n"
+           "       [--fov-deg F] [--north-deg A] [--calib FILE] --size W[xH] [--exposure E=0.05] -o FILE [--json]\n"
+           "Preetham sky (Eq. 6); EXR is linear float, PNG/JPEG sRGB 8-bit. Below the horizon is black.\n");
+    return 0;
+  }
+  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
+  aerial_sky_render_desc_defaults(&d);
+  if ((rc = cli_double(cmd, argc, argv, "--turbidity", 1, &d.turbidity))) return rc;
+  if ((rc = cli_double(cmd, argc, argv, "--sun-zenith-deg", 1, &z))) return rc;
+  if ((rc = cli_double(cmd, argc, argv, "--sun-azimuth-deg", 1, &a))) return rc;
+  if ((rc = cli_double(cmd, argc, argv, "--exposure", 0, &d.exposure))) return rc;
+  d.sun.zenith_rad = z * deg_to_rad;
+  d.sun.azimuth_rad = a * deg_to_rad;
+  if (!size) return cli_usage_error(cmd, "--size W[xH] is required");
+  w = (int)strtol(size, &end, 10);
+  if (end == size) return cli_usage_error(cmd, "--size '%s': expected W or WxH", size);
+  if (*end == 'x' || *end == 'X') {
+    const char* hs = end + 1;
+    h = (int)strtol(hs, &end, 10);
+    if (end == hs) return cli_usage_error(cmd, "--size '%s': expected W or WxH", size);
+  } else {
+    h = w;
+  }
+  if (*end != '\0' || w < 1 || h < 1 || w > 65536 || h > 65536)
+    return cli_usage_error(cmd, "--size '%s': expected W or WxH with 1..65536 pixels", size);
+  if (!out) return cli_usage_error(cmd, "-o FILE is required (.exr, .png or .jpg)");
+  is_exr = ends_with(out, ".exr");
+  if (!is_exr && !ends_with(out, ".png") && !ends_with(out, ".jpg") && !ends_with(out, ".jpeg"))
+    return cli_usage_error(cmd, "-o %s: expected a .exr, .png or .jpg file", out);
+  if ((rc = cli_parse_projection(cmd, argc, argv, w, h, &proj))) return rc;
+  d.projection = &proj;
+  s = aerial_image_allocate(w, h, is_exr ? AERIAL_PIXEL_RGB32F : AERIAL_PIXEL_RGB8,
+                            is_exr ? AERIAL_TRANSFER_LINEAR : AERIAL_TRANSFER_SRGB, &img);
+  if (s != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((s = aerial_sky_render(&d, &img, &lmax)) != AERIAL_OK || (s = aerial_image_save(out, &img)) != AERIAL_OK) {
+    rc = cli_status_error(cmd, s);
+    aerial_image_free(&img);
+    return rc;
+  }
+  aerial_image_free(&img);
+  if (cli_has(argc, argv, "--json")) {
+    cli_json j = {0, {0}};
+    json_begin_object(&j, NULL);
+    json_string(&j, "file", out);
+    json_number(&j, "luminance_max", lmax);
+    json_end_object(&j);
+    json_finish(&j);
+  } else {
+    printf("wrote %s (%dx%d, %s), peak luminance %.0f cd/m²\n", out, w, h,
+           aerial_projection_name(proj.kind), lmax);
+  }
+  return 0;
+}

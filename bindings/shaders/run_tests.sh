@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Shader tests: compile aerial.glsl (GLSL ES 3.00/3.10, GLSL 3.30/4.50, both depth conventions) and
 # aerial.hlsl (HLSL → SPIR-V through glslang) with glslangValidator, then build and run the LUT
-# render test on Mesa llvmpipe headless (EGL surfaceless + OpenGL ES 3).
+# render test on Mesa llvmpipe headless (EGL surfaceless + OpenGL ES 3), for aerial.glsl and for
+# aerial.hlsl's arithmetic translated to GLSL.
 # Usage: bindings/shaders/run_tests.sh BUILD_DIR     (BUILD_DIR holds libaerial.so)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -54,8 +55,16 @@ cc -std=c99 -O1 -Wall -Wextra -o "$work/lut_render_test" "$here/tests/lut_render
 # Headless software GL: Mesa's surfaceless EGL platform and llvmpipe.
 export EGL_PLATFORM=surfaceless LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
 if "$work/lut_render_test" "$here/aerial.glsl"; then
-  echo "ok   LUT render test"
+  echo "ok   LUT render test (aerial.glsl)"
 else
-  rc=$?; echo "FAIL LUT render test (exit $rc)"; fail=1
+  rc=$?; echo "FAIL LUT render test (aerial.glsl, exit $rc)"; fail=1
+fi
+
+echo "== LUT render test of aerial.hlsl's arithmetic, translated to GLSL (tests/hlsl_to_glsl.py)"
+python3 "$here/tests/hlsl_to_glsl.py" "$here/aerial.hlsl" > "$work/aerial_hlsl_as.glsl"
+if "$work/lut_render_test" "$work/aerial_hlsl_as.glsl"; then
+  echo "ok   LUT render test (aerial.hlsl mapping)"
+else
+  rc=$?; echo "FAIL LUT render test (aerial.hlsl mapping, exit $rc)"; fail=1
 fi
 exit $fail

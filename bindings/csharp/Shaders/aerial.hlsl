@@ -92,7 +92,7 @@ float3 aerial_apply_haze(float3 color, float3 gamma, float3 airlight) {
 // Inverse Eq. 16 (haze removal), Γ bounded below by gamma_floor (aerial_render_options'
 // remove_gamma_floor, default 0.05) because the inverse blows up as Γ → 0.
 float3 aerial_remove_haze(float3 color, float3 gamma, float3 airlight, float gamma_floor) {
-  float3 g = max(gamma, gamma_floor.xxx);
+  float3 g = max(gamma, float3(gamma_floor, gamma_floor, gamma_floor));
   return (color - airlight * (1.0 - gamma)) / g;
 }
 

@@ -70,6 +70,12 @@ ImageView to_core_image(const aerial_image_view* v, const char* name) {
   if (v->stride_bytes < static_cast<std::int64_t>(v->width) * bpp)
     fail(ErrorKind::InvalidArgument, name, "->stride_bytes = ", v->stride_bytes, ": below width × ",
          bpp, " = ", static_cast<std::int64_t>(v->width) * bpp);
+  const bool is_float_format = v->format == AERIAL_PIXEL_RGB32F || v->format == AERIAL_PIXEL_RGBA32F ||
+                               v->format == AERIAL_PIXEL_R32F;
+  if (is_float_format && (reinterpret_cast<std::uintptr_t>(v->data) % alignof(float) != 0 ||
+                          v->stride_bytes % static_cast<std::int64_t>(sizeof(float)) != 0))
+    fail(ErrorKind::InvalidArgument, name, ": float pixels need 4-byte alignment (data = ",
+         v->data, ", stride_bytes = ", v->stride_bytes, ")");
   if (v->transfer != AERIAL_TRANSFER_LINEAR && v->transfer != AERIAL_TRANSFER_SRGB)
     fail(ErrorKind::InvalidArgument, name, "->transfer = ", v->transfer, ": expected 0 (linear) or 1 (sRGB)");
   ImageView out;

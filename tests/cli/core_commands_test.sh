@@ -74,7 +74,13 @@ expect_err "exactly one" "$AERIAL" visibility
 json_check "len(j['cameras'])>=3 and all(set(['name','wavelength_range_nm','source'])<=set(c) for c in j['cameras'])" "$AERIAL" cameras --json
 
 expect_rc 0 "$AERIAL" demo -o "$TMP/demo"
-for f in attenuation_curves.png lut_distance.exr; do
+# the demo estimates the turbidity of the sky it synthesised (truth 4.36): Table 1's 8-bit bound
+python3 - "$TMP/out" <<'PY' && ok || bad "demo estimate not within 0.02 of the truth: $(grep estimated "$TMP/out")"
+import re, sys
+m = re.search(r"estimated turbidity ([0-9.]+) .*truth ([0-9.]+)", open(sys.argv[1]).read())
+sys.exit(0 if m and abs(float(m.group(1)) - float(m.group(2))) <= 0.02 else 1)
+PY
+for f in sky.png attenuation_curves.png lut_distance.exr lut_distance_turbidity.exr scene_before.png scene_after.png scene_hazy.png depth.exr; do
   [ -s "$TMP/demo/$f" ] && ok || bad "demo did not write $f"
 done
 

@@ -315,7 +315,8 @@ typedef enum aerial_transfer_function {
   AERIAL_TRANSFER_SRGB = 1  /* IEC 61966-2-1 encoding; the default meaning of 8-bit colour */
 } aerial_transfer_function;
 
-/* Non-owning view of pixels. stride_bytes ≥ width × bytes per pixel. */
+/* Non-owning view of pixels. stride_bytes ≥ width × bytes per pixel; float formats need data and
+ * stride_bytes 4-byte aligned. */
 typedef struct aerial_image_view {
   void* data;
   int32_t width;

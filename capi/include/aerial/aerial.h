@@ -454,11 +454,14 @@ typedef struct aerial_estimate_options {
   uint64_t seed;               /* Default 1; the same seed gives the same result */
   int32_t robust_mode;         /* aerial_robust_mode. Default AUTO */
   int32_t ransac_iterations;   /* Default 50 */
-  double ransac_threshold;     /* inlier threshold on |model ratio − image ratio|. Default 0.05 */
+  double ransac_threshold;     /* inlier threshold on the relative residual |model − image| / model
+                                  of the luminance ratios (auto mode: RANSAC runs when more than
+                                  max(2, N/50) samples exceed it). Default 0.05 */
   int32_t refine_sun;          /* refine the sun direction jointly with T. Default 0 */
   double min_elevation_rad;    /* reject samples lower than this. Default 5° */
   double sun_exclusion_rad;    /* reject samples within this angle of the sun. Default 5° */
-  double saturation_level;     /* reject samples with a channel ≥ this (normalised 0–1). Default 0.98 */
+  double saturation_level;     /* reject samples with a channel code/255 ≥ this (8-bit frames; float
+                                  frames are taken as unclipped HDR). Default 0.98 */
   double dark_level;           /* reject samples with Y ≤ this (normalised). Default 0.002 */
   double turbidity_min;        /* solver bounds. Default AERIAL_SKY_TURBIDITY_MIN */
   double turbidity_max;        /* Default AERIAL_SKY_TURBIDITY_MAX */
@@ -486,7 +489,10 @@ typedef struct aerial_estimate_result {
 
 AERIAL_API aerial_status aerial_estimate_result_defaults(aerial_estimate_result* result);
 
-/* Estimate T from a sky frame and the sun direction. */
+/* Estimate T from a sky frame and the sun direction. Reads only the sampled pixels (and 128 random
+ * pixels of the 10° horizon band for airlight_rgb). AERIAL_ERROR_NO_DATA (with the rejection counts
+ * in the message) when fewer than 3 usable sky samples are found; AERIAL_ERROR_NOT_CONVERGED when
+ * the fit failed, with *result filled (termination = FAILURE). */
 AERIAL_API aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
                                                    const aerial_projection* projection,
                                                    aerial_direction sun,
@@ -501,8 +507,9 @@ AERIAL_API aerial_status aerial_estimate_turbidity_samples(const aerial_directio
                                                            const aerial_estimate_options* options,
                                                            aerial_estimate_result* result);
 
-/* Airlight I∞,c: a robust high percentile (percentile ∈ (0,100], default use 95) of the sky pixels in
- * the band between elevation 0 and band_rad above the horizon, linear RGB. */
+/* Airlight I∞,c: a robust high percentile (percentile ∈ (0,100], default use 95), per channel, of
+ * the sky pixels in the band between elevation 0 and band_rad above the horizon, linear RGB. Reads
+ * 1024 pixels at random directions of the band (deterministic). NO_DATA when the band is not in view. */
 AERIAL_API aerial_status aerial_airlight_estimate(const aerial_image_view* sky,
                                                   const aerial_projection* projection,
                                                   double band_rad, double percentile,
@@ -522,8 +529,9 @@ typedef struct aerial_sky_render_desc {
 
 AERIAL_API aerial_status aerial_sky_render_desc_defaults(aerial_sky_render_desc* desc);
 
-/* Render a Preetham sky into image (RGB8/RGBA8 sRGB-encoded, or RGB32F/RGBA32F linear). Pixels
- * outside the projection's domain are black. *luminance_max (may be NULL) gets the peak Y in cd/m². */
+/* Render a Preetham sky into image (RGB8/RGBA8/BGR8 sRGB-encoded, or RGB32F/RGBA32F linear; negative
+ * out-of-gamut values clamped to 0; alpha opaque). Pixels outside the projection's domain or below
+ * the horizon are black. *luminance_max (may be NULL) gets the peak Y in cd/m². */
 AERIAL_API aerial_status aerial_sky_render(const aerial_sky_render_desc* desc,
                                            aerial_image_view* image, double* luminance_max);
 

@@ -34,6 +34,15 @@ class GammaTable {
   float distance_lo_m() const { return lo_; }
   float distance_hi_m() const { return hi_; }
   int knot_count() const { return static_cast<int>(knots_.size() / 4) - 1; }
+  // For kernels that inline the lookup: knots (4 floats each), bits of lo and hi.
+  const float* knots() const { return knots_.data(); }
+  std::uint32_t lo_bits() const { return lo_bits_; }
+  std::uint32_t hi_bits() const {
+    std::uint32_t b;
+    std::memcpy(&b, &hi_, sizeof b);
+    return b;
+  }
+  static constexpr int kShift = 23 - kKnotsPerOctaveLog2;
 
   // Interpolated Γ_r, Γ_g, Γ_b at distance s (any float ≥ 0, +inf allowed; NaN gives Γ(lo)).
   inline void lookup(float s, float* gamma_rgb) const {

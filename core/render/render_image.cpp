@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <opencv2/core.hpp>
+#include <type_traits>
 
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
@@ -19,6 +20,14 @@ constexpr int kChunk = 256;       // pixels per inner block: Γ, masks and airli
 constexpr int kMaxStripes = 256;  // parallel stripes per call (≤ thread_count)
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kTwoPi = 6.283185307179586;
+constexpr std::uint32_t kInfBits = 0x7f800000u;
+constexpr std::uint32_t kNegZeroBits = 0x80000000u;
+
+inline std::uint32_t float_bits(float v) {
+  std::uint32_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
 
 const char* format_name(PixelFormat f) {
   switch (f) {
@@ -114,19 +123,30 @@ void scan_row(const Plan& p, int y, StripeScan& out) {
   const float* d = p.depth->row<const float>(y);
   const std::uint8_t* m = kMask ? p.mask->row<const std::uint8_t>(y) : nullptr;
   const float* az = kAzimuth ? p.azimuth->row<const float>(y) : nullptr;
-  const float skip = p.skip_m, floor_m = p.floor_m;
-  int bad = 0, bad_az = 0, lo = w, hi = -1;
-  std::int64_t need_count = 0, below = 0;
+  // On the bits of non-negative floats the order is the integer order, so the tests are integer
+  // compares (no float compares: they keep GCC from vectorising under -ftrapping-math).
+  // Bad: NaN (> +inf bits) or sign bit set, except −0 (no geometry, like +0).
+  const std::uint32_t* db = reinterpret_cast<const std::uint32_t*>(d);
+  const std::uint32_t skip = float_bits(p.skip_m), floor_b = float_bits(p.floor_m);
+  std::uint32_t bad = 0, bad_az = 0, need_count = 0, below = 0;  // w ≤ 65536: no overflow
   for (int x = 0; x < w; ++x) {
-    const float v = d[x];
-    bad |= !(v >= 0.0f);  // NaN or negative
-    int need = (v > skip) & (v < kInf);
+    const std::uint32_t v = db[x];
+    bad |= (v > kInfBits) & (v != kNegZeroBits);
+    std::uint32_t need = (v > skip) & (v < kInfBits);
     if (kMask) need &= (m[x] != 0);
-    if (kAzimuth) bad_az |= need & !(std::fabs(az[x]) <= FLT_MAX);
+    if (kAzimuth)
+      bad_az |= need & ((reinterpret_cast<const std::uint32_t*>(az)[x] & 0x7fffffffu) >= kInfBits);
     need_count += need;
-    below += need & (v > floor_m);
-    lo = std::min(lo, need ? x : w);
-    hi = std::max(hi, need ? x : -1);
+    below += need & (v > floor_b);
+  }
+  auto needed = [&](int x) {
+    const std::uint32_t v = db[x];
+    return v > skip && v < kInfBits && (!kMask || m[x] != 0);
+  };
+  int lo = 0, hi = w - 1;
+  if (need_count > 0 && !(bad | bad_az)) {
+    while (!needed(lo)) ++lo;
+    while (!needed(hi)) --hi;
   }
   if (bad | bad_az) {
     for (int x = 0; x < w; ++x) {
@@ -135,7 +155,7 @@ void scan_row(const Plan& p, int y, StripeScan& out) {
         out.bad_kind = 1, out.bad_x = x, out.bad_y = y, out.bad_value = v;
         return;
       }
-      int need = (v > skip) & (v < kInf);
+      int need = (v > p.skip_m) & (v < kInf);
       if (kMask) need &= (m[x] != 0);
       if (kAzimuth && need && !(std::fabs(az[x]) <= FLT_MAX)) {
         out.bad_kind = 2, out.bad_x = x, out.bad_y = y, out.bad_value = az[x];
@@ -165,6 +185,10 @@ struct Block {
   alignas(64) float a[4 * kChunk];  // A per lane
   alignas(64) float b[4 * kChunk];  // B per lane
   alignas(64) std::uint8_t on[4 * kChunk];
+  alignas(64) std::uint32_t on32[4 * kChunk + 4];  // lane masks of the float fast path
+  alignas(64) std::uint32_t need[kChunk], j1[kChunk], j2[kChunk];
+  alignas(64) float f1[kChunk], f2[kChunk];
+  alignas(64) float scratch[4 * kChunk];             // in place: the block's input pixels
 };
 
 template <RenderOp kOp>
@@ -307,11 +331,322 @@ void render_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   }
 }
 
+// ---- fused fast path (table Γ, one airlight): one pass per pixel, written to vectorise ---------
+// Integer tests on the depth bits and integer blends keep every lane branch-free, so GCC
+// vectorises the loop (table reads become gathers); untouched lanes keep their exact bits.
+struct FastParams {
+  const float* knots1;
+  const float* knots2;
+  std::uint32_t lo1, hi1, lo2, hi2;
+  std::uint32_t skip_bits;
+  int tc[3];  // table channel of lane c (BGR8: lane 0 is blue)
+  float a[3], b[3], ratio[3];
+  float floor, inverse_floor;
+};
+
+inline float table_gamma(const float* knots, std::uint32_t lo, std::uint32_t hi, std::uint32_t s,
+                         int channel, float* f_out, int* j_out) {
+  std::uint32_t c = s > lo ? s : lo;
+  c = c < hi ? c : hi;
+  const std::uint32_t off = c - lo;
+  const int j = static_cast<int>(off >> GammaTable::kShift);
+  const float f = static_cast<float>(static_cast<int>(off & ((1u << GammaTable::kShift) - 1))) *
+                  (1.0f / (1u << GammaTable::kShift));
+  *f_out = f;
+  *j_out = j;
+  const float k0 = knots[4 * j + channel], k1 = knots[4 * j + 4 + channel];
+  return k0 + f * (k1 - k0);
+}
+
+inline float blend_bits(std::uint32_t mask, float r, float v) {
+  std::uint32_t rb, vb;
+  std::memcpy(&rb, &r, 4);
+  std::memcpy(&vb, &v, 4);
+  const std::uint32_t o = (rb & mask) | (vb & ~mask);
+  float out;
+  std::memcpy(&out, &o, 4);
+  return out;
+}
+
+template <RenderOp kOp, int kC, bool kFloat, bool kSrgb, bool kMask>
+void fused_span(const FastParams& q, const std::uint32_t* __restrict d,
+                const std::uint8_t* __restrict m, const void* __restrict in_v,
+                void* __restrict out_v, int n, const float* __restrict dec,
+                const SrgbEncodeTable* __restrict enc) {
+  using T = std::conditional_t<kFloat, float, std::uint8_t>;
+  const T* __restrict in = static_cast<const T*>(in_v);
+  T* __restrict out = static_cast<T*>(out_v);
+  const float* __restrict k1 = q.knots1;
+  const float* __restrict k2 = q.knots2;
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t s = d[i];
+    std::uint32_t need = (s > q.skip_bits) & (s < kInfBits);
+    if (kMask) need &= (m[i] != 0);
+    const std::uint32_t mask = 0u - need;
+    for (int c = 0; c < 3; ++c) {
+      float f;
+      int j;
+      const float g = table_gamma(k1, q.lo1, q.hi1, s, q.tc[c], &f, &j);
+      float k;
+      if (kOp == RenderOp::Apply) {
+        k = g;
+      } else if (kOp == RenderOp::Remove) {
+        k = 1.0f / (g > q.floor ? g : q.floor);
+      } else {
+        float f2;
+        int j2;
+        const float g2 = table_gamma(k2, q.lo2, q.hi2, s, q.tc[c], &f2, &j2);
+        const float q21 = g2 / (g > FLT_MIN ? g : FLT_MIN);
+        k = q.ratio[c] * (q21 < q.inverse_floor ? q21 : q.inverse_floor);
+      }
+      const T raw = in[kC * i + c];
+      const float v = kFloat ? static_cast<float>(raw) : dec[static_cast<int>(raw)];
+      float r = q.b[c] + (v - q.a[c]) * k;
+      if (kOp != RenderOp::Apply) r = r > 0.0f ? r : 0.0f;
+      if constexpr (kFloat) {
+        out[kC * i + c] = blend_bits(mask, r, raw);
+      } else {
+        const std::uint8_t code = kSrgb ? srgb_encode_fast(*enc, r) : linear_encode_u8(r);
+        out[kC * i + c] = static_cast<std::uint8_t>((code & mask) | (raw & ~mask));
+      }
+    }
+    if (kC == 4) out[kC * i + 3] = in[kC * i + 3];
+  }
+}
+
+// Float images: one pixel per step with 4-lane vectors (GCC/Clang vector extensions, any target):
+// both knots of a pixel's Γ are one 16-byte load each (r, g, b, 0), instead of six gathers.
+typedef float V4f __attribute__((vector_size(16)));
+typedef std::uint32_t V4u __attribute__((vector_size(16)));
+
+template <RenderOp kOp, int kC, bool kMask>
+void fused_span_float(const FastParams& q, const std::uint32_t* __restrict d,
+                      const std::uint8_t* __restrict m, const float* __restrict in,
+                      float* __restrict out, int n) {
+  const V4f a = {q.a[0], q.a[1], q.a[2], 0.0f};
+  const V4f b = {q.b[0], q.b[1], q.b[2], 0.0f};
+  const V4f ratio = {q.ratio[0], q.ratio[1], q.ratio[2], 1.0f};
+  const V4f floor_v = {q.floor, q.floor, q.floor, q.floor};
+  const V4f inv_floor = {q.inverse_floor, q.inverse_floor, q.inverse_floor, q.inverse_floor};
+  const V4f tiny = {FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN};
+  const V4f zero = {0.0f, 0.0f, 0.0f, 0.0f};
+  const V4u color_lanes = {~0u, ~0u, ~0u, 0u};  // alpha (lane 3) is never changed
+  auto gamma = [](const float* knots, std::uint32_t lo, std::uint32_t hi, std::uint32_t s) {
+    std::uint32_t c = s > lo ? s : lo;
+    c = c < hi ? c : hi;
+    const std::uint32_t off = c - lo;
+    const std::uint32_t j = off >> GammaTable::kShift;
+    const float f = static_cast<float>(static_cast<int>(off & ((1u << GammaTable::kShift) - 1))) *
+                    (1.0f / (1u << GammaTable::kShift));
+    V4f k0, k1;
+    std::memcpy(&k0, knots + 4 * j, 16);
+    std::memcpy(&k1, knots + 4 * j + 4, 16);
+    return k0 + f * (k1 - k0);
+  };
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t s = d[i];
+    std::uint32_t need = (s > q.skip_bits) & (s < kInfBits);
+    if (kMask) need &= (m[i] != 0);
+    const V4u mask = color_lanes & (0u - need);
+    const V4f g = gamma(q.knots1, q.lo1, q.hi1, s);
+    V4f k;
+    if (kOp == RenderOp::Apply) {
+      k = g;
+    } else if (kOp == RenderOp::Remove) {
+      k = 1.0f / (g > floor_v ? g : floor_v);
+    } else {
+      const V4f g2 = gamma(q.knots2, q.lo2, q.hi2, s);
+      const V4f q21 = g2 / (g > tiny ? g : tiny);
+      k = ratio * (q21 < inv_floor ? q21 : inv_floor);
+    }
+    // Element-wise loads and stores: a 12-byte memcpy into a vector stalls store forwarding.
+    const float* px = in + kC * i;
+    const V4f v = {px[0], px[1], px[2], kC == 4 ? px[3] : 0.0f};
+    V4f r = b + (v - a) * k;
+    if (kOp != RenderOp::Apply) r = r > zero ? r : zero;
+    V4u rb, vb;
+    std::memcpy(&rb, &r, 16);
+    std::memcpy(&vb, &v, 16);
+    const V4u o = (rb & mask) | (vb & ~mask);
+    V4f of;
+    std::memcpy(&of, &o, 16);
+    float* po = out + kC * i;
+    po[0] = of[0], po[1] = of[1], po[2] = of[2];
+    if (kC == 4) po[3] = of[3];
+  }
+}
+
+// Two passes over a block of ≤ kChunk pixels that stays in L1: (1) per pixel, Γ from the table as
+// one 4-lane vector, K and the lane mask stored interleaved like the pixels (16-byte stores at a
+// stride of kC floats; the buffers have one pixel of slack); (2) a flat, auto-vectorised loop over
+// all lanes: out = on ? B + (in − A)·K : in, with A and B as per-lane patterns.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+// AVX2 and baseline versions, picked at load time (no -march needed; any x86-64 runs it).
+#define AERIAL_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define AERIAL_SIMD_CLONES
+#endif
+
+template <RenderOp kOp, int kC, bool kMask>
+AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __restrict d,
+                                    const std::uint8_t* __restrict m, const float* __restrict in,
+                                    float* __restrict out, int n, Block& blk) {
+  // Pass A (vectorised): per pixel the process flag and, per table, the knot index and weight.
+  std::uint32_t* __restrict need = blk.need;
+  std::uint32_t* __restrict j1 = blk.j1;
+  std::uint32_t* __restrict j2 = blk.j2;
+  float* __restrict f1 = blk.f1;
+  float* __restrict f2 = blk.f2;
+  constexpr std::uint32_t kFrac = (1u << GammaTable::kShift) - 1;
+  constexpr float kScale = 1.0f / (1u << GammaTable::kShift);
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t s = d[i];
+    std::uint32_t on = (s > q.skip_bits) & (s < kInfBits);
+    if (kMask) on &= (m[i] != 0);
+    need[i] = 0u - on;
+    std::uint32_t c = s > q.lo1 ? s : q.lo1;
+    c = (c < q.hi1 ? c : q.hi1) - q.lo1;
+    j1[i] = (c >> GammaTable::kShift) * 4;
+    f1[i] = static_cast<float>(static_cast<int>(c & kFrac)) * kScale;
+    if (kOp == RenderOp::Transfer) {
+      std::uint32_t c2 = s > q.lo2 ? s : q.lo2;
+      c2 = (c2 < q.hi2 ? c2 : q.hi2) - q.lo2;
+      j2[i] = (c2 >> GammaTable::kShift) * 4;
+      f2[i] = static_cast<float>(static_cast<int>(c2 & kFrac)) * kScale;
+    }
+  }
+  // Pass B (per pixel, 4 lanes): Γ from the two knots, K, and the lane mask, stored interleaved
+  // like the pixels (16-byte stores at a stride of kC lanes; the buffers have a pixel of slack).
+  const V4f ratio = {q.ratio[0], q.ratio[1], q.ratio[2], 1.0f};
+  const V4f floor_v = {q.floor, q.floor, q.floor, q.floor};
+  const V4f inv_floor = {q.inverse_floor, q.inverse_floor, q.inverse_floor, q.inverse_floor};
+  const V4f tiny = {FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN};
+  const V4u color_lanes = {~0u, ~0u, ~0u, 0u};
+  float* __restrict kb = blk.k;
+  std::uint32_t* __restrict mb = blk.on32;
+  const float* __restrict knots1 = q.knots1;
+  const float* __restrict knots2 = q.knots2;
+  for (int i = 0; i < n; ++i) {
+    V4f a0, a1;
+    std::memcpy(&a0, knots1 + j1[i], 16);
+    std::memcpy(&a1, knots1 + j1[i] + 4, 16);
+    const V4f g = a0 + f1[i] * (a1 - a0);
+    V4f k;
+    if (kOp == RenderOp::Apply) {
+      k = g;
+    } else if (kOp == RenderOp::Remove) {
+      k = 1.0f / (g > floor_v ? g : floor_v);
+    } else {
+      V4f b0, b1;
+      std::memcpy(&b0, knots2 + j2[i], 16);
+      std::memcpy(&b1, knots2 + j2[i] + 4, 16);
+      const V4f g2 = b0 + f2[i] * (b1 - b0);
+      const V4f q21 = g2 / (g > tiny ? g : tiny);
+      k = ratio * (q21 < inv_floor ? q21 : inv_floor);
+    }
+    const V4u mask = color_lanes & need[i];
+    std::memcpy(kb + kC * i, &k, 16);
+    std::memcpy(mb + kC * i, &mask, 16);
+  }
+  // Pass C (vectorised over all lanes): out = on ? B + (in − A)·K : in, bit-exact where off.
+  const float* __restrict a = blk.a;
+  const float* __restrict b = blk.b;
+  const int lanes = kC * n;
+  for (int j = 0; j < lanes; ++j) {
+    const float v = in[j];
+    float r = b[j] + (v - a[j]) * kb[j];
+    if (kOp != RenderOp::Apply) r = r > 0.0f ? r : 0.0f;
+    std::uint32_t rb, vb;
+    std::memcpy(&rb, &r, 4);
+    std::memcpy(&vb, &v, 4);
+    const std::uint32_t o = (rb & mb[j]) | (vb & ~mb[j]);
+    std::memcpy(out + j, &o, 4);
+  }
+}
+
+template <RenderOp kOp, int kC, bool kFloat, bool kSrgb>
+void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
+  const std::int64_t px_bytes = kFloat ? 4 * kC : kC;
+  const float* dec = kSrgb ? srgb_decode_table().data() : linear_u8_table().data();
+  const SrgbEncodeTable* enc = &srgb_encode_table();
+  FastParams q;
+  q.knots1 = p.from->table.knots();
+  q.lo1 = p.from->table.lo_bits();
+  q.hi1 = p.from->table.hi_bits();
+  const GammaTable& t2 = kOp == RenderOp::Transfer ? p.to->table : p.from->table;
+  q.knots2 = t2.knots();
+  q.lo2 = t2.lo_bits();
+  q.hi2 = t2.hi_bits();
+  q.skip_bits = float_bits(p.skip_m);
+  for (int c = 0; c < 3; ++c) {  // lane l holds channel c where p.lane[c] == l
+    const int l = p.lane[c];
+    q.tc[l] = c;
+    q.a[l] = p.airlight[c];
+    q.b[l] = kOp == RenderOp::Transfer ? p.target[c] : p.airlight[c];
+    q.ratio[l] = p.ratio[c];
+  }
+  q.floor = p.gamma_floor;
+  q.inverse_floor = p.inverse_floor;
+  const int w = p.src->width;
+  // In place, each block is first copied to L1 so the kernel's in and out never alias.
+  unsigned char* scratch = reinterpret_cast<unsigned char*>(blk.scratch);
+  constexpr int kScratchPx = kChunk;
+  for (int y = y_begin; y < y_end; ++y) {
+    const unsigned char* srow = p.src->row<const unsigned char>(y);
+    unsigned char* drow = p.dst->row<unsigned char>(y);
+    if (y < p.y0 || y >= p.y1) {
+      if (!p.in_place) std::memcpy(drow, srow, w * px_bytes);
+      continue;
+    }
+    if (!p.in_place) {
+      std::memcpy(drow, srow, p.x0 * px_bytes);
+      std::memcpy(drow + p.x1 * px_bytes, srow + p.x1 * px_bytes, (w - p.x1) * px_bytes);
+    }
+    const std::uint32_t* d = p.depth->row<const std::uint32_t>(y);
+    const std::uint8_t* m = p.mask ? p.mask->row<const std::uint8_t>(y) : nullptr;
+    for (int x = p.x0; x < p.x1;) {
+      const int n = p.in_place ? std::min(kScratchPx, p.x1 - x) : p.x1 - x;
+      const unsigned char* in = srow + x * px_bytes;
+      if (p.in_place) {
+        std::memcpy(scratch, in, n * px_bytes);
+        in = scratch;
+      }
+      if constexpr (kFloat) {
+        const float* fin = reinterpret_cast<const float*>(in);
+        float* fout = reinterpret_cast<float*>(drow + x * px_bytes);
+        for (int b0 = 0; b0 < n; b0 += kChunk) {
+          const int bn = std::min(kChunk, n - b0);
+          if (m) block_float<kOp, kC, true>(q, d + x + b0, m + x + b0, fin + kC * b0, fout + kC * b0, bn, blk);
+          else block_float<kOp, kC, false>(q, d + x + b0, nullptr, fin + kC * b0, fout + kC * b0, bn, blk);
+        }
+      } else if (m) {
+        fused_span<kOp, kC, kFloat, kSrgb, true>(q, d + x, m + x, in, drow + x * px_bytes, n, dec, enc);
+      } else {
+        fused_span<kOp, kC, kFloat, kSrgb, false>(q, d + x, nullptr, in, drow + x * px_bytes, n, dec,
+                                                  enc);
+      }
+      x += n;
+    }
+  }
+}
+
 using RowsFn = void (*)(const Plan&, int, int, Block&);
 
 template <RenderOp kOp>
-RowsFn pick_rows(PixelFormat f, Transfer tr) {
+RowsFn pick_rows(PixelFormat f, Transfer tr, bool fast) {
   const bool srgb = tr == Transfer::Srgb;
+  if (fast) {
+    switch (f) {
+      case PixelFormat::RGB8:
+      case PixelFormat::BGR8:
+        return srgb ? fused_rows<kOp, 3, false, true> : fused_rows<kOp, 3, false, false>;
+      case PixelFormat::RGBA8:
+        return srgb ? fused_rows<kOp, 4, false, true> : fused_rows<kOp, 4, false, false>;
+      case PixelFormat::RGB32F: return fused_rows<kOp, 3, true, false>;
+      case PixelFormat::RGBA32F: return fused_rows<kOp, 4, true, false>;
+      default: return nullptr;
+    }
+  }
   switch (f) {
     case PixelFormat::RGB8:
     case PixelFormat::BGR8:
@@ -572,9 +907,10 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   if (total.need == 0 && in_place) return report;
 
   // ---- render ----
-  RowsFn fn = op == RenderOp::Apply    ? pick_rows<RenderOp::Apply>(src.format, src.transfer)
-              : op == RenderOp::Remove ? pick_rows<RenderOp::Remove>(src.format, src.transfer)
-                                       : pick_rows<RenderOp::Transfer>(src.format, src.transfer);
+  const bool fast = !p.exact && p.ring == nullptr;
+  RowsFn fn = op == RenderOp::Apply    ? pick_rows<RenderOp::Apply>(src.format, src.transfer, fast)
+              : op == RenderOp::Remove ? pick_rows<RenderOp::Remove>(src.format, src.transfer, fast)
+                                       : pick_rows<RenderOp::Transfer>(src.format, src.transfer, fast);
   run_parallel(RenderBody(p, fn, stripes), stripes);
   return report;
 }

@@ -84,25 +84,22 @@ vec3 aerial_apply_haze(vec3 color, vec3 gamma, vec3 airlight) {
   return color * gamma + airlight * (1.0 - gamma);
 }
 
-// Inverse Eq. 16 (haze removal), Γ bounded below by gamma_floor (aerial_render_options'
-// remove_gamma_floor, default 0.05) because the inverse blows up as Γ → 0.
+// Inverse Eq. 16 (haze removal) as aerial_remove() computes it:
+//   I0 = I∞ + (I − I∞) / max(Γ, gamma_floor), clamped below at 0,
+// with gamma_floor = aerial_render_options.remove_gamma_floor (default 0.05): the inverse blows
+// up as Γ → 0, so far pixels are only partly dehazed.
 vec3 aerial_remove_haze(vec3 color, vec3 gamma, vec3 airlight, float gamma_floor) {
-  vec3 g = max(gamma, vec3(gamma_floor));
-  return (color - airlight * (1.0 - gamma)) / g;
+  vec3 g = max(gamma, vec3(gamma_floor, gamma_floor, gamma_floor));
+  return max(airlight + (color - airlight) / g, vec3(0.0, 0.0, 0.0));
 }
 
 // Eye-space depth (positive distance along the view axis) from a depth-buffer value of a standard
-// perspective projection with near/far planes. depth01 is the window-space depth in [0, 1]; with
-// AERIAL_DEPTH_ZERO_TO_ONE defined (D3D/Vulkan/glClipControl clip space) NDC z = depth01,
-// otherwise (OpenGL default) NDC z = 2·depth01 − 1. Reversed-Z: pass near and far swapped.
+// perspective projection with near/far planes. depth01 is the window-space depth in [0, 1]
+// (0 at the near plane). The same formula holds for OpenGL (NDC z ∈ [−1, 1]) and D3D/Vulkan
+// (NDC z ∈ [0, 1]) projection matrices: both give depth01 = f·(z − n) / (z·(f − n)).
+// Reversed-Z (1 at the near plane): pass near and far swapped.
 float aerial_linear_depth(float depth01, float near_plane, float far_plane) {
-#ifdef AERIAL_DEPTH_ZERO_TO_ONE
   return near_plane * far_plane / (far_plane - depth01 * (far_plane - near_plane));
-#else
-  float z_ndc = 2.0 * depth01 - 1.0;
-  return 2.0 * near_plane * far_plane /
-         (far_plane + near_plane - z_ndc * (far_plane - near_plane));
-#endif
 }
 
 // Linear view distance (the s of Eq. 16/17, in scene units: multiply by metres per unit) of the

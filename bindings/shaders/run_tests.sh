@@ -61,7 +61,9 @@ else
 fi
 
 echo "== LUT render test of aerial.hlsl's arithmetic, translated to GLSL (tests/hlsl_to_glsl.py)"
-python3 "$here/tests/hlsl_to_glsl.py" "$here/aerial.hlsl" > "$work/aerial_hlsl_as.glsl"
+# the render test's inverse projection is an OpenGL one: select the HLSL include's GL clip space
+{ echo "#define AERIAL_DEPTH_MINUS_ONE_TO_ONE";
+  python3 "$here/tests/hlsl_to_glsl.py" "$here/aerial.hlsl"; } > "$work/aerial_hlsl_as.glsl"
 if "$work/lut_render_test" "$work/aerial_hlsl_as.glsl"; then
   echo "ok   LUT render test (aerial.hlsl mapping)"
 else

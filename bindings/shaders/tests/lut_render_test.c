@@ -30,6 +30,12 @@ static const double UV_TOLERANCE = 1e-5;
 static const double GAMMA_TOLERANCE = 1.0 / 1024.0 + 2e-5;
 /* RGBA16F texels add half-float rounding: 2^-11 relative on Γ ≤ 1. */
 static const double HALF_EXTRA_TOLERANCE = 1.0 / 2048.0;
+/* Inverse Eq. 16 in float32: rounding of I (≈ 1e-7) amplified by 1/max(Γ, floor) ≤ 20. */
+static const double REMOVE_TOLERANCE = 1e-5;
+/* Depth reconstruction in float32: the window-space depth is given exactly (as a float) to both
+ * sides; the shader's n·f/(f − d·(f − n)) loses ≈ 6e-8·(f − n)·z/(n·f) relative to rounding of
+ * d·(f − n), i.e. 1.2e-4 at eye depth z = 1000 with n = 0.5, f = 5000 (the points go to 1000). */
+static const double DEPTH_RELATIVE_TOLERANCE = 2e-4;
 
 static int failures = 0;
 
@@ -105,8 +111,24 @@ static const char* kFragmentMain =
     " 1.0);\n"
     "  } else {\n"
     "    vec3 g = aerial_lut_gamma(u_lut, p.x, p.y, u_layout, u_max_distance_m, u_row_range);\n"
-    "    frag = u_mode == 1 ? vec4(g, 1.0) : vec4(aerial_apply_haze(u_color, g, u_airlight), 1.0);\n"
+    "    vec3 hazy = aerial_apply_haze(u_color, g, u_airlight);\n"
+    "    frag = u_mode == 1 ? vec4(g, 1.0) : u_mode == 2 ? vec4(hazy, 1.0)\n"
+    "         : vec4(aerial_remove_haze(hazy, g, u_airlight, 0.05), 1.0);\n"
     "  }\n"
+    "}\n";
+
+static const char* kFragmentDepth =
+    "uniform sampler2D u_params;\n"
+    "uniform mat4 u_inverse_projection;\n"
+    "uniform float u_near;\n"
+    "uniform float u_far;\n"
+    "out vec4 frag;\n"
+    "void main() {\n"
+    "  vec4 p = texelFetch(u_params, ivec2(gl_FragCoord.xy), 0);\n"
+    "  float z = aerial_linear_depth(p.x, u_near, u_far);\n"
+    "  float s = aerial_view_distance(p.x, p.yz, u_inverse_projection);\n"
+    "  float s2 = aerial_view_distance_from_linear_depth(z, vec3(p.w, 0.0, -1.0));\n"
+    "  frag = vec4(z, s, s2, 1.0);\n"
     "}\n";
 
 typedef struct {
@@ -231,8 +253,8 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
   glUniform3fv(glGetUniformLocation(program, "u_color"), 1, color);
   glUniform3fv(glGetUniformLocation(program, "u_airlight"), 1, airlight);
 
-  static float out[3][GRID * GRID * 4];
-  for (int mode = 0; mode < 3; ++mode) {
+  static float out[4][GRID * GRID * 4];
+  for (int mode = 0; mode < 4; ++mode) {
     glUniform1i(glGetUniformLocation(program, "u_mode"), mode);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glReadPixels(0, 0, GRID, GRID, GL_RGBA, GL_FLOAT, out[mode]);
@@ -244,7 +266,7 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
   }
 
   double tol_gamma = GAMMA_TOLERANCE + (c->texel_format == AERIAL_TEXEL_RGBA16F ? HALF_EXTRA_TOLERANCE : 0);
-  double max_uv = 0, max_gamma = 0, max_haze = 0;
+  double max_uv = 0, max_gamma = 0, max_haze = 0, max_remove = 0;
   int worst_k = -1, case_failures = 0;
   for (int k = 0; k < GRID * GRID; ++k) {
     /* the C side gets exactly the float the shader saw */
@@ -275,11 +297,22 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
           fprintf(stderr, "%s: s=%g p=%g ch=%d: shader Γ %.6f vs C %.6f; Eq. 16 %.6f vs %.6f\n",
                   c->name, s, row, ch, out[1][4 * k + ch], g[ch], out[2][4 * k + ch], want);
       }
+      /* inverse Eq. 16 on the shader's own hazy value and Γ, as aerial_remove() documents it:
+       * I0 = I∞ + (I − I∞)/max(Γ, 0.05), ≥ 0. float32 rounding of I is amplified by ≤ 1/0.05. */
+      double gs = out[1][4 * k + ch], hazy = out[2][4 * k + ch];
+      double want_removed = fmax(airlight[ch] + (hazy - airlight[ch]) / fmax(gs, 0.05), 0.0);
+      double er = fabs(out[3][4 * k + ch] - want_removed);
+      if (er > max_remove) max_remove = er;
+      if (er > REMOVE_TOLERANCE || (gs >= 0.05 && fabs(out[3][4 * k + ch] - color[ch]) > REMOVE_TOLERANCE)) {
+        if (case_failures++ < 5)
+          fprintf(stderr, "%s: s=%g p=%g ch=%d: remove %.6f, want %.6f (object %.6f, Γ %.6f)\n",
+                  c->name, s, row, ch, out[3][4 * k + ch], want_removed, color[ch], gs);
+      }
     }
   }
-  printf("%-34s max |Δuv| %.2e (tol %.0e)  max |ΔΓ| %.2e  max |ΔEq.16| %.2e (tol %.2e)%s\n",
-         c->name, max_uv, UV_TOLERANCE, max_gamma, max_haze, tol_gamma,
-         case_failures ? "  FAIL" : "  ok");
+  printf("%-34s max |Δuv| %.2e (tol %.0e)  max |ΔΓ| %.2e  max |ΔEq.16| %.2e (tol %.2e)  "
+         "max |Δremove| %.1e%s\n", c->name, max_uv, UV_TOLERANCE, max_gamma, max_haze, tol_gamma,
+         max_remove, case_failures ? "  FAIL" : "  ok");
   if (worst_k >= 0 && case_failures)
     fprintf(stderr, "  worst Γ at s=%g p=%g\n", params[4 * worst_k], params[4 * worst_k + 1]);
   failures += case_failures;
@@ -287,6 +320,81 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
   GLuint texs[3] = {lut_tex, param_tex, out_tex};
   glDeleteTextures(3, texs);
   free(texels);
+}
+
+/* Depth buffer → view distance: points in a GL perspective frustum are projected in double, their
+ * window-space depth and screen uv handed to the shader as floats, and the shader's eye depth and
+ * view distance compared with the same reconstruction done in double from those floats. */
+static void run_depth_case(GLuint program) {
+  const double n = 0.5, f = 5000.0, fovy = 1.0471975511965976, aspect = 1.25;
+  const double fy = 1.0 / tan(fovy / 2);
+  /* GL perspective P and its inverse (row-major) */
+  const double P[4][4] = {{fy / aspect, 0, 0, 0}, {0, fy, 0, 0},
+                          {0, 0, (f + n) / (n - f), 2 * f * n / (n - f)}, {0, 0, -1, 0}};
+  const double Pi[4][4] = {{aspect / fy, 0, 0, 0}, {0, 1 / fy, 0, 0}, {0, 0, 0, -1},
+                           {0, 0, (n - f) / (2 * f * n), (f + n) / (2 * f * n)}};
+  static float params[GRID * GRID * 4], out[GRID * GRID * 4];
+  unsigned rng = 777u;
+  for (int k = 0; k < GRID * GRID; ++k) {
+    double depth = exp(log(1.0) + (log(1000.0) - log(1.0)) * frand(&rng)); /* eye depth 1..1000 */
+    double px = (2 * frand(&rng) - 1) * depth * aspect / fy, py = (2 * frand(&rng) - 1) * depth / fy;
+    double v[4] = {px, py, -depth, 1}, clip[4] = {0, 0, 0, 0};
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) clip[r] += P[r][c] * v[c];
+    params[4 * k + 0] = (float)((clip[2] / clip[3] + 1) / 2);
+    params[4 * k + 1] = (float)((clip[0] / clip[3] + 1) / 2);
+    params[4 * k + 2] = (float)((clip[1] / clip[3] + 1) / 2);
+    params[4 * k + 3] = (float)(px / depth); /* view ray (x/z, 0, -1) for the linear-depth form */
+  }
+  GLuint tex, out_tex, fbo;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, GRID, GRID, 0, GL_RGBA, GL_FLOAT, params);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glGenTextures(1, &out_tex);
+  glBindTexture(GL_TEXTURE_2D, out_tex);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, GRID, GRID);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, out_tex, 0);
+  glViewport(0, 0, GRID, GRID);
+  glUseProgram(program);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glUniform1i(glGetUniformLocation(program, "u_params"), 1);
+  float m[16];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m[4 * c + r] = (float)Pi[r][c]; /* column-major */
+  glUniformMatrix4fv(glGetUniformLocation(program, "u_inverse_projection"), 1, GL_FALSE, m);
+  glUniform1f(glGetUniformLocation(program, "u_near"), (float)n);
+  glUniform1f(glGetUniformLocation(program, "u_far"), (float)f);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glReadPixels(0, 0, GRID, GRID, GL_RGBA, GL_FLOAT, out);
+  double worst = 0;
+  int bad = 0;
+  for (int k = 0; k < GRID * GRID; ++k) {
+    double d = params[4 * k], u = params[4 * k + 1], w = params[4 * k + 2];
+    double ndc[4] = {2 * u - 1, 2 * w - 1, 2 * d - 1, 1}, q[4] = {0, 0, 0, 0};
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) q[r] += Pi[r][c] * ndc[c];
+    double z = -q[2] / q[3];
+    double dist = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]) / fabs(q[3]);
+    double ray = params[4 * k + 3];
+    double dist2 = z * sqrt(ray * ray + 1.0);
+    double e = fmax(fabs(out[4 * k] - z) / z,
+                    fmax(fabs(out[4 * k + 1] - dist) / dist, fabs(out[4 * k + 2] - dist2) / dist2));
+    if (e > worst) worst = e;
+    if (e > DEPTH_RELATIVE_TOLERANCE && bad++ < 5)
+      fprintf(stderr, "depth: d=%.9g uv=(%g,%g): shader z %.6g s %.6g s2 %.6g vs %.6g %.6g %.6g\n",
+              d, u, w, out[4 * k], out[4 * k + 1], out[4 * k + 2], z, dist, dist2);
+  }
+  printf("%-34s max relative error %.2e (tol %.0e)%s\n", "depth → view distance", worst,
+         DEPTH_RELATIVE_TOLERANCE, bad ? "  FAIL" : "  ok");
+  failures += bad;
+  glDeleteFramebuffers(1, &fbo);
+  GLuint texs[2] = {tex, out_tex};
+  glDeleteTextures(2, texs);
 }
 
 static int has_extension(const char* name) {
@@ -364,6 +472,17 @@ int main(int argc, char** argv) {
     fprintf(stderr, "link failed:\n%s\n", log);
     return 1;
   }
+  const char* depth_parts[3] = {kPrologue, include, kFragmentDepth};
+  GLuint fs_depth = compile(GL_FRAGMENT_SHADER, depth_parts, 3);
+  GLuint depth_program = glCreateProgram();
+  glAttachShader(depth_program, vs);
+  glAttachShader(depth_program, fs_depth);
+  glLinkProgram(depth_program);
+  glGetProgramiv(depth_program, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    fprintf(stderr, "depth program link failed\n");
+    return 1;
+  }
   GLuint vao;
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
@@ -389,6 +508,7 @@ int main(int argc, char** argv) {
        256, 64, 100000.0, -0.2, 1.0},
   };
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) run_case(ctx, program, &cases[i]);
+  run_depth_case(depth_program);
   aerial_context_destroy(ctx);
   free(include);
   if (failures) {

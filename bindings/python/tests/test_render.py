@@ -118,6 +118,20 @@ def test_apply_8bit_srgb_agrees_with_float(ctx):
 
 
 @requires(*RENDER_SYMBOLS, "aerial_apply")
+def test_8bit_and_float_paths_agree(ctx):
+    """Issue 4: the library's u8 sRGB path and its float path agree within 1/255 (one code value
+    after encoding), Γ from the LUT in both."""
+    rng = np.random.default_rng(12)
+    u8 = rng.integers(0, 256, (32, 48, 3), dtype=np.uint8)
+    _, depth, _ = _scene(32, 48, seed=12)
+    atm = aerial.Atmosphere(turbidity=2.4)
+    out8 = aerial.apply(u8, depth, atm, AIRLIGHT, context=ctx)
+    linear = srgb_decode(u8).astype(np.float32)
+    outf = aerial.apply(linear, depth, atm, AIRLIGHT, context=ctx)
+    assert np.abs(out8.astype(np.float64) - srgb_encode(outf)).max() <= 1.0
+
+
+@requires(*RENDER_SYMBOLS, "aerial_apply")
 def test_apply_rgba_and_bgr_and_strided(ctx):
     image, depth, no_geo = _scene(seed=13)
     atm = aerial.Atmosphere(turbidity=2.2)

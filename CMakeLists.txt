@@ -75,9 +75,6 @@ aerial_embed_text(${AERIAL_GENERATED_DIR}/embedded_tables.cpp aerial::embedded
   ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/preetham_K_v4_300_800_1nm.csv)
 
 file(GLOB_RECURSE AERIAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-if(NOT AERIAL_HAVE_LIBCAMERA)
-  list(FILTER AERIAL_CORE_SOURCES EXCLUDE REGEX ".*/core/camera/libcamera_.*\\.cpp$")
-endif()
 add_library(aerial_core STATIC ${AERIAL_CORE_SOURCES} ${AERIAL_GENERATED_DIR}/embedded_tables.cpp)
 target_include_directories(aerial_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${AERIAL_GENERATED_DIR})
 target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d

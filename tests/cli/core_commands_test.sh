@@ -84,5 +84,12 @@ for f in sky.png attenuation_curves.png lut_distance.exr lut_distance_turbidity.
   [ -s "$TMP/demo/$f" ] && ok || bad "demo did not write $f"
 done
 
+# capture: with no camera (CI) or without libcamera, exit 1 and say which
+if [ -e /dev/media0 ]; then ok; else
+  "$AERIAL" capture -o "$TMP/f.png" >"$TMP/out" 2>"$TMP/err"; rc=$?
+  if [ "$rc" = 1 ] && grep -q -E "no camera|without libcamera" "$TMP/err"; then ok; else bad "capture without camera: rc $rc, $(cat "$TMP/err")"; fi
+fi
+expect_err "-o" "$AERIAL" capture
+
 echo "$pass passed, $fails failed"
 [ "$fails" = 0 ]

@@ -342,6 +342,22 @@ AERIAL_API aerial_status aerial_image_allocate(int32_t width, int32_t height, in
 AERIAL_API aerial_status aerial_image_free(aerial_image_view* image);
 
 /* ---------------------------------------------------------------------------------------------- */
+/* Camera capture (libcamera)                                                                     */
+/* ---------------------------------------------------------------------------------------------- */
+
+/* 1 if this library was built with libcamera (AERIAL_WITH_LIBCAMERA), else 0. */
+AERIAL_API int32_t aerial_capture_available(void);
+/* Number of cameras libcamera sees (0 on a machine without any). AERIAL_ERROR_UNSUPPORTED when
+ * built without libcamera. */
+AERIAL_API aerial_status aerial_capture_camera_count(int32_t* count);
+/* libcamera id of camera index ∈ [0, count) into buffer. */
+AERIAL_API aerial_status aerial_capture_camera_id(int32_t index, char* buffer, int32_t capacity);
+/* Capture one still frame (8-bit sRGB, RGB8 or BGR8) from camera index, waiting at most
+ * timeout_ms. The library allocates image->data; free it with aerial_image_free. Not thread-safe
+ * with other capture calls on the same camera (serialised internally). */
+AERIAL_API aerial_status aerial_capture_frame(int32_t index, int32_t timeout_ms, aerial_image_view* image);
+
+/* ---------------------------------------------------------------------------------------------- */
 /* Camera projections (sky frames)                                                                 */
 /* ---------------------------------------------------------------------------------------------- */
 

@@ -1,0 +1,48 @@
+// Camera capture through libcamera.
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+#include "capi/src/firewall.hpp"
+#include "core/camera/capture.hpp"
+
+using namespace aerial;
+using namespace aerial::capi;
+
+extern "C" {
+
+int32_t aerial_capture_available(void) { return capture_available() ? 1 : 0; }
+
+aerial_status aerial_capture_camera_count(int32_t* count) {
+  AERIAL_TRY
+  check_not_null(count, "count");
+  *count = static_cast<int32_t>(capture_camera_ids().size());
+  AERIAL_CATCH
+}
+
+aerial_status aerial_capture_camera_id(int32_t index, char* buffer, int32_t capacity) {
+  AERIAL_TRY
+  const auto ids = capture_camera_ids();
+  if (index < 0 || index >= static_cast<int32_t>(ids.size()))
+    fail(ErrorKind::NotFound, "index = ", index, ": ", ids.size(), " camera(s) available");
+  copy_string(ids[index], buffer, capacity, "buffer");
+  AERIAL_CATCH
+}
+
+aerial_status aerial_capture_frame(int32_t index, int32_t timeout_ms, aerial_image_view* image) {
+  AERIAL_TRY
+  check_not_null(image, "image");
+  OwnedImage o = capture_frame(index, timeout_ms);
+  void* data = std::malloc(o.bytes.size());
+  if (!data) throw std::bad_alloc();
+  std::memcpy(data, o.bytes.data(), o.bytes.size());
+  image->data = data;
+  image->width = o.view.width;
+  image->height = o.view.height;
+  image->stride_bytes = o.view.stride_bytes;
+  image->format = o.view.format == PixelFormat::BGR8 ? AERIAL_PIXEL_BGR8 : AERIAL_PIXEL_RGB8;
+  image->transfer = AERIAL_TRANSFER_SRGB;
+  AERIAL_CATCH
+}
+
+}  // extern "C"

@@ -22,6 +22,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kTwoPi = 6.283185307179586;
 constexpr std::uint32_t kInfBits = 0x7f800000u;
 constexpr std::uint32_t kNegZeroBits = 0x80000000u;
+constexpr std::uint32_t kKeepBits = 0xffffffffu;  // a NaN: no K the kernels compute
 
 inline std::uint32_t float_bits(float v) {
   std::uint32_t b;
@@ -108,6 +109,13 @@ struct Plan {
   int x0, x1, y0, y1;
 };
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+// AVX2 and baseline versions, picked at load time (no -march needed; any x86-64 runs it).
+#define AERIAL_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define AERIAL_SIMD_CLONES
+#endif
+
 // ---- scan: validate depth (and azimuth), count, bounding box ---------------------------------
 struct StripeScan {
   std::int64_t need = 0, below = 0;
@@ -118,7 +126,7 @@ struct StripeScan {
 };
 
 template <bool kMask, bool kAzimuth>
-void scan_row(const Plan& p, int y, StripeScan& out) {
+AERIAL_SIMD_CLONES void scan_row(const Plan& p, int y, StripeScan& out) {
   const int w = p.src->width;
   const float* d = p.depth->row<const float>(y);
   const std::uint8_t* m = kMask ? p.mask->row<const std::uint8_t>(y) : nullptr;
@@ -185,7 +193,7 @@ struct Block {
   alignas(64) float a[4 * kChunk];  // A per lane
   alignas(64) float b[4 * kChunk];  // B per lane
   alignas(64) std::uint8_t on[4 * kChunk];
-  alignas(64) std::uint32_t on32[4 * kChunk + 4];  // lane masks of the float fast path
+  alignas(64) float c0[4 * kChunk + 4];  // float fast path: B − A·K per lane
   alignas(64) std::uint32_t need[kChunk], j1[kChunk], j2[kChunk];
   alignas(64) float f1[kChunk], f2[kChunk];
   alignas(64) float scratch[4 * kChunk];             // in place: the block's input pixels
@@ -480,17 +488,13 @@ void fused_span_float(const FastParams& q, const std::uint32_t* __restrict d,
 // one 4-lane vector, K and the lane mask stored interleaved like the pixels (16-byte stores at a
 // stride of kC floats; the buffers have one pixel of slack); (2) a flat, auto-vectorised loop over
 // all lanes: out = on ? B + (in − A)·K : in, with A and B as per-lane patterns.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-// AVX2 and baseline versions, picked at load time (no -march needed; any x86-64 runs it).
-#define AERIAL_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define AERIAL_SIMD_CLONES
-#endif
-
 template <RenderOp kOp, int kC, bool kMask>
 AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __restrict d,
                                     const std::uint8_t* __restrict m, const float* __restrict in,
                                     float* __restrict out, int n, Block& blk) {
+  // The next block's pixels and depths are requested now, while this one computes.
+  for (int o = 0; o < kC * n; o += 16) __builtin_prefetch(in + kC * n + o);
+  for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
   // Pass A (vectorised): per pixel the process flag and, per table, the knot index and weight.
   std::uint32_t* __restrict need = blk.need;
   std::uint32_t* __restrict j1 = blk.j1;
@@ -523,7 +527,10 @@ AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __
   const V4f tiny = {FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN};
   const V4u color_lanes = {~0u, ~0u, ~0u, 0u};
   float* __restrict kb = blk.k;
-  std::uint32_t* __restrict mb = blk.on32;
+  float* __restrict cb = blk.c0;
+  const V4f a_v = {q.a[0], q.a[1], q.a[2], 0.0f};
+  const V4f b_v = {q.b[0], q.b[1], q.b[2], 0.0f};
+  const V4u keep = {kKeepBits, kKeepBits, kKeepBits, kKeepBits};
   const float* __restrict knots1 = q.knots1;
   const float* __restrict knots2 = q.knots2;
   for (int i = 0; i < n; ++i) {
@@ -544,22 +551,28 @@ AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __
       const V4f q21 = g2 / (g > tiny ? g : tiny);
       k = ratio * (q21 < inv_floor ? q21 : inv_floor);
     }
-    const V4u mask = color_lanes & need[i];
-    std::memcpy(kb + kC * i, &k, 16);
-    std::memcpy(mb + kC * i, &mask, 16);
+    // B + (I − A)·K = I·K + (B − A·K). Lanes left alone get K = the NaN pattern kKeep (never a
+    // value of K), which pass C turns back into the lane's own bits.
+    const V4f c0 = b_v - a_v * k;
+    V4u kbits;
+    std::memcpy(&kbits, &k, 16);
+    kbits = (kbits & (color_lanes & need[i])) | (keep & ~(color_lanes & need[i]));
+    std::memcpy(kb + kC * i, &kbits, 16);
+    std::memcpy(cb + kC * i, &c0, 16);
   }
-  // Pass C (vectorised over all lanes): out = on ? B + (in − A)·K : in, bit-exact where off.
-  const float* __restrict a = blk.a;
-  const float* __restrict b = blk.b;
+  // Pass C (vectorised over all lanes): out = K ≠ kKeep ? I·K + C0 : I, bit-exact where kept.
   const int lanes = kC * n;
   for (int j = 0; j < lanes; ++j) {
     const float v = in[j];
-    float r = b[j] + (v - a[j]) * kb[j];
+    const float kj = kb[j];
+    float r = v * kj + cb[j];
     if (kOp != RenderOp::Apply) r = r > 0.0f ? r : 0.0f;
-    std::uint32_t rb, vb;
+    std::uint32_t rb, vb, kjb;
     std::memcpy(&rb, &r, 4);
     std::memcpy(&vb, &v, 4);
-    const std::uint32_t o = (rb & mb[j]) | (vb & ~mb[j]);
+    std::memcpy(&kjb, &kj, 4);
+    const std::uint32_t on = 0u - static_cast<std::uint32_t>(kjb != kKeepBits);
+    const std::uint32_t o = (rb & on) | (vb & ~on);
     std::memcpy(out + j, &o, 4);
   }
 }

@@ -445,6 +445,12 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_allocate(int width, int height, int format, int transfer, out ImageView image);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_free(ref ImageView image);
 
+        // camera capture (libcamera)
+        [DllImport(Library, CallingConvention = CC)] public static extern int aerial_capture_available();
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_camera_count(out int count);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_camera_id(int index, [Out] byte[] buffer, int capacity);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_frame(int index, int timeoutMs, out ImageView image);
+
         // projections
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_from_name(byte[] name, out int kind);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_projection_name(int kind);

@@ -22,7 +22,8 @@ from .context import CameraInfo, Context, cameras
 from .attenuation import (LutDesc, attenuation, attenuation_reference, lut, lut_layout_from_name,
                           lut_layout_name, lut_params_to_uv, lut_size_bytes, lut_texel_to_params,
                           lut_write_exr, write_exr)
-from .images import image_allocate, image_load, image_save, pixel_format_bytes
+from .images import (capture_available, capture_cameras, capture_frame, image_allocate,
+                     image_load, image_save, pixel_format_bytes)
 from .sky import Direction, luminance_ratio, sky_render, xyY, zenith_xyY
 from .sky import luminance_ratio as sky_luminance_ratio
 from .sky import xyY as sky_xyY

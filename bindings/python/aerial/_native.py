@@ -233,6 +233,11 @@ PROTOTYPES = {
     "aerial_image_allocate": (_st, [ctypes.c_int32, ctypes.c_int32, ctypes.c_int32,
                                     ctypes.c_int32, P(ImageView_c)]),
     "aerial_image_free": (_st, [P(ImageView_c)]),
+    # camera capture (libcamera)
+    "aerial_capture_available": (ctypes.c_int32, []),
+    "aerial_capture_camera_count": (_st, [c_int32_p]),
+    "aerial_capture_camera_id": (_st, [ctypes.c_int32, ctypes.c_char_p, ctypes.c_int32]),
+    "aerial_capture_frame": (_st, [ctypes.c_int32, ctypes.c_int32, P(ImageView_c)]),
     # projections
     "aerial_projection_from_name": (_st, [_str, c_int32_p]),
     "aerial_projection_name": (_str, [ctypes.c_int32]),

@@ -168,3 +168,36 @@ def image_allocate(width, height, format, transfer=None):
         return _array_from_view(v)
     finally:
         N.call("aerial_image_free", ctypes.byref(v))
+
+
+# ------------------------------------------------------------------------------------------------
+# Camera capture (libcamera; optional at build time)
+# ------------------------------------------------------------------------------------------------
+def capture_available():
+    """True when libaerial was built with libcamera."""
+    return bool(N.call_value("aerial_capture_available"))
+
+
+def capture_cameras():
+    """libcamera ids of the cameras present (UnsupportedError when built without libcamera)."""
+    n = ctypes.c_int32()
+    N.call("aerial_capture_camera_count", ctypes.byref(n))
+    ids = []
+    for i in range(n.value):
+        buf = ctypes.create_string_buffer(512)
+        N.call("aerial_capture_camera_id", i, buf, 512)
+        ids.append(N.decode(buf.value))
+    return ids
+
+
+def capture_frame(index=0, timeout_ms=5000):
+    """One still frame from camera `index` → uint8 H×W×3 (RGB, or BGR as the library reports:
+    returned as (array, format_name))."""
+    v = N.ImageView_c()
+    N.call("aerial_capture_frame", int(index), int(timeout_ms), ctypes.byref(v))
+    try:
+        a = _array_from_view(v)
+        name = {N.PIXEL_RGB8: "rgb8", N.PIXEL_BGR8: "bgr8"}.get(v.format, str(v.format))
+    finally:
+        N.call("aerial_image_free", ctypes.byref(v))
+    return a, name

@@ -228,3 +228,16 @@ def test_estimate_bad_input():
             (math.radians(100.0), 0.0))
     _raises((aerial.InvalidArgumentError, aerial.OutOfDomainError), "sample_count",
             aerial.estimate_turbidity, sky, (0.5, 0.0), sample_count=0)
+
+
+@requires("aerial_capture_available", "aerial_capture_camera_count", "aerial_capture_frame")
+def test_capture_statuses():
+    """Without libcamera: UNSUPPORTED; with it but no camera: count 0 and a bad index fails."""
+    if not aerial.capture_available():
+        _raises(aerial.UnsupportedError, "libcamera", aerial.capture_cameras)
+        _raises(aerial.UnsupportedError, "libcamera", aerial.capture_frame, 0, 100)
+    else:
+        ids = aerial.capture_cameras()
+        with pytest.raises((aerial.InvalidArgumentError, aerial.NotFoundError,
+                            aerial.OutOfDomainError)):
+            aerial.capture_frame(len(ids), 100)

@@ -96,17 +96,18 @@ void set_bytes(benchmark::State& state, const Frame& f) {
 
 // ---- aerial -------------------------------------------------------------------------------------
 
-void run_aerial(benchmark::State& state, Geometry geometry) {
+void run_aerial(benchmark::State& state, Geometry geometry, bool in_place = false) {
   Frame& f = frame(state.range(0), state.range(1), state.range(2) == 1, geometry);
+  const ImageView dst = in_place ? f.src_v : f.dst_v;  // in place: repeated haze, same work
   static const aerial::Context ctx(5.0, 2);
   aerial::Atmosphere atm;
   atm.turbidity = 4.36;
   aerial::RenderOptions o;
   o.thread_count = static_cast<int>(state.range(3));
   o.airlight_rgb = {kAirlight[0], kAirlight[1], kAirlight[2]};
-  aerial::RenderReport r = aerial::apply_aerial_perspective(ctx, atm, f.src_v, f.depth_v, f.dst_v, o);
+  aerial::RenderReport r = aerial::apply_aerial_perspective(ctx, atm, f.src_v, f.depth_v, dst, o);
   for (auto _ : state) {
-    r = aerial::apply_aerial_perspective(ctx, atm, f.src_v, f.depth_v, f.dst_v, o);
+    r = aerial::apply_aerial_perspective(ctx, atm, f.src_v, f.depth_v, dst, o);
     benchmark::DoNotOptimize(f.dst.data);
     benchmark::ClobberMemory();
   }
@@ -117,6 +118,11 @@ void run_aerial(benchmark::State& state, Geometry geometry) {
 void BM_Aerial(benchmark::State& state) { run_aerial(state, Geometry::Full); }
 void BM_AerialBand30(benchmark::State& state) { run_aerial(state, Geometry::Band30); }
 void BM_AerialScatter30(benchmark::State& state) { run_aerial(state, Geometry::Scatter30); }
+void BM_AerialInPlace(benchmark::State& state) { run_aerial(state, Geometry::Full, true); }
+void BM_AerialInPlaceBand30(benchmark::State& state) { run_aerial(state, Geometry::Band30, true); }
+void BM_AerialInPlaceScatter30(benchmark::State& state) {
+  run_aerial(state, Geometry::Scatter30, true);
+}
 
 // ---- OpenCV cv::Mat expressions -----------------------------------------------------------------
 
@@ -217,6 +223,9 @@ BENCHMARK(BM_Aerial)->Apply(frames);
 BENCHMARK(BM_OpenCV)->Apply(frames);
 BENCHMARK(BM_AerialBand30)->Apply(float_frames);
 BENCHMARK(BM_AerialScatter30)->Apply(float_frames);
+BENCHMARK(BM_AerialInPlace)->Apply(float_frames);
+BENCHMARK(BM_AerialInPlaceBand30)->Apply(float_frames);
+BENCHMARK(BM_AerialInPlaceScatter30)->Apply(float_frames);
 
 }  // namespace
 

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""Runs bench/render_bench (aerial, OpenCV expressions, memcpy) and bench/render_numpy.py on the same
+frames and prints one table with ratios (issue 4). Timings: median of --repetitions runs each.
+
+Usage: bench/render_compare.py [--bench BUILD/bin/render_bench] [--repetitions 5] [--quick]
+Goals checked: float RGB ≥ 50 % of the memcpy roofline, ≥ 10× numpy, ≥ 3× OpenCV expressions;
+30 % geometry ≥ 2× faster than full geometry.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def run_bench(path, reps, quick):
+    args = [path, "--benchmark_format=json", f"--benchmark_repetitions={reps}",
+            "--benchmark_report_aggregates_only=true", "--benchmark_min_time=0.1"]
+    if quick:
+        args.append("--benchmark_filter=w:1920")
+    out = subprocess.run(args, check=True, capture_output=True, text=True).stdout
+    data = json.loads(out)
+    times, context = {}, data["context"]
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name") != "median":
+            continue
+        # BM_Aerial/w:1920/h:1080/u8:0/threads:1/real_time_median
+        parts = b["run_name"].split("/")
+        name = parts[0]
+        vals = {p.split(":")[0]: int(p.split(":")[1]) for p in parts[1:] if ":" in p}
+        key = (name, vals["w"], vals["h"], vals["u8"], vals["threads"])
+        times[key] = b["real_time"]  # ms (Unit kMillisecond)
+    return times, context
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bench", default=os.path.join(HERE, "..", "build", "bin", "render_bench"))
+    ap.add_argument("--repetitions", type=int, default=5)
+    ap.add_argument("--quick", action="store_true", help="1920x1080 only")
+    args = ap.parse_args()
+    t, ctx = run_bench(args.bench, args.repetitions, args.quick)
+    sizes = "1920x1080" if args.quick else "1920x1080,3840x2160"
+    np_out = subprocess.run([sys.executable, os.path.join(HERE, "render_numpy.py"),
+                             f"--repetitions={args.repetitions}", f"--sizes={sizes}"],
+                            check=True, capture_output=True, text=True).stdout
+    npj = json.loads(np_out)
+    numpy_ms = npj["numpy"]
+
+    print(f"host: {ctx.get('host_name', '?')}, {ctx.get('num_cpus')} CPUs @ {ctx.get('mhz_per_cpu')} MHz, "
+          f"load avg {ctx.get('load_avg')}; numpy {npj['numpy_version']}; medians of {args.repetitions}")
+    print()
+    hdr = ("| frame | format | threads | memcpy ms | aerial ms | % of roofline | OpenCV ms | "
+           "aerial × OpenCV | numpy ms (1 thread) | aerial × numpy |")
+    print(hdr)
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    goals = []
+    for w, h in ([(1920, 1080)] if args.quick else [(1920, 1080), (3840, 2160)]):
+        for u8 in (0, 1):
+            for th in (1, 2):
+                mc = t.get(("BM_Memcpy", w, h, u8, th))
+                ae = t.get(("BM_Aerial", w, h, u8, th))
+                cv = t.get(("BM_OpenCV", w, h, u8, th))
+                npm = numpy_ms.get(f"{w}/{h}/{u8}")
+                if None in (mc, ae, cv, npm):
+                    continue
+                roof = 100.0 * mc / ae
+                print(f"| {w}×{h} | {'RGB8 sRGB' if u8 else 'RGB32F'} | {th} | {mc:.2f} | {ae:.2f} | "
+                      f"{roof:.0f} % | {cv:.1f} | {cv / ae:.1f}× | {npm:.1f} | {npm / ae:.1f}× |")
+                if not u8:
+                    goals.append((f"{w}×{h} float, {th} thread(s)", roof, cv / ae, npm / ae))
+    print()
+    print("| frame | threads | full, out of place ms | 30 % band | 30 % scattered | full, in place ms | "
+          "30 % band | 30 % scattered | in place: full / band | full / scattered |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    skip_goal = []
+    for w, h in ([(1920, 1080)] if args.quick else [(1920, 1080), (3840, 2160)]):
+        for th in (1, 2):
+            k = lambda n: t.get((n, w, h, 0, th))
+            vals = [k("BM_Aerial"), k("BM_AerialBand30"), k("BM_AerialScatter30"), k("BM_AerialInPlace"),
+                    k("BM_AerialInPlaceBand30"), k("BM_AerialInPlaceScatter30")]
+            if None in vals:
+                continue
+            print(f"| {w}×{h} | {th} | " + " | ".join(f"{v:.2f}" for v in vals) +
+                  f" | {vals[3] / vals[4]:.1f}× | {vals[3] / vals[5]:.1f}× |")
+            skip_goal.append((f"{w}×{h}, {th} thread(s)", vals[3] / vals[4], vals[3] / vals[5],
+                              vals[0] / vals[1]))
+    print()
+    for name, roof, xcv, xnp in goals:
+        print(f"goal {name}: roofline {roof:.0f} % (≥ 50: {'met' if roof >= 50 else 'NOT met'}), "
+              f"× OpenCV {xcv:.1f} (≥ 3: {'met' if xcv >= 3 else 'NOT met'}), "
+              f"× numpy {xnp:.1f} (≥ 10: {'met' if xnp >= 10 else 'NOT met'})")
+    for name, band, scat, oop in skip_goal:
+        print(f"goal skipping {name}: in place full/30 % band {band:.1f}×, full/30 % scattered {scat:.1f}×, "
+              f"out of place full/band {oop:.1f}× (≥ 2: {'met' if band >= 2 else 'NOT met'} for the band)")
+
+
+if __name__ == "__main__":
+    main()

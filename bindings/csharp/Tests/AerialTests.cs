@@ -29,6 +29,13 @@ namespace Aerial.Tests
             Assert.AreEqual(Marshal.SizeOf(typeof(Atmosphere)), (int)Atmosphere.Defaults().StructSize);
             Assert.AreEqual(Marshal.SizeOf(typeof(ContextOptions)), (int)ContextOptions.Defaults().StructSize);
             Assert.AreEqual(Marshal.SizeOf(typeof(LutDesc)), (int)LutDesc.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(Projection)), (int)Projection.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(SunQuery)), (int)SunQuery.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(EstimateOptions)), (int)EstimateOptions.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(EstimateResult)), (int)EstimateResult.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(SkyRenderDesc)), (int)SkyRenderDesc.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(RenderOptions)), (int)RenderOptions.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(RenderReport)), (int)RenderReport.Defaults().StructSize);
             Assert.AreEqual(32, Marshal.SizeOf(typeof(Atmosphere)));
             Assert.AreEqual(32, Marshal.SizeOf(typeof(ImageView)));
             Assert.AreEqual(64 + 192 + 16, Marshal.SizeOf(typeof(CameraInfoNative)));
@@ -201,6 +208,74 @@ namespace Aerial.Tests
                 Assert.AreEqual(Status.BufferTooSmall, e.Status);
                 StringAssert.Contains("capacity", e.LibraryMessage);
             }
+        }
+    }
+
+    [TestFixture]
+    public class RenderAndSunTests
+    {
+        // Eq. 16 through aerial_apply on a float RGB image (pinned managed arrays as image views)
+        // against I0·Γ + I∞·(1 − Γ) with Γ from Attenuation (exact per pixel: float tolerance).
+        [Test]
+        public void ApplyMatchesEq16()
+        {
+            const int w = 8, h = 4;
+            var img = new float[w * h * 3];
+            var depth = new float[w * h];
+            var outImg = new float[w * h * 3];
+            for (int i = 0; i < w * h; ++i)
+            {
+                depth[i] = i == 0 ? 0.0f : 200.0f * i * i;  // pixel 0: no geometry
+                for (int c = 0; c < 3; ++c) img[3 * i + c] = 0.1f + 0.02f * i + 0.2f * c;
+            }
+            double[] airlight = { 0.8, 0.85, 0.9 };
+            var atm = Atmosphere.Create(3.0);
+            var pins = new[] { GCHandle.Alloc(img, GCHandleType.Pinned), GCHandle.Alloc(depth, GCHandleType.Pinned),
+                               GCHandle.Alloc(outImg, GCHandleType.Pinned) };
+            try
+            {
+                var src = new ImageView { Data = pins[0].AddrOfPinnedObject(), Width = w, Height = h, StrideBytes = w * 12, Format = (int)PixelFormat.Rgb32F };
+                var dep = new ImageView { Data = pins[1].AddrOfPinnedObject(), Width = w, Height = h, StrideBytes = w * 4, Format = (int)PixelFormat.R32F };
+                var dst = new ImageView { Data = pins[2].AddrOfPinnedObject(), Width = w, Height = h, StrideBytes = w * 12, Format = (int)PixelFormat.Rgb32F };
+                var o = RenderOptions.Defaults();
+                o.Exact = 1;
+                o.SetAirlight(airlight[0], airlight[1], airlight[2]);
+                var report = RenderReport.Defaults();
+                using (var ctx = new Context("canon-eos-5d-mark-ii"))
+                {
+                    Api.Check(Native.aerial_apply(ctx.Handle, ref atm, ref src, ref dep, ref dst, ref o, ref report), "aerial_apply");
+                    var s = new double[w * h];
+                    for (int i = 0; i < s.Length; ++i) s[i] = depth[i];
+                    var g = ctx.Attenuation(atm, s);
+                    for (int i = 1; i < w * h; ++i)
+                        for (int c = 0; c < 3; ++c)
+                        {
+                            double want = img[3 * i + c] * g[3 * i + c] + airlight[c] * (1 - g[3 * i + c]);
+                            if (depth[i] > report.SkipDistanceM)
+                                Assert.AreEqual(want, outImg[3 * i + c], 1e-5, "pixel " + i);
+                        }
+                    for (int c = 0; c < 3; ++c) Assert.AreEqual(img[c], outImg[c], "no-geometry pixel copied");
+                    Assert.AreEqual((long)(w * h), report.PixelsProcessed + report.PixelsSkipped);
+                }
+            }
+            finally { foreach (var p in pins) p.Free(); }
+        }
+
+        [Test]
+        public void SunPositionIsSane()
+        {
+            double t;
+            Api.Check(Native.aerial_parse_utc(Api.Utf8("2013-05-27T03:00:00Z"), out t), "aerial_parse_utc");
+            Assert.AreEqual(1369623600.0, t);
+            var q = SunQuery.Defaults();
+            Assert.AreEqual(1013.25, q.PressureMbar);
+            q.UnixTimeS = t;           // 12:00 JST, Tokyo: sun high in the south
+            q.LatitudeDeg = 35.66;
+            q.LongitudeDeg = 139.68;
+            var p = Api.SunPosition(q);
+            Assert.That(p.ZenithRad > 0.2 && p.ZenithRad < 0.5, "zenith " + p.ZenithRad);
+            Assert.That(Math.Abs(p.AzimuthRad - Math.PI) < 0.5, "azimuth " + p.AzimuthRad);
+            Assert.That(p.ApparentZenithRad <= p.ZenithRad, "refraction lifts the sun");
         }
     }
 

@@ -51,8 +51,11 @@ Geometry make_geometry(const LuminanceSamples& s, const std::vector<int>& index,
 
 // Coarse scan of Err(T) = Σy² − (ΣFy)²/ΣF² (k eliminated) on a uniform grid. The exponentials
 // exp(B(T)/c) and exp(D(T)·γ) step by a constant factor per grid step (B, D linear in T), so the
-// scan needs two exp per sample, not two per sample and grid point. Returns the best grid T.
-double scan_turbidity(const Geometry& g, double t_min, double t_max, int points) {
+// scan needs two exp per sample, not two per sample and grid point. Returns the grid's local minima
+// of Err (up to kMaxStarts, best first): LM starts from each, since with a wrong sun or clouds the
+// basin of the global minimum can be narrower than the grid step and a neighbour's grid value lower.
+constexpr int kMaxStarts = 3;
+std::vector<double> scan_turbidity(const Geometry& g, double t_min, double t_max, int points) {
   const auto& L = y_coefficients();
   points = std::max(points, 2);
   const double dT = (t_max - t_min) / (points - 1);
@@ -75,14 +78,21 @@ double scan_turbidity(const Geometry& g, double t_min, double t_max, int points)
       e2 *= m2;
     }
   }
-  int best = 0;
-  double best_err = std::numeric_limits<double>::infinity();
+  std::vector<double> err(points, std::numeric_limits<double>::infinity());
+  for (int j = 0; j < points; ++j)
+    if (sff[j] > 0) err[j] = syy - sfy[j] * sfy[j] / sff[j];
+  std::vector<std::pair<double, int>> minima;
   for (int j = 0; j < points; ++j) {
-    if (!(sff[j] > 0)) continue;
-    const double err = syy - sfy[j] * sfy[j] / sff[j];
-    if (err < best_err) best_err = err, best = j;
+    const bool left = j == 0 || err[j] <= err[j - 1];
+    const bool right = j == points - 1 || err[j] <= err[j + 1];
+    if (left && right && std::isfinite(err[j])) minima.push_back({err[j], j});
   }
-  return t_min + best * dT;
+  std::sort(minima.begin(), minima.end());
+  std::vector<double> starts;
+  for (int m = 0; m < static_cast<int>(minima.size()) && m < kMaxStarts; ++m)
+    starts.push_back(t_min + minima[m].second * dT);
+  if (starts.empty()) starts.push_back(t_min);
+  return starts;
 }
 
 // k* = ΣFy / ΣF² at a given T.
@@ -222,23 +232,29 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
   if (n < 3 || (o.refine_sun && n < 5)) return fit;  // Failure
 
   const Geometry g = make_geometry(s, index, to_vector(sun));
-  const double t0 = scan_turbidity(g, o.turbidity_min, o.turbidity_max, o.scan_points);
-  const double k0 = best_scale(g, t0);
+  const std::vector<double> starts =
+      scan_turbidity(g, o.turbidity_min, o.turbidity_max, o.scan_points);
   TurbidityResiduals f{&g, o.turbidity_min, o.turbidity_max};
   ceres::TinySolver<TurbidityResiduals> solver;
-  Eigen::Vector2d x(t0, k0);
-  {
-    Eigen::VectorXd r0(n);
-    f(x.data(), r0.data(), nullptr);
+  Eigen::Vector2d x;
+  double best_cost = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd r0(n);
+  for (double t0 : starts) {
+    Eigen::Vector2d xs(t0, best_scale(g, t0));
+    f(xs.data(), r0.data(), nullptr);
     configure(&solver, o, 0.5 * r0.squaredNorm());
+    const auto& summary = solver.Solve(f, &xs);
+    if (!(summary.final_cost < best_cost)) continue;
+    best_cost = summary.final_cost;
+    x = xs;
+    fit.iterations = summary.iterations;
+    fit.initial_cost = summary.initial_cost;
+    fit.final_cost = summary.final_cost;
+    fit.termination = termination_of(summary.status);
   }
-  const auto& summary = solver.Solve(f, &x);
+  if (!std::isfinite(best_cost)) return fit;  // Failure
   fit.turbidity = x[0];
   fit.scale = x[1];
-  fit.iterations = summary.iterations;
-  fit.initial_cost = summary.initial_cost;
-  fit.final_cost = summary.final_cost;
-  fit.termination = termination_of(summary.status);
 
   if (o.refine_sun) {
     SunResiduals sf{&s, &index, o.turbidity_min, o.turbidity_max};

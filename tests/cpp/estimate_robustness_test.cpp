@@ -100,14 +100,14 @@ Direction perturb(const Direction& d, double angle, SplitMix64* rng) {
 }
 
 struct Stats {
-  double mean, sd, mean_rel_err;
+  double mean, sd, mean_rel_err, mean_sun_err_rad;
 };
 
 Stats run(const ImageView& img, const Projection& p, double T, double perturb_rad, bool refine,
           RobustMode mode) {
   Projector pr(p);
   SplitMix64 rng(77);
-  double sum = 0, sum2 = 0, rel = 0;
+  double sum = 0, sum2 = 0, rel = 0, sun_err = 0;
   for (int r = 0; r < kRuns; ++r) {
     const Direction sun = perturb_rad > 0 ? perturb(kSun, perturb_rad, &rng) : kSun;
     SkySamplerOptions so;
@@ -123,9 +123,11 @@ Stats run(const ImageView& img, const Projection& p, double T, double perturb_ra
     const TurbidityEstimate e = estimate_turbidity(v, y, sun, eo);
     sum += e.turbidity, sum2 += e.turbidity * e.turbidity;
     rel += std::fabs(e.turbidity - T) / T;
+    sun_err += angle_between(e.sun, kSun);
   }
   const double mean = sum / kRuns;
-  return {mean, std::sqrt(std::max(0.0, sum2 / kRuns - mean * mean)), rel / kRuns};
+  return {mean, std::sqrt(std::max(0.0, sum2 / kRuns - mean * mean)), rel / kRuns,
+          sun_err / kRuns};
 }
 
 TEST(EstimateTable2, SunPerturbationWithRefinementBeatsThePaper) {
@@ -133,14 +135,17 @@ TEST(EstimateTable2, SunPerturbationWithRefinementBeatsThePaper) {
   encode(&fr);
   const double paper[3] = {0.0094, 0.0315, 0.0511};
   std::printf("Table 2 (T = 2, 8-bit fisheye, %d runs, 100 samples; mean relative error)\n", kRuns);
-  std::printf("  perturbation  paper    refine off  refine on (mean T, sd)\n");
+  std::printf("  perturbation  paper    refine off  refine on (mean T, sd, mean sun error)\n");
   for (int k = 0; k < 3; ++k) {
     const double deg = 5.0 * (k + 1);
     const Stats off = run(fr.u8, fr.p, 2.0, deg * kDeg, false, RobustMode::Off);
     const Stats on = run(fr.u8, fr.p, 2.0, deg * kDeg, true, RobustMode::Off);
-    std::printf("  %4.0f deg      %5.2f %%  %6.2f %%    %6.2f %% (%.4f, %.4f)\n", deg,
-                100 * paper[k], 100 * off.mean_rel_err, 100 * on.mean_rel_err, on.mean, on.sd);
+    std::printf("  %4.0f deg      %5.2f %%  %6.2f %%    %6.2f %% (%.4f, %.4f, %.3f deg)\n", deg,
+                100 * paper[k], 100 * off.mean_rel_err, 100 * on.mean_rel_err, on.mean, on.sd,
+                on.mean_sun_err_rad / kDeg);
     EXPECT_LT(on.mean_rel_err, paper[k]) << deg << " deg";
+    // The refined sun should be back near the truth (8-bit noise: a fraction of a degree).
+    EXPECT_LT(on.mean_sun_err_rad, 0.5 * kDeg) << deg << " deg";
   }
 }
 

@@ -211,3 +211,23 @@ def test_attenuation_keeps_shape():
         assert g.shape == (3, 4, 3)
         np.testing.assert_array_equal(g.reshape(-1, 3),
                                       aerial.attenuation(d.reshape(-1), turbidity=2.0, context=ctx))
+
+
+@requires("aerial_context_create", "aerial_context_load_camera_csv", "aerial_context_set_camera",
+          "aerial_context_set_camera_sensitivity", "aerial_attenuation")
+def test_camera_by_name_csv_and_array_agree():
+    """The built-in Canon curve, the same data loaded from its CSV file, and the same data passed as
+    an N×4 array give the same Γ (the built-in tables are compiled from these CSVs)."""
+    import os
+    from support import SPECTRAL_DATA, CAMERA_FILES, camera_curves
+    path = os.path.join(SPECTRAL_DATA, CAMERA_FILES["canon-eos-5d-mark-ii"])
+    wl, q = camera_curves("canon-eos-5d-mark-ii")
+    s = np.linspace(0.0, 80e3, 33)
+    atm = aerial.Atmosphere(turbidity=4.2, observer_height_m=700.0, model="zhao")
+    with aerial.Context(camera="canon-eos-5d-mark-ii") as a, aerial.Context(camera=path) as b, \
+            aerial.Context(camera=np.column_stack([wl, q])) as c:
+        assert a.camera == "canon-eos-5d-mark-ii"
+        assert b.camera.endswith(os.path.basename(path))
+        ga = aerial.attenuation(s, atm, context=a)
+        np.testing.assert_allclose(aerial.attenuation(s, atm, context=b), ga, atol=1e-12)
+        np.testing.assert_allclose(aerial.attenuation(s, atm, context=c), ga, atol=1e-12)

@@ -7,13 +7,13 @@
 
 #include "aerial/aerial.h"
 
-#define CHECK(call)                                                                       \
-  do {                                                                                    \
-    aerial_status s_ = (call);                                                            \
-    if (s_ != AERIAL_OK) {                                                                \
+#define CHECK(call)                                                                        \
+  do {                                                                                     \
+    aerial_status s_ = (call);                                                             \
+    if (s_ != AERIAL_OK) {                                                                 \
       fprintf(stderr, "%s: %s: %s\n", #call, aerial_status_name(s_), aerial_last_error()); \
-      return 1;                                                                           \
-    }                                                                                     \
+      return 1;                                                                            \
+    }                                                                                      \
   } while (0)
 
 int main(void) {

@@ -39,14 +39,14 @@ static const double DEPTH_RELATIVE_TOLERANCE = 2e-4;
 
 static int failures = 0;
 
-#define AERIAL_CHECK(call)                                                                   \
-  do {                                                                                       \
-    aerial_status s_ = (call);                                                               \
-    if (s_ != AERIAL_OK) {                                                                   \
-      fprintf(stderr, "%s:%d: %s -> %s: %s\n", __FILE__, __LINE__, #call,                    \
-              aerial_status_name(s_), aerial_last_error());                                  \
-      exit(1);                                                                               \
-    }                                                                                        \
+#define AERIAL_CHECK(call)                                                                        \
+  do {                                                                                            \
+    aerial_status s_ = (call);                                                                    \
+    if (s_ != AERIAL_OK) {                                                                        \
+      fprintf(stderr, "%s:%d: %s -> %s: %s\n", __FILE__, __LINE__, #call, aerial_status_name(s_), \
+              aerial_last_error());                                                               \
+      exit(1);                                                                                    \
+    }                                                                                             \
   } while (0)
 
 static char* read_file(const char* path) {
@@ -90,8 +90,9 @@ static const char* kVertex =
     "  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n"
     "}\n";
 
-static const char* kPrologue = "#version 300 es\nprecision highp float;\nprecision highp int;\n"
-                               "precision highp sampler2D;\n";
+static const char* kPrologue =
+    "#version 300 es\nprecision highp float;\nprecision highp int;\n"
+    "precision highp sampler2D;\n";
 
 static const char* kFragmentMain =
     "uniform sampler2D u_lut;\n"
@@ -265,7 +266,8 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
     exit(1);
   }
 
-  double tol_gamma = GAMMA_TOLERANCE + (c->texel_format == AERIAL_TEXEL_RGBA16F ? HALF_EXTRA_TOLERANCE : 0);
+  double tol_gamma =
+      GAMMA_TOLERANCE + (c->texel_format == AERIAL_TEXEL_RGBA16F ? HALF_EXTRA_TOLERANCE : 0);
   double max_uv = 0, max_gamma = 0, max_haze = 0, max_remove = 0;
   int worst_k = -1, case_failures = 0;
   for (int k = 0; k < GRID * GRID; ++k) {
@@ -303,16 +305,19 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
       double want_removed = fmax(airlight[ch] + (hazy - airlight[ch]) / fmax(gs, 0.05), 0.0);
       double er = fabs(out[3][4 * k + ch] - want_removed);
       if (er > max_remove) max_remove = er;
-      if (er > REMOVE_TOLERANCE || (gs >= 0.05 && fabs(out[3][4 * k + ch] - color[ch]) > REMOVE_TOLERANCE)) {
+      if (er > REMOVE_TOLERANCE ||
+          (gs >= 0.05 && fabs(out[3][4 * k + ch] - color[ch]) > REMOVE_TOLERANCE)) {
         if (case_failures++ < 5)
           fprintf(stderr, "%s: s=%g p=%g ch=%d: remove %.6f, want %.6f (object %.6f, Γ %.6f)\n",
                   c->name, s, row, ch, out[3][4 * k + ch], want_removed, color[ch], gs);
       }
     }
   }
-  printf("%-34s max |Δuv| %.2e (tol %.0e)  max |ΔΓ| %.2e  max |ΔEq.16| %.2e (tol %.2e)  "
-         "max |Δremove| %.1e%s\n", c->name, max_uv, UV_TOLERANCE, max_gamma, max_haze, tol_gamma,
-         max_remove, case_failures ? "  FAIL" : "  ok");
+  printf(
+      "%-34s max |Δuv| %.2e (tol %.0e)  max |ΔΓ| %.2e  max |ΔEq.16| %.2e (tol %.2e)  "
+      "max |Δremove| %.1e%s\n",
+      c->name, max_uv, UV_TOLERANCE, max_gamma, max_haze, tol_gamma, max_remove,
+      case_failures ? "  FAIL" : "  ok");
   if (worst_k >= 0 && case_failures)
     fprintf(stderr, "  worst Γ at s=%g p=%g\n", params[4 * worst_k], params[4 * worst_k + 1]);
   failures += case_failures;
@@ -329,15 +334,20 @@ static void run_depth_case(GLuint program) {
   const double n = 0.5, f = 5000.0, fovy = 1.0471975511965976, aspect = 1.25;
   const double fy = 1.0 / tan(fovy / 2);
   /* GL perspective P and its inverse (row-major) */
-  const double P[4][4] = {{fy / aspect, 0, 0, 0}, {0, fy, 0, 0},
-                          {0, 0, (f + n) / (n - f), 2 * f * n / (n - f)}, {0, 0, -1, 0}};
-  const double Pi[4][4] = {{aspect / fy, 0, 0, 0}, {0, 1 / fy, 0, 0}, {0, 0, 0, -1},
+  const double P[4][4] = {{fy / aspect, 0, 0, 0},
+                          {0, fy, 0, 0},
+                          {0, 0, (f + n) / (n - f), 2 * f * n / (n - f)},
+                          {0, 0, -1, 0}};
+  const double Pi[4][4] = {{aspect / fy, 0, 0, 0},
+                           {0, 1 / fy, 0, 0},
+                           {0, 0, 0, -1},
                            {0, 0, (n - f) / (2 * f * n), (f + n) / (2 * f * n)}};
   static float params[GRID * GRID * 4], out[GRID * GRID * 4];
   unsigned rng = 777u;
   for (int k = 0; k < GRID * GRID; ++k) {
     double depth = exp(log(1.0) + (log(1000.0) - log(1.0)) * frand(&rng)); /* eye depth 1..1000 */
-    double px = (2 * frand(&rng) - 1) * depth * aspect / fy, py = (2 * frand(&rng) - 1) * depth / fy;
+    double px = (2 * frand(&rng) - 1) * depth * aspect / fy,
+           py = (2 * frand(&rng) - 1) * depth / fy;
     double v[4] = {px, py, -depth, 1}, clip[4] = {0, 0, 0, 0};
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) clip[r] += P[r][c] * v[c];
@@ -452,7 +462,8 @@ int main(int argc, char** argv) {
   }
   printf("libaerial %s (ABI %u)\n", aerial_version_string(), aerial_abi_version());
   if (!init_egl()) return 2;
-  if (!has_extension("GL_EXT_color_buffer_float") || !has_extension("GL_OES_texture_float_linear")) {
+  if (!has_extension("GL_EXT_color_buffer_float") ||
+      !has_extension("GL_OES_texture_float_linear")) {
     fprintf(stderr, "GL_EXT_color_buffer_float and GL_OES_texture_float_linear are required\n");
     return 2;
   }
@@ -494,8 +505,8 @@ int main(int argc, char** argv) {
   const double pi = 3.14159265358979323846;
   const lut_case cases[] = {
       {"distance 256 rgba32f", AERIAL_LUT_DISTANCE, AERIAL_TEXEL_RGBA32F, 256, 1, 100000.0, 0, 0},
-      {"distance 1000 rgba32f (30 km)", AERIAL_LUT_DISTANCE, AERIAL_TEXEL_RGBA32F, 1000, 1,
-       30000.0, 0, 0},
+      {"distance 1000 rgba32f (30 km)", AERIAL_LUT_DISTANCE, AERIAL_TEXEL_RGBA32F, 1000, 1, 30000.0,
+       0, 0},
       {"distance-turbidity 256x64 rgba32f", AERIAL_LUT_DISTANCE_TURBIDITY, AERIAL_TEXEL_RGBA32F,
        256, 64, 100000.0, 1.0, 20.0},
       {"distance-turbidity 256x64 rgba16f", AERIAL_LUT_DISTANCE_TURBIDITY, AERIAL_TEXEL_RGBA16F,

@@ -352,146 +352,21 @@ struct FastParams {
   float floor, inverse_floor;
 };
 
-inline float table_gamma(const float* knots, std::uint32_t lo, std::uint32_t hi, std::uint32_t s,
-                         int channel, float* f_out, int* j_out) {
-  std::uint32_t c = s > lo ? s : lo;
-  c = c < hi ? c : hi;
-  const std::uint32_t off = c - lo;
-  const int j = static_cast<int>(off >> GammaTable::kShift);
-  const float f = static_cast<float>(static_cast<int>(off & ((1u << GammaTable::kShift) - 1))) *
-                  (1.0f / (1u << GammaTable::kShift));
-  *f_out = f;
-  *j_out = j;
-  const float k0 = knots[4 * j + channel], k1 = knots[4 * j + 4 + channel];
-  return k0 + f * (k1 - k0);
-}
-
-inline float blend_bits(std::uint32_t mask, float r, float v) {
-  std::uint32_t rb, vb;
-  std::memcpy(&rb, &r, 4);
-  std::memcpy(&vb, &v, 4);
-  const std::uint32_t o = (rb & mask) | (vb & ~mask);
-  float out;
-  std::memcpy(&out, &o, 4);
-  return out;
-}
-
-template <RenderOp kOp, int kC, bool kFloat, bool kSrgb, bool kMask>
-void fused_span(const FastParams& q, const std::uint32_t* __restrict d,
-                const std::uint8_t* __restrict m, const void* __restrict in_v,
-                void* __restrict out_v, int n, const float* __restrict dec,
-                const SrgbEncodeTable* __restrict enc) {
-  using T = std::conditional_t<kFloat, float, std::uint8_t>;
-  const T* __restrict in = static_cast<const T*>(in_v);
-  T* __restrict out = static_cast<T*>(out_v);
-  const float* __restrict k1 = q.knots1;
-  const float* __restrict k2 = q.knots2;
-  for (int i = 0; i < n; ++i) {
-    const std::uint32_t s = d[i];
-    std::uint32_t need = (s > q.skip_bits) & (s < kInfBits);
-    if (kMask) need &= (m[i] != 0);
-    const std::uint32_t mask = 0u - need;
-    for (int c = 0; c < 3; ++c) {
-      float f;
-      int j;
-      const float g = table_gamma(k1, q.lo1, q.hi1, s, q.tc[c], &f, &j);
-      float k;
-      if (kOp == RenderOp::Apply) {
-        k = g;
-      } else if (kOp == RenderOp::Remove) {
-        k = 1.0f / (g > q.floor ? g : q.floor);
-      } else {
-        float f2;
-        int j2;
-        const float g2 = table_gamma(k2, q.lo2, q.hi2, s, q.tc[c], &f2, &j2);
-        const float q21 = g2 / (g > FLT_MIN ? g : FLT_MIN);
-        k = q.ratio[c] * (q21 < q.inverse_floor ? q21 : q.inverse_floor);
-      }
-      const T raw = in[kC * i + c];
-      const float v = kFloat ? static_cast<float>(raw) : dec[static_cast<int>(raw)];
-      float r = q.b[c] + (v - q.a[c]) * k;
-      if (kOp != RenderOp::Apply) r = r > 0.0f ? r : 0.0f;
-      if constexpr (kFloat) {
-        out[kC * i + c] = blend_bits(mask, r, raw);
-      } else {
-        const std::uint8_t code = kSrgb ? srgb_encode_fast(*enc, r) : linear_encode_u8(r);
-        out[kC * i + c] = static_cast<std::uint8_t>((code & mask) | (raw & ~mask));
-      }
-    }
-    if (kC == 4) out[kC * i + 3] = in[kC * i + 3];
-  }
-}
-
 // Float images: one pixel per step with 4-lane vectors (GCC/Clang vector extensions, any target):
 // both knots of a pixel's Γ are one 16-byte load each (r, g, b, 0), instead of six gathers.
 typedef float V4f __attribute__((vector_size(16)));
 typedef std::uint32_t V4u __attribute__((vector_size(16)));
 
-template <RenderOp kOp, int kC, bool kMask>
-void fused_span_float(const FastParams& q, const std::uint32_t* __restrict d,
-                      const std::uint8_t* __restrict m, const float* __restrict in,
-                      float* __restrict out, int n) {
-  const V4f a = {q.a[0], q.a[1], q.a[2], 0.0f};
-  const V4f b = {q.b[0], q.b[1], q.b[2], 0.0f};
-  const V4f ratio = {q.ratio[0], q.ratio[1], q.ratio[2], 1.0f};
-  const V4f floor_v = {q.floor, q.floor, q.floor, q.floor};
-  const V4f inv_floor = {q.inverse_floor, q.inverse_floor, q.inverse_floor, q.inverse_floor};
-  const V4f tiny = {FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN};
-  const V4f zero = {0.0f, 0.0f, 0.0f, 0.0f};
-  const V4u color_lanes = {~0u, ~0u, ~0u, 0u};  // alpha (lane 3) is never changed
-  auto gamma = [](const float* knots, std::uint32_t lo, std::uint32_t hi, std::uint32_t s) {
-    std::uint32_t c = s > lo ? s : lo;
-    c = c < hi ? c : hi;
-    const std::uint32_t off = c - lo;
-    const std::uint32_t j = off >> GammaTable::kShift;
-    const float f = static_cast<float>(static_cast<int>(off & ((1u << GammaTable::kShift) - 1))) *
-                    (1.0f / (1u << GammaTable::kShift));
-    V4f k0, k1;
-    std::memcpy(&k0, knots + 4 * j, 16);
-    std::memcpy(&k1, knots + 4 * j + 4, 16);
-    return k0 + f * (k1 - k0);
-  };
-  for (int i = 0; i < n; ++i) {
-    const std::uint32_t s = d[i];
-    std::uint32_t need = (s > q.skip_bits) & (s < kInfBits);
-    if (kMask) need &= (m[i] != 0);
-    const V4u mask = color_lanes & (0u - need);
-    const V4f g = gamma(q.knots1, q.lo1, q.hi1, s);
-    V4f k;
-    if (kOp == RenderOp::Apply) {
-      k = g;
-    } else if (kOp == RenderOp::Remove) {
-      k = 1.0f / (g > floor_v ? g : floor_v);
-    } else {
-      const V4f g2 = gamma(q.knots2, q.lo2, q.hi2, s);
-      const V4f q21 = g2 / (g > tiny ? g : tiny);
-      k = ratio * (q21 < inv_floor ? q21 : inv_floor);
-    }
-    // Element-wise loads and stores: a 12-byte memcpy into a vector stalls store forwarding.
-    const float* px = in + kC * i;
-    const V4f v = {px[0], px[1], px[2], kC == 4 ? px[3] : 0.0f};
-    V4f r = b + (v - a) * k;
-    if (kOp != RenderOp::Apply) r = r > zero ? r : zero;
-    V4u rb, vb;
-    std::memcpy(&rb, &r, 16);
-    std::memcpy(&vb, &v, 16);
-    const V4u o = (rb & mask) | (vb & ~mask);
-    V4f of;
-    std::memcpy(&of, &o, 16);
-    float* po = out + kC * i;
-    po[0] = of[0], po[1] = of[1], po[2] = of[2];
-    if (kC == 4) po[3] = of[3];
-  }
-}
-
 // Two passes over a block of ≤ kChunk pixels that stays in L1: (1) per pixel, Γ from the table as
 // one 4-lane vector, K and the lane mask stored interleaved like the pixels (16-byte stores at a
 // stride of kC floats; the buffers have one pixel of slack); (2) a flat, auto-vectorised loop over
 // all lanes: out = on ? B + (in − A)·K : in, with A and B as per-lane patterns.
-template <RenderOp kOp, int kC, bool kMask>
-AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __restrict d,
-                                    const std::uint8_t* __restrict m, const float* __restrict in,
-                                    float* __restrict out, int n, Block& blk) {
+// Passes A and B, shared by the float and 8-bit blocks (inlined into each SIMD clone).
+template <RenderOp kOp, int kC, bool kBgr, bool kMask, typename T>
+[[gnu::always_inline]] inline void gamma_passes(const FastParams& q,
+                                                const std::uint32_t* __restrict d,
+                                                const std::uint8_t* __restrict m,
+                                                const T* __restrict in, int n, Block& blk) {
   // The next block's pixels and depths are requested now, while this one computes.
   for (int o = 0; o < kC * n; o += 16) __builtin_prefetch(in + kC * n + o);
   for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
@@ -537,7 +412,8 @@ AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __
     V4f a0, a1;
     std::memcpy(&a0, knots1 + j1[i], 16);
     std::memcpy(&a1, knots1 + j1[i] + 4, 16);
-    const V4f g = a0 + f1[i] * (a1 - a0);
+    V4f g = a0 + f1[i] * (a1 - a0);
+    if (kBgr) g = V4f{g[2], g[1], g[0], g[3]};  // table (r, g, b) → memory lanes (b, g, r)
     V4f k;
     if (kOp == RenderOp::Apply) {
       k = g;
@@ -547,7 +423,8 @@ AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __
       V4f b0, b1;
       std::memcpy(&b0, knots2 + j2[i], 16);
       std::memcpy(&b1, knots2 + j2[i] + 4, 16);
-      const V4f g2 = b0 + f2[i] * (b1 - b0);
+      V4f g2 = b0 + f2[i] * (b1 - b0);
+      if (kBgr) g2 = V4f{g2[2], g2[1], g2[0], g2[3]};
       const V4f q21 = g2 / (g > tiny ? g : tiny);
       k = ratio * (q21 < inv_floor ? q21 : inv_floor);
     }
@@ -560,6 +437,15 @@ AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __
     std::memcpy(kb + kC * i, &kbits, 16);
     std::memcpy(cb + kC * i, &c0, 16);
   }
+}
+
+template <RenderOp kOp, int kC, bool kMask>
+AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __restrict d,
+                                    const std::uint8_t* __restrict m, const float* __restrict in,
+                                    float* __restrict out, int n, Block& blk) {
+  gamma_passes<kOp, kC, false, kMask>(q, d, m, in, n, blk);
+  const float* __restrict kb = blk.k;
+  const float* __restrict cb = blk.c0;
   // Pass C (vectorised over all lanes): out = K ≠ kKeep ? I·K + C0 : I, bit-exact where kept.
   const int lanes = kC * n;
   for (int j = 0; j < lanes; ++j) {
@@ -574,6 +460,28 @@ AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __
     const std::uint32_t on = 0u - static_cast<std::uint32_t>(kjb != kKeepBits);
     const std::uint32_t o = (rb & on) | (vb & ~on);
     std::memcpy(out + j, &o, 4);
+  }
+}
+
+// 8-bit: pass C decodes each lane through the 256-entry table, applies I·K + C0 and re-encodes
+// exactly (srgb_codec.hpp); kept lanes take their byte back.
+template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kMask>
+AERIAL_SIMD_CLONES void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
+                                 const std::uint8_t* __restrict m, const std::uint8_t* __restrict in,
+                                 std::uint8_t* __restrict out, int n, Block& blk,
+                                 const float* __restrict dec, const SrgbEncodeTable* __restrict enc) {
+  gamma_passes<kOp, kC, kBgr, kMask>(q, d, m, in, n, blk);
+  const float* __restrict kb = blk.k;
+  const float* __restrict cb = blk.c0;
+  const int lanes = kC * n;
+  for (int j = 0; j < lanes; ++j) {
+    const std::uint8_t raw = in[j];
+    const float kj = kb[j];
+    const float r = dec[raw] * kj + cb[j];
+    const std::uint8_t code = kSrgb ? srgb_encode_fast(*enc, r) : linear_encode_u8(r);
+    std::uint32_t kjb;
+    std::memcpy(&kjb, &kj, 4);
+    out[j] = kjb != kKeepBits ? code : raw;
   }
 }
 
@@ -632,11 +540,22 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
           if (m) block_float<kOp, kC, true>(q, d + x + b0, m + x + b0, fin + kC * b0, fout + kC * b0, bn, blk);
           else block_float<kOp, kC, false>(q, d + x + b0, nullptr, fin + kC * b0, fout + kC * b0, bn, blk);
         }
-      } else if (m) {
-        fused_span<kOp, kC, kFloat, kSrgb, true>(q, d + x, m + x, in, drow + x * px_bytes, n, dec, enc);
       } else {
-        fused_span<kOp, kC, kFloat, kSrgb, false>(q, d + x, nullptr, in, drow + x * px_bytes, n, dec,
-                                                  enc);
+        const std::uint8_t* bin = in;
+        std::uint8_t* bout = drow + x * px_bytes;
+        for (int b0 = 0; b0 < n; b0 += kChunk) {
+          const int bn = std::min(kChunk, n - b0);
+          const std::uint8_t* mi = m ? m + x + b0 : nullptr;
+          const std::uint8_t* i8 = bin + kC * b0;
+          std::uint8_t* o8 = bout + kC * b0;
+          if (kC == 3 && p.lane[0] == 2) {  // BGR8
+            if (m) block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+            else block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+          } else {
+            if (m) block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+            else block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+          }
+        }
       }
       x += n;
     }

@@ -72,3 +72,26 @@ def test_struct_size_matches_library(fn, struct):
     status = N.LIB.function(fn)(ctypes.byref(s))
     assert status == 0, aerial.last_error()
     assert s.struct_size == ctypes.sizeof(struct)
+
+
+def test_image_views_do_not_copy():
+    """C-contiguous arrays and row crops are viewed in place; other layouts are copied for inputs
+    and refused for outputs."""
+    import numpy as np
+    from aerial.images import View
+    a = np.zeros((10, 12, 3), np.float32)
+    v = View(a, "a")
+    assert v.c.data == a.ctypes.data and v.c.stride_bytes == 12 * 3 * 4
+    assert (v.c.width, v.c.height, v.c.format) == (12, 10, N.PIXEL_RGB32F)
+    crop = a[2:7, 3:9]
+    v = View(crop, "crop", writable=True)
+    assert v.c.data == crop.ctypes.data and v.c.stride_bytes == 12 * 3 * 4
+    t = np.zeros((12, 10, 3), np.float32).transpose(1, 0, 2)  # pixels not contiguous in a row
+    assert View(t, "t").c.data != t.ctypes.data
+    with pytest.raises(aerial.InvalidArgumentError, match="contiguous"):
+        View(t, "t", writable=True)
+    d = np.zeros((4, 5), np.float32)
+    assert View(d, "depth").c.format == N.PIXEL_R32F
+    u = np.zeros((4, 5, 4), np.uint8)
+    vu = View(u, "u")
+    assert vu.c.format == N.PIXEL_RGBA8 and vu.c.transfer == N.TRANSFER_SRGB

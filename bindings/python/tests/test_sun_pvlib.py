@@ -14,7 +14,9 @@ import pytest
 import aerial
 from support import requires
 
-pvlib_solarposition = pytest.importorskip("pvlib.solarposition")
+# pvlib is a test requirement (bindings/run_tests.sh installs it): a missing pvlib is an error,
+# not a skip, so the SPA comparison cannot silently disappear.
+import pvlib.solarposition as pvlib_solarposition  # noqa: E402
 
 TOLERANCE_DEG = 0.01  # DESIGN.md / issue 3
 SAMPLES = 400

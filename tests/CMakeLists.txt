@@ -76,3 +76,19 @@ foreach(src ${AERIAL_FUZZ_TARGETS})
   add_test(NAME fuzz.${name} COMMAND ${name} -runs=200000 ${_corpus})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz")
 endforeach()
+
+# The C samples run as tests (each exits non-zero when its own check fails).
+if(AERIAL_BUILD_SAMPLES)
+  file(GLOB AERIAL_SAMPLE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/samples/*.c)
+  foreach(src ${AERIAL_SAMPLE_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_test(NAME sample.${name} COMMAND sample_${name})
+    set_tests_properties(sample.${name} PROPERTIES LABELS "c")
+  endforeach()
+endif()
+
+# Install + find_package(aerial): a consumer project builds against the installed package.
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
+set_tests_properties(install.find_package PROPERTIES LABELS "c" RUN_SERIAL TRUE)

@@ -785,7 +785,7 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
       t.lookup(static_cast<float>(s), g);
       return std::array<double, 3>{g[0], g[1], g[2]};
     };
-    GammaFunction clamped_quantity = [&](double s) {
+    auto clamped_quantity = [&](double s) {
       std::array<double, 3> g = gamma_of(from, t1, s);
       if (t2 != nullptr) {
         const std::array<double, 3> g2 = gamma_of(*to, *t2, s);

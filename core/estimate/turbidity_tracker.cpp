@@ -1,0 +1,136 @@
+#include "core/estimate/turbidity_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.hpp"
+#include "core/common/validate.hpp"
+#include "core/render/attenuation.hpp"
+
+namespace aerial {
+
+void validate_tracker_options(const TrackerOptions& o) {
+  require_range(o.process_noise_per_sqrt_s, 0.0, 100.0, "options.process_noise_per_sqrt_s");
+  require_range(o.measurement_sigma_min, 1e-9, 100.0, "options.measurement_sigma_min");
+  require_range(o.sky_change_threshold, 0.0, 10.0, "options.sky_change_threshold");
+  if (o.probe_count < 1 || o.probe_count > 100000)
+    fail(ErrorKind::InvalidArgument, "options.probe_count = ", o.probe_count, ": must be in [1, 100000]");
+  require_range(o.sun_change_rad, 0.0, M_PI, "options.sun_change_rad");
+  require_range(o.max_skip_s, 0.0, 1e9, "options.max_skip_s");
+  require_range(o.lut_tolerance, 1e-9, 1.0, "options.lut_tolerance");
+  require_positive(o.lut_max_distance_m, "options.lut_max_distance_m");
+  Atmosphere probe{1.0, o.observer_height_m, o.model};
+  check_atmosphere(probe, "options");
+}
+
+TurbidityTracker::TurbidityTracker(const CameraResponse& response, const TrackerOptions& options)
+    : response_(response), options_(options) {
+  validate_tracker_options(options);
+}
+
+bool TurbidityTracker::sky_changed(const ImageView& frame, const Projector& projector,
+                                   const Direction& sun, const SkySamplerOptions& sampling) {
+  if (probes_.empty()) {
+    // Probe pixels: usable sky pixels of this frame (same filters as the estimator), fixed from
+    // now on so that frames are compared pixel for pixel.
+    SkySamplerOptions o = sampling;
+    o.sample_count = options_.probe_count;
+    o.seed = sampling.seed ^ 0x9E3779B97F4A7C15ull;
+    for (const SkySample& s : sample_sky(frame, projector, sun, o)) {
+      double x, y;
+      if (projector.vector_to_pixel(s.direction, &x, &y))
+        probes_.emplace_back(std::clamp(static_cast<int>(x), 0, frame.width - 1),
+                             std::clamp(static_cast<int>(y), 0, frame.height - 1));
+    }
+    return true;
+  }
+  double change = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < probes_.size(); ++i) {
+    const auto rgb = read_linear_rgb(frame, probes_[i].first, probes_[i].second);
+    double y = 0;
+    for (int c = 0; c < 3; ++c) y += sampling.luminance_weights[c] * rgb[c];
+    const double before = i < probe_luminance_.size() ? probe_luminance_[i] : 0.0;
+    if (!std::isfinite(y)) return true;
+    change += std::fabs(y - before) / std::max(before, 1e-6);
+    ++n;
+  }
+  return n == 0 || change / n > options_.sky_change_threshold;
+}
+
+bool TurbidityTracker::lut_needs_rebuild(double turbidity) const {
+  if (!have_lut_) return true;
+  if (turbidity == lut_t_) return false;
+  const AttenuationModel now(response_, Atmosphere{turbidity, options_.observer_height_m, options_.model});
+  const AttenuationModel lut(response_, Atmosphere{lut_t_, options_.observer_height_m, options_.model});
+  for (int k = 1; k <= 32; ++k) {
+    const double u = k / 32.0;
+    const double s = options_.lut_max_distance_m * u * u * u;  // the LUT's own column spacing
+    const auto a = now.gamma(s), b = lut.gamma(s);
+    for (int c = 0; c < 3; ++c)
+      if (std::fabs(a[c] - b[c]) > options_.lut_tolerance) return true;
+  }
+  return false;
+}
+
+TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& projector,
+                                       const Direction& sun, double time_s,
+                                       const SkySamplerOptions& sampling,
+                                       const TurbidityEstimateOptions& estimate) {
+  require_finite(time_s, "time_s");
+  if (have_state_ && time_s < time_s_)
+    fail(ErrorKind::InvalidArgument, "time_s = ", time_s, ": earlier than the previous frame (", time_s_, ")");
+  ++frames_;
+  TrackerUpdate out;
+  // Predict: the random walk's variance grows with elapsed time.
+  if (have_state_) {
+    p_ += options_.process_noise_per_sqrt_s * options_.process_noise_per_sqrt_s * (time_s - time_s_);
+    time_s_ = time_s;
+  }
+  out.sky_changed = sky_changed(frame, projector, sun, sampling);
+  const bool sun_moved = angle_between(sun, last_sun_) > options_.sun_change_rad;
+  const bool stale = time_s - last_estimate_s_ > options_.max_skip_s;
+  if (!have_state_ || out.sky_changed || sun_moved || stale) {
+    try {
+      FrameEstimate fe = estimate_turbidity_frame(frame, projector, sun, sampling, estimate);
+      if (fe.estimate.termination != FitTermination::Failure) {
+        const double sigma = std::max(fe.estimate.turbidity_sigma, options_.measurement_sigma_min);
+        const double r = sigma * sigma;
+        if (!have_state_) {
+          t_ = fe.estimate.turbidity;
+          p_ = r;
+          time_s_ = time_s;
+          have_state_ = true;
+        } else {
+          const double k = p_ / (p_ + r);
+          t_ += k * (fe.estimate.turbidity - t_);
+          p_ *= 1.0 - k;
+        }
+        out.estimated = true;
+        out.measurement = std::move(fe);
+        ++estimates_;
+        last_estimate_s_ = time_s;
+        last_sun_ = sun;
+        probe_luminance_.assign(probes_.size(), 0.0);
+        for (std::size_t i = 0; i < probes_.size(); ++i) {
+          const auto rgb = read_linear_rgb(frame, probes_[i].first, probes_[i].second);
+          for (int c = 0; c < 3; ++c) probe_luminance_[i] += sampling.luminance_weights[c] * rgb[c];
+        }
+      }
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::NoData) throw;  // a covered or dark sky: nothing to measure
+    }
+  }
+  if (!have_state_) fail(ErrorKind::NoData, "tracker: no usable sky in any frame so far (", frames_, " frames)");
+  out.turbidity = t_;
+  out.turbidity_sigma = std::sqrt(p_);
+  if (lut_needs_rebuild(t_)) {
+    lut_t_ = t_;
+    have_lut_ = true;
+    out.lut_rebuilt = true;
+  }
+  out.lut_turbidity = lut_t_;
+  return out;
+}
+
+}  // namespace aerial

@@ -1,0 +1,84 @@
+// Turbidity over a video: temporal filtering of per-frame estimates, re-estimation skipped when the
+// sky has not changed, and the attenuation LUT rebuilt only when Γ would move by more than a
+// tolerance (DESIGN.md "tracker"). What a scene does not need is not computed.
+//
+// Filter: T is a random walk (weather changes slowly): between frames its variance grows by
+// q²·Δt; a frame's estimate T_m with σ_m (floored at measurement_sigma_min, since the fit's σ on a
+// clean sky can be unrealistically small) is fused by the scalar Kalman update
+//   K = P / (P + σ_m²),  T ← T + K (T_m − T),  P ← (1 − K) P.
+// Skip test: a fixed set of probe pixels (drawn once, deterministic) is read each frame; when their
+// mean relative luminance change since the last estimate is below sky_change_threshold, the sun has
+// moved less than sun_change_rad and the last estimate is younger than max_skip_s, the frame is not
+// re-estimated (the filter only predicts).
+// LUT test: the LUT's T is replaced by the filtered T only when max_c,s |Γ_c(s; T) − Γ_c(s; T_lut)|
+// over 33 distances in [0, lut_max_distance_m] exceeds lut_tolerance (default 1/1024).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/atmosphere/atmosphere.hpp"
+#include "core/camera/projection.hpp"
+#include "core/estimate/frame_estimate.hpp"
+#include "core/spectral/grid.hpp"
+
+namespace aerial {
+
+struct TrackerOptions {
+  double process_noise_per_sqrt_s = 0.02;  // q: σ of T's drift after 1 s (0.12 after a minute)
+  double measurement_sigma_min = 0.01;     // floor on a frame's σ_T
+  double sky_change_threshold = 0.01;      // mean relative |ΔY| of the probes that counts as change
+  int probe_count = 64;
+  double sun_change_rad = 0.25 * M_PI / 180.0;
+  double max_skip_s = 30.0;                // re-estimate at least this often
+  double lut_tolerance = 1.0 / 1024.0;
+  double lut_max_distance_m = 100000.0;
+  double observer_height_m = 0.0;
+  ScatteringModel model = ScatteringModel::Morales2014;
+};
+
+void validate_tracker_options(const TrackerOptions& o);
+
+struct TrackerUpdate {
+  double turbidity = 0;        // filtered
+  double turbidity_sigma = 0;  // filtered 1σ
+  bool estimated = false;      // this frame was estimated (false: skipped or no usable sky)
+  bool sky_changed = false;    // probes say the sky changed (true on the first frame)
+  bool lut_rebuilt = false;    // lut_turbidity changed this frame: refill the texture
+  double lut_turbidity = 0;    // the T the LUT should hold
+  std::optional<FrameEstimate> measurement;  // this frame's estimate, when estimated
+};
+
+class TurbidityTracker {
+ public:
+  TurbidityTracker(const CameraResponse& response, const TrackerOptions& options);
+
+  // time_s must not decrease between calls. Frames whose sky is unusable (NoData: covered, night)
+  // are counted as not estimated; other errors propagate.
+  TrackerUpdate update(const ImageView& frame, const Projector& projector, const Direction& sun,
+                       double time_s, const SkySamplerOptions& sampling,
+                       const TurbidityEstimateOptions& estimate);
+
+  int frames() const { return frames_; }
+  int estimates() const { return estimates_; }
+
+ private:
+  bool sky_changed(const ImageView& frame, const Projector& projector, const Direction& sun,
+                   const SkySamplerOptions& sampling);
+  bool lut_needs_rebuild(double turbidity) const;
+
+  CameraResponse response_;
+  TrackerOptions options_;
+  bool have_state_ = false;
+  double t_ = 0, p_ = 0;       // filter state: T and its variance
+  double time_s_ = 0;          // time of the state
+  double last_estimate_s_ = -1e300;
+  Direction last_sun_{};
+  std::vector<std::pair<int, int>> probes_;  // pixel coordinates
+  std::vector<double> probe_luminance_;      // at the last estimate
+  bool have_lut_ = false;
+  double lut_t_ = 0;
+  int frames_ = 0, estimates_ = 0;
+};
+
+}  // namespace aerial

@@ -362,15 +362,16 @@ typedef std::uint32_t V4u __attribute__((vector_size(16)));
 // stride of kC floats; the buffers have one pixel of slack); (2) a flat, auto-vectorised loop over
 // all lanes: out = on ? B + (in − A)·K : in, with A and B as per-lane patterns.
 // Passes A and B, shared by the float and 8-bit blocks (inlined into each SIMD clone).
-template <RenderOp kOp, int kC, bool kBgr, bool kMask, typename T>
-[[gnu::always_inline]] inline void gamma_passes(const FastParams& q,
-                                                const std::uint32_t* __restrict d,
-                                                const std::uint8_t* __restrict m,
-                                                const T* __restrict in, int n, Block& blk) {
+// Pass A (vectorised): per pixel the process flag and, per table, the knot index and weight.
+// Returns how many pixels of the block are processed, so blocks where all are (or none is) skip
+// the per-lane keep logic.
+template <RenderOp kOp, bool kMask, typename T>
+[[gnu::always_inline]] inline int pass_a(const FastParams& q, const std::uint32_t* __restrict d,
+                                         const std::uint8_t* __restrict m, const T* __restrict in,
+                                         int n, int lanes_per_px, Block& blk) {
   // The next block's pixels and depths are requested now, while this one computes.
-  for (int o = 0; o < kC * n; o += 16) __builtin_prefetch(in + kC * n + o);
+  for (int o = 0; o < lanes_per_px * n; o += 16) __builtin_prefetch(in + lanes_per_px * n + o);
   for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
-  // Pass A (vectorised): per pixel the process flag and, per table, the knot index and weight.
   std::uint32_t* __restrict need = blk.need;
   std::uint32_t* __restrict j1 = blk.j1;
   std::uint32_t* __restrict j2 = blk.j2;
@@ -378,10 +379,12 @@ template <RenderOp kOp, int kC, bool kBgr, bool kMask, typename T>
   float* __restrict f2 = blk.f2;
   constexpr std::uint32_t kFrac = (1u << GammaTable::kShift) - 1;
   constexpr float kScale = 1.0f / (1u << GammaTable::kShift);
+  std::uint32_t count = 0;
   for (int i = 0; i < n; ++i) {
     const std::uint32_t s = d[i];
     std::uint32_t on = (s > q.skip_bits) & (s < kInfBits);
     if (kMask) on &= (m[i] != 0);
+    count += on;
     need[i] = 0u - on;
     std::uint32_t c = s > q.lo1 ? s : q.lo1;
     c = (c < q.hi1 ? c : q.hi1) - q.lo1;
@@ -394,18 +397,30 @@ template <RenderOp kOp, int kC, bool kBgr, bool kMask, typename T>
       f2[i] = static_cast<float>(static_cast<int>(c2 & kFrac)) * kScale;
     }
   }
-  // Pass B (per pixel, 4 lanes): Γ from the two knots, K, and the lane mask, stored interleaved
-  // like the pixels (16-byte stores at a stride of kC lanes; the buffers have a pixel of slack).
+  return static_cast<int>(count);
+}
+
+// Pass B (per pixel, 4 lanes): Γ from the two knots, K and C0 = B − A·K, stored interleaved like
+// the pixels (16-byte stores at a stride of kC lanes; the buffers have a pixel of slack).
+// B + (I − A)·K = I·K + C0. Unless kAll, lanes left alone get K = the NaN pattern kKeep (never a
+// value of K), which pass C turns back into the lane's own bits (alpha is always left alone).
+template <RenderOp kOp, int kC, bool kBgr, bool kAll>
+[[gnu::always_inline]] inline void pass_b(const FastParams& q, int n, Block& blk) {
   const V4f ratio = {q.ratio[0], q.ratio[1], q.ratio[2], 1.0f};
   const V4f floor_v = {q.floor, q.floor, q.floor, q.floor};
   const V4f inv_floor = {q.inverse_floor, q.inverse_floor, q.inverse_floor, q.inverse_floor};
   const V4f tiny = {FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN};
   const V4u color_lanes = {~0u, ~0u, ~0u, 0u};
-  float* __restrict kb = blk.k;
-  float* __restrict cb = blk.c0;
   const V4f a_v = {q.a[0], q.a[1], q.a[2], 0.0f};
   const V4f b_v = {q.b[0], q.b[1], q.b[2], 0.0f};
   const V4u keep = {kKeepBits, kKeepBits, kKeepBits, kKeepBits};
+  const std::uint32_t* __restrict need = blk.need;
+  const std::uint32_t* __restrict j1 = blk.j1;
+  const std::uint32_t* __restrict j2 = blk.j2;
+  const float* __restrict f1 = blk.f1;
+  const float* __restrict f2 = blk.f2;
+  float* __restrict kb = blk.k;
+  float* __restrict cb = blk.c0;
   const float* __restrict knots1 = q.knots1;
   const float* __restrict knots2 = q.knots2;
   for (int i = 0; i < n; ++i) {
@@ -428,14 +443,42 @@ template <RenderOp kOp, int kC, bool kBgr, bool kMask, typename T>
       const V4f q21 = g2 / (g > tiny ? g : tiny);
       k = ratio * (q21 < inv_floor ? q21 : inv_floor);
     }
-    // B + (I − A)·K = I·K + (B − A·K). Lanes left alone get K = the NaN pattern kKeep (never a
-    // value of K), which pass C turns back into the lane's own bits.
     const V4f c0 = b_v - a_v * k;
-    V4u kbits;
-    std::memcpy(&kbits, &k, 16);
-    kbits = (kbits & (color_lanes & need[i])) | (keep & ~(color_lanes & need[i]));
-    std::memcpy(kb + kC * i, &kbits, 16);
+    if (kAll) {
+      std::memcpy(kb + kC * i, &k, 16);
+    } else {
+      V4u kbits;
+      std::memcpy(&kbits, &k, 16);
+      const V4u on = color_lanes & need[i];
+      kbits = (kbits & on) | (keep & ~on);
+      std::memcpy(kb + kC * i, &kbits, 16);
+    }
     std::memcpy(cb + kC * i, &c0, 16);
+  }
+}
+
+// Pass C (vectorised over all lanes): out = K ≠ kKeep ? I·K + C0 : I, bit-exact where kept.
+template <RenderOp kOp, bool kAll>
+[[gnu::always_inline]] inline void pass_c_float(const float* __restrict in, float* __restrict out,
+                                                int lanes, const Block& blk) {
+  const float* __restrict kb = blk.k;
+  const float* __restrict cb = blk.c0;
+  for (int j = 0; j < lanes; ++j) {
+    const float v = in[j];
+    const float kj = kb[j];
+    float r = v * kj + cb[j];
+    if (kOp != RenderOp::Apply) r = r > 0.0f ? r : 0.0f;
+    if (kAll) {
+      out[j] = r;
+    } else {
+      std::uint32_t rb, vb, kjb;
+      std::memcpy(&rb, &r, 4);
+      std::memcpy(&vb, &v, 4);
+      std::memcpy(&kjb, &kj, 4);
+      const std::uint32_t on = 0u - static_cast<std::uint32_t>(kjb != kKeepBits);
+      const std::uint32_t o = (rb & on) | (vb & ~on);
+      std::memcpy(out + j, &o, 4);
+    }
   }
 }
 
@@ -443,23 +486,15 @@ template <RenderOp kOp, int kC, bool kMask>
 AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __restrict d,
                                     const std::uint8_t* __restrict m, const float* __restrict in,
                                     float* __restrict out, int n, Block& blk) {
-  gamma_passes<kOp, kC, false, kMask>(q, d, m, in, n, blk);
-  const float* __restrict kb = blk.k;
-  const float* __restrict cb = blk.c0;
-  // Pass C (vectorised over all lanes): out = K ≠ kKeep ? I·K + C0 : I, bit-exact where kept.
-  const int lanes = kC * n;
-  for (int j = 0; j < lanes; ++j) {
-    const float v = in[j];
-    const float kj = kb[j];
-    float r = v * kj + cb[j];
-    if (kOp != RenderOp::Apply) r = r > 0.0f ? r : 0.0f;
-    std::uint32_t rb, vb, kjb;
-    std::memcpy(&rb, &r, 4);
-    std::memcpy(&vb, &v, 4);
-    std::memcpy(&kjb, &kj, 4);
-    const std::uint32_t on = 0u - static_cast<std::uint32_t>(kjb != kKeepBits);
-    const std::uint32_t o = (rb & on) | (vb & ~on);
-    std::memcpy(out + j, &o, 4);
+  const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
+  if (count == 0) {
+    std::memcpy(out, in, sizeof(float) * kC * n);
+  } else if (kC == 3 && count == n) {
+    pass_b<kOp, kC, false, true>(q, n, blk);
+    pass_c_float<kOp, true>(in, out, kC * n, blk);
+  } else {
+    pass_b<kOp, kC, false, false>(q, n, blk);
+    pass_c_float<kOp, false>(in, out, kC * n, blk);
   }
 }
 
@@ -470,10 +505,15 @@ AERIAL_SIMD_CLONES void block_u8(const FastParams& q, const std::uint32_t* __res
                                  const std::uint8_t* __restrict m, const std::uint8_t* __restrict in,
                                  std::uint8_t* __restrict out, int n, Block& blk,
                                  const float* __restrict dec, const SrgbEncodeTable* __restrict enc) {
-  gamma_passes<kOp, kC, kBgr, kMask>(q, d, m, in, n, blk);
+  const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
+  const int lanes = kC * n;
+  if (count == 0) {
+    std::memcpy(out, in, lanes);
+    return;
+  }
+  pass_b<kOp, kC, kBgr, false>(q, n, blk);
   const float* __restrict kb = blk.k;
   const float* __restrict cb = blk.c0;
-  const int lanes = kC * n;
   for (int j = 0; j < lanes; ++j) {
     const std::uint8_t raw = in[j];
     const float kj = kb[j];

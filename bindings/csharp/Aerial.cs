@@ -101,6 +101,7 @@ namespace Aerial
     [StructLayout(LayoutKind.Sequential)]
     public unsafe struct CameraInfoNative
     {
+        public uint StructSize;
         public fixed byte Name[64];
         public fixed byte Source[192];
         public double WavelengthMinNm;
@@ -423,7 +424,7 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_load_camera_csv(ContextHandle context, byte[] path);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_camera_name(ContextHandle context, [Out] byte[] buffer, int capacity);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_count(out int count);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_get_info(int index, out CameraInfoNative info);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_get_info(int index, ref CameraInfoNative info);
 
         // attenuation and LUTs
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, int count, [Out] double[] gammaRgb);
@@ -584,8 +585,8 @@ namespace Aerial
             var list = new CameraInfo[n];
             for (int i = 0; i < n; ++i)
             {
-                CameraInfoNative info;
-                Check(Native.aerial_camera_get_info(i, out info), "aerial_camera_get_info");
+                var info = new CameraInfoNative { StructSize = (uint)Marshal.SizeOf(typeof(CameraInfoNative)) };
+                Check(Native.aerial_camera_get_info(i, ref info), "aerial_camera_get_info");
                 list[i] = new CameraInfo
                 {
                     Name = Utf8Fixed(info.Name, 64),

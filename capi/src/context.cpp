@@ -111,12 +111,13 @@ aerial_status aerial_camera_count(int32_t* count) {
 
 aerial_status aerial_camera_get_info(int32_t index, aerial_camera_info* info) {
   AERIAL_TRY
-  check_not_null(info, "info");
+  check_struct(info, "info");
   const auto& all = builtin_cameras();
   if (index < 0 || index >= static_cast<int32_t>(all.size()))
     fail(ErrorKind::InvalidArgument, "index = ", index, ": must be in [0, ", all.size(), ")");
   const CameraSensitivity& c = all[index];
   std::memset(info, 0, sizeof(*info));
+  info->struct_size = sizeof(*info);
   std::strncpy(info->name, c.name.c_str(), sizeof(info->name) - 1);
   std::strncpy(info->source, c.source.c_str(), sizeof(info->source) - 1);
   info->wavelength_min_nm = c.wavelength_nm.front();

@@ -125,6 +125,7 @@ int cmd_cameras(int argc, char** argv) {
   }
   for (i = 0; i < n; ++i) {
     aerial_camera_info info;
+    info.struct_size = (uint32_t)sizeof info;
     if ((s = aerial_camera_get_info(i, &info)) != AERIAL_OK) return cli_status_error("cameras", s);
     if (json) {
       double range[2];

@@ -89,6 +89,9 @@ static void test_names(aerial_context* ctx) {
   EXPECT_ERROR(aerial_context_set_camera(ctx, "phone-x"), AERIAL_ERROR_NOT_FOUND, "phone-x");
   EXPECT_ERROR(aerial_context_set_camera(NULL, "srgb"), AERIAL_ERROR_INVALID_ARGUMENT, "context");
   CHECK(aerial_camera_count(&n) == AERIAL_OK && n >= 3);
+  info.struct_size = 0;
+  EXPECT_ERROR(aerial_camera_get_info(0, &info), AERIAL_ERROR_INVALID_ARGUMENT, "struct_size");
+  info.struct_size = (uint32_t)sizeof info;
   for (i = 0; i < n; ++i) {
     CHECK(aerial_camera_get_info(i, &info) == AERIAL_OK);
     CHECK(aerial_context_set_camera(ctx, info.name) == AERIAL_OK);

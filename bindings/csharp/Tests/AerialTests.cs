@@ -38,7 +38,8 @@ namespace Aerial.Tests
             Assert.AreEqual(Marshal.SizeOf(typeof(RenderReport)), (int)RenderReport.Defaults().StructSize);
             Assert.AreEqual(32, Marshal.SizeOf(typeof(Atmosphere)));
             Assert.AreEqual(32, Marshal.SizeOf(typeof(ImageView)));
-            Assert.AreEqual(64 + 192 + 16, Marshal.SizeOf(typeof(CameraInfoNative)));
+            // struct_size (4) + name[64] + source[192] = 260, padded to 264 for the doubles, + 16
+            Assert.AreEqual(280, Marshal.SizeOf(typeof(CameraInfoNative)));
         }
 
         [Test]

@@ -91,7 +91,8 @@ class ContextOptions_c(ctypes.Structure):
 
 
 class CameraInfo_c(ctypes.Structure):
-    _fields_ = [("name", ctypes.c_char * 64), ("source", ctypes.c_char * 192),
+    _fields_ = [("struct_size", ctypes.c_uint32), ("name", ctypes.c_char * 64),
+                ("source", ctypes.c_char * 192),
                 ("wavelength_min_nm", ctypes.c_double), ("wavelength_max_nm", ctypes.c_double)]
 
 

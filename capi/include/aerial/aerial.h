@@ -201,6 +201,7 @@ AERIAL_API aerial_status aerial_context_camera_name(const aerial_context* contex
                                                     int32_t capacity);
 
 typedef struct aerial_camera_info {
+  uint32_t struct_size;          /* set to sizeof(aerial_camera_info) before the call */
   char name[64];                 /* e.g. "canon-eos-5d-mark-ii" */
   char source[192];              /* provenance of the data */
   double wavelength_min_nm;      /* range of the measured data */
@@ -209,7 +210,7 @@ typedef struct aerial_camera_info {
 
 /* Number of built-in cameras. */
 AERIAL_API aerial_status aerial_camera_count(int32_t* count);
-/* Description of built-in camera index ∈ [0, count). */
+/* Description of built-in camera index ∈ [0, count); info->struct_size must be set by the caller. */
 AERIAL_API aerial_status aerial_camera_get_info(int32_t index, aerial_camera_info* info);
 
 /* ---------------------------------------------------------------------------------------------- */

@@ -21,12 +21,13 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
          r.saturated, ", dark ", r.dark, ", not finite ", r.not_finite, ")");
   }
   std::vector<glm::dvec3> views(samples.size());
-  std::vector<double> luminance(samples.size());
+  std::vector<double> luminance(samples.size()), sigma(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     views[i] = samples[i].direction;
     luminance[i] = samples[i].luminance;
+    sigma[i] = samples[i].luminance_sigma;
   }
-  out.estimate = estimate_turbidity(views, luminance, sun, options);
+  out.estimate = estimate_turbidity(views, luminance, sun, options, &sigma);
   try {
     out.airlight_rgb = estimate_airlight(frame, projector, kAirlightBandRad, kAirlightPercentile,
                                          sampling.mask, kAirlightSamples, kAirlightSeed);

@@ -22,6 +22,33 @@ inline void read_codes(const ImageView& f, int x, int y, int c[3]) {
   }
 }
 
+// σ of Y = w·RGB from the frame's own quantisation (uniform rounding error: step / √12 per channel).
+double luminance_sigma(const ImageView& f, int x, int y, const std::array<double, 3>& w) {
+  constexpr double kInvSqrt12 = 0.28867513459481287;
+  double var = 0;
+  if (is_float(f.format)) {
+    const float* p = f.row<float>(y) + static_cast<std::ptrdiff_t>(x) * channel_count(f.format);
+    for (int c = 0; c < 3; ++c) {
+      const double d = std::max(std::fabs(static_cast<double>(p[c])), 1e-30) * 0x1.0p-24 * kInvSqrt12;
+      var += w[c] * w[c] * d * d;
+    }
+  } else {
+    int code[3];
+    read_codes(f, x, y, code);
+    const auto& t = srgb_decode_table();
+    for (int c = 0; c < 3; ++c) {
+      double step = 1.0 / 255.0;
+      if (f.transfer == Transfer::Srgb) {
+        const int lo = std::max(code[c] - 1, 0), hi = std::min(code[c] + 1, 255);
+        step = (t[hi] - t[lo]) / (hi - lo);
+      }
+      const double d = step * kInvSqrt12;
+      var += w[c] * w[c] * d * d;
+    }
+  }
+  return std::sqrt(std::max(var, 1e-300));
+}
+
 }  // namespace
 
 void check_sky_frame(const ImageView& frame, const char* name) {
@@ -124,7 +151,7 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
       ++r.dark;
       continue;
     }
-    out.push_back({v, Y, rgb});
+    out.push_back({v, Y, luminance_sigma(frame, x, y, o.luminance_weights), rgb});
   }
   if (report) *report = r;
   return out;

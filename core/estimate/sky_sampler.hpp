@@ -23,6 +23,8 @@ namespace aerial {
 struct SkySample {
   glm::dvec3 direction;  // unit vector, world frame
   double luminance;      // linear Y (frame units)
+  double luminance_sigma;  // σ of Y from the frame's quantisation: 8-bit, the code step decoded
+                           // (/√12); float, float32 rounding (relative 2^-24)
   std::array<double, 3> rgb;  // linear RGB
 };
 

@@ -58,8 +58,18 @@ void validate_estimate_options(const TurbidityEstimateOptions& o) {
 
 TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
                                      const std::vector<double>& luminance, const Direction& sun,
-                                     const TurbidityEstimateOptions& o) {
+                                     const TurbidityEstimateOptions& o,
+                                     const std::vector<double>* luminance_sigma) {
   validate_estimate_options(o);
+  if (luminance_sigma) {
+    if (luminance_sigma->size() != luminance.size())
+      fail(ErrorKind::InvalidArgument, "luminance_sigma (", luminance_sigma->size(),
+           "): must have the length of luminance (", luminance.size(), ")");
+    for (std::size_t i = 0; i < luminance_sigma->size(); ++i)
+      if (!std::isfinite((*luminance_sigma)[i]) || !((*luminance_sigma)[i] > 0))
+        fail(ErrorKind::InvalidArgument, "luminance_sigma[", i, "] = ", (*luminance_sigma)[i],
+             ": must be finite and > 0");
+  }
   check_above_horizon(sun, "sun");
   if (views.size() != luminance.size())
     fail(ErrorKind::InvalidArgument, "views (", views.size(), ") and luminance (",
@@ -91,7 +101,7 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
       fail(ErrorKind::NoData, "samples: ", n, " samples but only ", distinct,
            " distinct sky directions; at least ", kMinSamples, " are needed");
   }
-  const LuminanceSamples s = make_luminance_samples(views, luminance);
+  const LuminanceSamples s = make_luminance_samples(views, luminance, luminance_sigma);
   TurbidityFitOptions fo;
   fo.turbidity_min = o.turbidity_min;
   fo.turbidity_max = o.turbidity_max;

@@ -51,10 +51,12 @@ struct TurbidityEstimate {
 
 // Validates options (InvalidArgument/OutOfDomain naming the field) and the sun (OutOfDomain below
 // the horizon). NoData when fewer than 3 samples. views: unit vectors above the horizon; luminance
-// finite and > 0 (checked; InvalidArgument naming the index otherwise).
+// finite and > 0 (checked; InvalidArgument naming the index otherwise). luminance_sigma (optional,
+// same length, finite and > 0) weights the residuals by 1/σ_i (the frame sampler's quantisation σ).
 TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
                                      const std::vector<double>& luminance, const Direction& sun,
-                                     const TurbidityEstimateOptions& options);
+                                     const TurbidityEstimateOptions& options,
+                                     const std::vector<double>* luminance_sigma = nullptr);
 
 void validate_estimate_options(const TurbidityEstimateOptions& options);
 

@@ -29,7 +29,7 @@ const LinearCoefficients& y_coefficients() {
 
 // Per-sample geometry for one sun: c = max(cos θ, kMinCosZenith) (as perez_F clamps), γ, cos²γ, y.
 struct Geometry {
-  std::vector<double> c, gamma, cos2_gamma, y;
+  std::vector<double> c, gamma, cos2_gamma, y, w;
   int size() const { return static_cast<int>(y.size()); }
 };
 
@@ -37,7 +37,7 @@ Geometry make_geometry(const LuminanceSamples& s, const std::vector<int>& index,
                        const glm::dvec3& sun) {
   Geometry g;
   const int n = index.empty() ? s.size() : static_cast<int>(index.size());
-  g.c.resize(n), g.gamma.resize(n), g.cos2_gamma.resize(n), g.y.resize(n);
+  g.c.resize(n), g.gamma.resize(n), g.cos2_gamma.resize(n), g.y.resize(n), g.w.resize(n);
   for (int j = 0; j < n; ++j) {
     const int i = index.empty() ? j : index[j];
     const double cg = std::clamp(glm::dot(s.view[i], sun), -1.0, 1.0);
@@ -45,6 +45,7 @@ Geometry make_geometry(const LuminanceSamples& s, const std::vector<int>& index,
     g.gamma[j] = std::acos(cg);
     g.cos2_gamma[j] = cg * cg;
     g.y[j] = s.y[i];
+    g.w[j] = s.w.empty() ? 1.0 : s.w[i];
   }
   return g;
 }
@@ -63,7 +64,8 @@ std::vector<double> scan_turbidity(const Geometry& g, double t_min, double t_max
   double syy = 0;
   for (int i = 0; i < g.size(); ++i) {
     const double c = g.c[i], gm = g.gamma[i], c2 = g.cos2_gamma[i], y = g.y[i];
-    syy += y * y;
+    const double w2 = g.w[i] * g.w[i];
+    syy += w2 * y * y;
     double e1 = std::exp((L.intercept.B + L.slope.B * t_min) / c);
     double e2 = std::exp((L.intercept.D + L.slope.D * t_min) * gm);
     const double m1 = std::exp(L.slope.B * dT / c), m2 = std::exp(L.slope.D * dT * gm);
@@ -72,8 +74,8 @@ std::vector<double> scan_turbidity(const Geometry& g, double t_min, double t_max
       const double A = L.intercept.A + L.slope.A * T, C = L.intercept.C + L.slope.C * T;
       const double E = L.intercept.E + L.slope.E * T;
       const double F = (1.0 + A * e1) * (1.0 + C * e2 + E * c2);
-      sff[j] += F * F;
-      sfy[j] += F * y;
+      sff[j] += w2 * F * F;
+      sfy[j] += w2 * F * y;
       e1 *= m1;
       e2 *= m2;
     }
@@ -102,7 +104,8 @@ double best_scale(const Geometry& g, double T) {
   for (int i = 0; i < g.size(); ++i) {
     const double F = (1.0 + k.A * std::exp(k.B / g.c[i])) *
                      (1.0 + k.C * std::exp(k.D * g.gamma[i]) + k.E * g.cos2_gamma[i]);
-    sff += F * F, sfy += F * g.y[i];
+    const double w2 = g.w[i] * g.w[i];
+    sff += w2 * F * F, sfy += w2 * F * g.y[i];
   }
   return sff > 0 ? sfy / sff : 1.0;
 }
@@ -126,12 +129,13 @@ struct TurbidityResiduals {
       const double e1 = std::exp(q.B / c), e2 = std::exp(q.D * gm);
       const double f1 = 1.0 + q.A * e1, f2 = 1.0 + q.C * e2 + q.E * c2;
       const double F = f1 * f2;
-      r[i] = k * F - g->y[i];
+      const double w = g->w[i];
+      r[i] = w * (k * F - g->y[i]);
       if (J) {
         const double df1 = L.slope.A * e1 + q.A * e1 * L.slope.B / c;
         const double df2 = L.slope.C * e2 + q.C * e2 * gm * L.slope.D + L.slope.E * c2;
-        J[i] = inside ? k * (df1 * f2 + f1 * df2) : 0.0;
-        J[n + i] = F;
+        J[i] = inside ? w * k * (df1 * f2 + f1 * df2) : 0.0;
+        J[n + i] = w * F;
       }
     }
     return std::isfinite(r[0]);
@@ -169,7 +173,7 @@ struct SunResiduals {
       const S gm = acos(cg);
       const double c = std::max(s->cos_theta[i], kMinCosZenith);
       const S F = (S(1.0) + A * exp(B / c)) * (S(1.0) + C * exp(D * gm) + E * cg * cg);
-      r[j] = p[1] * F - s->y[i];
+      r[j] = (s->w.empty() ? 1.0 : s->w[i]) * (p[1] * F - s->y[i]);
     }
     return true;
   }
@@ -206,7 +210,8 @@ double sigma_of_first(const Eigen::MatrixXd& J, const Eigen::VectorXd& r) {
 }  // namespace
 
 LuminanceSamples make_luminance_samples(const std::vector<glm::dvec3>& view,
-                                        const std::vector<double>& luminance) {
+                                        const std::vector<double>& luminance,
+                                        const std::vector<double>* sigma) {
   LuminanceSamples s;
   const int n = static_cast<int>(view.size());
   s.view.resize(n), s.cos_theta.resize(n), s.y.resize(n);
@@ -220,6 +225,13 @@ LuminanceSamples make_luminance_samples(const std::vector<glm::dvec3>& view,
     s.view[i] = glm::normalize(view[i]);
     s.cos_theta[i] = s.view[i].z;
     s.y[i] = luminance[i] / median;
+  }
+  if (sigma && static_cast<int>(sigma->size()) == n && n > 0) {
+    // Weights 1/σ_i, normalised to a mean of 1 (only their ratios matter to the fit).
+    s.w.resize(n);
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += (s.w[i] = 1.0 / (*sigma)[i]);
+    for (int i = 0; i < n; ++i) s.w[i] *= n / sum;
   }
   return s;
 }

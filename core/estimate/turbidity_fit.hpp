@@ -6,7 +6,9 @@
 //     r_i(T, k) = k·F(θ_i, γ_i; T) − y_i,   y_i = Y_i / median(Y),
 // i.e. Eq. 9 with 1/F_ref(T) and 1/Y_ref merged into the one unknown k that makes Err smallest. k is
 // linear, so for a fixed T it has the closed form k* = Σ F_i y_i / Σ F_i², and the coarse scan of
-// Err(T) = Σ y_i² − (Σ F_i y_i)² / Σ F_i² over the domain costs no solve. Err(T) is not convex
+// Err(T) = Σ y_i² − (Σ F_i y_i)² / Σ F_i² over the domain costs no solve. With per-sample noise σ_i
+// (8-bit quantisation, known from the pixel codes) each residual is weighted by 1/σ_i (w_i² in the
+// sums above): sRGB codes are coarser in linear light for bright pixels, so they count less. Err(T) is not convex
 // (SPEC §3): the scan picks the basin, Levenberg–Marquardt (ceres::TinySolver, analytic Jacobian)
 // polishes it. T is bounded to [turbidity_min, turbidity_max] by evaluating the model at the clamped
 // T (zero slope beyond the bound, so LM stops there and the bound flag is set).
@@ -49,13 +51,17 @@ struct LuminanceSamples {
   std::vector<double> cos_theta;   // cos of the view zenith angle
   std::vector<glm::dvec3> view;    // unit vectors
   std::vector<double> y;           // relative luminance, median 1
+  std::vector<double> w;           // residual weights 1/σ_i (mean 1), empty = all 1
   int size() const { return static_cast<int>(y.size()); }
 };
 
-// Builds LuminanceSamples from views and positive luminances (any scale). No checks: the caller
-// validated (directions above the horizon, luminance finite and > 0).
+// Builds LuminanceSamples from views and positive luminances (any scale), with optional per-sample
+// noise σ_i (same units as luminance, > 0): residuals are then weighted by 1/σ_i, the maximum-
+// likelihood fit for independent Gaussian noise. No checks: the caller validated (directions above
+// the horizon, luminance finite and > 0, σ finite and > 0).
 LuminanceSamples make_luminance_samples(const std::vector<glm::dvec3>& view,
-                                        const std::vector<double>& luminance);
+                                        const std::vector<double>& luminance,
+                                        const std::vector<double>* sigma = nullptr);
 
 // Fit on the subset `index` of s (all samples if index is empty). Needs ≥ 3 samples (5 with sun
 // refinement); fewer gives termination Failure.

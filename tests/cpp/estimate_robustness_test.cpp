@@ -114,13 +114,14 @@ Stats run(const ImageView& img, const Projection& p, double T, double perturb_ra
     so.seed = 1 + r;
     const auto samples = sample_sky(img, pr, sun, so);
     std::vector<glm::dvec3> v;
-    std::vector<double> y;
-    for (const auto& s : samples) v.push_back(s.direction), y.push_back(s.luminance);
+    std::vector<double> y, sigma;
+    for (const auto& s : samples)
+      v.push_back(s.direction), y.push_back(s.luminance), sigma.push_back(s.luminance_sigma);
     TurbidityEstimateOptions eo;
     eo.seed = 1 + r;
     eo.refine_sun = refine;
     eo.robust_mode = mode;
-    const TurbidityEstimate e = estimate_turbidity(v, y, sun, eo);
+    const TurbidityEstimate e = estimate_turbidity(v, y, sun, eo, &sigma);
     sum += e.turbidity, sum2 += e.turbidity * e.turbidity;
     rel += std::fabs(e.turbidity - T) / T;
     sun_err += angle_between(e.sun, kSun);

@@ -61,11 +61,12 @@ Stats run_table(double T, bool eight_bit) {
     so.seed = 1 + run;
     auto samples = sample_sky(img, proj, kSun, so);
     std::vector<glm::dvec3> v;
-    std::vector<double> y;
-    for (auto& s : samples) v.push_back(s.direction), y.push_back(s.luminance);
+    std::vector<double> y, sigma;
+    for (auto& s : samples)
+      v.push_back(s.direction), y.push_back(s.luminance), sigma.push_back(s.luminance_sigma);
     TurbidityEstimateOptions eo;
     eo.seed = 1 + run;
-    const TurbidityEstimate e = estimate_turbidity(v, y, kSun, eo);
+    const TurbidityEstimate e = estimate_turbidity(v, y, kSun, eo, &sigma);
     EXPECT_EQ(e.termination, FitTermination::Converged);
     sum += e.turbidity;
     sum2 += e.turbidity * e.turbidity;

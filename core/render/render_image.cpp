@@ -52,6 +52,10 @@ void check_view(const ImageView& v, const char* name) {
   if (v.stride_bytes < row)
     fail(ErrorKind::InvalidArgument, name, ".stride_bytes = ", v.stride_bytes,
          ": below width × bytes per pixel = ", row);
+  if (is_float(v.format) &&
+      (reinterpret_cast<std::uintptr_t>(v.data) % alignof(float) != 0 || v.stride_bytes % 4 != 0))
+    fail(ErrorKind::InvalidArgument, name, ".stride_bytes = ", v.stride_bytes, ", ", name,
+         ".data = ", v.data, ": float images need data and stride_bytes multiples of 4");
 }
 
 void check_same_size(const ImageView& v, const ImageView& src, const char* name) {

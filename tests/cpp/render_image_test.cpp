@@ -558,6 +558,18 @@ TEST(BadInput, StatusesAndNothingWritten) {
                                         dst.view, zero_air, 1);
             }),
             ErrorKind::InvalidArgument);
+  ImageView odd_stride = src.view;  // float rows must stay 4-byte aligned
+  odd_stride.stride_bytes = 8 * 12 + 2;
+  odd_stride.height = 3;
+  Image depth3 = constant_depth(8, 3, 1000.0f);
+  Image dst3(8, 3, PixelFormat::RGB32F);
+  EXPECT_EQ(kind_of([&] { run(odd_stride, depth3.view, dst3.view, o); }), ErrorKind::InvalidArgument);
+  ImageView odd_depth = depth.view;
+  odd_depth.data = static_cast<unsigned char*>(depth.view.data) + 1;
+  odd_depth.width = 7;
+  ImageView src7b = src.view, dst7b = dst.view;
+  src7b.width = dst7b.width = 7;
+  EXPECT_EQ(kind_of([&] { run(src7b, odd_depth, dst7b, o); }), ErrorKind::InvalidArgument);
   Image mask(8, 4, PixelFormat::R32F);
   RenderOptions bad_mask = o;
   bad_mask.mask = &mask.view;
@@ -573,14 +585,15 @@ TEST(Bounds, SubViewsWithOddStrides) {
                         PixelFormat::RGB32F, PixelFormat::RGBA32F}) {
     for (int w : {1, 3, 257, 300}) {
       const int h = 5;
-      Image big = is_float(f) ? random_float(w + 6, h + 4, f, 26, 3)
+      // Strides: odd for 8-bit; float views need 4-byte alignment, so 4·odd padding there.
+      Image big = is_float(f) ? random_float(w + 6, h + 4, f, 26, 12)
                               : random_u8(w + 6, h + 4, f, 26, 5);
       ImageView sub = big.view;  // interior (3, 2) … (3 + w, 2 + h)
       sub.data = big.view.row<unsigned char>(2) + 3 * bytes_per_pixel(f);
       sub.width = w;
       sub.height = h;
-      Image depth = depth_map(w, h, 27, 1.0, 1e6, 7);
-      Image dst(w, h, f, sub.transfer, 13);
+      Image depth = depth_map(w, h, 27, 1.0, 1e6, 28);
+      Image dst(w, h, f, sub.transfer, is_float(f) ? 20 : 13);
       for (RenderOp op : {RenderOp::Apply, RenderOp::Remove, RenderOp::Transfer}) {
         RenderOptions oo = o;
         oo.target_airlight_rgb = {0.5, 0.6, 0.7};

@@ -533,6 +533,78 @@ AERIAL_API aerial_status aerial_airlight_estimate(const aerial_image_view* sky,
                                                   double airlight_rgb[3]);
 
 /* ---------------------------------------------------------------------------------------------- */
+/* Video: the turbidity tracker and frame sources                                                  */
+/* ---------------------------------------------------------------------------------------------- */
+
+/* Tracks T over a video (core/estimate/turbidity_tracker.hpp). Per frame it fuses the estimate into
+ * a scalar Kalman filter (T as a random walk), skips re-estimation while a fixed set of probe
+ * pixels and the sun are unchanged, and says when the attenuation LUT must be refilled: only when
+ * Γ at the filtered T differs from Γ at the LUT's T by more than lut_tolerance somewhere in
+ * [0, lut_max_distance_m]. A tracker is not thread-safe: one thread updates it. */
+typedef struct aerial_tracker aerial_tracker;
+
+typedef struct aerial_tracker_options {
+  uint32_t struct_size;
+  double process_noise_per_sqrt_s; /* σ of T's drift after 1 s. Default 0.02 */
+  double measurement_sigma_min;    /* floor on a frame's σ_T. Default 0.01 */
+  double sky_change_threshold;     /* mean relative |ΔY| of the probes that counts as a change.
+                                      Default 0.01 */
+  int32_t probe_count;             /* probe pixels. Default 64 */
+  double sun_change_rad;           /* re-estimate when the sun moved more. Default 0.25° */
+  double max_skip_s;               /* re-estimate at least this often. Default 30 */
+  double lut_tolerance;            /* Default 1/1024 */
+  double lut_max_distance_m;       /* Default 100000 */
+  double observer_height_m;        /* atmosphere of the LUT test. Default 0 */
+  int32_t model;                   /* aerial_scattering_model. Default MORALES2014 */
+} aerial_tracker_options;
+
+AERIAL_API aerial_status aerial_tracker_options_defaults(aerial_tracker_options* options);
+
+/* The tracker copies the context's camera response (the context may be destroyed afterwards).
+ * options may be NULL (defaults). */
+AERIAL_API aerial_status aerial_tracker_create(const aerial_context* context,
+                                               const aerial_tracker_options* options,
+                                               aerial_tracker** tracker);
+/* NULL is allowed. Always AERIAL_OK. */
+AERIAL_API aerial_status aerial_tracker_destroy(aerial_tracker* tracker);
+
+typedef struct aerial_tracker_result {
+  uint32_t struct_size;
+  double turbidity;        /* filtered T */
+  double turbidity_sigma;  /* filtered 1σ */
+  int32_t estimated;       /* 1 if this frame was estimated (0: skipped, or no usable sky) */
+  int32_t sky_changed;     /* 1 if the probes changed (always 1 on the first frame) */
+  int32_t lut_rebuilt;     /* 1 if lut_turbidity changed: refill the texture with it */
+  double lut_turbidity;    /* the T the LUT should hold */
+  aerial_estimate_result estimate; /* this frame's estimate when estimated (else termination FAILURE) */
+} aerial_tracker_result;
+
+AERIAL_API aerial_status aerial_tracker_result_defaults(aerial_tracker_result* result);
+
+/* Feed one frame taken at time_s (seconds, non-decreasing). options: as for
+ * aerial_estimate_turbidity (NULL = defaults). AERIAL_ERROR_NO_DATA until a first frame with a
+ * usable sky; later frames without one are reported as not estimated. */
+AERIAL_API aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_view* frame,
+                                               const aerial_projection* projection,
+                                               aerial_direction sun, double time_s,
+                                               const aerial_estimate_options* options,
+                                               aerial_tracker_result* result);
+
+/* Frames from a video file (OpenCV videoio) or an image sequence given as a glob pattern
+ * with * or ? (e.g. "frames/frame_*.png"; expanded and sorted). */
+typedef struct aerial_video aerial_video;
+
+AERIAL_API aerial_status aerial_video_open(const char* source, aerial_video** video);
+/* NULL is allowed. Always AERIAL_OK. */
+AERIAL_API aerial_status aerial_video_close(aerial_video* video);
+/* Frames per second of a video file, 0 when unknown (image sequences). */
+AERIAL_API aerial_status aerial_video_fps(const aerial_video* video, double* fps);
+/* Next frame into *image (library-allocated; free with aerial_image_free). *has_frame = 0 at the
+ * end (image untouched). */
+AERIAL_API aerial_status aerial_video_read(aerial_video* video, aerial_image_view* image,
+                                           int32_t* has_frame);
+
+/* ---------------------------------------------------------------------------------------------- */
 /* Sky synthesis                                                                                   */
 /* ---------------------------------------------------------------------------------------------- */
 
@@ -596,6 +668,7 @@ AERIAL_API aerial_status aerial_render_report_defaults(aerial_render_report* rep
 /* Common to aerial_apply, aerial_remove, aerial_transfer:
  *  - src: RGB8/RGBA8/BGR8 (sRGB: decoded to linear, processed, re-encoded exactly; linear 8-bit is
  *    value/255) or RGB32F/RGBA32F (linear; sRGB float is AERIAL_ERROR_UNSUPPORTED). Alpha is untouched.
+ *    Float views (and depth, view_azimuth) need data and stride_bytes that are multiples of 4.
  *  - depth: R32F metres, same size; 0 or +inf = no geometry; NaN or negative anywhere is
  *    AERIAL_ERROR_INVALID_ARGUMENT (naming the pixel) and nothing is written.
  *  - dst: same size, format and transfer as src; dst may be src (same data and stride: in place);

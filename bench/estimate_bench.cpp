@@ -9,7 +9,6 @@
 //   bin/estimate_bench --benchmark_filter=. --benchmark_repetitions=5
 //   bin/estimate_bench --export-samples FILE.csv   (samples used by BM_FitSamples, for scipy)
 #include <benchmark/benchmark.h>
-
 #include <ceres/ceres.h>
 
 #include <cmath>
@@ -157,8 +156,8 @@ void BM_FitSamplesCeresProblem(benchmark::State& state) {
     ceres::Problem::Options po;
     ceres::Problem problem(po);
     for (const auto& r : res)
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RatioResidual, 1, 2>(new RatioResidual(r)),
-                               nullptr, p);
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<RatioResidual, 1, 2>(new RatioResidual(r)), nullptr, p);
     problem.SetParameterLowerBound(p, 0, kSkyTurbidityMin);
     problem.SetParameterUpperBound(p, 0, kSkyTurbidityMax);
     ceres::Solver::Summary summary;

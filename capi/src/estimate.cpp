@@ -98,9 +98,9 @@ aerial_status write_result(const TurbidityEstimate& e, const std::array<double, 
   std::memcpy(result, &r, size < sizeof r ? size : sizeof r);
   result->struct_size = size;
   if (e.termination == FitTermination::Failure)
-    return set_error(AERIAL_ERROR_NOT_CONVERGED,
-                     "turbidity fit failed (" + std::to_string(e.samples_used) +
-                         " samples): the result is not usable");
+    return set_error(AERIAL_ERROR_NOT_CONVERGED, "turbidity fit failed (" +
+                                                     std::to_string(e.samples_used) +
+                                                     " samples): the result is not usable");
   return AERIAL_OK;
 }
 
@@ -164,8 +164,7 @@ aerial_status aerial_estimate_turbidity_samples(const aerial_direction* directio
   check_struct(result, "result", sizeof(uint32_t) + sizeof(double));
   if (count < 0 || count > 10000000)
     fail(ErrorKind::InvalidArgument, "count = ", count, ": must be in [0, 10000000]");
-  if (count < 3)
-    fail(ErrorKind::NoData, "count = ", count, ": at least 3 samples are needed");
+  if (count < 3) fail(ErrorKind::NoData, "count = ", count, ": at least 3 samples are needed");
   check_not_null(directions, "directions");
   check_not_null(luminance, "luminance");
   const aerial_estimate_options o = read_options(options);

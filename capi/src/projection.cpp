@@ -1,10 +1,11 @@
 // C ABI: camera projections of sky frames (shims over core/camera).
+#include "core/camera/projection.hpp"
+
 #include <cmath>
 #include <cstring>
 
 #include "capi/src/projection_convert.hpp"
 #include "core/camera/calibration.hpp"
-#include "core/camera/projection.hpp"
 #include "core/common/validate.hpp"
 
 namespace aerial::capi {
@@ -37,7 +38,8 @@ Projection to_core_projection(const aerial_projection* cp, const char* name) {
   check_struct(cp, name);
   const aerial_projection p = read_struct(cp, projection_defaults());
   if (p.kind < 0 || p.kind > 3)
-    fail(ErrorKind::InvalidArgument, name, "->kind = ", p.kind, ": expected an aerial_projection_kind (0..3)");
+    fail(ErrorKind::InvalidArgument, name, "->kind = ", p.kind,
+         ": expected an aerial_projection_kind (0..3)");
   Projection out;
   out.kind = static_cast<ProjectionKind>(p.kind);
   out.width = p.width;
@@ -124,8 +126,8 @@ aerial_status aerial_projection_pixel_to_direction(const aerial_projection* proj
 }
 
 aerial_status aerial_projection_direction_to_pixel(const aerial_projection* projection,
-                                                   aerial_direction direction, double* x,
-                                                   double* y, int32_t* valid) {
+                                                   aerial_direction direction, double* x, double* y,
+                                                   int32_t* valid) {
   AERIAL_TRY
   check_not_null(x, "x");
   check_not_null(y, "y");
@@ -134,8 +136,8 @@ aerial_status aerial_projection_direction_to_pixel(const aerial_projection* proj
   require_finite(direction.azimuth_rad, "direction.azimuth_rad");
   const Projector projector(to_core_projection(projection, "projection"));
   double px, py;
-  *valid = projector.direction_to_pixel({direction.zenith_rad, direction.azimuth_rad}, &px, &py)
-               ? 1 : 0;
+  *valid =
+      projector.direction_to_pixel({direction.zenith_rad, direction.azimuth_rad}, &px, &py) ? 1 : 0;
   if (*valid) *x = px, *y = py;
   AERIAL_CATCH
 }

@@ -1,9 +1,10 @@
 // C ABI: Preetham sky synthesis into a sky frame (shim over core/sky/sky_render).
+#include "core/sky/sky_render.hpp"
+
 #include <cmath>
 #include <cstring>
 
 #include "capi/src/projection_convert.hpp"
-#include "core/sky/sky_render.hpp"
 
 namespace aerial::capi {
 namespace {

@@ -59,7 +59,8 @@ void load_kannala_brandt_calibration(const std::string& path, Projection* p) {
     fail(ErrorKind::Parse, "calibration file '", path, "': ", e.what());
   }
   if (K.empty())
-    fail(ErrorKind::Parse, "calibration file '", path, "': no camera matrix (key K or camera_matrix)");
+    fail(ErrorKind::Parse, "calibration file '", path,
+         "': no camera matrix (key K or camera_matrix)");
   if (D.empty())
     fail(ErrorKind::Parse, "calibration file '", path,
          "': no distortion coefficients (key D or distortion_coefficients)");
@@ -71,12 +72,14 @@ void load_kannala_brandt_calibration(const std::string& path, Projection* p) {
          " values, expected 4 (k1..k4 of the Kannala-Brandt model)");
   for (int i = 0; i < 9; ++i) {
     const double v = K.at<double>(0, i);
-    if (!std::isfinite(v)) fail(ErrorKind::Parse, "calibration file '", path, "': K[", i, "] = ", v);
+    if (!std::isfinite(v))
+      fail(ErrorKind::Parse, "calibration file '", path, "': K[", i, "] = ", v);
     p->camera_matrix[i] = v;
   }
   for (int i = 0; i < 4; ++i) {
     const double v = D.at<double>(0, i);
-    if (!std::isfinite(v)) fail(ErrorKind::Parse, "calibration file '", path, "': D[", i, "] = ", v);
+    if (!std::isfinite(v))
+      fail(ErrorKind::Parse, "calibration file '", path, "': D[", i, "] = ", v);
     p->distortion[i] = v;
   }
   if (!(p->camera_matrix[0] > 0 && p->camera_matrix[4] > 0))

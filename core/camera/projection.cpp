@@ -32,9 +32,11 @@ void validate_projection(const Projection& p) {
     case ProjectionKind::FisheyeEquidistant:
     case ProjectionKind::FisheyeEquisolid:
     case ProjectionKind::Equirectangular:
-    case ProjectionKind::KannalaBrandt: break;
-    default: fail(ErrorKind::InvalidArgument, "projection.kind = ", static_cast<int>(p.kind),
-                  ": expected 0..3");
+    case ProjectionKind::KannalaBrandt:
+      break;
+    default:
+      fail(ErrorKind::InvalidArgument, "projection.kind = ", static_cast<int>(p.kind),
+           ": expected 0..3");
   }
   require_finite(p.north_rad, "projection.north_rad");
   require_finite(p.fov_rad, "projection.fov_rad");
@@ -74,7 +76,8 @@ Projector::Projector(const Projection& p) : p_(p) {
   radius_ = 0.5 * std::min(p.width, p.height);
   const double half_fov = 0.5 * p.fov_rad;
   if (p.kind == ProjectionKind::FisheyeEquidistant) focal_ = radius_ / half_fov;
-  if (p.kind == ProjectionKind::FisheyeEquisolid) focal_ = radius_ / (2.0 * std::sin(0.5 * half_fov));
+  if (p.kind == ProjectionKind::FisheyeEquisolid)
+    focal_ = radius_ / (2.0 * std::sin(0.5 * half_fov));
   if (p.kind == ProjectionKind::KannalaBrandt) {
     // The inverse θ_d → θ is unique only while θ_d grows; stop at the first turning point.
     kb_theta_max_ = M_PI;

@@ -5,15 +5,16 @@
 //
 // Conventions for a camera looking straight up (rotation = identity):
 //  - fisheye (equidistant r = f·θ, equisolid r = 2f·sin(θ/2)): the image centre is the zenith; the
-//    circle of radius min(W, H)/2 spans fov_rad; the image top has azimuth north_rad and east (north
+//    circle of radius min(W, H)/2 spans fov_rad; the image top has azimuth north_rad and east
+//    (north
 //    + 90°) lies at the LEFT, as the sky is seen from below.
 //  - equirectangular: row y spans zenith θ = π·y/H (top = zenith, bottom = nadir); column x has
 //    azimuth north_rad + 2π·x/W (azimuth increases to the right).
 //  - Kannala–Brandt (OpenCV cv::fisheye): a ray at angle θ from the optical axis lands at
 //    θ_d = θ(1 + k1θ² + k2θ⁴ + k3θ⁶ + k4θ⁸), u = fx·θ_d·X/r + cx, v = fy·θ_d·Y/r + cy (OpenCV pixel
 //    coordinates, centre of the first pixel at 0, so u = x − 0.5). OpenCV's camera axes (X right,
-//    Y down, Z forward) map to the upward camera as X = west, Y = south, Z = up, which gives the same
-//    "north at top, east at left" picture as the fisheye kinds; north_rad rotates as for them.
+//    Y down, Z forward) map to the upward camera as X = west, Y = south, Z = up, which gives the
+//    same "north at top, east at left" picture as the fisheye kinds; north_rad rotates as for them.
 //  - rotation (camera → world, row-major) is applied last, for tilted rigs: the direction computed
 //    as for an upward camera is rotated by it.
 #pragma once
@@ -24,8 +25,12 @@
 
 namespace aerial {
 
-enum class ProjectionKind { FisheyeEquidistant = 0, FisheyeEquisolid = 1, Equirectangular = 2,
-                            KannalaBrandt = 3 };
+enum class ProjectionKind {
+  FisheyeEquidistant = 0,
+  FisheyeEquisolid = 1,
+  Equirectangular = 2,
+  KannalaBrandt = 3
+};
 
 struct Projection {
   ProjectionKind kind = ProjectionKind::FisheyeEquidistant;

@@ -11,7 +11,6 @@
 namespace aerial {
 namespace {
 
-
 double percentile_of(std::vector<double>* v, double percentile) {
   const std::size_t n = v->size();
   std::size_t k = static_cast<std::size_t>(std::ceil(percentile / 100.0 * n));
@@ -81,13 +80,13 @@ std::array<double, 3> percentile_rgb(const std::vector<BandPixel>& px, double pe
 std::array<double, 3> estimate_airlight(const ImageView& frame, const Projector& projector,
                                         double band_rad, double percentile, const ImageView* mask,
                                         int samples, std::uint64_t seed) {
-  return percentile_rgb(band_pixels(frame, projector, band_rad, percentile, mask, samples, seed), percentile);
+  return percentile_rgb(band_pixels(frame, projector, band_rad, percentile, mask, samples, seed),
+                        percentile);
 }
 
 std::vector<double> estimate_airlight_ring(const ImageView& frame, const Projector& projector,
                                            double band_rad, double percentile, int count,
-                                           const ImageView* mask, int samples,
-                                           std::uint64_t seed) {
+                                           const ImageView* mask, int samples, std::uint64_t seed) {
   if (count < 1 || count > 4096)
     fail(ErrorKind::InvalidArgument, "ring count = ", count, ": must be in [1, 4096]");
   const auto px = band_pixels(frame, projector, band_rad, percentile, mask, samples, seed);

@@ -26,6 +26,6 @@ std::array<double, 3> estimate_airlight(const ImageView& frame, const Projector&
 std::vector<double> estimate_airlight_ring(const ImageView& frame, const Projector& projector,
                                            double band_rad, double percentile, int count,
                                            const ImageView* mask = nullptr, int samples = 1024,
-                                        std::uint64_t seed = 1);
+                                           std::uint64_t seed = 1);
 
 }  // namespace aerial

@@ -15,10 +15,11 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
   const std::vector<SkySample> samples = sample_sky(frame, projector, sun, sampling, &out.sampling);
   if (samples.size() < 3) {
     const SkySamplerReport& r = out.sampling;
-    fail(ErrorKind::NoData, "sky: ", samples.size(), " usable sky samples of ", sampling.sample_count,
-         " asked after ", r.draws, " draws (outside image circle ", r.outside, ", below ",
-         "min elevation ", r.low, ", masked ", r.masked, ", near sun ", r.near_sun, ", saturated ",
-         r.saturated, ", dark ", r.dark, ", not finite ", r.not_finite, ")");
+    fail(ErrorKind::NoData, "sky: ", samples.size(), " usable sky samples of ",
+         sampling.sample_count, " asked after ", r.draws, " draws (outside image circle ",
+         r.outside, ", below ", "min elevation ", r.low, ", masked ", r.masked, ", near sun ",
+         r.near_sun, ", saturated ", r.saturated, ", dark ", r.dark, ", not finite ", r.not_finite,
+         ")");
   }
   std::vector<glm::dvec3> views(samples.size());
   std::vector<double> luminance(samples.size()), sigma(samples.size());

@@ -1,6 +1,6 @@
-// Deterministic pseudo-random numbers for sampling and RANSAC: SplitMix64 (Steele, Lea, Flood 2014),
-// fixed across platforms and standard libraries (std::uniform_*_distribution is not), so the same
-// seed gives the same samples everywhere.
+// Deterministic pseudo-random numbers for sampling and RANSAC: SplitMix64 (Steele, Lea, Flood
+// 2014), fixed across platforms and standard libraries (std::uniform_*_distribution is not), so the
+// same seed gives the same samples everywhere.
 #pragma once
 
 #include <cstdint>

@@ -13,8 +13,8 @@ namespace {
 
 // 8-bit channel codes of a pixel in R, G, B order.
 inline void read_codes(const ImageView& f, int x, int y, int c[3]) {
-  const unsigned char* p = f.row<unsigned char>(y) + static_cast<std::ptrdiff_t>(x) *
-                                                         bytes_per_pixel(f.format);
+  const unsigned char* p =
+      f.row<unsigned char>(y) + static_cast<std::ptrdiff_t>(x) * bytes_per_pixel(f.format);
   if (f.format == PixelFormat::BGR8) {
     c[0] = p[2], c[1] = p[1], c[2] = p[0];
   } else {
@@ -22,14 +22,16 @@ inline void read_codes(const ImageView& f, int x, int y, int c[3]) {
   }
 }
 
-// σ of Y = w·RGB from the frame's own quantisation (uniform rounding error: step / √12 per channel).
+// σ of Y = w·RGB from the frame's own quantisation (uniform rounding error: step / √12 per
+// channel).
 double luminance_sigma(const ImageView& f, int x, int y, const std::array<double, 3>& w) {
   constexpr double kInvSqrt12 = 0.28867513459481287;
   double var = 0;
   if (is_float(f.format)) {
     const float* p = f.row<float>(y) + static_cast<std::ptrdiff_t>(x) * channel_count(f.format);
     for (int c = 0; c < 3; ++c) {
-      const double d = std::max(std::fabs(static_cast<double>(p[c])), 1e-30) * 0x1.0p-24 * kInvSqrt12;
+      const double d =
+          std::max(std::fabs(static_cast<double>(p[c])), 1e-30) * 0x1.0p-24 * kInvSqrt12;
       var += w[c] * w[c] * d * d;
     }
   } else {
@@ -57,7 +59,8 @@ void check_sky_frame(const ImageView& frame, const char* name) {
     fail(ErrorKind::InvalidArgument, name, " size ", frame.width, "x", frame.height,
          ": must be positive");
   if (frame.format == PixelFormat::R32F || frame.format == PixelFormat::R8)
-    fail(ErrorKind::InvalidArgument, name, ".format: a sky frame must be RGB8, RGBA8, BGR8, RGB32F "
+    fail(ErrorKind::InvalidArgument, name,
+         ".format: a sky frame must be RGB8, RGBA8, BGR8, RGB32F "
          "or RGBA32F");
 }
 
@@ -84,7 +87,8 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
     fail(ErrorKind::InvalidArgument, "projection size ", p.width, "x", p.height,
          ": must equal the frame size ", frame.width, "x", frame.height);
   if (o.sample_count <= 0 || o.sample_count > 1000000)
-    fail(ErrorKind::InvalidArgument, "sample_count = ", o.sample_count, ": must be in [1, 1000000]");
+    fail(ErrorKind::InvalidArgument, "sample_count = ", o.sample_count,
+         ": must be in [1, 1000000]");
   require_range(o.min_elevation_rad, -M_PI / 2, M_PI / 2, "min_elevation_rad");
   require_range(o.sun_exclusion_rad, 0, M_PI, "sun_exclusion_rad");
   require_finite(o.saturation_level, "saturation_level");

@@ -6,8 +6,8 @@
 // min_elevation_rad above the horizon, inside the optional mask (R8, non-zero = sky), more than
 // sun_exclusion_rad from the sun, not saturated (8-bit frames: any channel code/255 ≥
 // saturation_level; float frames are taken as unclipped HDR), finite, and not dark (Y ≤ dark_level,
-// Y in the frame's linear units: 0–1 for 8-bit). 8-bit sRGB is decoded with the IEC 61966-2-1 curve;
-// Y = w·(R, G, B) with the caller's luminance weights (Rec.709 by default).
+// Y in the frame's linear units: 0–1 for 8-bit). 8-bit sRGB is decoded with the IEC 61966-2-1
+// curve; Y = w·(R, G, B) with the caller's luminance weights (Rec.709 by default).
 #pragma once
 
 #include <array>
@@ -21,10 +21,10 @@
 namespace aerial {
 
 struct SkySample {
-  glm::dvec3 direction;  // unit vector, world frame
-  double luminance;      // linear Y (frame units)
-  double luminance_sigma;  // σ of Y from the frame's quantisation: 8-bit, the code step decoded
-                           // (/√12); float, float32 rounding (relative 2^-24)
+  glm::dvec3 direction;       // unit vector, world frame
+  double luminance;           // linear Y (frame units)
+  double luminance_sigma;     // σ of Y from the frame's quantisation: 8-bit, the code step decoded
+                              // (/√12); float, float32 rounding (relative 2^-24)
   std::array<double, 3> rgb;  // linear RGB
 };
 
@@ -45,9 +45,10 @@ struct SkySamplerReport {
   long long outside = 0, low = 0, masked = 0, near_sun = 0, saturated = 0, dark = 0, not_finite = 0;
 };
 
-// Validates the options (InvalidArgument naming the field). Draws until sample_count pixels are kept
-// or a draw budget (1000·N + 100000) is spent, whichever first, so an all-black frame ends quickly;
-// returns what it kept (possibly fewer than asked; the estimator decides whether that is enough).
+// Validates the options (InvalidArgument naming the field). Draws until sample_count pixels are
+// kept or a draw budget (1000·N + 100000) is spent, whichever first, so an all-black frame ends
+// quickly; returns what it kept (possibly fewer than asked; the estimator decides whether that is
+// enough).
 std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& projector,
                                   const Direction& sun, const SkySamplerOptions& options,
                                   SkySamplerReport* report = nullptr);

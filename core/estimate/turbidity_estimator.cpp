@@ -18,8 +18,8 @@ constexpr int kRansacSubset = 4;
 constexpr int kMinSamples = 3;
 
 int outlier_count(const std::vector<double>& rho, double threshold) {
-  return static_cast<int>(std::count_if(rho.begin(), rho.end(),
-                                        [&](double r) { return !(r <= threshold); }));
+  return static_cast<int>(
+      std::count_if(rho.begin(), rho.end(), [&](double r) { return !(r <= threshold); }));
 }
 
 std::vector<int> inliers_of(const std::vector<double>& rho, double threshold) {
@@ -52,8 +52,8 @@ void validate_estimate_options(const TurbidityEstimateOptions& o) {
   if (o.turbidity_min < kSkyTurbidityMin || o.turbidity_max > kSkyTurbidityMax ||
       !(o.turbidity_min < o.turbidity_max))
     fail(ErrorKind::OutOfDomain, "turbidity bounds [", o.turbidity_min, ", ", o.turbidity_max,
-         "]: must satisfy ", kSkyTurbidityMin, " <= turbidity_min < turbidity_max <= ",
-         kSkyTurbidityMax, " (the Preetham fit's domain)");
+         "]: must satisfy ", kSkyTurbidityMin,
+         " <= turbidity_min < turbidity_max <= ", kSkyTurbidityMax, " (the Preetham fit's domain)");
 }
 
 TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
@@ -72,8 +72,8 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   }
   check_above_horizon(sun, "sun");
   if (views.size() != luminance.size())
-    fail(ErrorKind::InvalidArgument, "views (", views.size(), ") and luminance (",
-         luminance.size(), "): must have the same length");
+    fail(ErrorKind::InvalidArgument, "views (", views.size(), ") and luminance (", luminance.size(),
+         "): must have the same length");
   for (std::size_t i = 0; i < views.size(); ++i) {
     const glm::dvec3& v = views[i];
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || glm::length(v) == 0)
@@ -96,7 +96,8 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
     std::sort(sorted.begin(), sorted.end(), [](const glm::dvec3& a, const glm::dvec3& b) {
       return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
     });
-    const int distinct = static_cast<int>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+    const int distinct =
+        static_cast<int>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
     if (distinct < kMinSamples)
       fail(ErrorKind::NoData, "samples: ", n, " samples but only ", distinct,
            " distinct sky directions; at least ", kMinSamples, " are needed");

@@ -1,11 +1,11 @@
 // Turbidity estimation (paper Sect. 3): sky samples → T, σ_T and a report, with RANSAC for clouds.
 //
-// Robust modes: Off fits all samples; Ransac always runs RANSAC; Auto fits all samples first and runs
-// RANSAC only when that clean fit's residuals show outliers (more than max(2, N/50) samples whose
-// relative residual exceeds ransac_threshold; 8-bit quantisation alone gives ≈ 0.5 %, far below the
-// 5 % default). RANSAC (MSAC scoring): fit random 4-sample subsets (two unknowns T and k, two spare
-// samples against degenerate fits), score every sample with min(ρ², threshold²), keep the best, then
-// refit on its consensus set twice (inliers re-selected after the first refit).
+// Robust modes: Off fits all samples; Ransac always runs RANSAC; Auto fits all samples first and
+// runs RANSAC only when that clean fit's residuals show outliers (more than max(2, N/50) samples
+// whose relative residual exceeds ransac_threshold; 8-bit quantisation alone gives ≈ 0.5 %, far
+// below the 5 % default). RANSAC (MSAC scoring): fit random 4-sample subsets (two unknowns T and k,
+// two spare samples against degenerate fits), score every sample with min(ρ², threshold²), keep the
+// best, then refit on its consensus set twice (inliers re-selected after the first refit).
 #pragma once
 
 #include <cstdint>

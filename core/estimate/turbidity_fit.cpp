@@ -1,13 +1,13 @@
 #include "core/estimate/turbidity_fit.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
-#include <Eigen/Dense>
 #include <ceres/jet.h>
 #include <ceres/tiny_solver.h>
 #include <ceres/tiny_solver_autodiff_function.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "core/sky/perez.hpp"
 
@@ -22,7 +22,8 @@ const LinearCoefficients& y_coefficients() {
   static const LinearCoefficients c = [] {
     const PerezCoefficients c0 = perez_coefficients(PerezChannel::Y, 0.0);
     const PerezCoefficients c1 = perez_coefficients(PerezChannel::Y, 1.0);
-    return LinearCoefficients{c0, {c1.A - c0.A, c1.B - c0.B, c1.C - c0.C, c1.D - c0.D, c1.E - c0.E}};
+    return LinearCoefficients{c0,
+                              {c1.A - c0.A, c1.B - c0.B, c1.C - c0.C, c1.D - c0.D, c1.E - c0.E}};
   }();
   return c;
 }
@@ -54,7 +55,8 @@ Geometry make_geometry(const LuminanceSamples& s, const std::vector<int>& index,
 // exp(B(T)/c) and exp(D(T)·γ) step by a constant factor per grid step (B, D linear in T), so the
 // scan needs two exp per sample, not two per sample and grid point. Returns the grid's local minima
 // of Err (up to kMaxStarts, best first): LM starts from each, since with a wrong sun or clouds the
-// basin of the global minimum can be narrower than the grid step and a neighbour's grid value lower.
+// basin of the global minimum can be narrower than the grid step and a neighbour's grid value
+// lower.
 constexpr int kMaxStarts = 3;
 std::vector<double> scan_turbidity(const Geometry& g, double t_min, double t_max, int points) {
   const auto& L = y_coefficients();
@@ -317,8 +319,9 @@ void relative_residuals(const LuminanceSamples& s, const TurbidityFit& fit,
   const glm::dvec3 sun = to_vector(fit.sun);
   out->resize(s.size());
   for (int i = 0; i < s.size(); ++i) {
-    const double m = fit.scale * perez_F(k, s.cos_theta[i],
-                                         std::acos(std::clamp(glm::dot(s.view[i], sun), -1.0, 1.0)));
+    const double m =
+        fit.scale *
+        perez_F(k, s.cos_theta[i], std::acos(std::clamp(glm::dot(s.view[i], sun), -1.0, 1.0)));
     (*out)[i] = m > 0 ? std::fabs(m - s.y[i]) / m : std::numeric_limits<double>::infinity();
   }
 }

@@ -62,7 +62,8 @@ double render_preetham_sky(const SkyRenderParams& params, const Projection& proj
         if (y > 0) {
           const double X = x / y * Y, Z = (1.0 - x - y) / y * Y;
           for (int c = 0; c < 3; ++c)
-            rgb[c] = std::max(0.0, params.exposure * (M[3 * c] * X + M[3 * c + 1] * Y + M[3 * c + 2] * Z));
+            rgb[c] = std::max(
+                0.0, params.exposure * (M[3 * c] * X + M[3 * c + 1] * Y + M[3 * c + 2] * Z));
         }
       }
       if (is8) {

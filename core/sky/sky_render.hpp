@@ -17,9 +17,9 @@ struct SkyRenderParams {
   double exposure = 0.05;
 };
 
-// Renders into image (RGB8, RGBA8, BGR8 sRGB-encoded, or linear codes if image.transfer is Linear; RGB32F, RGBA32F linear; alpha = opaque).
-// The projection's size must equal the image's. Returns the peak luminance Y in cd/m².
-// Throws OutOfDomain for T or a sun outside the sky model's domain.
+// Renders into image (RGB8, RGBA8, BGR8 sRGB-encoded, or linear codes if image.transfer is Linear;
+// RGB32F, RGBA32F linear; alpha = opaque). The projection's size must equal the image's. Returns
+// the peak luminance Y in cd/m². Throws OutOfDomain for T or a sun outside the sky model's domain.
 double render_preetham_sky(const SkyRenderParams& params, const Projection& projection,
                            const ImageView& image);
 

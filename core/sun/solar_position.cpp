@@ -10,7 +10,7 @@ namespace aerial {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-constexpr double kSunRadiusDeg = 0.26667;     // SPA: apparent solar radius for the refraction cut
+constexpr double kSunRadiusDeg = 0.26667;  // SPA: apparent solar radius for the refraction cut
 constexpr double kAtmosRefractionDeg = 0.5667;
 
 double wrap360(double deg) {
@@ -78,8 +78,9 @@ SolarPosition solar_position(const SolarQuery& q) {
       poly3(297.85036, 445267.111480, -0.0019142, 1.0 / 189474.0, jce),  // mean elongation moon–sun
       poly3(357.52772, 35999.050340, -0.0001603, -1.0 / 300000.0, jce),  // mean anomaly of the sun
       poly3(134.96298, 477198.867398, 0.0086972, 1.0 / 56250.0, jce),    // mean anomaly of the moon
-      poly3(93.27191, 483202.017538, -0.0036825, 1.0 / 327270.0, jce),   // moon's argument of latitude
-      poly3(125.04452, -1934.136261, 0.0020708, 1.0 / 450000.0, jce)};   // moon's ascending node
+      poly3(93.27191, 483202.017538, -0.0036825, 1.0 / 327270.0,
+            jce),  // moon's argument of latitude
+      poly3(125.04452, -1934.136261, 0.0020708, 1.0 / 450000.0, jce)};  // moon's ascending node
   double dpsi = 0, deps = 0;
   for (const auto& t : spa::kNutation) {
     double arg = 0;
@@ -127,23 +128,25 @@ SolarPosition solar_position(const SolarQuery& q) {
   const double x = std::cos(u) + q.elevation_m / 6378140.0 * std::cos(phi);
   const double y = 0.99664719 * std::sin(u) + q.elevation_m / 6378140.0 * std::sin(phi);
   const double Hr = H * kDegToRad, dr = delta * kDegToRad;
-  const double dalpha = std::atan2(-x * std::sin(xi) * std::sin(Hr),
-                                   std::cos(dr) - x * std::sin(xi) * std::cos(Hr));
+  const double dalpha =
+      std::atan2(-x * std::sin(xi) * std::sin(Hr), std::cos(dr) - x * std::sin(xi) * std::cos(Hr));
   const double delta_p = std::atan2((std::sin(dr) - y * std::sin(xi)) * std::cos(dalpha),
                                     std::cos(dr) - x * std::sin(xi) * std::cos(Hr));
   const double Hp = Hr - dalpha;
 
   // 3.13 Topocentric elevation e0, refraction Δe, zenith θ.
   const double e0 = std::asin(std::sin(phi) * std::sin(delta_p) +
-                              std::cos(phi) * std::cos(delta_p) * std::cos(Hp)) / kDegToRad;
+                              std::cos(phi) * std::cos(delta_p) * std::cos(Hp)) /
+                    kDegToRad;
   double de = 0;
   if (e0 >= -(kSunRadiusDeg + kAtmosRefractionDeg))
     de = q.pressure_mbar / 1010.0 * 283.0 / (273.0 + q.temperature_c) * 1.02 /
          (60.0 * std::tan((e0 + 10.3 / (e0 + 5.11)) * kDegToRad));
 
   // 3.14–3.15 Topocentric astronomers' azimuth Γ (from south, westward) → Φ from north, eastward.
-  const double Gamma = std::atan2(std::sin(Hp), std::cos(Hp) * std::sin(phi) -
-                                                    std::tan(delta_p) * std::cos(phi)) / kDegToRad;
+  const double Gamma =
+      std::atan2(std::sin(Hp), std::cos(Hp) * std::sin(phi) - std::tan(delta_p) * std::cos(phi)) /
+      kDegToRad;
   const double Phi = wrap360(Gamma + 180.0);
 
   SolarPosition out;

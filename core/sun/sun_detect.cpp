@@ -44,8 +44,9 @@ SunDetection detect_sun(const ImageView& frame, const Projector& projector,
       const double clip_linear = saturation_level <= 0.04045
                                      ? saturation_level / 12.92
                                      : std::pow((saturation_level + 0.055) / 1.055, 2.4);
-      px.push_back({v, Y, eight_bit && mx >= (frame.transfer == Transfer::Srgb ? clip_linear
-                                                                                : saturation_level)});
+      px.push_back(
+          {v, Y,
+           eight_bit && mx >= (frame.transfer == Transfer::Srgb ? clip_linear : saturation_level)});
     }
   if (px.empty()) fail(ErrorKind::NoData, "sky: no pixel above the horizon is in view");
   std::size_t brightest = 0;

@@ -18,9 +18,12 @@ static double now_s(void) {
 
 const char* est_termination_name(int32_t termination) {
   switch (termination) {
-    case AERIAL_TERMINATION_CONVERGED: return "converged";
-    case AERIAL_TERMINATION_NO_CONVERGENCE: return "no_convergence";
-    default: return "failure";
+    case AERIAL_TERMINATION_CONVERGED:
+      return "converged";
+    case AERIAL_TERMINATION_NO_CONVERGENCE:
+      return "no_convergence";
+    default:
+      return "failure";
   }
 }
 
@@ -48,10 +51,14 @@ int est_parse_options(const char* cmd, int argc, char** argv, aerial_estimate_op
     return cli_usage_error(cmd, "--seed needs a value");
   }
   if (robust) {
-    if (strcmp(robust, "auto") == 0) o->robust_mode = AERIAL_ROBUST_AUTO;
-    else if (strcmp(robust, "off") == 0) o->robust_mode = AERIAL_ROBUST_OFF;
-    else if (strcmp(robust, "ransac") == 0) o->robust_mode = AERIAL_ROBUST_RANSAC;
-    else return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
+    if (strcmp(robust, "auto") == 0)
+      o->robust_mode = AERIAL_ROBUST_AUTO;
+    else if (strcmp(robust, "off") == 0)
+      o->robust_mode = AERIAL_ROBUST_OFF;
+    else if (strcmp(robust, "ransac") == 0)
+      o->robust_mode = AERIAL_ROBUST_RANSAC;
+    else
+      return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
   } else if (cli_has(argc, argv, "--robust")) {
     return cli_usage_error(cmd, "--robust needs a value (auto, off or ransac)");
   }
@@ -65,13 +72,16 @@ int est_parse_options(const char* cmd, int argc, char** argv, aerial_estimate_op
   return 0;
 }
 
-int est_parse_sun_angles(const char* cmd, int argc, char** argv, aerial_direction* sun, int* given) {
-  int have_z = cli_has(argc, argv, "--sun-zenith-deg"), have_a = cli_has(argc, argv, "--sun-azimuth-deg");
+int est_parse_sun_angles(const char* cmd, int argc, char** argv, aerial_direction* sun,
+                         int* given) {
+  int have_z = cli_has(argc, argv, "--sun-zenith-deg"),
+      have_a = cli_has(argc, argv, "--sun-azimuth-deg");
   double z = 0, a = 0;
   int rc;
   *given = 0;
   if (!have_z && !have_a) return 0;
-  if (have_z != have_a) return cli_usage_error(cmd, "--sun-zenith-deg and --sun-azimuth-deg go together");
+  if (have_z != have_a)
+    return cli_usage_error(cmd, "--sun-zenith-deg and --sun-azimuth-deg go together");
   if ((rc = cli_double(cmd, argc, argv, "--sun-zenith-deg", 1, &z))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--sun-azimuth-deg", 1, &a))) return rc;
   sun->zenith_rad = z * EST_PI / 180.0;
@@ -121,8 +131,10 @@ void est_print(int json, const aerial_estimate_result* r, int runs, double secon
     json_finish(&j);
   } else {
     printf("T = %.4f", mean);
-    if (runs > 1) printf(" ± %.4f (std of %d runs)", sd, runs);
-    else printf(" (σ_T %.4f)", r[0].turbidity_sigma);
+    if (runs > 1)
+      printf(" ± %.4f (std of %d runs)", sd, runs);
+    else
+      printf(" (σ_T %.4f)", r[0].turbidity_sigma);
     printf(", %d samples, %d inliers, %s%s, sun zenith %.2f° azimuth %.2f°, %.1f µs/run\n",
            r[0].samples_used, r[0].inliers, est_termination_name(r[0].termination),
            r[0].robust_used ? ", RANSAC" : "", r[0].sun.zenith_rad * 180.0 / EST_PI,
@@ -157,7 +169,8 @@ static int load_mask(const char* cmd, const char* path, int w, int h, aerial_ima
     for (x = 0; x < w; ++x) {
       const unsigned char* px = row + (size_t)x * bpp;
       int on;
-      if (m.format == AERIAL_PIXEL_RGB32F || m.format == AERIAL_PIXEL_RGBA32F || m.format == AERIAL_PIXEL_R32F)
+      if (m.format == AERIAL_PIXEL_RGB32F || m.format == AERIAL_PIXEL_RGBA32F ||
+          m.format == AERIAL_PIXEL_R32F)
         on = *(const float*)px > 0.0f;
       else
         on = px[0] != 0;
@@ -176,15 +189,46 @@ static int load_mask(const char* cmd, const char* path, int w, int h, aerial_ima
 
 int cmd_estimate(int argc, char** argv) {
   const char* cmd = "estimate";
-  static const char* const flags[] = {
-      "--projection", "--fov-deg", "--north-deg", "--calib", "--sun-zenith-deg", "--sun-azimuth-deg",
-      "--utc", "--lat", "--lon", "--elevation-m", "--detect-sun", "--samples", "--seed", "--runs",
-      "--robust", "--refine-sun", "--mask", "--min-elevation-deg", "--sun-exclusion-deg", "--json",
-      "--help", NULL};
-  static const char* const value_flags[] = {
-      "--projection", "--fov-deg", "--north-deg", "--calib", "--sun-zenith-deg", "--sun-azimuth-deg",
-      "--utc", "--lat", "--lon", "--elevation-m", "--samples", "--seed", "--runs", "--robust", "--mask",
-      "--min-elevation-deg", "--sun-exclusion-deg", NULL};
+  static const char* const flags[] = {"--projection",
+                                      "--fov-deg",
+                                      "--north-deg",
+                                      "--calib",
+                                      "--sun-zenith-deg",
+                                      "--sun-azimuth-deg",
+                                      "--utc",
+                                      "--lat",
+                                      "--lon",
+                                      "--elevation-m",
+                                      "--detect-sun",
+                                      "--samples",
+                                      "--seed",
+                                      "--runs",
+                                      "--robust",
+                                      "--refine-sun",
+                                      "--mask",
+                                      "--min-elevation-deg",
+                                      "--sun-exclusion-deg",
+                                      "--json",
+                                      "--help",
+                                      NULL};
+  static const char* const value_flags[] = {"--projection",
+                                            "--fov-deg",
+                                            "--north-deg",
+                                            "--calib",
+                                            "--sun-zenith-deg",
+                                            "--sun-azimuth-deg",
+                                            "--utc",
+                                            "--lat",
+                                            "--lon",
+                                            "--elevation-m",
+                                            "--samples",
+                                            "--seed",
+                                            "--runs",
+                                            "--robust",
+                                            "--mask",
+                                            "--min-elevation-deg",
+                                            "--sun-exclusion-deg",
+                                            NULL};
   const char* path;
   const char* mask_path = cli_flag(argc, argv, "--mask");
   aerial_image_view img, mask;
@@ -198,12 +242,17 @@ int cmd_estimate(int argc, char** argv) {
   int rc, runs = 1, k, given = 0, modes;
   double t0;
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial estimate IMAGE [--projection fisheye-equidistant|fisheye-equisolid|equirectangular|\n"
-           "       kannala-brandt --calib FILE] [--fov-deg F] [--north-deg A]\n"
-           "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc TIME --lat DEG --lon DEG [--elevation-m H] |\n"
-           "        --detect-sun) [--samples N=100] [--seed S=1] [--runs K=1] [--robust auto|off|ransac]\n"
-           "       [--refine-sun] [--mask FILE] [--min-elevation-deg E=5] [--sun-exclusion-deg R=5] [--json]\n"
-           "Turbidity from a sky frame (Eq. 9 against the Preetham sky); run k uses seed S + k.\n");
+    printf(
+        "usage: aerial estimate IMAGE [--projection "
+        "fisheye-equidistant|fisheye-equisolid|equirectangular|\n"
+        "       kannala-brandt --calib FILE] [--fov-deg F] [--north-deg A]\n"
+        "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc TIME --lat DEG --lon DEG "
+        "[--elevation-m H] |\n"
+        "        --detect-sun) [--samples N=100] [--seed S=1] [--runs K=1] [--robust "
+        "auto|off|ransac]\n"
+        "       [--refine-sun] [--mask FILE] [--min-elevation-deg E=5] [--sun-exclusion-deg R=5] "
+        "[--json]\n"
+        "Turbidity from a sky frame (Eq. 9 against the Preetham sky); run k uses seed S + k.\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
@@ -212,16 +261,19 @@ int cmd_estimate(int argc, char** argv) {
   aerial_estimate_options_defaults(&o);
   if ((rc = est_parse_options(cmd, argc, argv, &o, &runs, &seed))) return rc;
   if ((rc = est_parse_sun_angles(cmd, argc, argv, &sun, &given))) return rc;
-  modes = given + (cli_has(argc, argv, "--utc") ? 1 : 0) + (cli_has(argc, argv, "--detect-sun") ? 1 : 0);
+  modes = given + (cli_has(argc, argv, "--utc") ? 1 : 0) +
+          (cli_has(argc, argv, "--detect-sun") ? 1 : 0);
   if (modes != 1)
-    return cli_usage_error(cmd, "give exactly one sun: --sun-zenith-deg/--sun-azimuth-deg, --utc with "
-                                "--lat/--lon, or --detect-sun");
+    return cli_usage_error(cmd,
+                           "give exactly one sun: --sun-zenith-deg/--sun-azimuth-deg, --utc with "
+                           "--lat/--lon, or --detect-sun");
   if (cli_has(argc, argv, "--utc")) {
     aerial_sun_query q;
     aerial_sun_position pos;
     const char* utc = cli_flag(argc, argv, "--utc");
     aerial_sun_query_defaults(&q);
-    if (!utc) return cli_usage_error(cmd, "--utc needs a value (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
+    if (!utc)
+      return cli_usage_error(cmd, "--utc needs a value (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
     if ((s = aerial_parse_utc(utc, &q.unix_time_s)) != AERIAL_OK) return cli_status_error(cmd, s);
     if ((rc = cli_double(cmd, argc, argv, "--lat", 1, &q.latitude_deg))) return rc;
     if ((rc = cli_double(cmd, argc, argv, "--lon", 1, &q.longitude_deg))) return rc;
@@ -240,8 +292,8 @@ int cmd_estimate(int argc, char** argv) {
       goto done;
     }
     if (!cli_has(argc, argv, "--json"))
-      printf("sun detected at zenith %.2f° azimuth %.2f° (confidence %.2f)\n", sun.zenith_rad * 180.0 / EST_PI,
-             sun.azimuth_rad * 180.0 / EST_PI, confidence);
+      printf("sun detected at zenith %.2f° azimuth %.2f° (confidence %.2f)\n",
+             sun.zenith_rad * 180.0 / EST_PI, sun.azimuth_rad * 180.0 / EST_PI, confidence);
   }
   if (mask_path) {
     if ((rc = load_mask(cmd, mask_path, img.width, img.height, &mask, &mask_buffer))) goto done;

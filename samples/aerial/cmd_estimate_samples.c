@@ -45,7 +45,8 @@ static int read_samples(const char* cmd, const char* path, aerial_direction** di
     if (!have_header) {
       if (!header_ok(p)) {
         fclose(f);
-        return cli_usage_error(cmd, "%s:%d: expected the header zenith_deg,azimuth_deg,luminance", path, lineno);
+        return cli_usage_error(cmd, "%s:%d: expected the header zenith_deg,azimuth_deg,luminance",
+                               path, lineno);
       }
       have_header = 1;
       continue;
@@ -82,11 +83,12 @@ static int read_samples(const char* cmd, const char* path, aerial_direction** di
     continue;
   bad:
     fclose(f);
-    return cli_usage_error(cmd, "%s:%d: expected three finite numbers zenith_deg,azimuth_deg,luminance", path,
-                           lineno);
+    return cli_usage_error(
+        cmd, "%s:%d: expected three finite numbers zenith_deg,azimuth_deg,luminance", path, lineno);
   }
   fclose(f);
-  if (!have_header) return cli_usage_error(cmd, "%s: empty (no header zenith_deg,azimuth_deg,luminance)", path);
+  if (!have_header)
+    return cli_usage_error(cmd, "%s: empty (no header zenith_deg,azimuth_deg,luminance)", path);
   return 0;
 }
 
@@ -98,10 +100,17 @@ static double now_s(void) {
 
 int cmd_estimate_samples(int argc, char** argv) {
   const char* cmd = "estimate-samples";
-  static const char* const flags[] = {"--sun-zenith-deg", "--sun-azimuth-deg", "--runs", "--seed", "--robust",
-                                      "--refine-sun", "--json", "--help", NULL};
-  static const char* const value_flags[] = {"--sun-zenith-deg", "--sun-azimuth-deg", "--runs", "--seed",
-                                            "--robust", NULL};
+  static const char* const flags[] = {"--sun-zenith-deg",
+                                      "--sun-azimuth-deg",
+                                      "--runs",
+                                      "--seed",
+                                      "--robust",
+                                      "--refine-sun",
+                                      "--json",
+                                      "--help",
+                                      NULL};
+  static const char* const value_flags[] = {"--sun-zenith-deg", "--sun-azimuth-deg", "--runs",
+                                            "--seed",           "--robust",          NULL};
   const char* path;
   aerial_direction* dirs = NULL;
   double* lum = NULL;
@@ -113,10 +122,13 @@ int cmd_estimate_samples(int argc, char** argv) {
   int rc, runs = 1, count = 0, given = 0, k;
   double t0;
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial estimate-samples FILE.csv --sun-zenith-deg Z --sun-azimuth-deg A [--runs K]\n"
-           "       [--seed S=1] [--robust auto|off|ransac] [--refine-sun] [--json]\n"
-           "Turbidity from explicit samples: CSV header zenith_deg,azimuth_deg,luminance (relative, any\n"
-           "scale); all rows are used. Run k uses seed S + k (RANSAC only).\n");
+    printf(
+        "usage: aerial estimate-samples FILE.csv --sun-zenith-deg Z --sun-azimuth-deg A [--runs "
+        "K]\n"
+        "       [--seed S=1] [--robust auto|off|ransac] [--refine-sun] [--json]\n"
+        "Turbidity from explicit samples: CSV header zenith_deg,azimuth_deg,luminance (relative, "
+        "any\n"
+        "scale); all rows are used. Run k uses seed S + k (RANSAC only).\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;

@@ -19,9 +19,19 @@ static int ends_with(const char* s, const char* suffix) {
 
 int cmd_sky(int argc, char** argv) {
   const char* cmd = "sky";
-  static const char* const flags[] = {"--turbidity", "--sun-zenith-deg", "--sun-azimuth-deg", "--projection",
-                                      "--fov-deg", "--north-deg", "--calib", "--size", "--exposure", "-o",
-                                      "--json", "--help", NULL};
+  static const char* const flags[] = {"--turbidity",
+                                      "--sun-zenith-deg",
+                                      "--sun-azimuth-deg",
+                                      "--projection",
+                                      "--fov-deg",
+                                      "--north-deg",
+                                      "--calib",
+                                      "--size",
+                                      "--exposure",
+                                      "-o",
+                                      "--json",
+                                      "--help",
+                                      NULL};
   const double deg_to_rad = 3.14159265358979323846 / 180.0;
   const char* size = cli_flag(argc, argv, "--size");
   const char* out = cli_flag(argc, argv, "-o");
@@ -33,9 +43,13 @@ int cmd_sky(int argc, char** argv) {
   int rc, w = 0, h = 0, is_exr;
   char* end;
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial sky --turbidity T --sun-zenith-deg Z --sun-azimuth-deg A [--projection ...]\n"
-           "       [--fov-deg F] [--north-deg A] [--calib FILE] --size W[xH] [--exposure E=0.05] -o FILE [--json]\n"
-           "Preetham sky (Eq. 6); EXR is linear float, PNG/JPEG sRGB 8-bit. Below the horizon is black.\n");
+    printf(
+        "usage: aerial sky --turbidity T --sun-zenith-deg Z --sun-azimuth-deg A [--projection "
+        "...]\n"
+        "       [--fov-deg F] [--north-deg A] [--calib FILE] --size W[xH] [--exposure E=0.05] -o "
+        "FILE [--json]\n"
+        "Preetham sky (Eq. 6); EXR is linear float, PNG/JPEG sRGB 8-bit. Below the horizon is "
+        "black.\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
@@ -67,7 +81,8 @@ int cmd_sky(int argc, char** argv) {
   s = aerial_image_allocate(w, h, is_exr ? AERIAL_PIXEL_RGB32F : AERIAL_PIXEL_RGB8,
                             is_exr ? AERIAL_TRANSFER_LINEAR : AERIAL_TRANSFER_SRGB, &img);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
-  if ((s = aerial_sky_render(&d, &img, &lmax)) != AERIAL_OK || (s = aerial_image_save(out, &img)) != AERIAL_OK) {
+  if ((s = aerial_sky_render(&d, &img, &lmax)) != AERIAL_OK ||
+      (s = aerial_image_save(out, &img)) != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
     aerial_image_free(&img);
     return rc;

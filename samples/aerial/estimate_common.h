@@ -1,4 +1,5 @@
-/* Shared by the estimate and estimate-samples subcommands: sun flags, option flags, result output. */
+/* Shared by the estimate and estimate-samples subcommands: sun flags, option flags, result output.
+ */
 #ifndef AERIAL_ESTIMATE_COMMON_H
 #define AERIAL_ESTIMATE_COMMON_H
 

@@ -5,14 +5,14 @@
 
 #include "aerial/aerial.h"
 
-#define CHECK(cond, ...)                                                         \
-  do {                                                                           \
-    if (!(cond)) {                                                               \
-      fprintf(stderr, "%s:%d: ", __FILE__, __LINE__);                            \
-      fprintf(stderr, __VA_ARGS__);                                              \
-      fprintf(stderr, " (%s)\n", aerial_last_error());                           \
-      return 1;                                                                  \
-    }                                                                            \
+#define CHECK(cond, ...)                               \
+  do {                                                 \
+    if (!(cond)) {                                     \
+      fprintf(stderr, "%s:%d: ", __FILE__, __LINE__);  \
+      fprintf(stderr, __VA_ARGS__);                    \
+      fprintf(stderr, " (%s)\n", aerial_last_error()); \
+      return 1;                                        \
+    }                                                  \
   } while (0)
 
 int main(void) {
@@ -26,7 +26,8 @@ int main(void) {
   aerial_status s;
   sun.zenith_rad = 30 * deg;
   sun.azimuth_rad = 200 * deg;
-  CHECK(aerial_image_allocate(320, 240, AERIAL_PIXEL_RGBA32F, AERIAL_TRANSFER_LINEAR, &img) == AERIAL_OK,
+  CHECK(aerial_image_allocate(320, 240, AERIAL_PIXEL_RGBA32F, AERIAL_TRANSFER_LINEAR, &img) ==
+            AERIAL_OK,
         "allocate");
   aerial_projection_defaults(&proj);
   proj.kind = AERIAL_PROJECTION_FISHEYE_EQUISOLID;

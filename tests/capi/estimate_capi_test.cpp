@@ -247,18 +247,19 @@ TEST(SunCapi, PositionParseAndDetect) {
       aerial_direction v;
       int32_t ok = 0;
       aerial_projection_pixel_to_direction(&p, x + 0.5, y + 0.5, &v, &ok);
-      const double c = std::cos(v.zenith_rad) * std::cos(40 * kDeg) +
-                       std::sin(v.zenith_rad) * std::sin(40 * kDeg) *
-                           std::cos(v.azimuth_rad - 135 * kDeg);
+      const double c =
+          std::cos(v.zenith_rad) * std::cos(40 * kDeg) +
+          std::sin(v.zenith_rad) * std::sin(40 * kDeg) * std::cos(v.azimuth_rad - 135 * kDeg);
       if (ok && c > std::cos(1 * kDeg))
         for (int k = 0; k < 3; ++k) img.bytes[(y * 512 + x) * 3 + k] = 255;
     }
   aerial_direction found;
   double confidence = 0;
-  ASSERT_EQ(aerial_sun_detect(&img.view, &p, &found, &confidence), AERIAL_OK) << aerial_last_error();
-  const double cosang = std::cos(found.zenith_rad) * std::cos(40 * kDeg) +
-                        std::sin(found.zenith_rad) * std::sin(40 * kDeg) *
-                            std::cos(found.azimuth_rad - 135 * kDeg);
+  ASSERT_EQ(aerial_sun_detect(&img.view, &p, &found, &confidence), AERIAL_OK)
+      << aerial_last_error();
+  const double cosang =
+      std::cos(found.zenith_rad) * std::cos(40 * kDeg) +
+      std::sin(found.zenith_rad) * std::sin(40 * kDeg) * std::cos(found.azimuth_rad - 135 * kDeg);
   EXPECT_LT(std::acos(std::fmin(1.0, cosang)) / kDeg, 3.0);
   EXPECT_GT(confidence, 0.3);
 }
@@ -274,7 +275,8 @@ TEST(SkyCapi, RenderRejectsBadDesc) {
   expect_error(aerial_sky_render(&d, &img.view, nullptr), AERIAL_ERROR_OUT_OF_DOMAIN, "sun");
   aerial_sky_render_desc_defaults(&d);
   Image depth(64, 64, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR);
-  expect_error(aerial_sky_render(&d, &depth.view, nullptr), AERIAL_ERROR_INVALID_ARGUMENT, "format");
+  expect_error(aerial_sky_render(&d, &depth.view, nullptr), AERIAL_ERROR_INVALID_ARGUMENT,
+               "format");
   double airlight[3];
   aerial_projection p = fisheye(64, 64);
   Image sky = render_sky(3.0, 64, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);

@@ -1,12 +1,13 @@
 // Airlight I∞,c (Eq. 16): a high percentile of the horizon band, robust to a few bright outliers,
 // and the per-azimuth ring.
+#include "core/estimate/airlight.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "core/common/error.hpp"
-#include "core/estimate/airlight.hpp"
 
 namespace aerial {
 namespace {

@@ -127,8 +127,7 @@ Stats run(const ImageView& img, const Projection& p, double T, double perturb_ra
     sun_err += angle_between(e.sun, kSun);
   }
   const double mean = sum / kRuns;
-  return {mean, std::sqrt(std::max(0.0, sum2 / kRuns - mean * mean)), rel / kRuns,
-          sun_err / kRuns};
+  return {mean, std::sqrt(std::max(0.0, sum2 / kRuns - mean * mean)), rel / kRuns, sun_err / kRuns};
 }
 
 TEST(EstimateTable2, SunPerturbationWithRefinementBeatsThePaper) {
@@ -155,7 +154,8 @@ TEST(EstimateClouds, ThirtyPercentCoverAutoMode) {
   std::printf("  T   auto mean  |err|/T   off mean  |err|/T\n");
   for (double T : {2.0, 5.0, 9.0}) {
     // A camera exposing for a cloudy sky keeps the clouds below clipping: zenith at 0.12, so that
-    // the clear sky (up to ~6x the zenith near the sun and horizon at T = 9) stays mostly unclipped.
+    // the clear sky (up to ~6x the zenith near the sun and horizon at T = 9) stays mostly
+    // unclipped.
     Frame fr = render(T, kSun, 0.12);
     add_clouds(&fr, 1000 + static_cast<int>(T), 0.30);
     encode(&fr);

@@ -79,8 +79,10 @@ TEST(EstimateTable1, BeatsThePaper) {
   struct Row {
     double T, paper_mean, paper_sd;
   };
-  const Row rows[] = {{2, 2.011791, 0.004660}, {5, 4.992700, 0.055292},
-                      {7, 7.138090, 0.062630}, {9, 9.099154, 0.089461}};
+  const Row rows[] = {{2, 2.011791, 0.004660},
+                      {5, 4.992700, 0.055292},
+                      {7, 7.138090, 0.062630},
+                      {9, 9.099154, 0.089461}};
   std::printf("Table 1 (fisheye %dx%d, sun zenith 40 deg azimuth 135 deg, %d samples, %d runs)\n",
               kSize, kSize, kSamples, kRuns);
   std::printf("  T    paper mean  paper sd | 8-bit mean  8-bit sd | float mean  float sd\n");

@@ -1,4 +1,7 @@
-// Projections: the CLI.md conventions, round trips, and Kannala–Brandt against OpenCV's cv::fisheye.
+// Projections: the CLI.md conventions, round trips, and Kannala–Brandt against OpenCV's
+// cv::fisheye.
+#include "core/camera/projection.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +9,6 @@
 #include <opencv2/calib3d.hpp>
 
 #include "core/camera/calibration.hpp"
-#include "core/camera/projection.hpp"
 #include "core/common/error.hpp"
 
 namespace aerial {
@@ -34,7 +36,7 @@ TEST(Projection, UpwardFisheyeNorthTopEastLeft) {
     ASSERT_TRUE(pr.pixel_to_direction(51, 50, &d));  // left
     EXPECT_NEAR(d.azimuth_rad, M_PI / 2, 1e-9);      // east
     ASSERT_TRUE(pr.pixel_to_direction(149, 50, &d));
-    EXPECT_NEAR(d.azimuth_rad, 3 * M_PI / 2, 1e-9);  // west at the right
+    EXPECT_NEAR(d.azimuth_rad, 3 * M_PI / 2, 1e-9);   // west at the right
     EXPECT_FALSE(pr.pixel_to_direction(10, 50, &d));  // outside the circle of radius 50
     // The circle's rim is the horizon for fov = 180°.
     ASSERT_TRUE(pr.pixel_to_direction(100, 0.0, &d));

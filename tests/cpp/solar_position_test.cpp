@@ -1,11 +1,12 @@
 // NREL SPA: the report's worked example (Reda & Andreas 2008, Table A5.1), refraction, and the UTC
 // parser. A broader comparison against pvlib's SPA is tests/python/solar_position_pvlib.py.
+#include "core/sun/solar_position.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/common/error.hpp"
-#include "core/sun/solar_position.hpp"
 #include "core/sun/utc_time.hpp"
 
 namespace aerial {
@@ -46,9 +47,9 @@ TEST(UtcTime, ParsesIso8601) {
   EXPECT_DOUBLE_EQ(parse_utc_iso8601("2013-05-27T17:45:00+02:00"), 1369669500.0);
   EXPECT_DOUBLE_EQ(parse_utc_iso8601("2000-02-29T00:00:00.25Z"), 951782400.25);
   EXPECT_DOUBLE_EQ(parse_utc_iso8601("2013-05-27T15:45Z"), 1369669500.0);
-  for (const char* bad : {"", "2013-05-27", "2013-05-27T15:45:00", "2013-13-01T00:00:00Z",
-                          "2013-02-29T00:00:00Z", "2013-05-27T24:00:00Z", "2013-05-27T15:45:00Zx",
-                          "yesterday"}) {
+  for (const char* bad :
+       {"", "2013-05-27", "2013-05-27T15:45:00", "2013-13-01T00:00:00Z", "2013-02-29T00:00:00Z",
+        "2013-05-27T24:00:00Z", "2013-05-27T15:45:00Zx", "yesterday"}) {
     try {
       parse_utc_iso8601(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";

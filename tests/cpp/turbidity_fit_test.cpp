@@ -1,5 +1,7 @@
 // The Eq. 9 fit on model data: exact recovery over the whole domain (the coarse scan picks the
 // basin of the non-convex Err(T)), σ_T, the bound flag, auto-RANSAC decisions, determinism.
+#include "core/estimate/turbidity_fit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "core/common/error.hpp"
 #include "core/estimate/random.hpp"
 #include "core/estimate/turbidity_estimator.hpp"
-#include "core/estimate/turbidity_fit.hpp"
 #include "core/sky/preetham.hpp"
 
 namespace aerial {

@@ -36,7 +36,7 @@ if(AERIAL_SANITIZE)
 endif()
 
 # --- dependencies (Debian bookworm packages; .ci/setup installs them) ---------------------------
-find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 find_package(Ceres 2 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenEXR 3 CONFIG REQUIRED)
@@ -77,7 +77,7 @@ aerial_embed_text(${AERIAL_GENERATED_DIR}/embedded_tables.cpp aerial::embedded
 file(GLOB_RECURSE AERIAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(aerial_core STATIC ${AERIAL_CORE_SOURCES} ${AERIAL_GENERATED_DIR}/embedded_tables.cpp)
 target_include_directories(aerial_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${AERIAL_GENERATED_DIR})
-target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
+target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio
   Ceres::ceres glm::glm OpenEXR::OpenEXR Threads::Threads)
 target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>
   $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O3>

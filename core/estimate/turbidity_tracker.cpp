@@ -18,6 +18,7 @@ void validate_tracker_options(const TrackerOptions& o) {
   require_range(o.sun_change_rad, 0.0, M_PI, "options.sun_change_rad");
   require_range(o.max_skip_s, 0.0, 1e9, "options.max_skip_s");
   require_range(o.lut_tolerance, 1e-9, 1.0, "options.lut_tolerance");
+  require_range(o.reset_sigma, 1.0, 1e9, "options.reset_sigma");
   require_positive(o.lut_max_distance_m, "options.lut_max_distance_m");
   Atmosphere probe{1.0, o.observer_height_m, o.model};
   check_atmosphere(probe, "options");
@@ -90,22 +91,33 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
   out.sky_changed = sky_changed(frame, projector, sun, sampling);
   const bool sun_moved = angle_between(sun, last_sun_) > options_.sun_change_rad;
   const bool stale = time_s - last_estimate_s_ > options_.max_skip_s;
+  auto fuse = [&](double t_m, double sigma_m) {
+    const double r = sigma_m * sigma_m;
+    if (!have_state_) {
+      t_ = t_m;
+      p_ = r;
+      time_s_ = time_s;
+      have_state_ = true;
+      return;
+    }
+    // A measurement further than reset_sigma combined σ from the state is a change of weather
+    // the random walk cannot explain (a front, fog rolling in): restart from it.
+    if (std::fabs(t_m - t_) > options_.reset_sigma * std::sqrt(p_ + r)) {
+      t_ = t_m;
+      p_ = r;
+      return;
+    }
+    const double k = p_ / (p_ + r);
+    t_ += k * (t_m - t_);
+    p_ *= 1.0 - k;
+  };
   if (!have_state_ || out.sky_changed || sun_moved || stale) {
     try {
       FrameEstimate fe = estimate_turbidity_frame(frame, projector, sun, sampling, estimate);
       if (fe.estimate.termination != FitTermination::Failure) {
-        const double sigma = std::max(fe.estimate.turbidity_sigma, options_.measurement_sigma_min);
-        const double r = sigma * sigma;
-        if (!have_state_) {
-          t_ = fe.estimate.turbidity;
-          p_ = r;
-          time_s_ = time_s;
-          have_state_ = true;
-        } else {
-          const double k = p_ / (p_ + r);
-          t_ += k * (fe.estimate.turbidity - t_);
-          p_ *= 1.0 - k;
-        }
+        last_t_m_ = fe.estimate.turbidity;
+        last_sigma_m_ = std::max(fe.estimate.turbidity_sigma, options_.measurement_sigma_min);
+        fuse(last_t_m_, last_sigma_m_);
         out.estimated = true;
         out.measurement = std::move(fe);
         ++estimates_;
@@ -120,6 +132,10 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::NoData) throw;  // a covered or dark sky: nothing to measure
     }
+  } else {
+    // Unchanged sky: estimating again would return the same measurement (same pixels, same seed),
+    // so the cached one is fused instead — the skip saves the work without changing the output.
+    fuse(last_t_m_, last_sigma_m_);
   }
   if (!have_state_) fail(ErrorKind::NoData, "tracker: no usable sky in any frame so far (", frames_, " frames)");
   out.turbidity = t_;

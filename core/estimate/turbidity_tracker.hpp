@@ -5,11 +5,14 @@
 // Filter: T is a random walk (weather changes slowly): between frames its variance grows by
 // q²·Δt; a frame's estimate T_m with σ_m (floored at measurement_sigma_min, since the fit's σ on a
 // clean sky can be unrealistically small) is fused by the scalar Kalman update
-//   K = P / (P + σ_m²),  T ← T + K (T_m − T),  P ← (1 − K) P.
+//   K = P / (P + σ_m²),  T ← T + K (T_m − T),  P ← (1 − K) P,
+// except that a measurement more than reset_sigma·sqrt(P + σ_m²) away restarts the filter at it
+// (weather changes the random walk cannot follow).
 // Skip test: a fixed set of probe pixels (drawn once, deterministic) is read each frame; when their
 // mean relative luminance change since the last estimate is below sky_change_threshold, the sun has
 // moved less than sun_change_rad and the last estimate is younger than max_skip_s, the frame is not
-// re-estimated (the filter only predicts).
+// re-estimated: the last measurement is fused again, which is what a new estimate of the same sky
+// would return — the skip saves work without changing the filtered output.
 // LUT test: the LUT's T is replaced by the filtered T only when max_c,s |Γ_c(s; T) − Γ_c(s; T_lut)|
 // over 33 distances in [0, lut_max_distance_m] exceeds lut_tolerance (default 1/1024).
 #pragma once
@@ -32,6 +35,7 @@ struct TrackerOptions {
   double sun_change_rad = 0.25 * M_PI / 180.0;
   double max_skip_s = 30.0;                // re-estimate at least this often
   double lut_tolerance = 1.0 / 1024.0;
+  double reset_sigma = 6.0;                // a jump beyond this many σ restarts the filter
   double lut_max_distance_m = 100000.0;
   double observer_height_m = 0.0;
   ScatteringModel model = ScatteringModel::Morales2014;
@@ -73,6 +77,7 @@ class TurbidityTracker {
   double t_ = 0, p_ = 0;       // filter state: T and its variance
   double time_s_ = 0;          // time of the state
   double last_estimate_s_ = -1e300;
+  double last_t_m_ = 0, last_sigma_m_ = 0;  // the last measurement (fused again on skipped frames)
   Direction last_sun_{};
   std::vector<std::pair<int, int>> probes_;  // pixel coordinates
   std::vector<double> probe_luminance_;      // at the last estimate

@@ -10,6 +10,7 @@ int cmd_visibility(int argc, char** argv);
 int cmd_cameras(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_capture(int argc, char** argv);
+int cmd_track(int argc, char** argv);
 /* estimation (issue 3): add cmd_estimate, cmd_estimate_samples, cmd_sun, cmd_sky here */
 int cmd_estimate(int argc, char** argv);
 int cmd_estimate_samples(int argc, char** argv);

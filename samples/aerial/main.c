@@ -19,6 +19,7 @@ static const command k_commands[] = {
     {"cameras", cmd_cameras, "list built-in camera sensitivities"},
     {"demo", cmd_demo, "synthesise a sky, estimate T, build the LUT, haze a scene"},
     {"capture", cmd_capture, "still frames from a camera (libcamera)"},
+    {"track", cmd_track, "turbidity over a video, re-estimating only when the sky changes"},
     {"estimate", cmd_estimate, "turbidity of a sky frame (Eq. 9)"},
     {"estimate-samples", cmd_estimate_samples, "turbidity from explicit sky samples (CSV)"},
     {"sun", cmd_sun, "solar position from UTC time and place (NREL SPA)"},

@@ -98,6 +98,31 @@ TEST(Tracker, ReestimatesWhenTheSkyChangesAndRebuildsTheLutOnlyWhenGammaMoves) {
   EXPECT_FALSE(same.lut_rebuilt);
 }
 
+TEST(Tracker, SkippingDoesNotChangeTheOutput) {
+  // A step 3 → 5 followed by a static sky, tracked twice: skipping unchanged frames, and
+  // re-estimating every frame (max_skip_s = 0). The filtered outputs are identical.
+  const Projection p = fisheye();
+  const Projector proj(p);
+  const Direction sun{0.7, 2.0};
+  const Frame a = render(3.0, sun, p), b = render(5.0, sun, p);
+  TrackerOptions always;
+  always.max_skip_s = 0.0;
+  TurbidityTracker skipping(response(), TrackerOptions{}), estimating(response(), always);
+  SkySamplerOptions s;
+  TurbidityEstimateOptions e;
+  TrackerUpdate u1, u2;
+  for (int k = 0; k < 12; ++k) {
+    const ImageView& f = k < 2 ? a.view : b.view;
+    u1 = skipping.update(f, proj, sun, k * 0.5, s, e);
+    u2 = estimating.update(f, proj, sun, k * 0.5, s, e);
+    EXPECT_DOUBLE_EQ(u1.turbidity, u2.turbidity) << "frame " << k;
+    EXPECT_DOUBLE_EQ(u1.turbidity_sigma, u2.turbidity_sigma) << "frame " << k;
+  }
+  EXPECT_EQ(skipping.estimates(), 2);  // the first frame and the step
+  EXPECT_EQ(estimating.estimates(), 12);
+  EXPECT_NEAR(u1.turbidity, 5.0, 0.01);  // converged after the step
+}
+
 TEST(Tracker, FilterFusesNoisyMeasurements) {
   // Measurements alternate 4.0/4.4 with σ = 0.2: the filtered T stays between them and its σ
   // drops below a single measurement's.

@@ -556,6 +556,8 @@ typedef struct aerial_tracker_options {
   double lut_max_distance_m;       /* Default 100000 */
   double observer_height_m;        /* atmosphere of the LUT test. Default 0 */
   int32_t model;                   /* aerial_scattering_model. Default MORALES2014 */
+  double reset_sigma;              /* a measurement this many σ from the state restarts the
+                                      filter. Default 6 */
 } aerial_tracker_options;
 
 AERIAL_API aerial_status aerial_tracker_options_defaults(aerial_tracker_options* options);

@@ -1,0 +1,108 @@
+#include "capi/src/estimate_convert.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "core/common/validate.hpp"
+#include "core/sky/preetham.hpp"
+
+namespace aerial::capi {
+
+aerial_estimate_options estimate_options_defaults() {
+  constexpr double kDeg = M_PI / 180.0;
+  aerial_estimate_options o;
+  std::memset(&o, 0, sizeof o);
+  o.struct_size = sizeof o;
+  o.sample_count = 100;
+  o.seed = 1;
+  o.robust_mode = AERIAL_ROBUST_AUTO;
+  o.ransac_iterations = 50;
+  o.ransac_threshold = 0.05;
+  o.refine_sun = 0;
+  o.min_elevation_rad = 5 * kDeg;
+  o.sun_exclusion_rad = 5 * kDeg;
+  o.saturation_level = 0.98;
+  o.dark_level = 0.002;
+  o.turbidity_min = AERIAL_SKY_TURBIDITY_MIN;
+  o.turbidity_max = AERIAL_SKY_TURBIDITY_MAX;
+  o.luminance_weights[0] = 0.2126;
+  o.luminance_weights[1] = 0.7152;
+  o.luminance_weights[2] = 0.0722;
+  o.sky_mask = nullptr;
+  return o;
+}
+
+aerial_estimate_result estimate_result_defaults() {
+  aerial_estimate_result r;
+  std::memset(&r, 0, sizeof r);
+  r.struct_size = sizeof r;
+  r.termination = AERIAL_TERMINATION_FAILURE;
+  return r;
+}
+
+aerial_estimate_options read_estimate_options(const aerial_estimate_options* options) {
+  if (options == nullptr) return estimate_options_defaults();
+  check_struct(options, "options");
+  return read_struct(options, estimate_options_defaults());
+}
+
+TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options& o) {
+  if (o.robust_mode < 0 || o.robust_mode > 2)
+    fail(ErrorKind::InvalidArgument, "options->robust_mode = ", o.robust_mode,
+         ": expected AERIAL_ROBUST_AUTO (0), _OFF (1) or _RANSAC (2)");
+  TurbidityEstimateOptions c;
+  c.robust_mode = static_cast<RobustMode>(o.robust_mode);
+  c.ransac_iterations = o.ransac_iterations;
+  c.ransac_threshold = o.ransac_threshold;
+  c.refine_sun = o.refine_sun != 0;
+  c.turbidity_min = o.turbidity_min;
+  c.turbidity_max = o.turbidity_max;
+  c.seed = o.seed;
+  validate_estimate_options(c);
+  return c;
+}
+
+SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o, ImageView* mask_storage) {
+  SkySamplerOptions so;
+  so.sample_count = o.sample_count;
+  so.seed = o.seed;
+  so.min_elevation_rad = o.min_elevation_rad;
+  so.sun_exclusion_rad = o.sun_exclusion_rad;
+  so.saturation_level = o.saturation_level;
+  so.dark_level = o.dark_level;
+  for (int c = 0; c < 3; ++c) so.luminance_weights[c] = o.luminance_weights[c];
+  if (o.sky_mask) {
+    *mask_storage = to_core_image(o.sky_mask, "options->sky_mask");
+    so.mask = mask_storage;
+  }
+  return so;
+}
+
+Direction to_core_sun(aerial_direction sun) {
+  require_finite(sun.zenith_rad, "sun.zenith_rad");
+  require_finite(sun.azimuth_rad, "sun.azimuth_rad");
+  const Direction d{sun.zenith_rad, sun.azimuth_rad};
+  check_above_horizon(d, "sun");
+  return d;
+}
+
+aerial_estimate_result to_public_result(const TurbidityEstimate& e, const std::array<double, 3>* airlight) {
+  aerial_estimate_result r = estimate_result_defaults();
+  r.turbidity = e.turbidity;
+  r.turbidity_sigma = e.turbidity_sigma;
+  r.termination = static_cast<int32_t>(e.termination);
+  r.iterations = e.iterations;
+  r.initial_cost = e.initial_cost;
+  r.final_cost = e.final_cost;
+  r.samples_used = e.samples_used;
+  r.inliers = e.inliers;
+  r.robust_used = e.robust_used ? 1 : 0;
+  r.flags = e.flags;
+  r.sun.zenith_rad = e.sun.zenith_rad;
+  r.sun.azimuth_rad = e.sun.azimuth_rad;
+  if (airlight)
+    for (int c = 0; c < 3; ++c) r.airlight_rgb[c] = (*airlight)[c];
+  return r;
+}
+
+}  // namespace aerial::capi

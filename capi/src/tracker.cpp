@@ -1,0 +1,184 @@
+// C ABI: the turbidity tracker and video frame sources.
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+#include "capi/src/context.hpp"
+#include "capi/src/estimate_convert.hpp"
+#include "capi/src/projection_convert.hpp"
+#include "core/common/validate.hpp"
+#include "core/estimate/turbidity_tracker.hpp"
+#include "core/io/video_reader.hpp"
+
+struct aerial_tracker {
+  aerial_tracker(const aerial::CameraResponse& r, const aerial::TrackerOptions& o) : impl(r, o) {}
+  aerial::TurbidityTracker impl;
+};
+
+struct aerial_video {
+  explicit aerial_video(const std::string& source) : impl(source) {}
+  aerial::VideoReader impl;
+};
+
+using namespace aerial;
+using namespace aerial::capi;
+
+namespace {
+
+aerial_tracker_options tracker_defaults() {
+  const TrackerOptions c;
+  aerial_tracker_options o;
+  std::memset(&o, 0, sizeof o);
+  o.struct_size = sizeof o;
+  o.process_noise_per_sqrt_s = c.process_noise_per_sqrt_s;
+  o.measurement_sigma_min = c.measurement_sigma_min;
+  o.sky_change_threshold = c.sky_change_threshold;
+  o.probe_count = c.probe_count;
+  o.sun_change_rad = c.sun_change_rad;
+  o.max_skip_s = c.max_skip_s;
+  o.lut_tolerance = c.lut_tolerance;
+  o.lut_max_distance_m = c.lut_max_distance_m;
+  o.observer_height_m = c.observer_height_m;
+  o.model = AERIAL_MODEL_MORALES2014;
+  o.reset_sigma = c.reset_sigma;
+  return o;
+}
+
+TrackerOptions to_core_tracker_options(const aerial_tracker_options& o) {
+  if (o.model < 0 || o.model > 2)
+    fail(ErrorKind::InvalidArgument, "options->model = ", o.model, ": expected 0, 1 or 2");
+  TrackerOptions c;
+  c.process_noise_per_sqrt_s = o.process_noise_per_sqrt_s;
+  c.measurement_sigma_min = o.measurement_sigma_min;
+  c.sky_change_threshold = o.sky_change_threshold;
+  c.probe_count = o.probe_count;
+  c.sun_change_rad = o.sun_change_rad;
+  c.max_skip_s = o.max_skip_s;
+  c.lut_tolerance = o.lut_tolerance;
+  c.lut_max_distance_m = o.lut_max_distance_m;
+  c.observer_height_m = o.observer_height_m;
+  c.model = static_cast<ScatteringModel>(o.model);
+  c.reset_sigma = o.reset_sigma;
+  validate_tracker_options(c);
+  return c;
+}
+
+aerial_tracker_result tracker_result_defaults() {
+  aerial_tracker_result r;
+  std::memset(&r, 0, sizeof r);
+  r.struct_size = sizeof r;
+  r.estimate = estimate_result_defaults();
+  return r;
+}
+
+}  // namespace
+
+extern "C" {
+
+aerial_status aerial_tracker_options_defaults(aerial_tracker_options* options) {
+  AERIAL_TRY
+  check_not_null(options, "options");
+  *options = tracker_defaults();
+  AERIAL_CATCH
+}
+
+aerial_status aerial_tracker_create(const aerial_context* context, const aerial_tracker_options* options,
+                                    aerial_tracker** tracker) {
+  AERIAL_TRY
+  check_not_null(tracker, "tracker");
+  *tracker = nullptr;
+  const Context& c = to_core_context(context, "context");
+  aerial_tracker_options o = tracker_defaults();
+  if (options) {
+    check_struct(options, "options");
+    o = read_struct(options, tracker_defaults());
+  }
+  *tracker = new aerial_tracker(c.response(), to_core_tracker_options(o));
+  AERIAL_CATCH
+}
+
+aerial_status aerial_tracker_destroy(aerial_tracker* tracker) {
+  delete tracker;
+  return AERIAL_OK;
+}
+
+aerial_status aerial_tracker_result_defaults(aerial_tracker_result* result) {
+  AERIAL_TRY
+  check_not_null(result, "result");
+  *result = tracker_result_defaults();
+  AERIAL_CATCH
+}
+
+aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_view* frame,
+                                    const aerial_projection* projection, aerial_direction sun, double time_s,
+                                    const aerial_estimate_options* options, aerial_tracker_result* result) {
+  AERIAL_TRY
+  check_not_null(tracker, "tracker");
+  const ImageView f = to_core_image(frame, "frame");
+  check_struct(result, "result");
+  const Projector projector(to_core_projection(projection, "projection"));
+  const aerial_estimate_options o = read_estimate_options(options);
+  const TurbidityEstimateOptions eo = to_core_estimate_options(o);
+  ImageView mask;
+  const SkySamplerOptions so = to_core_sampler_options(o, &mask);
+  const Direction s = to_core_sun(sun);
+  require_finite(time_s, "time_s");
+  const TrackerUpdate u = tracker->impl.update(f, projector, s, time_s, so, eo);
+  aerial_tracker_result r = tracker_result_defaults();
+  r.turbidity = u.turbidity;
+  r.turbidity_sigma = u.turbidity_sigma;
+  r.estimated = u.estimated ? 1 : 0;
+  r.sky_changed = u.sky_changed ? 1 : 0;
+  r.lut_rebuilt = u.lut_rebuilt ? 1 : 0;
+  r.lut_turbidity = u.lut_turbidity;
+  if (u.measurement)
+    r.estimate = to_public_result(u.measurement->estimate,
+                                  u.measurement->airlight_set ? &u.measurement->airlight_rgb : nullptr);
+  *result = r;
+  AERIAL_CATCH
+}
+
+aerial_status aerial_video_open(const char* source, aerial_video** video) {
+  AERIAL_TRY
+  check_not_null(video, "video");
+  *video = nullptr;
+  check_not_null(source, "source");
+  *video = new aerial_video(source);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_video_close(aerial_video* video) {
+  delete video;
+  return AERIAL_OK;
+}
+
+aerial_status aerial_video_fps(const aerial_video* video, double* fps) {
+  AERIAL_TRY
+  check_not_null(video, "video");
+  check_not_null(fps, "fps");
+  *fps = video->impl.fps();
+  AERIAL_CATCH
+}
+
+aerial_status aerial_video_read(aerial_video* video, aerial_image_view* image, int32_t* has_frame) {
+  AERIAL_TRY
+  check_not_null(video, "video");
+  check_not_null(image, "image");
+  check_not_null(has_frame, "has_frame");
+  *has_frame = 0;
+  OwnedImage o;
+  if (!video->impl.read(&o)) return AERIAL_OK;
+  void* data = std::malloc(o.bytes.size());
+  if (!data) throw std::bad_alloc();
+  std::memcpy(data, o.bytes.data(), o.bytes.size());
+  image->data = data;
+  image->width = o.view.width;
+  image->height = o.view.height;
+  image->stride_bytes = o.view.stride_bytes;
+  image->format = static_cast<int32_t>(o.view.format);
+  image->transfer = o.view.transfer == Transfer::Srgb ? AERIAL_TRANSFER_SRGB : AERIAL_TRANSFER_LINEAR;
+  *has_frame = 1;
+  AERIAL_CATCH
+}
+
+}  // extern "C"

@@ -1,0 +1,67 @@
+#include "core/io/video_reader.hpp"
+
+#include <glob.h>
+
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/common/error.hpp"
+
+namespace aerial {
+
+struct VideoReader::Impl {
+  cv::VideoCapture capture;
+};
+
+VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Impl>()) {
+  if (source.find_first_of("*?[") != std::string::npos) {
+    glob_t g;
+    std::memset(&g, 0, sizeof g);
+    const int rc = ::glob(source.c_str(), 0, nullptr, &g);
+    if (rc == 0)
+      for (std::size_t i = 0; i < g.gl_pathc; ++i) files_.emplace_back(g.gl_pathv[i]);
+    globfree(&g);
+    if (files_.empty()) fail(ErrorKind::NotFound, "frames '", source, "': the pattern matches no file");
+    return;  // glob() returns the paths sorted
+  }
+  {
+    std::FILE* f = std::fopen(source.c_str(), "rb");
+    if (!f) fail(ErrorKind::Io, "video '", source, "': cannot open for reading");
+    std::fclose(f);
+  }
+  if (!impl_->capture.open(source) || !impl_->capture.isOpened())
+    fail(ErrorKind::Parse, "video '", source, "': OpenCV cannot decode it (not a video, or codec missing)");
+  fps_ = impl_->capture.get(cv::CAP_PROP_FPS);
+  if (!(fps_ > 0 && fps_ < 1e4)) fps_ = 0;
+}
+
+VideoReader::~VideoReader() = default;
+
+bool VideoReader::read(OwnedImage* frame) {
+  if (!files_.empty()) {
+    if (index_ >= static_cast<long long>(files_.size())) return false;
+    *frame = load_image(files_[static_cast<std::size_t>(index_)]);
+    ++index_;
+    return true;
+  }
+  cv::Mat bgr;
+  if (!impl_->capture.read(bgr) || bgr.empty()) return false;
+  if (bgr.type() != CV_8UC3) fail(ErrorKind::Unsupported, "video frame ", index_, ": not 8-bit BGR");
+  OwnedImage o;
+  const std::size_t row = static_cast<std::size_t>(bgr.cols) * 3;
+  o.bytes.resize(row * bgr.rows);
+  cv::Mat rgb(bgr.rows, bgr.cols, CV_8UC3, o.bytes.data(), row);
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  o.view.data = o.bytes.data();
+  o.view.width = bgr.cols;
+  o.view.height = bgr.rows;
+  o.view.stride_bytes = static_cast<std::int64_t>(row);
+  o.view.format = PixelFormat::RGB8;
+  o.view.transfer = Transfer::Srgb;
+  *frame = std::move(o);
+  ++index_;
+  return true;
+}
+
+}  // namespace aerial

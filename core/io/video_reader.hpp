@@ -1,0 +1,34 @@
+// Frames of a video file or an image sequence, for the tracker and the `aerial track` command.
+// Video files go through OpenCV's videoio (FFmpeg backend on Debian); a pattern with '*' or '?'
+// is expanded (sorted) into an image sequence read with load_image.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/io/image_io.hpp"
+
+namespace aerial {
+
+class VideoReader {
+ public:
+  explicit VideoReader(const std::string& source);  // Io / Parse / NotFound (empty pattern)
+  ~VideoReader();
+  VideoReader(const VideoReader&) = delete;
+  VideoReader& operator=(const VideoReader&) = delete;
+
+  // Next frame (RGB8 sRGB for video; as loaded for image files). False at the end.
+  bool read(OwnedImage* frame);
+  double fps() const { return fps_; }  // 0 when unknown (image sequences)
+  long long frame_index() const { return index_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<std::string> files_;
+  double fps_ = 0;
+  long long index_ = 0;
+};
+
+}  // namespace aerial

@@ -1,0 +1,161 @@
+/* aerial track: turbidity over a video or an image sequence (docs/cli.md), one JSON line per frame. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "commands.h"
+
+static const double k_deg = 3.14159265358979323846 / 180.0;
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+int cmd_track(int argc, char** argv) {
+  const char* cmd = "track";
+  static const char* const flags[] = {"--projection", "--fov-deg", "--north-deg", "--calib", "--sun-zenith-deg",
+                                      "--sun-azimuth-deg", "--utc-start", "--fps", "--lat", "--lon",
+                                      "--elevation-m", "--samples", "--seed", "--robust", "--json", "--help", NULL};
+  static const char* const value_flags[] = {"--projection", "--fov-deg", "--north-deg", "--calib",
+                                            "--sun-zenith-deg", "--sun-azimuth-deg", "--utc-start", "--fps",
+                                            "--lat", "--lon", "--elevation-m", "--samples", "--seed", "--robust",
+                                            NULL};
+  const char* source = cli_positional(argc, argv, value_flags);
+  const char* robust = cli_flag(argc, argv, "--robust");
+  const int json = cli_has(argc, argv, "--json");
+  int rc, frame_no = 0, fixed_sun;
+  double fps = 0, sun_zenith_deg = 0, sun_azimuth_deg = 0, utc_start = 0;
+  aerial_sun_query query;
+  aerial_estimate_options opt;
+  aerial_context* ctx = NULL;
+  aerial_tracker* tracker = NULL;
+  aerial_video* video = NULL;
+  aerial_status s;
+  if (cli_has(argc, argv, "--help")) {
+    printf("usage: aerial track (VIDEO | 'frames/*.png') [--projection P] [--fov-deg F] [--north-deg N]\n"
+           "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc-start TIME --fps F --lat DEG --lon DEG)\n"
+           "       [--samples N] [--seed S] [--robust auto|off|ransac] [--json]\n"
+           "Filtered turbidity per frame; frames whose sky did not change are not re-estimated, and\n"
+           "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n");
+    return 0;
+  }
+  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
+  if (!source) return cli_usage_error(cmd, "a VIDEO file or a quoted 'frames/*.png' pattern is required");
+  fixed_sun = cli_has(argc, argv, "--sun-zenith-deg") || cli_has(argc, argv, "--sun-azimuth-deg");
+  if (fixed_sun == cli_has(argc, argv, "--utc-start"))
+    return cli_usage_error(cmd, "give either --sun-zenith-deg/--sun-azimuth-deg or --utc-start with --fps, --lat, --lon");
+  aerial_estimate_options_defaults(&opt);
+  if ((rc = cli_int(cmd, argc, argv, "--samples", 0, &opt.sample_count))) return rc;
+  {
+    double seed = 1;
+    if ((rc = cli_double(cmd, argc, argv, "--seed", 0, &seed))) return rc;
+    if (seed < 0 || seed != floor(seed)) return cli_usage_error(cmd, "--seed: expected a non-negative integer");
+    opt.seed = (uint64_t)seed;
+  }
+  if (robust) {
+    if (strcmp(robust, "auto") == 0) opt.robust_mode = AERIAL_ROBUST_AUTO;
+    else if (strcmp(robust, "off") == 0) opt.robust_mode = AERIAL_ROBUST_OFF;
+    else if (strcmp(robust, "ransac") == 0) opt.robust_mode = AERIAL_ROBUST_RANSAC;
+    else return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
+  }
+  if ((rc = cli_double(cmd, argc, argv, "--fps", 0, &fps))) return rc;
+  if (cli_has(argc, argv, "--fps") && !(fps > 0)) return cli_usage_error(cmd, "--fps %g: must be > 0", fps);
+  if (fixed_sun) {
+    if ((rc = cli_double(cmd, argc, argv, "--sun-zenith-deg", 1, &sun_zenith_deg))) return rc;
+    if ((rc = cli_double(cmd, argc, argv, "--sun-azimuth-deg", 1, &sun_azimuth_deg))) return rc;
+  } else {
+    const char* utc = cli_flag(argc, argv, "--utc-start");
+    aerial_sun_query_defaults(&query);
+    if (!utc) return cli_usage_error(cmd, "--utc-start needs a value (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
+    if ((s = aerial_parse_utc(utc, &utc_start)) != AERIAL_OK) return cli_status_error(cmd, s);
+    if ((rc = cli_double(cmd, argc, argv, "--lat", 1, &query.latitude_deg))) return rc;
+    if ((rc = cli_double(cmd, argc, argv, "--lon", 1, &query.longitude_deg))) return rc;
+    if ((rc = cli_double(cmd, argc, argv, "--elevation-m", 0, &query.elevation_m))) return rc;
+  }
+  if ((s = aerial_video_open(source, &video)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if (!(fps > 0)) {
+    aerial_video_fps(video, &fps);
+    if (!(fps > 0)) {
+      if (!fixed_sun) {
+        aerial_video_close(video);
+        return cli_usage_error(cmd, "--fps is required for an image sequence with --utc-start");
+      }
+      fps = 1.0;
+    }
+  }
+  s = aerial_context_create(NULL, &ctx);
+  if (s == AERIAL_OK) s = aerial_tracker_create(ctx, NULL, &tracker);
+  if (s != AERIAL_OK) {
+    rc = cli_status_error(cmd, s);
+    goto done;
+  }
+  for (;;) {
+    aerial_image_view img;
+    aerial_projection proj;
+    aerial_direction sun;
+    aerial_tracker_result res;
+    int32_t has = 0;
+    const double t = frame_no / fps;
+    double t0;
+    if ((s = aerial_video_read(video, &img, &has)) != AERIAL_OK) {
+      rc = cli_status_error(cmd, s);
+      goto done;
+    }
+    if (!has) break;
+    if ((rc = cli_parse_projection(cmd, argc, argv, img.width, img.height, &proj))) {
+      aerial_image_free(&img);
+      goto done;
+    }
+    if (fixed_sun) {
+      sun.zenith_rad = sun_zenith_deg * k_deg;
+      sun.azimuth_rad = sun_azimuth_deg * k_deg;
+    } else {
+      aerial_sun_position pos;
+      pos.struct_size = sizeof pos;
+      query.unix_time_s = utc_start + t;
+      if ((s = aerial_sun_position_compute(&query, &pos)) != AERIAL_OK) {
+        aerial_image_free(&img);
+        rc = cli_status_error(cmd, s);
+        goto done;
+      }
+      sun.zenith_rad = pos.apparent_zenith_rad;
+      sun.azimuth_rad = pos.azimuth_rad;
+    }
+    aerial_tracker_result_defaults(&res);
+    t0 = now_s();
+    s = aerial_tracker_update(tracker, &img, &proj, sun, t, &opt, &res);
+    aerial_image_free(&img);
+    if (s != AERIAL_OK) {
+      rc = cli_status_error(cmd, s);
+      goto done;
+    }
+    if (json) {
+      cli_json j = {0, {0}};
+      json_begin_object(&j, NULL);
+      json_int(&j, "frame", frame_no);
+      json_number(&j, "time_s", t);
+      json_number(&j, "turbidity", res.turbidity);
+      json_number(&j, "turbidity_sigma", res.turbidity_sigma);
+      json_bool(&j, "estimated", res.estimated);
+      json_bool(&j, "lut_rebuilt", res.lut_rebuilt);
+      json_number(&j, "lut_turbidity", res.lut_turbidity);
+      json_number(&j, "seconds", now_s() - t0);
+      json_end_object(&j);
+      json_finish(&j);
+    } else {
+      printf("frame %4d  t %7.2f s  T %.4f ± %.4f  %s%s\n", frame_no, t, res.turbidity, res.turbidity_sigma,
+             res.estimated ? "estimated" : "skipped  ", res.lut_rebuilt ? "  LUT rebuilt" : "");
+    }
+    ++frame_no;
+  }
+  if (frame_no == 0) rc = cli_usage_error(cmd, "'%s' has no frames", source);
+done:
+  aerial_tracker_destroy(tracker);
+  aerial_context_destroy(ctx);
+  aerial_video_close(video);
+  return rc;
+}

@@ -1,7 +1,7 @@
 // Aerial.cs — C# P/Invoke binding of libaerial (capi/include/aerial/aerial.h), for .NET, Mono and
 // Unity. Every function of the header is declared in Aerial.Native; the rest of this file is a
 // thin, safe layer over it (exceptions carrying aerial_last_error(), a SafeHandle for contexts,
-// struct_size filled through the aerial_*_defaults() calls).
+// trackers and videos, struct_size filled through the aerial_*_defaults() calls).
 //
 // ABI rules followed here (DESIGN.md): structs are blittable and laid out sequentially like the C
 // structs (fixed-size arrays as `fixed` buffers, hence `unsafe`), booleans are int (C int32_t),
@@ -244,6 +244,54 @@ namespace Aerial
     }
 
     [StructLayout(LayoutKind.Sequential)]
+    public struct TrackerOptions
+    {
+        public uint StructSize;
+        public double ProcessNoisePerSqrtS;  // σ of T's drift after 1 s
+        public double MeasurementSigmaMin;   // floor on a frame's σ_T
+        public double SkyChangeThreshold;    // mean relative |ΔY| of the probes that counts as a change
+        public int ProbeCount;
+        public double SunChangeRad;          // re-estimate when the sun moved more
+        public double MaxSkipS;              // re-estimate at least this often
+        public double LutTolerance;
+        public double LutMaxDistanceM;
+        public double ObserverHeightM;       // atmosphere of the LUT test
+        public int Model;                    // ScatteringModel
+        public double ResetSigma;            // a measurement this many σ away restarts the filter
+
+        public static TrackerOptions Defaults()
+        {
+            var o = new TrackerOptions { StructSize = (uint)Marshal.SizeOf(typeof(TrackerOptions)) };
+            Api.Check(Native.aerial_tracker_options_defaults(ref o), "aerial_tracker_options_defaults");
+            return o;
+        }
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct TrackerResult
+    {
+        public uint StructSize;
+        public double Turbidity;             // filtered T
+        public double TurbiditySigma;        // filtered 1σ
+        public int Estimated;                // bool: this frame was estimated (0: skipped, or no usable sky)
+        public int SkyChanged;               // bool: the probes changed (always 1 on the first frame)
+        public int LutRebuilt;               // bool: LutTurbidity changed: refill the texture with it
+        public double LutTurbidity;          // the T the LUT should hold
+        public EstimateResult Estimate;      // this frame's estimate when Estimated (else termination Failure)
+
+        public bool IsEstimated { get { return Estimated != 0; } }
+        public bool IsSkyChanged { get { return SkyChanged != 0; } }
+        public bool IsLutRebuilt { get { return LutRebuilt != 0; } }
+
+        public static TrackerResult Defaults()
+        {
+            var r = new TrackerResult { StructSize = (uint)Marshal.SizeOf(typeof(TrackerResult)) };
+            Api.Check(Native.aerial_tracker_result_defaults(ref r), "aerial_tracker_result_defaults");
+            return r;
+        }
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
     public struct SkyRenderDesc
     {
         public uint StructSize;
@@ -381,6 +429,28 @@ namespace Aerial
         }
     }
 
+    /// <summary>Owns an aerial_tracker*; released with aerial_tracker_destroy.</summary>
+    public sealed class TrackerHandle : SafeHandle
+    {
+        public TrackerHandle() : base(IntPtr.Zero, true) { }
+        public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+        protected override bool ReleaseHandle()
+        {
+            return Native.aerial_tracker_destroy(handle) == Status.Ok;
+        }
+    }
+
+    /// <summary>Owns an aerial_video*; released with aerial_video_close.</summary>
+    public sealed class VideoHandle : SafeHandle
+    {
+        public VideoHandle() : base(IntPtr.Zero, true) { }
+        public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+        protected override bool ReleaseHandle()
+        {
+            return Native.aerial_video_close(handle) == Status.Ok;
+        }
+    }
+
     // ------------------------------------------------------------------------------------------
     // P/Invoke declarations: every function of aerial.h
     // ------------------------------------------------------------------------------------------
@@ -472,6 +542,18 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_turbidity(ref ImageView sky, ref Projection projection, Direction sun, ref EstimateOptions options, ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_turbidity_samples(Direction[] directions, double[] luminance, int count, Direction sun, ref EstimateOptions options, ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, [Out] double[] airlightRgb);
+
+        // video: the turbidity tracker and frame sources
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_options_defaults(ref TrackerOptions options);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_create(ContextHandle context, ref TrackerOptions options, out TrackerHandle tracker);
+        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_tracker_create")] public static extern Status aerial_tracker_create_default(ContextHandle context, IntPtr nullOptions, out TrackerHandle tracker);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_destroy(IntPtr tracker);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_result_defaults(ref TrackerResult result);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_update(TrackerHandle tracker, ref ImageView frame, ref Projection projection, Direction sun, double timeS, ref EstimateOptions options, ref TrackerResult result);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_open(byte[] source, out VideoHandle video);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_close(IntPtr video);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_fps(VideoHandle video, out double fps);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_read(VideoHandle video, ref ImageView image, out int hasFrame);
 
         // sky synthesis
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_render_desc_defaults(ref SkyRenderDesc desc);
@@ -702,6 +784,148 @@ namespace Aerial
                           "aerial_lut_fill");
             }
             finally { pin.Free(); }
+        }
+    }
+
+    /// <summary>Tracks T over a video (aerial_tracker): a scalar Kalman filter over per-frame
+    /// estimates that skips frames whose probes and sun did not change and says when the
+    /// attenuation LUT must be refilled (TrackerResult.LutRebuilt, LutTurbidity). The native
+    /// tracker is not thread-safe: Update is serialised with a lock.</summary>
+    public sealed class Tracker : IDisposable
+    {
+        readonly TrackerHandle handle;
+        readonly object gate = new object();
+
+        /// <summary>The tracker copies the context's camera response (the context may be
+        /// disposed afterwards).</summary>
+        public Tracker(Context context) : this(context, TrackerOptions.Defaults()) { }
+
+        public Tracker(Context context, TrackerOptions options)
+        {
+            if (context == null) throw new ArgumentNullException("context");
+            Api.Check(Native.aerial_tracker_create(context.Handle, ref options, out handle), "aerial_tracker_create");
+        }
+
+        public TrackerHandle Handle
+        {
+            get
+            {
+                if (handle == null || handle.IsClosed || handle.IsInvalid) throw new ObjectDisposedException("Aerial.Tracker");
+                return handle;
+            }
+        }
+
+        public void Dispose() { if (handle != null) handle.Dispose(); }
+
+        /// <summary>Feed one frame taken at timeS (seconds, non-decreasing). The projection's size
+        /// must match the frame. Throws AerialException (Status.NoData) until a first frame with
+        /// a usable sky; AerialInvalidArgumentException when timeS decreases.</summary>
+        public TrackerResult Update(ImageView frame, Projection projection, Direction sun, double timeS,
+                                    EstimateOptions options)
+        {
+            var r = TrackerResult.Defaults();
+            lock (gate)
+            {
+                Api.Check(Native.aerial_tracker_update(Handle, ref frame, ref projection, sun, timeS, ref options, ref r),
+                          "aerial_tracker_update");
+            }
+            return r;
+        }
+
+        public TrackerResult Update(ImageView frame, Projection projection, Direction sun, double timeS)
+        {
+            return Update(frame, projection, sun, timeS, EstimateOptions.Defaults());
+        }
+
+        /// <summary>A linear RGB32F frame (width×height×3 floats, row-major) seen through the
+        /// default fisheye-equidistant projection of its size.</summary>
+        public TrackerResult Update(float[] rgb, int width, int height, Direction sun, double timeS)
+        {
+            if (rgb == null) throw new ArgumentNullException("rgb");
+            if (width <= 0 || height <= 0 || rgb.Length != (long)width * height * 3)
+                throw new ArgumentException("rgb must hold width×height×3 floats", "rgb");
+            var projection = Projection.Defaults();
+            projection.Width = width;
+            projection.Height = height;
+            var pin = GCHandle.Alloc(rgb, GCHandleType.Pinned);
+            try
+            {
+                var frame = new ImageView
+                {
+                    Data = pin.AddrOfPinnedObject(), Width = width, Height = height, StrideBytes = 12L * width,
+                    Format = (int)PixelFormat.Rgb32F, Transfer = (int)TransferFunction.Linear,
+                };
+                return Update(frame, projection, sun, timeS);
+            }
+            finally { pin.Free(); }
+        }
+    }
+
+    /// <summary>One frame read from a Video: rows packed (StrideBytes = Width × bytes per pixel).</summary>
+    public sealed class VideoFrame
+    {
+        public int Width, Height;
+        public PixelFormat Format;
+        public TransferFunction Transfer;
+        public byte[] Pixels;
+    }
+
+    /// <summary>Frames from a video file (OpenCV videoio) or an image sequence given as a glob
+    /// pattern with * or ? (expanded and sorted).</summary>
+    public sealed class Video : IDisposable
+    {
+        readonly VideoHandle handle;
+
+        public Video(string source)
+        {
+            if (source == null) throw new ArgumentNullException("source");
+            Api.Check(Native.aerial_video_open(Api.Utf8(source), out handle), "aerial_video_open");
+        }
+
+        public VideoHandle Handle
+        {
+            get
+            {
+                if (handle == null || handle.IsClosed || handle.IsInvalid) throw new ObjectDisposedException("Aerial.Video");
+                return handle;
+            }
+        }
+
+        public void Dispose() { if (handle != null) handle.Dispose(); }
+
+        /// <summary>Frames per second of a video file, 0 when unknown (image sequences).</summary>
+        public double Fps
+        {
+            get
+            {
+                double fps;
+                Api.Check(Native.aerial_video_fps(Handle, out fps), "aerial_video_fps");
+                return fps;
+            }
+        }
+
+        /// <summary>The next frame (a managed copy), or false at the end.</summary>
+        public bool Read(out VideoFrame frame)
+        {
+            frame = null;
+            var v = new ImageView();
+            int has;
+            Api.Check(Native.aerial_video_read(Handle, ref v, out has), "aerial_video_read");
+            if (has == 0) return false;
+            try
+            {
+                int row = v.Width * Native.aerial_pixel_format_bytes(v.Format);
+                var pixels = new byte[(long)row * v.Height];
+                for (int y = 0; y < v.Height; ++y)
+                    Marshal.Copy(new IntPtr(v.Data.ToInt64() + y * v.StrideBytes), pixels, y * row, row);
+                frame = new VideoFrame
+                {
+                    Width = v.Width, Height = v.Height, Format = (PixelFormat)v.Format,
+                    Transfer = (TransferFunction)v.Transfer, Pixels = pixels,
+                };
+            }
+            finally { Native.aerial_image_free(ref v); }
+            return true;
         }
     }
 }

@@ -36,6 +36,8 @@ namespace Aerial.Tests
             Assert.AreEqual(Marshal.SizeOf(typeof(SkyRenderDesc)), (int)SkyRenderDesc.Defaults().StructSize);
             Assert.AreEqual(Marshal.SizeOf(typeof(RenderOptions)), (int)RenderOptions.Defaults().StructSize);
             Assert.AreEqual(Marshal.SizeOf(typeof(RenderReport)), (int)RenderReport.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(TrackerOptions)), (int)TrackerOptions.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(TrackerResult)), (int)TrackerResult.Defaults().StructSize);
             Assert.AreEqual(32, Marshal.SizeOf(typeof(Atmosphere)));
             Assert.AreEqual(32, Marshal.SizeOf(typeof(ImageView)));
             // struct_size (4) + name[64] + source[192] = 260, padded to 264 for the doubles, + 16
@@ -277,6 +279,130 @@ namespace Aerial.Tests
             Assert.That(p.ZenithRad > 0.2 && p.ZenithRad < 0.5, "zenith " + p.ZenithRad);
             Assert.That(Math.Abs(p.AzimuthRad - Math.PI) < 0.5, "azimuth " + p.AzimuthRad);
             Assert.That(p.ApparentZenithRad <= p.ZenithRad, "refraction lifts the sun");
+        }
+    }
+
+    [TestFixture]
+    public class TrackerTests
+    {
+        const int Size = 96;
+        const double Deg = Math.PI / 180.0;
+        static readonly Direction Sun = new Direction(40 * Deg, 135 * Deg);
+        // Float frames of the model sky carry only float32 rounding: the estimate recovers the
+        // rendered T to Table 1's float accuracy, well under 0.01 (the C ABI test holds the
+        // tracker to the same 0.01).
+        const double FloatTTolerance = 0.01;
+
+        static float[] Sky(double turbidity)
+        {
+            var px = new float[Size * Size * 3];
+            var pin = GCHandle.Alloc(px, GCHandleType.Pinned);
+            try
+            {
+                var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = Size, Height = Size, StrideBytes = Size * 12,
+                                        Format = (int)PixelFormat.Rgb32F, Transfer = (int)TransferFunction.Linear };
+                var d = SkyRenderDesc.Defaults();
+                d.Turbidity = turbidity;
+                d.Sun = Sun;
+                double lmax;
+                Api.Check(Native.aerial_sky_render(ref d, ref v, out lmax), "aerial_sky_render");
+            }
+            finally { pin.Free(); }
+            return px;
+        }
+
+        [Test]
+        public void TracksATurbidityStep()
+        {
+            float[] a = Sky(3.0), b = Sky(6.0);
+            var frames = new[] { a, a, a, b, b, b };
+            var want = new[] { true, false, false, true, false, false };
+            Tracker tracker;
+            using (var ctx = new Context()) tracker = new Tracker(ctx);  // keeps its own camera response
+            using (tracker)
+            {
+                var results = new TrackerResult[frames.Length];
+                for (int k = 0; k < frames.Length; ++k)
+                {
+                    results[k] = tracker.Update(frames[k], Size, Size, Sun, 0.1 * k);
+                    Assert.AreEqual(want[k], results[k].IsEstimated, "estimated, frame " + k);
+                    Assert.AreEqual(want[k], results[k].IsLutRebuilt, "lut_rebuilt, frame " + k);
+                    if (results[k].IsEstimated)
+                    {
+                        Assert.AreEqual((int)Termination.Converged, results[k].Estimate.Termination);
+                        Assert.AreEqual(k < 3 ? 3.0 : 6.0, results[k].Estimate.Turbidity, FloatTTolerance, "estimate, frame " + k);
+                    }
+                    else
+                        Assert.AreEqual(results[k - 1].LutTurbidity, results[k].LutTurbidity, "LUT kept, frame " + k);
+                }
+                Assert.AreEqual(3.0, results[2].Turbidity, FloatTTolerance);
+                Assert.AreEqual(6.0, results[5].Turbidity, FloatTTolerance);
+                Assert.AreEqual(6.0, results[5].LutTurbidity, FloatTTolerance);
+                var e = Assert.Throws<AerialInvalidArgumentException>(() => tracker.Update(b, Size, Size, Sun, 0.0));
+                StringAssert.Contains("time_s", e.LibraryMessage);
+                Assert.AreEqual("aerial_tracker_update", e.Function);
+            }
+            Assert.Throws<ObjectDisposedException>(() => tracker.Update(a, Size, Size, Sun, 10.0));
+        }
+
+        [Test]
+        public void BadOptionsAndMissingVideo()
+        {
+            var o = TrackerOptions.Defaults();
+            Assert.AreEqual(64, o.ProbeCount);
+            o.ProbeCount = 0;
+            using (var ctx = new Context())
+            {
+                var e = Assert.Throws<AerialInvalidArgumentException>(() => new Tracker(ctx, o));
+                StringAssert.Contains("probe_count", e.LibraryMessage);
+            }
+            var io = Assert.Throws<AerialIOException>(() => new Video("/nonexistent/clip.mp4"));
+            StringAssert.Contains("/nonexistent/clip.mp4", io.LibraryMessage);
+            var nf = Assert.Throws<AerialNotFoundException>(() => new Video("/nonexistent/*.png"));
+            Assert.AreEqual(Status.NotFound, nf.Status);
+        }
+
+        [Test]
+        public void VideoReadsAGlobInSortedOrder()
+        {
+            string dir = Path.Combine(Path.GetTempPath(), "aerial-cs-video-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(dir);
+            try
+            {
+                const int w = 5, h = 3;
+                string[] names = { "f_2.png", "f_10.png", "f_1.png" };  // sorted: f_1, f_10, f_2
+                foreach (var name in names)
+                {
+                    var px = new byte[w * h * 3];
+                    for (int i = 0; i < px.Length; ++i) px[i] = (byte)(i + 17 * name.Length + name[2]);
+                    var pin = GCHandle.Alloc(px, GCHandleType.Pinned);
+                    try
+                    {
+                        var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = w, Height = h, StrideBytes = w * 3,
+                                                Format = (int)PixelFormat.Rgb8, Transfer = (int)TransferFunction.Srgb };
+                        Api.Check(Native.aerial_image_save(Api.Utf8(Path.Combine(dir, name)), ref v), "aerial_image_save");
+                    }
+                    finally { pin.Free(); }
+                }
+                var sorted = new[] { "f_1.png", "f_10.png", "f_2.png" };
+                using (var video = new Video(Path.Combine(dir, "f_*.png")))
+                {
+                    Assert.AreEqual(0.0, video.Fps);
+                    foreach (var name in sorted)
+                    {
+                        VideoFrame f;
+                        Assert.That(video.Read(out f), "frame " + name);
+                        Assert.AreEqual(w, f.Width);
+                        Assert.AreEqual(h, f.Height);
+                        Assert.AreEqual(PixelFormat.Rgb8, f.Format);
+                        for (int i = 0; i < f.Pixels.Length; ++i)
+                            Assert.AreEqual((byte)(i + 17 * name.Length + name[2]), f.Pixels[i], name + " byte " + i);
+                    }
+                    VideoFrame end;
+                    Assert.That(!video.Read(out end) && end == null, "end of the sequence");
+                }
+            }
+            finally { Directory.Delete(dir, true); }
         }
     }
 

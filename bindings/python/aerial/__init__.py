@@ -33,6 +33,7 @@ from .sun import SunPosition, parse_utc, sun_detect, sun_position
 from .estimate import (EstimateResult, airlight_estimate, estimate_options, estimate_turbidity,
                        estimate_turbidity_samples)
 from .render import RenderReport, apply, remove, transfer
+from .tracker import Tracker, TrackerResult, Video, tracker_options
 
 IOError = AerialIOError  # noqa: A001 — aerial.IOError reads naturally; it is also an OSError
 

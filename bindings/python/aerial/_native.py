@@ -151,6 +151,23 @@ class EstimateResult_c(ctypes.Structure):
                 ("airlight_rgb", ctypes.c_double * 3)]
 
 
+class TrackerOptions_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("process_noise_per_sqrt_s", ctypes.c_double),
+                ("measurement_sigma_min", ctypes.c_double),
+                ("sky_change_threshold", ctypes.c_double), ("probe_count", ctypes.c_int32),
+                ("sun_change_rad", ctypes.c_double), ("max_skip_s", ctypes.c_double),
+                ("lut_tolerance", ctypes.c_double), ("lut_max_distance_m", ctypes.c_double),
+                ("observer_height_m", ctypes.c_double), ("model", ctypes.c_int32),
+                ("reset_sigma", ctypes.c_double)]
+
+
+class TrackerResult_c(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
+                ("turbidity_sigma", ctypes.c_double), ("estimated", ctypes.c_int32),
+                ("sky_changed", ctypes.c_int32), ("lut_rebuilt", ctypes.c_int32),
+                ("lut_turbidity", ctypes.c_double), ("estimate", EstimateResult_c)]
+
+
 class SkyRenderDesc_c(ctypes.Structure):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("sun", Direction_c), ("exposure", ctypes.c_double),
@@ -263,6 +280,17 @@ PROTOTYPES = {
                                                 P(EstimateResult_c)]),
     "aerial_airlight_estimate": (_st, [P(ImageView_c), P(Projection_c), ctypes.c_double,
                                        ctypes.c_double, c_double_p]),
+    # video: the turbidity tracker and frame sources
+    "aerial_tracker_options_defaults": (_st, [P(TrackerOptions_c)]),
+    "aerial_tracker_create": (_st, [_ctx, P(TrackerOptions_c), P(ctypes.c_void_p)]),
+    "aerial_tracker_destroy": (_st, [ctypes.c_void_p]),
+    "aerial_tracker_result_defaults": (_st, [P(TrackerResult_c)]),
+    "aerial_tracker_update": (_st, [ctypes.c_void_p, P(ImageView_c), P(Projection_c), Direction_c,
+                                    ctypes.c_double, P(EstimateOptions_c), P(TrackerResult_c)]),
+    "aerial_video_open": (_st, [_str, P(ctypes.c_void_p)]),
+    "aerial_video_close": (_st, [ctypes.c_void_p]),
+    "aerial_video_fps": (_st, [ctypes.c_void_p, c_double_p]),
+    "aerial_video_read": (_st, [ctypes.c_void_p, P(ImageView_c), c_int32_p]),
     # sky synthesis
     "aerial_sky_render_desc_defaults": (_st, [P(SkyRenderDesc_c)]),
     "aerial_sky_render": (_st, [P(SkyRenderDesc_c), P(ImageView_c), c_double_p]),

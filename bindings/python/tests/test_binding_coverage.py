@@ -55,6 +55,8 @@ STRUCTS = [
     ("aerial_sun_query_defaults", N.SunQuery_c),
     ("aerial_estimate_options_defaults", N.EstimateOptions_c),
     ("aerial_estimate_result_defaults", N.EstimateResult_c),
+    ("aerial_tracker_options_defaults", N.TrackerOptions_c),
+    ("aerial_tracker_result_defaults", N.TrackerResult_c),
     ("aerial_sky_render_desc_defaults", N.SkyRenderDesc_c),
     ("aerial_render_options_defaults", N.RenderOptions_c),
     ("aerial_render_report_defaults", N.RenderReport_c),

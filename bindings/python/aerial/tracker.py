@@ -1,0 +1,206 @@
+"""Video: the turbidity tracker (aerial_tracker_*) and frame sources (aerial_video_*).
+
+    with aerial.Tracker() as tracker, aerial.Video("frames/frame_*.png") as video:
+        for k, frame in enumerate(video):
+            r = tracker.update(frame, sun, k / (video.fps or 30.0))
+            if r.lut_rebuilt:
+                refill_lut(r.lut_turbidity)
+"""
+
+import ctypes
+import threading
+from dataclasses import dataclass
+from typing import Optional
+
+from . import _native as N
+from .atmosphere import model_from_name
+from .context import context_for
+from .errors import InvalidArgumentError
+from .estimate import EstimateResult, estimate_options
+from .images import View, _array_from_view
+from .projection import as_projection
+from .sky import as_direction
+
+_TRACKER_FIELDS = ("process_noise_per_sqrt_s", "measurement_sigma_min", "sky_change_threshold",
+                   "probe_count", "sun_change_rad", "max_skip_s", "lut_tolerance",
+                   "lut_max_distance_m", "observer_height_m", "model", "reset_sigma")
+_TRACKER_INT_FIELDS = ("probe_count", "model")
+
+
+def tracker_options(**options):
+    """aerial_tracker_options from aerial_tracker_options_defaults() with keyword overrides
+    (model may be a name: 'morales2014' | 'zhao' | 'preetham1999')."""
+    o = N.defaults(N.TrackerOptions_c, "aerial_tracker_options_defaults")
+    for k, v in options.items():
+        if k not in _TRACKER_FIELDS:
+            raise TypeError("unknown tracker option %r (known: %s)" % (k, ", ".join(_TRACKER_FIELDS)))
+        if v is None:
+            continue
+        if k == "model" and isinstance(v, str):
+            v = model_from_name(v)
+        setattr(o, k, int(v) if k in _TRACKER_INT_FIELDS else float(v))
+    return o
+
+
+@dataclass
+class TrackerResult:
+    """One aerial_tracker_update(): the filtered T and what to do with the LUT.
+
+    estimate is this frame's EstimateResult when the frame was estimated, else None (skipped
+    because the sky and sun did not change, or no usable sky in the frame)."""
+    turbidity: float
+    turbidity_sigma: float
+    estimated: bool
+    sky_changed: bool
+    lut_rebuilt: bool
+    lut_turbidity: float
+    estimate: Optional[EstimateResult] = None
+
+    @classmethod
+    def from_c(cls, r):
+        return cls(r.turbidity, r.turbidity_sigma, bool(r.estimated), bool(r.sky_changed),
+                   bool(r.lut_rebuilt), r.lut_turbidity,
+                   EstimateResult.from_c(r.estimate) if r.estimated else None)
+
+
+class Tracker:
+    """Tracks T over a video: a scalar Kalman filter over per-frame estimates that skips frames
+    whose sky and sun did not change and says when the attenuation LUT must be refilled.
+
+    context: a Context whose camera response the tracker copies (None: a temporary context with
+    `camera`, default "srgb"). options: aerial_tracker_options fields (process_noise_per_sqrt_s=,
+    probe_count=, max_skip_s=, lut_tolerance=, model=, ...). Use as a context manager, or call
+    close(). The C tracker is not thread-safe; this wrapper serialises update() with a lock.
+    """
+
+    def __init__(self, context=None, *, camera=None, **options):
+        o = tracker_options(**options)
+        handle = ctypes.c_void_p()
+        with context_for(context, camera) as ctx:
+            N.call("aerial_tracker_create", ctx.handle, ctypes.byref(o), ctypes.byref(handle))
+        self._handle = handle
+        self._lock = threading.Lock()
+        self.options = o
+
+    @property
+    def handle(self):
+        """The aerial_tracker* (as a c_void_p); raises once closed."""
+        if self._handle is None or not self._handle.value:
+            raise InvalidArgumentError("tracker: used after close()")
+        return self._handle
+
+    def close(self):
+        h, self._handle = getattr(self, "_handle", None), None
+        if h is not None and h.value:
+            N.LIB.function("aerial_tracker_destroy")(h)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    def update(self, frame, sun, time_s, projection=None, *, sky_mask=None, transfer=None,
+               **estimate_opts):
+        """Feed one frame (uint8 sRGB or float32 linear, H×W×3|4) taken at time_s (seconds,
+        non-decreasing) with the sun direction → TrackerResult.
+
+        projection: as for estimate_turbidity (None: fisheye-equidistant of the frame's size).
+        estimate_opts: aerial_estimate_options fields (sample_count=, seed=, robust_mode=, ...).
+        Raises NoDataError until a first frame with a usable sky; InvalidArgumentError when
+        time_s decreases.
+        """
+        v = View(frame, "frame", transfer=transfer)
+        proj = as_projection(projection, width=v.c.width, height=v.c.height)
+        o = estimate_options(**estimate_opts)
+        mask_view = None  # a local: keeps the mask's array alive during the call
+        if sky_mask is not None:
+            mask_view = View(sky_mask, "sky_mask", format="r8")
+            o.sky_mask = mask_view.pointer
+        r = N.defaults(N.TrackerResult_c, "aerial_tracker_result_defaults")
+        with self._lock:
+            N.call("aerial_tracker_update", self.handle, v.ref, ctypes.byref(proj),
+                   as_direction(sun, "sun"), float(time_s), ctypes.byref(o), ctypes.byref(r))
+        return TrackerResult.from_c(r)
+
+
+class Video:
+    """Frames from a video file (OpenCV videoio; uint8 RGB frames) or an image sequence given
+    as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded and sorted; each file
+    loaded as image_load() does: uint8 sRGB for PNG/JPEG, float32 linear for EXR).
+
+    Iterating yields numpy arrays (copies); `transfer` is the last frame's transfer ('srgb' or
+    'linear'); `fps` is the file's frame rate, 0.0 when unknown (image sequences). Raises
+    AerialIOError for a file that cannot be opened, NotFoundError for a pattern that matches
+    nothing, ParseError for a file OpenCV cannot decode.
+    """
+
+    def __init__(self, source):
+        handle = ctypes.c_void_p()
+        N.call("aerial_video_open", N.encode(source), ctypes.byref(handle))
+        self._handle = handle
+        self.source = source
+        self.transfer = None
+
+    @property
+    def handle(self):
+        if self._handle is None or not self._handle.value:
+            raise InvalidArgumentError("video: used after close()")
+        return self._handle
+
+    @property
+    def fps(self):
+        f = ctypes.c_double()
+        N.call("aerial_video_fps", self.handle, ctypes.byref(f))
+        return f.value
+
+    def read(self):
+        """The next frame as a numpy array, or None at the end."""
+        v = N.ImageView_c()
+        has = ctypes.c_int32()
+        N.call("aerial_video_read", self.handle, ctypes.byref(v), ctypes.byref(has))
+        if not has.value:
+            return None
+        try:
+            a = _array_from_view(v)
+            self.transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
+        finally:
+            N.call("aerial_image_free", ctypes.byref(v))
+        return a
+
+    def __iter__(self):
+        return self
+
+    def __next__(self):
+        a = self.read()
+        if a is None:
+            raise StopIteration
+        return a
+
+    def close(self):
+        h, self._handle = getattr(self, "_handle", None), None
+        if h is not None and h.value:
+            N.LIB.function("aerial_video_close")(h)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+
+__all__ = ["Tracker", "TrackerResult", "Video", "tracker_options"]

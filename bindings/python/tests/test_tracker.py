@@ -1,0 +1,137 @@
+"""aerial.Tracker and aerial.Video: a rendered sky sequence through the turbidity tracker, and
+image sequences (glob patterns) as frame sources."""
+
+import glob
+import math
+import os
+
+import numpy as np
+import pytest
+
+import aerial
+from support import requires
+
+SUN = (math.radians(40.0), math.radians(135.0))
+SIZE = 128
+DT_S = 0.1  # frame spacing: far below max_skip_s (30 s), so only a sky change forces an estimate
+# Float frames of the model sky itself carry no noise beyond float32 rounding: the estimate
+# recovers the rendered T to Table 1's float accuracy (well under 0.01; the C ABI test
+# tests/capi/tracker_test.cpp holds the tracker to the same 0.01).
+FLOAT_T_TOLERANCE = 0.01
+
+TRACKER_SYMBOLS = ("aerial_tracker_create", "aerial_tracker_update", "aerial_sky_render")
+VIDEO_SYMBOLS = ("aerial_video_open", "aerial_video_read", "aerial_image_save")
+
+
+def sky(turbidity, dtype=np.float32):
+    return aerial.sky_render(SIZE, SIZE, turbidity=turbidity, sun=SUN, dtype=dtype)
+
+
+@requires(*TRACKER_SYMBOLS)
+def test_tracker_follows_a_turbidity_step():
+    frames = [sky(3.0)] * 4 + [sky(6.0)] * 4
+    results = []
+    with aerial.Tracker() as tracker:
+        for k, f in enumerate(frames):
+            results.append(tracker.update(f, SUN, k * DT_S))
+        # time going backwards is the library's InvalidArgument, naming time_s
+        with pytest.raises(aerial.InvalidArgumentError) as e:
+            tracker.update(frames[-1], SUN, 0.0)
+        assert "time_s" in e.value.message
+        assert e.value.function == "aerial_tracker_update"
+    # re-estimated only where the sky changed: the first frame and the T = 3 → 6 step
+    want = [True, False, False, False, True, False, False, False]
+    assert [r.estimated for r in results] == want
+    assert [r.sky_changed for r in results] == want
+    assert [r.lut_rebuilt for r in results] == want
+    for k, r in enumerate(results):
+        assert isinstance(r, aerial.TrackerResult)
+        if r.estimated:
+            assert r.estimate is not None and r.estimate.termination == "converged"
+            rendered = 3.0 if k < 4 else 6.0
+            assert abs(r.estimate.turbidity - rendered) <= FLOAT_T_TOLERANCE
+        else:
+            assert r.estimate is None
+        if k and not r.lut_rebuilt:  # lut_rebuilt says exactly when lut_turbidity changed
+            assert r.lut_turbidity == results[k - 1].lut_turbidity
+        assert r.turbidity_sigma > 0
+    assert abs(results[3].turbidity - 3.0) <= FLOAT_T_TOLERANCE
+    assert abs(results[-1].turbidity - 6.0) <= FLOAT_T_TOLERANCE
+    assert abs(results[-1].lut_turbidity - 6.0) <= FLOAT_T_TOLERANCE
+
+
+@requires(*TRACKER_SYMBOLS)
+def test_tracker_options_context_and_lifetime():
+    with aerial.Context(camera="canon-eos-5d-mark-ii") as ctx:
+        tracker = aerial.Tracker(ctx, probe_count=16, model="zhao")
+    # the tracker copied the camera response: it works after the context is gone
+    r = tracker.update(sky(4.0), SUN, 0.0, projection="fisheye-equidistant", sample_count=500)
+    assert r.estimated and r.lut_rebuilt
+    assert tracker.options.probe_count == 16
+    assert tracker.options.model == aerial.model_from_name("zhao")
+    tracker.close()
+    tracker.close()
+    with pytest.raises(aerial.InvalidArgumentError, match="after close"):
+        tracker.update(sky(4.0), SUN, 1.0)
+    with pytest.raises(aerial.InvalidArgumentError) as e:
+        aerial.Tracker(probe_count=0)
+    assert "probe_count" in e.value.message
+    with pytest.raises(TypeError, match="no_such_option"):
+        aerial.Tracker(no_such_option=1)
+    with aerial.Tracker() as t, pytest.raises(TypeError, match="no_such_option"):
+        t.update(sky(4.0), SUN, 0.0, no_such_option=1)
+
+
+@requires(*TRACKER_SYMBOLS)
+def test_tracker_needs_a_sky_first():
+    with aerial.Tracker() as tracker:
+        with pytest.raises(aerial.NoDataError):
+            tracker.update(np.zeros((SIZE, SIZE, 3), np.float32), SUN, 0.0)
+        with pytest.raises(aerial.OutOfDomainError):  # sun below the horizon
+            tracker.update(sky(3.0), (math.radians(100.0), 0.0), 0.0)
+
+
+@requires(*VIDEO_SYMBOLS)
+def test_video_yields_a_glob_in_sorted_order(tmp_path):
+    # names whose sorted order differs from the order they are written in, and from numeric order
+    names = ["frame_2.png", "frame_10.png", "frame_1.png", "frame_07.png"]
+    written = {}
+    for i, name in enumerate(names):
+        a = sky(2.5 + i, dtype=np.uint8)
+        a[0, 0] = (i, 255 - i, 7)  # each frame distinct even where the skies look alike
+        aerial.image_save(str(tmp_path / name), a)
+        written[name] = a
+    pattern = str(tmp_path / "frame_*.png")
+    expected = [written[os.path.basename(p)] for p in sorted(glob.glob(pattern))]
+    assert [os.path.basename(p) for p in sorted(glob.glob(pattern))] != names  # order matters
+    with aerial.Video(pattern) as video:
+        assert video.fps == 0.0  # image sequences have no frame rate
+        got = list(video)
+        assert video.transfer == "srgb"
+        assert video.read() is None  # stays at the end
+    assert len(got) == len(expected)
+    for g, w in zip(got, expected):
+        assert g.dtype == np.uint8 and g.shape == w.shape
+        np.testing.assert_array_equal(g, w)  # PNG is lossless
+    with pytest.raises(aerial.InvalidArgumentError, match="after close"):
+        video.read()
+
+
+@requires(*VIDEO_SYMBOLS, *TRACKER_SYMBOLS)
+def test_video_frames_feed_the_tracker(tmp_path):
+    for i, t in enumerate((3.0, 3.0, 6.0, 6.0)):
+        aerial.image_save(str(tmp_path / ("f%02d.png" % i)), sky(t, dtype=np.uint8))
+    with aerial.Video(str(tmp_path / "f*.png")) as video, aerial.Tracker() as tracker:
+        results = [tracker.update(f, SUN, k * DT_S) for k, f in enumerate(video)]
+    assert [r.estimated for r in results] == [True, False, True, False]
+
+
+@requires("aerial_video_open")
+def test_video_missing_sources(tmp_path):
+    missing = str(tmp_path / "no_such_clip.mp4")
+    with pytest.raises(aerial.IOError) as e:
+        aerial.Video(missing)
+    assert isinstance(e.value, OSError)
+    assert missing in e.value.message
+    with pytest.raises(aerial.NotFoundError):
+        aerial.Video(str(tmp_path / "nothing_*.png"))

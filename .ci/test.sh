@@ -18,6 +18,6 @@ if [ "${AERIAL_SKIP_SANITIZERS:-0}" != "1" ]; then
   AERIAL_BUILD_DIR=build-asan bash .ci/build.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DAERIAL_SANITIZE="address;undefined" -DAERIAL_BUILD_BENCH=OFF
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE "slow"
+    ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE "python|install"
 fi
 echo "== all suites passed"

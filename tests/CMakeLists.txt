@@ -52,6 +52,11 @@ foreach(src ${AERIAL_CLI_TESTS})
   add_test(NAME cli.${name} COMMAND bash ${src} $<TARGET_FILE:aerial_cli>)
   set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
 endforeach()
+# Tests that load libaerial into Python (ctypes) cannot run a sanitizer build (the ASan runtime must
+# come first in the process): labelled so the ASan job can leave them out.
+if(TEST cli.sun_pvlib_test)
+  set_tests_properties(cli.sun_pvlib_test PROPERTIES LABELS "cli;python")
+endif()
 
 # Fuzz targets (tests/fuzz/fuzz_<name>.cpp): with clang + AERIAL_BUILD_FUZZ, libFuzzer binaries;
 # otherwise a deterministic mutation driver, registered as tests (and run under ASan/UBSan in CI).
@@ -91,4 +96,5 @@ endif()
 add_test(NAME install.find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
-set_tests_properties(install.find_package PROPERTIES LABELS "c" RUN_SERIAL TRUE)
+# (the consumer is not built with sanitizers: labelled "install" so the ASan job leaves it out)
+set_tests_properties(install.find_package PROPERTIES LABELS "install" RUN_SERIAL TRUE)

@@ -30,7 +30,9 @@ VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Imp
     if (!f) fail(ErrorKind::Io, "video '", source, "': cannot open for reading");
     std::fclose(f);
   }
-  if (!impl_->capture.open(source) || !impl_->capture.isOpened())
+  // FFmpeg explicitly: letting OpenCV probe every backend also tries camera APIs (libdc1394 over
+  // libusb), which leak and are not what a file needs.
+  if (!impl_->capture.open(source, cv::CAP_FFMPEG) || !impl_->capture.isOpened())
     fail(ErrorKind::Parse, "video '", source, "': OpenCV cannot decode it (not a video, or codec missing)");
   fps_ = impl_->capture.get(cv::CAP_PROP_FPS);
   if (!(fps_ > 0 && fps_ < 1e4)) fps_ = 0;

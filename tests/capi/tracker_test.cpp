@@ -78,3 +78,22 @@ TEST(VideoApi, MissingSourceIsAStatus) {
   EXPECT_EQ(v, nullptr);
   EXPECT_EQ(aerial_video_close(nullptr), AERIAL_OK);
 }
+
+TEST(AirlightRingApi, SunSideSectorIsBrighter) {
+  // The horizon of a Preetham sky is brightest below the sun: the ring must show it (a scalar
+  // airlight cannot), with every value finite and ≥ 0.
+  const aerial_direction sun{30 * kDeg, 0.0};
+  aerial_image_view v;
+  const auto px = sky(4.0, sun, &v);
+  aerial_projection proj;
+  aerial_projection_defaults(&proj);
+  proj.width = proj.height = 128;
+  float ring[8 * 3];
+  ASSERT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 8, ring), AERIAL_OK) << aerial_last_error();
+  for (float r : ring) EXPECT_TRUE(std::isfinite(r) && r >= 0);
+  // The sector facing the sun (k = 0, azimuth 0) is brighter than the one opposite (k = 4).
+  EXPECT_GT(ring[0] + ring[1] + ring[2], ring[12] + ring[13] + ring[14]);
+  EXPECT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 0, ring), AERIAL_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(aerial_last_error()).find("ring_count"), std::string::npos);
+  EXPECT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 8, nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
+}

@@ -532,6 +532,14 @@ AERIAL_API aerial_status aerial_airlight_estimate(const aerial_image_view* sky,
                                                   double band_rad, double percentile,
                                                   double airlight_rgb[3]);
 
+/* Per-azimuth airlight ring for aerial_render_options.airlight_ring_rgb: ring_count sectors, sector
+ * k centred at azimuth 2πk/ring_count, each the percentile of its part of the horizon band (sectors
+ * the frame does not show get the overall value). ring_rgb: ring_count×3 floats, linear. */
+AERIAL_API aerial_status aerial_airlight_ring_estimate(const aerial_image_view* sky,
+                                                       const aerial_projection* projection,
+                                                       double band_rad, double percentile,
+                                                       int32_t ring_count, float* ring_rgb);
+
 /* ---------------------------------------------------------------------------------------------- */
 /* Video: the turbidity tracker and frame sources                                                  */
 /* ---------------------------------------------------------------------------------------------- */

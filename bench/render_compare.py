@@ -17,7 +17,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 def run_bench(path, reps, quick):
     args = [path, "--benchmark_format=json", f"--benchmark_repetitions={reps}",
-            "--benchmark_report_aggregates_only=true", "--benchmark_min_time=0.1"]
+            "--benchmark_report_aggregates_only=true", "--benchmark_min_time=0.1",
+            # repetitions of all cases interleaved in random order: load drift (other jobs on
+            # the machine) hits aerial and its baselines alike instead of one of them
+            "--benchmark_enable_random_interleaving=true"]
     if quick:
         args.append("--benchmark_filter=w:1920")
     out = subprocess.run(args, check=True, capture_output=True, text=True).stdout

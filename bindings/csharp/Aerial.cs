@@ -533,6 +533,8 @@ namespace Aerial
         // sun
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_query_defaults(ref SunQuery query);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_position_compute(ref SunQuery query, ref SunPosition position);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_position_defaults(ref SunPosition position);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_ring_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, int ringCount, [Out] float[] ringRgb);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_parse_utc(byte[] text, out double unixTimeS);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_detect(ref ImageView sky, ref Projection projection, out Direction sun, out double confidence);
 

@@ -34,6 +34,14 @@ aerial_status aerial_sun_query_defaults(aerial_sun_query* query) {
   AERIAL_CATCH
 }
 
+aerial_status aerial_sun_position_defaults(aerial_sun_position* position) {
+  AERIAL_TRY
+  check_not_null(position, "position");
+  std::memset(position, 0, sizeof(*position));
+  position->struct_size = sizeof(*position);
+  AERIAL_CATCH
+}
+
 aerial_status aerial_sun_position_compute(const aerial_sun_query* query,
                                           aerial_sun_position* position) {
   AERIAL_TRY

@@ -30,7 +30,7 @@ from .sky import xyY as sky_xyY
 from .sky import zenith_xyY as sky_zenith_xyY
 from .projection import Projection, projection_from_name, projection_name
 from .sun import SunPosition, parse_utc, sun_detect, sun_position
-from .estimate import (EstimateResult, airlight_estimate, estimate_options, estimate_turbidity,
+from .estimate import (EstimateResult, airlight_estimate, airlight_ring_estimate, estimate_options, estimate_turbidity,
                        estimate_turbidity_samples)
 from .render import RenderReport, apply, remove, transfer
 from .tracker import Tracker, TrackerResult, Video, tracker_options

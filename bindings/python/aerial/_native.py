@@ -268,6 +268,7 @@ PROTOTYPES = {
     # sun
     "aerial_sun_query_defaults": (_st, [P(SunQuery_c)]),
     "aerial_sun_position_compute": (_st, [P(SunQuery_c), P(SunPosition_c)]),
+    "aerial_sun_position_defaults": (_st, [P(SunPosition_c)]),
     "aerial_parse_utc": (_st, [_str, c_double_p]),
     "aerial_sun_detect": (_st, [P(ImageView_c), P(Projection_c), P(Direction_c), c_double_p]),
     # estimation
@@ -280,6 +281,9 @@ PROTOTYPES = {
                                                 P(EstimateResult_c)]),
     "aerial_airlight_estimate": (_st, [P(ImageView_c), P(Projection_c), ctypes.c_double,
                                        ctypes.c_double, c_double_p]),
+    "aerial_airlight_ring_estimate": (_st, [P(ImageView_c), P(Projection_c), ctypes.c_double,
+                                            ctypes.c_double, ctypes.c_int32,
+                                            ctypes.POINTER(ctypes.c_float)]),
     # video: the turbidity tracker and frame sources
     "aerial_tracker_options_defaults": (_st, [P(TrackerOptions_c)]),
     "aerial_tracker_create": (_st, [_ctx, P(TrackerOptions_c), P(ctypes.c_void_p)]),

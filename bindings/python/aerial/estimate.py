@@ -130,3 +130,15 @@ def airlight_estimate(sky, projection=None, band_rad=np.radians(10.0), percentil
     N.call("aerial_airlight_estimate", v.ref, ctypes.byref(proj), float(band_rad),
            float(percentile), out)
     return np.array(out[:])
+
+
+def airlight_ring_estimate(sky, ring_count, projection=None, band_rad=np.radians(10.0),
+                           percentile=95.0, transfer=None):
+    """Per-azimuth airlight: (ring_count, 3) float32, sector k centred at azimuth 2πk/ring_count
+    (the airlight_ring argument of apply/remove/transfer)."""
+    v = View(sky, "sky", transfer=transfer)
+    proj = as_projection(projection, width=v.c.width, height=v.c.height)
+    out = np.zeros((max(int(ring_count), 1), 3), dtype=np.float32)
+    N.call("aerial_airlight_ring_estimate", v.ref, ctypes.byref(proj), float(band_rad),
+           float(percentile), int(ring_count), out.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
+    return out

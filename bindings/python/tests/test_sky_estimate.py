@@ -213,3 +213,13 @@ def test_image_round_trips(tmp_path):
     # a crop (row-strided view, no copy in the binding) saves the crop
     aerial.image_save(str(tmp_path / "crop.png"), u8[3:9, 5:20])
     np.testing.assert_array_equal(aerial.image_load(str(tmp_path / "crop.png")), u8[3:9, 5:20])
+
+
+def test_airlight_ring_faces_the_sun():
+    """The per-azimuth ring is brightest in the sector below the sun (azimuth 0 here)."""
+    img = aerial.sky_render(128, 128, turbidity=4.0, sun=(np.radians(30.0), 0.0))
+    ring = aerial.airlight_ring_estimate(img, 8)
+    assert ring.shape == (8, 3) and np.all(np.isfinite(ring)) and np.all(ring >= 0)
+    assert ring[0].sum() > ring[4].sum()
+    with pytest.raises(aerial.InvalidArgumentError, match="ring_count"):
+        aerial.airlight_ring_estimate(img, 0)

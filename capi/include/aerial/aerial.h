@@ -430,6 +430,9 @@ typedef struct aerial_sun_position {
   double apparent_zenith_rad;  /* with atmospheric refraction */
 } aerial_sun_position;
 
+/* Fill struct_size (and zeros) before aerial_sun_position_compute. */
+AERIAL_API aerial_status aerial_sun_position_defaults(aerial_sun_position* position);
+
 /* Solar position (NREL SPA, Reda & Andreas 2008). */
 AERIAL_API aerial_status aerial_sun_position_compute(const aerial_sun_query* query,
                                                      aerial_sun_position* position);

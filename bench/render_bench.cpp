@@ -68,8 +68,10 @@ Frame& frame(int w, int h, bool u8, Geometry geometry = Geometry::Full) {
     for (int x = 0; x < w; ++x) {
       for (int c = 0; c < 3; ++c) {
         const int v = (3 * x + 5 * y + 7 * c) % 256;
-        if (u8) f.src.ptr<std::uint8_t>(y)[3 * x + c] = static_cast<std::uint8_t>(v);
-        else f.src.ptr<float>(y)[3 * x + c] = v / 255.0f;
+        if (u8)
+          f.src.ptr<std::uint8_t>(y)[3 * x + c] = static_cast<std::uint8_t>(v);
+        else
+          f.src.ptr<float>(y)[3 * x + c] = v / 255.0f;
       }
       float d = 100.0f * std::pow(600.0f, ((7 * x + 13 * y) % 1000) / 999.0f);
       rng = rng * 1664525u + 1013904223u;
@@ -197,8 +199,10 @@ void BM_Memcpy(benchmark::State& state) {
   cv::Mat depth_copy(f.h, f.w, CV_32F, cv::Scalar(0));
   CopyBody body(f, depth_copy, threads);
   for (auto _ : state) {
-    if (threads == 1) body(cv::Range(0, 1));
-    else cv::parallel_for_(cv::Range(0, threads), body, threads);
+    if (threads == 1)
+      body(cv::Range(0, 1));
+    else
+      cv::parallel_for_(cv::Range(0, threads), body, threads);
     benchmark::DoNotOptimize(f.dst.data);
     benchmark::ClobberMemory();
   }

@@ -27,7 +27,8 @@ static int save(const char* dir, const char* name, const aerial_image_view* imag
 
 int main(int argc, char** argv) {
   static const double distances_m[8] = {500, 1000, 2000, 5000, 10000, 20000, 40000, 60000};
-  static const unsigned char colours[4][3] = {{200, 60, 40}, {60, 150, 70}, {50, 80, 190}, {230, 200, 90}};
+  static const unsigned char colours[4][3] = {
+      {200, 60, 40}, {60, 150, 70}, {50, 80, 190}, {230, 200, 90}};
   const char* dir = argc > 1 ? argv[1] : ".";
   aerial_context* ctx = NULL;
   aerial_atmosphere clear, hazy;
@@ -40,14 +41,17 @@ int main(int argc, char** argv) {
   memset(&out, 0, sizeof out);
   memset(&back, 0, sizeof back);
   if (check(aerial_context_create(NULL, &ctx), "context")) return 1;
-  if (check(aerial_image_allocate(W, H, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &scene), "scene") ||
-      check(aerial_image_allocate(W, H, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, &depth), "depth") ||
+  if (check(aerial_image_allocate(W, H, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &scene),
+            "scene") ||
+      check(aerial_image_allocate(W, H, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, &depth),
+            "depth") ||
       check(aerial_image_allocate(W, H, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &out), "out") ||
       check(aerial_image_allocate(W, H, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &back), "back"))
     goto done;
 
   /* Sky above the horizon (row H/2): blue gradient, depth +inf = no geometry. Terrain below: a
-   * ground plane seen from 2 m, s = 2 m · f / (row − horizon) with f = 4000 px, clipped to 60 km. */
+   * ground plane seen from 2 m, s = 2 m · f / (row − horizon) with f = 4000 px, clipped to 60 km.
+   */
   for (y = 0; y < H; ++y) {
     unsigned char* px = (unsigned char*)scene.data + scene.stride_bytes * y;
     float* d = (float*)((unsigned char*)depth.data + depth.stride_bytes * y);
@@ -59,7 +63,8 @@ int main(int argc, char** argv) {
       } else {
         double s = 2.0 * 4000.0 / (double)(y - H / 2 + 1);
         int stripe = ((int)(s / 250.0) + x / 40) % 2;
-        px[3 * x] = (unsigned char)(70 + 20 * stripe), px[3 * x + 1] = (unsigned char)(100 + 25 * stripe);
+        px[3 * x] = (unsigned char)(70 + 20 * stripe),
+               px[3 * x + 1] = (unsigned char)(100 + 25 * stripe);
         px[3 * x + 2] = 50;
         d[x] = (float)(s < 60000.0 ? s : 60000.0);
       }
@@ -88,13 +93,16 @@ int main(int argc, char** argv) {
   opt.airlight_rgb[0] = 0.75, opt.airlight_rgb[1] = 0.82, opt.airlight_rgb[2] = 0.92;
   for (k = 0; k < 3; ++k) opt.target_airlight_rgb[k] = opt.airlight_rgb[k];
 
-  if (check(aerial_apply(ctx, &clear, &scene, &depth, &out, &opt, &rep), "apply T = 1.9")) goto done;
+  if (check(aerial_apply(ctx, &clear, &scene, &depth, &out, &opt, &rep), "apply T = 1.9"))
+    goto done;
   printf("apply T = 1.9: %lld processed, %lld skipped, skip distance %.1f m\n",
          (long long)rep.pixels_processed, (long long)rep.pixels_skipped, rep.skip_distance_m);
   if (save(dir, "render_after_T1.9.png", &out)) goto done;
-  if (check(aerial_transfer(ctx, &clear, &hazy, &out, &depth, &back, &opt, &rep), "transfer")) goto done;
+  if (check(aerial_transfer(ctx, &clear, &hazy, &out, &depth, &back, &opt, &rep), "transfer"))
+    goto done;
   if (save(dir, "render_transfer_T1.9_to_T4.36.png", &back)) goto done;
-  if (check(aerial_apply(ctx, &hazy, &scene, &depth, &out, &opt, &rep), "apply T = 4.36")) goto done;
+  if (check(aerial_apply(ctx, &hazy, &scene, &depth, &out, &opt, &rep), "apply T = 4.36"))
+    goto done;
   if (save(dir, "render_after_T4.36.png", &out)) goto done;
   if (check(aerial_remove(ctx, &hazy, &out, &depth, &back, &opt, &rep), "remove")) goto done;
   printf("remove T = 4.36: %d pixels beyond the Γ floor %.2f (clamped)\n", rep.pixels_below_floor,

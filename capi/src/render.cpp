@@ -33,8 +33,8 @@ void translate_options(const aerial_render_options* options, Options* out) {
   if (o.exact != 0 && o.exact != 1)
     fail(ErrorKind::InvalidArgument, "options->exact = ", o.exact, ": expected 0 or 1");
   if (o.remove_fail_below_floor != 0 && o.remove_fail_below_floor != 1)
-    fail(ErrorKind::InvalidArgument, "options->remove_fail_below_floor = ",
-         o.remove_fail_below_floor, ": expected 0 or 1");
+    fail(ErrorKind::InvalidArgument,
+         "options->remove_fail_below_floor = ", o.remove_fail_below_floor, ": expected 0 or 1");
   c.exact = o.exact == 1;
   c.thread_count = o.thread_count;
   c.fail_below_floor = o.remove_fail_below_floor == 1;
@@ -62,8 +62,8 @@ void write_report(const RenderReport& r, aerial_render_report* report) {
   out.pixels_processed = r.pixels_processed;
   out.pixels_skipped = r.pixels_skipped;
   out.skip_distance_m = r.skip_distance_m;
-  out.pixels_below_floor =
-      static_cast<std::int32_t>(r.pixels_below_floor > INT32_MAX ? INT32_MAX : r.pixels_below_floor);
+  out.pixels_below_floor = static_cast<std::int32_t>(
+      r.pixels_below_floor > INT32_MAX ? INT32_MAX : r.pixels_below_floor);
   const std::size_t n = report->struct_size < sizeof(out) ? report->struct_size : sizeof(out);
   std::memcpy(report, &out, n);
 }

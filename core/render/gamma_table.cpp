@@ -27,7 +27,8 @@ GammaTable::GammaTable(const GammaFunction& gamma) {
   const int knots = (e_hi - e_lo) * (1 << kKnotsPerOctaveLog2) + 1;
   knots_.assign(4 * (knots + 1), 0.0f);
   for (int j = 0; j < knots; ++j) {
-    const std::uint32_t bits = lo_bits_ + (static_cast<std::uint32_t>(j) << (23 - kKnotsPerOctaveLog2));
+    const std::uint32_t bits =
+        lo_bits_ + (static_cast<std::uint32_t>(j) << (23 - kKnotsPerOctaveLog2));
     float s;
     std::memcpy(&s, &bits, sizeof s);
     const std::array<double, 3> g = gamma(s);

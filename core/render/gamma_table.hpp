@@ -24,8 +24,8 @@ using GammaFunction = std::function<std::array<double, 3>(double distance_m)>;
 class GammaTable {
  public:
   static constexpr int kKnotsPerOctaveLog2 = 6;
-  static constexpr double kNearHaze = 1e-6;     // 1 − Γ below distance_lo_m in every channel
-  static constexpr double kFarGamma = 1e-7;     // Γ above distance_hi_m in every channel
+  static constexpr double kNearHaze = 1e-6;  // 1 − Γ below distance_lo_m in every channel
+  static constexpr double kFarGamma = 1e-7;  // Γ above distance_hi_m in every channel
 
   GammaTable() = default;
   // Samples gamma (Γ_c(s) ∈ [0, 1], non-increasing, Γ(0) = 1) at the knots.

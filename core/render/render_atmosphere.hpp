@@ -16,9 +16,9 @@ namespace aerial {
 constexpr double kSkipHaze = 1.0 / 2048.0;
 
 struct RenderAtmosphere {
-  GammaFunction gamma_exact;  // Eq. 17 in double precision (exact = 1 path)
-  GammaTable table;           // interpolated float table (default path)
-  double skip_distance_m = 0; // largest s found with 1 − Γ_c(s) < kSkipHaze in every channel
+  GammaFunction gamma_exact;   // Eq. 17 in double precision (exact = 1 path)
+  GammaTable table;            // interpolated float table (default path)
+  double skip_distance_m = 0;  // largest s found with 1 − Γ_c(s) < kSkipHaze in every channel
 };
 
 // Tabulates gamma and finds the skip distance (bisection; Γ is non-increasing in s).

@@ -18,8 +18,8 @@ std::shared_ptr<const RenderAtmosphere> RenderCache::get(const CameraResponse& r
     if (same(e.atmosphere, atmosphere)) return e.value;
   // Horizontal path at the observer height, as the paper renders (Sect. 2.4).
   auto model = std::make_shared<const AttenuationModel>(response, atmosphere);
-  auto value = make_render_atmosphere(
-      [model](double distance_m) { return model->gamma(distance_m, 0.0); });
+  auto value =
+      make_render_atmosphere([model](double distance_m) { return model->gamma(distance_m, 0.0); });
   if (entries_.size() >= kCapacity) entries_.erase(entries_.begin());
   entries_.push_back({atmosphere, value});
   ++builds_;

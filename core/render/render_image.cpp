@@ -32,13 +32,20 @@ inline std::uint32_t float_bits(float v) {
 
 const char* format_name(PixelFormat f) {
   switch (f) {
-    case PixelFormat::RGB8: return "RGB8";
-    case PixelFormat::RGBA8: return "RGBA8";
-    case PixelFormat::BGR8: return "BGR8";
-    case PixelFormat::RGB32F: return "RGB32F";
-    case PixelFormat::RGBA32F: return "RGBA32F";
-    case PixelFormat::R32F: return "R32F";
-    case PixelFormat::R8: return "R8";
+    case PixelFormat::RGB8:
+      return "RGB8";
+    case PixelFormat::RGBA8:
+      return "RGBA8";
+    case PixelFormat::BGR8:
+      return "BGR8";
+    case PixelFormat::RGB32F:
+      return "RGB32F";
+    case PixelFormat::RGBA32F:
+      return "RGBA32F";
+    case PixelFormat::R32F:
+      return "R32F";
+    case PixelFormat::R8:
+      return "R8";
   }
   return "unknown";
 }
@@ -82,7 +89,8 @@ void check_airlight(const std::array<double, 3>& a, const char* name, bool posit
   for (int c = 0; c < 3; ++c) {
     if (!std::isfinite(a[c]) || a[c] < 0 || (positive && a[c] == 0))
       fail(ErrorKind::InvalidArgument, name, "[", c, "] = ", a[c],
-           positive ? ": must be finite and > 0 (Eq. 18 divides by it)" : ": must be finite and ≥ 0");
+           positive ? ": must be finite and > 0 (Eq. 18 divides by it)"
+                    : ": must be finite and ≥ 0");
   }
 }
 
@@ -100,20 +108,21 @@ struct Plan {
   int ring_count;
   bool exact;
   bool in_place;
-  float skip_m;        // process s > skip_m
-  float floor_m;       // remove/transfer: Γ¹ < floor beyond this
+  float skip_m;   // process s > skip_m
+  float floor_m;  // remove/transfer: Γ¹ < floor beyond this
   float gamma_floor;
   float inverse_floor;  // 1/gamma_floor
-  float airlight[3];   // A (transfer: I∞¹), channel order R, G, B
-  float target[3];     // B (transfer: I∞²)
-  float ratio[3];      // transfer: I∞²/I∞¹
-  int lane[3];         // memory lane of channel c (BGR8: R is lane 2)
-  int channels;        // lanes per pixel (3 or 4)
+  float airlight[3];    // A (transfer: I∞¹), channel order R, G, B
+  float target[3];      // B (transfer: I∞²)
+  float ratio[3];       // transfer: I∞²/I∞¹
+  int lane[3];          // memory lane of channel c (BGR8: R is lane 2)
+  int channels;         // lanes per pixel (3 or 4)
   // Processing bounding box [x0, x1) × [y0, y1) from the scan.
   int x0, x1, y0, y1;
 };
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(__SANITIZE_ADDRESS__)
 // AVX2 and baseline versions, picked at load time (no -march needed; any x86-64 runs it).
 #define AERIAL_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -200,7 +209,7 @@ struct Block {
   alignas(64) float c0[4 * kChunk + 4];  // float fast path: B − A·K per lane
   alignas(64) std::uint32_t need[kChunk], j1[kChunk], j2[kChunk];
   alignas(64) float f1[kChunk], f2[kChunk];
-  alignas(64) float scratch[4 * kChunk];             // in place: the block's input pixels
+  alignas(64) float scratch[4 * kChunk];  // in place: the block's input pixels
 };
 
 template <RenderOp kOp>
@@ -506,9 +515,10 @@ AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __
 // exactly (srgb_codec.hpp); kept lanes take their byte back.
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kMask>
 AERIAL_SIMD_CLONES void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
-                                 const std::uint8_t* __restrict m, const std::uint8_t* __restrict in,
-                                 std::uint8_t* __restrict out, int n, Block& blk,
-                                 const float* __restrict dec, const SrgbEncodeTable* __restrict enc) {
+                                 const std::uint8_t* __restrict m,
+                                 const std::uint8_t* __restrict in, std::uint8_t* __restrict out,
+                                 int n, Block& blk, const float* __restrict dec,
+                                 const SrgbEncodeTable* __restrict enc) {
   const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
   const int lanes = kC * n;
   if (count == 0) {
@@ -581,8 +591,12 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
         float* fout = reinterpret_cast<float*>(drow + x * px_bytes);
         for (int b0 = 0; b0 < n; b0 += kChunk) {
           const int bn = std::min(kChunk, n - b0);
-          if (m) block_float<kOp, kC, true>(q, d + x + b0, m + x + b0, fin + kC * b0, fout + kC * b0, bn, blk);
-          else block_float<kOp, kC, false>(q, d + x + b0, nullptr, fin + kC * b0, fout + kC * b0, bn, blk);
+          if (m)
+            block_float<kOp, kC, true>(q, d + x + b0, m + x + b0, fin + kC * b0, fout + kC * b0, bn,
+                                       blk);
+          else
+            block_float<kOp, kC, false>(q, d + x + b0, nullptr, fin + kC * b0, fout + kC * b0, bn,
+                                        blk);
         }
       } else {
         const std::uint8_t* bin = in;
@@ -593,11 +607,15 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
           const std::uint8_t* i8 = bin + kC * b0;
           std::uint8_t* o8 = bout + kC * b0;
           if (kC == 3 && p.lane[0] == 2) {  // BGR8
-            if (m) block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
-            else block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+            if (m)
+              block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+            else
+              block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
           } else {
-            if (m) block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
-            else block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+            if (m)
+              block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+            else
+              block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
           }
         }
       }
@@ -618,9 +636,12 @@ RowsFn pick_rows(PixelFormat f, Transfer tr, bool fast) {
         return srgb ? fused_rows<kOp, 3, false, true> : fused_rows<kOp, 3, false, false>;
       case PixelFormat::RGBA8:
         return srgb ? fused_rows<kOp, 4, false, true> : fused_rows<kOp, 4, false, false>;
-      case PixelFormat::RGB32F: return fused_rows<kOp, 3, true, false>;
-      case PixelFormat::RGBA32F: return fused_rows<kOp, 4, true, false>;
-      default: return nullptr;
+      case PixelFormat::RGB32F:
+        return fused_rows<kOp, 3, true, false>;
+      case PixelFormat::RGBA32F:
+        return fused_rows<kOp, 4, true, false>;
+      default:
+        return nullptr;
     }
   }
   switch (f) {
@@ -629,9 +650,12 @@ RowsFn pick_rows(PixelFormat f, Transfer tr, bool fast) {
       return srgb ? render_rows<kOp, 3, false, true> : render_rows<kOp, 3, false, false>;
     case PixelFormat::RGBA8:
       return srgb ? render_rows<kOp, 4, false, true> : render_rows<kOp, 4, false, false>;
-    case PixelFormat::RGB32F: return render_rows<kOp, 3, true, false>;
-    case PixelFormat::RGBA32F: return render_rows<kOp, 4, true, false>;
-    default: return nullptr;
+    case PixelFormat::RGB32F:
+      return render_rows<kOp, 3, true, false>;
+    case PixelFormat::RGBA32F:
+      return render_rows<kOp, 4, true, false>;
+    default:
+      return nullptr;
   }
 }
 
@@ -668,7 +692,8 @@ class RenderBody : public cv::ParallelLoopBody {
     for (int i = 0; i < kChunk; ++i) {
       for (int c = 0; c < 3; ++c) {
         blk.a[p_.channels * i + p_.lane[c]] = p_.airlight[c];
-        blk.b[p_.channels * i + p_.lane[c]] = p_.op == RenderOp::Transfer ? p_.target[c] : p_.airlight[c];
+        blk.b[p_.channels * i + p_.lane[c]] =
+            p_.op == RenderOp::Transfer ? p_.target[c] : p_.airlight[c];
       }
       if (p_.channels == 4) blk.a[4 * i + 3] = blk.b[4 * i + 3] = 0.0f;
     }
@@ -713,8 +738,12 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   check_view(dst, "dst");
   check_view(depth, "depth");
   switch (src.format) {
-    case PixelFormat::RGB8: case PixelFormat::RGBA8: case PixelFormat::BGR8:
-    case PixelFormat::RGB32F: case PixelFormat::RGBA32F: break;
+    case PixelFormat::RGB8:
+    case PixelFormat::RGBA8:
+    case PixelFormat::BGR8:
+    case PixelFormat::RGB32F:
+    case PixelFormat::RGBA32F:
+      break;
     default:
       fail(ErrorKind::Unsupported, "src.format = ", format_name(src.format),
            ": expected RGB8, RGBA8, BGR8, RGB32F or RGBA32F");
@@ -735,13 +764,15 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   check_same_size(depth, src, "depth");
   const bool in_place = dst.data == src.data && dst.stride_bytes == src.stride_bytes;
   if (!in_place && overlaps(src, dst))
-    fail(ErrorKind::InvalidArgument, "dst overlaps src without being the same view: "
+    fail(ErrorKind::InvalidArgument,
+         "dst overlaps src without being the same view: "
          "pass dst = src for in-place rendering or separate memory");
   if (overlaps(depth, dst)) fail(ErrorKind::InvalidArgument, "dst overlaps depth");
   if (o.mask) {
     check_view(*o.mask, "mask");
     if (o.mask->format != PixelFormat::R8)
-      fail(ErrorKind::InvalidArgument, "mask.format = ", format_name(o.mask->format), ": expected R8");
+      fail(ErrorKind::InvalidArgument, "mask.format = ", format_name(o.mask->format),
+           ": expected R8");
     check_same_size(*o.mask, src, "mask");
     if (overlaps(*o.mask, dst)) fail(ErrorKind::InvalidArgument, "dst overlaps mask");
   }
@@ -755,11 +786,12 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   const bool ring = o.airlight_ring_rgb != nullptr || o.airlight_ring_count != 0;
   if (ring) {
     if (op == RenderOp::Transfer)
-      fail(ErrorKind::Unsupported, "airlight_ring_rgb: transfer takes one airlight per atmosphere "
+      fail(ErrorKind::Unsupported,
+           "airlight_ring_rgb: transfer takes one airlight per atmosphere "
            "(airlight_rgb, target_airlight_rgb); pass airlight_ring_rgb = NULL");
     if (o.airlight_ring_rgb == nullptr)
-      fail(ErrorKind::InvalidArgument, "airlight_ring_rgb is NULL with airlight_ring_count = ",
-           o.airlight_ring_count);
+      fail(ErrorKind::InvalidArgument,
+           "airlight_ring_rgb is NULL with airlight_ring_count = ", o.airlight_ring_count);
     if (o.airlight_ring_count < 1 || o.airlight_ring_count > 65536)
       fail(ErrorKind::InvalidArgument, "airlight_ring_count = ", o.airlight_ring_count,
            ": must be in [1, 65536]");
@@ -768,14 +800,16 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
         fail(ErrorKind::InvalidArgument, "airlight_ring_rgb[", i, "] = ", o.airlight_ring_rgb[i],
              ": must be finite and ≥ 0");
     if (o.view_azimuth == nullptr)
-      fail(ErrorKind::InvalidArgument, "view_azimuth is NULL: the airlight ring needs each "
+      fail(ErrorKind::InvalidArgument,
+           "view_azimuth is NULL: the airlight ring needs each "
            "pixel's view azimuth (R32F, rad)");
     check_view(*o.view_azimuth, "view_azimuth");
     if (o.view_azimuth->format != PixelFormat::R32F)
-      fail(ErrorKind::InvalidArgument, "view_azimuth.format = ", format_name(o.view_azimuth->format),
-           ": expected R32F (rad)");
+      fail(ErrorKind::InvalidArgument,
+           "view_azimuth.format = ", format_name(o.view_azimuth->format), ": expected R32F (rad)");
     check_same_size(*o.view_azimuth, src, "view_azimuth");
-    if (overlaps(*o.view_azimuth, dst)) fail(ErrorKind::InvalidArgument, "dst overlaps view_azimuth");
+    if (overlaps(*o.view_azimuth, dst))
+      fail(ErrorKind::InvalidArgument, "dst overlaps view_azimuth");
   }
   if (thread_count < 1 || thread_count > 1024)
     fail(ErrorKind::InvalidArgument, "thread_count = ", thread_count, ": must be in [1, 1024]");
@@ -799,8 +833,9 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   for (int c = 0; c < 3; ++c) {
     p.airlight[c] = static_cast<float>(o.airlight_rgb[c]);
     p.target[c] = static_cast<float>(o.target_airlight_rgb[c]);
-    p.ratio[c] = op == RenderOp::Transfer ? static_cast<float>(o.target_airlight_rgb[c] / o.airlight_rgb[c])
-                                          : 1.0f;
+    p.ratio[c] = op == RenderOp::Transfer
+                     ? static_cast<float>(o.target_airlight_rgb[c] / o.airlight_rgb[c])
+                     : 1.0f;
   }
   const bool bgr = src.format == PixelFormat::BGR8;
   p.lane[0] = bgr ? 2 : 0;
@@ -818,8 +853,9 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   p.skip_m = std::isfinite(skip_f) ? skip_f : FLT_MAX;
   p.floor_m = kInf;
   if (op != RenderOp::Apply) {
-    // Beyond floor_m the clamp acts: remove: min_c Γ_c < floor; transfer: max_c Γ²_c/Γ¹_c > 1/floor.
-    // Found from the Γ the kernel uses (table or exact) by bisection (Γ and Γ¹/Γ² non-increasing).
+    // Beyond floor_m the clamp acts: remove: min_c Γ_c < floor; transfer: max_c Γ²_c/Γ¹_c >
+    // 1/floor. Found from the Γ the kernel uses (table or exact) by bisection (Γ and Γ¹/Γ²
+    // non-increasing).
     const GammaTable& t1 = from.table;
     const GammaTable* t2 = op == RenderOp::Transfer ? &to->table : nullptr;
     const bool exact = o.exact;
@@ -884,9 +920,10 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
 
   // ---- render ----
   const bool fast = !p.exact && p.ring == nullptr;
-  RowsFn fn = op == RenderOp::Apply    ? pick_rows<RenderOp::Apply>(src.format, src.transfer, fast)
-              : op == RenderOp::Remove ? pick_rows<RenderOp::Remove>(src.format, src.transfer, fast)
-                                       : pick_rows<RenderOp::Transfer>(src.format, src.transfer, fast);
+  RowsFn fn = op == RenderOp::Apply ? pick_rows<RenderOp::Apply>(src.format, src.transfer, fast)
+              : op == RenderOp::Remove
+                  ? pick_rows<RenderOp::Remove>(src.format, src.transfer, fast)
+                  : pick_rows<RenderOp::Transfer>(src.format, src.transfer, fast);
   run_parallel(RenderBody(p, fn, stripes), stripes);
   return report;
 }
@@ -912,7 +949,8 @@ RenderReport remove_aerial_perspective(const Context& context, const Atmosphere&
                                        const ImageView& dst, const RenderOptions& options) {
   const int threads = threads_of(context, options);
   auto a = context.render_cache().get(context.response(), atmosphere);
-  return render_aerial_perspective(RenderOp::Remove, *a, nullptr, src, depth, dst, options, threads);
+  return render_aerial_perspective(RenderOp::Remove, *a, nullptr, src, depth, dst, options,
+                                   threads);
 }
 
 RenderReport transfer_aerial_perspective(const Context& context, const Atmosphere& from,

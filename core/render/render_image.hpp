@@ -32,8 +32,8 @@ namespace aerial {
 enum class RenderOp { Apply = 0, Remove = 1, Transfer = 2 };
 
 struct RenderOptions {
-  bool exact = false;      // Γ per pixel from Eq. 17 (double) instead of the float table
-  int thread_count = 0;    // 0: the context's
+  bool exact = false;    // Γ per pixel from Eq. 17 (double) instead of the float table
+  int thread_count = 0;  // 0: the context's
   std::array<double, 3> airlight_rgb{1.0, 1.0, 1.0};  // I∞ (transfer: the source's I∞¹)
   // Optional airlight ring: ring_count × RGB, sector k centred at azimuth 2πk/ring_count,
   // linearly interpolated between sector centres by the R32F view_azimuth (rad) of each pixel.
@@ -42,15 +42,15 @@ struct RenderOptions {
   const ImageView* view_azimuth = nullptr;
   const ImageView* mask = nullptr;  // R8, 0 = leave the pixel alone
   double remove_gamma_floor = 0.05;  // remove: Γ clamped to ≥ this; transfer: Γ²/Γ¹ to ≤ 1/this
-  bool fail_below_floor = false;     // true: a pixel the clamp would touch is an OutOfDomain error
+  bool fail_below_floor = false;  // true: a pixel the clamp would touch is an OutOfDomain error
   std::array<double, 3> target_airlight_rgb{1.0, 1.0, 1.0};  // transfer: I∞²
 };
 
 struct RenderReport {
   std::int64_t pixels_processed = 0;
-  std::int64_t pixels_skipped = 0;     // no geometry, masked, nearer than skip_distance_m
+  std::int64_t pixels_skipped = 0;  // no geometry, masked, nearer than skip_distance_m
   double skip_distance_m = 0.0;
-  std::int64_t pixels_below_floor = 0; // remove, transfer: pixels beyond the clamp's distance
+  std::int64_t pixels_below_floor = 0;  // remove, transfer: pixels beyond the clamp's distance
 };
 
 // Context-free form: atmospheres as RenderAtmosphere (to is used by Transfer only).

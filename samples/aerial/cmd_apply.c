@@ -12,44 +12,96 @@
 
 enum render_kind { RENDER_APPLY, RENDER_REMOVE, RENDER_TRANSFER };
 
-static const char* const k_apply_flags[] = {
-    "--depth", "--turbidity", "--height-m", "--model", "--camera", "--camera-csv", "--airlight",
-    "--sky", "--projection", "--fov-deg", "--north-deg", "--calib", "--sky-band-deg",
-    "--mask", "--exact", "--threads", "--gamma-floor", "--fail-below-floor", "-o", "--json",
-    "--help", NULL};
-static const char* const k_transfer_flags[] = {
-    "--depth", "--from-turbidity", "--to-turbidity", "--height-m", "--model", "--camera",
-    "--camera-csv", "--from-airlight", "--to-airlight", "--mask", "--exact", "--threads",
-    "--gamma-floor", "--fail-below-floor", "-o", "--json", "--help", NULL};
+static const char* const k_apply_flags[] = {"--depth",
+                                            "--turbidity",
+                                            "--height-m",
+                                            "--model",
+                                            "--camera",
+                                            "--camera-csv",
+                                            "--airlight",
+                                            "--sky",
+                                            "--projection",
+                                            "--fov-deg",
+                                            "--north-deg",
+                                            "--calib",
+                                            "--sky-band-deg",
+                                            "--mask",
+                                            "--exact",
+                                            "--threads",
+                                            "--gamma-floor",
+                                            "--fail-below-floor",
+                                            "-o",
+                                            "--json",
+                                            "--help",
+                                            NULL};
+static const char* const k_transfer_flags[] = {"--depth",
+                                               "--from-turbidity",
+                                               "--to-turbidity",
+                                               "--height-m",
+                                               "--model",
+                                               "--camera",
+                                               "--camera-csv",
+                                               "--from-airlight",
+                                               "--to-airlight",
+                                               "--mask",
+                                               "--exact",
+                                               "--threads",
+                                               "--gamma-floor",
+                                               "--fail-below-floor",
+                                               "-o",
+                                               "--json",
+                                               "--help",
+                                               NULL};
 /* Flags that take a value (for finding the positional IMAGE). */
-static const char* const k_value_flags[] = {
-    "--depth", "--turbidity", "--height-m", "--model", "--camera", "--camera-csv", "--airlight",
-    "--sky", "--projection", "--fov-deg", "--north-deg", "--calib", "--sky-band-deg", "--mask",
-    "--threads", "--gamma-floor", "-o", "--from-turbidity", "--to-turbidity", "--from-airlight",
-    "--to-airlight", NULL};
+static const char* const k_value_flags[] = {"--depth",
+                                            "--turbidity",
+                                            "--height-m",
+                                            "--model",
+                                            "--camera",
+                                            "--camera-csv",
+                                            "--airlight",
+                                            "--sky",
+                                            "--projection",
+                                            "--fov-deg",
+                                            "--north-deg",
+                                            "--calib",
+                                            "--sky-band-deg",
+                                            "--mask",
+                                            "--threads",
+                                            "--gamma-floor",
+                                            "-o",
+                                            "--from-turbidity",
+                                            "--to-turbidity",
+                                            "--from-airlight",
+                                            "--to-airlight",
+                                            NULL};
 
 static void print_help(enum render_kind kind) {
   if (kind == RENDER_TRANSFER) {
-    printf("usage: aerial transfer IMAGE --depth DEPTH.exr --from-turbidity T1 --to-turbidity T2\n"
-           "       --from-airlight R,G,B --to-airlight R,G,B [--height-m H] [--model M]\n"
-           "       [--camera NAME | --camera-csv FILE] [--mask MASK] [--exact] [--threads N]\n"
-           "       [--gamma-floor F] [--fail-below-floor] -o OUT [--json]\n"
-           "Eq. 18: re-renders IMAGE, seen through turbidity T1, as if seen through T2.\n");
+    printf(
+        "usage: aerial transfer IMAGE --depth DEPTH.exr --from-turbidity T1 --to-turbidity T2\n"
+        "       --from-airlight R,G,B --to-airlight R,G,B [--height-m H] [--model M]\n"
+        "       [--camera NAME | --camera-csv FILE] [--mask MASK] [--exact] [--threads N]\n"
+        "       [--gamma-floor F] [--fail-below-floor] -o OUT [--json]\n"
+        "Eq. 18: re-renders IMAGE, seen through turbidity T1, as if seen through T2.\n");
   } else {
-    printf("usage: aerial %s IMAGE --depth DEPTH.exr --turbidity T [--height-m H] [--model M]\n"
-           "       [--camera NAME | --camera-csv FILE]\n"
-           "       (--airlight R,G,B | --sky SKYIMAGE [--projection P] [--fov-deg F] [--north-deg N]\n"
-           "        [--calib FILE] [--sky-band-deg B=10]) [--mask MASK] [--exact] [--threads N]\n"
-           "       %s-o OUT [--json]\n",
-           kind == RENDER_APPLY ? "apply" : "remove",
-           kind == RENDER_REMOVE ? "[--gamma-floor F=0.05] [--fail-below-floor] " : "");
-    printf("%s\n", kind == RENDER_APPLY
-                       ? "Eq. 16: adds the haze of turbidity T to IMAGE at the depths of DEPTH."
-                       : "Inverse of Eq. 16: removes the haze of turbidity T (Γ clamped to the floor).");
+    printf(
+        "usage: aerial %s IMAGE --depth DEPTH.exr --turbidity T [--height-m H] [--model M]\n"
+        "       [--camera NAME | --camera-csv FILE]\n"
+        "       (--airlight R,G,B | --sky SKYIMAGE [--projection P] [--fov-deg F] [--north-deg N]\n"
+        "        [--calib FILE] [--sky-band-deg B=10]) [--mask MASK] [--exact] [--threads N]\n"
+        "       %s-o OUT [--json]\n",
+        kind == RENDER_APPLY ? "apply" : "remove",
+        kind == RENDER_REMOVE ? "[--gamma-floor F=0.05] [--fail-below-floor] " : "");
+    printf("%s\n",
+           kind == RENDER_APPLY
+               ? "Eq. 16: adds the haze of turbidity T to IMAGE at the depths of DEPTH."
+               : "Inverse of Eq. 16: removes the haze of turbidity T (Γ clamped to the floor).");
   }
-  printf("Depth: EXR, metres (one channel or R of RGB); 0 or +inf = no geometry, left unchanged.\n"
-         "Airlight: linear RGB (0-1 for 8-bit images). MASK: image whose first channel is 0 where\n"
-         "pixels are left alone. PNG/JPEG are 8-bit sRGB, EXR linear float; OUT by extension.\n");
+  printf(
+      "Depth: EXR, metres (one channel or R of RGB); 0 or +inf = no geometry, left unchanged.\n"
+      "Airlight: linear RGB (0-1 for 8-bit images). MASK: image whose first channel is 0 where\n"
+      "pixels are left alone. PNG/JPEG are 8-bit sRGB, EXR linear float; OUT by extension.\n");
 }
 
 static double now_s(void) {
@@ -59,7 +111,8 @@ static double now_s(void) {
 }
 
 /* First channel of a loaded image as a new R32F (depth) or R8 (mask) image. */
-static aerial_status first_channel(const aerial_image_view* in, int32_t format, aerial_image_view* out) {
+static aerial_status first_channel(const aerial_image_view* in, int32_t format,
+                                   aerial_image_view* out) {
   int x, y, bpp = aerial_pixel_format_bytes(in->format);
   aerial_status s;
   if (format == AERIAL_PIXEL_R32F && in->format == AERIAL_PIXEL_R32F) {
@@ -77,13 +130,17 @@ static aerial_status first_channel(const aerial_image_view* in, int32_t format, 
                      in->format == AERIAL_PIXEL_R32F;
       if (format == AERIAL_PIXEL_R32F) {
         float v = 0.0f;
-        if (is_float) memcpy(&v, px, sizeof v);
-        else v = (float)px[0];
+        if (is_float)
+          memcpy(&v, px, sizeof v);
+        else
+          v = (float)px[0];
         memcpy(orow + 4 * (size_t)x, &v, sizeof v);
       } else {
         float v = 0.0f;
-        if (is_float) memcpy(&v, px, sizeof v);
-        else v = (float)px[in->format == AERIAL_PIXEL_BGR8 ? 2 : 0];
+        if (is_float)
+          memcpy(&v, px, sizeof v);
+        else
+          v = (float)px[in->format == AERIAL_PIXEL_BGR8 ? 2 : 0];
         orow[x] = v != 0.0f ? 255 : 0;
       }
     }
@@ -123,7 +180,8 @@ static int run(enum render_kind kind, int argc, char** argv) {
     print_help(kind);
     return CLI_EXIT_OK;
   }
-  if ((rc = cli_check_flags(cmd, argc, argv, kind == RENDER_TRANSFER ? k_transfer_flags : k_apply_flags)))
+  if ((rc = cli_check_flags(cmd, argc, argv,
+                            kind == RENDER_TRANSFER ? k_transfer_flags : k_apply_flags)))
     return rc;
   path = cli_positional(argc, argv, k_value_flags);
   depth_path = cli_flag(argc, argv, "--depth");
@@ -151,7 +209,8 @@ static int run(enum render_kind kind, int argc, char** argv) {
     if (!sky_path && (rc = parse_rgb(cmd, argc, argv, "--airlight", opt.airlight_rgb))) return rc;
   }
   if ((rc = cli_int(cmd, argc, argv, "--threads", 0, &threads))) return rc;
-  if (threads < 0) return cli_usage_error(cmd, "--threads = %d: expected ≥ 0 (0 = all cores)", threads);
+  if (threads < 0)
+    return cli_usage_error(cmd, "--threads = %d: expected ≥ 0 (0 = all cores)", threads);
   if ((rc = cli_double(cmd, argc, argv, "--gamma-floor", 0, &floor))) return rc;
   opt.remove_gamma_floor = floor;
   opt.exact = cli_has(argc, argv, "--exact") ? 1 : 0;
@@ -192,12 +251,16 @@ static int run(enum render_kind kind, int argc, char** argv) {
     if (s != AERIAL_OK) goto status_error;
   }
 
-  if ((s = aerial_image_allocate(img.width, img.height, img.format, img.transfer, &out)) != AERIAL_OK)
+  if ((s = aerial_image_allocate(img.width, img.height, img.format, img.transfer, &out)) !=
+      AERIAL_OK)
     goto status_error;
   t0 = now_s();
-  if (kind == RENDER_APPLY) s = aerial_apply(ctx, &atm, &img, &depth, &out, &opt, &rep);
-  else if (kind == RENDER_REMOVE) s = aerial_remove(ctx, &atm, &img, &depth, &out, &opt, &rep);
-  else s = aerial_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
+  if (kind == RENDER_APPLY)
+    s = aerial_apply(ctx, &atm, &img, &depth, &out, &opt, &rep);
+  else if (kind == RENDER_REMOVE)
+    s = aerial_remove(ctx, &atm, &img, &depth, &out, &opt, &rep);
+  else
+    s = aerial_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
   seconds = now_s() - t0;
   if (s != AERIAL_OK) goto status_error;
   if ((s = aerial_image_save(out_path, &out)) != AERIAL_OK) goto status_error;
@@ -215,10 +278,11 @@ static int run(enum render_kind kind, int argc, char** argv) {
     json_end_object(&j);
     json_finish(&j);
   } else {
-    printf("%s: wrote %s (%dx%d), %lld pixels processed, %lld skipped (nearer than %.2f m, no "
-           "geometry or masked), %.4f s\n",
-           cmd, out_path, img.width, img.height, (long long)rep.pixels_processed,
-           (long long)rep.pixels_skipped, rep.skip_distance_m, seconds);
+    printf(
+        "%s: wrote %s (%dx%d), %lld pixels processed, %lld skipped (nearer than %.2f m, no "
+        "geometry or masked), %.4f s\n",
+        cmd, out_path, img.width, img.height, (long long)rep.pixels_processed,
+        (long long)rep.pixels_skipped, rep.skip_distance_m, seconds);
     if (kind != RENDER_APPLY && rep.pixels_below_floor > 0)
       printf("%s: %d pixels were beyond the Γ floor %g and clamped\n", cmd, rep.pixels_below_floor,
              opt.remove_gamma_floor);

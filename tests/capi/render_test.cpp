@@ -29,7 +29,9 @@ struct Buffer {
     for (int y = 0; y < h; ++y)
       std::memset(row(y), 0, static_cast<size_t>(w) * aerial_pixel_format_bytes(format));
   }
-  unsigned char* row(int y) { return static_cast<unsigned char*>(view.data) + view.stride_bytes * y; }
+  unsigned char* row(int y) {
+    return static_cast<unsigned char*>(view.data) + view.stride_bytes * y;
+  }
   float* frow(int y) { return reinterpret_cast<float*>(row(y)); }
   bool guard_intact(int guard = 32) const {
     for (int i = 0; i < guard; ++i)
@@ -70,7 +72,8 @@ TEST_F(RenderApi, ApplyRemoveRoundTripAndReport) {
   Buffer back(64, 8, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
   fill(src, 0.1f);
   for (int y = 0; y < 8; ++y)
-    for (int x = 0; x < 64; ++x) depth.frow(y)[x] = x < 16 ? 0.0f : 40.0f * x;  // ≤ 2.5 km: Γ > 0.05 at T = 4.36
+    for (int x = 0; x < 64; ++x)
+      depth.frow(y)[x] = x < 16 ? 0.0f : 40.0f * x;  // ≤ 2.5 km: Γ > 0.05 at T = 4.36
   ASSERT_EQ(aerial_apply(ctx, &atm, &src.view, &depth.view, &hazy.view, &opt, &rep), AERIAL_OK)
       << aerial_last_error();
   EXPECT_EQ(rep.pixels_processed + rep.pixels_skipped, 64 * 8);
@@ -101,7 +104,8 @@ TEST_F(RenderApi, TransferEqualIsIdentityInPlace) {
     }
   std::vector<unsigned char> before = img.bytes;
   for (int i = 0; i < 3; ++i) opt.target_airlight_rgb[i] = opt.airlight_rgb[i];
-  ASSERT_EQ(aerial_transfer(ctx, &atm, &atm, &img.view, &depth.view, &img.view, &opt, &rep), AERIAL_OK)
+  ASSERT_EQ(aerial_transfer(ctx, &atm, &atm, &img.view, &depth.view, &img.view, &opt, &rep),
+            AERIAL_OK)
       << aerial_last_error();
   EXPECT_EQ(img.bytes, before);
 }
@@ -189,7 +193,8 @@ TEST_F(RenderApi, OlderOptionsAndNullOptions) {
   Buffer dst(4, 2, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 4; ++x) depth.frow(y)[x] = kInf;
-  EXPECT_EQ(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, nullptr, nullptr), AERIAL_OK);
+  EXPECT_EQ(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, nullptr, nullptr),
+            AERIAL_OK);
   aerial_render_options old = opt;
   old.struct_size = offsetof(aerial_render_options, remove_fail_below_floor);
   EXPECT_EQ(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &old, &rep), AERIAL_OK)

@@ -44,14 +44,15 @@ TEST(RenderAllocations, NoneOnceCached) {
   const int w = 300, h = 20;
   std::vector<float> src(w * h * 3, 0.25f), dst(w * h * 3), depth(w * h);
   for (int i = 0; i < w * h; ++i) depth[i] = 10.0f * (i % 5000);
-  const ImageView s = view(src, w, h, PixelFormat::RGB32F), t = view(dst, w, h, PixelFormat::RGB32F),
+  const ImageView s = view(src, w, h, PixelFormat::RGB32F),
+                  t = view(dst, w, h, PixelFormat::RGB32F),
                   d = view(depth, w, h, PixelFormat::R32F);
   RenderOptions o;
   o.thread_count = 1;
   for (bool exact : {false, true}) {
     o.exact = exact;
     const long start = g_allocations.load();
-    apply_aerial_perspective(ctx, a, s, d, t, o);  // builds and caches
+    apply_aerial_perspective(ctx, a, s, d, t, o);            // builds and caches
     if (!exact) EXPECT_GT(g_allocations.load() - start, 0);  // the counter sees the table build
     remove_aerial_perspective(ctx, a, s, d, t, o);
     transfer_aerial_perspective(ctx, a, b, s, d, t, o);

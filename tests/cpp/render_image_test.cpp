@@ -1,5 +1,7 @@
 // CPU rendering (Eq. 16, its inverse, Eq. 18) over images with depth: limits, inverses, format
 // agreement, untouched pixels, skipping, threads, bad input and memory bounds.
+#include "core/render/render_image.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
 #include "core/render/attenuation.hpp"
-#include "core/render/render_image.hpp"
 
 namespace aerial {
 namespace {
@@ -66,7 +67,8 @@ struct Image {
     const std::int64_t row = static_cast<std::int64_t>(view.width) * bytes_per_pixel(view.format);
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(bytes.size()); ++i) {
       const std::int64_t k = i - offset;
-      const bool inside = k >= 0 && k < view.stride_bytes * view.height && (k % view.stride_bytes) < row;
+      const bool inside =
+          k >= 0 && k < view.stride_bytes * view.height && (k % view.stride_bytes) < row;
       if (!inside && bytes[i] != 0xA5) return false;
     }
     return true;
@@ -176,7 +178,8 @@ TEST(Apply, MatchesEq16WithExactGamma) {
   }
 }
 
-// ---- inverse and Eq. 18 ---------------------------------------------------------------------------
+// ---- inverse and Eq. 18
+// ---------------------------------------------------------------------------
 
 // remove(apply(x)) = x where Γ ≥ 0.05 (both use the same Γ, so only rounding is left: the division
 // by Γ ≥ 0.05 amplifies float rounding of ~1e-7 by ≤ 20).
@@ -194,7 +197,8 @@ TEST(Remove, UndoesApplyWhereGammaAboveFloor) {
       const auto g = synthetic_thick(depth.at<float>(x, y));
       if (std::min({g[0], g[1], g[2]}) < 0.05) continue;
       ++compared;
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(back.at<float>(x, y, c), src.at<float>(x, y, c), 1e-5);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(back.at<float>(x, y, c), src.at<float>(x, y, c), 1e-5);
     }
   EXPECT_GT(compared, 200);
   EXPECT_GT(r.pixels_below_floor, 0);  // the far pixels were clamped, and counted
@@ -241,7 +245,8 @@ TEST(Transfer, EqualAtmospheresAreTheIdentity) {
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 120; ++x)
       EXPECT_NEAR(dst.view.row<float>(y)[x], src.view.row<float>(y)[x], 1e-6);  // float rounding
-  Image src8 = random_u8(40, 8, PixelFormat::RGB8, 9), dst8(40, 8, PixelFormat::RGB8, Transfer::Srgb);
+  Image src8 = random_u8(40, 8, PixelFormat::RGB8, 9),
+        dst8(40, 8, PixelFormat::RGB8, Transfer::Srgb);
   render_aerial_perspective(RenderOp::Transfer, thick(), &thick(), src8.view, depth.view, dst8.view,
                             o, 1);
   for (int y = 0; y < 8; ++y)
@@ -265,15 +270,15 @@ TEST(Transfer, MatchesEq18) {
       for (int c = 0; c < 3; ++c) {
         const double i1 = src.at<float>(x, y, c);
         const double a1 = o.airlight_rgb[c], a2 = o.target_airlight_rgb[c];
-        const double want = (s > 0 && s < kInf)
-                                ? i1 * a2 * g2[c] / (a1 * g1[c]) + a2 * (1 - g2[c] / g1[c])
-                                : i1;
+        const double want =
+            (s > 0 && s < kInf) ? i1 * a2 * g2[c] / (a1 * g1[c]) + a2 * (1 - g2[c] / g1[c]) : i1;
         EXPECT_NEAR(dst.at<float>(x, y, c), std::max(want, 0.0), 2e-4) << x << "," << y;
       }
     }
 }
 
-// ---- formats --------------------------------------------------------------------------------------
+// ---- formats
+// --------------------------------------------------------------------------------------
 
 // The 8-bit path (decode, compute, exact re-encode) and the float path on the decoded image agree
 // to one code: the only difference is the final rounding of the float result.
@@ -315,7 +320,8 @@ TEST(Formats, BgrIsRgbSwapped) {
     for (int x = 0; x < 30; ++x)
       for (int c = 0; c < 3; ++c) bgr.at<std::uint8_t>(x, y, 2 - c) = rgb.at<std::uint8_t>(x, y, c);
   Image depth = depth_map(30, 5, 15);
-  Image out_rgb(30, 5, PixelFormat::RGB8, Transfer::Srgb), out_bgr(30, 5, PixelFormat::BGR8, Transfer::Srgb);
+  Image out_rgb(30, 5, PixelFormat::RGB8, Transfer::Srgb),
+      out_bgr(30, 5, PixelFormat::BGR8, Transfer::Srgb);
   apply(thin(), rgb.view, depth.view, out_rgb.view, o);
   apply(thin(), bgr.view, depth.view, out_bgr.view, o);
   for (int y = 0; y < 5; ++y)
@@ -326,7 +332,8 @@ TEST(Formats, BgrIsRgbSwapped) {
 
 TEST(Formats, LinearEightBit) {
   const RenderOptions o = airlight(1, 1, 1);
-  Image src(4, 1, PixelFormat::RGB8, Transfer::Linear), dst(4, 1, PixelFormat::RGB8, Transfer::Linear);
+  Image src(4, 1, PixelFormat::RGB8, Transfer::Linear),
+      dst(4, 1, PixelFormat::RGB8, Transfer::Linear);
   for (int x = 0; x < 12; ++x) src.view.row<std::uint8_t>(0)[x] = 0;
   Image depth = constant_depth(4, 1, 1e9f);
   apply(thin(), src.view, depth.view, dst.view, o);
@@ -403,8 +410,10 @@ TEST(Skipping, MaskLeavesPixelsAlone) {
       const bool off = mask.at<std::uint8_t>(x, y) == 0;
       masked += off;
       for (int c = 0; c < 3; ++c)
-        if (off) EXPECT_EQ(dst.at<std::uint8_t>(x, y, c), src.at<std::uint8_t>(x, y, c));
-        else EXPECT_GE(dst.at<std::uint8_t>(x, y, c), 250);  // Γ(100 km) ≈ e^−2..e^−7
+        if (off)
+          EXPECT_EQ(dst.at<std::uint8_t>(x, y, c), src.at<std::uint8_t>(x, y, c));
+        else
+          EXPECT_GE(dst.at<std::uint8_t>(x, y, c), 250);  // Γ(100 km) ≈ e^−2..e^−7
     }
   EXPECT_EQ(r.pixels_skipped, masked);
 }
@@ -432,7 +441,8 @@ TEST(Ring, ConstantRingIsTheScalarAirlightAndSectorsInterpolate) {
   Image depth = constant_depth(w, h, 1e9f);  // Γ ≈ 0: the output is the airlight itself
   Image az(w, h, PixelFormat::R32F);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) az.at<float>(x, y) = static_cast<float>(x * 0.5 - 3.0);  // any value
+    for (int x = 0; x < w; ++x)
+      az.at<float>(x, y) = static_cast<float>(x * 0.5 - 3.0);   // any value
   const float ring2[6] = {0.2f, 0.4f, 0.6f, 0.8f, 0.6f, 0.4f};  // sectors at 0 and π
   RenderOptions o;
   o.airlight_ring_rgb = ring2;
@@ -478,7 +488,8 @@ TEST(Context, ApplyThroughCacheMatchesAttenuationModel) {
   EXPECT_EQ(ctx.render_cache().builds(), 1u);  // reused
 }
 
-// ---- bad input ------------------------------------------------------------------------------------
+// ---- bad input
+// ------------------------------------------------------------------------------------
 
 ErrorKind kind_of(const std::function<void()>& f) {
   try {
@@ -495,9 +506,8 @@ TEST(BadInput, StatusesAndNothingWritten) {
   Image src = random_float(8, 4, PixelFormat::RGB32F, 25);
   Image depth = constant_depth(8, 4, 1000.0f);
   Image dst(8, 4, PixelFormat::RGB32F);
-  auto run = [&](const ImageView& s, const ImageView& d, const ImageView& t, RenderOptions oo = {}) {
-    apply(thin(), s, d, t, oo);
-  };
+  auto run = [&](const ImageView& s, const ImageView& d, const ImageView& t,
+                 RenderOptions oo = {}) { apply(thin(), s, d, t, oo); };
   auto untouched = [&] {
     for (int y = 0; y < 4; ++y)
       for (int x = 0; x < 24; ++x)
@@ -519,7 +529,8 @@ TEST(BadInput, StatusesAndNothingWritten) {
     EXPECT_NE(std::string(e.what()).find("depth(3, 2) = -5"), std::string::npos) << e.what();
   }
   Image small_depth = constant_depth(8, 3, 1000.0f);
-  EXPECT_EQ(kind_of([&] { run(src.view, small_depth.view, dst.view, o); }), ErrorKind::InvalidArgument);
+  EXPECT_EQ(kind_of([&] { run(src.view, small_depth.view, dst.view, o); }),
+            ErrorKind::InvalidArgument);
   Image r32 = constant_depth(8, 4, 1.0f);
   EXPECT_EQ(kind_of([&] { run(r32.view, depth.view, r32.view, o); }), ErrorKind::Unsupported);
   ImageView null_src = src.view;
@@ -527,11 +538,13 @@ TEST(BadInput, StatusesAndNothingWritten) {
   EXPECT_EQ(kind_of([&] { run(null_src, depth.view, dst.view, o); }), ErrorKind::InvalidArgument);
   ImageView short_stride = src.view;
   short_stride.stride_bytes = 8 * 12 - 1;
-  EXPECT_EQ(kind_of([&] { run(short_stride, depth.view, dst.view, o); }), ErrorKind::InvalidArgument);
+  EXPECT_EQ(kind_of([&] { run(short_stride, depth.view, dst.view, o); }),
+            ErrorKind::InvalidArgument);
   Image dst4(8, 4, PixelFormat::RGBA32F);
   EXPECT_EQ(kind_of([&] { run(src.view, depth.view, dst4.view, o); }), ErrorKind::InvalidArgument);
   Image dst_big(9, 4, PixelFormat::RGB32F);
-  EXPECT_EQ(kind_of([&] { run(src.view, depth.view, dst_big.view, o); }), ErrorKind::InvalidArgument);
+  EXPECT_EQ(kind_of([&] { run(src.view, depth.view, dst_big.view, o); }),
+            ErrorKind::InvalidArgument);
   ImageView shifted = src.view;  // partial overlap of src and dst
   shifted.data = static_cast<unsigned char*>(src.view.data) + 12;
   shifted.width = 7;
@@ -541,9 +554,11 @@ TEST(BadInput, StatusesAndNothingWritten) {
   EXPECT_EQ(kind_of([&] { run(src7, depth7.view, shifted, o); }), ErrorKind::InvalidArgument);
   RenderOptions nan_air = o;
   nan_air.airlight_rgb[1] = std::nan("");
-  EXPECT_EQ(kind_of([&] { run(src.view, depth.view, dst.view, nan_air); }), ErrorKind::InvalidArgument);
+  EXPECT_EQ(kind_of([&] { run(src.view, depth.view, dst.view, nan_air); }),
+            ErrorKind::InvalidArgument);
   Image srgb_float(8, 4, PixelFormat::RGB32F, Transfer::Srgb);
-  EXPECT_EQ(kind_of([&] { run(srgb_float.view, depth.view, srgb_float.view, o); }), ErrorKind::Unsupported);
+  EXPECT_EQ(kind_of([&] { run(srgb_float.view, depth.view, srgb_float.view, o); }),
+            ErrorKind::Unsupported);
   RenderOptions bad_floor = o;
   bad_floor.remove_gamma_floor = 0.0;
   EXPECT_EQ(kind_of([&] {
@@ -563,7 +578,8 @@ TEST(BadInput, StatusesAndNothingWritten) {
   odd_stride.height = 3;
   Image depth3 = constant_depth(8, 3, 1000.0f);
   Image dst3(8, 3, PixelFormat::RGB32F);
-  EXPECT_EQ(kind_of([&] { run(odd_stride, depth3.view, dst3.view, o); }), ErrorKind::InvalidArgument);
+  EXPECT_EQ(kind_of([&] { run(odd_stride, depth3.view, dst3.view, o); }),
+            ErrorKind::InvalidArgument);
   ImageView odd_depth = depth.view;
   odd_depth.data = static_cast<unsigned char*>(depth.view.data) + 1;
   odd_depth.width = 7;
@@ -573,7 +589,8 @@ TEST(BadInput, StatusesAndNothingWritten) {
   Image mask(8, 4, PixelFormat::R32F);
   RenderOptions bad_mask = o;
   bad_mask.mask = &mask.view;
-  EXPECT_EQ(kind_of([&] { run(src.view, depth.view, dst.view, bad_mask); }), ErrorKind::InvalidArgument);
+  EXPECT_EQ(kind_of([&] { run(src.view, depth.view, dst.view, bad_mask); }),
+            ErrorKind::InvalidArgument);
   EXPECT_TRUE(untouched());
 }
 
@@ -586,8 +603,8 @@ TEST(Bounds, SubViewsWithOddStrides) {
     for (int w : {1, 3, 257, 300}) {
       const int h = 5;
       // Strides: odd for 8-bit; float views need 4-byte alignment, so 4·odd padding there.
-      Image big = is_float(f) ? random_float(w + 6, h + 4, f, 26, 12)
-                              : random_u8(w + 6, h + 4, f, 26, 5);
+      Image big =
+          is_float(f) ? random_float(w + 6, h + 4, f, 26, 12) : random_u8(w + 6, h + 4, f, 26, 5);
       ImageView sub = big.view;  // interior (3, 2) … (3 + w, 2 + h)
       sub.data = big.view.row<unsigned char>(2) + 3 * bytes_per_pixel(f);
       sub.width = w;

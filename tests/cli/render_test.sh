@@ -70,6 +70,14 @@ check "apply counts add up to 64x32" test $((processed + skipped)) -eq 2048
 check "apply skips the no-geometry pixels" test "$skipped" -ge $((16 * 32 + 48))
 check "apply processes the rest" test "$processed" -eq $((48 * 31))
 
+# airlight from a sky frame (aerial sky renders one; aerial_airlight_estimate reads its horizon band)
+"$AERIAL" sky --turbidity 3 --sun-zenith-deg 40 --sun-azimuth-deg 180 --size 128 -o "$TMP/sky.png" >/dev/null
+check "sky frame for --sky" test -s "$TMP/sky.png"
+"$AERIAL" apply "$TMP/scene.png" --depth "$TMP/depth.exr" --turbidity 3 --sky "$TMP/sky.png" \
+  -o "$TMP/hazy_sky.png" --json >"$TMP/sky.json" 2>"$TMP/sky.err"
+check "apply --sky exits 0" test $? -eq 0
+check "apply --sky reports the airlight" grep -q '"airlight_rgb":\[0\.' "$TMP/sky.json"
+
 # remove and transfer run, human summary without --json
 "$AERIAL" remove "$TMP/hazy.png" --depth "$TMP/depth.exr" --turbidity 4.36 --airlight 0.8,0.85,0.9 \
   -o "$TMP/clear.exr" >"$TMP/remove.out" 2>&1
@@ -106,6 +114,8 @@ expect_usage "bad airlight" "--airlight" apply "$TMP/scene.png" --depth "$TMP/de
   --turbidity 3 --airlight 1,1 -o "$TMP/x.png"
 expect_usage "negative airlight" "airlight_rgb" apply "$TMP/scene.png" --depth "$TMP/depth.exr" \
   --turbidity 3 --airlight 1,-1,1 -o "$TMP/x.png"
+expect_usage "airlight and sky" "not both" apply "$TMP/scene.png" --depth "$TMP/depth.exr" \
+  --turbidity 3 --airlight 1,1,1 --sky "$TMP/sky.png" -o "$TMP/x.png"
 expect_usage "unknown flag" "--bogus" apply "$TMP/scene.png" --depth "$TMP/depth.exr" \
   --turbidity 3 --airlight 1,1,1 -o "$TMP/x.png" --bogus
 expect_usage "turbidity below 1" "turbidity" transfer "$TMP/scene.png" --depth "$TMP/depth.exr" \

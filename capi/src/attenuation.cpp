@@ -28,6 +28,16 @@ void check_elevation(double e) {
   require_range(e, -M_PI / 2 - 1e-12, M_PI / 2 + 1e-12, "elevation_rad");
 }
 
+// Shared body of aerial_attenuation and aerial_attenuation_reference.
+void gamma_for(const CameraResponse& response, const Atmosphere& a, double elevation_rad,
+               const double* distance_m, int32_t count, double* gamma_rgb) {
+  const AttenuationModel model(response, a);
+  for (int32_t i = 0; i < count; ++i) {
+    const auto g = model.gamma(distance_m[i], elevation_rad);
+    for (int k = 0; k < 3; ++k) gamma_rgb[3 * i + k] = g[k];
+  }
+}
+
 LutDesc to_core_lut(const aerial_lut_desc* d) {
   check_struct(d, "desc");
   LutDesc o;
@@ -56,11 +66,7 @@ aerial_status aerial_attenuation(const aerial_context* context, const aerial_atm
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   check_elevation(elevation_rad);
   check_distances(distance_m, count, gamma_rgb);
-  const AttenuationModel model(c.response(), a);
-  for (int32_t i = 0; i < count; ++i) {
-    const auto g = model.gamma(distance_m[i], elevation_rad);
-    for (int k = 0; k < 3; ++k) gamma_rgb[3 * i + k] = g[k];
-  }
+  gamma_for(c.response(), a, elevation_rad, distance_m, count, gamma_rgb);
   AERIAL_CATCH
 }
 
@@ -72,11 +78,7 @@ aerial_status aerial_attenuation_reference(const aerial_context* context, const 
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   check_elevation(elevation_rad);
   check_distances(distance_m, count, gamma_rgb);
-  const AttenuationModel model(make_response(c.camera(), make_grid(1.0)), a);
-  for (int32_t i = 0; i < count; ++i) {
-    const auto g = model.gamma(distance_m[i], elevation_rad);
-    for (int k = 0; k < 3; ++k) gamma_rgb[3 * i + k] = g[k];
-  }
+  gamma_for(make_response(c.camera(), make_grid(1.0)), a, elevation_rad, distance_m, count, gamma_rgb);
   AERIAL_CATCH
 }
 

@@ -32,16 +32,7 @@ aerial_status aerial_capture_camera_id(int32_t index, char* buffer, int32_t capa
 aerial_status aerial_capture_frame(int32_t index, int32_t timeout_ms, aerial_image_view* image) {
   AERIAL_TRY
   check_not_null(image, "image");
-  OwnedImage o = capture_frame(index, timeout_ms);
-  void* data = std::malloc(o.bytes.size());
-  if (!data) throw std::bad_alloc();
-  std::memcpy(data, o.bytes.data(), o.bytes.size());
-  image->data = data;
-  image->width = o.view.width;
-  image->height = o.view.height;
-  image->stride_bytes = o.view.stride_bytes;
-  image->format = o.view.format == PixelFormat::BGR8 ? AERIAL_PIXEL_BGR8 : AERIAL_PIXEL_RGB8;
-  image->transfer = AERIAL_TRANSFER_SRGB;
+  export_owned_image(capture_frame(index, timeout_ms), image);
   AERIAL_CATCH
 }
 

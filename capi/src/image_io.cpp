@@ -5,6 +5,22 @@
 #include "capi/src/firewall.hpp"
 #include "core/io/image_io.hpp"
 
+namespace aerial::capi {
+
+void export_owned_image(const OwnedImage& o, aerial_image_view* image) {
+  void* data = std::malloc(o.bytes.size());
+  if (!data) throw std::bad_alloc();
+  std::memcpy(data, o.bytes.data(), o.bytes.size());
+  image->data = data;
+  image->width = o.view.width;
+  image->height = o.view.height;
+  image->stride_bytes = o.view.stride_bytes;
+  image->format = static_cast<int32_t>(o.view.format);
+  image->transfer = o.view.transfer == Transfer::Srgb ? AERIAL_TRANSFER_SRGB : AERIAL_TRANSFER_LINEAR;
+}
+
+}  // namespace aerial::capi
+
 using namespace aerial;
 using namespace aerial::capi;
 
@@ -36,16 +52,7 @@ aerial_status aerial_image_load(const char* path, aerial_image_view* image) {
   AERIAL_TRY
   check_not_null(path, "path");
   check_not_null(image, "image");
-  OwnedImage o = load_image(path);
-  void* data = std::malloc(o.bytes.size());
-  if (!data) throw std::bad_alloc();
-  std::memcpy(data, o.bytes.data(), o.bytes.size());
-  image->data = data;
-  image->width = o.view.width;
-  image->height = o.view.height;
-  image->stride_bytes = o.view.stride_bytes;
-  image->format = static_cast<int32_t>(o.view.format);
-  image->transfer = o.view.transfer == Transfer::Srgb ? AERIAL_TRANSFER_SRGB : AERIAL_TRANSFER_LINEAR;
+  export_owned_image(load_image(path), image);
   AERIAL_CATCH
 }
 

@@ -168,15 +168,7 @@ aerial_status aerial_video_read(aerial_video* video, aerial_image_view* image, i
   *has_frame = 0;
   OwnedImage o;
   if (!video->impl.read(&o)) return AERIAL_OK;
-  void* data = std::malloc(o.bytes.size());
-  if (!data) throw std::bad_alloc();
-  std::memcpy(data, o.bytes.data(), o.bytes.size());
-  image->data = data;
-  image->width = o.view.width;
-  image->height = o.view.height;
-  image->stride_bytes = o.view.stride_bytes;
-  image->format = static_cast<int32_t>(o.view.format);
-  image->transfer = o.view.transfer == Transfer::Srgb ? AERIAL_TRANSFER_SRGB : AERIAL_TRANSFER_LINEAR;
+  export_owned_image(o, image);
   *has_frame = 1;
   AERIAL_CATCH
 }

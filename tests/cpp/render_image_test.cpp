@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "core/common/context.hpp"
@@ -486,6 +487,34 @@ TEST(Context, ApplyThroughCacheMatchesAttenuationModel) {
   EXPECT_EQ(ctx.render_cache().builds(), 1u);
   apply_aerial_perspective(ctx, a, src.view, depth.view, dst.view, o);
   EXPECT_EQ(ctx.render_cache().builds(), 1u);  // reused
+}
+
+// Concurrent calls on one context (read-only during computation): same results as serial ones.
+TEST(Context, ConcurrentCallsOnOneContext) {
+  const Context ctx(5.0, 2);
+  Image src = random_u8(80, 24, PixelFormat::RGB8, 30);
+  Image depth = depth_map(80, 24, 31);
+  RenderOptions o = airlight(0.8, 0.8, 0.85);
+  std::vector<Image> serial, parallel;
+  for (int i = 0; i < 6; ++i) {
+    serial.emplace_back(80, 24, PixelFormat::RGB8, Transfer::Srgb);
+    parallel.emplace_back(80, 24, PixelFormat::RGB8, Transfer::Srgb);
+  }
+  auto atmosphere = [](int i) {
+    Atmosphere a;
+    a.turbidity = 2.0 + (i % 3);  // three atmospheres, each built once by whichever thread is first
+    return a;
+  };
+  for (int i = 0; i < 6; ++i)
+    apply_aerial_perspective(ctx, atmosphere(i), src.view, depth.view, serial[i].view, o);
+  ctx.render_cache().clear();
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 6; ++i)
+    threads.emplace_back([&, i] {
+      apply_aerial_perspective(ctx, atmosphere(i), src.view, depth.view, parallel[i].view, o);
+    });
+  for (auto& t : threads) t.join();
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(serial[i].bytes, parallel[i].bytes) << i;
 }
 
 // ---- bad input

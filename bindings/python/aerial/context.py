@@ -7,6 +7,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import _native as N
+from ._handle import NativeHandle
 from .errors import BufferTooSmallError, InvalidArgumentError
 
 CameraInfo = namedtuple("CameraInfo", "name source wavelength_min_nm wavelength_max_nm")
@@ -31,7 +32,7 @@ def _looks_like_path(s):
         os.sep in s or s.lower().endswith(".csv") or os.path.isfile(s)))
 
 
-class Context:
+class Context(NativeHandle):
     """A configured aerial_context. Use as a context manager, or call close().
 
     camera: None (the library default, "srgb"), a built-in name, a CSV path
@@ -39,6 +40,9 @@ class Context:
     A configured context is read-only during computation (safe to share across threads); the
     set_* methods change it and need external synchronisation.
     """
+
+    _destroy = "aerial_context_destroy"
+    _label = "context"
 
     def __init__(self, camera=None, wavelength_step_nm=None, thread_count=None):
         opts = N.defaults(N.ContextOptions_c, "aerial_context_options_defaults")
@@ -56,32 +60,6 @@ class Context:
         except BaseException:
             self.close()
             raise
-
-    # lifetime -----------------------------------------------------------------------------------
-    @property
-    def handle(self):
-        """The aerial_context* (as a c_void_p); raises once closed."""
-        if self._handle is None or not self._handle.value:
-            raise InvalidArgumentError("context: used after close()")
-        return self._handle
-
-    def close(self):
-        h, self._handle = getattr(self, "_handle", None), None
-        if h is not None and h.value:
-            N.LIB.function("aerial_context_destroy")(h)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
-
-    def __del__(self):
-        try:
-            self.close()
-        except Exception:
-            pass
 
     # camera -------------------------------------------------------------------------------------
     def set_camera(self, name):

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import Optional
 
 from . import _native as N
+from ._handle import NativeHandle
 from .atmosphere import model_from_name
 from .context import context_for
 from .errors import InvalidArgumentError
@@ -63,7 +64,7 @@ class TrackerResult:
                    EstimateResult.from_c(r.estimate) if r.estimated else None)
 
 
-class Tracker:
+class Tracker(NativeHandle):
     """Tracks T over a video: a scalar Kalman filter over per-frame estimates that skips frames
     whose sky and sun did not change and says when the attenuation LUT must be refilled.
 
@@ -73,6 +74,9 @@ class Tracker:
     close(). The C tracker is not thread-safe; this wrapper serialises update() with a lock.
     """
 
+    _destroy = "aerial_tracker_destroy"
+    _label = "tracker"
+
     def __init__(self, context=None, *, camera=None, **options):
         o = tracker_options(**options)
         handle = ctypes.c_void_p()
@@ -81,31 +85,6 @@ class Tracker:
         self._handle = handle
         self._lock = threading.Lock()
         self.options = o
-
-    @property
-    def handle(self):
-        """The aerial_tracker* (as a c_void_p); raises once closed."""
-        if self._handle is None or not self._handle.value:
-            raise InvalidArgumentError("tracker: used after close()")
-        return self._handle
-
-    def close(self):
-        h, self._handle = getattr(self, "_handle", None), None
-        if h is not None and h.value:
-            N.LIB.function("aerial_tracker_destroy")(h)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
-
-    def __del__(self):
-        try:
-            self.close()
-        except Exception:
-            pass
 
     def update(self, frame, sun, time_s, projection=None, *, sky_mask=None, transfer=None,
                **estimate_opts):
@@ -131,7 +110,7 @@ class Tracker:
         return TrackerResult.from_c(r)
 
 
-class Video:
+class Video(NativeHandle):
     """Frames from a video file (OpenCV videoio; uint8 RGB frames) or an image sequence given
     as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded and sorted; each file
     loaded as image_load() does: uint8 sRGB for PNG/JPEG, float32 linear for EXR).
@@ -142,6 +121,9 @@ class Video:
     nothing, ParseError for a file OpenCV cannot decode.
     """
 
+    _destroy = "aerial_video_close"
+    _label = "video"
+
     def __init__(self, source):
         handle = ctypes.c_void_p()
         N.call("aerial_video_open", N.encode(source), ctypes.byref(handle))
@@ -149,11 +131,6 @@ class Video:
         self.source = source
         self.transfer = None
 
-    @property
-    def handle(self):
-        if self._handle is None or not self._handle.value:
-            raise InvalidArgumentError("video: used after close()")
-        return self._handle
 
     @property
     def fps(self):
@@ -184,23 +161,6 @@ class Video:
             raise StopIteration
         return a
 
-    def close(self):
-        h, self._handle = getattr(self, "_handle", None), None
-        if h is not None and h.value:
-            N.LIB.function("aerial_video_close")(h)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
-
-    def __del__(self):
-        try:
-            self.close()
-        except Exception:
-            pass
 
 
 __all__ = ["Tracker", "TrackerResult", "Video", "tracker_options"]

@@ -1,0 +1,40 @@
+"""Lifetime of an opaque library handle (aerial_context*, aerial_tracker*, aerial_video*).
+
+Subclasses set _destroy (the C function that frees the handle) and _label (for messages), and
+store the c_void_p in self._handle. close() is idempotent; the handle is also freed when the object
+is garbage-collected or leaves a `with` block.
+"""
+
+from . import _native as N
+from .errors import InvalidArgumentError
+
+
+class NativeHandle:
+    _destroy = None
+    _label = "handle"
+    _handle = None
+
+    @property
+    def handle(self):
+        """The native pointer (as a c_void_p); raises once closed."""
+        if self._handle is None or not self._handle.value:
+            raise InvalidArgumentError("%s: used after close()" % self._label)
+        return self._handle
+
+    def close(self):
+        h, self._handle = self._handle, None
+        if h is not None and h.value:
+            N.LIB.function(self._destroy)(h)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass

@@ -3,9 +3,10 @@
 //   build/bin/attenuation_bench --benchmark_counters_tabular=true
 //
 // Every LUT benchmark also reports, as counters, the worst |Γ_LUT − Γ_ref| over the LUT's range:
-// the LUT sampled bilinearly (as a GPU does) at 4 points per texel against the 1 nm double-precision
-// reference (aerial_attenuation_reference's path). The in-run baseline "BM_LutNaive" computes the
-// same LUT with a double std::exp per texel and wavelength (the straightforward implementation).
+// the LUT sampled bilinearly (as a GPU does) at 4 points per texel against the 1 nm
+// double-precision reference (aerial_attenuation_reference's path). The in-run baseline
+// "BM_LutNaive" computes the same LUT with a double std::exp per texel and wavelength (the
+// straightforward implementation).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -45,7 +46,8 @@ double max_error(const LutDesc& d, const void* tex, const CameraSensitivity& cam
   return worst;
 }
 
-void run_lut(benchmark::State& state, LutLayout layout, int width, int height, double step_nm, bool half) {
+void run_lut(benchmark::State& state, LutLayout layout, int width, int height, double step_nm,
+             bool half) {
   LutDesc d;
   d.layout = layout;
   d.width = width;
@@ -66,8 +68,8 @@ void run_lut(benchmark::State& state, LutLayout layout, int width, int height, d
 
 // 1D distance LUT: width × wavelength step × texel format.
 void BM_LutDistance(benchmark::State& state) {
-  run_lut(state, LutLayout::Distance, static_cast<int>(state.range(0)), 1, static_cast<double>(state.range(1)),
-          state.range(2) != 0);
+  run_lut(state, LutLayout::Distance, static_cast<int>(state.range(0)), 1,
+          static_cast<double>(state.range(1)), state.range(2) != 0);
 }
 BENCHMARK(BM_LutDistance)
     ->ArgNames({"width", "step_nm", "half"})
@@ -76,8 +78,9 @@ BENCHMARK(BM_LutDistance)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_LutDistanceTurbidity(benchmark::State& state) {
-  run_lut(state, LutLayout::DistanceTurbidity, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
-          static_cast<double>(state.range(2)), state.range(3) != 0);
+  run_lut(state, LutLayout::DistanceTurbidity, static_cast<int>(state.range(0)),
+          static_cast<int>(state.range(1)), static_cast<double>(state.range(2)),
+          state.range(3) != 0);
 }
 BENCHMARK(BM_LutDistanceTurbidity)
     ->ArgNames({"width", "height", "step_nm", "half"})
@@ -122,11 +125,16 @@ void BM_LutNaive(benchmark::State& state) {
     benchmark::DoNotOptimize(tex.data());
   }
 }
-BENCHMARK(BM_LutNaive)->ArgNames({"width", "height"})->Args({256, 1})->Args({256, 64})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LutNaive)
+    ->ArgNames({"width", "height"})
+    ->Args({256, 1})
+    ->Args({256, 64})
+    ->Unit(benchmark::kMicrosecond);
 
 // Γ for an array of distances through the double path (what aerial_attenuation does).
 void BM_AttenuationArray(benchmark::State& state) {
-  const CameraResponse r = make_response(builtin_camera("srgb"), make_grid(static_cast<double>(state.range(0))));
+  const CameraResponse r =
+      make_response(builtin_camera("srgb"), make_grid(static_cast<double>(state.range(0))));
   const AttenuationModel m(r, kAtmosphere);
   std::vector<double> s(1000);
   for (std::size_t i = 0; i < s.size(); ++i) s[i] = 100.0 * i;
@@ -134,7 +142,11 @@ void BM_AttenuationArray(benchmark::State& state) {
     for (double d : s) benchmark::DoNotOptimize(m.gamma(d));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.size()));
 }
-BENCHMARK(BM_AttenuationArray)->ArgNames({"step_nm"})->Arg(1)->Arg(5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AttenuationArray)
+    ->ArgNames({"step_nm"})
+    ->Arg(1)
+    ->Arg(5)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

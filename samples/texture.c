@@ -66,12 +66,13 @@ int main(void) {
     /* Eq. 16 for one pixel of a virtual object 8 km away */
     double s = 8000.0, g[3], object[3] = {0.20, 0.35, 0.10}, airlight[3] = {0.80, 0.85, 0.95};
     aerial_attenuation(ctx, &atm, 0.0, &s, 1, g);
-    printf("object at 8 km: (%.3f %.3f %.3f) -> (%.3f %.3f %.3f) through T = %.1f\n", object[0], object[1],
-           object[2], object[0] * g[0] + airlight[0] * (1 - g[0]), object[1] * g[1] + airlight[1] * (1 - g[1]),
-           object[2] * g[2] + airlight[2] * (1 - g[2]), atm.turbidity);
+    printf("object at 8 km: (%.3f %.3f %.3f) -> (%.3f %.3f %.3f) through T = %.1f\n", object[0],
+           object[1], object[2], object[0] * g[0] + airlight[0] * (1 - g[0]),
+           object[1] * g[1] + airlight[1] * (1 - g[1]), object[2] * g[2] + airlight[2] * (1 - g[2]),
+           atm.turbidity);
   }
-  printf("LUT %dx1, 0-%.0f km: worst bilinear lookup error %.2e (x1024 = %.3f) at s = %.0f m\n", desc.width,
-         desc.max_distance_m / 1000, worst, worst * 1024, worst_s);
+  printf("LUT %dx1, 0-%.0f km: worst bilinear lookup error %.2e (x1024 = %.3f) at s = %.0f m\n",
+         desc.width, desc.max_distance_m / 1000, worst, worst * 1024, worst_s);
   free(texels);
   aerial_context_destroy(ctx);
   return failures ? 1 : 0;

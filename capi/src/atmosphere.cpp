@@ -33,19 +33,22 @@ aerial_status aerial_atmosphere_defaults(aerial_atmosphere* a) {
   AERIAL_CATCH
 }
 
-aerial_status aerial_scattering_coefficients(const aerial_atmosphere* atmosphere, double wavelength_nm,
-                                             double* beta_rayleigh_per_m, double* beta_mie_per_m) {
+aerial_status aerial_scattering_coefficients(const aerial_atmosphere* atmosphere,
+                                             double wavelength_nm, double* beta_rayleigh_per_m,
+                                             double* beta_mie_per_m) {
   AERIAL_TRY
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   require_range(wavelength_nm, 300.0, 1000.0, "wavelength_nm");
   check_not_null(beta_rayleigh_per_m, "beta_rayleigh_per_m");
   check_not_null(beta_mie_per_m, "beta_mie_per_m");
   *beta_rayleigh_per_m = aerial::beta_rayleigh_per_m(wavelength_nm, a.observer_height_m, a.model);
-  *beta_mie_per_m = aerial::beta_mie_per_m(wavelength_nm, a.turbidity, a.observer_height_m, a.model);
+  *beta_mie_per_m =
+      aerial::beta_mie_per_m(wavelength_nm, a.turbidity, a.observer_height_m, a.model);
   AERIAL_CATCH
 }
 
-aerial_status aerial_visibility_from_turbidity(const aerial_atmosphere* atmosphere, double* visibility) {
+aerial_status aerial_visibility_from_turbidity(const aerial_atmosphere* atmosphere,
+                                               double* visibility) {
   AERIAL_TRY
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   check_not_null(visibility, "visibility_m");
@@ -53,8 +56,8 @@ aerial_status aerial_visibility_from_turbidity(const aerial_atmosphere* atmosphe
   AERIAL_CATCH
 }
 
-aerial_status aerial_turbidity_from_visibility(const aerial_atmosphere* atmosphere, double visibility,
-                                               double* turbidity) {
+aerial_status aerial_turbidity_from_visibility(const aerial_atmosphere* atmosphere,
+                                               double visibility, double* turbidity) {
   AERIAL_TRY
   check_struct(atmosphere, "atmosphere");
   aerial_atmosphere probe = *atmosphere;

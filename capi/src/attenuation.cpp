@@ -1,10 +1,11 @@
 // Attenuation Γ_c(s) and LUTs.
+#include "core/render/attenuation.hpp"
+
 #include <cmath>
 
 #include "capi/src/context.hpp"
 #include "capi/src/firewall.hpp"
 #include "core/common/validate.hpp"
-#include "core/render/attenuation.hpp"
 #include "core/render/lut.hpp"
 
 using namespace aerial;
@@ -70,15 +71,17 @@ aerial_status aerial_attenuation(const aerial_context* context, const aerial_atm
   AERIAL_CATCH
 }
 
-aerial_status aerial_attenuation_reference(const aerial_context* context, const aerial_atmosphere* atmosphere,
-                                           double elevation_rad, const double* distance_m, int32_t count,
-                                           double* gamma_rgb) {
+aerial_status aerial_attenuation_reference(const aerial_context* context,
+                                           const aerial_atmosphere* atmosphere,
+                                           double elevation_rad, const double* distance_m,
+                                           int32_t count, double* gamma_rgb) {
   AERIAL_TRY
   const Context& c = to_core_context(context, "context");
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   check_elevation(elevation_rad);
   check_distances(distance_m, count, gamma_rgb);
-  gamma_for(make_response(c.camera(), make_grid(1.0)), a, elevation_rad, distance_m, count, gamma_rgb);
+  gamma_for(make_response(c.camera(), make_grid(1.0)), a, elevation_rad, distance_m, count,
+            gamma_rgb);
   AERIAL_CATCH
 }
 
@@ -87,19 +90,28 @@ aerial_status aerial_lut_layout_from_name(const char* name, int32_t* layout) {
   check_not_null(name, "name");
   check_not_null(layout, "layout");
   const std::string n(name);
-  if (n == "distance") *layout = AERIAL_LUT_DISTANCE;
-  else if (n == "distance-turbidity") *layout = AERIAL_LUT_DISTANCE_TURBIDITY;
-  else if (n == "distance-elevation") *layout = AERIAL_LUT_DISTANCE_ELEVATION;
-  else fail(ErrorKind::NotFound, "layout '", n, "': expected distance, distance-turbidity or distance-elevation");
+  if (n == "distance")
+    *layout = AERIAL_LUT_DISTANCE;
+  else if (n == "distance-turbidity")
+    *layout = AERIAL_LUT_DISTANCE_TURBIDITY;
+  else if (n == "distance-elevation")
+    *layout = AERIAL_LUT_DISTANCE_ELEVATION;
+  else
+    fail(ErrorKind::NotFound, "layout '", n,
+         "': expected distance, distance-turbidity or distance-elevation");
   AERIAL_CATCH
 }
 
 const char* aerial_lut_layout_name(int32_t layout) {
   switch (layout) {
-    case AERIAL_LUT_DISTANCE: return "distance";
-    case AERIAL_LUT_DISTANCE_TURBIDITY: return "distance-turbidity";
-    case AERIAL_LUT_DISTANCE_ELEVATION: return "distance-elevation";
-    default: return nullptr;
+    case AERIAL_LUT_DISTANCE:
+      return "distance";
+    case AERIAL_LUT_DISTANCE_TURBIDITY:
+      return "distance-turbidity";
+    case AERIAL_LUT_DISTANCE_ELEVATION:
+      return "distance-elevation";
+    default:
+      return nullptr;
   }
 }
 
@@ -160,8 +172,8 @@ aerial_status aerial_lut_texel_to_params(const aerial_lut_desc* desc, double x, 
   AERIAL_CATCH
 }
 
-aerial_status aerial_lut_params_to_uv(const aerial_lut_desc* desc, double distance_m, double row_parameter,
-                                      double* u_tex, double* v_tex) {
+aerial_status aerial_lut_params_to_uv(const aerial_lut_desc* desc, double distance_m,
+                                      double row_parameter, double* u_tex, double* v_tex) {
   AERIAL_TRY
   const LutDesc d = to_core_lut(desc);
   require_finite(distance_m, "distance_m");
@@ -173,7 +185,8 @@ aerial_status aerial_lut_params_to_uv(const aerial_lut_desc* desc, double distan
   AERIAL_CATCH
 }
 
-aerial_status aerial_lut_write_exr(const aerial_lut_desc* desc, const void* texels, const char* path) {
+aerial_status aerial_lut_write_exr(const aerial_lut_desc* desc, const void* texels,
+                                   const char* path) {
   AERIAL_TRY
   const LutDesc d = to_core_lut(desc);
   check_not_null(texels, "texels");

@@ -1,10 +1,11 @@
 // Camera capture through libcamera.
+#include "core/camera/capture.hpp"
+
 #include <cstdlib>
 #include <cstring>
 #include <new>
 
 #include "capi/src/firewall.hpp"
-#include "core/camera/capture.hpp"
 
 using namespace aerial;
 using namespace aerial::capi;

@@ -42,7 +42,8 @@ aerial_status aerial_context_options_defaults(aerial_context_options* o) {
   AERIAL_CATCH
 }
 
-aerial_status aerial_context_create(const aerial_context_options* options, aerial_context** context) {
+aerial_status aerial_context_create(const aerial_context_options* options,
+                                    aerial_context** context) {
   AERIAL_TRY
   check_not_null(context, "context");
   *context = nullptr;
@@ -50,7 +51,8 @@ aerial_status aerial_context_create(const aerial_context_options* options, aeria
   aerial_context_options_defaults(&d);
   aerial_context_options o = d;
   if (options) {
-    check_struct(options, "options", offsetof(aerial_context_options, thread_count) + sizeof(int32_t));
+    check_struct(options, "options",
+                 offsetof(aerial_context_options, thread_count) + sizeof(int32_t));
     o = read_struct(options, d);
   }
   *context = new aerial_context(o.wavelength_step_nm, o.thread_count);
@@ -70,8 +72,9 @@ aerial_status aerial_context_set_camera(aerial_context* context, const char* nam
   AERIAL_CATCH
 }
 
-aerial_status aerial_context_set_camera_sensitivity(aerial_context* context, const double* wavelength_nm,
-                                                    const double* rgb, int32_t count, const char* label) {
+aerial_status aerial_context_set_camera_sensitivity(aerial_context* context,
+                                                    const double* wavelength_nm, const double* rgb,
+                                                    int32_t count, const char* label) {
   AERIAL_TRY
   check_not_null(context, "context");
   check_not_null(wavelength_nm, "wavelength_nm");
@@ -95,7 +98,8 @@ aerial_status aerial_context_load_camera_csv(aerial_context* context, const char
   AERIAL_CATCH
 }
 
-aerial_status aerial_context_camera_name(const aerial_context* context, char* buffer, int32_t capacity) {
+aerial_status aerial_context_camera_name(const aerial_context* context, char* buffer,
+                                         int32_t capacity) {
   AERIAL_TRY
   const Context& c = to_core_context(context, "context");
   copy_string(c.camera().name, buffer, capacity, "buffer");

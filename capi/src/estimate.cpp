@@ -110,8 +110,9 @@ aerial_status aerial_airlight_estimate(const aerial_image_view* sky,
   AERIAL_CATCH
 }
 
-aerial_status aerial_airlight_ring_estimate(const aerial_image_view* sky, const aerial_projection* projection,
-                                            double band_rad, double percentile, int32_t ring_count,
+aerial_status aerial_airlight_ring_estimate(const aerial_image_view* sky,
+                                            const aerial_projection* projection, double band_rad,
+                                            double percentile, int32_t ring_count,
                                             float* ring_rgb) {
   AERIAL_TRY
   const ImageView frame = to_core_image(sky, "sky");
@@ -119,7 +120,8 @@ aerial_status aerial_airlight_ring_estimate(const aerial_image_view* sky, const 
   if (ring_count < 1 || ring_count > 4096)
     fail(ErrorKind::InvalidArgument, "ring_count = ", ring_count, ": must be in [1, 4096]");
   const Projector projector(to_core_projection(projection, "projection"));
-  const std::vector<double> ring = estimate_airlight_ring(frame, projector, band_rad, percentile, ring_count);
+  const std::vector<double> ring =
+      estimate_airlight_ring(frame, projector, band_rad, percentile, ring_count);
   for (std::size_t i = 0; i < ring.size(); ++i) ring_rgb[i] = static_cast<float>(ring[i]);
   AERIAL_CATCH
 }

@@ -62,7 +62,8 @@ TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options&
   return c;
 }
 
-SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o, ImageView* mask_storage) {
+SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o,
+                                          ImageView* mask_storage) {
   SkySamplerOptions so;
   so.sample_count = o.sample_count;
   so.seed = o.seed;
@@ -86,7 +87,8 @@ Direction to_core_sun(aerial_direction sun) {
   return d;
 }
 
-aerial_estimate_result to_public_result(const TurbidityEstimate& e, const std::array<double, 3>* airlight) {
+aerial_estimate_result to_public_result(const TurbidityEstimate& e,
+                                        const std::array<double, 3>* airlight) {
   aerial_estimate_result r = estimate_result_defaults();
   r.turbidity = e.turbidity;
   r.turbidity_sigma = e.turbidity_sigma;

@@ -19,12 +19,14 @@ aerial_estimate_options read_estimate_options(const aerial_estimate_options* opt
 TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options& o);
 
 // Sampler options; the mask (if any) is translated into *mask_storage, which must outlive use.
-SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o, ImageView* mask_storage);
+SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o,
+                                          ImageView* mask_storage);
 
 // Finite, above the horizon (OutOfDomain naming "sun" otherwise).
 Direction to_core_sun(aerial_direction sun);
 
 // The public result of a core estimate (airlight when given).
-aerial_estimate_result to_public_result(const TurbidityEstimate& e, const std::array<double, 3>* airlight);
+aerial_estimate_result to_public_result(const TurbidityEstimate& e,
+                                        const std::array<double, 3>* airlight);
 
 }  // namespace aerial::capi

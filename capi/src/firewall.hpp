@@ -41,8 +41,8 @@ void check_struct(const T* p, const char* name, std::size_t min_size = sizeof(T)
   check_not_null(p, name);
   const std::uint32_t size = p->struct_size;
   if (size < min_size || size > (1u << 20))
-    fail(ErrorKind::InvalidArgument, name, "->struct_size = ", size,
-         ": expected ", sizeof(T), " (fill it with the matching aerial_*_defaults())");
+    fail(ErrorKind::InvalidArgument, name, "->struct_size = ", size, ": expected ", sizeof(T),
+         " (fill it with the matching aerial_*_defaults())");
 }
 
 // Copy a caller struct of possibly smaller (older) size over defaults.
@@ -70,9 +70,9 @@ aerial_status copy_string(const std::string& s, char* buffer, std::int32_t capac
 #define AERIAL_TRY \
   try {            \
     ::aerial::capi::clear_error();
-#define AERIAL_CATCH                                      \
-  return AERIAL_OK;                                       \
-  }                                                       \
-  catch (...) {                                           \
-    return ::aerial::capi::handle_current_exception();    \
+#define AERIAL_CATCH                                   \
+  return AERIAL_OK;                                    \
+  }                                                    \
+  catch (...) {                                        \
+    return ::aerial::capi::handle_current_exception(); \
   }

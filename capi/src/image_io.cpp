@@ -1,9 +1,10 @@
 // Image load/save helpers for C callers (the CLI and samples need no other library).
+#include "core/io/image_io.hpp"
+
 #include <cstdlib>
 #include <cstring>
 
 #include "capi/src/firewall.hpp"
-#include "core/io/image_io.hpp"
 
 namespace aerial::capi {
 
@@ -16,7 +17,8 @@ void export_owned_image(const OwnedImage& o, aerial_image_view* image) {
   image->height = o.view.height;
   image->stride_bytes = o.view.stride_bytes;
   image->format = static_cast<int32_t>(o.view.format);
-  image->transfer = o.view.transfer == Transfer::Srgb ? AERIAL_TRANSFER_SRGB : AERIAL_TRANSFER_LINEAR;
+  image->transfer =
+      o.view.transfer == Transfer::Srgb ? AERIAL_TRANSFER_SRGB : AERIAL_TRANSFER_LINEAR;
 }
 
 }  // namespace aerial::capi
@@ -31,7 +33,8 @@ aerial_status aerial_image_allocate(int32_t width, int32_t height, int32_t forma
   AERIAL_TRY
   check_not_null(image, "image");
   if (width <= 0 || height <= 0 || width > 65536 || height > 65536)
-    fail(ErrorKind::InvalidArgument, "size ", width, "x", height, ": width and height must be in [1, 65536]");
+    fail(ErrorKind::InvalidArgument, "size ", width, "x", height,
+         ": width and height must be in [1, 65536]");
   const int32_t bpp = aerial_pixel_format_bytes(format);
   if (bpp == 0) fail(ErrorKind::InvalidArgument, "format = ", format, ": unknown pixel format");
   if (transfer != AERIAL_TRANSFER_LINEAR && transfer != AERIAL_TRANSFER_SRGB)

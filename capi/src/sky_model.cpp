@@ -11,15 +11,17 @@ Direction dir(aerial_direction d) { return Direction{d.zenith_rad, d.azimuth_rad
 
 extern "C" {
 
-aerial_status aerial_sky_luminance_ratio(double turbidity, aerial_direction sun, aerial_direction view,
-                                         aerial_direction reference, double* ratio) {
+aerial_status aerial_sky_luminance_ratio(double turbidity, aerial_direction sun,
+                                         aerial_direction view, aerial_direction reference,
+                                         double* ratio) {
   AERIAL_TRY
   check_not_null(ratio, "ratio");
   *ratio = luminance_ratio(turbidity, dir(sun), dir(view), dir(reference));
   AERIAL_CATCH
 }
 
-aerial_status aerial_sky_xyY(double turbidity, aerial_direction sun, aerial_direction view, double xyY[3]) {
+aerial_status aerial_sky_xyY(double turbidity, aerial_direction sun, aerial_direction view,
+                             double xyY[3]) {
   AERIAL_TRY
   check_not_null(xyY, "xyY");
   const auto c = sky_xyY(turbidity, dir(sun), dir(view));

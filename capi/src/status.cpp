@@ -20,15 +20,24 @@ aerial_status set_error(aerial_status status, const std::string& message) {
 
 static aerial_status status_of(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::InvalidArgument: return AERIAL_ERROR_INVALID_ARGUMENT;
-    case ErrorKind::OutOfDomain: return AERIAL_ERROR_OUT_OF_DOMAIN;
-    case ErrorKind::BufferTooSmall: return AERIAL_ERROR_BUFFER_TOO_SMALL;
-    case ErrorKind::Io: return AERIAL_ERROR_IO;
-    case ErrorKind::Parse: return AERIAL_ERROR_PARSE;
-    case ErrorKind::NotFound: return AERIAL_ERROR_NOT_FOUND;
-    case ErrorKind::NoData: return AERIAL_ERROR_NO_DATA;
-    case ErrorKind::NotConverged: return AERIAL_ERROR_NOT_CONVERGED;
-    case ErrorKind::Unsupported: return AERIAL_ERROR_UNSUPPORTED;
+    case ErrorKind::InvalidArgument:
+      return AERIAL_ERROR_INVALID_ARGUMENT;
+    case ErrorKind::OutOfDomain:
+      return AERIAL_ERROR_OUT_OF_DOMAIN;
+    case ErrorKind::BufferTooSmall:
+      return AERIAL_ERROR_BUFFER_TOO_SMALL;
+    case ErrorKind::Io:
+      return AERIAL_ERROR_IO;
+    case ErrorKind::Parse:
+      return AERIAL_ERROR_PARSE;
+    case ErrorKind::NotFound:
+      return AERIAL_ERROR_NOT_FOUND;
+    case ErrorKind::NoData:
+      return AERIAL_ERROR_NO_DATA;
+    case ErrorKind::NotConverged:
+      return AERIAL_ERROR_NOT_CONVERGED;
+    case ErrorKind::Unsupported:
+      return AERIAL_ERROR_UNSUPPORTED;
   }
   return AERIAL_ERROR_INTERNAL;
 }
@@ -66,18 +75,20 @@ ImageView to_core_image(const aerial_image_view* v, const char* name) {
     fail(ErrorKind::InvalidArgument, name, " size ", v->width, "x", v->height,
          ": width and height must be in [1, 65536]");
   int bpp = aerial_pixel_format_bytes(v->format);
-  if (bpp == 0) fail(ErrorKind::InvalidArgument, name, "->format = ", v->format, ": unknown pixel format");
+  if (bpp == 0)
+    fail(ErrorKind::InvalidArgument, name, "->format = ", v->format, ": unknown pixel format");
   if (v->stride_bytes < static_cast<std::int64_t>(v->width) * bpp)
     fail(ErrorKind::InvalidArgument, name, "->stride_bytes = ", v->stride_bytes, ": below width × ",
          bpp, " = ", static_cast<std::int64_t>(v->width) * bpp);
-  const bool is_float_format = v->format == AERIAL_PIXEL_RGB32F || v->format == AERIAL_PIXEL_RGBA32F ||
-                               v->format == AERIAL_PIXEL_R32F;
+  const bool is_float_format = v->format == AERIAL_PIXEL_RGB32F ||
+                               v->format == AERIAL_PIXEL_RGBA32F || v->format == AERIAL_PIXEL_R32F;
   if (is_float_format && (reinterpret_cast<std::uintptr_t>(v->data) % alignof(float) != 0 ||
                           v->stride_bytes % static_cast<std::int64_t>(sizeof(float)) != 0))
-    fail(ErrorKind::InvalidArgument, name, ": float pixels need 4-byte alignment (data = ",
-         v->data, ", stride_bytes = ", v->stride_bytes, ")");
+    fail(ErrorKind::InvalidArgument, name, ": float pixels need 4-byte alignment (data = ", v->data,
+         ", stride_bytes = ", v->stride_bytes, ")");
   if (v->transfer != AERIAL_TRANSFER_LINEAR && v->transfer != AERIAL_TRANSFER_SRGB)
-    fail(ErrorKind::InvalidArgument, name, "->transfer = ", v->transfer, ": expected 0 (linear) or 1 (sRGB)");
+    fail(ErrorKind::InvalidArgument, name, "->transfer = ", v->transfer,
+         ": expected 0 (linear) or 1 (sRGB)");
   ImageView out;
   out.data = v->data;
   out.width = v->width;
@@ -96,18 +107,30 @@ extern "C" {
 
 const char* aerial_status_name(aerial_status status) {
   switch (status) {
-    case AERIAL_OK: return "AERIAL_OK";
-    case AERIAL_ERROR_INVALID_ARGUMENT: return "AERIAL_ERROR_INVALID_ARGUMENT";
-    case AERIAL_ERROR_OUT_OF_DOMAIN: return "AERIAL_ERROR_OUT_OF_DOMAIN";
-    case AERIAL_ERROR_BUFFER_TOO_SMALL: return "AERIAL_ERROR_BUFFER_TOO_SMALL";
-    case AERIAL_ERROR_IO: return "AERIAL_ERROR_IO";
-    case AERIAL_ERROR_PARSE: return "AERIAL_ERROR_PARSE";
-    case AERIAL_ERROR_NOT_FOUND: return "AERIAL_ERROR_NOT_FOUND";
-    case AERIAL_ERROR_NO_DATA: return "AERIAL_ERROR_NO_DATA";
-    case AERIAL_ERROR_NOT_CONVERGED: return "AERIAL_ERROR_NOT_CONVERGED";
-    case AERIAL_ERROR_UNSUPPORTED: return "AERIAL_ERROR_UNSUPPORTED";
-    case AERIAL_ERROR_OUT_OF_MEMORY: return "AERIAL_ERROR_OUT_OF_MEMORY";
-    case AERIAL_ERROR_INTERNAL: return "AERIAL_ERROR_INTERNAL";
+    case AERIAL_OK:
+      return "AERIAL_OK";
+    case AERIAL_ERROR_INVALID_ARGUMENT:
+      return "AERIAL_ERROR_INVALID_ARGUMENT";
+    case AERIAL_ERROR_OUT_OF_DOMAIN:
+      return "AERIAL_ERROR_OUT_OF_DOMAIN";
+    case AERIAL_ERROR_BUFFER_TOO_SMALL:
+      return "AERIAL_ERROR_BUFFER_TOO_SMALL";
+    case AERIAL_ERROR_IO:
+      return "AERIAL_ERROR_IO";
+    case AERIAL_ERROR_PARSE:
+      return "AERIAL_ERROR_PARSE";
+    case AERIAL_ERROR_NOT_FOUND:
+      return "AERIAL_ERROR_NOT_FOUND";
+    case AERIAL_ERROR_NO_DATA:
+      return "AERIAL_ERROR_NO_DATA";
+    case AERIAL_ERROR_NOT_CONVERGED:
+      return "AERIAL_ERROR_NOT_CONVERGED";
+    case AERIAL_ERROR_UNSUPPORTED:
+      return "AERIAL_ERROR_UNSUPPORTED";
+    case AERIAL_ERROR_OUT_OF_MEMORY:
+      return "AERIAL_ERROR_OUT_OF_MEMORY";
+    case AERIAL_ERROR_INTERNAL:
+      return "AERIAL_ERROR_INTERNAL";
   }
   return "AERIAL_STATUS_UNKNOWN";
 }
@@ -120,14 +143,21 @@ const char* aerial_version_string(void) { return AERIAL_VERSION_STRING; }
 
 int32_t aerial_pixel_format_bytes(int32_t format) {
   switch (format) {
-    case AERIAL_PIXEL_RGB8: case AERIAL_PIXEL_BGR8: return 3;
-    case AERIAL_PIXEL_RGBA8: return 4;
-    case AERIAL_PIXEL_RGB32F: return 12;
-    case AERIAL_PIXEL_RGBA32F: return 16;
-    case AERIAL_PIXEL_R32F: return 4;
-    case AERIAL_PIXEL_R8: return 1;
-    default: return 0;
+    case AERIAL_PIXEL_RGB8:
+    case AERIAL_PIXEL_BGR8:
+      return 3;
+    case AERIAL_PIXEL_RGBA8:
+      return 4;
+    case AERIAL_PIXEL_RGB32F:
+      return 12;
+    case AERIAL_PIXEL_RGBA32F:
+      return 16;
+    case AERIAL_PIXEL_R32F:
+      return 4;
+    case AERIAL_PIXEL_R8:
+      return 1;
+    default:
+      return 0;
   }
 }
-
 }

@@ -82,7 +82,8 @@ aerial_status aerial_tracker_options_defaults(aerial_tracker_options* options) {
   AERIAL_CATCH
 }
 
-aerial_status aerial_tracker_create(const aerial_context* context, const aerial_tracker_options* options,
+aerial_status aerial_tracker_create(const aerial_context* context,
+                                    const aerial_tracker_options* options,
                                     aerial_tracker** tracker) {
   AERIAL_TRY
   check_not_null(tracker, "tracker");
@@ -110,8 +111,9 @@ aerial_status aerial_tracker_result_defaults(aerial_tracker_result* result) {
 }
 
 aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_view* frame,
-                                    const aerial_projection* projection, aerial_direction sun, double time_s,
-                                    const aerial_estimate_options* options, aerial_tracker_result* result) {
+                                    const aerial_projection* projection, aerial_direction sun,
+                                    double time_s, const aerial_estimate_options* options,
+                                    aerial_tracker_result* result) {
   AERIAL_TRY
   check_not_null(tracker, "tracker");
   const ImageView f = to_core_image(frame, "frame");
@@ -132,8 +134,9 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
   r.lut_rebuilt = u.lut_rebuilt ? 1 : 0;
   r.lut_turbidity = u.lut_turbidity;
   if (u.measurement)
-    r.estimate = to_public_result(u.measurement->estimate,
-                                  u.measurement->airlight_set ? &u.measurement->airlight_rgb : nullptr);
+    r.estimate =
+        to_public_result(u.measurement->estimate,
+                         u.measurement->airlight_set ? &u.measurement->airlight_rgb : nullptr);
   *result = r;
   AERIAL_CATCH
 }

@@ -34,9 +34,12 @@ ScatteringModel scattering_model_from_name(const std::string& name) {
 
 const char* scattering_model_name(ScatteringModel m) {
   switch (m) {
-    case ScatteringModel::Morales2014: return "morales2014";
-    case ScatteringModel::Zhao: return "zhao";
-    case ScatteringModel::Preetham1999: return "preetham1999";
+    case ScatteringModel::Morales2014:
+      return "morales2014";
+    case ScatteringModel::Zhao:
+      return "zhao";
+    case ScatteringModel::Preetham1999:
+      return "preetham1999";
   }
   return nullptr;
 }

@@ -17,8 +17,9 @@ double beta_rayleigh_per_m(double wavelength_nm, double height_m, ScatteringMode
   const double n2m1 = kAirRefractiveIndex * kAirRefractiveIndex - 1.0;
   const double king = (6.0 + 3.0 * kDepolarization) / (6.0 - 7.0 * kDepolarization);
   const double l2 = lambda_m * lambda_m;
-  double beta = 8.0 * M_PI * M_PI * M_PI * n2m1 * n2m1 / (3.0 * kMolecularDensity_per_m3 * l2 * l2) *
-                king * std::exp(-height_m / kRayleighScaleHeight_m);
+  double beta = 8.0 * M_PI * M_PI * M_PI * n2m1 * n2m1 /
+                (3.0 * kMolecularDensity_per_m3 * l2 * l2) * king *
+                std::exp(-height_m / kRayleighScaleHeight_m);
   if (model == ScatteringModel::Morales2014) beta *= kRayleighCorrection;
   return beta;
 }
@@ -28,9 +29,12 @@ double beta_rayleigh_per_m(double wavelength_nm, double height_m, ScatteringMode
 // what his authors' code effectively uses (documented baseline, not a typo here).
 double mie_concentration(double T, ScatteringModel model) {
   switch (model) {
-    case ScatteringModel::Morales2014: return (0.65 * T - 0.65) * 1e-16;
-    case ScatteringModel::Zhao: return (0.6544 * T - 0.6510) * 1e-18;
-    case ScatteringModel::Preetham1999: return (0.6544 * T - 0.6510) * 1e-16;
+    case ScatteringModel::Morales2014:
+      return (0.65 * T - 0.65) * 1e-16;
+    case ScatteringModel::Zhao:
+      return (0.6544 * T - 0.6510) * 1e-18;
+    case ScatteringModel::Preetham1999:
+      return (0.6544 * T - 0.6510) * 1e-16;
   }
   return 0.0;
 }
@@ -52,7 +56,8 @@ double mie_fudge(double wavelength_nm, ScatteringModel model) {
   if (model == ScatteringModel::Morales2014) return kMieFudgeMorales;
   const KTable& t = preetham_k();
   // The table spans 300–800 nm; clamp to its ends beyond (flat there in the source data).
-  const double w = std::fmin(std::fmax(wavelength_nm, t.wavelength_nm.front()), t.wavelength_nm.back());
+  const double w =
+      std::fmin(std::fmax(wavelength_nm, t.wavelength_nm.front()), t.wavelength_nm.back());
   return interpolate_linear(t.wavelength_nm, t.K, w);
 }
 

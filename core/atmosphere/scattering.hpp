@@ -7,12 +7,12 @@
 namespace aerial {
 
 // Constants (SPEC §1). Exact = defined by the model; fitted = chosen by the paper's authors.
-constexpr double kAirRefractiveIndex = 1.0003;        // n, visible band (Preetham 1999)
-constexpr double kMolecularDensity_per_m3 = 2.545e25; // N, standard atmosphere
-constexpr double kDepolarization = 0.035;             // p_n, air
-constexpr double kRayleighScaleHeight_m = 7994.0;     // H_R
-constexpr double kMieScaleHeight_m = 1200.0;          // H_M
-constexpr double kJungeExponent = 4.0;                // ν
+constexpr double kAirRefractiveIndex = 1.0003;         // n, visible band (Preetham 1999)
+constexpr double kMolecularDensity_per_m3 = 2.545e25;  // N, standard atmosphere
+constexpr double kDepolarization = 0.035;              // p_n, air
+constexpr double kRayleighScaleHeight_m = 7994.0;      // H_R
+constexpr double kMieScaleHeight_m = 1200.0;           // H_M
+constexpr double kJungeExponent = 4.0;                 // ν
 // K_R = 0.0141 / 0.013563 (fitted: matches β_R(550 nm) to McCartney's 0.0141 km⁻¹; Eq. 11)
 constexpr double kRayleighCorrection = 0.0141 / 0.013563;
 // K_M = 0.0092 (fitted, wavelength independent: β_M(550, T = 1.6) = 0.0639 km⁻¹; Eq. 13)

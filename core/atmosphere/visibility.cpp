@@ -8,8 +8,9 @@ namespace aerial {
 
 double visibility_m(const Atmosphere& a) {
   check_atmosphere(a);
-  const double beta = beta_rayleigh_per_m(kReferenceWavelength_nm, a.observer_height_m, a.model) +
-                      beta_mie_per_m(kReferenceWavelength_nm, a.turbidity, a.observer_height_m, a.model);
+  const double beta =
+      beta_rayleigh_per_m(kReferenceWavelength_nm, a.observer_height_m, a.model) +
+      beta_mie_per_m(kReferenceWavelength_nm, a.turbidity, a.observer_height_m, a.model);
   return kKoschmiederConstant / beta;
 }
 
@@ -51,12 +52,18 @@ WeatherClass weather_class(const Atmosphere& a) {
 
 const char* weather_class_name(WeatherClass c) {
   switch (c) {
-    case WeatherClass::ExceptionallyClear: return "exceptionally clear";
-    case WeatherClass::VeryClear: return "very clear";
-    case WeatherClass::Clear: return "clear";
-    case WeatherClass::LightHaze: return "light haze";
-    case WeatherClass::Haze: return "haze";
-    case WeatherClass::Fog: return "fog";
+    case WeatherClass::ExceptionallyClear:
+      return "exceptionally clear";
+    case WeatherClass::VeryClear:
+      return "very clear";
+    case WeatherClass::Clear:
+      return "clear";
+    case WeatherClass::LightHaze:
+      return "light haze";
+    case WeatherClass::Haze:
+      return "haze";
+    case WeatherClass::Fog:
+      return "fog";
   }
   return nullptr;
 }

@@ -3,13 +3,13 @@
 #include "core/common/error.hpp"
 
 #if defined(AERIAL_HAVE_LIBCAMERA)
+#include <libcamera/libcamera.h>
+#include <libcamera/logging.h>
 #include <sys/mman.h>
 
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
-#include <libcamera/libcamera.h>
-#include <libcamera/logging.h>
 #include <memory>
 #include <mutex>
 #endif
@@ -20,10 +20,14 @@ namespace aerial {
 
 bool capture_available() { return false; }
 std::vector<std::string> capture_camera_ids() {
-  fail(ErrorKind::Unsupported, "camera capture: this libaerial was built without libcamera "
-                               "(configure with -DAERIAL_WITH_LIBCAMERA=ON and libcamera-dev installed)");
+  fail(ErrorKind::Unsupported,
+       "camera capture: this libaerial was built without libcamera "
+       "(configure with -DAERIAL_WITH_LIBCAMERA=ON and libcamera-dev installed)");
 }
-OwnedImage capture_frame(int, int) { capture_camera_ids(); return {}; }
+OwnedImage capture_frame(int, int) {
+  capture_camera_ids();
+  return {};
+}
 
 #else
 
@@ -36,7 +40,8 @@ libcamera::CameraManager& manager() {
     libcamera::logSetTarget(libcamera::LoggingTargetNone);
     auto m = std::make_unique<libcamera::CameraManager>();
     if (const int rc = m->start(); rc != 0)
-      fail(ErrorKind::Io, "camera capture: libcamera CameraManager::start failed (", std::strerror(-rc), ")");
+      fail(ErrorKind::Io, "camera capture: libcamera CameraManager::start failed (",
+           std::strerror(-rc), ")");
     return m;
   }();
   return *cm;
@@ -60,7 +65,8 @@ OwnedImage capture_frame(int index, int timeout_ms) {
   std::lock_guard<std::mutex> lock(g_capture_mutex);
   const auto cameras = manager().cameras();
   if (index < 0 || index >= static_cast<int>(cameras.size()))
-    fail(ErrorKind::NotFound, "camera index = ", index, ": ", cameras.size(), " camera(s) found by libcamera");
+    fail(ErrorKind::NotFound, "camera index = ", index, ": ", cameras.size(),
+         " camera(s) found by libcamera");
   if (timeout_ms <= 0 || timeout_ms > 600000)
     fail(ErrorKind::InvalidArgument, "timeout_ms = ", timeout_ms, ": must be in [1, 600000]");
   std::shared_ptr<Camera> cam = cameras[index];
@@ -70,8 +76,10 @@ OwnedImage capture_frame(int index, int timeout_ms) {
     ~Release() { c->release(); }
   } release{cam};
 
-  std::unique_ptr<CameraConfiguration> config = cam->generateConfiguration({StreamRole::StillCapture});
-  if (!config || config->empty()) fail(ErrorKind::Io, "camera '", cam->id(), "': no still-capture configuration");
+  std::unique_ptr<CameraConfiguration> config =
+      cam->generateConfiguration({StreamRole::StillCapture});
+  if (!config || config->empty())
+    fail(ErrorKind::Io, "camera '", cam->id(), "': no still-capture configuration");
   StreamConfiguration& sc = config->at(0);
   sc.pixelFormat = formats::RGB888;  // DRM RG24: bytes B, G, R in memory
   if (config->validate() == CameraConfiguration::Invalid || cam->configure(config.get()) != 0)
@@ -116,13 +124,16 @@ OwnedImage capture_frame(int index, int timeout_ms) {
   cam->stop();
   cam->requestCompleted.disconnect(&handler, &Handler::complete);
   if (queued != 0) fail(ErrorKind::Io, "camera '", cam->id(), "': queueRequest failed");
-  if (!done) fail(ErrorKind::Io, "camera '", cam->id(), "': no frame within timeout_ms = ", timeout_ms);
-  if (status != Request::RequestComplete) fail(ErrorKind::Io, "camera '", cam->id(), "': capture cancelled");
+  if (!done)
+    fail(ErrorKind::Io, "camera '", cam->id(), "': no frame within timeout_ms = ", timeout_ms);
+  if (status != Request::RequestComplete)
+    fail(ErrorKind::Io, "camera '", cam->id(), "': capture cancelled");
 
   const FrameBuffer::Plane& plane = buffer->planes()[0];
   const std::size_t length = plane.length;
   void* map = mmap(nullptr, plane.offset + length, PROT_READ, MAP_SHARED, plane.fd.get(), 0);
-  if (map == MAP_FAILED) fail(ErrorKind::Io, "camera '", cam->id(), "': cannot map the frame buffer");
+  if (map == MAP_FAILED)
+    fail(ErrorKind::Io, "camera '", cam->id(), "': cannot map the frame buffer");
   OwnedImage img;
   const int w = static_cast<int>(sc.size.width), h = static_cast<int>(sc.size.height);
   const std::size_t row = static_cast<std::size_t>(w) * 3;
@@ -132,7 +143,8 @@ OwnedImage capture_frame(int index, int timeout_ms) {
   }
   img.bytes.resize(row * h);
   const unsigned char* src = static_cast<const unsigned char*>(map) + plane.offset;
-  for (int y = 0; y < h; ++y) std::memcpy(img.bytes.data() + row * y, src + static_cast<std::size_t>(sc.stride) * y, row);
+  for (int y = 0; y < h; ++y)
+    std::memcpy(img.bytes.data() + row * y, src + static_cast<std::size_t>(sc.stride) * y, row);
   munmap(map, plane.offset + length);
   img.view.data = img.bytes.data();
   img.view.width = w;

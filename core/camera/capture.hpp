@@ -9,7 +9,7 @@
 
 namespace aerial {
 
-bool capture_available();                    // built with libcamera
+bool capture_available();                       // built with libcamera
 std::vector<std::string> capture_camera_ids();  // empty when the system has none
 
 // One still frame from camera `index` (RGB8 or BGR8, sRGB), waiting at most timeout_ms.

@@ -10,8 +10,9 @@ Context::Context(double step_nm, int thread_count)
     : step_nm_(step_nm), grid_(make_grid(step_nm)), render_cache_(std::make_unique<RenderCache>()) {
   if (thread_count < 0 || thread_count > 1024)
     fail(ErrorKind::InvalidArgument, "thread_count = ", thread_count, ": must be in [0, 1024]");
-  thread_count_ = thread_count > 0 ? thread_count
-                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  thread_count_ = thread_count > 0
+                      ? thread_count
+                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   set_camera(builtin_camera("srgb"));
 }
 

@@ -11,20 +11,34 @@ enum class Transfer { Linear, Srgb };
 
 inline int bytes_per_pixel(PixelFormat f) {
   switch (f) {
-    case PixelFormat::RGB8: case PixelFormat::BGR8: return 3;
-    case PixelFormat::RGBA8: return 4;
-    case PixelFormat::RGB32F: return 12;
-    case PixelFormat::RGBA32F: return 16;
-    case PixelFormat::R32F: return 4;
-    case PixelFormat::R8: return 1;
+    case PixelFormat::RGB8:
+    case PixelFormat::BGR8:
+      return 3;
+    case PixelFormat::RGBA8:
+      return 4;
+    case PixelFormat::RGB32F:
+      return 12;
+    case PixelFormat::RGBA32F:
+      return 16;
+    case PixelFormat::R32F:
+      return 4;
+    case PixelFormat::R8:
+      return 1;
   }
   return 0;
 }
 inline int channel_count(PixelFormat f) {
   switch (f) {
-    case PixelFormat::RGB8: case PixelFormat::BGR8: case PixelFormat::RGB32F: return 3;
-    case PixelFormat::RGBA8: case PixelFormat::RGBA32F: return 4;
-    case PixelFormat::R32F: case PixelFormat::R8: return 1;
+    case PixelFormat::RGB8:
+    case PixelFormat::BGR8:
+    case PixelFormat::RGB32F:
+      return 3;
+    case PixelFormat::RGBA8:
+    case PixelFormat::RGBA32F:
+      return 4;
+    case PixelFormat::R32F:
+    case PixelFormat::R8:
+      return 1;
   }
   return 0;
 }

@@ -26,6 +26,6 @@ std::uint8_t srgb_encode_u8(float linear);
 constexpr std::array<double, 9> kXyzFromLinearSrgb = {0.4124, 0.3576, 0.1805, 0.2126, 0.7152,
                                                       0.0722, 0.0193, 0.1192, 0.9505};
 constexpr std::array<double, 9> kLinearSrgbFromXyz = {3.2406, -1.5372, -0.4986, -0.9689, 1.8758,
-                                                      0.0415, 0.0557, -0.2040, 1.0570};
+                                                      0.0415, 0.0557,  -0.2040, 1.0570};
 
 }  // namespace aerial

@@ -8,7 +8,8 @@
 namespace aerial {
 
 inline void require_finite(double value, const char* name) {
-  if (!std::isfinite(value)) fail(ErrorKind::InvalidArgument, name, " = ", value, ": must be finite");
+  if (!std::isfinite(value))
+    fail(ErrorKind::InvalidArgument, name, " = ", value, ": must be finite");
 }
 
 inline void require_range(double value, double lo, double hi, const char* name) {

@@ -14,7 +14,8 @@ void validate_tracker_options(const TrackerOptions& o) {
   require_range(o.measurement_sigma_min, 1e-9, 100.0, "options.measurement_sigma_min");
   require_range(o.sky_change_threshold, 0.0, 10.0, "options.sky_change_threshold");
   if (o.probe_count < 1 || o.probe_count > 100000)
-    fail(ErrorKind::InvalidArgument, "options.probe_count = ", o.probe_count, ": must be in [1, 100000]");
+    fail(ErrorKind::InvalidArgument, "options.probe_count = ", o.probe_count,
+         ": must be in [1, 100000]");
   require_range(o.sun_change_rad, 0.0, M_PI, "options.sun_change_rad");
   require_range(o.max_skip_s, 0.0, 1e9, "options.max_skip_s");
   require_range(o.lut_tolerance, 1e-9, 1.0, "options.lut_tolerance");
@@ -62,8 +63,10 @@ bool TurbidityTracker::sky_changed(const ImageView& frame, const Projector& proj
 bool TurbidityTracker::lut_needs_rebuild(double turbidity) const {
   if (!have_lut_) return true;
   if (turbidity == lut_t_) return false;
-  const AttenuationModel now(response_, Atmosphere{turbidity, options_.observer_height_m, options_.model});
-  const AttenuationModel lut(response_, Atmosphere{lut_t_, options_.observer_height_m, options_.model});
+  const AttenuationModel now(response_,
+                             Atmosphere{turbidity, options_.observer_height_m, options_.model});
+  const AttenuationModel lut(response_,
+                             Atmosphere{lut_t_, options_.observer_height_m, options_.model});
   for (int k = 1; k <= 32; ++k) {
     const double u = k / 32.0;
     const double s = options_.lut_max_distance_m * u * u * u;  // the LUT's own column spacing
@@ -80,12 +83,14 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
                                        const TurbidityEstimateOptions& estimate) {
   require_finite(time_s, "time_s");
   if (have_state_ && time_s < time_s_)
-    fail(ErrorKind::InvalidArgument, "time_s = ", time_s, ": earlier than the previous frame (", time_s_, ")");
+    fail(ErrorKind::InvalidArgument, "time_s = ", time_s, ": earlier than the previous frame (",
+         time_s_, ")");
   ++frames_;
   TrackerUpdate out;
   // Predict: the random walk's variance grows with elapsed time.
   if (have_state_) {
-    p_ += options_.process_noise_per_sqrt_s * options_.process_noise_per_sqrt_s * (time_s - time_s_);
+    p_ +=
+        options_.process_noise_per_sqrt_s * options_.process_noise_per_sqrt_s * (time_s - time_s_);
     time_s_ = time_s;
   }
   out.sky_changed = sky_changed(frame, projector, sun, sampling);
@@ -137,7 +142,8 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     // so the cached one is fused instead — the skip saves the work without changing the output.
     fuse(last_t_m_, last_sigma_m_);
   }
-  if (!have_state_) fail(ErrorKind::NoData, "tracker: no usable sky in any frame so far (", frames_, " frames)");
+  if (!have_state_)
+    fail(ErrorKind::NoData, "tracker: no usable sky in any frame so far (", frames_, " frames)");
   out.turbidity = t_;
   out.turbidity_sigma = std::sqrt(p_);
   if (lut_needs_rebuild(t_)) {

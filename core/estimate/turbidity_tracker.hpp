@@ -30,12 +30,12 @@ namespace aerial {
 struct TrackerOptions {
   double process_noise_per_sqrt_s = 0.02;  // q: σ of T's drift after 1 s (0.12 after a minute)
   double measurement_sigma_min = 0.01;     // floor on a frame's σ_T
-  double sky_change_threshold = 0.01;      // mean relative |ΔY| of the probes that counts as change
+  double sky_change_threshold = 0.01;  // mean relative |ΔY| of the probes that counts as change
   int probe_count = 64;
   double sun_change_rad = 0.25 * M_PI / 180.0;
-  double max_skip_s = 30.0;                // re-estimate at least this often
+  double max_skip_s = 30.0;  // re-estimate at least this often
   double lut_tolerance = 1.0 / 1024.0;
-  double reset_sigma = 6.0;                // a jump beyond this many σ restarts the filter
+  double reset_sigma = 6.0;  // a jump beyond this many σ restarts the filter
   double lut_max_distance_m = 100000.0;
   double observer_height_m = 0.0;
   ScatteringModel model = ScatteringModel::Morales2014;
@@ -74,8 +74,8 @@ class TurbidityTracker {
   CameraResponse response_;
   TrackerOptions options_;
   bool have_state_ = false;
-  double t_ = 0, p_ = 0;       // filter state: T and its variance
-  double time_s_ = 0;          // time of the state
+  double t_ = 0, p_ = 0;  // filter state: T and its variance
+  double time_s_ = 0;     // time of the state
   double last_estimate_s_ = -1e300;
   double last_t_m_ = 0, last_sigma_m_ = 0;  // the last measurement (fused again on skipped frames)
   Direction last_sun_{};

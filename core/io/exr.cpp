@@ -79,7 +79,8 @@ FloatImage read_exr(const std::string& path) {
     img.width = dw.max.x - dw.min.x + 1;
     img.height = dw.max.y - dw.min.y + 1;
     if (img.width <= 0 || img.height <= 0 || img.width > 65536 || img.height > 65536)
-      fail(ErrorKind::Parse, "path '", path, "': EXR size ", img.width, "x", img.height, " unsupported");
+      fail(ErrorKind::Parse, "path '", path, "': EXR size ", img.width, "x", img.height,
+           " unsupported");
     const Imf::ChannelList& ch = file.header().channels();
     std::vector<std::string> names;
     if (ch.findChannel("R") && ch.findChannel("G") && ch.findChannel("B")) {
@@ -97,7 +98,8 @@ FloatImage read_exr(const std::string& path) {
     Imf::FrameBuffer fb;
     const std::size_t xs = sizeof(float) * img.channels, ys = xs * img.width;
     char* base = reinterpret_cast<char*>(img.pixels.data()) -
-                 static_cast<std::ptrdiff_t>(dw.min.x) * xs - static_cast<std::ptrdiff_t>(dw.min.y) * ys;
+                 static_cast<std::ptrdiff_t>(dw.min.x) * xs -
+                 static_cast<std::ptrdiff_t>(dw.min.y) * ys;
     for (int c = 0; c < img.channels; ++c)
       fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys, 1, 1, 0.0));
     file.setFrameBuffer(fb);

@@ -43,8 +43,9 @@ OwnedImage load_image(const std::string& path) {
   const std::string e = extension(path);
   if (e == "exr") {
     FloatImage f = read_exr(path);
-    const PixelFormat pf = f.channels == 4 ? PixelFormat::RGBA32F
-                           : f.channels == 3 ? PixelFormat::RGB32F : PixelFormat::R32F;
+    const PixelFormat pf = f.channels == 4   ? PixelFormat::RGBA32F
+                           : f.channels == 3 ? PixelFormat::RGB32F
+                                             : PixelFormat::R32F;
     OwnedImage o = make_owned(f.width, f.height, pf, Transfer::Linear);
     std::memcpy(o.bytes.data(), f.pixels.data(), f.pixels.size() * sizeof(float));
     return o;
@@ -60,14 +61,23 @@ OwnedImage load_image(const std::string& path) {
   cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (m.empty()) fail(ErrorKind::Parse, "path '", path, "': not a readable PNG/JPEG image");
   if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
-  if (m.depth() != CV_8U) fail(ErrorKind::Unsupported, "path '", path, "': pixel depth not 8/16-bit");
+  if (m.depth() != CV_8U)
+    fail(ErrorKind::Unsupported, "path '", path, "': pixel depth not 8/16-bit");
   cv::Mat rgb;
   PixelFormat pf = PixelFormat::RGB8;
   switch (m.channels()) {
-    case 1: cv::cvtColor(m, rgb, cv::COLOR_GRAY2RGB); break;
-    case 3: cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB); break;
-    case 4: cv::cvtColor(m, rgb, cv::COLOR_BGRA2RGBA); pf = PixelFormat::RGBA8; break;
-    default: fail(ErrorKind::Unsupported, "path '", path, "': ", m.channels(), " channels");
+    case 1:
+      cv::cvtColor(m, rgb, cv::COLOR_GRAY2RGB);
+      break;
+    case 3:
+      cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
+      break;
+    case 4:
+      cv::cvtColor(m, rgb, cv::COLOR_BGRA2RGBA);
+      pf = PixelFormat::RGBA8;
+      break;
+    default:
+      fail(ErrorKind::Unsupported, "path '", path, "': ", m.channels(), " channels");
   }
   OwnedImage o = make_owned(rgb.cols, rgb.rows, pf, Transfer::Srgb);
   for (int y = 0; y < rgb.rows; ++y)
@@ -91,11 +101,14 @@ void save_image(const std::string& path, const ImageView& img) {
             const int src_c = img.format == PixelFormat::BGR8 ? 2 - c : c;
             const unsigned char b = img.row<const unsigned char>(y)[x * ch + src_c];
             const bool alpha = c == 3;
-            v = (img.transfer == Transfer::Srgb && !alpha && img.format != PixelFormat::R8) ? dec[b] : b / 255.0f;
+            v = (img.transfer == Transfer::Srgb && !alpha && img.format != PixelFormat::R8)
+                    ? dec[b]
+                    : b / 255.0f;
           }
           px[(static_cast<std::size_t>(y) * img.width + x) * ch + c] = v;
         }
-    write_exr_float(path, img.width, img.height, ch, px.data(), static_cast<std::size_t>(img.width) * ch);
+    write_exr_float(path, img.width, img.height, ch, px.data(),
+                    static_cast<std::size_t>(img.width) * ch);
     return;
   }
   if (!is_8bit_ext(e))
@@ -109,8 +122,9 @@ void save_image(const std::string& path, const ImageView& img) {
         unsigned char b;
         if (is_float(img.format)) {
           const float v = img.row<const float>(y)[x * ch + c];
-          b = (c == 3 || img.transfer == Transfer::Srgb) ? static_cast<unsigned char>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f)
-                                                        : srgb_encode_u8(v);
+          b = (c == 3 || img.transfer == Transfer::Srgb)
+                  ? static_cast<unsigned char>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f)
+                  : srgb_encode_u8(v);
         } else {
           b = img.row<const unsigned char>(y)[x * ch + c];
         }

@@ -22,7 +22,8 @@ VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Imp
     if (rc == 0)
       for (std::size_t i = 0; i < g.gl_pathc; ++i) files_.emplace_back(g.gl_pathv[i]);
     globfree(&g);
-    if (files_.empty()) fail(ErrorKind::NotFound, "frames '", source, "': the pattern matches no file");
+    if (files_.empty())
+      fail(ErrorKind::NotFound, "frames '", source, "': the pattern matches no file");
     return;  // glob() returns the paths sorted
   }
   {
@@ -33,7 +34,8 @@ VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Imp
   // FFmpeg explicitly: letting OpenCV probe every backend also tries camera APIs (libdc1394 over
   // libusb), which leak and are not what a file needs.
   if (!impl_->capture.open(source, cv::CAP_FFMPEG) || !impl_->capture.isOpened())
-    fail(ErrorKind::Parse, "video '", source, "': OpenCV cannot decode it (not a video, or codec missing)");
+    fail(ErrorKind::Parse, "video '", source,
+         "': OpenCV cannot decode it (not a video, or codec missing)");
   fps_ = impl_->capture.get(cv::CAP_PROP_FPS);
   if (!(fps_ > 0 && fps_ < 1e4)) fps_ = 0;
 }
@@ -49,7 +51,8 @@ bool VideoReader::read(OwnedImage* frame) {
   }
   cv::Mat bgr;
   if (!impl_->capture.read(bgr) || bgr.empty()) return false;
-  if (bgr.type() != CV_8UC3) fail(ErrorKind::Unsupported, "video frame ", index_, ": not 8-bit BGR");
+  if (bgr.type() != CV_8UC3)
+    fail(ErrorKind::Unsupported, "video frame ", index_, ": not 8-bit BGR");
   OwnedImage o;
   const std::size_t row = static_cast<std::size_t>(bgr.cols) * 3;
   o.bytes.resize(row * bgr.rows);

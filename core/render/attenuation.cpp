@@ -20,7 +20,8 @@ AttenuationModel::AttenuationModel(const CameraResponse& response, const Atmosph
   for (std::size_t i = 0; i < n; ++i) {
     const double wl = response.wavelength_nm[i];
     beta_r_[i] = beta_rayleigh_per_m(wl, atmosphere.observer_height_m, atmosphere.model);
-    beta_m_[i] = beta_mie_per_m(wl, atmosphere.turbidity, atmosphere.observer_height_m, atmosphere.model);
+    beta_m_[i] =
+        beta_mie_per_m(wl, atmosphere.turbidity, atmosphere.observer_height_m, atmosphere.model);
   }
 }
 
@@ -64,7 +65,8 @@ double AttenuationModel::distance_where_haze_reaches(double threshold, double el
 std::array<double, 3> gamma_reference(const CameraSensitivity& camera, const Atmosphere& atmosphere,
                                       double distance_m, double elevation_rad) {
   static const SpectralGrid grid_1nm = make_grid(1.0);
-  return AttenuationModel(make_response(camera, grid_1nm), atmosphere).gamma(distance_m, elevation_rad);
+  return AttenuationModel(make_response(camera, grid_1nm), atmosphere)
+      .gamma(distance_m, elevation_rad);
 }
 
 }  // namespace aerial

@@ -23,7 +23,8 @@ void check_lut_desc(const LutDesc& d, const char* what) {
          ": expected 0 (distance), 1 (distance-turbidity) or 2 (distance-elevation)");
   const int format = static_cast<int>(d.format);
   if (format < 0 || format > 1)
-    fail(ErrorKind::InvalidArgument, w, ".texel_format = ", format, ": expected 0 (RGBA32F) or 1 (RGBA16F)");
+    fail(ErrorKind::InvalidArgument, w, ".texel_format = ", format,
+         ": expected 0 (RGBA32F) or 1 (RGBA16F)");
   if (d.width < 2 || d.width > 16384)
     fail(ErrorKind::InvalidArgument, w, ".width = ", d.width, ": must be in [2, 16384]");
   if (d.layout != LutLayout::Distance && (d.height < 2 || d.height > 16384))
@@ -38,8 +39,8 @@ void check_lut_desc(const LutDesc& d, const char* what) {
     if (d.turbidity_min < 1.0)
       fail(ErrorKind::OutOfDomain, w, ".turbidity_min = ", d.turbidity_min, ": must be >= 1");
     if (d.turbidity_max > kTurbidityMax || !(d.turbidity_max > d.turbidity_min))
-      fail(ErrorKind::OutOfDomain, w, ".turbidity_max = ", d.turbidity_max, ": must be in (turbidity_min = ",
-           d.turbidity_min, ", ", kTurbidityMax, "]");
+      fail(ErrorKind::OutOfDomain, w, ".turbidity_max = ", d.turbidity_max,
+           ": must be in (turbidity_min = ", d.turbidity_min, ", ", kTurbidityMax, "]");
   }
   if (d.layout == LutLayout::DistanceElevation) {
     const double h = M_PI / 2 + 1e-12;
@@ -79,13 +80,16 @@ double lut_row_parameter(const LutDesc& d, double y) {
   const int rows = lut_rows(d);
   const double v = rows > 1 ? std::clamp(y / (rows - 1), 0.0, 1.0) : 0.0;
   switch (d.layout) {
-    case LutLayout::Distance: return 0.0;
+    case LutLayout::Distance:
+      return 0.0;
     case LutLayout::DistanceTurbidity: {
       const double e = kLutTurbidityEpsilon;
-      return d.turbidity_min + e * (std::pow(1.0 + (d.turbidity_max - d.turbidity_min) / e, v) - 1.0);
+      return d.turbidity_min +
+             e * (std::pow(1.0 + (d.turbidity_max - d.turbidity_min) / e, v) - 1.0);
     }
     case LutLayout::DistanceElevation: {
-      const double w0 = elevation_warp(d.elevation_min_rad), w1 = elevation_warp(d.elevation_max_rad);
+      const double w0 = elevation_warp(d.elevation_min_rad),
+                   w1 = elevation_warp(d.elevation_max_rad);
       return elevation_unwarp(w0 + (w1 - w0) * v);
     }
   }
@@ -97,16 +101,20 @@ double lut_parameter_row(const LutDesc& d, double p) {
   if (rows <= 1) return 0.0;
   double v = 0.0;
   switch (d.layout) {
-    case LutLayout::Distance: return 0.0;
+    case LutLayout::Distance:
+      return 0.0;
     case LutLayout::DistanceTurbidity: {
       const double e = kLutTurbidityEpsilon;
       const double t = std::clamp(p, d.turbidity_min, d.turbidity_max);
-      v = std::log1p((t - d.turbidity_min) / e) / std::log1p((d.turbidity_max - d.turbidity_min) / e);
+      v = std::log1p((t - d.turbidity_min) / e) /
+          std::log1p((d.turbidity_max - d.turbidity_min) / e);
       break;
     }
     case LutLayout::DistanceElevation: {
-      const double w0 = elevation_warp(d.elevation_min_rad), w1 = elevation_warp(d.elevation_max_rad);
-      v = (elevation_warp(std::clamp(p, d.elevation_min_rad, d.elevation_max_rad)) - w0) / (w1 - w0);
+      const double w0 = elevation_warp(d.elevation_min_rad),
+                   w1 = elevation_warp(d.elevation_max_rad);
+      v = (elevation_warp(std::clamp(p, d.elevation_min_rad, d.elevation_max_rad)) - w0) /
+          (w1 - w0);
       break;
     }
   }
@@ -119,7 +127,8 @@ namespace {
 // the inner loop has independent lanes and vectorises without reassociating sums. Cloned for
 // AVX2 (8 lanes) with a baseline x86-64 fallback, chosen at load time (ifunc); feature-based, not
 // "arch=": an arch= clone only matches CPUs that report that exact model.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void fill_row(const CameraResponse& r, const std::vector<float>& beta_r, const std::vector<float>& beta_m,
@@ -193,11 +202,13 @@ void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, cons
     mie_slope[l] = beta_mie_per_m_per_turbidity(wl, h0, atmosphere.model);
   }
   std::vector<double> distance(w);
-  for (std::size_t i = 0; i < w; ++i) distance[i] = lut_column_distance_m(d, static_cast<double>(i));
+  for (std::size_t i = 0; i < w; ++i)
+    distance[i] = lut_column_distance_m(d, static_cast<double>(i));
 
   const int rows = lut_rows(d);
   for (int j = 0; j < rows; ++j) {
-    const double T = d.layout == LutLayout::DistanceTurbidity ? lut_row_parameter(d, j) : atmosphere.turbidity;
+    const double T =
+        d.layout == LutLayout::DistanceTurbidity ? lut_row_parameter(d, j) : atmosphere.turbidity;
     for (std::size_t l = 0; l < n; ++l)
       beta_m[l] = static_cast<float>(mie_at_1[l] + mie_slope[l] * (T - 1.0));
     const bool slanted = d.layout == LutLayout::DistanceElevation;
@@ -225,13 +236,15 @@ std::array<double, 3> sample_lut(const LutDesc& d, const void* texels, double di
   const double fx = x - x0, fy = rows > 1 ? y - y0 : 0.0;
   auto texel = [&](int xi, int yi, int c) -> double {
     const std::size_t k = 4 * (static_cast<std::size_t>(yi) * d.width + xi) + c;
-    return d.format == TexelFormat::Rgba32f ? static_cast<const float*>(texels)[k]
-                                            : static_cast<float>(static_cast<const Imath::half*>(texels)[k]);
+    return d.format == TexelFormat::Rgba32f
+               ? static_cast<const float*>(texels)[k]
+               : static_cast<float>(static_cast<const Imath::half*>(texels)[k]);
   };
   std::array<double, 3> out{};
   for (int c = 0; c < 3; ++c) {
     const double top = texel(x0, y0, c) * (1 - fx) + texel(x0 + 1, y0, c) * fx;
-    const double bottom = rows > 1 ? texel(x0, y0 + 1, c) * (1 - fx) + texel(x0 + 1, y0 + 1, c) * fx : top;
+    const double bottom =
+        rows > 1 ? texel(x0, y0 + 1, c) * (1 - fx) + texel(x0 + 1, y0 + 1, c) * fx : top;
     out[c] = top * (1 - fy) + bottom * fy;
   }
   return out;

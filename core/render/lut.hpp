@@ -4,7 +4,8 @@
 //   column i ∈ [0, W−1]: s_i = s_max · (i/(W−1))³          (u = cbrt(s/s_max))
 //   row j ∈ [0, H−1], v = j/(H−1):
 //     distance-turbidity: T_j = T_min + ε·((1 + (T_max−T_min)/ε)^v − 1),  ε = kLutTurbidityEpsilon
-//     distance-elevation: w(α_j) = w(α_min) + (w(α_max) − w(α_min))·v,  w(α) = sign α·sqrt(|α|/(π/2))
+//     distance-elevation: w(α_j) = w(α_min) + (w(α_max) − w(α_min))·v,  w(α) = sign
+//     α·sqrt(|α|/(π/2))
 // Why: Γ ≈ exp(−β s) has its largest curvature near s = 0; with u = cbrt(s/s_max) the linear-
 // interpolation error |Γ''|h²/8 grows only like (β s_max)^(2/3) instead of β s_max (u = s) — 256
 // columns keep it below 1/1024 up to β·s_max ≈ 3600. Along T, ∂²Γ/∂T² ∝ (∂β/∂T · s)²·Γ peaks where
@@ -40,15 +41,15 @@ struct LutDesc {
 };
 
 void check_lut_desc(const LutDesc& d, const char* what = "desc");
-int lut_rows(const LutDesc& d);  // 1 for Distance
+int lut_rows(const LutDesc& d);           // 1 for Distance
 double elevation_warp(double alpha_rad);  // w(α) above
 double elevation_unwarp(double w);
 std::uint64_t lut_size_bytes(const LutDesc& d);
 
-double lut_column_distance_m(const LutDesc& d, double x);      // x ∈ [0, W−1]
+double lut_column_distance_m(const LutDesc& d, double x);         // x ∈ [0, W−1]
 double lut_distance_column(const LutDesc& d, double distance_m);  // inverse, clamped
-double lut_row_parameter(const LutDesc& d, double y);           // y ∈ [0, H−1]
-double lut_parameter_row(const LutDesc& d, double parameter);   // inverse, clamped
+double lut_row_parameter(const LutDesc& d, double y);             // y ∈ [0, H−1]
+double lut_parameter_row(const LutDesc& d, double parameter);     // inverse, clamped
 
 // Fills texels (lut_size_bytes bytes, row-major RGBA). Distance/DistanceElevation use
 // atmosphere.turbidity; DistanceTurbidity ignores it.

@@ -29,7 +29,8 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-std::vector<std::vector<double>> parse_numeric_csv(const std::string& text, const std::string& origin,
+std::vector<std::vector<double>> parse_numeric_csv(const std::string& text,
+                                                   const std::string& origin,
                                                    std::size_t expected_columns,
                                                    std::vector<std::string>* header) {
   std::vector<std::vector<double>> columns(expected_columns);

@@ -38,7 +38,8 @@ std::vector<CameraSensitivity> make_builtins() {
   // clipped to 0 — a physical stand-in for an sRGB-calibrated camera when no measurement exists.
   CameraSensitivity srgb = xyz;
   srgb.name = "srgb";
-  srgb.source = "CIE 1931 2-degree CMFs -> linear sRGB primaries (IEC 61966-2-1), negatives clipped";
+  srgb.source =
+      "CIE 1931 2-degree CMFs -> linear sRGB primaries (IEC 61966-2-1), negatives clipped";
   for (auto& v : srgb.rgb) {
     std::array<double, 3> o{};
     for (int r = 0; r < 3; ++r) {
@@ -50,10 +51,10 @@ std::vector<CameraSensitivity> make_builtins() {
   }
   out.push_back(srgb);
   out.push_back(xyz);
-  out.push_back(from_table(embedded::camera_canon_eos_5d_mark_ii_rawtoaces_380_780_5nm,
-                           "canon-eos-5d-mark-ii",
-                           "AMPAS rawtoaces canon_eos_5d_mark_ii_380_780_5 (2017), via colour-science "
-                           "0.4.7 (A.M.P.A.S. licence)"));
+  out.push_back(from_table(
+      embedded::camera_canon_eos_5d_mark_ii_rawtoaces_380_780_5nm, "canon-eos-5d-mark-ii",
+      "AMPAS rawtoaces canon_eos_5d_mark_ii_380_780_5 (2017), via colour-science "
+      "0.4.7 (A.M.P.A.S. licence)"));
   out.push_back(from_table(embedded::camera_nikon_5100_npl_380_780_5nm, "nikon-d5100",
                            "NPL measurement, Darrodi et al. 2015 JOSA A 32(3):381, via "
                            "colour-science 0.4.7 (BSD-3-Clause)"));

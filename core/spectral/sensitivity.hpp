@@ -11,8 +11,8 @@ namespace aerial {
 struct CameraSensitivity {
   std::string name;
   std::string source;
-  std::vector<double> wavelength_nm;          // strictly increasing
-  std::vector<std::array<double, 3>> rgb;     // ≥ 0
+  std::vector<double> wavelength_nm;       // strictly increasing
+  std::vector<std::array<double, 3>> rgb;  // ≥ 0
 };
 
 // Built-in names: "srgb" (CIE 1931 CMFs → linear sRGB primaries, negative lobes clipped),

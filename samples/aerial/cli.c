@@ -68,7 +68,8 @@ int cli_check_flags(const char* command, int argc, char** argv, const char* cons
       size_t n = strlen(known[k]);
       if (strncmp(a, known[k], n) == 0 && (a[n] == '\0' || a[n] == '=')) ok = 1;
     }
-    if (!ok) return cli_usage_error(command, "unknown flag '%s' (see 'aerial %s --help')", a, command);
+    if (!ok)
+      return cli_usage_error(command, "unknown flag '%s' (see 'aerial %s --help')", a, command);
   }
   return 0;
 }
@@ -122,7 +123,8 @@ int cli_int(const char* command, int argc, char** argv, const char* name, int re
   if (rc) return rc;
   if (!cli_flag(argc, argv, name)) return 0;
   if (d != floor(d) || d < -2147483648.0 || d > 2147483647.0)
-    return cli_usage_error(command, "%s '%s': expected an integer", name, cli_flag(argc, argv, name));
+    return cli_usage_error(command, "%s '%s': expected an integer", name,
+                           cli_flag(argc, argv, name));
   *out = (int)d;
   return 0;
 }
@@ -135,13 +137,16 @@ int cli_double_list(const char* command, const char* flag, const char* text, dou
     char* end;
     double d = strtod(p, &end);
     if (end == p || !isfinite(d))
-      return cli_usage_error(command, "%s '%s': expected comma-separated finite numbers", flag, text);
+      return cli_usage_error(command, "%s '%s': expected comma-separated finite numbers", flag,
+                             text);
     if (n >= capacity) return cli_usage_error(command, "%s: more than %d values", flag, capacity);
     out[n++] = d;
     p = end;
-    if (*p == ',') ++p;
+    if (*p == ',')
+      ++p;
     else if (*p != '\0')
-      return cli_usage_error(command, "%s '%s': expected comma-separated finite numbers", flag, text);
+      return cli_usage_error(command, "%s '%s': expected comma-separated finite numbers", flag,
+                             text);
   }
   if (n == 0) return cli_usage_error(command, "%s: no values", flag);
   *count = n;
@@ -215,10 +220,15 @@ static void json_escape(const char* s) {
   fputc('"', stdout);
   for (; *s; ++s) {
     unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\') { fputc('\\', stdout); fputc(c, stdout); }
-    else if (c == '\n') fputs("\\n", stdout);
-    else if (c < 0x20) printf("\\u%04x", c);
-    else fputc(c, stdout);
+    if (c == '"' || c == '\\') {
+      fputc('\\', stdout);
+      fputc(c, stdout);
+    } else if (c == '\n')
+      fputs("\\n", stdout);
+    else if (c < 0x20)
+      printf("\\u%04x", c);
+    else
+      fputc(c, stdout);
   }
   fputc('"', stdout);
 }
@@ -228,21 +238,29 @@ void json_begin_object(cli_json* j, const char* key) {
   fputc('{', stdout);
   j->first[++j->depth] = 1;
 }
-void json_end_object(cli_json* j) { fputc('}', stdout); --j->depth; }
+void json_end_object(cli_json* j) {
+  fputc('}', stdout);
+  --j->depth;
+}
 void json_begin_array(cli_json* j, const char* key) {
   json_sep(j, key);
   fputc('[', stdout);
   j->first[++j->depth] = 1;
 }
-void json_end_array(cli_json* j) { fputc(']', stdout); --j->depth; }
+void json_end_array(cli_json* j) {
+  fputc(']', stdout);
+  --j->depth;
+}
 void json_string(cli_json* j, const char* key, const char* value) {
   if (j) json_sep(j, key);
   json_escape(value ? value : "");
 }
 void json_number(cli_json* j, const char* key, double value) {
   json_sep(j, key);
-  if (isfinite(value)) printf("%.10g", value);
-  else fputs("null", stdout);
+  if (isfinite(value))
+    printf("%.10g", value);
+  else
+    fputs("null", stdout);
 }
 void json_int(cli_json* j, const char* key, long long value) {
   json_sep(j, key);
@@ -258,4 +276,8 @@ void json_numbers(cli_json* j, const char* key, const double* values, int count)
   for (i = 0; i < count; ++i) json_number(j, NULL, values[i]);
   json_end_array(j);
 }
-void json_finish(cli_json* j) { (void)j; fputc('\n', stdout); fflush(stdout); }
+void json_finish(cli_json* j) {
+  (void)j;
+  fputc('\n', stdout);
+  fflush(stdout);
+}

@@ -18,7 +18,8 @@ int cli_has(int argc, char** argv, const char* name);
 /* First argument that is not a flag or a flag's value (flags listed in value_flags take a value),
  * or NULL. value_flags: NULL-terminated list like {"--depth", "--turbidity", NULL}. */
 const char* cli_positional(int argc, char** argv, const char* const* value_flags);
-/* Reject any --flag not in known (NULL-terminated); prints the error. 0 = ok, else CLI_EXIT_USAGE. */
+/* Reject any --flag not in known (NULL-terminated); prints the error. 0 = ok, else CLI_EXIT_USAGE.
+ */
 int cli_check_flags(const char* command, int argc, char** argv, const char* const* known);
 
 /* Parse --name as a double. Returns 0 and sets *out; if absent: required → error (exit code

@@ -5,8 +5,9 @@
 #include "cli.h"
 #include "commands.h"
 
-static const char* const k_atm_flags[] = {"--turbidity", "--height-m", "--model", "--camera", "--camera-csv",
-                                          "--distance-m", "--json", "--help", "--elevation-deg", NULL};
+static const char* const k_atm_flags[] = {
+    "--turbidity",  "--height-m", "--model", "--camera",        "--camera-csv",
+    "--distance-m", "--json",     "--help",  "--elevation-deg", NULL};
 
 int cmd_attenuation(int argc, char** argv) {
   const char* cmd = "attenuation";
@@ -18,9 +19,12 @@ int cmd_attenuation(int argc, char** argv) {
   const char* list;
   aerial_status s;
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial attenuation --turbidity T [--height-m H] [--model morales2014|zhao|preetham1999]\n"
-           "       [--camera NAME | --camera-csv FILE] --distance-m D1,D2,... [--elevation-deg A] [--json]\n"
-           "Γ_c(s) (Eq. 17) per RGB channel of the camera for each distance (metres).\n");
+    printf(
+        "usage: aerial attenuation --turbidity T [--height-m H] [--model "
+        "morales2014|zhao|preetham1999]\n"
+        "       [--camera NAME | --camera-csv FILE] --distance-m D1,D2,... [--elevation-deg A] "
+        "[--json]\n"
+        "Γ_c(s) (Eq. 17) per RGB channel of the camera for each distance (metres).\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, k_atm_flags))) return rc;
@@ -32,7 +36,8 @@ int cmd_attenuation(int argc, char** argv) {
   if ((rc = cli_double_list(cmd, "--distance-m", list, distances, 4096, &n))) return rc;
   if ((s = aerial_context_create(NULL, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((rc = cli_apply_camera(cmd, argc, argv, ctx))) goto done;
-  s = aerial_attenuation(ctx, &atm, elevation_deg * 3.14159265358979323846 / 180.0, distances, n, gamma);
+  s = aerial_attenuation(ctx, &atm, elevation_deg * 3.14159265358979323846 / 180.0, distances, n,
+                         gamma);
   if (s == AERIAL_OK) s = aerial_scattering_coefficients(&atm, 550.0, &beta_r, &beta_m);
   if (s == AERIAL_OK) s = aerial_visibility_from_turbidity(&atm, &vis);
   if (s == AERIAL_OK) s = aerial_context_camera_name(ctx, camera, (int32_t)sizeof camera);
@@ -57,11 +62,13 @@ int cmd_attenuation(int argc, char** argv) {
     json_end_object(&j);
     json_finish(&j);
   } else {
-    printf("model %s, T = %g, h0 = %g m, camera %s, visibility %.3f km\n", aerial_scattering_model_name(atm.model),
-           atm.turbidity, atm.observer_height_m, camera, vis / 1000.0);
+    printf("model %s, T = %g, h0 = %g m, camera %s, visibility %.3f km\n",
+           aerial_scattering_model_name(atm.model), atm.turbidity, atm.observer_height_m, camera,
+           vis / 1000.0);
     printf("%14s %10s %10s %10s\n", "distance_m", "gamma_r", "gamma_g", "gamma_b");
     for (i = 0; i < n; ++i)
-      printf("%14.1f %10.6f %10.6f %10.6f\n", distances[i], gamma[3 * i], gamma[3 * i + 1], gamma[3 * i + 2]);
+      printf("%14.1f %10.6f %10.6f %10.6f\n", distances[i], gamma[3 * i], gamma[3 * i + 1],
+             gamma[3 * i + 2]);
   }
 done:
   aerial_context_destroy(ctx);
@@ -70,22 +77,27 @@ done:
 
 int cmd_visibility(int argc, char** argv) {
   const char* cmd = "visibility";
-  static const char* const flags[] = {"--turbidity", "--visibility-km", "--height-m", "--model", "--json", "--help", NULL};
+  static const char* const flags[] = {"--turbidity", "--visibility-km", "--height-m", "--model",
+                                      "--json",      "--help",          NULL};
   aerial_atmosphere atm;
   double vis_km = 0, vis_m = 0;
   int32_t wc = 0;
   int rc, have_t, have_v;
   aerial_status s;
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial visibility (--turbidity T | --visibility-km V) [--height-m H] [--model M] [--json]\n"
-           "Meteorological visibility (Koschmieder, 550 nm) ↔ turbidity, and McCartney's weather class.\n");
+    printf(
+        "usage: aerial visibility (--turbidity T | --visibility-km V) [--height-m H] [--model M] "
+        "[--json]\n"
+        "Meteorological visibility (Koschmieder, 550 nm) ↔ turbidity, and McCartney's weather "
+        "class.\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
   if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
   have_t = cli_has(argc, argv, "--turbidity");
   have_v = cli_has(argc, argv, "--visibility-km");
-  if (have_t == have_v) return cli_usage_error(cmd, "give exactly one of --turbidity or --visibility-km");
+  if (have_t == have_v)
+    return cli_usage_error(cmd, "give exactly one of --turbidity or --visibility-km");
   if (have_v) {
     double t = 0;
     if ((rc = cli_double(cmd, argc, argv, "--visibility-km", 1, &vis_km))) return rc;
@@ -93,7 +105,8 @@ int cmd_visibility(int argc, char** argv) {
     if (s != AERIAL_OK) return cli_status_error(cmd, s);
     atm.turbidity = t;
   }
-  if ((s = aerial_visibility_from_turbidity(&atm, &vis_m)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((s = aerial_visibility_from_turbidity(&atm, &vis_m)) != AERIAL_OK)
+    return cli_status_error(cmd, s);
   if ((s = aerial_weather_class_of(&atm, &wc)) != AERIAL_OK) return cli_status_error(cmd, s);
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
@@ -104,7 +117,8 @@ int cmd_visibility(int argc, char** argv) {
     json_end_object(&j);
     json_finish(&j);
   } else {
-    printf("T = %.4f, visibility %.3f km, %s\n", atm.turbidity, vis_m / 1000.0, aerial_weather_class_name(wc));
+    printf("T = %.4f, visibility %.3f km, %s\n", atm.turbidity, vis_m / 1000.0,
+           aerial_weather_class_name(wc));
   }
   return 0;
 }
@@ -115,7 +129,9 @@ int cmd_cameras(int argc, char** argv) {
   int json = cli_has(argc, argv, "--json");
   cli_json j = {0, {0}};
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial cameras [--json]\nBuilt-in camera spectral sensitivities (use with --camera NAME).\n");
+    printf(
+        "usage: aerial cameras [--json]\nBuilt-in camera spectral sensitivities (use with --camera "
+        "NAME).\n");
     return 0;
   }
   if ((s = aerial_camera_count(&n)) != AERIAL_OK) return cli_status_error("cameras", s);
@@ -137,7 +153,8 @@ int cmd_cameras(int argc, char** argv) {
       json_string(&j, "source", info.source);
       json_end_object(&j);
     } else {
-      printf("%-22s %4.0f-%4.0f nm  %s\n", info.name, info.wavelength_min_nm, info.wavelength_max_nm, info.source);
+      printf("%-22s %4.0f-%4.0f nm  %s\n", info.name, info.wavelength_min_nm,
+             info.wavelength_max_nm, info.source);
     }
   }
   if (json) {

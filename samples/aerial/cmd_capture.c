@@ -7,7 +7,8 @@
 
 int cmd_capture(int argc, char** argv) {
   const char* cmd = "capture";
-  static const char* const flags[] = {"--camera", "--count", "--timeout-ms", "-o", "--json", "--help", NULL};
+  static const char* const flags[] = {"--camera", "--count", "--timeout-ms", "-o", "--json",
+                                      "--help",   NULL};
   const char* pattern = cli_flag(argc, argv, "-o");
   int index = 0, count = 1, timeout_ms = 5000, rc, k;
   int32_t n = 0;
@@ -15,8 +16,10 @@ int cmd_capture(int argc, char** argv) {
   aerial_status s;
   cli_json j = {0, {0}};
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial capture [--camera INDEX] [--count N] [--timeout-ms T] -o PATTERN [--json]\n"
-           "Still frames through libcamera; PATTERN may hold one %%d for the frame number (frame_%%03d.png).\n");
+    printf(
+        "usage: aerial capture [--camera INDEX] [--count N] [--timeout-ms T] -o PATTERN [--json]\n"
+        "Still frames through libcamera; PATTERN may hold one %%d for the frame number "
+        "(frame_%%03d.png).\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
@@ -24,9 +27,12 @@ int cmd_capture(int argc, char** argv) {
   if ((rc = cli_int(cmd, argc, argv, "--count", 0, &count))) return rc;
   if ((rc = cli_int(cmd, argc, argv, "--timeout-ms", 0, &timeout_ms))) return rc;
   if (!pattern) return cli_usage_error(cmd, "-o PATTERN is required");
-  if (count < 1 || count > 100000) return cli_usage_error(cmd, "--count %d: expected 1..100000", count);
+  if (count < 1 || count > 100000)
+    return cli_usage_error(cmd, "--count %d: expected 1..100000", count);
   if (!aerial_capture_available()) {
-    fprintf(stderr, "aerial capture: this aerial was built without libcamera (AERIAL_WITH_LIBCAMERA=OFF)\n");
+    fprintf(
+        stderr,
+        "aerial capture: this aerial was built without libcamera (AERIAL_WITH_LIBCAMERA=OFF)\n");
     return CLI_EXIT_FAILURE;
   }
   if ((s = aerial_capture_camera_count(&n)) != AERIAL_OK) {
@@ -37,8 +43,10 @@ int cmd_capture(int argc, char** argv) {
     fprintf(stderr, "aerial capture: libcamera found no camera on this machine\n");
     return CLI_EXIT_FAILURE;
   }
-  if (index < 0 || index >= n) return cli_usage_error(cmd, "--camera %d: %d camera(s) available (0..%d)", index, n, n - 1);
-  if ((s = aerial_capture_camera_id(index, id, (int32_t)sizeof id)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if (index < 0 || index >= n)
+    return cli_usage_error(cmd, "--camera %d: %d camera(s) available (0..%d)", index, n, n - 1);
+  if ((s = aerial_capture_camera_id(index, id, (int32_t)sizeof id)) != AERIAL_OK)
+    return cli_status_error(cmd, s);
   if (cli_has(argc, argv, "--json")) {
     json_begin_object(&j, NULL);
     json_string(&j, "camera", id);
@@ -46,8 +54,10 @@ int cmd_capture(int argc, char** argv) {
   }
   for (k = 0; k < count; ++k) {
     aerial_image_view img;
-    if (strstr(pattern, "%")) snprintf(path, sizeof path, pattern, k);
-    else snprintf(path, sizeof path, "%s", pattern);
+    if (strstr(pattern, "%"))
+      snprintf(path, sizeof path, pattern, k);
+    else
+      snprintf(path, sizeof path, "%s", pattern);
     s = aerial_capture_frame(index, timeout_ms, &img);
     if (s == AERIAL_OK) {
       s = aerial_image_save(path, &img);
@@ -57,8 +67,10 @@ int cmd_capture(int argc, char** argv) {
       cli_status_error(cmd, s);
       return CLI_EXIT_FAILURE;
     }
-    if (cli_has(argc, argv, "--json")) json_string(&j, NULL, path);
-    else printf("%s: frame %d from %s\n", path, k, id);
+    if (cli_has(argc, argv, "--json"))
+      json_string(&j, NULL, path);
+    else
+      printf("%s: frame %d from %s\n", path, k, id);
   }
   if (cli_has(argc, argv, "--json")) {
     json_end_array(&j);

@@ -1,10 +1,12 @@
 /* aerial demo: the README's main command. Everything from built-in data:
  *   1. synthesise a Preetham sky at a known turbidity (fisheye, 8-bit sRGB) → sky.png
- *   2. estimate its turbidity back (Eq. 9, LM + RANSAC when needed) and the airlight; print vs truth
+ *   2. estimate its turbidity back (Eq. 9, LM + RANSAC when needed) and the airlight; print vs
+ * truth
  *   3. attenuation curves Γ_g(s) for several turbidities → attenuation_curves.png
  *   4. the LUT for the estimated T, and the distance×turbidity LUT → lut_distance.exr, ...
  *   5. a built-in scene (mountain ridges 500 m to 60 km, with a depth map) hazed by Eq. 16 at the
- *      estimated T and at a hazier T → scene_before.png, scene_after.png, scene_hazy.png, depth.exr */
+ *      estimated T and at a hazier T → scene_before.png, scene_after.png, scene_hazy.png, depth.exr
+ */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,7 +41,8 @@ static void plot_line(aerial_image_view* img, double x0, double y0, double x1, d
 
 static int write_curves(const char* cmd, aerial_context* ctx, const char* path) {
   static const double turbidities[] = {1.0, 2.0, 4.0, 8.0, 16.0};
-  static const rgb8 colours[] = {{30, 30, 30}, {31, 119, 180}, {44, 160, 44}, {255, 127, 14}, {214, 39, 40}};
+  static const rgb8 colours[] = {
+      {30, 30, 30}, {31, 119, 180}, {44, 160, 44}, {255, 127, 14}, {214, 39, 40}};
   const int W = 900, H = 450, left = 60, right = 20, top = 20, bottom = 40;
   const double max_km = 60.0;
   aerial_image_view img;
@@ -70,7 +73,8 @@ static int write_curves(const char* cmd, aerial_context* ctx, const char* path) 
       return cli_status_error(cmd, s);
     }
     for (i = 1; i <= 300; ++i) {
-      double x0 = left + (W - left - right) * (i - 1) / 300.0, x1 = left + (W - left - right) * i / 300.0;
+      double x0 = left + (W - left - right) * (i - 1) / 300.0,
+             x1 = left + (W - left - right) * i / 300.0;
       double y0 = top + (H - top - bottom) * (1.0 - gam[3 * (i - 1) + 1]);
       double y1 = top + (H - top - bottom) * (1.0 - gam[3 * i + 1]);
       plot_line(&img, x0, y0, x1, y1, colours[k]);
@@ -79,11 +83,13 @@ static int write_curves(const char* cmd, aerial_context* ctx, const char* path) 
   s = aerial_image_save(path, &img);
   aerial_image_free(&img);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
-  printf("  %s: Γ_g(s), 0–%.0f km, T = 1 (black), 2 (blue), 4 (green), 8 (orange), 16 (red)\n", path, max_km);
+  printf("  %s: Γ_g(s), 0–%.0f km, T = 1 (black), 2 (blue), 4 (green), 8 (orange), 16 (red)\n",
+         path, max_km);
   return 0;
 }
 
-static int write_lut(const char* cmd, aerial_context* ctx, int32_t layout, double turbidity, const char* path) {
+static int write_lut(const char* cmd, aerial_context* ctx, int32_t layout, double turbidity,
+                     const char* path) {
   aerial_lut_desc desc;
   aerial_atmosphere atm;
   uint64_t bytes = 0;
@@ -107,15 +113,17 @@ static int write_lut(const char* cmd, aerial_context* ctx, int32_t layout, doubl
 
 /* A procedural landscape: sky above, then ridges whose distance grows towards the horizon. Each
  * ridge row gets a distance in metres; the sky gets +inf (no geometry: left untouched). */
-static int make_scene(const char* cmd, const double airlight[3], aerial_image_view* img, aerial_image_view* depth) {
+static int make_scene(const char* cmd, const double airlight[3], aerial_image_view* img,
+                      aerial_image_view* depth) {
   static const double ridge_m[] = {60000, 30000, 15000, 7000, 3000, 1200, 500};
-  static const float base[][3] = {{0.18f, 0.22f, 0.12f}, {0.20f, 0.26f, 0.10f}, {0.16f, 0.20f, 0.09f},
-                                  {0.22f, 0.19f, 0.12f}, {0.13f, 0.21f, 0.08f}, {0.24f, 0.20f, 0.13f},
-                                  {0.10f, 0.16f, 0.06f}};
+  static const float base[][3] = {
+      {0.18f, 0.22f, 0.12f}, {0.20f, 0.26f, 0.10f}, {0.16f, 0.20f, 0.09f}, {0.22f, 0.19f, 0.12f},
+      {0.13f, 0.21f, 0.08f}, {0.24f, 0.20f, 0.13f}, {0.10f, 0.16f, 0.06f}};
   const int W = 960, H = 540, nr = 7;
   int x, y, k;
   aerial_status s = aerial_image_allocate(W, H, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR, img);
-  if (s == AERIAL_OK) s = aerial_image_allocate(W, H, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, depth);
+  if (s == AERIAL_OK)
+    s = aerial_image_allocate(W, H, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, depth);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   for (y = 0; y < H; ++y) {
     float* row = (float*)((unsigned char*)img->data + img->stride_bytes * y);
@@ -124,7 +132,8 @@ static int make_scene(const char* cmd, const double airlight[3], aerial_image_vi
       int hit = -1;
       for (k = 0; k < nr; ++k) {
         /* ridge k's skyline: nearer ridges sit lower and are taller */
-        double top = H * (0.30 + 0.07 * k) - (40 + 12 * k) * (0.5 + 0.5 * sin(x * (0.004 + 0.003 * k) + 1.7 * k)) -
+        double top = H * (0.30 + 0.07 * k) -
+                     (40 + 12 * k) * (0.5 + 0.5 * sin(x * (0.004 + 0.003 * k) + 1.7 * k)) -
                      (10 + 4 * k) * sin(x * 0.031 * (k + 1) + k);
         if (y >= top) hit = k;
       }
@@ -147,8 +156,9 @@ static int make_scene(const char* cmd, const double airlight[3], aerial_image_vi
   return 0;
 }
 
-static int haze_scene(const char* cmd, aerial_context* ctx, double turbidity, const double airlight[3],
-                      const aerial_image_view* scene, const aerial_image_view* depth, const char* path) {
+static int haze_scene(const char* cmd, aerial_context* ctx, double turbidity,
+                      const double airlight[3], const aerial_image_view* scene,
+                      const aerial_image_view* depth, const char* path) {
   aerial_image_view out;
   aerial_atmosphere atm;
   aerial_render_options opt;
@@ -161,16 +171,19 @@ static int haze_scene(const char* cmd, aerial_context* ctx, double turbidity, co
   opt.airlight_rgb[1] = airlight[1];
   opt.airlight_rgb[2] = airlight[2];
   aerial_render_report_defaults(&report);
-  if ((s = aerial_image_allocate(scene->width, scene->height, scene->format, scene->transfer, &out)) != AERIAL_OK)
+  if ((s = aerial_image_allocate(scene->width, scene->height, scene->format, scene->transfer,
+                                 &out)) != AERIAL_OK)
     return cli_status_error(cmd, s);
   s = aerial_apply(ctx, &atm, scene, depth, &out, &opt, &report);
   if (s == AERIAL_OK) s = aerial_image_save(path, &out);
   aerial_image_free(&out);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
-  printf("  %s: Eq. 16 at T = %.3f, airlight (%.2f, %.2f, %.2f); %lld pixels hazed, %lld skipped (sky or nearer "
-         "than %.0f m)\n",
-         path, turbidity, airlight[0], airlight[1], airlight[2], (long long)report.pixels_processed,
-         (long long)report.pixels_skipped, report.skip_distance_m);
+  printf(
+      "  %s: Eq. 16 at T = %.3f, airlight (%.2f, %.2f, %.2f); %lld pixels hazed, %lld skipped (sky "
+      "or nearer "
+      "than %.0f m)\n",
+      path, turbidity, airlight[0], airlight[1], airlight[2], (long long)report.pixels_processed,
+      (long long)report.pixels_skipped, report.skip_distance_m);
   return 0;
 }
 
@@ -192,7 +205,8 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
   desc.sun.zenith_rad = 40.0 * deg;
   desc.sun.azimuth_rad = 135.0 * deg;
   desc.projection = &proj;
-  if ((s = aerial_image_allocate(512, 512, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &sky)) != AERIAL_OK)
+  if ((s = aerial_image_allocate(512, 512, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &sky)) !=
+      AERIAL_OK)
     return cli_status_error(cmd, s);
   s = aerial_sky_render(&desc, &sky, &lmax);
   snprintf(path, sizeof path, "%s/sky.png", dir);
@@ -201,7 +215,9 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
     aerial_image_free(&sky);
     return cli_status_error(cmd, s);
   }
-  printf("  %s: Preetham sky, T = %.2f, sun zenith 40°, azimuth 135° (fisheye, north up, east left)\n", path, truth);
+  printf(
+      "  %s: Preetham sky, T = %.2f, sun zenith 40°, azimuth 135° (fisheye, north up, east left)\n",
+      path, truth);
   aerial_estimate_options_defaults(&opt);
   aerial_estimate_result_defaults(&res);
   s = aerial_estimate_turbidity(&sky, &proj, desc.sun, &opt, &res);
@@ -209,14 +225,17 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
     s = aerial_airlight_estimate(&sky, &proj, 10.0 * deg, 95.0, res.airlight_rgb);
   aerial_image_free(&sky);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
-  printf("  estimated turbidity %.4f ± %.4f (truth %.2f, error %+.2f %%) from %d samples, %d iterations%s\n",
-         res.turbidity, res.turbidity_sigma, truth, 100.0 * (res.turbidity - truth) / truth, res.samples_used,
-         res.iterations, res.robust_used ? ", RANSAC" : "");
+  printf(
+      "  estimated turbidity %.4f ± %.4f (truth %.2f, error %+.2f %%) from %d samples, %d "
+      "iterations%s\n",
+      res.turbidity, res.turbidity_sigma, truth, 100.0 * (res.turbidity - truth) / truth,
+      res.samples_used, res.iterations, res.robust_used ? ", RANSAC" : "");
   *estimate = res.turbidity;
   airlight[0] = res.airlight_rgb[0];
   airlight[1] = res.airlight_rgb[1];
   airlight[2] = res.airlight_rgb[2];
-  printf("  airlight from the horizon band: (%.3f, %.3f, %.3f) linear\n", airlight[0], airlight[1], airlight[2]);
+  printf("  airlight from the horizon band: (%.3f, %.3f, %.3f) linear\n", airlight[0], airlight[1],
+         airlight[2]);
   return 0;
 }
 
@@ -232,8 +251,10 @@ int cmd_demo(int argc, char** argv) {
   double estimated = 0, airlight[3] = {1, 1, 1};
   aerial_image_view scene = {0}, depth = {0};
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial demo [-o DIR]\nRuns the whole pipeline on built-in data and writes images into DIR "
-           "(default ./aerial-demo).\n");
+    printf(
+        "usage: aerial demo [-o DIR]\nRuns the whole pipeline on built-in data and writes images "
+        "into DIR "
+        "(default ./aerial-demo).\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;

@@ -10,9 +10,23 @@ static const double k_pi = 3.14159265358979323846;
 
 int cmd_lut(int argc, char** argv) {
   const char* cmd = "lut";
-  static const char* const flags[] = {"--turbidity", "--height-m", "--model", "--camera", "--camera-csv", "--layout",
-                                      "--width", "--height", "--max-distance-m", "--turbidity-min", "--turbidity-max",
-                                      "--elevation-min-deg", "--elevation-max-deg", "--half", "-o", "--json", "--help",
+  static const char* const flags[] = {"--turbidity",
+                                      "--height-m",
+                                      "--model",
+                                      "--camera",
+                                      "--camera-csv",
+                                      "--layout",
+                                      "--width",
+                                      "--height",
+                                      "--max-distance-m",
+                                      "--turbidity-min",
+                                      "--turbidity-max",
+                                      "--elevation-min-deg",
+                                      "--elevation-max-deg",
+                                      "--half",
+                                      "-o",
+                                      "--json",
+                                      "--help",
                                       NULL};
   aerial_atmosphere atm;
   aerial_lut_desc desc;
@@ -26,19 +40,25 @@ int cmd_lut(int argc, char** argv) {
   aerial_status s;
   const char* mapping;
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial lut --turbidity T [--height-m H] [--model M] [--camera NAME | --camera-csv FILE]\n"
-           "       --layout distance|distance-turbidity|distance-elevation --width W [--height H]\n"
-           "       --max-distance-m D [--turbidity-min A --turbidity-max B] [--elevation-min-deg E0\n"
-           "       --elevation-max-deg E1] [--half] -o FILE.exr [--json]\n"
-           "Texel mapping: s = max_distance_m·(i/(W−1))³ (u = cbrt(s/s_max)); rows: see aerial.h, aerial_lut_fill.\n"
-           "Shaders reproduce it with aerial_lut_uv() (bindings/shaders).\n");
+    printf(
+        "usage: aerial lut --turbidity T [--height-m H] [--model M] [--camera NAME | --camera-csv "
+        "FILE]\n"
+        "       --layout distance|distance-turbidity|distance-elevation --width W [--height H]\n"
+        "       --max-distance-m D [--turbidity-min A --turbidity-max B] [--elevation-min-deg E0\n"
+        "       --elevation-max-deg E1] [--half] -o FILE.exr [--json]\n"
+        "Texel mapping: s = max_distance_m·(i/(W−1))³ (u = cbrt(s/s_max)); rows: see aerial.h, "
+        "aerial_lut_fill.\n"
+        "Shaders reproduce it with aerial_lut_uv() (bindings/shaders).\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
   if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
   aerial_lut_desc_defaults(&desc);
-  if (!layout) return cli_usage_error(cmd, "--layout is required (distance, distance-turbidity or distance-elevation)");
-  if ((s = aerial_lut_layout_from_name(layout, &desc.layout)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if (!layout)
+    return cli_usage_error(
+        cmd, "--layout is required (distance, distance-turbidity or distance-elevation)");
+  if ((s = aerial_lut_layout_from_name(layout, &desc.layout)) != AERIAL_OK)
+    return cli_status_error(cmd, s);
   if (desc.layout != AERIAL_LUT_DISTANCE_TURBIDITY && !cli_has(argc, argv, "--turbidity"))
     return cli_usage_error(cmd, "--turbidity is required for layout %s", layout);
   if ((rc = cli_int(cmd, argc, argv, "--width", 1, &desc.width))) return rc;
@@ -69,9 +89,11 @@ int cmd_lut(int argc, char** argv) {
     goto done;
   }
   mapping = desc.layout == AERIAL_LUT_DISTANCE_TURBIDITY
-                ? "column i: s = max_distance_m*(i/(W-1))^3; row j: T = T_min + 0.25*((1+(T_max-T_min)/0.25)^(j/(H-1)) - 1)"
+                ? "column i: s = max_distance_m*(i/(W-1))^3; row j: T = T_min + "
+                  "0.25*((1+(T_max-T_min)/0.25)^(j/(H-1)) - 1)"
             : desc.layout == AERIAL_LUT_DISTANCE_ELEVATION
-                ? "column i: s = max_distance_m*(i/(W-1))^3; row j: w(a) linear in j/(H-1), w(a) = sign(a)*sqrt(|a|/(pi/2))"
+                ? "column i: s = max_distance_m*(i/(W-1))^3; row j: w(a) linear in j/(H-1), w(a) = "
+                  "sign(a)*sqrt(|a|/(pi/2))"
                 : "column i: s = max_distance_m*(i/(W-1))^3";
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
@@ -84,14 +106,16 @@ int cmd_lut(int argc, char** argv) {
     json_string(&j, "formula", mapping);
     json_string(&j, "shader_function", "aerial_lut_uv");
     json_end_object(&j);
-    json_string(&j, "texel_format", desc.texel_format == AERIAL_TEXEL_RGBA16F ? "rgba16f" : "rgba32f");
+    json_string(&j, "texel_format",
+                desc.texel_format == AERIAL_TEXEL_RGBA16F ? "rgba16f" : "rgba32f");
     json_string(&j, "file", out);
     json_end_object(&j);
     json_finish(&j);
   } else {
     printf("wrote %s: %s LUT %dx%d (%s), max distance %g m\n%s (shader: aerial_lut_uv)\n", out,
            aerial_lut_layout_name(desc.layout), desc.width, desc.height,
-           desc.texel_format == AERIAL_TEXEL_RGBA16F ? "half" : "float", desc.max_distance_m, mapping);
+           desc.texel_format == AERIAL_TEXEL_RGBA16F ? "half" : "float", desc.max_distance_m,
+           mapping);
   }
 done:
   free(texels);

@@ -1,4 +1,5 @@
-/* aerial track: turbidity over a video or an image sequence (docs/cli.md), one JSON line per frame. */
+/* aerial track: turbidity over a video or an image sequence (docs/cli.md), one JSON line per frame.
+ */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -17,13 +18,27 @@ static double now_s(void) {
 
 int cmd_track(int argc, char** argv) {
   const char* cmd = "track";
-  static const char* const flags[] = {"--projection", "--fov-deg", "--north-deg", "--calib", "--sun-zenith-deg",
-                                      "--sun-azimuth-deg", "--utc-start", "--fps", "--lat", "--lon",
-                                      "--elevation-m", "--samples", "--seed", "--robust", "--json", "--help", NULL};
-  static const char* const value_flags[] = {"--projection", "--fov-deg", "--north-deg", "--calib",
-                                            "--sun-zenith-deg", "--sun-azimuth-deg", "--utc-start", "--fps",
-                                            "--lat", "--lon", "--elevation-m", "--samples", "--seed", "--robust",
-                                            NULL};
+  static const char* const flags[] = {"--projection",
+                                      "--fov-deg",
+                                      "--north-deg",
+                                      "--calib",
+                                      "--sun-zenith-deg",
+                                      "--sun-azimuth-deg",
+                                      "--utc-start",
+                                      "--fps",
+                                      "--lat",
+                                      "--lon",
+                                      "--elevation-m",
+                                      "--samples",
+                                      "--seed",
+                                      "--robust",
+                                      "--json",
+                                      "--help",
+                                      NULL};
+  static const char* const value_flags[] = {
+      "--projection",      "--fov-deg",   "--north-deg", "--calib",  "--sun-zenith-deg",
+      "--sun-azimuth-deg", "--utc-start", "--fps",       "--lat",    "--lon",
+      "--elevation-m",     "--samples",   "--seed",      "--robust", NULL};
   const char* source = cli_positional(argc, argv, value_flags);
   const char* robust = cli_flag(argc, argv, "--robust");
   const int json = cli_has(argc, argv, "--json");
@@ -36,41 +51,55 @@ int cmd_track(int argc, char** argv) {
   aerial_video* video = NULL;
   aerial_status s;
   if (cli_has(argc, argv, "--help")) {
-    printf("usage: aerial track (VIDEO | 'frames/*.png') [--projection P] [--fov-deg F] [--north-deg N]\n"
-           "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc-start TIME --fps F --lat DEG --lon DEG)\n"
-           "       [--samples N] [--seed S] [--robust auto|off|ransac] [--json]\n"
-           "Filtered turbidity per frame; frames whose sky did not change are not re-estimated, and\n"
-           "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n");
+    printf(
+        "usage: aerial track (VIDEO | 'frames/*.png') [--projection P] [--fov-deg F] [--north-deg "
+        "N]\n"
+        "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc-start TIME --fps F --lat DEG --lon "
+        "DEG)\n"
+        "       [--samples N] [--seed S] [--robust auto|off|ransac] [--json]\n"
+        "Filtered turbidity per frame; frames whose sky did not change are not re-estimated, and\n"
+        "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
-  if (!source) return cli_usage_error(cmd, "a VIDEO file or a quoted 'frames/*.png' pattern is required");
+  if (!source)
+    return cli_usage_error(cmd, "a VIDEO file or a quoted 'frames/*.png' pattern is required");
   fixed_sun = cli_has(argc, argv, "--sun-zenith-deg") || cli_has(argc, argv, "--sun-azimuth-deg");
   if (fixed_sun == cli_has(argc, argv, "--utc-start"))
-    return cli_usage_error(cmd, "give either --sun-zenith-deg/--sun-azimuth-deg or --utc-start with --fps, --lat, --lon");
+    return cli_usage_error(
+        cmd,
+        "give either --sun-zenith-deg/--sun-azimuth-deg or --utc-start with --fps, --lat, --lon");
   aerial_estimate_options_defaults(&opt);
   if ((rc = cli_int(cmd, argc, argv, "--samples", 0, &opt.sample_count))) return rc;
   {
     double seed = 1;
     if ((rc = cli_double(cmd, argc, argv, "--seed", 0, &seed))) return rc;
-    if (seed < 0 || seed != floor(seed)) return cli_usage_error(cmd, "--seed: expected a non-negative integer");
+    if (seed < 0 || seed != floor(seed))
+      return cli_usage_error(cmd, "--seed: expected a non-negative integer");
     opt.seed = (uint64_t)seed;
   }
   if (robust) {
-    if (strcmp(robust, "auto") == 0) opt.robust_mode = AERIAL_ROBUST_AUTO;
-    else if (strcmp(robust, "off") == 0) opt.robust_mode = AERIAL_ROBUST_OFF;
-    else if (strcmp(robust, "ransac") == 0) opt.robust_mode = AERIAL_ROBUST_RANSAC;
-    else return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
+    if (strcmp(robust, "auto") == 0)
+      opt.robust_mode = AERIAL_ROBUST_AUTO;
+    else if (strcmp(robust, "off") == 0)
+      opt.robust_mode = AERIAL_ROBUST_OFF;
+    else if (strcmp(robust, "ransac") == 0)
+      opt.robust_mode = AERIAL_ROBUST_RANSAC;
+    else
+      return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
   }
   if ((rc = cli_double(cmd, argc, argv, "--fps", 0, &fps))) return rc;
-  if (cli_has(argc, argv, "--fps") && !(fps > 0)) return cli_usage_error(cmd, "--fps %g: must be > 0", fps);
+  if (cli_has(argc, argv, "--fps") && !(fps > 0))
+    return cli_usage_error(cmd, "--fps %g: must be > 0", fps);
   if (fixed_sun) {
     if ((rc = cli_double(cmd, argc, argv, "--sun-zenith-deg", 1, &sun_zenith_deg))) return rc;
     if ((rc = cli_double(cmd, argc, argv, "--sun-azimuth-deg", 1, &sun_azimuth_deg))) return rc;
   } else {
     const char* utc = cli_flag(argc, argv, "--utc-start");
     aerial_sun_query_defaults(&query);
-    if (!utc) return cli_usage_error(cmd, "--utc-start needs a value (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
+    if (!utc)
+      return cli_usage_error(cmd,
+                             "--utc-start needs a value (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
     if ((s = aerial_parse_utc(utc, &utc_start)) != AERIAL_OK) return cli_status_error(cmd, s);
     if ((rc = cli_double(cmd, argc, argv, "--lat", 1, &query.latitude_deg))) return rc;
     if ((rc = cli_double(cmd, argc, argv, "--lon", 1, &query.longitude_deg))) return rc;
@@ -147,8 +176,9 @@ int cmd_track(int argc, char** argv) {
       json_end_object(&j);
       json_finish(&j);
     } else {
-      printf("frame %4d  t %7.2f s  T %.4f ± %.4f  %s%s\n", frame_no, t, res.turbidity, res.turbidity_sigma,
-             res.estimated ? "estimated" : "skipped  ", res.lut_rebuilt ? "  LUT rebuilt" : "");
+      printf("frame %4d  t %7.2f s  T %.4f ± %.4f  %s%s\n", frame_no, t, res.turbidity,
+             res.turbidity_sigma, res.estimated ? "estimated" : "skipped  ",
+             res.lut_rebuilt ? "  LUT rebuilt" : "");
     }
     ++frame_no;
   }

@@ -35,7 +35,8 @@ static void print_help(void) {
   printf("aerial %s — turbidity-based aerial perspective for outdoor mixed reality\n\n",
          aerial_version_string());
   printf("usage: aerial SUBCOMMAND [flags] [--json]\n       aerial SUBCOMMAND --help\n\n");
-  for (i = 0; k_commands[i].name; ++i) printf("  %-18s %s\n", k_commands[i].name, k_commands[i].summary);
+  for (i = 0; k_commands[i].name; ++i)
+    printf("  %-18s %s\n", k_commands[i].name, k_commands[i].summary);
   printf("\nAngles in degrees (_deg flags), lengths in metres, times as ISO 8601 UTC.\n");
   printf("Exit status: 0 ok, 2 bad usage or input, 1 other failure.\n");
 }
@@ -50,7 +51,8 @@ int main(int argc, char** argv) {
     printf("aerial %s (ABI %u)\n", aerial_version_string(), aerial_abi_version());
     return CLI_EXIT_OK;
   }
-  if (strcmp(argv[1], "help") == 0 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+  if (strcmp(argv[1], "help") == 0 || strcmp(argv[1], "--help") == 0 ||
+      strcmp(argv[1], "-h") == 0) {
     if (argc >= 3) {
       for (i = 0; k_commands[i].name; ++i)
         if (strcmp(argv[2], k_commands[i].name) == 0) {

@@ -1,5 +1,6 @@
 // libcamera capture through the C ABI. CI machines have no camera: what is held there is that the
-// calls answer with statuses (no crash, no hang, libcamera quiet) and that the no-camera path says so.
+// calls answer with statuses (no crash, no hang, libcamera quiet) and that the no-camera path says
+// so.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -20,7 +21,8 @@ TEST(Capture, CountAndMissingCameraAreStatuses) {
   aerial_image_view img;
   std::memset(&img, 0, sizeof img);
   EXPECT_EQ(aerial_capture_frame(n, 1000, &img), AERIAL_ERROR_NOT_FOUND);  // one past the last
-  EXPECT_NE(std::string(aerial_last_error()).find("camera index"), std::string::npos) << aerial_last_error();
+  EXPECT_NE(std::string(aerial_last_error()).find("camera index"), std::string::npos)
+      << aerial_last_error();
   EXPECT_EQ(img.data, nullptr);
   char id[8];
   EXPECT_EQ(aerial_capture_camera_id(n, id, sizeof id), AERIAL_ERROR_NOT_FOUND);

@@ -42,7 +42,8 @@ TEST(TrackerApi, TracksASequence) {
   int estimated = 0, rebuilt = 0;
   for (int k = 0; k < 10; ++k) {
     aerial_tracker_result_defaults(&r);
-    ASSERT_EQ(aerial_tracker_update(tr, k < 5 ? &a : &b, &proj, sun, k * 0.1, nullptr, &r), AERIAL_OK)
+    ASSERT_EQ(aerial_tracker_update(tr, k < 5 ? &a : &b, &proj, sun, k * 0.1, nullptr, &r),
+              AERIAL_OK)
         << aerial_last_error();
     estimated += r.estimated;
     rebuilt += r.lut_rebuilt;
@@ -53,9 +54,11 @@ TEST(TrackerApi, TracksASequence) {
   EXPECT_NEAR(r.turbidity, 6.0, 0.01);  // float frames: Table 1's float accuracy
   EXPECT_NEAR(r.lut_turbidity, r.turbidity, 0.01);
   // time going backwards, NULLs, bad options
-  EXPECT_EQ(aerial_tracker_update(tr, &b, &proj, sun, 0.0, nullptr, &r), AERIAL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(aerial_tracker_update(tr, &b, &proj, sun, 0.0, nullptr, &r),
+            AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(aerial_last_error()).find("time_s"), std::string::npos);
-  EXPECT_EQ(aerial_tracker_update(nullptr, &b, &proj, sun, 5.0, nullptr, &r), AERIAL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(aerial_tracker_update(nullptr, &b, &proj, sun, 5.0, nullptr, &r),
+            AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(aerial_tracker_update(tr, &b, &proj, aerial_direction{100 * kDeg, 0}, 5.0, nullptr, &r),
             AERIAL_ERROR_OUT_OF_DOMAIN);
   aerial_tracker_destroy(tr);
@@ -89,11 +92,14 @@ TEST(AirlightRingApi, SunSideSectorIsBrighter) {
   aerial_projection_defaults(&proj);
   proj.width = proj.height = 128;
   float ring[8 * 3];
-  ASSERT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 8, ring), AERIAL_OK) << aerial_last_error();
+  ASSERT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 8, ring), AERIAL_OK)
+      << aerial_last_error();
   for (float r : ring) EXPECT_TRUE(std::isfinite(r) && r >= 0);
   // The sector facing the sun (k = 0, azimuth 0) is brighter than the one opposite (k = 4).
   EXPECT_GT(ring[0] + ring[1] + ring[2], ring[12] + ring[13] + ring[14]);
-  EXPECT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 0, ring), AERIAL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 0, ring),
+            AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(aerial_last_error()).find("ring_count"), std::string::npos);
-  EXPECT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 8, nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(aerial_airlight_ring_estimate(&v, &proj, 10 * kDeg, 95.0, 8, nullptr),
+            AERIAL_ERROR_INVALID_ARGUMENT);
 }

@@ -1,11 +1,12 @@
 // Γ_c(s) (Eq. 17): analytic limits, monotonicity, fast vs reference, slanted paths.
+#include "core/render/attenuation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/atmosphere/scattering.hpp"
 #include "core/common/error.hpp"
-#include "core/render/attenuation.hpp"
 #include "core/render/fast_exp.hpp"
 #include "core/spectral/grid.hpp"
 #include "core/spectral/sensitivity.hpp"
@@ -13,7 +14,8 @@
 using namespace aerial;
 
 namespace {
-const char* kCameras[] = {"srgb", "cie1931-xyz", "canon-eos-5d-mark-ii", "nikon-d5100", "sigma-sd-merrill"};
+const char* kCameras[] = {"srgb", "cie1931-xyz", "canon-eos-5d-mark-ii", "nikon-d5100",
+                          "sigma-sd-merrill"};
 const ScatteringModel kModels[] = {ScatteringModel::Morales2014, ScatteringModel::Zhao,
                                    ScatteringModel::Preetham1999};
 }  // namespace
@@ -59,7 +61,8 @@ TEST(Attenuation, NarrowBandCameraGivesBeerLambert) {
   std::vector<std::array<double, 3>> q = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}};
   const CameraSensitivity cam = make_sensitivity("narrow", wl, q);
   const Atmosphere a{3.0, 100.0, ScatteringModel::Morales2014};
-  const double beta = beta_rayleigh_per_m(550, 100, a.model) + beta_mie_per_m(550, 3.0, 100, a.model);
+  const double beta =
+      beta_rayleigh_per_m(550, 100, a.model) + beta_mie_per_m(550, 3.0, 100, a.model);
   const CameraResponse r = make_response(cam, make_grid(1));
   for (double s : {0.0, 1000.0, 10000.0, 40000.0}) {
     const auto g = AttenuationModel(r, a).gamma(s);
@@ -144,7 +147,8 @@ TEST(Spectral, CsvErrorsNameTheLine) {
   EXPECT_THROW(parse_sensitivity_csv("wavelength_nm,r,g,b\n500,1,1,1\n400,1,1,1\n", "c"), Error);
   EXPECT_THROW(parse_sensitivity_csv("wavelength_nm,r,g,b\n400,-1,1,1\n500,1,1,1\n", "c"), Error);
   EXPECT_THROW(load_sensitivity_csv("/nonexistent/cam.csv"), Error);
-  const auto ok = parse_sensitivity_csv("# comment\nWavelength_nm,R,G,B\n400,0.1,0.2,0.3\n700,0.3,0.2,0.1\n", "c");
+  const auto ok = parse_sensitivity_csv(
+      "# comment\nWavelength_nm,R,G,B\n400,0.1,0.2,0.3\n700,0.3,0.2,0.1\n", "c");
   EXPECT_EQ(ok.wavelength_nm.size(), 2u);
 }
 

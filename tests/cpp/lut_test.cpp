@@ -1,4 +1,6 @@
 // Attenuation textures: mapping round trips and the bilinear-lookup accuracy promise (≤ 1/1024).
+#include "core/render/lut.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 
 #include "core/common/error.hpp"
 #include "core/render/attenuation.hpp"
-#include "core/render/lut.hpp"
 #include "core/spectral/sensitivity.hpp"
 
 using namespace aerial;
@@ -59,7 +60,8 @@ TEST(LutMapping, RoundTrips) {
   d.layout = LutLayout::DistanceTurbidity;
   for (double x : {0.0, 1.0, 17.3, 254.9, 255.0})
     EXPECT_NEAR(lut_distance_column(d, lut_column_distance_m(d, x)), x, 1e-9);
-  for (double y : {0.0, 0.5, 31.7, 63.0}) EXPECT_NEAR(lut_parameter_row(d, lut_row_parameter(d, y)), y, 1e-9);
+  for (double y : {0.0, 0.5, 31.7, 63.0})
+    EXPECT_NEAR(lut_parameter_row(d, lut_row_parameter(d, y)), y, 1e-9);
   EXPECT_DOUBLE_EQ(lut_row_parameter(d, 0), d.turbidity_min);
   EXPECT_NEAR(lut_row_parameter(d, 63), d.turbidity_max, 1e-12);
   EXPECT_DOUBLE_EQ(lut_column_distance_m(d, 255), d.max_distance_m);

@@ -1,10 +1,11 @@
 // SPEC §1 check values for Rayleigh/Mie scattering, visibility and weather classes.
+#include "core/atmosphere/scattering.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/atmosphere/optical_depth.hpp"
-#include "core/atmosphere/scattering.hpp"
 #include "core/atmosphere/visibility.hpp"
 #include "core/common/error.hpp"
 
@@ -18,7 +19,8 @@ constexpr double kPrintedRounding_per_km = 0.5e-5;
 
 TEST(Rayleigh, Uncorrected550nmIsTextbookValue) {
   // Zhao/Preetham use Eq. 3 without K_R: 0.01356 km⁻¹ (SPEC §1 check).
-  EXPECT_NEAR(beta_rayleigh_per_m(550, 0, ScatteringModel::Zhao) * kPerKm, 0.01356, kPrintedRounding_per_km);
+  EXPECT_NEAR(beta_rayleigh_per_m(550, 0, ScatteringModel::Zhao) * kPerKm, 0.01356,
+              kPrintedRounding_per_km);
   EXPECT_NEAR(beta_rayleigh_per_m(550, 0, ScatteringModel::Preetham1999) * kPerKm, 0.01356,
               kPrintedRounding_per_km);
 }
@@ -41,7 +43,8 @@ TEST(Rayleigh, LambdaToTheMinusFourAndScaleHeight) {
 
 TEST(Mie, ExceptionallyClearAtT16) {
   // K_M = 0.0092 is printed to 2 significant digits (±0.00005, i.e. ±0.54 % of β_M) and was fitted
-  // so that β_M(550, 1.6) reproduces McCartney's 0.0639 km⁻¹: agreement is bounded by that rounding.
+  // so that β_M(550, 1.6) reproduces McCartney's 0.0639 km⁻¹: agreement is bounded by that
+  // rounding.
   constexpr double kFudgeRounding = 0.00005 / 0.0092;
   EXPECT_NEAR(beta_mie_per_m(550, 1.6, 0, ScatteringModel::Morales2014) * kPerKm, 0.0639,
               0.0639 * kFudgeRounding);
@@ -87,7 +90,8 @@ TEST(OpticalDepth, SlantedTendsToHorizontal) {
 }
 
 TEST(Visibility, RoundTripAndKoschmieder) {
-  for (auto m : {ScatteringModel::Morales2014, ScatteringModel::Zhao, ScatteringModel::Preetham1999})
+  for (auto m :
+       {ScatteringModel::Morales2014, ScatteringModel::Zhao, ScatteringModel::Preetham1999})
     for (double T : {1.0, 1.6, 2.5, 7.0, 19.0}) {
       Atmosphere a{T, 250.0, m};
       const double v = visibility_m(a);
@@ -102,13 +106,15 @@ TEST(Visibility, RoundTripAndKoschmieder) {
 }
 
 TEST(Weather, McCartneyClasses) {
-  auto cls = [](double T) { return weather_class(Atmosphere{T, 0.0, ScatteringModel::Morales2014}); };
+  auto cls = [](double T) {
+    return weather_class(Atmosphere{T, 0.0, ScatteringModel::Morales2014});
+  };
   EXPECT_EQ(cls(1.6), WeatherClass::ExceptionallyClear);
-  EXPECT_EQ(cls(2.0), WeatherClass::VeryClear);     // 0.106
-  EXPECT_EQ(cls(3.5), WeatherClass::Clear);         // 0.266
-  EXPECT_EQ(cls(6.0), WeatherClass::LightHaze);     // 0.532
-  EXPECT_EQ(cls(12.0), WeatherClass::Haze);         // 1.17
-  EXPECT_EQ(cls(25.0), WeatherClass::Fog);          // 2.55
+  EXPECT_EQ(cls(2.0), WeatherClass::VeryClear);  // 0.106
+  EXPECT_EQ(cls(3.5), WeatherClass::Clear);      // 0.266
+  EXPECT_EQ(cls(6.0), WeatherClass::LightHaze);  // 0.532
+  EXPECT_EQ(cls(12.0), WeatherClass::Haze);      // 1.17
+  EXPECT_EQ(cls(25.0), WeatherClass::Fog);       // 2.55
 }
 
 TEST(Atmosphere, RejectsBadInputWithNames) {
@@ -122,7 +128,8 @@ TEST(Atmosphere, RejectsBadInputWithNames) {
   };
   EXPECT_NE(msg({0.5, 0, ScatteringModel::Morales2014}).find("turbidity"), std::string::npos);
   EXPECT_NE(msg({NAN, 0, ScatteringModel::Morales2014}).find("turbidity"), std::string::npos);
-  EXPECT_NE(msg({2, INFINITY, ScatteringModel::Morales2014}).find("observer_height_m"), std::string::npos);
+  EXPECT_NE(msg({2, INFINITY, ScatteringModel::Morales2014}).find("observer_height_m"),
+            std::string::npos);
   EXPECT_NE(msg({2, 0, static_cast<ScatteringModel>(7)}).find("model"), std::string::npos);
   EXPECT_EQ(msg({2, 0, ScatteringModel::Zhao}), "");
 }

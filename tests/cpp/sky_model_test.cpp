@@ -54,13 +54,15 @@ TEST(Perez, AnalyticDerivativeMatchesFiniteDifference) {
       return perez_F(perez_coefficients(PerezChannel::Y, t), std::cos(0.7), 0.9);
     };
     const double fd = (f(T + h) - f(T - h)) / (2 * h);
-    EXPECT_NEAR(perez_F_dT(PerezChannel::Y, T, std::cos(0.7), 0.9), fd, 1e-7 * std::fabs(fd) + 1e-9);
+    EXPECT_NEAR(perez_F_dT(PerezChannel::Y, T, std::cos(0.7), 0.9), fd,
+                1e-7 * std::fabs(fd) + 1e-9);
   }
 }
 
 TEST(Preetham, DomainIsEnforced) {
   const Direction sun{0.5, 0};
-  EXPECT_THROW(luminance_ratio(1.5, sun, Direction{0.1, 0}, Direction{0, 0}), Error);  // F < 0 there
+  EXPECT_THROW(luminance_ratio(1.5, sun, Direction{0.1, 0}, Direction{0, 0}),
+               Error);  // F < 0 there
   EXPECT_THROW(luminance_ratio(3.0, sun, Direction{M_PI / 2, 0}, Direction{0, 0}), Error);
   EXPECT_THROW(luminance_ratio(3.0, Direction{1.7, 0}, Direction{0.2, 0}, Direction{0, 0}), Error);
   EXPECT_THROW(sky_xyY(NAN, sun, Direction{0.2, 0}), Error);

@@ -1,11 +1,12 @@
 // The video tracker: filtering, skipping unchanged skies, LUT rebuilds only when Γ moves.
+#include "core/estimate/turbidity_tracker.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "core/common/error.hpp"
-#include "core/estimate/turbidity_tracker.hpp"
 #include "core/render/attenuation.hpp"
 #include "core/sky/sky_render.hpp"
 #include "core/spectral/sensitivity.hpp"

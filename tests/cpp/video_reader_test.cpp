@@ -1,4 +1,6 @@
 // Frame sources: a video file written with OpenCV (MJPG/AVI) and a glob image sequence.
+#include "core/io/video_reader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -7,7 +9,6 @@
 #include <string>
 
 #include "core/common/error.hpp"
-#include "core/io/video_reader.hpp"
 
 using namespace aerial;
 
@@ -16,7 +17,8 @@ TEST(VideoReader, ReadsAVideoFileInOrderAsRgb) {
   {
     cv::VideoWriter w(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 12.0, cv::Size(64, 48));
     if (!w.isOpened()) GTEST_SKIP() << "OpenCV has no MJPG writer here";
-    for (int k = 0; k < 5; ++k) w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(10 + 40 * k, 0, 200)));  // BGR
+    for (int k = 0; k < 5; ++k)
+      w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(10 + 40 * k, 0, 200)));  // BGR
   }
   VideoReader r(path);
   EXPECT_NEAR(r.fps(), 12.0, 1e-6);
@@ -37,7 +39,8 @@ TEST(VideoReader, ReadsAVideoFileInOrderAsRgb) {
 TEST(VideoReader, ExpandsAndSortsAPattern) {
   const std::string dir = testing::TempDir();
   for (int k : {2, 0, 1})
-    cv::imwrite(dir + "aerial_seq_" + std::to_string(k) + ".png", cv::Mat(4, 4, CV_8UC3, cv::Scalar(0, 0, 50 * k)));
+    cv::imwrite(dir + "aerial_seq_" + std::to_string(k) + ".png",
+                cv::Mat(4, 4, CV_8UC3, cv::Scalar(0, 0, 50 * k)));
   VideoReader r(dir + "aerial_seq_*.png");
   OwnedImage f;
   for (int k = 0; k < 3; ++k) {
@@ -45,7 +48,8 @@ TEST(VideoReader, ExpandsAndSortsAPattern) {
     EXPECT_EQ(f.view.row<const unsigned char>(0)[0], 50 * k);  // sorted by name
   }
   EXPECT_FALSE(r.read(&f));
-  for (int k = 0; k < 3; ++k) std::remove((dir + "aerial_seq_" + std::to_string(k) + ".png").c_str());
+  for (int k = 0; k < 3; ++k)
+    std::remove((dir + "aerial_seq_" + std::to_string(k) + ".png").c_str());
 }
 
 TEST(VideoReader, BadSources) {

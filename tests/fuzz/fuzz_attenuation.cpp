@@ -11,8 +11,9 @@
 
 namespace {
 [[noreturn]] void die(const char* what, const aerial_atmosphere& a, double e, double x) {
-  std::fprintf(stderr, "fuzz_attenuation: %s: T=%.17g h0=%.17g model=%d elevation=%.17g value=%.17g\n", what,
-               a.turbidity, a.observer_height_m, a.model, e, x);
+  std::fprintf(stderr,
+               "fuzz_attenuation: %s: T=%.17g h0=%.17g model=%d elevation=%.17g value=%.17g\n",
+               what, a.turbidity, a.observer_height_m, a.model, e, x);
   std::abort();
 }
 double take(const std::uint8_t*& p, std::size_t& n) {
@@ -43,7 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<double> s;
   while (n >= sizeof(double) && s.size() < 64) s.push_back(take(p, n));
   std::vector<double> g(3 * s.size() + 3, -1.0);
-  if (aerial_attenuation(ctx, &atm, elevation, s.data(), static_cast<int32_t>(s.size()), g.data()) == AERIAL_OK)
+  if (aerial_attenuation(ctx, &atm, elevation, s.data(), static_cast<int32_t>(s.size()),
+                         g.data()) == AERIAL_OK)
     for (std::size_t i = 0; i < 3 * s.size(); ++i)
       if (!(g[i] >= 0.0 && g[i] <= 1.0)) die("gamma outside [0,1]", atm, elevation, g[i]);
   aerial_lut_desc d;
@@ -61,6 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (aerial_lut_fill(ctx, &atm, &d, tex.data(), tex.size() * sizeof(float)) == AERIAL_OK &&
       aerial_lut_size_bytes(&d, &bytes) == AERIAL_OK)
     for (std::size_t i = 0; i < bytes / sizeof(float); ++i)
-      if (const float t = tex[i]; !(t >= 0.0f && t <= 1.0f)) die("LUT texel outside [0,1]", atm, d.max_distance_m, t);
+      if (const float t = tex[i]; !(t >= 0.0f && t <= 1.0f))
+        die("LUT texel outside [0,1]", atm, d.max_distance_m, t);
   return 0;
 }

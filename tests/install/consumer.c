@@ -1,5 +1,5 @@
-#include <stdio.h>
 #include <aerial/aerial.h>
+#include <stdio.h>
 int main(void) {
   aerial_context* ctx = NULL;
   aerial_atmosphere atm;
@@ -9,6 +9,7 @@ int main(void) {
   if (aerial_context_create(NULL, &ctx) != AERIAL_OK) return 1;
   if (aerial_attenuation(ctx, &atm, 0.0, &s, 1, g) != AERIAL_OK) return 1;
   aerial_context_destroy(ctx);
-  printf("consumer: aerial %s, Γ(1 km) = %.4f %.4f %.4f\n", aerial_version_string(), g[0], g[1], g[2]);
+  printf("consumer: aerial %s, Γ(1 km) = %.4f %.4f %.4f\n", aerial_version_string(), g[0], g[1],
+         g[2]);
   return (g[0] > 0 && g[0] < 1) ? 0 : 1;
 }

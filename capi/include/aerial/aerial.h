@@ -21,6 +21,7 @@
  *    calls on one context may run concurrently; calls documented "changes the context" need external
  *    synchronisation. Functions without a context are thread-safe.
  */
+/* clang-format off: the documentation comments here are laid out by hand. */
 #ifndef AERIAL_AERIAL_H
 #define AERIAL_AERIAL_H
 
@@ -724,3 +725,4 @@ AERIAL_API aerial_status aerial_transfer(const aerial_context* context,
 #endif
 
 #endif /* AERIAL_AERIAL_H */
+/* clang-format on */

@@ -23,6 +23,9 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr std::uint32_t kInfBits = 0x7f800000u;
 constexpr std::uint32_t kNegZeroBits = 0x80000000u;
 constexpr std::uint32_t kKeepBits = 0xffffffffu;  // a NaN: no K the kernels compute
+// Out-of-place float outputs at least this large are written with streaming stores (the fast
+// apply path): far beyond L2, so the lines are not worth fetching only to be overwritten.
+constexpr std::int64_t kStreamBytes = std::int64_t{8} << 20;
 
 inline std::uint32_t float_bits(float v) {
   std::uint32_t b;
@@ -495,13 +498,116 @@ template <RenderOp kOp, bool kAll>
   }
 }
 
+// Apply, RGB float, every pixel of the block processed: passes B and C in one loop over 8 pixels
+// = 24 lanes (three 8-lane vectors), with nothing stored between them. Γ is interpolated for two
+// pixels per vector (r, g, b, ·, r, g, b, ·), straight from the knots (two 16-byte loads per knot
+// pair), then packed like the pixels by two-vector shuffles; then C0 = B − A·K and out = I·K + C0.
+// The same operations on the same values as pass_b + pass_c_float, so the same bits. With kStream
+// (large out-of-place outputs) the output is written with streaming stores — no read-for-ownership
+// of lines that are only overwritten — 16-byte aligned from the first pixel where that holds.
+typedef float V8f __attribute__((vector_size(32)));
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define AERIAL_STREAM_STORES 1
+#else
+#define AERIAL_STREAM_STORES 0
+#endif
+
+// (By reference: V8f values never cross a call boundary, so the baseline clone keeps its ABI.)
+[[gnu::always_inline]] inline void load8(V8f& v, const float* p) { std::memcpy(&v, p, 32); }
+
+template <bool kStream>
+[[gnu::always_inline]] inline void store8(float* p, const V8f& v) {
+#if AERIAL_STREAM_STORES
+  if (kStream) {
+    const V4f lo = __builtin_shufflevector(v, v, 0, 1, 2, 3);
+    const V4f hi = __builtin_shufflevector(v, v, 4, 5, 6, 7);
+    __builtin_ia32_movntps(p, lo);
+    __builtin_ia32_movntps(p + 4, hi);
+    return;
+  }
+#endif
+  std::memcpy(p, &v, 32);
+}
+
+// Γ of pixels (i, i + 1) as (r, g, b, ·, r, g, b, ·); f2 = (f_i ×4, f_i+1 ×4).
+[[gnu::always_inline]] inline void gamma_pair(V8f& g, const float* __restrict knots,
+                                              std::uint32_t ju, std::uint32_t jw, const V8f& f2) {
+  V4f u0, u1, w0, w1;
+  std::memcpy(&u0, knots + ju, 16);
+  std::memcpy(&u1, knots + ju + 4, 16);
+  std::memcpy(&w0, knots + jw, 16);
+  std::memcpy(&w1, knots + jw + 4, 16);
+  const V8f lo = __builtin_shufflevector(u0, w0, 0, 1, 2, 3, 4, 5, 6, 7);
+  const V8f hi = __builtin_shufflevector(u1, w1, 0, 1, 2, 3, 4, 5, 6, 7);
+  g = lo + f2 * (hi - lo);
+}
+
+// Its own (cloned) function, so block_float's other paths keep their code.
+template <bool kStream>
+AERIAL_SIMD_CLONES void apply_rgb_all(const FastParams& q, const float* __restrict in,
+                                      float* __restrict out, int n, const Block& blk) {
+  const std::uint32_t* __restrict j1 = blk.j1;
+  const float* __restrict f1 = blk.f1;
+  const float* __restrict knots = q.knots1;
+  // One pixel, lane by lane (head and tail).
+  auto pixel = [&](int i) {
+    const float* k0 = knots + j1[i];
+    for (int c = 0; c < 3; ++c) {
+      const int j = 3 * i + c;
+      const float k = k0[c] + f1[i] * (k0[4 + c] - k0[c]);
+      const float c0 = q.b[c] - q.a[c] * k;
+      out[j] = in[j] * k + c0;
+    }
+  };
+  int i = 0;
+  if (kStream)
+    while (i < n && (reinterpret_cast<std::uintptr_t>(out + 3 * i) & 15) != 0) pixel(i++);
+  const V8f av[3] = {{q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1]},
+                     {q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0]},
+                     {q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2]}};
+  const V8f bv[3] = {{q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1]},
+                     {q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0]},
+                     {q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2]}};
+  for (; i + 8 <= n; i += 8) {
+    V8f f8;
+    load8(f8, f1 + i);
+    V8f g0, g1, g2, g3;
+    gamma_pair(g0, knots, j1[i], j1[i + 1],
+               __builtin_shufflevector(f8, f8, 0, 0, 0, 0, 1, 1, 1, 1));
+    gamma_pair(g1, knots, j1[i + 2], j1[i + 3],
+               __builtin_shufflevector(f8, f8, 2, 2, 2, 2, 3, 3, 3, 3));
+    gamma_pair(g2, knots, j1[i + 4], j1[i + 5],
+               __builtin_shufflevector(f8, f8, 4, 4, 4, 4, 5, 5, 5, 5));
+    gamma_pair(g3, knots, j1[i + 6], j1[i + 7],
+               __builtin_shufflevector(f8, f8, 6, 6, 6, 6, 7, 7, 7, 7));
+    // Packed like the pixels: lanes (r0 g0 b0 r1 g1 b1 r2 g2), (b2 … r5), (g5 … b7).
+    const V8f k[3] = {__builtin_shufflevector(g0, g1, 0, 1, 2, 4, 5, 6, 8, 9),
+                      __builtin_shufflevector(g1, g2, 2, 4, 5, 6, 8, 9, 10, 12),
+                      __builtin_shufflevector(g2, g3, 5, 6, 8, 9, 10, 12, 13, 14)};
+    const int j = 3 * i;
+    for (int v = 0; v < 3; ++v) {
+      const V8f c0 = bv[v] - av[v] * k[v];
+      V8f px;
+      load8(px, in + j + 8 * v);
+      store8<kStream>(out + j + 8 * v, px * k[v] + c0);
+    }
+  }
+  for (; i < n; ++i) pixel(i);
+}
+
 template <RenderOp kOp, int kC, bool kMask>
 AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __restrict d,
                                     const std::uint8_t* __restrict m, const float* __restrict in,
-                                    float* __restrict out, int n, Block& blk) {
+                                    float* __restrict out, int n, Block& blk, bool stream) {
   const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
   if (count == 0) {
     std::memcpy(out, in, sizeof(float) * kC * n);
+  } else if (kOp == RenderOp::Apply && kC == 3 && count == n) {
+    if (stream)
+      apply_rgb_all<true>(q, in, out, n, blk);
+    else
+      apply_rgb_all<false>(q, in, out, n, blk);
   } else if (kC == 3 && count == n) {
     pass_b<kOp, kC, false, true>(q, n, blk);
     pass_c_float<kOp, true>(in, out, kC * n, blk);
@@ -566,6 +672,8 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   // In place, each block is first copied to L1 so the kernel's in and out never alias.
   unsigned char* scratch = reinterpret_cast<unsigned char*>(blk.scratch);
   constexpr int kScratchPx = kChunk;
+  const bool stream = AERIAL_STREAM_STORES && kFloat && !p.in_place &&
+                      static_cast<std::int64_t>(w) * p.src->height * px_bytes >= kStreamBytes;
   for (int y = y_begin; y < y_end; ++y) {
     const unsigned char* srow = p.src->row<const unsigned char>(y);
     unsigned char* drow = p.dst->row<unsigned char>(y);
@@ -593,10 +701,10 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
           const int bn = std::min(kChunk, n - b0);
           if (m)
             block_float<kOp, kC, true>(q, d + x + b0, m + x + b0, fin + kC * b0, fout + kC * b0, bn,
-                                       blk);
+                                       blk, stream);
           else
             block_float<kOp, kC, false>(q, d + x + b0, nullptr, fin + kC * b0, fout + kC * b0, bn,
-                                        blk);
+                                        blk, stream);
         }
       } else {
         const std::uint8_t* bin = in;
@@ -622,6 +730,9 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
       x += n;
     }
   }
+#if AERIAL_STREAM_STORES
+  if (stream) __builtin_ia32_sfence();  // streaming stores visible before the call returns
+#endif
 }
 
 using RowsFn = void (*)(const Plan&, int, int, Block&);

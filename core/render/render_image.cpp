@@ -506,6 +506,7 @@ template <RenderOp kOp, bool kAll>
 // (large out-of-place outputs) the output is written with streaming stores — no read-for-ownership
 // of lines that are only overwritten — 16-byte aligned from the first pixel where that holds.
 typedef float V8f __attribute__((vector_size(32)));
+typedef std::uint32_t V8u __attribute__((vector_size(32)));
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define AERIAL_STREAM_STORES 1
@@ -543,15 +544,23 @@ template <bool kStream>
   g = lo + f2 * (hi - lo);
 }
 
-// Its own (cloned) function, so block_float's other paths keep their code.
-template <bool kStream>
+// Its own (cloned) function, so block_float's other paths keep their code. kBlend: some pixels of
+// the block are left alone (blk.need = 0): they get their input bits back through a per-lane
+// select, so a block with scattered geometry costs the same as a full one instead of taking the
+// K/C0 buffer passes (which made 30 % scattered geometry slower than full geometry).
+template <bool kStream, bool kBlend>
 AERIAL_SIMD_CLONES void apply_rgb_all(const FastParams& q, const float* __restrict in,
                                       float* __restrict out, int n, const Block& blk) {
   const std::uint32_t* __restrict j1 = blk.j1;
   const float* __restrict f1 = blk.f1;
+  const std::uint32_t* __restrict need = blk.need;
   const float* __restrict knots = q.knots1;
   // One pixel, lane by lane (head and tail).
   auto pixel = [&](int i) {
+    if (kBlend && need[i] == 0) {
+      for (int c = 0; c < 3; ++c) out[3 * i + c] = in[3 * i + c];
+      return;
+    }
     const float* k0 = knots + j1[i];
     for (int c = 0; c < 3; ++c) {
       const int j = 3 * i + c;
@@ -586,11 +595,28 @@ AERIAL_SIMD_CLONES void apply_rgb_all(const FastParams& q, const float* __restri
                       __builtin_shufflevector(g1, g2, 2, 4, 5, 6, 8, 9, 10, 12),
                       __builtin_shufflevector(g2, g3, 5, 6, 8, 9, 10, 12, 13, 14)};
     const int j = 3 * i;
+    V8u keep[3];
+    if (kBlend) {
+      V8u nv;
+      std::memcpy(&nv, need + i, 32);
+      // Per lane, the pixel's need flag, laid out like the pixels (3 lanes per pixel).
+      keep[0] = __builtin_shufflevector(nv, nv, 0, 0, 0, 1, 1, 1, 2, 2);
+      keep[1] = __builtin_shufflevector(nv, nv, 2, 3, 3, 3, 4, 4, 4, 5);
+      keep[2] = __builtin_shufflevector(nv, nv, 5, 5, 6, 6, 6, 7, 7, 7);
+    }
     for (int v = 0; v < 3; ++v) {
       const V8f c0 = bv[v] - av[v] * k[v];
       V8f px;
       load8(px, in + j + 8 * v);
-      store8<kStream>(out + j + 8 * v, px * k[v] + c0);
+      V8f r = px * k[v] + c0;
+      if (kBlend) {
+        V8u rb, pb;
+        std::memcpy(&rb, &r, 32);
+        std::memcpy(&pb, &px, 32);
+        rb = (rb & keep[v]) | (pb & ~keep[v]);
+        std::memcpy(&r, &rb, 32);
+      }
+      store8<kStream>(out + j + 8 * v, r);
     }
   }
   for (; i < n; ++i) pixel(i);
@@ -605,9 +631,14 @@ AERIAL_SIMD_CLONES void block_float(const FastParams& q, const std::uint32_t* __
     std::memcpy(out, in, sizeof(float) * kC * n);
   } else if (kOp == RenderOp::Apply && kC == 3 && count == n) {
     if (stream)
-      apply_rgb_all<true>(q, in, out, n, blk);
+      apply_rgb_all<true, false>(q, in, out, n, blk);
     else
-      apply_rgb_all<false>(q, in, out, n, blk);
+      apply_rgb_all<false, false>(q, in, out, n, blk);
+  } else if (kOp == RenderOp::Apply && kC == 3) {
+    if (stream)
+      apply_rgb_all<true, true>(q, in, out, n, blk);
+    else
+      apply_rgb_all<false, true>(q, in, out, n, blk);
   } else if (kC == 3 && count == n) {
     pass_b<kOp, kC, false, true>(q, n, blk);
     pass_c_float<kOp, true>(in, out, kC * n, blk);

@@ -72,6 +72,23 @@ void check_report(const aerial_render_report* report) {
   if (report != nullptr) check_struct(report, "report", kRenderReportV1);
 }
 
+// Shared body of aerial_apply and aerial_remove: translate, run `op` (a core kernel), report.
+template <typename Op>
+void run_single_atmosphere(Op op, const aerial_context* context, const aerial_atmosphere* atmosphere,
+                           const aerial_image_view* src, const aerial_image_view* depth,
+                           aerial_image_view* dst, const aerial_render_options* options,
+                           aerial_render_report* report) {
+  const Context& ctx = to_core_context(context, "context");
+  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
+  const ImageView s = to_core_image(src, "src");
+  const ImageView d = to_core_image(depth, "depth");
+  const ImageView t = to_core_image(dst, "dst");
+  Options o;
+  translate_options(options, &o);
+  check_report(report);
+  write_report(op(ctx, a, s, d, t, o.core), report);
+}
+
 }  // namespace
 }  // namespace aerial::capi
 
@@ -110,15 +127,7 @@ aerial_status aerial_apply(const aerial_context* context, const aerial_atmospher
                            aerial_image_view* dst, const aerial_render_options* options,
                            aerial_render_report* report) {
   AERIAL_TRY
-  const Context& ctx = to_core_context(context, "context");
-  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
-  const ImageView s = to_core_image(src, "src");
-  const ImageView d = to_core_image(depth, "depth");
-  const ImageView t = to_core_image(dst, "dst");
-  Options o;
-  translate_options(options, &o);
-  check_report(report);
-  write_report(apply_aerial_perspective(ctx, a, s, d, t, o.core), report);
+  run_single_atmosphere(apply_aerial_perspective, context, atmosphere, src, depth, dst, options, report);
   AERIAL_CATCH
 }
 
@@ -127,15 +136,7 @@ aerial_status aerial_remove(const aerial_context* context, const aerial_atmosphe
                             aerial_image_view* dst, const aerial_render_options* options,
                             aerial_render_report* report) {
   AERIAL_TRY
-  const Context& ctx = to_core_context(context, "context");
-  const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
-  const ImageView s = to_core_image(src, "src");
-  const ImageView d = to_core_image(depth, "depth");
-  const ImageView t = to_core_image(dst, "dst");
-  Options o;
-  translate_options(options, &o);
-  check_report(report);
-  write_report(remove_aerial_perspective(ctx, a, s, d, t, o.core), report);
+  run_single_atmosphere(remove_aerial_perspective, context, atmosphere, src, depth, dst, options, report);
   AERIAL_CATCH
 }
 

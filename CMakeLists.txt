@@ -72,7 +72,8 @@ aerial_embed_text(${AERIAL_GENERATED_DIR}/embedded_tables.cpp aerial::embedded
   ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/camera_canon_eos_5d_mark_ii_rawtoaces_380_780_5nm.csv
   ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/camera_nikon_5100_npl_380_780_5nm.csv
   ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/camera_sigma_sdmerill_npl_400_680_10nm.csv
-  ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/preetham_K_v4_300_800_1nm.csv)
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/spectral/data/preetham_K_v4_300_800_1nm.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/sky/data/hosek_wilkie_xyz.csv)
 
 file(GLOB_RECURSE AERIAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(aerial_core STATIC ${AERIAL_CORE_SOURCES} ${AERIAL_GENERATED_DIR}/embedded_tables.cpp)

@@ -1,0 +1,34 @@
+// The sky models the library can fit and render, and their domains. One definition of each
+// constant: capi exports them through aerial.h (static_assert'ed there) and the estimator's
+// defaults come from here.
+//
+// Preetham et al. 1999 (SPEC §2; the paper's model, the default) and Hosek & Wilkie 2012
+// (SPEC §6). Their turbidities are different quantities (docs/sky_models.md): Γ (Eq. 17) is
+// defined through Preetham's T, so a Hosek–Wilkie estimate is converted by
+// core/estimate/attenuation_turbidity.hpp before it drives attenuation.
+#pragma once
+
+namespace aerial {
+
+enum class SkyModel { Preetham = 0, HosekWilkie = 1 };
+
+constexpr double kHosekTurbidityMin = 1.0;  // the tables' range (Hosek & Wilkie 2012, Sect. 5)
+constexpr double kHosekTurbidityMax = 10.0;
+constexpr double kHosekAlbedoMin = 0.0;
+constexpr double kHosekAlbedoMax = 1.0;
+constexpr double kDefaultGroundAlbedo = 0.2;  // grass/soil; Kider's roof site, SPEC §6's fit
+
+// "preetham" or "hosek-wilkie" (the CLI's and the JSON's spelling); nullptr for other values.
+const char* sky_model_name(SkyModel model);
+
+// Turbidity domain of a model's fit (Preetham: [kSkyTurbidityMin, kSkyTurbidityMax] of perez.hpp).
+double sky_model_turbidity_min(SkyModel model);
+double sky_model_turbidity_max(SkyModel model);
+
+// Throws InvalidArgument for an unknown model value, naming `what`.
+void check_sky_model(SkyModel model, const char* what = "sky_model");
+
+// Throws OutOfDomain unless albedo ∈ [0, 1] (InvalidArgument when not finite).
+void check_ground_albedo(double albedo, const char* what = "ground_albedo");
+
+}  // namespace aerial

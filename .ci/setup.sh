@@ -1,37 +1,39 @@
 #!/usr/bin/env bash
-# Installs everything aerial needs on a fresh Debian bookworm machine: system packages (apt-get,
-# only those missing; sudo when not root) and the Python packages of the binding tests (pip).
-# Safe to run repeatedly.
+# Installs what aerial needs on a fresh Debian bookworm machine. Safe to run repeatedly: packages
+# already installed are found with dpkg-query and nothing is downloaded.
+#   setup.sh --demo   what the build of the library and the `aerial` CLI needs (the demo command):
+#                     compiler, CMake, Ninja and the libraries libaerial links. No Python, no Mono.
+#   setup.sh          everything the test command needs: the above, GoogleTest, Google Benchmark,
+#                     libcamera, glslang, EGL/GLES/Mesa, Mono/NUnit, python3 and python3-venv, then
+#                     the Python test venv (.ci/venv.sh: ${AERIAL_VENV:-build/venv}, pip packages
+#                     installed there only, never into a system interpreter).
+# System packages come from apt-get (update first, sudo only when not root).
 set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$here/apt.sh"
 
-APT_PACKAGES=(
+BUILD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libopencv-dev libceres-dev libglm-dev libopenexr-dev libcamera-dev
-  libgtest-dev libbenchmark-dev
+  libopencv-dev libceres-dev libglm-dev libopenexr-dev
+)
+TEST_PACKAGES=(
+  libcamera-dev libgtest-dev libbenchmark-dev
   mono-devel nunit-console libnunit-cil-dev
   glslang-tools libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libgbm1
+  python3 python3-venv
 )
-PIP_PACKAGES=(numpy scipy pytest pvlib)
 
-SUDO=""
-if [ "$(id -u)" != "0" ]; then SUDO="sudo"; fi
-
-missing=()
-for p in "${APT_PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
-
-py_missing=()
-for p in "${PIP_PACKAGES[@]}"; do
-  python3 -c "import $p" 2>/dev/null || py_missing+=("$p")
-done
-if [ ${#py_missing[@]} -gt 0 ]; then
-  echo "setup: pip installing ${py_missing[*]}"
-  python3 -m pip install -q "${py_missing[@]}"
-fi
+case "${1:-}" in
+  --demo)
+    echo "setup: system packages for the build"
+    apt_ensure setup "${BUILD_PACKAGES[@]}"
+    ;;
+  "")
+    echo "setup: system packages for the build and the tests"
+    apt_ensure setup "${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}"
+    echo "setup: Python test venv"
+    bash "$here/venv.sh" >/dev/null
+    ;;
+  *) echo "usage: .ci/setup.sh [--demo]" >&2; exit 2 ;;
+esac
 echo "setup: all dependencies present"

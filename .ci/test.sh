@@ -2,10 +2,16 @@
 # The README's test command: set up, build, and run every suite — C++ (GoogleTest), C (ABI tests,
 # exported-symbol check), CLI contract tests, Python, shaders, C# — then the ASan/UBSan build of the
 # native tests and the fuzz targets' regression run. Exits non-zero if anything fails.
+# Python runs in the venv that .ci/venv.sh makes (${AERIAL_VENV:-build/venv}); set
+# AERIAL_SKIP_SANITIZERS=1 to leave out the ASan/UBSan build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+echo "== set-up (system packages, Python test venv)"
 bash .ci/setup.sh
-bash .ci/build.sh
+# The CLI tests' Python (sun_pvlib_test needs numpy/pandas/pvlib) is the venv's, through CMake.
+python="$(bash .ci/venv.sh)"
+echo "== build (tests and benchmarks on; Python for the CLI tests: $python)"
+bash .ci/build.sh -DBUILD_TESTING=ON -DAERIAL_BUILD_BENCH=ON -DAERIAL_PYTHON="$python"
 
 echo "== native tests (C++, C, CLI)"
 ctest --test-dir build --output-on-failure -j"$(nproc)"
@@ -16,7 +22,8 @@ bash bindings/run_tests.sh build
 if [ "${AERIAL_SKIP_SANITIZERS:-0}" != "1" ]; then
   echo "== ASan + UBSan build of the native tests"
   AERIAL_BUILD_DIR=build-asan bash .ci/build.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DAERIAL_SANITIZE="address;undefined" -DAERIAL_BUILD_BENCH=OFF
+    -DAERIAL_SANITIZE="address;undefined" -DAERIAL_BUILD_BENCH=OFF -DBUILD_TESTING=ON \
+    -DAERIAL_PYTHON="$python"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE "python|install"
 fi

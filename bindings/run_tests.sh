@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # All binding tests: Python (pytest), shaders (glslang + Mesa llvmpipe render), C# (NUnit on Mono).
 # Usage: bindings/run_tests.sh BUILD_DIR      (BUILD_DIR holds libaerial.so; built with the
-#        `aerial` target). Installs what it needs when missing: pip packages numpy scipy pytest
-#        pvlib; Debian packages for glslang, EGL/GLES/Mesa and Mono/NUnit (apt-get update first;
-#        sudo only when not root). Exits non-zero if any suite fails.
+#        `aerial` target). Installs what it needs when missing: Debian packages for glslang,
+#        EGL/GLES/Mesa and Mono/NUnit (apt-get update first; sudo only when not root), and the
+#        Python venv the tests run in (.ci/venv.sh: ${AERIAL_VENV:-build/venv} with numpy, scipy,
+#        pytest, pvlib, …; nothing is pip-installed into a system Python). Every Python run here
+#        and in the suites' scripts is the venv's ($AERIAL_PYTHON). Exits non-zero if any suite fails.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/.." && pwd)"
@@ -26,7 +28,8 @@ need_apt "ls /usr/share/glvnd/egl_vendor.d/50_mesa.json" libegl-mesa0 libgl1-mes
 need_apt "command -v mcs && command -v mono" mono-devel
 need_apt "command -v nunit-console" nunit-console
 need_apt "ls /usr/lib/cli/nunit.framework-2.6*/nunit.framework.dll" libnunit-cil-dev
-python3 -c "import numpy, scipy, pytest, pvlib" 2>/dev/null || python3 -m pip install -q numpy scipy pytest pvlib
+python="$(bash "$repo/.ci/venv.sh")" || { echo "could not set up the Python venv (.ci/venv.sh)"; exit 2; }
+export AERIAL_PYTHON="$python"
 
 status=0
 summary=()
@@ -35,7 +38,7 @@ run() {  # run NAME COMMAND...
   echo "=================== $name"
   if "$@"; then summary+=("PASS $name"); else summary+=("FAIL $name (exit $?)"); status=1; fi
 }
-run python env AERIAL_LIBRARY="$build" python3 -m pytest -q -rs "$repo/bindings/python/tests"
+run python env AERIAL_LIBRARY="$build" "$python" -m pytest -q -rs "$repo/bindings/python/tests"
 run shaders "$here/shaders/run_tests.sh" "$build"
 run csharp "$here/csharp/run_tests.sh" "$build"
 echo "=================== summary"

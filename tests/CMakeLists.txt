@@ -45,12 +45,17 @@ add_test(NAME abi.exported_symbols
          COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:aerial> -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.cmake)
 set_tests_properties(abi.exported_symbols PROPERTIES LABELS "c")
 
-# CLI contract tests (shell scripts driving bin/aerial).
+# CLI contract tests (shell scripts driving bin/aerial). Their Python helpers run $AERIAL_PYTHON when
+# this is set (.ci/test.sh: the test venv, which has numpy/pvlib), else python3 on PATH.
+set(AERIAL_PYTHON "" CACHE FILEPATH "Python interpreter of the CLI tests (empty: python3 on PATH)")
 file(GLOB AERIAL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.sh)
 foreach(src ${AERIAL_CLI_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${src} $<TARGET_FILE:aerial_cli>)
   set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+  if(AERIAL_PYTHON)
+    set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "AERIAL_PYTHON=${AERIAL_PYTHON}")
+  endif()
 endforeach()
 # Tests that load libaerial into Python (ctypes) cannot run a sanitizer build (the ASan runtime must
 # come first in the process): labelled so the ASan job can leave them out.

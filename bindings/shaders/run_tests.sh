@@ -4,6 +4,7 @@
 # render test on Mesa llvmpipe headless (EGL surfaceless + OpenGL ES 3), for aerial.glsl and for
 # aerial.hlsl's arithmetic translated to GLSL.
 # Usage: bindings/shaders/run_tests.sh BUILD_DIR     (BUILD_DIR holds libaerial.so)
+#        The translation script needs only the standard library: $AERIAL_PYTHON, else python3.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
@@ -63,7 +64,7 @@ fi
 echo "== LUT render test of aerial.hlsl's arithmetic, translated to GLSL (tests/hlsl_to_glsl.py)"
 # the render test's inverse projection is an OpenGL one: select the HLSL include's GL clip space
 { echo "#define AERIAL_DEPTH_MINUS_ONE_TO_ONE";
-  python3 "$here/tests/hlsl_to_glsl.py" "$here/aerial.hlsl"; } > "$work/aerial_hlsl_as.glsl"
+  "${AERIAL_PYTHON:-python3}" "$here/tests/hlsl_to_glsl.py" "$here/aerial.hlsl"; } > "$work/aerial_hlsl_as.glsl"
 if "$work/lut_render_test" "$work/aerial_hlsl_as.glsl"; then
   echo "ok   LUT render test (aerial.hlsl mapping)"
 else

@@ -4,13 +4,15 @@
 # directions must stay within 0.01° (issue 3; the SPA itself claims ±0.0003°). The 300 cases go
 # through libaerial's aerial_sun_position_compute by ctypes (the library the binary loads, found
 # with ldd); the first 5 also through `aerial sun --json`, the CLI contract. Skips (exit 0 with a
-# note) when pvlib is not installed. $1 = path of the aerial binary.
+# note) when pvlib is not installed. $1 = path of the aerial binary. Python: $AERIAL_PYTHON (CMake's
+# AERIAL_PYTHON, the test venv under .ci/test.sh), else python3 on PATH.
 set -u
 A="$1"
-python3 -c "import pvlib" 2>/dev/null || { echo "SKIP: pvlib not installed (pip install pvlib)"; exit 0; }
+PY="${AERIAL_PYTHON:-python3}"
+"$PY" -c "import pvlib" 2>/dev/null || { echo "SKIP: pvlib not installed in $PY (pip install pvlib)"; exit 0; }
 LIB=$(ldd "$A" | awk '/libaerial/ {print $3}')
 [ -f "$LIB" ] || { echo "FAIL: libaerial not found from $A"; exit 1; }
-python3 - "$A" "$LIB" <<'PY'
+"$PY" - "$A" "$LIB" <<'PY'
 import ctypes, json, math, random, subprocess, sys
 import numpy as np, pandas as pd, pvlib
 

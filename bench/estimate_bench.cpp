@@ -124,9 +124,10 @@ void BM_FitSamplesTinySolver(benchmark::State& state) {
 BENCHMARK(BM_FitSamplesTinySolver)->Unit(benchmark::kMicrosecond);
 
 // The same model through ceres::Problem + ceres::Solve (autodiff, dense QR, LM), from the same
-// start (the scan's T and k are taken from one TinySolver fit's scan-equivalent: T0 = 4.9, k0 = 1).
+// start (the scan's T and a = log k are taken from one TinySolver fit's scan-equivalent: T0 = 4.9,
+// a0 = 0), with the estimator's log-luminance residual.
 struct RatioResidual {
-  double c, gamma, cos2, y;
+  double c, gamma, cos2, log_y;
   template <typename T>
   bool operator()(const T* p, T* r) const {
     const PerezCoefficients a = perez_coefficients(PerezChannel::Y, 0.0);
@@ -134,7 +135,7 @@ struct RatioResidual {
     const T t = p[0];
     const T A = a.A + (b.A - a.A) * t, B = a.B + (b.B - a.B) * t, C = a.C + (b.C - a.C) * t;
     const T D = a.D + (b.D - a.D) * t, E = a.E + (b.E - a.E) * t;
-    r[0] = p[1] * (T(1.0) + A * exp(B / c)) * (T(1.0) + C * exp(D * gamma) + E * cos2) - y;
+    r[0] = log((T(1.0) + A * exp(B / c)) * (T(1.0) + C * exp(D * gamma) + E * cos2)) + p[1] - log_y;
     return true;
   }
 };
@@ -145,14 +146,14 @@ void BM_FitSamplesCeresProblem(benchmark::State& state) {
   std::vector<RatioResidual> res;
   for (int i = 0; i < s.size(); ++i) {
     const double cg = std::clamp(glm::dot(s.view[i], sun), -1.0, 1.0);
-    res.push_back({std::max(s.cos_theta[i], kMinCosZenith), std::acos(cg), cg * cg, s.y[i]});
+    res.push_back({std::max(s.cos_theta[i], kMinCosZenith), std::acos(cg), cg * cg, s.log_y[i]});
   }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
   for (auto _ : state) {
-    double p[2] = {4.9, 1.0};
+    double p[2] = {4.9, 0.0};
     ceres::Problem::Options po;
     ceres::Problem problem(po);
     for (const auto& r : res)

@@ -7,6 +7,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/validate.hpp"
+#include "core/estimate/attenuation_turbidity.hpp"
 #include "core/estimate/random.hpp"
 #include "core/sky/perez.hpp"
 #include "core/sky/preetham.hpp"
@@ -16,29 +17,110 @@ namespace {
 
 constexpr int kRansacSubset = 4;
 constexpr int kMinSamples = 3;
+constexpr double kMedianChi2OneDof = 0.45493642311957;  // median of χ²₁
+constexpr double kOutlierSigmas = 3.0;
+constexpr double kSunSearchStepRad = 5.0 * kDegree;
+constexpr int kSunSearchScanPoints = 12;
 
-int outlier_count(const std::vector<double>& rho, double threshold) {
-  return static_cast<int>(
-      std::count_if(rho.begin(), rho.end(), [&](double r) { return !(r <= threshold); }));
+double noise_log(const LuminanceSamples& s, int i) {
+  return s.sigma_log.empty() ? 0.0 : s.sigma_log[i];
 }
 
-std::vector<int> inliers_of(const std::vector<double>& rho, double threshold) {
+// σ_model: the smallest σ ≥ 0 with median_i r_i²/(σ_log,i² + σ²) ≤ median of χ²₁ (bisection; the
+// median is non-increasing in σ). Samples of `index` (all if empty).
+double model_sigma(const LuminanceSamples& s, const std::vector<double>& r,
+                   const std::vector<int>& index) {
+  const int n = index.empty() ? s.size() : static_cast<int>(index.size());
+  if (n == 0) return 0;
+  std::vector<double> q(n);
+  auto median_ratio = [&](double sigma) {
+    for (int j = 0; j < n; ++j) {
+      const int i = index.empty() ? j : index[j];
+      const double v = noise_log(s, i) * noise_log(s, i) + sigma * sigma;
+      q[j] = v > 0 ? r[i] * r[i] / v : (r[i] == 0 ? 0.0 : std::numeric_limits<double>::infinity());
+    }
+    std::nth_element(q.begin(), q.begin() + n / 2, q.end());
+    return q[n / 2];
+  };
+  if (median_ratio(0.0) <= kMedianChi2OneDof) return 0.0;
+  double lo = 0, hi = 1e-6;
+  while (median_ratio(hi) > kMedianChi2OneDof && hi < 1e3) hi *= 4;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (median_ratio(mid) > kMedianChi2OneDof ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+double outlier_threshold(const LuminanceSamples& s, int i, double sigma_model, double floor) {
+  const double n = noise_log(s, i);
+  return std::max(floor, kOutlierSigmas * std::sqrt(n * n + sigma_model * sigma_model));
+}
+
+std::vector<int> inliers_of(const LuminanceSamples& s, const std::vector<double>& r,
+                            double sigma_model, double floor) {
   std::vector<int> idx;
-  for (int i = 0; i < static_cast<int>(rho.size()); ++i)
-    if (rho[i] <= threshold) idx.push_back(i);
+  for (int i = 0; i < s.size(); ++i)
+    if (std::fabs(r[i]) <= outlier_threshold(s, i, sigma_model, floor)) idx.push_back(i);
   return idx;
 }
 
-double msac_score(const std::vector<double>& rho, double threshold) {
-  const double t2 = threshold * threshold;
-  double s = 0;
-  for (double r : rho) s += std::isfinite(r) ? std::min(r * r, t2) : t2;
-  return s;
+// Weights 1/√(σ_log,i² + σ_model²), mean 1 (uniform when the input's noise is unknown).
+void set_weights(LuminanceSamples* s, double sigma_model) {
+  if (s->sigma_log.empty()) return;
+  const int n = s->size();
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const double v = s->sigma_log[i] * s->sigma_log[i] + sigma_model * sigma_model;
+    sum += (s->w[i] = 1.0 / std::sqrt(std::max(v, 1e-300)));
+  }
+  for (int i = 0; i < n; ++i) s->w[i] *= n / sum;
+}
+
+// Least median of squares score of a hypothesis: median of r_i²/σ_log,i² (r_i² when unknown).
+double lmeds_score(const LuminanceSamples& s, const std::vector<double>& r) {
+  std::vector<double> q(s.size());
+  for (int i = 0; i < s.size(); ++i) {
+    const double n = noise_log(s, i);
+    q[i] = std::isfinite(r[i]) ? r[i] * r[i] / (n > 0 ? n * n : 1.0)
+                               : std::numeric_limits<double>::infinity();
+  }
+  std::nth_element(q.begin(), q.begin() + q.size() / 2, q.end());
+  return q[q.size() / 2];
+}
+
+// Coarse search of the sun around the given one (step 1 of the header): a grid of kSunSearchStepRad
+// over the cap of radius sun_search_rad, in zenith and in arc along the azimuth.
+Direction search_sun(const LuminanceSamples& s, const Direction& sun,
+                     const TurbidityFitOptions& fo, const TurbidityEstimateOptions& o) {
+  Direction best = sun;
+  double best_cost = scan_mean_cost(s, sun, fo, o.circumsolar_rad, kSunSearchScanPoints);
+  const int steps = static_cast<int>(std::floor(o.sun_search_rad / kSunSearchStepRad + 1e-9));
+  for (int i = -steps; i <= steps; ++i)
+    for (int j = -steps; j <= steps; ++j) {
+      if ((i == 0 && j == 0) || i * i + j * j > steps * steps) continue;
+      const double zenith = sun.zenith_rad + i * kSunSearchStepRad;
+      if (zenith < 0 || zenith >= M_PI / 2) continue;
+      const double arc_scale = std::max(std::sin(zenith), std::sin(kSunSearchStepRad));
+      const Direction d{zenith, sun.azimuth_rad + j * kSunSearchStepRad / arc_scale};
+      const double c = scan_mean_cost(s, d, fo, o.circumsolar_rad, kSunSearchScanPoints);
+      if (c < best_cost) best_cost = c, best = d;
+    }
+  return best;
 }
 
 }  // namespace
 
+double effective_turbidity_min(const TurbidityEstimateOptions& o) {
+  return o.turbidity_min == 0 ? sky_model_turbidity_min(o.sky_model) : o.turbidity_min;
+}
+double effective_turbidity_max(const TurbidityEstimateOptions& o) {
+  return o.turbidity_max == 0 ? sky_model_turbidity_max(o.sky_model) : o.turbidity_max;
+}
+
 void validate_estimate_options(const TurbidityEstimateOptions& o) {
+  check_sky_model(o.sky_model, "sky_model");
+  check_ground_albedo(o.ground_albedo, "ground_albedo");
   if (o.robust_mode != RobustMode::Auto && o.robust_mode != RobustMode::Off &&
       o.robust_mode != RobustMode::Ransac)
     fail(ErrorKind::InvalidArgument, "robust_mode = ", static_cast<int>(o.robust_mode),
@@ -47,13 +129,19 @@ void validate_estimate_options(const TurbidityEstimateOptions& o) {
     fail(ErrorKind::InvalidArgument, "ransac_iterations = ", o.ransac_iterations,
          ": must be in [1, 100000]");
   require_positive(o.ransac_threshold, "ransac_threshold");
+  require_range(o.sun_search_rad, 0.0, M_PI, "sun_search_rad");
+  require_range(o.circumsolar_rad, 0.0, M_PI / 4, "circumsolar_rad");
+  require_positive(o.poor_fit_residual_rms, "poor_fit_residual_rms");
+  require_range(o.poor_fit_inlier_fraction, 0.0, 1.0, "poor_fit_inlier_fraction");
+  require_positive(o.poor_fit_sun_moved_rad, "poor_fit_sun_moved_rad");
   require_finite(o.turbidity_min, "turbidity_min");
   require_finite(o.turbidity_max, "turbidity_max");
-  if (o.turbidity_min < kSkyTurbidityMin || o.turbidity_max > kSkyTurbidityMax ||
-      !(o.turbidity_min < o.turbidity_max))
-    fail(ErrorKind::OutOfDomain, "turbidity bounds [", o.turbidity_min, ", ", o.turbidity_max,
-         "]: must satisfy ", kSkyTurbidityMin,
-         " <= turbidity_min < turbidity_max <= ", kSkyTurbidityMax, " (the Preetham fit's domain)");
+  const double lo = effective_turbidity_min(o), hi = effective_turbidity_max(o);
+  const double dlo = sky_model_turbidity_min(o.sky_model), dhi = sky_model_turbidity_max(o.sky_model);
+  if (lo < dlo || hi > dhi || !(lo < hi))
+    fail(ErrorKind::OutOfDomain, "turbidity bounds [", lo, ", ", hi, "]: must satisfy ", dlo,
+         " <= turbidity_min < turbidity_max <= ", dhi, " (the ", sky_model_name(o.sky_model),
+         " model's domain; 0 selects the model's bound)");
 }
 
 TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
@@ -85,11 +173,10 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
       fail(ErrorKind::InvalidArgument, "luminance[", i, "] = ", luminance[i],
            ": must be finite and > 0");
   }
-  const int n = static_cast<int>(views.size());
-  if (n < kMinSamples)
-    fail(ErrorKind::NoData, "samples = ", n, ": at least ", kMinSamples,
+  const int n_all = static_cast<int>(views.size());
+  if (n_all < kMinSamples)
+    fail(ErrorKind::NoData, "samples = ", n_all, ": at least ", kMinSamples,
          " usable sky samples are needed");
-
   {
     // Repeated directions (a tiny frame drawn many times) carry no more information than one.
     std::vector<glm::dvec3> sorted(views);
@@ -99,36 +186,82 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
     const int distinct =
         static_cast<int>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
     if (distinct < kMinSamples)
-      fail(ErrorKind::NoData, "samples: ", n, " samples but only ", distinct,
+      fail(ErrorKind::NoData, "samples: ", n_all, " samples but only ", distinct,
            " distinct sky directions; at least ", kMinSamples, " are needed");
   }
-  const LuminanceSamples s = make_luminance_samples(views, luminance, luminance_sigma);
-  TurbidityFitOptions fo;
-  fo.turbidity_min = o.turbidity_min;
-  fo.turbidity_max = o.turbidity_max;
-  fo.refine_sun = o.refine_sun && n >= 5;
 
+  TurbidityFitOptions fo;
+  fo.sky_model = o.sky_model;
+  fo.ground_albedo = o.ground_albedo;
+  fo.turbidity_min = effective_turbidity_min(o);
+  fo.turbidity_max = effective_turbidity_max(o);
+  fo.refine_sun = o.refine_sun && n_all >= 5;
+
+  // Steps 1–2: sun search, circumsolar exclusion.
+  const LuminanceSamples all = make_luminance_samples(views, luminance, luminance_sigma);
+  const Direction sun0 = fo.refine_sun && o.sun_search_rad > 0 ? search_sun(all, sun, fo, o) : sun;
+  std::vector<int> keep;
+  {
+    const glm::dvec3 s0 = to_vector(sun0);
+    const double cos_cs = std::cos(o.circumsolar_rad);
+    for (int i = 0; i < n_all; ++i)
+      if (!(o.circumsolar_rad > 0) || glm::dot(all.view[i], s0) < cos_cs) keep.push_back(i);
+  }
   TurbidityEstimate out;
-  out.samples_used = n;
+  out.sky_model = o.sky_model;
+  out.ground_albedo = o.ground_albedo;
+  out.circumsolar_excluded = n_all - static_cast<int>(keep.size());
+  const int n = static_cast<int>(keep.size());
+  if (n < kMinSamples)
+    fail(ErrorKind::NoData, "samples: ", n_all, " samples but only ", n, " farther than ",
+         o.circumsolar_rad / kDegree, " deg from the sun (circumsolar_rad); at least ",
+         kMinSamples, " are needed");
+  LuminanceSamples s = subset_samples(all, keep);
+  fo.refine_sun = fo.refine_sun && n >= 5;
+  out.samples_used = n_all;
+
+  // Step 3: clean fit, σ_model, reweighted fit.
   TurbidityFit fit;
+  std::vector<double> r;
+  double sigma_m = 0;
   std::vector<int> inliers;
-  std::vector<double> rho;
   bool run_ransac = o.robust_mode == RobustMode::Ransac;
   if (o.robust_mode != RobustMode::Ransac) {
-    fit = fit_turbidity(s, {}, sun, fo);
-    relative_residuals(s, fit, &rho);
-    const int outliers = outlier_count(rho, o.ransac_threshold);
+    fit = fit_turbidity(s, {}, sun0, fo);
+    if (fit.termination != FitTermination::Failure) {
+      log_residuals(s, fit, fo, &r);
+      sigma_m = model_sigma(s, r, {});
+      if (sigma_m > 0 && !s.sigma_log.empty()) {
+        set_weights(&s, sigma_m);
+        const TurbidityFit refit = fit_turbidity(s, {}, sun0, fo);
+        if (refit.termination != FitTermination::Failure) {
+          fit = refit;
+          log_residuals(s, fit, fo, &r);
+        }
+      }
+      inliers = inliers_of(s, r, sigma_m, o.ransac_threshold);
+    }
+    // The decision ignores σ_model: a contaminated clean fit inflates it (25 % clouds 1.8× bright
+    // give σ_model ≈ 0.2, hiding them), so outliers are judged against the input's own noise and
+    // the threshold floor. A real sky's 10–20 % misfit therefore always runs RANSAC, whose
+    // least-median scoring then finds σ_model from the consensus.
+    const int outliers =
+        fit.termination == FitTermination::Failure
+            ? n
+            : n - static_cast<int>(inliers_of(s, r, 0.0, o.ransac_threshold).size());
     if (o.robust_mode == RobustMode::Auto) {
       run_ransac = outliers > std::max(2, n / 50) || fit.termination == FitTermination::Failure;
       if (!run_ransac) out.flags |= kEstimateRansacSkipped;
     }
-    out.inliers = n - outliers;
+    out.inliers = static_cast<int>(inliers.size());
   }
+
+  // Step 4: RANSAC with least-median-of-squares scoring.
   if (run_ransac && n >= 2 * kRansacSubset) {
-    // RANSAC on T only; the sun (if refined) is refined on the consensus set afterwards.
     TurbidityFitOptions so = fo;
     so.refine_sun = false;
-    so.scan_points = 32;
+    LuminanceSamples sr = s;
+    set_weights(&sr, 0.0);  // hypotheses are scored against the input's own noise
     SplitMix64 rng(o.seed ^ 0x5EED5A4C0FFEEull);
     double best_score = std::numeric_limits<double>::infinity();
     TurbidityFit best;
@@ -141,40 +274,47 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
         } while (std::find(subset.begin(), subset.begin() + j, k) != subset.begin() + j);
         subset[j] = k;
       }
-      const TurbidityFit f = fit_turbidity(s, subset, sun, so);
+      const TurbidityFit f = fit_turbidity(sr, subset, sun0, so);
       if (f.termination == FitTermination::Failure) continue;
-      relative_residuals(s, f, &rho);
-      const double score = msac_score(rho, o.ransac_threshold);
+      log_residuals(sr, f, so, &r);
+      const double score = lmeds_score(sr, r);
       if (score < best_score) best_score = score, best = f;
     }
     if (std::isfinite(best_score)) {
       TurbidityFit current = best;
+      double sigma_h = 0;
+      std::vector<int> chosen;
       for (int round = 0; round < 2; ++round) {
-        relative_residuals(s, current, &rho);
-        std::vector<int> idx = inliers_of(rho, o.ransac_threshold);
+        log_residuals(sr, current, so, &r);
+        sigma_h = model_sigma(sr, r, {});
+        std::vector<int> idx = inliers_of(sr, r, sigma_h, o.ransac_threshold);
         if (static_cast<int>(idx.size()) < kMinSamples) break;
-        TurbidityFit refit = fit_turbidity(s, idx, sun, round == 1 ? fo : so);
+        LuminanceSamples weighted = sr;
+        set_weights(&weighted, sigma_h);
+        TurbidityFit refit = fit_turbidity(weighted, idx, sun0, round == 1 ? fo : so);
         if (refit.termination == FitTermination::Failure) break;
         current = refit;
-        inliers = idx;
+        chosen = idx;
       }
-      if (!inliers.empty()) {
+      if (!chosen.empty()) {
         fit = current;
-        relative_residuals(s, fit, &rho);
-        out.inliers = static_cast<int>(inliers_of(rho, o.ransac_threshold).size());
+        log_residuals(sr, fit, fo, &r);
+        sigma_m = model_sigma(sr, r, chosen);
+        inliers = inliers_of(sr, r, sigma_m, o.ransac_threshold);
+        out.inliers = static_cast<int>(inliers.size());
         out.robust_used = true;
         out.flags |= kEstimateRansacUsed;
       }
     }
-    if (!out.robust_used && o.robust_mode == RobustMode::Ransac) {
-      fit = fit_turbidity(s, {}, sun, fo);
-      relative_residuals(s, fit, &rho);
-      out.inliers = n - outlier_count(rho, o.ransac_threshold);
+  }
+  if (o.robust_mode == RobustMode::Ransac && !out.robust_used) {
+    fit = fit_turbidity(s, {}, sun0, fo);  // too few samples or no hypothesis: plain fit
+    if (fit.termination != FitTermination::Failure) {
+      log_residuals(s, fit, fo, &r);
+      sigma_m = model_sigma(s, r, {});
+      inliers = inliers_of(s, r, sigma_m, o.ransac_threshold);
     }
-  } else if (run_ransac && o.robust_mode == RobustMode::Ransac) {
-    fit = fit_turbidity(s, {}, sun, fo);  // too few samples for RANSAC: plain fit
-    relative_residuals(s, fit, &rho);
-    out.inliers = n - outlier_count(rho, o.ransac_threshold);
+    out.inliers = static_cast<int>(inliers.size());
   }
 
   out.turbidity = fit.turbidity;
@@ -184,8 +324,31 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   out.initial_cost = fit.initial_cost;
   out.final_cost = fit.final_cost;
   out.sun = fit.sun;
+  out.model_sigma = sigma_m;
   if (fo.refine_sun && fit.termination != FitTermination::Failure) out.flags |= kEstimateSunRefined;
   if (fit.at_bound) out.flags |= kEstimateAtBound;
+  if (fit.termination == FitTermination::Failure) return out;
+
+  // Step 5: report.
+  {
+    double sum = 0;
+    for (int i : inliers) sum += r[i] * r[i];
+    out.residual_rms = inliers.empty() ? std::numeric_limits<double>::infinity()
+                                       : std::sqrt(sum / static_cast<double>(inliers.size()));
+    if (!(out.residual_rms <= o.poor_fit_residual_rms)) out.flags |= kEstimateHighResidual;
+    if (out.inliers < o.poor_fit_inlier_fraction * n) out.flags |= kEstimateFewInliers;
+    if (fo.refine_sun && angle_between(out.sun, sun) > o.poor_fit_sun_moved_rad)
+      out.flags |= kEstimateSunMoved;
+    if (out.flags & (kEstimateHighResidual | kEstimateFewInliers | kEstimateSunMoved |
+                     kEstimateAtBound))
+      out.flags |= kEstimatePoorFit;
+  }
+
+  // Step 6: the T that drives Γ.
+  const AttenuationTurbidity at = attenuation_turbidity(
+      o.sky_model, out.turbidity, out.turbidity_sigma, o.ground_albedo, out.sun.zenith_rad);
+  out.attenuation_turbidity = at.turbidity;
+  out.attenuation_turbidity_sigma = at.sigma;
   return out;
 }
 

@@ -1,11 +1,31 @@
-// Turbidity estimation (paper Sect. 3): sky samples → T, σ_T and a report, with RANSAC for clouds.
+// Turbidity estimation (paper Sect. 3): sky samples → T, σ_T and a report, with RANSAC for clouds,
+// for either sky model (Preetham, the paper's; Hosek–Wilkie). The pipeline, in order:
 //
-// Robust modes: Off fits all samples; Ransac always runs RANSAC; Auto fits all samples first and
-// runs RANSAC only when that clean fit's residuals show outliers (more than max(2, N/50) samples
-// whose relative residual exceeds ransac_threshold; 8-bit quantisation alone gives ≈ 0.5 %, far
-// below the 5 % default). RANSAC (MSAC scoring): fit random 4-sample subsets (two unknowns T and k,
-// two spare samples against degenerate fits), score every sample with min(ρ², threshold²), keep the
-// best, then refit on its consensus set twice (inliers re-selected after the first refit).
+// 1. Sun search (refine_sun): suns on a 5° grid over the cap of radius sun_search_rad around the
+//    given one, each scored by the coarse scan's lowest mean squared log residual (scale and T
+//    eliminated; 12 turbidities); LM starts from the best. A measured sky can sit 7–17° from the
+//    sun computed from time and place (data/kider), beyond the reach of LM from the given sun.
+// 2. Circumsolar samples (within circumsolar_rad of that sun) are left out. Both models are worst
+//    there (Kider et al. 2014; docs/sky_models.md), cameras flare and clip there, and a small
+//    error in the sun's direction changes those samples most.
+// 3. Clean fit on log luminance (turbidity_fit.hpp), then the model-error scale σ_model: the
+//    residuals' robust spread beyond the input's own noise, from the median of r_i²/(σ_log,i² +
+//    σ_model²) = 0.455 (the median of χ²₁), so up to half the samples may be clouds. Weights become
+//    1/√(σ_log,i² + σ_model²) and the fit is redone: on model skies σ_model ≈ 0 and the 8-bit
+//    quantisation weights stay; on real skies the 10–20 % shape misfit dominates and every
+//    direction counts the same, instead of the darkest codes counting most.
+// 4. Outliers: |r_i| > τ_i = max(ransac_threshold, 3·√(σ_log,i² + σ_model²)). Auto runs RANSAC
+//    only when more than max(2, N/50) samples of the clean fit are outliers against the input's
+//    own noise (τ_i with σ_model = 0: a contaminated fit inflates σ_model). RANSAC: fit random 4-sample subsets
+//    (two unknowns T and a, two spare samples against degenerate fits), score each by the median
+//    of r_i²/σ_log,i² (least median of squares: no threshold needed while the scale is unknown),
+//    keep the best, estimate its σ_model, refit on its consensus set twice (inliers re-selected
+//    after the first refit; sun refined in the second). The final fit is the least-squares fit of
+//    the inliers, i.e. a truncated quadratic loss at τ.
+// 5. Report: residual RMS (log) over the inliers, inlier fraction, bound, how far the sun moved;
+//    a poor fit is flagged (kEstimatePoorFit and the reason), never silently "converged".
+// 6. attenuation_turbidity: the T that drives Γ (Eq. 17 is defined through Preetham's T). Equal to
+//    T for Preetham; for Hosek–Wilkie the Preetham T of the same sky (attenuation_turbidity.hpp).
 #pragma once
 
 #include <cstdint>
@@ -13,38 +33,63 @@
 
 #include "core/common/direction.hpp"
 #include "core/estimate/turbidity_fit.hpp"
+#include "core/sky/sky_model.hpp"
 
 namespace aerial {
 
 enum class RobustMode { Auto = 0, Off = 1, Ransac = 2 };
 
-// Same bit values as the C ABI's AERIAL_ESTIMATE_* flags.
+// Same bit values as the C ABI's AERIAL_ESTIMATE_* flags (static_assert'ed in capi).
 constexpr std::uint32_t kEstimateRansacSkipped = 0x1u;
 constexpr std::uint32_t kEstimateRansacUsed = 0x2u;
 constexpr std::uint32_t kEstimateSunRefined = 0x4u;
 constexpr std::uint32_t kEstimateAtBound = 0x8u;
 constexpr std::uint32_t kEstimateAirlightSet = 0x10u;
+constexpr std::uint32_t kEstimatePoorFit = 0x20u;      // any of the three below, or at bound
+constexpr std::uint32_t kEstimateHighResidual = 0x40u;  // residual RMS > poor_fit_residual_rms
+constexpr std::uint32_t kEstimateFewInliers = 0x80u;    // inlier fraction < poor_fit_inlier_fraction
+constexpr std::uint32_t kEstimateSunMoved = 0x100u;     // refined sun > poor_fit_sun_moved_rad away
+
+constexpr double kDegree = M_PI / 180.0;
 
 struct TurbidityEstimateOptions {
+  SkyModel sky_model = SkyModel::Preetham;
+  double ground_albedo = kDefaultGroundAlbedo;  // Hosek–Wilkie only
   RobustMode robust_mode = RobustMode::Auto;
   int ransac_iterations = 50;
-  double ransac_threshold = 0.05;  // on the relative residual |k·F_i − y_i| / (k·F_i)
+  double ransac_threshold = 0.05;  // smallest inlier threshold on |log residual| (≈ relative)
   bool refine_sun = false;
-  double turbidity_min = 1.7;
-  double turbidity_max = 25.0;
+  double sun_search_rad = 25 * kDegree;   // half-width of the coarse azimuth search (refine_sun)
+  double circumsolar_rad = 10 * kDegree;  // samples this close to the sun are not fitted
+  double turbidity_min = 0;  // 0: the sky model's lower bound
+  double turbidity_max = 0;  // 0: the sky model's upper bound
+  // Poor-fit thresholds. Residual RMS: the clear measured morning of data/kider fits both models
+  // with 0.10–0.15 (log); a sky 2× off the model everywhere gives ~0.7. Inliers: RANSAC keeping
+  // fewer than half the samples means the "outliers" are the sky. Sun: the measured sky sits up to
+  // 17° from the computed sun; 20° is beyond that.
+  double poor_fit_residual_rms = 0.25;
+  double poor_fit_inlier_fraction = 0.5;
+  double poor_fit_sun_moved_rad = 20 * kDegree;
   std::uint64_t seed = 1;
 };
 
 struct TurbidityEstimate {
-  double turbidity = 0;
+  SkyModel sky_model = SkyModel::Preetham;
+  double ground_albedo = 0;
+  double turbidity = 0;  // the sky model's own T
   double turbidity_sigma = 0;
+  double attenuation_turbidity = 0;  // the T that drives Γ, LUTs and apply (Preetham's)
+  double attenuation_turbidity_sigma = 0;
   FitTermination termination = FitTermination::Failure;
   int iterations = 0;
   double initial_cost = 0;
   double final_cost = 0;
-  int samples_used = 0;
-  int inliers = 0;
+  int samples_used = 0;          // samples given (frame: the sampler's)
+  int circumsolar_excluded = 0;  // of those, left out within circumsolar_rad of the sun
+  int inliers = 0;               // of the fitted ones (samples_used − circumsolar_excluded)
   bool robust_used = false;
+  double residual_rms = 0;  // RMS log residual over the inliers
+  double model_sigma = 0;   // σ_model of step 3
   std::uint32_t flags = 0;
   Direction sun;
 };
@@ -52,12 +97,16 @@ struct TurbidityEstimate {
 // Validates options (InvalidArgument/OutOfDomain naming the field) and the sun (OutOfDomain below
 // the horizon). NoData when fewer than 3 samples. views: unit vectors above the horizon; luminance
 // finite and > 0 (checked; InvalidArgument naming the index otherwise). luminance_sigma (optional,
-// same length, finite and > 0) weights the residuals by 1/σ_i (the frame sampler's quantisation σ).
+// same length, finite and > 0) is each sample's noise σ_i (the frame sampler's quantisation σ).
 TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
                                      const std::vector<double>& luminance, const Direction& sun,
                                      const TurbidityEstimateOptions& options,
                                      const std::vector<double>* luminance_sigma = nullptr);
 
 void validate_estimate_options(const TurbidityEstimateOptions& options);
+
+// The bounds the fit uses: the options' bounds with 0 replaced by the model's domain.
+double effective_turbidity_min(const TurbidityEstimateOptions& options);
+double effective_turbidity_max(const TurbidityEstimateOptions& options);
 
 }  // namespace aerial

@@ -1,43 +1,52 @@
-// Least-squares fit of turbidity to relative sky luminances (paper Sect. 3, Eq. 9).
+// Least-squares fit of turbidity to relative sky luminances (paper Sect. 3, Eq. 9), for either sky
+// model (core/estimate/sky_shape.hpp).
 //
-// Eq. 9 compares luminance ratios Y_i/Y_ref of the image with F(θ_i,γ_i)/F(θ_ref,γ_ref) of the
-// Perez/Preetham model (Eq. 6; Y_z cancels). With a single reference pixel its noise enters every
-// term of the sum. Here the reference is replaced by a fitted scale k:
-//     r_i(T, k) = k·F(θ_i, γ_i; T) − y_i,   y_i = Y_i / median(Y),
-// i.e. Eq. 9 with 1/F_ref(T) and 1/Y_ref merged into the one unknown k that makes Err smallest. k
-// is linear, so for a fixed T it has the closed form k* = Σ F_i y_i / Σ F_i², and the coarse scan
-// of Err(T) = Σ y_i² − (Σ F_i y_i)² / Σ F_i² over the domain costs no solve. With per-sample noise
-// σ_i (8-bit quantisation, known from the pixel codes) each residual is weighted by 1/σ_i (w_i² in
-// the sums above): sRGB codes are coarser in linear light for bright pixels, so they count less.
-// Err(T) is not convex (SPEC §3): the scan picks the basin, Levenberg–Marquardt (ceres::TinySolver,
-// analytic Jacobian) polishes it. T is bounded to [turbidity_min, turbidity_max] by evaluating the
-// model at the clamped T (zero slope beyond the bound, so LM stops there and the bound flag is
-// set).
+// Residuals are relative, on log luminance:
+//     r_i(T, a) = w_i·(log F(θ_i, γ_i; T) + a − log y_i),   y_i = Y_i / median(Y),
+// i.e. Eq. 9's ratios with the reference replaced by a fitted scale k = e^a (Y_z, or Hosek–Wilkie's
+// L_M, and 1/Y_ref merged into one unknown). Why log: real skies miss either model by 10–20 % in
+// shape (docs/sky_models.md); a misfit of that size is a multiplicative error, so on a linear scale
+// the bright circumsolar and horizon samples dominate Err and drag T between basins, while on log
+// luminance every direction counts by its relative error. For small noise the two are the same
+// estimator (log(kF) − log y ≈ (kF − y)/y) once w_i = y_i/σ_i, so model skies are fitted as well as
+// before. w_i is 1/σ_log,i with σ_log,i² = (σ_i/Y_i)² + σ_model² (the estimator sets w; see
+// turbidity_estimator.hpp for σ_model).
 //
-// With sun refinement the sun's zenith and azimuth are two more LM parameters (automatic
-// differentiation), started from the given sun and the T-only fit.
+// a is linear: for a fixed T, a* = Σw²(log y − log F)/Σw² and Err(T) = Σw²(d − a*)², d = log y −
+// log F, so the coarse scan of Err over the domain costs no solve. Err(T) is not convex (SPEC §3):
+// the scan picks up to three basins, Levenberg–Marquardt (ceres::TinySolver, automatic
+// differentiation) polishes each and the lowest cost wins. T is bounded to [turbidity_min,
+// turbidity_max] by evaluating the model at the clamped T (zero slope beyond the bound, so LM stops
+// there and the bound flag is set).
+//
+// With sun refinement the sun's zenith and azimuth are two more LM parameters, started from the
+// given sun (or the coarse azimuth search of search_sun_azimuth) and the T-only fit.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "core/common/direction.hpp"
+#include "core/sky/perez.hpp"
+#include "core/sky/sky_model.hpp"
 
 namespace aerial {
 
 enum class FitTermination { Converged = 0, NoConvergence = 1, Failure = 2 };
 
 struct TurbidityFitOptions {
-  double turbidity_min = 1.7;
-  double turbidity_max = 25.0;
-  int scan_points = 32;     // coarse grid over [min, max]; ΔT ≈ 0.75 over the default domain
+  SkyModel sky_model = SkyModel::Preetham;
+  double ground_albedo = kDefaultGroundAlbedo;  // Hosek–Wilkie only
+  double turbidity_min = kSkyTurbidityMin;
+  double turbidity_max = kSkyTurbidityMax;
+  int scan_points = 32;     // coarse grid over [min, max]; ΔT ≈ 0.75 over Preetham's domain
   int max_iterations = 50;  // LM
   bool refine_sun = false;
 };
 
 struct TurbidityFit {
   double turbidity = 0;
-  double scale = 0;            // k
+  double log_scale = 0;        // a = log k
   double turbidity_sigma = 0;  // √(s²·(JᵀJ)⁻¹_TT), s² = Σr² / (n − parameters)
   FitTermination termination = FitTermination::Failure;
   int iterations = 0;
@@ -47,30 +56,41 @@ struct TurbidityFit {
   Direction sun;  // the sun of the final fit (refined or as given)
 };
 
-// Samples prepared once for many fits (unit view vectors and y_i normalised by their median).
+// Samples prepared once for many fits.
 struct LuminanceSamples {
   std::vector<double> cos_theta;  // cos of the view zenith angle
   std::vector<glm::dvec3> view;   // unit vectors
-  std::vector<double> y;          // relative luminance, median 1
-  std::vector<double> w;          // residual weights 1/σ_i (mean 1), empty = all 1
-  int size() const { return static_cast<int>(y.size()); }
+  std::vector<double> log_y;      // log of luminance / median
+  std::vector<double> sigma_log;  // σ of log y from the input's noise (σ_i / Y_i); empty = unknown
+  std::vector<double> w;          // residual weights (mean 1) the fit uses; empty = all 1
+  int size() const { return static_cast<int>(log_y.size()); }
 };
 
 // Builds LuminanceSamples from views and positive luminances (any scale), with optional per-sample
-// noise σ_i (same units as luminance, > 0): residuals are then weighted by 1/σ_i, the maximum-
-// likelihood fit for independent Gaussian noise. No checks: the caller validated (directions above
-// the horizon, luminance finite and > 0, σ finite and > 0).
+// noise σ_i (same units as luminance, > 0). Weights start as 1/σ_log,i (normalised to a mean of 1)
+// when σ is given. No checks: the caller validated (directions above the horizon, luminance finite
+// and > 0, σ finite and > 0).
 LuminanceSamples make_luminance_samples(const std::vector<glm::dvec3>& view,
                                         const std::vector<double>& luminance,
                                         const std::vector<double>* sigma = nullptr);
+
+// The subset `keep` of s (indices into s), in order.
+LuminanceSamples subset_samples(const LuminanceSamples& s, const std::vector<int>& keep);
 
 // Fit on the subset `index` of s (all samples if index is empty). Needs ≥ 3 samples (5 with sun
 // refinement); fewer gives termination Failure.
 TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& index,
                            const Direction& sun, const TurbidityFitOptions& options);
 
-// Relative residuals |k·F_i(T) − y_i| / (k·F_i(T)) of every sample for a fitted model.
-void relative_residuals(const LuminanceSamples& s, const TurbidityFit& fit,
-                        std::vector<double>* out);
+// Lowest mean squared log residual (scale eliminated) over a coarse geometric T grid of `points`
+// turbidities for one sun, over the
+// samples farther than exclusion_rad from that sun (∞ when fewer than 3 remain). The cheap
+// objective of the coarse sun search.
+double scan_mean_cost(const LuminanceSamples& s, const Direction& sun,
+                      const TurbidityFitOptions& options, double exclusion_rad, int points);
+
+// Signed log residuals log(k·F_i(T)) − log y_i of every sample for a fitted model (unweighted).
+void log_residuals(const LuminanceSamples& s, const TurbidityFit& fit,
+                   const TurbidityFitOptions& options, std::vector<double>* out);
 
 }  // namespace aerial

@@ -41,7 +41,10 @@ TEST(TurbidityFit, RecoversModelTurbidityOverTheDomain) {
     // Noise-free model data: LM's parameter tolerance (1e-10 relative) bounds the error.
     EXPECT_NEAR(e.turbidity, T, 1e-6) << "T = " << T;
     EXPECT_EQ(e.termination, FitTermination::Converged);
-    EXPECT_EQ(e.inliers, 100);
+    // Samples within circumsolar_rad (10°) of the sun are not fitted; all the others are inliers.
+    EXPECT_EQ(e.samples_used, 100);
+    EXPECT_LT(e.circumsolar_excluded, 10);
+    EXPECT_EQ(e.inliers, e.samples_used - e.circumsolar_excluded);
     EXPECT_TRUE(e.flags & kEstimateRansacSkipped);
   }
 }
@@ -83,7 +86,11 @@ TEST(TurbidityFit, BoundsAndOutliers) {
   EXPECT_TRUE(r.robust_used);
   EXPECT_TRUE(r.flags & kEstimateRansacUsed);
   EXPECT_NEAR(r.turbidity, 3.0, 1e-6);
-  EXPECT_EQ(r.inliers, 75);
+  // The 25 outliers are rejected, every other fitted sample kept.
+  int bright_fitted = 0;
+  for (int i = 0; i < 25; ++i)
+    if (angle_between(to_direction(v[i * 4]), kSun) >= o.circumsolar_rad) ++bright_fitted;
+  EXPECT_EQ(r.inliers, r.samples_used - r.circumsolar_excluded - bright_fitted);
   const TurbidityEstimate r2 = estimate_turbidity(v, y, kSun, a);
   EXPECT_EQ(r.turbidity, r2.turbidity);  // deterministic for a seed
 }

@@ -1,0 +1,92 @@
+// Luminance shape F(θ, γ; T) of a sky model, the part of the model that turbidity estimation fits
+// (the absolute scale — Preetham's Y_z/F(0, θ_s), Hosek–Wilkie's L_M — is the fit's free scale k).
+//
+//   Preetham (SPEC §2, Eq. 6): F = (1 + A·e^{B/cos θ})(1 + C·e^{Dγ} + E·cos²γ), A…E linear in T.
+//   Hosek–Wilkie (SPEC §6), Y channel: F = (1 + A·e^{B/(cos θ+0.01)})(C + D·e^{Eγ} + F·cos²γ +
+//     G·χ(H, γ) + I·√cos θ), A…I piecewise linear in T between the integer tables for a fixed sun.
+//
+// Templated on the scalar so that ceres::Jet carries derivatives in T (and in the sun's direction
+// for sun refinement). log F is what the fit uses: F is clamped to ≥ kMinShape so that a model
+// evaluated at a domain edge gives a large residual rather than −inf or NaN.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "core/sky/hosek_wilkie.hpp"
+#include "core/sky/perez.hpp"
+#include "core/sky/sky_model.hpp"
+
+namespace aerial {
+
+constexpr double kMinShape = 1e-12;
+
+// Perez Y coefficients as intercept + slope·T (Preetham 1999: linear in T).
+struct PerezLinearY {
+  PerezCoefficients intercept, slope;
+};
+const PerezLinearY& perez_linear_y();
+
+// Shape of one model for one sun. For Hosek–Wilkie the Y-channel parameters of the ten turbidity
+// tables are evaluated at the sun's elevation and the albedo once, here.
+class SkyShape {
+ public:
+  SkyShape(SkyModel model, double ground_albedo, double sun_zenith_rad);
+
+  SkyModel model() const { return model_; }
+
+  // cos θ as the model uses it: Preetham clamps to kMinCosZenith (perez.hpp), Hosek–Wilkie to ≥ 0.
+  double view_cos(double cos_theta) const {
+    return model_ == SkyModel::Preetham ? std::max(cos_theta, kMinCosZenith)
+                                        : std::max(cos_theta, 0.0);
+  }
+
+  // log F at turbidity T (clamped to the model's table range by the caller) for a view with
+  // c = view_cos(cos θ), angle γ to the sun and cos γ.
+  template <typename S>
+  S log_F(const S& T, double c, double gamma, double cos_gamma) const {
+    using std::exp, std::log, std::pow, std::sqrt;
+    S F;
+    if (model_ == SkyModel::Preetham) {
+      const PerezLinearY& L = perez_linear_y();
+      const S A = L.intercept.A + L.slope.A * T, B = L.intercept.B + L.slope.B * T;
+      const S C = L.intercept.C + L.slope.C * T, D = L.intercept.D + L.slope.D * T;
+      const S E = L.intercept.E + L.slope.E * T;
+      F = (S(1.0) + A * exp(B / c)) * (S(1.0) + C * exp(D * gamma) + E * (cos_gamma * cos_gamma));
+    } else {
+      S p[kHosekParams];
+      hosek_params_at(T, p);
+      F = hosek_F(p, S(c), S(gamma), S(cos_gamma));
+    }
+    if (!(hosek_detail::scalar_of(F) > kMinShape)) F = S(kMinShape) + F * 0.0;
+    return log(F);
+  }
+
+  // Hosek–Wilkie Y parameters at T from the per-sun tables (linear between integer tables).
+  template <typename S>
+  void hosek_params_at(const S& turbidity, S p[kHosekParams]) const {
+    S T = turbidity;
+    if (hosek_detail::scalar_of(T) < kHosekTurbidityMin) T = S(kHosekTurbidityMin);
+    if (hosek_detail::scalar_of(T) > kHosekTurbidityMax) T = S(kHosekTurbidityMax);
+    int lo = static_cast<int>(std::floor(hosek_detail::scalar_of(T)));
+    if (lo > kHosekTurbidities - 1) lo = kHosekTurbidities - 1;
+    const S w = T - S(lo);
+    for (int k = 0; k < kHosekParams; ++k)
+      p[k] = hosek_y_[lo - 1][k] + w * (hosek_y_[lo][k] - hosek_y_[lo - 1][k]);
+  }
+
+ private:
+  SkyModel model_;
+  std::array<std::array<double, kHosekParams>, kHosekTurbidities> hosek_y_{};
+};
+
+// log F of the model with the sun as a variable (sun refinement): θ_s carries derivatives, so the
+// Hosek–Wilkie parameters are evaluated at η = π/2 − θ_s per call.
+template <typename S>
+void hosek_y_params(const S& T, double albedo, const S& sun_zenith, S p[kHosekParams]) {
+  S q[kHosekParams + 1];
+  hosek_channel_params(1, T, albedo, S(M_PI / 2) - sun_zenith, q);
+  for (int k = 0; k < kHosekParams; ++k) p[k] = q[k];
+}
+
+}  // namespace aerial

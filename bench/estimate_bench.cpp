@@ -49,8 +49,8 @@ struct Frames {
     rp.turbidity = kTruth;
     rp.sun = kSun;
     rp.exposure = 0.3 / (zenith_luminance_cd_per_m2(kTruth, kSun.zenith_rad) / 1000.0);
-    render_preetham_sky(rp, p, v8);
-    render_preetham_sky(rp, p, vf);
+    render_sky(rp, p, v8);
+    render_sky(rp, p, vf);
   }
 };
 const Frames& frames() {

@@ -5,8 +5,29 @@
 
 #include "core/common/validate.hpp"
 #include "core/sky/preetham.hpp"
+#include "core/sky/sky_model.hpp"
 
 namespace aerial::capi {
+
+static_assert(AERIAL_SKY_MODEL_PREETHAM == static_cast<int>(SkyModel::Preetham));
+static_assert(AERIAL_SKY_MODEL_HOSEK_WILKIE == static_cast<int>(SkyModel::HosekWilkie));
+static_assert(AERIAL_HOSEK_TURBIDITY_MIN == kHosekTurbidityMin);
+static_assert(AERIAL_HOSEK_TURBIDITY_MAX == kHosekTurbidityMax);
+static_assert(AERIAL_DEFAULT_GROUND_ALBEDO == kDefaultGroundAlbedo);
+static_assert(AERIAL_SKY_TURBIDITY_MIN == kSkyTurbidityMin);
+static_assert(AERIAL_SKY_TURBIDITY_MAX == kSkyTurbidityMax);
+static_assert(AERIAL_ESTIMATE_RANSAC_SKIPPED == kEstimateRansacSkipped);
+static_assert(AERIAL_ESTIMATE_RANSAC_USED == kEstimateRansacUsed);
+static_assert(AERIAL_ESTIMATE_SUN_REFINED == kEstimateSunRefined);
+static_assert(AERIAL_ESTIMATE_AT_BOUND == kEstimateAtBound);
+static_assert(AERIAL_ESTIMATE_AIRLIGHT_SET == kEstimateAirlightSet);
+static_assert(AERIAL_ESTIMATE_POOR_FIT == kEstimatePoorFit);
+static_assert(AERIAL_ESTIMATE_HIGH_RESIDUAL == kEstimateHighResidual);
+static_assert(AERIAL_ESTIMATE_FEW_INLIERS == kEstimateFewInliers);
+static_assert(AERIAL_ESTIMATE_SUN_MOVED == kEstimateSunMoved);
+static_assert(AERIAL_ROBUST_AUTO == static_cast<int>(RobustMode::Auto));
+static_assert(AERIAL_ROBUST_OFF == static_cast<int>(RobustMode::Off));
+static_assert(AERIAL_ROBUST_RANSAC == static_cast<int>(RobustMode::Ransac));
 
 aerial_estimate_options estimate_options_defaults() {
   constexpr double kDeg = M_PI / 180.0;
@@ -23,12 +44,20 @@ aerial_estimate_options estimate_options_defaults() {
   o.sun_exclusion_rad = 5 * kDeg;
   o.saturation_level = 0.98;
   o.dark_level = 0.002;
-  o.turbidity_min = AERIAL_SKY_TURBIDITY_MIN;
-  o.turbidity_max = AERIAL_SKY_TURBIDITY_MAX;
+  o.turbidity_min = 0;  // the sky model's bounds
+  o.turbidity_max = 0;
   o.luminance_weights[0] = 0.2126;
   o.luminance_weights[1] = 0.7152;
   o.luminance_weights[2] = 0.0722;
   o.sky_mask = nullptr;
+  const TurbidityEstimateOptions core;  // core's defaults are the ABI's
+  o.sky_model = static_cast<int32_t>(core.sky_model);
+  o.ground_albedo = core.ground_albedo;
+  o.sun_search_rad = core.sun_search_rad;
+  o.circumsolar_rad = core.circumsolar_rad;
+  o.poor_fit_residual_rms = core.poor_fit_residual_rms;
+  o.poor_fit_inlier_fraction = core.poor_fit_inlier_fraction;
+  o.poor_fit_sun_moved_rad = core.poor_fit_sun_moved_rad;
   return o;
 }
 
@@ -58,6 +87,16 @@ TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options&
   c.turbidity_min = o.turbidity_min;
   c.turbidity_max = o.turbidity_max;
   c.seed = o.seed;
+  if (o.sky_model != AERIAL_SKY_MODEL_PREETHAM && o.sky_model != AERIAL_SKY_MODEL_HOSEK_WILKIE)
+    fail(ErrorKind::InvalidArgument, "options->sky_model = ", o.sky_model,
+         ": expected AERIAL_SKY_MODEL_PREETHAM (0) or AERIAL_SKY_MODEL_HOSEK_WILKIE (1)");
+  c.sky_model = static_cast<SkyModel>(o.sky_model);
+  c.ground_albedo = o.ground_albedo;
+  c.sun_search_rad = o.sun_search_rad;
+  c.circumsolar_rad = o.circumsolar_rad;
+  c.poor_fit_residual_rms = o.poor_fit_residual_rms;
+  c.poor_fit_inlier_fraction = o.poor_fit_inlier_fraction;
+  c.poor_fit_sun_moved_rad = o.poor_fit_sun_moved_rad;
   validate_estimate_options(c);
   return c;
 }
@@ -104,6 +143,13 @@ aerial_estimate_result to_public_result(const TurbidityEstimate& e,
   r.sun.azimuth_rad = e.sun.azimuth_rad;
   if (airlight)
     for (int c = 0; c < 3; ++c) r.airlight_rgb[c] = (*airlight)[c];
+  r.sky_model = static_cast<int32_t>(e.sky_model);
+  r.circumsolar_excluded = e.circumsolar_excluded;
+  r.ground_albedo = e.ground_albedo;
+  r.attenuation_turbidity = e.attenuation_turbidity;
+  r.attenuation_turbidity_sigma = e.attenuation_turbidity_sigma;
+  r.residual_rms = e.residual_rms;
+  r.model_sigma = e.model_sigma;
   return r;
 }
 

@@ -1,6 +1,10 @@
-// Preetham sky model queries.
+// Sky model queries: Preetham, Hosek–Wilkie, the attenuation turbidity of a Hosek–Wilkie sky.
 #include "capi/src/firewall.hpp"
+#include "core/common/validate.hpp"
+#include "core/estimate/attenuation_turbidity.hpp"
+#include "core/sky/hosek_wilkie.hpp"
 #include "core/sky/preetham.hpp"
+#include "core/sky/sky_model.hpp"
 
 using namespace aerial;
 using namespace aerial::capi;
@@ -39,6 +43,33 @@ aerial_status aerial_sky_zenith_xyY(double turbidity, double sun_zenith_rad, dou
   xyY[0] = xy[0];
   xyY[1] = xy[1];
   xyY[2] = Y;
+  AERIAL_CATCH
+}
+
+const char* aerial_sky_model_name(int32_t sky_model) {
+  if (sky_model != AERIAL_SKY_MODEL_PREETHAM && sky_model != AERIAL_SKY_MODEL_HOSEK_WILKIE)
+    return nullptr;
+  return sky_model_name(static_cast<SkyModel>(sky_model));
+}
+
+aerial_status aerial_sky_hosek_wilkie_xyz(double turbidity, double ground_albedo,
+                                          double sun_elevation_rad, double view_zenith_rad,
+                                          double gamma_rad, double xyz[3]) {
+  AERIAL_TRY
+  check_not_null(xyz, "xyz");
+  const auto v =
+      hosek_wilkie_xyz(turbidity, ground_albedo, sun_elevation_rad, view_zenith_rad, gamma_rad);
+  for (int i = 0; i < 3; ++i) xyz[i] = v[i];
+  AERIAL_CATCH
+}
+
+aerial_status aerial_attenuation_turbidity_of_hosek_wilkie(double turbidity, double ground_albedo,
+                                                           double sun_zenith_rad,
+                                                           double* attenuation_turbidity) {
+  AERIAL_TRY
+  check_not_null(attenuation_turbidity, "attenuation_turbidity");
+  require_finite(sun_zenith_rad, "sun_zenith_rad");
+  *attenuation_turbidity = preetham_equivalent(turbidity, ground_albedo, sun_zenith_rad).turbidity;
   AERIAL_CATCH
 }
 

@@ -1,4 +1,4 @@
-// C ABI: Preetham sky synthesis into a sky frame (shim over core/sky/sky_render).
+// C ABI: sky synthesis (Preetham or Hosek–Wilkie) into a sky frame (shim over core/sky/sky_render).
 #include "core/sky/sky_render.hpp"
 
 #include <cmath>
@@ -17,6 +17,8 @@ aerial_sky_render_desc desc_defaults() {
   d.sun.azimuth_rad = M_PI;
   d.exposure = 0.05;
   d.projection = nullptr;
+  d.sky_model = AERIAL_SKY_MODEL_PREETHAM;
+  d.ground_albedo = AERIAL_DEFAULT_GROUND_ALBEDO;
   return d;
 }
 }  // namespace
@@ -51,7 +53,12 @@ aerial_status aerial_sky_render(const aerial_sky_render_desc* desc, aerial_image
   params.turbidity = d.turbidity;
   params.sun = {d.sun.zenith_rad, d.sun.azimuth_rad};
   params.exposure = d.exposure;
-  const double lmax = render_preetham_sky(params, p, view);
+  if (d.sky_model != AERIAL_SKY_MODEL_PREETHAM && d.sky_model != AERIAL_SKY_MODEL_HOSEK_WILKIE)
+    fail(ErrorKind::InvalidArgument, "desc->sky_model = ", d.sky_model,
+         ": expected AERIAL_SKY_MODEL_PREETHAM (0) or AERIAL_SKY_MODEL_HOSEK_WILKIE (1)");
+  params.sky_model = static_cast<SkyModel>(d.sky_model);
+  params.ground_albedo = d.ground_albedo;
+  const double lmax = render_sky(params, p, view);
   if (luminance_max) *luminance_max = lmax;
   AERIAL_CATCH
 }

@@ -133,6 +133,8 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
   r.sky_changed = u.sky_changed ? 1 : 0;
   r.lut_rebuilt = u.lut_rebuilt ? 1 : 0;
   r.lut_turbidity = u.lut_turbidity;
+  r.attenuation_turbidity = u.turbidity;
+  r.attenuation_turbidity_sigma = u.turbidity_sigma;
   if (u.measurement)
     r.estimate =
         to_public_result(u.measurement->estimate,

@@ -120,8 +120,11 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     try {
       FrameEstimate fe = estimate_turbidity_frame(frame, projector, sun, sampling, estimate);
       if (fe.estimate.termination != FitTermination::Failure) {
-        last_t_m_ = fe.estimate.turbidity;
-        last_sigma_m_ = std::max(fe.estimate.turbidity_sigma, options_.measurement_sigma_min);
+        // The filter runs on the T that drives Γ (equal to T for Preetham), so that the LUT test
+        // and the app see one quantity whatever the sky model.
+        last_t_m_ = fe.estimate.attenuation_turbidity;
+        last_sigma_m_ =
+            std::max(fe.estimate.attenuation_turbidity_sigma, options_.measurement_sigma_min);
         fuse(last_t_m_, last_sigma_m_);
         out.estimated = true;
         out.measurement = std::move(fe);

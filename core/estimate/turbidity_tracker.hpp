@@ -2,6 +2,8 @@
 // sky has not changed, and the attenuation LUT rebuilt only when Γ would move by more than a
 // tolerance (DESIGN.md "tracker"). What a scene does not need is not computed.
 //
+// The filtered quantity is each estimate's attenuation_turbidity (the Preetham T that drives Γ;
+// equal to the estimate's T for the Preetham model, converted for Hosek–Wilkie).
 // Filter: T is a random walk (weather changes slowly): between frames its variance grows by
 // q²·Δt; a frame's estimate T_m with σ_m (floored at measurement_sigma_min, since the fit's σ on a
 // clean sky can be unrealistically small) is fused by the scalar Kalman update
@@ -44,7 +46,7 @@ struct TrackerOptions {
 void validate_tracker_options(const TrackerOptions& o);
 
 struct TrackerUpdate {
-  double turbidity = 0;        // filtered
+  double turbidity = 0;        // filtered attenuation_turbidity
   double turbidity_sigma = 0;  // filtered 1σ
   bool estimated = false;      // this frame was estimated (false: skipped or no usable sky)
   bool sky_changed = false;    // probes say the sky changed (true on the first frame)

@@ -7,15 +7,21 @@
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
 #include "core/common/validate.hpp"
+#include "core/sky/hosek_wilkie.hpp"
 #include "core/sky/perez.hpp"
 #include "core/sky/preetham.hpp"
 
 namespace aerial {
 
-double render_preetham_sky(const SkyRenderParams& params, const Projection& projection,
-                           const ImageView& image) {
-  check_sky_turbidity(params.turbidity);
+double render_sky(const SkyRenderParams& params, const Projection& projection,
+                  const ImageView& image) {
+  check_sky_model(params.sky_model);
+  const bool hosek = params.sky_model == SkyModel::HosekWilkie;
   check_above_horizon(params.sun, "sun");
+  if (hosek)
+    check_hosek_domain(params.turbidity, params.ground_albedo, M_PI / 2 - params.sun.zenith_rad);
+  else
+    check_sky_turbidity(params.turbidity);
   require_positive(params.exposure, "exposure");
   if (image.data == nullptr) fail(ErrorKind::InvalidArgument, "image.data is NULL");
   if (projection.width != image.width || projection.height != image.height)
@@ -32,11 +38,18 @@ double render_preetham_sky(const SkyRenderParams& params, const Projection& proj
   const PerezCoefficients kY = perez_coefficients(PerezChannel::Y, T);
   const PerezCoefficients kx = perez_coefficients(PerezChannel::x, T);
   const PerezCoefficients ky = perez_coefficients(PerezChannel::y, T);
-  const double Yz_kcd = zenith_luminance_cd_per_m2(T, theta_s) / 1000.0;
-  const auto xz = zenith_chromaticity(T, theta_s);
-  const double nY = Yz_kcd / perez_F(kY, 1.0, theta_s);
-  const double nx = xz[0] / perez_F(kx, 1.0, theta_s);
-  const double ny = xz[1] / perez_F(ky, 1.0, theta_s);
+  double nY = 0, nx = 0, ny = 0;
+  double hp[3][kHosekParams + 1];
+  if (hosek) {
+    for (int c = 0; c < 3; ++c)
+      hosek_channel_params(c, T, params.ground_albedo, M_PI / 2 - theta_s, hp[c]);
+  } else {
+    const double Yz_kcd = zenith_luminance_cd_per_m2(T, theta_s) / 1000.0;
+    const auto xz = zenith_chromaticity(T, theta_s);
+    nY = Yz_kcd / perez_F(kY, 1.0, theta_s);
+    nx = xz[0] / perez_F(kx, 1.0, theta_s);
+    ny = xz[1] / perez_F(ky, 1.0, theta_s);
+  }
   const glm::dvec3 sun = to_vector(params.sun);
   const auto& M = kLinearSrgbFromXyz;
   const bool is8 = !is_float(f);
@@ -55,12 +68,23 @@ double render_preetham_sky(const SkyRenderParams& params, const Projection& proj
         const double cos_theta = v.z / glm::length(v);
         const double cos_gamma = std::clamp(glm::dot(glm::normalize(v), sun), -1.0, 1.0);
         const double gamma = std::acos(cos_gamma);
-        const double Y = std::max(0.0, nY * perez_F(kY, cos_theta, gamma));
-        const double x = nx * perez_F(kx, cos_theta, gamma);
-        const double y = ny * perez_F(ky, cos_theta, gamma);
+        double X = 0, Y = 0, Z = 0;
+        bool valid = true;
+        if (hosek) {
+          double xyz[3];
+          for (int c = 0; c < 3; ++c)
+            xyz[c] = std::max(0.0, kHosekLuminousEfficacy / 1000.0 * hp[c][kHosekParams] *
+                                       hosek_F(hp[c], cos_theta, gamma, cos_gamma));
+          X = xyz[0], Y = xyz[1], Z = xyz[2];
+        } else {
+          Y = std::max(0.0, nY * perez_F(kY, cos_theta, gamma));
+          const double x = nx * perez_F(kx, cos_theta, gamma);
+          const double y = ny * perez_F(ky, cos_theta, gamma);
+          valid = y > 0;
+          if (valid) X = x / y * Y, Z = (1.0 - x - y) / y * Y;
+        }
         luminance_max = std::max(luminance_max, 1000.0 * Y);
-        if (y > 0) {
-          const double X = x / y * Y, Z = (1.0 - x - y) / y * Y;
+        if (valid) {
           for (int c = 0; c < 3; ++c)
             rgb[c] = std::max(
                 0.0, params.exposure * (M[3 * c] * X + M[3 * c + 1] * Y + M[3 * c + 2] * Z));

@@ -1,6 +1,7 @@
-// Preetham sky synthesis into a sky frame of any projection (tests, the demo, weather previews;
-// paper Fig. 6 and 10). Colour per pixel: Preetham xyY (Eq. 6 for Y, x and y) → XYZ in kcd/m² →
-// linear sRGB (IEC 61966-2-1 matrix) × exposure; 8-bit formats are sRGB-encoded after clamping to
+// Sky synthesis into a sky frame of any projection (tests, the demo, weather previews; paper
+// Fig. 6 and 10), for either sky model. Colour per pixel: Preetham xyY (Eq. 6 for Y, x and y) or
+// Hosek–Wilkie XYZ (SPEC §6, F·L_M·683) → XYZ in kcd/m² → linear sRGB (IEC 61966-2-1 matrix) ×
+// exposure; 8-bit formats are sRGB-encoded after clamping to
 // [0, 1], float formats keep linear values (negative out-of-gamut values are clamped to 0).
 // Pixels whose direction is outside the projection or at/below the horizon are black.
 #pragma once
@@ -8,10 +9,13 @@
 #include "core/camera/projection.hpp"
 #include "core/common/direction.hpp"
 #include "core/common/image_view.hpp"
+#include "core/sky/sky_model.hpp"
 
 namespace aerial {
 
 struct SkyRenderParams {
+  SkyModel sky_model = SkyModel::Preetham;
+  double ground_albedo = kDefaultGroundAlbedo;  // Hosek–Wilkie only
   double turbidity = 2.5;
   Direction sun{M_PI / 4, M_PI};
   double exposure = 0.05;
@@ -19,8 +23,9 @@ struct SkyRenderParams {
 
 // Renders into image (RGB8, RGBA8, BGR8 sRGB-encoded, or linear codes if image.transfer is Linear;
 // RGB32F, RGBA32F linear; alpha = opaque). The projection's size must equal the image's. Returns
-// the peak luminance Y in cd/m². Throws OutOfDomain for T or a sun outside the sky model's domain.
-double render_preetham_sky(const SkyRenderParams& params, const Projection& projection,
+// the peak luminance Y in cd/m². Throws OutOfDomain for T, albedo or a sun outside the sky model's
+// domain.
+double render_sky(const SkyRenderParams& params, const Projection& projection,
                            const ImageView& image);
 
 }  // namespace aerial

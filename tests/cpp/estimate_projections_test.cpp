@@ -46,7 +46,7 @@ TEST(EstimateProjections, FloatSkyRoundTripsThroughEveryProjection) {
     rp.turbidity = 4.0;
     rp.sun = sun;
     rp.exposure = 0.03;
-    render_preetham_sky(rp, cs.p, img);
+    render_sky(rp, cs.p, img);
     SkySamplerOptions so;
     TurbidityEstimateOptions eo;
     const FrameEstimate e = estimate_turbidity_frame(img, Projector(cs.p), sun, so, eo);

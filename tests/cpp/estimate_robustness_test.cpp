@@ -41,7 +41,7 @@ Frame render(double T, const Direction& sun, double zenith_linear = 0.3) {
   rp.turbidity = T;
   rp.sun = sun;
   rp.exposure = zenith_linear / (zenith_luminance_cd_per_m2(T, sun.zenith_rad) / 1000.0);
-  render_preetham_sky(rp, fr.p, fr.f32);
+  render_sky(rp, fr.p, fr.f32);
   return fr;
 }
 

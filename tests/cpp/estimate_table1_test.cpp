@@ -52,7 +52,7 @@ Stats run_table(double T, bool eight_bit) {
   // Auto exposure: the zenith at linear 0.3 (an 8-bit camera would meter the sky like this;
   // a fixed exposure saturates most of the T = 9 sky, whose zenith is 5x brighter than T = 2).
   rp.exposure = kZenithLinear / (zenith_luminance_cd_per_m2(T, kSun.zenith_rad) / 1000.0);
-  render_preetham_sky(rp, p, img);
+  render_sky(rp, p, img);
   Projector proj(p);
   double sum = 0, sum2 = 0;
   for (int run = 0; run < kRuns; ++run) {

@@ -32,7 +32,7 @@ Frame render(double turbidity, const Direction& sun, const Projection& p) {
   SkyRenderParams params;
   params.turbidity = turbidity;
   params.sun = sun;
-  render_preetham_sky(params, p, f.view);
+  render_sky(params, p, f.view);
   return f;
 }
 

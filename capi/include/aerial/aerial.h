@@ -161,6 +161,39 @@ AERIAL_API aerial_status aerial_sky_xyY(double turbidity, aerial_direction sun,
 AERIAL_API aerial_status aerial_sky_zenith_xyY(double turbidity, double sun_zenith_rad,
                                                double xyY[3]);
 
+/* Sky models (docs/sky_models.md). Their turbidities are different quantities: Γ (Eq. 17) is
+ * defined through Preetham's T, so every estimate reports both its model's `turbidity` and the
+ * `attenuation_turbidity` that drives Γ, LUTs and apply (equal for Preetham). */
+typedef enum aerial_sky_model {
+  AERIAL_SKY_MODEL_PREETHAM = 0,     /* Preetham et al. 1999 with the Perez distribution (the
+                                        paper's; the default) */
+  AERIAL_SKY_MODEL_HOSEK_WILKIE = 1  /* Hosek & Wilkie 2012, CIE XYZ (SPEC §6) */
+} aerial_sky_model;
+
+/* Hosek–Wilkie domain: T ∈ [AERIAL_HOSEK_TURBIDITY_MIN, AERIAL_HOSEK_TURBIDITY_MAX], ground albedo
+ * ∈ [0, 1], sun elevation ∈ [0, π/2]. Outside it calls return AERIAL_ERROR_OUT_OF_DOMAIN. */
+#define AERIAL_HOSEK_TURBIDITY_MIN 1.0
+#define AERIAL_HOSEK_TURBIDITY_MAX 10.0
+#define AERIAL_DEFAULT_GROUND_ALBEDO 0.2
+
+/* "preetham" or "hosek-wilkie"; NULL for an unknown value. */
+AERIAL_API const char* aerial_sky_model_name(int32_t sky_model);
+
+/* Hosek–Wilkie radiance F·L_M of the X, Y, Z channels (xyz[3]; Y·683 is cd/m²) at view zenith θ and
+ * angle γ to the sun, for a sun elevation η (taken as plain numbers: SPEC §6's check values). */
+AERIAL_API aerial_status aerial_sky_hosek_wilkie_xyz(double turbidity, double ground_albedo,
+                                                     double sun_elevation_rad,
+                                                     double view_zenith_rad, double gamma_rad,
+                                                     double xyz[3]);
+
+/* The Preetham turbidity of a Hosek–Wilkie sky: the Preetham T whose luminance distribution best
+ * matches it (the estimator's log-luminance fit over an even spread of directions; see
+ * core/estimate/attenuation_turbidity.hpp). This is an estimate's attenuation_turbidity. */
+AERIAL_API aerial_status aerial_attenuation_turbidity_of_hosek_wilkie(double turbidity,
+                                                                      double ground_albedo,
+                                                                      double sun_zenith_rad,
+                                                                      double* attenuation_turbidity);
+
 /* ---------------------------------------------------------------------------------------------- */
 /* Context: spectral integration grid and camera sensitivity                                      */
 /* ---------------------------------------------------------------------------------------------- */
@@ -468,6 +501,10 @@ typedef enum aerial_termination {
 #define AERIAL_ESTIMATE_SUN_REFINED 0x4u
 #define AERIAL_ESTIMATE_AT_BOUND 0x8u        /* T ended on the domain bound */
 #define AERIAL_ESTIMATE_AIRLIGHT_SET 0x10u   /* airlight_rgb was measured */
+#define AERIAL_ESTIMATE_POOR_FIT 0x20u       /* do not trust T: one of the three below, or AT_BOUND */
+#define AERIAL_ESTIMATE_HIGH_RESIDUAL 0x40u  /* residual_rms > options.poor_fit_residual_rms */
+#define AERIAL_ESTIMATE_FEW_INLIERS 0x80u    /* inliers < poor_fit_inlier_fraction of the fitted */
+#define AERIAL_ESTIMATE_SUN_MOVED 0x100u     /* the refined sun is > poor_fit_sun_moved_rad away */
 
 typedef struct aerial_estimate_options {
   uint32_t struct_size;
@@ -484,10 +521,21 @@ typedef struct aerial_estimate_options {
   double saturation_level;     /* reject samples with a channel code/255 ≥ this (8-bit frames; float
                                   frames are taken as unclipped HDR). Default 0.98 */
   double dark_level;           /* reject samples with Y ≤ this (normalised). Default 0.002 */
-  double turbidity_min;        /* solver bounds. Default AERIAL_SKY_TURBIDITY_MIN */
-  double turbidity_max;        /* Default AERIAL_SKY_TURBIDITY_MAX */
+  double turbidity_min;        /* solver bounds; 0 = the sky model's bound (Preetham 1.7 and 25,
+                                  Hosek–Wilkie 1 and 10). Default 0 */
+  double turbidity_max;        /* Default 0 */
   double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix. Default Rec.709 */
   const aerial_image_view* sky_mask; /* optional R8 mask, same size as the frame; NULL = all */
+  /* --- appended in 0.2.0 --- */
+  int32_t sky_model;           /* aerial_sky_model. Default PREETHAM */
+  double ground_albedo;        /* Hosek–Wilkie's ground albedo ∈ [0, 1]. Default 0.2 */
+  double sun_search_rad;       /* refine_sun: coarse search of the sun over this radius around the
+                                  given one before LM. Default 25° */
+  double circumsolar_rad;      /* samples this close to the (searched) sun are not fitted: both
+                                  models are worst there. Default 10° */
+  double poor_fit_residual_rms;    /* POOR_FIT above this RMS log residual. Default 0.25 */
+  double poor_fit_inlier_fraction; /* POOR_FIT below this inlier fraction. Default 0.5 */
+  double poor_fit_sun_moved_rad;   /* POOR_FIT when the refined sun moved more. Default 20° */
 } aerial_estimate_options;
 
 AERIAL_API aerial_status aerial_estimate_options_defaults(aerial_estimate_options* options);
@@ -506,6 +554,15 @@ typedef struct aerial_estimate_result {
   uint32_t flags;             /* AERIAL_ESTIMATE_* */
   aerial_direction sun;       /* the sun used (refined if asked) */
   double airlight_rgb[3];     /* linear, same scale as the frame; set when AIRLIGHT_SET */
+  /* --- appended in 0.2.0 --- */
+  int32_t sky_model;          /* the model fitted (aerial_sky_model) */
+  int32_t circumsolar_excluded; /* samples left out within circumsolar_rad of the sun */
+  double ground_albedo;       /* the albedo assumed (Hosek–Wilkie) */
+  double attenuation_turbidity;       /* the T that drives Γ, LUTs and apply (= turbidity for
+                                         Preetham; the Preetham equivalent for Hosek–Wilkie) */
+  double attenuation_turbidity_sigma; /* its 1σ */
+  double residual_rms;        /* RMS log-luminance residual over the inliers (≈ relative) */
+  double model_sigma;         /* the model-error scale found beyond the input's noise */
 } aerial_estimate_result;
 
 AERIAL_API aerial_status aerial_estimate_result_defaults(aerial_estimate_result* result);
@@ -584,13 +641,17 @@ AERIAL_API aerial_status aerial_tracker_destroy(aerial_tracker* tracker);
 
 typedef struct aerial_tracker_result {
   uint32_t struct_size;
-  double turbidity;        /* filtered T */
+  double turbidity;        /* filtered attenuation_turbidity (Kalman) */
   double turbidity_sigma;  /* filtered 1σ */
   int32_t estimated;       /* 1 if this frame was estimated (0: skipped, or no usable sky) */
   int32_t sky_changed;     /* 1 if the probes changed (always 1 on the first frame) */
   int32_t lut_rebuilt;     /* 1 if lut_turbidity changed: refill the texture with it */
   double lut_turbidity;    /* the T the LUT should hold */
   aerial_estimate_result estimate; /* this frame's estimate when estimated (else termination FAILURE) */
+  /* --- appended in 0.2.0 --- */
+  double attenuation_turbidity;       /* filtered attenuation T (the filter runs on the estimates'
+                                         attenuation_turbidity; `turbidity` above is the same) */
+  double attenuation_turbidity_sigma; /* its filtered 1σ */
 } aerial_tracker_result;
 
 AERIAL_API aerial_status aerial_tracker_result_defaults(aerial_tracker_result* result);
@@ -626,13 +687,16 @@ typedef struct aerial_sky_render_desc {
   uint32_t struct_size;
   double turbidity;       /* Default 2.5 */
   aerial_direction sun;   /* Default zenith 45°, azimuth 180° */
-  double exposure;        /* linear RGB = exposure · XYZ→sRGB(Preetham XYZ in kcd/m²). Default 0.05 */
+  double exposure;        /* linear RGB = exposure · XYZ→sRGB(sky XYZ in kcd/m²). Default 0.05 */
   const aerial_projection* projection; /* NULL: fisheye-equidistant of the image's size */
+  /* --- appended in 0.2.0 --- */
+  int32_t sky_model;      /* aerial_sky_model. Default PREETHAM */
+  double ground_albedo;   /* Hosek–Wilkie only. Default 0.2 */
 } aerial_sky_render_desc;
 
 AERIAL_API aerial_status aerial_sky_render_desc_defaults(aerial_sky_render_desc* desc);
 
-/* Render a Preetham sky into image (RGB8/RGBA8/BGR8 sRGB-encoded, or RGB32F/RGBA32F linear; negative
+/* Render a sky (Preetham or Hosek–Wilkie) into image (RGB8/RGBA8/BGR8 sRGB-encoded, or RGB32F/RGBA32F linear; negative
  * out-of-gamut values clamped to 0; alpha opaque). Pixels outside the projection's domain or below
  * the horizon are black. *luminance_max (may be NULL) gets the peak Y in cd/m². */
 AERIAL_API aerial_status aerial_sky_render(const aerial_sky_render_desc* desc,

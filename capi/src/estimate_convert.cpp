@@ -83,7 +83,11 @@ TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options&
   c.robust_mode = static_cast<RobustMode>(o.robust_mode);
   c.ransac_iterations = o.ransac_iterations;
   c.ransac_threshold = o.ransac_threshold;
-  c.refine_sun = o.refine_sun != 0;
+  if (o.refine_sun < AERIAL_REFINE_SUN_OFF || o.refine_sun > AERIAL_REFINE_SUN_AZIMUTH)
+    fail(ErrorKind::InvalidArgument, "options->refine_sun = ", o.refine_sun,
+         ": expected AERIAL_REFINE_SUN_OFF (0), _FULL (1) or _AZIMUTH (2)");
+  c.refine_sun = o.refine_sun != AERIAL_REFINE_SUN_OFF;
+  c.refine_sun_zenith = o.refine_sun != AERIAL_REFINE_SUN_AZIMUTH;
   c.turbidity_min = o.turbidity_min;
   c.turbidity_max = o.turbidity_max;
   c.seed = o.seed;

@@ -19,6 +19,7 @@ constexpr int kRansacSubset = 4;
 constexpr int kMinSamples = 3;
 constexpr double kMedianChi2OneDof = 0.45493642311957;  // median of χ²₁
 constexpr double kOutlierSigmas = 3.0;
+constexpr int kConsensusRounds = 8;
 constexpr double kSunSearchStepRad = 5.0 * kDegree;
 constexpr int kSunSearchScanPoints = 12;
 
@@ -95,6 +96,18 @@ Direction search_sun(const LuminanceSamples& s, const Direction& sun,
                      const TurbidityFitOptions& fo, const TurbidityEstimateOptions& o) {
   Direction best = sun;
   double best_cost = scan_mean_cost(s, sun, fo, o.circumsolar_rad, kSunSearchScanPoints);
+  if (!o.refine_sun_zenith) {
+    const double step = kSunSearchStepRad / 2;
+    const double arc_scale = std::max(std::sin(sun.zenith_rad), std::sin(step));
+    const int steps = static_cast<int>(std::floor(o.sun_search_rad / step + 1e-9));
+    for (int j = -steps; j <= steps; ++j) {
+      if (j == 0) continue;
+      const Direction d{sun.zenith_rad, sun.azimuth_rad + j * step / arc_scale};
+      const double c = scan_mean_cost(s, d, fo, o.circumsolar_rad, kSunSearchScanPoints);
+      if (c < best_cost) best_cost = c, best = d;
+    }
+    return best;
+  }
   const int steps = static_cast<int>(std::floor(o.sun_search_rad / kSunSearchStepRad + 1e-9));
   for (int i = -steps; i <= steps; ++i)
     for (int j = -steps; j <= steps; ++j) {
@@ -108,6 +121,145 @@ Direction search_sun(const LuminanceSamples& s, const Direction& sun,
     }
   return best;
 }
+
+// Steps 2–4 of the header for one sun: circumsolar exclusion, clean fit, σ_model, RANSAC.
+struct Pass {
+  TurbidityFit fit;
+  LuminanceSamples s;     // the fitted samples (weights as last used)
+  std::vector<double> r;  // their log residuals under fit
+  std::vector<int> inliers;
+  double sigma_m = 0;
+  int circumsolar_excluded = 0;
+  bool robust_used = false;
+  std::uint32_t flags = 0;
+  std::vector<int> keep;  // indices into all
+};
+
+Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFitOptions fo,
+                const TurbidityEstimateOptions& o) {
+  Pass out;
+  const int n_all = all.size();
+  {
+    const glm::dvec3 s0 = to_vector(sun0);
+    const double cos_cs = std::cos(o.circumsolar_rad);
+    for (int i = 0; i < n_all; ++i)
+      if (!(o.circumsolar_rad > 0) || glm::dot(all.view[i], s0) < cos_cs) out.keep.push_back(i);
+  }
+  out.circumsolar_excluded = n_all - static_cast<int>(out.keep.size());
+  const int n = static_cast<int>(out.keep.size());
+  if (n < kMinSamples)
+    fail(ErrorKind::NoData, "samples: ", n_all, " samples but only ", n, " farther than ",
+         o.circumsolar_rad / kDegree, " deg from the sun (circumsolar_rad); at least ",
+         kMinSamples, " are needed");
+  LuminanceSamples s = subset_samples(all, out.keep);
+  fo.refine_sun = fo.refine_sun && n >= 5;
+  TurbidityFit fit;
+  std::vector<double> r;
+  double sigma_m = 0;
+  std::vector<int> inliers;
+  // Step 3: clean fit, σ_model, reweighted fit.
+  bool run_ransac = o.robust_mode == RobustMode::Ransac;
+  if (o.robust_mode != RobustMode::Ransac) {
+    fit = fit_turbidity(s, {}, sun0, fo);
+    if (fit.termination != FitTermination::Failure) {
+      log_residuals(s, fit, fo, &r);
+      sigma_m = model_sigma(s, r, {});
+      if (sigma_m > 0 && !s.sigma_log.empty()) {
+        set_weights(&s, sigma_m);
+        const TurbidityFit refit = fit_turbidity(s, {}, sun0, fo);
+        if (refit.termination != FitTermination::Failure) {
+          fit = refit;
+          log_residuals(s, fit, fo, &r);
+        }
+      }
+      inliers = inliers_of(s, r, sigma_m, o.ransac_threshold);
+    }
+    // The decision ignores σ_model: a contaminated clean fit inflates it (25 % clouds 1.8× bright
+    // give σ_model ≈ 0.2, hiding them), so outliers are judged against the input's own noise and
+    // the threshold floor. A real sky's 10–20 % misfit therefore always runs RANSAC, whose
+    // least-median scoring then finds σ_model from the consensus.
+    const int outliers =
+        fit.termination == FitTermination::Failure
+            ? n
+            : n - static_cast<int>(inliers_of(s, r, 0.0, o.ransac_threshold).size());
+    if (o.robust_mode == RobustMode::Auto) {
+      run_ransac = outliers > std::max(2, n / 50) || fit.termination == FitTermination::Failure;
+      if (!run_ransac) out.flags |= kEstimateRansacSkipped;
+    }
+  }
+
+  // Step 4: RANSAC with least-median-of-squares scoring.
+  if (run_ransac && n >= 2 * kRansacSubset) {
+    TurbidityFitOptions so = fo;
+    so.refine_sun = false;
+    LuminanceSamples sr = s;
+    set_weights(&sr, 0.0);  // hypotheses are scored against the input's own noise
+    SplitMix64 rng(o.seed ^ 0x5EED5A4C0FFEEull);
+    double best_score = std::numeric_limits<double>::infinity();
+    TurbidityFit best;
+    std::vector<int> subset(kRansacSubset);
+    for (int it = 0; it < o.ransac_iterations; ++it) {
+      for (int j = 0; j < kRansacSubset; ++j) {
+        int k;
+        do {
+          k = static_cast<int>(rng.below(n));
+        } while (std::find(subset.begin(), subset.begin() + j, k) != subset.begin() + j);
+        subset[j] = k;
+      }
+      const TurbidityFit f = fit_turbidity(sr, subset, sun0, so);
+      if (f.termination == FitTermination::Failure) continue;
+      log_residuals(sr, f, so, &r);
+      const double score = lmeds_score(sr, r);
+      if (score < best_score) best_score = score, best = f;
+    }
+    if (std::isfinite(best_score)) {
+      TurbidityFit current = best;
+      double sigma_h = 0;
+      std::vector<int> chosen;
+      // Consensus refits until the inlier set is stable (at most kConsensusRounds), then one
+      // with the sun refined when asked.
+      bool final_round = false;
+      for (int round = 0; round < kConsensusRounds; ++round) {
+        log_residuals(sr, current, so, &r);
+        sigma_h = model_sigma(sr, r, {});
+        std::vector<int> idx = inliers_of(sr, r, sigma_h, o.ransac_threshold);
+        if (static_cast<int>(idx.size()) < kMinSamples) break;
+        final_round = final_round || idx == chosen || round == kConsensusRounds - 1;
+        LuminanceSamples weighted = sr;
+        set_weights(&weighted, sigma_h);
+        TurbidityFit refit = fit_turbidity(weighted, idx, sun0, final_round ? fo : so);
+        if (refit.termination == FitTermination::Failure) break;
+        current = refit;
+        chosen = idx;
+        if (final_round) break;
+      }
+      if (!chosen.empty()) {
+        fit = current;
+        log_residuals(sr, fit, fo, &r);
+        sigma_m = model_sigma(sr, r, chosen);
+        inliers = inliers_of(sr, r, sigma_m, o.ransac_threshold);
+        s = sr;
+        out.robust_used = true;
+        out.flags |= kEstimateRansacUsed;
+      }
+    }
+  }
+  if (o.robust_mode == RobustMode::Ransac && !out.robust_used) {
+    fit = fit_turbidity(s, {}, sun0, fo);  // too few samples or no hypothesis: plain fit
+    if (fit.termination != FitTermination::Failure) {
+      log_residuals(s, fit, fo, &r);
+      sigma_m = model_sigma(s, r, {});
+      inliers = inliers_of(s, r, sigma_m, o.ransac_threshold);
+    }
+  }
+  out.fit = fit;
+  out.s = std::move(s);
+  out.r = std::move(r);
+  out.inliers = std::move(inliers);
+  out.sigma_m = sigma_m;
+  return out;
+}
+
 
 }  // namespace
 
@@ -196,127 +348,32 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   fo.turbidity_min = effective_turbidity_min(o);
   fo.turbidity_max = effective_turbidity_max(o);
   fo.refine_sun = o.refine_sun && n_all >= 5;
+  fo.refine_sun_zenith = o.refine_sun_zenith;
 
-  // Steps 1–2: sun search, circumsolar exclusion.
+  // Step 1: sun search. Steps 2–4 from that sun; with sun refinement they are redone once from the
+  // refined sun when it moves the circumsolar cap onto other samples, so that the samples left
+  // out are those around the sun the fit found.
   const LuminanceSamples all = make_luminance_samples(views, luminance, luminance_sigma);
   const Direction sun0 = fo.refine_sun && o.sun_search_rad > 0 ? search_sun(all, sun, fo, o) : sun;
-  std::vector<int> keep;
-  {
-    const glm::dvec3 s0 = to_vector(sun0);
-    const double cos_cs = std::cos(o.circumsolar_rad);
-    for (int i = 0; i < n_all; ++i)
-      if (!(o.circumsolar_rad > 0) || glm::dot(all.view[i], s0) < cos_cs) keep.push_back(i);
+  Pass pass = robust_fit(all, sun0, fo, o);
+  if (fo.refine_sun && pass.fit.termination != FitTermination::Failure) {
+    Pass again = robust_fit(all, pass.fit.sun, fo, o);
+    if (again.keep != pass.keep && again.fit.termination != FitTermination::Failure)
+      pass = std::move(again);
   }
+  const TurbidityFit& fit = pass.fit;
+  const std::vector<double>& r = pass.r;
+  const std::vector<int>& inliers = pass.inliers;
+  const int n = static_cast<int>(pass.keep.size());
   TurbidityEstimate out;
   out.sky_model = o.sky_model;
   out.ground_albedo = o.ground_albedo;
-  out.circumsolar_excluded = n_all - static_cast<int>(keep.size());
-  const int n = static_cast<int>(keep.size());
-  if (n < kMinSamples)
-    fail(ErrorKind::NoData, "samples: ", n_all, " samples but only ", n, " farther than ",
-         o.circumsolar_rad / kDegree, " deg from the sun (circumsolar_rad); at least ",
-         kMinSamples, " are needed");
-  LuminanceSamples s = subset_samples(all, keep);
-  fo.refine_sun = fo.refine_sun && n >= 5;
   out.samples_used = n_all;
-
-  // Step 3: clean fit, σ_model, reweighted fit.
-  TurbidityFit fit;
-  std::vector<double> r;
-  double sigma_m = 0;
-  std::vector<int> inliers;
-  bool run_ransac = o.robust_mode == RobustMode::Ransac;
-  if (o.robust_mode != RobustMode::Ransac) {
-    fit = fit_turbidity(s, {}, sun0, fo);
-    if (fit.termination != FitTermination::Failure) {
-      log_residuals(s, fit, fo, &r);
-      sigma_m = model_sigma(s, r, {});
-      if (sigma_m > 0 && !s.sigma_log.empty()) {
-        set_weights(&s, sigma_m);
-        const TurbidityFit refit = fit_turbidity(s, {}, sun0, fo);
-        if (refit.termination != FitTermination::Failure) {
-          fit = refit;
-          log_residuals(s, fit, fo, &r);
-        }
-      }
-      inliers = inliers_of(s, r, sigma_m, o.ransac_threshold);
-    }
-    // The decision ignores σ_model: a contaminated clean fit inflates it (25 % clouds 1.8× bright
-    // give σ_model ≈ 0.2, hiding them), so outliers are judged against the input's own noise and
-    // the threshold floor. A real sky's 10–20 % misfit therefore always runs RANSAC, whose
-    // least-median scoring then finds σ_model from the consensus.
-    const int outliers =
-        fit.termination == FitTermination::Failure
-            ? n
-            : n - static_cast<int>(inliers_of(s, r, 0.0, o.ransac_threshold).size());
-    if (o.robust_mode == RobustMode::Auto) {
-      run_ransac = outliers > std::max(2, n / 50) || fit.termination == FitTermination::Failure;
-      if (!run_ransac) out.flags |= kEstimateRansacSkipped;
-    }
-    out.inliers = static_cast<int>(inliers.size());
-  }
-
-  // Step 4: RANSAC with least-median-of-squares scoring.
-  if (run_ransac && n >= 2 * kRansacSubset) {
-    TurbidityFitOptions so = fo;
-    so.refine_sun = false;
-    LuminanceSamples sr = s;
-    set_weights(&sr, 0.0);  // hypotheses are scored against the input's own noise
-    SplitMix64 rng(o.seed ^ 0x5EED5A4C0FFEEull);
-    double best_score = std::numeric_limits<double>::infinity();
-    TurbidityFit best;
-    std::vector<int> subset(kRansacSubset);
-    for (int it = 0; it < o.ransac_iterations; ++it) {
-      for (int j = 0; j < kRansacSubset; ++j) {
-        int k;
-        do {
-          k = static_cast<int>(rng.below(n));
-        } while (std::find(subset.begin(), subset.begin() + j, k) != subset.begin() + j);
-        subset[j] = k;
-      }
-      const TurbidityFit f = fit_turbidity(sr, subset, sun0, so);
-      if (f.termination == FitTermination::Failure) continue;
-      log_residuals(sr, f, so, &r);
-      const double score = lmeds_score(sr, r);
-      if (score < best_score) best_score = score, best = f;
-    }
-    if (std::isfinite(best_score)) {
-      TurbidityFit current = best;
-      double sigma_h = 0;
-      std::vector<int> chosen;
-      for (int round = 0; round < 2; ++round) {
-        log_residuals(sr, current, so, &r);
-        sigma_h = model_sigma(sr, r, {});
-        std::vector<int> idx = inliers_of(sr, r, sigma_h, o.ransac_threshold);
-        if (static_cast<int>(idx.size()) < kMinSamples) break;
-        LuminanceSamples weighted = sr;
-        set_weights(&weighted, sigma_h);
-        TurbidityFit refit = fit_turbidity(weighted, idx, sun0, round == 1 ? fo : so);
-        if (refit.termination == FitTermination::Failure) break;
-        current = refit;
-        chosen = idx;
-      }
-      if (!chosen.empty()) {
-        fit = current;
-        log_residuals(sr, fit, fo, &r);
-        sigma_m = model_sigma(sr, r, chosen);
-        inliers = inliers_of(sr, r, sigma_m, o.ransac_threshold);
-        out.inliers = static_cast<int>(inliers.size());
-        out.robust_used = true;
-        out.flags |= kEstimateRansacUsed;
-      }
-    }
-  }
-  if (o.robust_mode == RobustMode::Ransac && !out.robust_used) {
-    fit = fit_turbidity(s, {}, sun0, fo);  // too few samples or no hypothesis: plain fit
-    if (fit.termination != FitTermination::Failure) {
-      log_residuals(s, fit, fo, &r);
-      sigma_m = model_sigma(s, r, {});
-      inliers = inliers_of(s, r, sigma_m, o.ransac_threshold);
-    }
-    out.inliers = static_cast<int>(inliers.size());
-  }
-
+  out.circumsolar_excluded = pass.circumsolar_excluded;
+  out.inliers = static_cast<int>(inliers.size());
+  out.robust_used = pass.robust_used;
+  out.flags = pass.flags;
+  const double sigma_m = pass.sigma_m;
   out.turbidity = fit.turbidity;
   out.turbidity_sigma = fit.turbidity_sigma;
   out.termination = fit.termination;

@@ -2,7 +2,7 @@
 // for either sky model (Preetham, the paper's; Hosek–Wilkie). The pipeline, in order:
 //
 // 1. Sun search (refine_sun): suns on a 5° grid over the cap of radius sun_search_rad around the
-//    given one, each scored by the coarse scan's lowest mean squared log residual (scale and T
+//    given one (azimuth only: 2.5° steps along the azimuth), each scored by the coarse scan's lowest mean squared log residual (scale and T
 //    eliminated; 12 turbidities); LM starts from the best. A measured sky can sit 7–17° from the
 //    sun computed from time and place (data/kider), beyond the reach of LM from the given sun.
 // 2. Circumsolar samples (within circumsolar_rad of that sun) are left out. Both models are worst
@@ -19,8 +19,8 @@
 //    own noise (τ_i with σ_model = 0: a contaminated fit inflates σ_model). RANSAC: fit random 4-sample subsets
 //    (two unknowns T and a, two spare samples against degenerate fits), score each by the median
 //    of r_i²/σ_log,i² (least median of squares: no threshold needed while the scale is unknown),
-//    keep the best, estimate its σ_model, refit on its consensus set twice (inliers re-selected
-//    after the first refit; sun refined in the second). The final fit is the least-squares fit of
+//    keep the best, estimate its σ_model, refit on its consensus set until the set is stable (at
+//    most 8 refits, σ_model and the inliers re-selected after each; the sun refined in the last). The final fit is the least-squares fit of
 //    the inliers, i.e. a truncated quadratic loss at τ.
 // 5. Report: residual RMS (log) over the inliers, inlier fraction, bound, how far the sun moved;
 //    a poor fit is flagged (kEstimatePoorFit and the reason), never silently "converged".
@@ -59,6 +59,8 @@ struct TurbidityEstimateOptions {
   int ransac_iterations = 50;
   double ransac_threshold = 0.05;  // smallest inlier threshold on |log residual| (≈ relative)
   bool refine_sun = false;
+  bool refine_sun_zenith = true;  // false: azimuth only (a sun from time and place has a right
+                                  // elevation; a camera's heading error moves only the azimuth)
   double sun_search_rad = 25 * kDegree;   // half-width of the coarse azimuth search (refine_sun)
   double circumsolar_rad = 10 * kDegree;  // samples this close to the sun are not fitted
   double turbidity_min = 0;  // 0: the sky model's lower bound

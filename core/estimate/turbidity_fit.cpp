@@ -123,13 +123,14 @@ struct FixedSunResiduals {
   }
 };
 
-// Joint residuals with the sun as parameters (T, a, θ_s, φ_s). θ_s is kept above the horizon by
-// clamping like T.
+// Joint residuals with the sun as parameters: (T, a, θ_s, φ_s), or (T, a, φ_s) with the zenith held
+// (AzimuthOnly). θ_s is kept above the horizon by clamping like T.
+template <bool AzimuthOnly>
 struct SunResiduals {
   const LuminanceSamples* s;
   const std::vector<int>* index;
   SkyModel model;
-  double albedo, t_min, t_max;
+  double albedo, t_min, t_max, fixed_zenith;
   int NumResiduals() const { return index->empty() ? s->size() : static_cast<int>(index->size()); }
   template <typename S>
   bool operator()(const S* p, S* r) const {
@@ -137,10 +138,11 @@ struct SunResiduals {
     S T = p[0];
     if (hosek_detail::scalar_of(T) < t_min) T = S(t_min);
     if (hosek_detail::scalar_of(T) > t_max) T = S(t_max);
-    S theta_s = p[2];
+    S theta_s = AzimuthOnly ? S(fixed_zenith) : p[2];
+    const S& phi_s = p[AzimuthOnly ? 2 : 3];
     if (hosek_detail::scalar_of(theta_s) < 0.0) theta_s = -theta_s;
     if (hosek_detail::scalar_of(theta_s) > M_PI / 2 - 1e-3) theta_s = S(M_PI / 2 - 1e-3);
-    const S sx = sin(theta_s) * sin(p[3]), sy = sin(theta_s) * cos(p[3]), sz = cos(theta_s);
+    const S sx = sin(theta_s) * sin(phi_s), sy = sin(theta_s) * cos(phi_s), sz = cos(theta_s);
     S hp[kHosekParams];
     S A(0.0), B(0.0), C(0.0), D(0.0), E(0.0);
     if (model == SkyModel::HosekWilkie) {
@@ -199,6 +201,44 @@ double sigma_of_first(const Eigen::MatrixXd& J, const Eigen::VectorXd& r) {
   if (!lu.isInvertible()) return std::numeric_limits<double>::infinity();
   const double v = lu.inverse()(0, 0) * s2;
   return v >= 0 ? std::sqrt(v) : std::numeric_limits<double>::infinity();
+}
+
+// Joint LM over T, a and the sun from the fixed-sun solution x; fills fit.
+template <bool AzimuthOnly>
+void refine_with_sun(const LuminanceSamples& s, const std::vector<int>& index, const Direction& sun,
+                     const TurbidityFitOptions& o, const Eigen::Vector2d& x, int n,
+                     TurbidityFit* fit) {
+  constexpr int kParams = AzimuthOnly ? 3 : 4;
+  SunResiduals<AzimuthOnly> sf{&s,           &index,          o.sky_model,   o.ground_albedo,
+                               o.turbidity_min, o.turbidity_max, sun.zenith_rad};
+  using AutoDiff = ceres::TinySolverAutoDiffFunction<SunResiduals<AzimuthOnly>, Eigen::Dynamic, kParams>;
+  AutoDiff ad(sf);
+  ceres::TinySolver<AutoDiff> sun_solver;
+  Eigen::Matrix<double, kParams, 1> p;
+  p[0] = std::clamp(x[0], o.turbidity_min, o.turbidity_max);
+  p[1] = x[1];
+  if constexpr (AzimuthOnly) {
+    p[2] = sun.azimuth_rad;
+  } else {
+    p[2] = sun.zenith_rad;
+    p[3] = sun.azimuth_rad;
+  }
+  configure(&sun_solver, o, std::max(fit->final_cost, 1e-300));
+  const auto& ss = sun_solver.Solve(ad, &p);
+  fit->turbidity = p[0];
+  fit->log_scale = p[1];
+  fit->iterations += ss.iterations;
+  fit->final_cost = ss.final_cost;
+  fit->termination = termination_of<ceres::TinySolver<AutoDiff>>(ss.status);
+  double theta_s = AzimuthOnly ? sun.zenith_rad : std::fabs(p[2]);
+  theta_s = std::min(theta_s, M_PI / 2 - 1e-3);
+  double az = std::fmod(p[kParams - 1], 2 * M_PI);
+  if (az < 0) az += 2 * M_PI;
+  fit->sun = {theta_s, az};
+  Eigen::MatrixXd J(n, kParams);
+  Eigen::VectorXd r(n);
+  ad(p.data(), r.data(), J.data());
+  fit->turbidity_sigma = sigma_of_first(J, r);
 }
 
 }  // namespace
@@ -281,29 +321,10 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
   fit.turbidity = x[0];
   fit.log_scale = x[1];
 
-  if (o.refine_sun) {
-    SunResiduals sf{&s, &index, o.sky_model, o.ground_albedo, o.turbidity_min, o.turbidity_max};
-    using AutoDiff = ceres::TinySolverAutoDiffFunction<SunResiduals, Eigen::Dynamic, 4>;
-    AutoDiff ad(sf);
-    ceres::TinySolver<AutoDiff> sun_solver;
-    Eigen::Vector4d p(std::clamp(x[0], o.turbidity_min, o.turbidity_max), x[1], sun.zenith_rad,
-                      sun.azimuth_rad);
-    configure(&sun_solver, o, std::max(fit.final_cost, 1e-300));
-    const auto& ss = sun_solver.Solve(ad, &p);
-    fit.turbidity = p[0];
-    fit.log_scale = p[1];
-    fit.iterations += ss.iterations;
-    fit.final_cost = ss.final_cost;
-    fit.termination = termination_of<ceres::TinySolver<AutoDiff>>(ss.status);
-    double theta_s = std::fabs(p[2]);
-    theta_s = std::min(theta_s, M_PI / 2 - 1e-3);
-    double az = std::fmod(p[3], 2 * M_PI);
-    if (az < 0) az += 2 * M_PI;
-    fit.sun = {theta_s, az};
-    Eigen::MatrixXd J(n, 4);
-    Eigen::VectorXd r(n);
-    ad(p.data(), r.data(), J.data());
-    fit.turbidity_sigma = sigma_of_first(J, r);
+  if (o.refine_sun && o.refine_sun_zenith) {
+    refine_with_sun<false>(s, index, sun, o, x, n, &fit);
+  } else if (o.refine_sun) {
+    refine_with_sun<true>(s, index, sun, o, x, n, &fit);
   } else {
     Eigen::MatrixXd J(n, 2);
     Eigen::VectorXd r(n);

@@ -42,6 +42,7 @@ struct TurbidityFitOptions {
   int scan_points = 32;     // coarse grid over [min, max]; ΔT ≈ 0.75 over Preetham's domain
   int max_iterations = 50;  // LM
   bool refine_sun = false;
+  bool refine_sun_zenith = true;  // false: only the sun's azimuth is refined (zenith as given)
 };
 
 struct TurbidityFit {

@@ -506,6 +506,13 @@ typedef enum aerial_termination {
 #define AERIAL_ESTIMATE_FEW_INLIERS 0x80u    /* inliers < poor_fit_inlier_fraction of the fitted */
 #define AERIAL_ESTIMATE_SUN_MOVED 0x100u     /* the refined sun is > poor_fit_sun_moved_rad away */
 
+/* Values of aerial_estimate_options.refine_sun */
+#define AERIAL_REFINE_SUN_OFF 0
+#define AERIAL_REFINE_SUN_FULL 1    /* zenith and azimuth (a sun detected in the frame, or guessed) */
+#define AERIAL_REFINE_SUN_AZIMUTH 2 /* azimuth only: a sun from time and place has the right
+                                       elevation; a camera's heading (compass) error moves only the
+                                       azimuth */
+
 typedef struct aerial_estimate_options {
   uint32_t struct_size;
   int32_t sample_count;        /* N random sky pixels. Default 100 */
@@ -515,7 +522,7 @@ typedef struct aerial_estimate_options {
   double ransac_threshold;     /* inlier threshold on the relative residual |model − image| / model
                                   of the luminance ratios (auto mode: RANSAC runs when more than
                                   max(2, N/50) samples exceed it). Default 0.05 */
-  int32_t refine_sun;          /* refine the sun direction jointly with T. Default 0 */
+  int32_t refine_sun;          /* AERIAL_REFINE_SUN_*: refine the sun jointly with T. Default OFF */
   double min_elevation_rad;    /* reject samples lower than this. Default 5° */
   double sun_exclusion_rad;    /* reject samples within this angle of the sun. Default 5° */
   double saturation_level;     /* reject samples with a channel code/255 ≥ this (8-bit frames; float

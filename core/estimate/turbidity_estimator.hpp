@@ -65,11 +65,11 @@ struct TurbidityEstimateOptions {
   double circumsolar_rad = 10 * kDegree;  // samples this close to the sun are not fitted
   double turbidity_min = 0;  // 0: the sky model's lower bound
   double turbidity_max = 0;  // 0: the sky model's upper bound
-  // Poor-fit thresholds. Residual RMS: the clear measured morning of data/kider fits both models
-  // with 0.10–0.15 (log); a sky 2× off the model everywhere gives ~0.7. Inliers: RANSAC keeping
-  // fewer than half the samples means the "outliers" are the sky. Sun: the measured sky sits up to
-  // 17° from the computed sun; 20° is beyond that.
-  double poor_fit_residual_rms = 0.25;
+  // Poor-fit thresholds. Residual RMS (log): the clear measured morning of data/kider fits both
+  // models with 0.09–0.14, so 0.2 leaves 40 % margin; a model sky fitted with a sun 40–60° off
+  // gives 0.15–0.3. Inliers: RANSAC keeping fewer than half the samples means the "outliers" are
+  // the sky. Sun: the measured sky sits up to 17° from the computed sun; 20° is beyond that.
+  double poor_fit_residual_rms = 0.2;
   double poor_fit_inlier_fraction = 0.5;
   double poor_fit_sun_moved_rad = 20 * kDegree;
   std::uint64_t seed = 1;

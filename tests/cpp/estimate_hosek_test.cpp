@@ -187,3 +187,54 @@ TEST(AttenuationTurbidity, HosekEquivalentIsMonotoneAndPreethamIsItself) {
 
 }  // namespace
 }  // namespace aerial
+
+namespace aerial {
+namespace {
+
+// Issue 7 item 5: a given sun 60° from the sky's gave T = 21 "converged" with nothing said. With
+// sun refinement a wrong sun is now flagged (the search finds the sky's sun and SUN_MOVED says how
+// far it was, or LM wanders off and says so); a good fit is flagged in no mode. Without
+// refinement only the residual, the inliers and the bound can reveal a wrong sun: the table
+// printed below shows that a Preetham fit can absorb a 60° error with an RMS (0.15–0.21) close to
+// a real clear sky's (0.09–0.14, data/kider), so those cases are printed, not asserted.
+TEST(EstimatePoorFit, WrongSunIsFlaggedRightSunIsNot) {
+  Projection p;
+  p.width = p.height = 512;
+  const Direction sun{40 * kDeg, 135 * kDeg};
+  for (SkyModel model : {SkyModel::Preetham, SkyModel::HosekWilkie}) {
+    SkyRenderParams rp;
+    rp.sky_model = model;
+    rp.turbidity = 3.0;
+    rp.sun = sun;
+    rp.exposure = model == SkyModel::Preetham ? 0.05 : 0.02;
+    std::vector<unsigned char> px(512 * 512 * 3);
+    const ImageView img{px.data(), 512, 512, 512 * 3, PixelFormat::RGB8, Transfer::Srgb};
+    render_sky(rp, p, img);
+    for (bool refine : {false, true}) {
+      TurbidityEstimateOptions eo;
+      eo.sky_model = model;
+      eo.refine_sun = refine;
+      const FrameEstimate good = estimate_turbidity_frame(img, Projector(p), sun, {}, eo);
+      EXPECT_FALSE(good.estimate.flags & kEstimatePoorFit)
+          << sky_model_name(model) << " refine " << refine << " flags " << good.estimate.flags;
+      const Direction wrong{40 * kDeg, 195 * kDeg};  // 60° of azimuth away: ~39° of arc
+      const Direction far{20 * kDeg, 315 * kDeg};    // 60° of arc away
+      for (const Direction& given : {wrong, far}) {
+        const FrameEstimate bad = estimate_turbidity_frame(img, Projector(p), given, {}, eo);
+        std::printf("  %-12s refine %d  given sun %.0f/%.0f deg: T %.3f rms %.3f inliers %d/%d "
+                    "flags 0x%03x\n",
+                    sky_model_name(model), refine, given.zenith_rad / kDeg,
+                    given.azimuth_rad / kDeg, bad.estimate.turbidity, bad.estimate.residual_rms,
+                    bad.estimate.inliers,
+                    bad.estimate.samples_used - bad.estimate.circumsolar_excluded,
+                    bad.estimate.flags);
+        if (refine)
+          EXPECT_TRUE(bad.estimate.flags & kEstimatePoorFit)
+              << sky_model_name(model) << " sun az " << given.azimuth_rad / kDeg;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aerial

@@ -540,7 +540,8 @@ typedef struct aerial_estimate_options {
                                   given one before LM. Default 25° */
   double circumsolar_rad;      /* samples this close to the (searched) sun are not fitted: both
                                   models are worst there. Default 10° */
-  double poor_fit_residual_rms;    /* POOR_FIT above this RMS log residual. Default 0.25 */
+  double poor_fit_residual_rms;    /* POOR_FIT above this RMS log residual. Default 0.2
+                                      (a clear measured sky: 0.09–0.14) */
   double poor_fit_inlier_fraction; /* POOR_FIT below this inlier fraction. Default 0.5 */
   double poor_fit_sun_moved_rad;   /* POOR_FIT when the refined sun moved more. Default 20° */
 } aerial_estimate_options;

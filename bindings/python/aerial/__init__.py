@@ -15,7 +15,7 @@ from ._native import has_symbol, library_path, status_name
 from .errors import (AerialError, AerialIOError, BufferTooSmallError, InternalError,
                      InvalidArgumentError, LibraryNotFoundError, NoDataError, NotConvergedError,
                      NotFoundError, OutOfDomainError, OutOfMemoryError, ParseError,
-                     SymbolNotAvailableError, UnsupportedError)
+                     PoorFitWarning, SymbolNotAvailableError, UnsupportedError)
 from .atmosphere import (Atmosphere, model_from_name, model_name, scattering_coefficients,
                          turbidity_from_visibility, visibility, weather_class, weather_class_name)
 from .context import CameraInfo, Context, cameras
@@ -24,16 +24,20 @@ from .attenuation import (LutDesc, attenuation, attenuation_reference, lut, lut_
                           lut_write_exr, write_exr)
 from .images import (capture_available, capture_cameras, capture_frame, image_allocate,
                      image_load, image_save, pixel_format_bytes)
-from .sky import Direction, luminance_ratio, sky_render, xyY, zenith_xyY
+from .sky import (SKY_MODELS, Direction, attenuation_turbidity_of_hosek_wilkie, hosek_wilkie_xyz,
+                  luminance_ratio, sky_model_from, sky_model_name, sky_render, xyY, zenith_xyY)
+from .sky import hosek_wilkie_xyz as sky_hosek_wilkie_xyz
 from .sky import luminance_ratio as sky_luminance_ratio
 from .sky import xyY as sky_xyY
 from .sky import zenith_xyY as sky_zenith_xyY
 from .projection import Projection, projection_from_name, projection_name
 from .sun import SunPosition, parse_utc, sun_detect, sun_position
-from .estimate import (EstimateResult, airlight_estimate, airlight_ring_estimate, estimate_options, estimate_turbidity,
+from .estimate import (EstimateResult, airlight_estimate, airlight_ring_estimate,
+                       effective_turbidity_bounds, estimate_options, estimate_turbidity,
                        estimate_turbidity_samples)
 from .render import RenderReport, apply, remove, transfer
 from .tracker import Tracker, TrackerResult, Video, tracker_options
+from .plot import plot_fit, fit_samples
 
 IOError = AerialIOError  # noqa: A001 — aerial.IOError reads naturally; it is also an OSError
 
@@ -42,6 +46,20 @@ EXPECTED_ABI_VERSION = _native.EXPECTED_ABI_VERSION
 LUT_TURBIDITY_EPSILON = _native.LUT_TURBIDITY_EPSILON
 SKY_TURBIDITY_MIN = _native.SKY_TURBIDITY_MIN
 SKY_TURBIDITY_MAX = _native.SKY_TURBIDITY_MAX
+SKY_MODEL_PREETHAM = _native.SKY_MODEL_PREETHAM
+SKY_MODEL_HOSEK_WILKIE = _native.SKY_MODEL_HOSEK_WILKIE
+HOSEK_TURBIDITY_MIN = _native.HOSEK_TURBIDITY_MIN
+HOSEK_TURBIDITY_MAX = _native.HOSEK_TURBIDITY_MAX
+DEFAULT_GROUND_ALBEDO = _native.DEFAULT_GROUND_ALBEDO
+ESTIMATE_RANSAC_SKIPPED = _native.ESTIMATE_RANSAC_SKIPPED
+ESTIMATE_RANSAC_USED = _native.ESTIMATE_RANSAC_USED
+ESTIMATE_SUN_REFINED = _native.ESTIMATE_SUN_REFINED
+ESTIMATE_AT_BOUND = _native.ESTIMATE_AT_BOUND
+ESTIMATE_AIRLIGHT_SET = _native.ESTIMATE_AIRLIGHT_SET
+ESTIMATE_POOR_FIT = _native.ESTIMATE_POOR_FIT
+ESTIMATE_HIGH_RESIDUAL = _native.ESTIMATE_HIGH_RESIDUAL
+ESTIMATE_FEW_INLIERS = _native.ESTIMATE_FEW_INLIERS
+ESTIMATE_SUN_MOVED = _native.ESTIMATE_SUN_MOVED
 MODELS = ("morales2014", "zhao", "preetham1999")
 
 

@@ -30,6 +30,12 @@ WEATHER_CLASS_NAMES = ("exceptionally clear", "very clear", "clear", "light haze
 SKY_TURBIDITY_MIN = 1.7
 SKY_TURBIDITY_MAX = 25.0
 
+SKY_MODEL_PREETHAM = 0
+SKY_MODEL_HOSEK_WILKIE = 1
+HOSEK_TURBIDITY_MIN = 1.0
+HOSEK_TURBIDITY_MAX = 10.0
+DEFAULT_GROUND_ALBEDO = 0.2
+
 LUT_DISTANCE = 0
 LUT_DISTANCE_TURBIDITY = 1
 LUT_DISTANCE_ELEVATION = 2
@@ -67,6 +73,10 @@ ESTIMATE_RANSAC_USED = 0x2
 ESTIMATE_SUN_REFINED = 0x4
 ESTIMATE_AT_BOUND = 0x8
 ESTIMATE_AIRLIGHT_SET = 0x10
+ESTIMATE_POOR_FIT = 0x20
+ESTIMATE_HIGH_RESIDUAL = 0x40
+ESTIMATE_FEW_INLIERS = 0x80
+ESTIMATE_SUN_MOVED = 0x100
 
 # ------------------------------------------------------------------------------------------------
 # Structs (same field order and types as the header; ctypes applies the C ABI's alignment).
@@ -138,7 +148,13 @@ class EstimateOptions_c(ctypes.Structure):
                 ("sun_exclusion_rad", ctypes.c_double), ("saturation_level", ctypes.c_double),
                 ("dark_level", ctypes.c_double), ("turbidity_min", ctypes.c_double),
                 ("turbidity_max", ctypes.c_double), ("luminance_weights", ctypes.c_double * 3),
-                ("sky_mask", ctypes.POINTER(ImageView_c))]
+                ("sky_mask", ctypes.POINTER(ImageView_c)),
+                # appended in 0.2.0
+                ("sky_model", ctypes.c_int32), ("ground_albedo", ctypes.c_double),
+                ("sun_search_rad", ctypes.c_double), ("circumsolar_rad", ctypes.c_double),
+                ("poor_fit_residual_rms", ctypes.c_double),
+                ("poor_fit_inlier_fraction", ctypes.c_double),
+                ("poor_fit_sun_moved_rad", ctypes.c_double)]
 
 
 class EstimateResult_c(ctypes.Structure):
@@ -148,7 +164,12 @@ class EstimateResult_c(ctypes.Structure):
                 ("final_cost", ctypes.c_double), ("samples_used", ctypes.c_int32),
                 ("inliers", ctypes.c_int32), ("robust_used", ctypes.c_int32),
                 ("flags", ctypes.c_uint32), ("sun", Direction_c),
-                ("airlight_rgb", ctypes.c_double * 3)]
+                ("airlight_rgb", ctypes.c_double * 3),
+                # appended in 0.2.0
+                ("sky_model", ctypes.c_int32), ("circumsolar_excluded", ctypes.c_int32),
+                ("ground_albedo", ctypes.c_double), ("attenuation_turbidity", ctypes.c_double),
+                ("attenuation_turbidity_sigma", ctypes.c_double),
+                ("residual_rms", ctypes.c_double), ("model_sigma", ctypes.c_double)]
 
 
 class TrackerOptions_c(ctypes.Structure):
@@ -165,13 +186,18 @@ class TrackerResult_c(ctypes.Structure):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("turbidity_sigma", ctypes.c_double), ("estimated", ctypes.c_int32),
                 ("sky_changed", ctypes.c_int32), ("lut_rebuilt", ctypes.c_int32),
-                ("lut_turbidity", ctypes.c_double), ("estimate", EstimateResult_c)]
+                ("lut_turbidity", ctypes.c_double), ("estimate", EstimateResult_c),
+                # appended in 0.2.0
+                ("attenuation_turbidity", ctypes.c_double),
+                ("attenuation_turbidity_sigma", ctypes.c_double)]
 
 
 class SkyRenderDesc_c(ctypes.Structure):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("sun", Direction_c), ("exposure", ctypes.c_double),
-                ("projection", ctypes.POINTER(Projection_c))]
+                ("projection", ctypes.POINTER(Projection_c)),
+                # appended in 0.2.0
+                ("sky_model", ctypes.c_int32), ("ground_albedo", ctypes.c_double)]
 
 
 class RenderOptions_c(ctypes.Structure):
@@ -217,6 +243,11 @@ PROTOTYPES = {
                                          c_double_p]),
     "aerial_sky_xyY": (_st, [ctypes.c_double, Direction_c, Direction_c, c_double_p]),
     "aerial_sky_zenith_xyY": (_st, [ctypes.c_double, ctypes.c_double, c_double_p]),
+    "aerial_sky_model_name": (_str, [ctypes.c_int32]),
+    "aerial_sky_hosek_wilkie_xyz": (_st, [ctypes.c_double, ctypes.c_double, ctypes.c_double,
+                                          ctypes.c_double, ctypes.c_double, c_double_p]),
+    "aerial_attenuation_turbidity_of_hosek_wilkie": (_st, [ctypes.c_double, ctypes.c_double,
+                                                           ctypes.c_double, c_double_p]),
     # context and cameras
     "aerial_context_options_defaults": (_st, [P(ContextOptions_c)]),
     "aerial_context_create": (_st, [P(ContextOptions_c), P(_ctx)]),

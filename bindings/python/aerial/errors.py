@@ -117,6 +117,17 @@ class LibraryNotFoundError(AerialError, ImportError):
     status = None
 
 
+class PoorFitWarning(UserWarning):
+    """An estimate the library flagged AERIAL_ESTIMATE_POOR_FIT (do not trust T). `result` is the
+    EstimateResult; `reasons` its warnings (high residual, few inliers, T at a bound, sun moved).
+    Filter it like any warning: warnings.simplefilter("error", aerial.PoorFitWarning)."""
+
+    def __init__(self, message, result=None):
+        super().__init__(message)
+        self.result = result
+        self.reasons = list(result.warnings) if result is not None else []
+
+
 _BY_STATUS = {cls.status: cls for cls in (
     InvalidArgumentError, OutOfDomainError, BufferTooSmallError, AerialIOError, ParseError,
     NotFoundError, NoDataError, NotConvergedError, UnsupportedError, OutOfMemoryError,

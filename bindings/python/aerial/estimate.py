@@ -1,26 +1,112 @@
-"""Turbidity estimation (Sect. 3, Eq. 9) from sky frames or explicit samples; airlight I∞."""
+"""Turbidity estimation (Sect. 3, Eq. 9) from sky frames or explicit samples; airlight I∞.
+
+Either sky model can be fitted (sky_model='preetham' (default) | 'hosek-wilkie'). Every result
+carries the model's own `turbidity` and the `attenuation_turbidity` that drives Γ, LUTs and apply
+(equal for Preetham). A fit the library flags as poor (AERIAL_ESTIMATE_POOR_FIT) lists its reasons
+in `result.warnings` and is reported with `warnings.warn(..., PoorFitWarning)`.
+"""
 
 import ctypes
+import math
+import warnings as _warnings
 from dataclasses import dataclass, field
+from typing import List, Optional
 
 import numpy as np
 
 from . import _native as N
-from .errors import InvalidArgumentError, NotConvergedError
+from .errors import InvalidArgumentError, NotConvergedError, PoorFitWarning
 from .images import View
 from .projection import as_projection
-from .sky import Direction, as_direction
+from .sky import Direction, as_direction, sky_model_from, sky_model_name
 
 _ROBUST = {"auto": N.ROBUST_AUTO, "off": N.ROBUST_OFF, "ransac": N.ROBUST_RANSAC}
 _TERMINATION = {N.TERMINATION_CONVERGED: "converged",
                 N.TERMINATION_NO_CONVERGENCE: "no_convergence", N.TERMINATION_FAILURE: "failure"}
 _OPTION_FIELDS = ("sample_count", "seed", "robust_mode", "ransac_iterations", "ransac_threshold",
                   "refine_sun", "min_elevation_rad", "sun_exclusion_rad", "saturation_level",
-                  "dark_level", "turbidity_min", "turbidity_max", "luminance_weights")
+                  "dark_level", "turbidity_min", "turbidity_max", "luminance_weights",
+                  # appended in 0.2.0
+                  "sky_model", "ground_albedo", "sun_search_rad", "circumsolar_rad",
+                  "poor_fit_residual_rms", "poor_fit_inlier_fraction", "poor_fit_sun_moved_rad")
+_INT_OPTIONS = ("sample_count", "robust_mode", "ransac_iterations", "refine_sun", "seed",
+                "sky_model")
+# The sky models' turbidity domains: what turbidity_min/max = 0 stands for.
+_MODEL_DOMAIN = {N.SKY_MODEL_PREETHAM: (N.SKY_TURBIDITY_MIN, N.SKY_TURBIDITY_MAX),
+                 N.SKY_MODEL_HOSEK_WILKIE: (N.HOSEK_TURBIDITY_MIN, N.HOSEK_TURBIDITY_MAX)}
+
+
+def _angle_between(a, b):
+    """Great-circle angle (rad) between two Direction-likes."""
+    c = (math.sin(a.zenith_rad) * math.sin(b.zenith_rad) * math.cos(a.azimuth_rad - b.azimuth_rad)
+         + math.cos(a.zenith_rad) * math.cos(b.zenith_rad))
+    return math.acos(max(-1.0, min(1.0, c)))
+
+
+def effective_turbidity_bounds(sky_model, turbidity_min=0.0, turbidity_max=0.0):
+    """The (min, max) a fit uses: the options' bounds with 0 replaced by the sky model's domain
+    (Preetham [1.7, 25], Hosek–Wilkie [1, 10])."""
+    lo, hi = _MODEL_DOMAIN.get(sky_model_from(sky_model), (float("nan"), float("nan")))
+    return (turbidity_min if turbidity_min else lo, turbidity_max if turbidity_max else hi)
+
+
+def poor_fit_reasons(result, options, given_sun=None):
+    """Human-readable reasons, one per poor-fit flag of an aerial_estimate_result (ctypes struct)
+    fitted with `options` (aerial_estimate_options struct); given_sun: the sun passed in (for how
+    far the refined one moved)."""
+    f = result.flags
+    model = sky_model_name(result.sky_model) or str(result.sky_model)
+    reasons = []
+    if f & N.ESTIMATE_HIGH_RESIDUAL:
+        reasons.append("high residual: RMS log-luminance residual %.3f > poor_fit_residual_rms %.3f"
+                       % (result.residual_rms, options.poor_fit_residual_rms))
+    if f & N.ESTIMATE_FEW_INLIERS:
+        fitted = result.samples_used - result.circumsolar_excluded
+        frac = result.inliers / fitted if fitted > 0 else 0.0
+        reasons.append("few inliers: %d of %d fitted samples (%.0f %%) < poor_fit_inlier_fraction "
+                       "%.0f %%" % (result.inliers, fitted, 100 * frac,
+                                    100 * options.poor_fit_inlier_fraction))
+    if f & N.ESTIMATE_AT_BOUND:
+        lo, hi = effective_turbidity_bounds(result.sky_model, options.turbidity_min,
+                                            options.turbidity_max)
+        side = "lower" if abs(result.turbidity - lo) <= abs(result.turbidity - hi) else "upper"
+        reasons.append("turbidity at a bound: T = %.3f on the %s bound of [%g, %g] (%s)"
+                       % (result.turbidity, side, lo, hi,
+                          "the %s model's domain" % model
+                          if not (options.turbidity_min or options.turbidity_max)
+                          else "turbidity_min/turbidity_max"))
+    if f & N.ESTIMATE_SUN_MOVED:
+        if given_sun is not None:
+            moved = math.degrees(_angle_between(result.sun, given_sun))
+            reasons.append("sun moved: the refined sun is %.1f° from the given one (> "
+                           "poor_fit_sun_moved_rad %.1f°)"
+                           % (moved, math.degrees(options.poor_fit_sun_moved_rad)))
+        else:
+            reasons.append("sun moved: the refined sun is more than poor_fit_sun_moved_rad %.1f° "
+                           "from the given one" % math.degrees(options.poor_fit_sun_moved_rad))
+    if f & N.ESTIMATE_POOR_FIT and not reasons:
+        reasons.append("poor fit (flags 0x%x)" % f)
+    return reasons
+
+
+def _options_dict(o):
+    """The option values a fit used (plain Python; sky_mask left out)."""
+    d = {}
+    for k in _OPTION_FIELDS:
+        v = getattr(o, k)
+        d[k] = list(v) if k == "luminance_weights" else v
+    d["sky_model"] = sky_model_name(o.sky_model) or o.sky_model
+    d["robust_mode"] = {v: k for k, v in _ROBUST.items()}.get(o.robust_mode, o.robust_mode)
+    d["refine_sun"] = bool(o.refine_sun)
+    return d
 
 
 @dataclass
 class EstimateResult:
+    """aerial_estimate_result. turbidity is the fitted model's own T; attenuation_turbidity the T
+    that drives Γ (= turbidity for Preetham, its Preetham equivalent for Hosek–Wilkie).
+    warnings: one human-readable string per poor-fit reason (empty for a trusted fit); options:
+    the option values the fit used."""
     turbidity: float
     turbidity_sigma: float
     termination: str
@@ -32,25 +118,64 @@ class EstimateResult:
     robust_used: bool
     flags: int
     sun: Direction
-    airlight_rgb: np.ndarray = field(repr=False)
+    airlight_rgb: Optional[np.ndarray] = field(repr=False, default=None)
+    sky_model: str = "preetham"
+    circumsolar_excluded: int = 0
+    ground_albedo: float = N.DEFAULT_GROUND_ALBEDO
+    attenuation_turbidity: float = 0.0
+    attenuation_turbidity_sigma: float = 0.0
+    residual_rms: float = 0.0
+    model_sigma: float = 0.0
+    warnings: List[str] = field(default_factory=list)
+    options: Optional[dict] = field(repr=False, default=None)
 
     @property
     def usable(self):
         return self.termination != "failure"
 
+    @property
+    def poor_fit(self):
+        """AERIAL_ESTIMATE_POOR_FIT: do not trust T (reasons in `warnings`)."""
+        return bool(self.flags & N.ESTIMATE_POOR_FIT)
+
     @classmethod
-    def from_c(cls, r):
-        return cls(r.turbidity, r.turbidity_sigma, _TERMINATION.get(r.termination, str(r.termination)),
-                   r.iterations, r.initial_cost, r.final_cost, r.samples_used, r.inliers,
-                   bool(r.robust_used), r.flags, Direction(r.sun.zenith_rad, r.sun.azimuth_rad),
-                   np.array(r.airlight_rgb[:]) if r.flags & N.ESTIMATE_AIRLIGHT_SET else None)
+    def from_c(cls, r, options=None, given_sun=None):
+        """From an aerial_estimate_result; options (aerial_estimate_options struct) and given_sun
+        (the sun passed in) make the warnings name thresholds and how far the sun moved."""
+        if options is None:
+            options = N.defaults(N.EstimateOptions_c, "aerial_estimate_options_defaults")
+        return cls(
+            turbidity=r.turbidity, turbidity_sigma=r.turbidity_sigma,
+            termination=_TERMINATION.get(r.termination, str(r.termination)),
+            iterations=r.iterations, initial_cost=r.initial_cost, final_cost=r.final_cost,
+            samples_used=r.samples_used, inliers=r.inliers, robust_used=bool(r.robust_used),
+            flags=r.flags, sun=Direction(r.sun.zenith_rad, r.sun.azimuth_rad),
+            airlight_rgb=np.array(r.airlight_rgb[:]) if r.flags & N.ESTIMATE_AIRLIGHT_SET else None,
+            sky_model=sky_model_name(r.sky_model) or str(r.sky_model),
+            circumsolar_excluded=r.circumsolar_excluded, ground_albedo=r.ground_albedo,
+            attenuation_turbidity=r.attenuation_turbidity,
+            attenuation_turbidity_sigma=r.attenuation_turbidity_sigma,
+            residual_rms=r.residual_rms, model_sigma=r.model_sigma,
+            warnings=poor_fit_reasons(r, options, given_sun),
+            options=_options_dict(options))
+
+
+def warn_poor_fit(result, function, stacklevel=3):
+    """warnings.warn(PoorFitWarning) with the reasons when the result is flagged POOR_FIT."""
+    if result is not None and result.poor_fit:
+        _warnings.warn(PoorFitWarning(
+            "%s: poor fit (%s, T = %.3f, attenuation T = %.3f): %s"
+            % (function, result.sky_model, result.turbidity, result.attenuation_turbidity,
+               "; ".join(result.warnings)), result=result), stacklevel=stacklevel + 1)
 
 
 def estimate_options(**options):
     """aerial_estimate_options from aerial_estimate_options_defaults() with keyword overrides.
 
-    robust_mode may be 'auto' | 'off' | 'ransac'; refine_sun a bool; sky_mask (R8 uint8 H×W)
-    is handled by the callers (it must stay alive during the call).
+    robust_mode may be 'auto' | 'off' | 'ransac'; refine_sun a bool; sky_model 'preetham' |
+    'hosek-wilkie' (or the aerial_sky_model int); ground_albedo ∈ [0, 1] (Hosek–Wilkie);
+    turbidity_min/max 0 (the default) = the sky model's domain. sky_mask (R8 uint8 H×W) is handled
+    by the callers (it must stay alive during the call).
     """
     o = N.defaults(N.EstimateOptions_c, "aerial_estimate_options_defaults")
     for k, v in options.items():
@@ -64,9 +189,11 @@ def estimate_options(**options):
             except KeyError:
                 raise InvalidArgumentError("robust_mode = %r: expected auto, off or ransac" % v) \
                     from None
+        if k == "sky_model":
+            v = sky_model_from(v)
         if k == "luminance_weights":
             v = (ctypes.c_double * 3)(*np.asarray(v, dtype=np.float64).reshape(3))
-        elif k in ("sample_count", "robust_mode", "ransac_iterations", "refine_sun", "seed"):
+        elif k in _INT_OPTIONS:
             v = int(v)
         else:
             v = float(v)
@@ -74,22 +201,26 @@ def estimate_options(**options):
     return o
 
 
-def _run(fn, args, result):
+def _run(fn, args, result, options, given_sun):
     status = N.LIB.function(fn)(*args)
     if status != N.AERIAL_OK:
         e = N.errors.from_status(status, N.last_error(), function=fn)
         if isinstance(e, NotConvergedError):
-            e.result = EstimateResult.from_c(result)
+            e.result = EstimateResult.from_c(result, options, given_sun)
         raise e
-    return EstimateResult.from_c(result)
+    r = EstimateResult.from_c(result, options, given_sun)
+    warn_poor_fit(r, fn, stacklevel=3)  # → the caller of estimate_turbidity*()
+    return r
 
 
 def estimate_turbidity(sky, sun, projection=None, *, sky_mask=None, transfer=None, **options):
     """Estimate T from a sky frame (uint8 sRGB or float32 linear, H×W×3|4) and the sun direction.
 
     projection: Projection / kind name / None (fisheye-equidistant of the frame's size).
-    options: aerial_estimate_options fields (sample_count=, seed=, robust_mode=, refine_sun=, ...).
-    Raises NotConvergedError (with .result) when the solver gave up.
+    options: aerial_estimate_options fields (sample_count=, seed=, robust_mode=, refine_sun=,
+    sky_model='preetham'|'hosek-wilkie', ground_albedo=, circumsolar_rad=, poor_fit_*=, ...).
+    Raises NotConvergedError (with .result) when the solver gave up; warns PoorFitWarning (the
+    reasons also in result.warnings) when the library flags the fit as poor.
     """
     v = View(sky, "sky", transfer=transfer)
     proj = as_projection(projection, width=v.c.width, height=v.c.height)
@@ -99,14 +230,14 @@ def estimate_turbidity(sky, sun, projection=None, *, sky_mask=None, transfer=Non
         mask_view = View(sky_mask, "sky_mask", format="r8")
         o.sky_mask = mask_view.pointer
     r = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
+    sun_c = as_direction(sun, "sun")
     return _run("aerial_estimate_turbidity",
-                (v.ref, ctypes.byref(proj), as_direction(sun, "sun"), ctypes.byref(o),
-                 ctypes.byref(r)), r)
+                (v.ref, ctypes.byref(proj), sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 
 
 def estimate_turbidity_samples(directions, luminance, sun, **options):
     """Estimate T from explicit samples: directions (N, 2) [zenith_rad, azimuth_rad] and
-    relative luminances (N,), any positive scale."""
+    relative luminances (N,), any positive scale. Options and warnings as estimate_turbidity()."""
     d = np.ascontiguousarray(directions, dtype=np.float64)
     lum = np.ascontiguousarray(luminance, dtype=np.float64).reshape(-1)
     if d.ndim != 2 or d.shape[1] != 2 or d.shape[0] != lum.shape[0]:
@@ -116,9 +247,10 @@ def estimate_turbidity_samples(directions, luminance, sun, **options):
     dirs = d.ctypes.data_as(ctypes.POINTER(N.Direction_c)) if d.shape[0] else None
     o = estimate_options(**options)
     r = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
+    sun_c = as_direction(sun, "sun")
     return _run("aerial_estimate_turbidity_samples",
                 (dirs, lum.ctypes.data_as(N.c_double_p) if lum.size else None, int(lum.shape[0]),
-                 as_direction(sun, "sun"), ctypes.byref(o), ctypes.byref(r)), r)
+                 sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 
 
 def airlight_estimate(sky, projection=None, band_rad=np.radians(10.0), percentile=95.0,

@@ -1,4 +1,5 @@
-"""Preetham sky (SPEC §2, Eq. 6) queries and sky synthesis into images."""
+"""Sky models — Preetham (SPEC §2, Eq. 6) and Hosek–Wilkie 2012 (SPEC §6) — queries and sky
+synthesis into images."""
 
 import ctypes
 from collections import namedtuple
@@ -6,6 +7,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import _native as N
+from .errors import NotFoundError
 from .images import View
 
 Direction = namedtuple("Direction", "zenith_rad azimuth_rad")
@@ -22,6 +24,62 @@ def as_direction(d, name="direction"):
     except (TypeError, ValueError):
         raise TypeError("%s: expected (zenith_rad, azimuth_rad), got %r" % (name, d)) from None
     return N.Direction_c(float(z), float(a))
+
+
+SKY_MODELS = ("preetham", "hosek-wilkie")  # index = aerial_sky_model value
+
+
+def sky_model_name(sky_model):
+    """aerial_sky_model_name(): 'preetham' | 'hosek-wilkie', None for an unknown value."""
+    return N.decode(N.call_value("aerial_sky_model_name", int(sky_model)))
+
+
+def sky_model_from(sky_model, name="sky_model"):
+    """The aerial_sky_model value of 'preetham' | 'hosek-wilkie' (any case, '_' or '-'), or of an
+    int (passed on as is: the library checks it). Unknown names raise NotFoundError."""
+    if isinstance(sky_model, str):
+        key = sky_model.strip().lower().replace("_", "-").replace(" ", "-")
+        if key == "hosekwilkie":
+            key = "hosek-wilkie"
+        if key in SKY_MODELS:
+            return SKY_MODELS.index(key)
+        raise NotFoundError("%s = %r: expected 'preetham' or 'hosek-wilkie'" % (name, sky_model))
+    if isinstance(sky_model, (bool, float)) or not hasattr(sky_model, "__index__"):
+        raise TypeError("%s: expected 'preetham', 'hosek-wilkie' or an aerial_sky_model int, got %r"
+                        % (name, sky_model))
+    return int(sky_model)
+
+
+def hosek_wilkie_xyz(turbidity, ground_albedo, sun_elevation_rad, view_zenith_rad, gamma_rad):
+    """Hosek–Wilkie 2012 radiance F·L_M of the X, Y, Z channels (Y·683 is cd/m²) at view zenith θ
+    and angle γ to the sun, for a sun elevation η (aerial_sky_hosek_wilkie_xyz, SPEC §6).
+
+    Every argument may be an array: they are broadcast together and the result has the broadcast
+    shape + (3,) (np.array of 3 for scalars). Outside the domain (T ∈ [1, 10], albedo ∈ [0, 1],
+    η ∈ [0, π/2], θ ∈ [0, π/2]) the library's OutOfDomainError names the argument.
+    """
+    args = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in
+                                 (turbidity, ground_albedo, sun_elevation_rad, view_zenith_rad,
+                                  gamma_rad)))
+    shape = args[0].shape
+    flat = [a.reshape(-1) for a in args]
+    out = np.empty((flat[0].shape[0], 3), dtype=np.float64)
+    buf = (ctypes.c_double * 3)()
+    fn = "aerial_sky_hosek_wilkie_xyz"
+    for i in range(out.shape[0]):
+        N.call(fn, flat[0][i], flat[1][i], flat[2][i], flat[3][i], flat[4][i], buf)
+        out[i] = buf[:]
+    return out.reshape(shape + (3,))
+
+
+def attenuation_turbidity_of_hosek_wilkie(turbidity, ground_albedo, sun_zenith_rad):
+    """The Preetham T whose luminance distribution best matches a Hosek–Wilkie sky of turbidity T,
+    ground albedo and sun zenith: the T that drives Γ, LUTs and apply (an estimate's
+    attenuation_turbidity for sky_model='hosek-wilkie')."""
+    out = ctypes.c_double()
+    N.call("aerial_attenuation_turbidity_of_hosek_wilkie", float(turbidity), float(ground_albedo),
+           float(sun_zenith_rad), ctypes.byref(out))
+    return out.value
 
 
 def luminance_ratio(turbidity, sun, view, reference=(0.0, 0.0)):
@@ -48,15 +106,20 @@ def zenith_xyY(turbidity, sun_zenith_rad):
 
 
 def sky_render(width=None, height=None, *, turbidity=None, sun=None, exposure=None,
-               projection=None, dtype=np.float32, channels=3, transfer=None, out=None,
-               return_luminance_max=False):
-    """Render a Preetham sky → numpy image (float32 linear, or uint8 sRGB for dtype=uint8).
+               projection=None, sky_model=None, ground_albedo=None, dtype=np.float32, channels=3,
+               transfer=None, out=None, return_luminance_max=False):
+    """Render a sky → numpy image (float32 linear, or uint8 sRGB for dtype=uint8).
 
-    `out` (H×W×3|4, uint8 or float32) is rendered into in place when given. projection: a
-    Projection (None: fisheye-equidistant of the image's size).
+    sky_model: 'preetham' (default) | 'hosek-wilkie' (or the aerial_sky_model int); ground_albedo
+    ∈ [0, 1] for Hosek–Wilkie (default 0.2). `out` (H×W×3|4, uint8 or float32) is rendered into in
+    place when given. projection: a Projection (None: fisheye-equidistant of the image's size).
     """
     from .projection import as_projection
     desc = N.defaults(N.SkyRenderDesc_c, "aerial_sky_render_desc_defaults")
+    if sky_model is not None:
+        desc.sky_model = sky_model_from(sky_model)
+    if ground_albedo is not None:
+        desc.ground_albedo = float(ground_albedo)
     if turbidity is not None:
         desc.turbidity = float(turbidity)
     if sun is not None:

@@ -17,7 +17,7 @@ from ._handle import NativeHandle
 from .atmosphere import model_from_name
 from .context import context_for
 from .errors import InvalidArgumentError
-from .estimate import EstimateResult, estimate_options
+from .estimate import EstimateResult, estimate_options, warn_poor_fit
 from .images import View, _array_from_view
 from .projection import as_projection
 from .sky import as_direction
@@ -47,8 +47,10 @@ def tracker_options(**options):
 class TrackerResult:
     """One aerial_tracker_update(): the filtered T and what to do with the LUT.
 
-    estimate is this frame's EstimateResult when the frame was estimated, else None (skipped
-    because the sky and sun did not change, or no usable sky in the frame)."""
+    The filter runs on the estimates' attenuation_turbidity (the T that drives Γ), whatever the
+    sky model: turbidity (= attenuation_turbidity) and its σ are the filtered values. estimate is
+    this frame's EstimateResult when the frame was estimated, else None (skipped because the sky
+    and sun did not change, or no usable sky in the frame)."""
     turbidity: float
     turbidity_sigma: float
     estimated: bool
@@ -56,12 +58,15 @@ class TrackerResult:
     lut_rebuilt: bool
     lut_turbidity: float
     estimate: Optional[EstimateResult] = None
+    attenuation_turbidity: float = 0.0
+    attenuation_turbidity_sigma: float = 0.0
 
     @classmethod
-    def from_c(cls, r):
+    def from_c(cls, r, options=None, given_sun=None):
         return cls(r.turbidity, r.turbidity_sigma, bool(r.estimated), bool(r.sky_changed),
                    bool(r.lut_rebuilt), r.lut_turbidity,
-                   EstimateResult.from_c(r.estimate) if r.estimated else None)
+                   EstimateResult.from_c(r.estimate, options, given_sun) if r.estimated else None,
+                   r.attenuation_turbidity, r.attenuation_turbidity_sigma)
 
 
 class Tracker(NativeHandle):
@@ -92,9 +97,10 @@ class Tracker(NativeHandle):
         non-decreasing) with the sun direction → TrackerResult.
 
         projection: as for estimate_turbidity (None: fisheye-equidistant of the frame's size).
-        estimate_opts: aerial_estimate_options fields (sample_count=, seed=, robust_mode=, ...).
-        Raises NoDataError until a first frame with a usable sky; InvalidArgumentError when
-        time_s decreases.
+        estimate_opts: aerial_estimate_options fields (sample_count=, seed=, robust_mode=,
+        sky_model='preetham'|'hosek-wilkie', ground_albedo=, ...). Raises NoDataError until a
+        first frame with a usable sky; InvalidArgumentError when time_s decreases. A frame whose
+        estimate is flagged poor warns PoorFitWarning (reasons in result.estimate.warnings).
         """
         v = View(frame, "frame", transfer=transfer)
         proj = as_projection(projection, width=v.c.width, height=v.c.height)
@@ -104,10 +110,13 @@ class Tracker(NativeHandle):
             mask_view = View(sky_mask, "sky_mask", format="r8")
             o.sky_mask = mask_view.pointer
         r = N.defaults(N.TrackerResult_c, "aerial_tracker_result_defaults")
+        sun_c = as_direction(sun, "sun")
         with self._lock:
-            N.call("aerial_tracker_update", self.handle, v.ref, ctypes.byref(proj),
-                   as_direction(sun, "sun"), float(time_s), ctypes.byref(o), ctypes.byref(r))
-        return TrackerResult.from_c(r)
+            N.call("aerial_tracker_update", self.handle, v.ref, ctypes.byref(proj), sun_c,
+                   float(time_s), ctypes.byref(o), ctypes.byref(r))
+        result = TrackerResult.from_c(r, o, sun_c)
+        warn_poor_fit(result.estimate, "aerial_tracker_update", stacklevel=2)
+        return result
 
 
 class Video(NativeHandle):

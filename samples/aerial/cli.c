@@ -204,6 +204,30 @@ int cli_parse_projection(const char* command, int argc, char** argv, int width, 
   return 0;
 }
 
+int cli_parse_sky_model(const char* command, int argc, char** argv, int32_t* sky_model,
+                        double* ground_albedo) {
+  const char* name = cli_flag(argc, argv, "--sky-model");
+  int rc;
+  if (name) {
+    if (strcmp(name, "preetham") == 0)
+      *sky_model = AERIAL_SKY_MODEL_PREETHAM;
+    else if (strcmp(name, "hosek-wilkie") == 0)
+      *sky_model = AERIAL_SKY_MODEL_HOSEK_WILKIE;
+    else
+      return cli_usage_error(command, "--sky-model '%s': expected preetham or hosek-wilkie", name);
+  } else if (cli_has(argc, argv, "--sky-model")) {
+    return cli_usage_error(command, "--sky-model needs a value (preetham or hosek-wilkie)");
+  }
+  if (ground_albedo &&
+      (rc = cli_double(command, argc, argv, "--ground-albedo", 0, ground_albedo)))
+    return rc;
+  return 0;
+}
+
+const char* cli_sky_model_title(int32_t sky_model) {
+  return sky_model == AERIAL_SKY_MODEL_HOSEK_WILKIE ? "Hosek–Wilkie" : "Preetham";
+}
+
 /* ---- JSON ---- */
 static void json_sep(cli_json* j, const char* key) {
   if (j->depth > 0) {

@@ -43,6 +43,14 @@ int cli_apply_camera(const char* command, int argc, char** argv, aerial_context*
 int cli_parse_projection(const char* command, int argc, char** argv, int width, int height,
                          aerial_projection* projection);
 
+/* --sky-model preetham|hosek-wilkie into *sky_model and --ground-albedo A into *ground_albedo
+ * (either may be NULL when the command does not take it); absent flags leave the value as is.
+ * The albedo's range is checked by the library (its status message). */
+int cli_parse_sky_model(const char* command, int argc, char** argv, int32_t* sky_model,
+                        double* ground_albedo);
+/* "Preetham" / "Hosek–Wilkie" for human output. */
+const char* cli_sky_model_title(int32_t sky_model);
+
 /* Minimal JSON writer on stdout. */
 typedef struct cli_json {
   int depth;

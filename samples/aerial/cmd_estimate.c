@@ -69,7 +69,110 @@ int est_parse_options(const char* cmd, int argc, char** argv, aerial_estimate_op
   deg = o->sun_exclusion_rad * 180.0 / EST_PI;
   if ((rc = cli_double(cmd, argc, argv, "--sun-exclusion-deg", 0, &deg))) return rc;
   o->sun_exclusion_rad = deg * EST_PI / 180.0;
+  return est_parse_model_options(cmd, argc, argv, o);
+}
+
+/* --NAME in degrees into *rad (untouched when absent), checked against [lo, hi] (lo excluded when
+ * open_lo) here so that the message names the flag in degrees; the library checks the same ranges
+ * in radians. */
+static int parse_deg(const char* cmd, int argc, char** argv, const char* name, double lo,
+                     int open_lo, double hi, double* rad) {
+  double deg = *rad * 180.0 / EST_PI;
+  int rc = cli_double(cmd, argc, argv, name, 0, &deg);
+  if (rc) return rc;
+  if (cli_flag(argc, argv, name) && (deg < lo || (open_lo && deg == lo) || deg > hi))
+    return cli_usage_error(cmd, "%s %g: expected %s %g and <= %g degrees", name, deg,
+                           open_lo ? ">" : ">=", lo, hi);
+  *rad = deg * EST_PI / 180.0;
   return 0;
+}
+
+int est_parse_model_options(const char* cmd, int argc, char** argv, aerial_estimate_options* o) {
+  int rc;
+  if ((rc = cli_parse_sky_model(cmd, argc, argv, &o->sky_model, &o->ground_albedo))) return rc;
+  if ((rc = parse_deg(cmd, argc, argv, "--circumsolar-deg", 0, 0, 45, &o->circumsolar_rad)))
+    return rc;
+  if ((rc = parse_deg(cmd, argc, argv, "--sun-search-deg", 0, 0, 180, &o->sun_search_rad)))
+    return rc;
+  if ((rc = parse_deg(cmd, argc, argv, "--poor-fit-sun-moved-deg", 0, 1, 180,
+                      &o->poor_fit_sun_moved_rad)))
+    return rc;
+  if ((rc = cli_double(cmd, argc, argv, "--poor-fit-residual-rms", 0, &o->poor_fit_residual_rms)))
+    return rc;
+  if ((rc = cli_double(cmd, argc, argv, "--poor-fit-inlier-fraction", 0,
+                       &o->poor_fit_inlier_fraction)))
+    return rc;
+  return 0; /* albedo, RMS and fraction ranges: the library's status message */
+}
+
+void est_print_model_usage(int with_sun_search) {
+  aerial_estimate_options d;
+  const double k = 180.0 / EST_PI;
+  aerial_estimate_options_defaults(&d);
+  printf("       [--sky-model preetham|hosek-wilkie] [--ground-albedo A=%g] "
+         "[--circumsolar-deg C=%g]\n",
+         d.ground_albedo, d.circumsolar_rad * k);
+  if (with_sun_search)
+    printf("       [--sun-search-deg D=%g] [--poor-fit-residual-rms X=%g]\n"
+           "       [--poor-fit-inlier-fraction F=%g] [--poor-fit-sun-moved-deg M=%g] [--json]\n",
+           d.sun_search_rad * k, d.poor_fit_residual_rms, d.poor_fit_inlier_fraction,
+           d.poor_fit_sun_moved_rad * k);
+  else
+    printf("       [--poor-fit-residual-rms X=%g] [--poor-fit-inlier-fraction F=%g] [--json]\n",
+           d.poor_fit_residual_rms, d.poor_fit_inlier_fraction);
+}
+
+static double angle_between(aerial_direction a, aerial_direction b) {
+  double c = cos(a.zenith_rad) * cos(b.zenith_rad) +
+             sin(a.zenith_rad) * sin(b.zenith_rad) * cos(a.azimuth_rad - b.azimuth_rad);
+  return acos(c > 1 ? 1 : c < -1 ? -1 : c);
+}
+
+int est_warnings(const aerial_estimate_result* r, const aerial_estimate_options* o,
+                 aerial_direction given_sun, char w[EST_MAX_WARNINGS][EST_WARNING_CHARS]) {
+  int n = 0;
+  if (!(r->flags & AERIAL_ESTIMATE_POOR_FIT)) return 0;
+  if (r->flags & AERIAL_ESTIMATE_HIGH_RESIDUAL)
+    snprintf(w[n++], EST_WARNING_CHARS,
+             "high residual: RMS log-luminance residual %.3f > %.3f "
+             "(--poor-fit-residual-rms); the sky does not match the %s model with this sun",
+             r->residual_rms, o->poor_fit_residual_rms, cli_sky_model_title(r->sky_model));
+  if (r->flags & AERIAL_ESTIMATE_FEW_INLIERS) {
+    const int fitted = r->samples_used - r->circumsolar_excluded;
+    snprintf(w[n++], EST_WARNING_CHARS,
+             "few inliers: %d of %d fitted samples (%.0f%%) < %.0f%% (--poor-fit-inlier-fraction)",
+             r->inliers, fitted, fitted > 0 ? 100.0 * r->inliers / fitted : 0.0,
+             100.0 * o->poor_fit_inlier_fraction);
+  }
+  if (r->flags & AERIAL_ESTIMATE_AT_BOUND) {
+    const int hw = r->sky_model == AERIAL_SKY_MODEL_HOSEK_WILKIE;
+    const double lo = o->turbidity_min != 0 ? o->turbidity_min
+                      : hw                  ? AERIAL_HOSEK_TURBIDITY_MIN
+                                            : AERIAL_SKY_TURBIDITY_MIN;
+    const double hi = o->turbidity_max != 0 ? o->turbidity_max
+                      : hw                  ? AERIAL_HOSEK_TURBIDITY_MAX
+                                            : AERIAL_SKY_TURBIDITY_MAX;
+    snprintf(w[n++], EST_WARNING_CHARS, "T = %.3f at the %s model's bound [%g, %g]", r->turbidity,
+             cli_sky_model_title(r->sky_model), lo, hi);
+  }
+  if (r->flags & AERIAL_ESTIMATE_SUN_MOVED)
+    snprintf(w[n++], EST_WARNING_CHARS,
+             "refined sun moved %.1f° from the given one (> %.1f°, --poor-fit-sun-moved-deg): "
+             "zenith %.1f° azimuth %.1f° instead of %.1f° %.1f°",
+             angle_between(r->sun, given_sun) * 180.0 / EST_PI,
+             o->poor_fit_sun_moved_rad * 180.0 / EST_PI, r->sun.zenith_rad * 180.0 / EST_PI,
+             r->sun.azimuth_rad * 180.0 / EST_PI, given_sun.zenith_rad * 180.0 / EST_PI,
+             given_sun.azimuth_rad * 180.0 / EST_PI);
+  if (n == 0) /* a reason this CLI does not know yet */
+    snprintf(w[n++], EST_WARNING_CHARS, "poor fit (flags 0x%x): do not trust T",
+             (unsigned)r->flags);
+  return n;
+}
+
+void est_print_warnings(const char* prefix, char w[][EST_WARNING_CHARS], int count) {
+  int i;
+  fflush(stdout);
+  for (i = 0; i < count; ++i) fprintf(stderr, "warning: %s%s\n", prefix, w[i]);
 }
 
 int est_parse_sun_angles(const char* cmd, int argc, char** argv, aerial_direction* sun,
@@ -90,18 +193,66 @@ int est_parse_sun_angles(const char* cmd, int argc, char** argv, aerial_directio
   return 0;
 }
 
-void est_print(int json, const aerial_estimate_result* r, int runs, double seconds_total,
-               int with_airlight) {
-  double sum = 0, sum2 = 0, mean, sd;
+/* Summary warnings of all runs: one run's own; with several, each reason once with the runs that
+ * had it (the text of the first). */
+static int summary_warnings(const aerial_estimate_result* r, int runs,
+                            const aerial_estimate_options* o, aerial_direction given_sun,
+                            char out[EST_MAX_WARNINGS][EST_WARNING_CHARS]) {
+  static const uint32_t kinds[EST_MAX_WARNINGS] = {
+      AERIAL_ESTIMATE_HIGH_RESIDUAL, AERIAL_ESTIMATE_FEW_INLIERS, AERIAL_ESTIMATE_AT_BOUND,
+      AERIAL_ESTIMATE_SUN_MOVED};
+  int n = 0, kind, i;
+  char w[EST_MAX_WARNINGS][EST_WARNING_CHARS];
+  if (runs == 1) return est_warnings(&r[0], o, given_sun, out);
+  for (kind = 0; kind < EST_MAX_WARNINGS; ++kind) {
+    int count = 0, first = -1;
+    for (i = 0; i < runs; ++i)
+      if ((r[i].flags & AERIAL_ESTIMATE_POOR_FIT) && (r[i].flags & kinds[kind])) {
+        if (first < 0) first = i;
+        ++count;
+      }
+    if (first >= 0) {
+      aerial_estimate_result one = r[first];
+      one.flags = AERIAL_ESTIMATE_POOR_FIT | kinds[kind];
+      est_warnings(&one, o, given_sun, w);
+      if (count == 1)
+        snprintf(out[n++], EST_WARNING_CHARS, "run %d: %.250s", first, w[0]);
+      else
+        snprintf(out[n++], EST_WARNING_CHARS, "%d of %d runs (first: run %d): %.250s", count, runs,
+                 first, w[0]);
+    }
+  }
+  return n;
+}
+
+static void mean_std(const aerial_estimate_result* r, int runs, int attenuation, double* mean,
+                     double* sd) {
+  double sum = 0, sum2 = 0;
   int i;
-  for (i = 0; i < runs; ++i) sum += r[i].turbidity, sum2 += r[i].turbidity * r[i].turbidity;
-  mean = sum / runs;
-  sd = runs > 1 ? sqrt(fmax(0.0, (sum2 - runs * mean * mean) / (runs - 1))) : 0.0;
+  for (i = 0; i < runs; ++i) {
+    const double t = attenuation ? r[i].attenuation_turbidity : r[i].turbidity;
+    sum += t, sum2 += t * t;
+  }
+  *mean = sum / runs;
+  *sd = runs > 1 ? sqrt(fmax(0.0, (sum2 - runs * *mean * *mean) / (runs - 1))) : 0.0;
+}
+
+void est_print(int json, const aerial_estimate_result* r, int runs, double seconds_total,
+               int with_airlight, const aerial_estimate_options* o, aerial_direction given_sun) {
+  double mean, sd, att_mean, att_sd;
+  char summary[EST_MAX_WARNINGS][EST_WARNING_CHARS];
+  const int n_summary = summary_warnings(r, runs, o, given_sun, summary);
+  const int hw = o->sky_model == AERIAL_SKY_MODEL_HOSEK_WILKIE;
+  int i, k;
+  mean_std(r, runs, 0, &mean, &sd);
+  mean_std(r, runs, 1, &att_mean, &att_sd);
   if (json) {
     cli_json j = {0, {0}};
     json_begin_object(&j, NULL);
     json_begin_array(&j, "runs");
     for (i = 0; i < runs; ++i) {
+      char w[EST_MAX_WARNINGS][EST_WARNING_CHARS];
+      const int nw = est_warnings(&r[i], o, given_sun, w);
       json_begin_object(&j, NULL);
       json_number(&j, "turbidity", r[i].turbidity);
       json_number(&j, "turbidity_sigma", r[i].turbidity_sigma);
@@ -121,12 +272,30 @@ void est_print(int json, const aerial_estimate_result* r, int runs, double secon
         }
       }
       json_bool(&j, "robust_used", r[i].robust_used);
+      json_string(&j, "sky_model", aerial_sky_model_name(r[i].sky_model));
+      json_number(&j, "ground_albedo", r[i].ground_albedo);
+      json_number(&j, "attenuation_turbidity", r[i].attenuation_turbidity);
+      json_number(&j, "attenuation_turbidity_sigma", r[i].attenuation_turbidity_sigma);
+      json_number(&j, "residual_rms", r[i].residual_rms);
+      json_number(&j, "model_sigma", r[i].model_sigma);
+      json_int(&j, "circumsolar_excluded", r[i].circumsolar_excluded);
+      json_bool(&j, "poor_fit", (r[i].flags & AERIAL_ESTIMATE_POOR_FIT) != 0);
+      json_begin_array(&j, "warnings");
+      for (k = 0; k < nw; ++k) json_string(&j, NULL, w[k]);
+      json_end_array(&j);
       json_end_object(&j);
     }
     json_end_array(&j);
     json_number(&j, "turbidity_mean", mean);
     json_number(&j, "turbidity_std", sd);
     json_number(&j, "seconds_per_run", seconds_total / runs);
+    json_string(&j, "sky_model", aerial_sky_model_name(o->sky_model));
+    json_number(&j, "ground_albedo", o->ground_albedo);
+    json_number(&j, "attenuation_turbidity_mean", att_mean);
+    json_number(&j, "attenuation_turbidity_std", att_sd);
+    json_begin_array(&j, "warnings");
+    for (k = 0; k < n_summary; ++k) json_string(&j, NULL, summary[k]);
+    json_end_array(&j);
     json_end_object(&j);
     json_finish(&j);
   } else {
@@ -135,14 +304,24 @@ void est_print(int json, const aerial_estimate_result* r, int runs, double secon
       printf(" ± %.4f (std of %d runs)", sd, runs);
     else
       printf(" (σ_T %.4f)", r[0].turbidity_sigma);
+    if (hw) {
+      printf(" Hosek–Wilkie (ground albedo %g), attenuation T = %.4f", o->ground_albedo, att_mean);
+      if (runs > 1)
+        printf(" ± %.4f", att_sd);
+      else
+        printf(" (σ %.4f)", r[0].attenuation_turbidity_sigma);
+    }
     printf(", %d samples, %d inliers, %s%s, sun zenith %.2f° azimuth %.2f°, %.1f µs/run\n",
            r[0].samples_used, r[0].inliers, est_termination_name(r[0].termination),
            r[0].robust_used ? ", RANSAC" : "", r[0].sun.zenith_rad * 180.0 / EST_PI,
            r[0].sun.azimuth_rad * 180.0 / EST_PI, 1e6 * seconds_total / runs);
+    printf("residual RMS %.4f (log luminance), %d samples within %.1f° of the sun not fitted\n",
+           r[0].residual_rms, r[0].circumsolar_excluded, o->circumsolar_rad * 180.0 / EST_PI);
     if (with_airlight && (r[0].flags & AERIAL_ESTIMATE_AIRLIGHT_SET))
       printf("airlight (linear RGB) %.4f %.4f %.4f\n", r[0].airlight_rgb[0], r[0].airlight_rgb[1],
              r[0].airlight_rgb[2]);
   }
+  est_print_warnings("", summary, n_summary);
 }
 
 /* Mask image (any 8-bit format) → R8, non-zero first channel = sky. */
@@ -208,6 +387,8 @@ int cmd_estimate(int argc, char** argv) {
                                       "--mask",
                                       "--min-elevation-deg",
                                       "--sun-exclusion-deg",
+                                      EST_MODEL_FLAGS,
+                                      EST_SUN_SEARCH_FLAGS,
                                       "--json",
                                       "--help",
                                       NULL};
@@ -228,6 +409,8 @@ int cmd_estimate(int argc, char** argv) {
                                             "--mask",
                                             "--min-elevation-deg",
                                             "--sun-exclusion-deg",
+                                            EST_MODEL_FLAGS,
+                                            EST_SUN_SEARCH_FLAGS,
                                             NULL};
   const char* path;
   const char* mask_path = cli_flag(argc, argv, "--mask");
@@ -250,9 +433,15 @@ int cmd_estimate(int argc, char** argv) {
         "[--elevation-m H] |\n"
         "        --detect-sun) [--samples N=100] [--seed S=1] [--runs K=1] [--robust "
         "auto|off|ransac]\n"
-        "       [--refine-sun] [--mask FILE] [--min-elevation-deg E=5] [--sun-exclusion-deg R=5] "
-        "[--json]\n"
-        "Turbidity from a sky frame (Eq. 9 against the Preetham sky); run k uses seed S + k.\n");
+        "       [--refine-sun] [--mask FILE] [--min-elevation-deg E=5] [--sun-exclusion-deg "
+        "R=5]\n");
+    est_print_model_usage(1);
+    printf(
+        "Turbidity from a sky frame (Eq. 9 against the Preetham or Hosek–Wilkie sky); run k\n"
+        "uses seed S + k. Samples within C of the sun are not fitted; --refine-sun searches the\n"
+        "sun within D first. A poor fit (residual RMS > X, inliers < F, T at the model's bound,\n"
+        "or the refined sun moved > M) prints 'warning: ...' lines on stderr (exit status 0).\n"
+        "attenuation_turbidity is the Preetham T that drives Γ and LUTs (= T for Preetham).\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
@@ -317,7 +506,7 @@ int cmd_estimate(int argc, char** argv) {
       goto done;
     }
   }
-  est_print(cli_has(argc, argv, "--json"), results, runs, now_s() - t0, 1);
+  est_print(cli_has(argc, argv, "--json"), results, runs, now_s() - t0, 1, &o, sun);
   rc = 0;
 done:
   free(results);

@@ -106,11 +106,19 @@ int cmd_estimate_samples(int argc, char** argv) {
                                       "--seed",
                                       "--robust",
                                       "--refine-sun",
+                                      EST_MODEL_FLAGS,
+                                      EST_SUN_SEARCH_FLAGS,
                                       "--json",
                                       "--help",
                                       NULL};
-  static const char* const value_flags[] = {"--sun-zenith-deg", "--sun-azimuth-deg", "--runs",
-                                            "--seed",           "--robust",          NULL};
+  static const char* const value_flags[] = {"--sun-zenith-deg",
+                                            "--sun-azimuth-deg",
+                                            "--runs",
+                                            "--seed",
+                                            "--robust",
+                                            EST_MODEL_FLAGS,
+                                            EST_SUN_SEARCH_FLAGS,
+                                            NULL};
   const char* path;
   aerial_direction* dirs = NULL;
   double* lum = NULL;
@@ -125,10 +133,14 @@ int cmd_estimate_samples(int argc, char** argv) {
     printf(
         "usage: aerial estimate-samples FILE.csv --sun-zenith-deg Z --sun-azimuth-deg A [--runs "
         "K]\n"
-        "       [--seed S=1] [--robust auto|off|ransac] [--refine-sun] [--json]\n"
+        "       [--seed S=1] [--robust auto|off|ransac] [--refine-sun]\n");
+    est_print_model_usage(1);
+    printf(
         "Turbidity from explicit samples: CSV header zenith_deg,azimuth_deg,luminance (relative, "
         "any\n"
-        "scale); all rows are used. Run k uses seed S + k (RANSAC only).\n");
+        "scale); all rows are used except those within C of the sun. Run k uses seed S + k\n"
+        "(RANSAC only). Poor fits print 'warning: ...' lines on stderr, as for 'aerial "
+        "estimate'.\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
@@ -154,7 +166,7 @@ int cmd_estimate_samples(int argc, char** argv) {
       goto done;
     }
   }
-  est_print(cli_has(argc, argv, "--json"), results, runs, now_s() - t0, 0);
+  est_print(cli_has(argc, argv, "--json"), results, runs, now_s() - t0, 0, &o, sun);
   rc = 0;
 done:
   free(results);

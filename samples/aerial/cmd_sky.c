@@ -1,4 +1,5 @@
-/* aerial sky: render a Preetham sky into a projection (linear EXR or sRGB PNG/JPEG), per CLI.md. */
+/* aerial sky: render a Preetham or Hosek–Wilkie sky into a projection (linear EXR or sRGB
+ * PNG/JPEG), per CLI.md. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,6 +29,8 @@ int cmd_sky(int argc, char** argv) {
                                       "--calib",
                                       "--size",
                                       "--exposure",
+                                      "--sky-model",
+                                      "--ground-albedo",
                                       "-o",
                                       "--json",
                                       "--help",
@@ -47,8 +50,10 @@ int cmd_sky(int argc, char** argv) {
         "usage: aerial sky --turbidity T --sun-zenith-deg Z --sun-azimuth-deg A [--projection "
         "...]\n"
         "       [--fov-deg F] [--north-deg A] [--calib FILE] --size W[xH] [--exposure E=0.05] -o "
-        "FILE [--json]\n"
-        "Preetham sky (Eq. 6); EXR is linear float, PNG/JPEG sRGB 8-bit. Below the horizon is "
+        "FILE\n"
+        "       [--sky-model preetham|hosek-wilkie] [--ground-albedo A=0.2] [--json]\n"
+        "Preetham sky (Eq. 6; the default) or Hosek–Wilkie 2012 (T 1–10, ground albedo 0–1, used\n"
+        "by hosek-wilkie only); EXR is linear float, PNG/JPEG sRGB 8-bit. Below the horizon is "
         "black.\n");
     return 0;
   }
@@ -58,6 +63,7 @@ int cmd_sky(int argc, char** argv) {
   if ((rc = cli_double(cmd, argc, argv, "--sun-zenith-deg", 1, &z))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--sun-azimuth-deg", 1, &a))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--exposure", 0, &d.exposure))) return rc;
+  if ((rc = cli_parse_sky_model(cmd, argc, argv, &d.sky_model, &d.ground_albedo))) return rc;
   d.sun.zenith_rad = z * deg_to_rad;
   d.sun.azimuth_rad = a * deg_to_rad;
   if (!size) return cli_usage_error(cmd, "--size W[xH] is required");
@@ -93,11 +99,15 @@ int cmd_sky(int argc, char** argv) {
     json_begin_object(&j, NULL);
     json_string(&j, "file", out);
     json_number(&j, "luminance_max", lmax);
+    json_string(&j, "sky_model", aerial_sky_model_name(d.sky_model));
+    json_number(&j, "ground_albedo", d.ground_albedo);
     json_end_object(&j);
     json_finish(&j);
   } else {
-    printf("wrote %s (%dx%d, %s), peak luminance %.0f cd/m²\n", out, w, h,
-           aerial_projection_name(proj.kind), lmax);
+    printf("wrote %s (%dx%d, %s, %s sky", out, w, h, aerial_projection_name(proj.kind),
+           cli_sky_model_title(d.sky_model));
+    if (d.sky_model == AERIAL_SKY_MODEL_HOSEK_WILKIE) printf(", ground albedo %g", d.ground_albedo);
+    printf("), peak luminance %.0f cd/m²\n", lmax);
   }
   return 0;
 }

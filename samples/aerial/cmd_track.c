@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "estimate_common.h"
 
 static const double k_deg = 3.14159265358979323846 / 180.0;
 
@@ -32,13 +33,14 @@ int cmd_track(int argc, char** argv) {
                                       "--samples",
                                       "--seed",
                                       "--robust",
+                                      EST_MODEL_FLAGS,
                                       "--json",
                                       "--help",
                                       NULL};
   static const char* const value_flags[] = {
       "--projection",      "--fov-deg",   "--north-deg", "--calib",  "--sun-zenith-deg",
       "--sun-azimuth-deg", "--utc-start", "--fps",       "--lat",    "--lon",
-      "--elevation-m",     "--samples",   "--seed",      "--robust", NULL};
+      "--elevation-m",     "--samples",   "--seed",      "--robust", EST_MODEL_FLAGS, NULL};
   const char* source = cli_positional(argc, argv, value_flags);
   const char* robust = cli_flag(argc, argv, "--robust");
   const int json = cli_has(argc, argv, "--json");
@@ -56,9 +58,14 @@ int cmd_track(int argc, char** argv) {
         "N]\n"
         "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc-start TIME --fps F --lat DEG --lon "
         "DEG)\n"
-        "       [--samples N] [--seed S] [--robust auto|off|ransac] [--json]\n"
+        "       [--samples N] [--seed S] [--robust auto|off|ransac]\n");
+    est_print_model_usage(0);
+    printf(
         "Filtered turbidity per frame; frames whose sky did not change are not re-estimated, and\n"
-        "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n");
+        "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n"
+        "The filter runs on the attenuation T (the Preetham T that drives Γ; for Hosek–Wilkie the\n"
+        "Preetham equivalent of each frame's fit). Poor fits print 'warning: frame N: ...' lines\n"
+        "on stderr.\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
@@ -88,6 +95,7 @@ int cmd_track(int argc, char** argv) {
     else
       return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
   }
+  if ((rc = est_parse_model_options(cmd, argc, argv, &opt))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--fps", 0, &fps))) return rc;
   if (cli_has(argc, argv, "--fps") && !(fps > 0))
     return cli_usage_error(cmd, "--fps %g: must be > 0", fps);
@@ -162,23 +170,52 @@ int cmd_track(int argc, char** argv) {
       rc = cli_status_error(cmd, s);
       goto done;
     }
-    if (json) {
-      cli_json j = {0, {0}};
-      json_begin_object(&j, NULL);
-      json_int(&j, "frame", frame_no);
-      json_number(&j, "time_s", t);
-      json_number(&j, "turbidity", res.turbidity);
-      json_number(&j, "turbidity_sigma", res.turbidity_sigma);
-      json_bool(&j, "estimated", res.estimated);
-      json_bool(&j, "lut_rebuilt", res.lut_rebuilt);
-      json_number(&j, "lut_turbidity", res.lut_turbidity);
-      json_number(&j, "seconds", now_s() - t0);
-      json_end_object(&j);
-      json_finish(&j);
-    } else {
-      printf("frame %4d  t %7.2f s  T %.4f ± %.4f  %s%s\n", frame_no, t, res.turbidity,
-             res.turbidity_sigma, res.estimated ? "estimated" : "skipped  ",
-             res.lut_rebuilt ? "  LUT rebuilt" : "");
+    {
+      const int estimated = res.estimated && res.estimate.termination != AERIAL_TERMINATION_FAILURE;
+      char w[EST_MAX_WARNINGS][EST_WARNING_CHARS];
+      char prefix[32];
+      const int nw = estimated ? est_warnings(&res.estimate, &opt, sun, w) : 0;
+      int k;
+      if (json) {
+        cli_json j = {0, {0}};
+        json_begin_object(&j, NULL);
+        json_int(&j, "frame", frame_no);
+        json_number(&j, "time_s", t);
+        json_number(&j, "turbidity", res.turbidity);
+        json_number(&j, "turbidity_sigma", res.turbidity_sigma);
+        json_bool(&j, "estimated", res.estimated);
+        json_bool(&j, "lut_rebuilt", res.lut_rebuilt);
+        json_number(&j, "lut_turbidity", res.lut_turbidity);
+        json_number(&j, "seconds", now_s() - t0);
+        json_string(&j, "sky_model", aerial_sky_model_name(opt.sky_model));
+        json_number(&j, "ground_albedo", opt.ground_albedo);
+        json_number(&j, "attenuation_turbidity", res.attenuation_turbidity);
+        json_number(&j, "attenuation_turbidity_sigma", res.attenuation_turbidity_sigma);
+        /* this frame's fit (null when the frame was not estimated) */
+        json_number(&j, "frame_turbidity", estimated ? res.estimate.turbidity : NAN);
+        json_number(&j, "residual_rms", estimated ? res.estimate.residual_rms : NAN);
+        json_number(&j, "circumsolar_excluded",
+                    estimated ? (double)res.estimate.circumsolar_excluded : NAN);
+        json_bool(&j, "poor_fit", estimated && (res.estimate.flags & AERIAL_ESTIMATE_POOR_FIT));
+        json_begin_array(&j, "warnings");
+        for (k = 0; k < nw; ++k) json_string(&j, NULL, w[k]);
+        json_end_array(&j);
+        json_end_object(&j);
+        json_finish(&j);
+      } else {
+        printf("frame %4d  t %7.2f s  T %.4f ± %.4f", frame_no, t, res.turbidity,
+               res.turbidity_sigma);
+        if (opt.sky_model == AERIAL_SKY_MODEL_HOSEK_WILKIE) {
+          if (estimated)
+            printf("  (attenuation T; Hosek–Wilkie T %.4f)", res.estimate.turbidity);
+          else
+            printf("  (attenuation T)");
+        }
+        printf("  %s%s\n", res.estimated ? "estimated" : "skipped  ",
+               res.lut_rebuilt ? "  LUT rebuilt" : "");
+      }
+      snprintf(prefix, sizeof prefix, "frame %d: ", frame_no);
+      est_print_warnings(prefix, w, nw);
     }
     ++frame_no;
   }

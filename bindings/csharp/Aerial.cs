@@ -9,6 +9,7 @@
 // A symbol that the loaded library does not export throws EntryPointNotFoundException when first
 // called, not when the assembly loads.
 using System;
+using System.Collections.Generic;
 using System.Runtime.InteropServices;
 using System.Text;
 
@@ -39,11 +40,17 @@ namespace Aerial
     public enum ProjectionKind { FisheyeEquidistant = 0, FisheyeEquisolid = 1, Equirectangular = 2, KannalaBrandt = 3 }
     public enum RobustMode { Auto = 0, Off = 1, Ransac = 2 }
     public enum Termination { Converged = 0, NoConvergence = 1, Failure = 2 }
+    /// <summary>aerial_sky_model: the sky model an estimate fits or a sky render draws.</summary>
+    public enum SkyModel { Preetham = 0, HosekWilkie = 1 }
 
     [Flags]
     public enum EstimateFlags : uint
     {
         None = 0, RansacSkipped = 0x1, RansacUsed = 0x2, SunRefined = 0x4, AtBound = 0x8, AirlightSet = 0x10,
+        PoorFit = 0x20,       // do not trust T: one of the three below, or AtBound
+        HighResidual = 0x40,  // ResidualRms > options.PoorFitResidualRms
+        FewInliers = 0x80,    // inliers < PoorFitInlierFraction of the fitted samples
+        SunMoved = 0x100,     // the refined sun is > PoorFitSunMovedRad from the given one
     }
 
     // ------------------------------------------------------------------------------------------
@@ -205,10 +212,34 @@ namespace Aerial
         public double SunExclusionRad;
         public double SaturationLevel;
         public double DarkLevel;
-        public double TurbidityMin;
-        public double TurbidityMax;
+        public double TurbidityMin;      // 0 (default): the sky model's bound (Preetham 1.7, Hosek–Wilkie 1)
+        public double TurbidityMax;      // 0 (default): the sky model's bound (Preetham 25, Hosek–Wilkie 10)
         public fixed double LuminanceWeights[3];
         public IntPtr SkyMask;           // const aerial_image_view* (optional)
+        // appended in 0.2.0
+        public int SkyModel;             // SkyModel. Default Preetham
+        public double GroundAlbedo;      // Hosek–Wilkie's ground albedo, [0, 1]. Default 0.2
+        public double SunSearchRad;      // RefineSun: coarse sun search radius. Default 25°
+        public double CircumsolarRad;    // samples this close to the sun are not fitted. Default 10°
+        public double PoorFitResidualRms;    // PoorFit above this RMS log residual. Default 0.25
+        public double PoorFitInlierFraction; // PoorFit below this inlier fraction. Default 0.5
+        public double PoorFitSunMovedRad;    // PoorFit when the refined sun moved more. Default 20°
+
+        /// <summary>SkyModel as the enum.</summary>
+        public Aerial.SkyModel Model
+        {
+            get { return (Aerial.SkyModel)SkyModel; }
+            set { SkyModel = (int)value; }
+        }
+
+        /// <summary>The turbidity bounds a fit uses: TurbidityMin/Max with 0 replaced by the sky
+        /// model's domain.</summary>
+        public void EffectiveTurbidityBounds(out double min, out double max)
+        {
+            bool hw = SkyModel == (int)Aerial.SkyModel.HosekWilkie;
+            min = TurbidityMin != 0 ? TurbidityMin : hw ? Native.HosekTurbidityMin : Native.SkyTurbidityMin;
+            max = TurbidityMax != 0 ? TurbidityMax : hw ? Native.HosekTurbidityMax : Native.SkyTurbidityMax;
+        }
 
         public static EstimateOptions Defaults()
         {
@@ -234,6 +265,60 @@ namespace Aerial
         public uint Flags;               // EstimateFlags
         public Direction Sun;
         public fixed double AirlightRgb[3];
+        // appended in 0.2.0
+        public int SkyModel;             // SkyModel fitted
+        public int CircumsolarExcluded;  // samples left out within CircumsolarRad of the sun
+        public double GroundAlbedo;      // the albedo assumed (Hosek–Wilkie)
+        public double AttenuationTurbidity;      // the T that drives Γ, LUTs and apply (= Turbidity for Preetham)
+        public double AttenuationTurbiditySigma; // its 1σ
+        public double ResidualRms;       // RMS log-luminance residual over the inliers
+        public double ModelSigma;        // model-error scale beyond the input's noise
+
+        public Aerial.SkyModel Model { get { return (Aerial.SkyModel)SkyModel; } }
+        public EstimateFlags FlagSet { get { return (EstimateFlags)Flags; } }
+        public bool IsPoorFit { get { return (Flags & (uint)EstimateFlags.PoorFit) != 0; } }
+
+        /// <summary>One human-readable reason per poor-fit flag (high residual, few inliers, T at a
+        /// bound, sun moved), with the values and the thresholds of `options` (the options of the
+        /// fit); givenSun: the sun passed in, for how far the refined one moved (null: not said).</summary>
+        public List<string> GetWarnings(EstimateOptions options, Direction? givenSun)
+        {
+            var inv = System.Globalization.CultureInfo.InvariantCulture;
+            var w = new List<string>();
+            string model = Api.SkyModelName((Aerial.SkyModel)SkyModel) ?? SkyModel.ToString(inv);
+            if ((Flags & (uint)EstimateFlags.HighResidual) != 0)
+                w.Add(string.Format(inv, "high residual: RMS log-luminance residual {0:F3} > PoorFitResidualRms {1:F3}",
+                                    ResidualRms, options.PoorFitResidualRms));
+            if ((Flags & (uint)EstimateFlags.FewInliers) != 0)
+            {
+                int fitted = SamplesUsed - CircumsolarExcluded;
+                w.Add(string.Format(inv, "few inliers: {0} of {1} fitted samples ({2:F0} %) < PoorFitInlierFraction {3:F0} %",
+                                    Inliers, fitted, fitted > 0 ? 100.0 * Inliers / fitted : 0.0,
+                                    100.0 * options.PoorFitInlierFraction));
+            }
+            if ((Flags & (uint)EstimateFlags.AtBound) != 0)
+            {
+                var o = options;
+                o.SkyModel = SkyModel;
+                double lo, hi;
+                o.EffectiveTurbidityBounds(out lo, out hi);
+                w.Add(string.Format(inv, "turbidity at a bound: T = {0:F3} on the {1} bound of [{2}, {3}] ({4})",
+                                    Turbidity, Math.Abs(Turbidity - lo) <= Math.Abs(Turbidity - hi) ? "lower" : "upper",
+                                    lo, hi, options.TurbidityMin == 0 && options.TurbidityMax == 0
+                                                ? "the " + model + " model's domain" : "TurbidityMin/TurbidityMax"));
+            }
+            if ((Flags & (uint)EstimateFlags.SunMoved) != 0)
+            {
+                double limit = options.PoorFitSunMovedRad * 180.0 / Math.PI;
+                if (givenSun.HasValue)
+                    w.Add(string.Format(inv, "sun moved: the refined sun is {0:F1}° from the given one (> PoorFitSunMovedRad {1:F1}°)",
+                                        Api.AngleBetween(Sun, givenSun.Value) * 180.0 / Math.PI, limit));
+                else
+                    w.Add(string.Format(inv, "sun moved: the refined sun is more than PoorFitSunMovedRad {0:F1}° from the given one", limit));
+            }
+            if (IsPoorFit && w.Count == 0) w.Add(string.Format(inv, "poor fit (flags 0x{0:x})", Flags));
+            return w;
+        }
 
         public static EstimateResult Defaults()
         {
@@ -271,13 +356,16 @@ namespace Aerial
     public struct TrackerResult
     {
         public uint StructSize;
-        public double Turbidity;             // filtered T
+        public double Turbidity;             // filtered T (the estimates' attenuation T, = AttenuationTurbidity)
         public double TurbiditySigma;        // filtered 1σ
         public int Estimated;                // bool: this frame was estimated (0: skipped, or no usable sky)
         public int SkyChanged;               // bool: the probes changed (always 1 on the first frame)
         public int LutRebuilt;               // bool: LutTurbidity changed: refill the texture with it
         public double LutTurbidity;          // the T the LUT should hold
         public EstimateResult Estimate;      // this frame's estimate when Estimated (else termination Failure)
+        // appended in 0.2.0
+        public double AttenuationTurbidity;      // filtered attenuation T (the filter runs on it)
+        public double AttenuationTurbiditySigma; // its filtered 1σ
 
         public bool IsEstimated { get { return Estimated != 0; } }
         public bool IsSkyChanged { get { return SkyChanged != 0; } }
@@ -299,6 +387,15 @@ namespace Aerial
         public Direction Sun;
         public double Exposure;
         public IntPtr Projection;        // const aerial_projection* (NULL: fisheye of the image size)
+        // appended in 0.2.0
+        public int SkyModel;             // SkyModel. Default Preetham
+        public double GroundAlbedo;      // Hosek–Wilkie only. Default 0.2
+
+        public Aerial.SkyModel Model
+        {
+            get { return (Aerial.SkyModel)SkyModel; }
+            set { SkyModel = (int)value; }
+        }
 
         public static SkyRenderDesc Defaults()
         {
@@ -461,6 +558,9 @@ namespace Aerial
         public const double LutTurbidityEpsilon = 0.25;   // AERIAL_LUT_TURBIDITY_EPSILON
         public const double SkyTurbidityMin = 1.7;        // AERIAL_SKY_TURBIDITY_MIN
         public const double SkyTurbidityMax = 25.0;       // AERIAL_SKY_TURBIDITY_MAX
+        public const double HosekTurbidityMin = 1.0;      // AERIAL_HOSEK_TURBIDITY_MIN
+        public const double HosekTurbidityMax = 10.0;     // AERIAL_HOSEK_TURBIDITY_MAX
+        public const double DefaultGroundAlbedo = 0.2;    // AERIAL_DEFAULT_GROUND_ALBEDO
         const CallingConvention CC = CallingConvention.Cdecl;
 
         // status, errors, version
@@ -483,6 +583,9 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_luminance_ratio(double turbidity, Direction sun, Direction view, Direction reference, out double ratio);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_xyY(double turbidity, Direction sun, Direction view, [Out] double[] xyY);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_zenith_xyY(double turbidity, double sunZenithRad, [Out] double[] xyY);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_sky_model_name(int skyModel);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_hosek_wilkie_xyz(double turbidity, double groundAlbedo, double sunElevationRad, double viewZenithRad, double gammaRad, [Out] double[] xyz);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_turbidity_of_hosek_wilkie(double turbidity, double groundAlbedo, double sunZenithRad, out double attenuationTurbidity);
 
         // context and cameras
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_options_defaults(ref ContextOptions options);
@@ -649,6 +752,65 @@ namespace Aerial
                   "aerial_lut_params_to_uv");
         }
 
+        /// <summary>"preetham" or "hosek-wilkie"; null for an unknown value.</summary>
+        public static string SkyModelName(SkyModel model) { return Utf8(Native.aerial_sky_model_name((int)model)); }
+
+        /// <summary>Hosek–Wilkie 2012 F·L_M of X, Y, Z (Y·683 is cd/m²) at view zenith θ and angle γ
+        /// to the sun, for a sun elevation η (SPEC §6). AerialOutOfDomainException outside the domain.</summary>
+        public static double[] HosekWilkieXyz(double turbidity, double groundAlbedo, double sunElevationRad,
+                                              double viewZenithRad, double gammaRad)
+        {
+            var xyz = new double[3];
+            Check(Native.aerial_sky_hosek_wilkie_xyz(turbidity, groundAlbedo, sunElevationRad, viewZenithRad, gammaRad, xyz),
+                  "aerial_sky_hosek_wilkie_xyz");
+            return xyz;
+        }
+
+        /// <summary>The Preetham T of a Hosek–Wilkie sky (an estimate's AttenuationTurbidity).</summary>
+        public static double AttenuationTurbidityOfHosekWilkie(double turbidity, double groundAlbedo, double sunZenithRad)
+        {
+            double t;
+            Check(Native.aerial_attenuation_turbidity_of_hosek_wilkie(turbidity, groundAlbedo, sunZenithRad, out t),
+                  "aerial_attenuation_turbidity_of_hosek_wilkie");
+            return t;
+        }
+
+        /// <summary>Great-circle angle (rad) between two directions.</summary>
+        public static double AngleBetween(Direction a, Direction b)
+        {
+            double c = Math.Sin(a.ZenithRad) * Math.Sin(b.ZenithRad) * Math.Cos(a.AzimuthRad - b.AzimuthRad)
+                     + Math.Cos(a.ZenithRad) * Math.Cos(b.ZenithRad);
+            return Math.Acos(Math.Max(-1.0, Math.Min(1.0, c)));
+        }
+
+        /// <summary>Estimate T from a sky frame (aerial_estimate_turbidity). The projection's size
+        /// must match the frame. Throws on failure (Status.NotConverged: the fit gave up).</summary>
+        public static Estimate EstimateTurbidity(ImageView sky, Projection projection, Direction sun, EstimateOptions options)
+        {
+            var r = EstimateResult.Defaults();
+            Check(Native.aerial_estimate_turbidity(ref sky, ref projection, sun, ref options, ref r), "aerial_estimate_turbidity");
+            return new Estimate(r, options, sun);
+        }
+
+        /// <summary>Estimate T from explicit samples: directions and relative luminances (any
+        /// positive scale), e.g. a sky scanner's.</summary>
+        public static Estimate EstimateTurbiditySamples(Direction[] directions, double[] luminance, Direction sun,
+                                                        EstimateOptions options)
+        {
+            if (directions == null) throw new ArgumentNullException("directions");
+            if (luminance == null || luminance.Length != directions.Length)
+                throw new ArgumentException("luminance must hold one value per direction", "luminance");
+            var r = EstimateResult.Defaults();
+            Check(Native.aerial_estimate_turbidity_samples(directions, luminance, directions.Length, sun, ref options, ref r),
+                  "aerial_estimate_turbidity_samples");
+            return new Estimate(r, options, sun);
+        }
+
+        public static Estimate EstimateTurbiditySamples(Direction[] directions, double[] luminance, Direction sun)
+        {
+            return EstimateTurbiditySamples(directions, luminance, sun, EstimateOptions.Defaults());
+        }
+
         public static SunPosition SunPosition(SunQuery query)
         {
             var p = new SunPosition { StructSize = (uint)Marshal.SizeOf(typeof(SunPosition)) };
@@ -681,6 +843,37 @@ namespace Aerial
             }
             return list;
         }
+    }
+
+    /// <summary>The result of an estimate with what the safe layer adds: the sky model as an enum
+    /// and the poor-fit Warnings (one string per reason; empty for a trusted fit). Result is the
+    /// aerial_estimate_result itself.</summary>
+    public sealed class Estimate
+    {
+        public EstimateResult Result { get; private set; }
+        public IList<string> Warnings { get; private set; }
+
+        public Estimate(EstimateResult result, EstimateOptions options, Direction? givenSun)
+        {
+            Result = result;
+            Warnings = result.GetWarnings(options, givenSun).AsReadOnly();
+        }
+
+        public SkyModel SkyModel { get { return Result.Model; } }
+        public double Turbidity { get { return Result.Turbidity; } }                 // the model's own T
+        public double TurbiditySigma { get { return Result.TurbiditySigma; } }
+        public double AttenuationTurbidity { get { return Result.AttenuationTurbidity; } } // drives Γ, LUTs, apply
+        public double AttenuationTurbiditySigma { get { return Result.AttenuationTurbiditySigma; } }
+        public double GroundAlbedo { get { return Result.GroundAlbedo; } }
+        public double ResidualRms { get { return Result.ResidualRms; } }
+        public double ModelSigma { get { return Result.ModelSigma; } }
+        public int SamplesUsed { get { return Result.SamplesUsed; } }
+        public int Inliers { get { return Result.Inliers; } }
+        public int CircumsolarExcluded { get { return Result.CircumsolarExcluded; } }
+        public Termination Termination { get { return (Termination)Result.Termination; } }
+        public EstimateFlags Flags { get { return (EstimateFlags)Result.Flags; } }
+        public Direction Sun { get { return Result.Sun; } }
+        public bool IsPoorFit { get { return Result.IsPoorFit; } }
     }
 
     /// <summary>An aerial_context: spectral grid + camera sensitivity. Compute calls may run

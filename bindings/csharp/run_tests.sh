@@ -24,6 +24,7 @@ cmp "$here/Shaders/aerial.hlsl" "$repo/bindings/shaders/aerial.hlsl" || {
 cc -std=c99 -O1 -Wall -Wextra -o "$work/reference" "$here/Tests/reference.c" \
    -I"$repo/capi/include" -I"$build/generated" -L"$build" -laerial -Wl,-rpath,"$build"
 "$work/reference" > "$work/reference.csv"
+"$work/reference" layout > "$work/layout.csv"   # sizeof/offsetof of the header's structs
 
 mcs -nologo -unsafe -warnaserror+ -target:library -out:"$work/Aerial.dll" "$here/Aerial.cs"
 mcs -nologo -target:library -out:"$work/Aerial.Tests.dll" -r:"$work/Aerial.dll" -r:"$nunit_dll" \
@@ -31,5 +32,6 @@ mcs -nologo -target:library -out:"$work/Aerial.Tests.dll" -r:"$work/Aerial.dll" 
 cp "$nunit_dll" "$work/"
 export LD_LIBRARY_PATH="$build${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export AERIAL_CSHARP_REFERENCE="$work/reference.csv"
+export AERIAL_CSHARP_LAYOUT="$work/layout.csv"
 cd "$work"
 nunit-console -nologo -labels "$work/Aerial.Tests.dll" -xml="$work/TestResult.xml"

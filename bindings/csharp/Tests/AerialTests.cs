@@ -1,6 +1,7 @@
 // NUnit 2.6 tests of the C# binding (run on Mono by bindings/csharp/run_tests.sh; the same
 // attributes work under Unity's NUnit 3 test runner).
 using System;
+using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
 using System.Runtime.InteropServices;
@@ -44,6 +45,67 @@ namespace Aerial.Tests
             Assert.AreEqual(280, Marshal.SizeOf(typeof(CameraInfoNative)));
         }
 
+        // Every field of every header struct at the offset and with the size the C compiler gives
+        // it (Tests/reference.c layout, written by run_tests.sh), so a field in the wrong order or
+        // of the wrong type shows even where the total size happens to agree.
+        static readonly Dictionary<string, Type> Mirrors = new Dictionary<string, Type>
+        {
+            { "aerial_atmosphere", typeof(Atmosphere) }, { "aerial_direction", typeof(Direction) },
+            { "aerial_context_options", typeof(ContextOptions) }, { "aerial_camera_info", typeof(CameraInfoNative) },
+            { "aerial_lut_desc", typeof(LutDesc) }, { "aerial_image_view", typeof(ImageView) },
+            { "aerial_projection", typeof(Projection) }, { "aerial_sun_query", typeof(SunQuery) },
+            { "aerial_sun_position", typeof(SunPosition) }, { "aerial_estimate_options", typeof(EstimateOptions) },
+            { "aerial_estimate_result", typeof(EstimateResult) }, { "aerial_tracker_options", typeof(TrackerOptions) },
+            { "aerial_tracker_result", typeof(TrackerResult) }, { "aerial_sky_render_desc", typeof(SkyRenderDesc) },
+            { "aerial_render_options", typeof(RenderOptions) }, { "aerial_render_report", typeof(RenderReport) },
+        };
+
+        static string Pascal(string snake)
+        {
+            var parts = snake.Split('_');
+            for (int i = 0; i < parts.Length; ++i)
+                if (parts[i].Length > 0) parts[i] = char.ToUpperInvariant(parts[i][0]) + parts[i].Substring(1);
+            return string.Join("", parts);
+        }
+
+        [Test]
+        public void FieldOffsetsMatchTheCCompiler()
+        {
+            string path = Environment.GetEnvironmentVariable("AERIAL_CSHARP_LAYOUT");
+            if (string.IsNullOrEmpty(path)) Assert.Ignore("AERIAL_CSHARP_LAYOUT not set (run_tests.sh sets it)");
+            var inv = CultureInfo.InvariantCulture;
+            var seen = new HashSet<string>();
+            var fieldCount = new Dictionary<string, int>();
+            foreach (var line in File.ReadAllLines(path))
+            {
+                var f = line.Split(',');
+                if (f[0] == "struct") continue;
+                Type t;
+                Assert.That(Mirrors.TryGetValue(f[0], out t), "no C# mirror listed for " + f[0]);
+                int offset = int.Parse(f[2], inv), size = int.Parse(f[3], inv);
+                if (f[1] == "")
+                {
+                    Assert.AreEqual(size, Marshal.SizeOf(t), "sizeof(" + f[0] + ")");
+                    seen.Add(f[0]);
+                    continue;
+                }
+                var name = Pascal(f[1]);
+                var fi = t.GetField(name);
+                Assert.IsNotNull(fi, f[0] + "." + f[1] + ": no field " + t.Name + "." + name);
+                Assert.AreEqual(offset, (int)Marshal.OffsetOf(t, name), "offsetof(" + f[0] + ", " + f[1] + ")");
+                Assert.AreEqual(size, Marshal.SizeOf(fi.FieldType), "sizeof(" + f[0] + "." + f[1] + ")");
+                int n;
+                fieldCount[f[0]] = (fieldCount.TryGetValue(f[0], out n) ? n : 0) + 1;
+            }
+            foreach (var kv in Mirrors)
+            {
+                Assert.That(seen.Contains(kv.Key), kv.Key + " missing from the layout file");
+                int instanceFields = kv.Value.GetFields(System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.Public
+                                                        | System.Reflection.BindingFlags.NonPublic).Length;
+                Assert.AreEqual(fieldCount[kv.Key], instanceFields, kv.Key + ": C# mirror has fields the C struct lacks");
+            }
+        }
+
         [Test]
         public void DefaultsAreTheDocumentedOnes()
         {
@@ -55,6 +117,29 @@ namespace Aerial.Tests
             Assert.AreEqual(256, d.Width);
             Assert.AreEqual(64, d.Height);
             Assert.AreEqual(100000.0, d.MaxDistanceM);
+            var o = EstimateOptions.Defaults();
+            Assert.AreEqual(0.0, o.TurbidityMin, "0: the sky model's domain");
+            Assert.AreEqual(0.0, o.TurbidityMax, "0: the sky model's domain");
+            Assert.AreEqual(SkyModel.Preetham, o.Model);
+            Assert.AreEqual(Native.DefaultGroundAlbedo, o.GroundAlbedo);
+            Assert.AreEqual(25 * Math.PI / 180, o.SunSearchRad, 1e-12);
+            Assert.AreEqual(10 * Math.PI / 180, o.CircumsolarRad, 1e-12);
+            Assert.AreEqual(0.25, o.PoorFitResidualRms);
+            Assert.AreEqual(0.5, o.PoorFitInlierFraction);
+            Assert.AreEqual(20 * Math.PI / 180, o.PoorFitSunMovedRad, 1e-12);
+            Assert.AreEqual(100, o.SampleCount);
+            double lo, hi;
+            o.EffectiveTurbidityBounds(out lo, out hi);
+            Assert.AreEqual(new[] { Native.SkyTurbidityMin, Native.SkyTurbidityMax }, new[] { lo, hi });
+            o.Model = SkyModel.HosekWilkie;
+            o.EffectiveTurbidityBounds(out lo, out hi);
+            Assert.AreEqual(new[] { Native.HosekTurbidityMin, Native.HosekTurbidityMax }, new[] { lo, hi });
+            var sky = SkyRenderDesc.Defaults();
+            Assert.AreEqual(SkyModel.Preetham, sky.Model);
+            Assert.AreEqual(0.2, sky.GroundAlbedo);
+            var e = EstimateResult.Defaults();
+            Assert.AreEqual((int)Termination.Failure, e.Termination);
+            Assert.AreEqual(0.0, TrackerResult.Defaults().AttenuationTurbidity);
         }
 
         [Test]
@@ -293,7 +378,7 @@ namespace Aerial.Tests
         // tracker to the same 0.01).
         const double FloatTTolerance = 0.01;
 
-        static float[] Sky(double turbidity)
+        static float[] Sky(double turbidity, SkyModel model = SkyModel.Preetham)
         {
             var px = new float[Size * Size * 3];
             var pin = GCHandle.Alloc(px, GCHandleType.Pinned);
@@ -304,6 +389,7 @@ namespace Aerial.Tests
                 var d = SkyRenderDesc.Defaults();
                 d.Turbidity = turbidity;
                 d.Sun = Sun;
+                d.Model = model;
                 double lmax;
                 Api.Check(Native.aerial_sky_render(ref d, ref v, out lmax), "aerial_sky_render");
             }
@@ -343,6 +429,43 @@ namespace Aerial.Tests
                 Assert.AreEqual("aerial_tracker_update", e.Function);
             }
             Assert.Throws<ObjectDisposedException>(() => tracker.Update(a, Size, Size, Sun, 10.0));
+        }
+
+        // The filter runs on the estimates' attenuation T: for a Hosek–Wilkie fit, the Preetham T
+        // of the fitted sky.
+        [Test]
+        public void TracksTheAttenuationTurbidityOfAHosekWilkieSky()
+        {
+            const double t = 4.0;
+            var frame = Sky(t, SkyModel.HosekWilkie);
+            double want = Api.AttenuationTurbidityOfHosekWilkie(t, Native.DefaultGroundAlbedo, Sun.ZenithRad);
+            var o = EstimateOptions.Defaults();
+            o.Model = SkyModel.HosekWilkie;
+            var projection = Projection.Defaults();
+            projection.Width = Size;
+            projection.Height = Size;
+            Tracker tracker;
+            using (var ctx = new Context()) tracker = new Tracker(ctx);
+            using (tracker)
+            {
+                var pin = GCHandle.Alloc(frame, GCHandleType.Pinned);
+                try
+                {
+                    var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = Size, Height = Size, StrideBytes = Size * 12,
+                                            Format = (int)PixelFormat.Rgb32F, Transfer = (int)TransferFunction.Linear };
+                    var r = tracker.Update(v, projection, Sun, 0.0, o);
+                    Assert.That(r.IsEstimated);
+                    Assert.AreEqual(SkyModel.HosekWilkie, r.Estimate.Model);
+                    Assert.AreEqual(t, r.Estimate.Turbidity, 0.05);
+                    Assert.AreEqual(want, r.Estimate.AttenuationTurbidity, 0.01);
+                    Assert.AreEqual(r.Turbidity, r.AttenuationTurbidity);
+                    Assert.AreEqual(r.TurbiditySigma, r.AttenuationTurbiditySigma, 1e-12);
+                    Assert.That(r.AttenuationTurbiditySigma > 0);
+                    Assert.AreEqual(want, r.AttenuationTurbidity, 0.01);
+                    Assert.AreEqual(0, r.Estimate.GetWarnings(o, Sun).Count);
+                }
+                finally { pin.Free(); }
+            }
         }
 
         [Test]
@@ -403,6 +526,143 @@ namespace Aerial.Tests
                 }
             }
             finally { Directory.Delete(dir, true); }
+        }
+    }
+
+    [TestFixture]
+    public class SkyModelTests
+    {
+        const double Deg = Math.PI / 180.0;
+        static readonly Direction Sun = new Direction(40 * Deg, 135 * Deg);
+
+        [Test]
+        public void ModelNames()
+        {
+            Assert.AreEqual("preetham", Api.SkyModelName(SkyModel.Preetham));
+            Assert.AreEqual("hosek-wilkie", Api.SkyModelName(SkyModel.HosekWilkie));
+            Assert.IsNull(Api.SkyModelName((SkyModel)7));
+        }
+
+        // SPEC §6, row 1: θ = 0, γ = 0, η = 55°, T = 2, albedo 0.
+        [Test]
+        public void HosekWilkieCheckValue()
+        {
+            var xyz = Api.HosekWilkieXyz(2.0, 0.0, 55 * Deg, 0.0, 0.0);
+            double[] want = { 7.38645, 7.71088, 11.8429 };
+            for (int c = 0; c < 3; ++c) Assert.AreEqual(want[c], xyz[c], 5e-6 * want[c], "channel " + "XYZ"[c]);
+            var e = Assert.Throws<AerialOutOfDomainException>(() => Api.HosekWilkieXyz(10.5, 0.0, 55 * Deg, 0.0, 0.0));
+            StringAssert.Contains("turbidity", e.LibraryMessage);
+            Assert.AreEqual("aerial_sky_hosek_wilkie_xyz", e.Function);
+            StringAssert.Contains("albedo", Assert.Throws<AerialOutOfDomainException>(
+                () => Api.HosekWilkieXyz(2.0, 1.5, 55 * Deg, 0.0, 0.0)).LibraryMessage);
+        }
+
+        // Samples of a Hosek–Wilkie sky (the library's own model), fitted with SkyModel.HosekWilkie.
+        static void HosekSamples(double t, double albedo, out Direction[] dirs, out double[] lum)
+        {
+            var d = new List<Direction>();
+            var y = new List<double>();
+            var rng = new Random(7);
+            while (d.Count < 150)
+            {
+                var v = new Direction(Math.Acos(Math.Cos(84 * Deg) + rng.NextDouble() * (1 - Math.Cos(84 * Deg))),
+                                      rng.NextDouble() * 2 * Math.PI);
+                double g = Api.AngleBetween(v, Sun);
+                if (g < 12 * Deg) continue;
+                d.Add(v);
+                y.Add(683.0 * Api.HosekWilkieXyz(t, albedo, Math.PI / 2 - Sun.ZenithRad, v.ZenithRad, g)[1]);
+            }
+            dirs = d.ToArray();
+            lum = y.ToArray();
+        }
+
+        [Test]
+        public void HosekWilkieEstimateFromSamples()
+        {
+            foreach (var albedo in new[] { 0.0, 0.2, 0.7 })
+                foreach (var t in new[] { 1.5, 3.2, 7.0 })
+                {
+                    Direction[] dirs;
+                    double[] lum;
+                    HosekSamples(t, albedo, out dirs, out lum);
+                    var o = EstimateOptions.Defaults();
+                    o.Model = SkyModel.HosekWilkie;
+                    o.GroundAlbedo = albedo;
+                    var r = Api.EstimateTurbiditySamples(dirs, lum, Sun, o);
+                    string what = string.Format(CultureInfo.InvariantCulture, "T {0} albedo {1}", t, albedo);
+                    Assert.AreEqual(Termination.Converged, r.Termination, what);
+                    Assert.AreEqual(SkyModel.HosekWilkie, r.SkyModel, what);
+                    Assert.AreEqual(albedo, r.GroundAlbedo, what);
+                    Assert.AreEqual(t, r.Turbidity, 1e-3, what);
+                    Assert.AreEqual(Api.AttenuationTurbidityOfHosekWilkie(r.Turbidity, albedo, Sun.ZenithRad),
+                                    r.AttenuationTurbidity, 1e-6, what);
+                    Assert.That(r.ResidualRms < 1e-3, what);
+                    Assert.AreEqual(dirs.Length, r.SamplesUsed, what);
+                    Assert.AreEqual(0, r.CircumsolarExcluded, what);
+                    Assert.IsFalse(r.IsPoorFit, what);
+                    Assert.AreEqual(0, r.Warnings.Count, what);
+                }
+        }
+
+        [Test]
+        public void PreethamFitOfHosekWilkieSamplesIsItsAttenuationTurbidity()
+        {
+            Direction[] dirs;
+            double[] lum;
+            HosekSamples(3.0, 0.2, out dirs, out lum);
+            var o = EstimateOptions.Defaults();
+            o.RobustMode = (int)RobustMode.Off;
+            var r = Api.EstimateTurbiditySamples(dirs, lum, Sun, o);
+            Assert.AreEqual(SkyModel.Preetham, r.SkyModel);
+            Assert.AreEqual(r.Turbidity, r.AttenuationTurbidity);
+            Assert.AreEqual(Api.AttenuationTurbidityOfHosekWilkie(3.0, 0.2, Sun.ZenithRad), r.AttenuationTurbidity, 0.1);
+        }
+
+        [Test]
+        public void PoorFitWarnings()
+        {
+            Direction[] dirs;
+            double[] lum;
+            HosekSamples(2.0, 0.2, out dirs, out lum);
+            var o = EstimateOptions.Defaults();
+            o.Model = SkyModel.HosekWilkie;
+            o.TurbidityMin = 4.0;  // the sky's T = 2 is below: T ends on the bound
+            var r = Api.EstimateTurbiditySamples(dirs, lum, Sun, o);
+            Assert.That(r.IsPoorFit);
+            Assert.That((r.Flags & EstimateFlags.AtBound) != 0 && (r.Flags & EstimateFlags.PoorFit) != 0);
+            Assert.AreEqual(4.0, r.Turbidity, 1e-9);
+            Assert.That(r.Warnings.Count >= 1);
+            string bound = null;
+            foreach (var w in r.Warnings) if (w.Contains("bound")) bound = w;
+            Assert.IsNotNull(bound, string.Join("; ", r.Warnings));
+            StringAssert.Contains("T = 4.000", bound);
+            StringAssert.Contains("[4, 10]", bound);
+            // sun moved: a given sun 12° off, refined back, with a 5° threshold
+            HosekSamples(3.0, 0.2, out dirs, out lum);
+            var given = new Direction(Sun.ZenithRad, Sun.AzimuthRad + 12 * Deg / Math.Sin(Sun.ZenithRad));
+            o = EstimateOptions.Defaults();
+            o.Model = SkyModel.HosekWilkie;
+            o.RefineSun = 1;
+            o.PoorFitSunMovedRad = 5 * Deg;
+            r = Api.EstimateTurbiditySamples(dirs, lum, given, o);
+            Assert.That((r.Flags & EstimateFlags.SunMoved) != 0, r.Flags.ToString());
+            string moved = null;
+            foreach (var w in r.Warnings) if (w.StartsWith("sun moved")) moved = w;
+            Assert.IsNotNull(moved, string.Join("; ", r.Warnings));
+            StringAssert.Contains((Api.AngleBetween(r.Sun, given) / Deg).ToString("F1", CultureInfo.InvariantCulture) + "°", moved);
+            Assert.AreEqual(3.0, r.Turbidity, 0.02);
+        }
+
+        [Test]
+        public void BadSkyModelIsInvalidArgument()
+        {
+            Direction[] dirs;
+            double[] lum;
+            HosekSamples(2.0, 0.2, out dirs, out lum);
+            var o = EstimateOptions.Defaults();
+            o.SkyModel = 9;
+            var e = Assert.Throws<AerialInvalidArgumentException>(() => Api.EstimateTurbiditySamples(dirs, lum, Sun, o));
+            StringAssert.Contains("sky_model", e.LibraryMessage);
         }
     }
 

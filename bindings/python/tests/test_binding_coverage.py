@@ -39,6 +39,32 @@ def test_every_header_function_has_a_csharp_dllimport():
     assert not missing, "no DllImport for: %s" % missing
 
 
+def header_structs():
+    text = open(HEADER, encoding="utf-8").read()
+    return sorted(set(re.findall(r"typedef struct (aerial_\w+) \{", text)))
+
+
+def test_every_header_struct_is_layout_checked_for_csharp():
+    """bindings/csharp/Tests/reference.c prints sizeof/offsetof of every field of every header
+    struct (S(...) and F(...) lines) for the C# layout test: none may be missing."""
+    ref = open(os.path.join(REPO, "bindings", "csharp", "Tests", "reference.c"),
+               encoding="utf-8").read()
+    structs = header_structs()
+    assert len(structs) >= 15
+    listed = set(re.findall(r"\bS\((aerial_\w+)\)", ref))
+    assert not [s for s in structs if s not in listed], "reference.c: no S() for %s" % [
+        s for s in structs if s not in listed]
+    # every field of each struct, as the ctypes mirrors name them (ctypes = header order)
+    fields = set(re.findall(r"\bF\((aerial_\w+), (\w+)\)", ref))
+    mirrors = {"aerial_estimate_options": N.EstimateOptions_c,
+               "aerial_estimate_result": N.EstimateResult_c,
+               "aerial_tracker_result": N.TrackerResult_c,
+               "aerial_sky_render_desc": N.SkyRenderDesc_c, "aerial_render_options": N.RenderOptions_c}
+    for name, struct in mirrors.items():
+        missing = [f for f, _ in struct._fields_ if (name, f) not in fields]
+        assert not missing, "reference.c: no F(%s, ...) for %s" % (name, missing)
+
+
 def test_exported_symbols_are_declared():
     """Whatever the library exports is in the header (so the binding can reach it)."""
     fns = set(header_functions())

@@ -89,6 +89,37 @@ STRUCTS = [
 ]
 
 
+def header_struct_fields(name):
+    """Field names of `typedef struct name { … } name;` in header order."""
+    text = re.sub(r"/\*.*?\*/", "", open(HEADER, encoding="utf-8").read(), flags=re.S)
+    m = re.search(r"typedef struct %s \{(.*?)\} %s;" % (name, name), text, flags=re.S)
+    assert m, name
+    out = []
+    for decl in m.group(1).split(";"):
+        decl = decl.strip()
+        if decl:
+            out.append(re.match(r".*?(\w+)\s*(\[[^\]]*\])?$", decl, flags=re.S).group(1))
+    return out
+
+
+CTYPES_MIRRORS = {
+    "aerial_atmosphere": N.Atmosphere_c, "aerial_direction": N.Direction_c,
+    "aerial_context_options": N.ContextOptions_c, "aerial_camera_info": N.CameraInfo_c,
+    "aerial_lut_desc": N.LutDesc_c, "aerial_image_view": N.ImageView_c,
+    "aerial_projection": N.Projection_c, "aerial_sun_query": N.SunQuery_c,
+    "aerial_sun_position": N.SunPosition_c, "aerial_estimate_options": N.EstimateOptions_c,
+    "aerial_estimate_result": N.EstimateResult_c, "aerial_tracker_options": N.TrackerOptions_c,
+    "aerial_tracker_result": N.TrackerResult_c, "aerial_sky_render_desc": N.SkyRenderDesc_c,
+    "aerial_render_options": N.RenderOptions_c, "aerial_render_report": N.RenderReport_c,
+}
+
+
+def test_every_header_struct_has_a_ctypes_mirror_in_header_order():
+    assert sorted(CTYPES_MIRRORS) == header_structs()
+    for name, struct in CTYPES_MIRRORS.items():
+        assert [f for f, _ in struct._fields_] == header_struct_fields(name), name
+
+
 @pytest.mark.parametrize("fn,struct", STRUCTS, ids=[s[0] for s in STRUCTS])
 def test_struct_size_matches_library(fn, struct):
     """*_defaults() sets struct_size = sizeof(the C struct): equal to the ctypes size, so the

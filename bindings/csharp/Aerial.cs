@@ -221,7 +221,7 @@ namespace Aerial
         public double GroundAlbedo;      // Hosek–Wilkie's ground albedo, [0, 1]. Default 0.2
         public double SunSearchRad;      // RefineSun: coarse sun search radius. Default 25°
         public double CircumsolarRad;    // samples this close to the sun are not fitted. Default 10°
-        public double PoorFitResidualRms;    // PoorFit above this RMS log residual. Default 0.25
+        public double PoorFitResidualRms;    // PoorFit above this RMS log residual. Default 0.2
         public double PoorFitInlierFraction; // PoorFit below this inlier fraction. Default 0.5
         public double PoorFitSunMovedRad;    // PoorFit when the refined sun moved more. Default 20°
 

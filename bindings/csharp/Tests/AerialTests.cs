@@ -124,7 +124,7 @@ namespace Aerial.Tests
             Assert.AreEqual(Native.DefaultGroundAlbedo, o.GroundAlbedo);
             Assert.AreEqual(25 * Math.PI / 180, o.SunSearchRad, 1e-12);
             Assert.AreEqual(10 * Math.PI / 180, o.CircumsolarRad, 1e-12);
-            Assert.AreEqual(0.25, o.PoorFitResidualRms);
+            Assert.AreEqual(0.2, o.PoorFitResidualRms);
             Assert.AreEqual(0.5, o.PoorFitInlierFraction);
             Assert.AreEqual(20 * Math.PI / 180, o.PoorFitSunMovedRad, 1e-12);
             Assert.AreEqual(100, o.SampleCount);

@@ -45,7 +45,7 @@ def test_option_defaults_are_the_documented_ones():
     assert o.ground_albedo == aerial.DEFAULT_GROUND_ALBEDO == 0.2
     assert o.sun_search_rad == pytest.approx(math.radians(25.0))
     assert o.circumsolar_rad == pytest.approx(math.radians(10.0))
-    assert o.poor_fit_residual_rms == 0.25
+    assert o.poor_fit_residual_rms == 0.2
     assert o.poor_fit_inlier_fraction == 0.5
     assert o.poor_fit_sun_moved_rad == pytest.approx(math.radians(20.0))
     # fields before the appended block keep their values (layout check beyond the size)
@@ -165,9 +165,10 @@ def test_high_residual_warns_with_value_and_threshold():
     dirs, lum = perez_samples(3.0, n=200)
     noisy = lum * np.exp(np.random.default_rng(1).normal(0.0, 0.4, lum.shape))
     r = _estimate_warned(dirs, noisy, SUN, robust_mode="off", ransac_threshold=5.0)
-    assert r.flags & aerial.ESTIMATE_HIGH_RESIDUAL and r.residual_rms > 0.25
+    limit = r.options["poor_fit_residual_rms"]
+    assert r.flags & aerial.ESTIMATE_HIGH_RESIDUAL and r.residual_rms > limit
     (w,) = [x for x in r.warnings if "residual" in x]
-    assert ("%.3f" % r.residual_rms) in w and "0.250" in w
+    assert ("%.3f" % r.residual_rms) in w and ("%.3f" % limit) in w
     # a looser threshold: no flag, no warning
     with warnings.catch_warnings():
         warnings.simplefilter("error", aerial.PoorFitWarning)

@@ -96,6 +96,69 @@ BENCHMARK(BM_EstimateFrame)
     ->ArgsProduct({{25, 50, 100, 200, 400}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
+// Hosek–Wilkie against Preetham in the same run (issue 7: goal ≤ 2×): the same 1920×1080 8-bit
+// fisheye, each model's own sky (T = 5, Hosek–Wilkie albedo 0.2) estimated with that model, N = 100,
+// robust auto, sun refinement off / full (zenith and azimuth) / azimuth only.
+struct ModelFrames {
+  Frames preetham_sky;  // the default frames: Preetham, T = 5
+  std::vector<unsigned char> hw8;
+  ImageView hw;
+  ModelFrames() {
+    hw8.resize(std::size_t(kW) * kH * 3);
+    hw = {hw8.data(), kW, kH, kW * 3, PixelFormat::RGB8, Transfer::Srgb};
+    SkyRenderParams rp;
+    rp.sky_model = SkyModel::HosekWilkie;
+    rp.ground_albedo = 0.2;
+    rp.turbidity = kTruth;
+    rp.sun = kSun;
+    rp.exposure = 0.02;
+    render_sky(rp, preetham_sky.p, hw);
+  }
+};
+const ModelFrames& model_frames() {
+  static const ModelFrames f;
+  return f;
+}
+
+FrameEstimate run_model(SkyModel model, int refine, std::uint64_t seed) {
+  const ModelFrames& f = model_frames();
+  SkySamplerOptions so;
+  so.seed = seed;
+  TurbidityEstimateOptions eo;
+  eo.sky_model = model;
+  eo.ground_albedo = 0.2;
+  eo.refine_sun = refine != 0;
+  eo.refine_sun_zenith = refine == 1;
+  eo.seed = seed;
+  const ImageView& img = model == SkyModel::HosekWilkie ? f.hw : frames().v8;
+  return estimate_turbidity_frame(img, Projector(frames().p), kSun, so, eo);
+}
+
+// args: model (0 Preetham, 1 Hosek–Wilkie), refine (0 off, 1 full, 2 azimuth)
+void BM_EstimateSkyModel(benchmark::State& state) {
+  const SkyModel model = static_cast<SkyModel>(state.range(0));
+  const int refine = static_cast<int>(state.range(1));
+  model_frames();  // render the frames before timing
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    FrameEstimate e = run_model(model, refine, seed++);
+    benchmark::DoNotOptimize(e);
+  }
+  double sum = 0, sum2 = 0;
+  constexpr int kRuns = 50;
+  for (int r = 0; r < kRuns; ++r) {
+    const double t = run_model(model, refine, 1000 + r).estimate.turbidity;
+    sum += t, sum2 += t * t;
+  }
+  const double mean = sum / kRuns;
+  state.counters["abs_err"] = std::fabs(mean - kTruth);
+  state.counters["sd"] = std::sqrt(std::max(0.0, sum2 / kRuns - mean * mean));
+}
+BENCHMARK(BM_EstimateSkyModel)
+    ->ArgNames({"model", "refine"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
+    ->Unit(benchmark::kMicrosecond);
+
 // Fixed samples: 100 pixels of the 8-bit frame (seed 1), as exported for scipy.
 struct FixedSamples {
   std::vector<glm::dvec3> views;

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include <ceres/jet.h>
+
+#include "core/estimate/sky_shape.hpp"
 #include "core/estimate/turbidity_fit.hpp"
 #include "core/sky/hosek_wilkie.hpp"
 #include "core/sky/perez.hpp"
@@ -30,23 +33,52 @@ const std::vector<glm::dvec3>& equivalence_directions() {
   return dirs;
 }
 
-double equivalent_T(double T_hw, double albedo, const Direction& sun) {
+// The Preetham fit of the Hosek–Wilkie sky over `dirs` (the even spread when empty), and the slope
+// dT_P/dT_HW by the implicit-function theorem at the fit's minimum: with r_i = log F_P,i(T_P) + a −
+// log F_HW,i(T_HW) and J = [∂log F_P,i/∂T_P, 1], the Gauss–Newton sensitivity of the solution is
+// d(T_P, a)/dT_HW = (JᵀJ)⁻¹·Jᵀ·g, g_i = ∂log F_HW,i/∂T_HW (the tables' piecewise-constant slope,
+// taken on the side towards the inside of the domain). One fit instead of two.
+AttenuationTurbidity equivalent(double T_hw, double albedo, const Direction& sun, double sigma,
+                                const std::vector<glm::dvec3>& dirs) {
+  using Dual = ceres::Jet<double, 1>;
   const glm::dvec3 s = to_vector(sun);
   const double eta = M_PI / 2 - sun.zenith_rad;
-  double p[kHosekParams + 1];
-  hosek_channel_params(1, T_hw, albedo, eta, p);
+  // Derivative on the side of T_HW that stays inside [1, 10]: at T = 10 the table below.
+  const Dual T_dual(T_hw, 0);
+  Dual p[kHosekParams + 1];
+  hosek_channel_params(1, T_hw >= kHosekTurbidityMax ? T_dual - 1e-12 : T_dual, albedo, Dual(eta), p);
+  const bool even = dirs.empty();
   std::vector<glm::dvec3> views;
-  std::vector<double> y;
-  for (const glm::dvec3& v : equivalence_directions()) {
+  std::vector<double> y, g;
+  for (const glm::dvec3& v : even ? equivalence_directions() : dirs) {
     const double cg = std::clamp(glm::dot(v, s), -1.0, 1.0);
-    if (std::acos(cg) < kCircumsolarRad) continue;
+    const double gamma = std::acos(cg);
+    if (even && gamma < kCircumsolarRad) continue;
+    const Dual F = hosek_F(p, Dual(std::max(v.z, 0.0)), Dual(gamma), Dual(cg));
+    if (!(F.a > 0)) continue;
     views.push_back(v);
-    y.push_back(hosek_F(p, v.z, std::acos(cg), cg) * p[kHosekParams]);
+    y.push_back(F.a);
+    g.push_back(F.v[0] / F.a);
   }
   TurbidityFitOptions o;  // Preetham over its whole domain
   const LuminanceSamples samples = make_luminance_samples(views, y);
   const TurbidityFit fit = fit_turbidity(samples, {}, sun, o);
-  return fit.turbidity;
+  AttenuationTurbidity out;
+  out.turbidity = fit.turbidity;
+  out.at_bound = fit.at_bound;
+  if (fit.at_bound || !(sigma > 0)) return out;
+  const SkyShape shape(SkyModel::Preetham, 0.0, sun.zenith_rad);
+  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const double cg = std::clamp(glm::dot(views[i], s), -1.0, 1.0);
+    const double jt =
+        shape.log_F(Dual(fit.turbidity, 0), shape.view_cos(views[i].z), std::acos(cg), cg).v[0];
+    a11 += jt * jt, a12 += jt, a22 += 1.0, b1 += jt * g[i], b2 += g[i];
+  }
+  const double det = a11 * a22 - a12 * a12;
+  const double slope = det > 0 ? (a22 * b1 - a12 * b2) / det : 0.0;
+  out.sigma = std::fabs(slope) * sigma;
+  return out;
 }
 
 }  // namespace
@@ -54,30 +86,22 @@ double equivalent_T(double T_hw, double albedo, const Direction& sun) {
 AttenuationTurbidity preetham_equivalent(double T_hw, double albedo, double sun_zenith_rad,
                                          double hosek_sigma) {
   check_hosek_domain(T_hw, albedo, M_PI / 2 - sun_zenith_rad);
-  const Direction sun{sun_zenith_rad, 0.0};  // the sky is symmetric about the sun's azimuth
-  AttenuationTurbidity out;
-  out.turbidity = equivalent_T(T_hw, albedo, sun);
-  out.at_bound = out.turbidity <= kSkyTurbidityMin + 1e-9 || out.turbidity >= kSkyTurbidityMax - 1e-9;
-  if (hosek_sigma > 0 || !std::isfinite(hosek_sigma)) {
-    // Slope dT_P/dT_HW by a central difference of ±0.25 (a quarter of the tables' spacing: the
-    // Hosek–Wilkie parameters are piecewise linear in T, so a smaller step would see one piece).
-    const double h = 0.25;
-    const double lo = std::max(kHosekTurbidityMin, T_hw - h), hi = std::min(kHosekTurbidityMax, T_hw + h);
-    const double slope = (equivalent_T(hi, albedo, sun) - equivalent_T(lo, albedo, sun)) / (hi - lo);
-    out.sigma = std::fabs(slope) * hosek_sigma;
-  }
-  return out;
+  // The even spread is symmetric enough that the sun's azimuth does not matter; fix it at 0.
+  return equivalent(T_hw, albedo, Direction{sun_zenith_rad, 0.0}, hosek_sigma, {});
 }
 
 AttenuationTurbidity attenuation_turbidity(SkyModel model, double turbidity, double sigma,
-                                           double albedo, double sun_zenith_rad) {
+                                           double albedo, const Direction& sun,
+                                           const std::vector<glm::dvec3>& views) {
   if (model == SkyModel::Preetham) {
     AttenuationTurbidity out;
     out.turbidity = turbidity;
     out.sigma = sigma;
     return out;
   }
-  return preetham_equivalent(turbidity, albedo, sun_zenith_rad, sigma);
+  check_hosek_domain(turbidity, albedo, M_PI / 2 - sun.zenith_rad);
+  static const std::vector<glm::dvec3> kNone;
+  return equivalent(turbidity, albedo, sun, sigma, views.size() >= 5 ? views : kNone);
 }
 
 }  // namespace aerial

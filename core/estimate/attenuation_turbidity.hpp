@@ -5,13 +5,17 @@
 // Hosek–Wilkie fit gives T ≈ 5.4 where Preetham gives 2.2; Hosek–Wilkie skies of T = 2–8 look like
 // Preetham skies of T ≈ 1.9–2.5). The conversion used here is the Preetham T whose sky best matches
 // the Hosek–Wilkie sky: the estimator's own log-luminance fit (turbidity_fit.hpp, Preetham) of the
-// Hosek–Wilkie luminance at the same sun and albedo, over kEquivalenceDirections directions spread
-// evenly over the sky (a Fibonacci hemisphere, zenith < 85°, the circumsolar cap left out as the
-// estimator leaves it out). So attenuation_turbidity is what a Preetham estimate of that sky would
-// have said, and the haze an app renders does not depend much on the sky model it picked. The
-// evidence (docs/sky_models.md, tests/capi/kider_golden_test.cpp): on the 15 measured captures the
-// two models' attenuation turbidities agree within 0.15 on every capture.
+// noise-free Hosek–Wilkie luminance at the same sun and albedo, over a set of directions. For an
+// estimate the directions are the ones it fitted: a misfit model's best T depends on which
+// directions are fitted (by ±0.04 between an even spread and a camera's), so attenuation_turbidity
+// is exactly what a Preetham estimate would say of the fitted Hosek–Wilkie sky seen the same way.
+// Without directions (preetham_equivalent) an even spread is used: kEquivalenceDirections on a
+// Fibonacci hemisphere, zenith < 85°, the circumsolar cap left out. The evidence
+// (docs/sky_models.md, tests/capi/kider_golden_test.cpp): on the 15 measured captures the two
+// models' attenuation turbidities agree within 0.15 on every capture.
 #pragma once
+
+#include <vector>
 
 #include "core/common/direction.hpp"
 #include "core/sky/sky_model.hpp"
@@ -30,8 +34,11 @@ struct AttenuationTurbidity {
 AttenuationTurbidity preetham_equivalent(double hosek_turbidity, double ground_albedo,
                                          double sun_zenith_rad, double hosek_sigma = 0);
 
-// attenuation_turbidity of an estimate: T itself for Preetham, preetham_equivalent otherwise.
+// attenuation_turbidity of an estimate: T itself for Preetham; for Hosek–Wilkie the Preetham fit
+// of the Hosek–Wilkie sky over `views` (unit vectors above the horizon; the even spread when
+// empty or fewer than 5), for the sun the estimate ended with.
 AttenuationTurbidity attenuation_turbidity(SkyModel model, double turbidity, double sigma,
-                                           double ground_albedo, double sun_zenith_rad);
+                                           double ground_albedo, const Direction& sun,
+                                           const std::vector<glm::dvec3>& views = {});
 
 }  // namespace aerial

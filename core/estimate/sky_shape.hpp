@@ -62,6 +62,25 @@ class SkyShape {
     return log(F);
   }
 
+  // log F for many views at one T: the model's coefficients once, then each view. c, gamma and
+  // cos_gamma as for log_F; out[i] for i < n.
+  template <typename S>
+  void log_F_many(const S& T, int n, const double* c, const double* gamma, const double* cos_gamma,
+                  S* out) const {
+    using std::exp, std::log, std::sqrt;
+    if (model_ == SkyModel::Preetham) {
+      for (int i = 0; i < n; ++i) out[i] = log_F(T, c[i], gamma[i], cos_gamma[i]);
+      return;
+    }
+    S p[kHosekParams];
+    hosek_params_at(T, p);
+    for (int i = 0; i < n; ++i) {
+      S F = hosek_F(p, S(c[i]), S(gamma[i]), S(cos_gamma[i]));
+      if (!(hosek_detail::scalar_of(F) > kMinShape)) F = S(kMinShape) + F * 0.0;
+      out[i] = log(F);
+    }
+  }
+
   // Hosek–Wilkie Y parameters at T from the per-sun tables (linear between integer tables).
   template <typename S>
   void hosek_params_at(const S& turbidity, S p[kHosekParams]) const {

@@ -53,6 +53,13 @@ double model_sigma(const LuminanceSamples& s, const std::vector<double>& r,
   return hi;
 }
 
+double median_noise(const LuminanceSamples& s) {
+  if (s.sigma_log.empty()) return 0;
+  std::vector<double> v(s.sigma_log);
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
 double outlier_threshold(const LuminanceSamples& s, int i, double sigma_model, double floor) {
   const double n = noise_log(s, i);
   return std::max(floor, kOutlierSigmas * std::sqrt(n * n + sigma_model * sigma_model));
@@ -164,7 +171,10 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
     if (fit.termination != FitTermination::Failure) {
       log_residuals(s, fit, fo, &r);
       sigma_m = model_sigma(s, r, {});
-      if (sigma_m > 0 && !s.sigma_log.empty()) {
+      // Reweight only when the model error is significant against the input's noise (above the
+      // median σ_log): on a model sky σ_model is a fluctuation of the noise and the quantisation
+      // weights are already right.
+      if (sigma_m > median_noise(s) && !s.sigma_log.empty()) {
         set_weights(&s, sigma_m);
         const TurbidityFit refit = fit_turbidity(s, {}, sun0, fo);
         if (refit.termination != FitTermination::Failure) {
@@ -192,6 +202,7 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
   if (run_ransac && n >= 2 * kRansacSubset) {
     TurbidityFitOptions so = fo;
     so.refine_sun = false;
+    so.max_starts = 1;  // a hypothesis from 4 samples: its best basin, nothing more
     LuminanceSamples sr = s;
     set_weights(&sr, 0.0);  // hypotheses are scored against the input's own noise
     SplitMix64 rng(o.seed ^ 0x5EED5A4C0FFEEull);
@@ -347,6 +358,9 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   fo.ground_albedo = o.ground_albedo;
   fo.turbidity_min = effective_turbidity_min(o);
   fo.turbidity_max = effective_turbidity_max(o);
+  // The scan's step: ≈ 0.75 in T over Preetham's domain (32 points over [1.7, 25]), 0.6 over
+  // Hosek–Wilkie's [1, 10] (16 points; its tables are 1 apart and linear between them).
+  fo.scan_points = o.sky_model == SkyModel::HosekWilkie ? 16 : 32;
   fo.refine_sun = o.refine_sun && n_all >= 5;
   fo.refine_sun_zenith = o.refine_sun_zenith;
 
@@ -402,8 +416,9 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   }
 
   // Step 6: the T that drives Γ.
-  const AttenuationTurbidity at = attenuation_turbidity(
-      o.sky_model, out.turbidity, out.turbidity_sigma, o.ground_albedo, out.sun.zenith_rad);
+  const AttenuationTurbidity at = attenuation_turbidity(o.sky_model, out.turbidity,
+                                                       out.turbidity_sigma, o.ground_albedo,
+                                                       out.sun, pass.s.view);
   out.attenuation_turbidity = at.turbidity;
   out.attenuation_turbidity_sigma = at.sigma;
   return out;

@@ -6,9 +6,11 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
+#include "core/estimate/fast_log.hpp"
 #include "core/estimate/sky_shape.hpp"
 
 namespace aerial {
@@ -52,32 +54,86 @@ std::vector<double> scan_grid(double t_min, double t_max, int points, bool geome
 }
 
 // Err(T) = Σw²(d − a*)² with d_i = log y_i − log F_i(T), a* the weighted mean of d, over a grid of
-// T (∞ where undefined).
+// T (∞ where undefined). Samples outer, grid inner; log F by fast_log_positive (≤ 3e-11: the scan
+// only picks basins). Preetham on a uniform grid: its coefficients are linear in T, so
+// exp(B(T)/c) and exp(D(T)·γ) step by a constant factor per grid step (two exp per sample, not two
+// per sample and grid point). Hosek–Wilkie: the parameters of every grid T are evaluated once.
 std::vector<double> scan_errors(const Geometry& g, const SkyShape& shape,
-                                const std::vector<double>& grid) {
-  std::vector<double> err(grid.size(), std::numeric_limits<double>::infinity());
+                                const std::vector<double>& grid, bool uniform) {
+  const int points = static_cast<int>(grid.size());
+  std::vector<double> err(points, std::numeric_limits<double>::infinity());
+  std::vector<double> sd(points, 0.0), sdd(points, 0.0);
   double sw = 0;
   for (int i = 0; i < g.size(); ++i) sw += g.w[i] * g.w[i];
-  if (!(sw > 0)) return err;
-  for (std::size_t j = 0; j < grid.size(); ++j) {
-    const double T = grid[j];
-    double sd = 0, sdd = 0;
-    for (int i = 0; i < g.size(); ++i) {
-      const double d = g.log_y[i] - shape.log_F(T, g.c[i], g.gamma[i], g.cos_gamma[i]);
-      const double w2 = g.w[i] * g.w[i];
-      sd += w2 * d, sdd += w2 * d * d;
+  if (!(sw > 0) || points < 2) return err;
+  std::vector<double> lf(points);
+  if (shape.model() == SkyModel::Preetham) {
+    const PerezLinearY& L = perez_linear_y();
+    std::vector<double> A(points), C(points), E(points);
+    for (int j = 0; j < points; ++j) {
+      A[j] = L.intercept.A + L.slope.A * grid[j];
+      C[j] = L.intercept.C + L.slope.C * grid[j];
+      E[j] = L.intercept.E + L.slope.E * grid[j];
     }
-    const double e = sdd - sd * sd / sw;
+    const double dT = grid[1] - grid[0];
+    for (int i = 0; i < g.size(); ++i) {
+      const double c = g.c[i], gm = g.gamma[i], c2 = g.cos_gamma[i] * g.cos_gamma[i];
+      if (uniform) {
+        double e1 = std::exp((L.intercept.B + L.slope.B * grid[0]) / c);
+        double e2 = std::exp((L.intercept.D + L.slope.D * grid[0]) * gm);
+        const double m1 = std::exp(L.slope.B * dT / c), m2 = std::exp(L.slope.D * dT * gm);
+        for (int j = 0; j < points; ++j) {
+          const double F = (1.0 + A[j] * e1) * (1.0 + C[j] * e2 + E[j] * c2);
+          lf[j] = fast_log_positive(std::max(F, kMinShape));
+          e1 *= m1, e2 *= m2;
+        }
+      } else {
+        for (int j = 0; j < points; ++j) {
+          const double T = grid[j];
+          const double F = (1.0 + A[j] * std::exp((L.intercept.B + L.slope.B * T) / c)) *
+                           (1.0 + C[j] * std::exp((L.intercept.D + L.slope.D * T) * gm) + E[j] * c2);
+          lf[j] = fast_log_positive(std::max(F, kMinShape));
+        }
+      }
+      const double w2 = g.w[i] * g.w[i], ly = g.log_y[i];
+      for (int j = 0; j < points; ++j) {
+        const double d = ly - lf[j];
+        sd[j] += w2 * d, sdd[j] += w2 * d * d;
+      }
+    }
+  } else {
+    std::vector<std::array<double, kHosekParams>> p(points);
+    for (int j = 0; j < points; ++j) shape.hosek_params_at(grid[j], p[j].data());
+    for (int i = 0; i < g.size(); ++i) {
+      const double c = g.c[i], gm = g.gamma[i], cg = g.cos_gamma[i];
+      const double q = 1.0 / (c + 0.01), sc = std::sqrt(c), c2 = cg * cg;
+      for (int j = 0; j < points; ++j) {
+        const auto& k = p[j];
+        const double u = 1.0 + k[7] * k[7] - 2.0 * k[7] * cg;
+        const double chi = (1.0 + c2) / (u * std::sqrt(u));
+        const double F = (1.0 + k[0] * std::exp(k[1] * q)) *
+                         (k[2] + k[3] * std::exp(k[4] * gm) + k[5] * c2 + k[6] * chi + k[8] * sc);
+        lf[j] = fast_log_positive(std::max(F, kMinShape));
+      }
+      const double w2 = g.w[i] * g.w[i], ly = g.log_y[i];
+      for (int j = 0; j < points; ++j) {
+        const double d = ly - lf[j];
+        sd[j] += w2 * d, sdd[j] += w2 * d * d;
+      }
+    }
+  }
+  for (int j = 0; j < points; ++j) {
+    const double e = sdd[j] - sd[j] * sd[j] / sw;
     if (std::isfinite(e)) err[j] = std::max(e, 0.0);
   }
   return err;
 }
 
-// The grid's local minima of Err (up to kMaxStarts, best first): LM starts from each, since with a
+// The grid's local minima of Err (up to max_starts, best first): LM starts from each, since with a
 // wrong sun or clouds the basin of the global minimum can be narrower than the grid step and a
 // neighbour's grid value lower.
-constexpr int kMaxStarts = 3;
-std::vector<double> scan_starts(const std::vector<double>& err, const std::vector<double>& grid) {
+std::vector<double> scan_starts(const std::vector<double>& err, const std::vector<double>& grid,
+                                int max_starts) {
   const int points = static_cast<int>(err.size());
   std::vector<std::pair<double, int>> minima;
   for (int j = 0; j < points; ++j) {
@@ -87,7 +143,7 @@ std::vector<double> scan_starts(const std::vector<double>& err, const std::vecto
   }
   std::sort(minima.begin(), minima.end());
   std::vector<double> starts;
-  for (int m = 0; m < static_cast<int>(minima.size()) && m < kMaxStarts; ++m)
+  for (int m = 0; m < static_cast<int>(minima.size()) && m < max_starts; ++m)
     starts.push_back(grid[minima[m].second]);
   if (starts.empty()) starts.push_back(grid.front());
   return starts;
@@ -104,22 +160,38 @@ double best_log_scale(const Geometry& g, const SkyShape& shape, double T) {
   return sw > 0 ? sd / sw : 0.0;
 }
 
-// r_i(T, a) = w_i·(log F(θ_i, γ_i; T) + a − log y_i) for a fixed sun (SPEC §3, Eq. 6 and 9). T is
-// evaluated clamped to the bounds: zero slope beyond.
+// r_i(T, a) = w_i·(log F(θ_i, γ_i; T) + a − log y_i) for a fixed sun (SPEC §3, Eq. 6 and 9), with
+// the Jacobian from a one-dimensional dual number in T (∂r/∂a = w_i): half the work of automatic
+// differentiation in both parameters. T is evaluated clamped to the bounds: zero slope beyond.
 struct FixedSunResiduals {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = 2 };
   const Geometry* g;
   const SkyShape* shape;
   double t_min, t_max;
+  mutable std::vector<double> lf;                   // scratch: log F of every sample
+  mutable std::vector<ceres::Jet<double, 1>> lf_dual;  // with ∂/∂T
   int NumResiduals() const { return g->size(); }
-  template <typename S>
-  bool operator()(const S* p, S* r) const {
-    S T = p[0];
-    if (hosek_detail::scalar_of(p[0]) < t_min) T = S(t_min);
-    if (hosek_detail::scalar_of(p[0]) > t_max) T = S(t_max);
+  bool operator()(const double* p, double* r, double* J) const {
+    using Dual = ceres::Jet<double, 1>;
+    const bool inside = p[0] >= t_min && p[0] <= t_max;
+    const Dual T(std::clamp(p[0], t_min, t_max), 0);
     const int n = g->size();
-    for (int i = 0; i < n; ++i)
-      r[i] = g->w[i] * (shape->log_F(T, g->c[i], g->gamma[i], g->cos_gamma[i]) + p[1] - g->log_y[i]);
-    return true;
+    if (J) {
+      lf_dual.resize(n);
+      shape->log_F_many(T, n, g->c.data(), g->gamma.data(), g->cos_gamma.data(), lf_dual.data());
+      for (int i = 0; i < n; ++i) {
+        const double w = g->w[i];
+        r[i] = w * (lf_dual[i].a + p[1] - g->log_y[i]);
+        J[i] = inside ? w * lf_dual[i].v[0] : 0.0;
+        J[n + i] = w;
+      }
+    } else {
+      lf.resize(n);
+      shape->log_F_many(T.a, n, g->c.data(), g->gamma.data(), g->cos_gamma.data(), lf.data());
+      for (int i = 0; i < n; ++i) r[i] = g->w[i] * (lf[i] + p[1] - g->log_y[i]);
+    }
+    return std::isfinite(r[0]);
   }
 };
 
@@ -296,17 +368,15 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
   const Geometry g = make_geometry(s, index, to_vector(sun), shape);
   const std::vector<double> grid =
       scan_grid(o.turbidity_min, o.turbidity_max, o.scan_points, false);
-  const std::vector<double> starts = scan_starts(scan_errors(g, shape, grid), grid);
-  FixedSunResiduals residuals{&g, &shape, o.turbidity_min, o.turbidity_max};
-  using FixedAutoDiff = ceres::TinySolverAutoDiffFunction<FixedSunResiduals, Eigen::Dynamic, 2>;
-  FixedAutoDiff f(residuals);
-  ceres::TinySolver<FixedAutoDiff> solver;
+  const std::vector<double> starts = scan_starts(scan_errors(g, shape, grid, true), grid, o.max_starts);
+  FixedSunResiduals f{&g, &shape, o.turbidity_min, o.turbidity_max};
+  ceres::TinySolver<FixedSunResiduals> solver;
   Eigen::Vector2d x;
   double best_cost = std::numeric_limits<double>::infinity();
   Eigen::VectorXd r0(n);
   for (double t0 : starts) {
     Eigen::Vector2d xs(t0, best_log_scale(g, shape, t0));
-    residuals(xs.data(), r0.data());
+    f(xs.data(), r0.data(), nullptr);
     configure(&solver, o, 0.5 * r0.squaredNorm());
     const auto& summary = solver.Solve(f, &xs);
     if (!(summary.final_cost < best_cost)) continue;
@@ -315,7 +385,7 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
     fit.iterations = summary.iterations;
     fit.initial_cost = summary.initial_cost;
     fit.final_cost = summary.final_cost;
-    fit.termination = termination_of<ceres::TinySolver<FixedAutoDiff>>(summary.status);
+    fit.termination = termination_of<ceres::TinySolver<FixedSunResiduals>>(summary.status);
   }
   if (!std::isfinite(best_cost)) return fit;  // Failure
   fit.turbidity = x[0];
@@ -350,7 +420,7 @@ double scan_mean_cost(const LuminanceSamples& s, const Direction& sun,
   const Geometry g = make_geometry(s, {}, to_vector(sun), shape, exclusion_rad);
   if (g.size() < 3) return std::numeric_limits<double>::infinity();
   const std::vector<double> err =
-      scan_errors(g, shape, scan_grid(o.turbidity_min, o.turbidity_max, points, true));
+      scan_errors(g, shape, scan_grid(o.turbidity_min, o.turbidity_max, points, true), false);
   double sw = 0;
   for (double w : g.w) sw += w * w;
   return *std::min_element(err.begin(), err.end()) / sw;

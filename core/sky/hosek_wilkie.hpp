@@ -62,9 +62,10 @@ void hosek_channel_params(int channel, const S& turbidity, double albedo, const 
   if (lo > static_cast<int>(kHosekTurbidityMax) - 1) lo = static_cast<int>(kHosekTurbidityMax) - 1;
   const S wt = T - S(lo);  // weight of table lo + 1; 1 at T = 10 (one table)
   S eta = sun_elevation_rad;
-  if (hosek_detail::scalar_of(eta) < 1e-9) eta = S(1e-9);  // cbrt'(0) is infinite
   if (hosek_detail::scalar_of(eta) > M_PI / 2) eta = S(M_PI / 2);
-  const S x = cbrt(eta / (M_PI / 2));
+  // x = 0 for a sun on (or below) the horizon, as a constant: cbrt'(0) is infinite, and clamping η
+  // to a tiny positive value instead would move x to cbrt(η) ≫ η (1e-9 rad gives x = 8.6e-4).
+  const S x = hosek_detail::scalar_of(eta) > 0 ? S(cbrt(eta / (M_PI / 2))) : S(0.0);
   const S u = S(1.0) - x;
   // Bernstein basis of degree 5.
   const S b[kHosekControlPoints] = {u * u * u * u * u,       S(5.0) * x * u * u * u * u,
@@ -91,7 +92,7 @@ void hosek_channel_params(int channel, const S& turbidity, double albedo, const 
 // F(θ, γ) of one channel from its parameters (A…I), cos θ ≥ 0, γ and cos γ.
 template <typename S>
 S hosek_F(const S* p, const S& cos_theta, const S& gamma, const S& cos_gamma) {
-  using std::exp, std::pow, std::sqrt;
+  using std::exp, std::sqrt;
   const S& A = p[0];
   const S& B = p[1];
   const S& C = p[2];
@@ -101,8 +102,8 @@ S hosek_F(const S* p, const S& cos_theta, const S& gamma, const S& cos_gamma) {
   const S& G = p[6];
   const S& H = p[7];
   const S& I = p[8];
-  const S chi = (S(1.0) + cos_gamma * cos_gamma) /
-                pow(S(1.0) + H * H - S(2.0) * H * cos_gamma, S(1.5));
+  const S u = S(1.0) + H * H - S(2.0) * H * cos_gamma;  // u^{3/2} as u·√u: no pow
+  const S chi = (S(1.0) + cos_gamma * cos_gamma) / (u * sqrt(u));
   return (S(1.0) + A * exp(B / (cos_theta + S(0.01)))) *
          (C + D * exp(E * gamma) + F * cos_gamma * cos_gamma + G * chi + I * sqrt(cos_theta));
 }

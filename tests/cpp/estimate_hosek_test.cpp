@@ -159,7 +159,7 @@ TEST(EstimateHosekWilkie, PreethamFitOfAHosekSkyDoesNotScatterOrJump) {
 }
 
 TEST(AttenuationTurbidity, HosekEquivalentIsMonotoneAndPreethamIsItself) {
-  const AttenuationTurbidity p = attenuation_turbidity(SkyModel::Preetham, 3.3, 0.1, 0.2, 0.6);
+  const AttenuationTurbidity p = attenuation_turbidity(SkyModel::Preetham, 3.3, 0.1, 0.2, Direction{0.6, 0});
   EXPECT_EQ(p.turbidity, 3.3);
   EXPECT_EQ(p.sigma, 0.1);
   // Hosek–Wilkie skies of higher T look like hazier Preetham skies: the conversion rises from
@@ -180,7 +180,7 @@ TEST(AttenuationTurbidity, HosekEquivalentIsMonotoneAndPreethamIsItself) {
                 preetham_equivalent(2.0, albedo, zen * kDeg).turbidity + 0.1)
           << "zenith " << zen << " albedo " << albedo;
     }
-  const AttenuationTurbidity h = attenuation_turbidity(SkyModel::HosekWilkie, 5.0, 0.3, 0.2, 0.6);
+  const AttenuationTurbidity h = attenuation_turbidity(SkyModel::HosekWilkie, 5.0, 0.3, 0.2, Direction{0.6, 0});
   EXPECT_GT(h.sigma, 0);
   EXPECT_LT(h.sigma, 0.3);  // a Hosek–Wilkie T unit is worth less than a Preetham one here
 }

@@ -43,6 +43,9 @@ namespace Aerial
     /// <summary>aerial_sky_model: the sky model an estimate fits or a sky render draws.</summary>
     public enum SkyModel { Preetham = 0, HosekWilkie = 1 }
 
+    /// <summary>aerial_estimate_options.refine_sun (AERIAL_REFINE_SUN_*).</summary>
+    public enum RefineSunMode { Off = 0, Full = 1, Azimuth = 2 }
+
     [Flags]
     public enum EstimateFlags : uint
     {
@@ -207,7 +210,7 @@ namespace Aerial
         public int RobustMode;           // RobustMode
         public int RansacIterations;
         public double RansacThreshold;
-        public int RefineSun;            // bool
+        public int RefineSun;            // RefineSunMode: 0 off, 1 full (zenith+azimuth), 2 azimuth only
         public double MinElevationRad;
         public double SunExclusionRad;
         public double SaturationLevel;

@@ -62,7 +62,11 @@ int est_parse_options(const char* cmd, int argc, char** argv, aerial_estimate_op
   } else if (cli_has(argc, argv, "--robust")) {
     return cli_usage_error(cmd, "--robust needs a value (auto, off or ransac)");
   }
-  o->refine_sun = cli_has(argc, argv, "--refine-sun") ? 1 : 0;
+  if (cli_has(argc, argv, "--refine-sun") && cli_has(argc, argv, "--refine-sun-azimuth"))
+    return cli_usage_error(cmd, "--refine-sun and --refine-sun-azimuth: give one of them");
+  o->refine_sun = cli_has(argc, argv, "--refine-sun-azimuth") ? AERIAL_REFINE_SUN_AZIMUTH
+                  : cli_has(argc, argv, "--refine-sun")       ? AERIAL_REFINE_SUN_FULL
+                                                              : AERIAL_REFINE_SUN_OFF;
   deg = o->min_elevation_rad * 180.0 / EST_PI;
   if ((rc = cli_double(cmd, argc, argv, "--min-elevation-deg", 0, &deg))) return rc;
   o->min_elevation_rad = deg * EST_PI / 180.0;
@@ -384,6 +388,7 @@ int cmd_estimate(int argc, char** argv) {
                                       "--runs",
                                       "--robust",
                                       "--refine-sun",
+                                      "--refine-sun-azimuth",
                                       "--mask",
                                       "--min-elevation-deg",
                                       "--sun-exclusion-deg",
@@ -433,14 +438,15 @@ int cmd_estimate(int argc, char** argv) {
         "[--elevation-m H] |\n"
         "        --detect-sun) [--samples N=100] [--seed S=1] [--runs K=1] [--robust "
         "auto|off|ransac]\n"
-        "       [--refine-sun] [--mask FILE] [--min-elevation-deg E=5] [--sun-exclusion-deg "
-        "R=5]\n");
+        "       [--refine-sun | --refine-sun-azimuth] [--mask FILE] [--min-elevation-deg E=5]\n"
+        "       [--sun-exclusion-deg R=5]\n");
     est_print_model_usage(1);
     printf(
         "Turbidity from a sky frame (Eq. 9 against the Preetham or Hosek–Wilkie sky); run k\n"
         "uses seed S + k. Samples within C of the sun are not fitted; --refine-sun searches the\n"
-        "sun within D first. A poor fit (residual RMS > X, inliers < F, T at the model's bound,\n"
-        "or the refined sun moved > M) prints 'warning: ...' lines on stderr (exit status 0).\n"
+        "sun within D first (--refine-sun-azimuth: only its azimuth, for a sun from --utc). A\n"
+        "poor fit (residual RMS > X, inliers < F, T at the model's bound, or the refined sun\n"
+        "moved > M) prints 'warning: ...' lines on stderr (exit status 0).\n"
         "attenuation_turbidity is the Preetham T that drives Γ and LUTs (= T for Preetham).\n");
     return 0;
   }

@@ -106,6 +106,7 @@ int cmd_estimate_samples(int argc, char** argv) {
                                       "--seed",
                                       "--robust",
                                       "--refine-sun",
+                                      "--refine-sun-azimuth",
                                       EST_MODEL_FLAGS,
                                       EST_SUN_SEARCH_FLAGS,
                                       "--json",
@@ -133,7 +134,7 @@ int cmd_estimate_samples(int argc, char** argv) {
     printf(
         "usage: aerial estimate-samples FILE.csv --sun-zenith-deg Z --sun-azimuth-deg A [--runs "
         "K]\n"
-        "       [--seed S=1] [--robust auto|off|ransac] [--refine-sun]\n");
+        "       [--seed S=1] [--robust auto|off|ransac] [--refine-sun | --refine-sun-azimuth]\n");
     est_print_model_usage(1);
     printf(
         "Turbidity from explicit samples: CSV header zenith_deg,azimuth_deg,luminance (relative, "

@@ -20,6 +20,7 @@ from .images import View
 from .projection import as_projection
 from .sky import Direction, as_direction, sky_model_from, sky_model_name
 
+_REFINE_SUN = {"off": N.REFINE_SUN_OFF, "full": N.REFINE_SUN_FULL, "azimuth": N.REFINE_SUN_AZIMUTH}
 _ROBUST = {"auto": N.ROBUST_AUTO, "off": N.ROBUST_OFF, "ransac": N.ROBUST_RANSAC}
 _TERMINATION = {N.TERMINATION_CONVERGED: "converged",
                 N.TERMINATION_NO_CONVERGENCE: "no_convergence", N.TERMINATION_FAILURE: "failure"}
@@ -97,7 +98,7 @@ def _options_dict(o):
         d[k] = list(v) if k == "luminance_weights" else v
     d["sky_model"] = sky_model_name(o.sky_model) or o.sky_model
     d["robust_mode"] = {v: k for k, v in _ROBUST.items()}.get(o.robust_mode, o.robust_mode)
-    d["refine_sun"] = bool(o.refine_sun)
+    d["refine_sun"] = {v: k for k, v in _REFINE_SUN.items()}.get(o.refine_sun, o.refine_sun)
     return d
 
 
@@ -172,7 +173,8 @@ def warn_poor_fit(result, function, stacklevel=3):
 def estimate_options(**options):
     """aerial_estimate_options from aerial_estimate_options_defaults() with keyword overrides.
 
-    robust_mode may be 'auto' | 'off' | 'ransac'; refine_sun a bool; sky_model 'preetham' |
+    robust_mode may be 'auto' | 'off' | 'ransac'; refine_sun 'off' | 'full' (zenith and azimuth;
+    True) | 'azimuth' (only the azimuth: for a sun from time and place); sky_model 'preetham' |
     'hosek-wilkie' (or the aerial_sky_model int); ground_albedo ∈ [0, 1] (Hosek–Wilkie);
     turbidity_min/max 0 (the default) = the sky model's domain. sky_mask (R8 uint8 H×W) is handled
     by the callers (it must stay alive during the call).
@@ -191,6 +193,15 @@ def estimate_options(**options):
                     from None
         if k == "sky_model":
             v = sky_model_from(v)
+        if k == "refine_sun":
+            if isinstance(v, str):
+                try:
+                    v = _REFINE_SUN[v.lower()]
+                except KeyError:
+                    raise InvalidArgumentError("refine_sun = %r: expected off, full or azimuth (or a "
+                                               "bool: True = full)" % v) from None
+            elif isinstance(v, (bool, np.bool_)):
+                v = N.REFINE_SUN_FULL if v else N.REFINE_SUN_OFF
         if k == "luminance_weights":
             v = (ctypes.c_double * 3)(*np.asarray(v, dtype=np.float64).reshape(3))
         elif k in _INT_OPTIONS:

@@ -4,7 +4,7 @@ numpy/scipy fit of kider_reference.py.
 
 Per capture: all 81 scanner samples (sample 0 included: it is systematically wrong, the robust
 fit has to cope), the sun from aerial's own SPA at the capture's UTC time at the site (apparent
-zenith, i.e. with refraction), refine_sun=True, robust_mode auto; Hosek–Wilkie with ground albedo
+zenith, i.e. with refraction), refine_sun="azimuth", robust_mode auto; Hosek–Wilkie with ground albedo
 0.2. The reference drops sample 0 and directions within 10° of the sun, fits log k, the azimuth
 offset Δφ and T by plain least squares on log luminance.
 
@@ -59,7 +59,7 @@ def library_fit(path, model):
     dirs, lum = capture_samples(path)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", aerial.PoorFitWarning)
-        r = aerial.estimate_turbidity_samples(dirs, lum, capture_sun(path), refine_sun=True,
+        r = aerial.estimate_turbidity_samples(dirs, lum, capture_sun(path), refine_sun="azimuth",
                                               robust_mode="auto", sky_model=model,
                                               ground_albedo=ALBEDO)
     r.caught = [w for w in caught if issubclass(w.category, aerial.PoorFitWarning)]

@@ -27,8 +27,10 @@ double noise_log(const LuminanceSamples& s, int i) {
   return s.sigma_log.empty() ? 0.0 : s.sigma_log[i];
 }
 
-// σ_model: the smallest σ ≥ 0 with median_i r_i²/(σ_log,i² + σ²) ≤ median of χ²₁ (bisection; the
-// median is non-increasing in σ). Samples of `index` (all if empty).
+// σ_model: the smallest σ ≥ 0 with median_i r_i²/(σ_log,i² + σ²) ≤ median of χ²₁, to 0.1 %
+// (bisection; the median is non-increasing in σ). √(median r² / 0.455) is an upper bound (it
+// solves the equation with every σ_log,i = 0), and the exact answer when the noise is unknown.
+// Samples of `index` (all if empty).
 double model_sigma(const LuminanceSamples& s, const std::vector<double>& r,
                    const std::vector<int>& index) {
   const int n = index.empty() ? s.size() : static_cast<int>(index.size());
@@ -43,10 +45,16 @@ double model_sigma(const LuminanceSamples& s, const std::vector<double>& r,
     std::nth_element(q.begin(), q.begin() + n / 2, q.end());
     return q[n / 2];
   };
+  for (int j = 0; j < n; ++j) {
+    const int i = index.empty() ? j : index[j];
+    q[j] = r[i] * r[i];
+  }
+  std::nth_element(q.begin(), q.begin() + n / 2, q.end());
+  const double upper = std::sqrt(q[n / 2] / kMedianChi2OneDof);
+  if (s.sigma_log.empty() || upper == 0) return upper;
   if (median_ratio(0.0) <= kMedianChi2OneDof) return 0.0;
-  double lo = 0, hi = 1e-6;
-  while (median_ratio(hi) > kMedianChi2OneDof && hi < 1e3) hi *= 4;
-  for (int it = 0; it < 60; ++it) {
+  double lo = 0, hi = upper;
+  while (hi - lo > 1e-3 * hi) {
     const double mid = 0.5 * (lo + hi);
     (median_ratio(mid) > kMedianChi2OneDof ? lo : hi) = mid;
   }
@@ -176,7 +184,9 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
       // weights are already right.
       if (sigma_m > median_noise(s) && !s.sigma_log.empty()) {
         set_weights(&s, sigma_m);
-        const TurbidityFit refit = fit_turbidity(s, {}, sun0, fo);
+        TurbidityFitOptions again = fo;
+        again.start_turbidity = fit.turbidity;  // the same basin, other weights
+        const TurbidityFit refit = fit_turbidity(s, {}, sun0, again);
         if (refit.termination != FitTermination::Failure) {
           fit = refit;
           log_residuals(s, fit, fo, &r);
@@ -238,7 +248,15 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
         final_round = final_round || idx == chosen || round == kConsensusRounds - 1;
         LuminanceSamples weighted = sr;
         set_weights(&weighted, sigma_h);
-        TurbidityFit refit = fit_turbidity(weighted, idx, sun0, final_round ? fo : so);
+        TurbidityFitOptions ro = final_round ? fo : so;
+        // The first consensus refit scans for its basin, with LM from every local minimum of the
+        // scan (the right basin can be narrower than the grid step: a Preetham fit of a
+        // Hosek–Wilkie T = 2 sky has its best grid point in the far basin at T ≈ 19): a hypothesis
+        // from 4 samples can sit in a wrong basin and still win the median score. Later refits
+        // stay in the basin found.
+        ro.start_turbidity = round == 0 ? 0.0 : current.turbidity;
+        ro.max_starts = fo.max_starts;
+        TurbidityFit refit = fit_turbidity(weighted, idx, sun0, ro);
         if (refit.termination == FitTermination::Failure) break;
         current = refit;
         chosen = idx;

@@ -368,7 +368,10 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
   const Geometry g = make_geometry(s, index, to_vector(sun), shape);
   const std::vector<double> grid =
       scan_grid(o.turbidity_min, o.turbidity_max, o.scan_points, false);
-  const std::vector<double> starts = scan_starts(scan_errors(g, shape, grid, true), grid, o.max_starts);
+  const std::vector<double> starts =
+      o.start_turbidity > 0
+          ? std::vector<double>{std::clamp(o.start_turbidity, o.turbidity_min, o.turbidity_max)}
+          : scan_starts(scan_errors(g, shape, grid, true), grid, o.max_starts);
   FixedSunResiduals f{&g, &shape, o.turbidity_min, o.turbidity_max};
   ceres::TinySolver<FixedSunResiduals> solver;
   Eigen::Vector2d x;

@@ -151,14 +151,14 @@ struct Pass {
 };
 
 Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFitOptions fo,
-                const TurbidityEstimateOptions& o) {
+                const TurbidityEstimateOptions& o, bool exclude_circumsolar) {
   Pass out;
   const int n_all = all.size();
   {
     const glm::dvec3 s0 = to_vector(sun0);
     const double cos_cs = std::cos(o.circumsolar_rad);
     for (int i = 0; i < n_all; ++i)
-      if (!(o.circumsolar_rad > 0) || glm::dot(all.view[i], s0) < cos_cs) out.keep.push_back(i);
+      if (!exclude_circumsolar || glm::dot(all.view[i], s0) < cos_cs) out.keep.push_back(i);
   }
   out.circumsolar_excluded = n_all - static_cast<int>(out.keep.size());
   const int n = static_cast<int>(out.keep.size());
@@ -387,9 +387,24 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   // out are those around the sun the fit found.
   const LuminanceSamples all = make_luminance_samples(views, luminance, luminance_sigma);
   const Direction sun0 = fo.refine_sun && o.sun_search_rad > 0 ? search_sun(all, sun, fo, o) : sun;
-  Pass pass = robust_fit(all, sun0, fo, o);
+  // Step 2's decision: circumsolar samples are left out when the sky shows model error beyond its
+  // noise (σ_model of a clean fit of every sample above the median σ_log; always when the noise is
+  // unknown, as for explicit samples). On a sky the model describes to within its noise they are
+  // the most informative samples and stay (Table 1: σ_T 3 % lower at T = 7 with them).
+  bool exclude = o.circumsolar_rad > 0;
+  if (exclude && !all.sigma_log.empty()) {
+    TurbidityFitOptions probe = fo;
+    probe.refine_sun = false;
+    const TurbidityFit f = fit_turbidity(all, {}, sun0, probe);
+    if (f.termination != FitTermination::Failure) {
+      std::vector<double> r;
+      log_residuals(all, f, probe, &r);
+      exclude = model_sigma(all, r, {}) > median_noise(all);
+    }
+  }
+  Pass pass = robust_fit(all, sun0, fo, o, exclude);
   if (fo.refine_sun && pass.fit.termination != FitTermination::Failure) {
-    Pass again = robust_fit(all, pass.fit.sun, fo, o);
+    Pass again = robust_fit(all, pass.fit.sun, fo, o, exclude);
     if (again.keep != pass.keep && again.fit.termination != FitTermination::Failure)
       pass = std::move(again);
   }

@@ -5,9 +5,13 @@
 //    given one (azimuth only: 2.5° steps along the azimuth), each scored by the coarse scan's lowest mean squared log residual (scale and T
 //    eliminated; 12 turbidities); LM starts from the best. A measured sky can sit 7–17° from the
 //    sun computed from time and place (data/kider), beyond the reach of LM from the given sun.
-// 2. Circumsolar samples (within circumsolar_rad of that sun) are left out. Both models are worst
-//    there (Kider et al. 2014; docs/sky_models.md), cameras flare and clip there, and a small
-//    error in the sun's direction changes those samples most.
+// 2. Circumsolar samples (within circumsolar_rad of that sun) are left out when the sky shows
+//    model error beyond its noise (a clean fit of every sample has σ_model, step 3, above the
+//    median σ_log; always when the noise is unknown, e.g. explicit samples). Both models are worst
+//    there on real skies (Kider et al. 2014; docs/sky_models.md: Preetham misses them by a factor
+//    2.3), cameras flare and clip there, and a small error in the sun's direction changes those
+//    samples most. On a sky the model fits to within its noise they are the most informative
+//    samples, so they stay.
 // 3. Clean fit on log luminance (turbidity_fit.hpp), then the model-error scale σ_model: the
 //    residuals' robust spread beyond the input's own noise, from the median of r_i²/(σ_log,i² +
 //    σ_model²) = 0.455 (the median of χ²₁), so up to half the samples may be clouds. Weights become

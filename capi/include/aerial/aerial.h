@@ -538,8 +538,9 @@ typedef struct aerial_estimate_options {
   double ground_albedo;        /* Hosek–Wilkie's ground albedo ∈ [0, 1]. Default 0.2 */
   double sun_search_rad;       /* refine_sun: coarse search of the sun over this radius around the
                                   given one before LM. Default 25° */
-  double circumsolar_rad;      /* samples this close to the (searched) sun are not fitted: both
-                                  models are worst there. Default 10° */
+  double circumsolar_rad;      /* samples this close to the (searched) sun are not fitted when the
+                                  sky shows model error beyond its noise (always for explicit
+                                  samples): both models are worst there. 0 = fit all. Default 10° */
   double poor_fit_residual_rms;    /* POOR_FIT above this RMS log residual. Default 0.2
                                       (a clear measured sky: 0.09–0.14) */
   double poor_fit_inlier_fraction; /* POOR_FIT below this inlier fraction. Default 0.5 */

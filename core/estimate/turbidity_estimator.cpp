@@ -151,7 +151,8 @@ struct Pass {
 };
 
 Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFitOptions fo,
-                const TurbidityEstimateOptions& o, bool exclude_circumsolar) {
+                const TurbidityEstimateOptions& o, bool exclude_circumsolar,
+                const TurbidityFit* clean = nullptr) {
   Pass out;
   const int n_all = all.size();
   {
@@ -175,7 +176,7 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
   // Step 3: clean fit, σ_model, reweighted fit.
   bool run_ransac = o.robust_mode == RobustMode::Ransac;
   if (o.robust_mode != RobustMode::Ransac) {
-    fit = fit_turbidity(s, {}, sun0, fo);
+    fit = clean ? *clean : fit_turbidity(s, {}, sun0, fo);
     if (fit.termination != FitTermination::Failure) {
       log_residuals(s, fit, fo, &r);
       sigma_m = model_sigma(s, r, {});
@@ -392,17 +393,20 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   // unknown, as for explicit samples). On a sky the model describes to within its noise they are
   // the most informative samples and stay (Table 1: σ_T 3 % lower at T = 7 with them).
   bool exclude = o.circumsolar_rad > 0;
+  TurbidityFit probe_fit;
   if (exclude && !all.sigma_log.empty()) {
     TurbidityFitOptions probe = fo;
     probe.refine_sun = false;
-    const TurbidityFit f = fit_turbidity(all, {}, sun0, probe);
-    if (f.termination != FitTermination::Failure) {
+    probe_fit = fit_turbidity(all, {}, sun0, probe);
+    if (probe_fit.termination != FitTermination::Failure) {
       std::vector<double> r;
-      log_residuals(all, f, probe, &r);
+      log_residuals(all, probe_fit, probe, &r);
       exclude = model_sigma(all, r, {}) > median_noise(all);
     }
   }
-  Pass pass = robust_fit(all, sun0, fo, o, exclude);
+  // Without exclusion and sun refinement the probe is step 3's clean fit: not done twice.
+  const bool reuse = !exclude && !fo.refine_sun && probe_fit.termination != FitTermination::Failure;
+  Pass pass = robust_fit(all, sun0, fo, o, exclude, reuse ? &probe_fit : nullptr);
   if (fo.refine_sun && pass.fit.termination != FitTermination::Failure) {
     Pass again = robust_fit(all, pass.fit.sun, fo, o, exclude);
     if (again.keep != pass.keep && again.fit.termination != FitTermination::Failure)

@@ -210,7 +210,7 @@ namespace Aerial
         public int RobustMode;           // RobustMode
         public int RansacIterations;
         public double RansacThreshold;
-        public int RefineSun;            // RefineSunMode: 0 off, 1 full (zenith+azimuth), 2 azimuth only
+        public int RefineSun;            // RefineSunMode (set it through RefineSunMode): 0 off, 1 full, 2 azimuth only
         public double MinElevationRad;
         public double SunExclusionRad;
         public double SaturationLevel;
@@ -233,6 +233,17 @@ namespace Aerial
         {
             get { return (Aerial.SkyModel)SkyModel; }
             set { SkyModel = (int)value; }
+        }
+
+        /// <summary>RefineSun as the enum (AERIAL_REFINE_SUN_*): Off; Full refines the sun's zenith
+        /// and azimuth with T (a sun detected in the frame, or guessed); Azimuth refines only the
+        /// azimuth and keeps the given zenith exactly (a sun from time and place has the right
+        /// elevation, a camera's heading error moves only the azimuth). Other values are refused
+        /// by the library (AerialInvalidArgumentException naming refine_sun).</summary>
+        public Aerial.RefineSunMode RefineSunMode
+        {
+            get { return (Aerial.RefineSunMode)RefineSun; }
+            set { RefineSun = (int)value; }
         }
 
         /// <summary>The turbidity bounds a fit uses: TurbidityMin/Max with 0 replaced by the sky

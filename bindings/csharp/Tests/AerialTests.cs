@@ -128,6 +128,11 @@ namespace Aerial.Tests
             Assert.AreEqual(0.5, o.PoorFitInlierFraction);
             Assert.AreEqual(20 * Math.PI / 180, o.PoorFitSunMovedRad, 1e-12);
             Assert.AreEqual(100, o.SampleCount);
+            Assert.AreEqual(RefineSunMode.Off, o.RefineSunMode);
+            Assert.AreEqual(new[] { 0, 1, 2 }, new[] { (int)RefineSunMode.Off, (int)RefineSunMode.Full, (int)RefineSunMode.Azimuth },
+                            "AERIAL_REFINE_SUN_OFF, _FULL, _AZIMUTH");
+            o.RefineSunMode = RefineSunMode.Azimuth;
+            Assert.AreEqual(2, o.RefineSun);
             double lo, hi;
             o.EffectiveTurbidityBounds(out lo, out hi);
             Assert.AreEqual(new[] { Native.SkyTurbidityMin, Native.SkyTurbidityMax }, new[] { lo, hi });
@@ -432,7 +437,15 @@ namespace Aerial.Tests
         }
 
         // The filter runs on the estimates' attenuation T: for a Hosek–Wilkie fit, the Preetham T
-        // of the fitted sky.
+        // of the fitted sky over the directions the estimate fitted (the frame sampler's, which
+        // the binding does not see). AttenuationTurbidityOfHosekWilkie fits an even spread of
+        // directions instead, and a misfit model's best T depends on the directions fitted (by up
+        // to ~0.04, core/estimate/attenuation_turbidity.hpp): within 0.05. The same directions
+        // exactly: a Preetham estimate of the same frame with the same options draws the same
+        // pixels (seed, sample count and filters do not depend on the sky model) and, RobustMode
+        // Off and the estimate's circumsolar cap (none when it left none out), is the plain
+        // Preetham fit of the rendered Hosek–Wilkie luminance there (float32 pixels and the fitted
+        // T instead of the noise-free sky: a few 1e-6 apart, within 1e-5).
         [Test]
         public void TracksTheAttenuationTurbidityOfAHosekWilkieSky()
         {
@@ -457,12 +470,22 @@ namespace Aerial.Tests
                     Assert.That(r.IsEstimated);
                     Assert.AreEqual(SkyModel.HosekWilkie, r.Estimate.Model);
                     Assert.AreEqual(t, r.Estimate.Turbidity, 0.05);
-                    Assert.AreEqual(want, r.Estimate.AttenuationTurbidity, 0.01);
+                    Assert.AreEqual(want, r.Estimate.AttenuationTurbidity, 0.05);
                     Assert.AreEqual(r.Turbidity, r.AttenuationTurbidity);
                     Assert.AreEqual(r.TurbiditySigma, r.AttenuationTurbiditySigma, 1e-12);
                     Assert.That(r.AttenuationTurbiditySigma > 0);
-                    Assert.AreEqual(want, r.AttenuationTurbidity, 0.01);
+                    // first frame: the filtered value is the estimate's attenuation T
+                    Assert.AreEqual(r.Estimate.AttenuationTurbidity, r.AttenuationTurbidity);
+                    Assert.AreEqual(want, r.AttenuationTurbidity, 0.05);
                     Assert.AreEqual(0, r.Estimate.GetWarnings(o, Sun).Count);
+                    var po = EstimateOptions.Defaults();
+                    po.RobustMode = (int)RobustMode.Off;
+                    if (r.Estimate.CircumsolarExcluded == 0) po.CircumsolarRad = 0.0;  // the estimate's cap
+                    var p = Api.EstimateTurbidity(v, projection, Sun, po);
+                    Assert.AreEqual(SkyModel.Preetham, p.SkyModel);
+                    Assert.AreEqual(r.Estimate.SamplesUsed, p.SamplesUsed);
+                    Assert.AreEqual(r.Estimate.CircumsolarExcluded, p.CircumsolarExcluded);
+                    Assert.AreEqual(p.Turbidity, r.Estimate.AttenuationTurbidity, 1e-5);
                 }
                 finally { pin.Free(); }
             }
@@ -594,14 +617,110 @@ namespace Aerial.Tests
                     Assert.AreEqual(SkyModel.HosekWilkie, r.SkyModel, what);
                     Assert.AreEqual(albedo, r.GroundAlbedo, what);
                     Assert.AreEqual(t, r.Turbidity, 1e-3, what);
-                    Assert.AreEqual(Api.AttenuationTurbidityOfHosekWilkie(r.Turbidity, albedo, Sun.ZenithRad),
-                                    r.AttenuationTurbidity, 1e-6, what);
                     Assert.That(r.ResidualRms < 1e-3, what);
                     Assert.AreEqual(dirs.Length, r.SamplesUsed, what);
                     Assert.AreEqual(0, r.CircumsolarExcluded, what);
                     Assert.IsFalse(r.IsPoorFit, what);
                     Assert.AreEqual(0, r.Warnings.Count, what);
+                    // AttenuationTurbidity is the Preetham fit of the noise-free Hosek–Wilkie sky
+                    // (the estimate's T, albedo and final sun) over the directions the estimate
+                    // fitted: rebuilt from the samples it is the same fit on the same directions,
+                    // so it agrees to the solver's precision.
+                    int fitted;
+                    double want = PreethamFitOfHosekWilkie(dirs, r, albedo, o.CircumsolarRad, out fitted);
+                    Assert.AreEqual(dirs.Length - r.CircumsolarExcluded, fitted, what);
+                    Assert.AreEqual(want, r.AttenuationTurbidity, 1e-6, what);
+                    // The even spread of AttenuationTurbidityOfHosekWilkie is another direction set:
+                    // a misfit model's best T depends on the directions fitted
+                    // (core/estimate/attenuation_turbidity.hpp).
+                    Assert.AreEqual(Api.AttenuationTurbidityOfHosekWilkie(r.Turbidity, albedo, r.Sun.ZenithRad),
+                                    r.AttenuationTurbidity, 0.05, what);
                 }
+        }
+
+        // The definition of a Hosek–Wilkie estimate's AttenuationTurbidity, rebuilt from its
+        // samples' directions: drop those within circumsolarRad of r.Sun (the estimate's final
+        // sun), take the noise-free Hosek–Wilkie luminance Y (r.Turbidity, albedo, r.Sun) at the
+        // others and fit Preetham to it by the estimator's plain log-luminance fit (RobustMode
+        // Off; CircumsolarRad 0: already dropped; RefineSunMode Off: at r.Sun).
+        static double PreethamFitOfHosekWilkie(Direction[] dirs, Estimate r, double albedo, double circumsolarRad,
+                                               out int fitted)
+        {
+            var d = new List<Direction>();
+            var y = new List<double>();
+            foreach (var v in dirs)
+            {
+                double g = Api.AngleBetween(v, r.Sun);
+                if (g < circumsolarRad) continue;
+                d.Add(v);
+                y.Add(Api.HosekWilkieXyz(r.Turbidity, albedo, Math.PI / 2 - r.Sun.ZenithRad, v.ZenithRad, g)[1]);
+            }
+            var o = EstimateOptions.Defaults();
+            o.Model = SkyModel.Preetham;
+            o.RobustMode = (int)RobustMode.Off;
+            o.CircumsolarRad = 0.0;
+            o.RefineSunMode = RefineSunMode.Off;
+            var p = Api.EstimateTurbiditySamples(d.ToArray(), y.ToArray(), r.Sun, o);
+            Assert.AreEqual(Termination.Converged, p.Termination);
+            Assert.AreEqual(0, p.CircumsolarExcluded);
+            Assert.AreEqual(r.Sun, p.Sun);
+            fitted = d.Count;
+            return p.Turbidity;
+        }
+
+        // Explicit samples of a Preetham sky (the library's aerial_sky_xyY) with the given sun 10°
+        // off in azimuth (a compass error): RefineSunMode.Azimuth keeps the given zenith exactly
+        // and brings the azimuth back; Full moves the zenith too.
+        [Test]
+        public void AzimuthRefinementKeepsTheGivenZenith()
+        {
+            const double t = 3.0;
+            var d = new List<Direction>();
+            var y = new List<double>();
+            var rng = new Random(11);
+            var xyY = new double[3];
+            while (d.Count < 150)
+            {
+                var v = new Direction(Math.Acos(Math.Cos(84 * Deg) + rng.NextDouble() * (1 - Math.Cos(84 * Deg))),
+                                      rng.NextDouble() * 2 * Math.PI);
+                Api.Check(Native.aerial_sky_xyY(t, Sun, v, xyY), "aerial_sky_xyY");
+                d.Add(v);
+                y.Add(xyY[2]);
+            }
+            Direction[] dirs = d.ToArray();
+            double[] lum = y.ToArray();
+            foreach (var off in new[] { 10.0, -10.0 })
+            {
+                var given = new Direction(Sun.ZenithRad, Sun.AzimuthRad + off * Deg);
+                var o = EstimateOptions.Defaults();
+                o.RefineSunMode = RefineSunMode.Azimuth;
+                var r = Api.EstimateTurbiditySamples(dirs, lum, given, o);
+                string what = "azimuth off by " + off.ToString(CultureInfo.InvariantCulture) + "°";
+                Assert.AreEqual(Termination.Converged, r.Termination, what);
+                Assert.That((r.Flags & EstimateFlags.SunRefined) != 0, what);
+                Assert.AreEqual(given.ZenithRad, r.Sun.ZenithRad, 0.0, what);  // exactly the given zenith
+                Assert.AreEqual(Sun.AzimuthRad, r.Sun.AzimuthRad, 1 * Deg, what);
+                Assert.AreEqual(t, r.Turbidity, 1e-3, what);
+                Assert.IsFalse(r.IsPoorFit, what);
+                // Off: the sun stays where it was given
+                o.RefineSunMode = RefineSunMode.Off;
+                var stay = Api.EstimateTurbiditySamples(dirs, lum, given, o);
+                Assert.AreEqual(given, stay.Sun, what);
+                Assert.That((stay.Flags & EstimateFlags.SunRefined) == 0, what);
+            }
+            // a given zenith 2° off too: Azimuth keeps it as given, Full brings it back
+            var wrong = new Direction(Sun.ZenithRad + 2 * Deg, Sun.AzimuthRad + 10 * Deg);
+            var oa = EstimateOptions.Defaults();
+            oa.RefineSunMode = RefineSunMode.Azimuth;
+            Assert.AreEqual(wrong.ZenithRad, Api.EstimateTurbiditySamples(dirs, lum, wrong, oa).Sun.ZenithRad, 0.0);
+            oa.RefineSunMode = RefineSunMode.Full;
+            var full = Api.EstimateTurbiditySamples(dirs, lum, wrong, oa);
+            Assert.AreEqual(Sun.ZenithRad, full.Sun.ZenithRad, 0.1 * Deg);
+            Assert.AreEqual(Sun.AzimuthRad, full.Sun.AzimuthRad, 0.1 * Deg);
+            // a value outside the enum is refused by the library, naming the field
+            oa.RefineSunMode = (RefineSunMode)3;
+            var e = Assert.Throws<AerialInvalidArgumentException>(() => Api.EstimateTurbiditySamples(dirs, lum, Sun, oa));
+            StringAssert.Contains("refine_sun", e.LibraryMessage);
         }
 
         [Test]
@@ -642,7 +761,7 @@ namespace Aerial.Tests
             var given = new Direction(Sun.ZenithRad, Sun.AzimuthRad + 12 * Deg / Math.Sin(Sun.ZenithRad));
             o = EstimateOptions.Defaults();
             o.Model = SkyModel.HosekWilkie;
-            o.RefineSun = 1;
+            o.RefineSunMode = RefineSunMode.Full;
             o.PoorFitSunMovedRad = 5 * Deg;
             r = Api.EstimateTurbiditySamples(dirs, lum, given, o);
             Assert.That((r.Flags & EstimateFlags.SunMoved) != 0, r.Flags.ToString());

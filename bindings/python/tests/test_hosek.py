@@ -170,9 +170,26 @@ def test_rendered_hosek_wilkie_sky_gives_its_turbidity_back(T, zen, azi, albedo)
     assert r.termination in ("converged", "no_convergence")
     assert abs(r.turbidity - T) <= 0.05, r
     assert not r.poor_fit and r.warnings == []
-    # attenuation_turbidity is the Preetham T of the fitted Hosek–Wilkie sky
+    # attenuation_turbidity is the Preetham T of the fitted Hosek–Wilkie sky over the directions
+    # the estimate fitted (the frame sampler's pixels outside circumsolar_rad of the sun). The
+    # binding does not see them, but a Preetham estimate of the same frame with the same sampler
+    # options (seed, sample_count, filters: none depends on the sky model) draws the same pixels
+    # and, with robust_mode off, is the plain Preetham fit of the rendered Hosek–Wilkie luminance
+    # there; its circumsolar cap is the estimate's (none when the estimate left none out). Float32
+    # pixels and the fitted T (within 1e-5 of T) instead of the noise-free sky put the two a few
+    # 1e-6 apart: 1e-5.
+    cs = r.options["circumsolar_rad"] if r.circumsolar_excluded else 0.0
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", aerial.PoorFitWarning)  # Preetham misfits Hosek–Wilkie
+        p = aerial.estimate_turbidity(sky, sun, sky_model="preetham", robust_mode="off",
+                                      circumsolar_rad=cs)
+    assert (p.samples_used, p.circumsolar_excluded) == (r.samples_used, r.circumsolar_excluded)
+    assert r.attenuation_turbidity == pytest.approx(p.turbidity, abs=1e-5)
+    # attenuation_turbidity_of_hosek_wilkie fits an even spread of directions instead; a misfit
+    # model's best T depends on the directions fitted, by up to ~0.04 between direction sets
+    # (core/estimate/attenuation_turbidity.hpp): 0.05.
     at = aerial.attenuation_turbidity_of_hosek_wilkie(r.turbidity, albedo, r.sun.zenith_rad)
-    assert r.attenuation_turbidity == pytest.approx(at, abs=1e-6)
+    assert r.attenuation_turbidity == pytest.approx(at, abs=0.05)
     assert r.attenuation_turbidity_sigma >= 0
 
 

@@ -533,7 +533,7 @@ typedef struct aerial_estimate_options {
   double turbidity_max;        /* Default 0 */
   double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix. Default Rec.709 */
   const aerial_image_view* sky_mask; /* optional R8 mask, same size as the frame; NULL = all */
-  /* --- appended in 0.2.0 --- */
+  /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   int32_t sky_model;           /* aerial_sky_model. Default PREETHAM */
   double ground_albedo;        /* Hosek–Wilkie's ground albedo ∈ [0, 1]. Default 0.2 */
   double sun_search_rad;       /* refine_sun: coarse search of the sun over this radius around the
@@ -563,7 +563,7 @@ typedef struct aerial_estimate_result {
   uint32_t flags;             /* AERIAL_ESTIMATE_* */
   aerial_direction sun;       /* the sun used (refined if asked) */
   double airlight_rgb[3];     /* linear, same scale as the frame; set when AIRLIGHT_SET */
-  /* --- appended in 0.2.0 --- */
+  /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   int32_t sky_model;          /* the model fitted (aerial_sky_model) */
   int32_t circumsolar_excluded; /* samples left out within circumsolar_rad of the sun */
   double ground_albedo;       /* the albedo assumed (Hosek–Wilkie) */
@@ -657,7 +657,7 @@ typedef struct aerial_tracker_result {
   int32_t lut_rebuilt;     /* 1 if lut_turbidity changed: refill the texture with it */
   double lut_turbidity;    /* the T the LUT should hold */
   aerial_estimate_result estimate; /* this frame's estimate when estimated (else termination FAILURE) */
-  /* --- appended in 0.2.0 --- */
+  /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   double attenuation_turbidity;       /* filtered attenuation T (the filter runs on the estimates'
                                          attenuation_turbidity; `turbidity` above is the same) */
   double attenuation_turbidity_sigma; /* its filtered 1σ */
@@ -698,7 +698,7 @@ typedef struct aerial_sky_render_desc {
   aerial_direction sun;   /* Default zenith 45°, azimuth 180° */
   double exposure;        /* linear RGB = exposure · XYZ→sRGB(sky XYZ in kcd/m²). Default 0.05 */
   const aerial_projection* projection; /* NULL: fisheye-equidistant of the image's size */
-  /* --- appended in 0.2.0 --- */
+  /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   int32_t sky_model;      /* aerial_sky_model. Default PREETHAM */
   double ground_albedo;   /* Hosek–Wilkie only. Default 0.2 */
 } aerial_sky_render_desc;

@@ -84,32 +84,79 @@ ESTIMATE_SUN_MOVED = 0x100
 # ------------------------------------------------------------------------------------------------
 # Structs (same field order and types as the header; ctypes applies the C ABI's alignment).
 # ------------------------------------------------------------------------------------------------
+# Integer ctypes types and their ranges. ctypes wraps out-of-range Python ints silently (2**32 + 256
+# becomes 256 in an int32), so every integer crossing into C is range-checked first: struct fields by
+# _Struct.__setattr__, function arguments by call()/call_value().
+_INT_RANGES = {}
+for _t in (ctypes.c_int8, ctypes.c_int16, ctypes.c_int32, ctypes.c_int64, ctypes.c_int,
+           ctypes.c_long, ctypes.c_longlong):
+    _INT_RANGES[_t] = (-(1 << (8 * ctypes.sizeof(_t) - 1)), (1 << (8 * ctypes.sizeof(_t) - 1)) - 1)
+for _t in (ctypes.c_uint8, ctypes.c_uint16, ctypes.c_uint32, ctypes.c_uint64, ctypes.c_uint,
+           ctypes.c_ulong, ctypes.c_ulonglong):
+    _INT_RANGES[_t] = (0, (1 << (8 * ctypes.sizeof(_t))) - 1)
+
+
+def check_int(value, ctype, name):
+    """value as a Python int within ctype's range; OverflowError (naming `name`) outside it,
+    TypeError for a non-integer (a float with a fraction, a string)."""
+    lo, hi = _INT_RANGES[ctype]
+    if isinstance(value, float):
+        if value != value or value in (float("inf"), float("-inf")) or value != int(value):
+            raise TypeError("%s = %r: expected an integer" % (name, value))
+    try:
+        v = int(value)
+    except (TypeError, ValueError):
+        raise TypeError("%s = %r: expected an integer" % (name, value)) from None
+    if v < lo or v > hi:
+        raise OverflowError("%s = %d: out of range for %s [%d, %d]"
+                            % (name, v, ctype.__name__, lo, hi))
+    return v
+
+
+class _Struct(ctypes.Structure):
+    """A ctypes.Structure whose integer fields refuse out-of-range values (instead of wrapping)."""
+
+    def __setattr__(self, key, value):
+        ctype = type(self)._field_types().get(key)
+        if ctype is not None and ctype in _INT_RANGES and not isinstance(value, ctypes._SimpleCData):
+            value = check_int(value, ctype, key)
+        super().__setattr__(key, value)
+
+    @classmethod
+    def _field_types(cls):
+        ft = cls.__dict__.get("_aerial_field_types")
+        if ft is None:
+            ft = {f[0]: f[1] for f in cls.__dict__.get("_fields_", ())}
+            setattr(cls, "_aerial_field_types", ft)
+        return ft
+
+
 c_double_p = ctypes.POINTER(ctypes.c_double)
 c_float_p = ctypes.POINTER(ctypes.c_float)
 c_int32_p = ctypes.POINTER(ctypes.c_int32)
 
 
-class Atmosphere_c(ctypes.Structure):
+class Atmosphere_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("observer_height_m", ctypes.c_double), ("model", ctypes.c_int32)]
 
 
-class Direction_c(ctypes.Structure):
+class Direction_c(_Struct):
     _fields_ = [("zenith_rad", ctypes.c_double), ("azimuth_rad", ctypes.c_double)]
 
 
-class ContextOptions_c(ctypes.Structure):
+class ContextOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("wavelength_step_nm", ctypes.c_double),
                 ("thread_count", ctypes.c_int32)]
 
 
-class CameraInfo_c(ctypes.Structure):
+class CameraInfo_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("name", ctypes.c_char * 64),
                 ("source", ctypes.c_char * 192),
                 ("wavelength_min_nm", ctypes.c_double), ("wavelength_max_nm", ctypes.c_double)]
 
 
-class LutDesc_c(ctypes.Structure):
+class LutDesc_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("layout", ctypes.c_int32),
                 ("width", ctypes.c_int32), ("height", ctypes.c_int32),
                 ("texel_format", ctypes.c_int32), ("max_distance_m", ctypes.c_double),
@@ -117,13 +164,13 @@ class LutDesc_c(ctypes.Structure):
                 ("elevation_min_rad", ctypes.c_double), ("elevation_max_rad", ctypes.c_double)]
 
 
-class ImageView_c(ctypes.Structure):
+class ImageView_c(_Struct):
     _fields_ = [("data", ctypes.c_void_p), ("width", ctypes.c_int32), ("height", ctypes.c_int32),
                 ("stride_bytes", ctypes.c_int64), ("format", ctypes.c_int32),
                 ("transfer", ctypes.c_int32)]
 
 
-class Projection_c(ctypes.Structure):
+class Projection_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("kind", ctypes.c_int32),
                 ("width", ctypes.c_int32), ("height", ctypes.c_int32),
                 ("fov_rad", ctypes.c_double), ("north_rad", ctypes.c_double),
@@ -131,19 +178,19 @@ class Projection_c(ctypes.Structure):
                 ("rotation", ctypes.c_double * 9)]
 
 
-class SunQuery_c(ctypes.Structure):
+class SunQuery_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("unix_time_s", ctypes.c_double),
                 ("latitude_deg", ctypes.c_double), ("longitude_deg", ctypes.c_double),
                 ("elevation_m", ctypes.c_double), ("pressure_mbar", ctypes.c_double),
                 ("temperature_c", ctypes.c_double), ("delta_t_s", ctypes.c_double)]
 
 
-class SunPosition_c(ctypes.Structure):
+class SunPosition_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("zenith_rad", ctypes.c_double),
                 ("azimuth_rad", ctypes.c_double), ("apparent_zenith_rad", ctypes.c_double)]
 
 
-class EstimateOptions_c(ctypes.Structure):
+class EstimateOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("sample_count", ctypes.c_int32),
                 ("seed", ctypes.c_uint64), ("robust_mode", ctypes.c_int32),
                 ("ransac_iterations", ctypes.c_int32), ("ransac_threshold", ctypes.c_double),
@@ -160,7 +207,7 @@ class EstimateOptions_c(ctypes.Structure):
                 ("poor_fit_sun_moved_rad", ctypes.c_double)]
 
 
-class EstimateResult_c(ctypes.Structure):
+class EstimateResult_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("turbidity_sigma", ctypes.c_double), ("termination", ctypes.c_int32),
                 ("iterations", ctypes.c_int32), ("initial_cost", ctypes.c_double),
@@ -175,7 +222,7 @@ class EstimateResult_c(ctypes.Structure):
                 ("residual_rms", ctypes.c_double), ("model_sigma", ctypes.c_double)]
 
 
-class TrackerOptions_c(ctypes.Structure):
+class TrackerOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("process_noise_per_sqrt_s", ctypes.c_double),
                 ("measurement_sigma_min", ctypes.c_double),
                 ("sky_change_threshold", ctypes.c_double), ("probe_count", ctypes.c_int32),
@@ -185,7 +232,7 @@ class TrackerOptions_c(ctypes.Structure):
                 ("reset_sigma", ctypes.c_double)]
 
 
-class TrackerResult_c(ctypes.Structure):
+class TrackerResult_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("turbidity_sigma", ctypes.c_double), ("estimated", ctypes.c_int32),
                 ("sky_changed", ctypes.c_int32), ("lut_rebuilt", ctypes.c_int32),
@@ -195,7 +242,7 @@ class TrackerResult_c(ctypes.Structure):
                 ("attenuation_turbidity_sigma", ctypes.c_double)]
 
 
-class SkyRenderDesc_c(ctypes.Structure):
+class SkyRenderDesc_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("sun", Direction_c), ("exposure", ctypes.c_double),
                 ("projection", ctypes.POINTER(Projection_c)),
@@ -203,7 +250,7 @@ class SkyRenderDesc_c(ctypes.Structure):
                 ("sky_model", ctypes.c_int32), ("ground_albedo", ctypes.c_double)]
 
 
-class RenderOptions_c(ctypes.Structure):
+class RenderOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("exact", ctypes.c_int32),
                 ("thread_count", ctypes.c_int32), ("airlight_rgb", ctypes.c_double * 3),
                 ("airlight_ring_rgb", c_float_p), ("airlight_ring_count", ctypes.c_int32),
@@ -213,7 +260,7 @@ class RenderOptions_c(ctypes.Structure):
                 ("remove_fail_below_floor", ctypes.c_int32)]
 
 
-class RenderReport_c(ctypes.Structure):
+class RenderReport_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("pixels_processed", ctypes.c_int64),
                 ("pixels_skipped", ctypes.c_int64), ("skip_distance_m", ctypes.c_double),
                 ("pixels_below_floor", ctypes.c_int32)]
@@ -493,9 +540,17 @@ def status_name(status):
     return errors.STATUS_NAMES.get(int(status), "AERIAL_STATUS_UNKNOWN")
 
 
+def _check_args(name, fn, args):
+    for i, (a, t) in enumerate(zip(args, fn.argtypes or ())):
+        if t in _INT_RANGES and not isinstance(a, ctypes._SimpleCData):
+            check_int(a, t, "argument %d of %s" % (i + 1, name))
+
+
 def call(name, *args):
     """Call an aerial_* function returning aerial_status; raise the status's exception on failure."""
-    status = LIB.function(name)(*args)
+    fn = LIB.function(name)
+    _check_args(name, fn, args)
+    status = fn(*args)
     if status != AERIAL_OK:
         raise errors.from_status(status, last_error(), function=name)
     return status
@@ -503,7 +558,9 @@ def call(name, *args):
 
 def call_value(name, *args):
     """Call a pure query (no status)."""
-    return LIB.function(name)(*args)
+    fn = LIB.function(name)
+    _check_args(name, fn, args)
+    return fn(*args)
 
 
 def defaults(struct_type, defaults_function):
@@ -518,11 +575,18 @@ def decode(s):
     return s.decode("utf-8", "replace") if s is not None else None
 
 
-def encode(s):
+def encode(s, name="argument"):
+    """A str/bytes/os.PathLike as the UTF-8 bytes of a C string. A NUL inside would cut the string
+    short in C (a path naming another file): ValueError naming the argument."""
     if s is None:
         return None
     if isinstance(s, os.PathLike):
         s = os.fspath(s)
-    if isinstance(s, bytes):
-        return s
-    return str(s).encode("utf-8")
+    if isinstance(s, (bytes, bytearray, memoryview)):
+        b = bytes(s)
+    else:
+        b = str(s).encode("utf-8")
+    if b"\0" in b:
+        raise ValueError("%s = %r: contains a NUL character (a C string would end there)"
+                         % (name, s))
+    return b

@@ -10,7 +10,7 @@ from . import _native as N
 def model_from_name(name):
     """'morales2014' | 'zhao' | 'preetham1999' → enum value (NotFoundError otherwise)."""
     out = ctypes.c_int32()
-    N.call("aerial_scattering_model_from_name", N.encode(name), ctypes.byref(out))
+    N.call("aerial_scattering_model_from_name", N.encode(name, "name"), ctypes.byref(out))
     return out.value
 
 

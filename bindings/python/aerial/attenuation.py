@@ -8,6 +8,7 @@ from . import _native as N
 from .atmosphere import as_atmosphere
 from .context import context_for
 from .errors import InvalidArgumentError
+from .images import output_array
 
 
 def _distances(distances_m):
@@ -60,7 +61,7 @@ _LAYOUT_NAMES = {"distance": N.LUT_DISTANCE, "distance-turbidity": N.LUT_DISTANC
 
 def lut_layout_from_name(name):
     out = ctypes.c_int32()
-    N.call("aerial_lut_layout_from_name", N.encode(name), ctypes.byref(out))
+    N.call("aerial_lut_layout_from_name", N.encode(name, "name"), ctypes.byref(out))
     return out.value
 
 
@@ -174,8 +175,10 @@ def lut(desc=None, atmosphere=None, *, context=None, camera=None, out=None, **fi
     dtype = np.float16 if c.texel_format == N.TEXEL_RGBA16F else np.float32
     if out is None:
         out = np.empty((max(height, 0), max(c.width, 0), 4), dtype=dtype)
-    elif not isinstance(out, np.ndarray) or not out.flags.c_contiguous or not out.flags.writeable:
-        raise InvalidArgumentError("out: expected a writable C-contiguous numpy array")
+    else:
+        output_array(out, "out", dtype)
+        if not out.flags.c_contiguous:
+            raise InvalidArgumentError("out: expected a writable C-contiguous numpy array")
     with context_for(context, camera) as ctx:
         N.call("aerial_lut_fill", ctx.handle, ctypes.byref(atm), ctypes.byref(c),
                ctypes.c_void_p(out.ctypes.data) if out.size else None, out.nbytes)
@@ -195,7 +198,7 @@ def lut_write_exr(path, texels, desc=None, **fields):
     if t.nbytes < need:
         raise InvalidArgumentError("texels: %d bytes, the descriptor needs %d" % (t.nbytes, need))
     N.call("aerial_lut_write_exr", ctypes.byref(c), ctypes.c_void_p(t.ctypes.data),
-           N.encode(path))
+           N.encode(path, "path"))
 
 
 write_exr = lut_write_exr

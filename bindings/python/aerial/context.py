@@ -64,7 +64,7 @@ class Context(NativeHandle):
     # camera -------------------------------------------------------------------------------------
     def set_camera(self, name):
         """Select a built-in camera sensitivity by name."""
-        N.call("aerial_context_set_camera", self.handle, N.encode(name))
+        N.call("aerial_context_set_camera", self.handle, N.encode(name, "name"))
 
     def set_camera_sensitivity(self, wavelength_nm, rgb, label=None):
         """Caller sensitivities: wavelength_nm (N,), rgb (N, 3)."""
@@ -75,11 +75,11 @@ class Context(NativeHandle):
                                        % (q.shape, wl.shape))
         N.call("aerial_context_set_camera_sensitivity", self.handle,
                wl.ctypes.data_as(N.c_double_p), q.ctypes.data_as(N.c_double_p),
-               int(wl.shape[0]), N.encode(label))
+               int(wl.shape[0]), N.encode(label, "label"))
 
     def load_camera_csv(self, path):
         """Sensitivities from a CSV file (header wavelength_nm,r,g,b; '#' comments)."""
-        N.call("aerial_context_load_camera_csv", self.handle, N.encode(path))
+        N.call("aerial_context_load_camera_csv", self.handle, N.encode(path, "path"))
 
     @property
     def camera(self):

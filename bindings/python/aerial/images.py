@@ -70,11 +70,28 @@ def _rows_compatible(a, bpp, itemsize):
             and a.strides[0] >= a.shape[1] * bpp)
 
 
+def output_array(out, name="out", dtype=None):
+    """Checks a caller's output array before the library writes into it (the one helper behind
+    every out=): a numpy array (TypeError otherwise: bytes, lists and other buffers would be
+    copied, or written behind Python's back), writable (ValueError: a read-only array, a
+    np.frombuffer over bytes or a read-only np.memmap must never be written), of `dtype` when
+    given (TypeError: the library would write its texels reinterpreted)."""
+    if not isinstance(out, np.ndarray):
+        raise TypeError("%s: expected a writable numpy array, got %s" % (name, type(out).__name__))
+    if not out.flags.writeable:
+        raise InvalidArgumentError("%s: the output array is read-only" % name)
+    if dtype is not None and out.dtype != np.dtype(dtype):
+        raise TypeError("%s: dtype %s, expected %s" % (name, out.dtype, np.dtype(dtype).name))
+    return out
+
+
 class View:
     """An aerial_image_view over a numpy array; keeps the array alive while the view is used."""
 
     def __init__(self, array, name, format=None, transfer=None, writable=False):
         a = array
+        if writable:
+            output_array(a, name)
         if not isinstance(a, np.ndarray):
             if a is None:
                 raise InvalidArgumentError("%s is None: expected a numpy array" % name)
@@ -143,7 +160,7 @@ def _array_from_view(v):
 def image_load(path, return_transfer=False):
     """Load PNG/JPEG (→ uint8, sRGB) or EXR (→ float32, linear) into a numpy array (a copy)."""
     v = N.ImageView_c()
-    N.call("aerial_image_load", N.encode(path), ctypes.byref(v))
+    N.call("aerial_image_load", N.encode(path, "path"), ctypes.byref(v))
     try:
         a = _array_from_view(v)
         transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
@@ -155,7 +172,7 @@ def image_load(path, return_transfer=False):
 def image_save(path, array, transfer=None, format=None):
     """Save an array: PNG/JPEG or EXR by the path's extension."""
     v = View(array, "image", format=format, transfer=transfer)
-    N.call("aerial_image_save", N.encode(path), v.ref)
+    N.call("aerial_image_save", N.encode(path, "path"), v.ref)
 
 
 def image_allocate(width, height, format, transfer=None):

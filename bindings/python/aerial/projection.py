@@ -10,7 +10,7 @@ from .sky import Direction, as_direction
 
 def projection_from_name(name):
     out = ctypes.c_int32()
-    N.call("aerial_projection_from_name", N.encode(name), ctypes.byref(out))
+    N.call("aerial_projection_from_name", N.encode(name, "name"), ctypes.byref(out))
     return out.value
 
 
@@ -46,7 +46,7 @@ class Projection:
         """Kannala–Brandt K and D from an OpenCV YAML/JSON calibration file."""
         p = cls(width=width, height=height, **kw)
         c = p.to_c()
-        N.call("aerial_projection_load_calibration", ctypes.byref(c), N.encode(path))
+        N.call("aerial_projection_load_calibration", ctypes.byref(c), N.encode(path, "path"))
         p.kind = c.kind
         p.camera_matrix = list(c.camera_matrix)
         p.distortion = list(c.distortion)

@@ -14,7 +14,7 @@ from . import _native as N
 from .atmosphere import as_atmosphere
 from .context import context_for
 from .errors import InvalidArgumentError
-from .images import View
+from .images import View, output_array
 
 
 @dataclass
@@ -60,12 +60,14 @@ class _Call:
                  airlight_ring):
         self.src = View(image, "src", format=format, transfer=transfer)
         self.depth = View(depth, "depth", format="r32f")
+        if out is not None:
+            output_array(out, "out")
         if out is None:
             # Start from a copy so that pixels the library leaves alone (no geometry, masked) hold
             # the source values whether or not it writes them into a separate dst.
             out = np.array(self.src.array, copy=True)
         self.out_array = out
-        self.dst = self.src if out is self.src.array else View(out, "dst", format=format,
+        self.dst = self.src if out is self.src.array else View(out, "out", format=format,
                                                                 transfer=transfer, writable=True)
         if out is image and self.src.array is not image:
             raise InvalidArgumentError("out: in-place output needs a C-contiguous image")

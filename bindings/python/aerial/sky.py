@@ -8,7 +8,7 @@ import numpy as np
 
 from . import _native as N
 from .errors import NotFoundError
-from .images import View
+from .images import View, output_array
 
 Direction = namedtuple("Direction", "zenith_rad azimuth_rad")
 
@@ -126,6 +126,8 @@ def sky_render(width=None, height=None, *, turbidity=None, sun=None, exposure=No
         desc.sun = as_direction(sun, "sun")
     if exposure is not None:
         desc.exposure = float(exposure)
+    if out is not None:
+        output_array(out, "out")
     if out is None:
         if projection is not None and (width is None or height is None):
             p = as_projection(projection)
@@ -137,7 +139,7 @@ def sky_render(width=None, height=None, *, turbidity=None, sun=None, exposure=No
         if projection is not None else None
     if proj_c is not None:
         desc.projection = ctypes.pointer(proj_c)
-    v = View(out, "image", transfer=transfer, writable=True)
+    v = View(out, "out", transfer=transfer, writable=True)
     lmax = ctypes.c_double()
     N.call("aerial_sky_render", ctypes.byref(desc), v.ref, ctypes.byref(lmax))
     return (out, lmax.value) if return_luminance_max else out

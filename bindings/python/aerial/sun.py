@@ -17,7 +17,7 @@ SunPosition = namedtuple("SunPosition", "zenith_rad azimuth_rad apparent_zenith_
 def parse_utc(text):
     """ISO 8601 UTC time ('2013-05-27T15:45:00Z') → seconds since the Unix epoch."""
     out = ctypes.c_double()
-    N.call("aerial_parse_utc", N.encode(text), ctypes.byref(out))
+    N.call("aerial_parse_utc", N.encode(text, "text"), ctypes.byref(out))
     return out.value
 
 

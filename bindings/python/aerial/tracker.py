@@ -135,7 +135,7 @@ class Video(NativeHandle):
 
     def __init__(self, source):
         handle = ctypes.c_void_p()
-        N.call("aerial_video_open", N.encode(source), ctypes.byref(handle))
+        N.call("aerial_video_open", N.encode(source, "source"), ctypes.byref(handle))
         self._handle = handle
         self.source = source
         self.transfer = None

@@ -1,0 +1,120 @@
+"""Issue 10 (hostile input through Python): read-only outputs (row 3), integer wrap-around and
+output dtypes (row 10), NUL characters in paths (row 11)."""
+
+import os
+
+import numpy as np
+import pytest
+
+import aerial
+from aerial import _native as N
+
+
+def _image(h=8, w=8):
+    rng = np.random.default_rng(3)
+    return rng.uniform(0.1, 0.9, (h, w, 3)).astype(np.float32)
+
+
+def _depth(h=8, w=8):
+    return np.full((h, w), 5000.0, dtype=np.float32)
+
+
+# ---- row 3: out= never writes into read-only memory ---------------------------------------------
+def test_apply_in_place_read_only_array_refused():
+    img = _image()
+    img.flags.writeable = False
+    before = img.copy()
+    with pytest.raises(ValueError, match="out"):
+        aerial.apply(img, _depth(), turbidity=3, out=img)
+    np.testing.assert_array_equal(img, before)
+
+
+def test_apply_out_over_bytes_refused():
+    src = _image()
+    raw = bytes(src.tobytes())
+    ro = np.frombuffer(raw, dtype=np.float32).reshape(src.shape)
+    with pytest.raises(ValueError, match="out"):
+        aerial.apply(ro, _depth(), turbidity=3, out=ro)
+    assert raw == src.tobytes()
+    with pytest.raises(TypeError, match="out"):
+        aerial.apply(src, _depth(), turbidity=3, out=raw)
+    assert raw == src.tobytes()
+
+
+def test_apply_read_only_memmap_refused(tmp_path):
+    path = tmp_path / "img.f32"
+    _image().tofile(path)
+    mm = np.memmap(path, dtype=np.float32, mode="r", shape=(8, 8, 3))
+    with pytest.raises(ValueError, match="out"):
+        aerial.apply(mm, _depth(), turbidity=3, out=mm)
+    with pytest.raises(ValueError, match="out"):
+        aerial.remove(mm, _depth(), turbidity=3, out=mm)
+    with pytest.raises(ValueError, match="out"):
+        aerial.transfer(mm, _depth(), 3, 6, out=mm)
+    del mm
+    np.testing.assert_array_equal(np.fromfile(path, dtype=np.float32).reshape(8, 8, 3), _image())
+
+
+def test_sky_render_and_lut_out_read_only_refused():
+    out = np.zeros((16, 16, 3), dtype=np.float32)
+    out.flags.writeable = False
+    with pytest.raises(ValueError, match="out"):
+        aerial.sky_render(out=out)
+    assert not out.any()
+    with pytest.raises(TypeError, match="out"):
+        aerial.sky_render(out=b"\0" * (16 * 16 * 3 * 4))
+    lut = np.zeros((1, 64, 4), dtype=np.float32)
+    lut.flags.writeable = False
+    with pytest.raises(ValueError, match="out"):
+        aerial.lut(width=64, out=lut)
+    assert not lut.any()
+
+
+# ---- row 10: integers never wrap, output dtypes are checked --------------------------------------
+def test_lut_width_beyond_int32_refused():
+    with pytest.raises(OverflowError, match="width"):
+        aerial.lut(width=2**32 + 256)
+    with pytest.raises(OverflowError, match="width"):
+        aerial.lut_size_bytes(width=-(2**31) - 1)
+
+
+def test_struct_int_fields_range_checked():
+    with pytest.raises(OverflowError, match="probe_count"):
+        aerial.tracker_options(probe_count=2**32 + 5)
+    with pytest.raises(OverflowError, match="sample_count"):
+        aerial.estimate_options(sample_count=2**31)
+    with pytest.raises(OverflowError, match="seed"):
+        aerial.estimate_options(seed=-1)
+    with pytest.raises(OverflowError):
+        aerial.Projection(width=2**33 + 16, height=16).to_c()
+
+
+def test_function_int_arguments_range_checked():
+    with pytest.raises(OverflowError, match="aerial_lut_layout_name"):
+        aerial.lut_layout_name(2**32 + 1)
+
+
+def test_lut_out_float64_refused():
+    out = np.zeros((1, 64, 4), dtype=np.float64)
+    with pytest.raises(TypeError, match="out.*float64"):
+        aerial.lut(width=64, out=out)
+    assert not out.any()
+    good = np.zeros((1, 64, 4), dtype=np.float32)
+    aerial.lut(width=64, out=good)
+    assert good[0, 0, 0] == pytest.approx(1.0, abs=1e-3)
+
+
+# ---- row 11: a NUL in a path or name is refused, not cut short -----------------------------------
+def test_nul_in_path_refused(tmp_path):
+    img = (np.ones((4, 4, 3)) * 128).astype(np.uint8)
+    target = tmp_path / "a.png"
+    with pytest.raises(ValueError, match="path.*NUL"):
+        aerial.image_save(str(target) + "\0.exr", img)
+    assert not target.exists()
+    aerial.image_save(str(target), img)
+    with pytest.raises(ValueError, match="path.*NUL"):
+        aerial.image_load(str(target) + "\0junk")
+    with pytest.raises(ValueError, match="path.*NUL"):
+        aerial.image_load(os.fsencode(str(target)) + b"\0junk")
+    with pytest.raises(ValueError, match="name.*NUL"):
+        aerial.Context(camera="cie1931\0-extra")

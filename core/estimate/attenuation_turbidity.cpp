@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kCircumsolarRad = 10.0 * M_PI / 180.0;  // as the estimator's default
 constexpr double kMaxViewZenithRad = 85.0 * M_PI / 180.0;
+constexpr double kEquivalenceTurbidityMax = 12.0;
 
 // Unit vectors of a Fibonacci spiral over the cap zenith < kMaxViewZenithRad (equal areas).
 const std::vector<glm::dvec3>& equivalence_directions() {
@@ -33,13 +34,12 @@ const std::vector<glm::dvec3>& equivalence_directions() {
   return dirs;
 }
 
-// The Preetham fit of the Hosek–Wilkie sky over `dirs` (the even spread when empty), and the slope
+// The Preetham fit of the Hosek–Wilkie sky over the even spread, and the slope
 // dT_P/dT_HW by the implicit-function theorem at the fit's minimum: with r_i = log F_P,i(T_P) + a −
 // log F_HW,i(T_HW) and J = [∂log F_P,i/∂T_P, 1], the Gauss–Newton sensitivity of the solution is
 // d(T_P, a)/dT_HW = (JᵀJ)⁻¹·Jᵀ·g, g_i = ∂log F_HW,i/∂T_HW (the tables' piecewise-constant slope,
 // taken on the side towards the inside of the domain). One fit instead of two.
-AttenuationTurbidity equivalent(double T_hw, double albedo, const Direction& sun, double sigma,
-                                const std::vector<glm::dvec3>& dirs) {
+AttenuationTurbidity equivalent(double T_hw, double albedo, const Direction& sun, double sigma) {
   using Dual = ceres::Jet<double, 1>;
   const glm::dvec3 s = to_vector(sun);
   const double eta = M_PI / 2 - sun.zenith_rad;
@@ -47,20 +47,24 @@ AttenuationTurbidity equivalent(double T_hw, double albedo, const Direction& sun
   const Dual T_dual(T_hw, 0);
   Dual p[kHosekParams + 1];
   hosek_channel_params(1, T_hw >= kHosekTurbidityMax ? T_dual - 1e-12 : T_dual, albedo, Dual(eta), p);
-  const bool even = dirs.empty();
   std::vector<glm::dvec3> views;
   std::vector<double> y, g;
-  for (const glm::dvec3& v : even ? equivalence_directions() : dirs) {
+  for (const glm::dvec3& v : equivalence_directions()) {
     const double cg = std::clamp(glm::dot(v, s), -1.0, 1.0);
     const double gamma = std::acos(cg);
-    if (even && gamma < kCircumsolarRad) continue;
+    if (gamma < kCircumsolarRad) continue;
     const Dual F = hosek_F(p, Dual(std::max(v.z, 0.0)), Dual(gamma), Dual(cg));
     if (!(F.a > 0)) continue;
     views.push_back(v);
     y.push_back(F.a);
     g.push_back(F.v[0] / F.a);
   }
-  TurbidityFitOptions o;  // Preetham over its whole domain
+  // Preetham over [1.7, kEquivalenceTurbidityMax] with a 16-point scan: the whole Hosek–Wilkie
+  // domain maps into [1.7, 6.5], and the far basin of these fits (T ≈ 19 for a Hosek–Wilkie T = 2
+  // sky) stays out of reach.
+  TurbidityFitOptions o;
+  o.turbidity_max = kEquivalenceTurbidityMax;
+  o.scan_points = 16;
   const LuminanceSamples samples = make_luminance_samples(views, y);
   const TurbidityFit fit = fit_turbidity(samples, {}, sun, o);
   AttenuationTurbidity out;
@@ -87,21 +91,18 @@ AttenuationTurbidity preetham_equivalent(double T_hw, double albedo, double sun_
                                          double hosek_sigma) {
   check_hosek_domain(T_hw, albedo, M_PI / 2 - sun_zenith_rad);
   // The even spread is symmetric enough that the sun's azimuth does not matter; fix it at 0.
-  return equivalent(T_hw, albedo, Direction{sun_zenith_rad, 0.0}, hosek_sigma, {});
+  return equivalent(T_hw, albedo, Direction{sun_zenith_rad, 0.0}, hosek_sigma);
 }
 
 AttenuationTurbidity attenuation_turbidity(SkyModel model, double turbidity, double sigma,
-                                           double albedo, const Direction& sun,
-                                           const std::vector<glm::dvec3>& views) {
+                                           double albedo, const Direction& sun) {
   if (model == SkyModel::Preetham) {
     AttenuationTurbidity out;
     out.turbidity = turbidity;
     out.sigma = sigma;
     return out;
   }
-  check_hosek_domain(turbidity, albedo, M_PI / 2 - sun.zenith_rad);
-  static const std::vector<glm::dvec3> kNone;
-  return equivalent(turbidity, albedo, sun, sigma, views.size() >= 5 ? views : kNone);
+  return preetham_equivalent(turbidity, albedo, sun.zenith_rad, sigma);
 }
 
 }  // namespace aerial

@@ -455,7 +455,7 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   // Step 6: the T that drives Γ.
   const AttenuationTurbidity at = attenuation_turbidity(o.sky_model, out.turbidity,
                                                        out.turbidity_sigma, o.ground_albedo,
-                                                       out.sun, pass.s.view);
+                                                       out.sun);
   out.attenuation_turbidity = at.turbidity;
   out.attenuation_turbidity_sigma = at.sigma;
   return out;

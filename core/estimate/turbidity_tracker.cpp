@@ -8,6 +8,15 @@
 #include "core/render/attenuation.hpp"
 
 namespace aerial {
+namespace {
+
+bool same_projection(const Projection& a, const Projection& b) {
+  return a.kind == b.kind && a.width == b.width && a.height == b.height && a.fov_rad == b.fov_rad &&
+         a.north_rad == b.north_rad && a.camera_matrix == b.camera_matrix &&
+         a.distortion == b.distortion && a.rotation == b.rotation;
+}
+
+}  // namespace
 
 void validate_tracker_options(const TrackerOptions& o) {
   require_range(o.process_noise_per_sqrt_s, 0.0, 100.0, "options.process_noise_per_sqrt_s");
@@ -32,6 +41,15 @@ TurbidityTracker::TurbidityTracker(const CameraResponse& response, const Tracker
 
 bool TurbidityTracker::sky_changed(const ImageView& frame, const Projector& projector,
                                    const Direction& sun, const SkySamplerOptions& sampling) {
+  // The probes are pixels of the frame geometry they were drawn for: a frame of another size (or
+  // seen through another projection) gets new probes and counts as changed. Reading the old ones
+  // read past a smaller frame's buffer (issue 10 row 1).
+  if (!probes_.empty() && (frame.width != probe_projection_.width ||
+                           frame.height != probe_projection_.height ||
+                           !same_projection(projector.projection(), probe_projection_))) {
+    probes_.clear();
+    probe_luminance_.clear();
+  }
   if (probes_.empty()) {
     // Probe pixels: usable sky pixels of this frame (same filters as the estimator), fixed from
     // now on so that frames are compared pixel for pixel.
@@ -44,6 +62,9 @@ bool TurbidityTracker::sky_changed(const ImageView& frame, const Projector& proj
         probes_.emplace_back(std::clamp(static_cast<int>(x), 0, frame.width - 1),
                              std::clamp(static_cast<int>(y), 0, frame.height - 1));
     }
+    probe_projection_ = projector.projection();
+    probe_projection_.width = frame.width;
+    probe_projection_.height = frame.height;
     return true;
   }
   double change = 0;

@@ -82,6 +82,7 @@ class TurbidityTracker {
   double last_t_m_ = 0, last_sigma_m_ = 0;  // the last measurement (fused again on skipped frames)
   Direction last_sun_{};
   std::vector<std::pair<int, int>> probes_;  // pixel coordinates
+  Projection probe_projection_;              // the frame geometry the probes were drawn for
   std::vector<double> probe_luminance_;      // at the last estimate
   bool have_lut_ = false;
   double lut_t_ = 0;

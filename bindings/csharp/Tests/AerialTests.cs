@@ -437,21 +437,14 @@ namespace Aerial.Tests
         }
 
         // The filter runs on the estimates' attenuation T: for a Hosek–Wilkie fit, the Preetham T
-        // of the fitted sky over the directions the estimate fitted (the frame sampler's, which
-        // the binding does not see). AttenuationTurbidityOfHosekWilkie fits an even spread of
-        // directions instead, and a misfit model's best T depends on the directions fitted (by up
-        // to ~0.04, core/estimate/attenuation_turbidity.hpp): within 0.05. The same directions
-        // exactly: a Preetham estimate of the same frame with the same options draws the same
-        // pixels (seed, sample count and filters do not depend on the sky model) and, RobustMode
-        // Off and the estimate's circumsolar cap (none when it left none out), is the plain
-        // Preetham fit of the rendered Hosek–Wilkie luminance there (float32 pixels and the fitted
-        // T instead of the noise-free sky: a few 1e-6 apart, within 1e-5).
+        // of the fitted sky over a fixed even spread of directions, i.e.
+        // AttenuationTurbidityOfHosekWilkie of the estimate's own T at its sun, exactly
+        // (core/estimate/attenuation_turbidity.hpp).
         [Test]
         public void TracksTheAttenuationTurbidityOfAHosekWilkieSky()
         {
             const double t = 4.0;
             var frame = Sky(t, SkyModel.HosekWilkie);
-            double want = Api.AttenuationTurbidityOfHosekWilkie(t, Native.DefaultGroundAlbedo, Sun.ZenithRad);
             var o = EstimateOptions.Defaults();
             o.Model = SkyModel.HosekWilkie;
             var projection = Projection.Defaults();
@@ -470,22 +463,16 @@ namespace Aerial.Tests
                     Assert.That(r.IsEstimated);
                     Assert.AreEqual(SkyModel.HosekWilkie, r.Estimate.Model);
                     Assert.AreEqual(t, r.Estimate.Turbidity, 0.05);
-                    Assert.AreEqual(want, r.Estimate.AttenuationTurbidity, 0.05);
+                    double want = Api.AttenuationTurbidityOfHosekWilkie(r.Estimate.Turbidity, Native.DefaultGroundAlbedo,
+                                                                        r.Estimate.Sun.ZenithRad);
+                    Assert.AreEqual(want, r.Estimate.AttenuationTurbidity, 1e-12);
                     Assert.AreEqual(r.Turbidity, r.AttenuationTurbidity);
                     Assert.AreEqual(r.TurbiditySigma, r.AttenuationTurbiditySigma, 1e-12);
                     Assert.That(r.AttenuationTurbiditySigma > 0);
                     // first frame: the filtered value is the estimate's attenuation T
                     Assert.AreEqual(r.Estimate.AttenuationTurbidity, r.AttenuationTurbidity);
-                    Assert.AreEqual(want, r.AttenuationTurbidity, 0.05);
+                    Assert.AreEqual(want, r.AttenuationTurbidity, 1e-12);
                     Assert.AreEqual(0, r.Estimate.GetWarnings(o, Sun).Count);
-                    var po = EstimateOptions.Defaults();
-                    po.RobustMode = (int)RobustMode.Off;
-                    if (r.Estimate.CircumsolarExcluded == 0) po.CircumsolarRad = 0.0;  // the estimate's cap
-                    var p = Api.EstimateTurbidity(v, projection, Sun, po);
-                    Assert.AreEqual(SkyModel.Preetham, p.SkyModel);
-                    Assert.AreEqual(r.Estimate.SamplesUsed, p.SamplesUsed);
-                    Assert.AreEqual(r.Estimate.CircumsolarExcluded, p.CircumsolarExcluded);
-                    Assert.AreEqual(p.Turbidity, r.Estimate.AttenuationTurbidity, 1e-5);
                 }
                 finally { pin.Free(); }
             }
@@ -622,50 +609,12 @@ namespace Aerial.Tests
                     Assert.AreEqual(0, r.CircumsolarExcluded, what);
                     Assert.IsFalse(r.IsPoorFit, what);
                     Assert.AreEqual(0, r.Warnings.Count, what);
-                    // AttenuationTurbidity is the Preetham fit of the noise-free Hosek–Wilkie sky
-                    // (the estimate's T, albedo and final sun) over the directions the estimate
-                    // fitted: rebuilt from the samples it is the same fit on the same directions,
-                    // so it agrees to the solver's precision.
-                    int fitted;
-                    double want = PreethamFitOfHosekWilkie(dirs, r, albedo, o.CircumsolarRad, out fitted);
-                    Assert.AreEqual(dirs.Length - r.CircumsolarExcluded, fitted, what);
-                    Assert.AreEqual(want, r.AttenuationTurbidity, 1e-6, what);
-                    // The even spread of AttenuationTurbidityOfHosekWilkie is another direction set:
-                    // a misfit model's best T depends on the directions fitted
-                    // (core/estimate/attenuation_turbidity.hpp).
+                    // AttenuationTurbidity is the Preetham T of the noise-free Hosek–Wilkie sky (the
+                    // estimate's T, albedo and final sun) over a fixed even spread of directions:
+                    // AttenuationTurbidityOfHosekWilkie exactly (core/estimate/attenuation_turbidity.hpp).
                     Assert.AreEqual(Api.AttenuationTurbidityOfHosekWilkie(r.Turbidity, albedo, r.Sun.ZenithRad),
-                                    r.AttenuationTurbidity, 0.05, what);
+                                    r.AttenuationTurbidity, 1e-12, what);
                 }
-        }
-
-        // The definition of a Hosek–Wilkie estimate's AttenuationTurbidity, rebuilt from its
-        // samples' directions: drop those within circumsolarRad of r.Sun (the estimate's final
-        // sun), take the noise-free Hosek–Wilkie luminance Y (r.Turbidity, albedo, r.Sun) at the
-        // others and fit Preetham to it by the estimator's plain log-luminance fit (RobustMode
-        // Off; CircumsolarRad 0: already dropped; RefineSunMode Off: at r.Sun).
-        static double PreethamFitOfHosekWilkie(Direction[] dirs, Estimate r, double albedo, double circumsolarRad,
-                                               out int fitted)
-        {
-            var d = new List<Direction>();
-            var y = new List<double>();
-            foreach (var v in dirs)
-            {
-                double g = Api.AngleBetween(v, r.Sun);
-                if (g < circumsolarRad) continue;
-                d.Add(v);
-                y.Add(Api.HosekWilkieXyz(r.Turbidity, albedo, Math.PI / 2 - r.Sun.ZenithRad, v.ZenithRad, g)[1]);
-            }
-            var o = EstimateOptions.Defaults();
-            o.Model = SkyModel.Preetham;
-            o.RobustMode = (int)RobustMode.Off;
-            o.CircumsolarRad = 0.0;
-            o.RefineSunMode = RefineSunMode.Off;
-            var p = Api.EstimateTurbiditySamples(d.ToArray(), y.ToArray(), r.Sun, o);
-            Assert.AreEqual(Termination.Converged, p.Termination);
-            Assert.AreEqual(0, p.CircumsolarExcluded);
-            Assert.AreEqual(r.Sun, p.Sun);
-            fitted = d.Count;
-            return p.Turbidity;
         }
 
         // Explicit samples of a Preetham sky (the library's aerial_sky_xyY) with the given sun 10°

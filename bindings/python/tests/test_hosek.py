@@ -170,26 +170,11 @@ def test_rendered_hosek_wilkie_sky_gives_its_turbidity_back(T, zen, azi, albedo)
     assert r.termination in ("converged", "no_convergence")
     assert abs(r.turbidity - T) <= 0.05, r
     assert not r.poor_fit and r.warnings == []
-    # attenuation_turbidity is the Preetham T of the fitted Hosek–Wilkie sky over the directions
-    # the estimate fitted (the frame sampler's pixels outside circumsolar_rad of the sun). The
-    # binding does not see them, but a Preetham estimate of the same frame with the same sampler
-    # options (seed, sample_count, filters: none depends on the sky model) draws the same pixels
-    # and, with robust_mode off, is the plain Preetham fit of the rendered Hosek–Wilkie luminance
-    # there; its circumsolar cap is the estimate's (none when the estimate left none out). Float32
-    # pixels and the fitted T (within 1e-5 of T) instead of the noise-free sky put the two a few
-    # 1e-6 apart: 1e-5.
-    cs = r.options["circumsolar_rad"] if r.circumsolar_excluded else 0.0
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aerial.PoorFitWarning)  # Preetham misfits Hosek–Wilkie
-        p = aerial.estimate_turbidity(sky, sun, sky_model="preetham", robust_mode="off",
-                                      circumsolar_rad=cs)
-    assert (p.samples_used, p.circumsolar_excluded) == (r.samples_used, r.circumsolar_excluded)
-    assert r.attenuation_turbidity == pytest.approx(p.turbidity, abs=1e-5)
-    # attenuation_turbidity_of_hosek_wilkie fits an even spread of directions instead; a misfit
-    # model's best T depends on the directions fitted, by up to ~0.04 between direction sets
-    # (core/estimate/attenuation_turbidity.hpp): 0.05.
+    # attenuation_turbidity is the Preetham T of the fitted Hosek–Wilkie sky (the estimate's T,
+    # albedo and final sun) over a fixed even spread of directions: the function
+    # attenuation_turbidity_of_hosek_wilkie exactly (core/estimate/attenuation_turbidity.hpp).
     at = aerial.attenuation_turbidity_of_hosek_wilkie(r.turbidity, albedo, r.sun.zenith_rad)
-    assert r.attenuation_turbidity == pytest.approx(at, abs=0.05)
+    assert r.attenuation_turbidity == pytest.approx(at, abs=1e-12)
     assert r.attenuation_turbidity_sigma >= 0
 
 
@@ -225,3 +210,18 @@ def test_attenuation_turbidity_of_hosek_wilkie_domain_and_monotony():
         aerial.attenuation_turbidity_of_hosek_wilkie(3.0, 1.5, z)
     with pytest.raises(aerial.InvalidArgumentError, match="sun_zenith"):
         aerial.attenuation_turbidity_of_hosek_wilkie(3.0, 0.3, math.nan)
+
+
+@requires("aerial_attenuation_turbidity_of_hosek_wilkie")
+@pytest.mark.parametrize("T", [2.0, 3.0, 4.0, 6.0, 8.0])
+def test_attenuation_turbidity_matches_an_independent_preetham_fit_of_hosek_wilkie(T):
+    """The conversion against kider_reference.preetham_equivalent_turbidity: numpy's Hosek–Wilkie
+    and Preetham, scipy's least squares on log luminance with a free scale, over 204 Fibonacci
+    directions (the library: its own models and fit over 160). Both fit an even spread of the sky
+    with the circumsolar 10° left out; the direction sets differ, and a misfit model's best T
+    depends on them: measured ≤ 0.008 here; bound 0.02."""
+    kr = pytest.importorskip("kider_reference")
+    zen, albedo = math.radians(35.0), 0.3
+    ours = aerial.attenuation_turbidity_of_hosek_wilkie(T, albedo, zen)
+    ref = kr.preetham_equivalent_turbidity(T, zen, albedo)
+    assert ours == pytest.approx(ref, abs=0.02), (ours, ref)

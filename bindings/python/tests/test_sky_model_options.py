@@ -37,27 +37,6 @@ def hosek_samples(T, albedo, sun=SUN, n=150, seed=5):
     return dirs, 683.0 * hr.hosek_luminance(dirs[:, 0], g, math.pi / 2 - sun[0], T, albedo)
 
 
-def preetham_fit_of_hosek_wilkie(dirs, r, albedo, circumsolar_rad):
-    """The definition of a Hosek–Wilkie estimate r's attenuation_turbidity, rebuilt from its
-    samples' directions: drop those within circumsolar_rad of r.sun (the estimate's final sun),
-    take the noise-free Hosek–Wilkie luminance Y (r.turbidity, albedo, r.sun) at the others and fit
-    Preetham to it by the estimator's plain log-luminance fit (robust_mode off; circumsolar_rad 0:
-    already dropped; refine_sun off: at r.sun). → (Preetham T, number of directions fitted)."""
-    gamma = hr.angle_between(dirs[:, 0], dirs[:, 1], r.sun.zenith_rad, r.sun.azimuth_rad)
-    keep = gamma >= circumsolar_rad
-    y = aerial.hosek_wilkie_xyz(r.turbidity, albedo, math.pi / 2 - r.sun.zenith_rad,
-                                dirs[keep, 0], gamma[keep])[:, 1]
-    with warnings.catch_warnings():
-        # Preetham does not follow a Hosek–Wilkie sky exactly: a high residual is no concern here
-        warnings.simplefilter("ignore", aerial.PoorFitWarning)
-        p = aerial.estimate_turbidity_samples(dirs[keep], y, r.sun, sky_model="preetham",
-                                              robust_mode="off", circumsolar_rad=0.0,
-                                              refine_sun="off")
-    assert p.termination == "converged" and p.circumsolar_excluded == 0
-    assert p.sun == r.sun
-    return p.turbidity, int(np.sum(keep))
-
-
 @requires("aerial_estimate_options_defaults")
 def test_option_defaults_are_the_documented_ones():
     o = aerial.estimate_options()
@@ -140,26 +119,21 @@ def test_hosek_wilkie_samples_give_their_turbidity_back(T, albedo):
     assert r.residual_rms < 1e-3 and r.warnings == [] and not r.poor_fit
     assert r.circumsolar_excluded == 0  # no sample within 10° of the sun
     assert r.options["sky_model"] == "hosek-wilkie" and r.options["ground_albedo"] == albedo
-    # attenuation_turbidity is the Preetham fit of the noise-free Hosek–Wilkie sky (the estimate's
-    # T, albedo and final sun) over the directions the estimate fitted: rebuilt here from the
-    # samples, it is the same fit on the same directions, so it agrees to the solver's precision.
-    want, fitted = preetham_fit_of_hosek_wilkie(dirs, r, albedo, r.options["circumsolar_rad"])
-    assert fitted == len(dirs) - r.circumsolar_excluded
-    assert r.attenuation_turbidity == pytest.approx(want, abs=1e-6)
-    # The even spread of attenuation_turbidity_of_hosek_wilkie is another direction set: a misfit
-    # model's best T depends on the directions fitted (core/estimate/attenuation_turbidity.hpp).
+    # attenuation_turbidity is the Preetham T of the noise-free Hosek–Wilkie sky (the estimate's
+    # T, albedo and final sun) over a fixed even spread of directions: exactly
+    # attenuation_turbidity_of_hosek_wilkie (core/estimate/attenuation_turbidity.hpp).
     assert r.attenuation_turbidity == pytest.approx(
         aerial.attenuation_turbidity_of_hosek_wilkie(r.turbidity, albedo, r.sun.zenith_rad),
-        abs=0.05)
+        abs=1e-12)
 
 
 @requires(*EST)
 @pytest.mark.parametrize("mode,offset_deg", [("off", (0.0, 0.0)), ("full", (-6.0, 9.0)),
                                              ("azimuth", (0.0, 8.0))])
-def test_hosek_wilkie_attenuation_turbidity_fits_the_directions_away_from_the_final_sun(
-        mode, offset_deg):
-    """Samples up to the sun and, for refine_sun, a given sun that is off: the directions of
-    attenuation_turbidity are the samples outside circumsolar_rad of the estimate's final sun."""
+def test_hosek_wilkie_attenuation_turbidity_uses_the_final_sun(mode, offset_deg):
+    """Samples up to the sun and, for refine_sun, a given sun that is off: the circumsolar samples
+    left out are those of the estimate's final sun, and attenuation_turbidity is the conversion at
+    that sun, not the given one."""
     T, albedo = 4.0, 0.2
     dirs, _ = perez_samples(2.0, SUN, 300, 5, min_gamma_deg=0.5)
     g = hr.angle_between(dirs[:, 0], dirs[:, 1], SUN[0], SUN[1])
@@ -176,10 +150,12 @@ def test_hosek_wilkie_attenuation_turbidity_fits_the_directions_away_from_the_fi
     if mode != "off":  # the given sun's cap holds other samples than the final sun's
         g_given = hr.angle_between(dirs[:, 0], dirs[:, 1], given[0], given[1])
         assert int(np.sum(g_given < cs)) != r.circumsolar_excluded
-    # the same fit on the same directions (see test_hosek_wilkie_samples_give_their_turbidity_back)
-    want, fitted = preetham_fit_of_hosek_wilkie(dirs, r, albedo, cs)
-    assert fitted == len(dirs) - r.circumsolar_excluded
-    assert r.attenuation_turbidity == pytest.approx(want, abs=1e-6)
+    assert r.attenuation_turbidity == pytest.approx(
+        aerial.attenuation_turbidity_of_hosek_wilkie(r.turbidity, albedo, r.sun.zenith_rad),
+        abs=1e-12)
+    if mode == "full":  # the given zenith is 6° off: the conversion there would differ
+        assert r.attenuation_turbidity != pytest.approx(
+            aerial.attenuation_turbidity_of_hosek_wilkie(r.turbidity, albedo, given[0]), abs=1e-6)
 
 
 @requires(*EST)
@@ -349,31 +325,18 @@ def test_sky_render_model_keywords():
 def test_tracker_filters_the_attenuation_turbidity():
     T = 4.0
     frame = aerial.sky_render(128, 128, turbidity=T, sun=SUN, sky_model="hosek-wilkie")
-    # The estimate's attenuation_turbidity is the Preetham fit of the Hosek–Wilkie sky over the
-    # directions it fitted, i.e. the frame sampler's, which the binding does not see; the even
-    # spread of attenuation_turbidity_of_hosek_wilkie is another direction set, and a misfit
-    # model's best T depends on the directions (by up to ~0.04, core/estimate/
-    # attenuation_turbidity.hpp): 0.05.
-    want = aerial.attenuation_turbidity_of_hosek_wilkie(T, 0.2, SUN[0])
+    # The estimate's attenuation_turbidity is the conversion of its own T at its sun; the fitted
+    # T is within 0.05 of 4 (8-bit frame), so compare with the conversion of that T.
     with aerial.Tracker() as tracker:
         r = [tracker.update(frame, SUN, 0.1 * k, sky_model="hosek-wilkie", ground_albedo=0.2)
              for k in range(3)]
     assert r[0].estimated and r[0].estimate.sky_model == "hosek-wilkie"
-    assert r[0].estimate.turbidity == pytest.approx(T, abs=0.05)
-    assert r[0].estimate.attenuation_turbidity == pytest.approx(want, abs=0.05)
-    # The same directions exactly: a Preetham estimate of the frame with the same sampler options
-    # (seed, sample_count, filters: none depends on the sky model) draws the same pixels, and with
-    # robust_mode off it is the plain Preetham fit of the rendered Hosek–Wilkie luminance there,
-    # with the estimate's circumsolar cap (none when it left none out); float32 pixels, and the
-    # fitted T within 1e-5 of 4, instead of the noise-free sky: a few 1e-6 apart, hence 1e-5.
     e = r[0].estimate
-    cs = e.options["circumsolar_rad"] if e.circumsolar_excluded else 0.0
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aerial.PoorFitWarning)
-        p = aerial.estimate_turbidity(frame, SUN, sky_model="preetham", robust_mode="off",
-                                      circumsolar_rad=cs)
-    assert (p.samples_used, p.circumsolar_excluded) == (e.samples_used, e.circumsolar_excluded)
-    assert e.attenuation_turbidity == pytest.approx(p.turbidity, abs=1e-5)
+    assert e.turbidity == pytest.approx(T, abs=0.05)
+    assert e.attenuation_turbidity == pytest.approx(
+        aerial.attenuation_turbidity_of_hosek_wilkie(e.turbidity, 0.2, e.sun.zenith_rad), abs=1e-12)
+    # the first frame starts the filter at its measurement; skipped frames keep it
+    assert r[0].attenuation_turbidity == pytest.approx(e.attenuation_turbidity, abs=1e-12)
     for x in r:
         assert x.attenuation_turbidity == x.turbidity  # the filter runs on attenuation T
         assert x.attenuation_turbidity_sigma == pytest.approx(x.turbidity_sigma)
@@ -384,4 +347,3 @@ def test_tracker_filters_the_attenuation_turbidity():
     assert not any(x.estimated for x in r[1:])
     assert all(x.attenuation_turbidity == r[0].attenuation_turbidity for x in r[1:])
     assert r[-1].lut_turbidity == pytest.approx(e.attenuation_turbidity, abs=1e-9)
-    assert r[-1].lut_turbidity == pytest.approx(want, abs=0.05)

@@ -188,7 +188,8 @@ AERIAL_API aerial_status aerial_sky_hosek_wilkie_xyz(double turbidity, double gr
 
 /* The Preetham turbidity of a Hosek–Wilkie sky: the Preetham T whose luminance distribution best
  * matches it (the estimator's log-luminance fit over an even spread of directions; see
- * core/estimate/attenuation_turbidity.hpp). This is an estimate's attenuation_turbidity. */
+ * core/estimate/attenuation_turbidity.hpp). A Hosek–Wilkie estimate's attenuation_turbidity is this
+ * of its own T at its final sun. */
 AERIAL_API aerial_status aerial_attenuation_turbidity_of_hosek_wilkie(double turbidity,
                                                                       double ground_albedo,
                                                                       double sun_zenith_rad,
@@ -505,6 +506,13 @@ typedef enum aerial_termination {
 #define AERIAL_ESTIMATE_HIGH_RESIDUAL 0x40u  /* residual_rms > options.poor_fit_residual_rms */
 #define AERIAL_ESTIMATE_FEW_INLIERS 0x80u    /* inliers < poor_fit_inlier_fraction of the fitted */
 #define AERIAL_ESTIMATE_SUN_MOVED 0x100u     /* the refined sun is > poor_fit_sun_moved_rad away */
+/* The sky has no usable structure (POOR_FIT is set too): fewer than 4 distinct directions per
+ * fitted parameter (T, scale, + the sun's angles when refined), a log-luminance spread within 2σ of
+ * the samples' noise (uniform sky), a fit explaining < 25 % of the log-luminance variance (noise),
+ * or σ_T not finite / wider than the bounds. Then turbidity_sigma = attenuation_turbidity_sigma =
+ * +inf, termination = NO_CONVERGENCE, the status stays OK and aerial_last_error() gives the
+ * reason. */
+#define AERIAL_ESTIMATE_NO_STRUCTURE 0x200u
 
 /* Values of aerial_estimate_options.refine_sun */
 #define AERIAL_REFINE_SUN_OFF 0
@@ -552,7 +560,8 @@ AERIAL_API aerial_status aerial_estimate_options_defaults(aerial_estimate_option
 typedef struct aerial_estimate_result {
   uint32_t struct_size;
   double turbidity;
-  double turbidity_sigma;     /* 1σ from the fit's curvature and residuals */
+  double turbidity_sigma;     /* 1σ from the fit's curvature and residuals; +inf where the sky
+                                 has no usable structure (AERIAL_ESTIMATE_NO_STRUCTURE) */
   int32_t termination;        /* aerial_termination */
   int32_t iterations;         /* LM iterations of the final fit */
   double initial_cost;        /* Eq. 9 / 2 at the start of the final LM */

@@ -2,9 +2,9 @@
 """The turbidity fit in C++ (ceres::TinySolver) against scipy.optimize.least_squares(method='lm')
 on the same 100 sky samples, in one run (issue 3).
 
-Both solve Eq. 9 with a fitted scale, r_i(T, k) = k·F(θ_i, γ_i; T) − y_i (core/estimate/
-turbidity_fit.hpp), with the same 32-point coarse scan of Err(T) before LM; scipy gets the analytic
-Jacobian too. The C++ time is BM_FitSamplesTinySolver's median (Google Benchmark); the scipy time is
+Both solve Eq. 9 on log luminance with a fitted scale, r_i(T, a) = log F(θ_i, γ_i; T) + a − log y_i
+(core/estimate/turbidity_fit.hpp), with the same 32-point coarse scan of Err(T) before LM; scipy gets
+the analytic Jacobian too. The C++ time is BM_FitSamplesTinySolver's median (Google Benchmark); the scipy time is
 the median of repeated timeit runs of scan + least_squares.
 
   python3 bench/estimate_compare.py build-h1/bin/estimate_bench
@@ -50,23 +50,25 @@ def main():
         df2 = SLOPE[2] * e2 + C * e2 * g * SLOPE[3] + SLOPE[4] * c2
         return f1 * f2, df1 * f2 + f1 * df2
 
+    ly = np.log(y)
+
     def residuals(p):
-        return p[1] * F_and_dF(min(max(p[0], T_MIN), T_MAX))[0] - y
+        return np.log(F_and_dF(min(max(p[0], T_MIN), T_MAX))[0]) + p[1] - ly
 
     def jac(p):
         F, dF = F_and_dF(min(max(p[0], T_MIN), T_MAX))
-        return np.column_stack([p[1] * dF, F])
+        return np.column_stack([dF / F, np.ones_like(F)])
 
     grid = np.linspace(T_MIN, T_MAX, SCAN)
 
     def fit():
         errs = []
-        for T in grid:  # Err(T) with k eliminated, as the C++ scan
-            F = F_and_dF(T)[0]
-            errs.append(y @ y - (F @ y) ** 2 / (F @ F))
+        for T in grid:  # Err(T) with a eliminated, as the C++ scan
+            d = ly - np.log(F_and_dF(T)[0])
+            errs.append(np.sum((d - d.mean()) ** 2))
         T0 = grid[int(np.argmin(errs))]
-        F0 = F_and_dF(T0)[0]
-        return least_squares(residuals, [T0, (F0 @ y) / (F0 @ F0)], jac=jac, method="lm",
+        return least_squares(residuals, [T0, np.mean(ly - np.log(F_and_dF(T0)[0]))], jac=jac,
+                             method="lm",
                              xtol=1e-10, ftol=1e-14, gtol=1e-15)
 
     sol = fit()

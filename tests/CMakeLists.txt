@@ -23,6 +23,8 @@ file(GLOB AERIAL_CAPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/*
 foreach(src ${AERIAL_CAPI_TESTS})
   aerial_add_gtest(${src} aerial)
 endforeach()
+# writes crafted EXR files (a data window far from the origin) with OpenEXR's own API
+target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
 
 file(GLOB AERIAL_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c/*_test.c)
 foreach(src ${AERIAL_C_TESTS})

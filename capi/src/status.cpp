@@ -1,4 +1,5 @@
 // Status names, thread-local error text, version queries, and the exception mapping.
+#include <cstdint>
 #include <new>
 #include <opencv2/core.hpp>
 
@@ -77,9 +78,26 @@ ImageView to_core_image(const aerial_image_view* v, const char* name) {
   int bpp = aerial_pixel_format_bytes(v->format);
   if (bpp == 0)
     fail(ErrorKind::InvalidArgument, name, "->format = ", v->format, ": unknown pixel format");
-  if (v->stride_bytes < static_cast<std::int64_t>(v->width) * bpp)
+  const std::int64_t row_bytes = static_cast<std::int64_t>(v->width) * bpp;  // ≤ 2^16 · 16
+  if (v->stride_bytes < row_bytes)
     fail(ErrorKind::InvalidArgument, name, "->stride_bytes = ", v->stride_bytes, ": below width × ",
-         bpp, " = ", static_cast<std::int64_t>(v->width) * bpp);
+         bpp, " = ", row_bytes);
+  // The bytes the view spans, stride × (height − 1) + width × bpp, must not overflow and must not
+  // run past the end of the address space (the kernels form pointers data + y × stride).
+  {
+    const std::uint64_t rows_before_last = static_cast<std::uint64_t>(v->height) - 1;
+    const std::uint64_t limit = static_cast<std::uint64_t>(PTRDIFF_MAX) - row_bytes;
+    const std::uintptr_t base = reinterpret_cast<std::uintptr_t>(v->data);
+    std::uint64_t span = 0;
+    const bool overflow =
+        rows_before_last != 0 &&
+        static_cast<std::uint64_t>(v->stride_bytes) > limit / rows_before_last;
+    if (!overflow) span = static_cast<std::uint64_t>(v->stride_bytes) * rows_before_last + row_bytes;
+    if (overflow || span > UINTPTR_MAX - base)
+      fail(ErrorKind::InvalidArgument, name, "->stride_bytes = ", v->stride_bytes,
+           ": stride × (height − 1) + width × ", bpp, " overflows the address space (height = ",
+           v->height, ")");
+  }
   const bool is_float_format = v->format == AERIAL_PIXEL_RGB32F ||
                                v->format == AERIAL_PIXEL_RGBA32F || v->format == AERIAL_PIXEL_R32F;
   if (is_float_format && (reinterpret_cast<std::uintptr_t>(v->data) % alignof(float) != 0 ||

@@ -6,64 +6,70 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStdIO.h>
 
 #include <cstdio>
 #include <exception>
 
 #include "core/common/error.hpp"
+#include "core/io/file_write.hpp"
+#include "core/io/image_limits.hpp"
 
 namespace aerial {
 namespace {
 
-void check_writable(const std::string& path) {
-  // OpenEXR's own message for an unwritable path is long; probe first for a clear one.
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) fail(ErrorKind::Io, "path '", path, "': cannot open for writing");
-  std::fclose(f);
+// Encodes into memory (OpenEXR's std::ostringstream stream), then hands the bytes to
+// write_file_replace: the target is replaced only once the whole file is on disk.
+template <typename Fill>
+void write_exr(const std::string& path, int width, int height, Fill&& fill) {
+  std::string bytes;
+  try {
+    Imf::StdOSStream os;
+    {
+      Imf::Header header(width, height);
+      Imf::FrameBuffer fb;
+      fill(header, fb);
+      Imf::OutputFile file(os, header);
+      file.setFrameBuffer(fb);
+      file.writePixels(height);
+    }  // the destructor writes the line offset table
+    bytes = os.str();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(ErrorKind::Io, "path '", path, "': encoding EXR failed: ", e.what());
+  }
+  write_file_replace(path, bytes.data(), bytes.size());
 }
 
 }  // namespace
 
 void write_exr_rgba(const std::string& path, int width, int height, const void* texels, bool half) {
-  check_writable(path);
-  try {
-    Imf::Header header(width, height);
+  write_exr(path, width, height, [&](Imf::Header& header, Imf::FrameBuffer& fb) {
     const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
     const char* names[4] = {"R", "G", "B", "A"};
     for (const char* n : names) header.channels().insert(n, Imf::Channel(type));
-    Imf::OutputFile file(path.c_str(), header);
-    Imf::FrameBuffer fb;
     const std::size_t bytes = half ? sizeof(Imath::half) : sizeof(float);
     char* base = static_cast<char*>(const_cast<void*>(texels));
     for (int c = 0; c < 4; ++c)
       fb.insert(names[c], Imf::Slice(type, base + c * bytes, 4 * bytes, 4 * bytes * width));
-    file.setFrameBuffer(fb);
-    file.writePixels(height);
-  } catch (const std::exception& e) {
-    fail(ErrorKind::Io, "path '", path, "': writing EXR failed: ", e.what());
-  }
+  });
 }
 
 void write_exr_float(const std::string& path, int width, int height, int channels,
                      const float* pixels, std::size_t row_stride_floats) {
-  check_writable(path);
-  try {
-    Imf::Header header(width, height);
+  write_exr(path, width, height, [&](Imf::Header& header, Imf::FrameBuffer& fb) {
     static const char* rgba[4] = {"R", "G", "B", "A"};
     static const char* y[1] = {"Y"};
     const char** names = channels == 1 ? y : rgba;
     for (int c = 0; c < channels; ++c) header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-    Imf::OutputFile file(path.c_str(), header);
-    Imf::FrameBuffer fb;
     char* base = reinterpret_cast<char*>(const_cast<float*>(pixels));
     for (int c = 0; c < channels; ++c)
       fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), channels * sizeof(float),
                                      row_stride_floats * sizeof(float)));
-    file.setFrameBuffer(fb);
-    file.writePixels(height);
-  } catch (const std::exception& e) {
-    fail(ErrorKind::Io, "path '", path, "': writing EXR failed: ", e.what());
-  }
+  });
 }
 
 FloatImage read_exr(const std::string& path) {
@@ -73,14 +79,19 @@ FloatImage read_exr(const std::string& path) {
     std::fclose(f);
   }
   try {
+    check_exr_header_pixels(path);
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
+    // In 64 bits: max − min + 1 overflows an int for a hostile window (min = −2^31, max = 2^31 − 1).
+    const std::int64_t w = static_cast<std::int64_t>(dw.max.x) - dw.min.x + 1;
+    const std::int64_t h = static_cast<std::int64_t>(dw.max.y) - dw.min.y + 1;
+    if (w <= 0 || h <= 0 || w > 65536 || h > 65536)
+      fail(ErrorKind::Parse, "path '", path, "': EXR data window ", w, "x", h,
+           " unsupported (width and height must be in [1, 65536])");
+    check_image_pixels(path, w, h);
     FloatImage img;
-    img.width = dw.max.x - dw.min.x + 1;
-    img.height = dw.max.y - dw.min.y + 1;
-    if (img.width <= 0 || img.height <= 0 || img.width > 65536 || img.height > 65536)
-      fail(ErrorKind::Parse, "path '", path, "': EXR size ", img.width, "x", img.height,
-           " unsupported");
+    img.width = static_cast<int>(w);
+    img.height = static_cast<int>(h);
     const Imf::ChannelList& ch = file.header().channels();
     std::vector<std::string> names;
     if (ch.findChannel("R") && ch.findChannel("G") && ch.findChannel("B")) {
@@ -97,11 +108,11 @@ FloatImage read_exr(const std::string& path) {
     img.pixels.assign(static_cast<std::size_t>(img.width) * img.height * img.channels, 0.0f);
     Imf::FrameBuffer fb;
     const std::size_t xs = sizeof(float) * img.channels, ys = xs * img.width;
-    char* base = reinterpret_cast<char*>(img.pixels.data()) -
-                 static_cast<std::ptrdiff_t>(dw.min.x) * xs -
-                 static_cast<std::ptrdiff_t>(dw.min.y) * ys;
+    // Slice::Make places the buffer's first pixel at the data window's origin without the
+    // out-of-object pointer arithmetic of "base − min.y·ys" (a window at y = 1e9 overflowed it).
     for (int c = 0; c < img.channels; ++c)
-      fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys, 1, 1, 0.0));
+      fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, dw, xs, ys, 1, 1,
+                                           0.0));
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     return img;

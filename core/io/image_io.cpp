@@ -10,6 +10,8 @@
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
 #include "core/io/exr.hpp"
+#include "core/io/file_write.hpp"
+#include "core/io/image_limits.hpp"
 
 namespace aerial {
 namespace {
@@ -58,6 +60,7 @@ OwnedImage load_image(const std::string& path) {
     if (!fp) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
     std::fclose(fp);
   }
+  check_png_jpeg_header_pixels(path);  // before OpenCV allocates what the header claims
   cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (m.empty()) fail(ErrorKind::Parse, "path '", path, "': not a readable PNG/JPEG image");
   if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
@@ -133,13 +136,17 @@ void save_image(const std::string& path, const ImageView& img) {
   }
   if (ch == 3 && img.format != PixelFormat::BGR8) cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
   if (ch == 4) cv::cvtColor(out, out, cv::COLOR_RGBA2BGRA);
+  // Encoded in memory, then written by write_file_replace (temporary file, checked writes, fsync,
+  // rename): cv::imwrite reports success for a file a full disk cut to 0 bytes.
+  std::vector<unsigned char> encoded;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, out);
+    ok = cv::imencode("." + e, out, encoded);
   } catch (const cv::Exception& ex) {
-    fail(ErrorKind::Io, "path '", path, "': cannot write image: ", ex.what());
+    fail(ErrorKind::Io, "path '", path, "': cannot encode image: ", ex.what());
   }
-  if (!ok) fail(ErrorKind::Io, "path '", path, "': cannot write image");
+  if (!ok || encoded.empty()) fail(ErrorKind::Io, "path '", path, "': cannot encode image");
+  write_file_replace(path, encoded.data(), encoded.size());
 }
 
 }  // namespace aerial

@@ -1,0 +1,119 @@
+#include "core/io/image_limits.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "core/common/error.hpp"
+
+namespace aerial {
+namespace {
+
+std::atomic<std::int64_t> g_max_pixels{kDefaultMaxImagePixels};
+
+struct File {
+  std::FILE* f;
+  explicit File(const std::string& p) : f(std::fopen(p.c_str(), "rb")) {}
+  ~File() {
+    if (f) std::fclose(f);
+  }
+  bool read(void* out, std::size_t n) { return f && std::fread(out, 1, n, f) == n; }
+  int getc() { return f ? std::fgetc(f) : EOF; }
+};
+
+std::uint32_t be16(const unsigned char* p) { return (p[0] << 8) | p[1]; }
+std::uint32_t be32(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (p[1] << 16) | (p[2] << 8) | p[3];
+}
+std::int32_t le32(const unsigned char* p) {
+  return static_cast<std::int32_t>(std::uint32_t{p[0]} | (p[1] << 8) | (p[2] << 16) |
+                                   (std::uint32_t{p[3]} << 24));
+}
+
+}  // namespace
+
+std::int64_t max_image_pixels() { return g_max_pixels.load(std::memory_order_relaxed); }
+
+void set_max_image_pixels(std::int64_t max_pixels) {
+  if (max_pixels < 0 || max_pixels > (std::int64_t{1} << 32))
+    fail(ErrorKind::InvalidArgument, "max_pixels = ", max_pixels,
+         ": must be in [1, 2^32] (0 = the default ", kDefaultMaxImagePixels, ")");
+  g_max_pixels.store(max_pixels == 0 ? kDefaultMaxImagePixels : max_pixels,
+                     std::memory_order_relaxed);
+}
+
+void check_image_pixels(const std::string& path, std::int64_t width, std::int64_t height) {
+  const std::int64_t limit = max_image_pixels();
+  // width, height < 2^32 each in every caller, so the product fits in 64 bits.
+  if (width > 0 && height > 0 && width * height > limit)
+    fail(ErrorKind::InvalidArgument, "path '", path, "': the file declares ", width, "x", height,
+         " = ", width * height, " pixels, more than the limit of ", limit,
+         " (max_image_pixels; aerial_set_max_image_pixels)");
+}
+
+void check_png_jpeg_header_pixels(const std::string& path) {
+  File f(path);
+  unsigned char h[24];
+  if (!f.read(h, 2)) return;
+  if (h[0] == 0x89 && h[1] == 'P') {  // PNG: signature (8), IHDR length (4), "IHDR", w, h
+    if (!f.read(h + 2, 22) || std::memcmp(h + 12, "IHDR", 4) != 0) return;
+    check_image_pixels(path, be32(h + 16), be32(h + 20));
+    return;
+  }
+  if (h[0] != 0xFF || h[1] != 0xD8) return;  // JPEG SOI; walk the segments to the first SOFn
+  for (int segments = 0; segments < 4096; ++segments) {
+    int c = f.getc();
+    while (c == 0xFF) c = f.getc();  // fill bytes
+    if (c == EOF) return;
+    const int marker = c;
+    if (marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) continue;
+    if (marker == 0xD9 || marker == 0xDA) return;  // EOI / SOS before any frame header
+    unsigned char len[2];
+    if (!f.read(len, 2)) return;
+    const std::uint32_t n = be16(len);
+    if (n < 2) return;
+    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 &&
+                     marker != 0xCC;
+    if (sof) {
+      unsigned char s[5];  // precision, height, width
+      if (!f.read(s, 5)) return;
+      check_image_pixels(path, be16(s + 3), be16(s + 1));
+      return;
+    }
+    if (std::fseek(f.f, static_cast<long>(n) - 2, SEEK_CUR) != 0) return;
+  }
+}
+
+void check_exr_header_pixels(const std::string& path) {
+  // Magic, version, then attributes "name\0type\0<int32 size><value>" up to an empty name.
+  File f(path);
+  unsigned char h[8];
+  if (!f.read(h, 8) || be32(h) != 0x762F3101u) return;
+  for (int attributes = 0; attributes < 1024; ++attributes) {
+    std::string name, type;
+    for (std::string* s : {&name, &type}) {
+      int c;
+      while ((c = f.getc()) != 0) {
+        if (c == EOF || s->size() > 255) return;
+        s->push_back(static_cast<char>(c));
+      }
+      if (s == &name && name.empty()) return;  // end of the header without a dataWindow
+    }
+    unsigned char sz[4];
+    if (!f.read(sz, 4)) return;
+    const std::int32_t n = le32(sz);
+    if (n < 0) return;
+    if (name == "dataWindow" && type == "box2i" && n == 16) {
+      unsigned char b[16];
+      if (!f.read(b, 16)) return;
+      const std::int64_t w = static_cast<std::int64_t>(le32(b + 8)) - le32(b) + 1;
+      const std::int64_t hgt = static_cast<std::int64_t>(le32(b + 12)) - le32(b + 4) + 1;
+      check_image_pixels(path, w, hgt);
+      return;
+    }
+    if (std::fseek(f.f, n, SEEK_CUR) != 0) return;
+  }
+}
+
+}  // namespace aerial

@@ -1,10 +1,11 @@
 // Sky model queries: Preetham, Hosek–Wilkie, the attenuation turbidity of a Hosek–Wilkie sky.
+#include "core/sky/sky_model.hpp"
+
 #include "capi/src/firewall.hpp"
 #include "core/common/validate.hpp"
 #include "core/estimate/attenuation_turbidity.hpp"
 #include "core/sky/hosek_wilkie.hpp"
 #include "core/sky/preetham.hpp"
-#include "core/sky/sky_model.hpp"
 
 using namespace aerial;
 using namespace aerial::capi;

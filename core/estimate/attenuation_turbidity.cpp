@@ -1,10 +1,10 @@
 #include "core/estimate/attenuation_turbidity.hpp"
 
+#include <ceres/jet.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <ceres/jet.h>
 
 #include "core/estimate/sky_shape.hpp"
 #include "core/estimate/turbidity_fit.hpp"
@@ -46,7 +46,8 @@ AttenuationTurbidity equivalent(double T_hw, double albedo, const Direction& sun
   // Derivative on the side of T_HW that stays inside [1, 10]: at T = 10 the table below.
   const Dual T_dual(T_hw, 0);
   Dual p[kHosekParams + 1];
-  hosek_channel_params(1, T_hw >= kHosekTurbidityMax ? T_dual - 1e-12 : T_dual, albedo, Dual(eta), p);
+  hosek_channel_params(1, T_hw >= kHosekTurbidityMax ? T_dual - 1e-12 : T_dual, albedo, Dual(eta),
+                       p);
   std::vector<glm::dvec3> views;
   std::vector<double> y, g;
   for (const glm::dvec3& v : equivalence_directions()) {

@@ -107,8 +107,8 @@ double lmeds_score(const LuminanceSamples& s, const std::vector<double>& r) {
 
 // Coarse search of the sun around the given one (step 1 of the header): a grid of kSunSearchStepRad
 // over the cap of radius sun_search_rad, in zenith and in arc along the azimuth.
-Direction search_sun(const LuminanceSamples& s, const Direction& sun,
-                     const TurbidityFitOptions& fo, const TurbidityEstimateOptions& o) {
+Direction search_sun(const LuminanceSamples& s, const Direction& sun, const TurbidityFitOptions& fo,
+                     const TurbidityEstimateOptions& o) {
   Direction best = sun;
   double best_cost = scan_mean_cost(s, sun, fo, o.circumsolar_rad, kSunSearchScanPoints);
   if (!o.refine_sun_zenith) {
@@ -165,8 +165,8 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
   const int n = static_cast<int>(out.keep.size());
   if (n < kMinSamples)
     fail(ErrorKind::NoData, "samples: ", n_all, " samples but only ", n, " farther than ",
-         o.circumsolar_rad / kDegree, " deg from the sun (circumsolar_rad); at least ",
-         kMinSamples, " are needed");
+         o.circumsolar_rad / kDegree, " deg from the sun (circumsolar_rad); at least ", kMinSamples,
+         " are needed");
   LuminanceSamples s = subset_samples(all, out.keep);
   fo.refine_sun = fo.refine_sun && n >= 5;
   TurbidityFit fit;
@@ -290,7 +290,6 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
   return out;
 }
 
-
 }  // namespace
 
 double effective_turbidity_min(const TurbidityEstimateOptions& o) {
@@ -319,7 +318,8 @@ void validate_estimate_options(const TurbidityEstimateOptions& o) {
   require_finite(o.turbidity_min, "turbidity_min");
   require_finite(o.turbidity_max, "turbidity_max");
   const double lo = effective_turbidity_min(o), hi = effective_turbidity_max(o);
-  const double dlo = sky_model_turbidity_min(o.sky_model), dhi = sky_model_turbidity_max(o.sky_model);
+  const double dlo = sky_model_turbidity_min(o.sky_model),
+               dhi = sky_model_turbidity_max(o.sky_model);
   if (lo < dlo || hi > dhi || !(lo < hi))
     fail(ErrorKind::OutOfDomain, "turbidity bounds [", lo, ", ", hi, "]: must satisfy ", dlo,
          " <= turbidity_min < turbidity_max <= ", dhi, " (the ", sky_model_name(o.sky_model),
@@ -447,15 +447,14 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
     if (out.inliers < o.poor_fit_inlier_fraction * n) out.flags |= kEstimateFewInliers;
     if (fo.refine_sun && angle_between(out.sun, sun) > o.poor_fit_sun_moved_rad)
       out.flags |= kEstimateSunMoved;
-    if (out.flags & (kEstimateHighResidual | kEstimateFewInliers | kEstimateSunMoved |
-                     kEstimateAtBound))
+    if (out.flags &
+        (kEstimateHighResidual | kEstimateFewInliers | kEstimateSunMoved | kEstimateAtBound))
       out.flags |= kEstimatePoorFit;
   }
 
   // Step 6: the T that drives Γ.
-  const AttenuationTurbidity at = attenuation_turbidity(o.sky_model, out.turbidity,
-                                                       out.turbidity_sigma, o.ground_albedo,
-                                                       out.sun);
+  const AttenuationTurbidity at = attenuation_turbidity(
+      o.sky_model, out.turbidity, out.turbidity_sigma, o.ground_albedo, out.sun);
   out.attenuation_turbidity = at.turbidity;
   out.attenuation_turbidity_sigma = at.sigma;
   return out;

@@ -2,9 +2,10 @@
 // for either sky model (Preetham, the paper's; Hosek–Wilkie). The pipeline, in order:
 //
 // 1. Sun search (refine_sun): suns on a 5° grid over the cap of radius sun_search_rad around the
-//    given one (azimuth only: 2.5° steps along the azimuth), each scored by the coarse scan's lowest mean squared log residual (scale and T
-//    eliminated; 12 turbidities); LM starts from the best. A measured sky can sit 7–17° from the
-//    sun computed from time and place (data/kider), beyond the reach of LM from the given sun.
+//    given one (azimuth only: 2.5° steps along the azimuth), each scored by the coarse scan's
+//    lowest mean squared log residual (scale and T eliminated; 12 turbidities); LM starts from the
+//    best. A measured sky can sit 7–17° from the sun computed from time and place (data/kider),
+//    beyond the reach of LM from the given sun.
 // 2. Circumsolar samples (within circumsolar_rad of that sun) are left out when the sky shows
 //    model error beyond its noise (a clean fit of every sample has σ_model, step 3, above the
 //    median σ_log; always when the noise is unknown, e.g. explicit samples). Both models are worst
@@ -20,12 +21,13 @@
 //    direction counts the same, instead of the darkest codes counting most.
 // 4. Outliers: |r_i| > τ_i = max(ransac_threshold, 3·√(σ_log,i² + σ_model²)). Auto runs RANSAC
 //    only when more than max(2, N/50) samples of the clean fit are outliers against the input's
-//    own noise (τ_i with σ_model = 0: a contaminated fit inflates σ_model). RANSAC: fit random 4-sample subsets
-//    (two unknowns T and a, two spare samples against degenerate fits), score each by the median
-//    of r_i²/σ_log,i² (least median of squares: no threshold needed while the scale is unknown),
-//    keep the best, estimate its σ_model, refit on its consensus set until the set is stable (at
-//    most 8 refits, σ_model and the inliers re-selected after each; the sun refined in the last). The final fit is the least-squares fit of
-//    the inliers, i.e. a truncated quadratic loss at τ.
+//    own noise (τ_i with σ_model = 0: a contaminated fit inflates σ_model). RANSAC: fit random
+//    4-sample subsets (two unknowns T and a, two spare samples against degenerate fits), score each
+//    by the median of r_i²/σ_log,i² (least median of squares: no threshold needed while the scale
+//    is unknown), keep the best, estimate its σ_model, refit on its consensus set until the set is
+//    stable (at most 8 refits, σ_model and the inliers re-selected after each; the sun refined in
+//    the last). The final fit is the least-squares fit of the inliers, i.e. a truncated quadratic
+//    loss at τ.
 // 5. Report: residual RMS (log) over the inliers, inlier fraction, bound, how far the sun moved;
 //    a poor fit is flagged (kEstimatePoorFit and the reason), never silently "converged".
 // 6. attenuation_turbidity: the T that drives Γ (Eq. 17 is defined through Preetham's T). Equal to
@@ -49,10 +51,10 @@ constexpr std::uint32_t kEstimateRansacUsed = 0x2u;
 constexpr std::uint32_t kEstimateSunRefined = 0x4u;
 constexpr std::uint32_t kEstimateAtBound = 0x8u;
 constexpr std::uint32_t kEstimateAirlightSet = 0x10u;
-constexpr std::uint32_t kEstimatePoorFit = 0x20u;      // any of the three below, or at bound
+constexpr std::uint32_t kEstimatePoorFit = 0x20u;       // any of the three below, or at bound
 constexpr std::uint32_t kEstimateHighResidual = 0x40u;  // residual RMS > poor_fit_residual_rms
-constexpr std::uint32_t kEstimateFewInliers = 0x80u;    // inlier fraction < poor_fit_inlier_fraction
-constexpr std::uint32_t kEstimateSunMoved = 0x100u;     // refined sun > poor_fit_sun_moved_rad away
+constexpr std::uint32_t kEstimateFewInliers = 0x80u;  // inlier fraction < poor_fit_inlier_fraction
+constexpr std::uint32_t kEstimateSunMoved = 0x100u;   // refined sun > poor_fit_sun_moved_rad away
 
 constexpr double kDegree = M_PI / 180.0;
 
@@ -67,8 +69,8 @@ struct TurbidityEstimateOptions {
                                   // elevation; a camera's heading error moves only the azimuth)
   double sun_search_rad = 25 * kDegree;   // half-width of the coarse azimuth search (refine_sun)
   double circumsolar_rad = 10 * kDegree;  // samples this close to the sun are not fitted
-  double turbidity_min = 0;  // 0: the sky model's lower bound
-  double turbidity_max = 0;  // 0: the sky model's upper bound
+  double turbidity_min = 0;               // 0: the sky model's lower bound
+  double turbidity_max = 0;               // 0: the sky model's upper bound
   // Poor-fit thresholds. Residual RMS (log): the clear measured morning of data/kider fits both
   // models with 0.09–0.14, so 0.2 leaves 40 % margin; a model sky fitted with a sun 40–60° off
   // gives 0.15–0.3. Inliers: RANSAC keeping fewer than half the samples means the "outliers" are

@@ -90,8 +90,9 @@ std::vector<double> scan_errors(const Geometry& g, const SkyShape& shape,
       } else {
         for (int j = 0; j < points; ++j) {
           const double T = grid[j];
-          const double F = (1.0 + A[j] * std::exp((L.intercept.B + L.slope.B * T) / c)) *
-                           (1.0 + C[j] * std::exp((L.intercept.D + L.slope.D * T) * gm) + E[j] * c2);
+          const double F =
+              (1.0 + A[j] * std::exp((L.intercept.B + L.slope.B * T) / c)) *
+              (1.0 + C[j] * std::exp((L.intercept.D + L.slope.D * T) * gm) + E[j] * c2);
           lf[j] = fast_log_positive(std::max(F, kMinShape));
         }
       }
@@ -169,7 +170,7 @@ struct FixedSunResiduals {
   const Geometry* g;
   const SkyShape* shape;
   double t_min, t_max;
-  mutable std::vector<double> lf;                   // scratch: log F of every sample
+  mutable std::vector<double> lf;                      // scratch: log F of every sample
   mutable std::vector<ceres::Jet<double, 1>> lf_dual;  // with ∂/∂T
   int NumResiduals() const { return g->size(); }
   bool operator()(const double* p, double* r, double* J) const {
@@ -281,9 +282,10 @@ void refine_with_sun(const LuminanceSamples& s, const std::vector<int>& index, c
                      const TurbidityFitOptions& o, const Eigen::Vector2d& x, int n,
                      TurbidityFit* fit) {
   constexpr int kParams = AzimuthOnly ? 3 : 4;
-  SunResiduals<AzimuthOnly> sf{&s,           &index,          o.sky_model,   o.ground_albedo,
-                               o.turbidity_min, o.turbidity_max, sun.zenith_rad};
-  using AutoDiff = ceres::TinySolverAutoDiffFunction<SunResiduals<AzimuthOnly>, Eigen::Dynamic, kParams>;
+  SunResiduals<AzimuthOnly> sf{
+      &s, &index, o.sky_model, o.ground_albedo, o.turbidity_min, o.turbidity_max, sun.zenith_rad};
+  using AutoDiff =
+      ceres::TinySolverAutoDiffFunction<SunResiduals<AzimuthOnly>, Eigen::Dynamic, kParams>;
   AutoDiff ad(sf);
   ceres::TinySolver<AutoDiff> sun_solver;
   Eigen::Matrix<double, kParams, 1> p;
@@ -417,8 +419,8 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
   return fit;
 }
 
-double scan_mean_cost(const LuminanceSamples& s, const Direction& sun,
-                      const TurbidityFitOptions& o, double exclusion_rad, int points) {
+double scan_mean_cost(const LuminanceSamples& s, const Direction& sun, const TurbidityFitOptions& o,
+                      double exclusion_rad, int points) {
   const SkyShape shape(o.sky_model, o.ground_albedo, sun.zenith_rad);
   const Geometry g = make_geometry(s, {}, to_vector(sun), shape, exclusion_rad);
   if (g.size() < 3) return std::numeric_limits<double>::infinity();
@@ -429,16 +431,16 @@ double scan_mean_cost(const LuminanceSamples& s, const Direction& sun,
   return *std::min_element(err.begin(), err.end()) / sw;
 }
 
-void log_residuals(const LuminanceSamples& s, const TurbidityFit& fit,
-                   const TurbidityFitOptions& o, std::vector<double>* out) {
+void log_residuals(const LuminanceSamples& s, const TurbidityFit& fit, const TurbidityFitOptions& o,
+                   std::vector<double>* out) {
   const SkyShape shape(o.sky_model, o.ground_albedo, fit.sun.zenith_rad);
   const glm::dvec3 sun = to_vector(fit.sun);
   const double T = std::clamp(fit.turbidity, o.turbidity_min, o.turbidity_max);
   out->resize(s.size());
   for (int i = 0; i < s.size(); ++i) {
     const double cg = std::clamp(glm::dot(s.view[i], sun), -1.0, 1.0);
-    (*out)[i] = shape.log_F(T, shape.view_cos(s.cos_theta[i]), std::acos(cg), cg) +
-                fit.log_scale - s.log_y[i];
+    (*out)[i] = shape.log_F(T, shape.view_cos(s.cos_theta[i]), std::acos(cg), cg) + fit.log_scale -
+                s.log_y[i];
   }
 }
 

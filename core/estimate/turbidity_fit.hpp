@@ -39,9 +39,9 @@ struct TurbidityFitOptions {
   double ground_albedo = kDefaultGroundAlbedo;  // Hosek–Wilkie only
   double turbidity_min = kSkyTurbidityMin;
   double turbidity_max = kSkyTurbidityMax;
-  int scan_points = 32;     // coarse grid over [min, max]; ΔT ≈ 0.75 over Preetham's domain
-  int max_iterations = 50;  // LM
-  int max_starts = 3;       // LM runs from up to this many of the scan's local minima
+  int scan_points = 32;        // coarse grid over [min, max]; ΔT ≈ 0.75 over Preetham's domain
+  int max_iterations = 50;     // LM
+  int max_starts = 3;          // LM runs from up to this many of the scan's local minima
   double start_turbidity = 0;  // > 0: no scan, LM starts here (a refit of the same basin)
   bool refine_sun = false;
   bool refine_sun_zenith = true;  // false: only the sun's azimuth is refined (zenith as given)

@@ -19,7 +19,7 @@ HosekTables parse_tables() {
   HosekTables t;
   std::memset(&t, 0, sizeof t);
   constexpr int kSkyCount = 2 * kHosekTurbidities * kHosekControlPoints * kHosekParams;  // 1080
-  constexpr int kRadianceCount = 2 * kHosekTurbidities * kHosekControlPoints;           // 120
+  constexpr int kRadianceCount = 2 * kHosekTurbidities * kHosekControlPoints;            // 120
   int seen_sky[3] = {0, 0, 0}, seen_radiance[3] = {0, 0, 0};
   std::istringstream in(embedded::hosek_wilkie_xyz);
   std::string line;
@@ -33,7 +33,10 @@ HosekTables parse_tables() {
     const double value = std::strtod(line.c_str() + c2 + 1, nullptr);
     const bool sky = name.rfind("sky_", 0) == 0, rad = name.rfind("radiance_", 0) == 0;
     const char channel_letter = name.back();
-    const int ch = channel_letter == 'X' ? 0 : channel_letter == 'Y' ? 1 : channel_letter == 'Z' ? 2 : -1;
+    const int ch = channel_letter == 'X'   ? 0
+                   : channel_letter == 'Y' ? 1
+                   : channel_letter == 'Z' ? 2
+                                           : -1;
     if ((!sky && !rad) || ch < 0)
       fail(ErrorKind::Parse, "hosek_wilkie_xyz.csv: unknown array '", name, "'");
     if (sky) {
@@ -44,8 +47,10 @@ HosekTables parse_tables() {
       t.sky[ch][a][tb][c][kStoredToLogical[p]] = value;
       ++seen_sky[ch];
     } else {
-      if (index < 0 || index >= kRadianceCount) fail(ErrorKind::Parse, "hosek: radiance index ", index);
-      const int c = index % kHosekControlPoints, tb = (index / kHosekControlPoints) % kHosekTurbidities;
+      if (index < 0 || index >= kRadianceCount)
+        fail(ErrorKind::Parse, "hosek: radiance index ", index);
+      const int c = index % kHosekControlPoints,
+                tb = (index / kHosekControlPoints) % kHosekTurbidities;
       const int a = index / (kHosekControlPoints * kHosekTurbidities);
       t.radiance[ch][a][tb][c] = value;
       ++seen_radiance[ch];

@@ -51,8 +51,8 @@ double scalar_of(const J& j) {
 // Templated so that T and η can carry derivatives (ceres::Jet); no domain checks (the caller
 // checked once): T is clamped to the table range, η to [0, π/2].
 template <typename S>
-void hosek_channel_params(int channel, const S& turbidity, double albedo, const S& sun_elevation_rad,
-                          S out[kHosekParams + 1]) {
+void hosek_channel_params(int channel, const S& turbidity, double albedo,
+                          const S& sun_elevation_rad, S out[kHosekParams + 1]) {
   using std::cbrt;
   const HosekTables& t = hosek_tables();
   S T = turbidity;
@@ -68,7 +68,7 @@ void hosek_channel_params(int channel, const S& turbidity, double albedo, const 
   const S x = hosek_detail::scalar_of(eta) > 0 ? S(cbrt(eta / (M_PI / 2))) : S(0.0);
   const S u = S(1.0) - x;
   // Bernstein basis of degree 5.
-  const S b[kHosekControlPoints] = {u * u * u * u * u,       S(5.0) * x * u * u * u * u,
+  const S b[kHosekControlPoints] = {u * u * u * u * u,           S(5.0) * x * u * u * u * u,
                                     S(10.0) * x * x * u * u * u, S(10.0) * x * x * x * u * u,
                                     S(5.0) * x * x * x * x * u,  x * x * x * x * x};
   const int ti[2] = {lo - 1, lo};  // table index of T = lo and lo + 1

@@ -26,6 +26,6 @@ struct SkyRenderParams {
 // the peak luminance Y in cd/m². Throws OutOfDomain for T, albedo or a sun outside the sky model's
 // domain.
 double render_sky(const SkyRenderParams& params, const Projection& projection,
-                           const ImageView& image);
+                  const ImageView& image);
 
 }  // namespace aerial

@@ -1,8 +1,8 @@
 // Measured skies as golden data (issue 7): the 15 captures of Kider et al. 2014 (tests/data/kider,
 // one clear morning, 81 scanner directions each), estimated through the C ABI as a user would:
 // every direction, the sun from the library's SPA at the capture's UTC time, azimuth refinement and
-// the default robust mode, for both sky models. The independent scipy fit of the same data is compared
-// in bindings/python/tests/test_kider_golden.py; here the morning's consistency is held:
+// the default robust mode, for both sky models. The independent scipy fit of the same data is
+// compared in bindings/python/tests/test_kider_golden.py; here the morning's consistency is held:
 //   - Preetham: sd of T over the morning ≤ 0.05 (the scatter of an independent log fit is 0.03);
 //   - both models: sd of attenuation_turbidity ≤ 0.05, and the two models' attenuation_turbidity
 //     within 0.15 on every capture (the haze an app renders must not depend much on its sky model);
@@ -92,9 +92,11 @@ TEST(KiderGolden, BothModelsAgreeOverTheMorning) {
   const std::vector<Capture> captures = load_captures();
   ASSERT_EQ(captures.size(), 15u) << "tests/data/kider/manifest.csv";
   std::vector<double> t_p, t_h, at_p, at_h;
-  std::printf("Kider et al. 2014, 2013-05-27 (81 directions, SPA sun, refine_sun azimuth, robust auto)\n");
-  std::printf("  capture | Preetham T  sigma  rms    dAz   inl  flags | Hosek-Wilkie T  sigma  rms"
-              "    dAz  inl  att.T  flags\n");
+  std::printf(
+      "Kider et al. 2014, 2013-05-27 (81 directions, SPA sun, refine_sun azimuth, robust auto)\n");
+  std::printf(
+      "  capture | Preetham T  sigma  rms    dAz   inl  flags | Hosek-Wilkie T  sigma  rms"
+      "    dAz  inl  att.T  flags\n");
   for (const Capture& c : captures) {
     ASSERT_EQ(c.directions.size(), 81u) << c.file;
     const aerial_direction sun = spa_sun(c.utc);
@@ -121,16 +123,18 @@ TEST(KiderGolden, BothModelsAgreeOverTheMorning) {
     t_h.push_back(r[1].turbidity), at_h.push_back(r[1].attenuation_turbidity);
     // The haze must not depend much on the sky model an app picked.
     EXPECT_NEAR(r[1].attenuation_turbidity, r[0].attenuation_turbidity, 0.15) << c.file;
-    std::printf("  %s |  %6.3f  %6.3f  %5.3f  %5.1f  %2d  0x%03x |  %6.3f  %6.3f  %5.3f  %5.1f  %2d  "
-                "%5.3f  0x%03x\n",
-                c.file.substr(11, 5).c_str(), r[0].turbidity, r[0].turbidity_sigma,
-                r[0].residual_rms, wrap_deg((r[0].sun.azimuth_rad - sun.azimuth_rad) / kDeg),
-                r[0].inliers, r[0].flags, r[1].turbidity, r[1].turbidity_sigma, r[1].residual_rms,
-                wrap_deg((r[1].sun.azimuth_rad - sun.azimuth_rad) / kDeg), r[1].inliers,
-                r[1].attenuation_turbidity, r[1].flags);
+    std::printf(
+        "  %s |  %6.3f  %6.3f  %5.3f  %5.1f  %2d  0x%03x |  %6.3f  %6.3f  %5.3f  %5.1f  %2d  "
+        "%5.3f  0x%03x\n",
+        c.file.substr(11, 5).c_str(), r[0].turbidity, r[0].turbidity_sigma, r[0].residual_rms,
+        wrap_deg((r[0].sun.azimuth_rad - sun.azimuth_rad) / kDeg), r[0].inliers, r[0].flags,
+        r[1].turbidity, r[1].turbidity_sigma, r[1].residual_rms,
+        wrap_deg((r[1].sun.azimuth_rad - sun.azimuth_rad) / kDeg), r[1].inliers,
+        r[1].attenuation_turbidity, r[1].flags);
   }
-  std::printf("  sd over the morning: Preetham T %.4f; attenuation T %.4f (P), %.4f (HW); HW T %.4f\n",
-              sd(t_p), sd(at_p), sd(at_h), sd(t_h));
+  std::printf(
+      "  sd over the morning: Preetham T %.4f; attenuation T %.4f (P), %.4f (HW); HW T %.4f\n",
+      sd(t_p), sd(at_p), sd(at_h), sd(t_h));
   EXPECT_LE(sd(t_p), 0.05);
   EXPECT_LE(sd(at_p), 0.05);
   EXPECT_LE(sd(at_h), 0.05);

@@ -32,7 +32,8 @@ struct Frame {
   ImageView vf, v8;
 };
 
-// Renders a Hosek–Wilkie sky with the zenith exposed at linear 0.3 (auto exposure), float and 8-bit.
+// Renders a Hosek–Wilkie sky with the zenith exposed at linear 0.3 (auto exposure), float and
+// 8-bit.
 Frame render_hosek(const Projection& p, double T, const Direction& sun, double albedo) {
   Frame fr;
   fr.p = p;
@@ -108,8 +109,9 @@ std::vector<Projection> projections() {
 TEST(EstimateHosekWilkie, RecoversTurbidityOverTheDomainThroughEveryProjection) {
   const Direction suns[] = {{30 * kDeg, 120 * kDeg}, {62 * kDeg, 250 * kDeg}};
   const double turbidities[] = {1.5, 2.5, 4.0, 6.5, 9.5};
-  std::printf("Hosek-Wilkie skies estimated with Hosek-Wilkie (albedo 0.3, %d draws of 100 samples)\n",
-              kRuns);
+  std::printf(
+      "Hosek-Wilkie skies estimated with Hosek-Wilkie (albedo 0.3, %d draws of 100 samples)\n",
+      kRuns);
   std::printf("  projection sun   T     float mean  err %%   8-bit mean  err %%  8-bit sd\n");
   double worst_f = 0, worst_8 = 0;
   int pi = 0;
@@ -140,9 +142,11 @@ TEST(EstimateHosekWilkie, PreethamFitOfAHosekSkyDoesNotScatterOrJump) {
   Projection p;  // upward equidistant fisheye
   p.width = p.height = 512;
   const Direction sun{35 * kDeg, 200 * kDeg};
-  std::printf("Preetham fit of Hosek-Wilkie skies (albedo 0.3, sun zenith 35 deg, 8-bit, %d draws)\n",
-              kRuns);
-  std::printf("  T_hw   Preetham mean   sd      max |T - median|   equivalent (fixed directions)\n");
+  std::printf(
+      "Preetham fit of Hosek-Wilkie skies (albedo 0.3, sun zenith 35 deg, 8-bit, %d draws)\n",
+      kRuns);
+  std::printf(
+      "  T_hw   Preetham mean   sd      max |T - median|   equivalent (fixed directions)\n");
   for (double T : {2.0, 3.0, 4.0, 6.0, 8.0}) {
     const Frame fr = render_hosek(p, T, sun, 0.3);
     std::vector<double> at;
@@ -159,7 +163,8 @@ TEST(EstimateHosekWilkie, PreethamFitOfAHosekSkyDoesNotScatterOrJump) {
 }
 
 TEST(AttenuationTurbidity, HosekEquivalentIsMonotoneAndPreethamIsItself) {
-  const AttenuationTurbidity p = attenuation_turbidity(SkyModel::Preetham, 3.3, 0.1, 0.2, Direction{0.6, 0});
+  const AttenuationTurbidity p =
+      attenuation_turbidity(SkyModel::Preetham, 3.3, 0.1, 0.2, Direction{0.6, 0});
   EXPECT_EQ(p.turbidity, 3.3);
   EXPECT_EQ(p.sigma, 0.1);
   // Hosek–Wilkie skies of higher T look like hazier Preetham skies: the conversion rises from
@@ -180,7 +185,8 @@ TEST(AttenuationTurbidity, HosekEquivalentIsMonotoneAndPreethamIsItself) {
                 preetham_equivalent(2.0, albedo, zen * kDeg).turbidity + 0.1)
           << "zenith " << zen << " albedo " << albedo;
     }
-  const AttenuationTurbidity h = attenuation_turbidity(SkyModel::HosekWilkie, 5.0, 0.3, 0.2, Direction{0.6, 0});
+  const AttenuationTurbidity h =
+      attenuation_turbidity(SkyModel::HosekWilkie, 5.0, 0.3, 0.2, Direction{0.6, 0});
   EXPECT_GT(h.sigma, 0);
   EXPECT_LT(h.sigma, 0.3);  // a Hosek–Wilkie T unit is worth less than a Preetham one here
 }
@@ -221,13 +227,12 @@ TEST(EstimatePoorFit, WrongSunIsFlaggedRightSunIsNot) {
       const Direction far{20 * kDeg, 315 * kDeg};    // 60° of arc away
       for (const Direction& given : {wrong, far}) {
         const FrameEstimate bad = estimate_turbidity_frame(img, Projector(p), given, {}, eo);
-        std::printf("  %-12s refine %d  given sun %.0f/%.0f deg: T %.3f rms %.3f inliers %d/%d "
-                    "flags 0x%03x\n",
-                    sky_model_name(model), refine, given.zenith_rad / kDeg,
-                    given.azimuth_rad / kDeg, bad.estimate.turbidity, bad.estimate.residual_rms,
-                    bad.estimate.inliers,
-                    bad.estimate.samples_used - bad.estimate.circumsolar_excluded,
-                    bad.estimate.flags);
+        std::printf(
+            "  %-12s refine %d  given sun %.0f/%.0f deg: T %.3f rms %.3f inliers %d/%d "
+            "flags 0x%03x\n",
+            sky_model_name(model), refine, given.zenith_rad / kDeg, given.azimuth_rad / kDeg,
+            bad.estimate.turbidity, bad.estimate.residual_rms, bad.estimate.inliers,
+            bad.estimate.samples_used - bad.estimate.circumsolar_excluded, bad.estimate.flags);
         if (refine)
           EXPECT_TRUE(bad.estimate.flags & kEstimatePoorFit)
               << sky_model_name(model) << " sun az " << given.azimuth_rad / kDeg;

@@ -44,12 +44,14 @@ TEST(HosekWilkie, InterpolatesLinearlyInTurbidityAndAlbedo) {
     hosek_channel_params(c, 3.0, 0.4, eta, p3);
     hosek_channel_params(c, 4.0, 0.4, eta, p4);
     hosek_channel_params(c, 3.25, 0.4, eta, pm);
-    for (int k = 0; k < 10; ++k) EXPECT_NEAR(pm[k], 0.75 * p3[k] + 0.25 * p4[k], 1e-12 * (1 + std::fabs(pm[k])));
+    for (int k = 0; k < 10; ++k)
+      EXPECT_NEAR(pm[k], 0.75 * p3[k] + 0.25 * p4[k], 1e-12 * (1 + std::fabs(pm[k])));
     double q0[10], q1[10], qm[10];
     hosek_channel_params(c, 5.0, 0.0, eta, q0);
     hosek_channel_params(c, 5.0, 1.0, eta, q1);
     hosek_channel_params(c, 5.0, 0.3, eta, qm);
-    for (int k = 0; k < 10; ++k) EXPECT_NEAR(qm[k], 0.7 * q0[k] + 0.3 * q1[k], 1e-12 * (1 + std::fabs(qm[k])));
+    for (int k = 0; k < 10; ++k)
+      EXPECT_NEAR(qm[k], 0.7 * q0[k] + 0.3 * q1[k], 1e-12 * (1 + std::fabs(qm[k])));
   }
   // T = 10 uses the last table alone: continuous from below.
   const double below = hosek_wilkie_xyz(10.0 - 1e-9, 0.2, eta, th, g)[1];

@@ -7,6 +7,7 @@
 #include "capi/src/projection_convert.hpp"
 #include "core/common/validate.hpp"
 #include "core/estimate/airlight.hpp"
+#include "core/estimate/estimate_quality.hpp"
 #include "core/estimate/frame_estimate.hpp"
 #include "core/estimate/turbidity_estimator.hpp"
 #include "core/sky/preetham.hpp"
@@ -16,7 +17,7 @@ namespace {
 
 // Fills the caller's result (of its struct_size) and maps a failed fit to NOT_CONVERGED.
 aerial_status write_result(const TurbidityEstimate& e, const std::array<double, 3>* airlight,
-                           aerial_estimate_result* result) {
+                           const std::string& structure_note, aerial_estimate_result* result) {
   const aerial_estimate_result r = to_public_result(e, airlight);
   const uint32_t size = result->struct_size;
   std::memcpy(result, &r, size < sizeof r ? size : sizeof r);
@@ -25,6 +26,9 @@ aerial_status write_result(const TurbidityEstimate& e, const std::array<double, 
     return set_error(AERIAL_ERROR_NOT_CONVERGED, "turbidity fit failed (" +
                                                      std::to_string(e.samples_used) +
                                                      " samples): the result is not usable");
+  // AERIAL_ESTIMATE_NO_STRUCTURE: the status stays OK, aerial_last_error() says why.
+  if (!structure_note.empty())
+    return set_error(AERIAL_OK, "turbidity estimate has no usable sky structure: " + structure_note);
   return AERIAL_OK;
 }
 
@@ -64,7 +68,8 @@ aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
   ImageView mask;
   const SkySamplerOptions so = to_core_sampler_options(o, &mask);
   const FrameEstimate fe = estimate_turbidity_frame(frame, projector, s, so, co);
-  return write_result(fe.estimate, fe.airlight_set ? &fe.airlight_rgb : nullptr, result);
+  return write_result(fe.estimate, fe.airlight_set ? &fe.airlight_rgb : nullptr,
+                      fe.structure_note, result);
   AERIAL_CATCH
 }
 
@@ -93,8 +98,9 @@ aerial_status aerial_estimate_turbidity_samples(const aerial_direction* directio
            ": must be in [0, pi/2) (above the horizon)");
     views[i] = to_vector({directions[i].zenith_rad, directions[i].azimuth_rad});
   }
-  const TurbidityEstimate e = estimate_turbidity(views, lum, s, co);
-  return write_result(e, nullptr, result);
+  TurbidityEstimate e = estimate_turbidity(views, lum, s, co);
+  const std::string note = assess_sky_structure(views, lum, nullptr, co, &e);
+  return write_result(e, nullptr, note, result);
   AERIAL_CATCH
 }
 

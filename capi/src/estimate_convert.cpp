@@ -1,9 +1,11 @@
 #include "capi/src/estimate_convert.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "core/common/validate.hpp"
+#include "core/estimate/estimate_quality.hpp"
 #include "core/sky/preetham.hpp"
 #include "core/sky/sky_model.hpp"
 
@@ -25,6 +27,7 @@ static_assert(AERIAL_ESTIMATE_POOR_FIT == kEstimatePoorFit);
 static_assert(AERIAL_ESTIMATE_HIGH_RESIDUAL == kEstimateHighResidual);
 static_assert(AERIAL_ESTIMATE_FEW_INLIERS == kEstimateFewInliers);
 static_assert(AERIAL_ESTIMATE_SUN_MOVED == kEstimateSunMoved);
+static_assert(AERIAL_ESTIMATE_NO_STRUCTURE == kEstimateNoStructure);
 static_assert(AERIAL_ROBUST_AUTO == static_cast<int>(RobustMode::Auto));
 static_assert(AERIAL_ROBUST_OFF == static_cast<int>(RobustMode::Off));
 static_assert(AERIAL_ROBUST_RANSAC == static_cast<int>(RobustMode::Ransac));
@@ -112,7 +115,12 @@ SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o,
   so.seed = o.seed;
   so.min_elevation_rad = o.min_elevation_rad;
   so.sun_exclusion_rad = o.sun_exclusion_rad;
-  so.saturation_level = o.saturation_level;
+  // code/255 ≥ level: any level above 1 rejects no code, any below 0 every code. Clamped to
+  // [-1, 2] (same meaning) so that the sampler's integer code threshold cannot overflow (≥ 8.4e6
+  // wrapped to a negative code: every sample "saturated").
+  so.saturation_level = std::isfinite(o.saturation_level)
+                            ? std::min(std::max(o.saturation_level, -1.0), 2.0)
+                            : o.saturation_level;
   so.dark_level = o.dark_level;
   for (int c = 0; c < 3; ++c) so.luminance_weights[c] = o.luminance_weights[c];
   if (o.sky_mask) {

@@ -1,5 +1,6 @@
 // Image load/save helpers for C callers (the CLI and samples need no other library).
 #include "core/io/image_io.hpp"
+#include "core/io/jpeg_check.hpp"
 
 #include <cstdlib>
 #include <cstring>
@@ -55,6 +56,7 @@ aerial_status aerial_image_load(const char* path, aerial_image_view* image) {
   AERIAL_TRY
   check_not_null(path, "path");
   check_not_null(image, "image");
+  check_jpeg_complete(path);  // libjpeg only warns on a truncated file
   export_owned_image(load_image(path), image);
   AERIAL_CATCH
 }

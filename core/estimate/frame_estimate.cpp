@@ -2,6 +2,7 @@
 
 #include "core/common/error.hpp"
 #include "core/estimate/airlight.hpp"
+#include "core/estimate/estimate_quality.hpp"
 #include "core/sky/preetham.hpp"
 
 namespace aerial {
@@ -29,6 +30,7 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
     sigma[i] = samples[i].luminance_sigma;
   }
   out.estimate = estimate_turbidity(views, luminance, sun, options, &sigma);
+  out.structure_note = assess_sky_structure(views, luminance, &sigma, options, &out.estimate);
   try {
     out.airlight_rgb = estimate_airlight(frame, projector, kAirlightBandRad, kAirlightPercentile,
                                          sampling.mask, kAirlightSamples, kAirlightSeed);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "core/estimate/sky_sampler.hpp"
 #include "core/estimate/turbidity_estimator.hpp"
@@ -15,6 +16,7 @@ struct FrameEstimate {
   SkySamplerReport sampling;
   bool airlight_set = false;
   std::array<double, 3> airlight_rgb{0, 0, 0};
+  std::string structure_note;  // why the sky has no usable structure (estimate_quality.hpp), or ""
 };
 
 constexpr double kAirlightBandRad = 10.0 * M_PI / 180.0;  // horizon band for the result's airlight

@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/validate.hpp"
+#include "core/estimate/estimate_quality.hpp"
 #include "core/render/attenuation.hpp"
 
 namespace aerial {
@@ -106,19 +107,31 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
   if (have_state_ && time_s < time_s_)
     fail(ErrorKind::InvalidArgument, "time_s = ", time_s, ": earlier than the previous frame (",
          time_s_, ")");
+  if (have_state_ && !std::isfinite(time_s - time_s_)) {
+    // The step overflows (e.g. −1.7e308 → 1.7e308): the variance would become inf and T NaN for
+    // every later frame. Reset the filter instead; the next frame starts it again.
+    const double previous = time_s_;
+    have_state_ = false;
+    p_ = 0;
+    last_estimate_s_ = -1e300;
+    fail(ErrorKind::InvalidArgument, "time_s = ", time_s, ": the step from the previous frame (",
+         previous, ") is not finite; the tracker was reset");
+  }
   ++frames_;
   TrackerUpdate out;
-  // Predict: the random walk's variance grows with elapsed time.
+  // Predict: the random walk's variance grows with elapsed time, up to kMaxVariance (σ = 100 in
+  // T: beyond any turbidity range, and small enough that p + r never overflows).
+  constexpr double kMaxVariance = 1e4;
   if (have_state_) {
-    p_ +=
-        options_.process_noise_per_sqrt_s * options_.process_noise_per_sqrt_s * (time_s - time_s_);
+    const double q = options_.process_noise_per_sqrt_s * options_.process_noise_per_sqrt_s;
+    p_ = std::min(p_ + q * (time_s - time_s_), kMaxVariance);
     time_s_ = time_s;
   }
   out.sky_changed = sky_changed(frame, projector, sun, sampling);
   const bool sun_moved = angle_between(sun, last_sun_) > options_.sun_change_rad;
   const bool stale = time_s - last_estimate_s_ > options_.max_skip_s;
   auto fuse = [&](double t_m, double sigma_m) {
-    const double r = sigma_m * sigma_m;
+    const double r = std::min(sigma_m * sigma_m, kMaxVariance);
     if (!have_state_) {
       t_ = t_m;
       p_ = r;
@@ -140,7 +153,10 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
   if (!have_state_ || out.sky_changed || sun_moved || stale) {
     try {
       FrameEstimate fe = estimate_turbidity_frame(frame, projector, sun, sampling, estimate);
-      if (fe.estimate.termination != FitTermination::Failure) {
+      // A sky without usable structure (σ = inf, estimate_quality.hpp) measures nothing.
+      if (fe.estimate.termination != FitTermination::Failure &&
+          !(fe.estimate.flags & kEstimateNoStructure) &&
+          std::isfinite(fe.estimate.attenuation_turbidity)) {
         // The filter runs on the T that drives Γ (equal to T for Preetham), so that the LUT test
         // and the app see one quantity whatever the sky model.
         last_t_m_ = fe.estimate.attenuation_turbidity;

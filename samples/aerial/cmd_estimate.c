@@ -136,6 +136,11 @@ int est_warnings(const aerial_estimate_result* r, const aerial_estimate_options*
                  aerial_direction given_sun, char w[EST_MAX_WARNINGS][EST_WARNING_CHARS]) {
   int n = 0;
   if (!(r->flags & AERIAL_ESTIMATE_POOR_FIT)) return 0;
+  if (r->flags & AERIAL_ESTIMATE_NO_STRUCTURE)
+    snprintf(w[n++], EST_WARNING_CHARS,
+             "no usable sky structure (uniform, noise or too few distinct directions): T = %.3f "
+             "means nothing, its sigma is infinite",
+             r->turbidity);
   if (r->flags & AERIAL_ESTIMATE_HIGH_RESIDUAL)
     snprintf(w[n++], EST_WARNING_CHARS,
              "high residual: RMS log-luminance residual %.3f > %.3f "
@@ -204,7 +209,7 @@ static int summary_warnings(const aerial_estimate_result* r, int runs,
                             char out[EST_MAX_WARNINGS][EST_WARNING_CHARS]) {
   static const uint32_t kinds[EST_MAX_WARNINGS] = {
       AERIAL_ESTIMATE_HIGH_RESIDUAL, AERIAL_ESTIMATE_FEW_INLIERS, AERIAL_ESTIMATE_AT_BOUND,
-      AERIAL_ESTIMATE_SUN_MOVED};
+      AERIAL_ESTIMATE_SUN_MOVED, AERIAL_ESTIMATE_NO_STRUCTURE};
   int n = 0, kind, i;
   char w[EST_MAX_WARNINGS][EST_WARNING_CHARS];
   if (runs == 1) return est_warnings(&r[0], o, given_sun, out);

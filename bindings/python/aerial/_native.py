@@ -80,6 +80,7 @@ ESTIMATE_POOR_FIT = 0x20
 ESTIMATE_HIGH_RESIDUAL = 0x40
 ESTIMATE_FEW_INLIERS = 0x80
 ESTIMATE_SUN_MOVED = 0x100
+ESTIMATE_NO_STRUCTURE = 0x200
 
 # ------------------------------------------------------------------------------------------------
 # Structs (same field order and types as the header; ctypes applies the C ABI's alignment).

@@ -58,6 +58,10 @@ def poor_fit_reasons(result, options, given_sun=None):
     f = result.flags
     model = sky_model_name(result.sky_model) or str(result.sky_model)
     reasons = []
+    if f & N.ESTIMATE_NO_STRUCTURE:
+        reasons.append("no usable sky structure (uniform, noise or too few distinct directions): "
+                       "T = %.3f means nothing, turbidity_sigma = %g"
+                       % (result.turbidity, result.turbidity_sigma))
     if f & N.ESTIMATE_HIGH_RESIDUAL:
         reasons.append("high residual: RMS log-luminance residual %.3f > poor_fit_residual_rms %.3f"
                        % (result.residual_rms, options.poor_fit_residual_rms))

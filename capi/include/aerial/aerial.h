@@ -508,10 +508,10 @@ typedef enum aerial_termination {
 #define AERIAL_ESTIMATE_SUN_MOVED 0x100u     /* the refined sun is > poor_fit_sun_moved_rad away */
 /* The sky has no usable structure (POOR_FIT is set too): fewer than 4 distinct directions per
  * fitted parameter (T, scale, + the sun's angles when refined), a log-luminance spread within 2σ of
- * the samples' noise (uniform sky), a fit explaining < 25 % of the log-luminance variance (noise),
- * or σ_T not finite / wider than the bounds. Then turbidity_sigma = attenuation_turbidity_sigma =
- * +inf, termination = NO_CONVERGENCE, the status stays OK and aerial_last_error() gives the
- * reason. */
+ * the samples' noise (uniform sky), neighbouring directions differing as much as any two
+ * (per-pixel noise), or σ_T not finite / wider than the bounds. Then turbidity_sigma =
+ * attenuation_turbidity_sigma = +inf, termination = NO_CONVERGENCE, the status stays OK and
+ * aerial_last_error() gives the reason. */
 #define AERIAL_ESTIMATE_NO_STRUCTURE 0x200u
 
 /* Values of aerial_estimate_options.refine_sun */
@@ -534,7 +534,8 @@ typedef struct aerial_estimate_options {
   double min_elevation_rad;    /* reject samples lower than this. Default 5° */
   double sun_exclusion_rad;    /* reject samples within this angle of the sun. Default 5° */
   double saturation_level;     /* reject samples with a channel code/255 ≥ this (8-bit frames; float
-                                  frames are taken as unclipped HDR). Default 0.98 */
+                                  frames are taken as unclipped HDR; above 1 rejects none). Default
+                                  0.98 */
   double dark_level;           /* reject samples with Y ≤ this (normalised). Default 0.002 */
   double turbidity_min;        /* solver bounds; 0 = the sky model's bound (Preetham 1.7 and 25,
                                   Hosek–Wilkie 1 and 10). Default 0 */
@@ -705,7 +706,8 @@ typedef struct aerial_sky_render_desc {
   uint32_t struct_size;
   double turbidity;       /* Default 2.5 */
   aerial_direction sun;   /* Default zenith 45°, azimuth 180° */
-  double exposure;        /* linear RGB = exposure · XYZ→sRGB(sky XYZ in kcd/m²). Default 0.05 */
+  double exposure;        /* linear RGB = exposure · XYZ→sRGB(sky XYZ in kcd/m²); (0, 1e30].
+                             Default 0.05 */
   const aerial_projection* projection; /* NULL: fisheye-equidistant of the image's size */
   /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   int32_t sky_model;      /* aerial_sky_model. Default PREETHAM */
@@ -729,8 +731,9 @@ typedef struct aerial_render_options {
   int32_t exact;                   /* 1: Γ per pixel from Eq. 17 (double); 0: from a cached float
                                       table (≤ 1.8e-5 from exact). Default 0 */
   int32_t thread_count;            /* 0: the context's. Default 0 */
-  double airlight_rgb[3];          /* I∞,c linear (0–1 for 8-bit images), finite, ≥ 0 (transfer:
-                                      > 0, the source atmosphere's). Default (1,1,1) */
+  double airlight_rgb[3];          /* I∞,c linear (0–1 for 8-bit images), finite, ≥ 0, ≤ FLT_MAX
+                                      (transfer: ≥ FLT_MIN, the source atmosphere's, and
+                                      target/source ≤ 1e30). Default (1,1,1) */
   const float* airlight_ring_rgb;  /* optional: ring_count×3 linear RGB, sector k centred at
                                       azimuth 2πk/ring_count, interpolated linearly between
                                       sector centres; needs view_azimuth; apply/remove only */
@@ -738,7 +741,7 @@ typedef struct aerial_render_options {
   const aerial_image_view* view_azimuth; /* R32F azimuth (rad, clockwise from north) of each
                                       pixel's view ray; finite where a pixel is processed */
   const aerial_image_view* mask;   /* optional R8: 0 = leave the pixel alone */
-  double remove_gamma_floor;       /* (0, 1]. remove(): Γ is clamped to at least this; transfer():
+  double remove_gamma_floor;       /* [1e-6, 1]. remove(): Γ is clamped to at least this; transfer():
                                       Γ²/Γ¹ to at most 1/this. Default 0.05 */
   /* transfer() only: the destination atmosphere's airlight (the source one is airlight_rgb) */
   double target_airlight_rgb[3];

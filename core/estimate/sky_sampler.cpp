@@ -86,9 +86,9 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
   if (p.width != frame.width || p.height != frame.height)
     fail(ErrorKind::InvalidArgument, "projection size ", p.width, "x", p.height,
          ": must equal the frame size ", frame.width, "x", frame.height);
-  if (o.sample_count <= 0 || o.sample_count > 1000000)
-    fail(ErrorKind::InvalidArgument, "sample_count = ", o.sample_count,
-         ": must be in [1, 1000000]");
+  if (o.sample_count <= 0 || o.sample_count > kMaxSampleCount)
+    fail(ErrorKind::InvalidArgument, "sample_count = ", o.sample_count, ": must be in [1, ",
+         kMaxSampleCount, "]");
   require_range(o.min_elevation_rad, -M_PI / 2, M_PI / 2, "min_elevation_rad");
   require_range(o.sun_exclusion_rad, 0, M_PI, "sun_exclusion_rad");
   require_finite(o.saturation_level, "saturation_level");
@@ -107,7 +107,7 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
   const double cos_exclusion = std::cos(o.sun_exclusion_rad);
   const bool eight_bit = !is_float(frame.format);
   const int saturation_code = static_cast<int>(std::ceil(o.saturation_level * 255.0 - 1e-9));
-  const long long budget = 1000LL * o.sample_count + 100000;
+  const long long budget = std::min(1000LL * o.sample_count + 100000, kMaxSampleDraws);
 
   SkySamplerReport r;
   std::vector<SkySample> out;

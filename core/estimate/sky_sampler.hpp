@@ -45,10 +45,15 @@ struct SkySamplerReport {
   long long outside = 0, low = 0, masked = 0, near_sun = 0, saturated = 0, dark = 0, not_finite = 0;
 };
 
-// Validates the options (InvalidArgument naming the field). Draws until sample_count pixels are
-// kept or a draw budget (1000·N + 100000) is spent, whichever first, so an all-black frame ends
-// quickly; returns what it kept (possibly fewer than asked; the estimator decides whether that is
-// enough).
+// Bounds on the work one call may do (issue 10 row 7): sample_count ≤ 100000, and at most
+// min(1000·N + 100000, 4·10^6) draws, so any frame (an all-black one keeps nothing) returns within
+// about a second.
+constexpr int kMaxSampleCount = 100000;
+constexpr long long kMaxSampleDraws = 4000000;
+
+// Validates the options (InvalidArgument naming the field; sample_count in [1, kMaxSampleCount]).
+// Draws until sample_count pixels are kept or the draw budget above is spent, whichever first;
+// returns what it kept (possibly fewer than asked; the estimator decides whether that is enough).
 std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& projector,
                                   const Direction& sun, const SkySamplerOptions& options,
                                   SkySamplerReport* report = nullptr);

@@ -27,6 +27,15 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// A cell as quoted in a message: at most 64 bytes (a 100 kB field must not become the message).
+std::string echo(const std::string& cell) {
+  constexpr std::size_t kMax = 64;
+  if (cell.size() <= kMax) return cell;
+  std::size_t n = kMax;
+  while (n > 0 && (static_cast<unsigned char>(cell[n]) & 0xC0) == 0x80) --n;  // whole UTF-8 chars
+  return cell.substr(0, n) + "... (" + std::to_string(cell.size()) + " bytes)";
+}
+
 }  // namespace
 
 std::vector<std::vector<double>> parse_numeric_csv(const std::string& text,
@@ -61,7 +70,7 @@ std::vector<std::vector<double>> parse_numeric_csv(const std::string& text,
       errno = 0;
       const double v = std::strtod(begin, &end);
       if (cells[c].empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        fail(ErrorKind::Parse, origin, ":", line_no, ": column ", c + 1, " '", cells[c],
+        fail(ErrorKind::Parse, origin, ":", line_no, ": column ", c + 1, " '", echo(cells[c]),
              "' is not a finite number");
       columns[c].push_back(v);
     }

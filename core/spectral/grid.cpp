@@ -7,10 +7,14 @@
 
 namespace aerial {
 
+constexpr double kMinWavelengthStep_nm = 0.01;
+
 SpectralGrid make_grid(double step_nm) {
   const double span = kVisibleMax_nm - kVisibleMin_nm;
-  if (!std::isfinite(step_nm) || step_nm <= 0 || step_nm > span)
-    fail(ErrorKind::InvalidArgument, "wavelength_step_nm = ", step_nm, ": must be in (0, 400]");
+  // At least 0.01 nm (40001 wavelengths): a smaller step (400/2^31) overflowed the count.
+  if (!std::isfinite(step_nm) || step_nm < kMinWavelengthStep_nm || step_nm > span)
+    fail(ErrorKind::InvalidArgument, "wavelength_step_nm = ", step_nm, ": must be in [",
+         kMinWavelengthStep_nm, ", 400]");
   const double n = span / step_nm;
   if (std::fabs(n - std::round(n)) > 1e-9)
     fail(ErrorKind::InvalidArgument, "wavelength_step_nm = ", step_nm,

@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -13,13 +14,22 @@ static const char* match_flag(const char* arg, const char* name) {
   return NULL;
 }
 
+/* A negative number or list as a value ("-5", "-1,1,1", "-.5e3"): '-' then a digit or '.'. */
+static int is_negative_value(const char* a) {
+  return a[0] == '-' && (isdigit((unsigned char)a[1]) || (a[1] == '.' && isdigit((unsigned char)a[2])));
+}
+
+/* An argument that is a flag, not a value ("--model --turbidity 3": --model has no value). */
+static int is_flag(const char* a) { return a[0] == '-' && a[1] != '\0' && !is_negative_value(a); }
+
 const char* cli_flag(int argc, char** argv, const char* name) {
   int i;
   for (i = 1; i < argc; ++i) {
     const char* rest = match_flag(argv[i], name);
     if (!rest) continue;
     if (*rest) return rest;
-    if (i + 1 < argc) return argv[i + 1];
+    if (argv[i][strlen(name)] == '=') return NULL; /* "--name=": an empty value */
+    if (i + 1 < argc && !is_flag(argv[i + 1])) return argv[i + 1];
     return NULL;
   }
   return NULL;
@@ -58,15 +68,22 @@ int cli_check_flags(const char* command, int argc, char** argv, const char* cons
     const char* a = argv[i];
     int ok = 0;
     if (a[0] != '-' || a[1] == '\0') continue;
+    if (is_negative_value(a)) continue; /* "-5", "-1,1,1": a value, not a flag */
     if (a[1] != '-' && strcmp(a, "-o") != 0) {
-      /* a negative number as a value ("-5") is not a flag */
       char* end;
       strtod(a, &end);
       if (*end == '\0') continue;
     }
     for (k = 0; known[k]; ++k) {
       size_t n = strlen(known[k]);
-      if (strncmp(a, known[k], n) == 0 && (a[n] == '\0' || a[n] == '=')) ok = 1;
+      if (strncmp(a, known[k], n) == 0 && (a[n] == '\0' || a[n] == '=')) {
+        int j;
+        ok = 1;
+        /* a repeated flag would silently keep its first value */
+        for (j = 1; j < i; ++j)
+          if (strncmp(argv[j], known[k], n) == 0 && (argv[j][n] == '\0' || argv[j][n] == '='))
+            return cli_usage_error(command, "flag '%s' given more than once", known[k]);
+      }
     }
     if (!ok)
       return cli_usage_error(command, "unknown flag '%s' (see 'aerial %s --help')", a, command);
@@ -94,6 +111,7 @@ int cli_status_error(const char* command, aerial_status status) {
     case AERIAL_ERROR_PARSE:
     case AERIAL_ERROR_NOT_FOUND:
     case AERIAL_ERROR_NO_DATA:
+    case AERIAL_ERROR_UNSUPPORTED: /* an unknown extension, a directory, a pixel layout */
       return CLI_EXIT_USAGE;
     default:
       return CLI_EXIT_FAILURE;
@@ -123,8 +141,8 @@ int cli_int(const char* command, int argc, char** argv, const char* name, int re
   if (rc) return rc;
   if (!cli_flag(argc, argv, name)) return 0;
   if (d != floor(d) || d < -2147483648.0 || d > 2147483647.0)
-    return cli_usage_error(command, "%s '%s': expected an integer", name,
-                           cli_flag(argc, argv, name));
+    return cli_usage_error(command, "%s '%s': expected an integer in [-2147483648, 2147483647]",
+                           name, cli_flag(argc, argv, name));
   *out = (int)d;
   return 0;
 }
@@ -160,6 +178,8 @@ int cli_parse_atmosphere(const char* command, int argc, char** argv, aerial_atmo
   if ((rc = cli_double(command, argc, argv, "--turbidity", 0, &atm->turbidity))) return rc;
   if ((rc = cli_double(command, argc, argv, "--height-m", 0, &atm->observer_height_m))) return rc;
   model = cli_flag(argc, argv, "--model");
+  if (!model && cli_has(argc, argv, "--model"))
+    return cli_usage_error(command, "--model needs a value (morales2014, zhao or preetham1999)");
   if (model) {
     aerial_status s = aerial_scattering_model_from_name(model, &atm->model);
     if (s != AERIAL_OK) return cli_status_error(command, s);

@@ -67,17 +67,22 @@ int cmd_sky(int argc, char** argv) {
   d.sun.zenith_rad = z * deg_to_rad;
   d.sun.azimuth_rad = a * deg_to_rad;
   if (!size) return cli_usage_error(cmd, "--size W[xH] is required");
-  w = (int)strtol(size, &end, 10);
-  if (end == size) return cli_usage_error(cmd, "--size '%s': expected W or WxH", size);
-  if (*end == 'x' || *end == 'X') {
-    const char* hs = end + 1;
-    h = (int)strtol(hs, &end, 10);
-    if (end == hs) return cli_usage_error(cmd, "--size '%s': expected W or WxH", size);
-  } else {
-    h = w;
+  {
+    /* parsed as long long and range-checked before narrowing: 4294967306 is not 10 */
+    long long wl = strtoll(size, &end, 10), hl;
+    if (end == size) return cli_usage_error(cmd, "--size '%.64s': expected W or WxH", size);
+    if (*end == 'x' || *end == 'X') {
+      const char* hs = end + 1;
+      hl = strtoll(hs, &end, 10);
+      if (end == hs) return cli_usage_error(cmd, "--size '%.64s': expected W or WxH", size);
+    } else {
+      hl = wl;
+    }
+    if (*end != '\0' || wl < 1 || hl < 1 || wl > 65536 || hl > 65536)
+      return cli_usage_error(cmd, "--size '%.64s': expected W or WxH with 1..65536 pixels", size);
+    w = (int)wl;
+    h = (int)hl;
   }
-  if (*end != '\0' || w < 1 || h < 1 || w > 65536 || h > 65536)
-    return cli_usage_error(cmd, "--size '%s': expected W or WxH with 1..65536 pixels", size);
   if (!out) return cli_usage_error(cmd, "-o FILE is required (.exr, .png or .jpg)");
   is_exr = ends_with(out, ".exr");
   if (!is_exr && !ends_with(out, ".png") && !ends_with(out, ".jpg") && !ends_with(out, ".jpeg"))

@@ -44,7 +44,7 @@ int cmd_track(int argc, char** argv) {
   const char* source = cli_positional(argc, argv, value_flags);
   const char* robust = cli_flag(argc, argv, "--robust");
   const int json = cli_has(argc, argv, "--json");
-  int rc, frame_no = 0, fixed_sun;
+  int rc, frame_no = 0, fixed_sun, have_state = 0;
   double fps = 0, sun_zenith_deg = 0, sun_azimuth_deg = 0, utc_start = 0;
   aerial_sun_query query;
   aerial_estimate_options opt;
@@ -166,10 +166,35 @@ int cmd_track(int argc, char** argv) {
     t0 = now_s();
     s = aerial_tracker_update(tracker, &img, &proj, sun, t, &opt, &res);
     aerial_image_free(&img);
+    if (s == AERIAL_ERROR_NO_DATA) {
+      /* no usable sky in any frame so far (a dark or covered start): report the frame as not
+       * estimated and go on; the video may show sky later */
+      fflush(stdout);
+      fprintf(stderr, "warning: frame %d: %s\n", frame_no, aerial_last_error());
+      if (json) {
+        cli_json j = {0, {0}};
+        json_begin_object(&j, NULL);
+        json_int(&j, "frame", frame_no);
+        json_number(&j, "time_s", t);
+        json_number(&j, "turbidity", NAN);
+        json_number(&j, "turbidity_sigma", NAN);
+        json_bool(&j, "estimated", 0);
+        json_bool(&j, "lut_rebuilt", 0);
+        json_number(&j, "lut_turbidity", NAN);
+        json_number(&j, "seconds", now_s() - t0);
+        json_end_object(&j);
+        json_finish(&j);
+      } else {
+        printf("frame %4d  t %7.2f s  no usable sky yet\n", frame_no, t);
+      }
+      ++frame_no;
+      continue;
+    }
     if (s != AERIAL_OK) {
       rc = cli_status_error(cmd, s);
       goto done;
     }
+    have_state = 1;
     {
       const int estimated = res.estimated && res.estimate.termination != AERIAL_TERMINATION_FAILURE;
       char w[EST_MAX_WARNINGS][EST_WARNING_CHARS];
@@ -220,6 +245,8 @@ int cmd_track(int argc, char** argv) {
     ++frame_no;
   }
   if (frame_no == 0) rc = cli_usage_error(cmd, "'%s' has no frames", source);
+  else if (!have_state)
+    rc = cli_usage_error(cmd, "'%s': no usable sky in any of its %d frames", source, frame_no);
 done:
   aerial_tracker_destroy(tracker);
   aerial_context_destroy(ctx);

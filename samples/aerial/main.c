@@ -30,21 +30,21 @@ static const command k_commands[] = {
     {"transfer", cmd_transfer, "re-render an image for another turbidity (Eq. 18)"},
     {NULL, NULL, NULL}};
 
-static void print_help(void) {
+static void print_help(FILE* f) {
   int i;
-  printf("aerial %s — turbidity-based aerial perspective for outdoor mixed reality\n\n",
+  fprintf(f, "aerial %s — turbidity-based aerial perspective for outdoor mixed reality\n\n",
          aerial_version_string());
-  printf("usage: aerial SUBCOMMAND [flags] [--json]\n       aerial SUBCOMMAND --help\n\n");
+  fprintf(f, "usage: aerial SUBCOMMAND [flags] [--json]\n       aerial SUBCOMMAND --help\n\n");
   for (i = 0; k_commands[i].name; ++i)
-    printf("  %-18s %s\n", k_commands[i].name, k_commands[i].summary);
-  printf("\nAngles in degrees (_deg flags), lengths in metres, times as ISO 8601 UTC.\n");
-  printf("Exit status: 0 ok, 2 bad usage or input, 1 other failure.\n");
+    fprintf(f, "  %-18s %s\n", k_commands[i].name, k_commands[i].summary);
+  fprintf(f, "\nAngles in degrees (_deg flags), lengths in metres, times as ISO 8601 UTC.\n");
+  fprintf(f, "Exit status: 0 ok, 2 bad usage or input, 1 other failure.\n");
 }
 
 int main(int argc, char** argv) {
   int i;
-  if (argc < 2) {
-    print_help();
+  if (argc < 2) { /* a usage error: the help goes to stderr */
+    print_help(stderr);
     return CLI_EXIT_USAGE;
   }
   if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "version") == 0) {
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
           return k_commands[i].fn(2, sub);
         }
     }
-    print_help();
+    print_help(stdout);
     return CLI_EXIT_OK;
   }
   for (i = 0; k_commands[i].name; ++i)

@@ -118,3 +118,19 @@ def test_nul_in_path_refused(tmp_path):
         aerial.image_load(os.fsencode(str(target)) + b"\0junk")
     with pytest.raises(ValueError, match="name.*NUL"):
         aerial.Context(camera="cie1931\0-extra")
+
+
+# ---- row 11: a wavelength step too small for the grid is a named argument error ------------------
+def test_tiny_wavelength_step_is_invalid_argument():
+    for step in (400 / 2**31, 1e-3):
+        with pytest.raises(aerial.InvalidArgumentError, match="wavelength_step_nm"):
+            aerial.Context(wavelength_step_nm=step)
+    assert aerial.Context(wavelength_step_nm=0.01).wavelength_step_nm == 0.01
+
+
+def test_csv_error_does_not_echo_a_huge_field(tmp_path):
+    p = tmp_path / "cam.csv"
+    p.write_text("wavelength_nm,r,g,b\n380," + "x" * 100000 + ",0.1,0.1\n")
+    with pytest.raises(aerial.ParseError) as e:
+        aerial.Context().load_camera_csv(str(p))
+    assert len(str(e.value)) < 600

@@ -15,6 +15,38 @@
 #ifndef AERIAL_GLSL_INCLUDED
 #define AERIAL_GLSL_INCLUDED
 
+// Depth conventions, the same two macros (names and meanings) in aerial.glsl and aerial.hlsl;
+// define them before the #include to override the defaults:
+//   AERIAL_DEPTH_ZERO_TO_ONE  1: the inverse_projection given to aerial_view_distance() maps clip
+//                               z ∈ [0, 1] (Direct3D, Vulkan, Metal, glClipControl(…, GL_ZERO_TO_ONE));
+//                             0: clip z ∈ [−1, 1] (OpenGL's default, and Unity's
+//                               Camera.projectionMatrix on every graphics API).
+//                             Default: 0 in GLSL (OpenGL). Defined empty (`#define AERIAL_DEPTH_ZERO_TO_ONE`,
+//                             the GLSL spelling of 0.1) means 1.
+//   AERIAL_DEPTH_REVERSED     1: the depth buffer holds 1 at the near plane and 0 at the far one
+//                               (reversed Z); the depth functions undo it, so the matrices and
+//                               near/far passed stay the conventional (non-reversed) ones.
+//                             Default: UNITY_REVERSED_Z where Unity defines it (Direct3D 11/12,
+//                             Metal, Vulkan, consoles), else 0.
+// (aerial.hlsl of 0.1 had AERIAL_DEPTH_MINUS_ONE_TO_ONE instead: it is now
+// AERIAL_DEPTH_ZERO_TO_ONE 0, and defining the old name is an error.)
+#ifdef AERIAL_DEPTH_MINUS_ONE_TO_ONE
+#error "AERIAL_DEPTH_MINUS_ONE_TO_ONE was renamed: #define AERIAL_DEPTH_ZERO_TO_ONE 0 instead"
+#endif
+#ifndef AERIAL_DEPTH_ZERO_TO_ONE
+#define AERIAL_DEPTH_ZERO_TO_ONE 0
+#elif (0 - AERIAL_DEPTH_ZERO_TO_ONE - 1) == 1  // defined empty
+#undef AERIAL_DEPTH_ZERO_TO_ONE
+#define AERIAL_DEPTH_ZERO_TO_ONE 1
+#endif
+#ifndef AERIAL_DEPTH_REVERSED
+#if defined(UNITY_REVERSED_Z)
+#define AERIAL_DEPTH_REVERSED UNITY_REVERSED_Z
+#else
+#define AERIAL_DEPTH_REVERSED 0
+#endif
+#endif
+
 // aerial_lut_layout values (aerial.h)
 #define AERIAL_LUT_DISTANCE 0
 #define AERIAL_LUT_DISTANCE_TURBIDITY 1
@@ -97,8 +129,12 @@ vec3 aerial_remove_haze(vec3 color, vec3 gamma, vec3 airlight, float gamma_floor
 // perspective projection with near/far planes. depth01 is the window-space depth in [0, 1]
 // (0 at the near plane). The same formula holds for OpenGL (NDC z ∈ [−1, 1]) and D3D/Vulkan
 // (NDC z ∈ [0, 1]) projection matrices: both give depth01 = f·(z − n) / (z·(f − n)).
-// Reversed-Z (1 at the near plane): pass near and far swapped.
+// With AERIAL_DEPTH_REVERSED (reversed Z, 1 at the near plane) depth01 is flipped first: pass
+// the true near and far planes.
 float aerial_linear_depth(float depth01, float near_plane, float far_plane) {
+#if AERIAL_DEPTH_REVERSED
+  depth01 = 1.0 - depth01;
+#endif
   return near_plane * far_plane / (far_plane - depth01 * (far_plane - near_plane));
 }
 
@@ -106,7 +142,10 @@ float aerial_linear_depth(float depth01, float near_plane, float far_plane) {
 // fragment at screen coordinate uv ∈ [0,1]² with depth-buffer value depth01, for any projection:
 // unprojects with the inverse projection matrix (column vectors: p_view = M · p_ndc).
 float aerial_view_distance(float depth01, vec2 uv, mat4 inverse_projection) {
-#ifdef AERIAL_DEPTH_ZERO_TO_ONE
+#if AERIAL_DEPTH_REVERSED
+  depth01 = 1.0 - depth01;  // the conventional depth the (non-reversed) inverse_projection expects
+#endif
+#if AERIAL_DEPTH_ZERO_TO_ONE
   float z_ndc = depth01;
 #else
   float z_ndc = 2.0 * depth01 - 1.0;

@@ -344,6 +344,11 @@ static void run_depth_case(GLuint program) {
                            {0, 0, (n - f) / (2 * f * n), (f + n) / (2 * f * n)}};
   static float params[GRID * GRID * 4], out[GRID * GRID * 4];
   unsigned rng = 777u;
+  /* AERIAL_TEST_REVERSED_DEPTH=1: the depth buffer is reversed (1 at the near plane), as the
+   * include is told by AERIAL_DEPTH_REVERSED 1 (or UNITY_REVERSED_Z 1 in HLSL): the shader gets
+   * 1 − depth and must give the same distances from the same conventional matrix. */
+  const char* reversed_env = getenv("AERIAL_TEST_REVERSED_DEPTH");
+  const int reversed = reversed_env && reversed_env[0] == '1';
   for (int k = 0; k < GRID * GRID; ++k) {
     double depth = exp(log(1.0) + (log(1000.0) - log(1.0)) * frand(&rng)); /* eye depth 1..1000 */
     double px = (2 * frand(&rng) - 1) * depth * aspect / fy,
@@ -351,7 +356,7 @@ static void run_depth_case(GLuint program) {
     double v[4] = {px, py, -depth, 1}, clip[4] = {0, 0, 0, 0};
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) clip[r] += P[r][c] * v[c];
-    params[4 * k + 0] = (float)((clip[2] / clip[3] + 1) / 2);
+    params[4 * k + 0] = (float)(reversed ? 1 - (clip[2] / clip[3] + 1) / 2 : (clip[2] / clip[3] + 1) / 2);
     params[4 * k + 1] = (float)((clip[0] / clip[3] + 1) / 2);
     params[4 * k + 2] = (float)((clip[1] / clip[3] + 1) / 2);
     params[4 * k + 3] = (float)(px / depth); /* view ray (x/z, 0, -1) for the linear-depth form */
@@ -384,7 +389,8 @@ static void run_depth_case(GLuint program) {
   double worst = 0;
   int bad = 0;
   for (int k = 0; k < GRID * GRID; ++k) {
-    double d = params[4 * k], u = params[4 * k + 1], w = params[4 * k + 2];
+    double d = reversed ? 1 - (double)params[4 * k] : params[4 * k], u = params[4 * k + 1],
+           w = params[4 * k + 2];
     double ndc[4] = {2 * u - 1, 2 * w - 1, 2 * d - 1, 1}, q[4] = {0, 0, 0, 0};
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) q[r] += Pi[r][c] * ndc[c];
@@ -399,7 +405,8 @@ static void run_depth_case(GLuint program) {
       fprintf(stderr, "depth: d=%.9g uv=(%g,%g): shader z %.6g s %.6g s2 %.6g vs %.6g %.6g %.6g\n",
               d, u, w, out[4 * k], out[4 * k + 1], out[4 * k + 2], z, dist, dist2);
   }
-  printf("%-34s max relative error %.2e (tol %.0e)%s\n", "depth → view distance", worst,
+  printf("%-34s max relative error %.2e (tol %.0e)%s\n",
+         reversed ? "reversed depth → view distance" : "depth → view distance", worst,
          DEPTH_RELATIVE_TOLERANCE, bad ? "  FAIL" : "  ok");
   failures += bad;
   glDeleteFramebuffers(1, &fbo);

@@ -136,7 +136,8 @@ class EstimateResult:
 
     @property
     def usable(self):
-        return self.termination != "failure"
+        """False when the fit failed or the sky has no usable structure (ESTIMATE_NO_STRUCTURE)."""
+        return self.termination != "failure" and not self.flags & N.ESTIMATE_NO_STRUCTURE
 
     @property
     def poor_fit(self):

@@ -134,3 +134,18 @@ def test_csv_error_does_not_echo_a_huge_field(tmp_path):
     with pytest.raises(aerial.ParseError) as e:
         aerial.Context().load_camera_csv(str(p))
     assert len(str(e.value)) < 600
+
+
+# ---- row 8: a sky without structure warns and reports σ = inf, not "converged" -------------------
+@pytest.mark.parametrize("kind", ["uniform", "noise", "tiny"])
+def test_sky_without_structure_is_flagged(kind):
+    rng = np.random.default_rng(2)
+    sky = {"uniform": np.full((192, 192, 3), 128, np.uint8),
+           "noise": rng.integers(20, 250, (192, 192, 3)).astype(np.uint8),
+           "tiny": np.array([[[100, 120, 200], [90, 110, 190]],
+                             [[80, 100, 180], [70, 90, 170]]], np.uint8)}[kind]
+    with pytest.warns(aerial.PoorFitWarning, match="no usable sky structure"):
+        r = aerial.estimate_turbidity(sky, (np.radians(40), np.radians(135)))
+    assert r.flags & N.ESTIMATE_NO_STRUCTURE and r.poor_fit
+    assert np.isinf(r.turbidity_sigma) and np.isinf(r.attenuation_turbidity_sigma)
+    assert r.termination != "converged" and not r.usable

@@ -366,11 +366,29 @@ typedef struct aerial_image_view {
 AERIAL_API int32_t aerial_pixel_format_bytes(int32_t format);
 
 /* Load PNG/JPEG (8-bit sRGB → RGB8 or RGBA8) or EXR (linear → RGB32F, RGBA32F or R32F for one
- * channel) by extension. The library allocates *image->data; free it with aerial_image_free. */
+ * channel) by extension. The library allocates *image->data; free it with aerial_image_free.
+ * The size the file declares (PNG IHDR, JPEG SOFn, EXR dataWindow) is checked against the pixel
+ * limit (aerial_set_max_image_pixels) before anything is allocated: AERIAL_ERROR_INVALID_ARGUMENT
+ * naming the size and the limit. aerial_video_read of an image sequence loads the same way. */
 AERIAL_API aerial_status aerial_image_load(const char* path, aerial_image_view* image);
 /* Save a view: PNG/JPEG (8-bit formats, or float encoded to sRGB 8-bit) or EXR (float, or 8-bit
- * decoded to linear float) by extension. */
+ * decoded to linear float) by extension. Like every file the library writes (aerial_lut_write_exr
+ * too), the file is never lost: it is encoded in memory, written to a temporary file in the
+ * target's directory (every write checked), fsync'ed, closed and renamed over the target. On any
+ * failure (a full disk, EFBIG, EIO) the status is AERIAL_ERROR_IO, an existing file is unchanged and
+ * the temporary file is removed. A symlink is followed (the file it points to is replaced, the link
+ * stays); a target that is not a regular file (a directory, /dev/full or another device, a FIFO, a
+ * link to one, a dangling link) is refused with AERIAL_ERROR_IO and nothing is written. An
+ * existing file keeps its permission bits; a new one gets 0666 & ~umask. */
 AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image);
+/* Pixel limit of every image decoder (aerial_image_load, image-sequence frames of aerial_video_read):
+ * process-wide, since the loaders take no context; thread-safe. Default 2^27 = 134217728 pixels
+ * (AERIAL_DEFAULT_MAX_IMAGE_PIXELS): a 16384×8192 equirectangular frame fits, its RGBA float decode
+ * stays ≤ 2 GiB, and a small file claiming 20000×20000 (4·10^8) pixels is refused at once.
+ * max_pixels in [1, 2^32]; 0 restores the default. */
+#define AERIAL_DEFAULT_MAX_IMAGE_PIXELS 134217728
+AERIAL_API aerial_status aerial_set_max_image_pixels(int64_t max_pixels);
+AERIAL_API aerial_status aerial_get_max_image_pixels(int64_t* max_pixels);
 /* Allocate a zeroed image of a format (free with aerial_image_free). */
 AERIAL_API aerial_status aerial_image_allocate(int32_t width, int32_t height, int32_t format,
                                                int32_t transfer, aerial_image_view* image);
@@ -523,7 +541,9 @@ typedef enum aerial_termination {
 
 typedef struct aerial_estimate_options {
   uint32_t struct_size;
-  int32_t sample_count;        /* N random sky pixels. Default 100 */
+  int32_t sample_count;        /* N random sky pixels, in [1, 100000]. Default 100. The sampler
+                                  draws at most min(1000·N + 100000, 4·10^6) pixels, so a frame
+                                  with no usable sky returns NO_DATA within about a second */
   uint64_t seed;               /* Default 1; the same seed gives the same result */
   int32_t robust_mode;         /* aerial_robust_mode. Default AUTO */
   int32_t ransac_iterations;   /* Default 50 */

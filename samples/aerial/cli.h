@@ -31,7 +31,10 @@ int cli_int(const char* command, int argc, char** argv, const char* name, int re
 int cli_double_list(const char* command, const char* flag, const char* text, double* out,
                     int capacity, int* count);
 
-/* Print "aerial CMD: message" to stderr and return CLI_EXIT_USAGE. */
+/* Print "aerial CMD: message" to stderr and return CLI_EXIT_USAGE. fmt is a literal (checked). */
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
 int cli_usage_error(const char* command, const char* fmt, ...);
 /* Print "aerial CMD: STATUS_NAME: aerial_last_error()" and map the status to an exit code. */
 int cli_status_error(const char* command, aerial_status status);

@@ -5,6 +5,48 @@
 #include "cli.h"
 #include "commands.h"
 
+/* The frame path from PATTERN: "%%" is a '%', and one "%d" (or "%0Nd", "%Nd" with N ≤ 32) is the
+ * frame number; nothing else of the pattern is a conversion, so a path
+ * like "cap_%s.png" is refused instead of being handed to printf as a format (issue 10 row 2).
+ * Returns 0, or 1 for a bad pattern, 2 for a path that does not fit in cap bytes. */
+static int frame_path(char* out, size_t cap, const char* pattern, int frame) {
+  size_t n = 0;
+  int numbers = 0;
+  const char* p;
+  for (p = pattern; *p; ++p) {
+    char piece[48];
+    size_t len;
+    if (*p != '%') {
+      piece[0] = *p;
+      piece[1] = '\0';
+    } else if (p[1] == '%') {
+      piece[0] = '%';
+      piece[1] = '\0';
+      ++p;
+    } else {
+      int zero = 0, width = 0;
+      ++p;
+      if (*p == '0') zero = 1, ++p;
+      while (*p >= '0' && *p <= '9') {
+        width = width * 10 + (*p - '0');
+        if (width > 32) return 1;
+        ++p;
+      }
+      if (*p != 'd' || ++numbers > 1) return 1;
+      if (zero)
+        snprintf(piece, sizeof piece, "%0*d", width, frame);
+      else
+        snprintf(piece, sizeof piece, "%*d", width, frame);
+    }
+    len = strlen(piece);
+    if (n + len + 1 > cap) return 2;
+    memcpy(out + n, piece, len + 1);
+    n += len;
+  }
+  if (n == 0) return 1;
+  return 0;
+}
+
 int cmd_capture(int argc, char** argv) {
   const char* cmd = "capture";
   static const char* const flags[] = {"--camera", "--count", "--timeout-ms", "-o", "--json",
@@ -27,6 +69,18 @@ int cmd_capture(int argc, char** argv) {
   if ((rc = cli_int(cmd, argc, argv, "--count", 0, &count))) return rc;
   if ((rc = cli_int(cmd, argc, argv, "--timeout-ms", 0, &timeout_ms))) return rc;
   if (!pattern) return cli_usage_error(cmd, "-o PATTERN is required");
+  switch (frame_path(path, sizeof path, pattern, 0)) {
+    case 1:
+      return cli_usage_error(cmd,
+                             "-o '%s': PATTERN may hold one %%d (or %%03d) for the frame number "
+                             "and %%%% for a '%%'; no other %% conversion",
+                             pattern);
+    case 2:
+      return cli_usage_error(cmd, "-o: PATTERN gives a path longer than %d bytes",
+                             (int)sizeof path - 1);
+    default:
+      break;
+  }
   if (count < 1 || count > 100000)
     return cli_usage_error(cmd, "--count %d: expected 1..100000", count);
   if (!aerial_capture_available()) {
@@ -54,10 +108,10 @@ int cmd_capture(int argc, char** argv) {
   }
   for (k = 0; k < count; ++k) {
     aerial_image_view img;
-    if (strstr(pattern, "%"))
-      snprintf(path, sizeof path, pattern, k);
-    else
-      snprintf(path, sizeof path, "%s", pattern);
+    if (frame_path(path, sizeof path, pattern, k) != 0) {  /* a longer frame number */
+      fprintf(stderr, "aerial capture: -o: the path for frame %d is too long\n", k);
+      return CLI_EXIT_USAGE;
+    }
     s = aerial_capture_frame(index, timeout_ms, &img);
     if (s == AERIAL_OK) {
       s = aerial_image_save(path, &img);

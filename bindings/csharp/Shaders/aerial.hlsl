@@ -17,6 +17,38 @@
 #ifndef AERIAL_HLSL_INCLUDED
 #define AERIAL_HLSL_INCLUDED
 
+// Depth conventions, the same two macros (names and meanings) in aerial.glsl and aerial.hlsl;
+// define them before the #include to override the defaults:
+//   AERIAL_DEPTH_ZERO_TO_ONE  1: the inverse_projection given to aerial_view_distance() maps clip
+//                               z ∈ [0, 1] (Direct3D, Vulkan, Metal, glClipControl(…, GL_ZERO_TO_ONE));
+//                             0: clip z ∈ [−1, 1] (OpenGL's default, and Unity's
+//                               Camera.projectionMatrix on every graphics API).
+//                             Default: 1 in HLSL (Direct3D). Defined empty (`#define AERIAL_DEPTH_ZERO_TO_ONE`,
+//                             the GLSL spelling of 0.1) means 1.
+//   AERIAL_DEPTH_REVERSED     1: the depth buffer holds 1 at the near plane and 0 at the far one
+//                               (reversed Z); the depth functions undo it, so the matrices and
+//                               near/far passed stay the conventional (non-reversed) ones.
+//                             Default: UNITY_REVERSED_Z where Unity defines it (Direct3D 11/12,
+//                             Metal, Vulkan, consoles), else 0.
+// (aerial.hlsl of 0.1 had AERIAL_DEPTH_MINUS_ONE_TO_ONE instead: it is now
+// AERIAL_DEPTH_ZERO_TO_ONE 0, and defining the old name is an error.)
+#ifdef AERIAL_DEPTH_MINUS_ONE_TO_ONE
+#error "AERIAL_DEPTH_MINUS_ONE_TO_ONE was renamed: #define AERIAL_DEPTH_ZERO_TO_ONE 0 instead"
+#endif
+#ifndef AERIAL_DEPTH_ZERO_TO_ONE
+#define AERIAL_DEPTH_ZERO_TO_ONE 1
+#elif (0 - AERIAL_DEPTH_ZERO_TO_ONE - 1) == 1  // defined empty
+#undef AERIAL_DEPTH_ZERO_TO_ONE
+#define AERIAL_DEPTH_ZERO_TO_ONE 1
+#endif
+#ifndef AERIAL_DEPTH_REVERSED
+#if defined(UNITY_REVERSED_Z)
+#define AERIAL_DEPTH_REVERSED UNITY_REVERSED_Z
+#else
+#define AERIAL_DEPTH_REVERSED 0
+#endif
+#endif
+
 // aerial_lut_layout values (aerial.h)
 #define AERIAL_LUT_DISTANCE 0
 #define AERIAL_LUT_DISTANCE_TURBIDITY 1
@@ -102,8 +134,12 @@ float3 aerial_remove_haze(float3 color, float3 gamma, float3 airlight, float gam
 // perspective projection with near/far planes. depth01 is the window-space depth in [0, 1]
 // (0 at the near plane). The same formula holds for OpenGL (NDC z ∈ [−1, 1]) and D3D/Vulkan
 // (NDC z ∈ [0, 1]) projection matrices: both give depth01 = f·(z − n) / (z·(f − n)).
-// Reversed-Z (1 at the near plane): pass near and far swapped.
+// With AERIAL_DEPTH_REVERSED (reversed Z, 1 at the near plane) depth01 is flipped first: pass
+// the true near and far planes.
 float aerial_linear_depth(float depth01, float near_plane, float far_plane) {
+#if AERIAL_DEPTH_REVERSED
+  depth01 = 1.0 - depth01;
+#endif
   return near_plane * far_plane / (far_plane - depth01 * (far_plane - near_plane));
 }
 
@@ -112,10 +148,13 @@ float aerial_linear_depth(float depth01, float near_plane, float far_plane) {
 // D3D texture coordinates) with depth-buffer value depth01, for any projection: unprojects with
 // the inverse projection matrix (column vectors: p_view = mul(M, p_ndc)).
 float aerial_view_distance(float depth01, float2 uv, float4x4 inverse_projection) {
-#ifdef AERIAL_DEPTH_MINUS_ONE_TO_ONE
-  float z_ndc = 2.0 * depth01 - 1.0;
-#else
+#if AERIAL_DEPTH_REVERSED
+  depth01 = 1.0 - depth01;  // the conventional depth the (non-reversed) inverse_projection expects
+#endif
+#if AERIAL_DEPTH_ZERO_TO_ONE
   float z_ndc = depth01;
+#else
+  float z_ndc = 2.0 * depth01 - 1.0;
 #endif
   float4 p = mul(inverse_projection, float4(2.0 * uv - 1.0, z_ndc, 1.0));
   return length(p.xyz / p.w);
@@ -125,6 +164,39 @@ float aerial_view_distance(float depth01, float2 uv, float4x4 inverse_projection
 // where cos is the cosine between the ray and the view axis (ray_view: view-space direction).
 float aerial_view_distance_from_linear_depth(float linear_depth, float3 ray_view) {
   return linear_depth * length(ray_view) / abs(ray_view.z);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shader Graph Custom Function variants (Type: File, this include; Name without the _float
+// suffix, e.g. "aerial_apply_haze"; precision Float: half is too coarse for the LUT coordinates).
+// Sample the LUT with a Sample Texture 2D (LOD 0) node at the UV of aerial_lut_uv_float.
+// ---------------------------------------------------------------------------------------------
+void aerial_lut_uv_float(float Distance, float RowParameter, float Layout, float2 LutSize,
+                         float MaxDistance, float2 RowRange, out float2 UV) {
+  UV = aerial_lut_uv(Distance, RowParameter, int(Layout), LutSize, MaxDistance, RowRange);
+}
+
+void aerial_apply_haze_float(float3 Color, float3 Gamma, float3 Airlight, out float3 Out) {
+  Out = aerial_apply_haze(Color, Gamma, Airlight);
+}
+
+void aerial_remove_haze_float(float3 Color, float3 Gamma, float3 Airlight, float GammaFloor,
+                              out float3 Out) {
+  Out = aerial_remove_haze(Color, Gamma, Airlight, GammaFloor);
+}
+
+void aerial_linear_depth_float(float Depth01, float NearPlane, float FarPlane, out float Out) {
+  Out = aerial_linear_depth(Depth01, NearPlane, FarPlane);
+}
+
+void aerial_view_distance_float(float Depth01, float2 UV, float4x4 InverseProjection,
+                                out float Distance) {
+  Distance = aerial_view_distance(Depth01, UV, InverseProjection);
+}
+
+void aerial_view_distance_from_linear_depth_float(float LinearDepth, float3 RayView,
+                                                  out float Distance) {
+  Distance = aerial_view_distance_from_linear_depth(LinearDepth, RayView);
 }
 
 #endif  // AERIAL_HLSL_INCLUDED

@@ -1,7 +1,8 @@
-// Aerial.cs — C# P/Invoke binding of libaerial (capi/include/aerial/aerial.h), for .NET, Mono and
-// Unity. Every function of the header is declared in Aerial.Native; the rest of this file is a
-// thin, safe layer over it (exceptions carrying aerial_last_error(), a SafeHandle for contexts,
-// trackers and videos, struct_size filled through the aerial_*_defaults() calls).
+// AerialNative.cs — C# P/Invoke binding of libaerial (capi/include/aerial/aerial.h), for .NET, Mono
+// and Unity: the blittable mirrors of the header's structs, the exceptions, the SafeHandles and
+// Aerial.Native, which declares every function of the header. AerialApi.cs is the safe layer over
+// it (no `unsafe` needed by callers). This assembly (Aerial.asmdef) is the only one compiled with
+// unsafe code: the fixed-size arrays of the C structs are `fixed` buffers.
 //
 // ABI rules followed here (DESIGN.md): structs are blittable and laid out sequentially like the C
 // structs (fixed-size arrays as `fixed` buffers, hence `unsafe`), booleans are int (C int32_t),
@@ -69,6 +70,7 @@ namespace Aerial
 
         public static Atmosphere Defaults()
         {
+            Loader.EnsureLoaded();
             var a = new Atmosphere { StructSize = (uint)Marshal.SizeOf(typeof(Atmosphere)) };
             Api.Check(Native.aerial_atmosphere_defaults(ref a), "aerial_atmosphere_defaults");
             return a;
@@ -102,6 +104,7 @@ namespace Aerial
 
         public static ContextOptions Defaults()
         {
+            Loader.EnsureLoaded();
             var o = new ContextOptions { StructSize = (uint)Marshal.SizeOf(typeof(ContextOptions)) };
             Api.Check(Native.aerial_context_options_defaults(ref o), "aerial_context_options_defaults");
             return o;
@@ -134,6 +137,7 @@ namespace Aerial
 
         public static LutDesc Defaults()
         {
+            Loader.EnsureLoaded();
             var d = new LutDesc { StructSize = (uint)Marshal.SizeOf(typeof(LutDesc)) };
             Api.Check(Native.aerial_lut_desc_defaults(ref d), "aerial_lut_desc_defaults");
             return d;
@@ -164,8 +168,29 @@ namespace Aerial
         public fixed double Distortion[4];
         public fixed double Rotation[9];
 
+        /// <summary>Kannala–Brandt K, row-major (fx 0 cx; 0 fy cy; 0 0 1): 9 values.</summary>
+        public double[] GetCameraMatrix() { fixed (double* p = CameraMatrix) return Api.CopyOut(p, 9); }
+        public void SetCameraMatrix(double[] k) { fixed (double* p = CameraMatrix) Api.CopyIn(k, p, 9, "k"); }
+        /// <summary>Kannala–Brandt D (k1..k4): 4 values.</summary>
+        public double[] GetDistortion() { fixed (double* p = Distortion) return Api.CopyOut(p, 4); }
+        public void SetDistortion(double[] d) { fixed (double* p = Distortion) Api.CopyIn(d, p, 4, "d"); }
+        /// <summary>Camera→world (ENU-up) rotation, row-major: 9 values.</summary>
+        public double[] GetRotation() { fixed (double* p = Rotation) return Api.CopyOut(p, 9); }
+        public void SetRotation(double[] r) { fixed (double* p = Rotation) Api.CopyIn(r, p, 9, "r"); }
+
+        /// <summary>The defaults (fisheye-equidistant, 180°, zenith up) for a frame of this size.</summary>
+        public static Projection Create(int width, int height, ProjectionKind kind = ProjectionKind.FisheyeEquidistant)
+        {
+            var p = Defaults();
+            p.Width = width;
+            p.Height = height;
+            p.Kind = (int)kind;
+            return p;
+        }
+
         public static Projection Defaults()
         {
+            Loader.EnsureLoaded();
             var p = new Projection { StructSize = (uint)Marshal.SizeOf(typeof(Projection)) };
             Api.Check(Native.aerial_projection_defaults(ref p), "aerial_projection_defaults");
             return p;
@@ -186,6 +211,7 @@ namespace Aerial
 
         public static SunQuery Defaults()
         {
+            Loader.EnsureLoaded();
             var q = new SunQuery { StructSize = (uint)Marshal.SizeOf(typeof(SunQuery)) };
             Api.Check(Native.aerial_sun_query_defaults(ref q), "aerial_sun_query_defaults");
             return q;
@@ -218,7 +244,7 @@ namespace Aerial
         public double TurbidityMin;      // 0 (default): the sky model's bound (Preetham 1.7, Hosek–Wilkie 1)
         public double TurbidityMax;      // 0 (default): the sky model's bound (Preetham 25, Hosek–Wilkie 10)
         public fixed double LuminanceWeights[3];
-        public IntPtr SkyMask;           // const aerial_image_view* (optional)
+        public IntPtr SkyMask;           // const aerial_image_view* (optional; Api.EstimateTurbidity's skyMask sets it)
         // appended in 0.2.0
         public int SkyModel;             // SkyModel. Default Preetham
         public double GroundAlbedo;      // Hosek–Wilkie's ground albedo, [0, 1]. Default 0.2
@@ -233,6 +259,13 @@ namespace Aerial
         {
             get { return (Aerial.SkyModel)SkyModel; }
             set { SkyModel = (int)value; }
+        }
+
+        /// <summary>The weights of R, G, B in the luminance Y that is fitted (3 values).</summary>
+        public double[] GetLuminanceWeights() { fixed (double* p = LuminanceWeights) return Api.CopyOut(p, 3); }
+        public void SetLuminanceWeights(double r, double g, double b)
+        {
+            fixed (double* p = LuminanceWeights) { p[0] = r; p[1] = g; p[2] = b; }
         }
 
         /// <summary>RefineSun as the enum (AERIAL_REFINE_SUN_*): Off; Full refines the sun's zenith
@@ -257,6 +290,7 @@ namespace Aerial
 
         public static EstimateOptions Defaults()
         {
+            Loader.EnsureLoaded();
             var o = new EstimateOptions { StructSize = (uint)Marshal.SizeOf(typeof(EstimateOptions)) };
             Api.Check(Native.aerial_estimate_options_defaults(ref o), "aerial_estimate_options_defaults");
             return o;
@@ -289,6 +323,8 @@ namespace Aerial
         public double ModelSigma;        // model-error scale beyond the input's noise
 
         public Aerial.SkyModel Model { get { return (Aerial.SkyModel)SkyModel; } }
+        /// <summary>AirlightRgb as an array (linear, the frame's scale; set when AirlightSet).</summary>
+        public double[] GetAirlight() { fixed (double* p = AirlightRgb) return Api.CopyOut(p, 3); }
         public EstimateFlags FlagSet { get { return (EstimateFlags)Flags; } }
         public bool IsPoorFit { get { return (Flags & (uint)EstimateFlags.PoorFit) != 0; } }
 
@@ -336,6 +372,7 @@ namespace Aerial
 
         public static EstimateResult Defaults()
         {
+            Loader.EnsureLoaded();
             var r = new EstimateResult { StructSize = (uint)Marshal.SizeOf(typeof(EstimateResult)) };
             Api.Check(Native.aerial_estimate_result_defaults(ref r), "aerial_estimate_result_defaults");
             return r;
@@ -360,6 +397,7 @@ namespace Aerial
 
         public static TrackerOptions Defaults()
         {
+            Loader.EnsureLoaded();
             var o = new TrackerOptions { StructSize = (uint)Marshal.SizeOf(typeof(TrackerOptions)) };
             Api.Check(Native.aerial_tracker_options_defaults(ref o), "aerial_tracker_options_defaults");
             return o;
@@ -387,6 +425,7 @@ namespace Aerial
 
         public static TrackerResult Defaults()
         {
+            Loader.EnsureLoaded();
             var r = new TrackerResult { StructSize = (uint)Marshal.SizeOf(typeof(TrackerResult)) };
             Api.Check(Native.aerial_tracker_result_defaults(ref r), "aerial_tracker_result_defaults");
             return r;
@@ -413,6 +452,7 @@ namespace Aerial
 
         public static SkyRenderDesc Defaults()
         {
+            Loader.EnsureLoaded();
             var d = new SkyRenderDesc { StructSize = (uint)Marshal.SizeOf(typeof(SkyRenderDesc)) };
             Api.Check(Native.aerial_sky_render_desc_defaults(ref d), "aerial_sky_render_desc_defaults");
             return d;
@@ -436,6 +476,7 @@ namespace Aerial
 
         public static RenderOptions Defaults()
         {
+            Loader.EnsureLoaded();
             var o = new RenderOptions { StructSize = (uint)Marshal.SizeOf(typeof(RenderOptions)) };
             Api.Check(Native.aerial_render_options_defaults(ref o), "aerial_render_options_defaults");
             return o;
@@ -450,6 +491,9 @@ namespace Aerial
         {
             fixed (double* p = TargetAirlightRgb) { p[0] = r; p[1] = g; p[2] = b; }
         }
+
+        public double[] GetAirlight() { fixed (double* p = AirlightRgb) return Api.CopyOut(p, 3); }
+        public double[] GetTargetAirlight() { fixed (double* p = TargetAirlightRgb) return Api.CopyOut(p, 3); }
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -463,6 +507,7 @@ namespace Aerial
 
         public static RenderReport Defaults()
         {
+            Loader.EnsureLoaded();
             var r = new RenderReport { StructSize = (uint)Marshal.SizeOf(typeof(RenderReport)) };
             Api.Check(Native.aerial_render_report_defaults(ref r), "aerial_render_report_defaults");
             return r;
@@ -526,6 +571,20 @@ namespace Aerial
         public AerialNotFoundException(string f, string m) : base(Status.NotFound, f, m) { }
     }
 
+    /// <summary>libaerial could not be loaded (or lacks a function, or is of another ABI): the
+    /// message says which library name was looked up, where to put it and how to build it. A
+    /// DllNotFoundException, so existing handlers still catch it; InnerException is the runtime's.</summary>
+    public class AerialLibraryNotFoundException : DllNotFoundException
+    {
+        public string LibraryName { get; private set; }
+
+        public AerialLibraryNotFoundException(string libraryName, string message, Exception inner)
+            : base(message, inner)
+        {
+            LibraryName = libraryName;
+        }
+    }
+
     // ------------------------------------------------------------------------------------------
     // Context handle
     // ------------------------------------------------------------------------------------------
@@ -567,7 +626,15 @@ namespace Aerial
     // ------------------------------------------------------------------------------------------
     public static class Native
     {
-        public const string Library = "aerial"; // libaerial.so / libaerial.dylib / aerial.dll
+        /// <summary>The name DllImport looks up. iOS and WebGL link libaerial statically into the
+        /// player ("__Internal": libaerial.a / the emscripten build); everywhere else it is loaded
+        /// at run time: libaerial.so (Linux, Android), libaerial.dylib or aerial.bundle (macOS),
+        /// aerial.dll (Windows).</summary>
+#if (UNITY_IOS || UNITY_WEBGL) && !UNITY_EDITOR
+        public const string Library = "__Internal";
+#else
+        public const string Library = "aerial";
+#endif
         public const uint ExpectedAbiVersion = 1;
         public const double LutTurbidityEpsilon = 0.25;   // AERIAL_LUT_TURBIDITY_EPSILON
         public const double SkyTurbidityMin = 1.7;        // AERIAL_SKY_TURBIDITY_MIN
@@ -686,455 +753,4 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_transfer(ContextHandle context, ref Atmosphere from, ref Atmosphere to, ref ImageView src, ref ImageView depth, ref ImageView dst, ref RenderOptions options, ref RenderReport report);
     }
 
-    // ------------------------------------------------------------------------------------------
-    // Safe layer
-    // ------------------------------------------------------------------------------------------
-    public static class Api
-    {
-        public static string Utf8(IntPtr s)
-        {
-            if (s == IntPtr.Zero) return null;
-            int n = 0;
-            while (Marshal.ReadByte(s, n) != 0) ++n;
-            var bytes = new byte[n];
-            Marshal.Copy(s, bytes, 0, n);
-            return Encoding.UTF8.GetString(bytes);
-        }
-
-        public static byte[] Utf8(string s)
-        {
-            if (s == null) return null;
-            var b = Encoding.UTF8.GetBytes(s);
-            var z = new byte[b.Length + 1];
-            Array.Copy(b, z, b.Length);
-            return z;
-        }
-
-        internal static unsafe string Utf8Fixed(byte* p, int capacity)
-        {
-            int n = 0;
-            while (n < capacity && p[n] != 0) ++n;
-            var bytes = new byte[n];
-            for (int i = 0; i < n; ++i) bytes[i] = p[i];
-            return Encoding.UTF8.GetString(bytes);
-        }
-
-        public static string LastError() { return Utf8(Native.aerial_last_error()); }
-        public static string StatusName(Status s) { return Utf8(Native.aerial_status_name(s)); }
-        public static string VersionString { get { return Utf8(Native.aerial_version_string()); } }
-        public static uint AbiVersion { get { return Native.aerial_abi_version(); } }
-
-        /// <summary>Throws the status's exception (with aerial_last_error()) unless Ok.</summary>
-        public static void Check(Status status, string function)
-        {
-            if (status != Status.Ok) throw AerialException.Create(status, function, LastError());
-        }
-
-        public static void ScatteringCoefficients(Atmosphere atmosphere, double wavelengthNm,
-                                                  out double betaRayleighPerM, out double betaMiePerM)
-        {
-            Check(Native.aerial_scattering_coefficients(ref atmosphere, wavelengthNm, out betaRayleighPerM,
-                                                        out betaMiePerM), "aerial_scattering_coefficients");
-        }
-
-        public static double VisibilityM(Atmosphere atmosphere)
-        {
-            double v;
-            Check(Native.aerial_visibility_from_turbidity(ref atmosphere, out v), "aerial_visibility_from_turbidity");
-            return v;
-        }
-
-        public static double TurbidityFromVisibility(Atmosphere atmosphere, double visibilityM)
-        {
-            double t;
-            Check(Native.aerial_turbidity_from_visibility(ref atmosphere, visibilityM, out t),
-                  "aerial_turbidity_from_visibility");
-            return t;
-        }
-
-        public static ulong LutSizeBytes(LutDesc desc)
-        {
-            ulong n;
-            Check(Native.aerial_lut_size_bytes(ref desc, out n), "aerial_lut_size_bytes");
-            return n;
-        }
-
-        public static void LutParamsToUv(LutDesc desc, double distanceM, double rowParameter,
-                                         out double u, out double v)
-        {
-            Check(Native.aerial_lut_params_to_uv(ref desc, distanceM, rowParameter, out u, out v),
-                  "aerial_lut_params_to_uv");
-        }
-
-        /// <summary>"preetham" or "hosek-wilkie"; null for an unknown value.</summary>
-        public static string SkyModelName(SkyModel model) { return Utf8(Native.aerial_sky_model_name((int)model)); }
-
-        /// <summary>Hosek–Wilkie 2012 F·L_M of X, Y, Z (Y·683 is cd/m²) at view zenith θ and angle γ
-        /// to the sun, for a sun elevation η (SPEC §6). AerialOutOfDomainException outside the domain.</summary>
-        public static double[] HosekWilkieXyz(double turbidity, double groundAlbedo, double sunElevationRad,
-                                              double viewZenithRad, double gammaRad)
-        {
-            var xyz = new double[3];
-            Check(Native.aerial_sky_hosek_wilkie_xyz(turbidity, groundAlbedo, sunElevationRad, viewZenithRad, gammaRad, xyz),
-                  "aerial_sky_hosek_wilkie_xyz");
-            return xyz;
-        }
-
-        /// <summary>The Preetham T of a Hosek–Wilkie sky (an estimate's AttenuationTurbidity).</summary>
-        public static double AttenuationTurbidityOfHosekWilkie(double turbidity, double groundAlbedo, double sunZenithRad)
-        {
-            double t;
-            Check(Native.aerial_attenuation_turbidity_of_hosek_wilkie(turbidity, groundAlbedo, sunZenithRad, out t),
-                  "aerial_attenuation_turbidity_of_hosek_wilkie");
-            return t;
-        }
-
-        /// <summary>Great-circle angle (rad) between two directions.</summary>
-        public static double AngleBetween(Direction a, Direction b)
-        {
-            double c = Math.Sin(a.ZenithRad) * Math.Sin(b.ZenithRad) * Math.Cos(a.AzimuthRad - b.AzimuthRad)
-                     + Math.Cos(a.ZenithRad) * Math.Cos(b.ZenithRad);
-            return Math.Acos(Math.Max(-1.0, Math.Min(1.0, c)));
-        }
-
-        /// <summary>Estimate T from a sky frame (aerial_estimate_turbidity). The projection's size
-        /// must match the frame. Throws on failure (Status.NotConverged: the fit gave up).</summary>
-        public static Estimate EstimateTurbidity(ImageView sky, Projection projection, Direction sun, EstimateOptions options)
-        {
-            var r = EstimateResult.Defaults();
-            Check(Native.aerial_estimate_turbidity(ref sky, ref projection, sun, ref options, ref r), "aerial_estimate_turbidity");
-            return new Estimate(r, options, sun);
-        }
-
-        /// <summary>Estimate T from explicit samples: directions and relative luminances (any
-        /// positive scale), e.g. a sky scanner's.</summary>
-        public static Estimate EstimateTurbiditySamples(Direction[] directions, double[] luminance, Direction sun,
-                                                        EstimateOptions options)
-        {
-            if (directions == null) throw new ArgumentNullException("directions");
-            if (luminance == null || luminance.Length != directions.Length)
-                throw new ArgumentException("luminance must hold one value per direction", "luminance");
-            var r = EstimateResult.Defaults();
-            Check(Native.aerial_estimate_turbidity_samples(directions, luminance, directions.Length, sun, ref options, ref r),
-                  "aerial_estimate_turbidity_samples");
-            return new Estimate(r, options, sun);
-        }
-
-        public static Estimate EstimateTurbiditySamples(Direction[] directions, double[] luminance, Direction sun)
-        {
-            return EstimateTurbiditySamples(directions, luminance, sun, EstimateOptions.Defaults());
-        }
-
-        public static SunPosition SunPosition(SunQuery query)
-        {
-            var p = new SunPosition { StructSize = (uint)Marshal.SizeOf(typeof(SunPosition)) };
-            Check(Native.aerial_sun_position_compute(ref query, ref p), "aerial_sun_position_compute");
-            return p;
-        }
-
-        public struct CameraInfo
-        {
-            public string Name, Source;
-            public double WavelengthMinNm, WavelengthMaxNm;
-        }
-
-        public static unsafe CameraInfo[] Cameras()
-        {
-            int n;
-            Check(Native.aerial_camera_count(out n), "aerial_camera_count");
-            var list = new CameraInfo[n];
-            for (int i = 0; i < n; ++i)
-            {
-                var info = new CameraInfoNative { StructSize = (uint)Marshal.SizeOf(typeof(CameraInfoNative)) };
-                Check(Native.aerial_camera_get_info(i, ref info), "aerial_camera_get_info");
-                list[i] = new CameraInfo
-                {
-                    Name = Utf8Fixed(info.Name, 64),
-                    Source = Utf8Fixed(info.Source, 192),
-                    WavelengthMinNm = info.WavelengthMinNm,
-                    WavelengthMaxNm = info.WavelengthMaxNm,
-                };
-            }
-            return list;
-        }
-    }
-
-    /// <summary>The result of an estimate with what the safe layer adds: the sky model as an enum
-    /// and the poor-fit Warnings (one string per reason; empty for a trusted fit). Result is the
-    /// aerial_estimate_result itself.</summary>
-    public sealed class Estimate
-    {
-        public EstimateResult Result { get; private set; }
-        public IList<string> Warnings { get; private set; }
-
-        public Estimate(EstimateResult result, EstimateOptions options, Direction? givenSun)
-        {
-            Result = result;
-            Warnings = result.GetWarnings(options, givenSun).AsReadOnly();
-        }
-
-        public SkyModel SkyModel { get { return Result.Model; } }
-        public double Turbidity { get { return Result.Turbidity; } }                 // the model's own T
-        public double TurbiditySigma { get { return Result.TurbiditySigma; } }
-        public double AttenuationTurbidity { get { return Result.AttenuationTurbidity; } } // drives Γ, LUTs, apply
-        public double AttenuationTurbiditySigma { get { return Result.AttenuationTurbiditySigma; } }
-        public double GroundAlbedo { get { return Result.GroundAlbedo; } }
-        public double ResidualRms { get { return Result.ResidualRms; } }
-        public double ModelSigma { get { return Result.ModelSigma; } }
-        public int SamplesUsed { get { return Result.SamplesUsed; } }
-        public int Inliers { get { return Result.Inliers; } }
-        public int CircumsolarExcluded { get { return Result.CircumsolarExcluded; } }
-        public Termination Termination { get { return (Termination)Result.Termination; } }
-        public EstimateFlags Flags { get { return (EstimateFlags)Result.Flags; } }
-        public Direction Sun { get { return Result.Sun; } }
-        public bool IsPoorFit { get { return Result.IsPoorFit; } }
-    }
-
-    /// <summary>An aerial_context: spectral grid + camera sensitivity. Compute calls may run
-    /// concurrently; SetCamera* change it and need external synchronisation.</summary>
-    public sealed class Context : IDisposable
-    {
-        readonly ContextHandle handle;
-
-        public Context() : this(ContextOptions.Defaults()) { }
-
-        public Context(ContextOptions options)
-        {
-            Api.Check(Native.aerial_context_create(ref options, out handle), "aerial_context_create");
-        }
-
-        public Context(string camera) : this()
-        {
-            try { SetCamera(camera); }
-            catch { Dispose(); throw; }
-        }
-
-        public ContextHandle Handle
-        {
-            get
-            {
-                if (handle == null || handle.IsClosed || handle.IsInvalid) throw new ObjectDisposedException("Aerial.Context");
-                return handle;
-            }
-        }
-
-        public void Dispose() { if (handle != null) handle.Dispose(); }
-
-        public void SetCamera(string name)
-        {
-            Api.Check(Native.aerial_context_set_camera(Handle, Api.Utf8(name)), "aerial_context_set_camera");
-        }
-
-        public void LoadCameraCsv(string path)
-        {
-            Api.Check(Native.aerial_context_load_camera_csv(Handle, Api.Utf8(path)), "aerial_context_load_camera_csv");
-        }
-
-        /// <summary>rgb: count×3 interleaved r,g,b.</summary>
-        public void SetCameraSensitivity(double[] wavelengthNm, double[] rgb, string label = null)
-        {
-            if (wavelengthNm == null) throw new ArgumentNullException("wavelengthNm");
-            if (rgb == null || rgb.Length != 3 * wavelengthNm.Length)
-                throw new ArgumentException("rgb must hold 3 values per wavelength", "rgb");
-            Api.Check(Native.aerial_context_set_camera_sensitivity(Handle, wavelengthNm, rgb, wavelengthNm.Length,
-                                                                   Api.Utf8(label)),
-                      "aerial_context_set_camera_sensitivity");
-        }
-
-        public string CameraName
-        {
-            get
-            {
-                var buf = new byte[1024];
-                Api.Check(Native.aerial_context_camera_name(Handle, buf, buf.Length), "aerial_context_camera_name");
-                int n = Array.IndexOf(buf, (byte)0);
-                return Encoding.UTF8.GetString(buf, 0, n < 0 ? buf.Length : n);
-            }
-        }
-
-        /// <summary>Γ_c(s) (Eq. 17) for each distance: returns distances.Length×3 values.</summary>
-        public double[] Attenuation(Atmosphere atmosphere, double[] distancesM, double elevationRad = 0.0)
-        {
-            if (distancesM == null) throw new ArgumentNullException("distancesM");
-            var g = new double[3 * distancesM.Length];
-            Api.Check(Native.aerial_attenuation(Handle, ref atmosphere, elevationRad, distancesM, distancesM.Length, g),
-                      "aerial_attenuation");
-            return g;
-        }
-
-        public double[] AttenuationReference(Atmosphere atmosphere, double[] distancesM, double elevationRad = 0.0)
-        {
-            if (distancesM == null) throw new ArgumentNullException("distancesM");
-            var g = new double[3 * distancesM.Length];
-            Api.Check(Native.aerial_attenuation_reference(Handle, ref atmosphere, elevationRad, distancesM,
-                                                          distancesM.Length, g), "aerial_attenuation_reference");
-            return g;
-        }
-
-        /// <summary>Fill an RGBA32F LUT into a float array (4 floats per texel, row-major).</summary>
-        public float[] LutFill(LutDesc desc, Atmosphere atmosphere)
-        {
-            if (desc.TexelFormat != (int)TexelFormat.Rgba32F)
-                throw new ArgumentException("LutFill(float[]) needs TexelFormat.Rgba32F; use LutFillRaw for half", "desc");
-            var texels = new float[Api.LutSizeBytes(desc) / 4];
-            LutFill(desc, atmosphere, texels);
-            return texels;
-        }
-
-        /// <summary>Fill a LUT into a caller array; its byte size is the capacity checked by the library.</summary>
-        public void LutFill<T>(LutDesc desc, Atmosphere atmosphere, T[] texels) where T : struct
-        {
-            if (texels == null) throw new ArgumentNullException("texels");
-            var pin = GCHandle.Alloc(texels, GCHandleType.Pinned);
-            try
-            {
-                ulong capacity = (ulong)texels.Length * (ulong)Marshal.SizeOf(typeof(T));
-                Api.Check(Native.aerial_lut_fill(Handle, ref atmosphere, ref desc, pin.AddrOfPinnedObject(), capacity),
-                          "aerial_lut_fill");
-            }
-            finally { pin.Free(); }
-        }
-    }
-
-    /// <summary>Tracks T over a video (aerial_tracker): a scalar Kalman filter over per-frame
-    /// estimates that skips frames whose probes and sun did not change and says when the
-    /// attenuation LUT must be refilled (TrackerResult.LutRebuilt, LutTurbidity). The native
-    /// tracker is not thread-safe: Update is serialised with a lock.</summary>
-    public sealed class Tracker : IDisposable
-    {
-        readonly TrackerHandle handle;
-        readonly object gate = new object();
-
-        /// <summary>The tracker copies the context's camera response (the context may be
-        /// disposed afterwards).</summary>
-        public Tracker(Context context) : this(context, TrackerOptions.Defaults()) { }
-
-        public Tracker(Context context, TrackerOptions options)
-        {
-            if (context == null) throw new ArgumentNullException("context");
-            Api.Check(Native.aerial_tracker_create(context.Handle, ref options, out handle), "aerial_tracker_create");
-        }
-
-        public TrackerHandle Handle
-        {
-            get
-            {
-                if (handle == null || handle.IsClosed || handle.IsInvalid) throw new ObjectDisposedException("Aerial.Tracker");
-                return handle;
-            }
-        }
-
-        public void Dispose() { if (handle != null) handle.Dispose(); }
-
-        /// <summary>Feed one frame taken at timeS (seconds, non-decreasing). The projection's size
-        /// must match the frame. Throws AerialException (Status.NoData) until a first frame with
-        /// a usable sky; AerialInvalidArgumentException when timeS decreases.</summary>
-        public TrackerResult Update(ImageView frame, Projection projection, Direction sun, double timeS,
-                                    EstimateOptions options)
-        {
-            var r = TrackerResult.Defaults();
-            lock (gate)
-            {
-                Api.Check(Native.aerial_tracker_update(Handle, ref frame, ref projection, sun, timeS, ref options, ref r),
-                          "aerial_tracker_update");
-            }
-            return r;
-        }
-
-        public TrackerResult Update(ImageView frame, Projection projection, Direction sun, double timeS)
-        {
-            return Update(frame, projection, sun, timeS, EstimateOptions.Defaults());
-        }
-
-        /// <summary>A linear RGB32F frame (width×height×3 floats, row-major) seen through the
-        /// default fisheye-equidistant projection of its size.</summary>
-        public TrackerResult Update(float[] rgb, int width, int height, Direction sun, double timeS)
-        {
-            if (rgb == null) throw new ArgumentNullException("rgb");
-            if (width <= 0 || height <= 0 || rgb.Length != (long)width * height * 3)
-                throw new ArgumentException("rgb must hold width×height×3 floats", "rgb");
-            var projection = Projection.Defaults();
-            projection.Width = width;
-            projection.Height = height;
-            var pin = GCHandle.Alloc(rgb, GCHandleType.Pinned);
-            try
-            {
-                var frame = new ImageView
-                {
-                    Data = pin.AddrOfPinnedObject(), Width = width, Height = height, StrideBytes = 12L * width,
-                    Format = (int)PixelFormat.Rgb32F, Transfer = (int)TransferFunction.Linear,
-                };
-                return Update(frame, projection, sun, timeS);
-            }
-            finally { pin.Free(); }
-        }
-    }
-
-    /// <summary>One frame read from a Video: rows packed (StrideBytes = Width × bytes per pixel).</summary>
-    public sealed class VideoFrame
-    {
-        public int Width, Height;
-        public PixelFormat Format;
-        public TransferFunction Transfer;
-        public byte[] Pixels;
-    }
-
-    /// <summary>Frames from a video file (OpenCV videoio) or an image sequence given as a glob
-    /// pattern with * or ? (expanded and sorted).</summary>
-    public sealed class Video : IDisposable
-    {
-        readonly VideoHandle handle;
-
-        public Video(string source)
-        {
-            if (source == null) throw new ArgumentNullException("source");
-            Api.Check(Native.aerial_video_open(Api.Utf8(source), out handle), "aerial_video_open");
-        }
-
-        public VideoHandle Handle
-        {
-            get
-            {
-                if (handle == null || handle.IsClosed || handle.IsInvalid) throw new ObjectDisposedException("Aerial.Video");
-                return handle;
-            }
-        }
-
-        public void Dispose() { if (handle != null) handle.Dispose(); }
-
-        /// <summary>Frames per second of a video file, 0 when unknown (image sequences).</summary>
-        public double Fps
-        {
-            get
-            {
-                double fps;
-                Api.Check(Native.aerial_video_fps(Handle, out fps), "aerial_video_fps");
-                return fps;
-            }
-        }
-
-        /// <summary>The next frame (a managed copy), or false at the end.</summary>
-        public bool Read(out VideoFrame frame)
-        {
-            frame = null;
-            var v = new ImageView();
-            int has;
-            Api.Check(Native.aerial_video_read(Handle, ref v, out has), "aerial_video_read");
-            if (has == 0) return false;
-            try
-            {
-                int row = v.Width * Native.aerial_pixel_format_bytes(v.Format);
-                var pixels = new byte[(long)row * v.Height];
-                for (int y = 0; y < v.Height; ++y)
-                    Marshal.Copy(new IntPtr(v.Data.ToInt64() + y * v.StrideBytes), pixels, y * row, row);
-                frame = new VideoFrame
-                {
-                    Width = v.Width, Height = v.Height, Format = (PixelFormat)v.Format,
-                    Transfer = (TransferFunction)v.Transfer, Pixels = pixels,
-                };
-            }
-            finally { Native.aerial_image_free(ref v); }
-            return true;
-        }
-    }
 }

@@ -46,7 +46,7 @@ namespace Aerial.Tests
         }
 
         // Every field of every header struct at the offset and with the size the C compiler gives
-        // it (Tests/reference.c layout, written by run_tests.sh), so a field in the wrong order or
+        // it (bindings/csharp-tools/reference.c layout, written by run_tests.sh), so a field in the wrong order or
         // of the wrong type shows even where the total size happens to agree.
         static readonly Dictionary<string, Type> Mirrors = new Dictionary<string, Type>
         {
@@ -215,7 +215,7 @@ namespace Aerial.Tests
         }
 
         // Values through P/Invoke equal the values the same library gives a C program
-        // (Tests/reference.c, written by run_tests.sh): bit-for-bit up to printing (%.17g).
+        // (bindings/csharp-tools/reference.c, written by run_tests.sh): bit-for-bit up to printing (%.17g).
         [Test]
         public void MatchesCReference()
         {

@@ -203,7 +203,8 @@ typedef struct aerial_context aerial_context;
 
 typedef struct aerial_context_options {
   uint32_t struct_size;
-  double wavelength_step_nm;  /* integration step over 380–780 nm; must divide 400. Default 5 */
+  double wavelength_step_nm;  /* integration step over 380–780 nm, in [0.01, 400]; must divide
+                                 400. Default 5 */
   int32_t thread_count;       /* worker threads for image kernels; 0 = all cores. Default 0 */
 } aerial_context_options;
 

@@ -16,6 +16,15 @@ option(AERIAL_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(AERIAL_BUILD_SAMPLES "Build the aerial CLI and C samples" ON)
 option(AERIAL_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
+# The Python wheel (bindings/python, scikit-build-core, which sets SKBUILD): install only libaerial,
+# as one rpath-free file aerial/_lib/libaerial.so.0 inside the package (no headers, CMake or
+# pkg-config files, no programs).
+if(DEFINED SKBUILD)
+  set(_aerial_wheel_default ON)
+else()
+  set(_aerial_wheel_default OFF)
+endif()
+option(AERIAL_PYTHON_WHEEL "Install only libaerial, into the Python package's aerial/_lib" ${_aerial_wheel_default})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,6 +34,20 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_C_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+# Installed programs (the aerial CLI, samples) find libaerial relative to themselves,
+# $ORIGIN/../lib (bin → lib of the same prefix), so an installed tree runs wherever it is copied
+# or installed (--prefix) with no LD_LIBRARY_PATH. libaerial itself gets no runtime path (below).
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(_aerial_rpath "${CMAKE_INSTALL_LIBDIR}")
+else()
+  file(RELATIVE_PATH _aerial_bin_to_lib /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR})
+  if(APPLE)
+    set(_aerial_rpath "@loader_path/${_aerial_bin_to_lib}")
+  else()
+    set(_aerial_rpath "$ORIGIN/${_aerial_bin_to_lib}")
+  endif()
+endif()
+set(CMAKE_INSTALL_RPATH "${_aerial_rpath}")
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -110,19 +133,50 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set_property(TARGET aerial APPEND PROPERTY LINK_DEPENDS ${_aerial_map})
 endif()
 add_library(aerial::aerial ALIAS aerial)
+# Its dependencies are system libraries (or linked in statically): no runtime path of its own.
+set_target_properties(aerial PROPERTIES INSTALL_RPATH "")
 
-install(TARGETS aerial EXPORT aerialTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES capi/include/aerial/aerial.h ${AERIAL_GENERATED_DIR}/aerial/version.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aerial)
-install(EXPORT aerialTargets NAMESPACE aerial:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
-include(CMakePackageConfigHelpers)
-configure_package_config_file(cmake/aerialConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/aerialConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/aerialConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aerialConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/aerialConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
+# --- install -------------------------------------------------------------------------------------
+if(AERIAL_PYTHON_WHEEL)
+  # A wheel cannot hold symlinks: one real file, libaerial.so.0 (= its SONAME), no namelink.
+  # scikit-build-core installs into the wheel's platlib, so aerial/_lib is inside the package.
+  set_target_properties(aerial PROPERTIES VERSION ${PROJECT_VERSION_MAJOR})
+  install(TARGETS aerial LIBRARY DESTINATION aerial/_lib NAMELINK_SKIP RUNTIME DESTINATION aerial/_lib)
+else()
+  install(TARGETS aerial EXPORT aerialTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # aerial.h includes the generated aerial/version.h: both go to <prefix>/include/aerial, so
+  # -I<prefix>/include (pkg-config --cflags aerial) is all a compile needs.
+  install(FILES capi/include/aerial/aerial.h ${AERIAL_GENERATED_DIR}/aerial/version.h
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aerial)
+  install(EXPORT aerialTargets NAMESPACE aerial:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
+  include(CMakePackageConfigHelpers)
+  configure_package_config_file(cmake/aerialConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/aerialConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/aerialConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aerialConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/aerialConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
+  # pkg-config: paths relative to the .pc file (${pcfiledir}), so `cmake --install --prefix ANY`
+  # and a moved tree stay correct. libaerial links its dependencies privately and only the shared
+  # library is installed: no Requires.private / Libs.private.
+  foreach(_d LIBDIR INCLUDEDIR)
+    if(IS_ABSOLUTE "${CMAKE_INSTALL_${_d}}")
+      set(AERIAL_PC_${_d} "${CMAKE_INSTALL_${_d}}")
+    else()
+      set(AERIAL_PC_${_d} "\${prefix}/${CMAKE_INSTALL_${_d}}")
+    endif()
+  endforeach()
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+    set(AERIAL_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  else()
+    file(RELATIVE_PATH _aerial_pc_up /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+    string(REGEX REPLACE "/$" "" _aerial_pc_up "${_aerial_pc_up}")
+    set(AERIAL_PC_PREFIX "\${pcfiledir}/${_aerial_pc_up}")
+  endif()
+  configure_file(cmake/aerial.pc.in ${CMAKE_CURRENT_BINARY_DIR}/aerial.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aerial.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()
 
 if(AERIAL_BUILD_SAMPLES)
   add_subdirectory(samples)

@@ -99,9 +99,18 @@ if(AERIAL_BUILD_SAMPLES)
   endforeach()
 endif()
 
-# Install + find_package(aerial): a consumer project builds against the installed package.
-add_test(NAME install.find_package
+# The installed tree (tests/install/check.cmake): headers, pkg-config (the README's one-line compile),
+# find_package(aerial), and the installed CLI's relocatable runtime path, all with LD_LIBRARY_PATH unset.
+find_program(AERIAL_PKG_CONFIG NAMES pkg-config pkgconf)
+if(AERIAL_BUILD_SAMPLES)
+  set(_aerial_install_cli ON)
+else()
+  set(_aerial_install_cli OFF)
+endif()
+add_test(NAME install.tree
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -DC_COMPILER=${CMAKE_C_COMPILER}
+                 -DPKG_CONFIG=${AERIAL_PKG_CONFIG} -DCLI=${_aerial_install_cli} -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
 # (the consumer is not built with sanitizers: labelled "install" so the ASan job leaves it out)
-set_tests_properties(install.find_package PROPERTIES LABELS "install" RUN_SERIAL TRUE)
+set_tests_properties(install.tree PROPERTIES LABELS "install" RUN_SERIAL TRUE)

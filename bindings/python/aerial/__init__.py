@@ -22,8 +22,9 @@ from .context import CameraInfo, Context, cameras
 from .attenuation import (LutDesc, attenuation, attenuation_reference, lut, lut_layout_from_name,
                           lut_layout_name, lut_params_to_uv, lut_size_bytes, lut_texel_to_params,
                           lut_write_exr, write_exr)
-from .images import (capture_available, capture_cameras, capture_frame, image_allocate,
-                     image_load, image_save, pixel_format_bytes)
+from .images import (DEFAULT_MAX_IMAGE_PIXELS, capture_available, capture_cameras, capture_frame,
+                     get_max_image_pixels, image_allocate, image_load, image_save,
+                     pixel_format_bytes, set_max_image_pixels)
 from .sky import (SKY_MODELS, Direction, attenuation_turbidity_of_hosek_wilkie, hosek_wilkie_xyz,
                   luminance_ratio, sky_model_from, sky_model_name, sky_render, xyY, zenith_xyY)
 from .sky import hosek_wilkie_xyz as sky_hosek_wilkie_xyz

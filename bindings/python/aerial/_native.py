@@ -333,6 +333,8 @@ PROTOTYPES = {
     "aerial_image_allocate": (_st, [ctypes.c_int32, ctypes.c_int32, ctypes.c_int32,
                                     ctypes.c_int32, P(ImageView_c)]),
     "aerial_image_free": (_st, [P(ImageView_c)]),
+    "aerial_set_max_image_pixels": (_st, [ctypes.c_int64]),
+    "aerial_get_max_image_pixels": (_st, [ctypes.POINTER(ctypes.c_int64)]),
     # camera capture (libcamera)
     "aerial_capture_available": (ctypes.c_int32, []),
     "aerial_capture_camera_count": (_st, [c_int32_p]),

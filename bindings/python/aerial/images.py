@@ -175,6 +175,23 @@ def image_save(path, array, transfer=None, format=None):
     N.call("aerial_image_save", N.encode(path, "path"), v.ref)
 
 
+def set_max_image_pixels(max_pixels):
+    """Pixel limit of every image decoder, process-wide (aerial_set_max_image_pixels): a file whose
+    header declares more pixels is refused before anything is allocated. 0 restores the default,
+    DEFAULT_MAX_IMAGE_PIXELS = 2**27."""
+    N.call("aerial_set_max_image_pixels", int(max_pixels))
+
+
+def get_max_image_pixels():
+    """The decoders' current pixel limit (see set_max_image_pixels)."""
+    n = ctypes.c_int64()
+    N.call("aerial_get_max_image_pixels", ctypes.byref(n))
+    return n.value
+
+
+DEFAULT_MAX_IMAGE_PIXELS = 134217728  # AERIAL_DEFAULT_MAX_IMAGE_PIXELS
+
+
 def image_allocate(width, height, format, transfer=None):
     """A zeroed image allocated by the library, returned as a numpy copy (mainly for tests)."""
     fmt = format_of(None, format) if isinstance(format, str) else int(format)

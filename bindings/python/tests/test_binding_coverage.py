@@ -13,7 +13,7 @@ from aerial import _native as N
 from support import REPO, requires
 
 HEADER = os.path.join(REPO, "capi", "include", "aerial", "aerial.h")
-CSHARP = os.path.join(REPO, "bindings", "csharp", "Aerial.cs")
+CSHARP = os.path.join(REPO, "bindings", "csharp", "Runtime", "Native", "AerialNative.cs")
 
 
 def header_functions():
@@ -45,9 +45,9 @@ def header_structs():
 
 
 def test_every_header_struct_is_layout_checked_for_csharp():
-    """bindings/csharp/Tests/reference.c prints sizeof/offsetof of every field of every header
+    """bindings/csharp-tools/reference.c prints sizeof/offsetof of every field of every header
     struct (S(...) and F(...) lines) for the C# layout test: none may be missing."""
-    ref = open(os.path.join(REPO, "bindings", "csharp", "Tests", "reference.c"),
+    ref = open(os.path.join(REPO, "bindings", "csharp-tools", "reference.c"),
                encoding="utf-8").read()
     structs = header_structs()
     assert len(structs) >= 15

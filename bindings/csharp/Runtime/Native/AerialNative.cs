@@ -699,6 +699,8 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_save(byte[] path, ref ImageView image);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_allocate(int width, int height, int format, int transfer, out ImageView image);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_free(ref ImageView image);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_set_max_image_pixels(long maxPixels);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_get_max_image_pixels(out long maxPixels);
 
         // camera capture (libcamera)
         [DllImport(Library, CallingConvention = CC)] public static extern int aerial_capture_available();

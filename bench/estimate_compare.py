@@ -19,7 +19,7 @@ import timeit
 import numpy as np
 from scipy.optimize import least_squares
 
-# Preetham Y coefficients (SPEC §2): value = slope·T + intercept, rows A..E.
+# Preetham Y coefficients (docs/equations.md §2): value = slope·T + intercept, rows A..E.
 SLOPE = np.array([0.1787, -0.3554, -0.0227, 0.1206, -0.0670])
 INTERCEPT = np.array([-1.4630, 0.4275, 5.3251, -2.5771, 0.3703])
 T_MIN, T_MAX, SCAN = 1.7, 25.0, 32

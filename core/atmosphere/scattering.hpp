@@ -1,4 +1,4 @@
-// Rayleigh and Mie scattering coefficients (paper Sect. 2.1, 4; Eq. 3, 4, 10–14; SPEC §1).
+// Rayleigh and Mie scattering coefficients (paper Sect. 2.1, 4; Eq. 3, 4, 10–14; docs/equations.md §1).
 // λ in metres inside the formulas; β in m⁻¹.
 #pragma once
 
@@ -6,7 +6,7 @@
 
 namespace aerial {
 
-// Constants (SPEC §1). Exact = defined by the model; fitted = chosen by the paper's authors.
+// Constants (docs/equations.md §1). Exact = defined by the model; fitted = chosen by the paper's authors.
 constexpr double kAirRefractiveIndex = 1.0003;         // n, visible band (Preetham 1999)
 constexpr double kMolecularDensity_per_m3 = 2.545e25;  // N, standard atmosphere
 constexpr double kDepolarization = 0.035;              // p_n, air
@@ -22,7 +22,7 @@ constexpr double kReferenceWavelength_nm = 550.0;
 // β_R(λ, h) (Eq. 3 × K_R for Morales2014 only, Eq. 10–11).
 double beta_rayleigh_per_m(double wavelength_nm, double height_m, ScatteringModel model);
 
-// Mie concentration factor c(T) in m⁻² · (the Junge factor's units): SPEC §1.
+// Mie concentration factor c(T) in m⁻² · (the Junge factor's units): docs/equations.md §1.
 double mie_concentration(double turbidity, ScatteringModel model);
 
 // Wavelength-dependent fudge K(λ): Preetham's table for zhao/preetham1999, K_M for morales2014.

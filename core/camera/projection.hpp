@@ -1,4 +1,4 @@
-// Sky-frame projections: pixel ↔ sky direction (CLI.md "Sky projections").
+// Sky-frame projections: pixel ↔ sky direction (docs/conventions.md "Sky projections").
 //
 // Pixel coordinates are continuous: pixel (i, j) covers [i, i+1) × [j, j+1), so its centre is at
 // (i + 0.5, j + 0.5). The world frame is direction.hpp's (x = east, y = north, z = up).

@@ -1,6 +1,6 @@
 // The turbidity that drives attenuation (Γ, Eq. 17) for an estimate of either sky model.
 //
-// Γ is defined through Preetham's turbidity: β_M(T) (SPEC §1) was calibrated by the paper against
+// Γ is defined through Preetham's turbidity: β_M(T) (docs/equations.md §1) was calibrated by the paper against
 // Preetham's T. Hosek–Wilkie's T is a different quantity (on the measured morning of data/kider a
 // Hosek–Wilkie fit gives T ≈ 5.4 where Preetham gives 2.2; Hosek–Wilkie skies of T = 2–8 look like
 // Preetham skies of T ≈ 1.8–2.5). The conversion used here is the Preetham T whose sky best matches

@@ -1,8 +1,8 @@
 // Luminance shape F(θ, γ; T) of a sky model, the part of the model that turbidity estimation fits
 // (the absolute scale — Preetham's Y_z/F(0, θ_s), Hosek–Wilkie's L_M — is the fit's free scale k).
 //
-//   Preetham (SPEC §2, Eq. 6): F = (1 + A·e^{B/cos θ})(1 + C·e^{Dγ} + E·cos²γ), A…E linear in T.
-//   Hosek–Wilkie (SPEC §6), Y channel: F = (1 + A·e^{B/(cos θ+0.01)})(C + D·e^{Eγ} + F·cos²γ +
+//   Preetham (docs/equations.md §2, Eq. 6): F = (1 + A·e^{B/cos θ})(1 + C·e^{Dγ} + E·cos²γ), A…E linear in T.
+//   Hosek–Wilkie (docs/equations.md §6), Y channel: F = (1 + A·e^{B/(cos θ+0.01)})(C + D·e^{Eγ} + F·cos²γ +
 //     G·χ(H, γ) + I·√cos θ), A…I piecewise linear in T between the integer tables for a fixed sun.
 //
 // Templated on the scalar so that ceres::Jet carries derivatives in T (and in the sun's direction

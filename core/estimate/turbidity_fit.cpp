@@ -161,7 +161,7 @@ double best_log_scale(const Geometry& g, const SkyShape& shape, double T) {
   return sw > 0 ? sd / sw : 0.0;
 }
 
-// r_i(T, a) = w_i·(log F(θ_i, γ_i; T) + a − log y_i) for a fixed sun (SPEC §3, Eq. 6 and 9), with
+// r_i(T, a) = w_i·(log F(θ_i, γ_i; T) + a − log y_i) for a fixed sun (docs/equations.md §3, Eq. 6 and 9), with
 // the Jacobian from a one-dimensional dual number in T (∂r/∂a = w_i): half the work of automatic
 // differentiation in both parameters. T is evaluated clamped to the bounds: zero slope beyond.
 struct FixedSunResiduals {

@@ -1,6 +1,6 @@
 // Turbidity over a video: temporal filtering of per-frame estimates, re-estimation skipped when the
 // sky has not changed, and the attenuation LUT rebuilt only when Γ would move by more than a
-// tolerance (DESIGN.md "tracker"). What a scene does not need is not computed.
+// tolerance (docs/conventions.md "Tolerances"). What a scene does not need is not computed.
 //
 // The filtered quantity is each estimate's attenuation_turbidity (the Preetham T that drives Γ;
 // equal to the estimate's T for the Preetham model, converted for Hosek–Wilkie).

@@ -16,7 +16,7 @@ AttenuationModel::AttenuationModel(const CameraResponse& response, const Atmosph
   const std::size_t n = response.wavelength_nm.size();
   beta_r_.resize(n);
   beta_m_.resize(n);
-  // The paper evaluates β at the observer height h0 (horizontal path; SPEC §1).
+  // The paper evaluates β at the observer height h0 (horizontal path; docs/equations.md §1).
   for (std::size_t i = 0; i < n; ++i) {
     const double wl = response.wavelength_nm[i];
     beta_r_[i] = beta_rayleigh_per_m(wl, atmosphere.observer_height_m, atmosphere.model);

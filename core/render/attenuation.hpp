@@ -1,4 +1,4 @@
-// Attenuation Γ_c(s) (paper Eq. 17; SPEC §4):
+// Attenuation Γ_c(s) (paper Eq. 17; docs/equations.md §4):
 //   Γ_c(s) = ∫ exp(−β_sc(λ,T,h0)·s) q_c(λ) dλ / ∫ q_c(λ) dλ
 // with the slant-path optical depth of core/atmosphere/optical_depth.hpp for elevation α ≠ 0.
 #pragma once

@@ -1,4 +1,4 @@
-// 8-bit sRGB ↔ linear float for the render kernels (SPEC §4: 8-bit input is decoded, processed in
+// 8-bit sRGB ↔ linear float for the render kernels (docs/equations.md §4: 8-bit input is decoded, processed in
 // linear, re-encoded). Decode is the 256-entry table of core/common/srgb.hpp. Encode is a table
 // lookup with no search: the linear range [0, 1] is cut into kSrgbEncodeBins equal bins; every bin
 // holds at most one of the 255 decision thresholds between consecutive codes (the thresholds are

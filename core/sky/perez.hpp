@@ -1,9 +1,9 @@
 // Perez et al. (1993) all-weather luminance distribution with Preetham et al. (1999) turbidity
-// coefficients (paper Sect. 2.2.1, Eq. 6; SPEC §2):
+// coefficients (paper Sect. 2.2.1, Eq. 6; docs/equations.md §2):
 //   F(θ, γ) = (1 + A·exp(B / cos θ)) · (1 + C·exp(D·γ) + E·cos²γ)
 // θ: zenith angle of the view, γ: angle between view and sun.
 //
-// Coefficient table: the 4-digit values of Preetham's appendix (SPEC §2). The authors' example code
+// Coefficient table: the 4-digit values of Preetham's appendix (docs/equations.md §2). The authors' example code
 // carries 5 digits (A_Y = 0.17872T − 1.46303); the difference moves F by ≤ 0.6 %.
 //
 // Domain: T ∈ [kSkyTurbidityMin, kSkyTurbidityMax], cos θ > 0. Below T ≈ 1.64 the first factor of

@@ -2,8 +2,8 @@
 // constant: capi exports them through aerial.h (static_assert'ed there) and the estimator's
 // defaults come from here.
 //
-// Preetham et al. 1999 (SPEC §2; the paper's model, the default) and Hosek & Wilkie 2012
-// (SPEC §6). Their turbidities are different quantities (docs/sky_models.md): Γ (Eq. 17) is
+// Preetham et al. 1999 (docs/equations.md §2; the paper's model, the default) and Hosek & Wilkie 2012
+// (docs/equations.md §6). Their turbidities are different quantities (docs/sky_models.md): Γ (Eq. 17) is
 // defined through Preetham's T, so a Hosek–Wilkie estimate is converted by
 // core/estimate/attenuation_turbidity.hpp before it drives attenuation.
 #pragma once
@@ -16,7 +16,7 @@ constexpr double kHosekTurbidityMin = 1.0;  // the tables' range (Hosek & Wilkie
 constexpr double kHosekTurbidityMax = 10.0;
 constexpr double kHosekAlbedoMin = 0.0;
 constexpr double kHosekAlbedoMax = 1.0;
-constexpr double kDefaultGroundAlbedo = 0.2;  // grass/soil; Kider's roof site, SPEC §6's fit
+constexpr double kDefaultGroundAlbedo = 0.2;  // grass/soil; Kider's roof site, docs/equations.md §6's fit
 
 // "preetham" or "hosek-wilkie" (the CLI's and the JSON's spelling); nullptr for other values.
 const char* sky_model_name(SkyModel model);

@@ -1,5 +1,5 @@
 /* Shared helpers of the aerial CLI: flag parsing, error reporting, JSON output.
- * Written against aerial.h only. Exit codes (CLI.md): 0 ok, 2 bad usage/input, 1 other failure. */
+ * Written against aerial.h only. Exit codes (docs/cli.md): 0 ok, 2 bad usage/input, 1 other failure. */
 #ifndef AERIAL_CLI_H
 #define AERIAL_CLI_H
 

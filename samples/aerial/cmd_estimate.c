@@ -1,4 +1,4 @@
-/* aerial estimate: turbidity of a sky frame (paper Sect. 3, Eq. 9), per CLI.md. */
+/* aerial estimate: turbidity of a sky frame (paper Sect. 3, Eq. 9), per docs/cli.md. */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
 #include <stdio.h>

@@ -1,5 +1,5 @@
 /* aerial sky: render a Preetham or Hosek–Wilkie sky into a projection (linear EXR or sRGB
- * PNG/JPEG), per CLI.md. */
+ * PNG/JPEG), per docs/cli.md. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,4 +1,4 @@
-/* aerial sun: solar position (NREL SPA) for a UTC time and place, per CLI.md. */
+/* aerial sun: solar position (NREL SPA) for a UTC time and place, per docs/cli.md. */
 #include <stdio.h>
 
 #include "cli.h"

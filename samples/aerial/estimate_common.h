@@ -42,7 +42,7 @@ int est_warnings(const aerial_estimate_result* r, const aerial_estimate_options*
 /* "warning: TEXT" on stderr per warning, prefix (may be "") before TEXT. */
 void est_print_warnings(const char* prefix, char warnings[][EST_WARNING_CHARS], int count);
 
-/* Prints the runs (JSON per CLI.md, or a human summary) and their poor-fit warnings (stderr).
+/* Prints the runs (JSON per docs/cli.md, or a human summary) and their poor-fit warnings (stderr).
  * with_airlight adds airlight_rgb; o and given_sun are what the runs were given. */
 void est_print(int json, const aerial_estimate_result* results, int runs, double seconds_total,
                int with_airlight, const aerial_estimate_options* o, aerial_direction given_sun);

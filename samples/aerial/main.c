@@ -1,4 +1,4 @@
-/* aerial — command-line tool over the public C ABI (contract: CLI.md, mirrored in docs/cli.md). */
+/* aerial — command-line tool over the public C ABI (contract: docs/cli.md). */
 #include <stdio.h>
 #include <string.h>
 

@@ -29,7 +29,7 @@ zenith_deg,azimuth_deg,luminance
 CSV
 python3 - "$T/s.csv" <<'PY'
 import math, sys
-# Perez F for Y at T = 6 (SPEC §2), sun at zenith 40°, azimuth 135°.
+# Perez F for Y at T = 6 (docs/equations.md §2), sun at zenith 40°, azimuth 135°.
 T = 6.0
 A, B, C, D, E = 0.1787*T-1.4630, -0.3554*T+0.4275, -0.0227*T+5.3251, 0.1206*T-2.5771, -0.0670*T+0.3703
 ts, ps = math.radians(40), math.radians(135)

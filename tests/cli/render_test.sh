@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI contract of `aerial apply | remove | transfer` (CLI.md): JSON keys, pixel counts, exit codes
+# CLI contract of `aerial apply | remove | transfer` (docs/cli.md): JSON keys, pixel counts, exit codes
 # and the one-line error naming the argument. $1 = path of the aerial binary.
 set -u
 AERIAL="$1"

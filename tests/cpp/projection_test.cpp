@@ -1,4 +1,4 @@
-// Projections: the CLI.md conventions, round trips, and Kannala–Brandt against OpenCV's
+// Projections: the docs/cli.md conventions, round trips, and Kannala–Brandt against OpenCV's
 // cv::fisheye.
 #include "core/camera/projection.hpp"
 

@@ -1,4 +1,4 @@
-// SPEC §1 check values for Rayleigh/Mie scattering, visibility and weather classes.
+// docs/equations.md §1 check values for Rayleigh/Mie scattering, visibility and weather classes.
 #include "core/atmosphere/scattering.hpp"
 
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ constexpr double kPrintedRounding_per_km = 0.5e-5;
 }  // namespace
 
 TEST(Rayleigh, Uncorrected550nmIsTextbookValue) {
-  // Zhao/Preetham use Eq. 3 without K_R: 0.01356 km⁻¹ (SPEC §1 check).
+  // Zhao/Preetham use Eq. 3 without K_R: 0.01356 km⁻¹ (docs/equations.md §1 check).
   EXPECT_NEAR(beta_rayleigh_per_m(550, 0, ScatteringModel::Zhao) * kPerKm, 0.01356,
               kPrintedRounding_per_km);
   EXPECT_NEAR(beta_rayleigh_per_m(550, 0, ScatteringModel::Preetham1999) * kPerKm, 0.01356,

@@ -1,4 +1,4 @@
-"""Sky models — Preetham (SPEC §2, Eq. 6) and Hosek–Wilkie 2012 (SPEC §6) — queries and sky
+"""Sky models — Preetham (docs/equations.md §2, Eq. 6) and Hosek–Wilkie 2012 (docs/equations.md §6) — queries and sky
 synthesis into images."""
 
 import ctypes
@@ -52,7 +52,7 @@ def sky_model_from(sky_model, name="sky_model"):
 
 def hosek_wilkie_xyz(turbidity, ground_albedo, sun_elevation_rad, view_zenith_rad, gamma_rad):
     """Hosek–Wilkie 2012 radiance F·L_M of the X, Y, Z channels (Y·683 is cd/m²) at view zenith θ
-    and angle γ to the sun, for a sun elevation η (aerial_sky_hosek_wilkie_xyz, SPEC §6).
+    and angle γ to the sun, for a sun elevation η (aerial_sky_hosek_wilkie_xyz, docs/equations.md §6).
 
     Every argument may be an array: they are broadcast together and the result has the broadcast
     shape + (3,) (np.array of 3 for scalars). Outside the domain (T ∈ [1, 10], albedo ∈ [0, 1],

@@ -1,10 +1,10 @@
 """Independent numpy references for the two sky models: Hosek–Wilkie 2012 (CIE XYZ) and Preetham/Perez (Y).
 
-Written from SPEC §2 and §6 (and the Hosek & Wilkie 2012 paper, ACM TOG 31(4), Eq. 9), not from the
+Written from docs/equations.md §2 and §6 (and the Hosek & Wilkie 2012 paper, ACM TOG 31(4), Eq. 9), not from the
 library's C++ code and not from the authors' published C code. Only numpy is needed; the library
 (`aerial`) is not imported, so this module is usable on its own as a test oracle.
 
-Hosek–Wilkie (SPEC §6), per channel C in {X, Y, Z}:
+Hosek–Wilkie (docs/equations.md §6), per channel C in {X, Y, Z}:
 
     L_C(θ, γ) = F_C(θ, γ) · L_M,C
     F(θ, γ)   = (1 + A·exp(B / (cos θ + 0.01))) · (C + D·exp(E·γ) + F·cos²γ + G·χ(H, γ) + I·√cos θ)
@@ -17,8 +17,7 @@ Turbidity is linear between ⌊T⌋ and ⌊T⌋ + 1 (T in [1, 10]; T = 10 uses t
 albedo linear between the albedo-0 and albedo-1 tables.
 
 Coefficient file (CSV with columns array,index,value; '#' comment lines): the library embeds it at
-``core/sky/data/hosek_wilkie_xyz.csv``; until that copy exists we fall back to the shared
-``../shared/data/hosek/hosek_wilkie_xyz.csv`` beside the repository. Layout (from the CSV header):
+``core/sky/data/hosek_wilkie_xyz.csv``, read from there (docs/equations.md §6). Layout (from the CSV header):
 ``sky_<C>``: [albedo 0..1][turbidity 1..10][6 control points][9 parameters] = 1080 values;
 ``radiance_<C>``: [albedo 0..1][turbidity 1..10][6 control points] = 120 values.
 """
@@ -41,7 +40,7 @@ CHANNELS = ("X", "Y", "Z")
 N_ALBEDO, N_TURBIDITY, N_CONTROL, N_PARAMS = 2, 10, 6, 9
 T_MIN, T_MAX = 1.0, 10.0
 
-#: Stored order of the nine parameters per control point (SPEC §6).
+#: Stored order of the nine parameters per control point (docs/equations.md §6).
 PARAM_ORDER = ("A", "B", "C", "D", "E", "F", "G", "I", "H")
 
 _BEZIER_WEIGHTS = np.array([1.0, 5.0, 10.0, 10.0, 5.0, 1.0])
@@ -141,7 +140,7 @@ def hosek_xyz(theta_rad, gamma_rad, sun_elevation_rad, turbidity, albedo, path=N
     """F_C(θ, γ)·L_M,C for C = X, Y, Z; shape broadcast(θ, γ) + (3,).
 
     θ view zenith, γ view–sun angle (radians, vectorised), η solar elevation (radians, scalar),
-    turbidity in [1, 10], albedo in [0, 1]. Units: the table's (×683 for cd/m² on Y, per SPEC §6).
+    turbidity in [1, 10], albedo in [0, 1]. Units: the table's (×683 for cd/m² on Y, per docs/equations.md §6).
     """
     state = model_parameters(sun_elevation_rad, turbidity, albedo, path)
     theta, gamma = np.broadcast_arrays(np.asarray(theta_rad, dtype=float), np.asarray(gamma_rad, dtype=float))
@@ -155,9 +154,9 @@ def hosek_luminance(theta_rad, gamma_rad, sun_elevation_rad, turbidity, albedo, 
 
 
 # --------------------------------------------------------------------------------------------------
-# Preetham / Perez luminance distribution, SPEC §2 (Eq. 6), Y row with the 4-digit coefficients.
+# Preetham / Perez luminance distribution, docs/equations.md §2 (Eq. 6), Y row with the 4-digit coefficients.
 
-#: (slope, intercept) of A..E for the Y channel, 4-digit table of SPEC §2.
+#: (slope, intercept) of A..E for the Y channel, 4-digit table of docs/equations.md §2.
 PREETHAM_Y_COEFFS = (
     (0.1787, -1.4630),   # A
     (-0.3554, 0.4275),   # B
@@ -184,7 +183,7 @@ def perez_F(theta_rad, gamma_rad, coeffs):
 
 
 def preetham_F_Y(theta_rad, gamma_rad, turbidity):
-    """Perez F for the Y channel at turbidity T (SPEC §2, 4-digit coefficients)."""
+    """Perez F for the Y channel at turbidity T (docs/equations.md §2, 4-digit coefficients)."""
     return perez_F(theta_rad, gamma_rad, preetham_coefficients_Y(turbidity))
 
 
@@ -203,7 +202,7 @@ def angle_between(zen1_rad, azi1_rad, zen2_rad, azi2_rad):
     return np.arccos(np.clip(c, -1.0, 1.0))
 
 
-#: SPEC §6 check table: (θ°, γ°, η°, T, albedo, X, Y, Z), values printed to 6 significant digits.
+#: docs/equations.md §6 check table: (θ°, γ°, η°, T, albedo, X, Y, Z), values printed to 6 significant digits.
 SPEC_CHECK_VALUES = (
     (0.0, 0.0, 55.0, 2.0, 0.0, "7.38645", "7.71088", "11.8429"),
     (60.0, 40.0, 35.0, 3.0, 0.3, "8.98297", "9.58196", "16.0395"),

@@ -1,8 +1,8 @@
 """Independent reference fits of the sky models to the Kider et al. 2014 measured skies (2013-05-27).
 
 numpy / scipy / pvlib only; the library (`aerial`) is not imported. The models come from
-:mod:`hosek_reference` (Preetham/Perez Y of SPEC §2 with the 4-digit coefficients, Hosek–Wilkie 2012
-of SPEC §6).
+:mod:`hosek_reference` (Preetham/Perez Y of docs/equations.md §2 with the 4-digit coefficients, Hosek–Wilkie 2012
+of docs/equations.md §6).
 
 Fit (one capture, :func:`fit_capture`):
 
@@ -216,10 +216,10 @@ def fibonacci_hemisphere(n=204, max_zenith_deg=85.0):
 def preetham_equivalent_fit(T_hw, sun_zenith_rad, albedo, n=204, max_zenith_deg=85.0, residual="log"):
     """Details of :func:`preetham_equivalent_turbidity`: dict turbidity, rms, n_used (+ log_k for "log").
 
-    residual="log" (default, the method SPEC §6 names): log(k·F_P(θ, γ; T)) − log(Y_HW), free scale k,
+    residual="log" (default, the method docs/equations.md §6 names): log(k·F_P(θ, γ; T)) − log(Y_HW), free scale k,
     exactly as :func:`fit_sky` with the sun known (no azimuth offset).
-    residual="zenith-ratio": the Eq. 9 form of SPEC §3, F_P(θ, γ; T)/F_P(0, θ_s; T) − Y_HW(θ, γ)/Y_HW(0, θ_s),
-    linear, no free scale. Kept because it is the variant that reproduces the SPEC §6 numbers
+    residual="zenith-ratio": the Eq. 9 form of docs/equations.md §3, F_P(θ, γ; T)/F_P(0, θ_s; T) − Y_HW(θ, γ)/Y_HW(0, θ_s),
+    linear, no free scale. Kept because it is the variant that reproduces the docs/equations.md §6 numbers
     (1.89, 1.93, 1.99, 2.09, 2.26) to about ±0.01; the log fit gives higher values at large T.
     """
     theta, azimuth = fibonacci_hemisphere(n, max_zenith_deg)

@@ -1,7 +1,7 @@
-"""Shared test helpers: symbol-presence skips and an independent numpy model of SPEC §1 and Eq. 17.
+"""Shared test helpers: symbol-presence skips and an independent numpy model of docs/equations.md §1 and Eq. 17.
 
 Nothing here calls the library for physics: the constants and formulas are re-typed from
-/work/shared/SPEC.md (paper Eq. 3, 4, 10–14, 17) and the spectral tables are read from
+docs/equations.md §1 and §4 (paper Eq. 3, 4, 10–14, 17) and the spectral tables are read from
 core/spectral/data with numpy, so a wrong constant or a wrong integration in libaerial shows.
 """
 
@@ -56,7 +56,7 @@ def preetham_K(wavelength_nm):
 
 
 # ------------------------------------------------------------------------------------------------
-# SPEC §1 scattering, re-implemented
+# docs/equations.md §1 scattering, re-implemented
 # ------------------------------------------------------------------------------------------------
 N_AIR = 1.0003            # n
 N_MOLECULES = 2.545e25    # N, m⁻³
@@ -94,7 +94,7 @@ def beta_mie(wavelength_nm, turbidity, height_m, model):
 
 
 def optical_depth(beta_h0, scale_height_m, distance_m, elevation_rad):
-    """t(s) = β(h0)·H·(1 − exp(−s·sin α / H)) / sin α; β(h0)·s at α = 0 (SPEC §1)."""
+    """t(s) = β(h0)·H·(1 − exp(−s·sin α / H)) / sin α; β(h0)·s at α = 0 (docs/equations.md §1)."""
     s = np.asarray(distance_m, dtype=np.float64)
     sa = np.sin(elevation_rad)
     if abs(sa) < 1e-12:

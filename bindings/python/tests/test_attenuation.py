@@ -1,7 +1,7 @@
-"""Issue 2 must-show: Γ (Eq. 17) against an independent numpy integration, SPEC §1 check values,
+"""Issue 2 must-show: Γ (Eq. 17) against an independent numpy integration, docs/equations.md §1 check values,
 and the analytic properties of Γ.
 
-The numpy model (support.py) re-types SPEC §1 and integrates Eq. 17 as a 1 nm trapezoid over
+The numpy model (support.py) re-types docs/equations.md §1 and integrates Eq. 17 as a 1 nm trapezoid over
 380–780 nm on linearly interpolated sensitivities read from core/spectral/data; no number here
 is taken from the library.
 """
@@ -71,14 +71,14 @@ def test_gamma_reference_matches_numpy(camera_context):
 @requires(*ATTENUATION_SYMBOLS)
 @pytest.mark.parametrize("elevation_rad", [0.02, 0.3, 1.0, math.pi / 2, -0.05])
 def test_gamma_slanted_path_matches_numpy(camera_context, elevation_rad):
-    """Slanted paths: the SPEC §1 closed-form optical depth, same 2e-4 tolerance."""
+    """Slanted paths: the docs/equations.md §1 closed-form optical depth, same 2e-4 tolerance."""
     camera, ctx = camera_context
     err, where = _max_error(aerial.attenuation, ctx, camera, elevation_rad, models=("morales2014",))
     assert err <= GAMMA_TOLERANCE, "max |ΔΓ| = %.3g at %s" % (err, where)
 
 
 # ------------------------------------------------------------------------------------------------
-# SPEC §1 check values
+# docs/equations.md §1 check values
 # ------------------------------------------------------------------------------------------------
 @requires("aerial_scattering_coefficients")
 def test_rayleigh_check_values():
@@ -147,7 +147,7 @@ def test_weather_classes_follow_mccartney():
 
 
 # ------------------------------------------------------------------------------------------------
-# Γ properties (SPEC §4)
+# Γ properties (docs/equations.md §4)
 # ------------------------------------------------------------------------------------------------
 @requires(*ATTENUATION_SYMBOLS)
 @pytest.mark.parametrize("model", MODELS)

@@ -1,5 +1,5 @@
 """Hosek–Wilkie 2012 through the binding: aerial.hosek_wilkie_xyz against the independent numpy
-implementation (hosek_reference.py, written from SPEC §6), its domain errors, Hosek–Wilkie skies
+implementation (hosek_reference.py, written from docs/equations.md §6), its domain errors, Hosek–Wilkie skies
 rendered by the library and estimated back, and the Preetham (attenuation) turbidity of such a sky.
 """
 
@@ -29,7 +29,7 @@ def _rel_err(got, want):
 @requires(*HW)
 @pytest.mark.parametrize("row", hr.SPEC_CHECK_VALUES, ids=lambda r: "T%g-a%g" % (r[3], r[4]))
 def test_spec_check_values(row):
-    """SPEC §6's table (6 significant digits) and the reference agree with the library."""
+    """docs/equations.md §6's table (6 significant digits) and the reference agree with the library."""
     th, g, eta, T, a = (math.radians(row[0]), math.radians(row[1]), math.radians(row[2]), row[3],
                         row[4])
     got = aerial.hosek_wilkie_xyz(T, a, eta, th, g)
@@ -72,7 +72,7 @@ def test_xyz_matches_numpy_reference_on_a_grid(T, albedo):
 @pytest.mark.parametrize("T", GRID_T)
 @pytest.mark.parametrize("albedo", GRID_ALBEDO)
 def test_xyz_matches_numpy_reference_with_the_sun_on_the_horizon(T, albedo):
-    """η = 0 is in the domain (SPEC §6: [0, π/2]); there the Bézier variable x = (η/(π/2))^⅓ is 0
+    """η = 0 is in the domain (docs/equations.md §6: [0, π/2]); there the Bézier variable x = (η/(π/2))^⅓ is 0
     and only the first control point counts."""
     _check_grid(T, albedo, [0.0, 1e-12])
 

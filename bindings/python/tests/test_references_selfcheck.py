@@ -1,5 +1,5 @@
 """Self-checks of the independent numpy references (hosek_reference, kider_reference) against the numbers
-printed in SPEC §6 and data/kider/README.md. These test the references only; `aerial` is not imported.
+printed in docs/equations.md §6 and data/kider/README.md. These test the references only; `aerial` is not imported.
 """
 
 import math
@@ -71,7 +71,7 @@ def test_preetham_F_Y_finite_and_positive():
         F = hr.preetham_F_Y(theta, gamma, T)
         assert F.shape == (45, 91)
         assert np.all(np.isfinite(F)) and np.all(F > 0), T
-    # The 4-digit Y row of SPEC §2 at T = 2 (A = 0.1787T − 1.4630, ...).
+    # The 4-digit Y row of docs/equations.md §2 at T = 2 (A = 0.1787T − 1.4630, ...).
     assert hr.preetham_coefficients_Y(2.0) == pytest.approx((-1.1056, -0.2833, 5.2797, -2.3359, 0.2363), abs=1e-12)
 
 
@@ -90,7 +90,7 @@ def test_kider_preetham_and_hosek_fits_match_documented_numbers():
     # data/kider/README.md: Preetham T = 2.20 ± 0.03 over the 15 captures, RMS log residual 0.11–0.17.
     assert abs(Tp.mean() - 2.20) <= 0.01 and Tp.std(ddof=1) <= 0.04
     assert rms.min() >= 0.105 and rms.max() <= 0.175
-    # SPEC §6: Hosek–Wilkie (albedo 0.2) T ≈ 5.4 ± 0.3.
+    # docs/equations.md §6: Hosek–Wilkie (albedo 0.2) T ≈ 5.4 ± 0.3.
     assert abs(Th.mean() - 5.4) <= 0.05 and Th.std(ddof=1) <= 0.4
     # README: the SPA azimuth is off by 7–17° (our fitted offsets: about −6° to −17.5°).
     dphi = np.array([r["azimuth_offset_deg"] for r in p + h])
@@ -101,7 +101,7 @@ def test_preetham_equivalent_of_hosek_wilkie_skies():
     pytest.importorskip("scipy")
     import kider_reference as kr
 
-    # SPEC §6 prints about 1.89, 1.93, 1.99, 2.09, 2.26 for T_HW = 2, 3, 4, 6, 8 (sun zenith 35°,
+    # docs/equations.md §6 prints about 1.89, 1.93, 1.99, 2.09, 2.26 for T_HW = 2, 3, 4, 6, 8 (sun zenith 35°,
     # albedo 0.3). Those are reproduced (±0.01) by the Eq. 9 zenith-ratio residual; the log-residual
     # free-scale fit the SPEC names gives 1.88, 1.95, 2.04, 2.21, 2.49 (same at low T, higher at high T).
     spec = {2: 1.89, 3: 1.93, 4: 1.99, 6: 2.09, 8: 2.26}

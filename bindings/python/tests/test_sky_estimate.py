@@ -1,4 +1,4 @@
-"""Sky model (SPEC §2) against a numpy re-implementation, projection conventions (CLI.md), sky
+"""Sky model (docs/equations.md §2) against a numpy re-implementation, projection conventions (docs/conventions.md), sky
 synthesis → turbidity estimation round trips (Sect. 3), airlight, and image I/O."""
 
 import math
@@ -9,7 +9,7 @@ import pytest
 import aerial
 from support import requires
 
-# SPEC §2, Preetham 1999 appendix (4-digit table): rows A..E as (slope in T, intercept)
+# docs/equations.md §2, Preetham 1999 appendix (4-digit table): rows A..E as (slope in T, intercept)
 PEREZ = {
     "Y": [(0.1787, -1.4630), (-0.3554, 0.4275), (-0.0227, 5.3251), (0.1206, -2.5771),
           (-0.0670, 0.3703)],
@@ -85,7 +85,7 @@ def test_sky_domain_is_enforced():
 
 
 # ------------------------------------------------------------------------------------------------
-# Projections (CLI.md conventions)
+# Projections (docs/conventions.md conventions)
 # ------------------------------------------------------------------------------------------------
 @requires("aerial_projection_defaults", "aerial_projection_pixel_to_direction",
           "aerial_projection_direction_to_pixel")

@@ -19,7 +19,7 @@ EST = ("aerial_estimate_turbidity_samples", "aerial_estimate_options_defaults",
 
 
 def perez_samples(T, sun=SUN, n=150, seed=3, min_gamma_deg=12.0):
-    """Directions (N, 2) and numpy-Perez luminances (SPEC §2) at any scale."""
+    """Directions (N, 2) and numpy-Perez luminances (docs/equations.md §2) at any scale."""
     rng = np.random.default_rng(seed)
     dirs = []
     while len(dirs) < n:

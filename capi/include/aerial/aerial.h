@@ -79,7 +79,7 @@ AERIAL_API uint32_t aerial_abi_version(void);
 AERIAL_API const char* aerial_version_string(void);
 
 /* ---------------------------------------------------------------------------------------------- */
-/* Atmosphere: scattering (SPEC §1, Eq. 3–5, 10–14)                                               */
+/* Atmosphere: scattering (docs/equations.md §1, Eq. 3–5, 10–14)                                               */
 /* ---------------------------------------------------------------------------------------------- */
 
 typedef enum aerial_scattering_model {
@@ -134,7 +134,7 @@ AERIAL_API aerial_status aerial_weather_class_of(const aerial_atmosphere* atmosp
 AERIAL_API const char* aerial_weather_class_name(int32_t weather_class);
 
 /* ---------------------------------------------------------------------------------------------- */
-/* Sky model: Perez distribution and Preetham sky (SPEC §2, Eq. 6)                                */
+/* Sky model: Perez distribution and Preetham sky (docs/equations.md §2, Eq. 6)                                */
 /* ---------------------------------------------------------------------------------------------- */
 
 typedef struct aerial_direction {
@@ -167,7 +167,7 @@ AERIAL_API aerial_status aerial_sky_zenith_xyY(double turbidity, double sun_zeni
 typedef enum aerial_sky_model {
   AERIAL_SKY_MODEL_PREETHAM = 0,     /* Preetham et al. 1999 with the Perez distribution (the
                                         paper's; the default) */
-  AERIAL_SKY_MODEL_HOSEK_WILKIE = 1  /* Hosek & Wilkie 2012, CIE XYZ (SPEC §6) */
+  AERIAL_SKY_MODEL_HOSEK_WILKIE = 1  /* Hosek & Wilkie 2012, CIE XYZ (docs/equations.md §6) */
 } aerial_sky_model;
 
 /* Hosek–Wilkie domain: T ∈ [AERIAL_HOSEK_TURBIDITY_MIN, AERIAL_HOSEK_TURBIDITY_MAX], ground albedo
@@ -180,7 +180,7 @@ typedef enum aerial_sky_model {
 AERIAL_API const char* aerial_sky_model_name(int32_t sky_model);
 
 /* Hosek–Wilkie radiance F·L_M of the X, Y, Z channels (xyz[3]; Y·683 is cd/m²) at view zenith θ and
- * angle γ to the sun, for a sun elevation η (taken as plain numbers: SPEC §6's check values). */
+ * angle γ to the sun, for a sun elevation η (taken as plain numbers: docs/equations.md §6's check values). */
 AERIAL_API aerial_status aerial_sky_hosek_wilkie_xyz(double turbidity, double ground_albedo,
                                                      double sun_elevation_rad,
                                                      double view_zenith_rad, double gamma_rad,

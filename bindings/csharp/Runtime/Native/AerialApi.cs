@@ -108,7 +108,7 @@ namespace Aerial
         public static string SkyModelName(SkyModel model) { Loader.EnsureLoaded(); return Utf8(Native.aerial_sky_model_name((int)model)); }
 
         /// <summary>Hosek–Wilkie 2012 F·L_M of X, Y, Z (Y·683 is cd/m²) at view zenith θ and angle γ
-        /// to the sun, for a sun elevation η (SPEC §6). AerialOutOfDomainException outside the domain.</summary>
+        /// to the sun, for a sun elevation η (docs/equations.md §6). AerialOutOfDomainException outside the domain.</summary>
         public static double[] HosekWilkieXyz(double turbidity, double groundAlbedo, double sunElevationRad,
                                               double viewZenithRad, double gammaRad)
         {

@@ -4,7 +4,7 @@
 // it (no `unsafe` needed by callers). This assembly (Aerial.asmdef) is the only one compiled with
 // unsafe code: the fixed-size arrays of the C structs are `fixed` buffers.
 //
-// ABI rules followed here (DESIGN.md): structs are blittable and laid out sequentially like the C
+// ABI rules followed here (docs/conventions.md "C ABI"): structs are blittable and laid out sequentially like the C
 // structs (fixed-size arrays as `fixed` buffers, hence `unsafe`), booleans are int (C int32_t),
 // strings cross as NUL-terminated UTF-8 byte arrays, opaque handles as IntPtr / SafeHandle.
 // A symbol that the loaded library does not export throws EntryPointNotFoundException when first

@@ -553,7 +553,7 @@ namespace Aerial.Tests
             Assert.IsNull(Api.SkyModelName((SkyModel)7));
         }
 
-        // SPEC §6, row 1: θ = 0, γ = 0, η = 55°, T = 2, albedo 0.
+        // docs/equations.md §6, row 1: θ = 0, γ = 0, η = 55°, T = 2, albedo 0.
         [Test]
         public void HosekWilkieCheckValue()
         {

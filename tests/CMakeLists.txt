@@ -65,6 +65,27 @@ if(TEST cli.sun_pvlib_test)
   set_tests_properties(cli.sun_pvlib_test PROPERTIES LABELS "cli;python")
 endif()
 
+# Executed examples: every ```sh / ```python / ```c block of README.md and the bindings READMEs
+# (tests/cli/docs_examples.sh). The Python one loads libaerial into Python: labelled python.
+add_test(NAME cli.docs_examples_sh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_examples.sh sh
+         $<TARGET_FILE:aerial_cli>)
+set_tests_properties(cli.docs_examples_sh PROPERTIES LABELS "cli")
+add_test(NAME c.docs_examples_c COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_examples.sh c
+         ${CMAKE_C_COMPILER} ${PROJECT_BINARY_DIR} $<TARGET_FILE:aerial>
+         "${PROJECT_SOURCE_DIR}/capi/include:${PROJECT_BINARY_DIR}/generated" "${AERIAL_SANITIZE}")
+set_tests_properties(c.docs_examples_c PROPERTIES LABELS "c")
+if(AERIAL_PYTHON)
+  set(_docs_python ${AERIAL_PYTHON})
+elseif(EXISTS ${PROJECT_SOURCE_DIR}/build/venv/bin/python)
+  set(_docs_python ${PROJECT_SOURCE_DIR}/build/venv/bin/python)
+else()
+  set(_docs_python python3)
+endif()
+add_test(NAME cli.docs_examples_python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_examples.sh
+         python ${_docs_python} $<TARGET_FILE_DIR:aerial>)
+# exit 77: no numpy in that interpreter (skipped, not passed)
+set_tests_properties(cli.docs_examples_python PROPERTIES LABELS "cli;python" SKIP_RETURN_CODE 77)
+
 # Fuzz targets (tests/fuzz/fuzz_<name>.cpp): with clang + AERIAL_BUILD_FUZZ, libFuzzer binaries;
 # otherwise a deterministic mutation driver, registered as tests (and run under ASan/UBSan in CI).
 file(GLOB AERIAL_FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_*.cpp)

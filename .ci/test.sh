@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: set up, build, and run every suite — C++ (GoogleTest), C (ABI tests,
-# exported-symbol check), CLI contract tests, Python, shaders, C# — then the ASan/UBSan build of the
-# native tests and the fuzz targets' regression run. Exits non-zero if anything fails.
+# exported-symbol check), CLI contract tests, Python, shaders, C#, the Python wheel (.ci/wheel.sh:
+# built, installed into its own venv, called and tested outside the checkout) — then the ASan/UBSan
+# build of the native tests and the fuzz targets' regression run. Exits non-zero if anything fails.
 # Python runs in the venv that .ci/venv.sh makes (${AERIAL_VENV:-build/venv}); set
 # AERIAL_SKIP_SANITIZERS=1 to leave out the ASan/UBSan build.
 set -euo pipefail
@@ -18,6 +19,9 @@ ctest --test-dir build --output-on-failure -j"$(nproc)"
 
 echo "== bindings (Python, shaders, C#)"
 bash bindings/run_tests.sh build
+
+echo "== Python wheel (libaerial inside the package; installed, called and tested outside the checkout)"
+bash .ci/wheel.sh
 
 if [ "${AERIAL_SKIP_SANITIZERS:-0}" != "1" ]; then
   echo "== ASan + UBSan build of the native tests"

@@ -427,14 +427,30 @@ def _repo_root():
     return None
 
 
+def _package_dirs():
+    """The package's folders: this file's, then any other on the package's __path__ (an editable
+    install may split the package between the source tree and site-packages)."""
+    dirs = [_PACKAGE_DIR]
+    pkg = sys.modules.get(__name__.rpartition(".")[0])
+    for d in getattr(pkg, "__path__", None) or ():
+        d = os.path.abspath(d)
+        if d not in dirs:
+            dirs.append(d)
+    return dirs
+
+
 def candidate_paths():
-    """Where the loader looks, in order: $AERIAL_LIBRARY, next to the package, the repo's build*/."""
+    """Where the loader looks, in order: $AERIAL_LIBRARY (a file or a folder; only there when set),
+    the library packaged with this package (aerial/_lib/, as `pip install` puts it, then next to
+    the package's files), then the repository's build*/ folders, the most recently built first."""
     candidates = []
     env = os.environ.get("AERIAL_LIBRARY")
     if env:
         candidates.extend(_libraries_in(env) if os.path.isdir(env) else [env])
         return candidates  # an explicit choice is not second-guessed
-    candidates.extend(_libraries_in(_PACKAGE_DIR))
+    for d in _package_dirs():
+        candidates.extend(_libraries_in(os.path.join(d, "_lib")))
+        candidates.extend(_libraries_in(d))
     root = _repo_root()
     if root:
         builds = []

@@ -1,5 +1,38 @@
-# Makes the in-tree package importable without installing it (pip install -e . also works).
+# Which `aerial` the suite tests:
+#   - an installed package (pip install ./bindings/python, or its wheel), when the interpreter has one
+#     outside this source tree: the suite then tests what users get, library included
+#     (aerial/_lib/libaerial.so.0), with no environment variables;
+#   - otherwise the in-tree package (bindings/python/aerial), with the library from AERIAL_LIBRARY or
+#     the repository's build*/ (bindings/run_tests.sh sets AERIAL_LIBRARY=build).
+# AERIAL_TEST_INTREE=1 forces the in-tree package. The header line of the pytest run names both.
+import importlib.util
 import os
 import sys
 
-sys.path.insert(0, os.path.abspath(os.path.join(os.path.dirname(__file__), "..")))
+_INTREE = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+
+
+def _installed_elsewhere():
+    if os.environ.get("AERIAL_TEST_INTREE") == "1":
+        return False
+    try:
+        spec = importlib.util.find_spec("aerial")
+    except (ImportError, ValueError):
+        return False
+    origin = os.path.abspath(spec.origin) if spec is not None and spec.origin else None
+    return origin is not None and not origin.startswith(_INTREE + os.sep)
+
+
+if not _installed_elsewhere():
+    sys.path.insert(0, _INTREE)
+
+
+def pytest_report_header(config):
+    import aerial
+    from aerial import _native
+
+    try:
+        lib = _native.library_path()
+    except Exception as e:  # reported by the tests themselves
+        lib = "not found (%s)" % type(e).__name__
+    return "aerial package: %s; libaerial: %s" % (os.path.dirname(aerial.__file__), lib)

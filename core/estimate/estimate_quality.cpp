@@ -85,6 +85,9 @@ std::string assess_sky_structure(const std::vector<glm::dvec3>& views,
   }
   var /= static_cast<double>(n);
   noise /= static_cast<double>(n);
+  // Explicit samples come without a noise model: their luminances are at least double-rounded
+  // numbers, and no sky is uniform to kUnknownNoiseRelative, so that is the floor.
+  if (!luminance_sigma) noise = kUnknownNoiseRelative * kUnknownNoiseRelative;
   const double range = effective_turbidity_max(options) - effective_turbidity_min(options);
   if (distinct < need) {
     why << "only " << distinct << " distinct sky directions for " << parameters

@@ -31,6 +31,9 @@ namespace aerial {
 constexpr std::uint32_t kEstimateNoStructure = 0x200u;  // the C ABI's AERIAL_ESTIMATE_NO_STRUCTURE
 
 constexpr int kMinDirectionsPerParameter = 4;
+// Relative noise assumed for samples given without σ (explicit samples): a spread of log luminance
+// below 2·1e-6 is a uniform sky.
+constexpr double kUnknownNoiseRelative = 1e-6;
 constexpr double kNoiseSpreadFactor = 2.0;       // log-Y spread within 2σ of the noise: uniform
 constexpr double kMaxIncoherence = 0.6;  // nearest-neighbour log-Y differences vs the spread
 

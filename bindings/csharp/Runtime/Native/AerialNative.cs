@@ -55,6 +55,7 @@ namespace Aerial
         HighResidual = 0x40,  // ResidualRms > options.PoorFitResidualRms
         FewInliers = 0x80,    // inliers < PoorFitInlierFraction of the fitted samples
         SunMoved = 0x100,     // the refined sun is > PoorFitSunMovedRad from the given one
+        NoStructure = 0x200,  // the sky has no usable structure (uniform, noise, too few directions): σ = inf
     }
 
     // ------------------------------------------------------------------------------------------
@@ -366,6 +367,8 @@ namespace Aerial
                 else
                     w.Add(string.Format(inv, "sun moved: the refined sun is more than PoorFitSunMovedRad {0:F1}° from the given one", limit));
             }
+            if ((Flags & (uint)EstimateFlags.NoStructure) != 0)
+                w.Add("no structure: the sky has no usable structure (uniform, noise or too few distinct directions); T is not measured (sigma = inf)");
             if (IsPoorFit && w.Count == 0) w.Add(string.Format(inv, "poor fit (flags 0x{0:x})", Flags));
             return w;
         }

@@ -1,6 +1,7 @@
 // NUnit 2.6 tests of the C# binding (run on Mono by bindings/csharp/run_tests.sh; the same
 // attributes work under Unity's NUnit 3 test runner).
 using System;
+using System.Linq;
 using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
@@ -584,6 +585,25 @@ namespace Aerial.Tests
             }
             dirs = d.ToArray();
             lum = y.ToArray();
+        }
+
+        [Test]
+        public void UniformSkyHasNoStructure()
+        {
+            // 60 distinct directions of one luminance: nothing to fit (issue 10 row 8).
+            var dirs = new Direction[60];
+            var lum = new double[60];
+            for (int i = 0; i < 60; ++i)
+            {
+                dirs[i] = new Direction { ZenithRad = (5 + i) * Math.PI / 180, AzimuthRad = i * 0.37 };
+                lum[i] = 1000.0;
+            }
+            var o = EstimateOptions.Defaults();
+            var r = Api.EstimateTurbiditySamples(dirs, lum, Sun, o);
+            Assert.That((r.Flags & EstimateFlags.NoStructure) != 0, r.Flags.ToString());
+            Assert.That(r.IsPoorFit);
+            Assert.That(double.IsPositiveInfinity(r.TurbiditySigma));
+            Assert.That(r.Warnings.Any(w => w.StartsWith("no structure")), string.Join("; ", r.Warnings));
         }
 
         [Test]

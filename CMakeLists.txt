@@ -53,6 +53,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 if(AERIAL_SANITIZE)
+  # "thread" (ThreadSanitizer, .ci/tsan.sh) cannot share a build with AddressSanitizer or LeakSanitizer.
+  if("thread" IN_LIST AERIAL_SANITIZE AND ("address" IN_LIST AERIAL_SANITIZE OR "leak" IN_LIST AERIAL_SANITIZE))
+    message(FATAL_ERROR "AERIAL_SANITIZE: 'thread' cannot be combined with 'address' or 'leak'")
+  endif()
   string(REPLACE ";" "," _aerial_san "${AERIAL_SANITIZE}")
   add_compile_options(-fsanitize=${_aerial_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_aerial_san})

@@ -25,6 +25,11 @@ foreach(src ${AERIAL_CAPI_TESTS})
 endforeach()
 # writes crafted EXR files (a data window far from the origin) with OpenEXR's own API
 target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
+# writes an MJPG/AVI video with OpenCV's VideoWriter, then cuts it short (issue 10 row 11)
+target_link_libraries(video_truncated_test PRIVATE opencv_core opencv_videoio)
+if(TARGET aerial_cli)
+  add_dependencies(video_truncated_test aerial_cli)
+endif()
 
 file(GLOB AERIAL_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c/*_test.c)
 foreach(src ${AERIAL_C_TESTS})

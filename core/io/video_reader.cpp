@@ -2,6 +2,7 @@
 
 #include <glob.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -31,6 +32,11 @@ VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Imp
     if (!f) fail(ErrorKind::Io, "video '", source, "': cannot open for reading");
     std::fclose(f);
   }
+  // FFmpeg's own decoder log ("[mjpeg @ 0x...] overread 8" on a cut file) would add stray stderr
+  // lines to the CLI's: quiet unless the user set a level (read once, when OpenCV first loads
+  // FFmpeg). A damaged file is reported by read() as a status with a message instead.
+  static const bool quiet_ffmpeg = [] { return ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0) == 0; }();
+  (void)quiet_ffmpeg;
   // FFmpeg explicitly: letting OpenCV probe every backend also tries camera APIs (libdc1394 over
   // libusb), which leak and are not what a file needs.
   if (!impl_->capture.open(source, cv::CAP_FFMPEG) || !impl_->capture.isOpened())
@@ -38,6 +44,9 @@ VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Imp
          "': OpenCV cannot decode it (not a video, or codec missing)");
   fps_ = impl_->capture.get(cv::CAP_PROP_FPS);
   if (!(fps_ > 0 && fps_ < 1e4)) fps_ = 0;
+  const double declared = impl_->capture.get(cv::CAP_PROP_FRAME_COUNT);
+  if (declared > 0 && declared < 1e12) declared_frames_ = static_cast<long long>(declared);
+  source_ = source;
 }
 
 VideoReader::~VideoReader() = default;
@@ -50,7 +59,15 @@ bool VideoReader::read(OwnedImage* frame) {
     return true;
   }
   cv::Mat bgr;
-  if (!impl_->capture.read(bgr) || bgr.empty()) return false;
+  if (!impl_->capture.read(bgr) || bgr.empty()) {
+    // The container declares its frame count (AVI/MP4/MOV headers: exact; otherwise FFmpeg's
+    // duration × fps, hence a 1 % slack on long videos). Ending before it is a file cut short or
+    // corrupt, not the end of the video (issue 10 row 11: a truncated video ended with exit 0).
+    if (declared_frames_ > 0 && index_ < declared_frames_ - declared_frames_ / 100)
+      fail(ErrorKind::Parse, "video '", source_, "': ends after ", index_, " of its ",
+           declared_frames_, " frames (the file is truncated or corrupt)");
+    return false;
+  }
   if (bgr.type() != CV_8UC3)
     fail(ErrorKind::Unsupported, "video frame ", index_, ": not 8-bit BGR");
   OwnedImage o;

@@ -18,7 +18,8 @@ class VideoReader {
   VideoReader(const VideoReader&) = delete;
   VideoReader& operator=(const VideoReader&) = delete;
 
-  // Next frame (RGB8 sRGB for video; as loaded for image files). False at the end.
+  // Next frame (RGB8 sRGB for video; as loaded for image files). False at the end. A video that
+  // ends before the frame count its container declares throws ErrorKind::Parse (truncated/corrupt).
   bool read(OwnedImage* frame);
   double fps() const { return fps_; }  // 0 when unknown (image sequences)
   long long frame_index() const { return index_; }
@@ -29,6 +30,9 @@ class VideoReader {
   std::vector<std::string> files_;
   double fps_ = 0;
   long long index_ = 0;
+  long long declared_frames_ = 0;  // the container's frame count (0: unknown); a video read
+                                   // ends with ErrorKind::Parse when it stops short of it
+  std::string source_;
 };
 
 }  // namespace aerial

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -39,6 +42,36 @@ OwnedImage make_owned(int w, int h, PixelFormat f, Transfer t) {
   return o;
 }
 
+// The PNG's bytes with only the chunks that shape its pixels: IHDR, PLTE, tRNS, IDAT, IEND.
+// Colour-management and text chunks (iCCP, sRGB, gAMA, cHRM, tEXt, ...) do not change what OpenCV
+// decodes, but a malformed one makes libpng print "libpng warning: iCCP: ..." straight to stderr,
+// between the CLI's own lines (issue 10 row 11). A file that is not a well-formed chunk sequence is
+// refused (ErrorKind::Parse) when it ends inside a chunk; a bad signature is left to the decoder.
+std::vector<unsigned char> png_pixel_chunks(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() < 8 || std::memcmp(b.data(), sig, 8) != 0) return b;
+  std::vector<unsigned char> out(b.begin(), b.begin() + 8);
+  std::size_t pos = 8;
+  while (pos + 12 <= b.size()) {
+    const std::size_t len = (std::size_t{b[pos]} << 24) | (std::size_t{b[pos + 1]} << 16) |
+                            (std::size_t{b[pos + 2]} << 8) | std::size_t{b[pos + 3]};
+    if (len > b.size() - pos - 12) break;  // a chunk cut short: the file is truncated
+    const std::string type(reinterpret_cast<const char*>(&b[pos + 4]), 4);
+    const bool keep = type == "IHDR" || type == "PLTE" || type == "tRNS" || type == "IDAT" ||
+                      type == "IEND" || !(type[0] & 0x20);  // unknown critical: the decoder's call
+    if (keep) out.insert(out.end(), b.begin() + pos, b.begin() + pos + 12 + len);
+    pos += 12 + len;
+    if (type == "IEND") return out;
+  }
+  // A file cut inside a chunk: refused here, before libpng prints "libpng error: ..." on stderr.
+  if (pos != b.size())
+    fail(ErrorKind::Parse, "path '", path, "': truncated PNG (the file ends inside a chunk at byte ",
+         pos, ")");
+  return out;
+}
+
 }  // namespace
 
 OwnedImage load_image(const std::string& path) {
@@ -61,7 +94,8 @@ OwnedImage load_image(const std::string& path) {
     std::fclose(fp);
   }
   check_png_jpeg_header_pixels(path);  // before OpenCV allocates what the header claims
-  cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+  cv::Mat m = e == "png" ? cv::imdecode(png_pixel_chunks(path), cv::IMREAD_UNCHANGED)
+                         : cv::imread(path, cv::IMREAD_UNCHANGED);
   if (m.empty()) fail(ErrorKind::Parse, "path '", path, "': not a readable PNG/JPEG image");
   if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
   if (m.depth() != CV_8U)

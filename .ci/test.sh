@@ -30,5 +30,7 @@ if [ "${AERIAL_SKIP_SANITIZERS:-0}" != "1" ]; then
     -DAERIAL_PYTHON="$python"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE "python|install"
+  echo "== ThreadSanitizer build of the concurrency tests"
+  bash .ci/tsan.sh
 fi
 echo "== all suites passed"

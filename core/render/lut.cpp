@@ -33,6 +33,10 @@ void check_lut_desc(const LutDesc& d, const char* what) {
   require_positive(d.max_distance_m, (w + ".max_distance_m").c_str());
   if (d.max_distance_m > 1e8)
     fail(ErrorKind::InvalidArgument, w, ".max_distance_m = ", d.max_distance_m, ": above 1e8 m");
+  const int order = static_cast<int>(d.row_order);
+  if (order < 0 || order > 1)
+    fail(ErrorKind::InvalidArgument, w, ".row_order = ", order,
+         ": expected 0 (top-down) or 1 (bottom-up)");
   if (d.layout == LutLayout::DistanceTurbidity) {
     require_finite(d.turbidity_min, (w + ".turbidity_min").c_str());
     require_finite(d.turbidity_max, (w + ".turbidity_max").c_str());
@@ -121,6 +125,10 @@ double lut_parameter_row(const LutDesc& d, double p) {
   return std::clamp(v, 0.0, 1.0) * (rows - 1);
 }
 
+double lut_buffer_row(const LutDesc& d, double row) {
+  return d.row_order == LutRowOrder::BottomUp ? (lut_rows(d) - 1) - row : row;
+}
+
 namespace {
 
 // One row of Γ: acc_c[i] = Σ_λ w_c,λ · exp(−(β_R,λ·sR_i + β_M,λ·sM_i)). λ outer, texels inner, so
@@ -128,7 +136,7 @@ namespace {
 // AVX2 (8 lanes) with a baseline x86-64 fallback, chosen at load time (ifunc); feature-based, not
 // "arch=": an arch= clone only matches CPUs that report that exact model.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
-    !defined(__SANITIZE_ADDRESS__)
+    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void fill_row(const CameraResponse& r, const std::vector<float>& beta_r, const std::vector<float>& beta_m,
@@ -219,10 +227,11 @@ void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, cons
     }
     fill_row(response, beta_r, beta_m, s_r, s_m, slanted, acc_r, acc_g, acc_b);
     acc_r[0] = acc_g[0] = acc_b[0] = 1.0f;  // s = 0: exactly 1 (Σw rounds to 1 − 6e-8 in float)
+    const std::size_t r = static_cast<std::size_t>(lut_buffer_row(d, j));
     if (d.format == TexelFormat::Rgba32f)
-      store_row(static_cast<float*>(texels) + 4 * w * j, acc_r, acc_g, acc_b);
+      store_row(static_cast<float*>(texels) + 4 * w * r, acc_r, acc_g, acc_b);
     else
-      store_row(static_cast<Imath::half*>(texels) + 4 * w * j, acc_r, acc_g, acc_b);
+      store_row(static_cast<Imath::half*>(texels) + 4 * w * r, acc_r, acc_g, acc_b);
   }
 }
 
@@ -235,7 +244,8 @@ std::array<double, 3> sample_lut(const LutDesc& d, const void* texels, double di
   const int y0 = rows > 1 ? std::min(static_cast<int>(y), rows - 2) : 0;
   const double fx = x - x0, fy = rows > 1 ? y - y0 : 0.0;
   auto texel = [&](int xi, int yi, int c) -> double {
-    const std::size_t k = 4 * (static_cast<std::size_t>(yi) * d.width + xi) + c;
+    const auto r = static_cast<std::size_t>(lut_buffer_row(d, yi));
+    const std::size_t k = 4 * (r * d.width + xi) + c;
     return d.format == TexelFormat::Rgba32f
                ? static_cast<const float*>(texels)[k]
                : static_cast<float>(static_cast<const Imath::half*>(texels)[k]);
@@ -250,9 +260,56 @@ std::array<double, 3> sample_lut(const LutDesc& d, const void* texels, double di
   return out;
 }
 
-void write_lut_exr(const LutDesc& d, const void* texels, const std::string& path) {
+std::string lut_mapping_string(const LutDesc& d) {
+  const std::string u = "u=cbrt(s/s_max) (column i: s=s_max*(i/(W-1))^3)";
+  switch (d.layout) {
+    case LutLayout::Distance:
+      return "cbrt-distance: " + u;
+    case LutLayout::DistanceTurbidity:
+      return "cbrt-distance/log-turbidity: " + u +
+             "; v=ln(1+(T-T_min)/eps)/ln(1+(T_max-T_min)/eps), eps=0.25 (row j: v=j/(H-1)); "
+             "texture coords ((u*(W-1)+0.5)/W, (v*(H-1)+0.5)/H)";
+    case LutLayout::DistanceElevation:
+      return "cbrt-distance/sqrt-elevation: " + u +
+             "; v=(w(a)-w(a_min))/(w(a_max)-w(a_min)), w(a)=sign(a)*sqrt(|a|/(pi/2)) (row j: "
+             "v=j/(H-1)); texture coords ((u*(W-1)+0.5)/W, (v*(H-1)+0.5)/H)";
+  }
+  return "";
+}
+
+std::string lut_row_order_string(const LutDesc& d) {
+  const char* lo = d.layout == LutLayout::DistanceElevation ? "elevation min" : "T_min";
+  const char* hi = d.layout == LutLayout::DistanceElevation ? "elevation max" : "T_max";
+  if (d.layout == LutLayout::Distance) return "top-down: one row (scanline 0)";
+  if (d.row_order == LutRowOrder::BottomUp)
+    return std::string("bottom-up: scanline 0 is row H-1 = ") + hi + ", scanline H-1 is row 0 = " +
+           lo + " (for loaders that put scanline 0 at v=1, e.g. three.js EXRLoader)";
+  return std::string("top-down: scanline 0 is row 0 = ") + lo + ", scanline H-1 is row H-1 = " + hi;
+}
+
+void write_lut_exr(const LutDesc& d, const void* texels, const std::string& path,
+                   const std::string& version) {
   check_lut_desc(d);
-  write_exr_rgba(path, d.width, lut_rows(d), texels, d.format == TexelFormat::Rgba16f);
+  ExrAttributes a;
+  static const char* layouts[3] = {"distance", "distance-turbidity", "distance-elevation"};
+  a.strings.emplace_back("aerial.layout", layouts[static_cast<int>(d.layout)]);
+  a.ints.emplace_back("aerial.width", d.width);
+  a.ints.emplace_back("aerial.height", lut_rows(d));
+  a.floats.emplace_back("aerial.maxDistanceM", static_cast<float>(d.max_distance_m));
+  if (d.layout == LutLayout::DistanceTurbidity) {
+    a.floats.emplace_back("aerial.turbidityMin", static_cast<float>(d.turbidity_min));
+    a.floats.emplace_back("aerial.turbidityMax", static_cast<float>(d.turbidity_max));
+  }
+  if (d.layout == LutLayout::DistanceElevation) {
+    a.floats.emplace_back("aerial.elevationMinRad", static_cast<float>(d.elevation_min_rad));
+    a.floats.emplace_back("aerial.elevationMaxRad", static_cast<float>(d.elevation_max_rad));
+  }
+  a.strings.emplace_back("aerial.mapping", lut_mapping_string(d));
+  a.strings.emplace_back("aerial.rowOrder", lut_row_order_string(d));
+  a.strings.emplace_back("aerial.textureFormat",
+                         d.format == TexelFormat::Rgba16f ? "rgba16f" : "rgba32f");
+  if (!version.empty()) a.strings.emplace_back("aerial.version", version);
+  write_exr_rgba(path, d.width, lut_rows(d), texels, d.format == TexelFormat::Rgba16f, &a);
 }
 
 }  // namespace aerial

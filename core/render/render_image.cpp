@@ -6,7 +6,9 @@
 #include <cstring>
 #include <limits>
 #include <opencv2/core.hpp>
+#include <thread>
 #include <type_traits>
+#include <vector>
 
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
@@ -125,8 +127,9 @@ struct Plan {
 };
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    !defined(__SANITIZE_ADDRESS__)
-// AVX2 and baseline versions, picked at load time (no -march needed; any x86-64 runs it).
+    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+// AVX2 and baseline versions, picked at load time (no -march needed; any x86-64 runs it). Not
+// under ASan/TSan: the ifunc resolver runs before the sanitizer runtime is up and crashes.
 #define AERIAL_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define AERIAL_SIMD_CLONES
@@ -865,7 +868,18 @@ void run_parallel(const cv::ParallelLoopBody& body, int stripes) {
   if (stripes <= 1) {
     body(cv::Range(0, 1));
   } else {
+#if defined(__SANITIZE_THREAD__)
+    // ThreadSanitizer builds (.ci/tsan.sh): Debian's OpenCV runs parallel_for_ on TBB, which is not
+    // instrumented, so TSan cannot see its joins and reports every stripe as racing with the
+    // caller. Here the same stripes run on std::threads that TSan sees start and join, so a real
+    // race between stripes, or with the caller, is still reported.
+    std::vector<std::thread> workers;
+    workers.reserve(stripes);
+    for (int k = 0; k < stripes; ++k) workers.emplace_back([&body, k] { body(cv::Range(k, k + 1)); });
+    for (std::thread& w : workers) w.join();
+#else
     cv::parallel_for_(cv::Range(0, stripes), body, stripes);
+#endif
   }
 }
 

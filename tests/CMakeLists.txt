@@ -25,6 +25,8 @@ foreach(src ${AERIAL_CAPI_TESTS})
 endforeach()
 # writes crafted EXR files (a data window far from the origin) with OpenEXR's own API
 target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
+# reads the LUT EXR's header attributes and pixels back with OpenEXR (issue 8 deliverable 6)
+target_link_libraries(lut_exr_test PRIVATE OpenEXR::OpenEXR)
 # writes an MJPG/AVI video with OpenCV's VideoWriter, then cuts it short (issue 10 row 11)
 target_link_libraries(video_truncated_test PRIVATE opencv_core opencv_videoio)
 if(TARGET aerial_cli)

@@ -42,6 +42,7 @@ static void print_layout(void) {
   F(aerial_lut_desc, height); F(aerial_lut_desc, texel_format); F(aerial_lut_desc, max_distance_m);
   F(aerial_lut_desc, turbidity_min); F(aerial_lut_desc, turbidity_max);
   F(aerial_lut_desc, elevation_min_rad); F(aerial_lut_desc, elevation_max_rad);
+  F(aerial_lut_desc, row_order);
   S(aerial_image_view);
   F(aerial_image_view, data); F(aerial_image_view, width); F(aerial_image_view, height);
   F(aerial_image_view, stride_bytes); F(aerial_image_view, format); F(aerial_image_view, transfer);

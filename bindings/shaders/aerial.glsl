@@ -91,6 +91,14 @@ float aerial_lut_elevation_coord(float elevation_rad, float elevation_min_rad,
 //   row_range:      (turbidity_min, turbidity_max) or (elevation_min_rad, elevation_max_rad);
 //                   ignored for AERIAL_LUT_DISTANCE
 //   row_parameter:  T (distance-turbidity) or view elevation α in rad (distance-elevation)
+// v is measured from LUT row 0 (T_min / elevation min). Which v to sample, by row order
+// (aerial_lut_desc.row_order, the EXR's "aerial.rowOrder"):
+//   top-down file (default) read by a loader that keeps scanline 0 at v = 0 (OpenEXR, Unity), or
+//     the aerial_lut_fill() buffer uploaded as is: v as returned;
+//   bottom-up file (aerial lut --bottom-up) read by a loader that puts scanline 0 at v = 1
+//     (three.js EXRLoader): v as returned;
+//   the other two pairings (a top-down file in a bottom-up loader, a bottom-up buffer uploaded as
+//     is): 1 − v (uv.y = 1.0 - uv.y), or Γ(T_min) and Γ(T_max) come out swapped.
 vec2 aerial_lut_uv(float distance_m, float row_parameter, int lut_layout, vec2 lut_size,
                    float max_distance_m, vec2 row_range) {
   float u = aerial_lut_distance_coord(distance_m, max_distance_m);

@@ -2,6 +2,7 @@
 #include "core/render/attenuation.hpp"
 
 #include <cmath>
+#include <cstddef>
 
 #include "capi/src/context.hpp"
 #include "capi/src/firewall.hpp"
@@ -39,8 +40,15 @@ void gamma_for(const CameraResponse& response, const Atmosphere& a, double eleva
   }
 }
 
-LutDesc to_core_lut(const aerial_lut_desc* d) {
-  check_struct(d, "desc");
+// The first published aerial_lut_desc ended at elevation_max_rad (row_order appended).
+constexpr std::size_t kLutDescV1 = offsetof(aerial_lut_desc, elevation_max_rad) + sizeof(double);
+
+LutDesc to_core_lut(const aerial_lut_desc* desc) {
+  check_struct(desc, "desc", kLutDescV1);
+  aerial_lut_desc defaults;
+  aerial_lut_desc_defaults(&defaults);
+  const aerial_lut_desc full = read_struct(desc, defaults);
+  const aerial_lut_desc* d = &full;
   LutDesc o;
   o.layout = static_cast<LutLayout>(d->layout);
   o.width = d->width;
@@ -51,6 +59,7 @@ LutDesc to_core_lut(const aerial_lut_desc* d) {
   o.turbidity_max = d->turbidity_max;
   o.elevation_min_rad = d->elevation_min_rad;
   o.elevation_max_rad = d->elevation_max_rad;
+  o.row_order = static_cast<LutRowOrder>(d->row_order);
   check_lut_desc(o);
   return o;
 }
@@ -129,6 +138,7 @@ aerial_status aerial_lut_desc_defaults(aerial_lut_desc* d) {
   d->turbidity_max = c.turbidity_max;
   d->elevation_min_rad = c.elevation_min_rad;
   d->elevation_max_rad = c.elevation_max_rad;
+  d->row_order = static_cast<int32_t>(c.row_order);
   AERIAL_CATCH
 }
 
@@ -168,7 +178,7 @@ aerial_status aerial_lut_texel_to_params(const aerial_lut_desc* desc, double x, 
   check_not_null(distance_m, "distance_m");
   check_not_null(row_parameter, "row_parameter");
   *distance_m = lut_column_distance_m(d, x);
-  *row_parameter = lut_row_parameter(d, y);
+  *row_parameter = lut_row_parameter(d, lut_buffer_row(d, y));  // buffer row → LUT row
   AERIAL_CATCH
 }
 
@@ -181,7 +191,7 @@ aerial_status aerial_lut_params_to_uv(const aerial_lut_desc* desc, double distan
   check_not_null(u_tex, "u_tex");
   check_not_null(v_tex, "v_tex");
   *u_tex = (lut_distance_column(d, distance_m) + 0.5) / d.width;
-  *v_tex = (lut_parameter_row(d, row_parameter) + 0.5) / lut_rows(d);
+  *v_tex = (lut_buffer_row(d, lut_parameter_row(d, row_parameter)) + 0.5) / lut_rows(d);
   AERIAL_CATCH
 }
 
@@ -191,7 +201,7 @@ aerial_status aerial_lut_write_exr(const aerial_lut_desc* desc, const void* texe
   const LutDesc d = to_core_lut(desc);
   check_not_null(texels, "texels");
   check_not_null(path, "path");
-  write_lut_exr(d, texels, path);
+  write_lut_exr(d, texels, path, aerial_version_string());
   AERIAL_CATCH
 }
 

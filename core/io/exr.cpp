@@ -2,11 +2,14 @@
 
 #include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStdIO.h>
+#include <OpenEXR/ImfStringAttribute.h>
 
 #include <cstdio>
 #include <exception>
@@ -46,8 +49,14 @@ void write_exr(const std::string& path, int width, int height, Fill&& fill) {
 
 }  // namespace
 
-void write_exr_rgba(const std::string& path, int width, int height, const void* texels, bool half) {
+void write_exr_rgba(const std::string& path, int width, int height, const void* texels, bool half,
+                    const ExrAttributes* attributes) {
   write_exr(path, width, height, [&](Imf::Header& header, Imf::FrameBuffer& fb) {
+    if (attributes) {
+      for (const auto& [n, v] : attributes->strings) header.insert(n, Imf::StringAttribute(v));
+      for (const auto& [n, v] : attributes->floats) header.insert(n, Imf::FloatAttribute(v));
+      for (const auto& [n, v] : attributes->ints) header.insert(n, Imf::IntAttribute(v));
+    }
     const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
     const char* names[4] = {"R", "G", "B", "A"};
     for (const char* n : names) header.channels().insert(n, Imf::Channel(type));

@@ -2,12 +2,22 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aerial {
 
-// Writes width×height RGBA texels (float, or IEEE half when `half`), rows packed, row 0 at top.
-void write_exr_rgba(const std::string& path, int width, int height, const void* texels, bool half);
+// Extra header attributes (OpenEXR StringAttribute / FloatAttribute / IntAttribute).
+struct ExrAttributes {
+  std::vector<std::pair<std::string, std::string>> strings;
+  std::vector<std::pair<std::string, float>> floats;
+  std::vector<std::pair<std::string, int>> ints;
+};
+
+// Writes width×height RGBA texels (float, or IEEE half when `half`), rows packed, row 0 = scanline 0
+// (the top, INCREASING_Y line order); `attributes` (optional) go into the header.
+void write_exr_rgba(const std::string& path, int width, int height, const void* texels, bool half,
+                    const ExrAttributes* attributes = nullptr);
 
 // Writes interleaved float pixels with `channels` ∈ {1 (Y), 3 (RGB), 4 (RGBA)}.
 void write_exr_float(const std::string& path, int width, int height, int channels,

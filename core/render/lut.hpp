@@ -25,6 +25,9 @@ namespace aerial {
 
 enum class LutLayout { Distance = 0, DistanceTurbidity = 1, DistanceElevation = 2 };
 enum class TexelFormat { Rgba32f = 0, Rgba16f = 1 };
+// TopDown: buffer row (EXR scanline) r holds LUT row j = r; BottomUp: j = H−1−r (for loaders that
+// put scanline 0 at the bottom, v = 1, such as three.js's EXRLoader).
+enum class LutRowOrder { TopDown = 0, BottomUp = 1 };
 
 constexpr double kLutTurbidityEpsilon = 0.25;
 
@@ -38,6 +41,7 @@ struct LutDesc {
   double turbidity_max = 20.0;
   double elevation_min_rad = 0.0;
   double elevation_max_rad = 1.5707963267948966;
+  LutRowOrder row_order = LutRowOrder::TopDown;
 };
 
 void check_lut_desc(const LutDesc& d, const char* what = "desc");
@@ -50,8 +54,10 @@ double lut_column_distance_m(const LutDesc& d, double x);         // x ∈ [0, W
 double lut_distance_column(const LutDesc& d, double distance_m);  // inverse, clamped
 double lut_row_parameter(const LutDesc& d, double y);             // y ∈ [0, H−1]
 double lut_parameter_row(const LutDesc& d, double parameter);     // inverse, clamped
+// LUT row (y above, v·(H−1)) ↔ buffer row / EXR scanline per row_order (its own inverse).
+double lut_buffer_row(const LutDesc& d, double row);
 
-// Fills texels (lut_size_bytes bytes, row-major RGBA). Distance/DistanceElevation use
+// Fills texels (lut_size_bytes bytes, row-major RGBA; LUT row j at buffer row lut_buffer_row(j)). Distance/DistanceElevation use
 // atmosphere.turbidity; DistanceTurbidity ignores it.
 void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, const LutDesc& d,
               void* texels);
@@ -60,7 +66,14 @@ void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, cons
 std::array<double, 3> sample_lut(const LutDesc& d, const void* texels, double distance_m,
                                  double parameter);
 
-// Writes an EXR (R, G, B, A; FLOAT or HALF per format).
-void write_lut_exr(const LutDesc& d, const void* texels, const std::string& path);
+// Writes an EXR (R, G, B, A; FLOAT or HALF per format; scanline r = buffer row r) whose header
+// carries the descriptor (lut_exr_attributes): layout, size, ranges, mapping, row order, version.
+void write_lut_exr(const LutDesc& d, const void* texels, const std::string& path,
+                   const std::string& version = "");
+
+// The descriptor as the EXR header's attributes (names "aerial.*", see aerial.h,
+// aerial_lut_write_exr); the CLI's --json prints the same values.
+std::string lut_mapping_string(const LutDesc& d);
+std::string lut_row_order_string(const LutDesc& d);
 
 }  // namespace aerial

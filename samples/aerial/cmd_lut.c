@@ -24,6 +24,7 @@ int cmd_lut(int argc, char** argv) {
                                       "--elevation-min-deg",
                                       "--elevation-max-deg",
                                       "--half",
+                                      "--bottom-up",
                                       "-o",
                                       "--json",
                                       "--help",
@@ -39,15 +40,19 @@ int cmd_lut(int argc, char** argv) {
   int rc = 0;
   aerial_status s;
   const char* mapping;
+  char row_order[160];
   if (cli_has(argc, argv, "--help")) {
     printf(
         "usage: aerial lut --turbidity T [--height-m H] [--model M] [--camera NAME | --camera-csv "
         "FILE]\n"
         "       --layout distance|distance-turbidity|distance-elevation --width W [--height H]\n"
         "       --max-distance-m D [--turbidity-min A --turbidity-max B] [--elevation-min-deg E0\n"
-        "       --elevation-max-deg E1] [--half] -o FILE.exr [--json]\n"
+        "       --elevation-max-deg E1] [--half] [--bottom-up] -o FILE.exr [--json]\n"
         "Texel mapping: s = max_distance_m·(i/(W−1))³ (u = cbrt(s/s_max)); rows: see aerial.h, "
         "aerial_lut_fill.\n"
+        "Rows: scanline 0 is row 0 (T_min or elevation min: top-down, the default); --bottom-up\n"
+        "writes scanline 0 = row H−1 for loaders that put scanline 0 at the bottom (three.js\n"
+        "EXRLoader). The EXR header carries all of this (aerial.* attributes; --json prints them).\n"
         "Shaders reproduce it with aerial_lut_uv() (bindings/shaders).\n");
     return 0;
   }
@@ -71,6 +76,8 @@ int cmd_lut(int argc, char** argv) {
   desc.elevation_min_rad = emin * k_pi / 180.0;
   desc.elevation_max_rad = emax * k_pi / 180.0;
   desc.texel_format = cli_has(argc, argv, "--half") ? AERIAL_TEXEL_RGBA16F : AERIAL_TEXEL_RGBA32F;
+  desc.row_order =
+      cli_has(argc, argv, "--bottom-up") ? AERIAL_LUT_ROWS_BOTTOM_UP : AERIAL_LUT_ROWS_TOP_DOWN;
   if (desc.layout == AERIAL_LUT_DISTANCE) desc.height = 1;
   if (!out) return cli_usage_error(cmd, "-o FILE.exr is required");
   if ((s = aerial_lut_size_bytes(&desc, &bytes)) != AERIAL_OK) return cli_status_error(cmd, s);
@@ -88,13 +95,31 @@ int cmd_lut(int argc, char** argv) {
     rc = cli_status_error(cmd, s);
     goto done;
   }
+  /* The same strings as the EXR's "aerial.mapping" and "aerial.rowOrder" attributes
+   * (core/render/lut.cpp; tests/cli/lut_exr_test.sh compares them with the file's header). */
   mapping = desc.layout == AERIAL_LUT_DISTANCE_TURBIDITY
-                ? "column i: s = max_distance_m*(i/(W-1))^3; row j: T = T_min + "
-                  "0.25*((1+(T_max-T_min)/0.25)^(j/(H-1)) - 1)"
+                ? "cbrt-distance/log-turbidity: u=cbrt(s/s_max) (column i: s=s_max*(i/(W-1))^3); "
+                  "v=ln(1+(T-T_min)/eps)/ln(1+(T_max-T_min)/eps), eps=0.25 (row j: v=j/(H-1)); "
+                  "texture coords ((u*(W-1)+0.5)/W, (v*(H-1)+0.5)/H)"
             : desc.layout == AERIAL_LUT_DISTANCE_ELEVATION
-                ? "column i: s = max_distance_m*(i/(W-1))^3; row j: w(a) linear in j/(H-1), w(a) = "
-                  "sign(a)*sqrt(|a|/(pi/2))"
-                : "column i: s = max_distance_m*(i/(W-1))^3";
+                ? "cbrt-distance/sqrt-elevation: u=cbrt(s/s_max) (column i: s=s_max*(i/(W-1))^3); "
+                  "v=(w(a)-w(a_min))/(w(a_max)-w(a_min)), w(a)=sign(a)*sqrt(|a|/(pi/2)) (row j: "
+                  "v=j/(H-1)); texture coords ((u*(W-1)+0.5)/W, (v*(H-1)+0.5)/H)"
+                : "cbrt-distance: u=cbrt(s/s_max) (column i: s=s_max*(i/(W-1))^3)";
+  {
+    const char* lo = desc.layout == AERIAL_LUT_DISTANCE_ELEVATION ? "elevation min" : "T_min";
+    const char* hi = desc.layout == AERIAL_LUT_DISTANCE_ELEVATION ? "elevation max" : "T_max";
+    if (desc.layout == AERIAL_LUT_DISTANCE)
+      snprintf(row_order, sizeof row_order, "top-down: one row (scanline 0)");
+    else if (desc.row_order == AERIAL_LUT_ROWS_BOTTOM_UP)
+      snprintf(row_order, sizeof row_order,
+               "bottom-up: scanline 0 is row H-1 = %s, scanline H-1 is row 0 = %s (for loaders "
+               "that put scanline 0 at v=1, e.g. three.js EXRLoader)",
+               hi, lo);
+    else
+      snprintf(row_order, sizeof row_order,
+               "top-down: scanline 0 is row 0 = %s, scanline H-1 is row H-1 = %s", lo, hi);
+  }
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
     json_begin_object(&j, NULL);
@@ -102,20 +127,31 @@ int cmd_lut(int argc, char** argv) {
     json_int(&j, "width", desc.width);
     json_int(&j, "height", desc.height);
     json_number(&j, "max_distance_m", desc.max_distance_m);
+    if (desc.layout == AERIAL_LUT_DISTANCE_TURBIDITY) {
+      json_number(&j, "turbidity_min", desc.turbidity_min);
+      json_number(&j, "turbidity_max", desc.turbidity_max);
+    }
+    if (desc.layout == AERIAL_LUT_DISTANCE_ELEVATION) {
+      json_number(&j, "elevation_min_rad", desc.elevation_min_rad);
+      json_number(&j, "elevation_max_rad", desc.elevation_max_rad);
+    }
     json_begin_object(&j, "mapping");
     json_string(&j, "formula", mapping);
     json_string(&j, "shader_function", "aerial_lut_uv");
     json_end_object(&j);
+    json_string(&j, "row_order", row_order);
+    json_bool(&j, "bottom_up", desc.row_order == AERIAL_LUT_ROWS_BOTTOM_UP);
     json_string(&j, "texel_format",
                 desc.texel_format == AERIAL_TEXEL_RGBA16F ? "rgba16f" : "rgba32f");
+    json_string(&j, "version", aerial_version_string());
     json_string(&j, "file", out);
     json_end_object(&j);
     json_finish(&j);
   } else {
-    printf("wrote %s: %s LUT %dx%d (%s), max distance %g m\n%s (shader: aerial_lut_uv)\n", out,
-           aerial_lut_layout_name(desc.layout), desc.width, desc.height,
+    printf("wrote %s: %s LUT %dx%d (%s), max distance %g m\n%s (shader: aerial_lut_uv)\nrows: %s\n",
+           out, aerial_lut_layout_name(desc.layout), desc.width, desc.height,
            desc.texel_format == AERIAL_TEXEL_RGBA16F ? "half" : "float", desc.max_distance_m,
-           mapping);
+           mapping, row_order);
   }
 done:
   free(texels);

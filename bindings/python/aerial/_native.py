@@ -162,7 +162,8 @@ class LutDesc_c(_Struct):
                 ("width", ctypes.c_int32), ("height", ctypes.c_int32),
                 ("texel_format", ctypes.c_int32), ("max_distance_m", ctypes.c_double),
                 ("turbidity_min", ctypes.c_double), ("turbidity_max", ctypes.c_double),
-                ("elevation_min_rad", ctypes.c_double), ("elevation_max_rad", ctypes.c_double)]
+                ("elevation_min_rad", ctypes.c_double), ("elevation_max_rad", ctypes.c_double),
+                ("row_order", ctypes.c_int32)]
 
 
 class ImageView_c(_Struct):

@@ -283,6 +283,18 @@ typedef enum aerial_texel_format {
   AERIAL_TEXEL_RGBA16F = 1   /* 4 × IEEE half per texel */
 } aerial_texel_format;
 
+/* Which row of the texel buffer (= EXR scanline) holds the first LUT row (v = 0: T_min or
+ * elevation_min). TOP_DOWN: buffer row / scanline 0 is LUT row 0 (T_min); right for uploading the
+ * buffer as is (glTexImage2D, D3D, Unity's Texture2D.SetPixelData put buffer row 0 at v = 0) and for
+ * EXR loaders that keep scanline 0 first (OpenEXR, OpenImageIO, Unity's importer via OpenEXR order).
+ * BOTTOM_UP: buffer row / scanline 0 is LUT row H−1 (T_max); for loaders that put scanline 0 at the
+ * bottom of the image, i.e. at v = 1 (three.js's EXRLoader): they then hand the shader a texture with
+ * T_min at v = 0, so aerial_lut_uv() is used unchanged. The EXR's "aerial.rowOrder" says which. */
+typedef enum aerial_lut_row_order {
+  AERIAL_LUT_ROWS_TOP_DOWN = 0,
+  AERIAL_LUT_ROWS_BOTTOM_UP = 1
+} aerial_lut_row_order;
+
 typedef struct aerial_lut_desc {
   uint32_t struct_size;
   int32_t layout;            /* aerial_lut_layout. Default AERIAL_LUT_DISTANCE */
@@ -294,6 +306,8 @@ typedef struct aerial_lut_desc {
   double turbidity_max;      /* Default 20 */
   double elevation_min_rad;  /* distance-elevation rows. Default 0 */
   double elevation_max_rad;  /* Default π/2 */
+  /* --- appended for the row order (a shorter struct_size reads as AERIAL_LUT_ROWS_TOP_DOWN) --- */
+  int32_t row_order;         /* aerial_lut_row_order. Default AERIAL_LUT_ROWS_TOP_DOWN */
 } aerial_lut_desc;
 
 AERIAL_API aerial_status aerial_lut_desc_defaults(aerial_lut_desc* desc);
@@ -302,7 +316,8 @@ AERIAL_API aerial_status aerial_lut_desc_defaults(aerial_lut_desc* desc);
 AERIAL_API aerial_status aerial_lut_size_bytes(const aerial_lut_desc* desc, uint64_t* size_bytes);
 
 /* Fill a LUT into texels (capacity_bytes checked). For AERIAL_LUT_DISTANCE_TURBIDITY the
- * atmosphere's turbidity is ignored; for the other layouts it is used. Row-major, row 0 first.
+ * atmosphere's turbidity is ignored; for the other layouts it is used. Row-major, buffer row 0
+ * first; buffer row r holds LUT row j = r (row_order TOP_DOWN, the default) or j = H−1−r (BOTTOM_UP).
  *
  * Texel mapping (the shader include's aerial_lut_uv() reproduces it):
  *   column i ∈ [0, W−1] holds s_i = max_distance_m · (i / (W−1))³,  i.e.  u = cbrt(s / s_max);
@@ -317,19 +332,35 @@ AERIAL_API aerial_status aerial_lut_fill(const aerial_context* context,
                                          const aerial_lut_desc* desc, void* texels,
                                          uint64_t capacity_bytes);
 
-/* Parameters of a texel position: x ∈ [0, W−1] (column, may be fractional), y ∈ [0, H−1] (row).
+/* Parameters of a texel position: x ∈ [0, W−1] (column, may be fractional), y ∈ [0, H−1] (buffer
+ * row, counted from buffer row 0 / EXR scanline 0, so it honours row_order).
  * *distance_m gets s; *row_parameter gets T (distance-turbidity), α in rad (distance-elevation) or
  * the atmosphere-independent 0 (distance). */
 AERIAL_API aerial_status aerial_lut_texel_to_params(const aerial_lut_desc* desc, double x, double y,
                                                     double* distance_m, double* row_parameter);
 
 /* Inverse: normalised texture coordinates (u_tex, v_tex) ∈ [0,1]² to sample for (s, parameter),
- * including the half-texel offsets; s and the parameter are clamped to the LUT's range. */
+ * including the half-texel offsets; s and the parameter are clamped to the LUT's range. v_tex is
+ * measured from buffer row 0 (the texels as filled, uploaded as is): with row_order BOTTOM_UP it is
+ * 1 − the TOP_DOWN v_tex. A bottom-up loader (three.js EXRLoader) reading a BOTTOM_UP file flips
+ * the rows back: sample it at the TOP_DOWN v_tex (= the shader's aerial_lut_uv()). */
 AERIAL_API aerial_status aerial_lut_params_to_uv(const aerial_lut_desc* desc, double distance_m,
                                                  double row_parameter, double* u_tex,
                                                  double* v_tex);
 
-/* Write a filled LUT as an OpenEXR file (channels R, G, B, A; FLOAT or HALF as the texel format). */
+/* Write a filled LUT as an OpenEXR file (channels R, G, B, A; FLOAT or HALF as the texel format),
+ * scanline r = buffer row r. The header carries the descriptor, so a file cannot be read wrong:
+ *   string "aerial.layout"      "distance" | "distance-turbidity" | "distance-elevation"
+ *   int    "aerial.width", "aerial.height" (texels; height 1 for distance)
+ *   float  "aerial.maxDistanceM"
+ *   float  "aerial.turbidityMin", "aerial.turbidityMax"       (distance-turbidity only)
+ *   float  "aerial.elevationMinRad", "aerial.elevationMaxRad" (distance-elevation only)
+ *   string "aerial.mapping"     name and formula, e.g. "cbrt-distance/log-turbidity: u=cbrt(s/s_max);
+ *                               v=ln(1+(T-T_min)/eps)/ln(1+(T_max-T_min)/eps); eps=0.25; ..."
+ *   string "aerial.rowOrder"    "top-down: scanline 0 is row 0 = T_min" (or "= elevation min") |
+ *                               "bottom-up: scanline 0 is row H-1 = T_max" (or "= elevation max")
+ *   string "aerial.textureFormat" "rgba32f" | "rgba16f";  string "aerial.version" (library version)
+ * `aerial lut --json` prints the same fields (snake_case names, see docs/cli.md). */
 AERIAL_API aerial_status aerial_lut_write_exr(const aerial_lut_desc* desc, const void* texels,
                                               const char* path);
 

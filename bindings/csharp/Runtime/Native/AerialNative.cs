@@ -135,6 +135,7 @@ namespace Aerial
         public double TurbidityMax;
         public double ElevationMinRad;
         public double ElevationMaxRad;
+        public int RowOrder;             // 0 top-down (default), 1 bottom-up (aerial_lut_row_order)
 
         public static LutDesc Defaults()
         {

@@ -8,6 +8,11 @@ library does not export raise SymbolNotAvailableError when called; `has_symbol()
     import aerial
     with aerial.Context(camera="canon-eos-5d-mark-ii") as ctx:
         gamma = aerial.attenuation([0, 1000, 10000], turbidity=3.0, context=ctx)   # (3, 3)
+
+Arrays: numpy's default float64 (and lists, other dtypes, non-contiguous views) are accepted
+wherever float32 images, depths or arrays are read; they are converted once (a copy), while
+C-contiguous uint8/float32 arrays are used in place. `out=` arrays are never converted. The
+package is typed (PEP 561: py.typed); `__all__` lists the public names.
 """
 
 from . import _native
@@ -39,6 +44,7 @@ from .estimate import (EstimateResult, airlight_estimate, airlight_ring_estimate
 from .render import RenderReport, apply, remove, transfer
 from .tracker import Tracker, TrackerResult, Video, tracker_options
 from .plot import plot_fit, fit_samples
+from .srgb import linear_to_srgb, srgb_to_linear
 
 IOError = AerialIOError  # noqa: A001 — aerial.IOError reads naturally; it is also an OSError
 
@@ -64,19 +70,50 @@ ESTIMATE_SUN_MOVED = _native.ESTIMATE_SUN_MOVED
 MODELS = ("morales2014", "zhao", "preetham1999")
 
 
-def version():
+def version() -> str:
     """'MAJOR.MINOR.PATCH' of the loaded library."""
     return _native.decode(_native.call_value("aerial_version_string"))
 
 
-def abi_version():
+def abi_version() -> int:
     """AERIAL_ABI_VERSION of the loaded library."""
     return int(_native.call_value("aerial_abi_version"))
 
 
-def last_error():
+def last_error() -> str:
     """aerial_last_error() of this thread."""
     return _native.last_error()
 
 
 __version__ = "0.1.0"
+
+
+# The public names: what `from aerial import *` binds. aerial.IOError (an alias of AerialIOError)
+# is left out so that a star import never shadows the built-in IOError (= OSError).
+__all__ = ["AerialError", "AerialIOError", "Atmosphere", "BufferTooSmallError", "CameraInfo",
+           "Context", "DEFAULT_GROUND_ALBEDO", "DEFAULT_MAX_IMAGE_PIXELS", "Direction",
+           "ESTIMATE_AIRLIGHT_SET", "ESTIMATE_AT_BOUND", "ESTIMATE_FEW_INLIERS",
+           "ESTIMATE_HIGH_RESIDUAL", "ESTIMATE_POOR_FIT", "ESTIMATE_RANSAC_SKIPPED",
+           "ESTIMATE_RANSAC_USED", "ESTIMATE_SUN_MOVED", "ESTIMATE_SUN_REFINED",
+           "EXPECTED_ABI_VERSION", "EstimateResult", "HOSEK_TURBIDITY_MAX", "HOSEK_TURBIDITY_MIN",
+           "InternalError", "InvalidArgumentError", "LUT_TURBIDITY_EPSILON",
+           "LibraryNotFoundError", "LutDesc", "MODELS", "NoDataError", "NotConvergedError",
+           "NotFoundError", "OutOfDomainError", "OutOfMemoryError", "ParseError",
+           "PoorFitWarning", "Projection", "RenderReport", "SKY_MODELS", "SKY_MODEL_HOSEK_WILKIE",
+           "SKY_MODEL_PREETHAM", "SKY_TURBIDITY_MAX", "SKY_TURBIDITY_MIN", "SunPosition",
+           "SymbolNotAvailableError", "Tracker", "TrackerResult", "UnsupportedError", "Video",
+           "abi_version", "airlight_estimate", "airlight_ring_estimate", "apply", "attenuation",
+           "attenuation_reference", "attenuation_turbidity_of_hosek_wilkie", "cameras",
+           "capture_available", "capture_cameras", "capture_frame", "effective_turbidity_bounds",
+           "estimate_options", "estimate_turbidity", "estimate_turbidity_samples", "fit_samples",
+           "get_max_image_pixels", "has_symbol", "hosek_wilkie_xyz", "image_allocate",
+           "image_load", "image_save", "last_error", "library_path", "linear_to_srgb",
+           "luminance_ratio", "lut", "lut_layout_from_name", "lut_layout_name",
+           "lut_params_to_uv", "lut_size_bytes", "lut_texel_to_params", "lut_write_exr",
+           "model_from_name", "model_name", "parse_utc", "pixel_format_bytes", "plot_fit",
+           "projection_from_name", "projection_name", "remove", "scattering_coefficients",
+           "set_max_image_pixels", "sky_hosek_wilkie_xyz", "sky_luminance_ratio",
+           "sky_model_from", "sky_model_name", "sky_render", "sky_xyY", "sky_zenith_xyY",
+           "srgb_to_linear", "status_name", "sun_detect", "sun_position", "tracker_options",
+           "transfer", "turbidity_from_visibility", "version", "visibility", "weather_class",
+           "weather_class_name", "write_exr", "xyY", "zenith_xyY"]

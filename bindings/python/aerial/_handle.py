@@ -5,35 +5,41 @@ store the c_void_p in self._handle. close() is idempotent; the handle is also fr
 is garbage-collected or leaves a `with` block.
 """
 
+from __future__ import annotations
+
+from typing import Any, Optional, TypeVar
+
 from . import _native as N
 from .errors import InvalidArgumentError
 
+_H = TypeVar("_H", bound="NativeHandle")
+
 
 class NativeHandle:
-    _destroy = None
-    _label = "handle"
-    _handle = None
+    _destroy: Optional[str] = None
+    _label: str = "handle"
+    _handle: Any = None
 
     @property
-    def handle(self):
+    def handle(self) -> Any:
         """The native pointer (as a c_void_p); raises once closed."""
         if self._handle is None or not self._handle.value:
             raise InvalidArgumentError("%s: used after close()" % self._label)
         return self._handle
 
-    def close(self):
+    def close(self) -> None:
         h, self._handle = self._handle, None
         if h is not None and h.value:
             N.LIB.function(self._destroy)(h)
 
-    def __enter__(self):
+    def __enter__(self: _H) -> _H:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: Any) -> bool:
         self.close()
         return False
 
-    def __del__(self):
+    def __del__(self) -> None:
         try:
             self.close()
         except Exception:

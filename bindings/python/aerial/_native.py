@@ -535,24 +535,26 @@ class _Library:
 LIB = _Library()
 
 
-def has_symbol(name):
+def has_symbol(name: str) -> bool:
     """True when the loaded libaerial exports `name`."""
     return LIB.has(name)
 
 
-def library_path():
+def library_path() -> str:
+    """The path of the loaded libaerial (loading it if needed)."""
     LIB.cdll()
     return LIB.path
 
 
-def last_error():
+def last_error() -> str:
     if not LIB.has("aerial_last_error"):
         return ""
     msg = LIB.function("aerial_last_error")()
     return msg.decode("utf-8", "replace") if msg else ""
 
 
-def status_name(status):
+def status_name(status: int) -> str:
+    """The aerial_status enumerator's name, e.g. 'AERIAL_ERROR_IO'."""
     if LIB.has("aerial_status_name"):
         s = LIB.function("aerial_status_name")(int(status))
         if s:

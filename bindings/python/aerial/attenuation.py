@@ -1,14 +1,22 @@
 """Attenuation Γ_c(s) (Eq. 17) and the LUT textures the shaders sample."""
 
+from __future__ import annotations
+
 import ctypes
+from typing import Any, Dict, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
 from . import _native as N
-from .atmosphere import as_atmosphere
-from .context import context_for
+from .atmosphere import AtmosphereLike, as_atmosphere
+from ._keywords import unknown_keyword
+from .context import Context, context_for
 from .errors import InvalidArgumentError
+from ._keywords import check_keywords
+from ._types import ArrayLike, PathLike
 from .images import output_array
+
+_ATMOSPHERE_FIELDS = ("turbidity", "observer_height_m", "model")
 
 
 def _distances(distances_m):
@@ -33,21 +41,27 @@ def _gamma(fn, distances_m, atmosphere, elevation_rad, context, camera, kw):
     return out[:count].reshape(shape + (3,))
 
 
-def attenuation(distances_m, atmosphere=None, *, elevation_rad=0.0, context=None, camera=None,
-                **atmosphere_fields):
+def attenuation(distances_m: ArrayLike, atmosphere: AtmosphereLike = None, *,
+                elevation_rad: float = 0.0, context: Optional[Context] = None, camera: Any = None,
+                **atmosphere_fields: Any) -> np.ndarray:
     """Γ_c(s) for distances (m; any shape) → array of shape distances.shape + (3,).
 
     atmosphere: Atmosphere | dict | turbidity number | None; atmosphere_fields (turbidity=,
     observer_height_m=, model=) override it. context: a Context (else a temporary one with
     `camera`). Uses the context's wavelength grid (fast path).
     """
+    check_keywords("attenuation", atmosphere_fields, _ATMOSPHERE_FIELDS,
+                   ("distances_m", "atmosphere", "elevation_rad", "context", "camera"))
     return _gamma("aerial_attenuation", distances_m, atmosphere, elevation_rad, context, camera,
                   atmosphere_fields)
 
 
-def attenuation_reference(distances_m, atmosphere=None, *, elevation_rad=0.0, context=None,
-                          camera=None, **atmosphere_fields):
+def attenuation_reference(distances_m: ArrayLike, atmosphere: AtmosphereLike = None, *,
+                          elevation_rad: float = 0.0, context: Optional[Context] = None,
+                          camera: Any = None, **atmosphere_fields: Any) -> np.ndarray:
     """As attenuation(), through the library's 1 nm double-precision reference path."""
+    check_keywords("attenuation_reference", atmosphere_fields, _ATMOSPHERE_FIELDS,
+                   ("distances_m", "atmosphere", "elevation_rad", "context", "camera"))
     return _gamma("aerial_attenuation_reference", distances_m, atmosphere, elevation_rad, context,
                   camera, atmosphere_fields)
 
@@ -59,13 +73,13 @@ _LAYOUT_NAMES = {"distance": N.LUT_DISTANCE, "distance-turbidity": N.LUT_DISTANC
                  "distance-elevation": N.LUT_DISTANCE_ELEVATION}
 
 
-def lut_layout_from_name(name):
+def lut_layout_from_name(name: str) -> int:
     out = ctypes.c_int32()
     N.call("aerial_lut_layout_from_name", N.encode(name, "name"), ctypes.byref(out))
     return out.value
 
 
-def lut_layout_name(layout):
+def lut_layout_name(layout: int) -> Optional[str]:
     return N.decode(N.call_value("aerial_lut_layout_name", int(layout)))
 
 
@@ -76,9 +90,12 @@ class LutDesc:
     _FIELDS = ("layout", "width", "height", "texel_format", "max_distance_m", "turbidity_min",
                "turbidity_max", "elevation_min_rad", "elevation_max_rad")
 
-    def __init__(self, layout=None, width=None, height=None, texel_format=None,
-                 max_distance_m=None, turbidity_min=None, turbidity_max=None,
-                 elevation_min_rad=None, elevation_max_rad=None, half=None):
+    def __init__(self, layout: Union[str, int, None] = None, width: Optional[int] = None,
+                 height: Optional[int] = None, texel_format: Union[str, int, None] = None,
+                 max_distance_m: Optional[float] = None, turbidity_min: Optional[float] = None,
+                 turbidity_max: Optional[float] = None,
+                 elevation_min_rad: Optional[float] = None,
+                 elevation_max_rad: Optional[float] = None, half: Optional[bool] = None) -> None:
         self.layout = layout
         self.width = width
         self.height = height
@@ -91,10 +108,10 @@ class LutDesc:
         self.elevation_min_rad = elevation_min_rad
         self.elevation_max_rad = elevation_max_rad
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return "LutDesc(%s)" % ", ".join("%s=%r" % (f, getattr(self, f)) for f in self._FIELDS)
 
-    def to_c(self):
+    def to_c(self) -> Any:
         c = N.defaults(N.LutDesc_c, "aerial_lut_desc_defaults")
         for f in self._FIELDS:
             v = getattr(self, f)
@@ -113,27 +130,32 @@ class LutDesc:
         return c
 
     @classmethod
-    def from_c(cls, c):
+    def from_c(cls, c: Any) -> "LutDesc":
         return cls(**{f: getattr(c, f) for f in cls._FIELDS})
 
-    def resolved(self):
+    def resolved(self) -> "LutDesc":
         """A LutDesc with every field filled (library defaults applied)."""
         return LutDesc.from_c(self.to_c())
 
-    def size_bytes(self):
+    def size_bytes(self) -> int:
         return lut_size_bytes(self)
 
-    def texel_to_params(self, x, y=0.0):
+    def texel_to_params(self, x: float, y: float = 0.0) -> Tuple[float, float]:
         return lut_texel_to_params(self, x, y)
 
-    def params_to_uv(self, distance_m, row_parameter=0.0):
+    def params_to_uv(self, distance_m: float, row_parameter: float = 0.0) -> Tuple[float, float]:
         return lut_params_to_uv(self, distance_m, row_parameter)
 
 
-def _as_desc(desc, fields):
+LutDescLike = Union[LutDesc, Mapping[str, Any], None]
+
+
+def _as_desc(desc: LutDescLike, fields: Optional[Dict[str, Any]],
+             function: str = "lut") -> "LutDesc":
     if desc is None:
         desc = LutDesc()
     elif isinstance(desc, dict):
+        check_keywords(function, desc, LutDesc._FIELDS + ("half",))
         desc = LutDesc(**desc)
     elif not isinstance(desc, LutDesc):
         raise TypeError("desc: expected a LutDesc, dict or None")
@@ -145,13 +167,14 @@ def _as_desc(desc, fields):
             elif k in LutDesc._FIELDS:
                 setattr(d, k, v)
             else:
-                raise TypeError("unknown LUT field %r" % k)
+                raise unknown_keyword(function, k, LutDesc._FIELDS + ("half",))
         desc = d
     return desc
 
 
-def lut_size_bytes(desc=None, **fields):
-    c = _as_desc(desc, fields).to_c()
+def lut_size_bytes(desc: LutDescLike = None, **fields: Any) -> int:
+    """Bytes of the texels of a LUT (fields: any LutDesc field, half=)."""
+    c = _as_desc(desc, fields, "lut_size_bytes").to_c()
     n = ctypes.c_uint64()
     N.call("aerial_lut_size_bytes", ctypes.byref(c), ctypes.byref(n))
     return n.value
@@ -160,13 +183,17 @@ def lut_size_bytes(desc=None, **fields):
 _ATM_FIELDS = ("turbidity", "observer_height_m", "model")
 
 
-def lut(desc=None, atmosphere=None, *, context=None, camera=None, out=None, **fields):
+def lut(desc: LutDescLike = None, atmosphere: AtmosphereLike = None, *,
+        context: Optional[Context] = None, camera: Any = None, out: Optional[np.ndarray] = None,
+        **fields: Any) -> np.ndarray:
     """Fill a LUT → numpy array (H, W, 4), float32 (or float16 for rgba16f / half=True).
 
     fields: any LutDesc field (layout='distance-turbidity', width=, height=, max_distance_m=, ...,
     half=) and atmosphere fields (turbidity=, observer_height_m=, model=). `out` may be a
     caller array to fill (its byte size is passed as the capacity).
     """
+    check_keywords("lut", fields, LutDesc._FIELDS + ("half",) + _ATM_FIELDS,
+                   ("desc", "atmosphere", "context", "camera", "out"))
     atm_kw = {k: fields.pop(k) for k in list(fields) if k in _ATM_FIELDS}
     d = _as_desc(desc, fields)
     c = d.to_c()
@@ -185,12 +212,17 @@ def lut(desc=None, atmosphere=None, *, context=None, camera=None, out=None, **fi
     return out
 
 
-def lut_write_exr(path, texels, desc=None, **fields):
-    """Write a filled LUT as OpenEXR (R, G, B, A; FLOAT or HALF as the texel format)."""
-    d = _as_desc(desc, fields)
+def lut_write_exr(path: PathLike, texels: ArrayLike, desc: LutDescLike = None,
+                  **fields: Any) -> None:
+    """Write a filled LUT as OpenEXR (R, G, B, A; FLOAT or HALF as the texel format). Texels of
+    another float or integer dtype are converted (one copy) to the texel format's dtype."""
+    d = _as_desc(desc, fields, "lut_write_exr")
     c = d.to_c()
-    t = np.ascontiguousarray(texels)
     want = np.float16 if c.texel_format == N.TEXEL_RGBA16F else np.float32
+    t = np.asarray(texels)
+    if t.dtype != want and t.dtype.kind in "biuf":
+        t = np.ascontiguousarray(t, dtype=want)  # a copy, only when the dtype differs
+    t = np.ascontiguousarray(t)
     if t.dtype != want:
         raise InvalidArgumentError("texels: dtype %s does not match the descriptor's texel format "
                                    "(%s)" % (t.dtype, np.dtype(want).name))
@@ -204,19 +236,25 @@ def lut_write_exr(path, texels, desc=None, **fields):
 write_exr = lut_write_exr
 
 
-def lut_texel_to_params(desc, x, y=0.0):
+def lut_texel_to_params(desc: LutDescLike, x: float, y: float = 0.0) -> Tuple[float, float]:
     """(distance_m, row_parameter) at texel position (x, y) (column, row; may be fractional)."""
-    c = _as_desc(desc, None).to_c()
+    c = _as_desc(desc, None, "lut_texel_to_params").to_c()
     s, p = ctypes.c_double(), ctypes.c_double()
     N.call("aerial_lut_texel_to_params", ctypes.byref(c), float(x), float(y), ctypes.byref(s),
            ctypes.byref(p))
     return s.value, p.value
 
 
-def lut_params_to_uv(desc, distance_m, row_parameter=0.0):
+def lut_params_to_uv(desc: LutDescLike, distance_m: float,
+                     row_parameter: float = 0.0) -> Tuple[float, float]:
     """Normalised (u_tex, v_tex) to sample for (s, parameter), half-texel offsets included."""
-    c = _as_desc(desc, None).to_c()
+    c = _as_desc(desc, None, "lut_params_to_uv").to_c()
     u, v = ctypes.c_double(), ctypes.c_double()
     N.call("aerial_lut_params_to_uv", ctypes.byref(c), float(distance_m), float(row_parameter),
            ctypes.byref(u), ctypes.byref(v))
     return u.value, v.value
+
+
+__all__ = ["LutDesc", "attenuation", "attenuation_reference", "lut", "lut_layout_from_name",
+           "lut_layout_name", "lut_params_to_uv", "lut_size_bytes", "lut_texel_to_params",
+           "lut_write_exr", "write_exr"]

@@ -1,19 +1,30 @@
 """aerial_context: the spectral grid and the camera sensitivity; built-in camera list."""
 
+from __future__ import annotations
+
 import ctypes
 import os
-from collections import namedtuple
+from typing import Any, List, NamedTuple, Optional
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _native as N
 from ._handle import NativeHandle
+from ._keywords import check_keywords
 from .errors import BufferTooSmallError, InvalidArgumentError
 
-CameraInfo = namedtuple("CameraInfo", "name source wavelength_min_nm wavelength_max_nm")
+_ATMOSPHERE_FIELDS = ("turbidity", "observer_height_m", "model")
+
+class CameraInfo(NamedTuple):
+    """A built-in camera: name, source of its curves and wavelength range (nm)."""
+    name: str
+    source: str
+    wavelength_min_nm: float
+    wavelength_max_nm: float
 
 
-def cameras():
+def cameras() -> List[CameraInfo]:
     """The built-in cameras as a list of CameraInfo."""
     n = ctypes.c_int32()
     N.call("aerial_camera_count", ctypes.byref(n))
@@ -44,7 +55,8 @@ class Context(NativeHandle):
     _destroy = "aerial_context_destroy"
     _label = "context"
 
-    def __init__(self, camera=None, wavelength_step_nm=None, thread_count=None):
+    def __init__(self, camera: Any = None, wavelength_step_nm: Optional[float] = None,
+                 thread_count: Optional[int] = None) -> None:
         opts = N.defaults(N.ContextOptions_c, "aerial_context_options_defaults")
         if wavelength_step_nm is not None:
             opts.wavelength_step_nm = float(wavelength_step_nm)
@@ -62,11 +74,12 @@ class Context(NativeHandle):
             raise
 
     # camera -------------------------------------------------------------------------------------
-    def set_camera(self, name):
+    def set_camera(self, name: str) -> None:
         """Select a built-in camera sensitivity by name."""
         N.call("aerial_context_set_camera", self.handle, N.encode(name, "name"))
 
-    def set_camera_sensitivity(self, wavelength_nm, rgb, label=None):
+    def set_camera_sensitivity(self, wavelength_nm: ArrayLike, rgb: ArrayLike,
+                               label: Optional[str] = None) -> None:
         """Caller sensitivities: wavelength_nm (N,), rgb (N, 3)."""
         wl = np.ascontiguousarray(wavelength_nm, dtype=np.float64)
         q = np.ascontiguousarray(rgb, dtype=np.float64)
@@ -77,12 +90,12 @@ class Context(NativeHandle):
                wl.ctypes.data_as(N.c_double_p), q.ctypes.data_as(N.c_double_p),
                int(wl.shape[0]), N.encode(label, "label"))
 
-    def load_camera_csv(self, path):
+    def load_camera_csv(self, path: Any) -> None:
         """Sensitivities from a CSV file (header wavelength_nm,r,g,b; '#' comments)."""
         N.call("aerial_context_load_camera_csv", self.handle, N.encode(path, "path"))
 
     @property
-    def camera(self):
+    def camera(self) -> Optional[str]:
         """Name of the context's camera (built-in name, label or CSV path)."""
         cap = 256
         while True:
@@ -96,7 +109,7 @@ class Context(NativeHandle):
                 cap *= 4
 
     @camera.setter
-    def camera(self, camera):
+    def camera(self, camera: Any) -> None:
         if isinstance(camera, np.ndarray) and camera.ndim == 2 and camera.shape[1] == 4:
             self.set_camera_sensitivity(camera[:, 0], camera[:, 1:4])
         elif isinstance(camera, (tuple, list)) and len(camera) in (2, 3) \
@@ -108,29 +121,40 @@ class Context(NativeHandle):
             self.set_camera(camera)
 
     # compute (thin forwards to the module functions) -------------------------------------------
-    def attenuation(self, distances_m, atmosphere=None, elevation_rad=0.0, **kw):
+    def attenuation(self, distances_m: ArrayLike, atmosphere: Any = None,
+                    elevation_rad: float = 0.0, **kw: Any) -> np.ndarray:
+        """attenuation(..., context=self)."""
         from .attenuation import attenuation
+        check_keywords("Context.attenuation", kw, _ATMOSPHERE_FIELDS,
+                       ("distances_m", "atmosphere", "elevation_rad"))
         return attenuation(distances_m, atmosphere, elevation_rad=elevation_rad, context=self, **kw)
 
-    def attenuation_reference(self, distances_m, atmosphere=None, elevation_rad=0.0, **kw):
+    def attenuation_reference(self, distances_m: ArrayLike, atmosphere: Any = None,
+                              elevation_rad: float = 0.0, **kw: Any) -> np.ndarray:
+        """attenuation_reference(..., context=self)."""
         from .attenuation import attenuation_reference
+        check_keywords("Context.attenuation_reference", kw, _ATMOSPHERE_FIELDS,
+                       ("distances_m", "atmosphere", "elevation_rad"))
         return attenuation_reference(distances_m, atmosphere, elevation_rad=elevation_rad,
                                      context=self, **kw)
 
-    def lut(self, desc=None, atmosphere=None, **kw):
-        from .attenuation import lut
+    def lut(self, desc: Any = None, atmosphere: Any = None, **kw: Any) -> np.ndarray:
+        """lut(..., context=self)."""
+        from .attenuation import LutDesc, lut
+        check_keywords("Context.lut", kw, LutDesc._FIELDS + ("half", "out") + _ATMOSPHERE_FIELDS,
+                       ("desc", "atmosphere"))
         return lut(desc, atmosphere, context=self, **kw)
 
 
 class _BorrowedOrTemporary:
     """`with context_for(ctx, camera) as c:` — ctx itself, or a temporary default context."""
 
-    def __init__(self, context, camera=None):
+    def __init__(self, context: Optional["Context"], camera: Any = None) -> None:
         self._given = context
         self._camera = camera
         self._own = None
 
-    def __enter__(self):
+    def __enter__(self) -> "Context":
         if self._given is not None:
             if self._camera is not None:
                 raise InvalidArgumentError("camera: give it to the Context, not with context=")
@@ -144,5 +168,8 @@ class _BorrowedOrTemporary:
         return False
 
 
-def context_for(context=None, camera=None):
+def context_for(context: Optional[Context] = None, camera: Any = None) -> _BorrowedOrTemporary:
     return _BorrowedOrTemporary(context, camera)
+
+
+__all__ = ["CameraInfo", "Context", "cameras", "context_for"]

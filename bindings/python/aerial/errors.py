@@ -4,6 +4,10 @@ The classes also derive from the closest Python built-in (ValueError, OSError, L
 MemoryError, NotImplementedError) so that generic handlers work too.
 """
 
+from __future__ import annotations
+
+from typing import Any, Optional
+
 STATUS_NAMES = {
     0: "AERIAL_OK",
     1: "AERIAL_ERROR_INVALID_ARGUMENT",
@@ -27,9 +31,10 @@ class AerialError(Exception):
     text, or the binding's own message), function (the C function that failed, if any).
     """
 
-    status = None
+    status: Optional[int] = None
 
-    def __init__(self, message, status=None, function=None):
+    def __init__(self, message: str, status: Optional[int] = None,
+                 function: Optional[str] = None) -> None:
         super().__init__(message)
         if status is not None:
             self.status = status
@@ -37,11 +42,11 @@ class AerialError(Exception):
         self.function = function
 
     @property
-    def status_name(self):
+    def status_name(self) -> Optional[str]:
         return STATUS_NAMES.get(self.status, "AERIAL_STATUS_UNKNOWN") if self.status is not None \
             else None
 
-    def __str__(self):
+    def __str__(self) -> str:
         prefix = ""
         if self.function:
             prefix += self.function + ": "
@@ -65,7 +70,8 @@ class BufferTooSmallError(AerialError, ValueError):
 class AerialIOError(AerialError, OSError):
     status = 4
 
-    def __init__(self, message, status=None, function=None):
+    def __init__(self, message: str, status: Optional[int] = None,
+                 function: Optional[str] = None) -> None:
         # OSError would read (errno, strerror) out of two positional arguments: give it one.
         OSError.__init__(self, message)
         self.message = message
@@ -73,7 +79,7 @@ class AerialIOError(AerialError, OSError):
         if status is not None:
             self.status = status
 
-    def __str__(self):
+    def __str__(self) -> str:
         return AerialError.__str__(self)
 
 
@@ -122,7 +128,7 @@ class PoorFitWarning(UserWarning):
     EstimateResult; `reasons` its warnings (high residual, few inliers, T at a bound, sun moved).
     Filter it like any warning: warnings.simplefilter("error", aerial.PoorFitWarning)."""
 
-    def __init__(self, message, result=None):
+    def __init__(self, message: str, result: Any = None) -> None:
         super().__init__(message)
         self.result = result
         self.reasons = list(result.warnings) if result is not None else []
@@ -134,7 +140,8 @@ _BY_STATUS = {cls.status: cls for cls in (
     InternalError)}
 
 
-def from_status(status, message, function=None):
+def from_status(status: int, message: Optional[str],
+                function: Optional[str] = None) -> AerialError:
     cls = _BY_STATUS.get(int(status))
     if cls is None:
         e = AerialError(message or "unknown status %d" % status, status=int(status),

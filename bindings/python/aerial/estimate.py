@@ -6,19 +6,23 @@ carries the model's own `turbidity` and the `attenuation_turbidity` that drives 
 in `result.warnings` and is reported with `warnings.warn(..., PoorFitWarning)`.
 """
 
+from __future__ import annotations
+
 import ctypes
 import math
 import warnings as _warnings
 from dataclasses import dataclass, field
-from typing import List, Optional
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
 from . import _native as N
 from .errors import InvalidArgumentError, NotConvergedError, PoorFitWarning
-from .images import View
-from .projection import as_projection
-from .sky import Direction, as_direction, sky_model_from, sky_model_name
+from ._keywords import check_keywords
+from ._types import ArrayLike, SkyModelLike
+from .images import TransferLike, View
+from .projection import ProjectionLike, as_projection
+from .sky import Direction, DirectionLike, as_direction, sky_model_from, sky_model_name
 
 _REFINE_SUN = {"off": N.REFINE_SUN_OFF, "full": N.REFINE_SUN_FULL, "azimuth": N.REFINE_SUN_AZIMUTH}
 _ROBUST = {"auto": N.ROBUST_AUTO, "off": N.ROBUST_OFF, "ransac": N.ROBUST_RANSAC}
@@ -44,14 +48,15 @@ def _angle_between(a, b):
     return math.acos(max(-1.0, min(1.0, c)))
 
 
-def effective_turbidity_bounds(sky_model, turbidity_min=0.0, turbidity_max=0.0):
+def effective_turbidity_bounds(sky_model: SkyModelLike, turbidity_min: float = 0.0,
+                               turbidity_max: float = 0.0) -> Tuple[float, float]:
     """The (min, max) a fit uses: the options' bounds with 0 replaced by the sky model's domain
     (Preetham [1.7, 25], Hosek–Wilkie [1, 10])."""
     lo, hi = _MODEL_DOMAIN.get(sky_model_from(sky_model), (float("nan"), float("nan")))
     return (turbidity_min if turbidity_min else lo, turbidity_max if turbidity_max else hi)
 
 
-def poor_fit_reasons(result, options, given_sun=None):
+def poor_fit_reasons(result: Any, options: Any, given_sun: Any = None) -> List[str]:
     """Human-readable reasons, one per poor-fit flag of an aerial_estimate_result (ctypes struct)
     fitted with `options` (aerial_estimate_options struct); given_sun: the sun passed in (for how
     far the refined one moved)."""
@@ -132,20 +137,20 @@ class EstimateResult:
     residual_rms: float = 0.0
     model_sigma: float = 0.0
     warnings: List[str] = field(default_factory=list)
-    options: Optional[dict] = field(repr=False, default=None)
+    options: Optional[Dict[str, Any]] = field(repr=False, default=None)
 
     @property
-    def usable(self):
+    def usable(self) -> bool:
         """False when the fit failed or the sky has no usable structure (ESTIMATE_NO_STRUCTURE)."""
         return self.termination != "failure" and not self.flags & N.ESTIMATE_NO_STRUCTURE
 
     @property
-    def poor_fit(self):
+    def poor_fit(self) -> bool:
         """AERIAL_ESTIMATE_POOR_FIT: do not trust T (reasons in `warnings`)."""
         return bool(self.flags & N.ESTIMATE_POOR_FIT)
 
     @classmethod
-    def from_c(cls, r, options=None, given_sun=None):
+    def from_c(cls, r: Any, options: Any = None, given_sun: Any = None) -> "EstimateResult":
         """From an aerial_estimate_result; options (aerial_estimate_options struct) and given_sun
         (the sun passed in) make the warnings name thresholds and how far the sun moved."""
         if options is None:
@@ -166,7 +171,7 @@ class EstimateResult:
             options=_options_dict(options))
 
 
-def warn_poor_fit(result, function, stacklevel=3):
+def warn_poor_fit(result: Optional[EstimateResult], function: str, stacklevel: int = 3) -> None:
     """warnings.warn(PoorFitWarning) with the reasons when the result is flagged POOR_FIT."""
     if result is not None and result.poor_fit:
         _warnings.warn(PoorFitWarning(
@@ -175,7 +180,7 @@ def warn_poor_fit(result, function, stacklevel=3):
                "; ".join(result.warnings)), result=result), stacklevel=stacklevel + 1)
 
 
-def estimate_options(**options):
+def estimate_options(**options: Any) -> Any:
     """aerial_estimate_options from aerial_estimate_options_defaults() with keyword overrides.
 
     robust_mode may be 'auto' | 'off' | 'ransac'; refine_sun 'off' | 'full' (zenith and azimuth;
@@ -184,10 +189,14 @@ def estimate_options(**options):
     turbidity_min/max 0 (the default) = the sky model's domain. sky_mask (R8 uint8 H×W) is handled
     by the callers (it must stay alive during the call).
     """
+    check_keywords("estimate_options", options, _OPTION_FIELDS)
+    return _estimate_options(options)
+
+
+def _estimate_options(options: Dict[str, Any]) -> Any:
+    """estimate_options() of keywords the public caller has checked (check_keywords)."""
     o = N.defaults(N.EstimateOptions_c, "aerial_estimate_options_defaults")
     for k, v in options.items():
-        if k not in _OPTION_FIELDS:
-            raise TypeError("unknown estimate option %r (known: %s)" % (k, ", ".join(_OPTION_FIELDS)))
         if v is None:
             continue
         if k == "robust_mode" and isinstance(v, str):
@@ -229,18 +238,24 @@ def _run(fn, args, result, options, given_sun):
     return r
 
 
-def estimate_turbidity(sky, sun, projection=None, *, sky_mask=None, transfer=None, **options):
+def estimate_turbidity(sky: ArrayLike, sun: DirectionLike, projection: ProjectionLike = None, *,
+                       sky_mask: Optional[ArrayLike] = None,
+                       transfer: Optional[TransferLike] = None,
+                       **options: Any) -> EstimateResult:
     """Estimate T from a sky frame (uint8 sRGB or float32 linear, H×W×3|4) and the sun direction.
 
     projection: Projection / kind name / None (fisheye-equidistant of the frame's size).
     options: aerial_estimate_options fields (sample_count=, seed=, robust_mode=, refine_sun=,
     sky_model='preetham'|'hosek-wilkie', ground_albedo=, circumsolar_rad=, poor_fit_*=, ...).
     Raises NotConvergedError (with .result) when the solver gave up; warns PoorFitWarning (the
-    reasons also in result.warnings) when the library flags the fit as poor.
+    reasons also in result.warnings) when the library flags the fit as poor. A float64 (or other
+    non-float32) sky is converted to float32 (one copy); uint8/float32 are read in place.
     """
+    check_keywords("estimate_turbidity", options, _OPTION_FIELDS,
+                   ("sky", "sun", "projection", "sky_mask", "transfer"))
     v = View(sky, "sky", transfer=transfer)
     proj = as_projection(projection, width=v.c.width, height=v.c.height)
-    o = estimate_options(**options)
+    o = _estimate_options(options)
     mask_view = None
     if sky_mask is not None:
         mask_view = View(sky_mask, "sky_mask", format="r8")
@@ -251,9 +266,12 @@ def estimate_turbidity(sky, sun, projection=None, *, sky_mask=None, transfer=Non
                 (v.ref, ctypes.byref(proj), sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 
 
-def estimate_turbidity_samples(directions, luminance, sun, **options):
+def estimate_turbidity_samples(directions: ArrayLike, luminance: ArrayLike, sun: DirectionLike,
+                               **options: Any) -> EstimateResult:
     """Estimate T from explicit samples: directions (N, 2) [zenith_rad, azimuth_rad] and
     relative luminances (N,), any positive scale. Options and warnings as estimate_turbidity()."""
+    check_keywords("estimate_turbidity_samples", options, _OPTION_FIELDS,
+                   ("directions", "luminance", "sun"))
     d = np.ascontiguousarray(directions, dtype=np.float64)
     lum = np.ascontiguousarray(luminance, dtype=np.float64).reshape(-1)
     if d.ndim != 2 or d.shape[1] != 2 or d.shape[0] != lum.shape[0]:
@@ -261,7 +279,7 @@ def estimate_turbidity_samples(directions, luminance, sun, **options):
                                    % (d.shape, lum.shape[0]))
     # aerial_direction is two doubles: a C-contiguous (N, 2) float64 array has its layout.
     dirs = d.ctypes.data_as(ctypes.POINTER(N.Direction_c)) if d.shape[0] else None
-    o = estimate_options(**options)
+    o = _estimate_options(options)
     r = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
     sun_c = as_direction(sun, "sun")
     return _run("aerial_estimate_turbidity_samples",
@@ -269,8 +287,9 @@ def estimate_turbidity_samples(directions, luminance, sun, **options):
                  sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 
 
-def airlight_estimate(sky, projection=None, band_rad=np.radians(10.0), percentile=95.0,
-                      transfer=None):
+def airlight_estimate(sky: ArrayLike, projection: ProjectionLike = None,
+                      band_rad: float = float(np.radians(10.0)), percentile: float = 95.0,
+                      transfer: Optional[TransferLike] = None) -> np.ndarray:
     """I∞,c: robust high percentile of the horizon band's sky pixels → np.array(3), linear RGB."""
     v = View(sky, "sky", transfer=transfer)
     proj = as_projection(projection, width=v.c.width, height=v.c.height)
@@ -280,8 +299,9 @@ def airlight_estimate(sky, projection=None, band_rad=np.radians(10.0), percentil
     return np.array(out[:])
 
 
-def airlight_ring_estimate(sky, ring_count, projection=None, band_rad=np.radians(10.0),
-                           percentile=95.0, transfer=None):
+def airlight_ring_estimate(sky: ArrayLike, ring_count: int, projection: ProjectionLike = None,
+                           band_rad: float = float(np.radians(10.0)), percentile: float = 95.0,
+                           transfer: Optional[TransferLike] = None) -> np.ndarray:
     """Per-azimuth airlight: (ring_count, 3) float32, sector k centred at azimuth 2πk/ring_count
     (the airlight_ring argument of apply/remove/transfer)."""
     v = View(sky, "sky", transfer=transfer)
@@ -290,3 +310,8 @@ def airlight_ring_estimate(sky, ring_count, projection=None, band_rad=np.radians
     N.call("aerial_airlight_ring_estimate", v.ref, ctypes.byref(proj), float(band_rad),
            float(percentile), int(ring_count), out.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
     return out
+
+
+__all__ = ["EstimateResult", "airlight_estimate", "airlight_ring_estimate",
+           "effective_turbidity_bounds", "estimate_options", "estimate_turbidity",
+           "estimate_turbidity_samples"]

@@ -11,9 +11,13 @@ max(ransac_threshold, 3·model_sigma); circumsolar samples (within circumsolar_r
 not fitted. matplotlib is imported only when a plot is made.
 """
 
+from __future__ import annotations
+
 import math
+from typing import Any, Dict, Optional
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _native as N
 from .errors import InvalidArgumentError
@@ -41,7 +45,8 @@ def _model_luminance(model, turbidity, albedo, sun, theta, azimuth, gamma):
     return y, 1.0
 
 
-def fit_samples(result, directions, luminance, sun=None):
+def fit_samples(result: Any, directions: ArrayLike, luminance: ArrayLike,
+                sun: Any = None) -> Dict[str, Any]:
     """The fit of `result` (an EstimateResult) at its samples, recomputed through the ABI.
 
     directions: (N, 2) [zenith_rad, azimuth_rad]; luminance: (N,) any positive scale (the
@@ -107,8 +112,9 @@ def _import_matplotlib():
     return Figure
 
 
-def plot_fit(result, directions, luminance, sun=None, path=None, ax=None, *, title=None,
-             dpi=100):
+def plot_fit(result: Any, directions: ArrayLike, luminance: ArrayLike, sun: Any = None,
+             path: Any = None, ax: Any = None, *, title: Optional[str] = None,
+             dpi: int = 100) -> Any:
     """Plot the samples of an estimate against its fitted model: two panels, luminance
     (normalised to the model's zenith) over the angle to the sun γ and over the view zenith θ,
     log y-axis. Inliers, outliers (|log residual| above the library's threshold) and circumsolar

@@ -1,20 +1,25 @@
 """Sky-frame projections: pixel ↔ sky direction (zenith from up, azimuth clockwise from north)."""
 
+from __future__ import annotations
+
 import ctypes
+from typing import Any, Mapping, Optional, Tuple, Union
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _native as N
+from ._keywords import check_keywords
 from .sky import Direction, as_direction
 
 
-def projection_from_name(name):
+def projection_from_name(name: str) -> int:
     out = ctypes.c_int32()
     N.call("aerial_projection_from_name", N.encode(name, "name"), ctypes.byref(out))
     return out.value
 
 
-def projection_name(kind):
+def projection_name(kind: int) -> Optional[str]:
     return N.decode(N.call_value("aerial_projection_name", int(kind)))
 
 
@@ -25,8 +30,11 @@ class Projection:
     _FIELDS = ("kind", "width", "height", "fov_rad", "north_rad", "camera_matrix", "distortion",
                "rotation")
 
-    def __init__(self, kind=None, width=None, height=None, fov_rad=None, north_rad=None,
-                 camera_matrix=None, distortion=None, rotation=None):
+    def __init__(self, kind: Union[str, int, None] = None, width: Optional[int] = None,
+                 height: Optional[int] = None, fov_rad: Optional[float] = None,
+                 north_rad: Optional[float] = None, camera_matrix: Optional[ArrayLike] = None,
+                 distortion: Optional[ArrayLike] = None,
+                 rotation: Optional[ArrayLike] = None) -> None:
         self.kind = kind
         self.width = width
         self.height = height
@@ -37,13 +45,15 @@ class Projection:
         self.rotation = rotation
         self._calibration_c = None
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return "Projection(%s)" % ", ".join("%s=%r" % (f, getattr(self, f)) for f in self._FIELDS
                                             if getattr(self, f) is not None)
 
     @classmethod
-    def from_calibration(cls, path, width=None, height=None, **kw):
+    def from_calibration(cls, path: Any, width: Optional[int] = None, height: Optional[int] = None,
+                         **kw: Any) -> "Projection":
         """Kannala–Brandt K and D from an OpenCV YAML/JSON calibration file."""
+        check_keywords("Projection.from_calibration", kw, cls._FIELDS, ("path",))
         p = cls(width=width, height=height, **kw)
         c = p.to_c()
         N.call("aerial_projection_load_calibration", ctypes.byref(c), N.encode(path, "path"))
@@ -52,7 +62,7 @@ class Projection:
         p.distortion = list(c.distortion)
         return p
 
-    def to_c(self):
+    def to_c(self) -> Any:
         c = N.defaults(N.Projection_c, "aerial_projection_defaults")
         if self.kind is not None:
             c.kind = projection_from_name(self.kind) if isinstance(self.kind, str) else int(self.kind)
@@ -72,7 +82,7 @@ class Projection:
                 setattr(c, f, (ctypes.c_double * n)(*a))
         return c
 
-    def pixel_to_direction(self, x, y):
+    def pixel_to_direction(self, x: float, y: float) -> Optional[Direction]:
         """Direction at pixel (x, y) (centres at integer + 0.5), or None outside the domain."""
         c = self.to_c()
         d = N.Direction_c()
@@ -81,7 +91,7 @@ class Projection:
                ctypes.byref(d), ctypes.byref(valid))
         return Direction(d.zenith_rad, d.azimuth_rad) if valid.value else None
 
-    def direction_to_pixel(self, direction):
+    def direction_to_pixel(self, direction: Any) -> Optional[Tuple[float, float]]:
         """(x, y) where a direction lands, or None outside the image."""
         c = self.to_c()
         x, y = ctypes.c_double(), ctypes.c_double()
@@ -91,7 +101,12 @@ class Projection:
         return (x.value, y.value) if valid.value else None
 
 
-def as_projection(projection=None, width=None, height=None):
+ProjectionLike = Union[Projection, str, Mapping[str, Any], None]
+"""A Projection, a kind name, a dict of Projection fields, or None (the default for the frame)."""
+
+
+def as_projection(projection: Any = None, width: Optional[int] = None,
+                  height: Optional[int] = None) -> Any:
     """A Projection_c from a Projection / kind name / dict, with the image size filled in."""
     if isinstance(projection, N.Projection_c):
         return projection
@@ -102,6 +117,7 @@ def as_projection(projection=None, width=None, height=None):
     elif isinstance(projection, str):
         p = Projection(kind=projection)
     elif isinstance(projection, dict):
+        check_keywords("Projection", projection, Projection._FIELDS)
         p = Projection(**projection)
     else:
         raise TypeError("projection: expected a Projection, kind name, dict or None")

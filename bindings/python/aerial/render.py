@@ -5,16 +5,28 @@ depth: float32 H×W metres, 0 or +inf = no geometry (those pixels are left bit-i
 By default a new output array is returned; out=image works in place.
 """
 
+from __future__ import annotations
+
 import ctypes
 from dataclasses import dataclass
+from typing import Any, List, Optional, Tuple, Union
 
 import numpy as np
 
 from . import _native as N
-from .atmosphere import as_atmosphere
+from .atmosphere import AtmosphereLike, as_atmosphere
 from .context import context_for
 from .errors import InvalidArgumentError
-from .images import View, output_array
+from ._keywords import check_keywords
+from ._types import ArrayLike, RGBLike
+from .context import Context
+from .images import FormatLike, TransferLike, View, output_array
+
+_ATMOSPHERE_FIELDS = ("turbidity", "observer_height_m", "model")
+_APPLY_NAMED = ("image", "depth", "atmosphere", "airlight_rgb", "out", "context", "exact",
+                "thread_count", "mask", "view_azimuth", "airlight_ring", "format", "transfer",
+                "return_report")
+RenderResult = Union[np.ndarray, Tuple[np.ndarray, "RenderReport"]]
 
 
 @dataclass
@@ -25,8 +37,10 @@ class RenderReport:
     pixels_below_floor: int
 
 
-def render_options(airlight_rgb=None, *, exact=None, thread_count=None, remove_gamma_floor=None,
-                   target_airlight_rgb=None, remove_fail_below_floor=None):
+def render_options(airlight_rgb: Optional[RGBLike] = None, *, exact: Optional[bool] = None,
+                   thread_count: Optional[int] = None, remove_gamma_floor: Optional[float] = None,
+                   target_airlight_rgb: Optional[RGBLike] = None,
+                   remove_fail_below_floor: Optional[bool] = None) -> Any:
     o = N.defaults(N.RenderOptions_c, "aerial_render_options_defaults")
     if remove_fail_below_floor is not None:
         o.remove_fail_below_floor = int(bool(remove_fail_below_floor))
@@ -44,7 +58,7 @@ def render_options(airlight_rgb=None, *, exact=None, thread_count=None, remove_g
     return o
 
 
-def _rgb(v, name):
+def _rgb(v: RGBLike, name: str) -> List[float]:
     a = np.asarray(v, dtype=np.float64).reshape(-1)
     if a.shape[0] == 1:
         a = np.repeat(a, 3)
@@ -61,7 +75,8 @@ class _Call:
         self.src = View(image, "src", format=format, transfer=transfer)
         self.depth = View(depth, "depth", format="r32f")
         if out is not None:
-            output_array(out, "out")
+            # never converted: the exact dtype of the (possibly converted) source
+            output_array(out, "out", self.src.array.dtype if out is not image else None)
         if out is None:
             # Start from a copy so that pixels the library leaves alone (no geometry, masked) hold
             # the source values whether or not it writes them into a separate dst.
@@ -107,21 +122,37 @@ def _run(fn, context, atmospheres, image, depth, out, format, transfer, options,
     return call.result(return_report)
 
 
-def apply(image, depth, atmosphere=None, airlight_rgb=(1.0, 1.0, 1.0), *, out=None, context=None,
-          exact=None, thread_count=None, mask=None, view_azimuth=None, airlight_ring=None,
-          format=None, transfer=None, return_report=False, **atmosphere_fields):
-    """Eq. 16: I = I0·Γ(s) + I∞·(1 − Γ(s)) per pixel with s = depth."""
+def apply(image: ArrayLike, depth: ArrayLike, atmosphere: AtmosphereLike = None,
+          airlight_rgb: RGBLike = (1.0, 1.0, 1.0), *, out: Optional[np.ndarray] = None,
+          context: Optional[Context] = None, exact: Optional[bool] = None,
+          thread_count: Optional[int] = None, mask: Optional[ArrayLike] = None,
+          view_azimuth: Optional[ArrayLike] = None, airlight_ring: Optional[ArrayLike] = None,
+          format: Optional[FormatLike] = None, transfer: Optional[TransferLike] = None,
+          return_report: bool = False, **atmosphere_fields: Any) -> RenderResult:
+    """Eq. 16: I = I0·Γ(s) + I∞·(1 − Γ(s)) per pixel with s = depth.
+
+    image/depth: uint8 or float32 arrays are read in place; float64, other dtypes and lists are
+    converted to float32 once (the result is then float32). atmosphere_fields: turbidity=,
+    observer_height_m=, model= (override `atmosphere`)."""
+    check_keywords("apply", atmosphere_fields, _ATMOSPHERE_FIELDS, _APPLY_NAMED)
     o = render_options(airlight_rgb, exact=exact, thread_count=thread_count)
     return _run("aerial_apply", context, [as_atmosphere(atmosphere, **atmosphere_fields)], image,
                 depth, out, format, transfer, o, mask, view_azimuth, airlight_ring, return_report)
 
 
-def remove(image, depth, atmosphere=None, airlight_rgb=(1.0, 1.0, 1.0), *, out=None,
-           context=None, exact=None, thread_count=None, remove_gamma_floor=None,
-           remove_fail_below_floor=None, mask=None, view_azimuth=None, airlight_ring=None,
-           format=None, transfer=None, return_report=False, **atmosphere_fields):
+def remove(image: ArrayLike, depth: ArrayLike, atmosphere: AtmosphereLike = None,
+           airlight_rgb: RGBLike = (1.0, 1.0, 1.0), *, out: Optional[np.ndarray] = None,
+           context: Optional[Context] = None, exact: Optional[bool] = None,
+           thread_count: Optional[int] = None, remove_gamma_floor: Optional[float] = None,
+           remove_fail_below_floor: Optional[bool] = None, mask: Optional[ArrayLike] = None,
+           view_azimuth: Optional[ArrayLike] = None, airlight_ring: Optional[ArrayLike] = None,
+           format: Optional[FormatLike] = None, transfer: Optional[TransferLike] = None,
+           return_report: bool = False, **atmosphere_fields: Any) -> RenderResult:
     """Inverse Eq. 16: I0 = I∞ + (I − I∞) / max(Γ, remove_gamma_floor), clamped below at 0.
-    remove_fail_below_floor=True: OutOfDomainError (nothing written) where the floor would clamp."""
+    remove_fail_below_floor=True: OutOfDomainError (nothing written) where the floor would clamp.
+    Inputs convert as for apply()."""
+    check_keywords("remove", atmosphere_fields, _ATMOSPHERE_FIELDS,
+                   _APPLY_NAMED + ("remove_gamma_floor", "remove_fail_below_floor"))
     o = render_options(airlight_rgb, exact=exact, thread_count=thread_count,
                        remove_gamma_floor=remove_gamma_floor,
                        remove_fail_below_floor=remove_fail_below_floor)
@@ -129,10 +160,15 @@ def remove(image, depth, atmosphere=None, airlight_rgb=(1.0, 1.0, 1.0), *, out=N
                 depth, out, format, transfer, o, mask, view_azimuth, airlight_ring, return_report)
 
 
-def transfer(image, depth, from_atmosphere, to_atmosphere, from_airlight_rgb=(1.0, 1.0, 1.0),
-             to_airlight_rgb=(1.0, 1.0, 1.0), *, out=None, context=None, exact=None,
-             thread_count=None, remove_gamma_floor=None, mask=None, view_azimuth=None,
-             airlight_ring=None, format=None, transfer=None, return_report=False):
+def transfer(image: ArrayLike, depth: ArrayLike, from_atmosphere: AtmosphereLike,
+             to_atmosphere: AtmosphereLike, from_airlight_rgb: RGBLike = (1.0, 1.0, 1.0),
+             to_airlight_rgb: RGBLike = (1.0, 1.0, 1.0), *, out: Optional[np.ndarray] = None,
+             context: Optional[Context] = None, exact: Optional[bool] = None,
+             thread_count: Optional[int] = None, remove_gamma_floor: Optional[float] = None,
+             mask: Optional[ArrayLike] = None, view_azimuth: Optional[ArrayLike] = None,
+             airlight_ring: Optional[ArrayLike] = None, format: Optional[FormatLike] = None,
+             transfer: Optional[TransferLike] = None,
+             return_report: bool = False) -> RenderResult:
     """Eq. 18: re-render an image seen through `from_atmosphere` as seen through `to_atmosphere`:
     I = I∞² + (I − I∞¹)·(I∞²/I∞¹)·min(Γ²/Γ¹, 1/remove_gamma_floor), clamped below at 0."""
     o = render_options(from_airlight_rgb, exact=exact, thread_count=thread_count,
@@ -140,3 +176,6 @@ def transfer(image, depth, from_atmosphere, to_atmosphere, from_airlight_rgb=(1.
     return _run("aerial_transfer", context,
                 [as_atmosphere(from_atmosphere), as_atmosphere(to_atmosphere)], image, depth, out,
                 format, transfer, o, mask, view_azimuth, airlight_ring, return_report)
+
+
+__all__ = ["RenderReport", "apply", "remove", "render_options", "transfer"]

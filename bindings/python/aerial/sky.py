@@ -1,19 +1,29 @@
 """Sky models — Preetham (docs/equations.md §2, Eq. 6) and Hosek–Wilkie 2012 (docs/equations.md §6) — queries and sky
 synthesis into images."""
 
+from __future__ import annotations
+
 import ctypes
-from collections import namedtuple
+from typing import Any, NamedTuple, Optional, Tuple, Union
 
 import numpy as np
+from numpy.typing import ArrayLike, DTypeLike
 
 from . import _native as N
 from .errors import NotFoundError
 from .images import View, output_array
 
-Direction = namedtuple("Direction", "zenith_rad azimuth_rad")
+class Direction(NamedTuple):
+    """A sky direction: zenith angle from up and azimuth clockwise from north (radians)."""
+    zenith_rad: float
+    azimuth_rad: float
 
 
-def as_direction(d, name="direction"):
+DirectionLike = Union[Direction, Tuple[float, float], Any]
+"""A Direction, a (zenith_rad, azimuth_rad) pair, or an object with those two fields."""
+
+
+def as_direction(d: Any, name: str = "direction") -> Any:
     """A Direction_c from a Direction / (zenith_rad, azimuth_rad) pair / object with the fields."""
     if isinstance(d, N.Direction_c):
         return d
@@ -29,12 +39,12 @@ def as_direction(d, name="direction"):
 SKY_MODELS = ("preetham", "hosek-wilkie")  # index = aerial_sky_model value
 
 
-def sky_model_name(sky_model):
+def sky_model_name(sky_model: int) -> Optional[str]:
     """aerial_sky_model_name(): 'preetham' | 'hosek-wilkie', None for an unknown value."""
     return N.decode(N.call_value("aerial_sky_model_name", int(sky_model)))
 
 
-def sky_model_from(sky_model, name="sky_model"):
+def sky_model_from(sky_model: Union[str, int], name: str = "sky_model") -> int:
     """The aerial_sky_model value of 'preetham' | 'hosek-wilkie' (any case, '_' or '-'), or of an
     int (passed on as is: the library checks it). Unknown names raise NotFoundError."""
     if isinstance(sky_model, str):
@@ -50,7 +60,8 @@ def sky_model_from(sky_model, name="sky_model"):
     return int(sky_model)
 
 
-def hosek_wilkie_xyz(turbidity, ground_albedo, sun_elevation_rad, view_zenith_rad, gamma_rad):
+def hosek_wilkie_xyz(turbidity: ArrayLike, ground_albedo: ArrayLike, sun_elevation_rad: ArrayLike,
+                     view_zenith_rad: ArrayLike, gamma_rad: ArrayLike) -> np.ndarray:
     """Hosek–Wilkie 2012 radiance F·L_M of the X, Y, Z channels (Y·683 is cd/m²) at view zenith θ
     and angle γ to the sun, for a sun elevation η (aerial_sky_hosek_wilkie_xyz, docs/equations.md §6).
 
@@ -72,7 +83,8 @@ def hosek_wilkie_xyz(turbidity, ground_albedo, sun_elevation_rad, view_zenith_ra
     return out.reshape(shape + (3,))
 
 
-def attenuation_turbidity_of_hosek_wilkie(turbidity, ground_albedo, sun_zenith_rad):
+def attenuation_turbidity_of_hosek_wilkie(turbidity: float, ground_albedo: float,
+                                          sun_zenith_rad: float) -> float:
     """The Preetham T whose luminance distribution best matches a Hosek–Wilkie sky of turbidity T,
     ground albedo and sun zenith: the T that drives Γ, LUTs and apply (an estimate's
     attenuation_turbidity for sky_model='hosek-wilkie')."""
@@ -82,7 +94,8 @@ def attenuation_turbidity_of_hosek_wilkie(turbidity, ground_albedo, sun_zenith_r
     return out.value
 
 
-def luminance_ratio(turbidity, sun, view, reference=(0.0, 0.0)):
+def luminance_ratio(turbidity: float, sun: DirectionLike, view: DirectionLike,
+                    reference: DirectionLike = (0.0, 0.0)) -> float:
     """Y(view)/Y(reference) = F(θ,γ)/F(θ_ref,γ_ref) (Eq. 6, 9)."""
     out = ctypes.c_double()
     N.call("aerial_sky_luminance_ratio", float(turbidity), as_direction(sun, "sun"),
@@ -90,7 +103,7 @@ def luminance_ratio(turbidity, sun, view, reference=(0.0, 0.0)):
     return out.value
 
 
-def xyY(turbidity, sun, view):
+def xyY(turbidity: float, sun: DirectionLike, view: DirectionLike) -> np.ndarray:
     """Preetham sky colour: np.array([x, y, Y cd/m²])."""
     out = (ctypes.c_double * 3)()
     N.call("aerial_sky_xyY", float(turbidity), as_direction(sun, "sun"), as_direction(view, "view"),
@@ -98,16 +111,20 @@ def xyY(turbidity, sun, view):
     return np.array(out[:], dtype=np.float64)
 
 
-def zenith_xyY(turbidity, sun_zenith_rad):
+def zenith_xyY(turbidity: float, sun_zenith_rad: float) -> np.ndarray:
     """Zenith (x_z, y_z, Y_z cd/m²) for a sun zenith angle."""
     out = (ctypes.c_double * 3)()
     N.call("aerial_sky_zenith_xyY", float(turbidity), float(sun_zenith_rad), out)
     return np.array(out[:], dtype=np.float64)
 
 
-def sky_render(width=None, height=None, *, turbidity=None, sun=None, exposure=None,
-               projection=None, sky_model=None, ground_albedo=None, dtype=np.float32, channels=3,
-               transfer=None, out=None, return_luminance_max=False):
+def sky_render(width: Optional[int] = None, height: Optional[int] = None, *,
+               turbidity: Optional[float] = None, sun: Optional[DirectionLike] = None,
+               exposure: Optional[float] = None, projection: Any = None,
+               sky_model: Union[str, int, None] = None, ground_albedo: Optional[float] = None,
+               dtype: DTypeLike = np.float32, channels: int = 3,
+               transfer: Union[str, int, None] = None, out: Optional[np.ndarray] = None,
+               return_luminance_max: bool = False) -> Union[np.ndarray, Tuple[np.ndarray, float]]:
     """Render a sky → numpy image (float32 linear, or uint8 sRGB for dtype=uint8).
 
     sky_model: 'preetham' (default) | 'hosek-wilkie' (or the aerial_sky_model int); ground_albedo
@@ -143,3 +160,8 @@ def sky_render(width=None, height=None, *, turbidity=None, sun=None, exposure=No
     lmax = ctypes.c_double()
     N.call("aerial_sky_render", ctypes.byref(desc), v.ref, ctypes.byref(lmax))
     return (out, lmax.value) if return_luminance_max else out
+
+
+__all__ = ["SKY_MODELS", "Direction", "as_direction", "attenuation_turbidity_of_hosek_wilkie",
+           "hosek_wilkie_xyz", "luminance_ratio", "sky_model_from", "sky_model_name", "sky_render",
+           "xyY", "zenith_xyY"]

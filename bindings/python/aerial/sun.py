@@ -1,27 +1,34 @@
 """Solar position (NREL SPA) from UTC time and place; ISO 8601 parsing; sun detection in a frame."""
 
+from __future__ import annotations
+
 import ctypes
 import datetime as _dt
-from collections import namedtuple
+from typing import Any, NamedTuple, Optional, Tuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _native as N
-from .images import View
-from .projection import as_projection
+from .images import TransferLike, View
+from .projection import ProjectionLike, as_projection
 from .sky import Direction
 
-SunPosition = namedtuple("SunPosition", "zenith_rad azimuth_rad apparent_zenith_rad")
+class SunPosition(NamedTuple):
+    """The sun's zenith and azimuth (clockwise from north) and refraction-corrected zenith (rad)."""
+    zenith_rad: float
+    azimuth_rad: float
+    apparent_zenith_rad: float
 
 
-def parse_utc(text):
+def parse_utc(text: str) -> float:
     """ISO 8601 UTC time ('2013-05-27T15:45:00Z') → seconds since the Unix epoch."""
     out = ctypes.c_double()
     N.call("aerial_parse_utc", N.encode(text, "text"), ctypes.byref(out))
     return out.value
 
 
-def _unix_time(t):
+def _unix_time(t: Any) -> float:
     if isinstance(t, str):
         return parse_utc(t)
     if isinstance(t, _dt.datetime):
@@ -33,8 +40,10 @@ def _unix_time(t):
     return float(t)
 
 
-def sun_position(time, latitude_deg, longitude_deg, elevation_m=None, *, pressure_mbar=None,
-                 temperature_c=None, delta_t_s=None):
+def sun_position(time: Any, latitude_deg: float, longitude_deg: float,
+                 elevation_m: Optional[float] = None, *, pressure_mbar: Optional[float] = None,
+                 temperature_c: Optional[float] = None,
+                 delta_t_s: Optional[float] = None) -> SunPosition:
     """SunPosition(zenith_rad, azimuth_rad, apparent_zenith_rad) for a UTC time.
 
     time: Unix seconds, an ISO 8601 string, a datetime (naive = UTC) or numpy datetime64.
@@ -54,7 +63,8 @@ def sun_position(time, latitude_deg, longitude_deg, elevation_m=None, *, pressur
     return SunPosition(p.zenith_rad, p.azimuth_rad, p.apparent_zenith_rad)
 
 
-def sun_detect(sky, projection=None, transfer=None):
+def sun_detect(sky: ArrayLike, projection: ProjectionLike = None,
+               transfer: Optional[TransferLike] = None) -> Tuple[Direction, float]:
     """(Direction, confidence ∈ [0,1]) of the sun found in a sky frame."""
     v = View(sky, "sky", transfer=transfer)
     proj = as_projection(projection, width=v.c.width, height=v.c.height)
@@ -62,3 +72,6 @@ def sun_detect(sky, projection=None, transfer=None):
     conf = ctypes.c_double()
     N.call("aerial_sun_detect", v.ref, ctypes.byref(proj), ctypes.byref(d), ctypes.byref(conf))
     return Direction(d.zenith_rad, d.azimuth_rad), conf.value
+
+
+__all__ = ["SunPosition", "parse_utc", "sun_detect", "sun_position"]

@@ -7,20 +7,26 @@
                 refill_lut(r.lut_turbidity)
 """
 
+from __future__ import annotations
+
 import ctypes
 import threading
 from dataclasses import dataclass
-from typing import Optional
+from typing import Any, Optional
+
+import numpy as np
 
 from . import _native as N
 from ._handle import NativeHandle
 from .atmosphere import model_from_name
-from .context import context_for
+from .context import Context, context_for
 from .errors import InvalidArgumentError
-from .estimate import EstimateResult, estimate_options, warn_poor_fit
-from .images import View, _array_from_view
-from .projection import as_projection
-from .sky import as_direction
+from ._keywords import check_keywords
+from ._types import ArrayLike, PathLike
+from .estimate import _OPTION_FIELDS, EstimateResult, _estimate_options, warn_poor_fit
+from .images import TransferLike, View, _array_from_view
+from .projection import ProjectionLike, as_projection
+from .sky import DirectionLike, as_direction
 
 _TRACKER_FIELDS = ("process_noise_per_sqrt_s", "measurement_sigma_min", "sky_change_threshold",
                    "probe_count", "sun_change_rad", "max_skip_s", "lut_tolerance",
@@ -28,13 +34,16 @@ _TRACKER_FIELDS = ("process_noise_per_sqrt_s", "measurement_sigma_min", "sky_cha
 _TRACKER_INT_FIELDS = ("probe_count", "model")
 
 
-def tracker_options(**options):
+def tracker_options(**options: Any) -> Any:
     """aerial_tracker_options from aerial_tracker_options_defaults() with keyword overrides
     (model may be a name: 'morales2014' | 'zhao' | 'preetham1999')."""
+    check_keywords("tracker_options", options, _TRACKER_FIELDS)
+    return _tracker_options(options)
+
+
+def _tracker_options(options: dict) -> Any:
     o = N.defaults(N.TrackerOptions_c, "aerial_tracker_options_defaults")
     for k, v in options.items():
-        if k not in _TRACKER_FIELDS:
-            raise TypeError("unknown tracker option %r (known: %s)" % (k, ", ".join(_TRACKER_FIELDS)))
         if v is None:
             continue
         if k == "model" and isinstance(v, str):
@@ -62,7 +71,7 @@ class TrackerResult:
     attenuation_turbidity_sigma: float = 0.0
 
     @classmethod
-    def from_c(cls, r, options=None, given_sun=None):
+    def from_c(cls, r: Any, options: Any = None, given_sun: Any = None) -> "TrackerResult":
         return cls(r.turbidity, r.turbidity_sigma, bool(r.estimated), bool(r.sky_changed),
                    bool(r.lut_rebuilt), r.lut_turbidity,
                    EstimateResult.from_c(r.estimate, options, given_sun) if r.estimated else None,
@@ -82,8 +91,10 @@ class Tracker(NativeHandle):
     _destroy = "aerial_tracker_destroy"
     _label = "tracker"
 
-    def __init__(self, context=None, *, camera=None, **options):
-        o = tracker_options(**options)
+    def __init__(self, context: Optional[Context] = None, *, camera: Any = None,
+                 **options: Any) -> None:
+        check_keywords("Tracker", options, _TRACKER_FIELDS, ("context", "camera"))
+        o = _tracker_options(options)
         handle = ctypes.c_void_p()
         with context_for(context, camera) as ctx:
             N.call("aerial_tracker_create", ctx.handle, ctypes.byref(o), ctypes.byref(handle))
@@ -91,8 +102,9 @@ class Tracker(NativeHandle):
         self._lock = threading.Lock()
         self.options = o
 
-    def update(self, frame, sun, time_s, projection=None, *, sky_mask=None, transfer=None,
-               **estimate_opts):
+    def update(self, frame: ArrayLike, sun: DirectionLike, time_s: float,
+               projection: ProjectionLike = None, *, sky_mask: Optional[ArrayLike] = None,
+               transfer: Optional[TransferLike] = None, **estimate_opts: Any) -> TrackerResult:
         """Feed one frame (uint8 sRGB or float32 linear, H×W×3|4) taken at time_s (seconds,
         non-decreasing) with the sun direction → TrackerResult.
 
@@ -102,9 +114,11 @@ class Tracker(NativeHandle):
         first frame with a usable sky; InvalidArgumentError when time_s decreases. A frame whose
         estimate is flagged poor warns PoorFitWarning (reasons in result.estimate.warnings).
         """
+        check_keywords("Tracker.update", estimate_opts, _OPTION_FIELDS,
+                       ("frame", "sun", "time_s", "projection", "sky_mask", "transfer"))
         v = View(frame, "frame", transfer=transfer)
         proj = as_projection(projection, width=v.c.width, height=v.c.height)
-        o = estimate_options(**estimate_opts)
+        o = _estimate_options(estimate_opts)
         mask_view = None  # a local: keeps the mask's array alive during the call
         if sky_mask is not None:
             mask_view = View(sky_mask, "sky_mask", format="r8")
@@ -133,7 +147,7 @@ class Video(NativeHandle):
     _destroy = "aerial_video_close"
     _label = "video"
 
-    def __init__(self, source):
+    def __init__(self, source: PathLike) -> None:
         handle = ctypes.c_void_p()
         N.call("aerial_video_open", N.encode(source, "source"), ctypes.byref(handle))
         self._handle = handle
@@ -142,12 +156,12 @@ class Video(NativeHandle):
 
 
     @property
-    def fps(self):
+    def fps(self) -> float:
         f = ctypes.c_double()
         N.call("aerial_video_fps", self.handle, ctypes.byref(f))
         return f.value
 
-    def read(self):
+    def read(self) -> Optional[np.ndarray]:
         """The next frame as a numpy array, or None at the end."""
         v = N.ImageView_c()
         has = ctypes.c_int32()
@@ -161,10 +175,10 @@ class Video(NativeHandle):
             N.call("aerial_image_free", ctypes.byref(v))
         return a
 
-    def __iter__(self):
+    def __iter__(self) -> "Video":
         return self
 
-    def __next__(self):
+    def __next__(self) -> np.ndarray:
         a = self.read()
         if a is None:
             raise StopIteration

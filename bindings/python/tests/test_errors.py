@@ -212,9 +212,12 @@ def test_apply_bad_images(ctx):
     _raises(aerial.InvalidArgumentError, "depth", aerial.apply, img, depth, context=ctx)
     depth[3, 3] = -2.0
     _raises(aerial.InvalidArgumentError, "depth", aerial.apply, img, depth, context=ctx)
-    # binding-side: wrong dtype never reaches the library
+    # binding-side: a dtype or shape that cannot be an image never reaches the library (float64
+    # converts to float32: see test_conversion.py)
     with pytest.raises(aerial.InvalidArgumentError, match="image"):
-        aerial.apply(np.zeros((8, 8, 3), np.float64), np.ones((8, 8), np.float32), context=ctx)
+        aerial.apply(np.zeros((8, 8, 3), np.complex64), np.ones((8, 8), np.float32), context=ctx)
+    with pytest.raises(aerial.InvalidArgumentError, match="image"):
+        aerial.apply(np.zeros((8, 8, 2), np.float64), np.ones((8, 8), np.float32), context=ctx)
 
 
 @requires("aerial_estimate_turbidity", "aerial_projection_defaults",

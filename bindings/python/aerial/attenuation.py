@@ -85,17 +85,20 @@ def lut_layout_name(layout: int) -> Optional[str]:
 
 class LutDesc:
     """aerial_lut_desc: layout, width, height, texel_format ('rgba32f' | 'rgba16f' or half=True),
-    max_distance_m, turbidity_min/max, elevation_min_rad/max_rad. None = library default."""
+    max_distance_m, turbidity_min/max, elevation_min_rad/max_rad, row_order ('top-down', the
+    default: buffer row 0 = T_min or elevation min; 'bottom-up': for loaders that put scanline 0 at
+    the bottom, e.g. three.js's EXRLoader). None = library default."""
 
     _FIELDS = ("layout", "width", "height", "texel_format", "max_distance_m", "turbidity_min",
-               "turbidity_max", "elevation_min_rad", "elevation_max_rad")
+               "turbidity_max", "elevation_min_rad", "elevation_max_rad", "row_order")
 
     def __init__(self, layout: Union[str, int, None] = None, width: Optional[int] = None,
                  height: Optional[int] = None, texel_format: Union[str, int, None] = None,
                  max_distance_m: Optional[float] = None, turbidity_min: Optional[float] = None,
                  turbidity_max: Optional[float] = None,
                  elevation_min_rad: Optional[float] = None,
-                 elevation_max_rad: Optional[float] = None, half: Optional[bool] = None) -> None:
+                 elevation_max_rad: Optional[float] = None, half: Optional[bool] = None,
+                 row_order: Union[str, int, None] = None) -> None:
         self.layout = layout
         self.width = width
         self.height = height
@@ -107,6 +110,7 @@ class LutDesc:
         self.turbidity_max = turbidity_max
         self.elevation_min_rad = elevation_min_rad
         self.elevation_max_rad = elevation_max_rad
+        self.row_order = row_order
 
     def __repr__(self) -> str:
         return "LutDesc(%s)" % ", ".join("%s=%r" % (f, getattr(self, f)) for f in self._FIELDS)
@@ -125,6 +129,12 @@ class LutDesc:
                          "float": N.TEXEL_RGBA32F, "half": N.TEXEL_RGBA16F}[v.lower()]
                 except KeyError:
                     raise InvalidArgumentError("texel_format = %r: expected 'rgba32f' or 'rgba16f'"
+                                               % v) from None
+            elif f == "row_order" and isinstance(v, str):
+                try:
+                    v = {"top-down": 0, "bottom-up": 1}[v.lower()]
+                except KeyError:
+                    raise InvalidArgumentError("row_order = %r: expected 'top-down' or 'bottom-up'"
                                                % v) from None
             setattr(c, f, type(getattr(c, f))(v))
         return c

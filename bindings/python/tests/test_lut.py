@@ -170,3 +170,16 @@ def test_half_texels_are_rounded_floats():
     assert h.dtype == np.float16 and h.shape == f.shape
     # IEEE half has an 11-bit significand: relative rounding ≤ 2^-11 (values ≤ 1)
     np.testing.assert_allclose(h.astype(np.float32), f, atol=2.0 ** -11)
+
+
+def test_bottom_up_row_order_flips_the_rows():
+    """row_order='bottom-up' stores the rows reversed (buffer row 0 = T_max), for loaders that put
+    scanline 0 at the bottom; the texels are otherwise the top-down ones."""
+    d = dict(layout="distance-turbidity", width=32, height=8, turbidity_min=1.7, turbidity_max=9.0)
+    top = aerial.lut(**d)
+    bottom = aerial.lut(row_order="bottom-up", **d)
+    assert top.shape == bottom.shape
+    np.testing.assert_array_equal(bottom, top[::-1])
+    assert not np.array_equal(bottom, top)
+    with pytest.raises(aerial.InvalidArgumentError, match="row_order"):
+        aerial.lut(row_order="sideways", **d)

@@ -1,5 +1,6 @@
 // C ABI: turbidity estimation (paper Sect. 3, Eq. 9) and airlight (shims over core/estimate).
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <vector>
 
@@ -15,12 +16,42 @@
 namespace aerial::capi {
 namespace {
 
-// Fills the caller's result (of its struct_size) and maps a failed fit to NOT_CONVERGED.
+// Where each field of aerial_estimate_result ends: a caller's struct_size is honoured down to the
+// last whole field inside it, so an odd size never receives half a double.
+#define AERIAL_FIELD_END(f) (offsetof(aerial_estimate_result, f) + sizeof(aerial_estimate_result::f))
+constexpr std::size_t kResultFieldEnds[] = {
+    AERIAL_FIELD_END(struct_size),   AERIAL_FIELD_END(turbidity),
+    AERIAL_FIELD_END(turbidity_sigma), AERIAL_FIELD_END(termination),
+    AERIAL_FIELD_END(iterations),    AERIAL_FIELD_END(initial_cost),
+    AERIAL_FIELD_END(final_cost),    AERIAL_FIELD_END(samples_used),
+    AERIAL_FIELD_END(inliers),       AERIAL_FIELD_END(robust_used),
+    AERIAL_FIELD_END(flags),         AERIAL_FIELD_END(sun),
+    AERIAL_FIELD_END(airlight_rgb),  AERIAL_FIELD_END(sky_model),
+    AERIAL_FIELD_END(circumsolar_excluded), AERIAL_FIELD_END(ground_albedo),
+    AERIAL_FIELD_END(attenuation_turbidity), AERIAL_FIELD_END(attenuation_turbidity_sigma),
+    AERIAL_FIELD_END(residual_rms),  AERIAL_FIELD_END(model_sigma)};
+#undef AERIAL_FIELD_END
+static_assert(kResultFieldEnds[sizeof kResultFieldEnds / sizeof kResultFieldEnds[0] - 1] <=
+                  sizeof(aerial_estimate_result),
+              "kResultFieldEnds must list aerial_estimate_result's fields in order");
+// The smallest struct_size accepted: up to and including turbidity (the first version's
+// essentials); smaller sizes are INVALID_ARGUMENT.
+constexpr std::size_t kResultMinSize = kResultFieldEnds[1];
+
+std::size_t whole_fields(std::size_t size) {
+  std::size_t n = 0;
+  for (std::size_t end : kResultFieldEnds)
+    if (end <= size) n = end;
+  return n;
+}
+
+// Fills the caller's result (whole fields inside its struct_size) and maps a failed fit to
+// NOT_CONVERGED.
 aerial_status write_result(const TurbidityEstimate& e, const std::array<double, 3>* airlight,
                            const std::string& structure_note, aerial_estimate_result* result) {
   const aerial_estimate_result r = to_public_result(e, airlight);
   const uint32_t size = result->struct_size;
-  std::memcpy(result, &r, size < sizeof r ? size : sizeof r);
+  std::memcpy(result, &r, whole_fields(size < sizeof r ? size : sizeof r));
   result->struct_size = size;
   if (e.termination == FitTermination::Failure)
     return set_error(AERIAL_ERROR_NOT_CONVERGED, "turbidity fit failed (" +
@@ -60,7 +91,7 @@ aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
                                         aerial_estimate_result* result) {
   AERIAL_TRY
   const ImageView frame = to_core_image(sky, "sky");
-  check_struct(result, "result", sizeof(uint32_t) + sizeof(double));
+  check_struct(result, "result", kResultMinSize);
   const Projector projector(to_core_projection(projection, "projection"));
   const aerial_estimate_options o = read_estimate_options(options);
   const TurbidityEstimateOptions co = to_core_estimate_options(o);
@@ -79,7 +110,7 @@ aerial_status aerial_estimate_turbidity_samples(const aerial_direction* directio
                                                 const aerial_estimate_options* options,
                                                 aerial_estimate_result* result) {
   AERIAL_TRY
-  check_struct(result, "result", sizeof(uint32_t) + sizeof(double));
+  check_struct(result, "result", kResultMinSize);
   if (count < 0 || count > 10000000)
     fail(ErrorKind::InvalidArgument, "count = ", count, ": must be in [0, 10000000]");
   if (count < 3) fail(ErrorKind::NoData, "count = ", count, ": at least 3 samples are needed");

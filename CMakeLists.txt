@@ -9,7 +9,11 @@ include(CMakeDependentOption)
 include(FeatureSummary)
 include(GNUInstallDirs)
 
-set(AERIAL_WITH_LIBCAMERA "AUTO" CACHE STRING "Camera capture through libcamera: ON, OFF or AUTO")
+# The media component (libaerial_media.so, a module libaerial loads on first use): PNG/JPEG files
+# (opencv_imgcodecs), video files (opencv_videoio) and, with AERIAL_WITH_LIBCAMERA, camera capture.
+# The core library never links them (issue 8 item 2: a lean core); EXR stays in the core.
+option(AERIAL_WITH_MEDIA "Build the media component libaerial_media (PNG/JPEG, video, capture)" ON)
+set(AERIAL_WITH_LIBCAMERA "AUTO" CACHE STRING "Camera capture through libcamera (in the media component): ON, OFF or AUTO")
 set_property(CACHE AERIAL_WITH_LIBCAMERA PROPERTY STRINGS ON OFF AUTO)
 set(AERIAL_SANITIZE "" CACHE STRING "Sanitizers for all targets, e.g. 'address;undefined'")
 option(AERIAL_BUILD_BENCH "Build the benchmarks in bench/" ON)
@@ -63,8 +67,15 @@ if(AERIAL_SANITIZE)
 endif()
 
 # --- dependencies (Debian bookworm packages; .ci/setup installs them) ---------------------------
-find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+if(AERIAL_WITH_MEDIA)
+  find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+else()
+  find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc calib3d)
+endif()
+# Ceres is used header-only by the core (tiny_solver, jet: Eigen templates), so libceres and its
+# glog/gflags/SuiteSparse/BLAS are never linked into libaerial; bench/ links Ceres::ceres itself.
 find_package(Ceres 2 CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenEXR 3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
@@ -74,7 +85,10 @@ set_package_properties(glm PROPERTIES TYPE REQUIRED PURPOSE "vector maths of sky
 set_package_properties(OpenEXR PROPERTIES TYPE REQUIRED PURPOSE "float images and textures")
 
 set(AERIAL_HAVE_LIBCAMERA OFF)
-if(NOT AERIAL_WITH_LIBCAMERA STREQUAL "OFF")
+if(NOT AERIAL_WITH_MEDIA AND AERIAL_WITH_LIBCAMERA STREQUAL "ON")
+  message(FATAL_ERROR "AERIAL_WITH_LIBCAMERA=ON needs AERIAL_WITH_MEDIA=ON (capture lives in the media component)")
+endif()
+if(AERIAL_WITH_MEDIA AND NOT AERIAL_WITH_LIBCAMERA STREQUAL "OFF")
   find_package(PkgConfig)
   if(PkgConfig_FOUND)
     pkg_check_modules(LIBCAMERA IMPORTED_TARGET libcamera)
@@ -85,7 +99,8 @@ if(NOT AERIAL_WITH_LIBCAMERA STREQUAL "OFF")
     message(FATAL_ERROR "AERIAL_WITH_LIBCAMERA=ON but libcamera was not found (apt-get install libcamera-dev)")
   endif()
 endif()
-add_feature_info(libcamera AERIAL_HAVE_LIBCAMERA "camera capture through libcamera")
+add_feature_info(media AERIAL_WITH_MEDIA "libaerial_media: PNG/JPEG and video files (OpenCV imgcodecs/videoio)")
+add_feature_info(libcamera AERIAL_HAVE_LIBCAMERA "camera capture through libcamera (in libaerial_media)")
 
 # --- generated headers (into the build tree, never the source tree) ------------------------------
 set(AERIAL_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -105,16 +120,38 @@ aerial_embed_text(${AERIAL_GENERATED_DIR}/embedded_tables.cpp aerial::embedded
 file(GLOB_RECURSE AERIAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(aerial_core STATIC ${AERIAL_CORE_SOURCES} ${AERIAL_GENERATED_DIR}/embedded_tables.cpp)
 target_include_directories(aerial_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${AERIAL_GENERATED_DIR})
-target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio
-  Ceres::ceres glm::glm OpenEXR::OpenEXR Threads::Threads)
+target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_calib3d
+  Eigen3::Eigen glm::glm OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS})
+target_include_directories(aerial_core SYSTEM PUBLIC
+  $<BUILD_INTERFACE:$<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>>)
 target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>
   $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O3>
   # No code here relies on floating-point traps; without this GCC will not vectorise loops whose
   # float compares could trap (core/render/fast_exp.hpp).
   $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
-if(AERIAL_HAVE_LIBCAMERA)
-  target_link_libraries(aerial_core PUBLIC PkgConfig::LIBCAMERA)
-  target_compile_definitions(aerial_core PUBLIC AERIAL_HAVE_LIBCAMERA=1)
+
+# --- media: the optional component libaerial_media.so (PNG/JPEG, video files, libcamera) ---------
+# A MODULE that libaerial dlopen()s on first use (core/io/media.cpp: AERIAL_MEDIA_MODULE, then
+# libaerial's own directory, then the default search path). It exports one symbol,
+# aerial_media_module (media/media_api.h: a versioned table of C functions). It sits next to
+# libaerial in the build tree, the install (lib/) and the Python wheel (aerial/_lib).
+if(AERIAL_WITH_MEDIA)
+  add_library(aerial_media MODULE media/media_module.cpp media/capture_libcamera.cpp)
+  set_target_properties(aerial_media PROPERTIES PREFIX "lib" OUTPUT_NAME aerial_media
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} INSTALL_RPATH "")
+  target_include_directories(aerial_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(aerial_media PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+  target_compile_options(aerial_media PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>)
+  if(AERIAL_HAVE_LIBCAMERA)
+    target_link_libraries(aerial_media PRIVATE PkgConfig::LIBCAMERA)
+    target_compile_definitions(aerial_media PRIVATE AERIAL_HAVE_LIBCAMERA=1)
+  endif()
+  if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    set(_aerial_media_map ${CMAKE_CURRENT_SOURCE_DIR}/media/export.linux.map)
+    target_link_options(aerial_media PRIVATE "LINKER:--version-script=${_aerial_media_map}"
+                        "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+    set_property(TARGET aerial_media APPEND PROPERTY LINK_DEPENDS ${_aerial_media_map})
+  endif()
 endif()
 
 # --- capi: the shared library; validates and translates, computes nothing -------------------------
@@ -137,6 +174,9 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set_property(TARGET aerial APPEND PROPERTY LINK_DEPENDS ${_aerial_map})
 endif()
 add_library(aerial::aerial ALIAS aerial)
+if(TARGET aerial_media)
+  add_dependencies(aerial aerial_media)  # whatever builds libaerial builds its media component
+endif()
 # Its dependencies are system libraries (or linked in statically): no runtime path of its own.
 set_target_properties(aerial PROPERTIES INSTALL_RPATH "")
 
@@ -146,9 +186,15 @@ if(AERIAL_PYTHON_WHEEL)
   # scikit-build-core installs into the wheel's platlib, so aerial/_lib is inside the package.
   set_target_properties(aerial PROPERTIES VERSION ${PROJECT_VERSION_MAJOR})
   install(TARGETS aerial LIBRARY DESTINATION aerial/_lib NAMELINK_SKIP RUNTIME DESTINATION aerial/_lib)
+  if(TARGET aerial_media)
+    install(TARGETS aerial_media LIBRARY DESTINATION aerial/_lib)
+  endif()
 else()
   install(TARGETS aerial EXPORT aerialTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(TARGET aerial_media)
+    install(TARGETS aerial_media LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
   # aerial.h includes the generated aerial/version.h: both go to <prefix>/include/aerial, so
   # -I<prefix>/include (pkg-config --cflags aerial) is all a compile needs.
   install(FILES capi/include/aerial/aerial.h ${AERIAL_GENERATED_DIR}/aerial/version.h

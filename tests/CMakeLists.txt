@@ -5,6 +5,13 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
+# Programs that link the core statically (aerial_core) are not next to the media component
+# (libaerial_media.so, in the build folder beside libaerial): AERIAL_MEDIA_MODULE names it for them.
+set(AERIAL_TEST_MEDIA_ENV)
+if(TARGET aerial_media)
+  set(AERIAL_TEST_MEDIA_ENV "AERIAL_MEDIA_MODULE=${PROJECT_BINARY_DIR}/libaerial_media.so")
+endif()
+
 function(aerial_add_gtest src link)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -12,7 +19,13 @@ function(aerial_add_gtest src link)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE AERIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              AERIAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cpp")
+  if(link STREQUAL "aerial_core" AND AERIAL_TEST_MEDIA_ENV)
+    add_dependencies(${name} aerial_media)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cpp"
+                         ENVIRONMENT "${AERIAL_TEST_MEDIA_ENV}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cpp")
+  endif()
 endfunction()
 
 file(GLOB AERIAL_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*_test.cpp)
@@ -27,7 +40,10 @@ endforeach()
 target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
 # reads the LUT EXR's header attributes and pixels back with OpenEXR (issue 8 deliverable 6)
 target_link_libraries(lut_exr_test PRIVATE OpenEXR::OpenEXR)
-# writes an MJPG/AVI video with OpenCV's VideoWriter, then cuts it short (issue 10 row 11)
+# writes its test video and PNG frames with OpenCV itself (the core links neither imgcodecs nor videoio)
+target_link_libraries(video_reader_test PRIVATE opencv_imgcodecs opencv_videoio)
+# writes an MJPG/AVI video with OpenCV's VideoWriter, then cuts it short (issue 10 row 11); the
+# media component reads it (found next to libaerial)
 target_link_libraries(video_truncated_test PRIVATE opencv_core opencv_videoio)
 if(TARGET aerial_cli)
   add_dependencies(video_truncated_test aerial_cli)
@@ -49,10 +65,36 @@ add_library(aerial_header_c99 OBJECT abi/header_c99.c)
 target_link_libraries(aerial_header_c99 PRIVATE aerial)
 target_compile_options(aerial_header_c99 PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
 
-# Only aerial_* symbols leave libaerial.
+# Only aerial_* symbols leave libaerial; the media component exports its one entry point.
 add_test(NAME abi.exported_symbols
          COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:aerial> -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.cmake)
 set_tests_properties(abi.exported_symbols PROPERTIES LABELS "c")
+if(TARGET aerial_media)
+  add_test(NAME abi.media_exported_symbols
+           COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:aerial_media> -DONLY=aerial_media_module
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.cmake)
+  set_tests_properties(abi.media_exported_symbols PROPERTIES LABELS "c")
+endif()
+
+# A lean core (issue 8 item 2): `ldd libaerial.so` printed, at most 40 entries.
+set(_aerial_media_file)
+if(TARGET aerial_media)
+  set(_aerial_media_file -DMEDIA=$<TARGET_FILE:aerial_media>)
+endif()
+add_test(NAME abi.lean_core
+         COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:aerial> ${_aerial_media_file} -DMAX=40
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/lean_core.cmake)
+set_tests_properties(abi.lean_core PROPERTIES LABELS "c")
+
+# Without the media component (AERIAL_MEDIA_MODULE names a file that does not exist): PNG/JPEG,
+# video files and capture return AERIAL_ERROR_UNSUPPORTED naming it; EXR still works.
+add_executable(c_media_absent abi/media_absent.c)
+target_link_libraries(c_media_absent PRIVATE aerial)
+target_compile_options(c_media_absent PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/media-absent)
+add_test(NAME c.media_absent COMMAND c_media_absent ${CMAKE_CURRENT_BINARY_DIR}/media-absent)
+set_tests_properties(c.media_absent PROPERTIES LABELS "c"
+  ENVIRONMENT "AERIAL_MEDIA_MODULE=${CMAKE_CURRENT_BINARY_DIR}/media-absent/no-such-libaerial_media.so")
 
 # CLI contract tests (shell scripts driving bin/aerial). Their Python helpers run $AERIAL_PYTHON when
 # this is set (.ci/test.sh: the test venv, which has numpy/pvlib), else python3 on PATH.
@@ -149,6 +191,7 @@ add_test(NAME install.tree
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -DC_COMPILER=${CMAKE_C_COMPILER}
                  -DPKG_CONFIG=${AERIAL_PKG_CONFIG} -DCLI=${_aerial_install_cli} -DVERSION=${PROJECT_VERSION}
+                 -DMEDIA=${AERIAL_WITH_MEDIA}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
 # (the consumer is not built with sanitizers: labelled "install" so the ASan job leaves it out)
 set_tests_properties(install.tree PROPERTIES LABELS "install" RUN_SERIAL TRUE)

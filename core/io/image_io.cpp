@@ -6,15 +6,13 @@
 #include <fstream>
 #include <iterator>
 #include <vector>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
 #include "core/io/exr.hpp"
 #include "core/io/file_write.hpp"
 #include "core/io/image_limits.hpp"
+#include "core/io/media.hpp"
 
 namespace aerial {
 namespace {
@@ -28,6 +26,24 @@ std::string extension(const std::string& path) {
 }
 
 bool is_8bit_ext(const std::string& e) { return e == "png" || e == "jpg" || e == "jpeg"; }
+
+constexpr const char* kNeedsMedia = "PNG/JPEG images need";
+
+std::vector<unsigned char> file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) fail(ErrorKind::Io, "path '", path, "': read error");
+  return b;
+}
+
+// Frees a buffer the media component returned.
+struct MediaBuffer {
+  const aerial_media_api* api;
+  void* p;
+  ~MediaBuffer() {
+    if (p) api->release(p);
+  }
+};
 
 OwnedImage make_owned(int w, int h, PixelFormat f, Transfer t) {
   OwnedImage o;
@@ -93,32 +109,17 @@ OwnedImage load_image(const std::string& path) {
     if (!fp) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
     std::fclose(fp);
   }
-  check_png_jpeg_header_pixels(path);  // before OpenCV allocates what the header claims
-  cv::Mat m = e == "png" ? cv::imdecode(png_pixel_chunks(path), cv::IMREAD_UNCHANGED)
-                         : cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (m.empty()) fail(ErrorKind::Parse, "path '", path, "': not a readable PNG/JPEG image");
-  if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
-  if (m.depth() != CV_8U)
-    fail(ErrorKind::Unsupported, "path '", path, "': pixel depth not 8/16-bit");
-  cv::Mat rgb;
-  PixelFormat pf = PixelFormat::RGB8;
-  switch (m.channels()) {
-    case 1:
-      cv::cvtColor(m, rgb, cv::COLOR_GRAY2RGB);
-      break;
-    case 3:
-      cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
-      break;
-    case 4:
-      cv::cvtColor(m, rgb, cv::COLOR_BGRA2RGBA);
-      pf = PixelFormat::RGBA8;
-      break;
-    default:
-      fail(ErrorKind::Unsupported, "path '", path, "': ", m.channels(), " channels");
-  }
-  OwnedImage o = make_owned(rgb.cols, rgb.rows, pf, Transfer::Srgb);
-  for (int y = 0; y < rgb.rows; ++y)
-    std::memcpy(o.bytes.data() + o.view.stride_bytes * y, rgb.ptr(y), o.view.stride_bytes);
+  check_png_jpeg_header_pixels(path);  // before the decoder allocates what the header claims
+  const aerial_media_api& media = require_media(kNeedsMedia);
+  const std::vector<unsigned char> bytes = e == "png" ? png_pixel_chunks(path) : file_bytes(path);
+  aerial_media_pixels px{};
+  aerial_media_error err{};
+  if (media.image_decode(bytes.data(), bytes.size(), &px, &err) != 0)
+    media_fail(err, "path '" + path + "': ");
+  MediaBuffer hold{&media, px.data};
+  const PixelFormat pf = px.channels == 4 ? PixelFormat::RGBA8 : PixelFormat::RGB8;
+  OwnedImage o = make_owned(px.width, px.height, pf, Transfer::Srgb);
+  std::memcpy(o.bytes.data(), px.data, o.bytes.size());
   return o;
 }
 
@@ -151,9 +152,10 @@ void save_image(const std::string& path, const ImageView& img) {
   if (!is_8bit_ext(e))
     fail(ErrorKind::Unsupported, "path '", path, "': unknown image extension '.", e,
          "' (expected .png, .jpg, .jpeg or .exr)");
-  cv::Mat out(img.height, img.width, CV_8UC(ch));
+  const aerial_media_api& media = require_media(kNeedsMedia);
+  std::vector<unsigned char> out(static_cast<std::size_t>(img.width) * img.height * ch);
   for (int y = 0; y < img.height; ++y) {
-    unsigned char* dst = out.ptr(y);
+    unsigned char* dst = out.data() + static_cast<std::size_t>(y) * img.width * ch;
     for (int x = 0; x < img.width; ++x)
       for (int c = 0; c < ch; ++c) {
         unsigned char b;
@@ -168,19 +170,18 @@ void save_image(const std::string& path, const ImageView& img) {
         dst[x * ch + c] = b;
       }
   }
-  if (ch == 3 && img.format != PixelFormat::BGR8) cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
-  if (ch == 4) cv::cvtColor(out, out, cv::COLOR_RGBA2BGRA);
   // Encoded in memory, then written by write_file_replace (temporary file, checked writes, fsync,
   // rename): cv::imwrite reports success for a file a full disk cut to 0 bytes.
-  std::vector<unsigned char> encoded;
-  bool ok = false;
-  try {
-    ok = cv::imencode("." + e, out, encoded);
-  } catch (const cv::Exception& ex) {
-    fail(ErrorKind::Io, "path '", path, "': cannot encode image: ", ex.what());
-  }
-  if (!ok || encoded.empty()) fail(ErrorKind::Io, "path '", path, "': cannot encode image");
-  write_file_replace(path, encoded.data(), encoded.size());
+  aerial_media_pixels px{out.data(), img.width, img.height, ch,
+                         img.format == PixelFormat::BGR8 ? 1 : 0};
+  unsigned char* encoded = nullptr;
+  std::size_t size = 0;
+  aerial_media_error err{};
+  if (media.image_encode(e.c_str(), &px, &encoded, &size, &err) != 0)
+    media_fail(err, "path '" + path + "': ");
+  MediaBuffer hold{&media, encoded};
+  if (!encoded || size == 0) fail(ErrorKind::Io, "path '", path, "': cannot encode image");
+  write_file_replace(path, encoded, size);
 }
 
 }  // namespace aerial

@@ -4,15 +4,19 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "core/common/error.hpp"
+#include "core/io/media.hpp"
 
 namespace aerial {
 
+// A video file is decoded by the media component (libaerial_media.so, opencv_videoio).
 struct VideoReader::Impl {
-  cv::VideoCapture capture;
+  const aerial_media_api* media = nullptr;
+  void* video = nullptr;
+  ~Impl() {
+    if (video) media->video_close(video);
+  }
 };
 
 VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Impl>()) {
@@ -32,20 +36,14 @@ VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Imp
     if (!f) fail(ErrorKind::Io, "video '", source, "': cannot open for reading");
     std::fclose(f);
   }
-  // FFmpeg's own decoder log ("[mjpeg @ 0x...] overread 8" on a cut file) would add stray stderr
-  // lines to the CLI's: quiet unless the user set a level (read once, when OpenCV first loads
-  // FFmpeg). A damaged file is reported by read() as a status with a message instead.
-  static const bool quiet_ffmpeg = [] { return ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0) == 0; }();
-  (void)quiet_ffmpeg;
-  // FFmpeg explicitly: letting OpenCV probe every backend also tries camera APIs (libdc1394 over
-  // libusb), which leak and are not what a file needs.
-  if (!impl_->capture.open(source, cv::CAP_FFMPEG) || !impl_->capture.isOpened())
-    fail(ErrorKind::Parse, "video '", source,
-         "': OpenCV cannot decode it (not a video, or codec missing)");
-  fps_ = impl_->capture.get(cv::CAP_PROP_FPS);
-  if (!(fps_ > 0 && fps_ < 1e4)) fps_ = 0;
-  const double declared = impl_->capture.get(cv::CAP_PROP_FRAME_COUNT);
-  if (declared > 0 && declared < 1e12) declared_frames_ = static_cast<long long>(declared);
+  impl_->media = &require_media("video files need");
+  aerial_media_error err{};
+  double fps = 0;
+  int64_t declared = 0;
+  if (impl_->media->video_open(source.c_str(), &impl_->video, &fps, &declared, &err) != 0)
+    media_fail(err, "");
+  fps_ = fps;
+  declared_frames_ = declared;
   source_ = source;
 }
 
@@ -58,8 +56,12 @@ bool VideoReader::read(OwnedImage* frame) {
     ++index_;
     return true;
   }
-  cv::Mat bgr;
-  if (!impl_->capture.read(bgr) || bgr.empty()) {
+  aerial_media_pixels px{};
+  aerial_media_error err{};
+  int32_t has_frame = 0;
+  if (impl_->media->video_read(impl_->video, &px, &has_frame, &err) != 0)
+    media_fail(err, "video '" + source_ + "': frame " + std::to_string(index_) + ": ");
+  if (!has_frame) {
     // The container declares its frame count (AVI/MP4/MOV headers: exact; otherwise FFmpeg's
     // duration × fps, hence a 1 % slack on long videos). Ending before it is a file cut short or
     // corrupt, not the end of the video (issue 10 row 11: a truncated video ended with exit 0).
@@ -68,16 +70,13 @@ bool VideoReader::read(OwnedImage* frame) {
            declared_frames_, " frames (the file is truncated or corrupt)");
     return false;
   }
-  if (bgr.type() != CV_8UC3)
-    fail(ErrorKind::Unsupported, "video frame ", index_, ": not 8-bit BGR");
   OwnedImage o;
-  const std::size_t row = static_cast<std::size_t>(bgr.cols) * 3;
-  o.bytes.resize(row * bgr.rows);
-  cv::Mat rgb(bgr.rows, bgr.cols, CV_8UC3, o.bytes.data(), row);
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  const std::size_t row = static_cast<std::size_t>(px.width) * 3;
+  o.bytes.assign(px.data, px.data + row * px.height);
+  impl_->media->release(px.data);
   o.view.data = o.bytes.data();
-  o.view.width = bgr.cols;
-  o.view.height = bgr.rows;
+  o.view.width = px.width;
+  o.view.height = px.height;
   o.view.stride_bytes = static_cast<std::int64_t>(row);
   o.view.format = PixelFormat::RGB8;
   o.view.transfer = Transfer::Srgb;

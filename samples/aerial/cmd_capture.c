@@ -83,12 +83,8 @@ int cmd_capture(int argc, char** argv) {
   }
   if (count < 1 || count > 100000)
     return cli_usage_error(cmd, "--count %d: expected 1..100000", count);
-  if (!aerial_capture_available()) {
-    fprintf(
-        stderr,
-        "aerial capture: this aerial was built without libcamera (AERIAL_WITH_LIBCAMERA=OFF)\n");
-    return CLI_EXIT_FAILURE;
-  }
+  /* Without capture (no media component, or one built without libcamera) the count fails with a
+     status whose message names what is missing. */
   if ((s = aerial_capture_camera_count(&n)) != AERIAL_OK) {
     cli_status_error(cmd, s);
     return CLI_EXIT_FAILURE;

@@ -8,7 +8,9 @@
 #   4. the installed `aerial` CLI runs (its $ORIGIN/../lib runtime path), also after the whole prefix
 #      is moved elsewhere, and pkg-config still resolves against the moved tree (${pcfiledir}).
 # Variables: BUILD_DIR, SOURCE_DIR (tests/install), WORK_DIR, C_COMPILER, PKG_CONFIG (optional: the
-# pkg-config steps fail when it is missing), CLI (ON when the build installs bin/aerial).
+# pkg-config steps fail when it is missing), CLI (ON when the build installs bin/aerial), MEDIA (ON
+# when the build has the media component: lib/libaerial_media.so is installed beside libaerial and
+# the installed CLI writes a PNG through it, in place and moved).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 set(noenv ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH --unset=AERIAL_LIBRARY)
@@ -58,11 +60,27 @@ run("configure the find_package consumer" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B $
 run("build the find_package consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run("run consumer (find_package)" ${WORK_DIR}/build/consumer)
 
+if(MEDIA)
+  file(GLOB media_lib ${prefix}/lib*/libaerial_media.so)
+  if(NOT media_lib)
+    message(FATAL_ERROR "not installed: lib/libaerial_media.so (the media component)")
+  endif()
+endif()
+
 # 4: the installed CLI's runtime path, in place and after moving the prefix
+set(sky_png --turbidity 3 --sun-zenith-deg 40 --sun-azimuth-deg 0 --size 16x8)
 if(CLI)
   run("installed aerial --version" ${prefix}/bin/aerial --version)
+  if(MEDIA)  # libaerial finds libaerial_media.so in its own directory (no environment variable)
+    run("installed aerial sky -o PNG" ${CMAKE_COMMAND} -E env --unset=AERIAL_MEDIA_MODULE
+        ${prefix}/bin/aerial sky ${sky_png} -o ${WORK_DIR}/sky.png)
+  endif()
   file(RENAME ${prefix} ${WORK_DIR}/moved)
   run("moved aerial --version" ${WORK_DIR}/moved/bin/aerial --version)
+  if(MEDIA)
+    run("moved aerial sky -o PNG" ${CMAKE_COMMAND} -E env --unset=AERIAL_MEDIA_MODULE
+        ${WORK_DIR}/moved/bin/aerial sky ${sky_png} -o ${WORK_DIR}/sky_moved.png)
+  endif()
   run("compile with pkg-config against the moved prefix" ${CMAKE_COMMAND} -E env
       PKG_CONFIG_PATH=${WORK_DIR}/moved/lib/pkgconfig PKG_CONFIG=${PKG_CONFIG} CC=${C_COMPILER} sh -c
       "cd '${WORK_DIR}/bin' && \"$CC\" '${src}' $(\"$PKG_CONFIG\" --cflags --libs aerial) -Wl,-rpath,$(\"$PKG_CONFIG\" --variable=libdir aerial) -o consumer_moved")

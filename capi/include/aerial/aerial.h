@@ -60,7 +60,7 @@ typedef enum aerial_status {
   AERIAL_ERROR_NOT_FOUND = 6,         /* unknown name (camera, model, layout) */
   AERIAL_ERROR_NO_DATA = 7,           /* not enough usable input (no sky pixels, empty mask) */
   AERIAL_ERROR_NOT_CONVERGED = 8,     /* a solver gave up; the result's fields say how far it got */
-  AERIAL_ERROR_UNSUPPORTED = 9,       /* a feature not built in (libcamera) or a format not handled */
+  AERIAL_ERROR_UNSUPPORTED = 9,       /* a component absent (media, libcamera) or a format not handled */
   AERIAL_ERROR_OUT_OF_MEMORY = 10,
   AERIAL_ERROR_INTERNAL = 11          /* a bug: please report the message */
 } aerial_status;
@@ -401,7 +401,11 @@ AERIAL_API int32_t aerial_pixel_format_bytes(int32_t format);
  * channel) by extension. The library allocates *image->data; free it with aerial_image_free.
  * The size the file declares (PNG IHDR, JPEG SOFn, EXR dataWindow) is checked against the pixel
  * limit (aerial_set_max_image_pixels) before anything is allocated: AERIAL_ERROR_INVALID_ARGUMENT
- * naming the size and the limit. aerial_video_read of an image sequence loads the same way. */
+ * naming the size and the limit. aerial_video_read of an image sequence loads the same way.
+ * PNG/JPEG (load and save) need the media component, libaerial_media.so, which libaerial loads on
+ * first use from $AERIAL_MEDIA_MODULE when set (that file only), else from its own directory, else
+ * the default library search path. Without it they return AERIAL_ERROR_UNSUPPORTED, the message
+ * naming the component; EXR is in the core library and always works. */
 AERIAL_API aerial_status aerial_image_load(const char* path, aerial_image_view* image);
 /* Save a view: PNG/JPEG (8-bit formats, or float encoded to sRGB 8-bit) or EXR (float, or 8-bit
  * decoded to linear float) by extension. Like every file the library writes (aerial_lut_write_exr
@@ -431,10 +435,11 @@ AERIAL_API aerial_status aerial_image_free(aerial_image_view* image);
 /* Camera capture (libcamera)                                                                     */
 /* ---------------------------------------------------------------------------------------------- */
 
-/* 1 if this library was built with libcamera (AERIAL_WITH_LIBCAMERA), else 0. */
+/* Capture is in the media component (libaerial_media.so, see aerial_image_load), built with
+ * libcamera (AERIAL_WITH_LIBCAMERA). 1 if that component is present and has libcamera, else 0. */
 AERIAL_API int32_t aerial_capture_available(void);
-/* Number of cameras libcamera sees (0 on a machine without any). AERIAL_ERROR_UNSUPPORTED when
- * built without libcamera. */
+/* Number of cameras libcamera sees (0 on a machine without any). AERIAL_ERROR_UNSUPPORTED, the
+ * message naming what is missing, without the media component or without libcamera. */
 AERIAL_API aerial_status aerial_capture_camera_count(int32_t* count);
 /* libcamera id of camera index ∈ [0, count) into buffer. */
 AERIAL_API aerial_status aerial_capture_camera_id(int32_t index, char* buffer, int32_t capacity);
@@ -736,8 +741,9 @@ AERIAL_API aerial_status aerial_tracker_update(aerial_tracker* tracker, const ae
                                                const aerial_estimate_options* options,
                                                aerial_tracker_result* result);
 
-/* Frames from a video file (OpenCV videoio) or an image sequence given as a glob pattern
- * with * or ? (e.g. "frames/frame_*.png"; expanded and sorted). */
+/* Frames from a video file (OpenCV videoio, in the media component libaerial_media.so; without it
+ * AERIAL_ERROR_UNSUPPORTED naming it) or an image sequence given as a glob pattern with * or ?
+ * (e.g. "frames/frame_*.png"; expanded and sorted; EXR frames need no media component). */
 typedef struct aerial_video aerial_video;
 
 AERIAL_API aerial_status aerial_video_open(const char* source, aerial_video** video);

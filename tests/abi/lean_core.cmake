@@ -1,0 +1,36 @@
+# The core library's dependency count (issue 8 item 2: a lean core). Prints `ldd libaerial.so`,
+# its entry count and the list, and fails above MAX (default 40). PNG/JPEG, video files and
+# libcamera are in the media component (libaerial_media.so, dlopen()ed on first use), which is
+# measured and printed too, for comparison, but not limited.
+# Run: cmake -DLIB=path/libaerial.so [-DMEDIA=path/libaerial_media.so] [-DMAX=40] -P this.
+if(NOT MAX)
+  set(MAX 40)
+endif()
+function(ldd_list lib outvar)
+  execute_process(COMMAND ldd ${lib} OUTPUT_VARIABLE out RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ldd ${lib} failed (${rc}): ${err}")
+  endif()
+  string(STRIP "${out}" out)
+  string(REPLACE "\n" ";" lines "${out}")
+  set(${outvar} "${lines}" PARENT_SCOPE)
+endfunction()
+
+ldd_list(${LIB} core)
+list(LENGTH core n)
+string(REPLACE ";" "\n  " shown "${core}")
+message("ldd ${LIB} | wc -l = ${n} (limit ${MAX}):\n  ${shown}")
+foreach(line ${core})
+  if(line MATCHES "libopencv_(imgcodecs|videoio)|libcamera|libceres|libglog|libgflags|libav(codec|format)")
+    message(FATAL_ERROR "the core library links a media/solver library: ${line}")
+  endif()
+endforeach()
+if(MEDIA AND EXISTS ${MEDIA})
+  ldd_list(${MEDIA} media)
+  list(LENGTH media nm)
+  message("ldd ${MEDIA} | wc -l = ${nm} (the optional media component: not limited)")
+endif()
+if(n GREATER MAX)
+  message(FATAL_ERROR "libaerial has ${n} ldd entries, more than ${MAX}")
+endif()
+message("lean core: ${n} <= ${MAX} ldd entries")

@@ -37,6 +37,16 @@ lib = _native.library_path()
 print("wheel: aerial.attenuation([0, 1000], turbidity=3) =", g.tolist(), "from", lib)
 assert lib.startswith(sys.argv[1] + "/aerial/_lib/"), "not the packaged library: " + lib
 assert g.shape == (2, 3) and 0 < g[1].min() < g[1].max() < 1
+# the media component (PNG/JPEG, video) is packaged beside libaerial and found there
+import os, tempfile
+import numpy as np
+media = os.path.join(os.path.dirname(lib), "libaerial_media.so")
+assert os.path.exists(media), "not packaged: " + media
+png = os.path.join(tempfile.mkdtemp(), "wheel.png")
+aerial.image_save(png, np.full((4, 6, 3), 128, dtype=np.uint8), transfer="srgb")
+back = aerial.image_load(png)
+assert back.shape == (4, 6, 3) and int(back[0, 0, 0]) == 128, back.shape
+print("wheel: PNG round trip through", media)
 PY
 if [ "${AERIAL_WHEEL_SUITE:-1}" != "0" ]; then
   echo "wheel: Python suite against the installed package"

@@ -44,7 +44,12 @@ std::string try_open(const std::string& path, const aerial_media_api** api) {
 
 Loaded load() {
   Loaded out;
+  // secure_getenv: a set-user-ID program does not load a module its caller names
+#if defined(__GLIBC__)
+  const char* env = secure_getenv("AERIAL_MEDIA_MODULE");
+#else
   const char* env = std::getenv("AERIAL_MEDIA_MODULE");
+#endif
   if (env && *env) {
     const std::string e = try_open(env, &out.api);
     if (!out.api) out.reason = "AERIAL_MEDIA_MODULE=" + std::string(env) + ": " + e;

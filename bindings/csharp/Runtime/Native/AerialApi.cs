@@ -1112,7 +1112,8 @@ namespace Aerial
         }
     }
 
-    /// <summary>Camera capture (libcamera; Linux builds with AERIAL_WITH_LIBCAMERA only).</summary>
+    /// <summary>Camera capture (libcamera, in the media component libaerial_media.so next to
+    /// libaerial; Linux builds with AERIAL_WITH_LIBCAMERA only).</summary>
     public static class Capture
     {
         public static bool Available { get { Loader.EnsureLoaded(); return Native.aerial_capture_available() != 0; } }

@@ -118,6 +118,8 @@ aerial_embed_text(${AERIAL_GENERATED_DIR}/embedded_tables.cpp aerial::embedded
   ${CMAKE_CURRENT_SOURCE_DIR}/core/sky/data/hosek_wilkie_xyz.csv)
 
 file(GLOB_RECURSE AERIAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+# core/media/ is the optional media component (a module of its own, below), not the core.
+list(FILTER AERIAL_CORE_SOURCES EXCLUDE REGEX "/core/media/")
 add_library(aerial_core STATIC ${AERIAL_CORE_SOURCES} ${AERIAL_GENERATED_DIR}/embedded_tables.cpp)
 target_include_directories(aerial_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${AERIAL_GENERATED_DIR})
 target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_calib3d
@@ -133,10 +135,10 @@ target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall 
 # --- media: the optional component libaerial_media.so (PNG/JPEG, video files, libcamera) ---------
 # A MODULE that libaerial dlopen()s on first use (core/io/media.cpp: AERIAL_MEDIA_MODULE, then
 # libaerial's own directory, then the default search path). It exports one symbol,
-# aerial_media_module (media/media_api.h: a versioned table of C functions). It sits next to
+# aerial_media_module (core/media/media_api.h: a versioned table of C functions). It sits next to
 # libaerial in the build tree, the install (lib/) and the Python wheel (aerial/_lib).
 if(AERIAL_WITH_MEDIA)
-  add_library(aerial_media MODULE media/media_module.cpp media/capture_libcamera.cpp)
+  add_library(aerial_media MODULE core/media/media_module.cpp core/media/capture_libcamera.cpp)
   set_target_properties(aerial_media PROPERTIES PREFIX "lib" OUTPUT_NAME aerial_media
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} INSTALL_RPATH "")
   target_include_directories(aerial_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -147,7 +149,7 @@ if(AERIAL_WITH_MEDIA)
     target_compile_definitions(aerial_media PRIVATE AERIAL_HAVE_LIBCAMERA=1)
   endif()
   if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
-    set(_aerial_media_map ${CMAKE_CURRENT_SOURCE_DIR}/media/export.linux.map)
+    set(_aerial_media_map ${CMAKE_CURRENT_SOURCE_DIR}/core/media/export.linux.map)
     target_link_options(aerial_media PRIVATE "LINKER:--version-script=${_aerial_media_map}"
                         "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
     set_property(TARGET aerial_media APPEND PROPERTY LINK_DEPENDS ${_aerial_media_map})

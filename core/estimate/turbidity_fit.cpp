@@ -374,7 +374,7 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
       o.start_turbidity > 0
           ? std::vector<double>{std::clamp(o.start_turbidity, o.turbidity_min, o.turbidity_max)}
           : scan_starts(scan_errors(g, shape, grid, true), grid, o.max_starts);
-  FixedSunResiduals f{&g, &shape, o.turbidity_min, o.turbidity_max};
+  FixedSunResiduals f{&g, &shape, o.turbidity_min, o.turbidity_max, {}, {}};
   ceres::TinySolver<FixedSunResiduals> solver;
   Eigen::Vector2d x;
   double best_cost = std::numeric_limits<double>::infinity();

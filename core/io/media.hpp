@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "media/media_api.h"
+#include "core/media/media_api.h"
 
 namespace aerial {
 

@@ -1,8 +1,9 @@
 // Luminance shape F(θ, γ; T) of a sky model, the part of the model that turbidity estimation fits
 // (the absolute scale — Preetham's Y_z/F(0, θ_s), Hosek–Wilkie's L_M — is the fit's free scale k).
 //
-//   Preetham (docs/equations.md §2, Eq. 6): F = (1 + A·e^{B/cos θ})(1 + C·e^{Dγ} + E·cos²γ), A…E linear in T.
-//   Hosek–Wilkie (docs/equations.md §6), Y channel: F = (1 + A·e^{B/(cos θ+0.01)})(C + D·e^{Eγ} + F·cos²γ +
+//   Preetham (docs/equations.md §2, Eq. 6): F = (1 + A·e^{B/cos θ})(1 + C·e^{Dγ} + E·cos²γ), A…E
+//   linear in T. Hosek–Wilkie (docs/equations.md §6), Y channel: F = (1 + A·e^{B/(cos θ+0.01)})(C +
+//   D·e^{Eγ} + F·cos²γ +
 //     G·χ(H, γ) + I·√cos θ), A…I piecewise linear in T between the integer tables for a fixed sun.
 //
 // Templated on the scalar so that ceres::Jet carries derivatives in T (and in the sun's direction
@@ -27,6 +28,36 @@ struct PerezLinearY {
 };
 const PerezLinearY& perez_linear_y();
 
+// Preetham's Y coefficients at T, and F(θ, γ) from them (Eq. 6): the one definition the fits use
+// (log_F below, the sun-refinement residuals). G is the scalar of γ and cos γ (double, or a Jet
+// when the sun carries derivatives).
+template <typename S>
+struct PerezY {
+  S A, B, C, D, E;
+};
+template <typename S>
+PerezY<S> perez_y_at(const S& T) {
+  const PerezLinearY& L = perez_linear_y();
+  return {L.intercept.A + L.slope.A * T, L.intercept.B + L.slope.B * T,
+          L.intercept.C + L.slope.C * T, L.intercept.D + L.slope.D * T,
+          L.intercept.E + L.slope.E * T};
+}
+template <typename S, typename G>
+S perez_y_F(const PerezY<S>& k, double c, const G& gamma, const G& cos_gamma) {
+  using std::exp;
+  return (S(1.0) + k.A * exp(k.B / c)) *
+         (S(1.0) + k.C * exp(k.D * gamma) + k.E * cos_gamma * cos_gamma);
+}
+
+// log of a shape value, clamped to ≥ kMinShape (a model at a domain edge gives a large residual,
+// not −inf or NaN; the clamped value carries no derivative).
+template <typename S>
+S log_shape(S F) {
+  using std::log;
+  if (!(hosek_detail::scalar_of(F) > kMinShape)) F = S(kMinShape) + F * 0.0;
+  return log(F);
+}
+
 // Shape of one model for one sun. For Hosek–Wilkie the Y-channel parameters of the ten turbidity
 // tables are evaluated at the sun's elevation and the albedo once, here.
 class SkyShape {
@@ -45,21 +76,11 @@ class SkyShape {
   // c = view_cos(cos θ), angle γ to the sun and cos γ.
   template <typename S>
   S log_F(const S& T, double c, double gamma, double cos_gamma) const {
-    using std::exp, std::log, std::pow, std::sqrt;
-    S F;
-    if (model_ == SkyModel::Preetham) {
-      const PerezLinearY& L = perez_linear_y();
-      const S A = L.intercept.A + L.slope.A * T, B = L.intercept.B + L.slope.B * T;
-      const S C = L.intercept.C + L.slope.C * T, D = L.intercept.D + L.slope.D * T;
-      const S E = L.intercept.E + L.slope.E * T;
-      F = (S(1.0) + A * exp(B / c)) * (S(1.0) + C * exp(D * gamma) + E * (cos_gamma * cos_gamma));
-    } else {
-      S p[kHosekParams];
-      hosek_params_at(T, p);
-      F = hosek_F(p, S(c), S(gamma), S(cos_gamma));
-    }
-    if (!(hosek_detail::scalar_of(F) > kMinShape)) F = S(kMinShape) + F * 0.0;
-    return log(F);
+    if (model_ == SkyModel::Preetham)
+      return log_shape(perez_y_F(perez_y_at(T), c, gamma, cos_gamma));
+    S p[kHosekParams];
+    hosek_params_at(T, p);
+    return log_shape(hosek_F(p, S(c), S(gamma), S(cos_gamma)));
   }
 
   // log F for many views at one T: the model's coefficients once, then each view. c, gamma and
@@ -67,18 +88,15 @@ class SkyShape {
   template <typename S>
   void log_F_many(const S& T, int n, const double* c, const double* gamma, const double* cos_gamma,
                   S* out) const {
-    using std::exp, std::log, std::sqrt;
     if (model_ == SkyModel::Preetham) {
-      for (int i = 0; i < n; ++i) out[i] = log_F(T, c[i], gamma[i], cos_gamma[i]);
+      const PerezY<S> k = perez_y_at(T);
+      for (int i = 0; i < n; ++i) out[i] = log_shape(perez_y_F(k, c[i], gamma[i], cos_gamma[i]));
       return;
     }
     S p[kHosekParams];
     hosek_params_at(T, p);
-    for (int i = 0; i < n; ++i) {
-      S F = hosek_F(p, S(c[i]), S(gamma[i]), S(cos_gamma[i]));
-      if (!(hosek_detail::scalar_of(F) > kMinShape)) F = S(kMinShape) + F * 0.0;
-      out[i] = log(F);
-    }
+    for (int i = 0; i < n; ++i)
+      out[i] = log_shape(hosek_F(p, S(c[i]), S(gamma[i]), S(cos_gamma[i])));
   }
 
   // Hosek–Wilkie Y parameters at T from the per-sun tables (linear between integer tables).

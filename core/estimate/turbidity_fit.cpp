@@ -161,9 +161,10 @@ double best_log_scale(const Geometry& g, const SkyShape& shape, double T) {
   return sw > 0 ? sd / sw : 0.0;
 }
 
-// r_i(T, a) = w_i·(log F(θ_i, γ_i; T) + a − log y_i) for a fixed sun (docs/equations.md §3, Eq. 6 and 9), with
-// the Jacobian from a one-dimensional dual number in T (∂r/∂a = w_i): half the work of automatic
-// differentiation in both parameters. T is evaluated clamped to the bounds: zero slope beyond.
+// r_i(T, a) = w_i·(log F(θ_i, γ_i; T) + a − log y_i) for a fixed sun (docs/equations.md §3, Eq. 6
+// and 9), with the Jacobian from a one-dimensional dual number in T (∂r/∂a = w_i): half the work of
+// automatic differentiation in both parameters. T is evaluated clamped to the bounds: zero slope
+// beyond.
 struct FixedSunResiduals {
   using Scalar = double;
   enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = 2 };
@@ -217,15 +218,8 @@ struct SunResiduals {
     if (hosek_detail::scalar_of(theta_s) > M_PI / 2 - 1e-3) theta_s = S(M_PI / 2 - 1e-3);
     const S sx = sin(theta_s) * sin(phi_s), sy = sin(theta_s) * cos(phi_s), sz = cos(theta_s);
     S hp[kHosekParams];
-    S A(0.0), B(0.0), C(0.0), D(0.0), E(0.0);
-    if (model == SkyModel::HosekWilkie) {
-      hosek_y_params(T, albedo, theta_s, hp);
-    } else {
-      const PerezLinearY& L = perez_linear_y();
-      A = L.intercept.A + L.slope.A * T, B = L.intercept.B + L.slope.B * T;
-      C = L.intercept.C + L.slope.C * T, D = L.intercept.D + L.slope.D * T;
-      E = L.intercept.E + L.slope.E * T;
-    }
+    const PerezY<S> k = perez_y_at(T);
+    if (model == SkyModel::HosekWilkie) hosek_y_params(T, albedo, theta_s, hp);
     const int n = NumResiduals();
     for (int j = 0; j < n; ++j) {
       const int i = index->empty() ? j : (*index)[j];
@@ -234,15 +228,10 @@ struct SunResiduals {
       if (hosek_detail::scalar_of(cg) > 1.0 - 1e-12) cg = S(1.0 - 1e-12);
       if (hosek_detail::scalar_of(cg) < -1.0 + 1e-12) cg = S(-1.0 + 1e-12);
       const S gm = acos(cg);
-      S F;
-      if (model == SkyModel::HosekWilkie) {
-        F = hosek_F(hp, S(std::max(s->cos_theta[i], 0.0)), gm, cg);
-      } else {
-        const double c = std::max(s->cos_theta[i], kMinCosZenith);
-        F = (S(1.0) + A * exp(B / c)) * (S(1.0) + C * exp(D * gm) + E * cg * cg);
-      }
-      if (!(hosek_detail::scalar_of(F) > kMinShape)) F = S(kMinShape);
-      r[j] = (s->w.empty() ? 1.0 : s->w[i]) * (log(F) + p[1] - s->log_y[i]);
+      const S F = model == SkyModel::HosekWilkie
+                      ? hosek_F(hp, S(std::max(s->cos_theta[i], 0.0)), gm, cg)
+                      : perez_y_F(k, std::max(s->cos_theta[i], kMinCosZenith), gm, cg);
+      r[j] = (s->w.empty() ? 1.0 : s->w[i]) * (log_shape(F) + p[1] - s->log_y[i]);
     }
     return true;
   }

@@ -8,8 +8,8 @@
 // noise-free Hosek–Wilkie luminance at the same sun and albedo, over kEquivalenceDirections spread
 // evenly over the sky (a Fibonacci hemisphere, zenith < 85°, the circumsolar cap left out as the
 // estimator leaves it out). A fixed, even set, not the estimate's own samples: a misfit model's
-// best T depends on which directions are fitted, and over a camera's ~100 random pixels that moved
-// the converted T by ±0.2 between draws at T = 9, noise no filter should see. The evidence
+// best T depends on which directions are fitted, so over a camera's ~100 random pixels it would move
+// with every sample draw (most at high T), noise no filter should see. The evidence
 // (docs/sky_models.md, tests/capi/kider_golden_test.cpp): on the 15 measured captures the two
 // models' attenuation turbidities agree within 0.15 on every capture.
 #pragma once

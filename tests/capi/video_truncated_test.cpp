@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include "aerial/aerial.h"
@@ -26,8 +27,10 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kFrames = 12;
 const std::string kDir = AERIAL_BINARY_DIR;
-const std::string kFull = kDir + "/video_truncated_full.avi";
-const std::string kCut = kDir + "/video_truncated_cut.avi";
+// One pair of files per process: ctest runs each TEST of this file as its own process, in
+// parallel, and each one's SetUpTestSuite writes the videos.
+const std::string kFull = kDir + "/video_truncated_full_" + std::to_string(::getpid()) + ".avi";
+const std::string kCut = kDir + "/video_truncated_cut_" + std::to_string(::getpid()) + ".avi";
 
 long file_size(const std::string& p) {
   struct stat st;
@@ -48,6 +51,12 @@ std::string slurp(const std::string& p) {
 
 class VideoTruncated : public ::testing::Test {
  protected:
+  static void TearDownTestSuite() {
+    std::remove(kFull.c_str());
+    std::remove(kCut.c_str());
+    std::remove((kFull + ".out").c_str());
+    std::remove((kFull + ".err").c_str());
+  }
   static void SetUpTestSuite() {
     cv::VideoWriter w(kFull, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(96, 96));
     ASSERT_TRUE(w.isOpened()) << "OpenCV cannot write MJPG/AVI";
@@ -102,14 +111,14 @@ TEST_F(VideoTruncated, TruncatedVideoIsAParseError) {
   ASSERT_EQ(s, AERIAL_ERROR_PARSE) << "a video cut short read as " << n << " frames, then OK";
   const std::string msg = aerial_last_error();
   EXPECT_NE(msg.find("of its 12 frames"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("video_truncated_cut.avi"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(kCut), std::string::npos) << msg;  // names the file
 }
 
 TEST_F(VideoTruncated, TrackExitStatus) {
   const std::string cli = kDir + "/bin/aerial";
   if (file_size(cli) < 0) GTEST_SKIP() << "no CLI at " << cli;
   const std::string args = " --sun-zenith-deg 40 --sun-azimuth-deg 135 --json";
-  const std::string out = kDir + "/video_truncated.out", err = kDir + "/video_truncated.err";
+  const std::string out = kFull + ".out", err = kFull + ".err";
   EXPECT_EQ(exit_status("'" + cli + "' track '" + kFull + "'" + args + " >'" + out + "' 2>'" + err + "'"), 0)
       << slurp(err);
   EXPECT_EQ(exit_status("'" + cli + "' track '" + kCut + "'" + args + " >'" + out + "' 2>'" + err + "'"), 2)

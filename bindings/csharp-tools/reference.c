@@ -33,7 +33,7 @@ static void print_layout(void) {
   F(aerial_direction, zenith_rad); F(aerial_direction, azimuth_rad);
   S(aerial_context_options);
   F(aerial_context_options, struct_size); F(aerial_context_options, wavelength_step_nm);
-  F(aerial_context_options, thread_count);
+  F(aerial_context_options, thread_count); F(aerial_context_options, max_image_pixels);
   S(aerial_camera_info);
   F(aerial_camera_info, struct_size); F(aerial_camera_info, name); F(aerial_camera_info, source);
   F(aerial_camera_info, wavelength_min_nm); F(aerial_camera_info, wavelength_max_nm);

@@ -4,6 +4,7 @@
 #include <new>
 
 #include "capi/src/firewall.hpp"
+#include "core/io/image_limits.hpp"
 #include "core/spectral/sensitivity.hpp"
 
 namespace aerial::capi {
@@ -39,6 +40,7 @@ aerial_status aerial_context_options_defaults(aerial_context_options* o) {
   o->struct_size = sizeof(*o);
   o->wavelength_step_nm = 5.0;
   o->thread_count = 0;
+  o->max_image_pixels = kDefaultMaxImagePixels;
   AERIAL_CATCH
 }
 
@@ -55,7 +57,16 @@ aerial_status aerial_context_create(const aerial_context_options* options,
                  offsetof(aerial_context_options, thread_count) + sizeof(int32_t));
     o = read_struct(options, d);
   }
-  *context = new aerial_context(o.wavelength_step_nm, o.thread_count);
+  *context = new aerial_context(o.wavelength_step_nm, o.thread_count, o.max_image_pixels);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_context_max_image_pixels(const aerial_context* context,
+                                             int64_t* max_image_pixels) {
+  AERIAL_TRY
+  const Context& c = to_core_context(context, "context");
+  check_not_null(max_image_pixels, "max_image_pixels");
+  *max_image_pixels = c.max_image_pixels();
   AERIAL_CATCH
 }
 

@@ -6,7 +6,8 @@
 #include "core/common/context.hpp"
 
 struct aerial_context {
-  explicit aerial_context(double step_nm, int threads) : impl(step_nm, threads) {}
+  aerial_context(double step_nm, int threads, std::int64_t max_image_pixels)
+      : impl(step_nm, threads, max_image_pixels) {}
   aerial::Context impl;
 };
 

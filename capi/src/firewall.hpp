@@ -59,8 +59,9 @@ T read_struct(const T* p, const T& defaults) {
 // aerial_image_view → aerial::ImageView with validation of every field.
 ImageView to_core_image(const aerial_image_view* v, const char* name);
 
-// Hands a core-owned image to a C caller: malloc'd copy (freed by aerial_image_free) into *out.
-void export_owned_image(const OwnedImage& image, aerial_image_view* out);
+// Hands a core-owned image to a C caller without a copy: its malloc'd pixels (freed by
+// aerial_image_free) and their layout into *out.
+void export_owned_image(OwnedImage&& image, aerial_image_view* out);
 
 aerial_status copy_string(const std::string& s, char* buffer, std::int32_t capacity,
                           const char* buffer_name);

@@ -5,15 +5,13 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "capi/src/context.hpp"
 #include "capi/src/firewall.hpp"
 
 namespace aerial::capi {
 
-void export_owned_image(const OwnedImage& o, aerial_image_view* image) {
-  void* data = std::malloc(o.bytes.size());
-  if (!data) throw std::bad_alloc();
-  std::memcpy(data, o.bytes.data(), o.bytes.size());
-  image->data = data;
+void export_owned_image(OwnedImage&& o, aerial_image_view* image) {
+  image->data = o.bytes.release();  // malloc'd: aerial_image_free frees it
   image->width = o.view.width;
   image->height = o.view.height;
   image->stride_bytes = o.view.stride_bytes;
@@ -58,6 +56,17 @@ aerial_status aerial_image_load(const char* path, aerial_image_view* image) {
   check_not_null(image, "image");
   check_jpeg_complete(path);  // libjpeg only warns on a truncated file
   export_owned_image(load_image(path), image);
+  AERIAL_CATCH
+}
+
+aerial_status aerial_context_image_load(const aerial_context* context, const char* path,
+                                        aerial_image_view* image) {
+  AERIAL_TRY
+  const Context& c = to_core_context(context, "context");
+  check_not_null(path, "path");
+  check_not_null(image, "image");
+  check_jpeg_complete(path);
+  export_owned_image(load_image(path, c.max_image_pixels()), image);
   AERIAL_CATCH
 }
 

@@ -16,7 +16,7 @@ struct aerial_tracker {
 };
 
 struct aerial_video {
-  explicit aerial_video(const std::string& source) : impl(source) {}
+  aerial_video(const std::string& source, std::int64_t max_pixels) : impl(source, max_pixels) {}
   aerial::VideoReader impl;
 };
 
@@ -148,7 +148,18 @@ aerial_status aerial_video_open(const char* source, aerial_video** video) {
   check_not_null(video, "video");
   *video = nullptr;
   check_not_null(source, "source");
-  *video = new aerial_video(source);
+  *video = new aerial_video(source, max_image_pixels());
+  AERIAL_CATCH
+}
+
+aerial_status aerial_context_video_open(const aerial_context* context, const char* source,
+                                        aerial_video** video) {
+  AERIAL_TRY
+  check_not_null(video, "video");
+  *video = nullptr;
+  const Context& c = to_core_context(context, "context");
+  check_not_null(source, "source");
+  *video = new aerial_video(source, c.max_image_pixels());
   AERIAL_CATCH
 }
 
@@ -173,7 +184,7 @@ aerial_status aerial_video_read(aerial_video* video, aerial_image_view* image, i
   *has_frame = 0;
   OwnedImage o;
   if (!video->impl.read(&o)) return AERIAL_OK;
-  export_owned_image(o, image);
+  export_owned_image(std::move(o), image);
   *has_frame = 1;
   AERIAL_CATCH
 }

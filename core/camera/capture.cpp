@@ -38,8 +38,7 @@ OwnedImage capture_frame(int index, int timeout_ms) {
   if (m.capture_frame(index, timeout_ms, &px, &err) != 0) media_fail(err, "");
   OwnedImage img;
   const std::size_t row = static_cast<std::size_t>(px.width) * 3;
-  img.bytes.assign(px.data, px.data + row * px.height);
-  m.release(px.data);
+  img.bytes = MallocBytes::adopt(px.data, row * px.height);  // from malloc (media_api.h)
   img.view.data = img.bytes.data();
   img.view.width = px.width;
   img.view.height = px.height;

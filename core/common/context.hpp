@@ -3,6 +3,7 @@
 // needs external synchronisation.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "core/render/render_cache.hpp"
@@ -13,7 +14,9 @@ namespace aerial {
 
 class Context {
  public:
-  Context(double wavelength_step_nm, int thread_count);
+  // max_image_pixels: the decoders' pixel limit for images loaded through this context (0 = the
+  // default; core/io/image_limits.hpp).
+  Context(double wavelength_step_nm, int thread_count, std::int64_t max_image_pixels = 0);
 
   void set_camera(CameraSensitivity camera);  // recomputes the response, clears caches
 
@@ -22,6 +25,7 @@ class Context {
   const CameraResponse& response() const { return response_; }
   double wavelength_step_nm() const { return step_nm_; }
   int thread_count() const { return thread_count_; }  // ≥ 1
+  std::int64_t max_image_pixels() const { return max_image_pixels_; }
 
   // Per-atmosphere tables for the CPU render kernels (thread-safe, see render_cache.hpp).
   RenderCache& render_cache() const { return *render_cache_; }
@@ -29,6 +33,7 @@ class Context {
  private:
   double step_nm_;
   int thread_count_;
+  std::int64_t max_image_pixels_;
   SpectralGrid grid_;
   CameraSensitivity camera_;
   CameraResponse response_;

@@ -81,14 +81,14 @@ void write_exr_float(const std::string& path, int width, int height, int channel
   });
 }
 
-FloatImage read_exr(const std::string& path) {
+OwnedImage read_exr(const std::string& path, std::int64_t max_pixels) {
   {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
     std::fclose(f);
   }
   try {
-    check_exr_header_pixels(path);
+    check_exr_header_pixels(path, max_pixels);
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     // In 64 bits: max − min + 1 overflows an int for a hostile window (min = −2^31, max = 2^31 − 1).
@@ -97,10 +97,7 @@ FloatImage read_exr(const std::string& path) {
     if (w <= 0 || h <= 0 || w > 65536 || h > 65536)
       fail(ErrorKind::Parse, "path '", path, "': EXR data window ", w, "x", h,
            " unsupported (width and height must be in [1, 65536])");
-    check_image_pixels(path, w, h);
-    FloatImage img;
-    img.width = static_cast<int>(w);
-    img.height = static_cast<int>(h);
+    check_image_pixels(path, w, h, max_pixels);
     const Imf::ChannelList& ch = file.header().channels();
     std::vector<std::string> names;
     if (ch.findChannel("R") && ch.findChannel("G") && ch.findChannel("B")) {
@@ -113,14 +110,19 @@ FloatImage read_exr(const std::string& path) {
       }
     }
     if (names.empty()) fail(ErrorKind::Parse, "path '", path, "': EXR has no channels");
-    img.channels = static_cast<int>(names.size());
-    img.pixels.assign(static_cast<std::size_t>(img.width) * img.height * img.channels, 0.0f);
+    const int channels = static_cast<int>(names.size());
+    const PixelFormat format = channels == 4   ? PixelFormat::RGBA32F
+                               : channels == 3 ? PixelFormat::RGB32F
+                                               : PixelFormat::R32F;
+    OwnedImage img = make_owned_image(static_cast<int>(w), static_cast<int>(h), format,
+                                      Transfer::Linear);
+    float* pixels = reinterpret_cast<float*>(img.bytes.data());
     Imf::FrameBuffer fb;
-    const std::size_t xs = sizeof(float) * img.channels, ys = xs * img.width;
+    const std::size_t xs = sizeof(float) * channels, ys = xs * static_cast<std::size_t>(w);
     // Slice::Make places the buffer's first pixel at the data window's origin without the
     // out-of-object pointer arithmetic of "base − min.y·ys" (a window at y = 1e9 overflowed it).
-    for (int c = 0; c < img.channels; ++c)
-      fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, dw, xs, ys, 1, 1,
+    for (int c = 0; c < channels; ++c)
+      fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, pixels + c, dw, xs, ys, 1, 1,
                                            0.0));
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);

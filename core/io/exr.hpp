@@ -1,9 +1,12 @@
 // OpenEXR reading and writing (linear float images and textures).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "core/io/image_io.hpp"
 
 namespace aerial {
 
@@ -23,12 +26,9 @@ void write_exr_rgba(const std::string& path, int width, int height, const void* 
 void write_exr_float(const std::string& path, int width, int height, int channels,
                      const float* pixels, std::size_t row_stride_floats);
 
-struct FloatImage {
-  int width = 0, height = 0, channels = 0;  // 1, 3 or 4
-  std::vector<float> pixels;                // interleaved, rows packed
-};
-
-// Reads an EXR: RGBA → 4 channels, RGB → 3, a single channel (Y, Z, R, depth…) → 1.
-FloatImage read_exr(const std::string& path);
+// Reads an EXR: RGBA → RGBA32F, RGB → RGB32F, a single channel (Y, Z, R, depth…) → R32F, linear,
+// rows packed, decoded straight into the returned buffer. max_pixels bounds the data window
+// (checked on the header before OpenEXR allocates anything; image_limits.hpp).
+OwnedImage read_exr(const std::string& path, std::int64_t max_pixels);
 
 }  // namespace aerial

@@ -45,10 +45,10 @@ struct MediaBuffer {
   }
 };
 
-OwnedImage make_owned(int w, int h, PixelFormat f, Transfer t) {
+OwnedImage make_view(MallocBytes bytes, int w, int h, PixelFormat f, Transfer t) {
   OwnedImage o;
   const std::size_t stride = static_cast<std::size_t>(w) * bytes_per_pixel(f);
-  o.bytes.assign(stride * h, 0);
+  o.bytes = std::move(bytes);
   o.view.data = o.bytes.data();
   o.view.width = w;
   o.view.height = h;
@@ -57,6 +57,15 @@ OwnedImage make_owned(int w, int h, PixelFormat f, Transfer t) {
   o.view.transfer = t;
   return o;
 }
+
+}  // namespace
+
+OwnedImage make_owned_image(int w, int h, PixelFormat f, Transfer t) {
+  const std::size_t bytes = static_cast<std::size_t>(w) * bytes_per_pixel(f) * h;
+  return make_view(MallocBytes::zeroed(bytes), w, h, f, t);
+}
+
+namespace {
 
 // The PNG's bytes with only the chunks that shape its pixels: IHDR, PLTE, tRNS, IDAT, IEND.
 // Colour-management and text chunks (iCCP, sRGB, gAMA, cHRM, tEXt, ...) do not change what OpenCV
@@ -90,17 +99,9 @@ std::vector<unsigned char> png_pixel_chunks(const std::string& path) {
 
 }  // namespace
 
-OwnedImage load_image(const std::string& path) {
+OwnedImage load_image(const std::string& path, std::int64_t max_pixels) {
   const std::string e = extension(path);
-  if (e == "exr") {
-    FloatImage f = read_exr(path);
-    const PixelFormat pf = f.channels == 4   ? PixelFormat::RGBA32F
-                           : f.channels == 3 ? PixelFormat::RGB32F
-                                             : PixelFormat::R32F;
-    OwnedImage o = make_owned(f.width, f.height, pf, Transfer::Linear);
-    std::memcpy(o.bytes.data(), f.pixels.data(), f.pixels.size() * sizeof(float));
-    return o;
-  }
+  if (e == "exr") return read_exr(path, max_pixels);  // decoded into the returned buffer
   if (!is_8bit_ext(e))
     fail(ErrorKind::Unsupported, "path '", path, "': unknown image extension '.", e,
          "' (expected .png, .jpg, .jpeg or .exr)");
@@ -109,18 +110,17 @@ OwnedImage load_image(const std::string& path) {
     if (!fp) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
     std::fclose(fp);
   }
-  check_png_jpeg_header_pixels(path);  // before the decoder allocates what the header claims
+  check_png_jpeg_header_pixels(path, max_pixels);  // before the decoder allocates what the header claims
   const aerial_media_api& media = require_media(kNeedsMedia);
   const std::vector<unsigned char> bytes = e == "png" ? png_pixel_chunks(path) : file_bytes(path);
   aerial_media_pixels px{};
   aerial_media_error err{};
   if (media.image_decode(bytes.data(), bytes.size(), &px, &err) != 0)
     media_fail(err, "path '" + path + "': ");
-  MediaBuffer hold{&media, px.data};
+  // The module's buffer comes from malloc (media_api.h) and is taken over as it is.
   const PixelFormat pf = px.channels == 4 ? PixelFormat::RGBA8 : PixelFormat::RGB8;
-  OwnedImage o = make_owned(px.width, px.height, pf, Transfer::Srgb);
-  std::memcpy(o.bytes.data(), px.data, o.bytes.size());
-  return o;
+  const std::size_t n = static_cast<std::size_t>(px.width) * px.channels * px.height;
+  return make_view(MallocBytes::adopt(px.data, n), px.width, px.height, pf, Transfer::Srgb);
 }
 
 void save_image(const std::string& path, const ImageView& img) {

@@ -35,30 +35,35 @@ std::int32_t le32(const unsigned char* p) {
 
 std::int64_t max_image_pixels() { return g_max_pixels.load(std::memory_order_relaxed); }
 
-void set_max_image_pixels(std::int64_t max_pixels) {
-  if (max_pixels < 0 || max_pixels > (std::int64_t{1} << 32))
-    fail(ErrorKind::InvalidArgument, "max_pixels = ", max_pixels,
+std::int64_t checked_max_image_pixels(std::int64_t max_pixels, const char* name) {
+  if (max_pixels < 0 || max_pixels > kMaxImagePixelsLimit)
+    fail(ErrorKind::InvalidArgument, name, " = ", max_pixels,
          ": must be in [1, 2^32] (0 = the default ", kDefaultMaxImagePixels, ")");
-  g_max_pixels.store(max_pixels == 0 ? kDefaultMaxImagePixels : max_pixels,
+  return max_pixels == 0 ? kDefaultMaxImagePixels : max_pixels;
+}
+
+void set_max_image_pixels(std::int64_t max_pixels) {
+  g_max_pixels.store(checked_max_image_pixels(max_pixels, "max_pixels"),
                      std::memory_order_relaxed);
 }
 
-void check_image_pixels(const std::string& path, std::int64_t width, std::int64_t height) {
-  const std::int64_t limit = max_image_pixels();
+void check_image_pixels(const std::string& path, std::int64_t width, std::int64_t height,
+                        std::int64_t limit) {
   // width, height < 2^32 each in every caller, so the product fits in 64 bits.
   if (width > 0 && height > 0 && width * height > limit)
     fail(ErrorKind::InvalidArgument, "path '", path, "': the file declares ", width, "x", height,
          " = ", width * height, " pixels, more than the limit of ", limit,
-         " (max_image_pixels; aerial_set_max_image_pixels)");
+         " (max_image_pixels: the context's option, or aerial_set_max_image_pixels for the "
+         "loaders without a context)");
 }
 
-void check_png_jpeg_header_pixels(const std::string& path) {
+void check_png_jpeg_header_pixels(const std::string& path, std::int64_t limit) {
   File f(path);
   unsigned char h[24];
   if (!f.read(h, 2)) return;
   if (h[0] == 0x89 && h[1] == 'P') {  // PNG: signature (8), IHDR length (4), "IHDR", w, h
     if (!f.read(h + 2, 22) || std::memcmp(h + 12, "IHDR", 4) != 0) return;
-    check_image_pixels(path, be32(h + 16), be32(h + 20));
+    check_image_pixels(path, be32(h + 16), be32(h + 20), limit);
     return;
   }
   if (h[0] != 0xFF || h[1] != 0xD8) return;  // JPEG SOI; walk the segments to the first SOFn
@@ -78,14 +83,14 @@ void check_png_jpeg_header_pixels(const std::string& path) {
     if (sof) {
       unsigned char s[5];  // precision, height, width
       if (!f.read(s, 5)) return;
-      check_image_pixels(path, be16(s + 3), be16(s + 1));
+      check_image_pixels(path, be16(s + 3), be16(s + 1), limit);
       return;
     }
     if (std::fseek(f.f, static_cast<long>(n) - 2, SEEK_CUR) != 0) return;
   }
 }
 
-void check_exr_header_pixels(const std::string& path) {
+void check_exr_header_pixels(const std::string& path, std::int64_t limit) {
   // Magic, version, then attributes "name\0type\0<int32 size><value>" up to an empty name.
   File f(path);
   unsigned char h[8];
@@ -109,7 +114,7 @@ void check_exr_header_pixels(const std::string& path) {
       if (!f.read(b, 16)) return;
       const std::int64_t w = static_cast<std::int64_t>(le32(b + 8)) - le32(b) + 1;
       const std::int64_t hgt = static_cast<std::int64_t>(le32(b + 12)) - le32(b + 4) + 1;
-      check_image_pixels(path, w, hgt);
+      check_image_pixels(path, w, hgt, limit);
       return;
     }
     if (std::fseek(f.f, n, SEEK_CUR) != 0) return;

@@ -19,7 +19,8 @@ struct VideoReader::Impl {
   }
 };
 
-VideoReader::VideoReader(const std::string& source) : impl_(std::make_unique<Impl>()) {
+VideoReader::VideoReader(const std::string& source, std::int64_t max_pixels)
+    : impl_(std::make_unique<Impl>()), max_pixels_(max_pixels) {
   if (source.find_first_of("*?[") != std::string::npos) {
     glob_t g;
     std::memset(&g, 0, sizeof g);
@@ -52,7 +53,7 @@ VideoReader::~VideoReader() = default;
 bool VideoReader::read(OwnedImage* frame) {
   if (!files_.empty()) {
     if (index_ >= static_cast<long long>(files_.size())) return false;
-    *frame = load_image(files_[static_cast<std::size_t>(index_)]);
+    *frame = load_image(files_[static_cast<std::size_t>(index_)], max_pixels_);
     ++index_;
     return true;
   }
@@ -70,10 +71,10 @@ bool VideoReader::read(OwnedImage* frame) {
            declared_frames_, " frames (the file is truncated or corrupt)");
     return false;
   }
+  // The module's frame comes from malloc (media_api.h) and is taken over as it is.
   OwnedImage o;
   const std::size_t row = static_cast<std::size_t>(px.width) * 3;
-  o.bytes.assign(px.data, px.data + row * px.height);
-  impl_->media->release(px.data);
+  o.bytes = MallocBytes::adopt(px.data, row * px.height);
   o.view.data = o.bytes.data();
   o.view.width = px.width;
   o.view.height = px.height;

@@ -13,7 +13,9 @@ namespace aerial {
 
 class VideoReader {
  public:
-  explicit VideoReader(const std::string& source);  // Io / Parse / NotFound (empty pattern)
+  // Io / Parse / NotFound (empty pattern). max_pixels bounds each image-sequence frame the way it
+  // bounds load_image.
+  explicit VideoReader(const std::string& source, std::int64_t max_pixels = max_image_pixels());
   ~VideoReader();
   VideoReader(const VideoReader&) = delete;
   VideoReader& operator=(const VideoReader&) = delete;
@@ -33,6 +35,7 @@ class VideoReader {
   long long declared_frames_ = 0;  // the container's frame count (0: unknown); a video read
                                    // ends with ErrorKind::Parse when it stops short of it
   std::string source_;
+  std::int64_t max_pixels_;
 };
 
 }  // namespace aerial

@@ -145,7 +145,7 @@ OwnedImage capture_frame(int index, int timeout_ms) {
     munmap(map, plane.offset + length);
     fail(ErrorKind::Io, "camera '", cam->id(), "': frame buffer smaller than ", w, "x", h, " RGB");
   }
-  img.bytes.resize(row * h);
+  img.bytes = MallocBytes::zeroed(row * h);
   const unsigned char* src = static_cast<const unsigned char*>(map) + plane.offset;
   for (int y = 0; y < h; ++y)
     std::memcpy(img.bytes.data() + row * y, src + static_cast<std::size_t>(sc.stride) * y, row);

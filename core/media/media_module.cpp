@@ -185,10 +185,7 @@ int32_t capture_frame(int32_t index, int32_t timeout_ms, aerial_media_pixels* ou
                       aerial_media_error* err) {
   return guarded(err, [&] {
     aerial::OwnedImage img = aerial::media::capture_frame(index, timeout_ms);
-    auto* data = static_cast<unsigned char*>(std::malloc(img.bytes.size() + 1));
-    if (!data) throw std::bad_alloc();
-    std::memcpy(data, img.bytes.data(), img.bytes.size());
-    out->data = data;
+    out->data = img.bytes.release();  // malloc'd (MallocBytes): handed over as it is
     out->width = img.view.width;
     out->height = img.view.height;
     out->channels = 3;

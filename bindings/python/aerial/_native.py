@@ -148,7 +148,7 @@ class Direction_c(_Struct):
 
 class ContextOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("wavelength_step_nm", ctypes.c_double),
-                ("thread_count", ctypes.c_int32)]
+                ("thread_count", ctypes.c_int32), ("max_image_pixels", ctypes.c_int64)]
 
 
 class CameraInfo_c(_Struct):
@@ -330,6 +330,8 @@ PROTOTYPES = {
     # images
     "aerial_pixel_format_bytes": (ctypes.c_int32, [ctypes.c_int32]),
     "aerial_image_load": (_st, [_str, P(ImageView_c)]),
+    "aerial_context_image_load": (_st, [_ctx, _str, P(ImageView_c)]),
+    "aerial_context_max_image_pixels": (_st, [_ctx, P(ctypes.c_int64)]),
     "aerial_image_save": (_st, [_str, P(ImageView_c)]),
     "aerial_image_allocate": (_st, [ctypes.c_int32, ctypes.c_int32, ctypes.c_int32,
                                     ctypes.c_int32, P(ImageView_c)]),
@@ -377,6 +379,7 @@ PROTOTYPES = {
     "aerial_tracker_update": (_st, [ctypes.c_void_p, P(ImageView_c), P(Projection_c), Direction_c,
                                     ctypes.c_double, P(EstimateOptions_c), P(TrackerResult_c)]),
     "aerial_video_open": (_st, [_str, P(ctypes.c_void_p)]),
+    "aerial_context_video_open": (_st, [_ctx, _str, P(ctypes.c_void_p)]),
     "aerial_video_close": (_st, [ctypes.c_void_p]),
     "aerial_video_fps": (_st, [ctypes.c_void_p, c_double_p]),
     "aerial_video_read": (_st, [ctypes.c_void_p, P(ImageView_c), c_int32_p]),

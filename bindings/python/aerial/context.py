@@ -50,14 +50,20 @@ class Context(NativeHandle):
     (wavelength_nm,r,g,b), a (wavelength_nm, rgb) pair, or an N×4 array [λ, r, g, b].
     A configured context is read-only during computation (safe to share across threads); the
     set_* methods change it and need external synchronisation.
+    max_image_pixels bounds the size a file may declare for images loaded through this context
+    (image_load(path, context=ctx), Video(source, context=ctx)); None or 0 is the default,
+    DEFAULT_MAX_IMAGE_PIXELS = 2**27; at most 2**32.
     """
 
     _destroy = "aerial_context_destroy"
     _label = "context"
 
     def __init__(self, camera: Any = None, wavelength_step_nm: Optional[float] = None,
-                 thread_count: Optional[int] = None) -> None:
+                 thread_count: Optional[int] = None,
+                 max_image_pixels: Optional[int] = None) -> None:
         opts = N.defaults(N.ContextOptions_c, "aerial_context_options_defaults")
+        if max_image_pixels is not None:
+            opts.max_image_pixels = int(max_image_pixels)
         if wavelength_step_nm is not None:
             opts.wavelength_step_nm = float(wavelength_step_nm)
         if thread_count is not None:
@@ -72,6 +78,13 @@ class Context(NativeHandle):
         except BaseException:
             self.close()
             raise
+
+    @property
+    def max_image_pixels(self) -> int:
+        """The pixel limit of images loaded through this context (the default resolved)."""
+        n = ctypes.c_int64()
+        N.call("aerial_context_max_image_pixels", self.handle, ctypes.byref(n))
+        return n.value
 
     # camera -------------------------------------------------------------------------------------
     def set_camera(self, name: str) -> None:

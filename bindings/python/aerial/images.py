@@ -17,6 +17,7 @@ copy. Output arrays (out=) are never converted: they must have the exact dtype.
 from __future__ import annotations
 
 import ctypes
+import weakref
 from typing import Any, List, Optional, Tuple, Union
 
 import numpy as np
@@ -186,30 +187,49 @@ def pixel_format_bytes(format: FormatLike) -> int:
     return N.call_value("aerial_pixel_format_bytes", int(format))
 
 
+def _free_view(data: int, width: int, height: int, stride_bytes: int, format: int,
+               transfer: int) -> None:
+    v = N.ImageView_c(data, width, height, stride_bytes, format, transfer)
+    N.call("aerial_image_free", ctypes.byref(v))
+
+
 def _array_from_view(v: Any) -> np.ndarray:
-    """Copy a library-owned view into a fresh numpy array."""
+    """A numpy array over a library-allocated view, taking the pixels over without a copy: they
+    are freed (aerial_image_free) when the last array that uses them goes. The caller must not
+    free v itself."""
     dtype, channels = _FORMAT_LAYOUT[v.format]
     itemsize = np.dtype(dtype).itemsize
     row_bytes = v.width * channels * itemsize
     buf = (ctypes.c_uint8 * (v.stride_bytes * (v.height - 1) + row_bytes)).from_address(v.data)
-    raw = np.frombuffer(buf, dtype=np.uint8)
-    rows = np.lib.stride_tricks.as_strided(raw, shape=(v.height, row_bytes),
-                                           strides=(v.stride_bytes, 1))
-    out = np.array(rows, copy=True).view(dtype)
+    weakref.finalize(buf, _free_view, v.data, v.width, v.height, v.stride_bytes, v.format,
+                     v.transfer)
     shape = (v.height, v.width) if channels == 1 else (v.height, v.width, channels)
-    return out.reshape(shape)
+    elem = (row_bytes // v.width) if channels == 1 else itemsize
+    strides = (v.stride_bytes, elem) if channels == 1 else (v.stride_bytes, channels * itemsize,
+                                                            itemsize)
+    return np.ndarray(shape, dtype=dtype, buffer=buf, strides=strides)
 
 
-def image_load(path: PathLike, return_transfer: bool = False
+def image_load(path: PathLike, return_transfer: bool = False, *, context: Any = None
                ) -> Union[np.ndarray, Tuple[np.ndarray, str]]:
-    """Load PNG/JPEG (→ uint8, sRGB) or EXR (→ float32, linear) into a numpy array (a copy)."""
+    """Load PNG/JPEG (→ uint8, sRGB) or EXR (→ float32, linear) into a numpy array.
+
+    The array owns the pixels the decoder wrote (no copy; freed with the array). The size the
+    file declares is checked against the pixel limit before anything is allocated: the
+    context's (Context(max_image_pixels=...)) when `context` is given, else the process-wide
+    one (set_max_image_pixels)."""
     v = N.ImageView_c()
-    N.call("aerial_image_load", N.encode(path, "path"), ctypes.byref(v))
+    if context is None:
+        N.call("aerial_image_load", N.encode(path, "path"), ctypes.byref(v))
+    else:
+        N.call("aerial_context_image_load", context.handle, N.encode(path, "path"),
+               ctypes.byref(v))
+    transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
     try:
         a = _array_from_view(v)
-        transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
-    finally:
+    except BaseException:
         N.call("aerial_image_free", ctypes.byref(v))
+        raise
     return (a, transfer) if return_transfer else a
 
 
@@ -221,9 +241,11 @@ def image_save(path: PathLike, array: ArrayLike,
 
 
 def set_max_image_pixels(max_pixels: int) -> None:
-    """Pixel limit of every image decoder, process-wide (aerial_set_max_image_pixels): a file whose
-    header declares more pixels is refused before anything is allocated. 0 restores the default,
-    DEFAULT_MAX_IMAGE_PIXELS = 2**27."""
+    """Pixel limit of the image decoders used without a context, process-wide
+    (aerial_set_max_image_pixels): a file whose header declares more pixels is refused before
+    anything is allocated. 0 restores the default, DEFAULT_MAX_IMAGE_PIXELS = 2**27. Loads
+    through a context (image_load(..., context=ctx), Video(..., context=ctx)) use the context's
+    own limit, Context(max_image_pixels=...)."""
     N.call("aerial_set_max_image_pixels", int(max_pixels))
 
 
@@ -239,15 +261,16 @@ DEFAULT_MAX_IMAGE_PIXELS = 134217728  # AERIAL_DEFAULT_MAX_IMAGE_PIXELS
 
 def image_allocate(width: int, height: int, format: FormatLike,
                    transfer: Optional[TransferLike] = None) -> np.ndarray:
-    """A zeroed image allocated by the library, returned as a numpy copy (mainly for tests)."""
+    """A zeroed image allocated by the library, as a numpy array that owns it (mainly for tests)."""
     fmt = format_of(None, format) if isinstance(format, str) else int(format)
     v = N.ImageView_c()
     N.call("aerial_image_allocate", int(width), int(height), fmt, _transfer_code(transfer, fmt),
            ctypes.byref(v))
     try:
         return _array_from_view(v)
-    finally:
+    except BaseException:
         N.call("aerial_image_free", ctypes.byref(v))
+        raise
 
 
 # ------------------------------------------------------------------------------------------------
@@ -275,9 +298,10 @@ def capture_frame(index: int = 0, timeout_ms: int = 5000) -> Tuple[np.ndarray, s
     returned as (array, format_name))."""
     v = N.ImageView_c()
     N.call("aerial_capture_frame", int(index), int(timeout_ms), ctypes.byref(v))
+    name = {N.PIXEL_RGB8: "rgb8", N.PIXEL_BGR8: "bgr8"}.get(v.format, str(v.format))
     try:
         a = _array_from_view(v)
-        name = {N.PIXEL_RGB8: "rgb8", N.PIXEL_BGR8: "bgr8"}.get(v.format, str(v.format))
-    finally:
+    except BaseException:
         N.call("aerial_image_free", ctypes.byref(v))
+        raise
     return a, name

@@ -138,7 +138,7 @@ class Video(NativeHandle):
     as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded and sorted; each file
     loaded as image_load() does: uint8 sRGB for PNG/JPEG, float32 linear for EXR).
 
-    Iterating yields numpy arrays (copies); `transfer` is the last frame's transfer ('srgb' or
+    Iterating yields numpy arrays (each owns its decoded frame); `transfer` is the last frame's transfer ('srgb' or
     'linear'); `fps` is the file's frame rate, 0.0 when unknown (image sequences). Raises
     AerialIOError for a file that cannot be opened, NotFoundError for a pattern that matches
     nothing, ParseError for a file OpenCV cannot decode.
@@ -147,9 +147,13 @@ class Video(NativeHandle):
     _destroy = "aerial_video_close"
     _label = "video"
 
-    def __init__(self, source: PathLike) -> None:
+    def __init__(self, source: PathLike, context: Optional[Context] = None) -> None:
         handle = ctypes.c_void_p()
-        N.call("aerial_video_open", N.encode(source, "source"), ctypes.byref(handle))
+        if context is None:
+            N.call("aerial_video_open", N.encode(source, "source"), ctypes.byref(handle))
+        else:  # image-sequence frames bounded by the context's max_image_pixels
+            N.call("aerial_context_video_open", context.handle, N.encode(source, "source"),
+                   ctypes.byref(handle))
         self._handle = handle
         self.source = source
         self.transfer = None
@@ -168,11 +172,12 @@ class Video(NativeHandle):
         N.call("aerial_video_read", self.handle, ctypes.byref(v), ctypes.byref(has))
         if not has.value:
             return None
+        self.transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
         try:
-            a = _array_from_view(v)
-            self.transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
-        finally:
+            a = _array_from_view(v)  # takes the frame's pixels over (no copy)
+        except BaseException:
             N.call("aerial_image_free", ctypes.byref(v))
+            raise
         return a
 
     def __iter__(self) -> "Video":

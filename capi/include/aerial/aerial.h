@@ -206,6 +206,11 @@ typedef struct aerial_context_options {
   double wavelength_step_nm;  /* integration step over 380–780 nm, in [0.01, 400]; must divide
                                  400. Default 5 */
   int32_t thread_count;       /* worker threads for image kernels; 0 = all cores. Default 0 */
+  /* --- appended for the per-context pixel limit (a shorter struct_size reads as the default) --- */
+  int64_t max_image_pixels;   /* pixel limit of the decoders for images loaded through this
+                                 context (aerial_context_image_load, aerial_context_video_open):
+                                 in [1, 2^32], 0 = the default AERIAL_DEFAULT_MAX_IMAGE_PIXELS
+                                 (see aerial_image_load). Default 2^27 */
 } aerial_context_options;
 
 AERIAL_API aerial_status aerial_context_options_defaults(aerial_context_options* options);
@@ -213,6 +218,9 @@ AERIAL_API aerial_status aerial_context_options_defaults(aerial_context_options*
 /* Create a context with the default camera ("srgb"). options may be NULL (defaults). */
 AERIAL_API aerial_status aerial_context_create(const aerial_context_options* options,
                                                aerial_context** context);
+/* The context's decoder pixel limit (aerial_context_options.max_image_pixels, the default resolved). */
+AERIAL_API aerial_status aerial_context_max_image_pixels(const aerial_context* context,
+                                                         int64_t* max_image_pixels);
 /* Destroy a context; NULL is allowed. Always AERIAL_OK. */
 AERIAL_API aerial_status aerial_context_destroy(aerial_context* context);
 
@@ -407,6 +415,11 @@ AERIAL_API int32_t aerial_pixel_format_bytes(int32_t format);
  * the default library search path. Without it they return AERIAL_ERROR_UNSUPPORTED, the message
  * naming the component; EXR is in the core library and always works. */
 AERIAL_API aerial_status aerial_image_load(const char* path, aerial_image_view* image);
+/* aerial_image_load with the context's pixel limit (aerial_context_options.max_image_pixels)
+ * instead of the process-wide one: a service that decodes untrusted uploads can bound them per
+ * context while other contexts keep theirs. */
+AERIAL_API aerial_status aerial_context_image_load(const aerial_context* context, const char* path,
+                                                   aerial_image_view* image);
 /* Save a view: PNG/JPEG (8-bit formats, or float encoded to sRGB 8-bit) or EXR (float, or 8-bit
  * decoded to linear float) by extension. Like every file the library writes (aerial_lut_write_exr
  * too), the file is never lost: it is encoded in memory, written to a temporary file in the
@@ -417,8 +430,9 @@ AERIAL_API aerial_status aerial_image_load(const char* path, aerial_image_view* 
  * link to one, a dangling link) is refused with AERIAL_ERROR_IO and nothing is written. An
  * existing file keeps its permission bits; a new one gets 0666 & ~umask. */
 AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image);
-/* Pixel limit of every image decoder (aerial_image_load, image-sequence frames of aerial_video_read):
- * process-wide, since the loaders take no context; thread-safe. Default 2^27 = 134217728 pixels
+/* Pixel limit of the image decoders that take no context (aerial_image_load, image-sequence frames
+ * of a video from aerial_video_open): process-wide; thread-safe. The loaders that take a context
+ * (aerial_context_image_load, aerial_context_video_open) use the context's limit instead. Default 2^27 = 134217728 pixels
  * (AERIAL_DEFAULT_MAX_IMAGE_PIXELS): a 16384×8192 equirectangular frame fits, its RGBA float decode
  * stays ≤ 2 GiB, and a small file claiming 20000×20000 (4·10^8) pixels is refused at once.
  * max_pixels in [1, 2^32]; 0 restores the default. */
@@ -747,6 +761,10 @@ AERIAL_API aerial_status aerial_tracker_update(aerial_tracker* tracker, const ae
 typedef struct aerial_video aerial_video;
 
 AERIAL_API aerial_status aerial_video_open(const char* source, aerial_video** video);
+/* aerial_video_open whose image-sequence frames are bounded by the context's pixel limit
+ * (aerial_context_options.max_image_pixels). The limit is copied: the context may be destroyed first. */
+AERIAL_API aerial_status aerial_context_video_open(const aerial_context* context, const char* source,
+                                                   aerial_video** video);
 /* NULL is allowed. Always AERIAL_OK. */
 AERIAL_API aerial_status aerial_video_close(aerial_video* video);
 /* Frames per second of a video file, 0 when unknown (image sequences). */

@@ -283,6 +283,17 @@ namespace Aerial
                       "aerial_context_set_camera_sensitivity");
         }
 
+        /// <summary>Pixel limit of the images loaded through this context (the default resolved).</summary>
+        public long MaxImagePixels
+        {
+            get
+            {
+                long n;
+                Api.Check(Native.aerial_context_max_image_pixels(Handle, out n), "aerial_context_max_image_pixels");
+                return n;
+            }
+        }
+
         public string CameraName
         {
             get
@@ -470,6 +481,16 @@ namespace Aerial
             if (source == null) throw new ArgumentNullException("source");
             Loader.EnsureLoaded();
             Api.Check(Native.aerial_video_open(Api.Utf8(source), out handle), "aerial_video_open");
+        }
+
+        /// <summary>Image-sequence frames bounded by the context's MaxImagePixels
+        /// (aerial_context_video_open).</summary>
+        public Video(string source, Context context)
+        {
+            if (source == null) throw new ArgumentNullException("source");
+            if (context == null) throw new ArgumentNullException("context");
+            Api.Check(Native.aerial_context_video_open(context.Handle, Api.Utf8(source), out handle),
+                      "aerial_context_video_open");
         }
 
         public VideoHandle Handle
@@ -692,6 +713,19 @@ namespace Aerial
             Loader.EnsureLoaded();
             var v = new ImageView();
             Api.Check(Native.aerial_image_load(Api.Utf8(path), out v), "aerial_image_load");
+            try { return FromNative(v); }
+            finally { Native.aerial_image_free(ref v); }
+        }
+
+        /// <summary>Load with the context's pixel limit (aerial_context_image_load) instead of the
+        /// process-wide one.</summary>
+        public static Image Load(string path, Context context)
+        {
+            if (path == null) throw new ArgumentNullException("path");
+            if (context == null) throw new ArgumentNullException("context");
+            var v = new ImageView();
+            Api.Check(Native.aerial_context_image_load(context.Handle, Api.Utf8(path), out v),
+                      "aerial_context_image_load");
             try { return FromNative(v); }
             finally { Native.aerial_image_free(ref v); }
         }

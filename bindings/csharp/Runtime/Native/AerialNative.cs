@@ -102,6 +102,9 @@ namespace Aerial
         public uint StructSize;
         public double WavelengthStepNm;
         public int ThreadCount;
+        /// <summary>Pixel limit of images loaded through this context (Image.Load(path, context),
+        /// new Video(source, context)); 0 = the default 2^27; at most 2^32.</summary>
+        public long MaxImagePixels;
 
         public static ContextOptions Defaults()
         {
@@ -704,6 +707,9 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_allocate(int width, int height, int format, int transfer, out ImageView image);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_free(ref ImageView image);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_set_max_image_pixels(long maxPixels);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_image_load(ContextHandle context, byte[] path, out ImageView image);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_max_image_pixels(ContextHandle context, out long maxImagePixels);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_video_open(ContextHandle context, byte[] source, out VideoHandle video);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_get_max_image_pixels(out long maxPixels);
 
         // camera capture (libcamera)

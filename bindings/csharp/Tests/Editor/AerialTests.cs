@@ -497,6 +497,44 @@ namespace Aerial.Tests
         }
 
         [Test]
+        public void PixelLimitIsPerContext()
+        {
+            string dir = Path.Combine(Path.GetTempPath(), "aerial-cs-limit-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(dir);
+            try
+            {
+                var img = new Image(30, 20, PixelFormat.Rgb32F);
+                for (int i = 0; i < img.Floats.Length; ++i) img.Floats[i] = 0.25f;
+                string path = Path.Combine(dir, "f_0.exr");
+                img.Save(path);
+                var tightOptions = ContextOptions.Defaults();
+                Assert.AreEqual(1L << 27, tightOptions.MaxImagePixels);
+                tightOptions.MaxImagePixels = 599;  // the file declares 600 pixels
+                using (var tight = new Context(tightOptions))
+                using (var roomy = new Context())
+                {
+                    Assert.AreEqual(599L, tight.MaxImagePixels);
+                    var e = Assert.Throws<AerialInvalidArgumentException>(() => Image.Load(path, tight));
+                    StringAssert.Contains("more than the limit of 599", e.LibraryMessage);
+                    var loaded = Image.Load(path, roomy);
+                    Assert.AreEqual(30, loaded.Width);
+                    Assert.AreEqual(0.25f, loaded.Floats[0]);
+                    Assert.AreEqual(30, Image.Load(path).Width);  // the process-wide limit is untouched
+                    using (var video = new Video(Path.Combine(dir, "f_*.exr"), tight))
+                    {
+                        VideoFrame f;
+                        Assert.Throws<AerialInvalidArgumentException>(() => video.Read(out f));
+                    }
+                }
+                var bad = ContextOptions.Defaults();
+                bad.MaxImagePixels = -1;
+                var b = Assert.Throws<AerialInvalidArgumentException>(() => new Context(bad));
+                StringAssert.Contains("max_image_pixels", b.LibraryMessage);
+            }
+            finally { Directory.Delete(dir, true); }
+        }
+
+        [Test]
         public void VideoReadsAGlobInSortedOrder()
         {
             string dir = Path.Combine(Path.GetTempPath(), "aerial-cs-video-" + Guid.NewGuid().ToString("N"));

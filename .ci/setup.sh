@@ -4,7 +4,8 @@
 #   setup.sh --demo   what the build of the library and the `aerial` CLI needs (the demo command):
 #                     compiler, CMake, Ninja and the libraries libaerial links. No Python, no Mono.
 #   setup.sh          everything the test command needs: the above, GoogleTest, Google Benchmark,
-#                     libcamera, glslang, EGL/GLES/Mesa, Mono/NUnit, python3 and python3-venv, then
+#                     libcamera, glslang, EGL/GLES/Mesa, Mono/NUnit, clang-14 (the header's AST for
+#                     the bindings' checks), python3 and python3-venv, then
 #                     the Python test venv (.ci/venv.sh: ${AERIAL_VENV:-build/venv}, pip packages
 #                     installed there only, never into a system interpreter).
 # System packages come from apt-get (update first, sudo only when not root).
@@ -21,6 +22,7 @@ TEST_PACKAGES=(
   mono-devel nunit-console libnunit-cil-dev
   glslang-tools libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   python3 python3-venv
+  clang-14   # tests/abi/header_model.py: the header's AST for the bindings' checks
 )
 
 case "${1:-}" in

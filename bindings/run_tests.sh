@@ -28,6 +28,7 @@ need_apt "ls /usr/share/glvnd/egl_vendor.d/50_mesa.json" libegl-mesa0 libgl1-mes
 need_apt "command -v mcs && command -v mono" mono-devel
 need_apt "command -v nunit-console" nunit-console
 need_apt "ls /usr/lib/cli/nunit.framework-2.6*/nunit.framework.dll" libnunit-cil-dev
+need_apt "command -v clang-14" clang-14   # tests/abi/header_model.py (the header's AST)
 python="$(bash "$repo/.ci/venv.sh")" || { echo "could not set up the Python venv (.ci/venv.sh)"; exit 2; }
 export AERIAL_PYTHON="$python"
 

@@ -10,7 +10,8 @@
 #     against the UnityEngine/UnityEditor stubs in csharp-tools/unity-stubs;
 #  5. the missing-library message (a process without libaerial on its search path);
 #  6. the NUnit tests (Tests/Editor) on Mono against BUILD_DIR/libaerial.so, with C-side reference
-#     values and struct layouts from csharp-tools/reference.c.
+#     values from csharp-tools/reference.c and struct layouts from tests/abi/header_model.py
+#     (clang-14's AST of aerial.h, offsets from a generated C probe).
 # Usage: bindings/csharp/run_tests.sh BUILD_DIR
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -24,6 +25,7 @@ trap 'rm -rf "$work"' EXIT
 for tool in mcs mono nunit-console; do
   command -v $tool >/dev/null || { echo "$tool missing (apt-get install mono-devel nunit-console libnunit-cil-dev)"; exit 2; }
 done
+command -v "${AERIAL_CLANG:-clang-14}" >/dev/null || { echo "clang-14 missing (apt-get install clang-14): the struct layouts come from its AST of aerial.h"; exit 2; }
 nunit_dll="$(ls /usr/lib/cli/nunit.framework-2.6*/nunit.framework.dll 2>/dev/null | head -1)"
 [ -n "$nunit_dll" ] || nunit_dll="$(find /usr/lib/cli /usr/lib/mono -name nunit.framework.dll 2>/dev/null | head -1)"
 [ -n "$nunit_dll" ] || { echo "nunit.framework.dll not found (apt-get install libnunit-cil-dev)"; exit 2; }
@@ -104,7 +106,9 @@ echo "== NUnit (Mono) against $build/libaerial.so"
 cc -std=c99 -O1 -Wall -Wextra -o "$work/reference" "$tools/reference.c" \
    -I"$repo/capi/include" -I"$build/generated" -L"$build" -laerial -Wl,-rpath,"$build"
 "$work/reference" > "$work/reference.csv"
-"$work/reference" layout > "$work/layout.csv"   # sizeof/offsetof of the header's structs
+# sizeof/offsetof of every field of every header struct, from clang's AST of aerial.h and a C
+# probe generated from it (tests/abi/header_model.py; nothing listed by hand)
+"$python" "$repo/tests/abi/header_model.py" --build "$build" --layout-csv > "$work/layout.csv"
 mapfile -t tests < <(find "$here/Tests" -name '*.cs' | sort)
 mcs -nologo -target:library -out:"$work/Aerial.Tests.dll" -r:"$work/Aerial.dll" -r:"$nunit_dll" "${tests[@]}"
 cp "$nunit_dll" "$work/"

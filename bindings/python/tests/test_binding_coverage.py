@@ -44,25 +44,9 @@ def header_structs():
     return sorted(set(re.findall(r"typedef struct (aerial_\w+) \{", text)))
 
 
-def test_every_header_struct_is_layout_checked_for_csharp():
-    """bindings/csharp-tools/reference.c prints sizeof/offsetof of every field of every header
-    struct (S(...) and F(...) lines) for the C# layout test: none may be missing."""
-    ref = open(os.path.join(REPO, "bindings", "csharp-tools", "reference.c"),
-               encoding="utf-8").read()
-    structs = header_structs()
-    assert len(structs) >= 15
-    listed = set(re.findall(r"\bS\((aerial_\w+)\)", ref))
-    assert not [s for s in structs if s not in listed], "reference.c: no S() for %s" % [
-        s for s in structs if s not in listed]
-    # every field of each struct, as the ctypes mirrors name them (ctypes = header order)
-    fields = set(re.findall(r"\bF\((aerial_\w+), (\w+)\)", ref))
-    mirrors = {"aerial_estimate_options": N.EstimateOptions_c,
-               "aerial_estimate_result": N.EstimateResult_c,
-               "aerial_tracker_result": N.TrackerResult_c,
-               "aerial_sky_render_desc": N.SkyRenderDesc_c, "aerial_render_options": N.RenderOptions_c}
-    for name, struct in mirrors.items():
-        missing = [f for f, _ in struct._fields_ if (name, f) not in fields]
-        assert not missing, "reference.c: no F(%s, ...) for %s" % (name, missing)
+# The C# layout test's field list (sizeof/offsetof of every field of every struct) is no longer a
+# hand-written list in bindings/csharp-tools/reference.c: tests/abi/header_model.py derives it from
+# clang's AST of aerial.h (checked in test_header_bindings.py and by the NUnit layout test).
 
 
 def test_exported_symbols_are_declared():

@@ -47,8 +47,10 @@ namespace Aerial.Tests
         }
 
         // Every field of every header struct at the offset and with the size the C compiler gives
-        // it (bindings/csharp-tools/reference.c layout, written by run_tests.sh), so a field in the wrong order or
-        // of the wrong type shows even where the total size happens to agree.
+        // it (tests/abi/header_model.py --layout-csv, written by run_tests.sh: the structs and
+        // fields from clang's AST of aerial.h, offsets from a generated C probe; nothing listed by
+        // hand), so a field in the wrong order or of the wrong type shows even where the total size
+        // happens to agree, and a struct added to the header fails until it has a mirror here.
         static readonly Dictionary<string, Type> Mirrors = new Dictionary<string, Type>
         {
             { "aerial_atmosphere", typeof(Atmosphere) }, { "aerial_direction", typeof(Direction) },

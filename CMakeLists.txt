@@ -130,7 +130,11 @@ target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall 
   $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O3>
   # No code here relies on floating-point traps; without this GCC will not vectorise loops whose
   # float compares could trap (core/render/fast_exp.hpp).
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>
+  # No contraction of a·b + c into one fused multiply-add: the render kernels compiled for wider
+  # instruction sets (core/render/fast_kernels_avx512.cpp: AVX-512 implies FMA) must give the
+  # reference kernel's bits, and results must not depend on the CPU the library runs on.
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 
 # --- media: the optional component libaerial_media.so (PNG/JPEG, video files, libcamera) ---------
 # A MODULE that libaerial dlopen()s on first use (core/io/media.cpp: AERIAL_MEDIA_MODULE, then

@@ -1,5 +1,6 @@
 #include "core/render/srgb_codec.hpp"
 
+#include <array>
 #include <cstring>
 #include <memory>
 
@@ -38,6 +39,15 @@ const SrgbEncodeTable& srgb_encode_table() {
     return t;
   }();
   return *table;
+}
+
+const float* linear_u8_decode_table() {
+  static const std::array<float, 256> t = [] {
+    std::array<float, 256> v{};
+    for (int i = 0; i < 256; ++i) v[i] = static_cast<float>(i / 255.0);
+    return v;
+  }();
+  return t.data();
 }
 
 }  // namespace aerial

@@ -20,6 +20,9 @@ struct SrgbEncodeTable {
 
 const SrgbEncodeTable& srgb_encode_table();
 
+// 8-bit linear (transfer = linear) → float: code / 255 (rounded once, from double).
+const float* linear_u8_decode_table();
+
 // Linear → 8-bit sRGB, correctly rounded like srgb_encode_u8; NaN and v ≤ 0 → 0, v ≥ 1 → 255.
 inline std::uint8_t srgb_encode_fast(const SrgbEncodeTable& t, float v) {
   v = v > 0.0f ? v : 0.0f;  // NaN → 0

@@ -1,0 +1,25 @@
+// The fast kernels compiled for AVX-512 (F, BW, DQ, VL; 512-bit vectors preferred), on x86-64 with
+// GCC or Clang; elsewhere this file is empty and kernel_dispatch.cpp never offers "avx512". No FMA
+// (see fast_kernels_avx2.cpp).
+#include "core/render/fast_kernels_prelude.hpp"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define AERIAL_HAVE_KERNELS_AVX512 1
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl"))), \
+                             apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,prefer-vector-width=512")
+#endif
+namespace aerial::render::kernels_avx512 {
+#define AERIAL_KERNEL_ISA_NAME "avx512"
+#include "core/render/fast_kernels.inc"
+#undef AERIAL_KERNEL_ISA_NAME
+}  // namespace aerial::render::kernels_avx512
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+#endif

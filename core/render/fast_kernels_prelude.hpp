@@ -1,0 +1,22 @@
+// Everything fast_kernels.inc uses, included by each fast_kernels_<isa>.cpp before it switches the
+// instruction set: header functions keep the baseline target (and may be inlined into the wider
+// kernels), only the kernels themselves are compiled for the wider one.
+#pragma once
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include "core/common/srgb.hpp"
+#include "core/render/gamma_table.hpp"
+#include "core/render/render_plan.hpp"
+#include "core/render/srgb_codec.hpp"
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define AERIAL_STREAM_STORES 1
+#else
+#define AERIAL_STREAM_STORES 0
+#endif

@@ -1,0 +1,25 @@
+// Which kernel set renders (render_plan.hpp): the widest instruction set the CPU has among those
+// compiled in (fast_kernels_<isa>.cpp: avx512, avx2, baseline), chosen once. Tests force each one
+// in turn, and the reference kernel, through set_render_kernels_for_testing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/render/render_plan.hpp"
+
+namespace aerial::render {
+
+// The fast kernels in use (never the reference: a plan the fast kernels do not take, exact Γ or
+// an airlight ring, goes to reference_kernels() whatever this is).
+const KernelSet& fast_kernels();
+
+// The instruction sets compiled in that this CPU runs, widest first, then "reference".
+std::vector<std::string> available_render_isas();
+
+// Test hook: render every following call with `isa` (one of available_render_isas(); "reference"
+// sends the table path to the reference kernel too); "" restores the automatic choice. Not for
+// concurrent use with rendering. Throws InvalidArgument for an isa that is not available.
+void set_render_kernels_for_testing(const std::string& isa);
+
+}  // namespace aerial::render

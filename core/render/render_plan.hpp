@@ -1,0 +1,104 @@
+// What a render kernel runs on (core/render/render_image.hpp describes the operation): the
+// validated, per-call constants (Plan), the depth scan's per-stripe result (StripeScan), the
+// per-thread scratch of one block of pixels (Block), and the interface of a kernel set.
+//
+// Stages of one call (render_image.cpp): make_plan (render_plan.cpp: every check before a pixel is
+// touched, then the constants) → the depth scan (depth_scan.hpp: validates depth and azimuth,
+// counts, finds the bounding box) → the rows, by a fast kernel (fast_kernels.inc, compiled once
+// per instruction set and picked at run time: kernel_dispatch.hpp) or by the scalar reference
+// kernel (reference_kernel.hpp: the exact-Γ and airlight-ring paths, and the oracle every fast
+// kernel is tested against, bit for bit).
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include "core/common/image_view.hpp"
+#include "core/render/render_atmosphere.hpp"
+#include "core/render/render_image.hpp"
+
+namespace aerial::render {
+
+constexpr int kChunk = 256;       // pixels per inner block: Γ, masks and airlight stay in L1
+constexpr int kMaxStripes = 256;  // parallel stripes per call (≤ thread_count)
+constexpr std::uint32_t kInfBits = 0x7f800000u;
+constexpr std::uint32_t kNegZeroBits = 0x80000000u;
+constexpr std::uint32_t kKeepBits = 0xffffffffu;  // a NaN: no K the kernels compute
+// Out-of-place float outputs at least this large are written with streaming stores (the fast
+// apply path): far beyond L2, so the lines are not worth fetching only to be overwritten.
+constexpr std::int64_t kStreamBytes = std::int64_t{8} << 20;
+
+inline std::uint32_t float_bits(float v) {
+  std::uint32_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+// Per-call constants shared by all stripes.
+struct Plan {
+  RenderOp op;
+  const RenderAtmosphere* from;
+  const RenderAtmosphere* to;
+  const ImageView* src;
+  const ImageView* depth;
+  const ImageView* dst;
+  const ImageView* mask;
+  const ImageView* azimuth;
+  const float* ring;
+  int ring_count;
+  bool exact;
+  bool in_place;
+  float skip_m;   // process s > skip_m
+  float floor_m;  // remove/transfer: Γ¹ < floor beyond this
+  float gamma_floor;
+  float inverse_floor;  // 1/gamma_floor
+  float airlight[3];    // A (transfer: I∞¹), channel order R, G, B
+  float target[3];      // B (transfer: I∞²)
+  float ratio[3];       // transfer: I∞²/I∞¹
+  int lane[3];          // memory lane of channel c (BGR8: R is lane 2)
+  int channels;         // lanes per pixel (3 or 4)
+  double skip_distance_m;  // the skip distance before rounding to float (reported)
+  // Processing bounding box [x0, x1) × [y0, y1) from the scan.
+  int x0, x1, y0, y1;
+};
+
+// Validates every argument (InvalidArgument / Unsupported naming it) and fills the plan up to the
+// bounding box, which the scan sets.
+Plan make_plan(RenderOp op, const RenderAtmosphere& from, const RenderAtmosphere* to,
+               const ImageView& src, const ImageView& depth, const ImageView& dst,
+               const RenderOptions& options, int thread_count);
+
+// ---- the depth scan's result for one stripe of rows -------------------------------------------
+struct StripeScan {
+  std::int64_t need = 0, below = 0;
+  int x0 = std::numeric_limits<int>::max(), x1 = -1, y0 = std::numeric_limits<int>::max(), y1 = -1;
+  int bad_kind = 0;  // 0 none, 1 depth, 2 azimuth
+  int bad_x = 0, bad_y = 0;
+  float bad_value = 0;
+};
+
+// ---- per-thread scratch for one block of ≤ kChunk pixels ---------------------------------------
+struct Block {
+  alignas(64) float k[4 * kChunk];
+  alignas(64) float a[4 * kChunk];  // A per lane
+  alignas(64) float b[4 * kChunk];  // B per lane
+  alignas(64) std::uint8_t on[4 * kChunk];
+  alignas(64) float c0[4 * kChunk + 4];  // B − A·K per lane
+  alignas(64) std::uint32_t need[kChunk], j1[kChunk], j2[kChunk];
+  alignas(64) float f1[kChunk], f2[kChunk];
+  alignas(64) float scratch[4 * kChunk];  // in place: the block's input pixels
+};
+
+// Rows [y_begin, y_end) of the plan, the bounding box's columns processed, the rest copied.
+using RowsFn = void (*)(const Plan&, int y_begin, int y_end, Block&);
+using ScanFn = void (*)(const Plan&, int y_begin, int y_end, StripeScan&);
+
+// One instruction set's kernels. rows() returns nullptr for a format it does not handle.
+struct KernelSet {
+  const char* isa;  // "reference", "baseline", "avx2", "avx512"
+  ScanFn scan_rows;
+  RowsFn (*rows)(RenderOp op, PixelFormat format, Transfer transfer);
+};
+
+}  // namespace aerial::render

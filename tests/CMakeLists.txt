@@ -60,6 +60,30 @@ foreach(src ${AERIAL_C_TESTS})
   set_tests_properties(c.${name} PROPERTIES LABELS "c")
 endforeach()
 
+# The struct-size probe's tables (every extensible struct's fields, every entry point taking one)
+# come from clang-14's AST of aerial.h (tests/abi/header_model.py --fields-header), regenerated when
+# the header changes. Without clang-14 the probe is built to fail, saying so (never skipped).
+find_program(AERIAL_CLANG_14 clang-14)
+find_program(AERIAL_PROBE_PYTHON NAMES python3)
+set(_aerial_probe_dir ${CMAKE_CURRENT_BINARY_DIR}/abi-generated)
+if(AERIAL_CLANG_14 AND AERIAL_PROBE_PYTHON)
+  add_custom_command(
+    OUTPUT ${_aerial_probe_dir}/probe_fields.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_aerial_probe_dir}
+    COMMAND ${CMAKE_COMMAND} -E env AERIAL_CLANG=${AERIAL_CLANG_14} CC=${CMAKE_C_COMPILER}
+            ${AERIAL_PROBE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/abi/header_model.py
+            --build ${PROJECT_BINARY_DIR} --fields-header ${_aerial_probe_dir}/probe_fields.h
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/abi/header_model.py
+            ${PROJECT_SOURCE_DIR}/capi/include/aerial/aerial.h ${AERIAL_GENERATED_DIR}/aerial/version.h
+    COMMENT "struct-size probe tables from the AST of aerial.h")
+  target_sources(c_struct_size_probe_test PRIVATE ${_aerial_probe_dir}/probe_fields.h)
+  target_include_directories(c_struct_size_probe_test PRIVATE ${_aerial_probe_dir})
+else()
+  message(WARNING "clang-14 or python3 not found: c.struct_size_probe_test will fail (apt-get install clang-14)")
+  target_compile_definitions(c_struct_size_probe_test PRIVATE AERIAL_PROBE_NO_MODEL)
+endif()
+set_tests_properties(c.struct_size_probe_test PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
 # The public header compiles as strict C99 on its own.
 add_library(aerial_header_c99 OBJECT abi/header_c99.c)
 target_link_libraries(aerial_header_c99 PRIVATE aerial)

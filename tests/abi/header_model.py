@@ -342,15 +342,21 @@ def fields_header(model):
     out.append("#define AERIAL_PROBE_STRUCT_COUNT %d" % len(ext))
     # the entry points that take an extensible struct (or a pointer to one), by parameter
     out.append("")
-    out.append("/* Every function taking an extensible struct: \"function:param:struct\". */")
+    out.append("/* Every function parameter that is an extensible struct or points to one:")
+    out.append(" * \"function:parameter index:struct:role\", role \"in\" (pointer to const),")
+    out.append(" * \"out\" (pointer to non-const: written, maybe read too) or \"value\". */")
     out.append("static const char* const aerial_probe_uses[] = {")
     names = {s["name"] for s in ext} | {s["typedef"] for s in ext if s["typedef"]}
+    n = 0
     for fn in model["functions"]:
         for i, p in enumerate(fn["params"]):
             t = parse_type(p["type"])
             if t["base"] in names:
-                out.append('    "%s:%d:%s",' % (fn["name"], i, t["base"]))
+                role = "value" if not t["pointers"] else ("in" if t["const"] else "out")
+                out.append('    "%s:%d:%s:%s",' % (fn["name"], i, t["base"], role))
+                n += 1
     out.append("};")
+    out.append("#define AERIAL_PROBE_USE_COUNT %d" % n)
     out += ["", "#endif", ""]
     return "\n".join(out)
 

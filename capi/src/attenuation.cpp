@@ -47,7 +47,8 @@ LutDesc to_core_lut(const aerial_lut_desc* desc) {
   check_struct(desc, "desc", kLutDescV1);
   aerial_lut_desc defaults;
   aerial_lut_desc_defaults(&defaults);
-  const aerial_lut_desc full = read_struct(desc, defaults);
+  const aerial_lut_desc full = read_struct(
+      desc, defaults, {kLutDescV1, offsetof(aerial_lut_desc, row_order) + sizeof(int32_t)});
   const aerial_lut_desc* d = &full;
   LutDesc o;
   o.layout = static_cast<LutLayout>(d->layout);

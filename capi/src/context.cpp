@@ -53,9 +53,10 @@ aerial_status aerial_context_create(const aerial_context_options* options,
   aerial_context_options_defaults(&d);
   aerial_context_options o = d;
   if (options) {
-    check_struct(options, "options",
-                 offsetof(aerial_context_options, thread_count) + sizeof(int32_t));
-    o = read_struct(options, d);
+    constexpr std::size_t kV1 = offsetof(aerial_context_options, thread_count) + sizeof(int32_t);
+    check_struct(options, "options", kV1);
+    o = read_struct(options, d, {kV1, offsetof(aerial_context_options, max_image_pixels) +
+                                          sizeof(int64_t)});
   }
   *context = new aerial_context(o.wavelength_step_nm, o.thread_count, o.max_image_pixels);
   AERIAL_CATCH

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 
 #include "aerial/aerial.h"
@@ -45,12 +46,22 @@ void check_struct(const T* p, const char* name, std::size_t min_size = sizeof(T)
          " (fill it with the matching aerial_*_defaults())");
 }
 
-// Copy a caller struct of possibly smaller (older) size over defaults.
+// Copy a caller struct of possibly smaller (older) size over defaults. For a struct that takes
+// older sizes (check_struct's min_size below sizeof), `field_ends` lists the end offset of the
+// first version and of each field appended after it, ascending: only whole fields are read, so a
+// size that cuts a field leaves that field at its default instead of mixing the caller's bytes
+// into it (tests/c/struct_size_probe_test.c).
 template <typename T>
-T read_struct(const T* p, const T& defaults) {
+T read_struct(const T* p, const T& defaults, std::initializer_list<std::size_t> field_ends = {}) {
   T out = defaults;
   const std::size_t size = p->struct_size;
-  const std::size_t n = size < sizeof(T) ? size : sizeof(T);
+  std::size_t n = size < sizeof(T) ? size : sizeof(T);
+  if (n < sizeof(T) && field_ends.size() > 0) {
+    std::size_t whole = 0;
+    for (std::size_t e : field_ends)
+      if (e <= n) whole = e;
+    n = whole;
+  }
   std::memcpy(&out, p, n);
   out.struct_size = sizeof(T);
   return out;

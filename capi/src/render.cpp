@@ -17,6 +17,8 @@ constexpr double kMaxTransferGain = 1e30;
 // The first published aerial_render_options ended at target_airlight_rgb.
 constexpr std::size_t kRenderOptionsV1 =
     offsetof(aerial_render_options, target_airlight_rgb) + sizeof(double[3]);
+constexpr std::size_t kRenderOptionsV2 =
+    offsetof(aerial_render_options, remove_fail_below_floor) + sizeof(std::int32_t);
 constexpr std::size_t kRenderReportV1 =
     offsetof(aerial_render_report, pixels_below_floor) + sizeof(std::int32_t);
 
@@ -32,7 +34,7 @@ void translate_options(const aerial_render_options* options, Options* out) {
   aerial_render_options o = d;
   if (options) {
     check_struct(options, "options", kRenderOptionsV1);
-    o = read_struct(options, d);
+    o = read_struct(options, d, {kRenderOptionsV1, kRenderOptionsV2});
   }
   RenderOptions& c = out->core;
   if (o.exact != 0 && o.exact != 1)
@@ -114,7 +116,8 @@ void run_single_atmosphere(Op op, const aerial_context* context, const aerial_at
 void check_transfer_airlight(const aerial_render_options* options) {
   aerial_render_options d;
   aerial_render_options_defaults(&d);
-  const aerial_render_options o = options ? read_struct(options, d) : d;
+  const aerial_render_options o =
+      options ? read_struct(options, d, {kRenderOptionsV1, kRenderOptionsV2}) : d;
   for (int i = 0; i < 3; ++i) {
     const double a = o.airlight_rgb[i], b = o.target_airlight_rgb[i];
     if (!(std::isfinite(a) && std::isfinite(b))) continue;  // the core names those

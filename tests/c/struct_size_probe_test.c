@@ -311,10 +311,6 @@ static size_t min_accepted(const aerial_probe_struct* S) {
    * estimate.cpp kResultMinSize), so a caller that reads only T may pass a short struct */
   if (!strcmp(S->name, "aerial_estimate_result"))
     return S->fields[1].offset + S->fields[1].size;
-  /* aerial_render_options: remove_fail_below_floor was appended after the first version
-   * (capi/src/render.cpp kRenderOptionsV1 ends before it), though the header does not mark it */
-  if (!strcmp(S->name, "aerial_render_options"))
-    return S->fields[S->field_count - 2].offset + S->fields[S->field_count - 2].size;
   return S->v1_end;
 }
 

@@ -821,6 +821,7 @@ typedef struct aerial_render_options {
                                       Γ²/Γ¹ to at most 1/this. Default 0.05 */
   /* transfer() only: the destination atmosphere's airlight (the source one is airlight_rgb) */
   double target_airlight_rgb[3];
+  /* --- appended for the floor check (a shorter struct_size reads as the default 0) --- */
   int32_t remove_fail_below_floor; /* 1: where the floor would clamp, fail with
                                       AERIAL_ERROR_OUT_OF_DOMAIN and write nothing. Default 0 */
 } aerial_render_options;

@@ -1,6 +1,7 @@
 #include "core/render/srgb_codec.hpp"
 
 #include <array>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 
@@ -11,30 +12,28 @@ namespace aerial {
 const SrgbEncodeTable& srgb_encode_table() {
   static const std::unique_ptr<SrgbEncodeTable> table = [] {
     auto t = std::make_unique<SrgbEncodeTable>();
+    auto code_of = [](std::uint32_t bits) {
+      float v;
+      std::memcpy(&v, &bits, 4);
+      return srgb_encode_u8(v);
+    };
     for (int b = 0; b < kSrgbEncodeBins; ++b) {
-      const float start = static_cast<float>(b) / kSrgbEncodeBins;  // exact
-      const float end = static_cast<float>(b + 1) / kSrgbEncodeBins;
-      const std::uint8_t code = srgb_encode_u8(start);
-      t->base[b] = code;
-      t->threshold[b] = 2.0f;
-      if (code == 255) continue;
-      // The reference switches to code + 1 at the smallest float v with srgb_encode_u8(v) > code;
-      // find it by bisection on the float bit pattern inside the bin (monotone, ≤ 23 steps).
-      if (srgb_encode_u8(end) == code && b + 1 < kSrgbEncodeBins) continue;  // none in this bin
-      float lo = start, hi = end;  // encode(lo) == code, encode(hi) > code
-      if (b + 1 == kSrgbEncodeBins) hi = 1.0f;
-      if (srgb_encode_u8(hi) == code) continue;
-      while (true) {
-        std::uint32_t lb, hb;
-        std::memcpy(&lb, &lo, 4);
-        std::memcpy(&hb, &hi, 4);
-        if (hb - lb <= 1) break;
-        const std::uint32_t mb = lb + (hb - lb) / 2;
-        float mid;
-        std::memcpy(&mid, &mb, 4);
-        (srgb_encode_u8(mid) == code ? lo : hi) = mid;
+      const std::uint32_t first = kSrgbEncodeLoBits + (static_cast<std::uint32_t>(b) << kSrgbEncodeShift);
+      const std::uint32_t last = first + (1u << kSrgbEncodeShift) - 1;
+      const std::uint8_t code = code_of(first);
+      std::uint32_t offset = kSrgbEncodeNoThreshold;
+      if (code_of(last) != code) {
+        // The design holds at most one threshold per bin (see the header); a violation would make
+        // the table wrong, so it stops the program at its first use instead.
+        if (code_of(last) != code + 1) std::abort();
+        std::uint32_t lo = first, hi = last;  // code(lo) == code, code(hi) == code + 1
+        while (hi - lo > 1) {
+          const std::uint32_t mid = lo + (hi - lo) / 2;
+          (code_of(mid) == code ? lo : hi) = mid;
+        }
+        offset = hi - first;
       }
-      t->threshold[b] = hi;
+      t->entry[b] = (static_cast<std::uint32_t>(code) << 16) | offset;
     }
     return t;
   }();

@@ -1,21 +1,30 @@
-// 8-bit sRGB ↔ linear float for the render kernels (docs/equations.md §4: 8-bit input is decoded, processed in
-// linear, re-encoded). Decode is the 256-entry table of core/common/srgb.hpp. Encode is a table
-// lookup with no search: the linear range [0, 1] is cut into kSrgbEncodeBins equal bins; every bin
-// holds at most one of the 255 decision thresholds between consecutive codes (the thresholds are
-// ≥ 1/(255·12.92) ≈ 3.0e-4 apart, a bin is 1/4096 ≈ 2.4e-4 wide), so
-//   code(v) = base[bin] + (v ≥ threshold[bin])
-// is exactly srgb_encode_u8(v) (a test checks it at every threshold and its float neighbours).
+// 8-bit sRGB ↔ linear float for the render kernels (docs/equations.md §4: 8-bit input is decoded,
+// processed in linear, re-encoded). Decode is the 256-entry table of core/common/srgb.hpp. Encode
+// is one table read with no search, indexed by the float's bits: [2^-13, 1) is cut into bins of
+// 2^15 consecutive floats (256 per binade, 3328 in all); every bin holds at most one of the 255
+// decision thresholds between consecutive codes (they are ≥ 3.0e-4 apart in value, ≥ 8.7e-3 apart
+// near 1, where a bin is 2^-9 wide), so with entry = code of the bin's first float << 16 | the
+// offset (in floats) of its threshold in the bin (0x8000: none),
+//   code(v) = (entry >> 16) + (low 15 bits of v ≥ (entry & 0xFFFF))
+// is exactly srgb_encode_u8(v) (a test checks it at every threshold, every bin edge and their
+// float neighbours). Everything below 2^-13 (< the first threshold, 1.5e-4) encodes to 0. The
+// table is 13 KB, one 32-bit read per lane: a vector gather in the fast kernels.
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 namespace aerial {
 
-constexpr int kSrgbEncodeBins = 4096;
+constexpr std::uint32_t kSrgbEncodeLoBits = 0x39000000u;  // 2^-13
+constexpr std::uint32_t kSrgbEncodeHiBits = 0x3F7FFFFFu;  // the largest float below 1
+constexpr int kSrgbEncodeShift = 15;
+constexpr int kSrgbEncodeBins =
+    static_cast<int>(((kSrgbEncodeHiBits + 1) - kSrgbEncodeLoBits) >> kSrgbEncodeShift);
+constexpr std::uint32_t kSrgbEncodeNoThreshold = 0x8000u;
 
 struct SrgbEncodeTable {
-  float threshold[kSrgbEncodeBins];  // first v in the bin that takes base + 1 (2.0f if none)
-  std::uint8_t base[kSrgbEncodeBins];
+  std::uint32_t entry[kSrgbEncodeBins];  // code << 16 | threshold offset in the bin
 };
 
 const SrgbEncodeTable& srgb_encode_table();
@@ -26,10 +35,13 @@ const float* linear_u8_decode_table();
 // Linear → 8-bit sRGB, correctly rounded like srgb_encode_u8; NaN and v ≤ 0 → 0, v ≥ 1 → 255.
 inline std::uint8_t srgb_encode_fast(const SrgbEncodeTable& t, float v) {
   v = v > 0.0f ? v : 0.0f;  // NaN → 0
-  v = v < 1.0f ? v : 1.0f;
-  int bin = static_cast<int>(v * static_cast<float>(kSrgbEncodeBins));  // exact: power-of-2 scale
-  bin = bin < kSrgbEncodeBins - 1 ? bin : kSrgbEncodeBins - 1;
-  return static_cast<std::uint8_t>(t.base[bin] + (v >= t.threshold[bin] ? 1 : 0));
+  std::uint32_t x;
+  std::memcpy(&x, &v, sizeof x);
+  x = x > kSrgbEncodeLoBits ? x : kSrgbEncodeLoBits;
+  x = x < kSrgbEncodeHiBits ? x : kSrgbEncodeHiBits;
+  const std::uint32_t e = t.entry[(x - kSrgbEncodeLoBits) >> kSrgbEncodeShift];
+  const std::uint32_t low = x & ((1u << kSrgbEncodeShift) - 1);
+  return static_cast<std::uint8_t>((e >> 16) + (low >= (e & 0xFFFFu) ? 1u : 0u));
 }
 
 // 8-bit linear (transfer = linear): v·255 rounded to nearest, clamped to [0, 255].

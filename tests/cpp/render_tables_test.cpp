@@ -54,11 +54,17 @@ TEST(SrgbEncodeFast, MatchesReferenceAtEveryStep) {
     for (float v : {t, next_up(t), next_down(t), next_down(next_down(t))}) expect_same_code(v);
   }
   const SrgbEncodeTable& table = srgb_encode_table();
+  auto from_bits = [](std::uint32_t b) {
+    float v;
+    std::memcpy(&v, &b, 4);
+    return v;
+  };
   for (int b = 0; b <= kSrgbEncodeBins; ++b) {
-    const float v = static_cast<float>(b) / kSrgbEncodeBins;
+    const std::uint32_t first = kSrgbEncodeLoBits + (static_cast<std::uint32_t>(b) << kSrgbEncodeShift);
+    const float v = from_bits(first);  // a bin edge
     for (float u : {v, next_up(v), next_down(v)}) expect_same_code(u);
-    if (b < kSrgbEncodeBins && table.threshold[b] <= 1.0f) {
-      const float t = table.threshold[b];
+    if (b < kSrgbEncodeBins && (table.entry[b] & 0xFFFFu) != kSrgbEncodeNoThreshold) {
+      const float t = from_bits(first + (table.entry[b] & 0xFFFFu));
       for (float u : {t, next_up(t), next_down(t)}) expect_same_code(u);
     }
   }
@@ -68,8 +74,10 @@ TEST(SrgbEncodeFast, RandomAndSpecialValues) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   for (int i = 0; i < 200000; ++i) expect_same_code(u(rng));
+  // log-uniform over the small values, where the bins are narrow
+  for (int i = 0; i < 200000; ++i) expect_same_code(std::exp2(-20.0f * u(rng)));
   for (float v : {0.0f, -0.0f, -1.0f, 1.0f, 1.5f, std::numeric_limits<float>::infinity(),
-                  -std::numeric_limits<float>::infinity(), 1e-30f})
+                  -std::numeric_limits<float>::infinity(), 1e-30f, 1.2e-4f, 1.5e-4f, 0.99999994f})
     expect_same_code(v);
   EXPECT_EQ(srgb_encode_fast(srgb_encode_table(), std::numeric_limits<float>::quiet_NaN()), 0);
 }

@@ -126,6 +126,79 @@ void BM_AerialInPlaceScatter30(benchmark::State& state) {
   run_aerial(state, Geometry::Scatter30, true);
 }
 
+// ---- every pixel format and operation (issue 9: the 8-bit path at float speed) ---------------
+// Arguments: width, height, format (0 RGB32F, 1 RGB8 sRGB, 2 RGBA8 sRGB, 3 BGR8 sRGB), operation
+// (0 apply, 1 remove, 2 transfer to a hazier atmosphere), threads. The pixels are those of the
+// frames above (alpha 255), all geometry, out of place.
+struct FormatFrame {
+  std::vector<float> src, dst;  // float storage, so every view is 4-byte aligned
+  ImageView src_v, dst_v;
+};
+
+FormatFrame& format_frame(int w, int h, int fmt) {
+  static std::map<std::tuple<int, int, int>, std::unique_ptr<FormatFrame>> frames;
+  auto& slot = frames[{w, h, fmt}];
+  if (slot) return *slot;
+  slot = std::make_unique<FormatFrame>();
+  FormatFrame& f = *slot;
+  const PixelFormat pf = fmt == 0   ? PixelFormat::RGB32F
+                         : fmt == 1 ? PixelFormat::RGB8
+                         : fmt == 2 ? PixelFormat::RGBA8
+                                    : PixelFormat::BGR8;
+  const Transfer tr = fmt == 0 ? Transfer::Linear : Transfer::Srgb;
+  const int ch = aerial::channel_count(pf);
+  const std::int64_t stride = static_cast<std::int64_t>(w) * aerial::bytes_per_pixel(pf);
+  f.src.assign(static_cast<std::size_t>(stride * h / 4 + 1), 0.0f);
+  f.dst = f.src;
+  f.src_v = ImageView{f.src.data(), w, h, stride, pf, tr};
+  f.dst_v = ImageView{f.dst.data(), w, h, stride, pf, tr};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < ch; ++c) {
+        const int v = c == 3 ? 255 : (3 * x + 5 * y + 7 * c) % 256;
+        if (fmt == 0)
+          f.src_v.row<float>(y)[3 * x + c] = v / 255.0f;
+        else
+          f.src_v.row<std::uint8_t>(y)[ch * x + c] = static_cast<std::uint8_t>(v);
+      }
+  return f;
+}
+
+void BM_AerialFormat(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  FormatFrame& f = format_frame(w, h, static_cast<int>(state.range(2)));
+  const Frame& g = frame(w, h, false);  // its depth map
+  static const aerial::Context ctx(5.0, 2);
+  aerial::Atmosphere atm, hazier;
+  atm.turbidity = 4.36;
+  hazier.turbidity = 6.0;
+  aerial::RenderOptions o;
+  o.thread_count = static_cast<int>(state.range(4));
+  o.airlight_rgb = {kAirlight[0], kAirlight[1], kAirlight[2]};
+  o.target_airlight_rgb = {0.75, 0.8, 0.9};
+  const int op = static_cast<int>(state.range(3));
+  auto run = [&] {
+    if (op == 0) return aerial::apply_aerial_perspective(ctx, atm, f.src_v, g.depth_v, f.dst_v, o);
+    if (op == 1) return aerial::remove_aerial_perspective(ctx, atm, f.src_v, g.depth_v, f.dst_v, o);
+    return aerial::transfer_aerial_perspective(ctx, atm, hazier, f.src_v, g.depth_v, f.dst_v, o);
+  };
+  aerial::RenderReport r = run();
+  for (auto _ : state) {
+    r = run();
+    benchmark::DoNotOptimize(f.dst.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["processed"] = static_cast<double>(r.pixels_processed);
+}
+
+void format_frames(benchmark::internal::Benchmark* b) {
+  for (auto [w, h] : {std::pair{1920, 1080}, std::pair{3840, 2160}})
+    for (int op : {0, 1, 2})
+      for (int fmt : {0, 1, 2, 3})
+        for (int threads : {1, 2}) b->Args({w, h, fmt, op, threads});
+  b->ArgNames({"w", "h", "fmt", "op", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
 // ---- OpenCV cv::Mat expressions -----------------------------------------------------------------
 
 void opencv_apply(const Frame& f, cv::Mat& out) {
@@ -230,6 +303,7 @@ BENCHMARK(BM_AerialScatter30)->Apply(float_frames);
 BENCHMARK(BM_AerialInPlace)->Apply(float_frames);
 BENCHMARK(BM_AerialInPlaceBand30)->Apply(float_frames);
 BENCHMARK(BM_AerialInPlaceScatter30)->Apply(float_frames);
+BENCHMARK(BM_AerialFormat)->Apply(format_frames);
 
 }  // namespace
 

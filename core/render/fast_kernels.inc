@@ -298,6 +298,349 @@ void block_float(const FastParams& q, const std::uint32_t* __restrict d,
   }
 }
 
+// 8-bit pass C over whole vectors of lanes: decode (a gather from the 256-entry table), I·K + C0,
+// encode exactly (srgb_codec.hpp: one gather from the bits-indexed table; linear: ·255 + 0.5,
+// truncated), kept lanes take their byte back. The same operations as srgb_encode_fast /
+// linear_encode_u8 lane by lane (max/min with the operands in the order that maps NaN to 0), so
+// the same bytes. Returns the first lane it did not do (the scalar loop does the rest).
+template <bool kSrgb>
+[[gnu::always_inline]] inline int pass_c_u8_vector(const std::uint8_t* __restrict in,
+                                                   std::uint8_t* __restrict out, int lanes,
+                                                   const float* __restrict kb,
+                                                   const float* __restrict cb,
+                                                   const float* __restrict dec,
+                                                   const std::uint32_t* __restrict enc) {
+  int j = 0;
+#if defined(AERIAL_KERNEL_AVX512)
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+  const __m512 s255 = _mm512_set1_ps(255.0f), half = _mm512_set1_ps(0.5f);
+  const __m512i lo = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
+  const __m512i hi = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
+  const __m512i low_mask = _mm512_set1_epi32((1 << kSrgbEncodeShift) - 1);
+  const __m512i off_mask = _mm512_set1_epi32(0xFFFF);
+  const __m512i one_i = _mm512_set1_epi32(1);
+  const __m512i keep = _mm512_set1_epi32(-1);
+  for (; j + 16 <= lanes; j += 16) {
+    const __m512i raw = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + j)));
+    const __m512 dv = _mm512_i32gather_ps(raw, dec, 4);
+    const __m512 k = _mm512_loadu_ps(kb + j);
+    const __m512 r = _mm512_add_ps(_mm512_mul_ps(dv, k), _mm512_loadu_ps(cb + j));
+    __m512i code;
+    if (kSrgb) {
+      __m512i x = _mm512_castps_si512(_mm512_max_ps(r, zero));
+      x = _mm512_min_epu32(_mm512_max_epu32(x, lo), hi);
+      const __m512i idx = _mm512_srli_epi32(_mm512_sub_epi32(x, lo), kSrgbEncodeShift);
+      const __m512i e = _mm512_i32gather_epi32(idx, reinterpret_cast<const int*>(enc), 4);
+      const __mmask16 up = _mm512_cmpge_epu32_mask(_mm512_and_si512(x, low_mask),
+                                                  _mm512_and_si512(e, off_mask));
+      code = _mm512_mask_add_epi32(_mm512_srli_epi32(e, 16), up, _mm512_srli_epi32(e, 16), one_i);
+    } else {
+      const __m512 v = _mm512_min_ps(_mm512_max_ps(r, zero), one);
+      code = _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, s255), half));
+    }
+    const __mmask16 kept = _mm512_cmpeq_epi32_mask(_mm512_castps_si512(k), keep);
+    const __m512i res = _mm512_mask_blend_epi32(kept, code, raw);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + j), _mm512_cvtepi32_epi8(res));
+  }
+#elif defined(AERIAL_KERNEL_AVX2)
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+  const __m256 s255 = _mm256_set1_ps(255.0f), half = _mm256_set1_ps(0.5f);
+  const __m256i lo = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
+  const __m256i hi = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
+  const __m256i low_mask = _mm256_set1_epi32((1 << kSrgbEncodeShift) - 1);
+  const __m256i off_mask = _mm256_set1_epi32(0xFFFF);
+  const __m256i one_i = _mm256_set1_epi32(1);
+  const __m256i keep = _mm256_set1_epi32(-1);
+  const __m256i pick = _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4);
+  for (; j + 8 <= lanes; j += 8) {
+    const __m256i raw =
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in + j)));
+    const __m256 dv = _mm256_i32gather_ps(dec, raw, 4);
+    const __m256 k = _mm256_loadu_ps(kb + j);
+    const __m256 r = _mm256_add_ps(_mm256_mul_ps(dv, k), _mm256_loadu_ps(cb + j));
+    __m256i code;
+    if (kSrgb) {
+      __m256i x = _mm256_castps_si256(_mm256_max_ps(r, zero));
+      x = _mm256_min_epu32(_mm256_max_epu32(x, lo), hi);
+      const __m256i idx = _mm256_srli_epi32(_mm256_sub_epi32(x, lo), kSrgbEncodeShift);
+      const __m256i e = _mm256_i32gather_epi32(reinterpret_cast<const int*>(enc), idx, 4);
+      // low ≥ offset ⇔ ¬(offset > low); both < 2^16, so the signed compare is exact
+      const __m256i below = _mm256_cmpgt_epi32(_mm256_and_si256(e, off_mask),
+                                               _mm256_and_si256(x, low_mask));
+      code = _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 16), one_i), below);
+    } else {
+      const __m256 v = _mm256_min_ps(_mm256_max_ps(r, zero), one);
+      code = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, s255), half));
+    }
+    const __m256i kept = _mm256_cmpeq_epi32(_mm256_castps_si256(k), keep);
+    const __m256i res = _mm256_blendv_epi8(code, raw, kept);
+    const __m256i p16 = _mm256_packus_epi32(res, res);  // per 128-bit half: 4 codes, twice
+    const __m256i p8 = _mm256_packus_epi16(p16, p16);
+    const __m256i both = _mm256_permutevar8x32_epi32(p8, pick);  // dwords: codes 0–3, 4–7
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + j), _mm256_castsi256_si128(both));
+  }
+#else
+  (void)in, (void)out, (void)lanes, (void)kb, (void)cb, (void)dec, (void)enc;
+#endif
+  return j;
+}
+
+
+// The 256-entry decode table as four byte planes (byte k of every entry), for decode_block.
+struct DecodePlanes {
+  alignas(64) std::uint8_t plane[4][256];
+  explicit DecodePlanes(const float* dec) {
+    for (int b = 0; b < 256; ++b) {
+      std::uint32_t bits;
+      std::memcpy(&bits, dec + b, 4);
+      for (int k = 0; k < 4; ++k) plane[k][b] = static_cast<std::uint8_t>(bits >> (8 * k));
+    }
+  }
+};
+
+#if defined(AERIAL_KERNEL_AVX512)
+// Decodes `lanes` bytes into floats, dec[in[j]], 64 lanes at a time without a gather: each byte
+// plane of the table is looked up with two 128-entry byte permutes (AVX-512 VBMI) selected by the
+// index's top bit, and the four planes are interleaved back into floats.
+[[gnu::always_inline]] inline void decode_block(const DecodePlanes& t, const float* __restrict dec,
+                                                const std::uint8_t* __restrict in,
+                                                float* __restrict out, int lanes) {
+  int j = 0;
+  if (lanes >= 64) {
+    __m512i tab[4][4];
+    for (int k = 0; k < 4; ++k)
+      for (int h = 0; h < 4; ++h)
+        tab[k][h] = _mm512_load_si512(reinterpret_cast<const void*>(t.plane[k] + 64 * h));
+    for (; j + 64 <= lanes; j += 64) {
+      const __m512i x = _mm512_loadu_si512(reinterpret_cast<const void*>(in + j));
+      const __mmask64 top = _mm512_movepi8_mask(x);
+      __m512i p[4];
+      for (int k = 0; k < 4; ++k) {
+        const __m512i lo = _mm512_permutex2var_epi8(tab[k][0], x, tab[k][1]);
+        const __m512i hi = _mm512_permutex2var_epi8(tab[k][2], x, tab[k][3]);
+        p[k] = _mm512_mask_blend_epi8(top, lo, hi);
+      }
+      // bytes → dwords, within each 128-bit lane L: w0 = lanes 16L+0..3, w1 = 4..7, w2 = 8..11,
+      // w3 = 12..15; then a 4×4 transpose of 128-bit blocks puts them in order.
+      const __m512i a = _mm512_unpacklo_epi8(p[0], p[1]), b = _mm512_unpackhi_epi8(p[0], p[1]);
+      const __m512i c = _mm512_unpacklo_epi8(p[2], p[3]), d = _mm512_unpackhi_epi8(p[2], p[3]);
+      const __m512i w0 = _mm512_unpacklo_epi16(a, c), w1 = _mm512_unpackhi_epi16(a, c);
+      const __m512i w2 = _mm512_unpacklo_epi16(b, d), w3 = _mm512_unpackhi_epi16(b, d);
+      const __m512i t0 = _mm512_shuffle_i64x2(w0, w1, 0x44);
+      const __m512i t1 = _mm512_shuffle_i64x2(w2, w3, 0x44);
+      const __m512i t2 = _mm512_shuffle_i64x2(w0, w1, 0xEE);
+      const __m512i t3 = _mm512_shuffle_i64x2(w2, w3, 0xEE);
+      _mm512_storeu_si512(reinterpret_cast<void*>(out + j), _mm512_shuffle_i64x2(t0, t1, 0x88));
+      _mm512_storeu_si512(reinterpret_cast<void*>(out + j + 16),
+                          _mm512_shuffle_i64x2(t0, t1, 0xDD));
+      _mm512_storeu_si512(reinterpret_cast<void*>(out + j + 32),
+                          _mm512_shuffle_i64x2(t2, t3, 0x88));
+      _mm512_storeu_si512(reinterpret_cast<void*>(out + j + 48),
+                          _mm512_shuffle_i64x2(t2, t3, 0xDD));
+    }
+  }
+  for (; j < lanes; ++j) out[j] = dec[in[j]];
+}
+#endif
+
+#if defined(AERIAL_KERNEL_AVX2) || defined(AERIAL_KERNEL_AVX512)
+#define AERIAL_FUSED_U8 1
+// 8 lanes of 8-bit pixels: decode, I·K + C0, encode, lanes with on = 0 keep their byte. The
+// operations of pass_c_u8_vector, for lanes whose K and C0 are in registers.
+// With `decoded` (the lanes already decoded, decode_block), no gather for the decode.
+template <bool kSrgb>
+[[gnu::always_inline]] inline void lanes8_u8(const std::uint8_t* __restrict in,
+                                             std::uint8_t* __restrict out, const V8f& k,
+                                             const V8f& c0, const V8u& on,
+                                             const float* __restrict dec,
+                                             const std::uint32_t* __restrict enc,
+                                             const float* __restrict decoded) {
+  const __m256i raw =
+      _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in)));
+  const __m256 dv = decoded ? _mm256_loadu_ps(decoded) : _mm256_i32gather_ps(dec, raw, 4);
+  __m256 kk, cc;
+  std::memcpy(&kk, &k, 32);
+  std::memcpy(&cc, &c0, 32);
+  const __m256 r = _mm256_add_ps(_mm256_mul_ps(dv, kk), cc);
+  __m256i code;
+  if (kSrgb) {
+    const __m256i lo = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
+    const __m256i hi = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
+    __m256i x = _mm256_castps_si256(_mm256_max_ps(r, _mm256_setzero_ps()));
+    x = _mm256_min_epu32(_mm256_max_epu32(x, lo), hi);
+    const __m256i idx = _mm256_srli_epi32(_mm256_sub_epi32(x, lo), kSrgbEncodeShift);
+    const __m256i e = _mm256_i32gather_epi32(reinterpret_cast<const int*>(enc), idx, 4);
+    const __m256i below =
+        _mm256_cmpgt_epi32(_mm256_and_si256(e, _mm256_set1_epi32(0xFFFF)),
+                           _mm256_and_si256(x, _mm256_set1_epi32((1 << kSrgbEncodeShift) - 1)));
+    code = _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 16), _mm256_set1_epi32(1)),
+                            below);
+  } else {
+    const __m256 v = _mm256_min_ps(_mm256_max_ps(r, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+    code = _mm256_cvttps_epi32(
+        _mm256_add_ps(_mm256_mul_ps(v, _mm256_set1_ps(255.0f)), _mm256_set1_ps(0.5f)));
+  }
+  __m256i onv;
+  std::memcpy(&onv, &on, 32);
+  const __m256i res = _mm256_blendv_epi8(raw, code, onv);
+  const __m256i p16 = _mm256_packus_epi32(res, res);
+  const __m256i p8 = _mm256_packus_epi16(p16, p16);
+  const __m256i both = _mm256_permutevar8x32_epi32(p8, _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(both));
+}
+
+// K of a pair of pixels (r, g, b, ·, r, g, b, ·) in memory-lane order, as pass_b computes it.
+template <RenderOp kOp, bool kBgr>
+[[gnu::always_inline]] inline void k_pair(V8f& k, const FastParams& q, const Block& blk, int i,
+                                          const V8f& f1x2, const V8f& f2x2) {
+  V8f g;
+  gamma_pair(g, q.knots1, blk.j1[i], blk.j1[i + 1], f1x2);
+  if (kBgr) g = __builtin_shufflevector(g, g, 2, 1, 0, 3, 6, 5, 4, 7);
+  if (kOp == RenderOp::Apply) {
+    k = g;
+  } else if (kOp == RenderOp::Remove) {
+    const V8f fl = {q.floor, q.floor, q.floor, q.floor, q.floor, q.floor, q.floor, q.floor};
+    k = 1.0f / (g > fl ? g : fl);
+  } else {
+    V8f g2;
+    gamma_pair(g2, q.knots2, blk.j2[i], blk.j2[i + 1], f2x2);
+    if (kBgr) g2 = __builtin_shufflevector(g2, g2, 2, 1, 0, 3, 6, 5, 4, 7);
+    const V8f tiny = {FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN};
+    const float inv = q.inverse_floor;
+    const V8f inv_floor = {inv, inv, inv, inv, inv, inv, inv, inv};
+    const V8f ratio = {q.ratio[0], q.ratio[1], q.ratio[2], 1.0f,
+                       q.ratio[0], q.ratio[1], q.ratio[2], 1.0f};
+    const V8f q21 = g2 / (g > tiny ? g : tiny);
+    k = ratio * (q21 < inv_floor ? q21 : inv_floor);
+  }
+}
+
+// 8-bit blocks, passes B and C fused (8 pixels per step, K and C0 never stored): the float path's
+// apply_rgb_all for every operation and for 3- and 4-lane pixels. kBlend: some pixels of the block
+// are left alone (blk.need). The pixels after the last group of 8 go through pass_b + the scalar
+// pass C, which compute the same values.
+template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend>
+void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
+                    std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
+                    const std::uint32_t* __restrict enc, const float* __restrict decoded) {
+  const std::uint32_t* __restrict need = blk.need;
+  // Per-lane A and B (memory-lane order; alpha: 0) for the pair layout and the packed layouts.
+  const V8f a_pair = {q.a[0], q.a[1], q.a[2], 0.0f, q.a[0], q.a[1], q.a[2], 0.0f};
+  const V8f b_pair = {q.b[0], q.b[1], q.b[2], 0.0f, q.b[0], q.b[1], q.b[2], 0.0f};
+  const V8f av[3] = {{q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1]},
+                     {q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0]},
+                     {q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2]}};
+  const V8f bv[3] = {{q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1]},
+                     {q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0]},
+                     {q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2]}};
+  const V8u color = {~0u, ~0u, ~0u, 0u, ~0u, ~0u, ~0u, 0u};
+  const V8u all = {~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u};
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    V8f f8, h8 = {};
+    load8(f8, blk.f1 + i);
+    if (kOp == RenderOp::Transfer) load8(h8, blk.f2 + i);
+    V8f k4[4];
+    k_pair<kOp, kBgr>(k4[0], q, blk, i, __builtin_shufflevector(f8, f8, 0, 0, 0, 0, 1, 1, 1, 1),
+                      __builtin_shufflevector(h8, h8, 0, 0, 0, 0, 1, 1, 1, 1));
+    k_pair<kOp, kBgr>(k4[1], q, blk, i + 2, __builtin_shufflevector(f8, f8, 2, 2, 2, 2, 3, 3, 3, 3),
+                      __builtin_shufflevector(h8, h8, 2, 2, 2, 2, 3, 3, 3, 3));
+    k_pair<kOp, kBgr>(k4[2], q, blk, i + 4, __builtin_shufflevector(f8, f8, 4, 4, 4, 4, 5, 5, 5, 5),
+                      __builtin_shufflevector(h8, h8, 4, 4, 4, 4, 5, 5, 5, 5));
+    k_pair<kOp, kBgr>(k4[3], q, blk, i + 6, __builtin_shufflevector(f8, f8, 6, 6, 6, 6, 7, 7, 7, 7),
+                      __builtin_shufflevector(h8, h8, 6, 6, 6, 6, 7, 7, 7, 7));
+    V8u nv = all;
+    if (kBlend) std::memcpy(&nv, need + i, 32);
+    if (kC == 4) {
+      for (int v = 0; v < 4; ++v) {
+        const V8f c0 = b_pair - a_pair * k4[v];
+        V8u on = color;
+        if (kBlend) {
+          const int p = 2 * v;
+          const V8u pn = {nv[p], nv[p], nv[p], nv[p], nv[p + 1], nv[p + 1], nv[p + 1], nv[p + 1]};
+          on &= pn;
+        }
+        lanes8_u8<kSrgb>(in + 4 * i + 8 * v, out + 4 * i + 8 * v, k4[v], c0, on, dec, enc,
+                         decoded ? decoded + 4 * i + 8 * v : nullptr);
+      }
+    } else {
+      const V8f k[3] = {__builtin_shufflevector(k4[0], k4[1], 0, 1, 2, 4, 5, 6, 8, 9),
+                        __builtin_shufflevector(k4[1], k4[2], 2, 4, 5, 6, 8, 9, 10, 12),
+                        __builtin_shufflevector(k4[2], k4[3], 5, 6, 8, 9, 10, 12, 13, 14)};
+      V8u on[3] = {all, all, all};
+      if (kBlend) {
+        on[0] = __builtin_shufflevector(nv, nv, 0, 0, 0, 1, 1, 1, 2, 2);
+        on[1] = __builtin_shufflevector(nv, nv, 2, 3, 3, 3, 4, 4, 4, 5);
+        on[2] = __builtin_shufflevector(nv, nv, 5, 5, 6, 6, 6, 7, 7, 7);
+      }
+      for (int v = 0; v < 3; ++v) {
+        const V8f c0 = bv[v] - av[v] * k[v];
+        lanes8_u8<kSrgb>(in + 3 * i + 8 * v, out + 3 * i + 8 * v, k[v], c0, on[v], dec, enc,
+                         decoded ? decoded + 3 * i + 8 * v : nullptr);
+      }
+    }
+  }
+  if (i < n) {
+    // The last < 8 pixels: pass_b over them (shifted to the block's start) and scalar pass C.
+    const int rest = n - i;
+    for (int t = 0; t < rest; ++t) {
+      blk.need[t] = need[i + t], blk.j1[t] = blk.j1[i + t], blk.f1[t] = blk.f1[i + t];
+      if (kOp == RenderOp::Transfer) blk.j2[t] = blk.j2[i + t], blk.f2[t] = blk.f2[i + t];
+    }
+    pass_b<kOp, kC, kBgr, false>(q, rest, blk);
+    const std::uint8_t* ti = in + kC * i;
+    std::uint8_t* to = out + kC * i;
+    for (int j = 0; j < kC * rest; ++j) {
+      const float kj = blk.k[j];
+      const float r = dec[ti[j]] * kj + blk.c0[j];
+      const std::uint8_t code = kSrgb ? srgb_encode_fast(*reinterpret_cast<const SrgbEncodeTable*>(enc), r)
+                                      : linear_encode_u8(r);
+      std::uint32_t kjb;
+      std::memcpy(&kjb, &kj, 4);
+      to[j] = kjb != kKeepBits ? code : ti[j];
+    }
+  }
+}
+#endif
+
+#if defined(AERIAL_KERNEL_AVX512)
+// RGBA8 blocks run the 3-lane kernel on their colour bytes: compact_rgb drops the alpha bytes
+// (16 pixels per byte permute), expand_rgba puts the results back between the input's alpha
+// bytes, so alpha is neither decoded nor encoded and always keeps its byte.
+[[gnu::always_inline]] inline void compact_rgb(const std::uint8_t* __restrict in,
+                                               std::uint8_t* __restrict rgb, int n) {
+  alignas(64) std::uint8_t idx[64];
+  for (int j = 0; j < 64; ++j) idx[j] = static_cast<std::uint8_t>(j < 48 ? (j / 3) * 4 + j % 3 : 0);
+  const __m512i perm = _mm512_load_si512(reinterpret_cast<const void*>(idx));
+  int i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m512i x = _mm512_loadu_si512(reinterpret_cast<const void*>(in + 4 * i));
+    _mm512_mask_storeu_epi8(rgb + 3 * i, (__mmask64{1} << 48) - 1, _mm512_permutexvar_epi8(perm, x));
+  }
+  for (; i < n; ++i)
+    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = in[4 * i + c];
+}
+
+[[gnu::always_inline]] inline void expand_rgba(const std::uint8_t* __restrict rgb,
+                                               const std::uint8_t* __restrict in,
+                                               std::uint8_t* __restrict out, int n) {
+  alignas(64) std::uint8_t idx[64];
+  for (int j = 0; j < 64; ++j)
+    idx[j] = static_cast<std::uint8_t>(j % 4 == 3 ? 64 + j : (j / 4) * 3 + j % 4);
+  const __m512i perm = _mm512_load_si512(reinterpret_cast<const void*>(idx));
+  int i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m512i c = _mm512_maskz_loadu_epi8((__mmask64{1} << 48) - 1, rgb + 3 * i);
+    const __m512i a = _mm512_loadu_si512(reinterpret_cast<const void*>(in + 4 * i));
+    _mm512_storeu_si512(reinterpret_cast<void*>(out + 4 * i), _mm512_permutex2var_epi8(c, perm, a));
+  }
+  for (; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) out[4 * i + c] = rgb[3 * i + c];
+    out[4 * i + 3] = in[4 * i + 3];
+  }
+}
+#endif
+
 // 8-bit: pass C decodes each lane through the 256-entry table, applies I·K + C0 and re-encodes
 // exactly (srgb_codec.hpp); kept lanes take their byte back.
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kMask>
@@ -305,17 +648,44 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
                                  const std::uint8_t* __restrict m,
                                  const std::uint8_t* __restrict in, std::uint8_t* __restrict out,
                                  int n, Block& blk, const float* __restrict dec,
-                                 const SrgbEncodeTable* __restrict enc) {
+                                 const SrgbEncodeTable* __restrict enc,
+                                 const DecodePlanes* planes) {
+  (void)planes;
   const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
   const int lanes = kC * n;
   if (count == 0) {
     std::memcpy(out, in, lanes);
     return;
   }
+#if defined(AERIAL_FUSED_U8)
+  const float* decoded = nullptr;
+#if defined(AERIAL_KERNEL_AVX512)
+  if (kC == 4) {
+    compact_rgb(in, blk.rgb_in, n);
+    decode_block(*planes, dec, blk.rgb_in, blk.decoded, 3 * n);
+    if (count == n)
+      block_u8_fused<kOp, 3, kSrgb, kBgr, false>(q, blk.rgb_in, blk.rgb_out, n, blk, dec,
+                                                 enc->entry, blk.decoded);
+    else
+      block_u8_fused<kOp, 3, kSrgb, kBgr, true>(q, blk.rgb_in, blk.rgb_out, n, blk, dec,
+                                                enc->entry, blk.decoded);
+    expand_rgba(blk.rgb_out, in, out, n);
+    return;
+  }
+  decode_block(*planes, dec, in, blk.decoded, lanes);
+  decoded = blk.decoded;
+#endif
+  if (count == n)
+    block_u8_fused<kOp, kC, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc->entry, decoded);
+  else
+    block_u8_fused<kOp, kC, kSrgb, kBgr, true>(q, in, out, n, blk, dec, enc->entry, decoded);
+  return;
+#endif
   pass_b<kOp, kC, kBgr, false>(q, n, blk);
   const float* __restrict kb = blk.k;
   const float* __restrict cb = blk.c0;
-  for (int j = 0; j < lanes; ++j) {
+  const int j0 = pass_c_u8_vector<kSrgb>(in, out, lanes, kb, cb, dec, enc->entry);
+  for (int j = j0; j < lanes; ++j) {  // the lanes after the last whole vector
     const std::uint8_t raw = in[j];
     const float kj = kb[j];
     const float r = dec[raw] * kj + cb[j];
@@ -331,6 +701,7 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   const std::int64_t px_bytes = kFloat ? 4 * kC : kC;
   const float* dec = kSrgb ? srgb_decode_table().data() : linear_u8_decode_table();
   const SrgbEncodeTable* enc = &srgb_encode_table();
+  const DecodePlanes planes(dec);
   FastParams q;
   q.knots1 = p.from->table.knots();
   q.lo1 = p.from->table.lo_bits();
@@ -397,14 +768,18 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
           std::uint8_t* o8 = bout + kC * b0;
           if (kC == 3 && p.lane[0] == 2) {  // BGR8
             if (m)
-              block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+              block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
+                                                      &planes);
             else
-              block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+              block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
+                                                      &planes);
           } else {
             if (m)
-              block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+              block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
+                                                      &planes);
             else
-              block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+              block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
+                                                      &planes);
           }
         }
       }

@@ -13,8 +13,10 @@
 #endif
 namespace aerial::render::kernels_avx2 {
 #define AERIAL_KERNEL_ISA_NAME "avx2"
+#define AERIAL_KERNEL_AVX2 1
 #include "core/render/fast_kernels.inc"
 #undef AERIAL_KERNEL_ISA_NAME
+#undef AERIAL_KERNEL_AVX2
 }  // namespace aerial::render::kernels_avx2
 #if defined(__clang__)
 #pragma clang attribute pop

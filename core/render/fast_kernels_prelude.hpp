@@ -10,6 +10,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include "core/common/srgb.hpp"
 #include "core/render/gamma_table.hpp"
 #include "core/render/render_plan.hpp"

@@ -1,6 +1,8 @@
 #include "core/render/kernel_dispatch.hpp"
 
 #include <atomic>
+#include <cstdlib>
+#include <cstring>
 
 #include "core/common/error.hpp"
 #include "core/render/reference_kernel.hpp"
@@ -30,7 +32,8 @@ std::vector<const KernelSet*> supported() {
 #if AERIAL_X86_KERNELS
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+      __builtin_cpu_supports("avx512vbmi"))
     v.push_back(&kernels_avx512::kernels());
   if (__builtin_cpu_supports("avx2")) v.push_back(&kernels_avx2::kernels());
 #endif
@@ -38,8 +41,16 @@ std::vector<const KernelSet*> supported() {
   return v;
 }
 
+// The widest supported set, or the one $AERIAL_RENDER_ISA names (benchmarks compare instruction
+// sets with it; a name that is not available here is ignored).
 const KernelSet& automatic() {
-  static const KernelSet* best = supported().front();
+  static const KernelSet* best = [] {
+    const std::vector<const KernelSet*> v = supported();
+    if (const char* want = std::getenv("AERIAL_RENDER_ISA"))
+      for (const KernelSet* k : v)
+        if (std::strcmp(want, k->isa) == 0) return k;
+    return v.front();
+  }();
   return *best;
 }
 

@@ -1,6 +1,7 @@
 // Which kernel set renders (render_plan.hpp): the widest instruction set the CPU has among those
-// compiled in (fast_kernels_<isa>.cpp: avx512, avx2, baseline), chosen once. Tests force each one
-// in turn, and the reference kernel, through set_render_kernels_for_testing.
+// compiled in (fast_kernels_<isa>.cpp: avx512, avx2, baseline), chosen once, or the one the
+// environment variable AERIAL_RENDER_ISA names (for benchmarks). Tests force each one in turn, and
+// the reference kernel, through set_render_kernels_for_testing.
 #pragma once
 
 #include <string>

@@ -22,6 +22,7 @@
 
 #include "core/common/context.hpp"
 #include "core/common/srgb.hpp"
+#include "core/render/kernel_dispatch.hpp"
 #include "core/render/render_image.hpp"
 
 namespace {
@@ -304,6 +305,12 @@ BENCHMARK(BM_AerialInPlace)->Apply(float_frames);
 BENCHMARK(BM_AerialInPlaceBand30)->Apply(float_frames);
 BENCHMARK(BM_AerialInPlaceScatter30)->Apply(float_frames);
 BENCHMARK(BM_AerialFormat)->Apply(format_frames);
+
+// The kernel set that runs (the CPU's widest, or $AERIAL_RENDER_ISA), in the JSON context.
+const bool kIsaInContext = [] {
+  benchmark::AddCustomContext("render_isa", aerial::render::fast_kernels().isa);
+  return true;
+}();
 
 }  // namespace
 

@@ -4,7 +4,9 @@ frames and prints one table with ratios (issue 4). Timings: median of --repetiti
 
 Usage: bench/render_compare.py [--bench BUILD/bin/render_bench] [--repetitions 5] [--quick]
 Goals checked: float RGB ≥ 50 % of the memcpy roofline, ≥ 10× numpy, ≥ 3× OpenCV expressions;
-30 % geometry ≥ 2× faster than full geometry.
+30 % geometry ≥ 2× faster than full geometry; every 8-bit format (RGB8, RGBA8, BGR8, sRGB) within
+1.2× of RGB32F for apply, remove and transfer, one thread (issue 9). AERIAL_RENDER_ISA=avx2 (or
+baseline) times a narrower kernel set than the CPU's widest.
 """
 import argparse
 import json
@@ -23,6 +25,8 @@ def run_bench(path, reps, quick):
             "--benchmark_enable_random_interleaving=true"]
     if quick:
         args.append("--benchmark_filter=w:1920")
+    if os.environ.get("AERIAL_RENDER_ISA"):
+        print(f"AERIAL_RENDER_ISA={os.environ['AERIAL_RENDER_ISA']}", file=sys.stderr)
     out = subprocess.run(args, check=True, capture_output=True, text=True).stdout
     data = json.loads(out)
     times, context = {}, data["context"]
@@ -33,7 +37,10 @@ def run_bench(path, reps, quick):
         parts = b["run_name"].split("/")
         name = parts[0]
         vals = {p.split(":")[0]: int(p.split(":")[1]) for p in parts[1:] if ":" in p}
-        key = (name, vals["w"], vals["h"], vals["u8"], vals["threads"])
+        if name == "BM_AerialFormat":
+            key = (name, vals["w"], vals["h"], vals["fmt"], vals["op"], vals["threads"])
+        else:
+            key = (name, vals["w"], vals["h"], vals["u8"], vals["threads"])
         times[key] = b["real_time"]  # ms (Unit kMillisecond)
     return times, context
 
@@ -53,7 +60,8 @@ def main():
     numpy_ms = npj["numpy"]
 
     print(f"host: {ctx.get('host_name', '?')}, {ctx.get('num_cpus')} CPUs @ {ctx.get('mhz_per_cpu')} MHz, "
-          f"load avg {ctx.get('load_avg')}; numpy {npj['numpy_version']}; medians of {args.repetitions}")
+          f"load avg {ctx.get('load_avg')}; render kernels {ctx.get('render_isa', '?')}; "
+          f"numpy {npj['numpy_version']}; medians of {args.repetitions}")
     print()
     hdr = ("| frame | format | threads | memcpy ms | aerial ms | % of roofline | OpenCV ms | "
            "aerial × OpenCV | numpy ms (1 thread) | aerial × numpy |")
@@ -91,6 +99,27 @@ def main():
             skip_goal.append((f"{w}×{h}, {th} thread(s)", vals[3] / vals[4], vals[3] / vals[5],
                               vals[0] / vals[1]))
     print()
+    # Issue 9: every 8-bit format and operation against RGB32F on the same frame, one thread; and
+    # what a second thread gives.
+    print("| frame | operation | RGB32F ms | RGB8 ms | × RGB32F | RGBA8 ms | × RGB32F | BGR8 ms | "
+          "× RGB32F | 8-bit 2 threads / 1 (RGB8, RGBA8, BGR8) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    u8_goal = []
+    for w, h in ([(1920, 1080)] if args.quick else [(1920, 1080), (3840, 2160)]):
+        for op, op_name in enumerate(("apply", "remove", "transfer")):
+            f = lambda fmt, th=1: t.get(("BM_AerialFormat", w, h, fmt, op, th))
+            if None in (f(0), f(1), f(2), f(3)):
+                continue
+            ratios = [f(k) / f(0) for k in (1, 2, 3)]
+            scaling = [f(k, 2) / f(k) if f(k, 2) else float("nan") for k in (1, 2, 3)]
+            print(f"| {w}×{h} | {op_name} | {f(0):.2f} | {f(1):.2f} | {ratios[0]:.2f} | {f(2):.2f} | "
+                  f"{ratios[1]:.2f} | {f(3):.2f} | {ratios[2]:.2f} | " +
+                  ", ".join(f"{x:.2f}" for x in scaling) + " |")
+            u8_goal.append((f"{w}×{h} {op_name}", max(ratios)))
+    print()
+    for name, worst in u8_goal:
+        print(f"goal 8-bit {name}: slowest 8-bit format {worst:.2f}× RGB32F, one thread "
+              f"(≤ 1.2: {'met' if worst <= 1.2 else 'NOT met'})")
     for name, roof, xcv, xnp in goals:
         print(f"goal {name}: roofline {roof:.0f} % (≥ 50: {'met' if roof >= 50 else 'NOT met'}), "
               f"× OpenCV {xcv:.1f} (≥ 3: {'met' if xcv >= 3 else 'NOT met'}), "

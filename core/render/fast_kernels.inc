@@ -184,13 +184,12 @@ template <bool kStream>
 // Γ of pixels (i, i + 1) as (r, g, b, ·, r, g, b, ·); f2 = (f_i ×4, f_i+1 ×4).
 [[gnu::always_inline]] inline void gamma_pair(V8f& g, const float* __restrict knots,
                                               std::uint32_t ju, std::uint32_t jw, const V8f& f2) {
-  V4f u0, u1, w0, w1;
-  std::memcpy(&u0, knots + ju, 16);
-  std::memcpy(&u1, knots + ju + 4, 16);
-  std::memcpy(&w0, knots + jw, 16);
-  std::memcpy(&w1, knots + jw + 4, 16);
-  const V8f lo = __builtin_shufflevector(u0, w0, 0, 1, 2, 3, 4, 5, 6, 7);
-  const V8f hi = __builtin_shufflevector(u1, w1, 0, 1, 2, 3, 4, 5, 6, 7);
+  // A pixel's two knots are adjacent: one 32-byte load each, then two lane shuffles.
+  V8f u, w;
+  std::memcpy(&u, knots + ju, 32);
+  std::memcpy(&w, knots + jw, 32);
+  const V8f lo = __builtin_shufflevector(u, w, 0, 1, 2, 3, 8, 9, 10, 11);
+  const V8f hi = __builtin_shufflevector(u, w, 4, 5, 6, 7, 12, 13, 14, 15);
   g = lo + f2 * (hi - lo);
 }
 
@@ -489,6 +488,53 @@ template <bool kSrgb>
   _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(both));
 }
 
+#if defined(AERIAL_KERNEL_AVX512)
+// lanes8_u8 for 16 lanes whose K, C0 and on come as two 8-lane halves (one 16-lane gather for the
+// encode, one byte-narrowing store).
+template <bool kSrgb>
+[[gnu::always_inline]] inline void lanes16_u8(const std::uint8_t* __restrict in,
+                                              std::uint8_t* __restrict out, const V8f& k_lo,
+                                              const V8f& k_hi, const V8f& c_lo, const V8f& c_hi,
+                                              const V8u& on_lo, const V8u& on_hi,
+                                              const std::uint32_t* __restrict enc,
+                                              const float* __restrict decoded) {
+  __m256 a, b;
+  std::memcpy(&a, &k_lo, 32);
+  std::memcpy(&b, &k_hi, 32);
+  const __m512 k = _mm512_insertf32x8(_mm512_castps256_ps512(a), b, 1);
+  std::memcpy(&a, &c_lo, 32);
+  std::memcpy(&b, &c_hi, 32);
+  const __m512 c0 = _mm512_insertf32x8(_mm512_castps256_ps512(a), b, 1);
+  __m256i oa, ob;
+  std::memcpy(&oa, &on_lo, 32);
+  std::memcpy(&ob, &on_hi, 32);
+  const __mmask16 on = static_cast<__mmask16>(
+      _mm256_movemask_ps(_mm256_castsi256_ps(oa)) | (_mm256_movemask_ps(_mm256_castsi256_ps(ob)) << 8));
+  const __m512i raw = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in)));
+  const __m512 r = _mm512_add_ps(_mm512_mul_ps(_mm512_loadu_ps(decoded), k), c0);
+  __m512i code;
+  if (kSrgb) {
+    const __m512i lo = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
+    const __m512i hi = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
+    __m512i x = _mm512_castps_si512(_mm512_max_ps(r, _mm512_setzero_ps()));
+    x = _mm512_min_epu32(_mm512_max_epu32(x, lo), hi);
+    const __m512i idx = _mm512_srli_epi32(_mm512_sub_epi32(x, lo), kSrgbEncodeShift);
+    const __m512i e = _mm512_i32gather_epi32(idx, reinterpret_cast<const int*>(enc), 4);
+    const __mmask16 up =
+        _mm512_cmpge_epu32_mask(_mm512_and_si512(x, _mm512_set1_epi32((1 << kSrgbEncodeShift) - 1)),
+                                _mm512_and_si512(e, _mm512_set1_epi32(0xFFFF)));
+    const __m512i base = _mm512_srli_epi32(e, 16);
+    code = _mm512_mask_add_epi32(base, up, base, _mm512_set1_epi32(1));
+  } else {
+    const __m512 v = _mm512_min_ps(_mm512_max_ps(r, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+    code = _mm512_cvttps_epi32(
+        _mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
+  }
+  const __m512i res = _mm512_mask_blend_epi32(on, raw, code);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm512_cvtepi32_epi8(res));
+}
+#endif
+
 // K of a pair of pixels (r, g, b, ·, r, g, b, ·) in memory-lane order, as pass_b computes it.
 template <RenderOp kOp, bool kBgr>
 [[gnu::always_inline]] inline void k_pair(V8f& k, const FastParams& q, const Block& blk, int i,
@@ -573,6 +619,16 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
         on[1] = __builtin_shufflevector(nv, nv, 2, 3, 3, 3, 4, 4, 4, 5);
         on[2] = __builtin_shufflevector(nv, nv, 5, 5, 6, 6, 6, 7, 7, 7);
       }
+#if defined(AERIAL_KERNEL_AVX512)
+      if (decoded) {
+        const V8f c[3] = {bv[0] - av[0] * k[0], bv[1] - av[1] * k[1], bv[2] - av[2] * k[2]};
+        lanes16_u8<kSrgb>(in + 3 * i, out + 3 * i, k[0], k[1], c[0], c[1], on[0], on[1], enc,
+                          decoded + 3 * i);
+        lanes8_u8<kSrgb>(in + 3 * i + 16, out + 3 * i + 16, k[2], c[2], on[2], dec, enc,
+                         decoded + 3 * i + 16);
+        continue;
+      }
+#endif
       for (int v = 0; v < 3; ++v) {
         const V8f c0 = bv[v] - av[v] * k[v];
         lanes8_u8<kSrgb>(in + 3 * i + 8 * v, out + 3 * i + 8 * v, k[v], c0, on[v], dec, enc,

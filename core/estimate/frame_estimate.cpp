@@ -31,15 +31,23 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
   }
   out.estimate = estimate_turbidity(views, luminance, sun, options, &sigma);
   out.structure_note = assess_sky_structure(views, luminance, &sigma, options, &out.estimate);
-  try {
-    out.airlight_rgb = estimate_airlight(frame, projector, kAirlightBandRad, kAirlightPercentile,
-                                         sampling.mask, kAirlightSamples, kAirlightSeed);
+  if (measure_frame_airlight(frame, projector, sampling.mask, &out.airlight_rgb)) {
     out.airlight_set = true;
     out.estimate.flags |= kEstimateAirlightSet;
-  } catch (const Error& e) {
-    if (e.kind() != ErrorKind::NoData) throw;  // no horizon band in view: airlight stays unset
   }
   return out;
+}
+
+bool measure_frame_airlight(const ImageView& frame, const Projector& projector,
+                            const ImageView* mask, std::array<double, 3>* airlight_rgb) {
+  try {
+    *airlight_rgb = estimate_airlight(frame, projector, kAirlightBandRad, kAirlightPercentile, mask,
+                                      kAirlightSamples, kAirlightSeed);
+    return true;
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::NoData) throw;  // no horizon band in view: no airlight
+    return false;
+  }
 }
 
 }  // namespace aerial

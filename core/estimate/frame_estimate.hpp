@@ -25,6 +25,12 @@ constexpr int kAirlightSamples = 128;  // band pixels read for the result's airl
 // A fixed seed: the airlight is a property of the frame, the same whatever the run's seed.
 constexpr std::uint64_t kAirlightSeed = 0xA1B1u;
 
+// The result's airlight I∞,c of a frame (linear RGB, the frame's scale): the kAirlightPercentile
+// per channel of kAirlightSamples band pixels below kAirlightBandRad drawn with kAirlightSeed
+// (core/estimate/airlight.hpp). False when no band pixel is in view (or all are masked).
+bool measure_frame_airlight(const ImageView& frame, const Projector& projector,
+                            const ImageView* mask, std::array<double, 3>* airlight_rgb);
+
 // NoData (with the rejection counts in the message) when fewer than 3 sky samples survive.
 FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& projector,
                                        const Direction& sun, const SkySamplerOptions& sampling,

@@ -33,6 +33,11 @@ void validate_tracker_options(const TrackerOptions& o) {
   require_positive(o.lut_max_distance_m, "options.lut_max_distance_m");
   Atmosphere probe{1.0, o.observer_height_m, o.model};
   check_atmosphere(probe, "options");
+  require_range(o.airlight_time_constant_s, 0.0, 1e9, "options.airlight_time_constant_s");
+  require_finite(o.airlight_outlier_ratio, "options.airlight_outlier_ratio");
+  if (!(o.airlight_outlier_ratio > 1.0))
+    fail(ErrorKind::InvalidArgument, "options.airlight_outlier_ratio = ", o.airlight_outlier_ratio,
+         ": must be > 1");
 }
 
 TurbidityTracker::TurbidityTracker(const CameraResponse& response, const TrackerOptions& options)
@@ -99,6 +104,43 @@ bool TurbidityTracker::lut_needs_rebuild(double turbidity) const {
   return false;
 }
 
+bool TurbidityTracker::fuse_airlight(std::array<double, 3> m, double time_s,
+                                     const std::array<double, 3>& w) {
+  for (double& c : m) c = std::max(c, 0.0);  // a float frame's negative values: no airlight
+  const auto luminance = [&](const std::array<double, 3>& a) {
+    return w[0] * a[0] + w[1] * a[1] + w[2] * a[2];
+  };
+  const double r = options_.airlight_outlier_ratio;
+  // Outside [y/r, y·r] (a luminance 0 matches only 0).
+  const auto differs = [&](double y_m, double y) { return y_m > r * y || y_m * r < y; };
+  if (!have_airlight_) {
+    airlight_ = m;
+    airlight_time_s_ = time_s;
+    have_airlight_ = true;
+    have_outlier_ = false;
+    return true;
+  }
+  const double y_m = luminance(m);
+  if (differs(y_m, luminance(airlight_))) {
+    if (have_outlier_ && !differs(y_m, luminance(outlier_))) {
+      // Two outliers in a row that agree: the horizon really changed. Restart at the new one.
+      airlight_ = m;
+      airlight_time_s_ = time_s;
+      have_outlier_ = false;
+      return true;
+    }
+    outlier_ = m;
+    have_outlier_ = true;
+    return false;
+  }
+  have_outlier_ = false;
+  const double tau = options_.airlight_time_constant_s;
+  const double alpha = tau > 0 ? -std::expm1(-(time_s - airlight_time_s_) / tau) : 1.0;
+  for (int c = 0; c < 3; ++c) airlight_[c] += alpha * (m[c] - airlight_[c]);
+  airlight_time_s_ = time_s;
+  return true;
+}
+
 TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& projector,
                                        const Direction& sun, double time_s,
                                        const SkySamplerOptions& sampling,
@@ -114,6 +156,7 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     have_state_ = false;
     p_ = 0;
     last_estimate_s_ = -1e300;
+    have_airlight_ = have_outlier_ = false;
     fail(ErrorKind::InvalidArgument, "time_s = ", time_s, ": the step from the previous frame (",
          previous, ") is not finite; the tracker was reset");
   }
@@ -163,6 +206,9 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
         last_sigma_m_ =
             std::max(fe.estimate.attenuation_turbidity_sigma, options_.measurement_sigma_min);
         fuse(last_t_m_, last_sigma_m_);
+        sky_model_ = fe.estimate.sky_model;
+        if (fe.airlight_set)
+          out.airlight_fused = fuse_airlight(fe.airlight_rgb, time_s, sampling.luminance_weights);
         out.estimated = true;
         out.measurement = std::move(fe);
         ++estimates_;
@@ -181,6 +227,11 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     // Unchanged sky: estimating again would return the same measurement (same pixels, same seed),
     // so the cached one is fused instead — the skip saves the work without changing the output.
     fuse(last_t_m_, last_sigma_m_);
+    // The airlight is measured anyway (128 band pixels, below the probes' elevations): an
+    // estimate would measure the same, and the horizon may change while the probes do not.
+    std::array<double, 3> a;
+    if (measure_frame_airlight(frame, projector, sampling.mask, &a))
+      out.airlight_fused = fuse_airlight(a, time_s, sampling.luminance_weights);
   }
   if (!have_state_)
     fail(ErrorKind::NoData, "tracker: no usable sky in any frame so far (", frames_, " frames)");
@@ -192,6 +243,10 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     out.lut_rebuilt = true;
   }
   out.lut_turbidity = lut_t_;
+  out.atmosphere = Atmosphere{t_, options_.observer_height_m, options_.model};
+  out.sky_model = sky_model_;
+  out.airlight_valid = have_airlight_;
+  out.airlight_rgb = airlight_;
   return out;
 }
 

@@ -17,8 +17,29 @@
 // would return — the skip saves work without changing the filtered output.
 // LUT test: the LUT's T is replaced by the filtered T only when max_c,s |Γ_c(s; T) − Γ_c(s; T_lut)|
 // over 33 distances in [0, lut_max_distance_m] exceeds lut_tolerance (default 1/1024).
+//
+// What the frame loop needs (issue 9 deliverable 5): each update also returns the atmosphere to
+// render through — {filtered T, options.observer_height_m, options.model}, to pass unchanged to
+// LUT fill and apply — the sky model of the estimates, and a filtered airlight I∞,c (Eq. 16).
+// Airlight: linear RGB in the frame's scale (8-bit frames decoded to 0–1, float frames as given),
+// the quantity of FrameEstimate::airlight_rgb (measure_frame_airlight: the 95th percentile per
+// channel of 128 pixels of the 0–10° horizon band, fixed seed). It is measured on every frame whose
+// sky is usable: estimated frames use their estimate's airlight; skipped frames (sky unchanged)
+// measure it from the frame (128 pixel reads: what an estimate would measure, so skipping still
+// changes nothing). Frames without a usable sky (NoData, failed fit, no structure) hold it.
+// Filter, per channel, an exponential one with time constant τ = airlight_time_constant_s:
+//   A ← A + α (A_m − A),  α = 1 − exp(−Δt/τ),
+// Δt the time since the filter last took a measurement (τ = 0: α = 1, no smoothing). A step in the
+// sky's airlight is followed as A − A_new = (A_old − A_new)·exp(−t/τ), whatever the frame rate.
+// Outliers: a measurement whose luminance (sampling.luminance_weights · A_m) is more than
+// airlight_outlier_ratio times, or less than 1/airlight_outlier_ratio of, the filtered one is not
+// fused (a glint, a lamp in the band, a bad frame); a second outlier in a row that agrees with the
+// first within the same ratio is a real change (exposure, weather) and restarts the filter at it.
+// Negative channels of a measurement (float frames) are taken as 0, so the airlight is always a
+// valid aerial_render_options.airlight_rgb.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -39,8 +60,15 @@ struct TrackerOptions {
   double lut_tolerance = 1.0 / 1024.0;
   double reset_sigma = 6.0;  // a jump beyond this many σ restarts the filter
   double lut_max_distance_m = 100000.0;
-  double observer_height_m = 0.0;
-  ScatteringModel model = ScatteringModel::Morales2014;
+  // The atmosphere the tracker reports (and tests the LUT in): core's Atmosphere defaults.
+  double observer_height_m = Atmosphere{}.observer_height_m;
+  ScatteringModel model = Atmosphere{}.model;
+  // Airlight filter: τ (s) of the exponential filter, and the luminance ratio beyond which a
+  // measurement is an outlier (see above). A second of smoothing averages ~60 frames at 30 fps
+  // (the 95th percentile of 128 pixels scatters by a few %), yet follows an exposure change
+  // within a few seconds; a factor 4 in the horizon's luminance between frames is no haze drift.
+  double airlight_time_constant_s = 1.0;
+  double airlight_outlier_ratio = 4.0;
 };
 
 void validate_tracker_options(const TrackerOptions& o);
@@ -53,6 +81,15 @@ struct TrackerUpdate {
   bool lut_rebuilt = false;    // lut_turbidity changed this frame: refill the texture
   double lut_turbidity = 0;    // the T the LUT should hold
   std::optional<FrameEstimate> measurement;  // this frame's estimate, when estimated
+  // The frame loop's inputs: the atmosphere {turbidity, options.observer_height_m, options.model}
+  // for LUT fill (when lut_rebuilt; its T is then lut_turbidity) and apply, the sky model of the
+  // estimate the filter last took, and the filtered airlight (linear RGB, the frame's scale).
+  Atmosphere atmosphere;
+  SkyModel sky_model = SkyModel::Preetham;
+  bool airlight_valid = false;  // false until a frame's horizon band has been measured
+  std::array<double, 3> airlight_rgb{0, 0, 0};
+  bool airlight_fused = false;  // this frame's airlight measurement moved the filter (false:
+                                // held, no measurement, or rejected as an outlier)
 };
 
 class TurbidityTracker {
@@ -72,6 +109,8 @@ class TurbidityTracker {
   bool sky_changed(const ImageView& frame, const Projector& projector, const Direction& sun,
                    const SkySamplerOptions& sampling);
   bool lut_needs_rebuild(double turbidity) const;
+  bool fuse_airlight(std::array<double, 3> measured, double time_s,
+                     const std::array<double, 3>& luminance_weights);
 
   CameraResponse response_;
   TrackerOptions options_;
@@ -86,6 +125,12 @@ class TurbidityTracker {
   std::vector<double> probe_luminance_;      // at the last estimate
   bool have_lut_ = false;
   double lut_t_ = 0;
+  SkyModel sky_model_ = SkyModel::Preetham;  // of the last estimate fused
+  bool have_airlight_ = false;
+  std::array<double, 3> airlight_{0, 0, 0};  // filter state
+  double airlight_time_s_ = 0;               // time of the airlight state
+  bool have_outlier_ = false;                // the previous measurement was rejected: it is
+  std::array<double, 3> outlier_{0, 0, 0};   // kept to tell a change from a one-frame glint
   int frames_ = 0, estimates_ = 0;
 };
 

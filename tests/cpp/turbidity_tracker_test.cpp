@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/estimate/frame_estimate.hpp"
 #include "core/render/attenuation.hpp"
 #include "core/sky/sky_render.hpp"
 #include "core/spectral/sensitivity.hpp"
@@ -118,6 +119,10 @@ TEST(Tracker, SkippingDoesNotChangeTheOutput) {
     u2 = estimating.update(f, proj, sun, k * 0.5, s, e);
     EXPECT_DOUBLE_EQ(u1.turbidity, u2.turbidity) << "frame " << k;
     EXPECT_DOUBLE_EQ(u1.turbidity_sigma, u2.turbidity_sigma) << "frame " << k;
+    // The airlight too: skipped frames measure it as an estimate would.
+    ASSERT_TRUE(u1.airlight_valid && u2.airlight_valid);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_DOUBLE_EQ(u1.airlight_rgb[c], u2.airlight_rgb[c]) << "frame " << k << " channel " << c;
   }
   EXPECT_EQ(skipping.estimates(), 2);  // the first frame and the step
   EXPECT_EQ(estimating.estimates(), 12);
@@ -170,4 +175,149 @@ TEST(Tracker, BadInput) {
   const TrackerUpdate u = tracker.update(dark, proj, sun, 6.0, s, e);
   EXPECT_FALSE(u.estimated);
   EXPECT_NEAR(u.turbidity, 3.0, 0.002);
+}
+
+namespace {
+
+// Y of an airlight with the sampler's default weights (the tracker's outlier test).
+double luminance(const std::array<double, 3>& a) {
+  const std::array<double, 3> w = SkySamplerOptions{}.luminance_weights;
+  return w[0] * a[0] + w[1] * a[1] + w[2] * a[2];
+}
+
+std::array<double, 3> measured_airlight(const Frame& f, const Projector& proj) {
+  std::array<double, 3> a{};
+  EXPECT_TRUE(measure_frame_airlight(f.view, proj, nullptr, &a));
+  return a;
+}
+
+// Multiplies the pixels below `elevation_rad` (the bottom of the horizon band, under the
+// estimator's 5° minimum elevation) by `gain`: a glint or a lamp the airlight must not follow.
+Frame brighten_horizon(Frame f, const Projection& p, double elevation_rad, float gain) {
+  const Projector proj(p);
+  for (int y = 0; y < p.height; ++y)
+    for (int x = 0; x < p.width; ++x) {
+      glm::dvec3 v;
+      if (!proj.pixel_to_vector(x + 0.5, y + 0.5, &v) || v.z < 0 || v.z >= std::sin(elevation_rad))
+        continue;
+      for (int c = 0; c < 3; ++c) f.pixels[(static_cast<std::size_t>(y) * p.width + x) * 3 + c] *= gain;
+    }
+  f.view.data = f.pixels.data();
+  return f;
+}
+
+}  // namespace
+
+TEST(Tracker, ReportsTheAtmosphereOfItsOptions) {
+  const Projection p = fisheye();
+  const Projector proj(p);
+  const Direction sun{0.7, 2.0};
+  const Frame f = render(4.0, sun, p);
+  TrackerOptions o;
+  o.observer_height_m = 350.0;
+  o.model = ScatteringModel::Zhao;
+  TurbidityTracker tracker(response(), o);
+  SkySamplerOptions s;
+  TurbidityEstimateOptions e;
+  e.sky_model = SkyModel::HosekWilkie;
+  for (int k = 0; k < 3; ++k) {
+    const TrackerUpdate u = tracker.update(f.view, proj, sun, k * 0.1, s, e);
+    EXPECT_EQ(u.atmosphere.turbidity, u.turbidity);  // the filtered attenuation T, exactly
+    EXPECT_EQ(u.atmosphere.observer_height_m, 350.0);
+    EXPECT_EQ(u.atmosphere.model, ScatteringModel::Zhao);
+    EXPECT_EQ(u.sky_model, SkyModel::HosekWilkie);
+  }
+  // Defaults are core's Atmosphere defaults.
+  EXPECT_EQ(TrackerOptions{}.observer_height_m, Atmosphere{}.observer_height_m);
+  EXPECT_EQ(TrackerOptions{}.model, Atmosphere{}.model);
+}
+
+TEST(Tracker, AirlightFollowsAStepWithItsTimeConstant) {
+  // Sky A (T = 3) for 1 s, then sky B (T = 6). Each frame's measurement is the same while the sky
+  // is (fixed seed), so the filter's output is known exactly: A − m_B = (m_A − m_B)·exp(−t/τ),
+  // t the time since the last A frame, whatever the frame times.
+  const Projection p = fisheye();
+  const Projector proj(p);
+  const Direction sun{0.7, 2.0};
+  const Frame a = render(3.0, sun, p), b = render(6.0, sun, p);
+  const auto m_a = measured_airlight(a, proj), m_b = measured_airlight(b, proj);
+  const double ratio = luminance(m_b) / luminance(m_a);
+  ASSERT_GT(std::fabs(ratio - 1), 0.05) << "premise: the two skies' airlights differ";
+  ASSERT_LT(std::max(ratio, 1 / ratio), TrackerOptions{}.airlight_outlier_ratio)
+      << "premise: the step is not an outlier";
+  TrackerOptions o;
+  o.airlight_time_constant_s = 0.8;
+  TurbidityTracker tracker(response(), o);
+  SkySamplerOptions s;
+  TurbidityEstimateOptions e;
+  const double t_last_a = 0.9;  // frames 0–9 of A every 0.1 s, then B at uneven steps
+  double t = 0;
+  for (int k = 0; t < t_last_a + 8 * o.airlight_time_constant_s; ++k) {
+    if (k > 0) t += k < 10 ? 0.1 : 0.03 * (1 + k % 4);
+    const TrackerUpdate u = tracker.update(k < 10 ? a.view : b.view, proj, sun, t, s, e);
+    ASSERT_TRUE(u.airlight_valid);
+    EXPECT_TRUE(u.airlight_fused) << "frame " << k;
+    const double decay = k < 10 ? 0.0 : std::exp(-(t - t_last_a) / o.airlight_time_constant_s);
+    for (int c = 0; c < 3; ++c) {
+      const double want = k < 10 ? m_a[c] : m_b[c] + (m_a[c] - m_b[c]) * decay;
+      EXPECT_NEAR(u.airlight_rgb[c], want, 1e-12 * std::fabs(m_a[c] - m_b[c]) + 1e-15)
+          << "frame " << k << " t " << t << " channel " << c;
+    }
+  }
+  // τ = 0: no smoothing, the output is the frame's measurement.
+  o.airlight_time_constant_s = 0;
+  TurbidityTracker raw(response(), o);
+  raw.update(a.view, proj, sun, 0.0, s, e);
+  const TrackerUpdate u = raw.update(b.view, proj, sun, 0.1, s, e);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(u.airlight_rgb[c], m_b[c]);
+}
+
+TEST(Tracker, AirlightHoldsWithoutASkyIgnoresAGlintAndFollowsAPersistentChange) {
+  const Projection p = fisheye();
+  const Projector proj(p);
+  const Direction sun{0.7, 2.0};
+  const Frame f = render(4.0, sun, p);
+  const Frame glint = brighten_horizon(f, p, 3 * kDegree, 100.0f);
+  const auto m = measured_airlight(f, proj), m_glint = measured_airlight(glint, proj);
+  ASSERT_GT(luminance(m_glint), 10 * luminance(m)) << "premise: the glint moves the measurement";
+  TrackerOptions o;
+  TurbidityTracker tracker(response(), o);
+  SkySamplerOptions s;
+  TurbidityEstimateOptions e;
+  TrackerUpdate u = tracker.update(f.view, proj, sun, 0.0, s, e);
+  ASSERT_TRUE(u.airlight_valid);
+  EXPECT_EQ(u.airlight_rgb, m);
+  // A frame without a usable sky (dark): T and the airlight are held.
+  std::vector<float> black(f.pixels.size(), 0.0f);
+  ImageView dark = f.view;
+  dark.data = black.data();
+  u = tracker.update(dark, proj, sun, 0.5, s, e);
+  EXPECT_FALSE(u.estimated);
+  EXPECT_FALSE(u.airlight_fused);
+  EXPECT_TRUE(u.airlight_valid);
+  EXPECT_EQ(u.airlight_rgb, m);
+  // One glint frame: not fused.
+  u = tracker.update(glint.view, proj, sun, 1.0, s, e);
+  EXPECT_FALSE(u.airlight_fused);
+  EXPECT_EQ(u.airlight_rgb, m);
+  u = tracker.update(f.view, proj, sun, 1.5, s, e);  // back to normal: fused (it equals m)
+  EXPECT_TRUE(u.airlight_fused);
+  EXPECT_EQ(u.airlight_rgb, m);
+  // Two in a row that agree: a real change, the filter restarts at the second.
+  u = tracker.update(glint.view, proj, sun, 2.0, s, e);
+  EXPECT_FALSE(u.airlight_fused);
+  u = tracker.update(glint.view, proj, sun, 2.5, s, e);
+  EXPECT_TRUE(u.airlight_fused);
+  EXPECT_EQ(u.airlight_rgb, m_glint);
+}
+
+TEST(Tracker, AirlightOptionsAreValidated) {
+  TrackerOptions o;
+  o.airlight_time_constant_s = -1;
+  EXPECT_THROW(TurbidityTracker(response(), o), Error);
+  o = TrackerOptions{};
+  o.airlight_outlier_ratio = 1.0;
+  EXPECT_THROW(TurbidityTracker(response(), o), Error);
+  o.airlight_outlier_ratio = NAN;
+  EXPECT_THROW(TurbidityTracker(response(), o), Error);
 }

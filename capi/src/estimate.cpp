@@ -16,31 +16,13 @@
 namespace aerial::capi {
 namespace {
 
-// Where each field of aerial_estimate_result ends: a caller's struct_size is honoured down to the
-// last whole field inside it, so an odd size never receives half a double.
-#define AERIAL_FIELD_END(f) (offsetof(aerial_estimate_result, f) + sizeof(aerial_estimate_result::f))
-constexpr std::size_t kResultFieldEnds[] = {
-    AERIAL_FIELD_END(struct_size),   AERIAL_FIELD_END(turbidity),
-    AERIAL_FIELD_END(turbidity_sigma), AERIAL_FIELD_END(termination),
-    AERIAL_FIELD_END(iterations),    AERIAL_FIELD_END(initial_cost),
-    AERIAL_FIELD_END(final_cost),    AERIAL_FIELD_END(samples_used),
-    AERIAL_FIELD_END(inliers),       AERIAL_FIELD_END(robust_used),
-    AERIAL_FIELD_END(flags),         AERIAL_FIELD_END(sun),
-    AERIAL_FIELD_END(airlight_rgb),  AERIAL_FIELD_END(sky_model),
-    AERIAL_FIELD_END(circumsolar_excluded), AERIAL_FIELD_END(ground_albedo),
-    AERIAL_FIELD_END(attenuation_turbidity), AERIAL_FIELD_END(attenuation_turbidity_sigma),
-    AERIAL_FIELD_END(residual_rms),  AERIAL_FIELD_END(model_sigma)};
-#undef AERIAL_FIELD_END
-static_assert(kResultFieldEnds[sizeof kResultFieldEnds / sizeof kResultFieldEnds[0] - 1] <=
-                  sizeof(aerial_estimate_result),
-              "kResultFieldEnds must list aerial_estimate_result's fields in order");
 // The smallest struct_size accepted: up to and including turbidity (the first version's
 // essentials); smaller sizes are INVALID_ARGUMENT.
-constexpr std::size_t kResultMinSize = kResultFieldEnds[1];
+constexpr std::size_t kResultMinSize = kEstimateResultFieldEnds[1];
 
 std::size_t whole_fields(std::size_t size) {
   std::size_t n = 0;
-  for (std::size_t end : kResultFieldEnds)
+  for (std::size_t end : kEstimateResultFieldEnds)
     if (end <= size) n = end;
   return n;
 }

@@ -1,7 +1,10 @@
 // C ABI: the turbidity tracker and video frame sources.
+#include <algorithm>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <vector>
 
 #include "capi/src/context.hpp"
 #include "capi/src/estimate_convert.hpp"
@@ -25,6 +28,58 @@ using namespace aerial::capi;
 
 namespace {
 
+static_assert(AERIAL_MODEL_MORALES2014 == static_cast<int>(ScatteringModel::Morales2014));
+static_assert(AERIAL_MODEL_ZHAO == static_cast<int>(ScatteringModel::Zhao));
+static_assert(AERIAL_MODEL_PREETHAM1999 == static_cast<int>(ScatteringModel::Preetham1999));
+
+#define AERIAL_OPTIONS_END(f) \
+  (offsetof(aerial_tracker_options, f) + sizeof(aerial_tracker_options::f))
+#define AERIAL_RESULT_END(f) \
+  (offsetof(aerial_tracker_result, f) + sizeof(aerial_tracker_result::f))
+// Tracker options: the first version ends at reset_sigma; fields appended since, in order.
+constexpr std::size_t kOptionsV1 = AERIAL_OPTIONS_END(reset_sigma);
+constexpr std::size_t kOptionsFieldEnds[] = {kOptionsV1, AERIAL_OPTIONS_END(airlight_time_constant_s),
+                                             AERIAL_OPTIONS_END(airlight_outlier_ratio)};
+static_assert(kOptionsFieldEnds[2] == sizeof(aerial_tracker_options),
+              "kOptionsFieldEnds must end with aerial_tracker_options' last field");
+// Tracker result: the first version ends at estimate.airlight_rgb (the estimate result of then).
+constexpr std::size_t kResultV1 =
+    offsetof(aerial_tracker_result, estimate) + kEstimateResultFieldEnds[12];
+static_assert(kEstimateResultFieldEnds[12] ==
+              offsetof(aerial_estimate_result, airlight_rgb) + sizeof(double[3]));
+// Where the result's whole fields end, in order: its own, those of the embedded estimate, then the
+// appended ones. atmosphere is one unit (half an atmosphere is no use), and airlight_valid is
+// written only with airlight_rgb (a flag must not claim a value the caller did not get).
+std::vector<std::size_t> result_field_ends() {
+  std::vector<std::size_t> e = {AERIAL_RESULT_END(struct_size),     AERIAL_RESULT_END(turbidity),
+                                AERIAL_RESULT_END(turbidity_sigma), AERIAL_RESULT_END(estimated),
+                                AERIAL_RESULT_END(sky_changed),     AERIAL_RESULT_END(lut_rebuilt),
+                                AERIAL_RESULT_END(lut_turbidity)};
+  for (std::size_t end : kEstimateResultFieldEnds)
+    e.push_back(offsetof(aerial_tracker_result, estimate) + end);
+  for (std::size_t end :
+       {AERIAL_RESULT_END(attenuation_turbidity), AERIAL_RESULT_END(attenuation_turbidity_sigma),
+        AERIAL_RESULT_END(atmosphere), AERIAL_RESULT_END(sky_model),
+        AERIAL_RESULT_END(airlight_rgb)})
+    e.push_back(end);
+  return e;
+}
+static_assert(AERIAL_RESULT_END(airlight_rgb) == sizeof(aerial_tracker_result),
+              "result_field_ends must end with aerial_tracker_result's last field");
+static_assert(offsetof(aerial_tracker_result, airlight_valid) <
+              offsetof(aerial_tracker_result, airlight_rgb));
+#undef AERIAL_OPTIONS_END
+#undef AERIAL_RESULT_END
+
+// The end of the last whole field inside `size` bytes.
+template <typename Ends>
+std::size_t whole_fields(const Ends& ends, std::size_t size) {
+  std::size_t n = 0;
+  for (std::size_t end : ends)
+    if (end <= size) n = end;
+  return n;
+}
+
 aerial_tracker_options tracker_defaults() {
   const TrackerOptions c;
   aerial_tracker_options o;
@@ -39,8 +94,19 @@ aerial_tracker_options tracker_defaults() {
   o.lut_tolerance = c.lut_tolerance;
   o.lut_max_distance_m = c.lut_max_distance_m;
   o.observer_height_m = c.observer_height_m;
-  o.model = AERIAL_MODEL_MORALES2014;
+  o.model = static_cast<int32_t>(c.model);
   o.reset_sigma = c.reset_sigma;
+  o.airlight_time_constant_s = c.airlight_time_constant_s;
+  o.airlight_outlier_ratio = c.airlight_outlier_ratio;
+  return o;
+}
+
+// A caller's options over the defaults: whole fields inside its struct_size (≥ the first version's).
+aerial_tracker_options read_tracker_options(const aerial_tracker_options* options) {
+  check_struct(options, "options", kOptionsV1);
+  aerial_tracker_options o = tracker_defaults();
+  std::memcpy(&o, options, whole_fields(kOptionsFieldEnds, options->struct_size));
+  o.struct_size = sizeof o;
   return o;
 }
 
@@ -59,6 +125,8 @@ TrackerOptions to_core_tracker_options(const aerial_tracker_options& o) {
   c.observer_height_m = o.observer_height_m;
   c.model = static_cast<ScatteringModel>(o.model);
   c.reset_sigma = o.reset_sigma;
+  c.airlight_time_constant_s = o.airlight_time_constant_s;
+  c.airlight_outlier_ratio = o.airlight_outlier_ratio;
   validate_tracker_options(c);
   return c;
 }
@@ -68,7 +136,37 @@ aerial_tracker_result tracker_result_defaults() {
   std::memset(&r, 0, sizeof r);
   r.struct_size = sizeof r;
   r.estimate = estimate_result_defaults();
+  r.atmosphere.struct_size = sizeof r.atmosphere;
+  const Atmosphere a;  // what a tracker with default options reports
+  r.atmosphere.turbidity = a.turbidity;
+  r.atmosphere.observer_height_m = a.observer_height_m;
+  r.atmosphere.model = static_cast<int32_t>(a.model);
+  r.sky_model = static_cast<int32_t>(TurbidityEstimateOptions{}.sky_model);
   return r;
+}
+
+aerial_atmosphere to_public_atmosphere(const Atmosphere& a) {
+  aerial_atmosphere out;
+  std::memset(&out, 0, sizeof out);
+  out.struct_size = sizeof out;
+  out.turbidity = a.turbidity;
+  out.observer_height_m = a.observer_height_m;
+  out.model = static_cast<int32_t>(a.model);
+  return out;
+}
+
+// Whole fields of r inside the caller's struct_size; the embedded estimate's struct_size says how
+// much of it was written.
+void write_tracker_result(const aerial_tracker_result& r, aerial_tracker_result* out) {
+  static const std::vector<std::size_t> ends = result_field_ends();
+  const uint32_t size = out->struct_size;
+  const std::size_t n = whole_fields(ends, std::min<std::size_t>(size, sizeof r));
+  aerial_tracker_result copy = r;
+  constexpr std::size_t at = offsetof(aerial_tracker_result, estimate);
+  copy.estimate.struct_size =
+      static_cast<uint32_t>(std::min(n - std::min(n, at), sizeof copy.estimate));
+  std::memcpy(out, &copy, n);
+  out->struct_size = size;
 }
 
 }  // namespace
@@ -89,11 +187,7 @@ aerial_status aerial_tracker_create(const aerial_context* context,
   check_not_null(tracker, "tracker");
   *tracker = nullptr;
   const Context& c = to_core_context(context, "context");
-  aerial_tracker_options o = tracker_defaults();
-  if (options) {
-    check_struct(options, "options");
-    o = read_struct(options, tracker_defaults());
-  }
+  const aerial_tracker_options o = options ? read_tracker_options(options) : tracker_defaults();
   *tracker = new aerial_tracker(c.response(), to_core_tracker_options(o));
   AERIAL_CATCH
 }
@@ -117,7 +211,7 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
   AERIAL_TRY
   check_not_null(tracker, "tracker");
   const ImageView f = to_core_image(frame, "frame");
-  check_struct(result, "result");
+  check_struct(result, "result", kResultV1);
   const Projector projector(to_core_projection(projection, "projection"));
   const aerial_estimate_options o = read_estimate_options(options);
   const TurbidityEstimateOptions eo = to_core_estimate_options(o);
@@ -139,7 +233,11 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
     r.estimate =
         to_public_result(u.measurement->estimate,
                          u.measurement->airlight_set ? &u.measurement->airlight_rgb : nullptr);
-  *result = r;
+  r.atmosphere = to_public_atmosphere(u.atmosphere);
+  r.sky_model = static_cast<int32_t>(u.sky_model);
+  r.airlight_valid = u.airlight_valid ? 1 : 0;
+  for (int c = 0; c < 3; ++c) r.airlight_rgb[c] = u.airlight_rgb[c];
+  write_tracker_result(r, result);
   AERIAL_CATCH
 }
 

@@ -717,6 +717,14 @@ typedef struct aerial_tracker_options {
   int32_t model;                   /* aerial_scattering_model. Default MORALES2014 */
   double reset_sigma;              /* a measurement this many σ from the state restarts the
                                       filter. Default 6 */
+  /* --- appended for the frame flow (a shorter struct_size reads as the defaults) --- */
+  double airlight_time_constant_s; /* τ (s) of the airlight filter, per channel:
+                                      A += (1 − exp(−Δt/τ))·(A_measured − A); 0 = no smoothing.
+                                      Default 1 */
+  double airlight_outlier_ratio;   /* > 1: a measured airlight whose luminance is more than this
+                                      times (or less than 1/this of) the filtered one is not fused;
+                                      a second one in a row that agrees with it restarts the filter
+                                      there (a real change). Default 4 */
 } aerial_tracker_options;
 
 AERIAL_API aerial_status aerial_tracker_options_defaults(aerial_tracker_options* options);
@@ -742,13 +750,33 @@ typedef struct aerial_tracker_result {
   double attenuation_turbidity;       /* filtered attenuation T (the filter runs on the estimates'
                                          attenuation_turbidity; `turbidity` above is the same) */
   double attenuation_turbidity_sigma; /* its filtered 1σ */
+  /* --- appended for the frame flow (a shorter struct_size is accepted) --- */
+  aerial_atmosphere atmosphere; /* the atmosphere to render through, ready for aerial_lut_fill (when
+                                   lut_rebuilt: its turbidity is then lut_turbidity) and aerial_apply:
+                                   turbidity = the filtered attenuation T (= `turbidity`),
+                                   observer_height_m and model = the tracker options'; struct_size set */
+  int32_t sky_model;            /* aerial_sky_model of the estimate the filter last took */
+  int32_t airlight_valid;       /* 1 once a frame's horizon band has been measured (airlight_rgb set) */
+  double airlight_rgb[3];       /* filtered airlight I∞,c for aerial_render_options.airlight_rgb:
+                                   linear RGB in the frame's scale, as estimate.airlight_rgb (8-bit
+                                   frames 0–1). Measured on every frame with a usable sky (skipped
+                                   frames too), filtered with airlight_time_constant_s, held on
+                                   frames without a usable sky; outliers are not fused
+                                   (airlight_outlier_ratio). 0 while airlight_valid is 0 */
 } aerial_tracker_result;
 
 AERIAL_API aerial_status aerial_tracker_result_defaults(aerial_tracker_result* result);
 
 /* Feed one frame taken at time_s (seconds, non-decreasing). options: as for
  * aerial_estimate_turbidity (NULL = defaults). AERIAL_ERROR_NO_DATA until a first frame with a
- * usable sky; later frames without one are reported as not estimated. */
+ * usable sky; later frames without one are reported as not estimated. result->struct_size may be
+ * an older (smaller) size, down to the first version's (the fields up to estimate.airlight_rgb):
+ * only the whole fields inside it are written (atmosphere as a whole; airlight_valid only with
+ * airlight_rgb). The frame loop:
+ *   aerial_tracker_update(tracker, &frame, &projection, sun, time_s, NULL, &r);
+ *   if (r.lut_rebuilt) aerial_lut_fill(context, &r.atmosphere, &desc, texels, capacity);
+ *   render_options.airlight_rgb[c] = r.airlight_rgb[c];  (when r.airlight_valid)
+ *   aerial_apply(context, &r.atmosphere, &scene, &depth, &out, &render_options, NULL); */
 AERIAL_API aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_view* frame,
                                                const aerial_projection* projection,
                                                aerial_direction sun, double time_s,

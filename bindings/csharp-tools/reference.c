@@ -91,6 +91,8 @@ static void print_layout(void) {
   F(aerial_tracker_options, max_skip_s); F(aerial_tracker_options, lut_tolerance);
   F(aerial_tracker_options, lut_max_distance_m); F(aerial_tracker_options, observer_height_m);
   F(aerial_tracker_options, model); F(aerial_tracker_options, reset_sigma);
+  F(aerial_tracker_options, airlight_time_constant_s);
+  F(aerial_tracker_options, airlight_outlier_ratio);
   S(aerial_tracker_result);
   F(aerial_tracker_result, struct_size); F(aerial_tracker_result, turbidity);
   F(aerial_tracker_result, turbidity_sigma); F(aerial_tracker_result, estimated);
@@ -98,6 +100,8 @@ static void print_layout(void) {
   F(aerial_tracker_result, lut_turbidity); F(aerial_tracker_result, estimate);
   F(aerial_tracker_result, attenuation_turbidity);
   F(aerial_tracker_result, attenuation_turbidity_sigma);
+  F(aerial_tracker_result, atmosphere); F(aerial_tracker_result, sky_model);
+  F(aerial_tracker_result, airlight_valid); F(aerial_tracker_result, airlight_rgb);
   S(aerial_sky_render_desc);
   F(aerial_sky_render_desc, struct_size); F(aerial_sky_render_desc, turbidity);
   F(aerial_sky_render_desc, sun); F(aerial_sky_render_desc, exposure);

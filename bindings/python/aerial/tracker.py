@@ -1,10 +1,15 @@
 """Video: the turbidity tracker (aerial_tracker_*) and frame sources (aerial_video_*).
 
-    with aerial.Tracker() as tracker, aerial.Video("frames/frame_*.png") as video:
+The frame loop: the result carries the atmosphere and the filtered airlight, which go straight
+into the LUT and apply:
+
+    with aerial.Tracker(observer_height_m=250.0) as tracker, \
+            aerial.Video("frames/frame_*.png") as video:
         for k, frame in enumerate(video):
             r = tracker.update(frame, sun, k / (video.fps or 30.0))
             if r.lut_rebuilt:
-                refill_lut(r.lut_turbidity)
+                texels = aerial.lut(atmosphere=r.atmosphere)   # upload to the GPU
+            hazy = aerial.apply(scene, depth, r.atmosphere, r.airlight_rgb)
 """
 
 from __future__ import annotations
@@ -18,7 +23,7 @@ import numpy as np
 
 from . import _native as N
 from ._handle import NativeHandle
-from .atmosphere import model_from_name
+from .atmosphere import Atmosphere, model_from_name
 from .context import Context, context_for
 from .errors import InvalidArgumentError
 from ._keywords import check_keywords
@@ -26,11 +31,12 @@ from ._types import ArrayLike, PathLike
 from .estimate import _OPTION_FIELDS, EstimateResult, _estimate_options, warn_poor_fit
 from .images import TransferLike, View, _array_from_view
 from .projection import ProjectionLike, as_projection
-from .sky import DirectionLike, as_direction
+from .sky import DirectionLike, as_direction, sky_model_name
 
 _TRACKER_FIELDS = ("process_noise_per_sqrt_s", "measurement_sigma_min", "sky_change_threshold",
                    "probe_count", "sun_change_rad", "max_skip_s", "lut_tolerance",
-                   "lut_max_distance_m", "observer_height_m", "model", "reset_sigma")
+                   "lut_max_distance_m", "observer_height_m", "model", "reset_sigma",
+                   "airlight_time_constant_s", "airlight_outlier_ratio")
 _TRACKER_INT_FIELDS = ("probe_count", "model")
 
 
@@ -59,7 +65,15 @@ class TrackerResult:
     The filter runs on the estimates' attenuation_turbidity (the T that drives Γ), whatever the
     sky model: turbidity (= attenuation_turbidity) and its σ are the filtered values. estimate is
     this frame's EstimateResult when the frame was estimated, else None (skipped because the sky
-    and sun did not change, or no usable sky in the frame)."""
+    and sun did not change, or no usable sky in the frame).
+
+    The frame loop's inputs: atmosphere (an Atmosphere: the filtered T, the tracker's
+    observer_height_m and model) to pass as is to aerial.lut() when lut_rebuilt and to
+    aerial.apply(); sky_model ('preetham' | 'hosek-wilkie') of the estimate the filter last took;
+    airlight_rgb, the filtered airlight I∞ (3 floats, linear RGB in the frame's scale: 0–1 for
+    uint8 frames) for apply's airlight_rgb, None until a frame's horizon band has been measured
+    (airlight_valid). The airlight is filtered with time constant airlight_time_constant_s and
+    held on frames without a usable sky."""
     turbidity: float
     turbidity_sigma: float
     estimated: bool
@@ -69,13 +83,21 @@ class TrackerResult:
     estimate: Optional[EstimateResult] = None
     attenuation_turbidity: float = 0.0
     attenuation_turbidity_sigma: float = 0.0
+    atmosphere: Optional[Atmosphere] = None
+    sky_model: Optional[str] = None
+    airlight_valid: bool = False
+    airlight_rgb: Optional[np.ndarray] = None
 
     @classmethod
     def from_c(cls, r: Any, options: Any = None, given_sun: Any = None) -> "TrackerResult":
+        a = r.atmosphere
         return cls(r.turbidity, r.turbidity_sigma, bool(r.estimated), bool(r.sky_changed),
                    bool(r.lut_rebuilt), r.lut_turbidity,
                    EstimateResult.from_c(r.estimate, options, given_sun) if r.estimated else None,
-                   r.attenuation_turbidity, r.attenuation_turbidity_sigma)
+                   r.attenuation_turbidity, r.attenuation_turbidity_sigma,
+                   Atmosphere(a.turbidity, a.observer_height_m, a.model),
+                   sky_model_name(r.sky_model), bool(r.airlight_valid),
+                   np.array(r.airlight_rgb[:]) if r.airlight_valid else None)
 
 
 class Tracker(NativeHandle):

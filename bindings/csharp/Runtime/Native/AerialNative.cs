@@ -401,6 +401,9 @@ namespace Aerial
         public double ObserverHeightM;       // atmosphere of the LUT test
         public int Model;                    // ScatteringModel
         public double ResetSigma;            // a measurement this many σ away restarts the filter
+        // appended for the frame flow (issue 9)
+        public double AirlightTimeConstantS; // τ (s) of the airlight filter; 0 = no smoothing
+        public double AirlightOutlierRatio;  // > 1: a measured airlight beyond ×/÷ this in luminance is not fused
 
         public static TrackerOptions Defaults()
         {
@@ -412,7 +415,7 @@ namespace Aerial
     }
 
     [StructLayout(LayoutKind.Sequential)]
-    public struct TrackerResult
+    public unsafe struct TrackerResult
     {
         public uint StructSize;
         public double Turbidity;             // filtered T (the estimates' attenuation T, = AttenuationTurbidity)
@@ -425,10 +428,24 @@ namespace Aerial
         // appended in 0.2.0
         public double AttenuationTurbidity;      // filtered attenuation T (the filter runs on it)
         public double AttenuationTurbiditySigma; // its filtered 1σ
+        // appended for the frame flow (issue 9)
+        public Atmosphere Atmosphere;        // pass as is to LUT fill (when LutRebuilt) and apply
+        public int SkyModel;                 // SkyModel of the estimate the filter last took
+        public int AirlightValid;            // bool: AirlightRgb holds a filtered airlight
+        public fixed double AirlightRgb[3];  // filtered I∞: linear RGB, the frame's scale (0–1 for 8-bit)
 
         public bool IsEstimated { get { return Estimated != 0; } }
         public bool IsSkyChanged { get { return SkyChanged != 0; } }
         public bool IsLutRebuilt { get { return LutRebuilt != 0; } }
+        public bool IsAirlightValid { get { return AirlightValid != 0; } }
+        public Aerial.SkyModel Model { get { return (Aerial.SkyModel)SkyModel; } }
+        /// <summary>The filtered airlight as an array (for RenderOptions.SetAirlight), or null
+        /// until a frame's horizon band has been measured.</summary>
+        public double[] GetAirlight()
+        {
+            if (AirlightValid == 0) return null;
+            fixed (double* p = AirlightRgb) return Api.CopyOut(p, 3);
+        }
 
         public static TrackerResult Defaults()
         {

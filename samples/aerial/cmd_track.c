@@ -30,6 +30,8 @@ int cmd_track(int argc, char** argv) {
                                       "--lat",
                                       "--lon",
                                       "--elevation-m",
+                                      "--height-m",
+                                      "--model",
                                       "--samples",
                                       "--seed",
                                       "--robust",
@@ -40,7 +42,8 @@ int cmd_track(int argc, char** argv) {
   static const char* const value_flags[] = {
       "--projection",      "--fov-deg",   "--north-deg", "--calib",  "--sun-zenith-deg",
       "--sun-azimuth-deg", "--utc-start", "--fps",       "--lat",    "--lon",
-      "--elevation-m",     "--samples",   "--seed",      "--robust", EST_MODEL_FLAGS, NULL};
+      "--elevation-m",     "--height-m",  "--model",     "--samples", "--seed",
+      "--robust",          EST_MODEL_FLAGS, NULL};
   const char* source = cli_positional(argc, argv, value_flags);
   const char* robust = cli_flag(argc, argv, "--robust");
   const int json = cli_has(argc, argv, "--json");
@@ -48,6 +51,8 @@ int cmd_track(int argc, char** argv) {
   double fps = 0, sun_zenith_deg = 0, sun_azimuth_deg = 0, utc_start = 0;
   aerial_sun_query query;
   aerial_estimate_options opt;
+  aerial_tracker_options topt;
+  aerial_atmosphere atm;
   aerial_context* ctx = NULL;
   aerial_tracker* tracker = NULL;
   aerial_video* video = NULL;
@@ -58,14 +63,15 @@ int cmd_track(int argc, char** argv) {
         "N]\n"
         "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc-start TIME --fps F --lat DEG --lon "
         "DEG)\n"
-        "       [--samples N] [--seed S] [--robust auto|off|ransac]\n");
+        "       [--height-m H] [--model M] [--samples N] [--seed S] [--robust auto|off|ransac]\n");
     est_print_model_usage(0);
     printf(
         "Filtered turbidity per frame; frames whose sky did not change are not re-estimated, and\n"
         "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n"
         "The filter runs on the attenuation T (the Preetham T that drives Γ; for Hosek–Wilkie the\n"
         "Preetham equivalent of each frame's fit). Poor fits print 'warning: frame N: ...' lines\n"
-        "on stderr.\n");
+        "on stderr. Each frame also reports what to render it with: the atmosphere (T, --height-m,\n"
+        "--model) and the filtered airlight (linear RGB) for 'aerial lut' and 'aerial apply'.\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
@@ -96,6 +102,11 @@ int cmd_track(int argc, char** argv) {
       return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
   }
   if ((rc = est_parse_model_options(cmd, argc, argv, &opt))) return rc;
+  /* the atmosphere the tracker reports: --height-m and --model (as for lut and apply) */
+  if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
+  aerial_tracker_options_defaults(&topt);
+  topt.observer_height_m = atm.observer_height_m;
+  topt.model = atm.model;
   if ((rc = cli_double(cmd, argc, argv, "--fps", 0, &fps))) return rc;
   if (cli_has(argc, argv, "--fps") && !(fps > 0))
     return cli_usage_error(cmd, "--fps %g: must be > 0", fps);
@@ -125,7 +136,7 @@ int cmd_track(int argc, char** argv) {
     }
   }
   s = aerial_context_create(NULL, &ctx);
-  if (s == AERIAL_OK) s = aerial_tracker_create(ctx, NULL, &tracker);
+  if (s == AERIAL_OK) s = aerial_tracker_create(ctx, &topt, &tracker);
   if (s != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
     goto done;
@@ -182,6 +193,7 @@ int cmd_track(int argc, char** argv) {
         json_bool(&j, "lut_rebuilt", 0);
         json_number(&j, "lut_turbidity", NAN);
         json_number(&j, "seconds", now_s() - t0);
+        json_number(&j, "airlight_rgb", NAN); /* null: nothing measured yet */
         json_end_object(&j);
         json_finish(&j);
       } else {
@@ -212,10 +224,20 @@ int cmd_track(int argc, char** argv) {
         json_bool(&j, "lut_rebuilt", res.lut_rebuilt);
         json_number(&j, "lut_turbidity", res.lut_turbidity);
         json_number(&j, "seconds", now_s() - t0);
-        json_string(&j, "sky_model", aerial_sky_model_name(opt.sky_model));
+        json_string(&j, "sky_model", aerial_sky_model_name(res.sky_model));
         json_number(&j, "ground_albedo", opt.ground_albedo);
         json_number(&j, "attenuation_turbidity", res.attenuation_turbidity);
         json_number(&j, "attenuation_turbidity_sigma", res.attenuation_turbidity_sigma);
+        /* what to render the frame with: the tracker's atmosphere and filtered airlight */
+        json_number(&j, "observer_height_m", res.atmosphere.observer_height_m);
+        json_string(&j, "model", aerial_scattering_model_name(res.atmosphere.model));
+        if (res.airlight_valid) {
+          json_begin_array(&j, "airlight_rgb");
+          for (k = 0; k < 3; ++k) json_number(&j, NULL, res.airlight_rgb[k]);
+          json_end_array(&j);
+        } else {
+          json_number(&j, "airlight_rgb", NAN);
+        }
         /* this frame's fit (null when the frame was not estimated) */
         json_number(&j, "frame_turbidity", estimated ? res.estimate.turbidity : NAN);
         json_number(&j, "residual_rms", estimated ? res.estimate.residual_rms : NAN);

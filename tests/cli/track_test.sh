@@ -13,10 +13,16 @@ for T in 3 3 3 6 6 6; do
   "$AERIAL" sky --turbidity $T --sun-zenith-deg 40 --sun-azimuth-deg 135 --size 192 -o "$TMP/f_$i.png" >/dev/null || bad "sky $T"
   i=$((i + 1))
 done
-"$AERIAL" track "$TMP/f_*.png" --sun-zenith-deg 40 --sun-azimuth-deg 135 --fps 5 --json >"$TMP/out" 2>"$TMP/err" || bad "track failed: $(cat "$TMP/err")"
+"$AERIAL" track "$TMP/f_*.png" --sun-zenith-deg 40 --sun-azimuth-deg 135 --fps 5 --height-m 250 --model zhao --json >"$TMP/out" 2>"$TMP/err" || bad "track failed: $(cat "$TMP/err")"
 python3 - "$TMP/out" <<'PY' && ok || bad "track JSON Lines: $(cat "$TMP/out")"
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
+# the atmosphere and airlight to render each frame with: the flags' height and model, and a
+# filtered airlight (linear RGB, 0-1 for 8-bit frames) that changes when the sky does
+assert all(r["observer_height_m"] == 250 and r["model"] == "zhao" for r in rows), rows
+assert all(r["sky_model"] == "preetham" for r in rows), rows
+assert all(len(r["airlight_rgb"]) == 3 and all(0 < c <= 1 for c in r["airlight_rgb"]) for r in rows), rows
+assert rows[1]["airlight_rgb"] == rows[0]["airlight_rgb"] != rows[3]["airlight_rgb"], rows
 keys = {"frame", "turbidity", "turbidity_sigma", "estimated", "lut_rebuilt", "seconds"}
 assert len(rows) == 6 and all(keys <= set(r) for r in rows), rows
 assert [r["estimated"] for r in rows] == [True, False, False, True, False, False], rows

@@ -9,8 +9,8 @@
 # sh: lines that are not `aerial` commands (set-up, benchmarks) are listed and not run; a command
 # whose line carries the comment `# needs a camera` (capture) must run, or exit 1 naming the missing
 # camera/libcamera. python/c: the names an example uses without defining them (the inputs a reader
-# has: image, depth, sky_image, directions, luminance, sky, projection, sun, atm) are provided by
-# the preludes below, built with the library's own calls.
+# has: image, depth, sky_image, directions, luminance, sky, projection, sun, atm; in C also image
+# and depth) are provided by the preludes below, built with the library's own calls.
 set -u
 mode="$1"; shift
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -111,8 +111,9 @@ c)
       cat <<'C'
 #include <aerial/aerial.h>
 int main(void) {
-  /* the inputs a reader has: a sky frame, its projection and sun, an atmosphere */
-  aerial_image_view sky;
+  /* the inputs a reader has: a sky frame, its projection and sun, an atmosphere; a scene image
+     (RGB8 sRGB) and its depth map (R32F metres, 100 m to 20 km) */
+  aerial_image_view sky, image, depth;
   aerial_projection projection;
   aerial_direction sun = {0.698, 2.356};
   aerial_atmosphere atm;
@@ -124,6 +125,14 @@ int main(void) {
   sky_desc.sun = sun;
   if (aerial_image_allocate(256, 256, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &sky) != AERIAL_OK ||
       aerial_sky_render(&sky_desc, &sky, NULL) != AERIAL_OK) return 3;
+  if (aerial_image_allocate(64, 48, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &image) != AERIAL_OK ||
+      aerial_image_allocate(64, 48, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, &depth) != AERIAL_OK)
+    return 3;
+  {
+    int i_;
+    for (i_ = 0; i_ < 64 * 48 * 3; ++i_) ((unsigned char*)image.data)[i_] = (unsigned char)(40 + i_ % 160);
+    for (i_ = 0; i_ < 64 * 48; ++i_) ((float*)depth.data)[i_] = 100.0f + (20000.0f - 100.0f) * i_ / (64 * 48 - 1);
+  }
   {
 C
       grep -v '^#include' "$b"
@@ -131,6 +140,8 @@ C
   }
   (void)atm;
   aerial_image_free(&sky);
+  aerial_image_free(&image);
+  aerial_image_free(&depth);
   return 0;
 }
 C

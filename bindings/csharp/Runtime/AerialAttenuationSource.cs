@@ -4,7 +4,9 @@
 //   _AerialAirlight       I∞ (linear RGB), _AerialMetersPerUnit: scene units → metres
 // T comes from a tracker (aerial_tracker) fed with sky frames: a readable sky texture (skyTexture,
 // re-read every estimateIntervalS), or frames you pass to Feed(); or is set by hand (SetTurbidity).
-// The LUT is refilled only when the tracker says so (TrackerResult.LutRebuilt).
+// The LUT is refilled only when the tracker says so (TrackerResult.LutRebuilt), with the
+// atmosphere the tracker returns (T, observerHeightM, model: nothing restated here), and the
+// airlight follows the tracker's filtered one (airlightFromTracker).
 using System;
 using UnityEngine;
 
@@ -24,9 +26,13 @@ namespace Aerial.Unity
         public string cameraName = "srgb";
         [Tooltip("Turbidity used until the tracker has estimated one")]
         [Range(1f, 20f)] public float initialTurbidity = 2.5f;
+        [Tooltip("Observer height h0 (m) of the atmosphere the tracker reports (read when enabled)")]
         public float observerHeightM = 0f;
+        public Aerial.ScatteringModel scatteringModel = Aerial.ScatteringModel.Morales2014;
         [Tooltip("Horizon airlight I∞ in linear RGB (Eq. 16)")]
         public Color airlight = new Color(0.8f, 0.85f, 0.9f, 1f);
+        [Tooltip("Take I∞ from the tracker: the sky frames' horizon band, filtered over frames (linear, the sky frame's scale)")]
+        public bool airlightFromTracker = true;
         [Tooltip("Metres per scene unit: s in Eq. 16 is the view distance × this")]
         public float metersPerUnit = 1f;
 
@@ -78,7 +84,10 @@ namespace Aerial.Unity
             try
             {
                 context = new Aerial.Context(cameraName);
-                tracker = new Aerial.Tracker(context);
+                var options = Aerial.TrackerOptions.Defaults();
+                options.ObserverHeightM = observerHeightM;  // the atmosphere the tracker reports
+                options.Model = (int)scatteringModel;
+                tracker = new Aerial.Tracker(context, options);
                 desc = Aerial.LutDesc.Defaults();
                 desc.Layout = (int)Aerial.LutLayout.Distance;
                 desc.Width = lutWidth;
@@ -122,11 +131,12 @@ namespace Aerial.Unity
 
         Aerial.Atmosphere Atmosphere(double turbidity)
         {
-            return Aerial.Atmosphere.Create(turbidity, observerHeightM);
+            return Aerial.Atmosphere.Create(turbidity, observerHeightM, scatteringModel);
         }
 
         /// <summary>Feed one sky frame taken at timeS (seconds, non-decreasing). Refills the LUT
-        /// when the tracked T moved enough; returns false (LastError set) when the frame could not
+        /// with the tracker's atmosphere when the tracked T moved enough, and takes its filtered
+        /// airlight (airlightFromTracker); returns false (LastError set) when the frame could not
         /// be used, e.g. no usable sky yet.</summary>
         public bool Feed(Aerial.Image frame, Aerial.Direction sun, double timeS, Aerial.Projection? projection = null)
         {
@@ -138,7 +148,12 @@ namespace Aerial.Unity
                 var r = tracker.Update(frame, sun, timeS, o, projection);
                 LastResult = r;
                 LastError = null;
-                if (r.IsLutRebuilt) SetTurbidity(r.LutTurbidity);
+                if (r.IsLutRebuilt) SetAtmosphere(r.Atmosphere);
+                if (airlightFromTracker && r.IsAirlightValid)
+                {
+                    double[] a = r.GetAirlight();
+                    airlight = new Color((float)a[0], (float)a[1], (float)a[2], 1f);
+                }
                 return true;
             }
             catch (Aerial.AerialException e)
@@ -148,12 +163,19 @@ namespace Aerial.Unity
             }
         }
 
-        /// <summary>Refill the LUT for a turbidity (e.g. an estimate's AttenuationTurbidity).</summary>
+        /// <summary>Refill the LUT for a turbidity (e.g. an estimate's AttenuationTurbidity), at
+        /// observerHeightM and scatteringModel.</summary>
         public void SetTurbidity(double turbidity)
         {
+            SetAtmosphere(Atmosphere(turbidity));
+        }
+
+        /// <summary>Refill the LUT for an atmosphere as is (e.g. TrackerResult.Atmosphere).</summary>
+        public void SetAtmosphere(Aerial.Atmosphere atmosphere)
+        {
             if (context == null || lut == null) return;
-            AerialLutTexture.Update(lut, context, desc, Atmosphere(turbidity));
-            lutTurbidity = turbidity;
+            AerialLutTexture.Update(lut, context, desc, atmosphere);
+            lutTurbidity = atmosphere.Turbidity;
             Publish();
         }
 

@@ -1,7 +1,8 @@
 // Sample: keep the haze of a scene in step with a sky camera. Each frame it puts the sun where it
-// is at the given place and UTC time (aerial_sun_position_compute), hands it to the scene's
-// AerialAttenuationSource, whose tracker estimates T from the sky texture and refills the LUT
-// when T moved, and can estimate the horizon airlight from the same frame.
+// is at the given place and UTC time (aerial_sun_position_compute) and hands it to the scene's
+// AerialAttenuationSource, whose tracker estimates T from the sky texture. The tracker's result
+// is the whole frame flow: when LutRebuilt the LUT is refilled with result.Atmosphere (T, height,
+// model), and the airlight is result's filtered AirlightRgb — nothing is restated here.
 // Set up: an AerialAttenuationSource with a readable upward-fisheye sky texture (north at the top,
 // Read/Write enabled), this component next to it, and AerialHazeBlit on the camera.
 using System;
@@ -18,7 +19,7 @@ public sealed class AerialSkyTrackerSample : MonoBehaviour
     public float longitudeDeg = 139.68f;
     [Tooltip("UTC time of the first frame (ISO 8601); the scene's time runs on from it")]
     public string startUtc = "2013-05-27T03:00:00Z";
-    [Tooltip("Estimate the airlight I∞ from the sky texture's horizon band once at start")]
+    [Tooltip("Take the airlight I∞ from the tracker (the sky texture's horizon band, filtered)")]
     public bool airlightFromSky = true;
 
     AerialAttenuationSource source;
@@ -31,14 +32,13 @@ public sealed class AerialSkyTrackerSample : MonoBehaviour
         {
             startUnixS = Sky.ParseUtc(startUtc);
             UpdateSun();
-            if (airlightFromSky && source.skyTexture != null)
+            source.airlightFromTracker = airlightFromSky;
+            if (source.skyTexture != null)
             {
-                Aerial.Image sky = AerialLutTexture.ToImage(source.skyTexture);
-                double[] a = Sky.EstimateAirlight(sky);   // linear RGB, the frame's scale
-                source.airlight = new Color((float)a[0], (float)a[1], (float)a[2], 1f);
-                Estimate e = Sky.EstimateTurbidity(sky, source.Sun);
-                foreach (string w in e.Warnings) Debug.LogWarning("aerial: " + w, this);
-                source.SetTurbidity(e.AttenuationTurbidity);  // a first T before the tracker's
+                // The first frame now (the source would feed it on its first Update anyway):
+                // refills the LUT with the result's atmosphere and takes its airlight.
+                if (!source.Feed(AerialLutTexture.ToImage(source.skyTexture), source.Sun, 0.0))
+                    Debug.LogWarning("aerial: " + source.LastError, this);
             }
         }
         catch (AerialLibraryNotFoundException e)

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <iterator>
 
 #include "aerial/aerial.h"
 #include "capi/src/firewall.hpp"
@@ -29,23 +30,32 @@ Direction to_core_sun(aerial_direction sun);
 // Where each field of aerial_estimate_result ends, in order: a caller's struct_size is honoured
 // down to the last whole field inside it, so an odd size never receives half a double (the
 // estimate entry points, and the tracker result that embeds an estimate result).
-#define AERIAL_FIELD_END(f) (offsetof(aerial_estimate_result, f) + sizeof(aerial_estimate_result::f))
+#define AERIAL_FIELD_END(f) \
+  (offsetof(aerial_estimate_result, f) + sizeof(aerial_estimate_result::f))
 inline constexpr std::size_t kEstimateResultFieldEnds[] = {
-    AERIAL_FIELD_END(struct_size),   AERIAL_FIELD_END(turbidity),
-    AERIAL_FIELD_END(turbidity_sigma), AERIAL_FIELD_END(termination),
-    AERIAL_FIELD_END(iterations),    AERIAL_FIELD_END(initial_cost),
-    AERIAL_FIELD_END(final_cost),    AERIAL_FIELD_END(samples_used),
-    AERIAL_FIELD_END(inliers),       AERIAL_FIELD_END(robust_used),
-    AERIAL_FIELD_END(flags),         AERIAL_FIELD_END(sun),
-    AERIAL_FIELD_END(airlight_rgb),  AERIAL_FIELD_END(sky_model),
-    AERIAL_FIELD_END(circumsolar_excluded), AERIAL_FIELD_END(ground_albedo),
-    AERIAL_FIELD_END(attenuation_turbidity), AERIAL_FIELD_END(attenuation_turbidity_sigma),
-    AERIAL_FIELD_END(residual_rms),  AERIAL_FIELD_END(model_sigma)};
+    AERIAL_FIELD_END(struct_size),
+    AERIAL_FIELD_END(turbidity),
+    AERIAL_FIELD_END(turbidity_sigma),
+    AERIAL_FIELD_END(termination),
+    AERIAL_FIELD_END(iterations),
+    AERIAL_FIELD_END(initial_cost),
+    AERIAL_FIELD_END(final_cost),
+    AERIAL_FIELD_END(samples_used),
+    AERIAL_FIELD_END(inliers),
+    AERIAL_FIELD_END(robust_used),
+    AERIAL_FIELD_END(flags),
+    AERIAL_FIELD_END(sun),
+    AERIAL_FIELD_END(airlight_rgb),
+    AERIAL_FIELD_END(sky_model),
+    AERIAL_FIELD_END(circumsolar_excluded),
+    AERIAL_FIELD_END(ground_albedo),
+    AERIAL_FIELD_END(attenuation_turbidity),
+    AERIAL_FIELD_END(attenuation_turbidity_sigma),
+    AERIAL_FIELD_END(residual_rms),
+    AERIAL_FIELD_END(model_sigma)};
 #undef AERIAL_FIELD_END
-static_assert(kEstimateResultFieldEnds[sizeof kEstimateResultFieldEnds /
-                                           sizeof kEstimateResultFieldEnds[0] -
-                                       1] <= sizeof(aerial_estimate_result),
-              "kEstimateResultFieldEnds must list aerial_estimate_result's fields in order");
+static_assert(std::end(kEstimateResultFieldEnds)[-1] == sizeof(aerial_estimate_result),
+              "kEstimateResultFieldEnds must end with aerial_estimate_result's last field");
 
 // The public result of a core estimate (airlight when given).
 aerial_estimate_result to_public_result(const TurbidityEstimate& e,

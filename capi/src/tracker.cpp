@@ -34,11 +34,11 @@ static_assert(AERIAL_MODEL_PREETHAM1999 == static_cast<int>(ScatteringModel::Pre
 
 #define AERIAL_OPTIONS_END(f) \
   (offsetof(aerial_tracker_options, f) + sizeof(aerial_tracker_options::f))
-#define AERIAL_RESULT_END(f) \
-  (offsetof(aerial_tracker_result, f) + sizeof(aerial_tracker_result::f))
+#define AERIAL_RESULT_END(f) (offsetof(aerial_tracker_result, f) + sizeof(aerial_tracker_result::f))
 // Tracker options: the first version ends at reset_sigma; fields appended since, in order.
 constexpr std::size_t kOptionsV1 = AERIAL_OPTIONS_END(reset_sigma);
-constexpr std::size_t kOptionsFieldEnds[] = {kOptionsV1, AERIAL_OPTIONS_END(airlight_time_constant_s),
+constexpr std::size_t kOptionsFieldEnds[] = {kOptionsV1,
+                                             AERIAL_OPTIONS_END(airlight_time_constant_s),
                                              AERIAL_OPTIONS_END(airlight_outlier_ratio)};
 static_assert(kOptionsFieldEnds[2] == sizeof(aerial_tracker_options),
               "kOptionsFieldEnds must end with aerial_tracker_options' last field");
@@ -101,7 +101,8 @@ aerial_tracker_options tracker_defaults() {
   return o;
 }
 
-// A caller's options over the defaults: whole fields inside its struct_size (≥ the first version's).
+// A caller's options over the defaults: whole fields inside its struct_size (≥ the first
+// version's).
 aerial_tracker_options read_tracker_options(const aerial_tracker_options* options) {
   check_struct(options, "options", kOptionsV1);
   aerial_tracker_options o = tracker_defaults();

@@ -40,9 +40,9 @@ int cmd_track(int argc, char** argv) {
                                       "--help",
                                       NULL};
   static const char* const value_flags[] = {
-      "--projection",      "--fov-deg",   "--north-deg", "--calib",  "--sun-zenith-deg",
-      "--sun-azimuth-deg", "--utc-start", "--fps",       "--lat",    "--lon",
-      "--elevation-m",     "--height-m",  "--model",     "--samples", "--seed",
+      "--projection",      "--fov-deg",     "--north-deg", "--calib",   "--sun-zenith-deg",
+      "--sun-azimuth-deg", "--utc-start",   "--fps",       "--lat",     "--lon",
+      "--elevation-m",     "--height-m",    "--model",     "--samples", "--seed",
       "--robust",          EST_MODEL_FLAGS, NULL};
   const char* source = cli_positional(argc, argv, value_flags);
   const char* robust = cli_flag(argc, argv, "--robust");
@@ -70,8 +70,9 @@ int cmd_track(int argc, char** argv) {
         "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n"
         "The filter runs on the attenuation T (the Preetham T that drives Γ; for Hosek–Wilkie the\n"
         "Preetham equivalent of each frame's fit). Poor fits print 'warning: frame N: ...' lines\n"
-        "on stderr. Each frame also reports what to render it with: the atmosphere (T, --height-m,\n"
-        "--model) and the filtered airlight (linear RGB) for 'aerial lut' and 'aerial apply'.\n");
+        "on stderr. Each frame also reports what to render it with: the atmosphere (T with\n"
+        "--height-m and --model) and the filtered airlight (linear RGB), for 'aerial lut' and\n"
+        "'aerial apply'.\n");
     return 0;
   }
   if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;

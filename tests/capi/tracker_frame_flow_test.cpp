@@ -165,10 +165,11 @@ TEST(TrackerFrameFlow, AtmosphereAndAirlightGoStraightIntoLutFillAndApply) {
     const double left = std::fabs(m_a[c] - m_b[c]) * transient * (1 + 1e-9);
     EXPECT_GE(r.airlight_rgb[c], lo[c] - left) << "channel " << c;
     EXPECT_LE(r.airlight_rgb[c], hi[c] + left) << "channel " << c;
-    std::printf("airlight[%d]: filtered %.6g (m_A %.6g, m_B %.6g), band q95 %.6g (%+.2f %%), "
-                "bracket [%.6g, %.6g], step left %.3g\n",
-                c, r.airlight_rgb[c], m_a[c], m_b[c], q95[c],
-                100 * (r.airlight_rgb[c] / q95[c] - 1), lo[c], hi[c], left);
+    std::printf(
+        "airlight[%d]: filtered %.6g (m_A %.6g, m_B %.6g), band q95 %.6g (%+.2f %%), "
+        "bracket [%.6g, %.6g], step left %.3g\n",
+        c, r.airlight_rgb[c], m_a[c], m_b[c], q95[c], 100 * (r.airlight_rgb[c] / q95[c] - 1), lo[c],
+        hi[c], left);
   }
 
   // A frame without a usable sky (dark: no sample above the dark level) holds the atmosphere and
@@ -228,8 +229,9 @@ TEST(TrackerFrameFlow, AtmosphereAndAirlightGoStraightIntoLutFillAndApply) {
     iv.transfer = AERIAL_TRANSFER_LINEAR;
     return iv;
   };
-  aerial_image_view src = view(scene, AERIAL_PIXEL_RGB32F, 3), dv = view(depth, AERIAL_PIXEL_R32F, 1),
-                    d1 = view(out1, AERIAL_PIXEL_RGB32F, 3), d2 = view(out2, AERIAL_PIXEL_RGB32F, 3);
+  aerial_image_view src = view(scene, AERIAL_PIXEL_RGB32F, 3),
+                    dv = view(depth, AERIAL_PIXEL_R32F, 1), d1 = view(out1, AERIAL_PIXEL_RGB32F, 3),
+                    d2 = view(out2, AERIAL_PIXEL_RGB32F, 3);
   aerial_render_options ro;
   aerial_render_options_defaults(&ro);
   for (int c = 0; c < 3; ++c) ro.airlight_rgb[c] = r.airlight_rgb[c];
@@ -286,7 +288,8 @@ TEST(TrackerFrameFlow, DefaultsAndAirlightOptions) {
   aerial_tracker* tr = nullptr;
   struct Bad {
     double time_constant_s, outlier_ratio;
-    aerial_status status;  // a finite τ outside [0, 1e9] is out of domain; NaN, inf, ratio ≤ 1 invalid
+    aerial_status
+        status;  // a finite τ outside [0, 1e9] is out of domain; NaN, inf, ratio ≤ 1 invalid
   };
   const Bad bads[] = {{-1.0, 4.0, AERIAL_ERROR_OUT_OF_DOMAIN},
                       {NAN, 4.0, AERIAL_ERROR_INVALID_ARGUMENT},
@@ -318,23 +321,50 @@ TEST(TrackerFrameFlow, DefaultsAndAirlightOptions) {
 // only whole fields inside the size, and nothing past it. The embedded estimate counts field by
 // field; sizes from the first version's (up to estimate.airlight_rgb) up are accepted.
 TEST(TrackerFrameFlow, ResultStructSizeProbe) {
-#define F(f) {offsetof(aerial_tracker_result, f), sizeof(((aerial_tracker_result*)0)->f), #f}
-#define E(f)                                                                   \
-  {offsetof(aerial_tracker_result, estimate) + offsetof(aerial_estimate_result, f), \
-   sizeof(((aerial_estimate_result*)0)->f), "estimate." #f}
+#define F(f) \
+  { offsetof(aerial_tracker_result, f), sizeof(((aerial_tracker_result*)0)->f), #f }
+#define E(f)                                                                         \
+  {                                                                                  \
+    offsetof(aerial_tracker_result, estimate) + offsetof(aerial_estimate_result, f), \
+        sizeof(((aerial_estimate_result*)0)->f), "estimate." #f                      \
+  }
   struct Field {
     std::size_t offset, size;
     const char* name;
   };
-  const Field fields[] = {
-      F(struct_size), F(turbidity), F(turbidity_sigma), F(estimated), F(sky_changed),
-      F(lut_rebuilt), F(lut_turbidity), E(struct_size), E(turbidity), E(turbidity_sigma),
-      E(termination), E(iterations), E(initial_cost), E(final_cost), E(samples_used),
-      E(inliers), E(robust_used), E(flags), E(sun), E(airlight_rgb), E(sky_model),
-      E(circumsolar_excluded), E(ground_albedo), E(attenuation_turbidity),
-      E(attenuation_turbidity_sigma), E(residual_rms), E(model_sigma),
-      F(attenuation_turbidity), F(attenuation_turbidity_sigma), F(atmosphere), F(sky_model),
-      F(airlight_valid), F(airlight_rgb)};
+  const Field fields[] = {F(struct_size),
+                          F(turbidity),
+                          F(turbidity_sigma),
+                          F(estimated),
+                          F(sky_changed),
+                          F(lut_rebuilt),
+                          F(lut_turbidity),
+                          E(struct_size),
+                          E(turbidity),
+                          E(turbidity_sigma),
+                          E(termination),
+                          E(iterations),
+                          E(initial_cost),
+                          E(final_cost),
+                          E(samples_used),
+                          E(inliers),
+                          E(robust_used),
+                          E(flags),
+                          E(sun),
+                          E(airlight_rgb),
+                          E(sky_model),
+                          E(circumsolar_excluded),
+                          E(ground_albedo),
+                          E(attenuation_turbidity),
+                          E(attenuation_turbidity_sigma),
+                          E(residual_rms),
+                          E(model_sigma),
+                          F(attenuation_turbidity),
+                          F(attenuation_turbidity_sigma),
+                          F(atmosphere),
+                          F(sky_model),
+                          F(airlight_valid),
+                          F(airlight_rgb)};
 #undef F
 #undef E
   constexpr unsigned char kPattern = 0xA5;

@@ -200,7 +200,8 @@ Frame brighten_horizon(Frame f, const Projection& p, double elevation_rad, float
       glm::dvec3 v;
       if (!proj.pixel_to_vector(x + 0.5, y + 0.5, &v) || v.z < 0 || v.z >= std::sin(elevation_rad))
         continue;
-      for (int c = 0; c < 3; ++c) f.pixels[(static_cast<std::size_t>(y) * p.width + x) * 3 + c] *= gain;
+      for (int c = 0; c < 3; ++c)
+        f.pixels[(static_cast<std::size_t>(y) * p.width + x) * 3 + c] *= gain;
     }
   f.view.data = f.pixels.data();
   return f;

@@ -1,10 +1,9 @@
 // C ABI: the turbidity tracker and video frame sources.
-#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <new>
-#include <vector>
 
 #include "capi/src/context.hpp"
 #include "capi/src/estimate_convert.hpp"
@@ -35,50 +34,28 @@ static_assert(AERIAL_MODEL_PREETHAM1999 == static_cast<int>(ScatteringModel::Pre
 #define AERIAL_OPTIONS_END(f) \
   (offsetof(aerial_tracker_options, f) + sizeof(aerial_tracker_options::f))
 #define AERIAL_RESULT_END(f) (offsetof(aerial_tracker_result, f) + sizeof(aerial_tracker_result::f))
-// Tracker options: the first version ends at reset_sigma; fields appended since, in order.
+// Tracker options: the first version ends at reset_sigma; then the fields appended since, in order.
 constexpr std::size_t kOptionsV1 = AERIAL_OPTIONS_END(reset_sigma);
-constexpr std::size_t kOptionsFieldEnds[] = {kOptionsV1,
-                                             AERIAL_OPTIONS_END(airlight_time_constant_s),
-                                             AERIAL_OPTIONS_END(airlight_outlier_ratio)};
-static_assert(kOptionsFieldEnds[2] == sizeof(aerial_tracker_options),
-              "kOptionsFieldEnds must end with aerial_tracker_options' last field");
-// Tracker result: the first version ends at estimate.airlight_rgb (the estimate result of then).
-constexpr std::size_t kResultV1 =
-    offsetof(aerial_tracker_result, estimate) + kEstimateResultFieldEnds[12];
-static_assert(kEstimateResultFieldEnds[12] ==
-              offsetof(aerial_estimate_result, airlight_rgb) + sizeof(double[3]));
-// Where the result's whole fields end, in order: its own, those of the embedded estimate, then the
-// appended ones. atmosphere is one unit (half an atmosphere is no use), and airlight_valid is
+constexpr std::size_t kOptionsTimeConstantEnd = AERIAL_OPTIONS_END(airlight_time_constant_s);
+constexpr std::size_t kOptionsOutlierRatioEnd = AERIAL_OPTIONS_END(airlight_outlier_ratio);
+static_assert(kOptionsOutlierRatioEnd == sizeof(aerial_tracker_options),
+              "the tracker options' field ends must end with its last field");
+// Tracker result: the first version ends at `estimate` (the header's first "appended" mark).
+// Where its whole fields end from there, in order: atmosphere is one unit, and airlight_valid is
 // written only with airlight_rgb (a flag must not claim a value the caller did not get).
-std::vector<std::size_t> result_field_ends() {
-  std::vector<std::size_t> e = {AERIAL_RESULT_END(struct_size),     AERIAL_RESULT_END(turbidity),
-                                AERIAL_RESULT_END(turbidity_sigma), AERIAL_RESULT_END(estimated),
-                                AERIAL_RESULT_END(sky_changed),     AERIAL_RESULT_END(lut_rebuilt),
-                                AERIAL_RESULT_END(lut_turbidity)};
-  for (std::size_t end : kEstimateResultFieldEnds)
-    e.push_back(offsetof(aerial_tracker_result, estimate) + end);
-  for (std::size_t end :
-       {AERIAL_RESULT_END(attenuation_turbidity), AERIAL_RESULT_END(attenuation_turbidity_sigma),
-        AERIAL_RESULT_END(atmosphere), AERIAL_RESULT_END(sky_model),
-        AERIAL_RESULT_END(airlight_rgb)})
-    e.push_back(end);
-  return e;
-}
-static_assert(AERIAL_RESULT_END(airlight_rgb) == sizeof(aerial_tracker_result),
-              "result_field_ends must end with aerial_tracker_result's last field");
+constexpr std::size_t kResultV1 = AERIAL_RESULT_END(estimate);
+constexpr std::size_t kResultFieldEnds[] = {kResultV1,
+                                            AERIAL_RESULT_END(attenuation_turbidity),
+                                            AERIAL_RESULT_END(attenuation_turbidity_sigma),
+                                            AERIAL_RESULT_END(atmosphere),
+                                            AERIAL_RESULT_END(sky_model),
+                                            AERIAL_RESULT_END(airlight_rgb)};
+static_assert(std::end(kResultFieldEnds)[-1] == sizeof(aerial_tracker_result),
+              "kResultFieldEnds must end with aerial_tracker_result's last field");
 static_assert(offsetof(aerial_tracker_result, airlight_valid) <
               offsetof(aerial_tracker_result, airlight_rgb));
 #undef AERIAL_OPTIONS_END
 #undef AERIAL_RESULT_END
-
-// The end of the last whole field inside `size` bytes.
-template <typename Ends>
-std::size_t whole_fields(const Ends& ends, std::size_t size) {
-  std::size_t n = 0;
-  for (std::size_t end : ends)
-    if (end <= size) n = end;
-  return n;
-}
 
 aerial_tracker_options tracker_defaults() {
   const TrackerOptions c;
@@ -98,16 +75,6 @@ aerial_tracker_options tracker_defaults() {
   o.reset_sigma = c.reset_sigma;
   o.airlight_time_constant_s = c.airlight_time_constant_s;
   o.airlight_outlier_ratio = c.airlight_outlier_ratio;
-  return o;
-}
-
-// A caller's options over the defaults: whole fields inside its struct_size (≥ the first
-// version's).
-aerial_tracker_options read_tracker_options(const aerial_tracker_options* options) {
-  check_struct(options, "options", kOptionsV1);
-  aerial_tracker_options o = tracker_defaults();
-  std::memcpy(&o, options, whole_fields(kOptionsFieldEnds, options->struct_size));
-  o.struct_size = sizeof o;
   return o;
 }
 
@@ -156,17 +123,13 @@ aerial_atmosphere to_public_atmosphere(const Atmosphere& a) {
   return out;
 }
 
-// Whole fields of r inside the caller's struct_size; the embedded estimate's struct_size says how
-// much of it was written.
+// Whole fields of r inside the caller's struct_size (at least kResultV1), nothing past it.
 void write_tracker_result(const aerial_tracker_result& r, aerial_tracker_result* out) {
-  static const std::vector<std::size_t> ends = result_field_ends();
   const uint32_t size = out->struct_size;
-  const std::size_t n = whole_fields(ends, std::min<std::size_t>(size, sizeof r));
-  aerial_tracker_result copy = r;
-  constexpr std::size_t at = offsetof(aerial_tracker_result, estimate);
-  copy.estimate.struct_size =
-      static_cast<uint32_t>(std::min(n - std::min(n, at), sizeof copy.estimate));
-  std::memcpy(out, &copy, n);
+  std::size_t n = 0;
+  for (std::size_t end : kResultFieldEnds)
+    if (end <= size) n = end;
+  std::memcpy(out, &r, n);
   out->struct_size = size;
 }
 
@@ -188,7 +151,12 @@ aerial_status aerial_tracker_create(const aerial_context* context,
   check_not_null(tracker, "tracker");
   *tracker = nullptr;
   const Context& c = to_core_context(context, "context");
-  const aerial_tracker_options o = options ? read_tracker_options(options) : tracker_defaults();
+  aerial_tracker_options o = tracker_defaults();
+  if (options) {
+    check_struct(options, "options", kOptionsV1);
+    o = read_struct(options, tracker_defaults(),
+                    {kOptionsV1, kOptionsTimeConstantEnd, kOptionsOutlierRatioEnd});
+  }
   *tracker = new aerial_tracker(c.response(), to_core_tracker_options(o));
   AERIAL_CATCH
 }

@@ -316,18 +316,14 @@ TEST(TrackerFrameFlow, DefaultsAndAirlightOptions) {
   aerial_context_destroy(ctx);
 }
 
-// Struct-size probe of the tracker result (as tests/c/struct_size_probe_test.c for the estimate
-// result): for every struct_size from 0 to sizeof + 8 the update either returns a status or writes
-// only whole fields inside the size, and nothing past it. The embedded estimate counts field by
-// field; sizes from the first version's (up to estimate.airlight_rgb) up are accepted.
+// Struct-size probe of the tracker result (tests/c/struct_size_probe_test.c probes every struct;
+// this one also checks what is written): for every struct_size from 0 to sizeof + 8 the update
+// returns a status below the first version's size (up to and including estimate), else writes
+// every whole field inside the size — airlight_valid only together with airlight_rgb — and
+// nothing else.
 TEST(TrackerFrameFlow, ResultStructSizeProbe) {
 #define F(f) \
   { offsetof(aerial_tracker_result, f), sizeof(((aerial_tracker_result*)0)->f), #f }
-#define E(f)                                                                         \
-  {                                                                                  \
-    offsetof(aerial_tracker_result, estimate) + offsetof(aerial_estimate_result, f), \
-        sizeof(((aerial_estimate_result*)0)->f), "estimate." #f                      \
-  }
   struct Field {
     std::size_t offset, size;
     const char* name;
@@ -339,26 +335,7 @@ TEST(TrackerFrameFlow, ResultStructSizeProbe) {
                           F(sky_changed),
                           F(lut_rebuilt),
                           F(lut_turbidity),
-                          E(struct_size),
-                          E(turbidity),
-                          E(turbidity_sigma),
-                          E(termination),
-                          E(iterations),
-                          E(initial_cost),
-                          E(final_cost),
-                          E(samples_used),
-                          E(inliers),
-                          E(robust_used),
-                          E(flags),
-                          E(sun),
-                          E(airlight_rgb),
-                          E(sky_model),
-                          E(circumsolar_excluded),
-                          E(ground_albedo),
-                          E(attenuation_turbidity),
-                          E(attenuation_turbidity_sigma),
-                          E(residual_rms),
-                          E(model_sigma),
+                          F(estimate),
                           F(attenuation_turbidity),
                           F(attenuation_turbidity_sigma),
                           F(atmosphere),
@@ -366,17 +343,15 @@ TEST(TrackerFrameFlow, ResultStructSizeProbe) {
                           F(airlight_valid),
                           F(airlight_rgb)};
 #undef F
-#undef E
   constexpr unsigned char kPattern = 0xA5;
   aerial_tracker_options o;
   aerial_tracker_options_defaults(&o);
-  o.max_skip_s = 0;  // every frame estimated: the estimate fields are written each time
+  o.max_skip_s = 0;  // every frame estimated: the estimate is written each time
   aerial_tracker* tr = make_tracker(o);
   const aerial_direction sun{40 * kDeg, 135 * kDeg};
   const Frame f = render_sky(3.0, sun);
   const aerial_projection proj = fisheye();
-  const std::size_t v1 = offsetof(aerial_tracker_result, estimate) +
-                         offsetof(aerial_estimate_result, airlight_rgb) + sizeof(double[3]);
+  const std::size_t v1 = offsetof(aerial_tracker_result, estimate) + sizeof(aerial_estimate_result);
   int accepted = 0, frame = 0;
   for (std::size_t size = 0; size <= sizeof(aerial_tracker_result) + 8; ++size) {
     std::vector<unsigned char> buf(sizeof(aerial_tracker_result) + 16, kPattern);
@@ -394,31 +369,27 @@ TEST(TrackerFrameFlow, ResultStructSizeProbe) {
     ++accepted;
     for (std::size_t i = size; i < buf.size(); ++i)
       ASSERT_EQ(buf[i], kPattern) << "struct_size " << size << ": byte " << i << " written";
-    bool lost = false;
     for (const Field& fd : fields) {
       const bool fits = fd.offset + fd.size <= size;
       bool touched = false;
       for (std::size_t i = fd.offset; i < fd.offset + fd.size && i < size; ++i)
         touched |= buf[i] != kPattern;
-      if (!fits)
+      if (!fits) {
         EXPECT_FALSE(touched) << "struct_size " << size << ": part of " << fd.name << " written";
-      // Every whole field inside the size is written (airlight_valid only with airlight_rgb).
-      const bool skipped_on_purpose =
+        continue;
+      }
+      const bool valid_without_rgb =
           std::strcmp(fd.name, "airlight_valid") == 0 &&
           offsetof(aerial_tracker_result, airlight_rgb) + 3 * sizeof(double) > size;
-      if (fits && !touched && !skipped_on_purpose) lost = true;
+      EXPECT_EQ(touched, !valid_without_rgb)
+          << "struct_size " << size << ": whole field " << fd.name
+          << (valid_without_rgb ? " written without airlight_rgb" : " inside it not written");
     }
-    EXPECT_FALSE(lost) << "struct_size " << size << ": a whole field inside it was not written";
     aerial_tracker_result r;
     std::memcpy(&r, buf.data(), sizeof r);
     EXPECT_EQ(r.struct_size, size32);  // the caller's size is kept
-    // The embedded estimate says how much of it the caller got.
-    const std::size_t est_bytes =
-        std::min(size, offsetof(aerial_tracker_result, estimate) + sizeof(aerial_estimate_result)) -
-        offsetof(aerial_tracker_result, estimate);
-    EXPECT_LE(r.estimate.struct_size, est_bytes);
+    EXPECT_EQ(r.estimate.struct_size, sizeof(aerial_estimate_result));
     if (size >= sizeof(aerial_tracker_result)) {
-      EXPECT_EQ(r.estimate.struct_size, sizeof(aerial_estimate_result));
       EXPECT_EQ(r.atmosphere.struct_size, sizeof(aerial_atmosphere));
       EXPECT_EQ(r.airlight_valid, 1);
     }

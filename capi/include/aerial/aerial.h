@@ -770,8 +770,8 @@ AERIAL_API aerial_status aerial_tracker_result_defaults(aerial_tracker_result* r
 /* Feed one frame taken at time_s (seconds, non-decreasing). options: as for
  * aerial_estimate_turbidity (NULL = defaults). AERIAL_ERROR_NO_DATA until a first frame with a
  * usable sky; later frames without one are reported as not estimated. result->struct_size may be
- * an older (smaller) size, down to the first version's (the fields up to estimate.airlight_rgb):
- * only the whole fields inside it are written (atmosphere as a whole; airlight_valid only with
+ * an older (smaller) size, down to the first version's (up to and including estimate): only the
+ * whole fields inside it are written (atmosphere as a whole; airlight_valid only with
  * airlight_rgb). The frame loop:
  *   aerial_tracker_update(tracker, &frame, &projection, sun, time_s, NULL, &r);
  *   if (r.lut_rebuilt) aerial_lut_fill(context, &r.atmosphere, &desc, texels, capacity);

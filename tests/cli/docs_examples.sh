@@ -130,8 +130,10 @@ int main(void) {
     return 3;
   {
     int i_;
-    for (i_ = 0; i_ < 64 * 48 * 3; ++i_) ((unsigned char*)image.data)[i_] = (unsigned char)(40 + i_ % 160);
-    for (i_ = 0; i_ < 64 * 48; ++i_) ((float*)depth.data)[i_] = 100.0f + (20000.0f - 100.0f) * i_ / (64 * 48 - 1);
+    for (i_ = 0; i_ < 64 * 48 * 3; ++i_)
+      ((unsigned char*)image.data)[i_] = (unsigned char)(40 + i_ % 160);
+    for (i_ = 0; i_ < 64 * 48; ++i_)
+      ((float*)depth.data)[i_] = 100.0f + (20000.0f - 100.0f) * i_ / (64 * 48 - 1);
   }
   {
 C

@@ -107,8 +107,8 @@ class Tracker(NativeHandle):
     context: a Context whose camera response the tracker copies (None: a temporary context with
     `camera`, default "srgb"). options: aerial_tracker_options fields (process_noise_per_sqrt_s=,
     probe_count=, max_skip_s=, lut_tolerance=, observer_height_m=, model= (the atmosphere it
-    reports), airlight_time_constant_s=, airlight_outlier_ratio=, ...). Use as a context manager, or call
-    close(). The C tracker is not thread-safe; this wrapper serialises update() with a lock.
+    reports), airlight_time_constant_s=, airlight_outlier_ratio=, ...). Use as a context
+    manager, or call close(). The C tracker is not thread-safe; this wrapper serialises update() with a lock.
     """
 
     _destroy = "aerial_tracker_destroy"

@@ -751,12 +751,13 @@ typedef struct aerial_tracker_result {
                                          attenuation_turbidity; `turbidity` above is the same) */
   double attenuation_turbidity_sigma; /* its filtered 1σ */
   /* --- appended for the frame flow (a shorter struct_size is accepted) --- */
-  aerial_atmosphere atmosphere; /* the atmosphere to render through, ready for aerial_lut_fill (when
-                                   lut_rebuilt: its turbidity is then lut_turbidity) and aerial_apply:
-                                   turbidity = the filtered attenuation T (= `turbidity`),
-                                   observer_height_m and model = the tracker options'; struct_size set */
+  aerial_atmosphere atmosphere; /* the atmosphere to render through, ready for aerial_lut_fill
+                                   (when lut_rebuilt: its turbidity is then lut_turbidity) and
+                                   aerial_apply: turbidity = the filtered attenuation T
+                                   (= `turbidity`), observer_height_m and model = the tracker
+                                   options'; struct_size set */
   int32_t sky_model;            /* aerial_sky_model of the estimate the filter last took */
-  int32_t airlight_valid;       /* 1 once a frame's horizon band has been measured (airlight_rgb set) */
+  int32_t airlight_valid;       /* 1 once a frame's horizon band was measured (airlight_rgb set) */
   double airlight_rgb[3];       /* filtered airlight I∞,c for aerial_render_options.airlight_rgb:
                                    linear RGB in the frame's scale, as estimate.airlight_rgb (8-bit
                                    frames 0–1). Measured on every frame with a usable sky (skipped

@@ -5,8 +5,11 @@
 // (so the filter gets past "no usable sky yet") or the input's own bytes (floats may be NaN/Inf).
 // Each buffer is exactly height × stride bytes on the heap, so ASan sees any read past a frame.
 // Every aerial_tracker_update must return a status; on AERIAL_OK the filtered turbidity, its σ,
-// the LUT turbidity and the attenuation turbidity are finite (never NaN/Inf with OK).
+// the LUT turbidity and the attenuation turbidity are finite (never NaN/Inf with OK), the returned
+// atmosphere is that T with the options' height and model, and a valid airlight is one
+// aerial_apply accepts (finite, ≥ 0, ≤ FLT_MAX).
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -58,6 +61,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (cfg & 1) to.process_noise_per_sqrt_s = in.real();  // raw: NaN, huge, negative
   if (cfg & 2) to.sky_change_threshold = in.real();
   if (cfg & 4) to.measurement_sigma_min = in.real();
+  // The airlight filter's extremes, from bits that consume no input (the corpus decodes as before):
+  // no smoothing, and an outlier ratio that rejects nearly every change.
+  if (cfg & 8) to.airlight_time_constant_s = 0;
+  if (cfg & 16) to.airlight_outlier_ratio = 1.0 + 1e-9;
   aerial_tracker* tr = nullptr;
   if (aerial_tracker_create(ctx, &to, &tr) != AERIAL_OK) return 0;  // bad options: a status
 
@@ -142,6 +149,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!std::isfinite(r.lut_turbidity)) die("lut_turbidity not finite", frame, r.lut_turbidity);
       if (!std::isfinite(r.attenuation_turbidity))
         die("attenuation_turbidity not finite", frame, r.attenuation_turbidity);
+      if (r.atmosphere.turbidity != r.turbidity || r.atmosphere.model != to.model ||
+          r.atmosphere.observer_height_m != to.observer_height_m ||
+          r.atmosphere.struct_size != sizeof(aerial_atmosphere))
+        die("atmosphere is not {turbidity, options' height and model}", frame,
+            r.atmosphere.turbidity);
+      for (int c = 0; c < 3 && r.airlight_valid; ++c)
+        if (!(r.airlight_rgb[c] >= 0 && r.airlight_rgb[c] <= FLT_MAX))
+          die("airlight not in [0, FLT_MAX]", frame, r.airlight_rgb[c]);
     } else if (aerial_last_error() == nullptr) {
       die("a failure status without a message", frame, s);
     }

@@ -22,8 +22,179 @@ static int is_negative_value(const char* a) {
 /* An argument that is a flag, not a value ("--model --turbidity 3": --model has no value). */
 static int is_flag(const char* a) { return a[0] == '-' && a[1] != '\0' && !is_negative_value(a); }
 
+/* ---- Flag tables ---- */
+static const cli_command* g_current;
+
+const cli_command* cli_current(void) { return g_current; }
+
+static const cli_flag_spec* find_in(const cli_flag_spec* t, const char* name) {
+  for (; t && t->name; ++t) {
+    if (t->kind == CLI_INCLUDE) {
+      const cli_flag_spec* f = find_in(t->group, name);
+      if (f) return f;
+    } else if (strcmp(t->name, name) == 0) {
+      return t;
+    }
+  }
+  return NULL;
+}
+
+const cli_flag_spec* cli_find_flag(const cli_command* spec, const char* name) {
+  return spec ? find_in(spec->flags, name) : NULL;
+}
+
+static const char* kind_name(cli_kind k) {
+  switch (k) {
+    case CLI_SWITCH:
+      return "a switch";
+    case CLI_NUMBER:
+      return "a number";
+    case CLI_INTEGER:
+      return "an integer";
+    case CLI_TEXT:
+      return "a text value";
+    default:
+      return "a group";
+  }
+}
+
+/* The table entry of a flag the running command reads; a flag outside the table, or read as the
+ * wrong kind, is a bug of the command (its table and its parsing disagree): abort. */
+static const cli_flag_spec* declared(const char* name, const char* how, int want_value,
+                                     int want_number, int want_integer) {
+  const cli_flag_spec* f = cli_find_flag(g_current, name);
+  const char* why = NULL;
+  if (!f)
+    why = "is not in the command's flag table";
+  else if (want_value && f->kind == CLI_SWITCH)
+    why = "is a switch in the flag table but is read as taking a value";
+  else if (want_number && f->kind != CLI_NUMBER && f->kind != CLI_INTEGER)
+    why = "is not a number in the flag table";
+  else if (want_integer && f->kind != CLI_INTEGER)
+    why = "is not an integer in the flag table";
+  if (why) {
+    fprintf(stderr, "aerial %s: internal error: %s(\"%s\"): %s %s%s%s\n",
+            g_current ? g_current->name : "(no command)", how, name, name, why,
+            f ? ", declared as " : "", f ? kind_name(f->kind) : "");
+    abort();
+  }
+  return f;
+}
+
+static void help_name(const cli_flag_spec* f, char* buf, size_t cap) {
+  if (f->kind == CLI_SWITCH || !f->metavar)
+    snprintf(buf, cap, "%s", f->name);
+  else
+    snprintf(buf, cap, "%s %s", f->name, f->metavar);
+}
+
+static int table_width(const cli_flag_spec* t, int w) {
+  char buf[160];
+  for (; t && t->name; ++t) {
+    if (t->kind == CLI_INCLUDE) {
+      w = table_width(t->group, w);
+      continue;
+    }
+    help_name(t, buf, sizeof buf);
+    if ((int)strlen(buf) > w) w = (int)strlen(buf);
+  }
+  return w;
+}
+
+/* Defaults of the shared groups, from the library. */
+static int common_default(const char* flag, char* buf, size_t cap) {
+  aerial_atmosphere atm;
+  aerial_atmosphere_defaults(&atm);
+  if (strcmp(flag, "--height-m") == 0) return snprintf(buf, cap, "%g", atm.observer_height_m) > 0;
+  if (strcmp(flag, "--model") == 0)
+    return snprintf(buf, cap, "%s", aerial_scattering_model_name(atm.model)) > 0;
+  return 0;
+}
+
+static void print_table(const cli_command* spec, const cli_flag_spec* t, int w, FILE* out) {
+  char name[160], def[64];
+  for (; t && t->name; ++t) {
+    const char* d = t->def;
+    if (t->kind == CLI_INCLUDE) {
+      print_table(spec, t->group, w, out);
+      continue;
+    }
+    help_name(t, name, sizeof name);
+    if ((spec->defaults && spec->defaults(t->name, def, sizeof def)) ||
+        common_default(t->name, def, sizeof def))
+      d = def;
+    if ((int)strlen(name) > w) /* a long name: its help on the next line */
+      fprintf(out, "  %s\n  %-*s  %s", name, w, "", t->help ? t->help : "");
+    else
+      fprintf(out, "  %-*s  %s", w, name, t->help ? t->help : "");
+    if (d) fprintf(out, " (default %s)", d);
+    fputc('\n', out);
+  }
+}
+
+/* Every flag the synopsis names must be in the table (the synopsis is hand-written). */
+static void check_usage(const cli_command* spec) {
+  const char* p = spec->usage;
+  while (p && (p = strchr(p, '-')) != NULL) {
+    char flag[64];
+    size_t n = 0;
+    const int starts = p == spec->usage || !(isalnum((unsigned char)p[-1]) || p[-1] == '-');
+    const int is_o = p[1] == 'o' && !isalnum((unsigned char)p[2]) && p[2] != '-';
+    if (!starts || !(p[1] == '-' || is_o)) {
+      ++p;
+      continue;
+    }
+    while (p[n] && (isalnum((unsigned char)p[n]) || p[n] == '-') && n + 1 < sizeof flag) {
+      flag[n] = p[n];
+      ++n;
+    }
+    flag[n] = '\0';
+    if (strcmp(flag, "--help") != 0 && n > 1 && !cli_find_flag(spec, flag)) {
+      fprintf(stderr, "aerial %s: internal error: the usage line names %s, not in the flag table\n",
+              spec->name, flag);
+      abort();
+    }
+    p += n;
+  }
+}
+
+void cli_print_help(const cli_command* spec, FILE* out) {
+  int w = table_width(spec->flags, (int)strlen("--help"));
+  check_usage(spec);
+  if (w > 28) w = 28;
+  fprintf(out, "usage: aerial %s\n\nflags:\n", spec->usage);
+  print_table(spec, spec->flags, w, out);
+  fprintf(out, "  %-*s  %s\n", w, "--help", "print this help");
+  if (spec->notes) fprintf(out, "\n%s", spec->notes);
+}
+
+double cli_default_number(const char* name) {
+  const cli_flag_spec* f = declared(name, "cli_default_number", 1, 1, 0);
+  char* end;
+  double d = f->def ? strtod(f->def, &end) : 0.0;
+  if (!f->def || *end != '\0') {
+    fprintf(stderr, "aerial %s: internal error: %s has no numeric default in the flag table\n",
+            g_current->name, name);
+    abort();
+  }
+  return d;
+}
+
+int cli_begin(const cli_command* spec, int argc, char** argv) {
+  int i;
+  g_current = spec;
+  for (i = 1; i < argc; ++i)
+    if (match_flag(argv[i], "--help")) {
+      cli_print_help(spec, stdout);
+      return CLI_EXIT_OK;
+    }
+  if (cli_check_flags(spec, argc, argv)) return CLI_EXIT_USAGE;
+  return CLI_CONTINUE;
+}
+
 const char* cli_flag(int argc, char** argv, const char* name) {
   int i;
+  declared(name, "cli_flag", 1, 0, 0);
   for (i = 1; i < argc; ++i) {
     const char* rest = match_flag(argv[i], name);
     if (!rest) continue;
@@ -37,24 +208,24 @@ const char* cli_flag(int argc, char** argv, const char* name) {
 
 int cli_has(int argc, char** argv, const char* name) {
   int i;
+  declared(name, "cli_has", 0, 0, 0);
   for (i = 1; i < argc; ++i)
     if (match_flag(argv[i], name)) return 1;
   return 0;
 }
 
-static int takes_value(const char* arg, const char* const* value_flags) {
-  int k;
-  if (!value_flags || strchr(arg, '=')) return 0;
-  for (k = 0; value_flags[k]; ++k)
-    if (strcmp(arg, value_flags[k]) == 0) return 1;
-  return 0;
+static int takes_value(const char* arg, const cli_command* spec) {
+  const cli_flag_spec* f;
+  if (!spec || strchr(arg, '=')) return 0;
+  f = cli_find_flag(spec, arg);
+  return f && f->kind != CLI_SWITCH;
 }
 
-const char* cli_positional(int argc, char** argv, const char* const* value_flags) {
+const char* cli_positional(int argc, char** argv, const cli_command* spec) {
   int i;
   for (i = 1; i < argc; ++i) {
     if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      if (takes_value(argv[i], value_flags)) ++i;
+      if (takes_value(argv[i], spec)) ++i;
       continue;
     }
     return argv[i];
@@ -62,11 +233,25 @@ const char* cli_positional(int argc, char** argv, const char* const* value_flags
   return NULL;
 }
 
-int cli_check_flags(const char* command, int argc, char** argv, const char* const* known) {
-  int i, k;
+/* The flag of the table that arg names ("--name" or "--name=value"), or NULL; "--help" is in
+ * every table. */
+static const char* known_flag(const cli_command* spec, const char* a, char* buf, size_t cap) {
+  size_t n = strcspn(a, "=");
+  const cli_flag_spec* f;
+  if (n >= cap) return NULL;
+  memcpy(buf, a, n);
+  buf[n] = '\0';
+  if (strcmp(buf, "--help") == 0) return buf;
+  f = cli_find_flag(spec, buf);
+  return f ? f->name : NULL;
+}
+
+int cli_check_flags(const cli_command* spec, int argc, char** argv) {
+  int i;
   for (i = 1; i < argc; ++i) {
     const char* a = argv[i];
-    int ok = 0;
+    const char* known;
+    char buf[128];
     if (a[0] != '-' || a[1] == '\0') continue;
     if (is_negative_value(a)) continue; /* "-5", "-1,1,1": a value, not a flag */
     if (a[1] != '-' && strcmp(a, "-o") != 0) {
@@ -74,19 +259,18 @@ int cli_check_flags(const char* command, int argc, char** argv, const char* cons
       strtod(a, &end);
       if (*end == '\0') continue;
     }
-    for (k = 0; known[k]; ++k) {
-      size_t n = strlen(known[k]);
-      if (strncmp(a, known[k], n) == 0 && (a[n] == '\0' || a[n] == '=')) {
-        int j;
-        ok = 1;
-        /* a repeated flag would silently keep its first value */
-        for (j = 1; j < i; ++j)
-          if (strncmp(argv[j], known[k], n) == 0 && (argv[j][n] == '\0' || argv[j][n] == '='))
-            return cli_usage_error(command, "flag '%s' given more than once", known[k]);
-      }
+    known = known_flag(spec, a, buf, sizeof buf);
+    if (!known)
+      return cli_usage_error(spec->name, "unknown flag '%s' (see 'aerial %s --help')", a,
+                             spec->name);
+    {
+      /* a repeated flag would silently keep its first value */
+      const size_t n = strlen(known);
+      int j;
+      for (j = 1; j < i; ++j)
+        if (strncmp(argv[j], known, n) == 0 && (argv[j][n] == '\0' || argv[j][n] == '='))
+          return cli_usage_error(spec->name, "flag '%s' given more than once", known);
     }
-    if (!ok)
-      return cli_usage_error(command, "unknown flag '%s' (see 'aerial %s --help')", a, command);
   }
   return 0;
 }
@@ -120,9 +304,11 @@ int cli_status_error(const char* command, aerial_status status) {
 
 int cli_double(const char* command, int argc, char** argv, const char* name, int required,
                double* out) {
-  const char* v = cli_flag(argc, argv, name);
+  const char* v;
   char* end;
   double d;
+  declared(name, "cli_double", 1, 1, 0);
+  v = cli_flag(argc, argv, name);
   if (!v) {
     if (cli_has(argc, argv, name)) return cli_usage_error(command, "%s needs a value", name);
     if (required) return cli_usage_error(command, "%s is required", name);
@@ -137,7 +323,9 @@ int cli_double(const char* command, int argc, char** argv, const char* name, int
 
 int cli_int(const char* command, int argc, char** argv, const char* name, int required, int* out) {
   double d = 0;
-  int rc = cli_double(command, argc, argv, name, required, &d);
+  int rc;
+  declared(name, "cli_int", 1, 1, 1);
+  rc = cli_double(command, argc, argv, name, required, &d);
   if (rc) return rc;
   if (!cli_flag(argc, argv, name)) return 0;
   if (d != floor(d) || d < -2147483648.0 || d > 2147483647.0)
@@ -171,11 +359,40 @@ int cli_double_list(const char* command, const char* flag, const char* text, dou
   return 0;
 }
 
-int cli_parse_atmosphere(const char* command, int argc, char** argv, aerial_atmosphere* atm) {
+const cli_flag_spec cli_atmosphere_flags[] = {
+    {"--height-m", CLI_NUMBER, "H", "observer height above sea level, metres", NULL, NULL},
+    {"--model", CLI_TEXT, "M", "scattering coefficients: morales2014, zhao, preetham1999", NULL,
+     NULL},
+    CLI_FLAGS_END};
+const cli_flag_spec cli_camera_flags[] = {
+    {"--camera", CLI_TEXT, "NAME", "built-in camera sensitivity (see 'aerial cameras')", NULL,
+     NULL},
+    {"--camera-csv", CLI_TEXT, "FILE", "camera sensitivity CSV wavelength_nm,r,g,b", NULL, NULL},
+    CLI_FLAGS_END};
+const cli_flag_spec cli_projection_flags[] = {
+    {"--projection", CLI_TEXT, "P",
+     "sky projection: fisheye-equidistant, fisheye-equisolid, equirectangular, kannala-brandt",
+     "fisheye-equidistant", NULL},
+    {"--fov-deg", CLI_NUMBER, "F", "field of view of the fisheye circle", "180", NULL},
+    {"--north-deg", CLI_NUMBER, "A", "azimuth at the top (fisheye) or left edge of the image", "0",
+     NULL},
+    {"--calib", CLI_TEXT, "FILE", "OpenCV YAML/JSON with K and D (kannala-brandt)", NULL, NULL},
+    CLI_FLAGS_END};
+const cli_flag_spec cli_sky_model_flags[] = {
+    {"--sky-model", CLI_TEXT, "M", "sky model: preetham, hosek-wilkie", NULL, NULL},
+    {"--ground-albedo", CLI_NUMBER, "A", "Hosek–Wilkie ground albedo, 0–1", NULL, NULL},
+    CLI_FLAGS_END};
+const cli_flag_spec cli_json_flag[] = {
+    {"--json", CLI_SWITCH, NULL, "print one JSON object on stdout", NULL, NULL}, CLI_FLAGS_END};
+
+int cli_parse_atmosphere(const char* command, int argc, char** argv, int with_turbidity,
+                         aerial_atmosphere* atm) {
   int rc;
   const char* model;
   aerial_atmosphere_defaults(atm);
-  if ((rc = cli_double(command, argc, argv, "--turbidity", 0, &atm->turbidity))) return rc;
+  if (with_turbidity &&
+      (rc = cli_double(command, argc, argv, "--turbidity", 0, &atm->turbidity)))
+    return rc;
   if ((rc = cli_double(command, argc, argv, "--height-m", 0, &atm->observer_height_m))) return rc;
   model = cli_flag(argc, argv, "--model");
   if (!model && cli_has(argc, argv, "--model"))
@@ -202,7 +419,7 @@ int cli_parse_projection(const char* command, int argc, char** argv, int width, 
                          aerial_projection* p) {
   const char* name = cli_flag(argc, argv, "--projection");
   const char* calib = cli_flag(argc, argv, "--calib");
-  double fov_deg = 180.0, north_deg = 0.0;
+  double fov_deg = cli_default_number("--fov-deg"), north_deg = cli_default_number("--north-deg");
   int rc;
   aerial_projection_defaults(p);
   p->width = width;

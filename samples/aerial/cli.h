@@ -11,16 +11,76 @@
 #define CLI_EXIT_FAILURE 1
 #define CLI_EXIT_USAGE 2
 
+/* ---- Flag tables ------------------------------------------------------------------------------
+ * Each subcommand declares one table of its flags (cli_command); from it come the unknown-flag
+ * check, the positional lookup (which flags take a value) and the --help text. Every cli_flag /
+ * cli_has / cli_double / cli_int call is checked against the running command's table: reading a
+ * flag the table does not declare (or, e.g., a number from a switch) is an internal error that
+ * aborts, so the table cannot drift from the parsing. --help is implicit in every table. */
+typedef enum cli_kind {
+  CLI_SWITCH,  /* takes no value (--exact) */
+  CLI_NUMBER,  /* a finite number (cli_double) */
+  CLI_INTEGER, /* an integer (cli_int; cli_double or cli_flag for commands' own checks) */
+  CLI_TEXT,    /* a name, list, time or path (cli_flag) */
+  CLI_INCLUDE  /* not a flag: includes the entries of the shared table `group` */
+} cli_kind;
+
+typedef struct cli_flag_spec {
+  const char* name;    /* "--turbidity" or "-o"; NULL ends a table */
+  cli_kind kind;
+  const char* metavar; /* what --help shows for the value ("T", "R,G,B"); NULL for a switch */
+  const char* help;    /* one line */
+  const char* def;     /* the default as --help shows it, or NULL (see cli_command.defaults) */
+  const struct cli_flag_spec* group; /* CLI_INCLUDE only */
+} cli_flag_spec;
+
+#define CLI_FLAGS_END {NULL, CLI_SWITCH, NULL, NULL, NULL, NULL}
+#define CLI_FLAGS_INCLUDE(table) {"", CLI_INCLUDE, NULL, NULL, NULL, table}
+
+typedef struct cli_command {
+  const char* name;  /* the subcommand, as in error messages */
+  const char* usage; /* the synopsis after "usage: aerial ": positionals, required flags and
+                        alternatives; every flag it names must be in the table; lines after the
+                        first start with 7 spaces */
+  const cli_flag_spec* flags;
+  const char* notes; /* explanatory lines printed after the table, or NULL */
+  /* Defaults that come from the library (aerial_*_defaults): writes flag's default into buf and
+     returns 1, or returns 0 (then spec->def, if any, is shown). May be NULL. */
+  int (*defaults)(const char* flag, char* buf, size_t cap);
+} cli_command;
+
+#define CLI_CONTINUE (-1)
+/* Starts a subcommand: makes spec the table that every later parse call is checked against;
+ * with --help prints the help on stdout and returns 0; an unknown or repeated flag prints the
+ * error and returns CLI_EXIT_USAGE; else CLI_CONTINUE. */
+int cli_begin(const cli_command* spec, int argc, char** argv);
+/* The help text generated from spec: usage, the flag table (with defaults), the notes. */
+void cli_print_help(const cli_command* spec, FILE* f);
+/* The entry for name in spec's table (groups included), or NULL. */
+const cli_flag_spec* cli_find_flag(const cli_command* spec, const char* name);
+/* The running command (set by cli_begin), or NULL. */
+const cli_command* cli_current(void);
+/* The numeric default of name in the running command's table (its `def`; aborts when the flag or
+ * a numeric default is missing), so that a literal default is written once, in the table. */
+double cli_default_number(const char* name);
+
+/* Shared flag groups for CLI_FLAGS_INCLUDE, read by the cli_parse_* helpers below. */
+extern const cli_flag_spec cli_atmosphere_flags[]; /* --height-m, --model (not --turbidity) */
+extern const cli_flag_spec cli_camera_flags[];     /* --camera NAME, --camera-csv FILE */
+extern const cli_flag_spec cli_projection_flags[]; /* --projection, --fov-deg, --north-deg, --calib */
+extern const cli_flag_spec cli_sky_model_flags[];  /* --sky-model, --ground-albedo */
+extern const cli_flag_spec cli_json_flag[];        /* --json */
+
 /* Value following --name (as "--name VALUE" or "--name=VALUE"), or NULL. */
 const char* cli_flag(int argc, char** argv, const char* name);
 /* 1 if --name is present (with or without value). */
 int cli_has(int argc, char** argv, const char* name);
-/* First argument that is not a flag or a flag's value (flags listed in value_flags take a value),
- * or NULL. value_flags: NULL-terminated list like {"--depth", "--turbidity", NULL}. */
-const char* cli_positional(int argc, char** argv, const char* const* value_flags);
-/* Reject any --flag not in known (NULL-terminated); prints the error. 0 = ok, else CLI_EXIT_USAGE.
- */
-int cli_check_flags(const char* command, int argc, char** argv, const char* const* known);
+/* First argument that is not a flag or a flag's value (the flags of spec's table that take a
+ * value), or NULL. */
+const char* cli_positional(int argc, char** argv, const cli_command* spec);
+/* Reject any --flag not in spec's table (and any flag given twice); prints the error. 0 = ok, else
+ * CLI_EXIT_USAGE. (cli_begin calls it.) */
+int cli_check_flags(const cli_command* spec, int argc, char** argv);
 
 /* Parse --name as a double. Returns 0 and sets *out; if absent: required → error (exit code
  * returned), optional → *out untouched and 0. Errors print "aerial CMD: --name: ..." to stderr. */
@@ -40,7 +100,10 @@ int cli_usage_error(const char* command, const char* fmt, ...);
 int cli_status_error(const char* command, aerial_status status);
 
 /* Common option groups. Each returns 0 or an exit code after printing the error. */
-int cli_parse_atmosphere(const char* command, int argc, char** argv, aerial_atmosphere* atm);
+/* Defaults, then --turbidity (only when with_turbidity: a command whose table has it), --height-m,
+ * --model. */
+int cli_parse_atmosphere(const char* command, int argc, char** argv, int with_turbidity,
+                         aerial_atmosphere* atm);
 int cli_apply_camera(const char* command, int argc, char** argv, aerial_context* ctx);
 /* --projection, --fov-deg, --north-deg, --calib for an image of width×height. */
 int cli_parse_projection(const char* command, int argc, char** argv, int width, int height,

@@ -12,97 +12,82 @@
 
 enum render_kind { RENDER_APPLY, RENDER_REMOVE, RENDER_TRANSFER };
 
-static const char* const k_apply_flags[] = {"--depth",
-                                            "--turbidity",
-                                            "--height-m",
-                                            "--model",
-                                            "--camera",
-                                            "--camera-csv",
-                                            "--airlight",
-                                            "--sky",
-                                            "--projection",
-                                            "--fov-deg",
-                                            "--north-deg",
-                                            "--calib",
-                                            "--sky-band-deg",
-                                            "--mask",
-                                            "--exact",
-                                            "--threads",
-                                            "--gamma-floor",
-                                            "--fail-below-floor",
-                                            "-o",
-                                            "--json",
-                                            "--help",
-                                            NULL};
-static const char* const k_transfer_flags[] = {"--depth",
-                                               "--from-turbidity",
-                                               "--to-turbidity",
-                                               "--height-m",
-                                               "--model",
-                                               "--camera",
-                                               "--camera-csv",
-                                               "--from-airlight",
-                                               "--to-airlight",
-                                               "--mask",
-                                               "--exact",
-                                               "--threads",
-                                               "--gamma-floor",
-                                               "--fail-below-floor",
-                                               "-o",
-                                               "--json",
-                                               "--help",
-                                               NULL};
-/* Flags that take a value (for finding the positional IMAGE). */
-static const char* const k_value_flags[] = {"--depth",
-                                            "--turbidity",
-                                            "--height-m",
-                                            "--model",
-                                            "--camera",
-                                            "--camera-csv",
-                                            "--airlight",
-                                            "--sky",
-                                            "--projection",
-                                            "--fov-deg",
-                                            "--north-deg",
-                                            "--calib",
-                                            "--sky-band-deg",
-                                            "--mask",
-                                            "--threads",
-                                            "--gamma-floor",
-                                            "-o",
-                                            "--from-turbidity",
-                                            "--to-turbidity",
-                                            "--from-airlight",
-                                            "--to-airlight",
-                                            NULL};
-
-static void print_help(enum render_kind kind) {
-  if (kind == RENDER_TRANSFER) {
-    printf(
-        "usage: aerial transfer IMAGE --depth DEPTH.exr --from-turbidity T1 --to-turbidity T2\n"
-        "       --from-airlight R,G,B --to-airlight R,G,B [--height-m H] [--model M]\n"
-        "       [--camera NAME | --camera-csv FILE] [--mask MASK] [--exact] [--threads N]\n"
-        "       [--gamma-floor F] [--fail-below-floor] -o OUT [--json]\n"
-        "Eq. 18: re-renders IMAGE, seen through turbidity T1, as if seen through T2.\n");
-  } else {
-    printf(
-        "usage: aerial %s IMAGE --depth DEPTH.exr --turbidity T [--height-m H] [--model M]\n"
-        "       [--camera NAME | --camera-csv FILE]\n"
-        "       (--airlight R,G,B | --sky SKYIMAGE [--projection P] [--fov-deg F] [--north-deg N]\n"
-        "        [--calib FILE] [--sky-band-deg B=10]) [--mask MASK] [--exact] [--threads N]\n"
-        "       %s-o OUT [--json]\n",
-        kind == RENDER_APPLY ? "apply" : "remove",
-        kind == RENDER_REMOVE ? "[--gamma-floor F=0.05] [--fail-below-floor] " : "");
-    printf("%s\n",
-           kind == RENDER_APPLY
-               ? "Eq. 16: adds the haze of turbidity T to IMAGE at the depths of DEPTH."
-               : "Inverse of Eq. 16: removes the haze of turbidity T (Γ clamped to the floor).");
-  }
-  printf(
-      "Depth: EXR, metres (one channel or R of RGB); 0 or +inf = no geometry, left unchanged.\n"
-      "Airlight: linear RGB (0-1 for 8-bit images). MASK: image whose first channel is 0 where\n"
-      "pixels are left alone. PNG/JPEG are 8-bit sRGB, EXR linear float; OUT by extension.\n");
+static int render_defaults(const char* flag, char* buf, size_t cap) {
+  aerial_render_options o;
+  aerial_render_options_defaults(&o);
+  if (strcmp(flag, "--gamma-floor") == 0) return snprintf(buf, cap, "%g", o.remove_gamma_floor) > 0;
+  return 0;
 }
+
+/* The flags apply and remove share; remove adds the floor ones. */
+static const cli_flag_spec k_haze_flags[] = {
+    {"--depth", CLI_TEXT, "DEPTH.exr", "depth map, metres (0 or +inf: no geometry)", NULL, NULL},
+    {"--turbidity", CLI_NUMBER, "T", "turbidity", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_atmosphere_flags),
+    CLI_FLAGS_INCLUDE(cli_camera_flags),
+    {"--airlight", CLI_TEXT, "R,G,B", "airlight, linear RGB (0-1 for 8-bit images)", NULL, NULL},
+    {"--sky", CLI_TEXT, "SKYIMAGE", "measure the airlight from this sky frame's horizon band",
+     NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_projection_flags),
+    {"--sky-band-deg", CLI_NUMBER, "B", "with --sky: the horizon band's height", "10", NULL},
+    CLI_FLAGS_END};
+static const cli_flag_spec k_common_flags[] = {
+    {"--mask", CLI_TEXT, "MASK", "image whose first channel is 0 where pixels are left alone", NULL,
+     NULL},
+    {"--exact", CLI_SWITCH, NULL, "Γ per pixel from Eq. 17 instead of the cached table", NULL,
+     NULL},
+    {"--threads", CLI_INTEGER, "N", "worker threads, 0 = all cores", "0", NULL},
+    {"-o", CLI_TEXT, "OUT", "output image (by extension)", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+static const cli_flag_spec k_floor_flags[] = {
+    {"--gamma-floor", CLI_NUMBER, "F", "Γ is clamped to at least F", NULL, NULL},
+    {"--fail-below-floor", CLI_SWITCH, NULL, "fail (exit 2, nothing written) where F would clamp",
+     NULL, NULL},
+    CLI_FLAGS_END};
+
+static const cli_flag_spec k_apply_flags[] = {
+    CLI_FLAGS_INCLUDE(k_haze_flags), CLI_FLAGS_INCLUDE(k_common_flags), CLI_FLAGS_END};
+static const cli_flag_spec k_remove_flags[] = {CLI_FLAGS_INCLUDE(k_haze_flags),
+                                               CLI_FLAGS_INCLUDE(k_common_flags),
+                                               CLI_FLAGS_INCLUDE(k_floor_flags), CLI_FLAGS_END};
+static const cli_flag_spec k_transfer_flags[] = {
+    {"--depth", CLI_TEXT, "DEPTH.exr", "depth map, metres (0 or +inf: no geometry)", NULL, NULL},
+    {"--from-turbidity", CLI_NUMBER, "T1", "turbidity IMAGE was seen through", NULL, NULL},
+    {"--to-turbidity", CLI_NUMBER, "T2", "turbidity to render it for", NULL, NULL},
+    {"--from-airlight", CLI_TEXT, "R,G,B", "airlight of IMAGE, linear RGB", NULL, NULL},
+    {"--to-airlight", CLI_TEXT, "R,G,B", "airlight to render it with, linear RGB", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_atmosphere_flags),
+    CLI_FLAGS_INCLUDE(cli_camera_flags),
+    CLI_FLAGS_INCLUDE(k_common_flags),
+    CLI_FLAGS_INCLUDE(k_floor_flags),
+    CLI_FLAGS_END};
+
+#define RENDER_NOTES                                                                              \
+  "Depth: EXR, metres (one channel or R of RGB); 0 or +inf = no geometry, left unchanged.\n"      \
+  "Airlight: linear RGB (0-1 for 8-bit images). MASK: image whose first channel is 0 where\n"     \
+  "pixels are left alone. PNG/JPEG are 8-bit sRGB, EXR linear float; OUT by extension.\n"
+
+static const cli_command k_render[3] = {
+    {"apply",
+     "apply IMAGE --depth DEPTH.exr --turbidity T (--airlight R,G,B | --sky SKYIMAGE) -o OUT\n"
+     "       [flags]",
+     k_apply_flags,
+     "Eq. 16: adds the haze of turbidity T to IMAGE at the depths of DEPTH.\n" RENDER_NOTES,
+     render_defaults},
+    {"remove",
+     "remove IMAGE --depth DEPTH.exr --turbidity T (--airlight R,G,B | --sky SKYIMAGE) -o OUT\n"
+     "       [flags]",
+     k_remove_flags,
+     "Inverse of Eq. 16: removes the haze of turbidity T (Γ clamped to the floor).\n" RENDER_NOTES,
+     render_defaults},
+    {"transfer",
+     "transfer IMAGE --depth DEPTH.exr --from-turbidity T1 --to-turbidity T2\n"
+     "       --from-airlight R,G,B --to-airlight R,G,B -o OUT [flags]",
+     k_transfer_flags,
+     "Eq. 18: re-renders IMAGE, seen through turbidity T1, as if seen through T2\n"
+     "(--gamma-floor F: Γ²/Γ¹ at most 1/F).\n" RENDER_NOTES,
+     render_defaults}};
 
 static double now_s(void) {
   struct timespec t;
@@ -166,8 +151,9 @@ static int run(enum render_kind kind, int argc, char** argv) {
   aerial_context_options copt;
   aerial_image_view img, depth_file, depth, mask_file, mask, out;
   const char *path, *depth_path, *mask_path, *out_path, *sky_path;
-  int rc = 0, threads = 0, owns_depth = 0;
-  double t0, seconds, floor = 0.05;
+  const cli_command* spec = &k_render[kind];
+  int rc = 0, threads, owns_depth = 0;
+  double t0, seconds, floor;
   aerial_status s;
 
   memset(&img, 0, sizeof img);
@@ -176,14 +162,8 @@ static int run(enum render_kind kind, int argc, char** argv) {
   memset(&mask_file, 0, sizeof mask_file);
   memset(&mask, 0, sizeof mask);
   memset(&out, 0, sizeof out);
-  if (cli_has(argc, argv, "--help")) {
-    print_help(kind);
-    return CLI_EXIT_OK;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv,
-                            kind == RENDER_TRANSFER ? k_transfer_flags : k_apply_flags)))
-    return rc;
-  path = cli_positional(argc, argv, k_value_flags);
+  if ((rc = cli_begin(spec, argc, argv)) != CLI_CONTINUE) return rc;
+  path = cli_positional(argc, argv, spec);
   depth_path = cli_flag(argc, argv, "--depth");
   out_path = cli_flag(argc, argv, "-o");
   mask_path = cli_flag(argc, argv, "--mask");
@@ -195,7 +175,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
   aerial_render_options_defaults(&opt);
   aerial_render_report_defaults(&rep);
   if (kind == RENDER_TRANSFER) {
-    if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
+    if ((rc = cli_parse_atmosphere(cmd, argc, argv, 0, &atm))) return rc;
     atm_to = atm;
     if ((rc = cli_double(cmd, argc, argv, "--from-turbidity", 1, &atm.turbidity))) return rc;
     if ((rc = cli_double(cmd, argc, argv, "--to-turbidity", 1, &atm_to.turbidity))) return rc;
@@ -203,18 +183,22 @@ static int run(enum render_kind kind, int argc, char** argv) {
     if ((rc = parse_rgb(cmd, argc, argv, "--to-airlight", opt.target_airlight_rgb))) return rc;
   } else {
     if ((rc = cli_double(cmd, argc, argv, "--turbidity", 1, &atm.turbidity))) return rc;
-    if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
+    if ((rc = cli_parse_atmosphere(cmd, argc, argv, 1, &atm))) return rc;
     if (sky_path && cli_has(argc, argv, "--airlight"))
       return cli_usage_error(cmd, "give --airlight or --sky, not both");
     if (!sky_path && (rc = parse_rgb(cmd, argc, argv, "--airlight", opt.airlight_rgb))) return rc;
   }
+  threads = (int)cli_default_number("--threads");
   if ((rc = cli_int(cmd, argc, argv, "--threads", 0, &threads))) return rc;
   if (threads < 0)
     return cli_usage_error(cmd, "--threads = %d: expected ≥ 0 (0 = all cores)", threads);
-  if ((rc = cli_double(cmd, argc, argv, "--gamma-floor", 0, &floor))) return rc;
+  floor = opt.remove_gamma_floor; /* the library's default */
+  if (kind != RENDER_APPLY) {
+    if ((rc = cli_double(cmd, argc, argv, "--gamma-floor", 0, &floor))) return rc;
+    opt.remove_fail_below_floor = cli_has(argc, argv, "--fail-below-floor") ? 1 : 0;
+  }
   opt.remove_gamma_floor = floor;
   opt.exact = cli_has(argc, argv, "--exact") ? 1 : 0;
-  opt.remove_fail_below_floor = cli_has(argc, argv, "--fail-below-floor") ? 1 : 0;
 
   aerial_context_options_defaults(&copt);
   copt.thread_count = threads;
@@ -238,7 +222,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
   if (sky_path) {
     aerial_image_view sky;
     aerial_projection proj;
-    double band_deg = 10.0;
+    double band_deg = cli_default_number("--sky-band-deg");
     memset(&sky, 0, sizeof sky);
     if ((rc = cli_double(cmd, argc, argv, "--sky-band-deg", 0, &band_deg))) goto done;
     if ((s = aerial_image_load(sky_path, &sky)) != AERIAL_OK) goto status_error;

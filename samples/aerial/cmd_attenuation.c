@@ -5,31 +5,49 @@
 #include "cli.h"
 #include "commands.h"
 
-static const char* const k_atm_flags[] = {
-    "--turbidity",  "--height-m", "--model", "--camera",        "--camera-csv",
-    "--distance-m", "--json",     "--help",  "--elevation-deg", NULL};
+static const cli_flag_spec k_attenuation_flags[] = {
+    {"--turbidity", CLI_NUMBER, "T", "turbidity", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_atmosphere_flags),
+    CLI_FLAGS_INCLUDE(cli_camera_flags),
+    {"--distance-m", CLI_TEXT, "D1,D2,...", "distances, metres (comma-separated)", NULL, NULL},
+    {"--elevation-deg", CLI_NUMBER, "A",
+     "elevation of the view ray (a slanted path; 0 = horizontal)", "0", NULL},
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+static const cli_command k_attenuation = {
+    "attenuation", "attenuation --turbidity T --distance-m D1,D2,... [flags]", k_attenuation_flags,
+    "Γ_c(s) (Eq. 17) per RGB channel of the camera for each distance (metres).\n", NULL};
+
+static const cli_flag_spec k_visibility_flags[] = {
+    {"--turbidity", CLI_NUMBER, "T", "turbidity (gives the visibility)", NULL, NULL},
+    {"--visibility-km", CLI_NUMBER, "V", "meteorological visibility, km (gives the turbidity)",
+     NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_atmosphere_flags),
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+static const cli_command k_visibility = {
+    "visibility", "visibility (--turbidity T | --visibility-km V) [flags]", k_visibility_flags,
+    "Meteorological visibility (Koschmieder, 550 nm) ↔ turbidity, and McCartney's weather "
+    "class.\n",
+    NULL};
+
+static const cli_command k_cameras = {
+    "cameras", "cameras [flags]", cli_json_flag,
+    "Built-in camera spectral sensitivities (use with --camera NAME).\n", NULL};
 
 int cmd_attenuation(int argc, char** argv) {
   const char* cmd = "attenuation";
   aerial_atmosphere atm;
   aerial_context* ctx = NULL;
-  double distances[4096], gamma[3 * 4096], beta_r = 0, beta_m = 0, vis = 0, elevation_deg = 0;
+  double distances[4096], gamma[3 * 4096], beta_r = 0, beta_m = 0, vis = 0, elevation_deg;
   char camera[512];
   int n = 0, rc, i;
   const char* list;
   aerial_status s;
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial attenuation --turbidity T [--height-m H] [--model "
-        "morales2014|zhao|preetham1999]\n"
-        "       [--camera NAME | --camera-csv FILE] --distance-m D1,D2,... [--elevation-deg A] "
-        "[--json]\n"
-        "Γ_c(s) (Eq. 17) per RGB channel of the camera for each distance (metres).\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, k_atm_flags))) return rc;
+  if ((rc = cli_begin(&k_attenuation, argc, argv)) != CLI_CONTINUE) return rc;
+  elevation_deg = cli_default_number("--elevation-deg");
   if ((rc = cli_double(cmd, argc, argv, "--turbidity", 1, &atm.turbidity))) return rc;
-  if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
+  if ((rc = cli_parse_atmosphere(cmd, argc, argv, 1, &atm))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--elevation-deg", 0, &elevation_deg))) return rc;
   list = cli_flag(argc, argv, "--distance-m");
   if (!list) return cli_usage_error(cmd, "--distance-m is required (comma-separated metres)");
@@ -77,23 +95,13 @@ done:
 
 int cmd_visibility(int argc, char** argv) {
   const char* cmd = "visibility";
-  static const char* const flags[] = {"--turbidity", "--visibility-km", "--height-m", "--model",
-                                      "--json",      "--help",          NULL};
   aerial_atmosphere atm;
   double vis_km = 0, vis_m = 0;
   int32_t wc = 0;
   int rc, have_t, have_v;
   aerial_status s;
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial visibility (--turbidity T | --visibility-km V) [--height-m H] [--model M] "
-        "[--json]\n"
-        "Meteorological visibility (Koschmieder, 550 nm) ↔ turbidity, and McCartney's weather "
-        "class.\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
-  if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
+  if ((rc = cli_begin(&k_visibility, argc, argv)) != CLI_CONTINUE) return rc;
+  if ((rc = cli_parse_atmosphere(cmd, argc, argv, 1, &atm))) return rc;
   have_t = cli_has(argc, argv, "--turbidity");
   have_v = cli_has(argc, argv, "--visibility-km");
   if (have_t == have_v)
@@ -126,14 +134,10 @@ int cmd_visibility(int argc, char** argv) {
 int cmd_cameras(int argc, char** argv) {
   int32_t n = 0, i;
   aerial_status s;
-  int json = cli_has(argc, argv, "--json");
+  int json, rc;
   cli_json j = {0, {0}};
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial cameras [--json]\nBuilt-in camera spectral sensitivities (use with --camera "
-        "NAME).\n");
-    return 0;
-  }
+  if ((rc = cli_begin(&k_cameras, argc, argv)) != CLI_CONTINUE) return rc;
+  json = cli_has(argc, argv, "--json");
   if ((s = aerial_camera_count(&n)) != AERIAL_OK) return cli_status_error("cameras", s);
   if (json) {
     json_begin_object(&j, NULL);

@@ -47,24 +47,33 @@ static int frame_path(char* out, size_t cap, const char* pattern, int frame) {
   return 0;
 }
 
+static const cli_flag_spec k_capture_flags[] = {
+    {"--camera", CLI_INTEGER, "INDEX", "camera index", "0", NULL},
+    {"--count", CLI_INTEGER, "N", "frames to capture, 1..100000", "1", NULL},
+    {"--timeout-ms", CLI_INTEGER, "T", "wait per frame, milliseconds", "5000", NULL},
+    {"-o", CLI_TEXT, "PATTERN", "output path, one %d for the frame number", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+
+static const cli_command k_capture = {
+    "capture", "capture -o PATTERN [flags]", k_capture_flags,
+    "Still frames through libcamera; PATTERN may hold one %d for the frame number\n"
+    "(frame_%03d.png) and %% for a '%'.\n",
+    NULL};
+
 int cmd_capture(int argc, char** argv) {
   const char* cmd = "capture";
-  static const char* const flags[] = {"--camera", "--count", "--timeout-ms", "-o", "--json",
-                                      "--help",   NULL};
-  const char* pattern = cli_flag(argc, argv, "-o");
-  int index = 0, count = 1, timeout_ms = 5000, rc, k;
+  const char* pattern;
+  int index, count, timeout_ms, rc, k;
   int32_t n = 0;
   char id[256], path[4096];
   aerial_status s;
   cli_json j = {0, {0}};
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial capture [--camera INDEX] [--count N] [--timeout-ms T] -o PATTERN [--json]\n"
-        "Still frames through libcamera; PATTERN may hold one %%d for the frame number "
-        "(frame_%%03d.png).\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
+  if ((rc = cli_begin(&k_capture, argc, argv)) != CLI_CONTINUE) return rc;
+  pattern = cli_flag(argc, argv, "-o");
+  index = (int)cli_default_number("--camera");
+  count = (int)cli_default_number("--count");
+  timeout_ms = (int)cli_default_number("--timeout-ms");
   if ((rc = cli_int(cmd, argc, argv, "--camera", 0, &index))) return rc;
   if ((rc = cli_int(cmd, argc, argv, "--count", 0, &count))) return rc;
   if ((rc = cli_int(cmd, argc, argv, "--timeout-ms", 0, &timeout_ms))) return rc;

@@ -479,10 +479,17 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
   return 0;
 }
 
+static const cli_flag_spec k_demo_flags[] = {
+    {"-o", CLI_TEXT, "DIR", "folder for the images and LUTs", "aerial-demo", NULL},
+    CLI_FLAGS_END};
+
+static const cli_command k_demo = {
+    "demo", "demo [-o DIR]", k_demo_flags,
+    "Runs the whole pipeline on built-in data and writes images into DIR.\n", NULL};
+
 int cmd_demo(int argc, char** argv) {
   const char* cmd = "demo";
-  static const char* const flags[] = {"-o", "--help", NULL};
-  const char* dir = cli_flag(argc, argv, "-o");
+  const char* dir;
   char path[4096];
   aerial_context* ctx = NULL;
   aerial_status s;
@@ -491,14 +498,9 @@ int cmd_demo(int argc, char** argv) {
   double estimated = 0;
   float ring[3 * RING_SECTORS];
   aerial_image_view scene = {0}, depth = {0}, view_azimuth = {0};
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial demo [-o DIR]\nRuns the whole pipeline on built-in data and writes images "
-        "into DIR (default ./aerial-demo).\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
-  if (!dir) dir = "aerial-demo";
+  if ((rc = cli_begin(&k_demo, argc, argv)) != CLI_CONTINUE) return rc;
+  dir = cli_flag(argc, argv, "-o");
+  if (!dir) dir = cli_find_flag(&k_demo, "-o")->def;
   mkdir(dir, 0755);
   if ((s = aerial_context_create(NULL, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
   printf("aerial %s demo → %s/\n", aerial_version_string(), dir);

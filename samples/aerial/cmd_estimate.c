@@ -27,20 +27,81 @@ const char* est_termination_name(int32_t termination) {
   }
 }
 
-int est_parse_options(const char* cmd, int argc, char** argv, aerial_estimate_options* o, int* runs,
-                      uint64_t* seed) {
+const cli_flag_spec est_model_flags[] = {
+    CLI_FLAGS_INCLUDE(cli_sky_model_flags),
+    {"--circumsolar-deg", CLI_NUMBER, "C", "do not fit samples this close to the sun, 0–45", NULL,
+     NULL},
+    {"--poor-fit-residual-rms", CLI_NUMBER, "X", "poor fit above this RMS log-luminance residual",
+     NULL, NULL},
+    {"--poor-fit-inlier-fraction", CLI_NUMBER, "F", "poor fit below this fraction of inliers",
+     NULL, NULL},
+    CLI_FLAGS_END};
+const cli_flag_spec est_sun_search_flags[] = {
+    {"--sun-search-deg", CLI_NUMBER, "D", "--refine-sun: search the sun this far first, 0–180",
+     NULL, NULL},
+    {"--poor-fit-sun-moved-deg", CLI_NUMBER, "M", "poor fit when the refined sun moved farther",
+     NULL, NULL},
+    CLI_FLAGS_END};
+const cli_flag_spec est_run_flags[] = {
+    {"--runs", CLI_INTEGER, "K", "independent runs (run k uses seed S + k)", "1", NULL},
+    {"--seed", CLI_INTEGER, "S", "random seed, a non-negative integer", "1", NULL},
+    {"--robust", CLI_TEXT, "auto|off|ransac", "outlier handling", NULL, NULL},
+    {"--refine-sun", CLI_SWITCH, NULL, "refine the sun's zenith and azimuth with T", NULL, NULL},
+    {"--refine-sun-azimuth", CLI_SWITCH, NULL, "refine only the sun's azimuth (a sun from --utc)",
+     NULL, NULL},
+    CLI_FLAGS_END};
+const cli_flag_spec est_image_flags[] = {
+    {"--samples", CLI_INTEGER, "N", "sky samples drawn from the frame", NULL, NULL},
+    {"--min-elevation-deg", CLI_NUMBER, "E", "do not sample below this elevation", NULL, NULL},
+    {"--sun-exclusion-deg", CLI_NUMBER, "R", "do not sample this close to the sun", NULL, NULL},
+    CLI_FLAGS_END};
+
+static const char* robust_name(int32_t mode) {
+  return mode == AERIAL_ROBUST_OFF ? "off" : mode == AERIAL_ROBUST_RANSAC ? "ransac" : "auto";
+}
+
+int est_defaults(const char* flag, char* buf, size_t cap) {
+  aerial_estimate_options d;
+  const double k = 180.0 / EST_PI;
+  aerial_estimate_options_defaults(&d);
+  if (strcmp(flag, "--sky-model") == 0)
+    return snprintf(buf, cap, "%s", aerial_sky_model_name(d.sky_model)) > 0;
+  if (strcmp(flag, "--ground-albedo") == 0) return snprintf(buf, cap, "%g", d.ground_albedo) > 0;
+  if (strcmp(flag, "--circumsolar-deg") == 0)
+    return snprintf(buf, cap, "%g", d.circumsolar_rad * k) > 0;
+  if (strcmp(flag, "--poor-fit-residual-rms") == 0)
+    return snprintf(buf, cap, "%g", d.poor_fit_residual_rms) > 0;
+  if (strcmp(flag, "--poor-fit-inlier-fraction") == 0)
+    return snprintf(buf, cap, "%g", d.poor_fit_inlier_fraction) > 0;
+  if (strcmp(flag, "--sun-search-deg") == 0)
+    return snprintf(buf, cap, "%g", d.sun_search_rad * k) > 0;
+  if (strcmp(flag, "--poor-fit-sun-moved-deg") == 0)
+    return snprintf(buf, cap, "%g", d.poor_fit_sun_moved_rad * k) > 0;
+  if (strcmp(flag, "--samples") == 0) return snprintf(buf, cap, "%d", (int)d.sample_count) > 0;
+  if (strcmp(flag, "--robust") == 0) return snprintf(buf, cap, "%s", robust_name(d.robust_mode)) > 0;
+  if (strcmp(flag, "--min-elevation-deg") == 0)
+    return snprintf(buf, cap, "%g", d.min_elevation_rad * k) > 0;
+  if (strcmp(flag, "--sun-exclusion-deg") == 0)
+    return snprintf(buf, cap, "%g", d.sun_exclusion_rad * k) > 0;
+  return 0;
+}
+
+int est_parse_options(const char* cmd, int argc, char** argv, int image,
+                      aerial_estimate_options* o, int* runs, uint64_t* seed) {
   int rc, n = o->sample_count;
   double deg;
   const char* robust = cli_flag(argc, argv, "--robust");
   const char* seed_text = cli_flag(argc, argv, "--seed");
-  if ((rc = cli_int(cmd, argc, argv, "--samples", 0, &n))) return rc;
-  if (n < 1 || n > 1000000) return cli_usage_error(cmd, "--samples %d: expected 1..1000000", n);
-  o->sample_count = n;
-  *runs = 1;
+  if (image) {
+    if ((rc = cli_int(cmd, argc, argv, "--samples", 0, &n))) return rc;
+    if (n < 1 || n > 1000000) return cli_usage_error(cmd, "--samples %d: expected 1..1000000", n);
+    o->sample_count = n;
+  }
+  *runs = (int)cli_default_number("--runs");
   if ((rc = cli_int(cmd, argc, argv, "--runs", 0, runs))) return rc;
   if (*runs < 1 || *runs > EST_MAX_RUNS)
     return cli_usage_error(cmd, "--runs %d: expected 1..%d", *runs, EST_MAX_RUNS);
-  *seed = 1;
+  *seed = (uint64_t)cli_default_number("--seed");
   if (seed_text) {
     char* end;
     unsigned long long v = strtoull(seed_text, &end, 10);
@@ -67,13 +128,15 @@ int est_parse_options(const char* cmd, int argc, char** argv, aerial_estimate_op
   o->refine_sun = cli_has(argc, argv, "--refine-sun-azimuth") ? AERIAL_REFINE_SUN_AZIMUTH
                   : cli_has(argc, argv, "--refine-sun")       ? AERIAL_REFINE_SUN_FULL
                                                               : AERIAL_REFINE_SUN_OFF;
-  deg = o->min_elevation_rad * 180.0 / EST_PI;
-  if ((rc = cli_double(cmd, argc, argv, "--min-elevation-deg", 0, &deg))) return rc;
-  o->min_elevation_rad = deg * EST_PI / 180.0;
-  deg = o->sun_exclusion_rad * 180.0 / EST_PI;
-  if ((rc = cli_double(cmd, argc, argv, "--sun-exclusion-deg", 0, &deg))) return rc;
-  o->sun_exclusion_rad = deg * EST_PI / 180.0;
-  return est_parse_model_options(cmd, argc, argv, o);
+  if (image) {
+    deg = o->min_elevation_rad * 180.0 / EST_PI;
+    if ((rc = cli_double(cmd, argc, argv, "--min-elevation-deg", 0, &deg))) return rc;
+    o->min_elevation_rad = deg * EST_PI / 180.0;
+    deg = o->sun_exclusion_rad * 180.0 / EST_PI;
+    if ((rc = cli_double(cmd, argc, argv, "--sun-exclusion-deg", 0, &deg))) return rc;
+    o->sun_exclusion_rad = deg * EST_PI / 180.0;
+  }
+  return est_parse_model_options(cmd, argc, argv, 1, o);
 }
 
 /* --NAME in degrees into *rad (untouched when absent), checked against [lo, hi] (lo excluded when
@@ -91,15 +154,17 @@ static int parse_deg(const char* cmd, int argc, char** argv, const char* name, d
   return 0;
 }
 
-int est_parse_model_options(const char* cmd, int argc, char** argv, aerial_estimate_options* o) {
+int est_parse_model_options(const char* cmd, int argc, char** argv, int with_sun_search,
+                            aerial_estimate_options* o) {
   int rc;
   if ((rc = cli_parse_sky_model(cmd, argc, argv, &o->sky_model, &o->ground_albedo))) return rc;
   if ((rc = parse_deg(cmd, argc, argv, "--circumsolar-deg", 0, 0, 45, &o->circumsolar_rad)))
     return rc;
-  if ((rc = parse_deg(cmd, argc, argv, "--sun-search-deg", 0, 0, 180, &o->sun_search_rad)))
+  if (with_sun_search &&
+      (rc = parse_deg(cmd, argc, argv, "--sun-search-deg", 0, 0, 180, &o->sun_search_rad)))
     return rc;
-  if ((rc = parse_deg(cmd, argc, argv, "--poor-fit-sun-moved-deg", 0, 1, 180,
-                      &o->poor_fit_sun_moved_rad)))
+  if (with_sun_search && (rc = parse_deg(cmd, argc, argv, "--poor-fit-sun-moved-deg", 0, 1, 180,
+                                         &o->poor_fit_sun_moved_rad)))
     return rc;
   if ((rc = cli_double(cmd, argc, argv, "--poor-fit-residual-rms", 0, &o->poor_fit_residual_rms)))
     return rc;
@@ -107,23 +172,6 @@ int est_parse_model_options(const char* cmd, int argc, char** argv, aerial_estim
                        &o->poor_fit_inlier_fraction)))
     return rc;
   return 0; /* albedo, RMS and fraction ranges: the library's status message */
-}
-
-void est_print_model_usage(int with_sun_search) {
-  aerial_estimate_options d;
-  const double k = 180.0 / EST_PI;
-  aerial_estimate_options_defaults(&d);
-  printf("       [--sky-model preetham|hosek-wilkie] [--ground-albedo A=%g] "
-         "[--circumsolar-deg C=%g]\n",
-         d.ground_albedo, d.circumsolar_rad * k);
-  if (with_sun_search)
-    printf("       [--sun-search-deg D=%g] [--poor-fit-residual-rms X=%g]\n"
-           "       [--poor-fit-inlier-fraction F=%g] [--poor-fit-sun-moved-deg M=%g] [--json]\n",
-           d.sun_search_rad * k, d.poor_fit_residual_rms, d.poor_fit_inlier_fraction,
-           d.poor_fit_sun_moved_rad * k);
-  else
-    printf("       [--poor-fit-residual-rms X=%g] [--poor-fit-inlier-fraction F=%g] [--json]\n",
-           d.poor_fit_residual_rms, d.poor_fit_inlier_fraction);
 }
 
 static double angle_between(aerial_direction a, aerial_direction b) {
@@ -375,55 +423,42 @@ static int load_mask(const char* cmd, const char* path, int w, int h, aerial_ima
   return 0;
 }
 
+static const cli_flag_spec k_estimate_flags[] = {
+    CLI_FLAGS_INCLUDE(cli_projection_flags),
+    {"--sun-zenith-deg", CLI_NUMBER, "Z", "sun zenith angle (with --sun-azimuth-deg)", NULL,
+     NULL},
+    {"--sun-azimuth-deg", CLI_NUMBER, "A", "sun azimuth, clockwise from north", NULL, NULL},
+    {"--utc", CLI_TEXT, "TIME", "the sun from the time (ISO 8601) and --lat/--lon", NULL, NULL},
+    {"--lat", CLI_NUMBER, "DEG", "latitude, north positive (with --utc)", NULL, NULL},
+    {"--lon", CLI_NUMBER, "DEG", "longitude, east positive (with --utc)", NULL, NULL},
+    {"--elevation-m", CLI_NUMBER, "H", "observer elevation, metres (with --utc)", NULL, NULL},
+    {"--detect-sun", CLI_SWITCH, NULL, "find the sun in the frame", NULL, NULL},
+    CLI_FLAGS_INCLUDE(est_image_flags),
+    CLI_FLAGS_INCLUDE(est_run_flags),
+    {"--mask", CLI_TEXT, "FILE", "image whose first channel is 0 where the frame is not sky", NULL,
+     NULL},
+    CLI_FLAGS_INCLUDE(est_model_flags),
+    CLI_FLAGS_INCLUDE(est_sun_search_flags),
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+
+static const cli_command k_estimate = {
+    "estimate",
+    "estimate IMAGE (--sun-zenith-deg Z --sun-azimuth-deg A | --utc TIME --lat DEG --lon DEG |\n"
+    "       --detect-sun) [flags]",
+    k_estimate_flags,
+    "Turbidity from a sky frame (Eq. 9 against the Preetham or Hosek–Wilkie sky); run k\n"
+    "uses seed S + k. Samples within C of the sun are not fitted; --refine-sun searches the\n"
+    "sun within D first (--refine-sun-azimuth: only its azimuth, for a sun from --utc). A\n"
+    "poor fit (residual RMS > X, inliers < F, T at the model's bound, or the refined sun\n"
+    "moved > M) prints 'warning: ...' lines on stderr (exit status 0).\n"
+    "attenuation_turbidity is the Preetham T that drives Γ and LUTs (= T for Preetham).\n",
+    est_defaults};
+
 int cmd_estimate(int argc, char** argv) {
   const char* cmd = "estimate";
-  static const char* const flags[] = {"--projection",
-                                      "--fov-deg",
-                                      "--north-deg",
-                                      "--calib",
-                                      "--sun-zenith-deg",
-                                      "--sun-azimuth-deg",
-                                      "--utc",
-                                      "--lat",
-                                      "--lon",
-                                      "--elevation-m",
-                                      "--detect-sun",
-                                      "--samples",
-                                      "--seed",
-                                      "--runs",
-                                      "--robust",
-                                      "--refine-sun",
-                                      "--refine-sun-azimuth",
-                                      "--mask",
-                                      "--min-elevation-deg",
-                                      "--sun-exclusion-deg",
-                                      EST_MODEL_FLAGS,
-                                      EST_SUN_SEARCH_FLAGS,
-                                      "--json",
-                                      "--help",
-                                      NULL};
-  static const char* const value_flags[] = {"--projection",
-                                            "--fov-deg",
-                                            "--north-deg",
-                                            "--calib",
-                                            "--sun-zenith-deg",
-                                            "--sun-azimuth-deg",
-                                            "--utc",
-                                            "--lat",
-                                            "--lon",
-                                            "--elevation-m",
-                                            "--samples",
-                                            "--seed",
-                                            "--runs",
-                                            "--robust",
-                                            "--mask",
-                                            "--min-elevation-deg",
-                                            "--sun-exclusion-deg",
-                                            EST_MODEL_FLAGS,
-                                            EST_SUN_SEARCH_FLAGS,
-                                            NULL};
   const char* path;
-  const char* mask_path = cli_flag(argc, argv, "--mask");
+  const char* mask_path;
   aerial_image_view img, mask;
   unsigned char* mask_buffer = NULL;
   aerial_projection proj;
@@ -434,32 +469,12 @@ int cmd_estimate(int argc, char** argv) {
   uint64_t seed = 1;
   int rc, runs = 1, k, given = 0, modes;
   double t0;
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial estimate IMAGE [--projection "
-        "fisheye-equidistant|fisheye-equisolid|equirectangular|\n"
-        "       kannala-brandt --calib FILE] [--fov-deg F] [--north-deg A]\n"
-        "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc TIME --lat DEG --lon DEG "
-        "[--elevation-m H] |\n"
-        "        --detect-sun) [--samples N=100] [--seed S=1] [--runs K=1] [--robust "
-        "auto|off|ransac]\n"
-        "       [--refine-sun | --refine-sun-azimuth] [--mask FILE] [--min-elevation-deg E=5]\n"
-        "       [--sun-exclusion-deg R=5]\n");
-    est_print_model_usage(1);
-    printf(
-        "Turbidity from a sky frame (Eq. 9 against the Preetham or Hosek–Wilkie sky); run k\n"
-        "uses seed S + k. Samples within C of the sun are not fitted; --refine-sun searches the\n"
-        "sun within D first (--refine-sun-azimuth: only its azimuth, for a sun from --utc). A\n"
-        "poor fit (residual RMS > X, inliers < F, T at the model's bound, or the refined sun\n"
-        "moved > M) prints 'warning: ...' lines on stderr (exit status 0).\n"
-        "attenuation_turbidity is the Preetham T that drives Γ and LUTs (= T for Preetham).\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
-  path = cli_positional(argc, argv, value_flags);
+  if ((rc = cli_begin(&k_estimate, argc, argv)) != CLI_CONTINUE) return rc;
+  path = cli_positional(argc, argv, &k_estimate);
+  mask_path = cli_flag(argc, argv, "--mask");
   if (!path) return cli_usage_error(cmd, "IMAGE is required");
   aerial_estimate_options_defaults(&o);
-  if ((rc = est_parse_options(cmd, argc, argv, &o, &runs, &seed))) return rc;
+  if ((rc = est_parse_options(cmd, argc, argv, 1, &o, &runs, &seed))) return rc;
   if ((rc = est_parse_sun_angles(cmd, argc, argv, &sun, &given))) return rc;
   modes = given + (cli_has(argc, argv, "--utc") ? 1 : 0) +
           (cli_has(argc, argv, "--detect-sun") ? 1 : 0);

@@ -98,28 +98,25 @@ static double now_s(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+static const cli_flag_spec k_estimate_samples_flags[] = {
+    {"--sun-zenith-deg", CLI_NUMBER, "Z", "sun zenith angle", NULL, NULL},
+    {"--sun-azimuth-deg", CLI_NUMBER, "A", "sun azimuth, clockwise from north", NULL, NULL},
+    CLI_FLAGS_INCLUDE(est_run_flags),
+    CLI_FLAGS_INCLUDE(est_model_flags),
+    CLI_FLAGS_INCLUDE(est_sun_search_flags),
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+
+static const cli_command k_estimate_samples = {
+    "estimate-samples", "estimate-samples FILE.csv --sun-zenith-deg Z --sun-azimuth-deg A [flags]",
+    k_estimate_samples_flags,
+    "Turbidity from explicit samples: CSV header zenith_deg,azimuth_deg,luminance (relative, any\n"
+    "scale); all rows are used except those within C of the sun. Run k uses seed S + k\n"
+    "(RANSAC only). Poor fits print 'warning: ...' lines on stderr, as for 'aerial estimate'.\n",
+    est_defaults};
+
 int cmd_estimate_samples(int argc, char** argv) {
   const char* cmd = "estimate-samples";
-  static const char* const flags[] = {"--sun-zenith-deg",
-                                      "--sun-azimuth-deg",
-                                      "--runs",
-                                      "--seed",
-                                      "--robust",
-                                      "--refine-sun",
-                                      "--refine-sun-azimuth",
-                                      EST_MODEL_FLAGS,
-                                      EST_SUN_SEARCH_FLAGS,
-                                      "--json",
-                                      "--help",
-                                      NULL};
-  static const char* const value_flags[] = {"--sun-zenith-deg",
-                                            "--sun-azimuth-deg",
-                                            "--runs",
-                                            "--seed",
-                                            "--robust",
-                                            EST_MODEL_FLAGS,
-                                            EST_SUN_SEARCH_FLAGS,
-                                            NULL};
   const char* path;
   aerial_direction* dirs = NULL;
   double* lum = NULL;
@@ -130,25 +127,11 @@ int cmd_estimate_samples(int argc, char** argv) {
   uint64_t seed = 1;
   int rc, runs = 1, count = 0, given = 0, k;
   double t0;
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial estimate-samples FILE.csv --sun-zenith-deg Z --sun-azimuth-deg A [--runs "
-        "K]\n"
-        "       [--seed S=1] [--robust auto|off|ransac] [--refine-sun | --refine-sun-azimuth]\n");
-    est_print_model_usage(1);
-    printf(
-        "Turbidity from explicit samples: CSV header zenith_deg,azimuth_deg,luminance (relative, "
-        "any\n"
-        "scale); all rows are used except those within C of the sun. Run k uses seed S + k\n"
-        "(RANSAC only). Poor fits print 'warning: ...' lines on stderr, as for 'aerial "
-        "estimate'.\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
-  path = cli_positional(argc, argv, value_flags);
+  if ((rc = cli_begin(&k_estimate_samples, argc, argv)) != CLI_CONTINUE) return rc;
+  path = cli_positional(argc, argv, &k_estimate_samples);
   if (!path) return cli_usage_error(cmd, "FILE.csv is required");
   aerial_estimate_options_defaults(&o);
-  if ((rc = est_parse_options(cmd, argc, argv, &o, &runs, &seed))) return rc;
+  if ((rc = est_parse_options(cmd, argc, argv, 0, &o, &runs, &seed))) return rc;
   if ((rc = est_parse_sun_angles(cmd, argc, argv, &sun, &given))) return rc;
   if (!given) return cli_usage_error(cmd, "--sun-zenith-deg and --sun-azimuth-deg are required");
   if ((rc = read_samples(cmd, path, &dirs, &lum, &count))) goto done;

@@ -8,56 +8,71 @@
 
 static const double k_pi = 3.14159265358979323846;
 
+static int lut_defaults(const char* flag, char* buf, size_t cap) {
+  aerial_lut_desc d;
+  aerial_lut_desc_defaults(&d);
+  if (strcmp(flag, "--height") == 0) return snprintf(buf, cap, "%d", (int)d.height) > 0;
+  if (strcmp(flag, "--turbidity-min") == 0) return snprintf(buf, cap, "%g", d.turbidity_min) > 0;
+  if (strcmp(flag, "--turbidity-max") == 0) return snprintf(buf, cap, "%g", d.turbidity_max) > 0;
+  return 0;
+}
+
+static const cli_flag_spec k_lut_flags[] = {
+    {"--turbidity", CLI_NUMBER, "T", "turbidity (not for distance-turbidity)", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_atmosphere_flags),
+    CLI_FLAGS_INCLUDE(cli_camera_flags),
+    {"--layout", CLI_TEXT, "L", "texture layout: distance, distance-turbidity, distance-elevation",
+     NULL, NULL},
+    {"--width", CLI_INTEGER, "W", "texels along distance", NULL, NULL},
+    {"--height", CLI_INTEGER, "H", "rows (turbidities or elevations; 1 for distance)", NULL, NULL},
+    {"--max-distance-m", CLI_NUMBER, "D", "distance of the last column, metres", NULL, NULL},
+    {"--turbidity-min", CLI_NUMBER, "A", "turbidity of row 0 (distance-turbidity)", NULL, NULL},
+    {"--turbidity-max", CLI_NUMBER, "B", "turbidity of the last row (distance-turbidity)", NULL,
+     NULL},
+    {"--elevation-min-deg", CLI_NUMBER, "E0", "elevation of row 0 (distance-elevation)", "0",
+     NULL},
+    {"--elevation-max-deg", CLI_NUMBER, "E1", "elevation of the last row (distance-elevation)",
+     "90", NULL},
+    {"--half", CLI_SWITCH, NULL, "half-float texels (RGBA16F; default RGBA32F)", NULL, NULL},
+    {"--bottom-up", CLI_SWITCH, NULL, "scanline 0 = the last row (three.js EXRLoader)", NULL,
+     NULL},
+    {"-o", CLI_TEXT, "FILE.exr", "output file", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+
+static const cli_command k_lut = {
+    "lut",
+    "lut --layout distance|distance-turbidity|distance-elevation --width W --max-distance-m D\n"
+    "       [--turbidity T] -o FILE.exr [flags]",
+    k_lut_flags,
+    "Texel mapping: s = max_distance_m·(i/(W−1))³ (u = cbrt(s/s_max)); rows: see aerial.h, "
+    "aerial_lut_fill.\n"
+    "Rows: scanline 0 is row 0 (T_min or elevation min: top-down, the default); --bottom-up\n"
+    "writes scanline 0 = row H−1 for loaders that put scanline 0 at the bottom (three.js\n"
+    "EXRLoader). The EXR header carries all of this (aerial.* attributes; --json prints them).\n"
+    "Shaders reproduce it with aerial_lut_uv() (bindings/shaders).\n",
+    lut_defaults};
+
 int cmd_lut(int argc, char** argv) {
   const char* cmd = "lut";
-  static const char* const flags[] = {"--turbidity",
-                                      "--height-m",
-                                      "--model",
-                                      "--camera",
-                                      "--camera-csv",
-                                      "--layout",
-                                      "--width",
-                                      "--height",
-                                      "--max-distance-m",
-                                      "--turbidity-min",
-                                      "--turbidity-max",
-                                      "--elevation-min-deg",
-                                      "--elevation-max-deg",
-                                      "--half",
-                                      "--bottom-up",
-                                      "-o",
-                                      "--json",
-                                      "--help",
-                                      NULL};
   aerial_atmosphere atm;
   aerial_lut_desc desc;
   aerial_context* ctx = NULL;
-  const char* layout = cli_flag(argc, argv, "--layout");
-  const char* out = cli_flag(argc, argv, "-o");
-  double emin = 0, emax = 90;
+  const char* layout;
+  const char* out;
+  double emin, emax;
   uint64_t bytes = 0;
   void* texels = NULL;
   int rc = 0;
   aerial_status s;
   const char* mapping;
   char row_order[160];
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial lut --turbidity T [--height-m H] [--model M] [--camera NAME | --camera-csv "
-        "FILE]\n"
-        "       --layout distance|distance-turbidity|distance-elevation --width W [--height H]\n"
-        "       --max-distance-m D [--turbidity-min A --turbidity-max B] [--elevation-min-deg E0\n"
-        "       --elevation-max-deg E1] [--half] [--bottom-up] -o FILE.exr [--json]\n"
-        "Texel mapping: s = max_distance_m·(i/(W−1))³ (u = cbrt(s/s_max)); rows: see aerial.h, "
-        "aerial_lut_fill.\n"
-        "Rows: scanline 0 is row 0 (T_min or elevation min: top-down, the default); --bottom-up\n"
-        "writes scanline 0 = row H−1 for loaders that put scanline 0 at the bottom (three.js\n"
-        "EXRLoader). The EXR header carries all of this (aerial.* attributes; --json prints them).\n"
-        "Shaders reproduce it with aerial_lut_uv() (bindings/shaders).\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
-  if ((rc = cli_parse_atmosphere(cmd, argc, argv, &atm))) return rc;
+  if ((rc = cli_begin(&k_lut, argc, argv)) != CLI_CONTINUE) return rc;
+  layout = cli_flag(argc, argv, "--layout");
+  out = cli_flag(argc, argv, "-o");
+  emin = cli_default_number("--elevation-min-deg");
+  emax = cli_default_number("--elevation-max-deg");
+  if ((rc = cli_parse_atmosphere(cmd, argc, argv, 1, &atm))) return rc;
   aerial_lut_desc_defaults(&desc);
   if (!layout)
     return cli_usage_error(

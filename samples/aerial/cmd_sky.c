@@ -18,26 +18,41 @@ static int ends_with(const char* s, const char* suffix) {
   return 1;
 }
 
+static int sky_defaults(const char* flag, char* buf, size_t cap) {
+  aerial_sky_render_desc d;
+  aerial_sky_render_desc_defaults(&d);
+  if (strcmp(flag, "--exposure") == 0) return snprintf(buf, cap, "%g", d.exposure) > 0;
+  if (strcmp(flag, "--sky-model") == 0)
+    return snprintf(buf, cap, "%s", aerial_sky_model_name(d.sky_model)) > 0;
+  if (strcmp(flag, "--ground-albedo") == 0) return snprintf(buf, cap, "%g", d.ground_albedo) > 0;
+  return 0;
+}
+
+static const cli_flag_spec k_sky_flags[] = {
+    {"--turbidity", CLI_NUMBER, "T", "turbidity of the sky", NULL, NULL},
+    {"--sun-zenith-deg", CLI_NUMBER, "Z", "sun zenith angle", NULL, NULL},
+    {"--sun-azimuth-deg", CLI_NUMBER, "A", "sun azimuth, clockwise from north", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_projection_flags),
+    {"--size", CLI_TEXT, "W[xH]", "image size in pixels (W alone: square)", NULL, NULL},
+    {"--exposure", CLI_NUMBER, "E", "linear RGB = E · XYZ (kcd/m²)", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_sky_model_flags),
+    {"-o", CLI_TEXT, "FILE", "output image (.exr linear, .png/.jpg sRGB)", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+
+static const cli_command k_sky = {
+    "sky", "sky --turbidity T --sun-zenith-deg Z --sun-azimuth-deg A --size W[xH] -o FILE [flags]",
+    k_sky_flags,
+    "Preetham sky (Eq. 6; the default) or Hosek–Wilkie 2012 (T 1–10, ground albedo 0–1, used\n"
+    "by hosek-wilkie only); EXR is linear float, PNG/JPEG sRGB 8-bit. Below the horizon is "
+    "black.\n",
+    sky_defaults};
+
 int cmd_sky(int argc, char** argv) {
   const char* cmd = "sky";
-  static const char* const flags[] = {"--turbidity",
-                                      "--sun-zenith-deg",
-                                      "--sun-azimuth-deg",
-                                      "--projection",
-                                      "--fov-deg",
-                                      "--north-deg",
-                                      "--calib",
-                                      "--size",
-                                      "--exposure",
-                                      "--sky-model",
-                                      "--ground-albedo",
-                                      "-o",
-                                      "--json",
-                                      "--help",
-                                      NULL};
   const double deg_to_rad = 3.14159265358979323846 / 180.0;
-  const char* size = cli_flag(argc, argv, "--size");
-  const char* out = cli_flag(argc, argv, "-o");
+  const char* size;
+  const char* out;
   aerial_sky_render_desc d;
   aerial_projection proj;
   aerial_image_view img;
@@ -45,19 +60,9 @@ int cmd_sky(int argc, char** argv) {
   double z = 0, a = 0, lmax = 0;
   int rc, w = 0, h = 0, is_exr;
   char* end;
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial sky --turbidity T --sun-zenith-deg Z --sun-azimuth-deg A [--projection "
-        "...]\n"
-        "       [--fov-deg F] [--north-deg A] [--calib FILE] --size W[xH] [--exposure E=0.05] -o "
-        "FILE\n"
-        "       [--sky-model preetham|hosek-wilkie] [--ground-albedo A=0.2] [--json]\n"
-        "Preetham sky (Eq. 6; the default) or Hosek–Wilkie 2012 (T 1–10, ground albedo 0–1, used\n"
-        "by hosek-wilkie only); EXR is linear float, PNG/JPEG sRGB 8-bit. Below the horizon is "
-        "black.\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
+  if ((rc = cli_begin(&k_sky, argc, argv)) != CLI_CONTINUE) return rc;
+  size = cli_flag(argc, argv, "--size");
+  out = cli_flag(argc, argv, "-o");
   aerial_sky_render_desc_defaults(&d);
   if ((rc = cli_double(cmd, argc, argv, "--turbidity", 1, &d.turbidity))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--sun-zenith-deg", 1, &z))) return rc;

@@ -1,31 +1,47 @@
 /* aerial sun: solar position (NREL SPA) for a UTC time and place, per docs/cli.md. */
 #include <stdio.h>
+#include <string.h>
 
 #include "cli.h"
 #include "commands.h"
 
+static int sun_defaults(const char* flag, char* buf, size_t cap) {
+  aerial_sun_query q;
+  aerial_sun_query_defaults(&q);
+  if (strcmp(flag, "--elevation-m") == 0) return snprintf(buf, cap, "%g", q.elevation_m) > 0;
+  if (strcmp(flag, "--pressure-mbar") == 0) return snprintf(buf, cap, "%g", q.pressure_mbar) > 0;
+  if (strcmp(flag, "--temperature-c") == 0) return snprintf(buf, cap, "%g", q.temperature_c) > 0;
+  if (strcmp(flag, "--delta-t-s") == 0) return snprintf(buf, cap, "%g", q.delta_t_s) > 0;
+  return 0;
+}
+
+static const cli_flag_spec k_sun_flags[] = {
+    {"--utc", CLI_TEXT, "TIME", "UTC time, ISO 8601 (2013-05-27T15:45:00Z)", NULL, NULL},
+    {"--lat", CLI_NUMBER, "DEG", "latitude, north positive", NULL, NULL},
+    {"--lon", CLI_NUMBER, "DEG", "longitude, east positive", NULL, NULL},
+    {"--elevation-m", CLI_NUMBER, "H", "observer elevation above sea level, metres", NULL, NULL},
+    {"--pressure-mbar", CLI_NUMBER, "P", "air pressure for refraction, millibar", NULL, NULL},
+    {"--temperature-c", CLI_NUMBER, "C", "air temperature for refraction, °C", NULL, NULL},
+    {"--delta-t-s", CLI_NUMBER, "DT", "ΔT = TT − UT, seconds", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+
+static const cli_command k_sun = {
+    "sun", "sun --utc TIME --lat DEG --lon DEG [flags]", k_sun_flags,
+    "Solar zenith (without refraction; apparent_zenith_deg with it) and azimuth (clockwise from\n"
+    "north) by the NREL SPA.\n",
+    sun_defaults};
+
 int cmd_sun(int argc, char** argv) {
   const char* cmd = "sun";
-  static const char* const flags[] = {
-      "--utc",           "--lat",       "--lon",  "--elevation-m", "--pressure-mbar",
-      "--temperature-c", "--delta-t-s", "--json", "--help",        NULL};
   const double rad_to_deg = 180.0 / 3.14159265358979323846;
-  const char* utc = cli_flag(argc, argv, "--utc");
+  const char* utc;
   aerial_sun_query q;
   aerial_sun_position pos;
   aerial_status s;
   int rc;
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial sun --utc TIME --lat DEG --lon DEG [--elevation-m H] [--pressure-mbar "
-        "P=1013.25]\n"
-        "       [--temperature-c C=12] [--delta-t-s DT=69] [--json]\n"
-        "Solar zenith (without refraction; apparent_zenith_deg with it) and azimuth (clockwise "
-        "from\n"
-        "north) by the NREL SPA. TIME is ISO 8601 UTC, e.g. 2013-05-27T15:45:00Z.\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
+  if ((rc = cli_begin(&k_sun, argc, argv)) != CLI_CONTINUE) return rc;
+  utc = cli_flag(argc, argv, "--utc");
   aerial_sun_query_defaults(&q);
   if (!utc)
     return cli_usage_error(cmd, "--utc TIME is required (ISO 8601, e.g. 2013-05-27T15:45:00Z)");

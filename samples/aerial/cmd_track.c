@@ -17,33 +17,45 @@ static double now_s(void) {
   return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+static const cli_flag_spec k_track_flags[] = {
+    CLI_FLAGS_INCLUDE(cli_projection_flags),
+    {"--sun-zenith-deg", CLI_NUMBER, "Z", "a fixed sun: zenith angle (with --sun-azimuth-deg)",
+     NULL, NULL},
+    {"--sun-azimuth-deg", CLI_NUMBER, "A", "a fixed sun: azimuth, clockwise from north", NULL,
+     NULL},
+    {"--utc-start", CLI_TEXT, "TIME", "the sun per frame from the time of frame 0 (ISO 8601)",
+     NULL, NULL},
+    {"--fps", CLI_NUMBER, "F", "frames per second (default: the video's)", NULL, NULL},
+    {"--lat", CLI_NUMBER, "DEG", "latitude, north positive (with --utc-start)", NULL, NULL},
+    {"--lon", CLI_NUMBER, "DEG", "longitude, east positive (with --utc-start)", NULL, NULL},
+    {"--elevation-m", CLI_NUMBER, "H", "observer elevation, metres (with --utc-start)", NULL,
+     NULL},
+    {"--samples", CLI_INTEGER, "N", "sky samples drawn per estimated frame", NULL, NULL},
+    {"--seed", CLI_INTEGER, "S", "random seed, a non-negative integer", "1", NULL},
+    {"--robust", CLI_TEXT, "auto|off|ransac", "outlier handling", NULL, NULL},
+    CLI_FLAGS_INCLUDE(est_model_flags),
+    CLI_FLAGS_INCLUDE(cli_json_flag),
+    CLI_FLAGS_END};
+
+static const cli_command k_track = {
+    "track",
+    "track (VIDEO | 'frames/*.png')\n"
+    "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc-start TIME --fps F --lat DEG --lon "
+    "DEG)\n"
+    "       [flags]",
+    k_track_flags,
+    "Filtered turbidity per frame; frames whose sky did not change are not re-estimated, and\n"
+    "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n"
+    "The filter runs on the attenuation T (the Preetham T that drives Γ; for Hosek–Wilkie the\n"
+    "Preetham equivalent of each frame's fit). Poor fits print 'warning: frame N: ...' lines\n"
+    "on stderr. --json prints one JSON object per frame per line.\n",
+    est_defaults};
+
 int cmd_track(int argc, char** argv) {
   const char* cmd = "track";
-  static const char* const flags[] = {"--projection",
-                                      "--fov-deg",
-                                      "--north-deg",
-                                      "--calib",
-                                      "--sun-zenith-deg",
-                                      "--sun-azimuth-deg",
-                                      "--utc-start",
-                                      "--fps",
-                                      "--lat",
-                                      "--lon",
-                                      "--elevation-m",
-                                      "--samples",
-                                      "--seed",
-                                      "--robust",
-                                      EST_MODEL_FLAGS,
-                                      "--json",
-                                      "--help",
-                                      NULL};
-  static const char* const value_flags[] = {
-      "--projection",      "--fov-deg",   "--north-deg", "--calib",  "--sun-zenith-deg",
-      "--sun-azimuth-deg", "--utc-start", "--fps",       "--lat",    "--lon",
-      "--elevation-m",     "--samples",   "--seed",      "--robust", EST_MODEL_FLAGS, NULL};
-  const char* source = cli_positional(argc, argv, value_flags);
-  const char* robust = cli_flag(argc, argv, "--robust");
-  const int json = cli_has(argc, argv, "--json");
+  const char* source;
+  const char* robust;
+  int json;
   int rc, frame_no = 0, fixed_sun, have_state = 0;
   double fps = 0, sun_zenith_deg = 0, sun_azimuth_deg = 0, utc_start = 0;
   aerial_sun_query query;
@@ -52,23 +64,10 @@ int cmd_track(int argc, char** argv) {
   aerial_tracker* tracker = NULL;
   aerial_video* video = NULL;
   aerial_status s;
-  if (cli_has(argc, argv, "--help")) {
-    printf(
-        "usage: aerial track (VIDEO | 'frames/*.png') [--projection P] [--fov-deg F] [--north-deg "
-        "N]\n"
-        "       (--sun-zenith-deg Z --sun-azimuth-deg A | --utc-start TIME --fps F --lat DEG --lon "
-        "DEG)\n"
-        "       [--samples N] [--seed S] [--robust auto|off|ransac]\n");
-    est_print_model_usage(0);
-    printf(
-        "Filtered turbidity per frame; frames whose sky did not change are not re-estimated, and\n"
-        "lut_rebuilt says when the attenuation texture must be refilled (Γ moved by > 1/1024).\n"
-        "The filter runs on the attenuation T (the Preetham T that drives Γ; for Hosek–Wilkie the\n"
-        "Preetham equivalent of each frame's fit). Poor fits print 'warning: frame N: ...' lines\n"
-        "on stderr.\n");
-    return 0;
-  }
-  if ((rc = cli_check_flags(cmd, argc, argv, flags))) return rc;
+  if ((rc = cli_begin(&k_track, argc, argv)) != CLI_CONTINUE) return rc;
+  source = cli_positional(argc, argv, &k_track);
+  robust = cli_flag(argc, argv, "--robust");
+  json = cli_has(argc, argv, "--json");
   if (!source)
     return cli_usage_error(cmd, "a VIDEO file or a quoted 'frames/*.png' pattern is required");
   fixed_sun = cli_has(argc, argv, "--sun-zenith-deg") || cli_has(argc, argv, "--sun-azimuth-deg");
@@ -79,7 +78,7 @@ int cmd_track(int argc, char** argv) {
   aerial_estimate_options_defaults(&opt);
   if ((rc = cli_int(cmd, argc, argv, "--samples", 0, &opt.sample_count))) return rc;
   {
-    double seed = 1;
+    double seed = cli_default_number("--seed");
     if ((rc = cli_double(cmd, argc, argv, "--seed", 0, &seed))) return rc;
     if (seed < 0 || seed != floor(seed))
       return cli_usage_error(cmd, "--seed: expected a non-negative integer");
@@ -95,7 +94,7 @@ int cmd_track(int argc, char** argv) {
     else
       return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
   }
-  if ((rc = est_parse_model_options(cmd, argc, argv, &opt))) return rc;
+  if ((rc = est_parse_model_options(cmd, argc, argv, 0, &opt))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--fps", 0, &fps))) return rc;
   if (cli_has(argc, argv, "--fps") && !(fps > 0))
     return cli_usage_error(cmd, "--fps %g: must be > 0", fps);

@@ -9,25 +9,29 @@
 #define EST_PI 3.14159265358979323846
 #define EST_MAX_RUNS 10000
 
-/* Flags of est_parse_model_options, for the commands' flag and value-flag lists. */
-#define EST_MODEL_FLAGS                                                                  \
-  "--sky-model", "--ground-albedo", "--circumsolar-deg", "--poor-fit-residual-rms", \
-      "--poor-fit-inlier-fraction"
-#define EST_SUN_SEARCH_FLAGS "--sun-search-deg", "--poor-fit-sun-moved-deg"
+/* Flag groups of the estimators (for CLI_FLAGS_INCLUDE), read by the parsers below:
+ * est_model_flags: --sky-model, --ground-albedo, --circumsolar-deg, --poor-fit-residual-rms,
+ *   --poor-fit-inlier-fraction (estimate, estimate-samples, track);
+ * est_sun_search_flags: --sun-search-deg, --poor-fit-sun-moved-deg (with --refine-sun);
+ * est_run_flags: --runs, --seed, --robust, --refine-sun, --refine-sun-azimuth (estimate,
+ *   estimate-samples);
+ * est_image_flags: --samples, --min-elevation-deg, --sun-exclusion-deg (estimate). */
+extern const cli_flag_spec est_model_flags[];
+extern const cli_flag_spec est_sun_search_flags[];
+extern const cli_flag_spec est_run_flags[];
+extern const cli_flag_spec est_image_flags[];
+/* The library's defaults (aerial_estimate_options_defaults) of those flags, for cli_command. */
+int est_defaults(const char* flag, char* buf, size_t cap);
 
-/* --sky-model, --ground-albedo, --circumsolar-deg, --poor-fit-residual-rms,
- * --poor-fit-inlier-fraction, --sun-search-deg, --poor-fit-sun-moved-deg into o (absent flags
- * keep o's values). 0 or an exit code. */
-int est_parse_model_options(const char* cmd, int argc, char** argv, aerial_estimate_options* o);
-/* The usage lines of those flags, with the library's defaults; with_sun_search adds the two
- * --refine-sun ones. Ends with " [--json]\n". */
-void est_print_model_usage(int with_sun_search);
+/* est_model_flags (and est_sun_search_flags when with_sun_search) into o (absent flags keep o's
+ * values). 0 or an exit code. */
+int est_parse_model_options(const char* cmd, int argc, char** argv, int with_sun_search,
+                            aerial_estimate_options* o);
 
-/* --samples, --seed, --robust, --refine-sun, --min-elevation-deg, --sun-exclusion-deg and
- * est_parse_model_options' flags into o;
+/* est_run_flags, est_sun_search_flags, est_model_flags and (when image) est_image_flags into o;
  * --runs into *runs (default 1) and --seed into *seed (default 1). 0 or an exit code. */
-int est_parse_options(const char* cmd, int argc, char** argv, aerial_estimate_options* o, int* runs,
-                      uint64_t* seed);
+int est_parse_options(const char* cmd, int argc, char** argv, int image,
+                      aerial_estimate_options* o, int* runs, uint64_t* seed);
 
 /* --sun-zenith-deg Z --sun-azimuth-deg A into *sun; *given = 0 when neither flag is present. */
 int est_parse_sun_angles(const char* cmd, int argc, char** argv, aerial_direction* sun, int* given);

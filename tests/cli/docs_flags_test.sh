@@ -1,24 +1,23 @@
 #!/usr/bin/env bash
 # Docs that cannot drift (issue 8 item 7):
-#  1. for every subcommand that `aerial help` lists, the flags its `--help` synopsis prints (the
-#     "usage:" block) and the flags of its bullet in docs/cli.md ("Subcommands ...") are the same set;
-#  2. every flag docs/cli.md lists for a subcommand is accepted by it (no "unknown flag");
+#  1. for every subcommand that `aerial help` lists, the flags of its `--help` flag table (the
+#     "flags:" block, generated from the command's one flag table, which also drives its parsing)
+#     and the flags of its bullet in docs/cli.md ("Subcommands ...") are the same set, and every
+#     flag its synopsis (the "usage:" block) names is in that table;
+#  2. every flag docs/cli.md or the table lists for a subcommand is accepted by it (no "unknown
+#     flag");
 #  3. every design document a comment or doc cites (DESIGN.md, SPEC.md, CLI.md, STYLE.md, docs/…,
 #     shared/…) exists in the repository, and every "SPEC §N" / "docs/equations.md §N" names a
 #     section of docs/equations.md.
 # $1 = path of the aerial binary.
 set -u
-A="$1"
+A="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"  # absolute: the accepted-flag runs cd away
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
 DOCS="$ROOT/docs/cli.md"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-
-# Flags accepted by a subcommand and documented, but missing from its --help (the help text is
-# fixed in the command's source; remove an entry once its --help prints the flag).
-KNOWN_HELP_GAPS="track:--calib track:--elevation-m"
 
 # flags TEXT-FILE: the distinct flags (-o, --name) in a file, one a line
 flags() { grep -oE '(^|[^A-Za-z0-9_-])(-o|--[a-z][a-z0-9-]*)' "$1" | sed -E 's/^[^-]*//' | sort -u; }
@@ -30,7 +29,14 @@ for cmd in $commands; do
   # the synopsis: the "usage:" line and the indented lines that continue it
   awk '/^usage:/ {u = 1; print; next} u && /^[ \t]/ {print; next} {u = 0}' "$T/help" > "$T/usage"
   [ -s "$T/usage" ] || { fail "$cmd --help has no usage: line"; continue; }
-  flags "$T/usage" | grep -vx -- --help > "$T/help_flags"
+  # the flag table: "flags:" and the lines "  -NAME [VALUE]  help" that follow it
+  awk '/^flags:/ {f = 1; next} f && /^  -/ {print $1; next} {f = 0}' "$T/help" |
+    grep -vx -- --help | sort -u > "$T/help_flags"
+  [ -s "$T/help_flags" ] || fail "$cmd --help has no flags: table"
+  flags "$T/usage" | grep -vx -- --help > "$T/usage_flags"
+  for f in $(comm -23 "$T/usage_flags" "$T/help_flags"); do
+    fail "aerial $cmd --help: its usage line names $f, its flag table does not"
+  done
   # docs/cli.md: the bullet "- `CMD ..." of the subcommand list, up to the next bullet or paragraph
   awk -v cmd="$cmd" '
     /^Subcommands/ {section = 1; next}
@@ -43,17 +49,16 @@ for cmd in $commands; do
     fail "aerial $cmd --help prints $f, docs/cli.md's '$cmd' entry does not"
   done
   for f in $(comm -13 "$T/help_flags" "$T/doc_flags"); do
-    case " $KNOWN_HELP_GAPS " in
-      *" $cmd:$f "*) echo "note: $cmd $f is documented and accepted but not in --help (known gap)" ;;
-      *) fail "docs/cli.md's '$cmd' entry lists $f, aerial $cmd --help does not" ;;
-    esac
+    fail "docs/cli.md's '$cmd' entry lists $f, aerial $cmd --help does not"
   done
   # accepted: the flag parser does not call it unknown (run in a scratch folder: `demo -o` writes)
   mkdir -p "$T/run" && rm -rf "$T/run"/*
-  for f in $(cat "$T/doc_flags"); do
+  for f in $(sort -u "$T/doc_flags" "$T/help_flags"); do
     [ "$cmd" = demo ] && [ "$f" = -o ] && continue  # would run the whole demo
     (cd "$T/run" && timeout 20 "$A" "$cmd" "$f" < /dev/null > /dev/null 2> "$T/err")
-    grep -q "unknown flag" "$T/err" && fail "aerial $cmd rejects $f, which docs/cli.md lists: $(cat "$T/err")"
+    rc=$?
+    grep -q "unknown flag" "$T/err" && fail "aerial $cmd rejects $f, which docs/cli.md or --help lists: $(cat "$T/err")"
+    [ $rc -ge 124 ] && fail "aerial $cmd $f: exit $rc (a crash, an internal error or a hang): $(cat "$T/err")"
   done
   echo "ok: $cmd: $(wc -l < "$T/help_flags") flags in --help and docs/cli.md"
 done

@@ -1,7 +1,7 @@
 // Fuzz target: the CLI's shared flag parser (samples/aerial/cli.c, compiled into this target; no
 // process is spawned). The input is split at NUL and newline bytes into an argv (at most 32
 // arguments, "aerial" first), then run through every parse function the subcommands use: flag
-// checking against a known list, positional lookup, --flag / --flag=value, doubles, ints, number
+// checking against a flag table (cli_begin, cli_check_flags), the generated help, positional lookup, --flag / --flag=value, doubles, ints, number
 // lists, the atmosphere, the sky model and the projection. Every call must return 0 or an exit
 // code (CLI_EXIT_USAGE / CLI_EXIT_FAILURE), never crash or read past an argument, and a value it
 // accepts must be what the range checks promise. --calib and --camera-csv values are replaced by
@@ -61,24 +61,53 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int argc = static_cast<int>(args.size());
   char** av = argv.data();
 
-  static const char* const known[] = {"--turbidity", "--height-m", "--model",  "--projection",
-                                      "--fov-deg",   "--north-deg", "--calib", "--sky-model",
+  // One flag table, as a subcommand declares it (the parse calls below are checked against it:
+  // a flag read but not declared aborts, which this target would report as a crash).
+  static const cli_flag_spec flags[] = {
+      {"--turbidity", CLI_NUMBER, "T", "turbidity", nullptr, nullptr},
+      CLI_FLAGS_INCLUDE(cli_atmosphere_flags),
+      CLI_FLAGS_INCLUDE(cli_projection_flags),
+      CLI_FLAGS_INCLUDE(cli_sky_model_flags),
+      {"--samples", CLI_INTEGER, "N", "samples", nullptr, nullptr},
+      {"--seed", CLI_INTEGER, "S", "seed", "1", nullptr},
+      {"--airlight", CLI_TEXT, "R,G,B", "airlight", nullptr, nullptr},
+      {"--size", CLI_INTEGER, "W", "size", nullptr, nullptr},
+      {"--exact", CLI_SWITCH, nullptr, "a switch", nullptr, nullptr},
+      {"-o", CLI_TEXT, "FILE", "output", nullptr, nullptr},
+      CLI_FLAGS_INCLUDE(cli_json_flag),
+      CLI_FLAGS_END};
+  static const cli_command spec = {"fuzz", "fuzz [flags]", flags, nullptr, nullptr};
+  static const char* const names[] = {"--turbidity", "--height-m", "--model", "--projection",
+                                      "--fov-deg", "--north-deg", "--calib", "--sky-model",
                                       "--ground-albedo", "--samples", "--seed", "--airlight",
-                                      "--size",      "--json",      "--help",  "-o", nullptr};
-  static const char* const value_flags[] = {"--turbidity", "--height-m", "--model", "--projection",
-                                            "--fov-deg", "--north-deg", "--calib", "--sky-model",
-                                            "--ground-albedo", "--samples", "--seed", "--airlight",
-                                            "--size", "-o", nullptr};
-  int rc = cli_check_flags("fuzz", argc, av, known);
+                                      "--size", "--exact", "-o", "--json", nullptr};
+  // cli_begin prints the help on stdout for --help: run it without the arguments then (it still
+  // makes the table current) and print the help into /dev/null instead
+  bool help = false;
+  for (int i = 1; i < argc; ++i)
+    help = help || (std::strncmp(av[i], "--help", 6) == 0 && (av[i][6] == '\0' || av[i][6] == '='));
+  int rc = cli_begin(&spec, help ? 1 : argc, av);
+  if (rc != CLI_CONTINUE && !exit_code(rc)) die("cli_begin: not an exit code", args);
+  if (help) {
+    if (std::FILE* null = std::fopen("/dev/null", "w")) {
+      cli_print_help(&spec, null);
+      std::fclose(null);
+    }
+  }
+  rc = cli_check_flags(&spec, argc, av);
   if (!exit_code(rc)) die("cli_check_flags: not an exit code", args);
 
-  const char* pos = cli_positional(argc, av, value_flags);
+  const char* pos = cli_positional(argc, av, &spec);
   if (pos) {
     bool found = false;
     for (int i = 1; i < argc; ++i) found = found || pos == av[i];
     if (!found) die("cli_positional: not one of the arguments", args);
   }
-  for (const char* const* f = known; *f; ++f) {
+  for (const char* const* f = names; *f; ++f) {
+    if (cli_find_flag(&spec, *f)->kind == CLI_SWITCH) {
+      (void)cli_has(argc, av, *f);
+      continue;
+    }
     const char* v = cli_flag(argc, av, *f);
     if (v) {
       bool inside = false;  // a pointer into one of the arguments
@@ -113,7 +142,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   aerial_atmosphere atm;
-  rc = cli_parse_atmosphere("fuzz", argc, av, &atm);
+  rc = cli_parse_atmosphere("fuzz", argc, av, 1, &atm);
   if (!exit_code(rc)) die("cli_parse_atmosphere: not an exit code", args);
   int32_t sky_model = AERIAL_SKY_MODEL_PREETHAM;
   double albedo = 0.2;

@@ -1,9 +1,15 @@
 cmake_minimum_required(VERSION 3.22)
 
-# One version source: cmake/version.h.in and the shared library's SOVERSION come from here.
+# The two version numbers, defined here only (README "Versions"; tests/abi/check_versions.cmake
+# fails when any copy disagrees):
+# - the release version (project VERSION): aerial_version_string(), aerial.pc, aerialConfigVersion,
+#   the Python wheel and the C# package;
+# - the ABI version, one integer bumped on any incompatible change of aerial.h (CHANGELOG.md says
+#   why): AERIAL_ABI_VERSION and aerial_abi_version() (cmake/version.h.in), and the shared
+#   library's SOVERSION, so the SONAME is libaerial.so.<ABI version>.
 project(aerial VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Turbidity-based aerial perspective for outdoor mixed reality")
-set(AERIAL_ABI_VERSION 1)  # bump on any incompatible change of aerial.h; CHANGELOG.md says why
+set(AERIAL_ABI_VERSION 1)
 
 include(CMakeDependentOption)
 include(FeatureSummary)
@@ -21,8 +27,8 @@ option(AERIAL_BUILD_SAMPLES "Build the aerial CLI and C samples" ON)
 option(AERIAL_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 # The Python wheel (bindings/python, scikit-build-core, which sets SKBUILD): install only libaerial,
-# as one rpath-free file aerial/_lib/libaerial.so.0 inside the package (no headers, CMake or
-# pkg-config files, no programs).
+# as one rpath-free file aerial/_lib/libaerial.so.<ABI version> inside the package (no headers,
+# CMake or pkg-config files, no programs).
 if(DEFINED SKBUILD)
   set(_aerial_wheel_default ON)
 else()
@@ -170,7 +176,9 @@ target_include_directories(aerial PUBLIC
 target_link_libraries(aerial PRIVATE aerial_core)
 target_compile_definitions(aerial PRIVATE AERIAL_BUILDING_LIBRARY=1)
 target_compile_options(aerial PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
-set_target_properties(aerial PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# SONAME libaerial.so.<ABI>; the file libaerial.so.<ABI>.<release>, e.g. libaerial.so.1.0.1.0
+set_target_properties(aerial PROPERTIES VERSION ${AERIAL_ABI_VERSION}.${PROJECT_VERSION}
+                      SOVERSION ${AERIAL_ABI_VERSION})
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   # Only aerial_* leaves the library: Debian's Ceres and glog are static archives whose symbols
   # would otherwise be exported (and clash with an application's own copies).
@@ -188,9 +196,9 @@ set_target_properties(aerial PROPERTIES INSTALL_RPATH "")
 
 # --- install -------------------------------------------------------------------------------------
 if(AERIAL_PYTHON_WHEEL)
-  # A wheel cannot hold symlinks: one real file, libaerial.so.0 (= its SONAME), no namelink.
+  # A wheel cannot hold symlinks: one real file, libaerial.so.<ABI> (= its SONAME), no namelink.
   # scikit-build-core installs into the wheel's platlib, so aerial/_lib is inside the package.
-  set_target_properties(aerial PROPERTIES VERSION ${PROJECT_VERSION_MAJOR})
+  set_target_properties(aerial PROPERTIES VERSION ${AERIAL_ABI_VERSION})
   install(TARGETS aerial LIBRARY DESTINATION aerial/_lib NAMELINK_SKIP RUNTIME DESTINATION aerial/_lib)
   if(TARGET aerial_media)
     install(TARGETS aerial_media LIBRARY DESTINATION aerial/_lib)

@@ -100,6 +100,20 @@ if(TARGET aerial_media)
   set_tests_properties(abi.media_exported_symbols PROPERTIES LABELS "c")
 endif()
 
+# One version story: the SONAME is libaerial.so.<AERIAL_ABI_VERSION>, and the header, aerial.pc,
+# the CMake package files, the Python and C# packages, CHANGELOG.md and `aerial --version` state the
+# release and ABI versions CMakeLists.txt defines (tests/abi/check_versions.cmake).
+set(_aerial_version_cli)
+if(TARGET aerial_cli)
+  set(_aerial_version_cli -DCLI=$<TARGET_FILE:aerial_cli>)
+endif()
+add_test(NAME abi.versions
+         COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:aerial> -DVERSION=${PROJECT_VERSION}
+                 -DABI=${AERIAL_ABI_VERSION} -DROOT=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DGENERATED=${AERIAL_GENERATED_DIR} ${_aerial_version_cli}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_versions.cmake)
+set_tests_properties(abi.versions PROPERTIES LABELS "c")
+
 # A lean core (issue 8 item 2): `ldd libaerial.so` printed, at most 40 entries.
 set(_aerial_media_file)
 if(TARGET aerial_media)
@@ -219,6 +233,7 @@ add_test(NAME install.tree
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -DC_COMPILER=${CMAKE_C_COMPILER}
                  -DPKG_CONFIG=${AERIAL_PKG_CONFIG} -DCLI=${_aerial_install_cli} -DVERSION=${PROJECT_VERSION}
+                 -DABI=${AERIAL_ABI_VERSION}
                  -DMEDIA=${AERIAL_WITH_MEDIA}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
 # (the consumer is not built with sanitizers: labelled "install" so the ASan job leaves it out)

@@ -7,10 +7,11 @@
 #   3. find_package(aerial): tests/install/CMakeLists.txt configured, built and run against the prefix;
 #   4. the installed `aerial` CLI runs (its $ORIGIN/../lib runtime path), also after the whole prefix
 #      is moved elsewhere, and pkg-config still resolves against the moved tree (${pcfiledir}).
+# The installed lib/libaerial.so.<ABI> (the SONAME) and aerial.pc's abi_version match ABI.
 # Variables: BUILD_DIR, SOURCE_DIR (tests/install), WORK_DIR, C_COMPILER, PKG_CONFIG (optional: the
 # pkg-config steps fail when it is missing), CLI (ON when the build installs bin/aerial), MEDIA (ON
 # when the build has the media component: lib/libaerial_media.so is installed beside libaerial and
-# the installed CLI writes a PNG through it, in place and moved).
+# the installed CLI writes a PNG through it, in place and moved), ABI (AERIAL_ABI_VERSION).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 set(noenv ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH --unset=AERIAL_LIBRARY)
@@ -33,6 +34,15 @@ foreach(f include/aerial/aerial.h include/aerial/version.h lib/pkgconfig/aerial.
     message(FATAL_ERROR "not installed: ${f}")
   endif()
 endforeach()
+# the installed library carries the ABI version: lib/libaerial.so.<ABI> (its SONAME) is installed
+if(ABI)
+  file(GLOB soname_file ${prefix}/lib*/libaerial.so.${ABI})
+  if(NOT soname_file)
+    file(GLOB found ${prefix}/lib*/libaerial.so*)
+    message(FATAL_ERROR "not installed: lib/libaerial.so.${ABI} (the SONAME for ABI ${ABI}); found: ${found}")
+  endif()
+  message(STATUS "installed ${soname_file}: ok")
+endif()
 file(MAKE_DIRECTORY ${WORK_DIR}/bin)
 set(src ${SOURCE_DIR}/consumer.c)
 
@@ -49,6 +59,13 @@ set(pc_env PKG_CONFIG_PATH=${prefix}/lib/pkgconfig PKG_CONFIG=${PKG_CONFIG} CC=$
 run("pkg-config --modversion aerial" ${CMAKE_COMMAND} -E env ${pc_env} ${PKG_CONFIG} --modversion aerial)
 if(NOT out STREQUAL "${VERSION}")
   message(FATAL_ERROR "aerial.pc says version '${out}', the project is ${VERSION}")
+endif()
+if(ABI)
+  run("pkg-config --variable=abi_version aerial" ${CMAKE_COMMAND} -E env ${pc_env} ${PKG_CONFIG}
+      --variable=abi_version aerial)
+  if(NOT out STREQUAL "${ABI}")
+    message(FATAL_ERROR "aerial.pc says abi_version '${out}', the project's ABI is ${ABI}")
+  endif()
 endif()
 run("compile with pkg-config" ${CMAKE_COMMAND} -E env ${pc_env} sh -c
     "cd '${WORK_DIR}/bin' && \"$CC\" '${src}' $(\"$PKG_CONFIG\" --cflags --libs aerial) -Wl,-rpath,$(\"$PKG_CONFIG\" --variable=libdir aerial) -o consumer_pc")

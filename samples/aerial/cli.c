@@ -16,7 +16,8 @@ static const char* match_flag(const char* arg, const char* name) {
 
 /* A negative number or list as a value ("-5", "-1,1,1", "-.5e3"): '-' then a digit or '.'. */
 static int is_negative_value(const char* a) {
-  return a[0] == '-' && (isdigit((unsigned char)a[1]) || (a[1] == '.' && isdigit((unsigned char)a[2])));
+  return a[0] == '-' &&
+         (isdigit((unsigned char)a[1]) || (a[1] == '.' && isdigit((unsigned char)a[2])));
 }
 
 /* An argument that is a flag, not a value ("--model --turbidity 3": --model has no value). */
@@ -390,8 +391,7 @@ int cli_parse_atmosphere(const char* command, int argc, char** argv, int with_tu
   int rc;
   const char* model;
   aerial_atmosphere_defaults(atm);
-  if (with_turbidity &&
-      (rc = cli_double(command, argc, argv, "--turbidity", 0, &atm->turbidity)))
+  if (with_turbidity && (rc = cli_double(command, argc, argv, "--turbidity", 0, &atm->turbidity)))
     return rc;
   if ((rc = cli_double(command, argc, argv, "--height-m", 0, &atm->observer_height_m))) return rc;
   model = cli_flag(argc, argv, "--model");
@@ -455,8 +455,7 @@ int cli_parse_sky_model(const char* command, int argc, char** argv, int32_t* sky
   } else if (cli_has(argc, argv, "--sky-model")) {
     return cli_usage_error(command, "--sky-model needs a value (preetham or hosek-wilkie)");
   }
-  if (ground_albedo &&
-      (rc = cli_double(command, argc, argv, "--ground-albedo", 0, ground_albedo)))
+  if (ground_albedo && (rc = cli_double(command, argc, argv, "--ground-albedo", 0, ground_albedo)))
     return rc;
   return 0;
 }

@@ -1,5 +1,6 @@
 /* Shared helpers of the aerial CLI: flag parsing, error reporting, JSON output.
- * Written against aerial.h only. Exit codes (docs/cli.md): 0 ok, 2 bad usage/input, 1 other failure. */
+ * Written against aerial.h only. Exit codes (docs/cli.md): 0 ok, 2 bad usage/input, 1 other
+ * failure. */
 #ifndef AERIAL_CLI_H
 #define AERIAL_CLI_H
 
@@ -26,7 +27,7 @@ typedef enum cli_kind {
 } cli_kind;
 
 typedef struct cli_flag_spec {
-  const char* name;    /* "--turbidity" or "-o"; NULL ends a table */
+  const char* name; /* "--turbidity" or "-o"; NULL ends a table */
   cli_kind kind;
   const char* metavar; /* what --help shows for the value ("T", "R,G,B"); NULL for a switch */
   const char* help;    /* one line */
@@ -34,8 +35,10 @@ typedef struct cli_flag_spec {
   const struct cli_flag_spec* group; /* CLI_INCLUDE only */
 } cli_flag_spec;
 
-#define CLI_FLAGS_END {NULL, CLI_SWITCH, NULL, NULL, NULL, NULL}
-#define CLI_FLAGS_INCLUDE(table) {"", CLI_INCLUDE, NULL, NULL, NULL, table}
+#define CLI_FLAGS_END \
+  { NULL, CLI_SWITCH, NULL, NULL, NULL, NULL }
+#define CLI_FLAGS_INCLUDE(table) \
+  { "", CLI_INCLUDE, NULL, NULL, NULL, table }
 
 typedef struct cli_command {
   const char* name;  /* the subcommand, as in error messages */
@@ -67,9 +70,10 @@ double cli_default_number(const char* name);
 /* Shared flag groups for CLI_FLAGS_INCLUDE, read by the cli_parse_* helpers below. */
 extern const cli_flag_spec cli_atmosphere_flags[]; /* --height-m, --model (not --turbidity) */
 extern const cli_flag_spec cli_camera_flags[];     /* --camera NAME, --camera-csv FILE */
-extern const cli_flag_spec cli_projection_flags[]; /* --projection, --fov-deg, --north-deg, --calib */
-extern const cli_flag_spec cli_sky_model_flags[];  /* --sky-model, --ground-albedo */
-extern const cli_flag_spec cli_json_flag[];        /* --json */
+/* --projection, --fov-deg, --north-deg, --calib */
+extern const cli_flag_spec cli_projection_flags[];
+extern const cli_flag_spec cli_sky_model_flags[]; /* --sky-model, --ground-albedo */
+extern const cli_flag_spec cli_json_flag[];       /* --json */
 
 /* Value following --name (as "--name VALUE" or "--name=VALUE"), or NULL. */
 const char* cli_flag(int argc, char** argv, const char* name);

@@ -26,8 +26,8 @@ static const cli_flag_spec k_haze_flags[] = {
     CLI_FLAGS_INCLUDE(cli_atmosphere_flags),
     CLI_FLAGS_INCLUDE(cli_camera_flags),
     {"--airlight", CLI_TEXT, "R,G,B", "airlight, linear RGB (0-1 for 8-bit images)", NULL, NULL},
-    {"--sky", CLI_TEXT, "SKYIMAGE", "measure the airlight from this sky frame's horizon band",
-     NULL, NULL},
+    {"--sky", CLI_TEXT, "SKYIMAGE", "measure the airlight from this sky frame's horizon band", NULL,
+     NULL},
     CLI_FLAGS_INCLUDE(cli_projection_flags),
     {"--sky-band-deg", CLI_NUMBER, "B", "with --sky: the horizon band's height", "10", NULL},
     CLI_FLAGS_END};
@@ -46,8 +46,8 @@ static const cli_flag_spec k_floor_flags[] = {
      NULL, NULL},
     CLI_FLAGS_END};
 
-static const cli_flag_spec k_apply_flags[] = {
-    CLI_FLAGS_INCLUDE(k_haze_flags), CLI_FLAGS_INCLUDE(k_common_flags), CLI_FLAGS_END};
+static const cli_flag_spec k_apply_flags[] = {CLI_FLAGS_INCLUDE(k_haze_flags),
+                                              CLI_FLAGS_INCLUDE(k_common_flags), CLI_FLAGS_END};
 static const cli_flag_spec k_remove_flags[] = {CLI_FLAGS_INCLUDE(k_haze_flags),
                                                CLI_FLAGS_INCLUDE(k_common_flags),
                                                CLI_FLAGS_INCLUDE(k_floor_flags), CLI_FLAGS_END};
@@ -63,9 +63,9 @@ static const cli_flag_spec k_transfer_flags[] = {
     CLI_FLAGS_INCLUDE(k_floor_flags),
     CLI_FLAGS_END};
 
-#define RENDER_NOTES                                                                              \
-  "Depth: EXR, metres (one channel or R of RGB); 0 or +inf = no geometry, left unchanged.\n"      \
-  "Airlight: linear RGB (0-1 for 8-bit images). MASK: image whose first channel is 0 where\n"     \
+#define RENDER_NOTES                                                                          \
+  "Depth: EXR, metres (one channel or R of RGB); 0 or +inf = no geometry, left unchanged.\n"  \
+  "Airlight: linear RGB (0-1 for 8-bit images). MASK: image whose first channel is 0 where\n" \
   "pixels are left alone. PNG/JPEG are 8-bit sRGB, EXR linear float; OUT by extension.\n"
 
 static const cli_command k_render[3] = {

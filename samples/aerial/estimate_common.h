@@ -30,8 +30,8 @@ int est_parse_model_options(const char* cmd, int argc, char** argv, int with_sun
 
 /* est_run_flags, est_sun_search_flags, est_model_flags and (when image) est_image_flags into o;
  * --runs into *runs (default 1) and --seed into *seed (default 1). 0 or an exit code. */
-int est_parse_options(const char* cmd, int argc, char** argv, int image,
-                      aerial_estimate_options* o, int* runs, uint64_t* seed);
+int est_parse_options(const char* cmd, int argc, char** argv, int image, aerial_estimate_options* o,
+                      int* runs, uint64_t* seed);
 
 /* --sun-zenith-deg Z --sun-azimuth-deg A into *sun; *given = 0 when neither flag is present. */
 int est_parse_sun_angles(const char* cmd, int argc, char** argv, aerial_direction* sun, int* given);

@@ -109,8 +109,9 @@ if(TARGET aerial_cli)
 endif()
 add_test(NAME abi.versions
          COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:aerial> -DVERSION=${PROJECT_VERSION}
-                 -DABI=${AERIAL_ABI_VERSION} -DROOT=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DGENERATED=${AERIAL_GENERATED_DIR} ${_aerial_version_cli}
+                 -DABI=${AERIAL_ABI_VERSION} -DROOT=${PROJECT_SOURCE_DIR}
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR} -DGENERATED=${AERIAL_GENERATED_DIR}
+                 ${_aerial_version_cli}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_versions.cmake)
 set_tests_properties(abi.versions PROPERTIES LABELS "c")
 

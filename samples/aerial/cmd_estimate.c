@@ -78,7 +78,8 @@ int est_defaults(const char* flag, char* buf, size_t cap) {
   if (strcmp(flag, "--poor-fit-sun-moved-deg") == 0)
     return snprintf(buf, cap, "%g", d.poor_fit_sun_moved_rad * k) > 0;
   if (strcmp(flag, "--samples") == 0) return snprintf(buf, cap, "%d", (int)d.sample_count) > 0;
-  if (strcmp(flag, "--robust") == 0) return snprintf(buf, cap, "%s", robust_name(d.robust_mode)) > 0;
+  if (strcmp(flag, "--robust") == 0)
+    return snprintf(buf, cap, "%s", robust_name(d.robust_mode)) > 0;
   if (strcmp(flag, "--min-elevation-deg") == 0)
     return snprintf(buf, cap, "%g", d.min_elevation_rad * k) > 0;
   if (strcmp(flag, "--sun-exclusion-deg") == 0)

@@ -71,7 +71,8 @@ if(EXISTS ${BUILD_DIR}/aerialConfigVersion.cmake)
   list(GET _parts 2 PACKAGE_FIND_VERSION_PATCH)
   include(${BUILD_DIR}/aerialConfigVersion.cmake)
   expect("aerialConfigVersion.cmake PACKAGE_VERSION" "${PACKAGE_VERSION}" "${VERSION}")
-  expect("aerialConfigVersion.cmake compatible with ${VERSION}" "${PACKAGE_VERSION_COMPATIBLE}" "TRUE")
+  expect("aerialConfigVersion.cmake compatible with ${VERSION}" "${PACKAGE_VERSION_COMPATIBLE}"
+         "TRUE")
   grab(cfg_abi ${BUILD_DIR}/aerialConfig.cmake "set\\(aerial_ABI_VERSION ([0-9]+)\\)")
   expect("aerialConfig.cmake aerial_ABI_VERSION" "${cfg_abi}" "${ABI}")
 endif()  # (not written by a wheel build)
@@ -101,6 +102,7 @@ if(CLI)
 endif()
 
 if(failures GREATER 0)
-  message(FATAL_ERROR "${failures} version mismatch(es): CMakeLists.txt says release ${VERSION}, ABI ${ABI}")
+  message(FATAL_ERROR
+          "${failures} version mismatch(es): CMakeLists.txt says release ${VERSION}, ABI ${ABI}")
 endif()
 message(STATUS "versions agree: release ${VERSION}, ABI ${ABI} (libaerial.so.${ABI})")

@@ -57,8 +57,10 @@ for cmd in $commands; do
     [ "$cmd" = demo ] && [ "$f" = -o ] && continue  # would run the whole demo
     (cd "$T/run" && timeout 20 "$A" "$cmd" "$f" < /dev/null > /dev/null 2> "$T/err")
     rc=$?
-    grep -q "unknown flag" "$T/err" && fail "aerial $cmd rejects $f, which docs/cli.md or --help lists: $(cat "$T/err")"
-    [ $rc -ge 124 ] && fail "aerial $cmd $f: exit $rc (a crash, an internal error or a hang): $(cat "$T/err")"
+    grep -q "unknown flag" "$T/err" &&
+      fail "aerial $cmd rejects $f, which docs/cli.md or --help lists: $(cat "$T/err")"
+    [ $rc -ge 124 ] &&
+      fail "aerial $cmd $f: exit $rc (a crash, an internal error or a hang): $(cat "$T/err")"
   done
   echo "ok: $cmd: $(wc -l < "$T/help_flags") flags in --help and docs/cli.md"
 done

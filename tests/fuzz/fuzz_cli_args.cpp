@@ -1,9 +1,10 @@
 // Fuzz target: the CLI's shared flag parser (samples/aerial/cli.c, compiled into this target; no
 // process is spawned). The input is split at NUL and newline bytes into an argv (at most 32
 // arguments, "aerial" first), then run through every parse function the subcommands use: flag
-// checking against a flag table (cli_begin, cli_check_flags), the generated help, positional lookup, --flag / --flag=value, doubles, ints, number
-// lists, the atmosphere, the sky model and the projection. Every call must return 0 or an exit
-// code (CLI_EXIT_USAGE / CLI_EXIT_FAILURE), never crash or read past an argument, and a value it
+// checking against a flag table (cli_begin, cli_check_flags), the generated help, positional
+// lookup, --flag / --flag=value, doubles, ints, number lists, the atmosphere, the sky model and
+// the projection. Every call must return 0 or an exit code (CLI_EXIT_USAGE / CLI_EXIT_FAILURE),
+// never crash (a parse of a flag the table lacks aborts) or read past an argument, and a value it
 // accepts must be what the range checks promise. --calib and --camera-csv values are replaced by
 // a missing file, so no input makes the parser open /dev/stdin or a FIFO and hang.
 #include <cmath>

@@ -201,9 +201,10 @@ else()
   if(TARGET aerial_media)
     install(TARGETS aerial_media LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()
-  # aerial.h includes the generated aerial/version.h: both go to <prefix>/include/aerial, so
-  # -I<prefix>/include (pkg-config --cflags aerial) is all a compile needs.
-  install(FILES capi/include/aerial/aerial.h ${AERIAL_GENERATED_DIR}/aerial/version.h
+  # aerial.h includes aerial/constants.h and the generated aerial/version.h: all go to
+  # <prefix>/include/aerial, so -I<prefix>/include (pkg-config --cflags aerial) is all a compile needs.
+  install(FILES capi/include/aerial/aerial.h capi/include/aerial/constants.h
+          ${AERIAL_GENERATED_DIR}/aerial/version.h
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aerial)
   install(EXPORT aerialTargets NAMESPACE aerial:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)
   include(CMakePackageConfigHelpers)

@@ -8,6 +8,14 @@
 using namespace aerial;
 using namespace aerial::capi;
 
+static_assert(AERIAL_WEATHER_EXCEPTIONALLY_CLEAR ==
+              static_cast<int>(WeatherClass::ExceptionallyClear));
+static_assert(AERIAL_WEATHER_VERY_CLEAR == static_cast<int>(WeatherClass::VeryClear));
+static_assert(AERIAL_WEATHER_CLEAR == static_cast<int>(WeatherClass::Clear));
+static_assert(AERIAL_WEATHER_LIGHT_HAZE == static_cast<int>(WeatherClass::LightHaze));
+static_assert(AERIAL_WEATHER_HAZE == static_cast<int>(WeatherClass::Haze));
+static_assert(AERIAL_WEATHER_FOG == static_cast<int>(WeatherClass::Fog));
+
 extern "C" {
 
 aerial_status aerial_scattering_model_from_name(const char* name, int32_t* model) {
@@ -26,10 +34,11 @@ const char* aerial_scattering_model_name(int32_t model) {
 aerial_status aerial_atmosphere_defaults(aerial_atmosphere* a) {
   AERIAL_TRY
   check_not_null(a, "atmosphere");
+  const Atmosphere c;  // core's defaults are the ABI's
   a->struct_size = sizeof(*a);
-  a->turbidity = 2.0;
-  a->observer_height_m = 0.0;
-  a->model = AERIAL_MODEL_MORALES2014;
+  a->turbidity = c.turbidity;
+  a->observer_height_m = c.observer_height_m;
+  a->model = static_cast<int32_t>(c.model);
   AERIAL_CATCH
 }
 

@@ -12,6 +12,14 @@
 using namespace aerial;
 using namespace aerial::capi;
 
+static_assert(AERIAL_LUT_DISTANCE == static_cast<int>(LutLayout::Distance));
+static_assert(AERIAL_LUT_DISTANCE_TURBIDITY == static_cast<int>(LutLayout::DistanceTurbidity));
+static_assert(AERIAL_LUT_DISTANCE_ELEVATION == static_cast<int>(LutLayout::DistanceElevation));
+static_assert(AERIAL_TEXEL_RGBA32F == static_cast<int>(TexelFormat::Rgba32f));
+static_assert(AERIAL_TEXEL_RGBA16F == static_cast<int>(TexelFormat::Rgba16f));
+static_assert(AERIAL_LUT_ROWS_TOP_DOWN == static_cast<int>(LutRowOrder::TopDown));
+static_assert(AERIAL_LUT_ROWS_BOTTOM_UP == static_cast<int>(LutRowOrder::BottomUp));
+
 namespace {
 
 void check_distances(const double* distance_m, int32_t count, double* gamma_rgb) {

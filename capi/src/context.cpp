@@ -4,10 +4,13 @@
 #include <new>
 
 #include "capi/src/firewall.hpp"
-#include "core/io/image_limits.hpp"
 #include "core/spectral/sensitivity.hpp"
 
 namespace aerial::capi {
+
+static_assert(AERIAL_MODEL_MORALES2014 == static_cast<int>(ScatteringModel::Morales2014));
+static_assert(AERIAL_MODEL_ZHAO == static_cast<int>(ScatteringModel::Zhao));
+static_assert(AERIAL_MODEL_PREETHAM1999 == static_cast<int>(ScatteringModel::Preetham1999));
 
 Atmosphere to_core_atmosphere(const aerial_atmosphere* a, const char* name) {
   check_struct(a, name);
@@ -37,10 +40,11 @@ extern "C" {
 aerial_status aerial_context_options_defaults(aerial_context_options* o) {
   AERIAL_TRY
   check_not_null(o, "options");
+  const ContextOptions c;  // core's defaults are the ABI's
   o->struct_size = sizeof(*o);
-  o->wavelength_step_nm = 5.0;
-  o->thread_count = 0;
-  o->max_image_pixels = kDefaultMaxImagePixels;
+  o->wavelength_step_nm = c.wavelength_step_nm;
+  o->thread_count = c.thread_count;
+  o->max_image_pixels = c.max_image_pixels;
   AERIAL_CATCH
 }
 

@@ -13,47 +13,40 @@ namespace aerial::capi {
 
 static_assert(AERIAL_SKY_MODEL_PREETHAM == static_cast<int>(SkyModel::Preetham));
 static_assert(AERIAL_SKY_MODEL_HOSEK_WILKIE == static_cast<int>(SkyModel::HosekWilkie));
-static_assert(AERIAL_HOSEK_TURBIDITY_MIN == kHosekTurbidityMin);
-static_assert(AERIAL_HOSEK_TURBIDITY_MAX == kHosekTurbidityMax);
-static_assert(AERIAL_DEFAULT_GROUND_ALBEDO == kDefaultGroundAlbedo);
-static_assert(AERIAL_SKY_TURBIDITY_MIN == kSkyTurbidityMin);
-static_assert(AERIAL_SKY_TURBIDITY_MAX == kSkyTurbidityMax);
-static_assert(AERIAL_ESTIMATE_RANSAC_SKIPPED == kEstimateRansacSkipped);
-static_assert(AERIAL_ESTIMATE_RANSAC_USED == kEstimateRansacUsed);
-static_assert(AERIAL_ESTIMATE_SUN_REFINED == kEstimateSunRefined);
-static_assert(AERIAL_ESTIMATE_AT_BOUND == kEstimateAtBound);
-static_assert(AERIAL_ESTIMATE_AIRLIGHT_SET == kEstimateAirlightSet);
-static_assert(AERIAL_ESTIMATE_POOR_FIT == kEstimatePoorFit);
-static_assert(AERIAL_ESTIMATE_HIGH_RESIDUAL == kEstimateHighResidual);
-static_assert(AERIAL_ESTIMATE_FEW_INLIERS == kEstimateFewInliers);
-static_assert(AERIAL_ESTIMATE_SUN_MOVED == kEstimateSunMoved);
-static_assert(AERIAL_ESTIMATE_NO_STRUCTURE == kEstimateNoStructure);
+// The ABI has one seed, for the sampler and the fit: their defaults must agree.
+static_assert(SkySamplerOptions{}.seed == TurbidityEstimateOptions{}.seed);
+// The domain bounds, the default albedo and the AERIAL_ESTIMATE_* flags need no assert: core
+// defines them from aerial/constants.h.
+static_assert(AERIAL_TERMINATION_CONVERGED == static_cast<int>(FitTermination::Converged));
+static_assert(AERIAL_TERMINATION_NO_CONVERGENCE == static_cast<int>(FitTermination::NoConvergence));
+static_assert(AERIAL_TERMINATION_FAILURE == static_cast<int>(FitTermination::Failure));
 static_assert(AERIAL_ROBUST_AUTO == static_cast<int>(RobustMode::Auto));
 static_assert(AERIAL_ROBUST_OFF == static_cast<int>(RobustMode::Off));
 static_assert(AERIAL_ROBUST_RANSAC == static_cast<int>(RobustMode::Ransac));
 
 aerial_estimate_options estimate_options_defaults() {
-  constexpr double kDeg = M_PI / 180.0;
   aerial_estimate_options o;
   std::memset(&o, 0, sizeof o);
   o.struct_size = sizeof o;
-  o.sample_count = 100;
-  o.seed = 1;
-  o.robust_mode = AERIAL_ROBUST_AUTO;
-  o.ransac_iterations = 50;
-  o.ransac_threshold = 0.05;
-  o.refine_sun = 0;
-  o.min_elevation_rad = 5 * kDeg;
-  o.sun_exclusion_rad = 5 * kDeg;
-  o.saturation_level = 0.98;
-  o.dark_level = 0.002;
-  o.turbidity_min = 0;  // the sky model's bounds
-  o.turbidity_max = 0;
-  o.luminance_weights[0] = 0.2126;
-  o.luminance_weights[1] = 0.7152;
-  o.luminance_weights[2] = 0.0722;
-  o.sky_mask = nullptr;
-  const TurbidityEstimateOptions core;  // core's defaults are the ABI's
+  // core's defaults are the ABI's: the sampler's and the estimator's option structs
+  const SkySamplerOptions sampler;
+  o.sample_count = sampler.sample_count;
+  o.min_elevation_rad = sampler.min_elevation_rad;
+  o.sun_exclusion_rad = sampler.sun_exclusion_rad;
+  o.saturation_level = sampler.saturation_level;
+  o.dark_level = sampler.dark_level;
+  for (int i = 0; i < 3; ++i) o.luminance_weights[i] = sampler.luminance_weights[i];
+  o.sky_mask = nullptr;  // sampler.mask: no mask
+  const TurbidityEstimateOptions core;
+  o.seed = core.seed;  // the sampler and the fit share the ABI's one seed
+  o.robust_mode = static_cast<int32_t>(core.robust_mode);
+  o.ransac_iterations = core.ransac_iterations;
+  o.ransac_threshold = core.ransac_threshold;
+  o.refine_sun = !core.refine_sun         ? AERIAL_REFINE_SUN_OFF
+                 : core.refine_sun_zenith ? AERIAL_REFINE_SUN_FULL
+                                          : AERIAL_REFINE_SUN_AZIMUTH;
+  o.turbidity_min = core.turbidity_min;  // 0: the sky model's bounds
+  o.turbidity_max = core.turbidity_max;
   o.sky_model = static_cast<int32_t>(core.sky_model);
   o.ground_albedo = core.ground_albedo;
   o.sun_search_rad = core.sun_search_rad;
@@ -68,7 +61,7 @@ aerial_estimate_result estimate_result_defaults() {
   aerial_estimate_result r;
   std::memset(&r, 0, sizeof r);
   r.struct_size = sizeof r;
-  r.termination = AERIAL_TERMINATION_FAILURE;
+  r.termination = static_cast<int32_t>(TurbidityEstimate{}.termination);  // Failure
   return r;
 }
 

@@ -10,6 +10,14 @@
 
 namespace aerial::capi {
 
+static_assert(AERIAL_PROJECTION_FISHEYE_EQUIDISTANT ==
+              static_cast<int>(ProjectionKind::FisheyeEquidistant));
+static_assert(AERIAL_PROJECTION_FISHEYE_EQUISOLID ==
+              static_cast<int>(ProjectionKind::FisheyeEquisolid));
+static_assert(AERIAL_PROJECTION_EQUIRECTANGULAR ==
+              static_cast<int>(ProjectionKind::Equirectangular));
+static_assert(AERIAL_PROJECTION_KANNALA_BRANDT == static_cast<int>(ProjectionKind::KannalaBrandt));
+
 namespace {
 struct KindName {
   int32_t kind;
@@ -25,12 +33,15 @@ aerial_projection projection_defaults() {
   aerial_projection p;
   std::memset(&p, 0, sizeof p);
   p.struct_size = sizeof p;
-  p.kind = AERIAL_PROJECTION_FISHEYE_EQUIDISTANT;
-  p.fov_rad = M_PI;
-  p.north_rad = 0;
-  const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  std::memcpy(p.camera_matrix, I, sizeof I);
-  std::memcpy(p.rotation, I, sizeof I);
+  const Projection c;  // core's defaults are the ABI's
+  p.kind = static_cast<int32_t>(c.kind);
+  p.width = c.width;
+  p.height = c.height;
+  p.fov_rad = c.fov_rad;
+  p.north_rad = c.north_rad;
+  for (int i = 0; i < 9; ++i) p.camera_matrix[i] = c.camera_matrix[i];
+  for (int i = 0; i < 4; ++i) p.distortion[i] = c.distortion[i];
+  for (int i = 0; i < 9; ++i) p.rotation[i] = c.rotation[i];
   return p;
 }
 

@@ -141,17 +141,21 @@ extern "C" {
 aerial_status aerial_render_options_defaults(aerial_render_options* o) {
   AERIAL_TRY
   check_not_null(o, "options");
+  const RenderOptions c;  // core's defaults are the ABI's
   *o = aerial_render_options{};
   o->struct_size = sizeof(*o);
-  o->exact = 0;
-  o->thread_count = 0;
-  for (int i = 0; i < 3; ++i) o->airlight_rgb[i] = o->target_airlight_rgb[i] = 1.0;
-  o->airlight_ring_rgb = nullptr;
-  o->airlight_ring_count = 0;
+  o->exact = c.exact ? 1 : 0;
+  o->thread_count = c.thread_count;
+  for (int i = 0; i < 3; ++i) {
+    o->airlight_rgb[i] = c.airlight_rgb[i];
+    o->target_airlight_rgb[i] = c.target_airlight_rgb[i];
+  }
+  o->airlight_ring_rgb = nullptr;  // c.airlight_ring_rgb, c.view_azimuth, c.mask: none
+  o->airlight_ring_count = c.airlight_ring_count;
   o->view_azimuth = nullptr;
   o->mask = nullptr;
-  o->remove_gamma_floor = 0.05;
-  o->remove_fail_below_floor = 0;
+  o->remove_gamma_floor = c.remove_gamma_floor;
+  o->remove_fail_below_floor = c.fail_below_floor ? 1 : 0;
   AERIAL_CATCH
 }
 

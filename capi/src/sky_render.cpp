@@ -12,13 +12,14 @@ aerial_sky_render_desc desc_defaults() {
   aerial_sky_render_desc d;
   std::memset(&d, 0, sizeof d);
   d.struct_size = sizeof d;
-  d.turbidity = 2.5;
-  d.sun.zenith_rad = M_PI / 4;
-  d.sun.azimuth_rad = M_PI;
-  d.exposure = 0.05;
-  d.projection = nullptr;
-  d.sky_model = AERIAL_SKY_MODEL_PREETHAM;
-  d.ground_albedo = AERIAL_DEFAULT_GROUND_ALBEDO;
+  const SkyRenderParams c;  // core's defaults are the ABI's
+  d.turbidity = c.turbidity;
+  d.sun.zenith_rad = c.sun.zenith_rad;
+  d.sun.azimuth_rad = c.sun.azimuth_rad;
+  d.exposure = c.exposure;
+  d.projection = nullptr;  // the image's size, fisheye defaults
+  d.sky_model = static_cast<int32_t>(c.sky_model);
+  d.ground_albedo = c.ground_albedo;
   return d;
 }
 }  // namespace

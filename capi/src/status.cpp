@@ -6,6 +6,16 @@
 #include "capi/src/firewall.hpp"
 
 namespace aerial::capi {
+
+static_assert(AERIAL_PIXEL_RGB8 == static_cast<int>(PixelFormat::RGB8));
+static_assert(AERIAL_PIXEL_RGBA8 == static_cast<int>(PixelFormat::RGBA8));
+static_assert(AERIAL_PIXEL_BGR8 == static_cast<int>(PixelFormat::BGR8));
+static_assert(AERIAL_PIXEL_RGB32F == static_cast<int>(PixelFormat::RGB32F));
+static_assert(AERIAL_PIXEL_RGBA32F == static_cast<int>(PixelFormat::RGBA32F));
+static_assert(AERIAL_PIXEL_R32F == static_cast<int>(PixelFormat::R32F));
+static_assert(AERIAL_PIXEL_R8 == static_cast<int>(PixelFormat::R8));
+// transfer is translated by name (AERIAL_TRANSFER_SRGB → Transfer::Srgb), not cast
+
 namespace {
 thread_local std::string t_last_error;
 }

@@ -13,10 +13,14 @@ aerial_sun_query query_defaults() {
   aerial_sun_query q;
   std::memset(&q, 0, sizeof q);
   q.struct_size = sizeof q;
-  q.elevation_m = 0;
-  q.pressure_mbar = 1013.25;
-  q.temperature_c = 12;
-  q.delta_t_s = 69.0;
+  const SolarQuery c;  // core's defaults are the ABI's
+  q.unix_time_s = c.unix_time_s;
+  q.latitude_deg = c.latitude_deg;
+  q.longitude_deg = c.longitude_deg;
+  q.elevation_m = c.elevation_m;
+  q.pressure_mbar = c.pressure_mbar;
+  q.temperature_c = c.temperature_c;
+  q.delta_t_s = c.delta_t_s;
   return q;
 }
 }  // namespace

@@ -6,11 +6,19 @@
 #include <cstdint>
 #include <memory>
 
+#include "core/io/image_limits.hpp"
 #include "core/render/render_cache.hpp"
 #include "core/spectral/grid.hpp"
 #include "core/spectral/sensitivity.hpp"
 
 namespace aerial {
+
+// A context's settings and their defaults (aerial_context_options_defaults copies these).
+struct ContextOptions {
+  double wavelength_step_nm = 5.0;  // integration step over 380–780 nm; must divide 400
+  int thread_count = 0;             // worker threads for image kernels; 0: all cores
+  std::int64_t max_image_pixels = kDefaultMaxImagePixels;  // the decoders' pixel limit
+};
 
 class Context {
  public:

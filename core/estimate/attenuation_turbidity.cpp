@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/estimate/sky_shape.hpp"
+#include "core/estimate/turbidity_estimator.hpp"
 #include "core/estimate/turbidity_fit.hpp"
 #include "core/sky/hosek_wilkie.hpp"
 #include "core/sky/perez.hpp"
@@ -14,7 +15,7 @@
 namespace aerial {
 namespace {
 
-constexpr double kCircumsolarRad = 10.0 * M_PI / 180.0;  // as the estimator's default
+constexpr double kCircumsolarRad = TurbidityEstimateOptions{}.circumsolar_rad;  // the estimator's
 constexpr double kMaxViewZenithRad = 85.0 * M_PI / 180.0;
 constexpr double kEquivalenceTurbidityMax = 12.0;
 

@@ -28,7 +28,7 @@
 
 namespace aerial {
 
-constexpr std::uint32_t kEstimateNoStructure = 0x200u;  // the C ABI's AERIAL_ESTIMATE_NO_STRUCTURE
+constexpr std::uint32_t kEstimateNoStructure = AERIAL_ESTIMATE_NO_STRUCTURE;  // aerial/constants.h
 
 constexpr int kMinDirectionsPerParameter = 4;
 // Relative noise assumed for samples given without σ (explicit samples): a spread of log luminance

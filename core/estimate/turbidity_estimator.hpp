@@ -37,6 +37,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
 #include "core/common/direction.hpp"
 #include "core/estimate/turbidity_fit.hpp"
 #include "core/sky/sky_model.hpp"
@@ -45,16 +46,20 @@ namespace aerial {
 
 enum class RobustMode { Auto = 0, Off = 1, Ransac = 2 };
 
-// Same bit values as the C ABI's AERIAL_ESTIMATE_* flags (static_assert'ed in capi).
-constexpr std::uint32_t kEstimateRansacSkipped = 0x1u;
-constexpr std::uint32_t kEstimateRansacUsed = 0x2u;
-constexpr std::uint32_t kEstimateSunRefined = 0x4u;
-constexpr std::uint32_t kEstimateAtBound = 0x8u;
-constexpr std::uint32_t kEstimateAirlightSet = 0x10u;
-constexpr std::uint32_t kEstimatePoorFit = 0x20u;       // any of the three below, or at bound
-constexpr std::uint32_t kEstimateHighResidual = 0x40u;  // residual RMS > poor_fit_residual_rms
-constexpr std::uint32_t kEstimateFewInliers = 0x80u;  // inlier fraction < poor_fit_inlier_fraction
-constexpr std::uint32_t kEstimateSunMoved = 0x100u;   // refined sun > poor_fit_sun_moved_rad away
+// The C ABI's AERIAL_ESTIMATE_* flags (aerial/constants.h, their one definition).
+constexpr std::uint32_t kEstimateRansacSkipped = AERIAL_ESTIMATE_RANSAC_SKIPPED;
+constexpr std::uint32_t kEstimateRansacUsed = AERIAL_ESTIMATE_RANSAC_USED;
+constexpr std::uint32_t kEstimateSunRefined = AERIAL_ESTIMATE_SUN_REFINED;
+constexpr std::uint32_t kEstimateAtBound = AERIAL_ESTIMATE_AT_BOUND;
+constexpr std::uint32_t kEstimateAirlightSet = AERIAL_ESTIMATE_AIRLIGHT_SET;
+// any of the three below, or at bound
+constexpr std::uint32_t kEstimatePoorFit = AERIAL_ESTIMATE_POOR_FIT;
+// residual RMS > poor_fit_residual_rms
+constexpr std::uint32_t kEstimateHighResidual = AERIAL_ESTIMATE_HIGH_RESIDUAL;
+// inlier fraction < poor_fit_inlier_fraction
+constexpr std::uint32_t kEstimateFewInliers = AERIAL_ESTIMATE_FEW_INLIERS;
+// refined sun > poor_fit_sun_moved_rad away
+constexpr std::uint32_t kEstimateSunMoved = AERIAL_ESTIMATE_SUN_MOVED;
 
 constexpr double kDegree = M_PI / 180.0;
 

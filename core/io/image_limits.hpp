@@ -11,9 +11,11 @@
 #include <cstdint>
 #include <string>
 
+#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
+
 namespace aerial {
 
-constexpr std::int64_t kDefaultMaxImagePixels = std::int64_t{1} << 27;
+constexpr std::int64_t kDefaultMaxImagePixels = AERIAL_DEFAULT_MAX_IMAGE_PIXELS;
 
 constexpr std::int64_t kMaxImagePixelsLimit = std::int64_t{1} << 32;
 

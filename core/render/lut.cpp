@@ -260,6 +260,11 @@ std::array<double, 3> sample_lut(const LutDesc& d, const void* texels, double di
   return out;
 }
 
+// kLutTurbidityEpsilon as the text of its one definition, AERIAL_LUT_TURBIDITY_EPSILON ("0.25")
+#define AERIAL_LUT_EPS_TEXT_(x) #x
+#define AERIAL_LUT_EPS_TEXT_OF(x) AERIAL_LUT_EPS_TEXT_(x)
+#define AERIAL_LUT_EPS_TEXT AERIAL_LUT_EPS_TEXT_OF(AERIAL_LUT_TURBIDITY_EPSILON)
+
 std::string lut_mapping_string(const LutDesc& d) {
   const std::string u = "u=cbrt(s/s_max) (column i: s=s_max*(i/(W-1))^3)";
   switch (d.layout) {
@@ -267,7 +272,8 @@ std::string lut_mapping_string(const LutDesc& d) {
       return "cbrt-distance: " + u;
     case LutLayout::DistanceTurbidity:
       return "cbrt-distance/log-turbidity: " + u +
-             "; v=ln(1+(T-T_min)/eps)/ln(1+(T_max-T_min)/eps), eps=0.25 (row j: v=j/(H-1)); "
+             "; v=ln(1+(T-T_min)/eps)/ln(1+(T_max-T_min)/eps), eps=" AERIAL_LUT_EPS_TEXT
+             " (row j: v=j/(H-1)); "
              "texture coords ((u*(W-1)+0.5)/W, (v*(H-1)+0.5)/H)";
     case LutLayout::DistanceElevation:
       return "cbrt-distance/sqrt-elevation: " + u +

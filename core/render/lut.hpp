@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <string>
 
+#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
 #include "core/atmosphere/atmosphere.hpp"
 #include "core/spectral/grid.hpp"
 
@@ -29,7 +30,7 @@ enum class TexelFormat { Rgba32f = 0, Rgba16f = 1 };
 // put scanline 0 at the bottom, v = 1, such as three.js's EXRLoader).
 enum class LutRowOrder { TopDown = 0, BottomUp = 1 };
 
-constexpr double kLutTurbidityEpsilon = 0.25;
+constexpr double kLutTurbidityEpsilon = AERIAL_LUT_TURBIDITY_EPSILON;
 
 struct LutDesc {
   LutLayout layout = LutLayout::Distance;

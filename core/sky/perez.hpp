@@ -14,10 +14,12 @@
 
 #include <array>
 
+#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
+
 namespace aerial {
 
-constexpr double kSkyTurbidityMin = 1.7;
-constexpr double kSkyTurbidityMax = 25.0;
+constexpr double kSkyTurbidityMin = AERIAL_SKY_TURBIDITY_MIN;
+constexpr double kSkyTurbidityMax = AERIAL_SKY_TURBIDITY_MAX;
 constexpr double kMinCosZenith = 1e-3;  // ~89.94°: below, exp(B / cos θ) is clamped
 
 struct PerezCoefficients {

@@ -1,6 +1,6 @@
 // The sky models the library can fit and render, and their domains. One definition of each
-// constant: capi exports them through aerial.h (static_assert'ed there) and the estimator's
-// defaults come from here.
+// bound: aerial/constants.h (the C ABI's macros, exported through aerial.h); the constexprs here
+// are defined from those, and the estimator's defaults come from here.
 //
 // Preetham et al. 1999 (docs/equations.md §2; the paper's model, the default) and Hosek & Wilkie 2012
 // (docs/equations.md §6). Their turbidities are different quantities (docs/sky_models.md): Γ (Eq. 17) is
@@ -8,15 +8,19 @@
 // core/estimate/attenuation_turbidity.hpp before it drives attenuation.
 #pragma once
 
+#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
+
 namespace aerial {
 
 enum class SkyModel { Preetham = 0, HosekWilkie = 1 };
 
-constexpr double kHosekTurbidityMin = 1.0;  // the tables' range (Hosek & Wilkie 2012, Sect. 5)
-constexpr double kHosekTurbidityMax = 10.0;
+// the tables' range (Hosek & Wilkie 2012, Sect. 5)
+constexpr double kHosekTurbidityMin = AERIAL_HOSEK_TURBIDITY_MIN;
+constexpr double kHosekTurbidityMax = AERIAL_HOSEK_TURBIDITY_MAX;
 constexpr double kHosekAlbedoMin = 0.0;
 constexpr double kHosekAlbedoMax = 1.0;
-constexpr double kDefaultGroundAlbedo = 0.2;  // grass/soil; Kider's roof site, docs/equations.md §6's fit
+// grass/soil; Kider's roof site, docs/equations.md §6's fit
+constexpr double kDefaultGroundAlbedo = AERIAL_DEFAULT_GROUND_ALBEDO;
 
 // "preetham" or "hosek-wilkie" (the CLI's and the JSON's spelling); nullptr for other values.
 const char* sky_model_name(SkyModel model);

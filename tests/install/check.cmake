@@ -27,7 +27,7 @@ function(run what)  # run(WHAT COMMAND...): fails the test with its output unles
 endfunction()
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(f include/aerial/aerial.h include/aerial/version.h lib/pkgconfig/aerial.pc
+foreach(f include/aerial/aerial.h include/aerial/constants.h include/aerial/version.h lib/pkgconfig/aerial.pc
           lib/cmake/aerial/aerialConfig.cmake)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")

@@ -23,8 +23,11 @@ from . import _native as N
 from .errors import InvalidArgumentError
 from .sky import as_direction, hosek_wilkie_xyz, luminance_ratio, sky_model_from
 
-_DEFAULT_RANSAC_THRESHOLD = 0.05
-_DEFAULT_CIRCUMSOLAR_RAD = math.radians(10.0)
+
+
+def _estimate_option_default(name: str) -> float:
+    """The library's default of an aerial_estimate_options field (its *_defaults() function)."""
+    return float(getattr(N.defaults(N.EstimateOptions_c, "aerial_estimate_options_defaults"), name))
 
 
 def _gamma(theta, azimuth, sun):
@@ -65,9 +68,11 @@ def fit_samples(result: Any, directions: ArrayLike, luminance: ArrayLike,
         raise InvalidArgumentError("luminance: every value must be finite and > 0")
     s = as_direction(sun if sun is not None else result.sun, "sun")
     opts = result.options or {}
-    threshold = max(float(opts.get("ransac_threshold", _DEFAULT_RANSAC_THRESHOLD)),
-                    3.0 * float(result.model_sigma))
-    circumsolar_rad = float(opts.get("circumsolar_rad", _DEFAULT_CIRCUMSOLAR_RAD))
+    threshold = opts["ransac_threshold"] if "ransac_threshold" in opts else \
+        _estimate_option_default("ransac_threshold")
+    threshold = max(float(threshold), 3.0 * float(result.model_sigma))
+    circumsolar_rad = float(opts["circumsolar_rad"] if "circumsolar_rad" in opts else
+                            _estimate_option_default("circumsolar_rad"))
     model = sky_model_from(result.sky_model)
     theta, azimuth = d[:, 0], d[:, 1]
     gamma = _gamma(theta, azimuth, s)

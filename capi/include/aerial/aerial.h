@@ -29,6 +29,8 @@
 #include <stdint.h>
 
 #include "aerial/version.h" /* generated: AERIAL_VERSION_MAJOR/MINOR/PATCH, AERIAL_ABI_VERSION */
+#include "aerial/constants.h" /* the numeric constants (bounds, defaults, flags): one definition,
+                                  used by the library's core too */
 
 #if defined(_WIN32)
 #if defined(AERIAL_BUILDING_LIBRARY)
@@ -144,9 +146,8 @@ typedef struct aerial_direction {
 
 /* Domain of the Preetham fit used here: T ∈ [AERIAL_SKY_TURBIDITY_MIN, AERIAL_SKY_TURBIDITY_MAX]
  * (below 1.7 the Perez luminance F turns negative at the zenith; see core/sky/perez.hpp),
- * view and sun above the horizon (θ < π/2). Outside it calls return AERIAL_ERROR_OUT_OF_DOMAIN. */
-#define AERIAL_SKY_TURBIDITY_MIN 1.7
-#define AERIAL_SKY_TURBIDITY_MAX 25.0
+ * view and sun above the horizon (θ < π/2). Outside it calls return AERIAL_ERROR_OUT_OF_DOMAIN.
+ * AERIAL_SKY_TURBIDITY_MIN (1.7) and _MAX (25.0) are defined in aerial/constants.h. */
 
 /* Relative luminance Y(view)/Y(reference) = F(θ,γ)/F(θ_ref,γ_ref) (Eq. 6 and 9: Y_z cancels). */
 AERIAL_API aerial_status aerial_sky_luminance_ratio(double turbidity, aerial_direction sun,
@@ -171,10 +172,9 @@ typedef enum aerial_sky_model {
 } aerial_sky_model;
 
 /* Hosek–Wilkie domain: T ∈ [AERIAL_HOSEK_TURBIDITY_MIN, AERIAL_HOSEK_TURBIDITY_MAX], ground albedo
- * ∈ [0, 1], sun elevation ∈ [0, π/2]. Outside it calls return AERIAL_ERROR_OUT_OF_DOMAIN. */
-#define AERIAL_HOSEK_TURBIDITY_MIN 1.0
-#define AERIAL_HOSEK_TURBIDITY_MAX 10.0
-#define AERIAL_DEFAULT_GROUND_ALBEDO 0.2
+ * ∈ [0, 1], sun elevation ∈ [0, π/2]. Outside it calls return AERIAL_ERROR_OUT_OF_DOMAIN.
+ * AERIAL_HOSEK_TURBIDITY_MIN (1.0), _MAX (10.0) and AERIAL_DEFAULT_GROUND_ALBEDO (0.2) are defined
+ * in aerial/constants.h. */
 
 /* "preetham" or "hosek-wilkie"; NULL for an unknown value. */
 AERIAL_API const char* aerial_sky_model_name(int32_t sky_model);
@@ -333,8 +333,8 @@ AERIAL_API aerial_status aerial_lut_size_bytes(const aerial_lut_desc* desc, uint
  *     distance-turbidity: T_j = T_min + ε·((1 + (T_max − T_min)/ε)^v − 1), ε = AERIAL_LUT_TURBIDITY_EPSILON,
  *                         i.e. v = ln(1 + (T − T_min)/ε) / ln(1 + (T_max − T_min)/ε);
  *     distance-elevation: w(α_j) = w(α_min) + (w(α_max) − w(α_min))·v, w(α) = sign(α)·sqrt(|α|/(π/2)).
- *   A bilinear sampler at normalised coordinates ((u·(W−1) + 0.5)/W, (v·(H−1) + 0.5)/H) returns Γ. */
-#define AERIAL_LUT_TURBIDITY_EPSILON 0.25
+ *   A bilinear sampler at normalised coordinates ((u·(W−1) + 0.5)/W, (v·(H−1) + 0.5)/H) returns Γ.
+ * AERIAL_LUT_TURBIDITY_EPSILON (0.25) is defined in aerial/constants.h. */
 AERIAL_API aerial_status aerial_lut_fill(const aerial_context* context,
                                          const aerial_atmosphere* atmosphere,
                                          const aerial_lut_desc* desc, void* texels,
@@ -435,8 +435,8 @@ AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_
  * (aerial_context_image_load, aerial_context_video_open) use the context's limit instead. Default 2^27 = 134217728 pixels
  * (AERIAL_DEFAULT_MAX_IMAGE_PIXELS): a 16384×8192 equirectangular frame fits, its RGBA float decode
  * stays ≤ 2 GiB, and a small file claiming 20000×20000 (4·10^8) pixels is refused at once.
- * max_pixels in [1, 2^32]; 0 restores the default. */
-#define AERIAL_DEFAULT_MAX_IMAGE_PIXELS 134217728
+ * max_pixels in [1, 2^32]; 0 restores the default. AERIAL_DEFAULT_MAX_IMAGE_PIXELS is defined in
+ * aerial/constants.h. */
 AERIAL_API aerial_status aerial_set_max_image_pixels(int64_t max_pixels);
 AERIAL_API aerial_status aerial_get_max_image_pixels(int64_t* max_pixels);
 /* Allocate a zeroed image of a format (free with aerial_image_free). */
@@ -565,23 +565,9 @@ typedef enum aerial_termination {
   AERIAL_TERMINATION_FAILURE = 2         /* T is not usable */
 } aerial_termination;
 
-/* Flags in aerial_estimate_result.flags */
-#define AERIAL_ESTIMATE_RANSAC_SKIPPED 0x1u  /* auto mode: clean fit had no outliers */
-#define AERIAL_ESTIMATE_RANSAC_USED 0x2u
-#define AERIAL_ESTIMATE_SUN_REFINED 0x4u
-#define AERIAL_ESTIMATE_AT_BOUND 0x8u        /* T ended on the domain bound */
-#define AERIAL_ESTIMATE_AIRLIGHT_SET 0x10u   /* airlight_rgb was measured */
-#define AERIAL_ESTIMATE_POOR_FIT 0x20u       /* do not trust T: one of the three below, or AT_BOUND */
-#define AERIAL_ESTIMATE_HIGH_RESIDUAL 0x40u  /* residual_rms > options.poor_fit_residual_rms */
-#define AERIAL_ESTIMATE_FEW_INLIERS 0x80u    /* inliers < poor_fit_inlier_fraction of the fitted */
-#define AERIAL_ESTIMATE_SUN_MOVED 0x100u     /* the refined sun is > poor_fit_sun_moved_rad away */
-/* The sky has no usable structure (POOR_FIT is set too): fewer than 4 distinct directions per
- * fitted parameter (T, scale, + the sun's angles when refined), a log-luminance spread within 2σ of
- * the samples' noise (uniform sky), neighbouring directions differing as much as any two
- * (per-pixel noise), or σ_T not finite / wider than the bounds. Then turbidity_sigma =
- * attenuation_turbidity_sigma = +inf, termination = NO_CONVERGENCE, the status stays OK and
- * aerial_last_error() gives the reason. */
-#define AERIAL_ESTIMATE_NO_STRUCTURE 0x200u
+/* Flags in aerial_estimate_result.flags: AERIAL_ESTIMATE_RANSAC_SKIPPED, _RANSAC_USED, _SUN_REFINED,
+ * _AT_BOUND, _AIRLIGHT_SET, _POOR_FIT, _HIGH_RESIDUAL, _FEW_INLIERS, _SUN_MOVED and _NO_STRUCTURE,
+ * defined (and explained) in aerial/constants.h. */
 
 /* Values of aerial_estimate_options.refine_sun */
 #define AERIAL_REFINE_SUN_OFF 0

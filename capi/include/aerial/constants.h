@@ -1,0 +1,52 @@
+/*
+ * aerial — the numeric constants of the C ABI (domain bounds, defaults, result flags).
+ *
+ * Included by aerial.h (include that, not this); installed with it. C99, macros only: no types,
+ * no functions. This file is the one definition of each value: the library's core defines its
+ * constexprs from these macros (core/sky/perez.hpp, core/sky/sky_model.hpp, core/render/lut.hpp,
+ * core/io/image_limits.hpp, core/estimate/turbidity_estimator.hpp, estimate_quality.hpp), and
+ * tests/abi/single_definition_test.py fails when one of the values is typed again in core/,
+ * capi/src/ or bindings/. The bindings' and shaders' copies are checked against the header by
+ * bindings/python/tests/test_header_bindings.py.
+ */
+/* clang-format off: laid out by hand, like aerial.h. */
+#ifndef AERIAL_CONSTANTS_H
+#define AERIAL_CONSTANTS_H
+
+/* Domain of the Preetham fit used here: T ∈ [AERIAL_SKY_TURBIDITY_MIN, AERIAL_SKY_TURBIDITY_MAX]
+ * (below 1.7 the Perez luminance F turns negative at the zenith; see core/sky/perez.hpp),
+ * view and sun above the horizon (θ < π/2). Outside it calls return AERIAL_ERROR_OUT_OF_DOMAIN. */
+#define AERIAL_SKY_TURBIDITY_MIN 1.7
+#define AERIAL_SKY_TURBIDITY_MAX 25.0
+
+/* Hosek–Wilkie domain: T ∈ [AERIAL_HOSEK_TURBIDITY_MIN, AERIAL_HOSEK_TURBIDITY_MAX], ground albedo
+ * ∈ [0, 1], sun elevation ∈ [0, π/2]. Outside it calls return AERIAL_ERROR_OUT_OF_DOMAIN. */
+#define AERIAL_HOSEK_TURBIDITY_MIN 1.0
+#define AERIAL_HOSEK_TURBIDITY_MAX 10.0
+#define AERIAL_DEFAULT_GROUND_ALBEDO 0.2
+
+/* ε of the distance-turbidity LUT rows (aerial_lut_fill in aerial.h gives the mapping). */
+#define AERIAL_LUT_TURBIDITY_EPSILON 0.25
+
+/* Default pixel limit of the image decoders, 2^27 (aerial_set_max_image_pixels in aerial.h). */
+#define AERIAL_DEFAULT_MAX_IMAGE_PIXELS 134217728
+
+/* Flags in aerial_estimate_result.flags */
+#define AERIAL_ESTIMATE_RANSAC_SKIPPED 0x1u  /* auto mode: clean fit had no outliers */
+#define AERIAL_ESTIMATE_RANSAC_USED 0x2u
+#define AERIAL_ESTIMATE_SUN_REFINED 0x4u
+#define AERIAL_ESTIMATE_AT_BOUND 0x8u        /* T ended on the domain bound */
+#define AERIAL_ESTIMATE_AIRLIGHT_SET 0x10u   /* airlight_rgb was measured */
+#define AERIAL_ESTIMATE_POOR_FIT 0x20u       /* do not trust T: one of the three below, or AT_BOUND */
+#define AERIAL_ESTIMATE_HIGH_RESIDUAL 0x40u  /* residual_rms > options.poor_fit_residual_rms */
+#define AERIAL_ESTIMATE_FEW_INLIERS 0x80u    /* inliers < poor_fit_inlier_fraction of the fitted */
+#define AERIAL_ESTIMATE_SUN_MOVED 0x100u     /* the refined sun is > poor_fit_sun_moved_rad away */
+/* The sky has no usable structure (POOR_FIT is set too): fewer than 4 distinct directions per
+ * fitted parameter (T, scale, + the sun's angles when refined), a log-luminance spread within 2σ of
+ * the samples' noise (uniform sky), neighbouring directions differing as much as any two
+ * (per-pixel noise), or σ_T not finite / wider than the bounds. Then turbidity_sigma =
+ * attenuation_turbidity_sigma = +inf, termination = NO_CONVERGENCE, the status stays OK and
+ * aerial_last_error() gives the reason. */
+#define AERIAL_ESTIMATE_NO_STRUCTURE 0x200u
+
+#endif /* AERIAL_CONSTANTS_H */

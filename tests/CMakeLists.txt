@@ -74,7 +74,8 @@ if(AERIAL_CLANG_14 AND AERIAL_PROBE_PYTHON)
             ${AERIAL_PROBE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/abi/header_model.py
             --build ${PROJECT_BINARY_DIR} --fields-header ${_aerial_probe_dir}/probe_fields.h
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/abi/header_model.py
-            ${PROJECT_SOURCE_DIR}/capi/include/aerial/aerial.h ${AERIAL_GENERATED_DIR}/aerial/version.h
+            ${PROJECT_SOURCE_DIR}/capi/include/aerial/aerial.h
+            ${PROJECT_SOURCE_DIR}/capi/include/aerial/constants.h ${AERIAL_GENERATED_DIR}/aerial/version.h
     COMMENT "struct-size probe tables from the AST of aerial.h")
   target_sources(c_struct_size_probe_test PRIVATE ${_aerial_probe_dir}/probe_fields.h)
   target_include_directories(c_struct_size_probe_test PRIVATE ${_aerial_probe_dir})
@@ -83,6 +84,15 @@ else()
   target_compile_definitions(c_struct_size_probe_test PRIVATE AERIAL_PROBE_NO_MODEL)
 endif()
 set_tests_properties(c.struct_size_probe_test PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# No default, bound or enum value is written twice (issue 9): the grep over core/, capi/src and
+# bindings/ for the header's constants and documented defaults, from the header model (clang-14).
+# Without clang-14 or python3 it fails, saying so.
+add_test(NAME abi.single_definition
+         COMMAND ${CMAKE_COMMAND} -E env AERIAL_CLANG=${AERIAL_CLANG_14} CC=${CMAKE_C_COMPILER}
+                 ${AERIAL_PROBE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/abi/single_definition_test.py
+                 --build ${PROJECT_BINARY_DIR})
+set_tests_properties(abi.single_definition PROPERTIES LABELS "c")
 
 # The public header compiles as strict C99 on its own.
 add_library(aerial_header_c99 OBJECT abi/header_c99.c)

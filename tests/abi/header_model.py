@@ -23,6 +23,7 @@ $CC or cc.
 
 import argparse
 import json
+import math
 import os
 import re
 import shutil
@@ -31,8 +32,11 @@ import sys
 import tempfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-INCLUDE = os.path.join(REPO, "capi", "include")
-HEADER = os.path.join(INCLUDE, "aerial", "aerial.h")
+# AERIAL_CHECK_HEADER: model another copy of aerial.h (its folder's aerial/ siblings included), to
+# show that a check fails on a broken copy (docs/abi_checks.md).
+HEADER = os.path.abspath(os.environ.get("AERIAL_CHECK_HEADER") or
+                         os.path.join(REPO, "capi", "include", "aerial", "aerial.h"))
+INCLUDE = os.path.dirname(os.path.dirname(HEADER))
 
 
 class ModelError(RuntimeError):
@@ -168,9 +172,14 @@ def ast_model(generated):
                 # the text between the previous field and this one: an "appended" comment marks
                 # the first field added after the struct's first ABI version
                 between = header_bytes[prev_end:begin].decode("utf-8", "replace")
+                if fields:
+                    fields[-1]["comment"] = _trailing_comment(between)
                 fields.append({"name": f["name"], "type": f["type"]["qualType"],
                                "appended_here": "appended" in between})
                 prev_end = _offset(f["range"]["end"])
+            if fields:
+                rest = header_bytes[prev_end:_offset(node["range"]["end"])]
+                fields[-1]["comment"] = _trailing_comment(rest.decode("utf-8", "replace"))
             structs.append({"name": name, "fields": fields})
             if name in opaque:
                 opaque.remove(name)
@@ -193,6 +202,17 @@ def ast_model(generated):
     for e in enums:
         e["typedef"] = typedef_of.get(e["name"])
     return functions, structs, enums, opaque
+
+
+def _trailing_comment(text):
+    """The /* ... */ comment that follows a field on its own line (text: from the end of the
+    field's name to the next declaration), without the delimiters; "" when there is none. A
+    comment on a line of its own (an "--- appended ---" note) belongs to no field."""
+    start = text.find("/*")
+    if start < 0 or "\n" in text[:start]:
+        return ""
+    end = text.find("*/", start)
+    return text[start + 2:end].strip() if end >= 0 else ""
 
 
 def _find_value(node):
@@ -290,6 +310,92 @@ def constants(model):
     for e in model["enums"]:
         for c in e["constants"]:
             out[c["name"]] = c["value"]
+    return out
+
+
+# ------------------------------------------------------------------------------------------------
+# The "Default X" comments of the struct fields: documentation, checked against the library by
+# bindings/python/tests/test_header_defaults.py and used by tests/abi/single_definition_test.py.
+# ------------------------------------------------------------------------------------------------
+# Words a comment may use for a vector value. Rec.709: the Y row of the BT.709 RGB→XYZ matrix
+# (ITU-R BT.709-6 Table 3), the luminance weights a linear sRGB camera has.
+VALUE_WORDS = {"Rec.709": (0.2126, 0.7152, 0.0722)}
+
+def _number(tok):
+    """A number as the comments write it: 5, 1013.25, π, 5°, 0.25°, π/2, 1/1024, 2^27."""
+    tok = tok.strip()
+    deg = tok.endswith("°")
+    if deg:
+        tok = tok[:-1]
+    m = re.fullmatch(r"([0-9.]+(?:[eE][+-]?\d+)?|π)(?:\s*([/^])\s*([0-9.]+|π))?", tok)
+    if not m:
+        return None
+    a = math.pi if m.group(1) == "π" else float(m.group(1))
+    if m.group(2):
+        b = math.pi if m.group(3) == "π" else float(m.group(3))
+        a = a / b if m.group(2) == "/" else a ** b
+    return a * math.pi / 180 if deg else a
+
+
+NUMBER = r"(?:[0-9.]+(?:[eE][+-]?\d+)?|π)(?:\s*[/^]\s*(?:[0-9.]+|π))?°?"
+
+
+def enum_of(field_type, model):
+    base = parse_type(field_type)["base"]
+    return next((e for e in model["enums"] if base in (e["name"], e["typedef"])), None)
+
+
+def parse_default(text, field, model):
+    """The value a `Default ...` comment states: a number, a tuple, or None (not understood)."""
+    consts = constants(model)
+    t = " ".join(text.split())
+    m = re.match(r"zenith (%s), azimuth (%s)" % (NUMBER, NUMBER), t)
+    if m:
+        return (_number(m.group(1)), _number(m.group(2)))
+    if t.startswith("identity"):
+        return (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+    m = re.match(r"\(([^)]*)\)", t)
+    if m:
+        parts = [_number(p) for p in m.group(1).split(",")]
+        return tuple(parts) if None not in parts else None
+    for word, value in VALUE_WORDS.items():
+        if t.startswith(word):
+            return value
+    m = re.match(NUMBER, t)
+    if m:
+        return _number(m.group(0))
+    m = re.match(r"[A-Za-z][\w-]*", t)
+    if not m:
+        return None
+    word = m.group(0)
+    if word in consts:
+        return consts[word]
+    # an enumerator named by its suffix or its lower-case spelling, in the field's enum (the
+    # comment names it: "aerial_scattering_model. Default MORALES2014"), else in any enum/macro
+    suffix = "_" + word.upper().replace("-", "_")
+    enum = enum_of(field["type"], model)
+    named = re.match(r"(aerial_\w+)\.", " ".join(field["comment"].split()))
+    if enum is None and named:
+        enum = next((e for e in model["enums"] if named.group(1) in (e["name"], e["typedef"])),
+                    None)
+    pool = {c["name"]: c["value"] for c in enum["constants"]} if enum else consts
+    family = re.match(r"(AERIAL_\w+_)\*", " ".join(field["comment"].split()))
+    if enum is None and family:  # "AERIAL_REFINE_SUN_*: ... Default OFF"
+        pool = {n: v for n, v in consts.items() if n.startswith(family.group(1))}
+    hits = [v for n, v in pool.items() if n.endswith(suffix)]
+    if len(hits) == 1:
+        return hits[0]
+    return None
+
+
+def documented_defaults(model):
+    """(struct, field, text after "Default", its value or None when not understood) for every
+    field whose trailing comment states a Default."""
+    out = []
+    for s in model["structs"]:
+        for f in s["fields"]:
+            for m in re.finditer(r"\bDefault\b\s*(.*)", f.get("comment", ""), flags=re.S):
+                out.append((s, f, m.group(1), parse_default(m.group(1), f, model)))
     return out
 
 

@@ -36,3 +36,21 @@ def pytest_report_header(config):
     except Exception as e:  # reported by the tests themselves
         lib = "not found (%s)" % type(e).__name__
     return "aerial package: %s; libaerial: %s" % (os.path.dirname(aerial.__file__), lib)
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "aerial_requires(*symbols): the libaerial exports the test "
+                            "needs; a missing one fails the test (support.requires)")
+
+
+def pytest_runtest_setup(item):
+    """A test marked with support.requires(...) fails, naming them, when libaerial lacks one of
+    the exports it needs (issue 9: a dropped export must not pass CI as a skip)."""
+    import pytest
+    from support import missing_exports
+
+    symbols = [s for mark in item.iter_markers("aerial_requires") for s in mark.args]
+    missing = missing_exports(symbols)
+    if missing:
+        pytest.fail("libaerial does not export: " + ", ".join(sorted(set(missing))),
+                    pytrace=False)

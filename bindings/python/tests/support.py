@@ -1,4 +1,5 @@
-"""Shared test helpers: symbol-presence skips and an independent numpy model of docs/equations.md §1 and Eq. 17.
+"""Shared test helpers: the exports a test needs (a missing one fails the test) and an
+independent numpy model of docs/equations.md §1 and Eq. 17.
 
 Nothing here calls the library for physics: the constants and formulas are re-typed from
 docs/equations.md §1 and §4 (paper Eq. 3, 4, 10–14, 17) and the spectral tables are read from
@@ -16,10 +17,23 @@ REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..")
 SPECTRAL_DATA = os.path.join(REPO, "core", "spectral", "data")
 
 
+def missing_exports(symbols):
+    """The symbols, of those given, that the loaded libaerial does not export."""
+    return [s for s in symbols if not aerial.has_symbol(s)]
+
+
 def requires(*symbols):
-    """Skip unless libaerial exports every symbol (so the test runs by itself once implemented)."""
-    missing = [s for s in symbols if not aerial.has_symbol(s)]
-    return pytest.mark.skipif(bool(missing), reason="not in libaerial yet: " + ", ".join(missing))
+    """The exports a test needs. A missing one FAILS the test (conftest.py's setup hook names the
+    missing symbols): a dropped export is a failure, never a skip (issue 9). Use as a decorator or
+    as a module's `pytestmark`."""
+    return pytest.mark.aerial_requires(*symbols)
+
+
+def require_exports(*symbols):
+    """In a test body: fail, naming them, unless libaerial exports every symbol."""
+    missing = missing_exports(symbols)
+    if missing:
+        pytest.fail("libaerial does not export: " + ", ".join(missing), pytrace=False)
 
 
 # ------------------------------------------------------------------------------------------------

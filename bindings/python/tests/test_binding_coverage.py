@@ -10,7 +10,7 @@ import pytest
 
 import aerial
 from aerial import _native as N
-from support import REPO, requires
+from support import REPO, require_exports
 
 HEADER = os.path.join(REPO, "capi", "include", "aerial", "aerial.h")
 CSHARP = os.path.join(REPO, "bindings", "csharp", "Runtime", "Native", "AerialNative.cs")
@@ -50,11 +50,12 @@ def header_structs():
 
 
 def test_exported_symbols_are_declared():
-    """Whatever the library exports is in the header (so the binding can reach it)."""
-    fns = set(header_functions())
-    for name in fns:
-        aerial.has_symbol(name)  # loads the library; must not raise
-    assert aerial.has_symbol("aerial_version_string")
+    """Every function of the header is exported by the loaded libaerial (a dropped export fails,
+    naming it). The other direction, exports absent from the header, is check_exports.cmake's."""
+    fns = header_functions()
+    assert len(fns) > 60
+    missing = [name for name in fns if not aerial.has_symbol(name)]
+    assert not missing, "header functions libaerial does not export: %s" % missing
 
 
 STRUCTS = [
@@ -108,8 +109,7 @@ def test_every_header_struct_has_a_ctypes_mirror_in_header_order():
 def test_struct_size_matches_library(fn, struct):
     """*_defaults() sets struct_size = sizeof(the C struct): equal to the ctypes size, so the
     ctypes layout has every field of the header (an appended field would show here)."""
-    if not aerial.has_symbol(fn):
-        pytest.skip("not in libaerial yet: " + fn)
+    require_exports(fn)  # a missing export fails, naming it
     s = struct()
     s.struct_size = 0
     status = N.LIB.function(fn)(ctypes.byref(s))

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import aerial
+from support import require_exports
 from aerial.images import View
 
 # float64 → float32 rounds each input once: results agree to float32 rounding of the inputs.
@@ -133,8 +134,7 @@ def test_attenuation_and_lut_float64_and_lists(ctx):
 
 
 def test_lut_write_exr_converts_float64_texels(ctx, tmp_path):
-    if not aerial.has_symbol("aerial_lut_write_exr"):
-        pytest.skip("no EXR writer")
+    require_exports("aerial_lut_write_exr")  # declared in aerial.h: missing is a failure
     t = aerial.lut(width=16, turbidity=3.0, context=ctx)
     try:
         aerial.lut_write_exr(tmp_path / "a.exr", t, width=16)

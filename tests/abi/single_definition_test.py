@@ -241,8 +241,12 @@ def scan_defaults(model, files, hits):
             continue  # zero: the "unset" value everywhere (memset); not a definition to find
         field = spelling_regex(f["name"]).pattern
         deg = re.match(r"\s*([0-9.]+)°", " ".join(text.split()))
-        alternatives = [r"(?P<deg>%s)" % d for d in degree_expressions(float(deg.group(1)))] \
-            if deg else []
+        exprs = degree_expressions(float(deg.group(1))) if deg else []
+        if not isinstance(value, tuple) and close(float(first), math.pi):
+            exprs.append(r"M_PI(?!\s*/)|Math\.PI(?!\s*/)|np\.pi(?!\s*/)|math\.pi(?!\s*/)")
+        if not isinstance(value, tuple) and close(float(first), math.pi / 2):
+            exprs.append(r"M_PI_2\b|(?:M_PI|Math\.PI|np\.pi|math\.pi)\s*/\s*2(?:\.0*)?(?![\d.])")
+        alternatives = ["(?P<deg>%s)" % "|".join(exprs)] if exprs else []
         rx = re.compile(field + r"\s*(?:=|\{|:)\s*\{?\s*(?:" +
                         "|".join(alternatives + [r"(?P<lit>%s)" % LITERAL.pattern]) + r")")
         # an enum-valued default: the enumerator (or macro) of that value assigned to the field
@@ -255,8 +259,8 @@ def scan_defaults(model, files, hits):
             for no, line in enumerate(lines, 1):
                 hit = False
                 for m in (rx.finditer(line) if not named else ()):
-                    if m.group("lit") is None and deg:
-                        hit = True  # N * kDegree, N * M_PI / 180
+                    if m.group("lit") is None and exprs:
+                        hit = True  # N * kDegree, N * M_PI / 180, M_PI, M_PI / 2
                     elif m.group("lit") is not None:
                         lit = literal_values(m.group("lit"))
                         hit = hit or bool(lit and close(lit[0], float(first)))

@@ -23,6 +23,7 @@ TEST_PACKAGES=(
   glslang-tools libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   python3 python3-venv
   clang-14   # tests/abi/header_model.py: the header's AST for the bindings' checks
+  clang-format-14   # .ci/format.sh: the formatting check
 )
 
 case "${1:-}" in

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's test command: set up, build, and run every suite — C++ (GoogleTest), C (ABI tests,
-# exported-symbol check), CLI contract tests, Python, shaders, C#, the Python wheel (.ci/wheel.sh:
+# exported-symbol check), the formatting check, CLI contract tests, Python, shaders, C#, the Python wheel (.ci/wheel.sh:
 # built, installed into its own venv, called and tested outside the checkout) — then the ASan/UBSan
 # build of the native tests and the fuzz targets' regression run. Exits non-zero if anything fails.
 # Python runs in the venv that .ci/venv.sh makes (${AERIAL_VENV:-build/venv}); set
@@ -11,6 +11,8 @@ echo "== set-up (system packages, Python test venv)"
 bash .ci/setup.sh
 # The CLI tests' Python (sun_pvlib_test needs numpy/pandas/pvlib) is the venv's, through CMake.
 python="$(bash .ci/venv.sh)"
+echo "== formatting (clang-format --dry-run -Werror on core, capi, tests, bench, samples)"
+bash .ci/format.sh
 echo "== build (tests and benchmarks on; Python for the CLI tests: $python)"
 bash .ci/build.sh -DBUILD_TESTING=ON -DAERIAL_BUILD_BENCH=ON -DAERIAL_PYTHON="$python"
 

@@ -97,8 +97,8 @@ BENCHMARK(BM_EstimateFrame)
     ->Unit(benchmark::kMicrosecond);
 
 // Hosek–Wilkie against Preetham in the same run (issue 7: goal ≤ 2×): the same 1920×1080 8-bit
-// fisheye, each model's own sky (T = 5, Hosek–Wilkie albedo 0.2) estimated with that model, N = 100,
-// robust auto, sun refinement off / full (zenith and azimuth) / azimuth only.
+// fisheye, each model's own sky (T = 5, Hosek–Wilkie albedo 0.2) estimated with that model, N =
+// 100, robust auto, sun refinement off / full (zenith and azimuth) / azimuth only.
 struct ModelFrames {
   Frames preetham_sky;  // the default frames: Preetham, T = 5
   std::vector<unsigned char> hw8;

@@ -59,15 +59,15 @@ aerial_status aerial_context_create(const aerial_context_options* options,
   if (options) {
     constexpr std::size_t kV1 = offsetof(aerial_context_options, thread_count) + sizeof(int32_t);
     check_struct(options, "options", kV1);
-    o = read_struct(options, d, {kV1, offsetof(aerial_context_options, max_image_pixels) +
-                                          sizeof(int64_t)});
+    o = read_struct(options, d,
+                    {kV1, offsetof(aerial_context_options, max_image_pixels) + sizeof(int64_t)});
   }
   *context = new aerial_context(o.wavelength_step_nm, o.thread_count, o.max_image_pixels);
   AERIAL_CATCH
 }
 
 aerial_status aerial_context_max_image_pixels(const aerial_context* context,
-                                             int64_t* max_image_pixels) {
+                                              int64_t* max_image_pixels) {
   AERIAL_TRY
   const Context& c = to_core_context(context, "context");
   check_not_null(max_image_pixels, "max_image_pixels");

@@ -41,7 +41,8 @@ aerial_status write_result(const TurbidityEstimate& e, const std::array<double, 
                                                      " samples): the result is not usable");
   // AERIAL_ESTIMATE_NO_STRUCTURE: the status stays OK, aerial_last_error() says why.
   if (!structure_note.empty())
-    return set_error(AERIAL_OK, "turbidity estimate has no usable sky structure: " + structure_note);
+    return set_error(AERIAL_OK,
+                     "turbidity estimate has no usable sky structure: " + structure_note);
   return AERIAL_OK;
 }
 
@@ -81,8 +82,8 @@ aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
   ImageView mask;
   const SkySamplerOptions so = to_core_sampler_options(o, &mask);
   const FrameEstimate fe = estimate_turbidity_frame(frame, projector, s, so, co);
-  return write_result(fe.estimate, fe.airlight_set ? &fe.airlight_rgb : nullptr,
-                      fe.structure_note, result);
+  return write_result(fe.estimate, fe.airlight_set ? &fe.airlight_rgb : nullptr, fe.structure_note,
+                      result);
   AERIAL_CATCH
 }
 

@@ -1,12 +1,12 @@
 // Image load/save helpers for C callers (the CLI and samples need no other library).
 #include "core/io/image_io.hpp"
-#include "core/io/jpeg_check.hpp"
 
 #include <cstdlib>
 #include <cstring>
 
 #include "capi/src/context.hpp"
 #include "capi/src/firewall.hpp"
+#include "core/io/jpeg_check.hpp"
 
 namespace aerial::capi {
 

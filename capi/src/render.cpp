@@ -57,8 +57,9 @@ void translate_options(const aerial_render_options* options, Options* out) {
       fail(ErrorKind::InvalidArgument, "options->airlight_rgb[", i, "] = ", o.airlight_rgb[i],
            ": must be ≤ FLT_MAX (3.4e38; the kernels compute in float)");
     if (std::isfinite(o.target_airlight_rgb[i]) && o.target_airlight_rgb[i] > FLT_MAX)
-      fail(ErrorKind::InvalidArgument, "options->target_airlight_rgb[", i, "] = ",
-           o.target_airlight_rgb[i], ": must be ≤ FLT_MAX (3.4e38; the kernels compute in float)");
+      fail(ErrorKind::InvalidArgument, "options->target_airlight_rgb[", i,
+           "] = ", o.target_airlight_rgb[i],
+           ": must be ≤ FLT_MAX (3.4e38; the kernels compute in float)");
   }
   if (std::isfinite(o.remove_gamma_floor) && o.remove_gamma_floor > 0 &&
       o.remove_gamma_floor < kMinGammaFloor)
@@ -96,10 +97,10 @@ void check_report(const aerial_render_report* report) {
 
 // Shared body of aerial_apply and aerial_remove: translate, run `op` (a core kernel), report.
 template <typename Op>
-void run_single_atmosphere(Op op, const aerial_context* context, const aerial_atmosphere* atmosphere,
-                           const aerial_image_view* src, const aerial_image_view* depth,
-                           aerial_image_view* dst, const aerial_render_options* options,
-                           aerial_render_report* report) {
+void run_single_atmosphere(Op op, const aerial_context* context,
+                           const aerial_atmosphere* atmosphere, const aerial_image_view* src,
+                           const aerial_image_view* depth, aerial_image_view* dst,
+                           const aerial_render_options* options, aerial_render_report* report) {
   const Context& ctx = to_core_context(context, "context");
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   const ImageView s = to_core_image(src, "src");
@@ -172,7 +173,8 @@ aerial_status aerial_apply(const aerial_context* context, const aerial_atmospher
                            aerial_image_view* dst, const aerial_render_options* options,
                            aerial_render_report* report) {
   AERIAL_TRY
-  run_single_atmosphere(apply_aerial_perspective, context, atmosphere, src, depth, dst, options, report);
+  run_single_atmosphere(apply_aerial_perspective, context, atmosphere, src, depth, dst, options,
+                        report);
   AERIAL_CATCH
 }
 
@@ -181,7 +183,8 @@ aerial_status aerial_remove(const aerial_context* context, const aerial_atmosphe
                             aerial_image_view* dst, const aerial_render_options* options,
                             aerial_render_report* report) {
   AERIAL_TRY
-  run_single_atmosphere(remove_aerial_perspective, context, atmosphere, src, depth, dst, options, report);
+  run_single_atmosphere(remove_aerial_perspective, context, atmosphere, src, depth, dst, options,
+                        report);
   AERIAL_CATCH
 }
 

@@ -99,14 +99,14 @@ ImageView to_core_image(const aerial_image_view* v, const char* name) {
     const std::uint64_t limit = static_cast<std::uint64_t>(PTRDIFF_MAX) - row_bytes;
     const std::uintptr_t base = reinterpret_cast<std::uintptr_t>(v->data);
     std::uint64_t span = 0;
-    const bool overflow =
-        rows_before_last != 0 &&
-        static_cast<std::uint64_t>(v->stride_bytes) > limit / rows_before_last;
-    if (!overflow) span = static_cast<std::uint64_t>(v->stride_bytes) * rows_before_last + row_bytes;
+    const bool overflow = rows_before_last != 0 &&
+                          static_cast<std::uint64_t>(v->stride_bytes) > limit / rows_before_last;
+    if (!overflow)
+      span = static_cast<std::uint64_t>(v->stride_bytes) * rows_before_last + row_bytes;
     if (overflow || span > UINTPTR_MAX - base)
       fail(ErrorKind::InvalidArgument, name, "->stride_bytes = ", v->stride_bytes,
-           ": stride × (height − 1) + width × ", bpp, " overflows the address space (height = ",
-           v->height, ")");
+           ": stride × (height − 1) + width × ", bpp,
+           " overflows the address space (height = ", v->height, ")");
   }
   const bool is_float_format = v->format == AERIAL_PIXEL_RGB32F ||
                                v->format == AERIAL_PIXEL_RGBA32F || v->format == AERIAL_PIXEL_R32F;

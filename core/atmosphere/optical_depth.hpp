@@ -1,5 +1,5 @@
-// Optical depth along a straight path from the observer (docs/equations.md §1, Eq. 2 integrated for an
-// exponential atmosphere):  t(s) = β(h0) · H · (1 − exp(−s·sin α / H)) / sin α  per component,
+// Optical depth along a straight path from the observer (docs/equations.md §1, Eq. 2 integrated for
+// an exponential atmosphere):  t(s) = β(h0) · H · (1 − exp(−s·sin α / H)) / sin α  per component,
 // → β(h0)·s as α → 0. Negative α (looking down) uses the same formula.
 #pragma once
 

@@ -24,9 +24,9 @@ double beta_rayleigh_per_m(double wavelength_nm, double height_m, ScatteringMode
   return beta;
 }
 
-// c(T) (docs/equations.md §1): Morales2014 (0.65T − 0.65)e-16, so β_M(T = 1) = 0 exactly (Eq. 5: T = 1 is a
-// molecular atmosphere); Zhao (0.6544T − 0.6510)e-18; Preetham1999 as printed, (…)e-16 — 100×
-// what his authors' code effectively uses (documented baseline, not a typo here).
+// c(T) (docs/equations.md §1): Morales2014 (0.65T − 0.65)e-16, so β_M(T = 1) = 0 exactly (Eq. 5: T
+// = 1 is a molecular atmosphere); Zhao (0.6544T − 0.6510)e-18; Preetham1999 as printed, (…)e-16 —
+// 100× what his authors' code effectively uses (documented baseline, not a typo here).
 double mie_concentration(double T, ScatteringModel model) {
   switch (model) {
     case ScatteringModel::Morales2014:

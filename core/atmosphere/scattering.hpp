@@ -1,12 +1,13 @@
-// Rayleigh and Mie scattering coefficients (paper Sect. 2.1, 4; Eq. 3, 4, 10–14; docs/equations.md §1).
-// λ in metres inside the formulas; β in m⁻¹.
+// Rayleigh and Mie scattering coefficients (paper Sect. 2.1, 4; Eq. 3, 4, 10–14; docs/equations.md
+// §1). λ in metres inside the formulas; β in m⁻¹.
 #pragma once
 
 #include "core/atmosphere/atmosphere.hpp"
 
 namespace aerial {
 
-// Constants (docs/equations.md §1). Exact = defined by the model; fitted = chosen by the paper's authors.
+// Constants (docs/equations.md §1). Exact = defined by the model; fitted = chosen by the paper's
+// authors.
 constexpr double kAirRefractiveIndex = 1.0003;         // n, visible band (Preetham 1999)
 constexpr double kMolecularDensity_per_m3 = 2.545e25;  // N, standard atmosphere
 constexpr double kDepolarization = 0.035;              // p_n, air

@@ -1,6 +1,7 @@
 // Frame capture from system cameras through libcamera, in the media component (libaerial_media.so,
 // built with libcamera when AERIAL_WITH_LIBCAMERA finds it).
-// Without the component or libcamera every call throws ErrorKind::Unsupported naming what is missing.
+// Without the component or libcamera every call throws ErrorKind::Unsupported naming what is
+// missing.
 #pragma once
 
 #include <string>

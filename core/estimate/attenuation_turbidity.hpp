@@ -1,17 +1,17 @@
 // The turbidity that drives attenuation (Γ, Eq. 17) for an estimate of either sky model.
 //
-// Γ is defined through Preetham's turbidity: β_M(T) (docs/equations.md §1) was calibrated by the paper against
-// Preetham's T. Hosek–Wilkie's T is a different quantity (on the measured morning of data/kider a
-// Hosek–Wilkie fit gives T ≈ 5.4 where Preetham gives 2.2; Hosek–Wilkie skies of T = 2–8 look like
-// Preetham skies of T ≈ 1.8–2.5). The conversion used here is the Preetham T whose sky best matches
-// the Hosek–Wilkie sky: the estimator's own log-luminance fit (turbidity_fit.hpp, Preetham) of the
-// noise-free Hosek–Wilkie luminance at the same sun and albedo, over kEquivalenceDirections spread
-// evenly over the sky (a Fibonacci hemisphere, zenith < 85°, the circumsolar cap left out as the
-// estimator leaves it out). A fixed, even set, not the estimate's own samples: a misfit model's
-// best T depends on which directions are fitted, so over a camera's ~100 random pixels it would move
-// with every sample draw (most at high T), noise no filter should see. The evidence
-// (docs/sky_models.md, tests/capi/kider_golden_test.cpp): on the 15 measured captures the two
-// models' attenuation turbidities agree within 0.15 on every capture.
+// Γ is defined through Preetham's turbidity: β_M(T) (docs/equations.md §1) was calibrated by the
+// paper against Preetham's T. Hosek–Wilkie's T is a different quantity (on the measured morning of
+// data/kider a Hosek–Wilkie fit gives T ≈ 5.4 where Preetham gives 2.2; Hosek–Wilkie skies of T =
+// 2–8 look like Preetham skies of T ≈ 1.8–2.5). The conversion used here is the Preetham T whose
+// sky best matches the Hosek–Wilkie sky: the estimator's own log-luminance fit (turbidity_fit.hpp,
+// Preetham) of the noise-free Hosek–Wilkie luminance at the same sun and albedo, over
+// kEquivalenceDirections spread evenly over the sky (a Fibonacci hemisphere, zenith < 85°, the
+// circumsolar cap left out as the estimator leaves it out). A fixed, even set, not the estimate's
+// own samples: a misfit model's best T depends on which directions are fitted, so over a camera's
+// ~100 random pixels it would move with every sample draw (most at high T), noise no filter should
+// see. The evidence (docs/sky_models.md, tests/capi/kider_golden_test.cpp): on the 15 measured
+// captures the two models' attenuation turbidities agree within 0.15 on every capture.
 #pragma once
 
 #include "core/common/direction.hpp"

@@ -65,8 +65,7 @@ std::string assess_sky_structure(const std::vector<glm::dvec3>& views,
                                  const TurbidityEstimateOptions& options, TurbidityEstimate* e) {
   if (e->termination == FitTermination::Failure || luminance.empty()) return "";
   std::ostringstream why;
-  const int parameters =
-      2 + (options.refine_sun ? (options.refine_sun_zenith ? 2 : 1) : 0);
+  const int parameters = 2 + (options.refine_sun ? (options.refine_sun_zenith ? 2 : 1) : 0);
   const int need = kMinDirectionsPerParameter * parameters;
   const int distinct = distinct_directions(views, need);
   const std::size_t n = luminance.size();

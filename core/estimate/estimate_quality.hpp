@@ -34,8 +34,8 @@ constexpr int kMinDirectionsPerParameter = 4;
 // Relative noise assumed for samples given without σ (explicit samples): a spread of log luminance
 // below 2·1e-6 is a uniform sky.
 constexpr double kUnknownNoiseRelative = 1e-6;
-constexpr double kNoiseSpreadFactor = 2.0;       // log-Y spread within 2σ of the noise: uniform
-constexpr double kMaxIncoherence = 0.6;  // nearest-neighbour log-Y differences vs the spread
+constexpr double kNoiseSpreadFactor = 2.0;  // log-Y spread within 2σ of the noise: uniform
+constexpr double kMaxIncoherence = 0.6;     // nearest-neighbour log-Y differences vs the spread
 
 // Marks `e` as above when the samples carry no usable structure; returns the reason ("" when the
 // sky has structure). luminance_sigma as for estimate_turbidity (may be null).

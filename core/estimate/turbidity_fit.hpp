@@ -13,11 +13,11 @@
 // turbidity_estimator.hpp for σ_model).
 //
 // a is linear: for a fixed T, a* = Σw²(log y − log F)/Σw² and Err(T) = Σw²(d − a*)², d = log y −
-// log F, so the coarse scan of Err over the domain costs no solve. Err(T) is not convex (docs/equations.md §3):
-// the scan picks up to three basins, Levenberg–Marquardt (ceres::TinySolver, automatic
-// differentiation) polishes each and the lowest cost wins. T is bounded to [turbidity_min,
-// turbidity_max] by evaluating the model at the clamped T (zero slope beyond the bound, so LM stops
-// there and the bound flag is set).
+// log F, so the coarse scan of Err over the domain costs no solve. Err(T) is not convex
+// (docs/equations.md §3): the scan picks up to three basins, Levenberg–Marquardt
+// (ceres::TinySolver, automatic differentiation) polishes each and the lowest cost wins. T is
+// bounded to [turbidity_min, turbidity_max] by evaluating the model at the clamped T (zero slope
+// beyond the bound, so LM stops there and the bound flag is set).
 //
 // With sun refinement the sun's zenith and azimuth are two more LM parameters, started from the
 // given sun (or the coarse azimuth search of search_sun_azimuth) and the T-only fit.

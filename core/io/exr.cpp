@@ -91,7 +91,8 @@ OwnedImage read_exr(const std::string& path, std::int64_t max_pixels) {
     check_exr_header_pixels(path, max_pixels);
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
-    // In 64 bits: max − min + 1 overflows an int for a hostile window (min = −2^31, max = 2^31 − 1).
+    // In 64 bits: max − min + 1 overflows an int for a hostile window (min = −2^31, max = 2^31 −
+    // 1).
     const std::int64_t w = static_cast<std::int64_t>(dw.max.x) - dw.min.x + 1;
     const std::int64_t h = static_cast<std::int64_t>(dw.max.y) - dw.min.y + 1;
     if (w <= 0 || h <= 0 || w > 65536 || h > 65536)
@@ -114,16 +115,15 @@ OwnedImage read_exr(const std::string& path, std::int64_t max_pixels) {
     const PixelFormat format = channels == 4   ? PixelFormat::RGBA32F
                                : channels == 3 ? PixelFormat::RGB32F
                                                : PixelFormat::R32F;
-    OwnedImage img = make_owned_image(static_cast<int>(w), static_cast<int>(h), format,
-                                      Transfer::Linear);
+    OwnedImage img =
+        make_owned_image(static_cast<int>(w), static_cast<int>(h), format, Transfer::Linear);
     float* pixels = reinterpret_cast<float*>(img.bytes.data());
     Imf::FrameBuffer fb;
     const std::size_t xs = sizeof(float) * channels, ys = xs * static_cast<std::size_t>(w);
     // Slice::Make places the buffer's first pixel at the data window's origin without the
     // out-of-object pointer arithmetic of "base − min.y·ys" (a window at y = 1e9 overflowed it).
     for (int c = 0; c < channels; ++c)
-      fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, pixels + c, dw, xs, ys, 1, 1,
-                                           0.0));
+      fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, pixels + c, dw, xs, ys, 1, 1, 0.0));
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     return img;

@@ -17,8 +17,8 @@ struct ExrAttributes {
   std::vector<std::pair<std::string, int>> ints;
 };
 
-// Writes width×height RGBA texels (float, or IEEE half when `half`), rows packed, row 0 = scanline 0
-// (the top, INCREASING_Y line order); `attributes` (optional) go into the header.
+// Writes width×height RGBA texels (float, or IEEE half when `half`), rows packed, row 0 = scanline
+// 0 (the top, INCREASING_Y line order); `attributes` (optional) go into the header.
 void write_exr_rgba(const std::string& path, int width, int height, const void* texels, bool half,
                     const ExrAttributes* attributes = nullptr);
 

@@ -31,7 +31,8 @@ constexpr const char* kNeedsMedia = "PNG/JPEG images need";
 
 std::vector<unsigned char> file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
   if (in.bad()) fail(ErrorKind::Io, "path '", path, "': read error");
   return b;
 }
@@ -74,7 +75,8 @@ namespace {
 // refused (ErrorKind::Parse) when it ends inside a chunk; a bad signature is left to the decoder.
 std::vector<unsigned char> png_pixel_chunks(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
   static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (b.size() < 8 || std::memcmp(b.data(), sig, 8) != 0) return b;
   std::vector<unsigned char> out(b.begin(), b.begin() + 8);
@@ -92,8 +94,8 @@ std::vector<unsigned char> png_pixel_chunks(const std::string& path) {
   }
   // A file cut inside a chunk: refused here, before libpng prints "libpng error: ..." on stderr.
   if (pos != b.size())
-    fail(ErrorKind::Parse, "path '", path, "': truncated PNG (the file ends inside a chunk at byte ",
-         pos, ")");
+    fail(ErrorKind::Parse, "path '", path,
+         "': truncated PNG (the file ends inside a chunk at byte ", pos, ")");
   return out;
 }
 
@@ -110,7 +112,8 @@ OwnedImage load_image(const std::string& path, std::int64_t max_pixels) {
     if (!fp) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
     std::fclose(fp);
   }
-  check_png_jpeg_header_pixels(path, max_pixels);  // before the decoder allocates what the header claims
+  check_png_jpeg_header_pixels(path,
+                               max_pixels);  // before the decoder allocates what the header claims
   const aerial_media_api& media = require_media(kNeedsMedia);
   const std::vector<unsigned char> bytes = e == "png" ? png_pixel_chunks(path) : file_bytes(path);
   aerial_media_pixels px{};

@@ -43,8 +43,7 @@ std::int64_t checked_max_image_pixels(std::int64_t max_pixels, const char* name)
 }
 
 void set_max_image_pixels(std::int64_t max_pixels) {
-  g_max_pixels.store(checked_max_image_pixels(max_pixels, "max_pixels"),
-                     std::memory_order_relaxed);
+  g_max_pixels.store(checked_max_image_pixels(max_pixels, "max_pixels"), std::memory_order_relaxed);
 }
 
 void check_image_pixels(const std::string& path, std::int64_t width, std::int64_t height,
@@ -78,8 +77,8 @@ void check_png_jpeg_header_pixels(const std::string& path, std::int64_t limit) {
     if (!f.read(len, 2)) return;
     const std::uint32_t n = be16(len);
     if (n < 2) return;
-    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 &&
-                     marker != 0xCC;
+    const bool sof =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (sof) {
       unsigned char s[5];  // precision, height, width
       if (!f.read(s, 5)) return;

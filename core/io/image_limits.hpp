@@ -4,8 +4,9 @@
 //
 // The limit is a parameter of every loader: a context's (aerial_context_options.max_image_pixels,
 // used by aerial_context_image_load / aerial_context_video_open) or, for the loaders that take no
-// context, the process-wide one (aerial_set_max_image_pixels). Default 2^27 = 134,217,728 pixels: a 16384×8192 equirectangular frame fits; the
-// decoded RGBA float image stays ≤ 2 GiB; a 20000×20000 (4·10^8) claim is refused.
+// context, the process-wide one (aerial_set_max_image_pixels). Default 2^27 = 134,217,728 pixels: a
+// 16384×8192 equirectangular frame fits; the decoded RGBA float image stays ≤ 2 GiB; a 20000×20000
+// (4·10^8) claim is refused.
 #pragma once
 
 #include <cstdint>

@@ -41,8 +41,7 @@ void check_jpeg_complete(const std::string& path) {
       sos = i + 1;
       break;
     }
-  if (sos == b.size())
-    fail(ErrorKind::Parse, "path '", path, "': truncated JPEG (no scan data)");
+  if (sos == b.size()) fail(ErrorKind::Parse, "path '", path, "': truncated JPEG (no scan data)");
   // Inside entropy-coded data an FF byte is always followed by 00 or a restart marker, so the
   // first FF D9 after the last SOS is the image's end.
   for (std::size_t i = sos; i + 1 < b.size(); ++i)

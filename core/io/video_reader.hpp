@@ -1,6 +1,6 @@
 // Frames of a video file or an image sequence, for the tracker and the `aerial track` command.
-// Video files go through the media component (libaerial_media.so: OpenCV videoio, FFmpeg); a pattern with '*' or '?'
-// is expanded (sorted) into an image sequence read with load_image.
+// Video files go through the media component (libaerial_media.so: OpenCV videoio, FFmpeg); a
+// pattern with '*' or '?' is expanded (sorted) into an image sequence read with load_image.
 #pragma once
 
 #include <memory>

@@ -2,9 +2,8 @@
 #include <string>
 #include <vector>
 
-#include "core/io/image_io.hpp"
-
 #include "core/common/error.hpp"
+#include "core/io/image_io.hpp"
 
 #if defined(AERIAL_HAVE_LIBCAMERA)
 #include <libcamera/libcamera.h>

@@ -18,7 +18,7 @@ extern "C" {
 #define AERIAL_MEDIA_ENTRY "aerial_media_module"
 
 typedef struct aerial_media_error {
-  int32_t kind;        /* aerial::ErrorKind */
+  int32_t kind; /* aerial::ErrorKind */
   char message[1024];
 } aerial_media_error;
 
@@ -38,10 +38,12 @@ typedef struct aerial_media_api {
   /* PNG/JPEG bytes → RGB8 or RGBA8 (16-bit files are scaled to 8 bits). */
   int32_t (*image_decode)(const unsigned char* bytes, size_t size, aerial_media_pixels* out,
                           aerial_media_error* err);
-  /* 8-bit pixels (R, RGB or BGR when in->bgr, RGBA) → a PNG/JPEG file's bytes; ext is "png", "jpg" or "jpeg". */
+  /* 8-bit pixels (R, RGB or BGR when in->bgr, RGBA) → a PNG/JPEG file's bytes; ext is "png", "jpg"
+   * or "jpeg". */
   int32_t (*image_encode)(const char* ext, const aerial_media_pixels* in, unsigned char** bytes,
                           size_t* size, aerial_media_error* err);
-  /* A video file (FFmpeg). fps: 0 when unknown; declared_frames: the container's count, 0 when unknown. */
+  /* A video file (FFmpeg). fps: 0 when unknown; declared_frames: the container's count, 0 when
+   * unknown. */
   int32_t (*video_open)(const char* path, void** video, double* fps, int64_t* declared_frames,
                         aerial_media_error* err);
   /* The next frame as RGB8; *has_frame = 0 at the end. */
@@ -51,7 +53,8 @@ typedef struct aerial_media_api {
   /* Camera capture (libcamera): capture_available is 0 when the module was built without it. */
   int32_t (*capture_available)(void);
   int32_t (*capture_camera_count)(int32_t* count, aerial_media_error* err);
-  int32_t (*capture_camera_id)(int32_t index, char* buffer, size_t capacity, aerial_media_error* err);
+  int32_t (*capture_camera_id)(int32_t index, char* buffer, size_t capacity,
+                               aerial_media_error* err);
   int32_t (*capture_frame)(int32_t index, int32_t timeout_ms, aerial_media_pixels* out,
                            aerial_media_error* err);
   void (*release)(void* buffer);

@@ -1,21 +1,21 @@
 // The media component, libaerial_media.so: PNG/JPEG through opencv_imgcodecs, video files through
 // opencv_videoio (FFmpeg), camera capture through libcamera (capture_libcamera.cpp). libaerial
-// loads it on first use (core/io/media.cpp); everything crosses as C types (core/media/media_api.h).
-#include "core/media/media_api.h"
-
+// loads it on first use (core/io/media.cpp); everything crosses as C types
+// (core/media/media_api.h).
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <new>
-#include <string>
-#include <vector>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <string>
+#include <vector>
 
 #include "core/common/error.hpp"
 #include "core/io/image_io.hpp"
+#include "core/media/media_api.h"
 
 namespace aerial::media {
 bool capture_available();
@@ -132,7 +132,9 @@ int32_t video_open(const char* path, void** video, double* fps, int64_t* declare
     // FFmpeg's own decoder log ("[mjpeg @ 0x...] overread 8" on a cut file) would add stray
     // stderr lines to the CLI's: quiet unless the user set a level (read once, when OpenCV first
     // loads FFmpeg). A damaged file is reported by video_read as a status with a message instead.
-    static const bool quiet_ffmpeg = [] { return ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0) == 0; }();
+    static const bool quiet_ffmpeg = [] {
+      return ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0) == 0;
+    }();
     (void)quiet_ffmpeg;
     auto cap = std::make_unique<cv::VideoCapture>();
     // FFmpeg explicitly: letting OpenCV probe every backend also tries camera APIs (libdc1394
@@ -167,7 +169,8 @@ void video_close(void* video) { delete static_cast<cv::VideoCapture*>(video); }
 int32_t capture_available() { return aerial::media::capture_available() ? 1 : 0; }
 
 int32_t capture_camera_count(int32_t* count, aerial_media_error* err) {
-  return guarded(err, [&] { *count = static_cast<int32_t>(aerial::media::capture_camera_ids().size()); });
+  return guarded(
+      err, [&] { *count = static_cast<int32_t>(aerial::media::capture_camera_ids().size()); });
 }
 
 int32_t capture_camera_id(int32_t index, char* buffer, size_t capacity, aerial_media_error* err) {
@@ -200,13 +203,23 @@ void release(void* buffer) { std::free(buffer); }
 extern "C" __attribute__((visibility("default"))) const aerial_media_api* aerial_media_module(
     uint32_t version) {
   static const aerial_media_api api = {
-      sizeof(aerial_media_api), AERIAL_MEDIA_API_VERSION,
+    sizeof(aerial_media_api),
+    AERIAL_MEDIA_API_VERSION,
 #if defined(AERIAL_HAVE_LIBCAMERA)
-      "aerial media component: PNG/JPEG (OpenCV imgcodecs), video (OpenCV videoio), libcamera",
+    "aerial media component: PNG/JPEG (OpenCV imgcodecs), video (OpenCV videoio), libcamera",
 #else
-      "aerial media component: PNG/JPEG (OpenCV imgcodecs), video (OpenCV videoio)",
+    "aerial media component: PNG/JPEG (OpenCV imgcodecs), video (OpenCV videoio)",
 #endif
-      image_decode, image_encode, video_open, video_read, video_close, capture_available,
-      capture_camera_count, capture_camera_id, capture_frame, release};
+    image_decode,
+    image_encode,
+    video_open,
+    video_read,
+    video_close,
+    capture_available,
+    capture_camera_count,
+    capture_camera_id,
+    capture_frame,
+    release
+  };
   return version == AERIAL_MEDIA_API_VERSION ? &api : nullptr;
 }

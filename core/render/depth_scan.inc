@@ -66,4 +66,3 @@ void scan_rows(const Plan& p, int y_begin, int y_end, StripeScan& out) {
                    : (p.azimuth ? scan_row<false, true> : scan_row<false, false>);
   for (int y = y_begin; y < y_end && out.bad_kind == 0; ++y) fn(p, y, out);
 }
-

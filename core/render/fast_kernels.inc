@@ -163,7 +163,6 @@ template <RenderOp kOp, bool kAll>
 typedef float V8f __attribute__((vector_size(32)));
 typedef std::uint32_t V8u __attribute__((vector_size(32)));
 
-
 // (By reference: V8f values never cross a call boundary, so the baseline clone keeps its ABI.)
 [[gnu::always_inline]] inline void load8(V8f& v, const float* p) { std::memcpy(&v, p, 32); }
 
@@ -198,8 +197,8 @@ template <bool kStream>
 // select, so a block with scattered geometry costs the same as a full one instead of taking the
 // K/C0 buffer passes (which made 30 % scattered geometry slower than full geometry).
 template <bool kStream, bool kBlend>
-void apply_rgb_all(const FastParams& q, const float* __restrict in,
-                                      float* __restrict out, int n, const Block& blk) {
+void apply_rgb_all(const FastParams& q, const float* __restrict in, float* __restrict out, int n,
+                   const Block& blk) {
   const std::uint32_t* __restrict j1 = blk.j1;
   const float* __restrict f1 = blk.f1;
   const std::uint32_t* __restrict need = blk.need;
@@ -273,8 +272,8 @@ void apply_rgb_all(const FastParams& q, const float* __restrict in,
 
 template <RenderOp kOp, int kC, bool kMask>
 void block_float(const FastParams& q, const std::uint32_t* __restrict d,
-                                    const std::uint8_t* __restrict m, const float* __restrict in,
-                                    float* __restrict out, int n, Block& blk, bool stream) {
+                 const std::uint8_t* __restrict m, const float* __restrict in,
+                 float* __restrict out, int n, Block& blk, bool stream) {
   const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
   if (count == 0) {
     std::memcpy(out, in, sizeof(float) * kC * n);
@@ -320,7 +319,8 @@ template <bool kSrgb>
   const __m512i one_i = _mm512_set1_epi32(1);
   const __m512i keep = _mm512_set1_epi32(-1);
   for (; j + 16 <= lanes; j += 16) {
-    const __m512i raw = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + j)));
+    const __m512i raw =
+        _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + j)));
     const __m512 dv = _mm512_i32gather_ps(raw, dec, 4);
     const __m512 k = _mm512_loadu_ps(kb + j);
     const __m512 r = _mm512_add_ps(_mm512_mul_ps(dv, k), _mm512_loadu_ps(cb + j));
@@ -330,8 +330,8 @@ template <bool kSrgb>
       x = _mm512_min_epu32(_mm512_max_epu32(x, lo), hi);
       const __m512i idx = _mm512_srli_epi32(_mm512_sub_epi32(x, lo), kSrgbEncodeShift);
       const __m512i e = _mm512_i32gather_epi32(idx, reinterpret_cast<const int*>(enc), 4);
-      const __mmask16 up = _mm512_cmpge_epu32_mask(_mm512_and_si512(x, low_mask),
-                                                  _mm512_and_si512(e, off_mask));
+      const __mmask16 up =
+          _mm512_cmpge_epu32_mask(_mm512_and_si512(x, low_mask), _mm512_and_si512(e, off_mask));
       code = _mm512_mask_add_epi32(_mm512_srli_epi32(e, 16), up, _mm512_srli_epi32(e, 16), one_i);
     } else {
       const __m512 v = _mm512_min_ps(_mm512_max_ps(r, zero), one);
@@ -364,8 +364,8 @@ template <bool kSrgb>
       const __m256i idx = _mm256_srli_epi32(_mm256_sub_epi32(x, lo), kSrgbEncodeShift);
       const __m256i e = _mm256_i32gather_epi32(reinterpret_cast<const int*>(enc), idx, 4);
       // low ≥ offset ⇔ ¬(offset > low); both < 2^16, so the signed compare is exact
-      const __m256i below = _mm256_cmpgt_epi32(_mm256_and_si256(e, off_mask),
-                                               _mm256_and_si256(x, low_mask));
+      const __m256i below =
+          _mm256_cmpgt_epi32(_mm256_and_si256(e, off_mask), _mm256_and_si256(x, low_mask));
       code = _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 16), one_i), below);
     } else {
       const __m256 v = _mm256_min_ps(_mm256_max_ps(r, zero), one);
@@ -383,7 +383,6 @@ template <bool kSrgb>
 #endif
   return j;
 }
-
 
 // The 256-entry decode table as four byte planes (byte k of every entry), for decode_block.
 struct DecodePlanes {
@@ -454,8 +453,7 @@ template <bool kSrgb>
                                              const float* __restrict dec,
                                              const std::uint32_t* __restrict enc,
                                              const float* __restrict decoded) {
-  const __m256i raw =
-      _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in)));
+  const __m256i raw = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in)));
   const __m256 dv = decoded ? _mm256_loadu_ps(decoded) : _mm256_i32gather_ps(dec, raw, 4);
   __m256 kk, cc;
   std::memcpy(&kk, &k, 32);
@@ -472,8 +470,8 @@ template <bool kSrgb>
     const __m256i below =
         _mm256_cmpgt_epi32(_mm256_and_si256(e, _mm256_set1_epi32(0xFFFF)),
                            _mm256_and_si256(x, _mm256_set1_epi32((1 << kSrgbEncodeShift) - 1)));
-    code = _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 16), _mm256_set1_epi32(1)),
-                            below);
+    code =
+        _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 16), _mm256_set1_epi32(1)), below);
   } else {
     const __m256 v = _mm256_min_ps(_mm256_max_ps(r, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
     code = _mm256_cvttps_epi32(
@@ -508,8 +506,8 @@ template <bool kSrgb>
   __m256i oa, ob;
   std::memcpy(&oa, &on_lo, 32);
   std::memcpy(&ob, &on_hi, 32);
-  const __mmask16 on = static_cast<__mmask16>(
-      _mm256_movemask_ps(_mm256_castsi256_ps(oa)) | (_mm256_movemask_ps(_mm256_castsi256_ps(ob)) << 8));
+  const __mmask16 on = static_cast<__mmask16>(_mm256_movemask_ps(_mm256_castsi256_ps(oa)) |
+                                              (_mm256_movemask_ps(_mm256_castsi256_ps(ob)) << 8));
   const __m512i raw = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in)));
   const __m512 r = _mm512_add_ps(_mm512_mul_ps(_mm512_loadu_ps(decoded), k), c0);
   __m512i code;
@@ -649,8 +647,9 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
     for (int j = 0; j < kC * rest; ++j) {
       const float kj = blk.k[j];
       const float r = dec[ti[j]] * kj + blk.c0[j];
-      const std::uint8_t code = kSrgb ? srgb_encode_fast(*reinterpret_cast<const SrgbEncodeTable*>(enc), r)
-                                      : linear_encode_u8(r);
+      const std::uint8_t code =
+          kSrgb ? srgb_encode_fast(*reinterpret_cast<const SrgbEncodeTable*>(enc), r)
+                : linear_encode_u8(r);
       std::uint32_t kjb;
       std::memcpy(&kjb, &kj, 4);
       to[j] = kjb != kKeepBits ? code : ti[j];
@@ -671,7 +670,8 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
   int i = 0;
   for (; i + 16 <= n; i += 16) {
     const __m512i x = _mm512_loadu_si512(reinterpret_cast<const void*>(in + 4 * i));
-    _mm512_mask_storeu_epi8(rgb + 3 * i, (__mmask64{1} << 48) - 1, _mm512_permutexvar_epi8(perm, x));
+    _mm512_mask_storeu_epi8(rgb + 3 * i, (__mmask64{1} << 48) - 1,
+                            _mm512_permutexvar_epi8(perm, x));
   }
   for (; i < n; ++i)
     for (int c = 0; c < 3; ++c) rgb[3 * i + c] = in[4 * i + c];
@@ -701,11 +701,9 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
 // exactly (srgb_codec.hpp); kept lanes take their byte back.
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kMask>
 void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
-                                 const std::uint8_t* __restrict m,
-                                 const std::uint8_t* __restrict in, std::uint8_t* __restrict out,
-                                 int n, Block& blk, const float* __restrict dec,
-                                 const SrgbEncodeTable* __restrict enc,
-                                 const DecodePlanes* planes) {
+              const std::uint8_t* __restrict m, const std::uint8_t* __restrict in,
+              std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
+              const SrgbEncodeTable* __restrict enc, const DecodePlanes* planes) {
   (void)planes;
   const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
   const int lanes = kC * n;
@@ -723,8 +721,8 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
       block_u8_fused<kOp, 3, kSrgb, kBgr, false>(q, blk.rgb_in, blk.rgb_out, n, blk, dec,
                                                  enc->entry, blk.decoded);
     else
-      block_u8_fused<kOp, 3, kSrgb, kBgr, true>(q, blk.rgb_in, blk.rgb_out, n, blk, dec,
-                                                enc->entry, blk.decoded);
+      block_u8_fused<kOp, 3, kSrgb, kBgr, true>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc->entry,
+                                                blk.decoded);
     expand_rgba(blk.rgb_out, in, out, n);
     return;
   }
@@ -825,17 +823,17 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
           if (kC == 3 && p.lane[0] == 2) {  // BGR8
             if (m)
               block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
-                                                      &planes);
+                                                   &planes);
             else
               block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
-                                                      &planes);
+                                                    &planes);
           } else {
             if (m)
               block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
-                                                      &planes);
+                                                    &planes);
             else
               block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
-                                                      &planes);
+                                                     &planes);
           }
         }
       }

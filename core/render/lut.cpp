@@ -288,8 +288,9 @@ std::string lut_row_order_string(const LutDesc& d) {
   const char* hi = d.layout == LutLayout::DistanceElevation ? "elevation max" : "T_max";
   if (d.layout == LutLayout::Distance) return "top-down: one row (scanline 0)";
   if (d.row_order == LutRowOrder::BottomUp)
-    return std::string("bottom-up: scanline 0 is row H-1 = ") + hi + ", scanline H-1 is row 0 = " +
-           lo + " (for loaders that put scanline 0 at v=1, e.g. three.js EXRLoader)";
+    return std::string("bottom-up: scanline 0 is row H-1 = ") + hi +
+           ", scanline H-1 is row 0 = " + lo +
+           " (for loaders that put scanline 0 at v=1, e.g. three.js EXRLoader)";
   return std::string("top-down: scanline 0 is row 0 = ") + lo + ", scanline H-1 is row H-1 = " + hi;
 }
 

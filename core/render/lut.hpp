@@ -58,8 +58,8 @@ double lut_parameter_row(const LutDesc& d, double parameter);     // inverse, cl
 // LUT row (y above, v·(H−1)) ↔ buffer row / EXR scanline per row_order (its own inverse).
 double lut_buffer_row(const LutDesc& d, double row);
 
-// Fills texels (lut_size_bytes bytes, row-major RGBA; LUT row j at buffer row lut_buffer_row(j)). Distance/DistanceElevation use
-// atmosphere.turbidity; DistanceTurbidity ignores it.
+// Fills texels (lut_size_bytes bytes, row-major RGBA; LUT row j at buffer row lut_buffer_row(j)).
+// Distance/DistanceElevation use atmosphere.turbidity; DistanceTurbidity ignores it.
 void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, const LutDesc& d,
               void* texels);
 

@@ -92,7 +92,8 @@ void run_parallel(const cv::ParallelLoopBody& body, int stripes) {
     // race between stripes, or with the caller, is still reported.
     std::vector<std::thread> workers;
     workers.reserve(stripes);
-    for (int k = 0; k < stripes; ++k) workers.emplace_back([&body, k] { body(cv::Range(k, k + 1)); });
+    for (int k = 0; k < stripes; ++k)
+      workers.emplace_back([&body, k] { body(cv::Range(k, k + 1)); });
     for (std::thread& w : workers) w.join();
 #else
     cv::parallel_for_(cv::Range(0, stripes), body, stripes);

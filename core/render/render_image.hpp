@@ -1,5 +1,6 @@
 // CPU rendering of aerial perspective over an image with a depth map (paper Sect. 2.4, 6.2.2;
-// docs/equations.md §4): Eq. 16 (apply), its inverse (remove) and Eq. 18 (transfer between atmospheres).
+// docs/equations.md §4): Eq. 16 (apply), its inverse (remove) and Eq. 18 (transfer between
+// atmospheres).
 //
 // All three are one per-pixel, per-channel update  I' = B_c + (I − A_c)·K_c(s):
 //   apply    (Eq. 16)  I = I0·Γ + I∞(1 − Γ):  A = B = I∞, K = Γ(s)

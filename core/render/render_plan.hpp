@@ -52,12 +52,12 @@ struct Plan {
   float skip_m;   // process s > skip_m
   float floor_m;  // remove/transfer: Γ¹ < floor beyond this
   float gamma_floor;
-  float inverse_floor;  // 1/gamma_floor
-  float airlight[3];    // A (transfer: I∞¹), channel order R, G, B
-  float target[3];      // B (transfer: I∞²)
-  float ratio[3];       // transfer: I∞²/I∞¹
-  int lane[3];          // memory lane of channel c (BGR8: R is lane 2)
-  int channels;         // lanes per pixel (3 or 4)
+  float inverse_floor;     // 1/gamma_floor
+  float airlight[3];       // A (transfer: I∞¹), channel order R, G, B
+  float target[3];         // B (transfer: I∞²)
+  float ratio[3];          // transfer: I∞²/I∞¹
+  int lane[3];             // memory lane of channel c (BGR8: R is lane 2)
+  int channels;            // lanes per pixel (3 or 4)
   double skip_distance_m;  // the skip distance before rounding to float (reported)
   // Processing bounding box [x0, x1) × [y0, y1) from the scan.
   int x0, x1, y0, y1;

@@ -18,7 +18,8 @@ const SrgbEncodeTable& srgb_encode_table() {
       return srgb_encode_u8(v);
     };
     for (int b = 0; b < kSrgbEncodeBins; ++b) {
-      const std::uint32_t first = kSrgbEncodeLoBits + (static_cast<std::uint32_t>(b) << kSrgbEncodeShift);
+      const std::uint32_t first =
+          kSrgbEncodeLoBits + (static_cast<std::uint32_t>(b) << kSrgbEncodeShift);
       const std::uint32_t last = first + (1u << kSrgbEncodeShift) - 1;
       const std::uint8_t code = code_of(first);
       std::uint32_t offset = kSrgbEncodeNoThreshold;

@@ -1,6 +1,7 @@
-// Hosek & Wilkie (2012) analytic sky-dome radiance, CIE XYZ channels (docs/equations.md §6; "An Analytic Model
-// for Full Spectral Sky-Dome Radiance", ACM TOG 31(4), Eq. 9 and Sect. 5–6). Written from the
-// paper and docs/equations.md §6; the coefficient tables (core/sky/data, BSD-3) are the authors' numbers.
+// Hosek & Wilkie (2012) analytic sky-dome radiance, CIE XYZ channels (docs/equations.md §6; "An
+// Analytic Model for Full Spectral Sky-Dome Radiance", ACM TOG 31(4), Eq. 9 and Sect. 5–6). Written
+// from the paper and docs/equations.md §6; the coefficient tables (core/sky/data, BSD-3) are the
+// authors' numbers.
 //
 // Per channel C ∈ {X, Y, Z}: L_C(θ, γ) = F_C(θ, γ)·L_M,C with
 //   F(θ, γ) = (1 + A·exp(B / (cos θ + 0.01))) · (C + D·exp(E·γ) + F·cos²γ + G·χ(H, γ) + I·√cos θ)
@@ -109,8 +110,8 @@ S hosek_F(const S* p, const S& cos_theta, const S& gamma, const S& cos_gamma) {
 }
 
 // F·L_M for X, Y, Z at (θ, γ) for a sun elevation η, taken as plain numbers (no geometric
-// consistency between θ, γ and η is required; docs/equations.md §6's check values are given this way).
-// Checked: the domain above, θ ∈ [0, π/2], γ ∈ [0, π].
+// consistency between θ, γ and η is required; docs/equations.md §6's check values are given this
+// way). Checked: the domain above, θ ∈ [0, π/2], γ ∈ [0, π].
 std::array<double, 3> hosek_wilkie_xyz(double turbidity, double ground_albedo,
                                        double sun_elevation_rad, double view_zenith_rad,
                                        double gamma_rad);

@@ -3,8 +3,8 @@
 //   F(θ, γ) = (1 + A·exp(B / cos θ)) · (1 + C·exp(D·γ) + E·cos²γ)
 // θ: zenith angle of the view, γ: angle between view and sun.
 //
-// Coefficient table: the 4-digit values of Preetham's appendix (docs/equations.md §2). The authors' example code
-// carries 5 digits (A_Y = 0.17872T − 1.46303); the difference moves F by ≤ 0.6 %.
+// Coefficient table: the 4-digit values of Preetham's appendix (docs/equations.md §2). The authors'
+// example code carries 5 digits (A_Y = 0.17872T − 1.46303); the difference moves F by ≤ 0.6 %.
 //
 // Domain: T ∈ [kSkyTurbidityMin, kSkyTurbidityMax], cos θ > 0. Below T ≈ 1.64 the first factor of
 // F_Y is negative at the zenith (1 + A·e^B < 0), so 1.7 is the smallest T accepted. Views at or

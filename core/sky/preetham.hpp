@@ -17,7 +17,8 @@ void check_above_horizon(const Direction& d, const char* what);
 // turns non-positive (high T with a low sun).
 double zenith_luminance_cd_per_m2(double turbidity, double sun_zenith_rad);
 
-// (x_z, y_z) with the 5-digit matrices of docs/equations.md §2. Check: (0.26673, 0.27718) at T = 2, θ_s = 0.
+// (x_z, y_z) with the 5-digit matrices of docs/equations.md §2. Check: (0.26673, 0.27718) at T = 2,
+// θ_s = 0.
 std::array<double, 2> zenith_chromaticity(double turbidity, double sun_zenith_rad);
 
 // Y(view)/Y(reference) = F(θ,γ)/F(θ_ref,γ_ref) (Eq. 6 and 9; Y_z cancels). No domain checks: the

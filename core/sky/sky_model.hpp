@@ -2,9 +2,9 @@
 // bound: aerial/constants.h (the C ABI's macros, exported through aerial.h); the constexprs here
 // are defined from those, and the estimator's defaults come from here.
 //
-// Preetham et al. 1999 (docs/equations.md §2; the paper's model, the default) and Hosek & Wilkie 2012
-// (docs/equations.md §6). Their turbidities are different quantities (docs/sky_models.md): Γ (Eq. 17) is
-// defined through Preetham's T, so a Hosek–Wilkie estimate is converted by
+// Preetham et al. 1999 (docs/equations.md §2; the paper's model, the default) and Hosek & Wilkie
+// 2012 (docs/equations.md §6). Their turbidities are different quantities (docs/sky_models.md): Γ
+// (Eq. 17) is defined through Preetham's T, so a Hosek–Wilkie estimate is converted by
 // core/estimate/attenuation_turbidity.hpp before it drives attenuation.
 #pragma once
 

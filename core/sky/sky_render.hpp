@@ -1,9 +1,9 @@
 // Sky synthesis into a sky frame of any projection (tests, the demo, weather previews; paper
 // Fig. 6 and 10), for either sky model. Colour per pixel: Preetham xyY (Eq. 6 for Y, x and y) or
-// Hosek–Wilkie XYZ (docs/equations.md §6, F·L_M·683) → XYZ in kcd/m² → linear sRGB (IEC 61966-2-1 matrix) ×
-// exposure; 8-bit formats are sRGB-encoded after clamping to
-// [0, 1], float formats keep linear values (negative out-of-gamut values are clamped to 0).
-// Pixels whose direction is outside the projection or at/below the horizon are black.
+// Hosek–Wilkie XYZ (docs/equations.md §6, F·L_M·683) → XYZ in kcd/m² → linear sRGB (IEC 61966-2-1
+// matrix) × exposure; 8-bit formats are sRGB-encoded after clamping to [0, 1], float formats keep
+// linear values (negative out-of-gamut values are clamped to 0). Pixels whose direction is outside
+// the projection or at/below the horizon are black.
 #pragma once
 
 #include "core/camera/projection.hpp"

@@ -113,7 +113,7 @@ int cmd_capture(int argc, char** argv) {
   }
   for (k = 0; k < count; ++k) {
     aerial_image_view img;
-    if (frame_path(path, sizeof path, pattern, k) != 0) {  /* a longer frame number */
+    if (frame_path(path, sizeof path, pattern, k) != 0) { /* a longer frame number */
       fprintf(stderr, "aerial capture: -o: the path for frame %d is too long\n", k);
       return CLI_EXIT_USAGE;
     }

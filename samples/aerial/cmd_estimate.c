@@ -33,8 +33,8 @@ const cli_flag_spec est_model_flags[] = {
      NULL},
     {"--poor-fit-residual-rms", CLI_NUMBER, "X", "poor fit above this RMS log-luminance residual",
      NULL, NULL},
-    {"--poor-fit-inlier-fraction", CLI_NUMBER, "F", "poor fit below this fraction of inliers",
-     NULL, NULL},
+    {"--poor-fit-inlier-fraction", CLI_NUMBER, "F", "poor fit below this fraction of inliers", NULL,
+     NULL},
     CLI_FLAGS_END};
 const cli_flag_spec est_sun_search_flags[] = {
     {"--sun-search-deg", CLI_NUMBER, "D", "--refine-sun: search the sun this far first, 0–180",
@@ -87,8 +87,8 @@ int est_defaults(const char* flag, char* buf, size_t cap) {
   return 0;
 }
 
-int est_parse_options(const char* cmd, int argc, char** argv, int image,
-                      aerial_estimate_options* o, int* runs, uint64_t* seed) {
+int est_parse_options(const char* cmd, int argc, char** argv, int image, aerial_estimate_options* o,
+                      int* runs, uint64_t* seed) {
   int rc, n = o->sample_count;
   double deg;
   const char* robust = cli_flag(argc, argv, "--robust");
@@ -426,8 +426,7 @@ static int load_mask(const char* cmd, const char* path, int w, int h, aerial_ima
 
 static const cli_flag_spec k_estimate_flags[] = {
     CLI_FLAGS_INCLUDE(cli_projection_flags),
-    {"--sun-zenith-deg", CLI_NUMBER, "Z", "sun zenith angle (with --sun-azimuth-deg)", NULL,
-     NULL},
+    {"--sun-zenith-deg", CLI_NUMBER, "Z", "sun zenith angle (with --sun-azimuth-deg)", NULL, NULL},
     {"--sun-azimuth-deg", CLI_NUMBER, "A", "sun azimuth, clockwise from north", NULL, NULL},
     {"--utc", CLI_TEXT, "TIME", "the sun from the time (ISO 8601) and --lat/--lon", NULL, NULL},
     {"--lat", CLI_NUMBER, "DEG", "latitude, north positive (with --utc)", NULL, NULL},

@@ -23,13 +23,12 @@ static const cli_flag_spec k_track_flags[] = {
      NULL, NULL},
     {"--sun-azimuth-deg", CLI_NUMBER, "A", "a fixed sun: azimuth, clockwise from north", NULL,
      NULL},
-    {"--utc-start", CLI_TEXT, "TIME", "the sun per frame from the time of frame 0 (ISO 8601)",
-     NULL, NULL},
+    {"--utc-start", CLI_TEXT, "TIME", "the sun per frame from the time of frame 0 (ISO 8601)", NULL,
+     NULL},
     {"--fps", CLI_NUMBER, "F", "frames per second (default: the video's)", NULL, NULL},
     {"--lat", CLI_NUMBER, "DEG", "latitude, north positive (with --utc-start)", NULL, NULL},
     {"--lon", CLI_NUMBER, "DEG", "longitude, east positive (with --utc-start)", NULL, NULL},
-    {"--elevation-m", CLI_NUMBER, "H", "observer elevation, metres (with --utc-start)", NULL,
-     NULL},
+    {"--elevation-m", CLI_NUMBER, "H", "observer elevation, metres (with --utc-start)", NULL, NULL},
     {"--samples", CLI_INTEGER, "N", "sky samples drawn per estimated frame", NULL, NULL},
     {"--seed", CLI_INTEGER, "S", "random seed, a non-negative integer", "1", NULL},
     {"--robust", CLI_TEXT, "auto|off|ransac", "outlier handling", NULL, NULL},
@@ -264,7 +263,8 @@ int cmd_track(int argc, char** argv) {
     }
     ++frame_no;
   }
-  if (frame_no == 0) rc = cli_usage_error(cmd, "'%s' has no frames", source);
+  if (frame_no == 0)
+    rc = cli_usage_error(cmd, "'%s' has no frames", source);
   else if (!have_state)
     rc = cli_usage_error(cmd, "'%s': no usable sky in any of its %d frames", source, frame_no);
 done:

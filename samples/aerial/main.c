@@ -33,7 +33,7 @@ static const command k_commands[] = {
 static void print_help(FILE* f) {
   int i;
   fprintf(f, "aerial %s — turbidity-based aerial perspective for outdoor mixed reality\n\n",
-         aerial_version_string());
+          aerial_version_string());
   fprintf(f, "usage: aerial SUBCOMMAND [flags] [--json]\n       aerial SUBCOMMAND --help\n\n");
   for (i = 0; k_commands[i].name; ++i)
     fprintf(f, "  %-18s %s\n", k_commands[i].name, k_commands[i].summary);

@@ -10,36 +10,36 @@
 
 static int g_failures = 0;
 
-#define EXPECT_UNSUPPORTED(call)                                                           \
-  do {                                                                                     \
-    aerial_status s_ = (call);                                                             \
-    const char* m_ = aerial_last_error();                                                  \
-    printf("%s -> %s: %s\n", #call, aerial_status_name(s_), m_);                           \
-    if (s_ != AERIAL_ERROR_UNSUPPORTED || strstr(m_, "media component") == NULL ||         \
-        strstr(m_, "libaerial_media.so") == NULL) {                                        \
-      ++g_failures;                                                                        \
+#define EXPECT_UNSUPPORTED(call)                                                               \
+  do {                                                                                         \
+    aerial_status s_ = (call);                                                                 \
+    const char* m_ = aerial_last_error();                                                      \
+    printf("%s -> %s: %s\n", #call, aerial_status_name(s_), m_);                               \
+    if (s_ != AERIAL_ERROR_UNSUPPORTED || strstr(m_, "media component") == NULL ||             \
+        strstr(m_, "libaerial_media.so") == NULL) {                                            \
+      ++g_failures;                                                                            \
       fprintf(stderr, "%s:%d: expected AERIAL_ERROR_UNSUPPORTED naming the media component\n", \
-              __FILE__, __LINE__);                                                         \
-    }                                                                                      \
+              __FILE__, __LINE__);                                                             \
+    }                                                                                          \
   } while (0)
 
-#define CHECK_OK(call)                                                                      \
-  do {                                                                                      \
-    aerial_status s_ = (call);                                                              \
-    if (s_ != AERIAL_OK) {                                                                  \
-      ++g_failures;                                                                         \
-      fprintf(stderr, "%s:%d: %s -> %s '%s'\n", __FILE__, __LINE__, #call,                  \
-              aerial_status_name(s_), aerial_last_error());                                 \
-    }                                                                                       \
+#define CHECK_OK(call)                                                                             \
+  do {                                                                                             \
+    aerial_status s_ = (call);                                                                     \
+    if (s_ != AERIAL_OK) {                                                                         \
+      ++g_failures;                                                                                \
+      fprintf(stderr, "%s:%d: %s -> %s '%s'\n", __FILE__, __LINE__, #call, aerial_status_name(s_), \
+              aerial_last_error());                                                                \
+    }                                                                                              \
   } while (0)
 
 /* A 1x1 RGBA PNG: its header is checked before the decoder (the component) is needed. */
 static const unsigned char k_png[] = {
-    0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48, 0x44, 0x52,
-    0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x06, 0x00, 0x00, 0x00, 0x1F, 0x15, 0xC4,
-    0x89, 0x00, 0x00, 0x00, 0x0A, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9C, 0x63, 0x00, 0x01, 0x00, 0x00,
-    0x05, 0x00, 0x01, 0x0D, 0x0A, 0x2D, 0xB4, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE,
-    0x42, 0x60, 0x82};
+    0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48,
+    0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x06, 0x00, 0x00,
+    0x00, 0x1F, 0x15, 0xC4, 0x89, 0x00, 0x00, 0x00, 0x0A, 0x49, 0x44, 0x41, 0x54, 0x78,
+    0x9C, 0x63, 0x00, 0x01, 0x00, 0x00, 0x05, 0x00, 0x01, 0x0D, 0x0A, 0x2D, 0xB4, 0x00,
+    0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
 
 static int write_file(const char* path, const unsigned char* b, size_t n) {
   FILE* f = fopen(path, "wb");
@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
   CHECK_OK(aerial_image_load(exr, &back));
   if (back.width != 4 || back.height != 3 || !back.data || ((float*)back.data)[0] != 0.25f) {
     ++g_failures;
-    fprintf(stderr, "EXR round trip: %dx%d, first value wrong\n", (int)back.width, (int)back.height);
+    fprintf(stderr, "EXR round trip: %dx%d, first value wrong\n", (int)back.width,
+            (int)back.height);
   } else {
     printf("EXR round trip without the media component: ok\n");
   }

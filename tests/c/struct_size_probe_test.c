@@ -18,7 +18,8 @@
  *  - an input is read only in whole fields inside struct_size: the call gives the same status and
  *    the same outputs as with struct_size rounded down to whole fields and the defaults (not the
  *    canary) in every byte past it.
- * The initialisers (*_defaults) set struct_size themselves: they must write sizeof bytes exactly. */
+ * The initialisers (*_defaults) set struct_size themselves: they must write sizeof bytes exactly.
+ */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,8 +36,9 @@
 
 #ifdef AERIAL_PROBE_NO_MODEL
 int main(void) {
-  fprintf(stderr, "struct_size probe: no header model (clang-14 was not found when the build was "
-                  "configured; apt-get install clang-14 and reconfigure)\n");
+  fprintf(stderr,
+          "struct_size probe: no header model (clang-14 was not found when the build was "
+          "configured; apt-get install clang-14 and reconfigure)\n");
   return 1;
 }
 #else
@@ -183,7 +185,8 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
     return aerial_visibility_from_turbidity((aerial_atmosphere*)s, &o[0]);
   if (IS("aerial_turbidity_from_visibility", 0))
     return aerial_turbidity_from_visibility((aerial_atmosphere*)s, 20000.0, &o[0]);
-  if (IS("aerial_weather_class_of", 0)) return aerial_weather_class_of((aerial_atmosphere*)s, (int32_t*)out);
+  if (IS("aerial_weather_class_of", 0))
+    return aerial_weather_class_of((aerial_atmosphere*)s, (int32_t*)out);
   if (IS("aerial_context_create", 0)) {
     aerial_context* c = NULL;
     st = aerial_context_create((aerial_context_options*)s, &c);
@@ -200,7 +203,8 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
     return (!strcmp(fn, "aerial_attenuation") ? aerial_attenuation : aerial_attenuation_reference)(
         g_ctx, (aerial_atmosphere*)s, 0.1, dist, 4, o);
   }
-  if (IS("aerial_lut_size_bytes", 0)) return aerial_lut_size_bytes((aerial_lut_desc*)s, (uint64_t*)out);
+  if (IS("aerial_lut_size_bytes", 0))
+    return aerial_lut_size_bytes((aerial_lut_desc*)s, (uint64_t*)out);
   if (IS("aerial_lut_fill", 1) || IS("aerial_lut_fill", 2))
     return aerial_lut_fill(g_ctx, ARG(1, aerial_atmosphere, a1), ARG(2, aerial_lut_desc, d), out,
                            OUT_CAP);
@@ -211,7 +215,8 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
   if (IS("aerial_lut_write_exr", 0)) {
     float texels[8 * 4 * 4];
     aerial_lut_desc full = lut();
-    if (aerial_lut_fill(g_ctx, &a1, &full, texels, sizeof texels) != AERIAL_OK) return AERIAL_ERROR_INTERNAL;
+    if (aerial_lut_fill(g_ctx, &a1, &full, texels, sizeof texels) != AERIAL_OK)
+      return AERIAL_ERROR_INTERNAL;
     st = aerial_lut_write_exr((aerial_lut_desc*)s, texels, g_exr);
     if (st == AERIAL_OK) { /* the file's pixels: what the descriptor made of them */
       aerial_image_view img;
@@ -283,7 +288,8 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
     view(&v, out, RENDER, RENDER, 3, AERIAL_PIXEL_RGB32F);
     return aerial_sky_render((aerial_sky_render_desc*)s, &v, (double*)(out + RENDER * RENDER * 12));
   }
-  if (!strcmp(fn, "aerial_apply") || !strcmp(fn, "aerial_remove") || !strcmp(fn, "aerial_transfer")) {
+  if (!strcmp(fn, "aerial_apply") || !strcmp(fn, "aerial_remove") ||
+      !strcmp(fn, "aerial_transfer")) {
     const int transfer = !strcmp(fn, "aerial_transfer");
     const int p_opts = transfer ? 6 : 5, p_report = transfer ? 7 : 6;
     aerial_render_options* opt = param == p_opts ? (aerial_render_options*)s : &ro;
@@ -309,8 +315,7 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
 static size_t min_accepted(const aerial_probe_struct* S) {
   /* aerial_estimate_result: written in whole fields down to the end of `turbidity` (capi/src/
    * estimate.cpp kResultMinSize), so a caller that reads only T may pass a short struct */
-  if (!strcmp(S->name, "aerial_estimate_result"))
-    return S->fields[1].offset + S->fields[1].size;
+  if (!strcmp(S->name, "aerial_estimate_result")) return S->fields[1].offset + S->fields[1].size;
   return S->v1_end;
 }
 
@@ -359,12 +364,12 @@ static void prepare(const aerial_probe_struct* S, unsigned char* buf, size_t val
 }
 
 static int failures;
-#define FAIL(...)                   \
-  do {                              \
-    fprintf(stderr, "FAIL ");       \
-    fprintf(stderr, __VA_ARGS__);   \
-    fprintf(stderr, "\n");          \
-    if (++failures > 400) exit(1);   \
+#define FAIL(...)                  \
+  do {                             \
+    fprintf(stderr, "FAIL ");      \
+    fprintf(stderr, __VA_ARGS__);  \
+    fprintf(stderr, "\n");         \
+    if (++failures > 400) exit(1); \
   } while (0)
 
 static void probe_use(const aerial_probe_struct* S, const char* fn, int param, int input) {
@@ -389,7 +394,8 @@ static void probe_use(const aerial_probe_struct* S, const char* fn, int param, i
     for (b = 0; b < S->size + SLACK; ++b)
       if (buf[b] != before[b] && (input || b >= size || cut_field(S, b, size))) {
         FAIL("%s: %s.struct_size %zu (status %d): byte %zu (%s) written%s", fn, S->name, size,
-             (int)st, b, field_at(S, b), input ? " in an input" : ", not a whole field inside the size");
+             (int)st, b, field_at(S, b),
+             input ? " in an input" : ", not a whole field inside the size");
         break;
       }
     if (!input) continue;
@@ -398,9 +404,10 @@ static void probe_use(const aerial_probe_struct* S, const char* fn, int param, i
     memset(out_ref, 0, sizeof out_ref);
     st_ref = call(fn, param, ref, out_ref);
     if (st != st_ref || memcmp(out, out_ref, sizeof out) != 0)
-      FAIL("%s: %s.struct_size %zu read bytes at or past %zu (%s): status %d / outputs differ from "
-           "struct_size %zu with defaults past it (status %d)", fn, S->name, size, whole,
-           field_at(S, whole), (int)st, whole, (int)st_ref);
+      FAIL(
+          "%s: %s.struct_size %zu read bytes at or past %zu (%s): status %d / outputs differ from "
+          "struct_size %zu with defaults past it (status %d)",
+          fn, S->name, size, whole, field_at(S, whole), (int)st, whole, (int)st_ref);
   }
   if (accepted == 0) FAIL("%s: no struct_size of %s accepted (not even sizeof)", fn, S->name);
   printf("  %-40s %-24s %-3s struct_size 0..%zu: %zu accepted (from %zu)\n", fn, S->name,
@@ -465,9 +472,11 @@ static int setup(void) {
   view(&g_depth_view, g_depth, IMG_W, IMG_H, 1, AERIAL_PIXEL_R32F);
   f = fopen(g_calib, "w");
   if (!f) return 0;
-  fputs("%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
-        "   data: [ 30., 0., 24., 0., 31., 24., 0., 0., 1. ]\n"
-        "D: !!opencv-matrix\n   rows: 4\n   cols: 1\n   dt: d\n   data: [ 0.1, 0.01, 0.0, 0.0 ]\n", f);
+  fputs(
+      "%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+      "   data: [ 30., 0., 24., 0., 31., 24., 0., 0., 1. ]\n"
+      "D: !!opencv-matrix\n   rows: 4\n   cols: 1\n   dt: d\n   data: [ 0.1, 0.01, 0.0, 0.0 ]\n",
+      f);
   fclose(f);
   return 1;
 }
@@ -485,7 +494,8 @@ int main(void) {
       FAIL("%s: sizeof %zu, the probe's buffers hold 4096", aerial_probe_structs[s].name,
            aerial_probe_structs[s].size);
     else if (!base_content(aerial_probe_structs[s].name, tmp))
-      FAIL("%s: the probe knows no valid content for it (base_content)", aerial_probe_structs[s].name);
+      FAIL("%s: the probe knows no valid content for it (base_content)",
+           aerial_probe_structs[s].name);
   }
   for (u = 0; u < AERIAL_PROBE_USE_COUNT; ++u) {
     char fn[128], sname[128], role[16];
@@ -498,7 +508,8 @@ int main(void) {
     memcpy(line, aerial_probe_uses[u], n + 1);
     for (p = line; *p; ++p)
       if (*p == ':') *p = ' ';
-    if (sscanf(line, "%127s %d %127s %15s", fn, &param, sname, role) != 4 || !(S = find_struct(sname))) {
+    if (sscanf(line, "%127s %d %127s %15s", fn, &param, sname, role) != 4 ||
+        !(S = find_struct(sname))) {
       FAIL("cannot read use %s", aerial_probe_uses[u]);
       continue;
     }
@@ -517,9 +528,10 @@ int main(void) {
     fprintf(stderr, "struct_size probe: %d failure(s)\n", failures);
     return 1;
   }
-  printf("struct_size probe: %d structs, %d entry-point parameters, struct_size 0 to sizeof + 8: "
-         "statuses below the first version, whole fields inside the size, inputs untouched\n",
-         AERIAL_PROBE_STRUCT_COUNT, probed);
+  printf(
+      "struct_size probe: %d structs, %d entry-point parameters, struct_size 0 to sizeof + 8: "
+      "statuses below the first version, whole fields inside the size, inputs untouched\n",
+      AERIAL_PROBE_STRUCT_COUNT, probed);
   return 0;
 }
 #endif

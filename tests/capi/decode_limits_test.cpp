@@ -1,6 +1,6 @@
 // Issue 10 row 7 / deliverable 3: bounded memory. A 12 KB EXR claiming 20000×20000 pixels took
-// 5.4 GB and 22 s before failing; a PNG claiming 100000² was AERIAL_ERROR_INTERNAL. Every decoder now
-// reads the declared size first (PNG IHDR, JPEG SOFn, EXR dataWindow) and refuses more than the
+// 5.4 GB and 22 s before failing; a PNG claiming 100000² was AERIAL_ERROR_INTERNAL. Every decoder
+// now reads the declared size first (PNG IHDR, JPEG SOFn, EXR dataWindow) and refuses more than the
 // pixel limit with INVALID_ARGUMENT before allocating: the context's (aerial_context_options
 // .max_image_pixels, for aerial_context_image_load / aerial_context_video_open) or, for the loaders
 // without a context, the process-wide one (aerial_set_max_image_pixels); both default to 2^27.
@@ -34,7 +34,8 @@ void put_be32(std::string& s, uint32_t v) {
   for (int i = 3; i >= 0; --i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
 }
 void put_le32(std::string& s, int32_t v) {
-  for (int i = 0; i < 4; ++i) s.push_back(static_cast<char>((static_cast<uint32_t>(v) >> (8 * i)) & 0xFF));
+  for (int i = 0; i < 4; ++i)
+    s.push_back(static_cast<char>((static_cast<uint32_t>(v) >> (8 * i)) & 0xFF));
 }
 
 uint32_t crc32(const std::string& d) {
@@ -125,7 +126,8 @@ std::string crafted_jpeg(uint16_t w, uint16_t h) {
 }
 
 std::string write_temp(const std::string& name, const std::string& bytes) {
-  const std::string p = ::testing::TempDir() + "/aerial_limits_" + std::to_string(getpid()) + "_" + name;
+  const std::string p =
+      ::testing::TempDir() + "/aerial_limits_" + std::to_string(getpid()) + "_" + name;
   std::ofstream(p, std::ios::binary) << bytes;
   return p;
 }
@@ -158,8 +160,8 @@ void expect_refused(const std::string& path, const char* what, bool remove = tru
   aerial_image_view img{};
   const aerial_status s = aerial_image_load(path.c_str(), &img);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(s, AERIAL_ERROR_INVALID_ARGUMENT) << what << ": " << aerial_status_name(s) << " "
-                                              << aerial_last_error();
+  EXPECT_EQ(s, AERIAL_ERROR_INVALID_ARGUMENT)
+      << what << ": " << aerial_status_name(s) << " " << aerial_last_error();
   EXPECT_NE(std::string(aerial_last_error()).find("more than the limit"), std::string::npos)
       << what << ": " << aerial_last_error();
   EXPECT_LT(sec, 5.0) << what;
@@ -167,8 +169,8 @@ void expect_refused(const std::string& path, const char* what, bool remove = tru
   const auto t1 = std::chrono::steady_clock::now();
   const aerial_status sc = aerial_context_image_load(default_context(), path.c_str(), &img);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(), 5.0);
-  EXPECT_EQ(sc, AERIAL_ERROR_INVALID_ARGUMENT) << what << " (context loader): "
-                                               << aerial_status_name(sc) << " " << aerial_last_error();
+  EXPECT_EQ(sc, AERIAL_ERROR_INVALID_ARGUMENT)
+      << what << " (context loader): " << aerial_status_name(sc) << " " << aerial_last_error();
   if (sc == AERIAL_OK) aerial_image_free(&img);
   if (remove) std::remove(path.c_str());
 }
@@ -200,7 +202,8 @@ TEST(DecodeLimits, TheLimitIsConfigurable) {
     aerial_image_view img{};
     EXPECT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_ERROR_INVALID_ARGUMENT) << ext;
     ASSERT_EQ(aerial_set_max_image_pixels(256), AERIAL_OK);
-    ASSERT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_OK) << ext << ": " << aerial_last_error();
+    ASSERT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_OK)
+        << ext << ": " << aerial_last_error();
     aerial_image_free(&img);
     ASSERT_EQ(aerial_set_max_image_pixels(0), AERIAL_OK);  // back to the default
     std::remove(path.c_str());
@@ -248,7 +251,8 @@ TEST(DecodeLimits, TheLimitIsPerContext) {
     EXPECT_NE(msg.find("256 pixels, more than the limit of 255"), std::string::npos) << msg;
     EXPECT_NE(msg.find("max_image_pixels"), std::string::npos) << msg;
     EXPECT_EQ(img.data, nullptr);
-    ASSERT_EQ(aerial_context_image_load(exact, path.c_str(), &img), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(aerial_context_image_load(exact, path.c_str(), &img), AERIAL_OK)
+        << aerial_last_error();
     EXPECT_EQ(img.width, 16);
     EXPECT_EQ(img.height, 16);
     aerial_image_free(&img);
@@ -256,7 +260,8 @@ TEST(DecodeLimits, TheLimitIsPerContext) {
     // context alone, and a tight context leaves aerial_image_load alone.
     ASSERT_EQ(aerial_set_max_image_pixels(10), AERIAL_OK);
     EXPECT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_ERROR_INVALID_ARGUMENT) << ext;
-    ASSERT_EQ(aerial_context_image_load(dflt, path.c_str(), &img), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(aerial_context_image_load(dflt, path.c_str(), &img), AERIAL_OK)
+        << aerial_last_error();
     aerial_image_free(&img);
     ASSERT_EQ(aerial_set_max_image_pixels(0), AERIAL_OK);
     ASSERT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_OK) << aerial_last_error();
@@ -283,7 +288,8 @@ TEST(DecodeLimits, ContextVideoFramesUseTheContextLimit) {
   ASSERT_TRUE(small && exact);
   for (aerial_context* c : {small, exact}) {
     aerial_video* video = nullptr;
-    ASSERT_EQ(aerial_context_video_open(c, pattern.c_str(), &video), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(aerial_context_video_open(c, pattern.c_str(), &video), AERIAL_OK)
+        << aerial_last_error();
     aerial_context_destroy(c);  // the limit is copied into the video
     aerial_image_view frame{};
     int32_t has_frame = 0;
@@ -324,8 +330,8 @@ TEST(DecodeLimits, ContextOptionIsRangeCheckedAndOptional) {
   }
   // A caller built before the field existed (struct_size ends at thread_count) gets the default,
   // whatever lies in the bytes after its struct.
-  aerial_context* old = context_with_limit(-12345, offsetof(aerial_context_options, thread_count) +
-                                                       sizeof(int32_t));
+  aerial_context* old =
+      context_with_limit(-12345, offsetof(aerial_context_options, thread_count) + sizeof(int32_t));
   ASSERT_NE(old, nullptr);
   int64_t limit = 0;
   ASSERT_EQ(aerial_context_max_image_pixels(old, &limit), AERIAL_OK);

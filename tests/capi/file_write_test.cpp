@@ -1,8 +1,9 @@
-// Issue 10 row 4 / deliverable 2: files are never lost. Every writer (aerial_image_save for PNG, JPEG
-// and EXR; aerial_lut_write_exr) writes a temporary file beside the target, checks every write, the
-// fsync and the close, then renames it over the target. A failure leaves the old file intact, no
-// temporary file behind, and a non-zero status. A full disk is simulated with RLIMIT_FSIZE (writes
-// past it fail with EFBIG), which needs no mount; the tmpfs variant is in tests/cli/file_write_test.sh.
+// Issue 10 row 4 / deliverable 2: files are never lost. Every writer (aerial_image_save for PNG,
+// JPEG and EXR; aerial_lut_write_exr) writes a temporary file beside the target, checks every
+// write, the fsync and the close, then renames it over the target. A failure leaves the old file
+// intact, no temporary file behind, and a non-zero status. A full disk is simulated with
+// RLIMIT_FSIZE (writes past it fail with EFBIG), which needs no mount; the tmpfs variant is in
+// tests/cli/file_write_test.sh.
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -110,8 +111,8 @@ TEST(FileWrite, FailedWriteKeepsTheOldFile) {
   for (const char* ext : {"png", "jpg", "exr"}) {
     const std::string keep = dir.path + "/keep." + ext;
     write_all(keep, old_bytes);
-    const aerial_status s = with_file_size_limit(
-        4096, [&] { return aerial_image_save(keep.c_str(), &noise.view); });
+    const aerial_status s =
+        with_file_size_limit(4096, [&] { return aerial_image_save(keep.c_str(), &noise.view); });
     EXPECT_EQ(s, AERIAL_ERROR_IO) << ext << ": " << aerial_last_error();
     EXPECT_TRUE(read_all(keep) == old_bytes) << ext << ": the old file was changed";
   }
@@ -124,8 +125,9 @@ TEST(FileWrite, FailedWriteKeepsTheOldFile) {
   }
   // a new file that cannot be written completely is not left behind half-written
   const std::string fresh = dir.path + "/new.png";
-  EXPECT_EQ(with_file_size_limit(4096, [&] { return aerial_image_save(fresh.c_str(), &noise.view); }),
-            AERIAL_ERROR_IO);
+  EXPECT_EQ(
+      with_file_size_limit(4096, [&] { return aerial_image_save(fresh.c_str(), &noise.view); }),
+      AERIAL_ERROR_IO);
   struct stat st;
   EXPECT_NE(stat(fresh.c_str(), &st), 0) << "a partial new.png was left behind";
   // no temporary files left: only the four old files

@@ -123,7 +123,8 @@ TEST(SkyRender, HugeExposureRefused) {
 }
 
 // ---- row 8 ----------------------------------------------------------------------------------
-aerial_status estimate(Image& sky, aerial_estimate_result* r, aerial_estimate_options* o = nullptr) {
+aerial_status estimate(Image& sky, aerial_estimate_result* r,
+                       aerial_estimate_options* o = nullptr) {
   aerial_projection p;
   aerial_projection_defaults(&p);
   p.width = sky.v.width;

@@ -2,13 +2,12 @@
 // and the kernels' byte range (view_range: stride × (height − 1)) overflowed (UBSan); an EXR whose
 // data window starts at y = 10^9 made exr.cpp compute a pointer a data window away from its buffer.
 // Both are now statuses.
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -68,7 +67,8 @@ TEST(ImageOverflow, HugeStrideIsInvalidArgument) {
   EXPECT_EQ(aerial_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
   // a plain, valid call still works
   s.stride_bytes = 12;
-  EXPECT_EQ(aerial_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr), AERIAL_OK) << aerial_last_error();
+  EXPECT_EQ(aerial_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr), AERIAL_OK)
+      << aerial_last_error();
   aerial_context_destroy(ctx);
 }
 
@@ -77,8 +77,8 @@ TEST(ImageOverflow, ExrDataWindowFarFromOriginIsLoaded) {
   // reader computed "buffer − min.y × row bytes", 2.6·10^14 bytes below the buffer (UBSan: pointer
   // overflow).
   const int W = 16384, H = 1;
-  const std::string path = ::testing::TempDir() + "/aerial_far_window_" +
-                           std::to_string(getpid()) + ".exr";
+  const std::string path =
+      ::testing::TempDir() + "/aerial_far_window_" + std::to_string(getpid()) + ".exr";
   const Imath::Box2i dw(Imath::V2i(-5, 1000000000), Imath::V2i(-5 + W - 1, 1000000000 + H - 1));
   std::vector<float> px(static_cast<std::size_t>(W) * H * 4);
   for (std::size_t i = 0; i < px.size(); ++i) px[i] = 0.25f * static_cast<float>(i % 97);

@@ -162,8 +162,8 @@ TEST_F(LutExr, HeaderCarriesEveryAttribute) {
   EXPECT_EQ(float_attr(h, "aerial.elevationMinRad"), -0.1f);
   EXPECT_EQ(float_attr(h, "aerial.elevationMaxRad"), 1.0f);
   EXPECT_TRUE(h.find("aerial.turbidityMin") == h.end());
-  EXPECT_EQ(str_attr(h, "aerial.rowOrder").rfind("top-down: scanline 0 is row 0 = elevation min", 0),
-            0u);
+  EXPECT_EQ(
+      str_attr(h, "aerial.rowOrder").rfind("top-down: scanline 0 is row 0 = elevation min", 0), 0u);
   EXPECT_EQ(str_attr(h, "aerial.mapping").rfind("cbrt-distance/sqrt-elevation:", 0), 0u);
   std::remove(path.c_str());
 }
@@ -187,7 +187,8 @@ TEST_F(LutExr, BottomUpLoaderNeedsTheBottomUpOption) {
     EXPECT_NEAR(bu_read_bu.sample(u, v, 1), want, 2.0 / 1024) << "T " << T;
     // Without the option the bottom-up reading is wrong: row 0 of its texture is T_max, so at
     // T_min it returns Γ(T_max) and the other way round (issue 8: 0.005 instead of 0.577).
-    const double other = exact(s, T == desc.turbidity_min ? desc.turbidity_max : desc.turbidity_min);
+    const double other =
+        exact(s, T == desc.turbidity_min ? desc.turbidity_max : desc.turbidity_min);
     EXPECT_NEAR(bu_read_td.sample(u, v, 1), other, 2.0 / 1024) << "T " << T;
     EXPECT_GT(std::fabs(bu_read_td.sample(u, v, 1) - want), 0.3) << "T " << T;
     // A bottom-up file read top-down (or its buffer uploaded as is) needs 1 − v, which is what
@@ -210,7 +211,8 @@ TEST_F(LutExr, BottomUpLoaderNeedsTheBottomUpOption) {
 
 TEST_F(LutExr, OlderStructSizeAndBadRowOrder) {
   aerial_lut_desc d = desc;
-  d.struct_size = offsetof(aerial_lut_desc, elevation_max_rad) + sizeof(double);  // before row_order
+  d.struct_size =
+      offsetof(aerial_lut_desc, elevation_max_rad) + sizeof(double);  // before row_order
   d.row_order = 7;  // past the caller's struct: not read
   uint64_t bytes = 0;
   EXPECT_EQ(aerial_lut_size_bytes(&d, &bytes), AERIAL_OK) << aerial_last_error();

@@ -1,12 +1,15 @@
-// Issue 10 row 11: a video file that ends early (truncated download, a copy cut short) was read as a
-// shorter video: aerial_video_read said "no more frames" and `aerial track` ended with exit 0. The
-// reader now compares the frames it decoded with the count the container declares, and a video that
-// ends early is AERIAL_ERROR_PARSE ("ends after N of its M frames"), exit 2 from `aerial track`.
-// A complete video still reads to its end with AERIAL_OK and exit 0.
+// Issue 10 row 11: a video file that ends early (truncated download, a copy cut short) was read as
+// a shorter video: aerial_video_read said "no more frames" and `aerial track` ended with exit 0.
+// The reader now compares the frames it decoded with the count the container declares, and a video
+// that ends early is AERIAL_ERROR_PARSE ("ends after N of its M frames"), exit 2 from `aerial
+// track`. A complete video still reads to its end with AERIAL_OK and exit 0.
 //
 // The video is written here with OpenCV's VideoWriter (MJPG in AVI: in Debian's OpenCV without any
 // extra codec) from rendered skies, then cut with `head -c`.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,9 +20,6 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
-#include <sys/wait.h>
 
 #include "aerial/aerial.h"
 
@@ -62,7 +62,11 @@ class VideoTruncated : public ::testing::Test {
     ASSERT_TRUE(w.isOpened()) << "OpenCV cannot write MJPG/AVI";
     for (int k = 0; k < kFrames; ++k) {
       cv::Mat bgr(96, 96, CV_8UC3);
-      aerial_image_view v{bgr.data, 96, 96, static_cast<int64_t>(bgr.step[0]), AERIAL_PIXEL_BGR8,
+      aerial_image_view v{bgr.data,
+                          96,
+                          96,
+                          static_cast<int64_t>(bgr.step[0]),
+                          AERIAL_PIXEL_BGR8,
                           AERIAL_TRANSFER_SRGB};
       aerial_sky_render_desc d;
       aerial_sky_render_desc_defaults(&d);
@@ -75,8 +79,9 @@ class VideoTruncated : public ::testing::Test {
     const long full = file_size(kFull);
     ASSERT_GT(full, 2000);
     // about half of the file: the header declares 12 frames, the data holds ~5 of them
-    ASSERT_EQ(exit_status("head -c " + std::to_string(full / 2) + " '" + kFull + "' > '" + kCut + "'"),
-              0);
+    ASSERT_EQ(
+        exit_status("head -c " + std::to_string(full / 2) + " '" + kFull + "' > '" + kCut + "'"),
+        0);
   }
 
   // Frames read through the C ABI before the end (or the error); *status: the status that ended it.
@@ -119,13 +124,18 @@ TEST_F(VideoTruncated, TrackExitStatus) {
   if (file_size(cli) < 0) GTEST_SKIP() << "no CLI at " << cli;
   const std::string args = " --sun-zenith-deg 40 --sun-azimuth-deg 135 --json";
   const std::string out = kFull + ".out", err = kFull + ".err";
-  EXPECT_EQ(exit_status("'" + cli + "' track '" + kFull + "'" + args + " >'" + out + "' 2>'" + err + "'"), 0)
+  EXPECT_EQ(
+      exit_status("'" + cli + "' track '" + kFull + "'" + args + " >'" + out + "' 2>'" + err + "'"),
+      0)
       << slurp(err);
-  EXPECT_EQ(exit_status("'" + cli + "' track '" + kCut + "'" + args + " >'" + out + "' 2>'" + err + "'"), 2)
+  EXPECT_EQ(
+      exit_status("'" + cli + "' track '" + kCut + "'" + args + " >'" + out + "' 2>'" + err + "'"),
+      2)
       << "a truncated video must not end with exit 0";
   const std::string e = slurp(err);
   EXPECT_EQ(e.rfind("aerial track: AERIAL_ERROR_PARSE", 0), 0u)
-      << "stderr must hold only the CLI's own line (no FFmpeg decoder log):\n" << e;
+      << "stderr must hold only the CLI's own line (no FFmpeg decoder log):\n"
+      << e;
   EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;
   EXPECT_NE(e.find("of its 12 frames"), std::string::npos) << e;
 }

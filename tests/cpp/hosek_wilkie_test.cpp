@@ -1,5 +1,5 @@
-// Hosek–Wilkie 2012 forward model: docs/equations.md §6's check values (our numpy implementation, printed to 6
-// significant digits), the interpolation structure and the domain.
+// Hosek–Wilkie 2012 forward model: docs/equations.md §6's check values (our numpy implementation,
+// printed to 6 significant digits), the interpolation structure and the domain.
 #include "core/sky/hosek_wilkie.hpp"
 
 #include <gtest/gtest.h>

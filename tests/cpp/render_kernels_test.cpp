@@ -87,13 +87,20 @@ float random_depth(std::mt19937& rng, Geometry g, int x, int y, int w, int h) {
   if (g == Geometry::Band && (y < h / 3 || y >= 2 * h / 3 || x < w / 4)) return 0.0f;
   if (g == Geometry::Scattered && rng() % 10 >= 3) return (rng() & 1) ? 0.0f : kInf;
   switch (rng() % 16) {
-    case 0: return 0.0f;
-    case 1: return -0.0f;
-    case 2: return kInf;
-    case 3: return static_cast<float>(rng() % 50);                      // near: below the skip
-    case 4: return 1e12f;                                                // beyond the last knot
-    case 5: return std::numeric_limits<float>::max();
-    default: return std::exp(std::uniform_real_distribution<float>(0.0f, 14.5f)(rng));
+    case 0:
+      return 0.0f;
+    case 1:
+      return -0.0f;
+    case 2:
+      return kInf;
+    case 3:
+      return static_cast<float>(rng() % 50);  // near: below the skip
+    case 4:
+      return 1e12f;  // beyond the last knot
+    case 5:
+      return std::numeric_limits<float>::max();
+    default:
+      return std::exp(std::uniform_real_distribution<float>(0.0f, 14.5f)(rng));
   }
 }
 
@@ -105,8 +112,10 @@ void fill_pixels(std::mt19937& rng, Buffer& b) {
       const int lanes = v.width * channel_count(v.format);
       for (int i = 0; i < lanes; ++i) {
         const unsigned r = rng() % 16;
-        row[i] = r == 0 ? 0.0f : r == 1 ? 1.0f : r == 2 ? 37.5f
-                                          : std::uniform_real_distribution<float>(0.0f, 2.0f)(rng);
+        row[i] = r == 0   ? 0.0f
+                 : r == 1 ? 1.0f
+                 : r == 2 ? 37.5f
+                          : std::uniform_real_distribution<float>(0.0f, 2.0f)(rng);
       }
     } else {
       unsigned char* row = v.row<unsigned char>(y);
@@ -175,8 +184,9 @@ TEST(RenderKernels, EveryInstructionSetIsOfferedAndForceable) {
   EXPECT_NE(std::find(isas.begin(), isas.end(), "baseline"), isas.end());
   for (const std::string& isa : isas) {
     render::set_render_kernels_for_testing(isa);
-    EXPECT_EQ(isa == "reference" ? std::string("reference") : std::string(render::fast_kernels().isa),
-              isa);
+    EXPECT_EQ(
+        isa == "reference" ? std::string("reference") : std::string(render::fast_kernels().isa),
+        isa);
   }
   render::set_render_kernels_for_testing("");
   EXPECT_EQ(std::string(render::fast_kernels().isa), isas.front());  // the widest by default
@@ -187,7 +197,7 @@ TEST(RenderKernels, EveryInstructionSetIsOfferedAndForceable) {
 }
 
 TEST(RenderKernels, FastKernelsMatchTheReferenceBitForBit) {
-  const PixelFormat formats[] = {PixelFormat::RGB8,   PixelFormat::BGR8,   PixelFormat::RGBA8,
+  const PixelFormat formats[] = {PixelFormat::RGB8, PixelFormat::BGR8, PixelFormat::RGBA8,
                                  PixelFormat::RGB32F, PixelFormat::RGBA32F};
   const RenderOp ops[] = {RenderOp::Apply, RenderOp::Remove, RenderOp::Transfer};
   unsigned seed = 1;
@@ -218,9 +228,9 @@ TEST(RenderKernels, StreamingStoreOutputsMatchTheReference) {
       expect_same_as_reference(Case{RenderOp::Apply, f, Transfer::Linear, w, h, 0, false, false, g},
                                100 + static_cast<unsigned>(g));
       // an odd padding: rows that do not start 16-byte aligned
-      expect_same_as_reference(Case{RenderOp::Apply, f, Transfer::Linear, w - 3, h, 1, false,
-                                    false, g},
-                               200 + static_cast<unsigned>(g));
+      expect_same_as_reference(
+          Case{RenderOp::Apply, f, Transfer::Linear, w - 3, h, 1, false, false, g},
+          200 + static_cast<unsigned>(g));
     }
   }
 }

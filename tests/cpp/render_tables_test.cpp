@@ -60,7 +60,8 @@ TEST(SrgbEncodeFast, MatchesReferenceAtEveryStep) {
     return v;
   };
   for (int b = 0; b <= kSrgbEncodeBins; ++b) {
-    const std::uint32_t first = kSrgbEncodeLoBits + (static_cast<std::uint32_t>(b) << kSrgbEncodeShift);
+    const std::uint32_t first =
+        kSrgbEncodeLoBits + (static_cast<std::uint32_t>(b) << kSrgbEncodeShift);
     const float v = from_bits(first);  // a bin edge
     for (float u : {v, next_up(v), next_down(v)}) expect_same_code(u);
     if (b < kSrgbEncodeBins && (table.entry[b] & 0xFFFFu) != kSrgbEncodeNoThreshold) {

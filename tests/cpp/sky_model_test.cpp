@@ -14,9 +14,10 @@ TEST(Preetham, ZenithChromaticityCheckValue) {
   // At θs = 0 only the last matrix column counts: x_z = T·0.00394 + 0.25886 (exact arithmetic).
   EXPECT_NEAR(xy[0], 2 * 0.00394 + 0.25886, 1e-12);
   EXPECT_NEAR(xy[1], 2 * 0.00516 + 0.26688, 1e-12);
-  // docs/equations.md §2 prints (0.26673, 0.27718) as the check for these matrices; the matrices themselves
-  // give (0.26674, 0.27720) exactly at θs = 0 (only the last column enters), so the printed check
-  // is off in its last digits. We hold the exact arithmetic above and the physics below.
+  // docs/equations.md §2 prints (0.26673, 0.27718) as the check for these matrices; the matrices
+  // themselves give (0.26674, 0.27720) exactly at θs = 0 (only the last column enters), so the
+  // printed check is off in its last digits. We hold the exact arithmetic above and the physics
+  // below.
   EXPECT_NEAR(xy[0], 0.26673, 1.5e-5);  // one unit in the 5th decimal plus the check's rounding
 }
 

@@ -33,7 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The parser's messages go to stderr: thousands of them per run would bury the test log
   // (AERIAL_FUZZ_VERBOSE=1 keeps them).
   static const bool quiet = [] {
-    if (!std::getenv("AERIAL_FUZZ_VERBOSE")) return std::freopen("/dev/null", "w", stderr) != nullptr;
+    if (!std::getenv("AERIAL_FUZZ_VERBOSE"))
+      return std::freopen("/dev/null", "w", stderr) != nullptr;
     return false;
   }();
   (void)quiet;
@@ -53,8 +54,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // a file the parser may open: never one the input names
     const bool file_flag = args[i - 1] == "--calib" || args[i - 1] == "--camera-csv";
     if (file_flag || args[i].rfind("--calib=", 0) == 0 || args[i].rfind("--camera-csv=", 0) == 0)
-      args[i] = file_flag ? "/nonexistent/fuzz.yaml" : args[i].substr(0, args[i].find('=') + 1) +
-                                                           "/nonexistent/fuzz.yaml";
+      args[i] = file_flag ? "/nonexistent/fuzz.yaml"
+                          : args[i].substr(0, args[i].find('=') + 1) + "/nonexistent/fuzz.yaml";
   }
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(&a[0]);
@@ -78,10 +79,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       CLI_FLAGS_INCLUDE(cli_json_flag),
       CLI_FLAGS_END};
   static const cli_command spec = {"fuzz", "fuzz [flags]", flags, nullptr, nullptr};
-  static const char* const names[] = {"--turbidity", "--height-m", "--model", "--projection",
-                                      "--fov-deg", "--north-deg", "--calib", "--sky-model",
-                                      "--ground-albedo", "--samples", "--seed", "--airlight",
-                                      "--size", "--exact", "-o", "--json", nullptr};
+  static const char* const names[] = {
+      "--turbidity", "--height-m", "--model",     "--projection",    "--fov-deg",
+      "--north-deg", "--calib",    "--sky-model", "--ground-albedo", "--samples",
+      "--seed",      "--airlight", "--size",      "--exact",         "-o",
+      "--json",      nullptr};
   // cli_begin prints the help on stdout for --help: run it without the arguments then (it still
   // makes the table current) and print the help into /dev/null instead
   bool help = false;
@@ -149,7 +151,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   double albedo = 0.2;
   rc = cli_parse_sky_model("fuzz", argc, av, &sky_model, &albedo);
   if (!exit_code(rc)) die("cli_parse_sky_model: not an exit code", args);
-  if (rc == 0 && sky_model != AERIAL_SKY_MODEL_PREETHAM && sky_model != AERIAL_SKY_MODEL_HOSEK_WILKIE)
+  if (rc == 0 && sky_model != AERIAL_SKY_MODEL_PREETHAM &&
+      sky_model != AERIAL_SKY_MODEL_HOSEK_WILKIE)
     die("cli_parse_sky_model: an unknown model", args);
   aerial_projection proj;
   rc = cli_parse_projection("fuzz", argc, av, 64, 48, &proj);

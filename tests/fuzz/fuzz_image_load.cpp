@@ -35,7 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   static const std::string stem = [] {
     const char* tmp = std::getenv("TMPDIR");
-    return std::string(tmp && *tmp ? tmp : "/tmp") + "/aerial_fuzz_image_" + std::to_string(getpid());
+    return std::string(tmp && *tmp ? tmp : "/tmp") + "/aerial_fuzz_image_" +
+           std::to_string(getpid());
   }();
   if (size == 0) return 0;
   static const char* const ext[] = {".png", ".jpg", ".exr"};

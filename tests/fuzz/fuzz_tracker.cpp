@@ -57,7 +57,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   aerial_tracker_options to;
   aerial_tracker_options_defaults(&to);
   const std::uint8_t cfg = in.byte();
-  to.probe_count = 1 + in.byte();  // 1..256
+  to.probe_count = 1 + in.byte();                        // 1..256
   if (cfg & 1) to.process_noise_per_sqrt_s = in.real();  // raw: NaN, huge, negative
   if (cfg & 2) to.sky_change_threshold = in.real();
   if (cfg & 4) to.measurement_sigma_min = in.real();
@@ -87,8 +87,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // stride: the row, padded by 0..12 bytes in steps of 4, or 4 bytes short (a status)
     const int pad = in.byte() % 5;
     v.stride_bytes = pad == 4 ? row - 4 : row + 4 * pad;
-    const std::size_t bytes =
-        static_cast<std::size_t>(h) * static_cast<std::size_t>(std::max<std::int64_t>(v.stride_bytes, row));
+    const std::size_t bytes = static_cast<std::size_t>(h) *
+                              static_cast<std::size_t>(std::max<std::int64_t>(v.stride_bytes, row));
     std::vector<float> storage(bytes / 4 + 1);  // float-aligned
     v.data = storage.data();
 
@@ -114,7 +114,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       aerial_projection rp = proj;
       rp.width = w;
       rp.height = h;
-      if (rp.kind == AERIAL_PROJECTION_KANNALA_BRANDT) rp.kind = AERIAL_PROJECTION_FISHEYE_EQUIDISTANT;
+      if (rp.kind == AERIAL_PROJECTION_KANNALA_BRANDT)
+        rp.kind = AERIAL_PROJECTION_FISHEYE_EQUIDISTANT;
       if (!(rp.fov_rad > 0 && rp.fov_rad <= 2 * M_PI)) rp.fov_rad = M_PI;
       d.projection = &rp;
       if (aerial_sky_render(&d, &v, nullptr) != AERIAL_OK)
@@ -131,12 +132,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
 
     switch ((kind >> 2) & 7) {  // the frame's time
-      case 0: t += 1.0 / 30; break;
-      case 1: t -= 1.0; break;                       // backwards
-      case 2: t = in.real(); break;                   // raw double
-      case 3: t += 1e300; break;                      // overflow towards Inf
-      case 4: t = -1.7e308; break;
-      default: t += in.byte() * 0.5; break;
+      case 0:
+        t += 1.0 / 30;
+        break;
+      case 1:
+        t -= 1.0;
+        break;  // backwards
+      case 2:
+        t = in.real();
+        break;  // raw double
+      case 3:
+        t += 1e300;
+        break;  // overflow towards Inf
+      case 4:
+        t = -1.7e308;
+        break;
+      default:
+        t += in.byte() * 0.5;
+        break;
     }
 
     aerial_tracker_result r;

@@ -1,3 +1,4 @@
+/* clang-format off */
 /*
  * aerial — turbidity-based aerial perspective for outdoor mixed reality.
  *
@@ -21,7 +22,6 @@
  *    calls on one context may run concurrently; calls documented "changes the context" need external
  *    synchronisation. Functions without a context are thread-safe.
  */
-/* clang-format off: the documentation comments here are laid out by hand. */
 #ifndef AERIAL_AERIAL_H
 #define AERIAL_AERIAL_H
 

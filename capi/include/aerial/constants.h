@@ -1,3 +1,4 @@
+/* clang-format off */
 /*
  * aerial — the numeric constants of the C ABI (domain bounds, defaults, result flags).
  *
@@ -9,7 +10,6 @@
  * capi/src/ or bindings/. The bindings' and shaders' copies are checked against the header by
  * bindings/python/tests/test_header_bindings.py.
  */
-/* clang-format off: laid out by hand, like aerial.h. */
 #ifndef AERIAL_CONSTANTS_H
 #define AERIAL_CONSTANTS_H
 

@@ -67,8 +67,12 @@ T read_struct(const T* p, const T& defaults, std::initializer_list<std::size_t> 
   return out;
 }
 
-// aerial_image_view → aerial::ImageView with validation of every field.
+// aerial_image_view → aerial::ImageView: the enums checked and mapped, then every field validated
+// (core/common/image_view_check.hpp: the one validation).
 ImageView to_core_image(const aerial_image_view* v, const char* name);
+// The same without the field validation, for entry points whose core function validates the view
+// itself (the render calls: core/render/render_plan.cpp), so that each view is validated once.
+ImageView to_core_image_fields(const aerial_image_view* v, const char* name);
 
 // Hands a core-owned image to a C caller without a copy: its malloc'd pixels (freed by
 // aerial_image_free) and their layout into *out.

@@ -69,11 +69,11 @@ void translate_options(const aerial_render_options* options, Options* out) {
   c.airlight_ring_rgb = o.airlight_ring_rgb;
   c.airlight_ring_count = o.airlight_ring_count;
   if (o.mask) {
-    out->mask = to_core_image(o.mask, "options->mask");
+    out->mask = to_core_image_fields(o.mask, "options->mask");
     c.mask = &out->mask;
   }
   if (o.view_azimuth) {
-    out->azimuth = to_core_image(o.view_azimuth, "options->view_azimuth");
+    out->azimuth = to_core_image_fields(o.view_azimuth, "options->view_azimuth");
     c.view_azimuth = &out->azimuth;
   }
 }
@@ -103,9 +103,9 @@ void run_single_atmosphere(Op op, const aerial_context* context,
                            const aerial_render_options* options, aerial_render_report* report) {
   const Context& ctx = to_core_context(context, "context");
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
-  const ImageView s = to_core_image(src, "src");
-  const ImageView d = to_core_image(depth, "depth");
-  const ImageView t = to_core_image(dst, "dst");
+  const ImageView s = to_core_image_fields(src, "src");
+  const ImageView d = to_core_image_fields(depth, "depth");
+  const ImageView t = to_core_image_fields(dst, "dst");
   Options o;
   translate_options(options, &o);
   check_report(report);
@@ -196,9 +196,9 @@ aerial_status aerial_transfer(const aerial_context* context, const aerial_atmosp
   const Context& ctx = to_core_context(context, "context");
   const Atmosphere a = to_core_atmosphere(from, "from");
   const Atmosphere b = to_core_atmosphere(to, "to");
-  const ImageView s = to_core_image(src, "src");
-  const ImageView d = to_core_image(depth, "depth");
-  const ImageView t = to_core_image(dst, "dst");
+  const ImageView s = to_core_image_fields(src, "src");
+  const ImageView d = to_core_image_fields(depth, "depth");
+  const ImageView t = to_core_image_fields(dst, "dst");
   Options o;
   translate_options(options, &o);
   check_transfer_airlight(options);

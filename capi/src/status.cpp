@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 
 #include "capi/src/firewall.hpp"
+#include "core/common/image_view_check.hpp"
 
 namespace aerial::capi {
 
@@ -79,41 +80,10 @@ aerial_status copy_string(const std::string& s, char* buffer, std::int32_t capac
   return AERIAL_OK;
 }
 
-ImageView to_core_image(const aerial_image_view* v, const char* name) {
+ImageView to_core_image_fields(const aerial_image_view* v, const char* name) {
   check_not_null(v, name);
-  if (v->data == nullptr) fail(ErrorKind::InvalidArgument, name, "->data is NULL");
-  if (v->width <= 0 || v->height <= 0 || v->width > (1 << 16) || v->height > (1 << 16))
-    fail(ErrorKind::InvalidArgument, name, " size ", v->width, "x", v->height,
-         ": width and height must be in [1, 65536]");
-  int bpp = aerial_pixel_format_bytes(v->format);
-  if (bpp == 0)
+  if (aerial_pixel_format_bytes(v->format) == 0)
     fail(ErrorKind::InvalidArgument, name, "->format = ", v->format, ": unknown pixel format");
-  const std::int64_t row_bytes = static_cast<std::int64_t>(v->width) * bpp;  // ≤ 2^16 · 16
-  if (v->stride_bytes < row_bytes)
-    fail(ErrorKind::InvalidArgument, name, "->stride_bytes = ", v->stride_bytes, ": below width × ",
-         bpp, " = ", row_bytes);
-  // The bytes the view spans, stride × (height − 1) + width × bpp, must not overflow and must not
-  // run past the end of the address space (the kernels form pointers data + y × stride).
-  {
-    const std::uint64_t rows_before_last = static_cast<std::uint64_t>(v->height) - 1;
-    const std::uint64_t limit = static_cast<std::uint64_t>(PTRDIFF_MAX) - row_bytes;
-    const std::uintptr_t base = reinterpret_cast<std::uintptr_t>(v->data);
-    std::uint64_t span = 0;
-    const bool overflow = rows_before_last != 0 &&
-                          static_cast<std::uint64_t>(v->stride_bytes) > limit / rows_before_last;
-    if (!overflow)
-      span = static_cast<std::uint64_t>(v->stride_bytes) * rows_before_last + row_bytes;
-    if (overflow || span > UINTPTR_MAX - base)
-      fail(ErrorKind::InvalidArgument, name, "->stride_bytes = ", v->stride_bytes,
-           ": stride × (height − 1) + width × ", bpp,
-           " overflows the address space (height = ", v->height, ")");
-  }
-  const bool is_float_format = v->format == AERIAL_PIXEL_RGB32F ||
-                               v->format == AERIAL_PIXEL_RGBA32F || v->format == AERIAL_PIXEL_R32F;
-  if (is_float_format && (reinterpret_cast<std::uintptr_t>(v->data) % alignof(float) != 0 ||
-                          v->stride_bytes % static_cast<std::int64_t>(sizeof(float)) != 0))
-    fail(ErrorKind::InvalidArgument, name, ": float pixels need 4-byte alignment (data = ", v->data,
-         ", stride_bytes = ", v->stride_bytes, ")");
   if (v->transfer != AERIAL_TRANSFER_LINEAR && v->transfer != AERIAL_TRANSFER_SRGB)
     fail(ErrorKind::InvalidArgument, name, "->transfer = ", v->transfer,
          ": expected 0 (linear) or 1 (sRGB)");
@@ -124,6 +94,12 @@ ImageView to_core_image(const aerial_image_view* v, const char* name) {
   out.stride_bytes = v->stride_bytes;
   out.format = static_cast<PixelFormat>(v->format);
   out.transfer = v->transfer == AERIAL_TRANSFER_SRGB ? Transfer::Srgb : Transfer::Linear;
+  return out;
+}
+
+ImageView to_core_image(const aerial_image_view* v, const char* name) {
+  const ImageView out = to_core_image_fields(v, name);
+  check_image_view(out, name);
   return out;
 }
 

@@ -1,5 +1,6 @@
 // Validation and planning of a render call (render_plan.hpp): every argument is checked here,
-// once, before a pixel is touched; the kernels trust the plan.
+// once, before a pixel is touched (the views by check_image_view, the one validation of a view's
+// fields; the C ABI's render entry points only map their enums); the kernels trust the plan.
 #include "core/render/render_plan.hpp"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/common/image_view_check.hpp"
 
 namespace aerial::render {
 namespace {
@@ -31,21 +33,6 @@ const char* format_name(PixelFormat f) {
       return "R8";
   }
   return "unknown";
-}
-
-// Field checks for views that reach core without the capi translation.
-void check_view(const ImageView& v, const char* name) {
-  if (v.data == nullptr) fail(ErrorKind::InvalidArgument, name, ".data is NULL");
-  if (v.width <= 0 || v.height <= 0)
-    fail(ErrorKind::InvalidArgument, name, " size ", v.width, "x", v.height, ": must be positive");
-  const std::int64_t row = static_cast<std::int64_t>(v.width) * bytes_per_pixel(v.format);
-  if (v.stride_bytes < row)
-    fail(ErrorKind::InvalidArgument, name, ".stride_bytes = ", v.stride_bytes,
-         ": below width × bytes per pixel = ", row);
-  if (is_float(v.format) &&
-      (reinterpret_cast<std::uintptr_t>(v.data) % alignof(float) != 0 || v.stride_bytes % 4 != 0))
-    fail(ErrorKind::InvalidArgument, name, ".stride_bytes = ", v.stride_bytes, ", ", name,
-         ".data = ", v.data, ": float images need data and stride_bytes multiples of 4");
 }
 
 void check_same_size(const ImageView& v, const ImageView& src, const char* name) {
@@ -83,9 +70,9 @@ Plan make_plan(RenderOp op, const RenderAtmosphere& from, const RenderAtmosphere
                const ImageView& src, const ImageView& depth, const ImageView& dst,
                const RenderOptions& o, int thread_count) {
   // ---- validate everything before touching a pixel ----
-  check_view(src, "src");
-  check_view(dst, "dst");
-  check_view(depth, "depth");
+  check_image_view(src, "src");
+  check_image_view(dst, "dst");
+  check_image_view(depth, "depth");
   switch (src.format) {
     case PixelFormat::RGB8:
     case PixelFormat::RGBA8:
@@ -118,7 +105,7 @@ Plan make_plan(RenderOp op, const RenderAtmosphere& from, const RenderAtmosphere
          "pass dst = src for in-place rendering or separate memory");
   if (overlaps(depth, dst)) fail(ErrorKind::InvalidArgument, "dst overlaps depth");
   if (o.mask) {
-    check_view(*o.mask, "mask");
+    check_image_view(*o.mask, "options->mask");
     if (o.mask->format != PixelFormat::R8)
       fail(ErrorKind::InvalidArgument, "mask.format = ", format_name(o.mask->format),
            ": expected R8");
@@ -152,7 +139,7 @@ Plan make_plan(RenderOp op, const RenderAtmosphere& from, const RenderAtmosphere
       fail(ErrorKind::InvalidArgument,
            "view_azimuth is NULL: the airlight ring needs each "
            "pixel's view azimuth (R32F, rad)");
-    check_view(*o.view_azimuth, "view_azimuth");
+    check_image_view(*o.view_azimuth, "options->view_azimuth");
     if (o.view_azimuth->format != PixelFormat::R32F)
       fail(ErrorKind::InvalidArgument,
            "view_azimuth.format = ", format_name(o.view_azimuth->format), ": expected R32F (rad)");

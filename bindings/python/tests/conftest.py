@@ -1,7 +1,7 @@
 # Which `aerial` the suite tests:
 #   - an installed package (pip install ./bindings/python, or its wheel), when the interpreter has one
 #     outside this source tree: the suite then tests what users get, library included
-#     (aerial/_lib/libaerial.so.0), with no environment variables;
+#     (aerial/_lib/libaerial.so.1), with no environment variables;
 #   - otherwise the in-tree package (bindings/python/aerial), with the library from AERIAL_LIBRARY or
 #     the repository's build*/ (bindings/run_tests.sh sets AERIAL_LIBRARY=build).
 # AERIAL_TEST_INTREE=1 forces the in-tree package. The header line of the pytest run names both.

@@ -15,6 +15,7 @@
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
 #include "core/render/attenuation.hpp"
+#include "tests/cpp/synthetic_atmospheres.hpp"
 
 namespace aerial {
 namespace {
@@ -22,24 +23,10 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-// A deliberately non-physical Γ (two exponentials per channel, different per channel).
-std::array<double, 3> synthetic(double s) {
-  return {0.3 * std::exp(-2e-5 * s) + 0.7 * std::exp(-9e-5 * s),
-          0.5 * std::exp(-4e-5 * s) + 0.5 * std::exp(-1.3e-4 * s),
-          0.9 * std::exp(-7e-5 * s) + 0.1 * std::exp(-3e-3 * s)};
-}
-std::array<double, 3> synthetic_thick(double s) {
-  return {std::exp(-3e-4 * s), std::exp(-4e-4 * s), std::exp(-6e-4 * s)};
-}
-
-const RenderAtmosphere& thin() {
-  static const auto a = make_render_atmosphere(synthetic);
-  return *a;
-}
-const RenderAtmosphere& thick() {
-  static const auto a = make_render_atmosphere(synthetic_thick);
-  return *a;
-}
+using render_test::synthetic;
+using render_test::synthetic_thick;
+using render_test::thick;
+using render_test::thin;
 
 // An owned image with a margin of guard bytes around a view of odd stride.
 struct Image {

@@ -20,28 +20,15 @@
 #include "core/render/kernel_dispatch.hpp"
 #include "core/render/render_image.hpp"
 #include "core/render/render_plan.hpp"
+#include "tests/cpp/synthetic_atmospheres.hpp"
 
 namespace aerial {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-std::array<double, 3> gamma_a(double s) {
-  return {0.3 * std::exp(-2e-5 * s) + 0.7 * std::exp(-9e-5 * s),
-          0.5 * std::exp(-4e-5 * s) + 0.5 * std::exp(-1.3e-4 * s),
-          0.9 * std::exp(-7e-5 * s) + 0.1 * std::exp(-3e-3 * s)};
-}
-std::array<double, 3> gamma_b(double s) {
-  return {std::exp(-3e-4 * s), std::exp(-4e-4 * s), std::exp(-6e-4 * s)};
-}
-const RenderAtmosphere& atm_a() {
-  static const auto a = make_render_atmosphere(gamma_a);
-  return *a;
-}
-const RenderAtmosphere& atm_b() {
-  static const auto a = make_render_atmosphere(gamma_b);
-  return *a;
-}
+const RenderAtmosphere& atm_a() { return render_test::thin(); }
+const RenderAtmosphere& atm_b() { return render_test::thick(); }
 
 struct Buffer {
   std::vector<float> storage;  // float-aligned

@@ -388,21 +388,7 @@ namespace Aerial.Tests
 
         static float[] Sky(double turbidity, SkyModel model = SkyModel.Preetham)
         {
-            var px = new float[Size * Size * 3];
-            var pin = GCHandle.Alloc(px, GCHandleType.Pinned);
-            try
-            {
-                var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = Size, Height = Size, StrideBytes = Size * 12,
-                                        Format = (int)PixelFormat.Rgb32F, Transfer = (int)TransferFunction.Linear };
-                var d = SkyRenderDesc.Defaults();
-                d.Turbidity = turbidity;
-                d.Sun = Sun;
-                d.Model = model;
-                double lmax;
-                Api.Check(Native.aerial_sky_render(ref d, ref v, out lmax), "aerial_sky_render");
-            }
-            finally { pin.Free(); }
-            return px;
+            return TestSkies.Render(Size, Sun, turbidity, model);
         }
 
         [Test]

@@ -16,23 +16,7 @@ namespace Aerial.Tests
         const double DtS = 0.1, TauS = 0.5;
         static readonly Direction Sun = new Direction(40 * Deg, 135 * Deg);
 
-        static float[] Sky(double turbidity)
-        {
-            var px = new float[Size * Size * 3];
-            var pin = GCHandle.Alloc(px, GCHandleType.Pinned);
-            try
-            {
-                var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = Size, Height = Size, StrideBytes = Size * 12,
-                                        Format = (int)PixelFormat.Rgb32F, Transfer = (int)TransferFunction.Linear };
-                var d = SkyRenderDesc.Defaults();
-                d.Turbidity = turbidity;
-                d.Sun = Sun;
-                double lmax;
-                Api.Check(Native.aerial_sky_render(ref d, ref v, out lmax), "aerial_sky_render");
-            }
-            finally { pin.Free(); }
-            return px;
-        }
+        static float[] Sky(double turbidity) { return TestSkies.Render(Size, Sun, turbidity); }
 
         [Test]
         public void TrackerResultGoesStraightIntoLutFillAndApply()

@@ -8,6 +8,8 @@
 #     its DllImport name checked for the players (__Internal on iOS/WebGL, "aerial" otherwise);
 #  4. every Runtime, Editor and Samples~ script compiled with mcs (no -unsafe, warnings as errors)
 #     against the UnityEngine/UnityEditor stubs in csharp-tools/unity-stubs;
+#     and the docs' ```csharp examples (README.md, bindings/README.md, Documentation~/aerial.md)
+#     compiled against the binding (csharp-tools/doc_examples.py);
 #  5. the missing-library message (a process without libaerial on its search path);
 #  6. the NUnit tests (Tests/Editor) on Mono against BUILD_DIR/libaerial.so, with C-side reference
 #     values from csharp-tools/reference.c and struct layouts from tests/abi/header_model.py
@@ -90,6 +92,16 @@ mapfile -t samples < <(find "$here/Samples~" -name '*.cs' | sort)
 mcs -nologo -warnaserror+ -target:library $unity_defines -out:"$work/Samples.dll" \
     -r:"$work/Aerial.dll" -r:"$work/Aerial.Runtime.dll" -r:"$work/UnityEngine.dll" "${samples[@]}"
 echo "ok   Samples~ scripts (${#samples[@]}, no -unsafe)"
+# The docs' C# examples (README.md, bindings/README.md, Documentation~/aerial.md), one method each,
+# compiled against the binding: an example that no longer matches the API fails here, naming the
+# doc and line (csharp-tools/doc_examples.py; unused results allowed: CS0219, CS0168).
+"$python" "$tools/doc_examples.py" "$work/DocExamples.cs" > "$work/doc_examples.log"
+if mcs -nologo -warnaserror+ -nowarn:219,168 -target:library -out:"$work/DocExamples.dll" \
+       -r:"$work/Aerial.dll" -r:"$work/UnityEngine.dll" "$work/DocExamples.cs"; then
+  echo "ok   docs' C# examples compile ($(wc -l < "$work/doc_examples.log") blocks)"
+else
+  echo "FAIL docs' C# examples (blocks: $(tr '\n' ' ' < "$work/doc_examples.log"))"; exit 1
+fi
 mcs -nologo -warnaserror+ -out:"$work/LibraryChecks.exe" -r:"$work/Aerial.dll" "$tools/LibraryChecks.cs"
 mkdir -p "$work/libname" && mcs -nologo -warnaserror+ -define:LIBNAME_ONLY -out:"$work/libname/LibName.exe" "$tools/LibraryChecks.cs"
 mono "$work/libname/LibName.exe" libname "$work/Aerial.dll" aerial

@@ -296,95 +296,28 @@ void block_float(const FastParams& q, const std::uint32_t* __restrict d,
   }
 }
 
-// 8-bit pass C over whole vectors of lanes: decode (a gather from the 256-entry table), I·K + C0,
-// encode exactly (srgb_codec.hpp: one gather from the bits-indexed table; linear: ·255 + 0.5,
-// truncated), kept lanes take their byte back. The same operations as srgb_encode_fast /
-// linear_encode_u8 lane by lane (max/min with the operands in the order that maps NaN to 0), so
-// the same bytes. Returns the first lane it did not do (the scalar loop does the rest).
+// 8-bit pass C, lane by lane: decode through the 256-entry table, I·K + C0, encode exactly
+// (srgb_codec.hpp); lanes whose K is kKeep take their byte back. The baseline kernels' pass C and
+// the vector kernels' tail; the vector loops (lanes8_u8, lanes16_u8) do the same operations.
 template <bool kSrgb>
-[[gnu::always_inline]] inline int pass_c_u8_vector(const std::uint8_t* __restrict in,
-                                                   std::uint8_t* __restrict out, int lanes,
-                                                   const float* __restrict kb,
-                                                   const float* __restrict cb,
-                                                   const float* __restrict dec,
-                                                   const std::uint32_t* __restrict enc) {
-  int j = 0;
-#if defined(AERIAL_KERNEL_AVX512)
-  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
-  const __m512 s255 = _mm512_set1_ps(255.0f), half = _mm512_set1_ps(0.5f);
-  const __m512i lo = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
-  const __m512i hi = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
-  const __m512i low_mask = _mm512_set1_epi32((1 << kSrgbEncodeShift) - 1);
-  const __m512i off_mask = _mm512_set1_epi32(0xFFFF);
-  const __m512i one_i = _mm512_set1_epi32(1);
-  const __m512i keep = _mm512_set1_epi32(-1);
-  for (; j + 16 <= lanes; j += 16) {
-    const __m512i raw =
-        _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + j)));
-    const __m512 dv = _mm512_i32gather_ps(raw, dec, 4);
-    const __m512 k = _mm512_loadu_ps(kb + j);
-    const __m512 r = _mm512_add_ps(_mm512_mul_ps(dv, k), _mm512_loadu_ps(cb + j));
-    __m512i code;
-    if (kSrgb) {
-      __m512i x = _mm512_castps_si512(_mm512_max_ps(r, zero));
-      x = _mm512_min_epu32(_mm512_max_epu32(x, lo), hi);
-      const __m512i idx = _mm512_srli_epi32(_mm512_sub_epi32(x, lo), kSrgbEncodeShift);
-      const __m512i e = _mm512_i32gather_epi32(idx, reinterpret_cast<const int*>(enc), 4);
-      const __mmask16 up =
-          _mm512_cmpge_epu32_mask(_mm512_and_si512(x, low_mask), _mm512_and_si512(e, off_mask));
-      code = _mm512_mask_add_epi32(_mm512_srli_epi32(e, 16), up, _mm512_srli_epi32(e, 16), one_i);
-    } else {
-      const __m512 v = _mm512_min_ps(_mm512_max_ps(r, zero), one);
-      code = _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, s255), half));
-    }
-    const __mmask16 kept = _mm512_cmpeq_epi32_mask(_mm512_castps_si512(k), keep);
-    const __m512i res = _mm512_mask_blend_epi32(kept, code, raw);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + j), _mm512_cvtepi32_epi8(res));
+[[gnu::always_inline]] inline void pass_c_u8(const std::uint8_t* __restrict in,
+                                             std::uint8_t* __restrict out, int lanes,
+                                             const Block& blk, const float* __restrict dec,
+                                             const SrgbEncodeTable& enc) {
+  for (int j = 0; j < lanes; ++j) {
+    const std::uint8_t raw = in[j];
+    const float kj = blk.k[j];
+    const float r = dec[raw] * kj + blk.c0[j];
+    const std::uint8_t code = kSrgb ? srgb_encode_fast(enc, r) : linear_encode_u8(r);
+    std::uint32_t kjb;
+    std::memcpy(&kjb, &kj, 4);
+    out[j] = kjb != kKeepBits ? code : raw;
   }
-#elif defined(AERIAL_KERNEL_AVX2)
-  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-  const __m256 s255 = _mm256_set1_ps(255.0f), half = _mm256_set1_ps(0.5f);
-  const __m256i lo = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
-  const __m256i hi = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
-  const __m256i low_mask = _mm256_set1_epi32((1 << kSrgbEncodeShift) - 1);
-  const __m256i off_mask = _mm256_set1_epi32(0xFFFF);
-  const __m256i one_i = _mm256_set1_epi32(1);
-  const __m256i keep = _mm256_set1_epi32(-1);
-  const __m256i pick = _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4);
-  for (; j + 8 <= lanes; j += 8) {
-    const __m256i raw =
-        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in + j)));
-    const __m256 dv = _mm256_i32gather_ps(dec, raw, 4);
-    const __m256 k = _mm256_loadu_ps(kb + j);
-    const __m256 r = _mm256_add_ps(_mm256_mul_ps(dv, k), _mm256_loadu_ps(cb + j));
-    __m256i code;
-    if (kSrgb) {
-      __m256i x = _mm256_castps_si256(_mm256_max_ps(r, zero));
-      x = _mm256_min_epu32(_mm256_max_epu32(x, lo), hi);
-      const __m256i idx = _mm256_srli_epi32(_mm256_sub_epi32(x, lo), kSrgbEncodeShift);
-      const __m256i e = _mm256_i32gather_epi32(reinterpret_cast<const int*>(enc), idx, 4);
-      // low ≥ offset ⇔ ¬(offset > low); both < 2^16, so the signed compare is exact
-      const __m256i below =
-          _mm256_cmpgt_epi32(_mm256_and_si256(e, off_mask), _mm256_and_si256(x, low_mask));
-      code = _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 16), one_i), below);
-    } else {
-      const __m256 v = _mm256_min_ps(_mm256_max_ps(r, zero), one);
-      code = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, s255), half));
-    }
-    const __m256i kept = _mm256_cmpeq_epi32(_mm256_castps_si256(k), keep);
-    const __m256i res = _mm256_blendv_epi8(code, raw, kept);
-    const __m256i p16 = _mm256_packus_epi32(res, res);  // per 128-bit half: 4 codes, twice
-    const __m256i p8 = _mm256_packus_epi16(p16, p16);
-    const __m256i both = _mm256_permutevar8x32_epi32(p8, pick);  // dwords: codes 0–3, 4–7
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + j), _mm256_castsi256_si128(both));
-  }
-#else
-  (void)in, (void)out, (void)lanes, (void)kb, (void)cb, (void)dec, (void)enc;
-#endif
-  return j;
 }
 
-// The 256-entry decode table as four byte planes (byte k of every entry), for decode_block.
+#if defined(AERIAL_KERNEL_AVX512)
+// The 256-entry decode table as four byte planes (byte k of every entry), for decode_block; built
+// once per table (decode_planes).
 struct DecodePlanes {
   alignas(64) std::uint8_t plane[4][256];
   explicit DecodePlanes(const float* dec) {
@@ -396,7 +329,12 @@ struct DecodePlanes {
   }
 };
 
-#if defined(AERIAL_KERNEL_AVX512)
+template <bool kSrgb>
+const DecodePlanes& decode_planes() {
+  static const DecodePlanes planes(kSrgb ? srgb_decode_table().data() : linear_u8_decode_table());
+  return planes;
+}
+
 // Decodes `lanes` bytes into floats, dec[in[j]], 64 lanes at a time without a gather: each byte
 // plane of the table is looked up with two 128-entry byte permutes (AVX-512 VBMI) selected by the
 // index's top bit, and the four planes are interleaved back into floats.
@@ -444,7 +382,7 @@ struct DecodePlanes {
 #if defined(AERIAL_KERNEL_AVX2) || defined(AERIAL_KERNEL_AVX512)
 #define AERIAL_FUSED_U8 1
 // 8 lanes of 8-bit pixels: decode, I·K + C0, encode, lanes with on = 0 keep their byte. The
-// operations of pass_c_u8_vector, for lanes whose K and C0 are in registers.
+// operations of pass_c_u8, for lanes whose K and C0 are in registers.
 // With `decoded` (the lanes already decoded, decode_block), no gather for the decode.
 template <bool kSrgb>
 [[gnu::always_inline]] inline void lanes8_u8(const std::uint8_t* __restrict in,
@@ -566,7 +504,8 @@ template <RenderOp kOp, bool kBgr>
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend>
 void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
                     std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
-                    const std::uint32_t* __restrict enc, const float* __restrict decoded) {
+                    const SrgbEncodeTable& table, const float* __restrict decoded) {
+  const std::uint32_t* __restrict enc = table.entry;
   const std::uint32_t* __restrict need = blk.need;
   // Per-lane A and B (memory-lane order; alpha: 0) for the pair layout and the packed layouts.
   const V8f a_pair = {q.a[0], q.a[1], q.a[2], 0.0f, q.a[0], q.a[1], q.a[2], 0.0f};
@@ -642,18 +581,7 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
       if (kOp == RenderOp::Transfer) blk.j2[t] = blk.j2[i + t], blk.f2[t] = blk.f2[i + t];
     }
     pass_b<kOp, kC, kBgr, false>(q, rest, blk);
-    const std::uint8_t* ti = in + kC * i;
-    std::uint8_t* to = out + kC * i;
-    for (int j = 0; j < kC * rest; ++j) {
-      const float kj = blk.k[j];
-      const float r = dec[ti[j]] * kj + blk.c0[j];
-      const std::uint8_t code =
-          kSrgb ? srgb_encode_fast(*reinterpret_cast<const SrgbEncodeTable*>(enc), r)
-                : linear_encode_u8(r);
-      std::uint32_t kjb;
-      std::memcpy(&kjb, &kj, 4);
-      to[j] = kjb != kKeepBits ? code : ti[j];
-    }
+    pass_c_u8<kSrgb>(in + kC * i, out + kC * i, kC * rest, blk, dec, table);
   }
 }
 #endif
@@ -664,9 +592,13 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
 // bytes, so alpha is neither decoded nor encoded and always keeps its byte.
 [[gnu::always_inline]] inline void compact_rgb(const std::uint8_t* __restrict in,
                                                std::uint8_t* __restrict rgb, int n) {
-  alignas(64) std::uint8_t idx[64];
-  for (int j = 0; j < 64; ++j) idx[j] = static_cast<std::uint8_t>(j < 48 ? (j / 3) * 4 + j % 3 : 0);
-  const __m512i perm = _mm512_load_si512(reinterpret_cast<const void*>(idx));
+  // byte j of the colour bytes: byte (j / 3)·4 + j % 3 of the RGBA bytes
+  static constexpr std::array<std::uint8_t, 64> kIdx = [] {
+    std::array<std::uint8_t, 64> a{};
+    for (int j = 0; j < 48; ++j) a[j] = static_cast<std::uint8_t>((j / 3) * 4 + j % 3);
+    return a;
+  }();
+  const __m512i perm = _mm512_loadu_si512(reinterpret_cast<const void*>(kIdx.data()));
   int i = 0;
   for (; i + 16 <= n; i += 16) {
     const __m512i x = _mm512_loadu_si512(reinterpret_cast<const void*>(in + 4 * i));
@@ -680,10 +612,14 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
 [[gnu::always_inline]] inline void expand_rgba(const std::uint8_t* __restrict rgb,
                                                const std::uint8_t* __restrict in,
                                                std::uint8_t* __restrict out, int n) {
-  alignas(64) std::uint8_t idx[64];
-  for (int j = 0; j < 64; ++j)
-    idx[j] = static_cast<std::uint8_t>(j % 4 == 3 ? 64 + j : (j / 4) * 3 + j % 4);
-  const __m512i perm = _mm512_load_si512(reinterpret_cast<const void*>(idx));
+  // RGBA byte j: the input's alpha byte j (64 + j) or colour byte (j / 4)·3 + j % 4
+  static constexpr std::array<std::uint8_t, 64> kIdx = [] {
+    std::array<std::uint8_t, 64> a{};
+    for (int j = 0; j < 64; ++j)
+      a[j] = static_cast<std::uint8_t>(j % 4 == 3 ? 64 + j : (j / 4) * 3 + j % 4);
+    return a;
+  }();
+  const __m512i perm = _mm512_loadu_si512(reinterpret_cast<const void*>(kIdx.data()));
   int i = 0;
   for (; i + 16 <= n; i += 16) {
     const __m512i c = _mm512_maskz_loadu_epi8((__mmask64{1} << 48) - 1, rgb + 3 * i);
@@ -703,8 +639,7 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kMask>
 void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
               const std::uint8_t* __restrict m, const std::uint8_t* __restrict in,
               std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
-              const SrgbEncodeTable* __restrict enc, const DecodePlanes* planes) {
-  (void)planes;
+              const SrgbEncodeTable& enc) {
   const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
   const int lanes = kC * n;
   if (count == 0) {
@@ -716,46 +651,34 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
 #if defined(AERIAL_KERNEL_AVX512)
   if (kC == 4) {
     compact_rgb(in, blk.rgb_in, n);
-    decode_block(*planes, dec, blk.rgb_in, blk.decoded, 3 * n);
+    decode_block(decode_planes<kSrgb>(), dec, blk.rgb_in, blk.decoded, 3 * n);
     if (count == n)
-      block_u8_fused<kOp, 3, kSrgb, kBgr, false>(q, blk.rgb_in, blk.rgb_out, n, blk, dec,
-                                                 enc->entry, blk.decoded);
+      block_u8_fused<kOp, 3, kSrgb, kBgr, false>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc,
+                                                 blk.decoded);
     else
-      block_u8_fused<kOp, 3, kSrgb, kBgr, true>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc->entry,
+      block_u8_fused<kOp, 3, kSrgb, kBgr, true>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc,
                                                 blk.decoded);
     expand_rgba(blk.rgb_out, in, out, n);
     return;
   }
-  decode_block(*planes, dec, in, blk.decoded, lanes);
+  decode_block(decode_planes<kSrgb>(), dec, in, blk.decoded, lanes);
   decoded = blk.decoded;
 #endif
   if (count == n)
-    block_u8_fused<kOp, kC, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc->entry, decoded);
+    block_u8_fused<kOp, kC, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc, decoded);
   else
-    block_u8_fused<kOp, kC, kSrgb, kBgr, true>(q, in, out, n, blk, dec, enc->entry, decoded);
-  return;
-#endif
+    block_u8_fused<kOp, kC, kSrgb, kBgr, true>(q, in, out, n, blk, dec, enc, decoded);
+#else
   pass_b<kOp, kC, kBgr, false>(q, n, blk);
-  const float* __restrict kb = blk.k;
-  const float* __restrict cb = blk.c0;
-  const int j0 = pass_c_u8_vector<kSrgb>(in, out, lanes, kb, cb, dec, enc->entry);
-  for (int j = j0; j < lanes; ++j) {  // the lanes after the last whole vector
-    const std::uint8_t raw = in[j];
-    const float kj = kb[j];
-    const float r = dec[raw] * kj + cb[j];
-    const std::uint8_t code = kSrgb ? srgb_encode_fast(*enc, r) : linear_encode_u8(r);
-    std::uint32_t kjb;
-    std::memcpy(&kjb, &kj, 4);
-    out[j] = kjb != kKeepBits ? code : raw;
-  }
+  pass_c_u8<kSrgb>(in, out, lanes, blk, dec, enc);
+#endif
 }
 
 template <RenderOp kOp, int kC, bool kFloat, bool kSrgb>
 void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   const std::int64_t px_bytes = kFloat ? 4 * kC : kC;
   const float* dec = kSrgb ? srgb_decode_table().data() : linear_u8_decode_table();
-  const SrgbEncodeTable* enc = &srgb_encode_table();
-  const DecodePlanes planes(dec);
+  const SrgbEncodeTable& enc = srgb_encode_table();
   FastParams q;
   q.knots1 = p.from->table.knots();
   q.lo1 = p.from->table.lo_bits();
@@ -822,18 +745,14 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
           std::uint8_t* o8 = bout + kC * b0;
           if (kC == 3 && p.lane[0] == 2) {  // BGR8
             if (m)
-              block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
-                                                   &planes);
+              block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
             else
-              block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
-                                                    &planes);
+              block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
           } else {
             if (m)
-              block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
-                                                    &planes);
+              block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
             else
-              block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
-                                                     &planes);
+              block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
           }
         }
       }

@@ -10,6 +10,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -176,7 +177,10 @@ TEST(RenderKernels, EveryInstructionSetIsOfferedAndForceable) {
         isa);
   }
   render::set_render_kernels_for_testing("");
-  EXPECT_EQ(std::string(render::fast_kernels().isa), isas.front());  // the widest by default
+  // the widest by default, or the one $AERIAL_RENDER_ISA names when it is available here
+  const char* forced = std::getenv("AERIAL_RENDER_ISA");
+  const bool named = forced && std::find(isas.begin(), isas.end() - 1, forced) != isas.end() - 1;
+  EXPECT_EQ(std::string(render::fast_kernels().isa), named ? std::string(forced) : isas.front());
   EXPECT_THROW(render::set_render_kernels_for_testing("avx9000"), Error);
   std::printf("instruction sets here: ");
   for (const std::string& isa : isas) std::printf("%s ", isa.c_str());

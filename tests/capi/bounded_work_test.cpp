@@ -21,40 +21,38 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// An estimate of a 512² black fisheye sky with `sample_count` samples; *seconds: how long it took.
+aerial_status estimate_black_sky(int32_t sample_count, double* seconds) {
+  Black black;
+  aerial_projection proj;
+  aerial_projection_defaults(&proj);
+  proj.width = proj.height = 512;
+  aerial_estimate_options o;
+  aerial_estimate_options_defaults(&o);
+  o.sample_count = sample_count;
+  aerial_estimate_result r;
+  aerial_estimate_result_defaults(&r);
+  const auto t0 = std::chrono::steady_clock::now();
+  const aerial_status s =
+      aerial_estimate_turbidity(&black.view, &proj, aerial_direction{0.7, 2.3}, &o, &r);
+  *seconds = seconds_since(t0);
+  return s;
+}
+
 }  // namespace
 
 TEST(BoundedWork, SampleCountAboveTheLimitIsInvalidArgument) {
-  Black black;
-  aerial_projection proj;
-  aerial_projection_defaults(&proj);
-  proj.width = proj.height = 512;
-  aerial_estimate_options o;
-  aerial_estimate_options_defaults(&o);
-  o.sample_count = 1000000;
-  aerial_estimate_result r;
-  aerial_estimate_result_defaults(&r);
-  const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_EQ(aerial_estimate_turbidity(&black.view, &proj, aerial_direction{0.7, 2.3}, &o, &r),
-            AERIAL_ERROR_INVALID_ARGUMENT);
+  double seconds = 0;
+  EXPECT_EQ(estimate_black_sky(1000000, &seconds), AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(aerial_last_error()).find("sample_count"), std::string::npos)
       << aerial_last_error();
-  EXPECT_LT(seconds_since(t0), 5.0);
+  EXPECT_LT(seconds, 5.0);
 }
 
 TEST(BoundedWork, LargestSampleCountOnABlackSkyEndsWithinSeconds) {
-  Black black;
-  aerial_projection proj;
-  aerial_projection_defaults(&proj);
-  proj.width = proj.height = 512;
-  aerial_estimate_options o;
-  aerial_estimate_options_defaults(&o);
-  o.sample_count = 100000;
-  aerial_estimate_result r;
-  aerial_estimate_result_defaults(&r);
-  const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_EQ(aerial_estimate_turbidity(&black.view, &proj, aerial_direction{0.7, 2.3}, &o, &r),
-            AERIAL_ERROR_NO_DATA);
+  double seconds = 0;
+  EXPECT_EQ(estimate_black_sky(100000, &seconds), AERIAL_ERROR_NO_DATA);
   EXPECT_NE(std::string(aerial_last_error()).find("draws"), std::string::npos)
       << aerial_last_error();
-  EXPECT_LT(seconds_since(t0), 10.0) << "the draw budget is not bounded";  // ASan build: ~1 s
+  EXPECT_LT(seconds, 10.0) << "the draw budget is not bounded";  // ASan build: ~1 s
 }

@@ -20,6 +20,18 @@ void export_owned_image(OwnedImage&& o, aerial_image_view* image) {
       o.view.transfer == Transfer::Srgb ? AERIAL_TRANSFER_SRGB : AERIAL_TRANSFER_LINEAR;
 }
 
+namespace {
+
+// Both loaders: the file, decoded with `max_pixels` as the pixel limit, handed to the caller.
+void load_into(const char* path, std::int64_t max_pixels, aerial_image_view* image) {
+  check_not_null(path, "path");
+  check_not_null(image, "image");
+  check_jpeg_complete(path);  // libjpeg only warns on a truncated file
+  export_owned_image(load_image(path, max_pixels), image);
+}
+
+}  // namespace
+
 }  // namespace aerial::capi
 
 using namespace aerial;
@@ -52,21 +64,14 @@ aerial_status aerial_image_allocate(int32_t width, int32_t height, int32_t forma
 
 aerial_status aerial_image_load(const char* path, aerial_image_view* image) {
   AERIAL_TRY
-  check_not_null(path, "path");
-  check_not_null(image, "image");
-  check_jpeg_complete(path);  // libjpeg only warns on a truncated file
-  export_owned_image(load_image(path), image);
+  load_into(path, max_image_pixels(), image);
   AERIAL_CATCH
 }
 
 aerial_status aerial_context_image_load(const aerial_context* context, const char* path,
                                         aerial_image_view* image) {
   AERIAL_TRY
-  const Context& c = to_core_context(context, "context");
-  check_not_null(path, "path");
-  check_not_null(image, "image");
-  check_jpeg_complete(path);
-  export_owned_image(load_image(path, c.max_image_pixels()), image);
+  load_into(path, to_core_context(context, "context").max_image_pixels(), image);
   AERIAL_CATCH
 }
 

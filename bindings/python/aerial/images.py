@@ -203,10 +203,11 @@ def _array_from_view(v: Any) -> np.ndarray:
     buf = (ctypes.c_uint8 * (v.stride_bytes * (v.height - 1) + row_bytes)).from_address(v.data)
     weakref.finalize(buf, _free_view, v.data, v.width, v.height, v.stride_bytes, v.format,
                      v.transfer)
-    shape = (v.height, v.width) if channels == 1 else (v.height, v.width, channels)
-    elem = (row_bytes // v.width) if channels == 1 else itemsize
-    strides = (v.stride_bytes, elem) if channels == 1 else (v.stride_bytes, channels * itemsize,
-                                                            itemsize)
+    if channels == 1:
+        shape, strides = (v.height, v.width), (v.stride_bytes, itemsize)
+    else:
+        shape = (v.height, v.width, channels)
+        strides = (v.stride_bytes, channels * itemsize, itemsize)
     return np.ndarray(shape, dtype=dtype, buffer=buf, strides=strides)
 
 

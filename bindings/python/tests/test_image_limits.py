@@ -1,6 +1,8 @@
 """The decoders' pixel limit through the binding (issue 10 row 7): the default is the header's
 AERIAL_DEFAULT_MAX_IMAGE_PIXELS, a file whose header declares more pixels than the limit is refused
 before decoding with the library's InvalidArgument error, and 0 restores the default."""
+import ctypes
+
 import numpy as np
 import pytest
 
@@ -73,7 +75,12 @@ def test_loaded_array_owns_the_decoded_pixels(tmp_path):
     gc.collect()
     np.testing.assert_array_equal(view, ref[2:, 1:])
     view[0, 0, 0] = -1.0
-    assert view.flags.writeable and view.base is not None
+    assert view.flags.writeable
+    # the memory is the library's buffer (a ctypes array over it), not a numpy copy of it
+    root = view
+    while isinstance(root, np.ndarray):
+        root = root.base
+    assert isinstance(root, ctypes.Array), type(root)
     depth = str(tmp_path / "d.exr")
     aerial.image_save(depth, np.linspace(0, 1, 12, dtype=np.float32).reshape(3, 4))
     d = aerial.image_load(depth)

@@ -41,8 +41,11 @@ template <RenderOp kOp, bool kMask, typename T>
                                          const std::uint8_t* __restrict m, const T* __restrict in,
                                          int n, int lanes_per_px, Block& blk) {
   // The next block's pixels and depths are requested now, while this one computes.
-  for (int o = 0; o < lanes_per_px * n; o += 16) __builtin_prefetch(in + lanes_per_px * n + o);
-  for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
+  if (sizeof(T) == 4) {
+    for (int o = 0; o < lanes_per_px * n; o += 64 / static_cast<int>(sizeof(T)))
+      __builtin_prefetch(in + lanes_per_px * n + o);
+    for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
+  }
   std::uint32_t* __restrict need = blk.need;
   std::uint32_t* __restrict j1 = blk.j1;
   std::uint32_t* __restrict j2 = blk.j2;
@@ -381,40 +384,61 @@ const DecodePlanes& decode_planes() {
 
 #if defined(AERIAL_KERNEL_AVX2) || defined(AERIAL_KERNEL_AVX512)
 #define AERIAL_FUSED_U8 1
-// 8 lanes of 8-bit pixels: decode, I·K + C0, encode, lanes with on = 0 keep their byte. The
-// operations of pass_c_u8, for lanes whose K and C0 are in registers.
-// With `decoded` (the lanes already decoded, decode_block), no gather for the decode.
+#endif
+
+#if defined(AERIAL_KERNEL_AVX2)
+// The table encode of 8 lanes (srgb_encode_fast): one gather.
+[[gnu::always_inline]] inline __m256i srgb_encode8(const std::uint32_t* __restrict enc, __m256 r) {
+  const __m256i lo = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
+  const __m256i hi = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
+  __m256i x = _mm256_castps_si256(_mm256_max_ps(r, _mm256_setzero_ps()));
+  x = _mm256_min_epu32(_mm256_max_epu32(x, lo), hi);
+  const __m256i idx = _mm256_srli_epi32(_mm256_sub_epi32(x, lo), kSrgbEncodeShift);
+  const __m256i e = _mm256_i32gather_epi32(reinterpret_cast<const int*>(enc), idx, 4);
+  const __m256i below =
+      _mm256_cmpgt_epi32(_mm256_and_si256(e, _mm256_set1_epi32(0xFFFF)),
+                         _mm256_and_si256(x, _mm256_set1_epi32((1 << kSrgbEncodeShift) - 1)));
+  return _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 16), _mm256_set1_epi32(1)), below);
+}
+
+// The linear transfer's encode of 8 lanes (linear_encode_u8).
+[[gnu::always_inline]] inline __m256i linear_encode8(__m256 r) {
+  const __m256 v = _mm256_min_ps(_mm256_max_ps(r, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+  return _mm256_cvttps_epi32(
+      _mm256_add_ps(_mm256_mul_ps(v, _mm256_set1_ps(255.0f)), _mm256_set1_ps(0.5f)));
+}
+
+// Test hook (KernelSet::encode_u8): this kernel set's 8-bit encode, 8 lanes at a time.
+void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer transfer) {
+  const std::uint32_t* enc = srgb_encode_table().entry;
+  const bool srgb = transfer == Transfer::Srgb;
+  std::int64_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 r = _mm256_loadu_ps(in + i);
+    const __m256i code = srgb ? srgb_encode8(enc, r) : linear_encode8(r);
+    alignas(32) std::int32_t c[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(c), code);
+    for (int l = 0; l < 8; ++l) out[i + l] = static_cast<std::uint8_t>(c[l]);
+  }
+  for (; i < n; ++i)
+    out[i] = srgb ? srgb_encode_fast(srgb_encode_table(), in[i]) : linear_encode_u8(in[i]);
+}
+
+// 8 lanes of 8-bit pixels: decode (one gather), I·K + C0, encode, lanes with on = 0 keep their
+// byte. The operations of pass_c_u8, for lanes whose K and C0 are in registers.
 template <bool kSrgb>
 [[gnu::always_inline]] inline void lanes8_u8(const std::uint8_t* __restrict in,
                                              std::uint8_t* __restrict out, const V8f& k,
                                              const V8f& c0, const V8u& on,
                                              const float* __restrict dec,
-                                             const std::uint32_t* __restrict enc,
-                                             const float* __restrict decoded) {
+                                             const std::uint32_t* __restrict enc) {
   const __m256i raw = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in)));
-  const __m256 dv = decoded ? _mm256_loadu_ps(decoded) : _mm256_i32gather_ps(dec, raw, 4);
+  const __m256 dv = _mm256_i32gather_ps(dec, raw, 4);
   __m256 kk, cc;
   std::memcpy(&kk, &k, 32);
   std::memcpy(&cc, &c0, 32);
   const __m256 r = _mm256_add_ps(_mm256_mul_ps(dv, kk), cc);
-  __m256i code;
-  if (kSrgb) {
-    const __m256i lo = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
-    const __m256i hi = _mm256_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
-    __m256i x = _mm256_castps_si256(_mm256_max_ps(r, _mm256_setzero_ps()));
-    x = _mm256_min_epu32(_mm256_max_epu32(x, lo), hi);
-    const __m256i idx = _mm256_srli_epi32(_mm256_sub_epi32(x, lo), kSrgbEncodeShift);
-    const __m256i e = _mm256_i32gather_epi32(reinterpret_cast<const int*>(enc), idx, 4);
-    const __m256i below =
-        _mm256_cmpgt_epi32(_mm256_and_si256(e, _mm256_set1_epi32(0xFFFF)),
-                           _mm256_and_si256(x, _mm256_set1_epi32((1 << kSrgbEncodeShift) - 1)));
-    code =
-        _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 16), _mm256_set1_epi32(1)), below);
-  } else {
-    const __m256 v = _mm256_min_ps(_mm256_max_ps(r, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
-    code = _mm256_cvttps_epi32(
-        _mm256_add_ps(_mm256_mul_ps(v, _mm256_set1_ps(255.0f)), _mm256_set1_ps(0.5f)));
-  }
+  const __m256i code = kSrgb ? srgb_encode8(enc, r) : linear_encode8(r);
   __m256i onv;
   std::memcpy(&onv, &on, 32);
   const __m256i res = _mm256_blendv_epi8(raw, code, onv);
@@ -423,54 +447,9 @@ template <bool kSrgb>
   const __m256i both = _mm256_permutevar8x32_epi32(p8, _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4));
   _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(both));
 }
-
-#if defined(AERIAL_KERNEL_AVX512)
-// lanes8_u8 for 16 lanes whose K, C0 and on come as two 8-lane halves (one 16-lane gather for the
-// encode, one byte-narrowing store).
-template <bool kSrgb>
-[[gnu::always_inline]] inline void lanes16_u8(const std::uint8_t* __restrict in,
-                                              std::uint8_t* __restrict out, const V8f& k_lo,
-                                              const V8f& k_hi, const V8f& c_lo, const V8f& c_hi,
-                                              const V8u& on_lo, const V8u& on_hi,
-                                              const std::uint32_t* __restrict enc,
-                                              const float* __restrict decoded) {
-  __m256 a, b;
-  std::memcpy(&a, &k_lo, 32);
-  std::memcpy(&b, &k_hi, 32);
-  const __m512 k = _mm512_insertf32x8(_mm512_castps256_ps512(a), b, 1);
-  std::memcpy(&a, &c_lo, 32);
-  std::memcpy(&b, &c_hi, 32);
-  const __m512 c0 = _mm512_insertf32x8(_mm512_castps256_ps512(a), b, 1);
-  __m256i oa, ob;
-  std::memcpy(&oa, &on_lo, 32);
-  std::memcpy(&ob, &on_hi, 32);
-  const __mmask16 on = static_cast<__mmask16>(_mm256_movemask_ps(_mm256_castsi256_ps(oa)) |
-                                              (_mm256_movemask_ps(_mm256_castsi256_ps(ob)) << 8));
-  const __m512i raw = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in)));
-  const __m512 r = _mm512_add_ps(_mm512_mul_ps(_mm512_loadu_ps(decoded), k), c0);
-  __m512i code;
-  if (kSrgb) {
-    const __m512i lo = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
-    const __m512i hi = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
-    __m512i x = _mm512_castps_si512(_mm512_max_ps(r, _mm512_setzero_ps()));
-    x = _mm512_min_epu32(_mm512_max_epu32(x, lo), hi);
-    const __m512i idx = _mm512_srli_epi32(_mm512_sub_epi32(x, lo), kSrgbEncodeShift);
-    const __m512i e = _mm512_i32gather_epi32(idx, reinterpret_cast<const int*>(enc), 4);
-    const __mmask16 up =
-        _mm512_cmpge_epu32_mask(_mm512_and_si512(x, _mm512_set1_epi32((1 << kSrgbEncodeShift) - 1)),
-                                _mm512_and_si512(e, _mm512_set1_epi32(0xFFFF)));
-    const __m512i base = _mm512_srli_epi32(e, 16);
-    code = _mm512_mask_add_epi32(base, up, base, _mm512_set1_epi32(1));
-  } else {
-    const __m512 v = _mm512_min_ps(_mm512_max_ps(r, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
-    code = _mm512_cvttps_epi32(
-        _mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
-  }
-  const __m512i res = _mm512_mask_blend_epi32(on, raw, code);
-  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm512_cvtepi32_epi8(res));
-}
 #endif
 
+#if defined(AERIAL_FUSED_U8)
 // K of a pair of pixels (r, g, b, ·, r, g, b, ·) in memory-lane order, as pass_b computes it.
 template <RenderOp kOp, bool kBgr>
 [[gnu::always_inline]] inline void k_pair(V8f& k, const FastParams& q, const Block& blk, int i,
@@ -497,6 +476,9 @@ template <RenderOp kOp, bool kBgr>
   }
 }
 
+#endif
+
+#if defined(AERIAL_KERNEL_AVX2)
 // 8-bit blocks, passes B and C fused (8 pixels per step, K and C0 never stored): the float path's
 // apply_rgb_all for every operation and for 3- and 4-lane pixels. kBlend: some pixels of the block
 // are left alone (blk.need). The pixels after the last group of 8 go through pass_b + the scalar
@@ -504,7 +486,7 @@ template <RenderOp kOp, bool kBgr>
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend>
 void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
                     std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
-                    const SrgbEncodeTable& table, const float* __restrict decoded) {
+                    const SrgbEncodeTable& table) {
   const std::uint32_t* __restrict enc = table.entry;
   const std::uint32_t* __restrict need = blk.need;
   // Per-lane A and B (memory-lane order; alpha: 0) for the pair layout and the packed layouts.
@@ -543,8 +525,7 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
           const V8u pn = {nv[p], nv[p], nv[p], nv[p], nv[p + 1], nv[p + 1], nv[p + 1], nv[p + 1]};
           on &= pn;
         }
-        lanes8_u8<kSrgb>(in + 4 * i + 8 * v, out + 4 * i + 8 * v, k4[v], c0, on, dec, enc,
-                         decoded ? decoded + 4 * i + 8 * v : nullptr);
+        lanes8_u8<kSrgb>(in + 4 * i + 8 * v, out + 4 * i + 8 * v, k4[v], c0, on, dec, enc);
       }
     } else {
       const V8f k[3] = {__builtin_shufflevector(k4[0], k4[1], 0, 1, 2, 4, 5, 6, 8, 9),
@@ -556,20 +537,9 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
         on[1] = __builtin_shufflevector(nv, nv, 2, 3, 3, 3, 4, 4, 4, 5);
         on[2] = __builtin_shufflevector(nv, nv, 5, 5, 6, 6, 6, 7, 7, 7);
       }
-#if defined(AERIAL_KERNEL_AVX512)
-      if (decoded) {
-        const V8f c[3] = {bv[0] - av[0] * k[0], bv[1] - av[1] * k[1], bv[2] - av[2] * k[2]};
-        lanes16_u8<kSrgb>(in + 3 * i, out + 3 * i, k[0], k[1], c[0], c[1], on[0], on[1], enc,
-                          decoded + 3 * i);
-        lanes8_u8<kSrgb>(in + 3 * i + 16, out + 3 * i + 16, k[2], c[2], on[2], dec, enc,
-                         decoded + 3 * i + 16);
-        continue;
-      }
-#endif
       for (int v = 0; v < 3; ++v) {
         const V8f c0 = bv[v] - av[v] * k[v];
-        lanes8_u8<kSrgb>(in + 3 * i + 8 * v, out + 3 * i + 8 * v, k[v], c0, on[v], dec, enc,
-                         decoded ? decoded + 3 * i + 8 * v : nullptr);
+        lanes8_u8<kSrgb>(in + 3 * i + 8 * v, out + 3 * i + 8 * v, k[v], c0, on[v], dec, enc);
       }
     }
   }
@@ -582,6 +552,196 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
     }
     pass_b<kOp, kC, kBgr, false>(q, rest, blk);
     pass_c_u8<kSrgb>(in + kC * i, out + kC * i, kC * rest, blk, dec, table);
+  }
+}
+#endif
+
+#if defined(AERIAL_KERNEL_AVX512)
+// The vector sRGB encode's tables (srgb_codec.hpp, SrgbEncodePoly) in registers.
+struct SrgbPolyRegs {
+  __m512 c0[2], c1[2], c2[2], scale;  // coefficients j = 0…15 and 16…31
+  explicit SrgbPolyRegs(const SrgbEncodePoly& t)
+      : c0{_mm512_load_ps(t.coef[0]), _mm512_load_ps(t.coef[0] + 16)},
+        c1{_mm512_load_ps(t.coef[1]), _mm512_load_ps(t.coef[1] + 16)},
+        c2{_mm512_load_ps(t.coef[2]), _mm512_load_ps(t.coef[2] + 16)},
+        scale(_mm512_load_ps(t.scale)) {}
+};
+
+// The table encode of 16 lanes (srgb_encode_fast): one gather. For lanes the polynomial cannot
+// decide.
+[[gnu::always_inline]] inline __m512i srgb_encode16_table(const std::uint32_t* __restrict enc,
+                                                          __m512 r) {
+  const __m512i lo = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeLoBits));
+  const __m512i hi = _mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits));
+  __m512i x = _mm512_castps_si512(_mm512_max_ps(r, _mm512_setzero_ps()));
+  x = _mm512_min_epu32(_mm512_max_epu32(x, lo), hi);
+  const __m512i idx = _mm512_srli_epi32(_mm512_sub_epi32(x, lo), kSrgbEncodeShift);
+  const __m512i e = _mm512_i32gather_epi32(idx, reinterpret_cast<const int*>(enc), 4);
+  const __mmask16 up =
+      _mm512_cmpge_epu32_mask(_mm512_and_si512(x, _mm512_set1_epi32((1 << kSrgbEncodeShift) - 1)),
+                              _mm512_and_si512(e, _mm512_set1_epi32(0xFFFF)));
+  const __m512i base = _mm512_srli_epi32(e, 16);
+  return _mm512_mask_add_epi32(base, up, base, _mm512_set1_epi32(1));
+}
+
+// Linear → 8-bit code of 16 lanes, exactly srgb_encode_fast (so srgb_encode_u8) lane by lane:
+// y ≈ 255·encode(x) from register permutes and a cubic (SrgbEncodePoly), rounded to nearest;
+// lanes where y is within kSrgbPolyGuard of a half-integer take the table encode. NaN and x ≤ 0
+// → 0, x ≥ 1 → 255 (x is clamped to [2^-13, the float below 1], whose ends encode to 0 and 255).
+[[gnu::always_inline]] inline __m512i srgb_encode16(const SrgbPolyRegs& t,
+                                                    const std::uint32_t* __restrict enc, __m512 r) {
+  const __m512 lo = _mm512_castsi512_ps(_mm512_set1_epi32(static_cast<int>(kSrgbEncodeLoBits)));
+  const __m512 hi = _mm512_castsi512_ps(_mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits)));
+  const __m512 x = _mm512_min_ps(_mm512_max_ps(r, lo), hi);  // max(NaN, lo) = lo
+  const __m512i bits = _mm512_castps_si512(x);
+  // Permutes read the low 4 (one table) or 5 bits (two tables) of each index: the biased
+  // exponent's low 4, the mantissa's top 5.
+  const __m512i je = _mm512_srli_epi32(bits, 23);
+  const __m512i jm = _mm512_srli_epi32(bits, 18);
+  const __m512 u = _mm512_cvtepi32_ps(_mm512_and_si512(bits, _mm512_set1_epi32(0x3FFFF)));
+  __m512 p = _mm512_fmadd_ps(_mm512_permutex2var_ps(t.c2[0], jm, t.c2[1]), u,
+                             _mm512_permutex2var_ps(t.c1[0], jm, t.c1[1]));
+  p = _mm512_fmadd_ps(p, u, _mm512_permutex2var_ps(t.c0[0], jm, t.c0[1]));
+  __m512 y =
+      _mm512_fmsub_ps(p, _mm512_permutexvar_ps(je, t.scale), _mm512_set1_ps(kSrgbPolyOffset));
+  const __mmask16 lin = _mm512_cmp_ps_mask(x, _mm512_set1_ps(kSrgbPolyLinearBelow), _CMP_LT_OQ);
+  y = _mm512_mask_mul_ps(y, lin, x, _mm512_set1_ps(kSrgbPolyLinearScale));
+  // y − round(y) ∈ [−0.5, 0.5]: undecided where its magnitude is within the guard of 0.5.
+  const __m512 frac = _mm512_reduce_ps(y, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __mmask16 undecided =
+      _mm512_cmp_ps_mask(_mm512_abs_ps(frac), _mm512_set1_ps(0.5f - kSrgbPolyGuard), _CMP_GT_OQ);
+  __m512i code = _mm512_cvtps_epi32(y);  // round to nearest (MXCSR default)
+  if (__builtin_expect(undecided != 0, 0))
+    code = _mm512_mask_mov_epi32(code, undecided, srgb_encode16_table(enc, r));
+  return code;
+}
+
+// The linear transfer's encode of 16 lanes (linear_encode_u8).
+[[gnu::always_inline]] inline __m512i linear_encode16(__m512 r) {
+  const __m512 v = _mm512_min_ps(_mm512_max_ps(r, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+  return _mm512_cvttps_epi32(
+      _mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
+}
+
+// Test hook (KernelSet::encode_u8): this kernel set's 8-bit encode, 16 lanes at a time.
+void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer transfer) {
+  const bool srgb = transfer == Transfer::Srgb;
+  const SrgbPolyRegs poly(srgb_encode_poly());
+  const std::uint32_t* enc = srgb_encode_table().entry;
+  std::int64_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m512 r = _mm512_loadu_ps(in + i);
+    const __m512i code = srgb ? srgb_encode16(poly, enc, r) : linear_encode16(r);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm512_cvtepi32_epi8(code));
+  }
+  for (; i < n; ++i)
+    out[i] = srgb ? srgb_encode_fast(srgb_encode_table(), in[i]) : linear_encode_u8(in[i]);
+}
+
+// 3-lane 8-bit blocks (RGB8, BGR8, RGBA8's colour bytes), passes B and C fused, 16 pixels = 48
+// lanes = three 16-lane vectors per step, with the lanes decoded beforehand (decode_block) and
+// no gather: K of pixel pairs (k_pair, as block_u8_fused), put four pixels (r, g, b, ·) to a
+// vector and packed like the pixels by one two-vector permute per output vector; I·K + C0;
+// srgb_encode16; the 48 codes narrowed to bytes, blended with the input's bytes where pixels are
+// left alone (kBlend), and stored at once. The last < 16 pixels go through pass_b + pass_c_u8.
+template <RenderOp kOp, bool kSrgb, bool kBgr, bool kBlend>
+void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
+                     std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
+                     const SrgbEncodeTable& table, const float* __restrict decoded) {
+  const SrgbPolyRegs poly(srgb_encode_poly());
+  const std::uint32_t* __restrict enc = table.entry;
+  // Lane l of packed vector v holds lane 16v + l = pixel p, channel c: lane 4p + c of the four
+  // (r, g, b, ·) vectors, i.e. lane 4p + c − 16v of the two vectors v, v + 1.
+  static constexpr std::array<std::array<std::int32_t, 16>, 3> kPack = [] {
+    std::array<std::array<std::int32_t, 16>, 3> a{};
+    for (int v = 0; v < 3; ++v)
+      for (int l = 0; l < 16; ++l) a[v][l] = 4 * ((16 * v + l) / 3) + (16 * v + l) % 3 - 16 * v;
+    return a;
+  }();
+  // Byte l (< 48) of a step's lanes: pixel l / 3's need byte.
+  static constexpr std::array<std::uint8_t, 64> kSpread = [] {
+    std::array<std::uint8_t, 64> a{};
+    for (int l = 0; l < 64; ++l) a[l] = static_cast<std::uint8_t>(l < 48 ? l / 3 : 0);
+    return a;
+  }();
+  __m512i pack[3];
+  __m512 av[3], bv[3];
+  for (int v = 0; v < 3; ++v) {
+    pack[v] = _mm512_loadu_si512(reinterpret_cast<const void*>(kPack[v].data()));
+    alignas(64) float a[16], b[16];
+    for (int l = 0; l < 16; ++l) a[l] = q.a[(16 * v + l) % 3], b[l] = q.b[(16 * v + l) % 3];
+    av[v] = _mm512_load_ps(a);
+    bv[v] = _mm512_load_ps(b);
+  }
+  const __m512i spread = _mm512_loadu_si512(reinterpret_cast<const void*>(kSpread.data()));
+  constexpr __mmask64 k48 = (__mmask64{1} << 48) - 1;
+  int i = 0;
+  for (; i + 16 <= n; i += 16) {
+    V8f f[2], h[2] = {};
+    load8(f[0], blk.f1 + i);
+    load8(f[1], blk.f1 + i + 8);
+    if (kOp == RenderOp::Transfer) load8(h[0], blk.f2 + i), load8(h[1], blk.f2 + i + 8);
+    __m512 quad[4];  // pixels 4t … 4t + 3 of the step, (r, g, b, ·) each
+    for (int t = 0; t < 4; ++t) {
+      const V8f& ft = f[t / 2];
+      const V8f& ht = h[t / 2];
+      V8f k0, k1;
+      if (t % 2 == 0) {
+        k_pair<kOp, kBgr>(k0, q, blk, i + 4 * t,
+                          __builtin_shufflevector(ft, ft, 0, 0, 0, 0, 1, 1, 1, 1),
+                          __builtin_shufflevector(ht, ht, 0, 0, 0, 0, 1, 1, 1, 1));
+        k_pair<kOp, kBgr>(k1, q, blk, i + 4 * t + 2,
+                          __builtin_shufflevector(ft, ft, 2, 2, 2, 2, 3, 3, 3, 3),
+                          __builtin_shufflevector(ht, ht, 2, 2, 2, 2, 3, 3, 3, 3));
+      } else {
+        k_pair<kOp, kBgr>(k0, q, blk, i + 4 * t,
+                          __builtin_shufflevector(ft, ft, 4, 4, 4, 4, 5, 5, 5, 5),
+                          __builtin_shufflevector(ht, ht, 4, 4, 4, 4, 5, 5, 5, 5));
+        k_pair<kOp, kBgr>(k1, q, blk, i + 4 * t + 2,
+                          __builtin_shufflevector(ft, ft, 6, 6, 6, 6, 7, 7, 7, 7),
+                          __builtin_shufflevector(ht, ht, 6, 6, 6, 6, 7, 7, 7, 7));
+      }
+      __m256 lo, hi;
+      std::memcpy(&lo, &k0, 32);
+      std::memcpy(&hi, &k1, 32);
+      quad[t] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
+    }
+    __m512i code[3];
+    for (int v = 0; v < 3; ++v) {
+      const __m512 k = _mm512_permutex2var_ps(quad[v], pack[v], quad[v + 1]);
+      const __m512 c0 = _mm512_sub_ps(bv[v], _mm512_mul_ps(av[v], k));
+      const __m512 r =
+          _mm512_add_ps(_mm512_mul_ps(_mm512_loadu_ps(decoded + 3 * i + 16 * v), k), c0);
+      code[v] = kSrgb ? srgb_encode16(poly, enc, r) : linear_encode16(r);
+    }
+    __m512i bytes = _mm512_inserti32x4(_mm512_castsi256_si512(_mm256_inserti128_si256(
+                                           _mm256_castsi128_si256(_mm512_cvtepi32_epi8(code[0])),
+                                           _mm512_cvtepi32_epi8(code[1]), 1)),
+                                       _mm512_cvtepi32_epi8(code[2]), 2);
+    if (kBlend) {
+      // need (0 or ~0 per pixel) → one byte per pixel → one mask bit per lane.
+      const __m128i need8 =
+          _mm512_cvtepi32_epi8(_mm512_loadu_si512(reinterpret_cast<const void*>(blk.need + i)));
+      const __mmask64 on =
+          _mm512_movepi8_mask(_mm512_permutexvar_epi8(spread, _mm512_castsi128_si512(need8)));
+      bytes = _mm512_mask_blend_epi8(on, _mm512_maskz_loadu_epi8(k48, in + 3 * i), bytes);
+    }
+    // 64-byte stores whose last 16 bytes the next step overwrites; the block's last step stores
+    // its 48 bytes only (masked stores are slower on some CPUs).
+    if (i + 32 <= n)
+      _mm512_storeu_si512(reinterpret_cast<void*>(out + 3 * i), bytes);
+    else
+      _mm512_mask_storeu_epi8(out + 3 * i, k48, bytes);
+  }
+  if (i < n) {
+    // The last < 16 pixels: pass_b over them (shifted to the block's start) and scalar pass C.
+    const int rest = n - i;
+    for (int t = 0; t < rest; ++t) {
+      blk.need[t] = blk.need[i + t], blk.j1[t] = blk.j1[i + t], blk.f1[t] = blk.f1[i + t];
+      if (kOp == RenderOp::Transfer) blk.j2[t] = blk.j2[i + t], blk.f2[t] = blk.f2[i + t];
+    }
+    pass_b<kOp, 3, kBgr, false>(q, rest, blk);
+    pass_c_u8<kSrgb>(in + 3 * i, out + 3 * i, 3 * rest, blk, dec, table);
   }
 }
 #endif
@@ -647,27 +807,30 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
     return;
   }
 #if defined(AERIAL_FUSED_U8)
-  const float* decoded = nullptr;
 #if defined(AERIAL_KERNEL_AVX512)
   if (kC == 4) {
     compact_rgb(in, blk.rgb_in, n);
     decode_block(decode_planes<kSrgb>(), dec, blk.rgb_in, blk.decoded, 3 * n);
     if (count == n)
-      block_u8_fused<kOp, 3, kSrgb, kBgr, false>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc,
-                                                 blk.decoded);
+      block_u8_avx512<kOp, kSrgb, kBgr, false>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc,
+                                               blk.decoded);
     else
-      block_u8_fused<kOp, 3, kSrgb, kBgr, true>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc,
-                                                blk.decoded);
+      block_u8_avx512<kOp, kSrgb, kBgr, true>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc,
+                                              blk.decoded);
     expand_rgba(blk.rgb_out, in, out, n);
     return;
   }
   decode_block(decode_planes<kSrgb>(), dec, in, blk.decoded, lanes);
-  decoded = blk.decoded;
-#endif
   if (count == n)
-    block_u8_fused<kOp, kC, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc, decoded);
+    block_u8_avx512<kOp, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc, blk.decoded);
   else
-    block_u8_fused<kOp, kC, kSrgb, kBgr, true>(q, in, out, n, blk, dec, enc, decoded);
+    block_u8_avx512<kOp, kSrgb, kBgr, true>(q, in, out, n, blk, dec, enc, blk.decoded);
+#else
+  if (count == n)
+    block_u8_fused<kOp, kC, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc);
+  else
+    block_u8_fused<kOp, kC, kSrgb, kBgr, true>(q, in, out, n, blk, dec, enc);
+#endif
 #else
   pass_b<kOp, kC, kBgr, false>(q, n, blk);
   pass_c_u8<kSrgb>(in, out, lanes, blk, dec, enc);
@@ -788,9 +951,18 @@ RowsFn rows(RenderOp op, PixelFormat f, Transfer tr) {
                                   : pick<RenderOp::Transfer>(f, tr);
 }
 
+#if !defined(AERIAL_KERNEL_AVX2) && !defined(AERIAL_KERNEL_AVX512)
+// Test hook (KernelSet::encode_u8): the baseline kernels' encode, pass_c_u8's.
+void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer transfer) {
+  const SrgbEncodeTable& enc = srgb_encode_table();
+  for (std::int64_t i = 0; i < n; ++i)
+    out[i] = transfer == Transfer::Srgb ? srgb_encode_fast(enc, in[i]) : linear_encode_u8(in[i]);
+}
+#endif
+
 }  // namespace
 
 const KernelSet& kernels() {
-  static const KernelSet set{AERIAL_KERNEL_ISA_NAME, scan_rows, rows};
+  static const KernelSet set{AERIAL_KERNEL_ISA_NAME, scan_rows, rows, encode_u8};
   return set;
 }

@@ -178,11 +178,18 @@ RowsFn rows(RenderOp op, PixelFormat f, Transfer tr) {
                                   : pick<RenderOp::Transfer>(f, tr);
 }
 
+void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer transfer) {
+  const SrgbEncodeTable& enc = srgb_encode_table();
+  for (std::int64_t i = 0; i < n; ++i)
+    out[i] = transfer == Transfer::Srgb ? srgb_encode_fast(enc, in[i]) : linear_encode_u8(in[i]);
+}
+
 }  // namespace
 }  // namespace reference
 
 const KernelSet& reference_kernels() {
-  static const KernelSet set{"reference", reference::scan_rows, reference::rows};
+  static const KernelSet set{"reference", reference::scan_rows, reference::rows,
+                             reference::encode_u8};
   return set;
 }
 

@@ -101,6 +101,9 @@ struct KernelSet {
   const char* isa;  // "reference", "baseline", "avx2", "avx512"
   ScanFn scan_rows;
   RowsFn (*rows)(RenderOp op, PixelFormat format, Transfer transfer);
+  // The set's 8-bit encode of n linear floats (transfer Srgb or Linear), as its kernels run it;
+  // for tests that hold it against srgb_encode_u8 on every float.
+  void (*encode_u8)(const float* linear, std::uint8_t* code, std::int64_t n, Transfer transfer);
 };
 
 }  // namespace aerial::render

@@ -1,6 +1,7 @@
 #include "core/render/srgb_codec.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -8,6 +9,9 @@
 #include "core/common/srgb.hpp"
 
 namespace aerial {
+namespace {
+constexpr double kPi = 3.141592653589793;
+}  // namespace
 
 const SrgbEncodeTable& srgb_encode_table() {
   static const std::unique_ptr<SrgbEncodeTable> table = [] {
@@ -39,6 +43,36 @@ const SrgbEncodeTable& srgb_encode_table() {
     return t;
   }();
   return *table;
+}
+
+const SrgbEncodePoly& srgb_encode_poly() {
+  static const SrgbEncodePoly poly = [] {
+    SrgbEncodePoly t{};
+    constexpr int kDegree = 2;
+    constexpr double kU = 1 << 18;  // u ∈ [0, 2^18)
+    for (int j = 0; j < 32; ++j) {
+      // Interpolate m^(5/12), m = 1 + j/32 + u·2^−23, at the Chebyshev nodes of [0, kU], in
+      // Newton form, then expand to monomials in u.
+      double node[kDegree + 1], dd[kDegree + 1];
+      for (int k = 0; k <= kDegree; ++k) {
+        node[k] = kU / 2 * (1 + std::cos(kPi * (k + 0.5) / (kDegree + 1)));
+        dd[k] = std::pow(1 + j / 32.0 + std::ldexp(node[k], -23), 5.0 / 12.0);
+      }
+      for (int l = 1; l <= kDegree; ++l)
+        for (int k = kDegree; k >= l; --k) dd[k] = (dd[k] - dd[k - 1]) / (node[k] - node[k - l]);
+      double mono[kDegree + 1] = {}, basis[kDegree + 1] = {1.0};  // basis: Π_{i<k} (u − node_i)
+      for (int k = 0; k <= kDegree; ++k) {
+        for (int i = 0; i <= kDegree; ++i) mono[i] += dd[k] * basis[i];
+        for (int i = kDegree; i >= 0; --i)
+          basis[i] = (i > 0 ? basis[i - 1] : 0.0) - node[k] * basis[i];
+      }
+      for (int k = 0; k <= kDegree; ++k) t.coef[k][j] = static_cast<float>(mono[k]);
+    }
+    for (int b = 112; b < 128; ++b)  // biased exponents; 114…126 occur
+      t.scale[b & 15] = static_cast<float>(255.0 * 1.055 * std::pow(2.0, 5.0 * (b - 127) / 12.0));
+    return t;
+  }();
+  return poly;
 }
 
 const float* linear_u8_decode_table() {

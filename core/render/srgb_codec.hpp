@@ -29,6 +29,30 @@ struct SrgbEncodeTable {
 
 const SrgbEncodeTable& srgb_encode_table();
 
+// The same encode for vector kernels without a table read per lane (a 16-lane gather costs ~26
+// cycles on some CPUs, more than everything else a lane needs). Above kSrgbPolyLinearBelow,
+//   y = 255·(1.055·x^(5/12) − 0.055) = scale[e]·P_j(u) − kSrgbPolyOffset,
+// with x = 2^e·(1 + j/32 + u·2^−23) (j: the top 5 mantissa bits, u: the low 18), scale[e] =
+// 255·1.055·2^(5e/12) and P_j a quadratic in u (the Chebyshev interpolant of m^(5/12) on the j-th
+// 32nd of [1, 2): truncation error ≤ max|f‴|/3!·(h/2)³/2² = 6.1e-8 relative, 1.6e-5 codes);
+// below it y = kSrgbPolyLinearScale·x. Coefficients and scales are looked up by register permutes
+// (32 and 16 entries) indexed by the float's own bits. code = y rounded to nearest equals
+// srgb_encode_u8(x) wherever y is farther than kSrgbPolyGuard from a half-integer: y errs by
+// < 4e-5 codes in float arithmetic (measured over every float below 1: a guard of 3e-5 fails,
+// 4e-5 holds), and the guard is 3.75× that; lanes inside it (~3e-4 of an image's lanes: the band
+// covers 2·kSrgbPolyGuard of each code) take the table encode. A test runs the vector encode over
+// every float in [2^-13, 1) and samples of all others against the table.
+struct SrgbEncodePoly {
+  alignas(64) float coef[3][32];  // coef[k][j]: the u^k coefficient of P_j
+  alignas(64) float scale[16];    // indexed by the low 4 bits of the biased exponent (114…126)
+};
+constexpr float kSrgbPolyOffset = 14.025f;          // 255·0.055
+constexpr float kSrgbPolyLinearScale = 3294.6f;     // 255·12.92
+constexpr float kSrgbPolyLinearBelow = 0.0031308f;  // the sRGB breakpoint (0.04045 / 12.92)
+constexpr float kSrgbPolyGuard = 1.5e-4f;           // in codes
+
+const SrgbEncodePoly& srgb_encode_poly();
+
 // 8-bit linear (transfer = linear) → float: code / 255 (rounded once, from double).
 const float* linear_u8_decode_table();
 

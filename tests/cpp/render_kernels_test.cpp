@@ -18,9 +18,12 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/common/srgb.hpp"
 #include "core/render/kernel_dispatch.hpp"
+#include "core/render/reference_kernel.hpp"
 #include "core/render/render_image.hpp"
 #include "core/render/render_plan.hpp"
+#include "core/render/srgb_codec.hpp"
 #include "tests/cpp/synthetic_atmospheres.hpp"
 
 namespace aerial {
@@ -260,6 +263,146 @@ TEST(RenderKernels, ReferenceIsTheDocumentedUpdate) {
       }
     }
   EXPECT_GT(checked, 3 * w * h / 2);
+}
+
+// The 8-bit encode of every kernel set as its kernels run it (the AVX-512 one without a table
+// read: srgb_codec.hpp, SrgbEncodePoly, with a guard band whose lanes take the table) against the
+// reference's table encode on every float that is not clamped — [2^-13, 1), where all 255
+// decision thresholds lie — and against the definition, srgb_encode_u8, on a stride through all
+// 2^32 bit patterns (negatives, NaN, infinities, subnormals, values above 1).
+TEST(RenderKernels, EightBitEncodeMatchesTheReferenceOnEveryFloat) {
+  constexpr std::uint32_t kLo = 0x39000000u, kHi = 0x3F800000u;  // 2^-13, 1
+  constexpr std::size_t kChunkFloats = std::size_t{1} << 20;
+  std::vector<float> in(kChunkFloats);
+  std::vector<std::uint8_t> got(kChunkFloats), want(kChunkFloats);
+  const render::KernelSet& ref = render::reference_kernels();
+  for (const std::string& isa : fast_isas()) {
+    render::set_render_kernels_for_testing(isa);
+    const render::KernelSet& k = render::fast_kernels();
+    for (Transfer t : {Transfer::Srgb, Transfer::Linear}) {
+      std::int64_t mismatches = 0, checked = 0;
+      std::uint32_t first_bad = 0;
+      for (std::uint64_t b0 = kLo; b0 < kHi; b0 += kChunkFloats) {
+        const std::size_t n =
+            static_cast<std::size_t>(std::min<std::uint64_t>(kChunkFloats, kHi - b0));
+        for (std::size_t i = 0; i < n; ++i) {
+          const std::uint32_t bits = static_cast<std::uint32_t>(b0 + i);
+          std::memcpy(&in[i], &bits, 4);
+        }
+        k.encode_u8(in.data(), got.data(), static_cast<std::int64_t>(n), t);
+        ref.encode_u8(in.data(), want.data(), static_cast<std::int64_t>(n), t);
+        for (std::size_t i = 0; i < n; ++i)
+          if (got[i] != want[i] && mismatches++ == 0)
+            first_bad = static_cast<std::uint32_t>(b0 + i);
+        checked += static_cast<std::int64_t>(n);
+      }
+      // A stride through every bit pattern, against the definition.
+      std::size_t n = 0;
+      for (std::uint64_t b = 0; b < (std::uint64_t{1} << 32); b += 65521) {
+        const std::uint32_t bits = static_cast<std::uint32_t>(b);
+        std::memcpy(&in[n++], &bits, 4);
+      }
+      k.encode_u8(in.data(), got.data(), static_cast<std::int64_t>(n), t);
+      for (std::size_t i = 0; i < n; ++i) {
+        const float v = in[i];
+        const std::uint8_t def =
+            t == Transfer::Srgb
+                ? srgb_encode_u8(v)
+                : static_cast<std::uint8_t>(
+                      v > 0.0f ? (v < 1.0f ? static_cast<int>(v * 255.0f + 0.5f) : 255) : 0);
+        std::uint32_t bits;
+        std::memcpy(&bits, &v, 4);
+        if (got[i] != def && mismatches++ == 0) first_bad = bits;
+      }
+      checked += static_cast<std::int64_t>(n);
+      EXPECT_EQ(mismatches, 0) << isa << (t == Transfer::Srgb ? " srgb" : " linear")
+                               << ": first at float bits 0x" << std::hex << first_bad;
+      std::printf("%s %s encode: %lld floats, %lld differ from the reference\n", isa.c_str(),
+                  t == Transfer::Srgb ? "srgb" : "linear", static_cast<long long>(checked),
+                  static_cast<long long>(mismatches));
+    }
+  }
+  render::set_render_kernels_for_testing("");
+}
+
+// Lanes that land on a code boundary: the airlight sits exactly on decision thresholds of the
+// sRGB encode and the depths are where Γ ∈ [1e-7, 1e-4], so a pixel's value I·Γ + A·(1 − Γ) is
+// within ~1e-5 of the threshold on either side — for many lanes inside the vector encode's guard
+// band (srgb_codec.hpp: kSrgbPolyGuard), where they must take the table encode. The output must be
+// the reference's; the case must also reach what it is about: lanes inside the band (counted from
+// Eq. 16 in double) and both codes of each boundary in the output.
+TEST(RenderKernels, LanesOnCodeBoundariesMatchTheReference) {
+  const int w = 301, h = 9;
+  const int codes[3] = {37, 128, 211};
+  float threshold[3];
+  for (int c = 0; c < 3; ++c)
+    threshold[c] = static_cast<float>(srgb_decode((codes[c] + 0.5) / 255.0));
+  // Depths from where some channel's Γ is below 1e-4 to where every channel's is below 1e-7 (or
+  // the table ends): each channel has a part of the range where its Γ ∈ [1e-7, 1e-4].
+  auto gamma = [](double s, bool largest) {
+    float g[3];
+    atm_a().table.lookup(static_cast<float>(s), g);
+    return largest ? std::max({g[0], g[1], g[2]}) : std::min({g[0], g[1], g[2]});
+  };
+  double s_lo = 1.0, s_hi;
+  while (gamma(s_lo, false) > 1e-4) s_lo *= 1.01;
+  s_hi = s_lo;
+  while (gamma(s_hi, true) > 1e-7 && s_hi < atm_a().table.distance_hi_m()) s_hi *= 1.01;
+  ASSERT_GT(s_hi, 1.2 * s_lo);
+  for (PixelFormat f : {PixelFormat::RGB8, PixelFormat::BGR8, PixelFormat::RGBA8})
+    for (RenderOp op : {RenderOp::Apply, RenderOp::Transfer}) {
+      std::vector<std::vector<unsigned char>> outs;
+      const std::vector<std::string> isas = render::available_render_isas();  // reference last
+      for (const std::string& isa : isas) {
+        std::mt19937 rng(11);
+        Buffer src(w, h, f, Transfer::Srgb, 0);
+        Buffer depth(w, h, PixelFormat::R32F, Transfer::Linear, 0);
+        Buffer dst(w, h, f, Transfer::Srgb, 0);
+        fill_pixels(rng, src);
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x)
+            depth.view.row<float>(y)[x] = static_cast<float>(
+                s_lo * std::pow(s_hi / s_lo, std::uniform_real_distribution<double>(0, 1)(rng)));
+        RenderOptions o;
+        o.airlight_rgb = {threshold[0], threshold[1], threshold[2]};
+        o.target_airlight_rgb = o.airlight_rgb;
+        render::set_render_kernels_for_testing(isa);
+        render_aerial_perspective(op, atm_a(), op == RenderOp::Transfer ? &atm_a() : nullptr,
+                                  src.view, depth.view, dst.view, o, 1);
+        render::set_render_kernels_for_testing("");
+        outs.emplace_back(dst.bytes(), dst.bytes() + dst.size());
+        if (isa != "reference") continue;
+        const int ch = channel_count(f);
+        for (int c = 0; c < 3; ++c) {
+          const int lane = f == PixelFormat::BGR8 ? 2 - c : c;
+          int below = 0, above = 0, in_band = 0;
+          for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+              const int v = dst.view.row<unsigned char>(y)[ch * x + lane];
+              below += v == codes[c];
+              above += v == codes[c] + 1;
+              float g[3];
+              atm_a().table.lookup(depth.view.row<float>(y)[x], g);
+              const double i = srgb_decode(src.view.row<unsigned char>(y)[ch * x + lane] / 255.0);
+              const double r = threshold[c] + (i - threshold[c]) * g[c];
+              const double code = 255.0 * srgb_encode(r);
+              in_band += std::fabs(code - (codes[c] + 0.5)) < kSrgbPolyGuard;
+            }
+          EXPECT_GT(below, 0) << "channel " << c;
+          EXPECT_GT(above, 0) << "channel " << c;
+          EXPECT_GT(in_band, w * h / 50) << "channel " << c;
+          if (f == PixelFormat::RGB8 && op == RenderOp::Apply)
+            std::printf("channel %d: %d of %d lanes inside the guard band\n", c, in_band, w * h);
+        }
+      }
+      for (std::size_t i = 0; i + 1 < outs.size(); ++i) {
+        const auto diff = std::mismatch(outs[i].begin(), outs[i].end(), outs.back().begin());
+        EXPECT_TRUE(diff.first == outs[i].end())
+            << isas[i] << " format " << static_cast<int>(f) << " op " << static_cast<int>(op)
+            << ": first differing byte " << (diff.first - outs[i].begin()) << " (fast "
+            << int(*diff.first) << ", reference " << int(*diff.second) << ")";
+      }
+    }
 }
 
 }  // namespace

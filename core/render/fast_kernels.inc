@@ -584,43 +584,47 @@ struct SrgbPolyRegs {
   return _mm512_mask_add_epi32(base, up, base, _mm512_set1_epi32(1));
 }
 
-// Linear → 8-bit code of 16 lanes, exactly srgb_encode_fast (so srgb_encode_u8) lane by lane:
-// y ≈ 255·encode(x) from register permutes and a cubic (SrgbEncodePoly), rounded to nearest;
-// lanes where y is within kSrgbPolyGuard of a half-integer take the table encode. NaN and x ≤ 0
-// → 0, x ≥ 1 → 255 (x is clamped to [2^-13, the float below 1], whose ends encode to 0 and 255).
+// Linear → 8-bit code of 16 lanes, exactly srgb_encode_fast (so srgb_encode_u8) lane by lane, in
+// byte 2 of each lane (bits 16–23; the rest are not zero): Y ≈ 2^16·255·encode(x) from register
+// permutes and a quadratic (SrgbEncodePoly), rounded; lanes within kSrgbPolyGuard of a
+// half-integer code take the table encode. NaN and x ≤ 0 → 0, x ≥ 1 → 255 (x is clamped to
+// [0, the float below 1]; 0 and the small floats take the linear segment). kNonNegative: r is
+// known to be ≥ 0 and not NaN (apply: I·Γ + A·(1 − Γ) with Γ ∈ [0, 1], A ≥ 0), so no lower clamp.
+template <bool kNonNegative>
 [[gnu::always_inline]] inline __m512i srgb_encode16(const SrgbPolyRegs& t,
                                                     const std::uint32_t* __restrict enc, __m512 r) {
-  const __m512 lo = _mm512_castsi512_ps(_mm512_set1_epi32(static_cast<int>(kSrgbEncodeLoBits)));
   const __m512 hi = _mm512_castsi512_ps(_mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits)));
-  const __m512 x = _mm512_min_ps(_mm512_max_ps(r, lo), hi);  // max(NaN, lo) = lo
+  const __m512 x =
+      _mm512_min_ps(kNonNegative ? r : _mm512_max_ps(r, _mm512_setzero_ps()), hi);  // NaN → 0
   const __m512i bits = _mm512_castps_si512(x);
   // Permutes read the low 4 (one table) or 5 bits (two tables) of each index: the biased
   // exponent's low 4, the mantissa's top 5.
   const __m512i je = _mm512_srli_epi32(bits, 23);
   const __m512i jm = _mm512_srli_epi32(bits, 18);
-  const __m512 u = _mm512_cvtepi32_ps(_mm512_and_si512(bits, _mm512_set1_epi32(0x3FFFF)));
-  __m512 p = _mm512_fmadd_ps(_mm512_permutex2var_ps(t.c2[0], jm, t.c2[1]), u,
+  const __m512 m = _mm512_getmant_ps(x, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
+  __m512 p = _mm512_fmadd_ps(_mm512_permutex2var_ps(t.c2[0], jm, t.c2[1]), m,
                              _mm512_permutex2var_ps(t.c1[0], jm, t.c1[1]));
-  p = _mm512_fmadd_ps(p, u, _mm512_permutex2var_ps(t.c0[0], jm, t.c0[1]));
+  p = _mm512_fmadd_ps(p, m, _mm512_permutex2var_ps(t.c0[0], jm, t.c0[1]));
   __m512 y =
       _mm512_fmsub_ps(p, _mm512_permutexvar_ps(je, t.scale), _mm512_set1_ps(kSrgbPolyOffset));
   const __mmask16 lin = _mm512_cmp_ps_mask(x, _mm512_set1_ps(kSrgbPolyLinearBelow), _CMP_LT_OQ);
   y = _mm512_mask_mul_ps(y, lin, x, _mm512_set1_ps(kSrgbPolyLinearScale));
-  // y − round(y) ∈ [−0.5, 0.5]: undecided where its magnitude is within the guard of 0.5.
-  const __m512 frac = _mm512_reduce_ps(y, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  // w = round(Y) + 2^15 + G: code = w >> 16; undecided where the low 16 bits are < 2G.
+  __m512i w = _mm512_add_epi32(_mm512_cvtps_epi32(y), _mm512_set1_epi32(32768 + kSrgbPolyGuard));
   const __mmask16 undecided =
-      _mm512_cmp_ps_mask(_mm512_abs_ps(frac), _mm512_set1_ps(0.5f - kSrgbPolyGuard), _CMP_GT_OQ);
-  __m512i code = _mm512_cvtps_epi32(y);  // round to nearest (MXCSR default)
+      _mm512_testn_epi32_mask(w, _mm512_set1_epi32(0xFFFF & ~(2 * kSrgbPolyGuard - 1)));
+  static_assert((kSrgbPolyGuard & (kSrgbPolyGuard - 1)) == 0, "2G must be a power of two");
   if (__builtin_expect(undecided != 0, 0))
-    code = _mm512_mask_mov_epi32(code, undecided, srgb_encode16_table(enc, r));
-  return code;
+    w = _mm512_mask_mov_epi32(w, undecided, _mm512_slli_epi32(srgb_encode16_table(enc, r), 16));
+  return w;
 }
 
-// The linear transfer's encode of 16 lanes (linear_encode_u8).
+// The linear transfer's encode of 16 lanes (linear_encode_u8), in byte 2 like srgb_encode16.
 [[gnu::always_inline]] inline __m512i linear_encode16(__m512 r) {
   const __m512 v = _mm512_min_ps(_mm512_max_ps(r, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
-  return _mm512_cvttps_epi32(
-      _mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
+  return _mm512_slli_epi32(_mm512_cvttps_epi32(_mm512_add_ps(
+                               _mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f))),
+                           16);
 }
 
 // Test hook (KernelSet::encode_u8): this kernel set's 8-bit encode, 16 lanes at a time.
@@ -631,8 +635,9 @@ void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer tran
   std::int64_t i = 0;
   for (; i + 16 <= n; i += 16) {
     const __m512 r = _mm512_loadu_ps(in + i);
-    const __m512i code = srgb ? srgb_encode16(poly, enc, r) : linear_encode16(r);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm512_cvtepi32_epi8(code));
+    const __m512i w = srgb ? srgb_encode16<false>(poly, enc, r) : linear_encode16(r);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i),
+                     _mm512_cvtepi32_epi8(_mm512_srli_epi32(w, 16)));
   }
   for (; i < n; ++i)
     out[i] = srgb ? srgb_encode_fast(srgb_encode_table(), in[i]) : linear_encode_u8(in[i]);
@@ -674,6 +679,18 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     bv[v] = _mm512_load_ps(b);
   }
   const __m512i spread = _mm512_loadu_si512(reinterpret_cast<const void*>(kSpread.data()));
+  // Byte 2 of lanes 0–15 of the first vector and of the second (bytes 0–31), then of the third
+  // (bytes 32–47) after bytes 0–31 kept.
+  static constexpr std::array<std::array<std::uint8_t, 64>, 2> kPick = [] {
+    std::array<std::array<std::uint8_t, 64>, 2> a{};
+    for (int k = 0; k < 64; ++k) {
+      a[0][k] = static_cast<std::uint8_t>(k < 16 ? 4 * k + 2 : k < 32 ? 64 + 4 * (k - 16) + 2 : 0);
+      a[1][k] = static_cast<std::uint8_t>(k < 32 ? k : k < 48 ? 64 + 4 * (k - 32) + 2 : 0);
+    }
+    return a;
+  }();
+  const __m512i pick01 = _mm512_loadu_si512(reinterpret_cast<const void*>(kPick[0].data()));
+  const __m512i pick2 = _mm512_loadu_si512(reinterpret_cast<const void*>(kPick[1].data()));
   constexpr __mmask64 k48 = (__mmask64{1} << 48) - 1;
   int i = 0;
   for (; i + 16 <= n; i += 16) {
@@ -706,18 +723,17 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       std::memcpy(&hi, &k1, 32);
       quad[t] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
     }
-    __m512i code[3];
+    __m512i code[3];  // byte 2 of each lane
     for (int v = 0; v < 3; ++v) {
       const __m512 k = _mm512_permutex2var_ps(quad[v], pack[v], quad[v + 1]);
       const __m512 c0 = _mm512_sub_ps(bv[v], _mm512_mul_ps(av[v], k));
       const __m512 r =
           _mm512_add_ps(_mm512_mul_ps(_mm512_loadu_ps(decoded + 3 * i + 16 * v), k), c0);
-      code[v] = kSrgb ? srgb_encode16(poly, enc, r) : linear_encode16(r);
+      code[v] = kSrgb ? srgb_encode16<kOp == RenderOp::Apply>(poly, enc, r) : linear_encode16(r);
     }
-    __m512i bytes = _mm512_inserti32x4(_mm512_castsi256_si512(_mm256_inserti128_si256(
-                                           _mm256_castsi128_si256(_mm512_cvtepi32_epi8(code[0])),
-                                           _mm512_cvtepi32_epi8(code[1]), 1)),
-                                       _mm512_cvtepi32_epi8(code[2]), 2);
+    // Byte 2 of the 48 lanes, in order: two two-vector byte permutes.
+    __m512i bytes = _mm512_permutex2var_epi8(_mm512_permutex2var_epi8(code[0], pick01, code[1]),
+                                             pick2, code[2]);
     if (kBlend) {
       // need (0 or ~0 per pixel) → one byte per pixel → one mask bit per lane.
       const __m128i need8 =

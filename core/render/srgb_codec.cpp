@@ -49,18 +49,18 @@ const SrgbEncodePoly& srgb_encode_poly() {
   static const SrgbEncodePoly poly = [] {
     SrgbEncodePoly t{};
     constexpr int kDegree = 2;
-    constexpr double kU = 1 << 18;  // u ∈ [0, 2^18)
+    constexpr double kH = 1.0 / 32;  // m ∈ [1 + j·kH, 1 + (j + 1)·kH)
     for (int j = 0; j < 32; ++j) {
-      // Interpolate m^(5/12), m = 1 + j/32 + u·2^−23, at the Chebyshev nodes of [0, kU], in
-      // Newton form, then expand to monomials in u.
+      // Interpolate m^(5/12) at the Chebyshev nodes of the interval, in Newton form, then expand
+      // to monomials in m.
       double node[kDegree + 1], dd[kDegree + 1];
       for (int k = 0; k <= kDegree; ++k) {
-        node[k] = kU / 2 * (1 + std::cos(kPi * (k + 0.5) / (kDegree + 1)));
-        dd[k] = std::pow(1 + j / 32.0 + std::ldexp(node[k], -23), 5.0 / 12.0);
+        node[k] = 1 + j * kH + kH / 2 * (1 + std::cos(kPi * (k + 0.5) / (kDegree + 1)));
+        dd[k] = std::pow(node[k], 5.0 / 12.0);
       }
       for (int l = 1; l <= kDegree; ++l)
         for (int k = kDegree; k >= l; --k) dd[k] = (dd[k] - dd[k - 1]) / (node[k] - node[k - l]);
-      double mono[kDegree + 1] = {}, basis[kDegree + 1] = {1.0};  // basis: Π_{i<k} (u − node_i)
+      double mono[kDegree + 1] = {}, basis[kDegree + 1] = {1.0};  // basis: Π_{i<k} (m − node_i)
       for (int k = 0; k <= kDegree; ++k) {
         for (int i = 0; i <= kDegree; ++i) mono[i] += dd[k] * basis[i];
         for (int i = kDegree; i >= 0; --i)
@@ -69,7 +69,8 @@ const SrgbEncodePoly& srgb_encode_poly() {
       for (int k = 0; k <= kDegree; ++k) t.coef[k][j] = static_cast<float>(mono[k]);
     }
     for (int b = 112; b < 128; ++b)  // biased exponents; 114…126 occur
-      t.scale[b & 15] = static_cast<float>(255.0 * 1.055 * std::pow(2.0, 5.0 * (b - 127) / 12.0));
+      t.scale[b & 15] =
+          static_cast<float>(65536.0 * 255.0 * 1.055 * std::pow(2.0, 5.0 * (b - 127) / 12.0));
     return t;
   }();
   return poly;

@@ -31,25 +31,27 @@ const SrgbEncodeTable& srgb_encode_table();
 
 // The same encode for vector kernels without a table read per lane (a 16-lane gather costs ~26
 // cycles on some CPUs, more than everything else a lane needs). Above kSrgbPolyLinearBelow,
-//   y = 255·(1.055·x^(5/12) − 0.055) = scale[e]·P_j(u) − kSrgbPolyOffset,
-// with x = 2^e·(1 + j/32 + u·2^−23) (j: the top 5 mantissa bits, u: the low 18), scale[e] =
-// 255·1.055·2^(5e/12) and P_j a quadratic in u (the Chebyshev interpolant of m^(5/12) on the j-th
-// 32nd of [1, 2): truncation error ≤ max|f‴|/3!·(h/2)³/2² = 6.1e-8 relative, 1.6e-5 codes);
-// below it y = kSrgbPolyLinearScale·x. Coefficients and scales are looked up by register permutes
-// (32 and 16 entries) indexed by the float's own bits. code = y rounded to nearest equals
-// srgb_encode_u8(x) wherever y is farther than kSrgbPolyGuard from a half-integer: y errs by
-// < 4e-5 codes in float arithmetic (measured over every float below 1: a guard of 3e-5 fails,
-// 4e-5 holds), and the guard is 3.75× that; lanes inside it (~3e-4 of an image's lanes: the band
-// covers 2·kSrgbPolyGuard of each code) take the table encode. A test runs the vector encode over
-// every float in [2^-13, 1) and samples of all others against the table.
+//   Y = 2^16·255·(1.055·x^(5/12) − 0.055) = scale[e]·P_j(m) − kSrgbPolyOffset,
+// with x = 2^e·m, m ∈ [1, 2) (vgetmantps), j the top 5 bits of the mantissa, scale[e] =
+// 2^16·255·1.055·2^(5e/12) and P_j a quadratic in m (the Chebyshev interpolant of m^(5/12) on
+// [1 + j/32, 1 + (j + 1)/32): truncation error ≤ max|f‴|/3!·(h/2)³/2² = 6.1e-8 relative, 1.6e-5
+// codes); below it Y = kSrgbPolyLinearScale·x. Coefficients and scales are looked up by register
+// permutes (32 and 16 entries) indexed by the float's own bits. Y is the code in units of 2^-16
+// (power-of-two scaling: the same roundings as in codes), so with w = round(Y) + 2^15 + G,
+//   code = w >> 16 (byte 2 of w),
+// which is srgb_encode_u8(x) unless the low 16 bits of w are < 2G, i.e. Y is within G =
+// kSrgbPolyGuard units of a half-integer code: Y errs by < 2 units in float arithmetic (measured
+// over every float below 1: G = 1 fails, 2 holds), and G = 8 is 4× that. Lanes inside the band
+// (~2.4e-4 of an image's lanes) take the table encode. A test runs the vector encode over every
+// float in [2^-13, 1) and samples of all others against the table.
 struct SrgbEncodePoly {
-  alignas(64) float coef[3][32];  // coef[k][j]: the u^k coefficient of P_j
+  alignas(64) float coef[3][32];  // coef[k][j]: the m^k coefficient of P_j
   alignas(64) float scale[16];    // indexed by the low 4 bits of the biased exponent (114…126)
 };
-constexpr float kSrgbPolyOffset = 14.025f;          // 255·0.055
-constexpr float kSrgbPolyLinearScale = 3294.6f;     // 255·12.92
-constexpr float kSrgbPolyLinearBelow = 0.0031308f;  // the sRGB breakpoint (0.04045 / 12.92)
-constexpr float kSrgbPolyGuard = 1.5e-4f;           // in codes
+constexpr float kSrgbPolyOffset = 14.025f * 65536.0f;       // 2^16·255·0.055
+constexpr float kSrgbPolyLinearScale = 3294.6f * 65536.0f;  // 2^16·255·12.92
+constexpr float kSrgbPolyLinearBelow = 0.0031308f;          // the sRGB breakpoint (0.04045/12.92)
+constexpr int kSrgbPolyGuard = 8;                           // G, in units of 2^-16 codes
 
 const SrgbEncodePoly& srgb_encode_poly();
 

@@ -386,7 +386,7 @@ TEST(RenderKernels, LanesOnCodeBoundariesMatchTheReference) {
               const double i = srgb_decode(src.view.row<unsigned char>(y)[ch * x + lane] / 255.0);
               const double r = threshold[c] + (i - threshold[c]) * g[c];
               const double code = 255.0 * srgb_encode(r);
-              in_band += std::fabs(code - (codes[c] + 0.5)) < kSrgbPolyGuard;
+              in_band += std::fabs(code - (codes[c] + 0.5)) < kSrgbPolyGuard / 65536.0;
             }
           EXPECT_GT(below, 0) << "channel " << c;
           EXPECT_GT(above, 0) << "channel " << c;

@@ -587,15 +587,24 @@ struct SrgbPolyRegs {
 // Linear → 8-bit code of 16 lanes, exactly srgb_encode_fast (so srgb_encode_u8) lane by lane, in
 // byte 2 of each lane (bits 16–23; the rest are not zero): Y ≈ 2^16·255·encode(x) from register
 // permutes and a quadratic (SrgbEncodePoly), rounded; lanes within kSrgbPolyGuard of a
-// half-integer code take the table encode. NaN and x ≤ 0 → 0, x ≥ 1 → 255 (x is clamped to
-// [0, the float below 1]; 0 and the small floats take the linear segment). kNonNegative: r is
-// known to be ≥ 0 and not NaN (apply: I·Γ + A·(1 − Γ) with Γ ∈ [0, 1], A ≥ 0), so no lower clamp.
-template <bool kNonNegative>
-[[gnu::always_inline]] inline __m512i srgb_encode16(const SrgbPolyRegs& t,
-                                                    const std::uint32_t* __restrict enc, __m512 r) {
+// half-integer code are returned in `undecided`, for srgb_encode16_resolve. NaN and x ≤ 0 → 0,
+// x ≥ 1 → 255 (x is clamped to [0, the float below 1]; 0 and the small floats take the linear
+// segment). What is known of r saves clamps (EncodeRange).
+enum class EncodeRange {
+  Any,
+  NonNegative,  // r ≥ 0, not NaN: apply, I·Γ + A·(1 − Γ) with Γ ∈ [0, 1], A ≥ 0
+  // and r ≤ 1 up to rounding (apply with A ≤ 1): x ∈ [1, 2) still gives 255 (scale[15] is
+  // exponent 0's, and Y ≥ 255·2^16 there)
+  UpToOne,
+};
+
+template <EncodeRange kRange>
+[[gnu::always_inline]] inline __m512i srgb_encode16(const SrgbPolyRegs& t, __m512 r,
+                                                    __mmask16& undecided) {
   const __m512 hi = _mm512_castsi512_ps(_mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits)));
-  const __m512 x =
-      _mm512_min_ps(kNonNegative ? r : _mm512_max_ps(r, _mm512_setzero_ps()), hi);  // NaN → 0
+  __m512 x = r;
+  if (kRange == EncodeRange::Any) x = _mm512_max_ps(x, _mm512_setzero_ps());  // NaN → 0
+  if (kRange != EncodeRange::UpToOne) x = _mm512_min_ps(x, hi);
   const __m512i bits = _mm512_castps_si512(x);
   // Permutes read the low 4 (one table) or 5 bits (two tables) of each index: the biased
   // exponent's low 4, the mantissa's top 5.
@@ -610,13 +619,18 @@ template <bool kNonNegative>
   const __mmask16 lin = _mm512_cmp_ps_mask(x, _mm512_set1_ps(kSrgbPolyLinearBelow), _CMP_LT_OQ);
   y = _mm512_mask_mul_ps(y, lin, x, _mm512_set1_ps(kSrgbPolyLinearScale));
   // w = round(Y) + 2^15 + G: code = w >> 16; undecided where the low 16 bits are < 2G.
-  __m512i w = _mm512_add_epi32(_mm512_cvtps_epi32(y), _mm512_set1_epi32(32768 + kSrgbPolyGuard));
-  const __mmask16 undecided =
-      _mm512_testn_epi32_mask(w, _mm512_set1_epi32(0xFFFF & ~(2 * kSrgbPolyGuard - 1)));
+  const __m512i w =
+      _mm512_add_epi32(_mm512_cvtps_epi32(y), _mm512_set1_epi32(32768 + kSrgbPolyGuard));
+  undecided = _mm512_testn_epi32_mask(w, _mm512_set1_epi32(0xFFFF & ~(2 * kSrgbPolyGuard - 1)));
   static_assert((kSrgbPolyGuard & (kSrgbPolyGuard - 1)) == 0, "2G must be a power of two");
-  if (__builtin_expect(undecided != 0, 0))
-    w = _mm512_mask_mov_epi32(w, undecided, _mm512_slli_epi32(srgb_encode16_table(enc, r), 16));
   return w;
+}
+
+// The undecided lanes of srgb_encode16 take the table encode.
+[[gnu::always_inline]] inline __m512i srgb_encode16_resolve(const std::uint32_t* __restrict enc,
+                                                            __m512i w, __m512 r,
+                                                            __mmask16 undecided) {
+  return _mm512_mask_mov_epi32(w, undecided, _mm512_slli_epi32(srgb_encode16_table(enc, r), 16));
 }
 
 // The linear transfer's encode of 16 lanes (linear_encode_u8), in byte 2 like srgb_encode16.
@@ -635,7 +649,9 @@ void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer tran
   std::int64_t i = 0;
   for (; i + 16 <= n; i += 16) {
     const __m512 r = _mm512_loadu_ps(in + i);
-    const __m512i w = srgb ? srgb_encode16<false>(poly, enc, r) : linear_encode16(r);
+    __mmask16 undecided = 0;
+    __m512i w = srgb ? srgb_encode16<EncodeRange::Any>(poly, r, undecided) : linear_encode16(r);
+    if (undecided) w = srgb_encode16_resolve(enc, w, r, undecided);
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i),
                      _mm512_cvtepi32_epi8(_mm512_srli_epi32(w, 16)));
   }
@@ -649,18 +665,26 @@ void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer tran
 // vector and packed like the pixels by one two-vector permute per output vector; I·K + C0;
 // srgb_encode16; the 48 codes narrowed to bytes, blended with the input's bytes where pixels are
 // left alone (kBlend), and stored at once. The last < 16 pixels go through pass_b + pass_c_u8.
-template <RenderOp kOp, bool kSrgb, bool kBgr, bool kBlend>
+template <RenderOp kOp, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange>
 void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
                      std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
                      const SrgbEncodeTable& table, const float* __restrict decoded) {
   const SrgbPolyRegs poly(srgb_encode_poly());
   const std::uint32_t* __restrict enc = table.entry;
-  // Lane l of packed vector v holds lane 16v + l = pixel p, channel c: lane 4p + c of the four
-  // (r, g, b, ·) vectors, i.e. lane 4p + c − 16v of the two vectors v, v + 1.
+  // K of pixel pairs comes in table-channel order (r, g, b, ·), except for BGR transfer, whose
+  // per-lane ratio k_pair applies in memory-lane order. Lane l of packed vector v holds lane
+  // 16v + l = pixel p, memory lane c, i.e. table channel t = q.tc[c] unless k_pair swapped: lane
+  // 4p + t of the four (r, g, b, ·) vectors, lane 4p + t − 16v of the two vectors v, v + 1. So
+  // BGR costs no shuffle.
+  constexpr bool kSwap = kBgr && kOp == RenderOp::Transfer;
+  constexpr bool kSwapInPack = kBgr && !kSwap;  // BGR8 apply and remove
   static constexpr std::array<std::array<std::int32_t, 16>, 3> kPack = [] {
     std::array<std::array<std::int32_t, 16>, 3> a{};
     for (int v = 0; v < 3; ++v)
-      for (int l = 0; l < 16; ++l) a[v][l] = 4 * ((16 * v + l) / 3) + (16 * v + l) % 3 - 16 * v;
+      for (int l = 0; l < 16; ++l) {
+        const int p = (16 * v + l) / 3, c = (16 * v + l) % 3;
+        a[v][l] = 4 * p + (kSwapInPack ? 2 - c : c) - 16 * v;
+      }
     return a;
   }();
   // Byte l (< 48) of a step's lanes: pixel l / 3's need byte.
@@ -704,19 +728,19 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       const V8f& ht = h[t / 2];
       V8f k0, k1;
       if (t % 2 == 0) {
-        k_pair<kOp, kBgr>(k0, q, blk, i + 4 * t,
-                          __builtin_shufflevector(ft, ft, 0, 0, 0, 0, 1, 1, 1, 1),
-                          __builtin_shufflevector(ht, ht, 0, 0, 0, 0, 1, 1, 1, 1));
-        k_pair<kOp, kBgr>(k1, q, blk, i + 4 * t + 2,
-                          __builtin_shufflevector(ft, ft, 2, 2, 2, 2, 3, 3, 3, 3),
-                          __builtin_shufflevector(ht, ht, 2, 2, 2, 2, 3, 3, 3, 3));
+        k_pair<kOp, kSwap>(k0, q, blk, i + 4 * t,
+                           __builtin_shufflevector(ft, ft, 0, 0, 0, 0, 1, 1, 1, 1),
+                           __builtin_shufflevector(ht, ht, 0, 0, 0, 0, 1, 1, 1, 1));
+        k_pair<kOp, kSwap>(k1, q, blk, i + 4 * t + 2,
+                           __builtin_shufflevector(ft, ft, 2, 2, 2, 2, 3, 3, 3, 3),
+                           __builtin_shufflevector(ht, ht, 2, 2, 2, 2, 3, 3, 3, 3));
       } else {
-        k_pair<kOp, kBgr>(k0, q, blk, i + 4 * t,
-                          __builtin_shufflevector(ft, ft, 4, 4, 4, 4, 5, 5, 5, 5),
-                          __builtin_shufflevector(ht, ht, 4, 4, 4, 4, 5, 5, 5, 5));
-        k_pair<kOp, kBgr>(k1, q, blk, i + 4 * t + 2,
-                          __builtin_shufflevector(ft, ft, 6, 6, 6, 6, 7, 7, 7, 7),
-                          __builtin_shufflevector(ht, ht, 6, 6, 6, 6, 7, 7, 7, 7));
+        k_pair<kOp, kSwap>(k0, q, blk, i + 4 * t,
+                           __builtin_shufflevector(ft, ft, 4, 4, 4, 4, 5, 5, 5, 5),
+                           __builtin_shufflevector(ht, ht, 4, 4, 4, 4, 5, 5, 5, 5));
+        k_pair<kOp, kSwap>(k1, q, blk, i + 4 * t + 2,
+                           __builtin_shufflevector(ft, ft, 6, 6, 6, 6, 7, 7, 7, 7),
+                           __builtin_shufflevector(ht, ht, 6, 6, 6, 6, 7, 7, 7, 7));
       }
       __m256 lo, hi;
       std::memcpy(&lo, &k0, 32);
@@ -729,7 +753,10 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       const __m512 c0 = _mm512_sub_ps(bv[v], _mm512_mul_ps(av[v], k));
       const __m512 r =
           _mm512_add_ps(_mm512_mul_ps(_mm512_loadu_ps(decoded + 3 * i + 16 * v), k), c0);
-      code[v] = kSrgb ? srgb_encode16<kOp == RenderOp::Apply>(poly, enc, r) : linear_encode16(r);
+      __mmask16 undecided = 0;
+      code[v] = kSrgb ? srgb_encode16<kRange>(poly, r, undecided) : linear_encode16(r);
+      if (__builtin_expect(undecided != 0, 0))
+        code[v] = srgb_encode16_resolve(enc, code[v], r, undecided);
     }
     // Byte 2 of the 48 lanes, in order: two two-vector byte permutes.
     __m512i bytes = _mm512_permutex2var_epi8(_mm512_permutex2var_epi8(code[0], pick01, code[1]),
@@ -758,6 +785,32 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     }
     pass_b<kOp, 3, kBgr, false>(q, rest, blk);
     pass_c_u8<kSrgb>(in + 3 * i, out + 3 * i, 3 * rest, blk, dec, table);
+  }
+}
+#endif
+
+#if defined(AERIAL_KERNEL_AVX512)
+// block_u8_avx512 with what is known of the block: whether every pixel is processed, and the
+// range of the values to encode.
+template <RenderOp kOp, bool kSrgb, bool kBgr>
+void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
+                   std::uint8_t* __restrict out, int n, int count, Block& blk,
+                   const float* __restrict dec, const SrgbEncodeTable& enc) {
+  constexpr EncodeRange kR = kOp == RenderOp::Apply ? EncodeRange::NonNegative : EncodeRange::Any;
+  const bool up_to_one =
+      kOp == RenderOp::Apply && q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f;
+  if (count == n) {
+    if (up_to_one)
+      block_u8_avx512<kOp, kSrgb, kBgr, false, EncodeRange::UpToOne>(q, in, out, n, blk, dec, enc,
+                                                                     blk.decoded);
+    else
+      block_u8_avx512<kOp, kSrgb, kBgr, false, kR>(q, in, out, n, blk, dec, enc, blk.decoded);
+  } else {
+    if (up_to_one)
+      block_u8_avx512<kOp, kSrgb, kBgr, true, EncodeRange::UpToOne>(q, in, out, n, blk, dec, enc,
+                                                                    blk.decoded);
+    else
+      block_u8_avx512<kOp, kSrgb, kBgr, true, kR>(q, in, out, n, blk, dec, enc, blk.decoded);
   }
 }
 #endif
@@ -827,20 +880,12 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
   if (kC == 4) {
     compact_rgb(in, blk.rgb_in, n);
     decode_block(decode_planes<kSrgb>(), dec, blk.rgb_in, blk.decoded, 3 * n);
-    if (count == n)
-      block_u8_avx512<kOp, kSrgb, kBgr, false>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc,
-                                               blk.decoded);
-    else
-      block_u8_avx512<kOp, kSrgb, kBgr, true>(q, blk.rgb_in, blk.rgb_out, n, blk, dec, enc,
-                                              blk.decoded);
+    block_u8_pick<kOp, kSrgb, kBgr>(q, blk.rgb_in, blk.rgb_out, n, count, blk, dec, enc);
     expand_rgba(blk.rgb_out, in, out, n);
     return;
   }
   decode_block(decode_planes<kSrgb>(), dec, in, blk.decoded, lanes);
-  if (count == n)
-    block_u8_avx512<kOp, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc, blk.decoded);
-  else
-    block_u8_avx512<kOp, kSrgb, kBgr, true>(q, in, out, n, blk, dec, enc, blk.decoded);
+  block_u8_pick<kOp, kSrgb, kBgr>(q, in, out, n, count, blk, dec, enc);
 #else
   if (count == n)
     block_u8_fused<kOp, kC, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc);

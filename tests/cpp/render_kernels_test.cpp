@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -136,7 +137,10 @@ std::vector<unsigned char> run(const Case& c, const std::string& isa, unsigned s
   Buffer dst(c.width, c.height, c.format, c.transfer, c.pad_px);
   std::memset(dst.bytes(), 0x5A, dst.size());
   RenderOptions o;
-  o.airlight_rgb = {0.8, 0.9, 1.05};
+  // Odd seeds: an airlight above 1 in one channel; even: all ≤ 1 (8-bit apply then encodes
+  // without an upper clamp, fast_kernels.inc EncodeRange::UpToOne).
+  o.airlight_rgb =
+      seed % 2 ? std::array<double, 3>{0.8, 0.9, 1.05} : std::array<double, 3>{0.6, 0.75, 1.0};
   o.target_airlight_rgb = {0.7, 0.85, 1.2};
   o.remove_gamma_floor = 0.05;
   o.mask = c.mask ? &mask.view : nullptr;

@@ -319,7 +319,7 @@ template <bool kSrgb>
 }
 
 #if defined(AERIAL_KERNEL_AVX512)
-// The 256-entry decode table as four byte planes (byte k of every entry), for decode_block; built
+// The 256-entry decode table as four byte planes (byte k of every entry), for decode48; built
 // once per table (decode_planes).
 struct DecodePlanes {
   alignas(64) std::uint8_t plane[4][256];
@@ -338,47 +338,43 @@ const DecodePlanes& decode_planes() {
   return planes;
 }
 
-// Decodes `lanes` bytes into floats, dec[in[j]], 64 lanes at a time without a gather: each byte
-// plane of the table is looked up with two 128-entry byte permutes (AVX-512 VBMI) selected by the
-// index's top bit, and the four planes are interleaved back into floats.
-[[gnu::always_inline]] inline void decode_block(const DecodePlanes& t, const float* __restrict dec,
-                                                const std::uint8_t* __restrict in,
-                                                float* __restrict out, int lanes) {
-  int j = 0;
-  if (lanes >= 64) {
-    __m512i tab[4][4];
+// The decode table's byte planes in registers: plane k, entries 64h … 64h + 63 in tab[k][h].
+struct DecodeRegs {
+  __m512i tab[4][4];
+  explicit DecodeRegs(const DecodePlanes& t) {
     for (int k = 0; k < 4; ++k)
       for (int h = 0; h < 4; ++h)
         tab[k][h] = _mm512_load_si512(reinterpret_cast<const void*>(t.plane[k] + 64 * h));
-    for (; j + 64 <= lanes; j += 64) {
-      const __m512i x = _mm512_loadu_si512(reinterpret_cast<const void*>(in + j));
-      const __mmask64 top = _mm512_movepi8_mask(x);
-      __m512i p[4];
-      for (int k = 0; k < 4; ++k) {
-        const __m512i lo = _mm512_permutex2var_epi8(tab[k][0], x, tab[k][1]);
-        const __m512i hi = _mm512_permutex2var_epi8(tab[k][2], x, tab[k][3]);
-        p[k] = _mm512_mask_blend_epi8(top, lo, hi);
-      }
-      // bytes → dwords, within each 128-bit lane L: w0 = lanes 16L+0..3, w1 = 4..7, w2 = 8..11,
-      // w3 = 12..15; then a 4×4 transpose of 128-bit blocks puts them in order.
-      const __m512i a = _mm512_unpacklo_epi8(p[0], p[1]), b = _mm512_unpackhi_epi8(p[0], p[1]);
-      const __m512i c = _mm512_unpacklo_epi8(p[2], p[3]), d = _mm512_unpackhi_epi8(p[2], p[3]);
-      const __m512i w0 = _mm512_unpacklo_epi16(a, c), w1 = _mm512_unpackhi_epi16(a, c);
-      const __m512i w2 = _mm512_unpacklo_epi16(b, d), w3 = _mm512_unpackhi_epi16(b, d);
-      const __m512i t0 = _mm512_shuffle_i64x2(w0, w1, 0x44);
-      const __m512i t1 = _mm512_shuffle_i64x2(w2, w3, 0x44);
-      const __m512i t2 = _mm512_shuffle_i64x2(w0, w1, 0xEE);
-      const __m512i t3 = _mm512_shuffle_i64x2(w2, w3, 0xEE);
-      _mm512_storeu_si512(reinterpret_cast<void*>(out + j), _mm512_shuffle_i64x2(t0, t1, 0x88));
-      _mm512_storeu_si512(reinterpret_cast<void*>(out + j + 16),
-                          _mm512_shuffle_i64x2(t0, t1, 0xDD));
-      _mm512_storeu_si512(reinterpret_cast<void*>(out + j + 32),
-                          _mm512_shuffle_i64x2(t2, t3, 0x88));
-      _mm512_storeu_si512(reinterpret_cast<void*>(out + j + 48),
-                          _mm512_shuffle_i64x2(t2, t3, 0xDD));
-    }
   }
-  for (; j < lanes; ++j) out[j] = dec[in[j]];
+};
+
+// dec[x[j]] for the 48 bytes of a 16-pixel step (x: bytes 0–47; 48–63 are ignored), as three
+// 16-lane vectors, without a gather and without memory: each byte plane of the table is looked
+// up with two 128-entry byte permutes (AVX-512 VBMI) selected by the index's top bit, and the
+// four planes are interleaved into floats by byte and word unpacks. Unpacks work within 128-bit
+// lanes (dword m = 4L + i of output k comes from byte 16L + 4k + i), so the bytes are first put
+// where that sends them to their natural lane: byte 16L + 4k + i ← byte 16k + 4L + i.
+[[gnu::always_inline]] inline void decode48(const DecodeRegs& t, __m512i x, __m512 out[3]) {
+  static constexpr std::array<std::uint8_t, 64> kSpreadIdx = [] {
+    std::array<std::uint8_t, 64> a{};
+    for (int l = 0; l < 4; ++l)
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < 4; ++i)
+          a[16 * l + 4 * k + i] = static_cast<std::uint8_t>(16 * k + 4 * l + i);
+    return a;
+  }();
+  x = _mm512_permutexvar_epi8(_mm512_loadu_si512(reinterpret_cast<const void*>(kSpreadIdx.data())),
+                              x);
+  const __mmask64 top = _mm512_movepi8_mask(x);
+  __m512i p[4];
+  for (int k = 0; k < 4; ++k)
+    p[k] = _mm512_mask_blend_epi8(top, _mm512_permutex2var_epi8(t.tab[k][0], x, t.tab[k][1]),
+                                  _mm512_permutex2var_epi8(t.tab[k][2], x, t.tab[k][3]));
+  const __m512i a = _mm512_unpacklo_epi8(p[0], p[1]), b = _mm512_unpackhi_epi8(p[0], p[1]);
+  const __m512i c = _mm512_unpacklo_epi8(p[2], p[3]), d = _mm512_unpackhi_epi8(p[2], p[3]);
+  out[0] = _mm512_castsi512_ps(_mm512_unpacklo_epi16(a, c));
+  out[1] = _mm512_castsi512_ps(_mm512_unpackhi_epi16(a, c));
+  out[2] = _mm512_castsi512_ps(_mm512_unpacklo_epi16(b, d));
 }
 #endif
 
@@ -660,16 +656,17 @@ void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer tran
 }
 
 // 3-lane 8-bit blocks (RGB8, BGR8, RGBA8's colour bytes), passes B and C fused, 16 pixels = 48
-// lanes = three 16-lane vectors per step, with the lanes decoded beforehand (decode_block) and
-// no gather: K of pixel pairs (k_pair, as block_u8_fused), put four pixels (r, g, b, ·) to a
+// lanes = three 16-lane vectors per step, decoded in registers (decode48), no gather: K of pixel
+// pairs (k_pair, as block_u8_fused), put four pixels (r, g, b, ·) to a
 // vector and packed like the pixels by one two-vector permute per output vector; I·K + C0;
 // srgb_encode16; the 48 codes narrowed to bytes, blended with the input's bytes where pixels are
 // left alone (kBlend), and stored at once. The last < 16 pixels go through pass_b + pass_c_u8.
 template <RenderOp kOp, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange>
 void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
                      std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
-                     const SrgbEncodeTable& table, const float* __restrict decoded) {
+                     const SrgbEncodeTable& table) {
   const SrgbPolyRegs poly(srgb_encode_poly());
+  const DecodeRegs planes(decode_planes<kSrgb>());
   const std::uint32_t* __restrict enc = table.entry;
   // K of pixel pairs comes in table-channel order (r, g, b, ·), except for BGR transfer, whose
   // per-lane ratio k_pair applies in memory-lane order. Lane l of packed vector v holds lane
@@ -747,12 +744,16 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       std::memcpy(&hi, &k1, 32);
       quad[t] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
     }
+    // The step's 48 bytes: a full load while the block has 16 more bytes, else a masked one.
+    const __m512i raw = i + 32 <= n ? _mm512_loadu_si512(reinterpret_cast<const void*>(in + 3 * i))
+                                    : _mm512_maskz_loadu_epi8(k48, in + 3 * i);
+    __m512 decoded[3];
+    decode48(planes, raw, decoded);
     __m512i code[3];  // byte 2 of each lane
     for (int v = 0; v < 3; ++v) {
       const __m512 k = _mm512_permutex2var_ps(quad[v], pack[v], quad[v + 1]);
       const __m512 c0 = _mm512_sub_ps(bv[v], _mm512_mul_ps(av[v], k));
-      const __m512 r =
-          _mm512_add_ps(_mm512_mul_ps(_mm512_loadu_ps(decoded + 3 * i + 16 * v), k), c0);
+      const __m512 r = _mm512_add_ps(_mm512_mul_ps(decoded[v], k), c0);
       __mmask16 undecided = 0;
       code[v] = kSrgb ? srgb_encode16<kRange>(poly, r, undecided) : linear_encode16(r);
       if (__builtin_expect(undecided != 0, 0))
@@ -767,7 +768,7 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
           _mm512_cvtepi32_epi8(_mm512_loadu_si512(reinterpret_cast<const void*>(blk.need + i)));
       const __mmask64 on =
           _mm512_movepi8_mask(_mm512_permutexvar_epi8(spread, _mm512_castsi128_si512(need8)));
-      bytes = _mm512_mask_blend_epi8(on, _mm512_maskz_loadu_epi8(k48, in + 3 * i), bytes);
+      bytes = _mm512_mask_blend_epi8(on, raw, bytes);
     }
     // 64-byte stores whose last 16 bytes the next step overwrites; the block's last step stores
     // its 48 bytes only (masked stores are slower on some CPUs).
@@ -801,16 +802,14 @@ void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
       kOp == RenderOp::Apply && q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f;
   if (count == n) {
     if (up_to_one)
-      block_u8_avx512<kOp, kSrgb, kBgr, false, EncodeRange::UpToOne>(q, in, out, n, blk, dec, enc,
-                                                                     blk.decoded);
+      block_u8_avx512<kOp, kSrgb, kBgr, false, EncodeRange::UpToOne>(q, in, out, n, blk, dec, enc);
     else
-      block_u8_avx512<kOp, kSrgb, kBgr, false, kR>(q, in, out, n, blk, dec, enc, blk.decoded);
+      block_u8_avx512<kOp, kSrgb, kBgr, false, kR>(q, in, out, n, blk, dec, enc);
   } else {
     if (up_to_one)
-      block_u8_avx512<kOp, kSrgb, kBgr, true, EncodeRange::UpToOne>(q, in, out, n, blk, dec, enc,
-                                                                    blk.decoded);
+      block_u8_avx512<kOp, kSrgb, kBgr, true, EncodeRange::UpToOne>(q, in, out, n, blk, dec, enc);
     else
-      block_u8_avx512<kOp, kSrgb, kBgr, true, kR>(q, in, out, n, blk, dec, enc, blk.decoded);
+      block_u8_avx512<kOp, kSrgb, kBgr, true, kR>(q, in, out, n, blk, dec, enc);
   }
 }
 #endif
@@ -831,8 +830,8 @@ void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
   int i = 0;
   for (; i + 16 <= n; i += 16) {
     const __m512i x = _mm512_loadu_si512(reinterpret_cast<const void*>(in + 4 * i));
-    _mm512_mask_storeu_epi8(rgb + 3 * i, (__mmask64{1} << 48) - 1,
-                            _mm512_permutexvar_epi8(perm, x));
+    // 64 bytes, 48 of them colour: the next step overwrites the rest (Block::rgb_in has slack)
+    _mm512_storeu_si512(reinterpret_cast<void*>(rgb + 3 * i), _mm512_permutexvar_epi8(perm, x));
   }
   for (; i < n; ++i)
     for (int c = 0; c < 3; ++c) rgb[3 * i + c] = in[4 * i + c];
@@ -851,7 +850,8 @@ void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
   const __m512i perm = _mm512_loadu_si512(reinterpret_cast<const void*>(kIdx.data()));
   int i = 0;
   for (; i + 16 <= n; i += 16) {
-    const __m512i c = _mm512_maskz_loadu_epi8((__mmask64{1} << 48) - 1, rgb + 3 * i);
+    // 64 bytes, of which the permute reads the first 48 (Block::rgb_out has slack)
+    const __m512i c = _mm512_loadu_si512(reinterpret_cast<const void*>(rgb + 3 * i));
     const __m512i a = _mm512_loadu_si512(reinterpret_cast<const void*>(in + 4 * i));
     _mm512_storeu_si512(reinterpret_cast<void*>(out + 4 * i), _mm512_permutex2var_epi8(c, perm, a));
   }
@@ -879,12 +879,10 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
 #if defined(AERIAL_KERNEL_AVX512)
   if (kC == 4) {
     compact_rgb(in, blk.rgb_in, n);
-    decode_block(decode_planes<kSrgb>(), dec, blk.rgb_in, blk.decoded, 3 * n);
     block_u8_pick<kOp, kSrgb, kBgr>(q, blk.rgb_in, blk.rgb_out, n, count, blk, dec, enc);
     expand_rgba(blk.rgb_out, in, out, n);
     return;
   }
-  decode_block(decode_planes<kSrgb>(), dec, in, blk.decoded, lanes);
   block_u8_pick<kOp, kSrgb, kBgr>(q, in, out, n, count, blk, dec, enc);
 #else
   if (count == n)

@@ -606,13 +606,18 @@ template <EncodeRange kRange>
   // exponent's low 4, the mantissa's top 5.
   const __m512i je = _mm512_srli_epi32(bits, 23);
   const __m512i jm = _mm512_srli_epi32(bits, 18);
-  const __m512 m = _mm512_getmant_ps(x, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
+  // m = the mantissa with a zero exponent (vgetmantps for x ≥ 2^-126; x below takes the linear
+  // segment), by one integer op: (bits & 0x7FFFFF) | 0x3F800000.
+  const __m512 m = _mm512_castsi512_ps(_mm512_ternarylogic_epi32(
+      bits, _mm512_set1_epi32(0x007FFFFF), _mm512_set1_epi32(0x3F800000), 0xEA));
   __m512 p = _mm512_fmadd_ps(_mm512_permutex2var_ps(t.c2[0], jm, t.c2[1]), m,
                              _mm512_permutex2var_ps(t.c1[0], jm, t.c1[1]));
   p = _mm512_fmadd_ps(p, m, _mm512_permutex2var_ps(t.c0[0], jm, t.c0[1]));
   __m512 y =
       _mm512_fmsub_ps(p, _mm512_permutexvar_ps(je, t.scale), _mm512_set1_ps(kSrgbPolyOffset));
-  const __mmask16 lin = _mm512_cmp_ps_mask(x, _mm512_set1_ps(kSrgbPolyLinearBelow), _CMP_LT_OQ);
+  // x < the breakpoint, compared as integers (x ≥ 0 here, so its bits order like its values)
+  const __mmask16 lin =
+      _mm512_cmplt_epu32_mask(bits, _mm512_castps_si512(_mm512_set1_ps(kSrgbPolyLinearBelow)));
   y = _mm512_mask_mul_ps(y, lin, x, _mm512_set1_ps(kSrgbPolyLinearScale));
   // w = round(Y) + 2^15 + G: code = w >> 16; undecided where the low 16 bits are < 2G.
   const __m512i w =

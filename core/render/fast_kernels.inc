@@ -301,7 +301,7 @@ void block_float(const FastParams& q, const std::uint32_t* __restrict d,
 
 // 8-bit pass C, lane by lane: decode through the 256-entry table, I·K + C0, encode exactly
 // (srgb_codec.hpp); lanes whose K is kKeep take their byte back. The baseline kernels' pass C and
-// the vector kernels' tail; the vector loops (lanes8_u8, lanes16_u8) do the same operations.
+// the vector kernels' tail; the vector loops (lanes8_u8, block_u8_avx512) do the same operations.
 template <bool kSrgb>
 [[gnu::always_inline]] inline void pass_c_u8(const std::uint8_t* __restrict in,
                                              std::uint8_t* __restrict out, int lanes,

@@ -8,7 +8,9 @@
 //   code(v) = (entry >> 16) + (low 15 bits of v ≥ (entry & 0xFFFF))
 // is exactly srgb_encode_u8(v) (a test checks it at every threshold, every bin edge and their
 // float neighbours). Everything below 2^-13 (< the first threshold, 1.5e-4) encodes to 0. The
-// table is 13 KB, one 32-bit read per lane: a vector gather in the fast kernels.
+// table is 13 KB, one 32-bit read per lane: a vector gather in the AVX2 kernels. The AVX-512
+// kernels compute the code instead (SrgbEncodePoly below) and read the table only for the lanes
+// that computation cannot decide.
 #pragma once
 
 #include <cstdint>
@@ -32,18 +34,19 @@ const SrgbEncodeTable& srgb_encode_table();
 // The same encode for vector kernels without a table read per lane (a 16-lane gather costs ~26
 // cycles on some CPUs, more than everything else a lane needs). Above kSrgbPolyLinearBelow,
 //   Y = 2^16·255·(1.055·x^(5/12) − 0.055) = scale[e]·P_j(m) − kSrgbPolyOffset,
-// with x = 2^e·m, m ∈ [1, 2) (vgetmantps), j the top 5 bits of the mantissa, scale[e] =
-// 2^16·255·1.055·2^(5e/12) and P_j a quadratic in m (the Chebyshev interpolant of m^(5/12) on
-// [1 + j/32, 1 + (j + 1)/32): truncation error ≤ max|f‴|/3!·(h/2)³/2² = 6.1e-8 relative, 1.6e-5
-// codes); below it Y = kSrgbPolyLinearScale·x. Coefficients and scales are looked up by register
-// permutes (32 and 16 entries) indexed by the float's own bits. Y is the code in units of 2^-16
-// (power-of-two scaling: the same roundings as in codes), so with w = round(Y) + 2^15 + G,
+// with x = 2^e·m, m ∈ [1, 2) (the mantissa bits under a zero exponent), j the top 5 bits of the
+// mantissa, scale[e] = 2^16·255·1.055·2^(5e/12) and P_j a quadratic in m (the Chebyshev
+// interpolant of m^(5/12) on [1 + j/32, 1 + (j + 1)/32): truncation error ≤ max|f‴|/3!·(h/2)³/2²
+// = 6.1e-8 relative, 1.6e-5 codes); below it Y = kSrgbPolyLinearScale·x. Coefficients and scales
+// are looked up by register permutes (32 and 16 entries) indexed by the float's own bits. Y is the
+// code in units of 2^-16 (a power-of-two scaling: the same roundings as in codes), so with
+// w = round(Y) + 2^15 + G,
 //   code = w >> 16 (byte 2 of w),
-// which is srgb_encode_u8(x) unless the low 16 bits of w are < 2G, i.e. Y is within G =
-// kSrgbPolyGuard units of a half-integer code: Y errs by < 2 units in float arithmetic (measured
-// over every float below 1: G = 1 fails, 2 holds), and G = 8 is 4× that. Lanes inside the band
-// (~2.4e-4 of an image's lanes) take the table encode. A test runs the vector encode over every
-// float in [2^-13, 1) and samples of all others against the table.
+// which is srgb_encode_u8(x) unless the low 16 bits of w are < 2G, i.e. Y is within
+// G = kSrgbPolyGuard units of a half-integer code: Y errs by < 2 units in float arithmetic
+// (measured over every float below 1: G = 1 fails, G = 2 holds), and G = 8 is 4× that. Lanes
+// inside the band (~2.4e-4 of an image's lanes) take the table encode. A test runs the vector
+// encode over every float in [2^-13, 1) and samples of all others against the table.
 struct SrgbEncodePoly {
   alignas(64) float coef[3][32];  // coef[k][j]: the m^k coefficient of P_j
   alignas(64) float scale[16];    // indexed by the low 4 bits of the biased exponent (114…126)

@@ -41,11 +41,9 @@ template <RenderOp kOp, bool kMask, typename T>
                                          const std::uint8_t* __restrict m, const T* __restrict in,
                                          int n, int lanes_per_px, Block& blk) {
   // The next block's pixels and depths are requested now, while this one computes.
-  if (sizeof(T) == 4) {
-    for (int o = 0; o < lanes_per_px * n; o += 64 / static_cast<int>(sizeof(T)))
-      __builtin_prefetch(in + lanes_per_px * n + o);
-    for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
-  }
+  for (int o = 0; o < lanes_per_px * n; o += 64 / static_cast<int>(sizeof(T)))  // a line each
+    __builtin_prefetch(in + lanes_per_px * n + o);
+  for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
   std::uint32_t* __restrict need = blk.need;
   std::uint32_t* __restrict j1 = blk.j1;
   std::uint32_t* __restrict j2 = blk.j2;

@@ -181,6 +181,27 @@ template <bool kStream>
   std::memcpy(p, &v, 32);
 }
 
+// Copies n bytes to dst, the 64-byte lines it covers whole with streaming stores (16 bytes each),
+// the partial lines at its ends with plain ones. Without AERIAL_STREAM_STORES, memcpy.
+[[gnu::always_inline]] inline void stream_copy(std::uint8_t* __restrict dst,
+                                               const std::uint8_t* __restrict src, std::size_t n) {
+#if AERIAL_STREAM_STORES
+  std::size_t head = (64 - (reinterpret_cast<std::uintptr_t>(dst) & 63)) & 63;
+  head = head < n ? head : n;
+  std::memcpy(dst, src, head);
+  std::size_t i = head;
+  for (; i + 64 <= n; i += 64)
+    for (int k = 0; k < 64; k += 16) {
+      V4f v;
+      std::memcpy(&v, src + i + k, 16);
+      __builtin_ia32_movntps(reinterpret_cast<float*>(dst + i + k), v);
+    }
+  std::memcpy(dst + i, src + i, n - i);
+#else
+  std::memcpy(dst, src, n);
+#endif
+}
+
 // Γ of pixels (i, i + 1) as (r, g, b, ·, r, g, b, ·); f2 = (f_i ×4, f_i+1 ×4).
 [[gnu::always_inline]] inline void gamma_pair(V8f& g, const float* __restrict knots,
                                               std::uint32_t ju, std::uint32_t jw, const V8f& f2) {
@@ -926,7 +947,10 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   // In place, each block is first copied to L1 so the kernel's in and out never alias.
   unsigned char* scratch = reinterpret_cast<unsigned char*>(blk.scratch);
   constexpr int kScratchPx = kChunk;
-  const bool stream = AERIAL_STREAM_STORES && kFloat && !p.in_place &&
+  // Large out-of-place outputs are written with streaming stores (no read-for-ownership of lines
+  // that are only overwritten): float blocks store them directly, 8-bit blocks render into L1
+  // scratch first (their vector stores overlap and are unaligned) and stream it out.
+  const bool stream = AERIAL_STREAM_STORES && !p.in_place &&
                       static_cast<std::int64_t>(w) * p.src->height * px_bytes >= kStreamBytes;
   for (int y = y_begin; y < y_end; ++y) {
     const unsigned char* srow = p.src->row<const unsigned char>(y);
@@ -967,7 +991,8 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
           const int bn = std::min(kChunk, n - b0);
           const std::uint8_t* mi = m ? m + x + b0 : nullptr;
           const std::uint8_t* i8 = bin + kC * b0;
-          std::uint8_t* o8 = bout + kC * b0;
+          std::uint8_t* const dst8 = bout + kC * b0;
+          std::uint8_t* o8 = stream ? reinterpret_cast<std::uint8_t*>(blk.scratch) : dst8;
           if (kC == 3 && p.lane[0] == 2) {  // BGR8
             if (m)
               block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
@@ -979,6 +1004,7 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
             else
               block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
           }
+          if (stream) stream_copy(dst8, o8, static_cast<std::size_t>(kC) * bn);
         }
       }
       x += n;

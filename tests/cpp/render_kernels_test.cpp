@@ -218,7 +218,19 @@ TEST(RenderKernels, FastKernelsMatchTheReferenceBitForBit) {
 }
 
 TEST(RenderKernels, StreamingStoreOutputsMatchTheReference) {
-  // Out-of-place float outputs of at least kStreamBytes take the streaming-store path.
+  // Out-of-place outputs of at least kStreamBytes take the streaming-store path: float blocks
+  // store directly, 8-bit blocks through L1 scratch (stream_copy).
+  const int w8 = 1800, h8 = 1600;
+  unsigned seed8 = 300;
+  for (PixelFormat f : {PixelFormat::RGB8, PixelFormat::BGR8, PixelFormat::RGBA8}) {
+    ASSERT_GE(static_cast<std::int64_t>(w8) * h8 * bytes_per_pixel(f), render::kStreamBytes);
+    // RGB8: rows that start off a 64-byte line; the others packed, some pixels left alone
+    const bool odd = f == PixelFormat::RGB8;
+    expect_same_as_reference(
+        Case{RenderOp::Apply, f, Transfer::Srgb, odd ? w8 - 5 : w8, h8, odd ? 3 : 0, false, false,
+             odd ? Geometry::Full : Geometry::Scattered},
+        seed8++);
+  }
   const int w = 1024, h = 1024;
   for (PixelFormat f : {PixelFormat::RGB32F, PixelFormat::RGBA32F}) {
     ASSERT_GE(static_cast<std::int64_t>(w) * h * bytes_per_pixel(f), render::kStreamBytes);

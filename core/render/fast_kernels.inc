@@ -367,23 +367,28 @@ struct DecodeRegs {
   }
 };
 
-// dec[x[j]] for the 48 bytes of a 16-pixel step (x: bytes 0–47; 48–63 are ignored), as three
-// 16-lane vectors, without a gather and without memory: each byte plane of the table is looked
-// up with two 128-entry byte permutes (AVX-512 VBMI) selected by the index's top bit, and the
-// four planes are interleaved into floats by byte and word unpacks. Unpacks work within 128-bit
-// lanes (dword m = 4L + i of output k comes from byte 16L + 4k + i), so the bytes are first put
-// where that sends them to their natural lane: byte 16L + 4k + i ← byte 16k + 4L + i.
-[[gnu::always_inline]] inline void decode48(const DecodeRegs& t, __m512i x, __m512 out[3]) {
-  static constexpr std::array<std::uint8_t, 64> kSpreadIdx = [] {
-    std::array<std::uint8_t, 64> a{};
-    for (int l = 0; l < 4; ++l)
-      for (int k = 0; k < 4; ++k)
-        for (int i = 0; i < 4; ++i)
-          a[16 * l + 4 * k + i] = static_cast<std::uint8_t>(16 * k + 4 * l + i);
-    return a;
-  }();
-  x = _mm512_permutexvar_epi8(_mm512_loadu_si512(reinterpret_cast<const void*>(kSpreadIdx.data())),
-                              x);
+// dec[·] of the 48 colour bytes of a 16-pixel step, as three 16-lane vectors in pixel order,
+// without a gather and without memory: each byte plane of the table is looked up with two
+// 128-entry byte permutes (AVX-512 VBMI) selected by the index's top bit, and the four planes are
+// interleaved into floats by byte and word unpacks. Unpacks work within 128-bit lanes (dword
+// m = 4L + i of output k comes from byte 16L + 4k + i), so one byte permute first puts each colour
+// byte where that sends it to its lane, and drops alpha bytes (decode_spread).
+template <int kC>
+constexpr std::array<std::uint8_t, 64> decode_spread() {
+  std::array<std::uint8_t, 64> a{};
+  for (int l = 0; l < 4; ++l)
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 4; ++i) {
+        const int lane = 16 * k + 4 * l + i;  // colour lane 0…63 (48…63 unused)
+        a[16 * l + 4 * k + i] =
+            static_cast<std::uint8_t>(kC == 4 ? (4 * (lane / 3) + lane % 3) & 63 : lane);
+      }
+  return a;
+}
+
+[[gnu::always_inline]] inline void decode48(const DecodeRegs& t, __m512i spread, __m512i x,
+                                            __m512 out[3]) {
+  x = _mm512_permutexvar_epi8(spread, x);
   const __mmask64 top = _mm512_movepi8_mask(x);
   __m512i p[4];
   for (int k = 0; k < 4; ++k)
@@ -679,13 +684,14 @@ void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer tran
     out[i] = srgb ? srgb_encode_fast(srgb_encode_table(), in[i]) : linear_encode_u8(in[i]);
 }
 
-// 3-lane 8-bit blocks (RGB8, BGR8, RGBA8's colour bytes), passes B and C fused, 16 pixels = 48
-// lanes = three 16-lane vectors per step, decoded in registers (decode48), no gather: K of pixel
-// pairs (k_pair, as block_u8_fused), put four pixels (r, g, b, ·) to a
-// vector and packed like the pixels by one two-vector permute per output vector; I·K + C0;
-// srgb_encode16; the 48 codes narrowed to bytes, blended with the input's bytes where pixels are
+// 8-bit blocks (RGB8, BGR8, RGBA8), passes B and C fused, 16 pixels per step: their 48 colour
+// lanes as three 16-lane vectors, decoded in registers (decode48; RGBA8's alpha bytes dropped by
+// the same permute), no gather: K of pixel pairs (k_pair, as block_u8_fused), put four pixels
+// (r, g, b, ·) to a vector and packed like the colour lanes by one two-vector permute per output
+// vector; I·K + C0; srgb_encode16; the 48 codes gathered into the pixels' bytes by two byte
+// permutes (RGBA8: alpha bytes from the input), blended with the input's bytes where pixels are
 // left alone (kBlend), and stored at once. The last < 16 pixels go through pass_b + pass_c_u8.
-template <RenderOp kOp, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange>
+template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange>
 void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
                      std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
                      const SrgbEncodeTable& table) {
@@ -708,12 +714,14 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       }
     return a;
   }();
-  // Byte l (< 48) of a step's lanes: pixel l / 3's need byte.
+  // Byte l (< 16·kC) of a step's pixels: pixel l / kC's need byte.
   static constexpr std::array<std::uint8_t, 64> kSpread = [] {
     std::array<std::uint8_t, 64> a{};
-    for (int l = 0; l < 64; ++l) a[l] = static_cast<std::uint8_t>(l < 48 ? l / 3 : 0);
+    for (int l = 0; l < 64; ++l) a[l] = static_cast<std::uint8_t>(l < 16 * kC ? l / kC : 0);
     return a;
   }();
+  static constexpr std::array<std::uint8_t, 64> kDecodeSpread = decode_spread<kC>();
+  const __m512i dspread = _mm512_loadu_si512(reinterpret_cast<const void*>(kDecodeSpread.data()));
   __m512i pack[3];
   __m512 av[3], bv[3];
   for (int v = 0; v < 3; ++v) {
@@ -724,16 +732,19 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     bv[v] = _mm512_load_ps(b);
   }
   const __m512i spread = _mm512_loadu_si512(reinterpret_cast<const void*>(kSpread.data()));
-  // Byte 2 of lanes 0–15 of the first vector and of the second (bytes 0–31), then of the third
-  // (bytes 32–47) after bytes 0–31 kept.
+  // Byte 2 of lanes 0–15 of the first vector and of the second (colour lanes 0–31), then the
+  // step's bytes: colour lane j < 32 from those, j ≥ 32 from byte 2 of the third vector's lane
+  // j − 32 (RGBA8: the colour lane of byte 4p + c is 3p + c; alpha bytes come later).
   static constexpr std::array<std::array<std::uint8_t, 64>, 2> kPick = [] {
     std::array<std::array<std::uint8_t, 64>, 2> a{};
     for (int k = 0; k < 64; ++k) {
       a[0][k] = static_cast<std::uint8_t>(k < 16 ? 4 * k + 2 : k < 32 ? 64 + 4 * (k - 16) + 2 : 0);
-      a[1][k] = static_cast<std::uint8_t>(k < 32 ? k : k < 48 ? 64 + 4 * (k - 32) + 2 : 0);
+      const int j = kC == 4 ? (k % 4 == 3 ? 0 : 3 * (k / 4) + k % 4) : k;  // colour lane
+      a[1][k] = static_cast<std::uint8_t>(j < 32 ? j : j < 48 ? 64 + 4 * (j - 32) + 2 : 0);
     }
     return a;
   }();
+  constexpr __mmask64 kAlpha = 0x8888888888888888ull;  // RGBA8's alpha bytes
   const __m512i pick01 = _mm512_loadu_si512(reinterpret_cast<const void*>(kPick[0].data()));
   const __m512i pick2 = _mm512_loadu_si512(reinterpret_cast<const void*>(kPick[1].data()));
   constexpr __mmask64 k48 = (__mmask64{1} << 48) - 1;
@@ -768,11 +779,12 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       std::memcpy(&hi, &k1, 32);
       quad[t] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
     }
-    // The step's 48 bytes: a full load while the block has 16 more bytes, else a masked one.
-    const __m512i raw = i + 32 <= n ? _mm512_loadu_si512(reinterpret_cast<const void*>(in + 3 * i))
-                                    : _mm512_maskz_loadu_epi8(k48, in + 3 * i);
+    // The step's 16·kC bytes: a full load (RGB: while the block has 16 more bytes, else masked).
+    const __m512i raw = kC == 4 || i + 32 <= n
+                            ? _mm512_loadu_si512(reinterpret_cast<const void*>(in + kC * i))
+                            : _mm512_maskz_loadu_epi8(k48, in + kC * i);
     __m512 decoded[3];
-    decode48(planes, raw, decoded);
+    decode48(planes, dspread, raw, decoded);
     __m512i code[3];  // byte 2 of each lane
     for (int v = 0; v < 3; ++v) {
       const __m512 k = _mm512_permutex2var_ps(quad[v], pack[v], quad[v + 1]);
@@ -786,6 +798,7 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     // Byte 2 of the 48 lanes, in order: two two-vector byte permutes.
     __m512i bytes = _mm512_permutex2var_epi8(_mm512_permutex2var_epi8(code[0], pick01, code[1]),
                                              pick2, code[2]);
+    if (kC == 4) bytes = _mm512_mask_blend_epi8(kAlpha, bytes, raw);
     if (kBlend) {
       // need (0 or ~0 per pixel) → one byte per pixel → one mask bit per lane.
       const __m128i need8 =
@@ -794,12 +807,12 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
           _mm512_movepi8_mask(_mm512_permutexvar_epi8(spread, _mm512_castsi128_si512(need8)));
       bytes = _mm512_mask_blend_epi8(on, raw, bytes);
     }
-    // 64-byte stores whose last 16 bytes the next step overwrites; the block's last step stores
-    // its 48 bytes only (masked stores are slower on some CPUs).
-    if (i + 32 <= n)
-      _mm512_storeu_si512(reinterpret_cast<void*>(out + 3 * i), bytes);
+    // RGB: 64-byte stores whose last 16 bytes the next step overwrites; the block's last step
+    // stores its 48 bytes only (masked stores are slower on some CPUs).
+    if (kC == 4 || i + 32 <= n)
+      _mm512_storeu_si512(reinterpret_cast<void*>(out + kC * i), bytes);
     else
-      _mm512_mask_storeu_epi8(out + 3 * i, k48, bytes);
+      _mm512_mask_storeu_epi8(out + kC * i, k48, bytes);
   }
   if (i < n) {
     // The last < 16 pixels: pass_b over them (shifted to the block's start) and scalar pass C.
@@ -808,8 +821,8 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       blk.need[t] = blk.need[i + t], blk.j1[t] = blk.j1[i + t], blk.f1[t] = blk.f1[i + t];
       if (kOp == RenderOp::Transfer) blk.j2[t] = blk.j2[i + t], blk.f2[t] = blk.f2[i + t];
     }
-    pass_b<kOp, 3, kBgr, false>(q, rest, blk);
-    pass_c_u8<kSrgb>(in + 3 * i, out + 3 * i, 3 * rest, blk, dec, table);
+    pass_b<kOp, kC, kBgr, false>(q, rest, blk);
+    pass_c_u8<kSrgb>(in + kC * i, out + kC * i, kC * rest, blk, dec, table);
   }
 }
 #endif
@@ -817,7 +830,7 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
 #if defined(AERIAL_KERNEL_AVX512)
 // block_u8_avx512 with what is known of the block: whether every pixel is processed, and the
 // range of the values to encode.
-template <RenderOp kOp, bool kSrgb, bool kBgr>
+template <RenderOp kOp, int kC, bool kSrgb, bool kBgr>
 void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
                    std::uint8_t* __restrict out, int n, int count, Block& blk,
                    const float* __restrict dec, const SrgbEncodeTable& enc) {
@@ -826,62 +839,16 @@ void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
       kOp == RenderOp::Apply && q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f;
   if (count == n) {
     if (up_to_one)
-      block_u8_avx512<kOp, kSrgb, kBgr, false, EncodeRange::UpToOne>(q, in, out, n, blk, dec, enc);
+      block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne>(q, in, out, n, blk, dec,
+                                                                         enc);
     else
-      block_u8_avx512<kOp, kSrgb, kBgr, false, kR>(q, in, out, n, blk, dec, enc);
+      block_u8_avx512<kOp, kC, kSrgb, kBgr, false, kR>(q, in, out, n, blk, dec, enc);
   } else {
     if (up_to_one)
-      block_u8_avx512<kOp, kSrgb, kBgr, true, EncodeRange::UpToOne>(q, in, out, n, blk, dec, enc);
+      block_u8_avx512<kOp, kC, kSrgb, kBgr, true, EncodeRange::UpToOne>(q, in, out, n, blk, dec,
+                                                                        enc);
     else
-      block_u8_avx512<kOp, kSrgb, kBgr, true, kR>(q, in, out, n, blk, dec, enc);
-  }
-}
-#endif
-
-#if defined(AERIAL_KERNEL_AVX512)
-// RGBA8 blocks run the 3-lane kernel on their colour bytes: compact_rgb drops the alpha bytes
-// (16 pixels per byte permute), expand_rgba puts the results back between the input's alpha
-// bytes, so alpha is neither decoded nor encoded and always keeps its byte.
-[[gnu::always_inline]] inline void compact_rgb(const std::uint8_t* __restrict in,
-                                               std::uint8_t* __restrict rgb, int n) {
-  // byte j of the colour bytes: byte (j / 3)·4 + j % 3 of the RGBA bytes
-  static constexpr std::array<std::uint8_t, 64> kIdx = [] {
-    std::array<std::uint8_t, 64> a{};
-    for (int j = 0; j < 48; ++j) a[j] = static_cast<std::uint8_t>((j / 3) * 4 + j % 3);
-    return a;
-  }();
-  const __m512i perm = _mm512_loadu_si512(reinterpret_cast<const void*>(kIdx.data()));
-  int i = 0;
-  for (; i + 16 <= n; i += 16) {
-    const __m512i x = _mm512_loadu_si512(reinterpret_cast<const void*>(in + 4 * i));
-    // 64 bytes, 48 of them colour: the next step overwrites the rest (Block::rgb_in has slack)
-    _mm512_storeu_si512(reinterpret_cast<void*>(rgb + 3 * i), _mm512_permutexvar_epi8(perm, x));
-  }
-  for (; i < n; ++i)
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = in[4 * i + c];
-}
-
-[[gnu::always_inline]] inline void expand_rgba(const std::uint8_t* __restrict rgb,
-                                               const std::uint8_t* __restrict in,
-                                               std::uint8_t* __restrict out, int n) {
-  // RGBA byte j: the input's alpha byte j (64 + j) or colour byte (j / 4)·3 + j % 4
-  static constexpr std::array<std::uint8_t, 64> kIdx = [] {
-    std::array<std::uint8_t, 64> a{};
-    for (int j = 0; j < 64; ++j)
-      a[j] = static_cast<std::uint8_t>(j % 4 == 3 ? 64 + j : (j / 4) * 3 + j % 4);
-    return a;
-  }();
-  const __m512i perm = _mm512_loadu_si512(reinterpret_cast<const void*>(kIdx.data()));
-  int i = 0;
-  for (; i + 16 <= n; i += 16) {
-    // 64 bytes, of which the permute reads the first 48 (Block::rgb_out has slack)
-    const __m512i c = _mm512_loadu_si512(reinterpret_cast<const void*>(rgb + 3 * i));
-    const __m512i a = _mm512_loadu_si512(reinterpret_cast<const void*>(in + 4 * i));
-    _mm512_storeu_si512(reinterpret_cast<void*>(out + 4 * i), _mm512_permutex2var_epi8(c, perm, a));
-  }
-  for (; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) out[4 * i + c] = rgb[3 * i + c];
-    out[4 * i + 3] = in[4 * i + 3];
+      block_u8_avx512<kOp, kC, kSrgb, kBgr, true, kR>(q, in, out, n, blk, dec, enc);
   }
 }
 #endif
@@ -901,13 +868,7 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
   }
 #if defined(AERIAL_FUSED_U8)
 #if defined(AERIAL_KERNEL_AVX512)
-  if (kC == 4) {
-    compact_rgb(in, blk.rgb_in, n);
-    block_u8_pick<kOp, kSrgb, kBgr>(q, blk.rgb_in, blk.rgb_out, n, count, blk, dec, enc);
-    expand_rgba(blk.rgb_out, in, out, n);
-    return;
-  }
-  block_u8_pick<kOp, kSrgb, kBgr>(q, in, out, n, count, blk, dec, enc);
+  block_u8_pick<kOp, kC, kSrgb, kBgr>(q, in, out, n, count, blk, dec, enc);
 #else
   if (count == n)
     block_u8_fused<kOp, kC, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc);

@@ -88,8 +88,6 @@ struct Block {
   alignas(64) std::uint32_t need[kChunk], j1[kChunk], j2[kChunk];
   alignas(64) float f1[kChunk], f2[kChunk];
   alignas(64) float scratch[4 * kChunk];  // in place: the block's input pixels
-  // RGBA8: colour bytes, with 16 bytes of slack for full-width vector loads and stores
-  alignas(64) std::uint8_t rgb_in[3 * kChunk + 16], rgb_out[3 * kChunk + 16];
 };
 
 // Rows [y_begin, y_end) of the plan, the bounding box's columns processed, the rest copied.

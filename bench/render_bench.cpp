@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -305,6 +306,34 @@ BENCHMARK(BM_AerialInPlace)->Apply(float_frames);
 BENCHMARK(BM_AerialInPlaceBand30)->Apply(float_frames);
 BENCHMARK(BM_AerialInPlaceScatter30)->Apply(float_frames);
 BENCHMARK(BM_AerialFormat)->Apply(format_frames);
+
+// The 8-bit sRGB encode alone, as each kernel set runs it (KernelSet::encode_u8), on 4800 linear
+// values spread like an image's (L1-resident): AVX-512 computes the code (srgb_codec.hpp,
+// SrgbEncodePoly), AVX2 reads the bits-indexed table with a gather, baseline one load per value.
+// Argument: the index into available_render_isas() (widest first; the set's name is the label).
+void BM_EncodeSrgb(benchmark::State& state) {
+  const std::vector<std::string> isas = aerial::render::available_render_isas();
+  const auto k = static_cast<std::size_t>(state.range(0));
+  if (k >= isas.size()) {
+    state.SkipWithError("no such instruction set here");
+    return;
+  }
+  aerial::render::set_render_kernels_for_testing(isas[k]);
+  const aerial::render::KernelSet& set = aerial::render::fast_kernels();
+  aerial::render::set_render_kernels_for_testing("");
+  std::vector<float> in(4800);
+  std::vector<std::uint8_t> out(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i)
+    in[i] = static_cast<float>(std::pow(((i * 7919) % 256) / 255.0, 2.2) * 0.7 + 0.1);
+  for (auto _ : state) {
+    set.encode_u8(in.data(), out.data(), static_cast<std::int64_t>(in.size()), Transfer::Srgb);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(in.size()));
+  state.SetLabel(isas[k]);
+}
+BENCHMARK(BM_EncodeSrgb)->DenseRange(0, 3)->ArgName("isa");
 
 // The kernel set that runs (the CPU's widest, or $AERIAL_RENDER_ISA), in the JSON context.
 const bool kIsaInContext = [] {

@@ -699,10 +699,10 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
   const DecodeRegs planes(decode_planes<kSrgb>());
   const std::uint32_t* __restrict enc = table.entry;
   // K of pixel pairs comes in table-channel order (r, g, b, ·), except for BGR transfer, whose
-  // per-lane ratio k_pair applies in memory-lane order. Lane l of packed vector v holds lane
-  // 16v + l = pixel p, memory lane c, i.e. table channel t = q.tc[c] unless k_pair swapped: lane
-  // 4p + t of the four (r, g, b, ·) vectors, lane 4p + t − 16v of the two vectors v, v + 1. So
-  // BGR costs no shuffle.
+  // per-lane ratio k_pair applies in memory-lane order. Lane l of packed vector v holds colour
+  // lane 16v + l = pixel p, memory lane c, i.e. table channel t = c (BGR apply and remove: 2 − c):
+  // lane 4p + t of the four (r, g, b, ·) vectors, lane 4p + t − 16v of the two vectors v, v + 1.
+  // So BGR apply and remove cost no shuffle.
   constexpr bool kSwap = kBgr && kOp == RenderOp::Transfer;
   constexpr bool kSwapInPack = kBgr && !kSwap;  // BGR8 apply and remove
   static constexpr std::array<std::array<std::int32_t, 16>, 3> kPack = [] {

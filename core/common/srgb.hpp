@@ -7,13 +7,24 @@
 
 namespace aerial {
 
+// IEC 61966-2-1: encoded V = kSrgbLinearSlope·L for L ≤ kSrgbLinearBelow, else
+// (1 + kSrgbOffset)·L^(1/kSrgbGamma) − kSrgbOffset (the vector encode of core/render/srgb_codec
+// derives its constants from these).
+constexpr double kSrgbLinearSlope = 12.92;
+constexpr double kSrgbLinearBelow = 0.0031308;  // linear breakpoint
+constexpr double kSrgbEncodedBelow = 0.04045;   // the same breakpoint, encoded
+constexpr double kSrgbOffset = 0.055;
+constexpr double kSrgbGamma = 2.4;
+
 inline double srgb_decode(double v) {
-  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  return v <= kSrgbEncodedBelow ? v / kSrgbLinearSlope
+                                : std::pow((v + kSrgbOffset) / (1 + kSrgbOffset), kSrgbGamma);
 }
 inline double srgb_encode(double v) {
   if (!(v > 0)) return 0.0;  // also maps NaN to 0
   if (v >= 1) return 1.0;
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+  return v <= kSrgbLinearBelow ? kSrgbLinearSlope * v
+                               : (1 + kSrgbOffset) * std::pow(v, 1.0 / kSrgbGamma) - kSrgbOffset;
 }
 
 // 256-entry decode table for 8-bit input (exact to double rounding of the formula above).

@@ -56,7 +56,7 @@ const SrgbEncodePoly& srgb_encode_poly() {
       double node[kDegree + 1], dd[kDegree + 1];
       for (int k = 0; k <= kDegree; ++k) {
         node[k] = 1 + j * kH + kH / 2 * (1 + std::cos(kPi * (k + 0.5) / (kDegree + 1)));
-        dd[k] = std::pow(node[k], 5.0 / 12.0);
+        dd[k] = std::pow(node[k], 1.0 / kSrgbGamma);
       }
       for (int l = 1; l <= kDegree; ++l)
         for (int k = kDegree; k >= l; --k) dd[k] = (dd[k] - dd[k - 1]) / (node[k] - node[k - l]);
@@ -69,8 +69,8 @@ const SrgbEncodePoly& srgb_encode_poly() {
       for (int k = 0; k <= kDegree; ++k) t.coef[k][j] = static_cast<float>(mono[k]);
     }
     for (int b = 112; b < 128; ++b)  // biased exponents; 114…126 occur
-      t.scale[b & 15] =
-          static_cast<float>(65536.0 * 255.0 * 1.055 * std::pow(2.0, 5.0 * (b - 127) / 12.0));
+      t.scale[b & 15] = static_cast<float>(65536.0 * 255.0 * (1 + kSrgbOffset) *
+                                           std::pow(2.0, (b - 127) / kSrgbGamma));
     return t;
   }();
   return poly;

@@ -16,6 +16,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/common/srgb.hpp"
+
 namespace aerial {
 
 constexpr std::uint32_t kSrgbEncodeLoBits = 0x39000000u;  // 2^-13
@@ -51,10 +53,10 @@ struct SrgbEncodePoly {
   alignas(64) float coef[3][32];  // coef[k][j]: the m^k coefficient of P_j
   alignas(64) float scale[16];    // indexed by the low 4 bits of the biased exponent (114…126)
 };
-constexpr float kSrgbPolyOffset = 14.025f * 65536.0f;       // 2^16·255·0.055
-constexpr float kSrgbPolyLinearScale = 3294.6f * 65536.0f;  // 2^16·255·12.92
-constexpr float kSrgbPolyLinearBelow = 0.0031308f;          // the sRGB breakpoint (0.04045/12.92)
-constexpr int kSrgbPolyGuard = 8;                           // G, in units of 2^-16 codes
+constexpr float kSrgbPolyOffset = static_cast<float>(65536.0 * 255.0 * kSrgbOffset);
+constexpr float kSrgbPolyLinearScale = static_cast<float>(65536.0 * 255.0 * kSrgbLinearSlope);
+constexpr float kSrgbPolyLinearBelow = static_cast<float>(kSrgbLinearBelow);
+constexpr int kSrgbPolyGuard = 8;  // G, in units of 2^-16 codes
 
 const SrgbEncodePoly& srgb_encode_poly();
 

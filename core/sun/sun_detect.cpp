@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/common/srgb.hpp"
 #include "core/estimate/sky_sampler.hpp"
 
 namespace aerial {
@@ -29,6 +30,9 @@ SunDetection detect_sun(const ImageView& frame, const Projector& projector,
   const long long total = static_cast<long long>(frame.width) * frame.height;
   const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(double(total) / kMaxVisited))));
   const bool eight_bit = !is_float(frame.format);
+  // 8-bit: a decoded linear value ≥ the decoded saturation level means a clipped code.
+  const double clip_linear =
+      frame.transfer == Transfer::Srgb ? srgb_decode(saturation_level) : saturation_level;
   std::vector<Px> px;
   for (int y = step / 2; y < frame.height; y += step)
     for (int x = step / 2; x < frame.width; x += step) {
@@ -40,13 +44,7 @@ SunDetection detect_sun(const ImageView& frame, const Projector& projector,
       const double Y = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
       if (!std::isfinite(Y)) continue;
       const double mx = std::max({rgb[0], rgb[1], rgb[2]});
-      // 8-bit: decoded linear ≥ decode(saturation_level) means a clipped code.
-      const double clip_linear = saturation_level <= 0.04045
-                                     ? saturation_level / 12.92
-                                     : std::pow((saturation_level + 0.055) / 1.055, 2.4);
-      px.push_back(
-          {v, Y,
-           eight_bit && mx >= (frame.transfer == Transfer::Srgb ? clip_linear : saturation_level)});
+      px.push_back({v, Y, eight_bit && mx >= clip_linear});
     }
   if (px.empty()) fail(ErrorKind::NoData, "sky: no pixel above the horizon is in view");
   std::size_t brightest = 0;

@@ -440,8 +440,7 @@ void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer tran
     _mm256_store_si256(reinterpret_cast<__m256i*>(c), code);
     for (int l = 0; l < 8; ++l) out[i + l] = static_cast<std::uint8_t>(c[l]);
   }
-  for (; i < n; ++i)
-    out[i] = srgb ? srgb_encode_fast(srgb_encode_table(), in[i]) : linear_encode_u8(in[i]);
+  encode_u8_scalar(in + i, out + i, n - i, srgb);
 }
 
 // 8 lanes of 8-bit pixels: decode (one gather), I·K + C0, encode, lanes with on = 0 keep their
@@ -680,8 +679,7 @@ void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer tran
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i),
                      _mm512_cvtepi32_epi8(_mm512_srli_epi32(w, 16)));
   }
-  for (; i < n; ++i)
-    out[i] = srgb ? srgb_encode_fast(srgb_encode_table(), in[i]) : linear_encode_u8(in[i]);
+  encode_u8_scalar(in + i, out + i, n - i, srgb);
 }
 
 // 8-bit blocks (RGB8, BGR8, RGBA8), passes B and C fused, 16 pixels per step: their 48 colour
@@ -1003,9 +1001,7 @@ RowsFn rows(RenderOp op, PixelFormat f, Transfer tr) {
 #if !defined(AERIAL_KERNEL_AVX2) && !defined(AERIAL_KERNEL_AVX512)
 // Test hook (KernelSet::encode_u8): the baseline kernels' encode, pass_c_u8's.
 void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer transfer) {
-  const SrgbEncodeTable& enc = srgb_encode_table();
-  for (std::int64_t i = 0; i < n; ++i)
-    out[i] = transfer == Transfer::Srgb ? srgb_encode_fast(enc, in[i]) : linear_encode_u8(in[i]);
+  encode_u8_scalar(in, out, n, transfer == Transfer::Srgb);
 }
 #endif
 

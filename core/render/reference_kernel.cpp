@@ -179,9 +179,7 @@ RowsFn rows(RenderOp op, PixelFormat f, Transfer tr) {
 }
 
 void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer transfer) {
-  const SrgbEncodeTable& enc = srgb_encode_table();
-  for (std::int64_t i = 0; i < n; ++i)
-    out[i] = transfer == Transfer::Srgb ? srgb_encode_fast(enc, in[i]) : linear_encode_u8(in[i]);
+  encode_u8_scalar(in, out, n, transfer == Transfer::Srgb);
 }
 
 }  // namespace

@@ -82,4 +82,12 @@ inline std::uint8_t linear_encode_u8(float v) {
   return static_cast<std::uint8_t>(static_cast<int>(v * 255.0f + 0.5f));
 }
 
+// n linear values → 8-bit codes, one at a time: srgb_encode_fast (srgb) or linear_encode_u8. The
+// reference kernels' encode and the tail of the vector ones.
+inline void encode_u8_scalar(const float* in, std::uint8_t* out, std::int64_t n, bool srgb) {
+  const SrgbEncodeTable& enc = srgb_encode_table();
+  for (std::int64_t i = 0; i < n; ++i)
+    out[i] = srgb ? srgb_encode_fast(enc, in[i]) : linear_encode_u8(in[i]);
+}
+
 }  // namespace aerial

@@ -321,11 +321,7 @@ TEST(RenderKernels, EightBitEncodeMatchesTheReferenceOnEveryFloat) {
       k.encode_u8(in.data(), got.data(), static_cast<std::int64_t>(n), t);
       for (std::size_t i = 0; i < n; ++i) {
         const float v = in[i];
-        const std::uint8_t def =
-            t == Transfer::Srgb
-                ? srgb_encode_u8(v)
-                : static_cast<std::uint8_t>(
-                      v > 0.0f ? (v < 1.0f ? static_cast<int>(v * 255.0f + 0.5f) : 255) : 0);
+        const std::uint8_t def = t == Transfer::Srgb ? srgb_encode_u8(v) : linear_encode_u8(v);
         std::uint32_t bits;
         std::memcpy(&bits, &v, 4);
         if (got[i] != def && mismatches++ == 0) first_bad = bits;

@@ -33,8 +33,8 @@ struct SrgbEncodeTable {
 
 const SrgbEncodeTable& srgb_encode_table();
 
-// The same encode for vector kernels without a table read per lane (a 16-lane gather costs ~26
-// cycles on some CPUs, more than everything else a lane needs). Above kSrgbPolyLinearBelow,
+// The same encode for vector kernels without a table read per lane (gathers are slow on some
+// CPUs: bench/render_bench BM_EncodeSrgb, bench/RESULTS.md). Above kSrgbPolyLinearBelow,
 //   Y = 2^16·255·(1.055·x^(5/12) − 0.055) = scale[e]·P_j(m) − kSrgbPolyOffset,
 // with x = 2^e·m, m ∈ [1, 2) (the mantissa bits under a zero exponent), j the top 5 bits of the
 // mantissa, scale[e] = 2^16·255·1.055·2^(5e/12) and P_j a quadratic in m (the Chebyshev

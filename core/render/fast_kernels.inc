@@ -682,13 +682,54 @@ void encode_u8(const float* in, std::uint8_t* out, std::int64_t n, Transfer tran
   encode_u8_scalar(in + i, out + i, n - i, srgb);
 }
 
+// Γ of pixels p … p + 3 as (r, g, b, ·) ×4 (pixel p in the low 128 bits): a pixel's two knots are
+// one 32-byte load, two pixels' pairs one 64-byte vector, and two 128-bit shuffles of two such
+// vectors give the four pixels' lower and upper knots. f16 holds the weights of the step's 16
+// pixels, of which these are 4t … 4t + 3. The operations of pass_b, lane by lane.
+[[gnu::always_inline]] inline __m512 gamma_quad(const float* __restrict knots,
+                                                const std::uint32_t* __restrict j, int t,
+                                                __m512 f16) {
+  const __m512 u01 = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_loadu_ps(knots + j[0])),
+                                        _mm256_loadu_ps(knots + j[1]), 1);
+  const __m512 u23 = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_loadu_ps(knots + j[2])),
+                                        _mm256_loadu_ps(knots + j[3]), 1);
+  const __m512 lo = _mm512_shuffle_f32x4(u01, u23, _MM_SHUFFLE(2, 0, 2, 0));  // knots j
+  const __m512 hi = _mm512_shuffle_f32x4(u01, u23, _MM_SHUFFLE(3, 1, 3, 1));  // knots j + 1
+  const __m512 f = _mm512_permutexvar_ps(
+      _mm512_add_epi32(
+          _mm512_srli_epi32(_mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0),
+                            2),
+          _mm512_set1_epi32(4 * t)),
+      f16);
+  return _mm512_add_ps(lo, _mm512_mul_ps(f, _mm512_sub_ps(hi, lo)));
+}
+
+// K of pixels p … p + 3 (p = the step's pixel 4t), as pass_b computes it, in memory-lane order
+// (kBgr: table channels (r, g, b) → lanes (b, g, r)).
+template <RenderOp kOp, bool kBgr>
+[[gnu::always_inline]] inline __m512 k_quad(const FastParams& q, const Block& blk, int p, int t,
+                                            __m512 f16, __m512 h16) {
+  __m512 g = gamma_quad(q.knots1, blk.j1 + p, t, f16);
+  if (kBgr) g = _mm512_permute_ps(g, _MM_SHUFFLE(3, 0, 1, 2));
+  if (kOp == RenderOp::Apply) return g;
+  if (kOp == RenderOp::Remove)  // 1 / (g > floor ? g : floor): vmaxps keeps floor for NaN too
+    return _mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_max_ps(g, _mm512_set1_ps(q.floor)));
+  __m512 g2 = gamma_quad(q.knots2, blk.j2 + p, t, h16);
+  if (kBgr) g2 = _mm512_permute_ps(g2, _MM_SHUFFLE(3, 0, 1, 2));
+  const __m512 q21 = _mm512_div_ps(g2, _mm512_max_ps(g, _mm512_set1_ps(FLT_MIN)));
+  const __m512 ratio = _mm512_setr_ps(q.ratio[0], q.ratio[1], q.ratio[2], 1.0f, q.ratio[0],
+                                      q.ratio[1], q.ratio[2], 1.0f, q.ratio[0], q.ratio[1],
+                                      q.ratio[2], 1.0f, q.ratio[0], q.ratio[1], q.ratio[2], 1.0f);
+  return _mm512_mul_ps(ratio, _mm512_min_ps(q21, _mm512_set1_ps(q.inverse_floor)));
+}
+
 // 8-bit blocks (RGB8, BGR8, RGBA8), passes B and C fused, 16 pixels per step: their 48 colour
 // lanes as three 16-lane vectors, decoded in registers (decode48; RGBA8's alpha bytes dropped by
-// the same permute), no gather: K of pixel pairs (k_pair, as block_u8_fused), put four pixels
-// (r, g, b, ·) to a vector and packed like the colour lanes by one two-vector permute per output
-// vector; I·K + C0; srgb_encode16; the 48 codes gathered into the pixels' bytes by two byte
-// permutes (RGBA8: alpha bytes from the input), blended with the input's bytes where pixels are
-// left alone (kBlend), and stored at once. The last < 16 pixels go through pass_b + pass_c_u8.
+// the same permute), no gather: K of four pixels (r, g, b, ·) to a vector (k_quad), packed like
+// the colour lanes by one two-vector permute per output vector; I·K + C0; srgb_encode16; the 48
+// codes gathered into the pixels' bytes by two byte permutes (RGBA8: alpha bytes from the input),
+// blended with the input's bytes where pixels are left alone (kBlend), and stored at once. The last
+// < 16 pixels go through pass_b + pass_c_u8.
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange>
 void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
                      std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
@@ -696,8 +737,8 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
   const SrgbPolyRegs poly(srgb_encode_poly());
   const DecodeRegs planes(decode_planes<kSrgb>());
   const std::uint32_t* __restrict enc = table.entry;
-  // K of pixel pairs comes in table-channel order (r, g, b, ·), except for BGR transfer, whose
-  // per-lane ratio k_pair applies in memory-lane order. Lane l of packed vector v holds colour
+  // K of pixel quads comes in table-channel order (r, g, b, ·), except for BGR transfer, whose
+  // per-lane ratio k_quad applies in memory-lane order. Lane l of packed vector v holds colour
   // lane 16v + l = pixel p, memory lane c, i.e. table channel t = c (BGR apply and remove: 2 − c):
   // lane 4p + t of the four (r, g, b, ·) vectors, lane 4p + t − 16v of the two vectors v, v + 1.
   // So BGR apply and remove cost no shuffle.
@@ -748,35 +789,11 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
   constexpr __mmask64 k48 = (__mmask64{1} << 48) - 1;
   int i = 0;
   for (; i + 16 <= n; i += 16) {
-    V8f f[2], h[2] = {};
-    load8(f[0], blk.f1 + i);
-    load8(f[1], blk.f1 + i + 8);
-    if (kOp == RenderOp::Transfer) load8(h[0], blk.f2 + i), load8(h[1], blk.f2 + i + 8);
-    __m512 quad[4];  // pixels 4t … 4t + 3 of the step, (r, g, b, ·) each
-    for (int t = 0; t < 4; ++t) {
-      const V8f& ft = f[t / 2];
-      const V8f& ht = h[t / 2];
-      V8f k0, k1;
-      if (t % 2 == 0) {
-        k_pair<kOp, kSwap>(k0, q, blk, i + 4 * t,
-                           __builtin_shufflevector(ft, ft, 0, 0, 0, 0, 1, 1, 1, 1),
-                           __builtin_shufflevector(ht, ht, 0, 0, 0, 0, 1, 1, 1, 1));
-        k_pair<kOp, kSwap>(k1, q, blk, i + 4 * t + 2,
-                           __builtin_shufflevector(ft, ft, 2, 2, 2, 2, 3, 3, 3, 3),
-                           __builtin_shufflevector(ht, ht, 2, 2, 2, 2, 3, 3, 3, 3));
-      } else {
-        k_pair<kOp, kSwap>(k0, q, blk, i + 4 * t,
-                           __builtin_shufflevector(ft, ft, 4, 4, 4, 4, 5, 5, 5, 5),
-                           __builtin_shufflevector(ht, ht, 4, 4, 4, 4, 5, 5, 5, 5));
-        k_pair<kOp, kSwap>(k1, q, blk, i + 4 * t + 2,
-                           __builtin_shufflevector(ft, ft, 6, 6, 6, 6, 7, 7, 7, 7),
-                           __builtin_shufflevector(ht, ht, 6, 6, 6, 6, 7, 7, 7, 7));
-      }
-      __m256 lo, hi;
-      std::memcpy(&lo, &k0, 32);
-      std::memcpy(&hi, &k1, 32);
-      quad[t] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
-    }
+    // K of pixels 4t … 4t + 3, (r, g, b, ·) each
+    const __m512 f16 = _mm512_loadu_ps(blk.f1 + i);
+    const __m512 h16 = kOp == RenderOp::Transfer ? _mm512_loadu_ps(blk.f2 + i) : f16;
+    __m512 quad[4];
+    for (int t = 0; t < 4; ++t) quad[t] = k_quad<kOp, kSwap>(q, blk, i + 4 * t, t, f16, h16);
     // The step's 16·kC bytes: a full load (RGB: while the block has 16 more bytes, else masked).
     const __m512i raw = kC == 4 || i + 32 <= n
                             ? _mm512_loadu_si512(reinterpret_cast<const void*>(in + kC * i))

@@ -3,10 +3,14 @@
 frames and prints one table with ratios (issue 4). Timings: median of --repetitions runs each.
 
 Usage: bench/render_compare.py [--bench BUILD/bin/render_bench] [--repetitions 5] [--quick]
+                               [--min-time 0.1]
 Goals checked: float RGB ≥ 50 % of the memcpy roofline, ≥ 10× numpy, ≥ 3× OpenCV expressions;
 30 % geometry ≥ 2× faster than full geometry; every 8-bit format (RGB8, RGBA8, BGR8, sRGB) within
 1.2× of RGB32F for apply, remove and transfer, one thread (issue 9). AERIAL_RENDER_ISA=avx2 (or
-baseline) times a narrower kernel set than the CPU's widest.
+baseline) times a narrower kernel set than the CPU's widest. Exits 77 when this interpreter has no
+numpy (the comparison needs it), 1 when a table row is missing (a case render_bench no longer
+reports as this script reads it); ctest's bench.render_compare_smoke runs it with --repetitions 1
+--min-time 0.01, so such a change fails a test instead of the next person who times it.
 """
 import argparse
 import json
@@ -17,26 +21,29 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def run_bench(path, reps, quick):
+def run_bench(path, reps, quick, min_time):
     args = [path, "--benchmark_format=json", f"--benchmark_repetitions={reps}",
-            "--benchmark_report_aggregates_only=true", "--benchmark_min_time=0.1",
+            "--benchmark_report_aggregates_only=true", f"--benchmark_min_time={min_time}",
             # repetitions of all cases interleaved in random order: load drift (other jobs on
             # the machine) hits aerial and its baselines alike instead of one of them
             "--benchmark_enable_random_interleaving=true"]
-    if quick:
-        args.append("--benchmark_filter=w:1920")
+    # the frame cases only (render_bench also times the encode alone, BM_EncodeSrgb)
+    args.append("--benchmark_filter=w:1920/" if quick else "--benchmark_filter=/w:")
     if os.environ.get("AERIAL_RENDER_ISA"):
         print(f"AERIAL_RENDER_ISA={os.environ['AERIAL_RENDER_ISA']}", file=sys.stderr)
     out = subprocess.run(args, check=True, capture_output=True, text=True).stdout
     data = json.loads(out)
     times, context = {}, data["context"]
     for b in data["benchmarks"]:
-        if b.get("aggregate_name") != "median":
+        # one repetition reports no aggregates: its single run is the median
+        if b.get("aggregate_name", "median" if reps == 1 else None) != "median":
             continue
         # BM_Aerial/w:1920/h:1080/u8:0/threads:1/real_time_median
         parts = b["run_name"].split("/")
         name = parts[0]
         vals = {p.split(":")[0]: int(p.split(":")[1]) for p in parts[1:] if ":" in p}
+        if "w" not in vals:
+            raise SystemExit(f"render_compare.py: unexpected case {b['run_name']} (no frame size)")
         if name == "BM_AerialFormat":
             key = (name, vals["w"], vals["h"], vals["fmt"], vals["op"], vals["threads"])
         else:
@@ -50,8 +57,15 @@ def main():
     ap.add_argument("--bench", default=os.path.join(HERE, "..", "build", "bin", "render_bench"))
     ap.add_argument("--repetitions", type=int, default=5)
     ap.add_argument("--quick", action="store_true", help="1920x1080 only")
+    ap.add_argument("--min-time", type=float, default=0.1,
+                    help="seconds each C++ case runs at least, per repetition")
     args = ap.parse_args()
-    t, ctx = run_bench(args.bench, args.repetitions, args.quick)
+    try:
+        import numpy  # noqa: F401  (render_numpy.py runs under this interpreter)
+    except ImportError:
+        print("render_compare.py: numpy is not installed for this python; skipped", file=sys.stderr)
+        sys.exit(77)
+    t, ctx = run_bench(args.bench, args.repetitions, args.quick, args.min_time)
     sizes = "1920x1080" if args.quick else "1920x1080,3840x2160"
     np_out = subprocess.run([sys.executable, os.path.join(HERE, "render_numpy.py"),
                              f"--repetitions={args.repetitions}", f"--sizes={sizes}"],
@@ -117,6 +131,15 @@ def main():
                   ", ".join(f"{x:.2f}" for x in scaling) + " |")
             u8_goal.append((f"{w}×{h} {op_name}", max(ratios)))
     print()
+    # Every table row must have come out: a row is left out when one of its cases is missing from
+    # render_bench's output (a renamed case, a parse that no longer matches).
+    n_sizes = 1 if args.quick else 2
+    missing = [f"{what}: {len(rows)} of {want} rows" for what, rows, want in
+               (("frames", goals, 2 * n_sizes), ("skipping", skip_goal, 2 * n_sizes),
+                ("8-bit formats", u8_goal, 3 * n_sizes)) if len(rows) != want]
+    if missing:
+        raise SystemExit("render_compare.py: cases missing from render_bench's output (" +
+                         "; ".join(missing) + ")")
     for name, worst in u8_goal:
         print(f"goal 8-bit {name}: slowest 8-bit format {worst:.2f}× RGB32F, one thread "
               f"(≤ 1.2: {'met' if worst <= 1.2 else 'NOT met'})")

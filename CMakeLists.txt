@@ -246,6 +246,17 @@ endif()
 if(AERIAL_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
+# The Python of the tests that need numpy (tests/: the executed README examples; bench/: the
+# render_compare.py smoke run): $AERIAL_PYTHON (.ci/test.sh: the test venv), else the venv that
+# .ci/venv.sh makes in build/venv, else python3 on PATH.
+set(AERIAL_PYTHON "" CACHE FILEPATH "Python interpreter of the CLI tests (empty: python3 on PATH)")
+if(AERIAL_PYTHON)
+  set(AERIAL_TEST_PYTHON ${AERIAL_PYTHON})
+elseif(EXISTS ${PROJECT_SOURCE_DIR}/build/venv/bin/python)
+  set(AERIAL_TEST_PYTHON ${PROJECT_SOURCE_DIR}/build/venv/bin/python)
+else()
+  set(AERIAL_TEST_PYTHON python3)
+endif()
 if(BUILD_TESTING)
   enable_testing()
   add_subdirectory(tests)

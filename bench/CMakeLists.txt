@@ -22,18 +22,11 @@ endforeach()
 # bench/render_compare.py reads render_bench's cases by name: a smoke run (both frame sizes, one
 # repetition, short cases) so that a case it cannot read, or a table row it cannot fill, fails here. Its goals are
 # printed, not asserted: timings are not tests (bench/RESULTS.md has the figures). Python with numpy
-# as the other Python tests find it; exit 77 (no numpy) is a skip. Labelled python: the sanitizer
-# job leaves it out.
+# (AERIAL_TEST_PYTHON, top-level CMakeLists.txt); exit 77 (no numpy) is a skip. Labelled python:
+# the sanitizer job leaves it out.
 if(TARGET render_bench)
-  if(AERIAL_PYTHON)
-    set(_bench_python ${AERIAL_PYTHON})
-  elseif(EXISTS ${PROJECT_SOURCE_DIR}/build/venv/bin/python)
-    set(_bench_python ${PROJECT_SOURCE_DIR}/build/venv/bin/python)
-  else()
-    set(_bench_python python3)
-  endif()
   add_test(NAME bench.render_compare_smoke
-           COMMAND ${_bench_python} ${CMAKE_CURRENT_SOURCE_DIR}/render_compare.py
+           COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_compare.py
                    --bench $<TARGET_FILE:render_bench> --repetitions 1 --min-time 0.01)
   set_tests_properties(bench.render_compare_smoke PROPERTIES LABELS "bench;python"
                        SKIP_RETURN_CODE 77)

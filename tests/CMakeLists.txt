@@ -146,8 +146,8 @@ set_tests_properties(c.media_absent PROPERTIES LABELS "c"
   ENVIRONMENT "AERIAL_MEDIA_MODULE=${CMAKE_CURRENT_BINARY_DIR}/media-absent/no-such-libaerial_media.so")
 
 # CLI contract tests (shell scripts driving bin/aerial). Their Python helpers run $AERIAL_PYTHON when
-# this is set (.ci/test.sh: the test venv, which has numpy/pvlib), else python3 on PATH.
-set(AERIAL_PYTHON "" CACHE FILEPATH "Python interpreter of the CLI tests (empty: python3 on PATH)")
+# this is set (.ci/test.sh: the test venv, which has numpy/pvlib), else python3 on PATH (the cache
+# variable is defined in the top-level CMakeLists.txt, with AERIAL_TEST_PYTHON).
 file(GLOB AERIAL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.sh)
 foreach(src ${AERIAL_CLI_TESTS})
   get_filename_component(name ${src} NAME_WE)
@@ -172,15 +172,8 @@ add_test(NAME c.docs_examples_c COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc
          ${CMAKE_C_COMPILER} ${PROJECT_BINARY_DIR} $<TARGET_FILE:aerial>
          "${PROJECT_SOURCE_DIR}/capi/include:${PROJECT_BINARY_DIR}/generated" "${AERIAL_SANITIZE}")
 set_tests_properties(c.docs_examples_c PROPERTIES LABELS "c")
-if(AERIAL_PYTHON)
-  set(_docs_python ${AERIAL_PYTHON})
-elseif(EXISTS ${PROJECT_SOURCE_DIR}/build/venv/bin/python)
-  set(_docs_python ${PROJECT_SOURCE_DIR}/build/venv/bin/python)
-else()
-  set(_docs_python python3)
-endif()
 add_test(NAME cli.docs_examples_python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_examples.sh
-         python ${_docs_python} $<TARGET_FILE_DIR:aerial>)
+         python ${AERIAL_TEST_PYTHON} $<TARGET_FILE_DIR:aerial>)
 # exit 77: no numpy in that interpreter (skipped, not passed)
 set_tests_properties(cli.docs_examples_python PROPERTIES LABELS "cli;python" SKIP_RETURN_CODE 77)
 

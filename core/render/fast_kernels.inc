@@ -19,7 +19,10 @@ struct FastParams {
   std::uint32_t lo1, hi1, lo2, hi2;
   std::uint32_t skip_bits;
   int tc[3];  // table channel of lane c (BGR8: lane 0 is blue)
-  float a[3], b[3], ratio[3];
+  float a[3], b[3];
+  // Transfer's ratio per lane of 4-lane pixels (r, g, b, ·) in memory-lane order, repeated for
+  // vectors of up to 16 lanes; 1 in the · lanes.
+  alignas(64) float ratio_lanes[16];
   float floor, inverse_floor;
 };
 
@@ -72,16 +75,32 @@ template <RenderOp kOp, bool kMask, typename T>
   return static_cast<int>(count);
 }
 
+// K from the source's Γ (and, for transfer, the target's Γ2), lane by lane, as every kernel
+// computes it: apply Γ; remove 1 / (Γ > floor ? Γ : floor); transfer
+// ratio · min(Γ2 / (Γ > FLT_MIN ? Γ : FLT_MIN), 1 / floor). V: a vector of 4, 8 or 16 floats
+// (GCC/Clang vector extensions) holding pixels as (r, g, b, ·) in memory-lane order.
+template <RenderOp kOp, typename V>
+[[gnu::always_inline]] inline V k_of_gamma(const FastParams& q, const V& g, const V& g2) {
+  if constexpr (kOp == RenderOp::Apply) {
+    return g;
+  } else if constexpr (kOp == RenderOp::Remove) {
+    const V fl = V{} + q.floor;
+    return 1.0f / (g > fl ? g : fl);
+  } else {
+    const V tiny = V{} + FLT_MIN, inv_floor = V{} + q.inverse_floor;
+    V ratio;
+    std::memcpy(&ratio, q.ratio_lanes, sizeof ratio);
+    const V q21 = g2 / (g > tiny ? g : tiny);
+    return ratio * (q21 < inv_floor ? q21 : inv_floor);
+  }
+}
+
 // Pass B (per pixel, 4 lanes): Γ from the two knots, K and C0 = B − A·K, stored interleaved like
 // the pixels (16-byte stores at a stride of kC lanes; the buffers have a pixel of slack).
 // B + (I − A)·K = I·K + C0. Unless kAll, lanes left alone get K = the NaN pattern kKeep (never a
 // value of K), which pass C turns back into the lane's own bits (alpha is always left alone).
 template <RenderOp kOp, int kC, bool kBgr, bool kAll>
 [[gnu::always_inline]] inline void pass_b(const FastParams& q, int n, Block& blk) {
-  const V4f ratio = {q.ratio[0], q.ratio[1], q.ratio[2], 1.0f};
-  const V4f floor_v = {q.floor, q.floor, q.floor, q.floor};
-  const V4f inv_floor = {q.inverse_floor, q.inverse_floor, q.inverse_floor, q.inverse_floor};
-  const V4f tiny = {FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN};
   const V4u color_lanes = {~0u, ~0u, ~0u, 0u};
   const V4f a_v = {q.a[0], q.a[1], q.a[2], 0.0f};
   const V4f b_v = {q.b[0], q.b[1], q.b[2], 0.0f};
@@ -101,20 +120,15 @@ template <RenderOp kOp, int kC, bool kBgr, bool kAll>
     std::memcpy(&a1, knots1 + j1[i] + 4, 16);
     V4f g = a0 + f1[i] * (a1 - a0);
     if (kBgr) g = V4f{g[2], g[1], g[0], g[3]};  // table (r, g, b) → memory lanes (b, g, r)
-    V4f k;
-    if (kOp == RenderOp::Apply) {
-      k = g;
-    } else if (kOp == RenderOp::Remove) {
-      k = 1.0f / (g > floor_v ? g : floor_v);
-    } else {
+    V4f g2 = g;
+    if (kOp == RenderOp::Transfer) {
       V4f b0, b1;
       std::memcpy(&b0, knots2 + j2[i], 16);
       std::memcpy(&b1, knots2 + j2[i] + 4, 16);
-      V4f g2 = b0 + f2[i] * (b1 - b0);
+      g2 = b0 + f2[i] * (b1 - b0);
       if (kBgr) g2 = V4f{g2[2], g2[1], g2[0], g2[3]};
-      const V4f q21 = g2 / (g > tiny ? g : tiny);
-      k = ratio * (q21 < inv_floor ? q21 : inv_floor);
     }
+    const V4f k = k_of_gamma<kOp>(q, g, g2);
     const V4f c0 = b_v - a_v * k;
     if (kAll) {
       std::memcpy(kb + kC * i, &k, 16);
@@ -163,6 +177,7 @@ template <RenderOp kOp, bool kAll>
 // of lines that are only overwritten — 16-byte aligned from the first pixel where that holds.
 typedef float V8f __attribute__((vector_size(32)));
 typedef std::uint32_t V8u __attribute__((vector_size(32)));
+typedef float V16f __attribute__((vector_size(64)));  // AVX-512 blocks only
 
 // (By reference: V8f values never cross a call boundary, so the baseline clone keeps its ABI.)
 [[gnu::always_inline]] inline void load8(V8f& v, const float* p) { std::memcpy(&v, p, 32); }
@@ -337,6 +352,25 @@ template <bool kSrgb>
   }
 }
 
+#if defined(AERIAL_KERNEL_AVX2) || defined(AERIAL_KERNEL_AVX512)
+// The pixels i … n − 1 of an 8-bit block after a vector loop's last full step: their pass A
+// results moved to the block's start, then pass_b and pass_c_u8, which compute what the vector
+// loops do.
+template <RenderOp kOp, int kC, bool kSrgb, bool kBgr>
+[[gnu::always_inline]] inline void block_u8_tail(const FastParams& q, const std::uint8_t* in,
+                                                 std::uint8_t* out, int i, int n, Block& blk,
+                                                 const float* __restrict dec,
+                                                 const SrgbEncodeTable& table) {
+  const int rest = n - i;
+  for (int t = 0; t < rest; ++t) {
+    blk.need[t] = blk.need[i + t], blk.j1[t] = blk.j1[i + t], blk.f1[t] = blk.f1[i + t];
+    if (kOp == RenderOp::Transfer) blk.j2[t] = blk.j2[i + t], blk.f2[t] = blk.f2[i + t];
+  }
+  pass_b<kOp, kC, kBgr, false>(q, rest, blk);
+  pass_c_u8<kSrgb>(in + kC * i, out + kC * i, kC * rest, blk, dec, table);
+}
+#endif
+
 #if defined(AERIAL_KERNEL_AVX512)
 // The 256-entry decode table as four byte planes (byte k of every entry), for decode48; built
 // once per table (decode_planes).
@@ -468,33 +502,21 @@ template <bool kSrgb>
 }
 #endif
 
-#if defined(AERIAL_FUSED_U8)
+#if defined(AERIAL_KERNEL_AVX2)
 // K of a pair of pixels (r, g, b, ·, r, g, b, ·) in memory-lane order, as pass_b computes it.
 template <RenderOp kOp, bool kBgr>
 [[gnu::always_inline]] inline void k_pair(V8f& k, const FastParams& q, const Block& blk, int i,
                                           const V8f& f1x2, const V8f& f2x2) {
-  V8f g;
+  V8f g, g2;
   gamma_pair(g, q.knots1, blk.j1[i], blk.j1[i + 1], f1x2);
   if (kBgr) g = __builtin_shufflevector(g, g, 2, 1, 0, 3, 6, 5, 4, 7);
-  if (kOp == RenderOp::Apply) {
-    k = g;
-  } else if (kOp == RenderOp::Remove) {
-    const V8f fl = {q.floor, q.floor, q.floor, q.floor, q.floor, q.floor, q.floor, q.floor};
-    k = 1.0f / (g > fl ? g : fl);
-  } else {
-    V8f g2;
+  g2 = g;
+  if (kOp == RenderOp::Transfer) {
     gamma_pair(g2, q.knots2, blk.j2[i], blk.j2[i + 1], f2x2);
     if (kBgr) g2 = __builtin_shufflevector(g2, g2, 2, 1, 0, 3, 6, 5, 4, 7);
-    const V8f tiny = {FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN, FLT_MIN};
-    const float inv = q.inverse_floor;
-    const V8f inv_floor = {inv, inv, inv, inv, inv, inv, inv, inv};
-    const V8f ratio = {q.ratio[0], q.ratio[1], q.ratio[2], 1.0f,
-                       q.ratio[0], q.ratio[1], q.ratio[2], 1.0f};
-    const V8f q21 = g2 / (g > tiny ? g : tiny);
-    k = ratio * (q21 < inv_floor ? q21 : inv_floor);
   }
+  k = k_of_gamma<kOp>(q, g, g2);
 }
-
 #endif
 
 #if defined(AERIAL_KERNEL_AVX2)
@@ -562,16 +584,7 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
       }
     }
   }
-  if (i < n) {
-    // The last < 8 pixels: pass_b over them (shifted to the block's start) and scalar pass C.
-    const int rest = n - i;
-    for (int t = 0; t < rest; ++t) {
-      blk.need[t] = need[i + t], blk.j1[t] = blk.j1[i + t], blk.f1[t] = blk.f1[i + t];
-      if (kOp == RenderOp::Transfer) blk.j2[t] = blk.j2[i + t], blk.f2[t] = blk.f2[i + t];
-    }
-    pass_b<kOp, kC, kBgr, false>(q, rest, blk);
-    pass_c_u8<kSrgb>(in + kC * i, out + kC * i, kC * rest, blk, dec, table);
-  }
+  if (i < n) block_u8_tail<kOp, kC, kSrgb, kBgr>(q, in, out, i, n, blk, dec, table);
 }
 #endif
 
@@ -711,16 +724,18 @@ template <RenderOp kOp, bool kBgr>
                                             __m512 f16, __m512 h16) {
   __m512 g = gamma_quad(q.knots1, blk.j1 + p, t, f16);
   if (kBgr) g = _mm512_permute_ps(g, _MM_SHUFFLE(3, 0, 1, 2));
-  if (kOp == RenderOp::Apply) return g;
-  if (kOp == RenderOp::Remove)  // 1 / (g > floor ? g : floor): vmaxps keeps floor for NaN too
-    return _mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_max_ps(g, _mm512_set1_ps(q.floor)));
-  __m512 g2 = gamma_quad(q.knots2, blk.j2 + p, t, h16);
-  if (kBgr) g2 = _mm512_permute_ps(g2, _MM_SHUFFLE(3, 0, 1, 2));
-  const __m512 q21 = _mm512_div_ps(g2, _mm512_max_ps(g, _mm512_set1_ps(FLT_MIN)));
-  const __m512 ratio = _mm512_setr_ps(q.ratio[0], q.ratio[1], q.ratio[2], 1.0f, q.ratio[0],
-                                      q.ratio[1], q.ratio[2], 1.0f, q.ratio[0], q.ratio[1],
-                                      q.ratio[2], 1.0f, q.ratio[0], q.ratio[1], q.ratio[2], 1.0f);
-  return _mm512_mul_ps(ratio, _mm512_min_ps(q21, _mm512_set1_ps(q.inverse_floor)));
+  __m512 g2 = g;
+  if (kOp == RenderOp::Transfer) {
+    g2 = gamma_quad(q.knots2, blk.j2 + p, t, h16);
+    if (kBgr) g2 = _mm512_permute_ps(g2, _MM_SHUFFLE(3, 0, 1, 2));
+  }
+  V16f gv, g2v;
+  std::memcpy(&gv, &g, 64);
+  std::memcpy(&g2v, &g2, 64);
+  const V16f k = k_of_gamma<kOp>(q, gv, g2v);
+  __m512 out;
+  std::memcpy(&out, &k, 64);
+  return out;
 }
 
 // 8-bit blocks (RGB8, BGR8, RGBA8), passes B and C fused, 16 pixels per step: their 48 colour
@@ -829,16 +844,7 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     else
       _mm512_mask_storeu_epi8(out + kC * i, k48, bytes);
   }
-  if (i < n) {
-    // The last < 16 pixels: pass_b over them (shifted to the block's start) and scalar pass C.
-    const int rest = n - i;
-    for (int t = 0; t < rest; ++t) {
-      blk.need[t] = blk.need[i + t], blk.j1[t] = blk.j1[i + t], blk.f1[t] = blk.f1[i + t];
-      if (kOp == RenderOp::Transfer) blk.j2[t] = blk.j2[i + t], blk.f2[t] = blk.f2[i + t];
-    }
-    pass_b<kOp, kC, kBgr, false>(q, rest, blk);
-    pass_c_u8<kSrgb>(in + kC * i, out + kC * i, kC * rest, blk, dec, table);
-  }
+  if (i < n) block_u8_tail<kOp, kC, kSrgb, kBgr>(q, in, out, i, n, blk, dec, table);
 }
 #endif
 
@@ -910,13 +916,15 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   q.lo2 = t2.lo_bits();
   q.hi2 = t2.hi_bits();
   q.skip_bits = float_bits(p.skip_m);
+  float ratio[3];
   for (int c = 0; c < 3; ++c) {  // lane l holds channel c where p.lane[c] == l
     const int l = p.lane[c];
     q.tc[l] = c;
     q.a[l] = p.airlight[c];
     q.b[l] = kOp == RenderOp::Transfer ? p.target[c] : p.airlight[c];
-    q.ratio[l] = p.ratio[c];
+    ratio[l] = p.ratio[c];
   }
+  for (int l = 0; l < 16; ++l) q.ratio_lanes[l] = l % 4 == 3 ? 1.0f : ratio[l % 4];
   q.floor = p.gamma_floor;
   q.inverse_floor = p.inverse_floor;
   const int w = p.src->width;

@@ -20,6 +20,10 @@ struct FastParams {
   std::uint32_t skip_bits;
   int tc[3];  // table channel of lane c (BGR8: lane 0 is blue)
   float a[3], b[3];
+  // A and B of colour lane l of packed 3-lane pixels (r, g, b, r, …; BGR8 memory order): a[l % 3],
+  // for the blocks' packed vectors (8 or 16 lanes from lane 8v or 16v).
+  alignas(64) float a_packed[48];
+  alignas(64) float b_packed[48];
   // Transfer's ratio per lane of 4-lane pixels (r, g, b, ·) in memory-lane order, repeated for
   // vectors of up to 16 lanes; 1 in the · lanes.
   alignas(64) float ratio_lanes[16];
@@ -257,12 +261,8 @@ void apply_rgb_all(const FastParams& q, const float* __restrict in, float* __res
   int i = 0;
   if (kStream)
     while (i < n && (reinterpret_cast<std::uintptr_t>(out + 3 * i) & 15) != 0) pixel(i++);
-  const V8f av[3] = {{q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1]},
-                     {q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0]},
-                     {q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2]}};
-  const V8f bv[3] = {{q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1]},
-                     {q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0]},
-                     {q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2]}};
+  V8f av[3], bv[3];
+  for (int v = 0; v < 3; ++v) load8(av[v], q.a_packed + 8 * v), load8(bv[v], q.b_packed + 8 * v);
   for (; i + 8 <= n; i += 8) {
     V8f f8;
     load8(f8, f1 + i);
@@ -533,12 +533,8 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
   // Per-lane A and B (memory-lane order; alpha: 0) for the pair layout and the packed layouts.
   const V8f a_pair = {q.a[0], q.a[1], q.a[2], 0.0f, q.a[0], q.a[1], q.a[2], 0.0f};
   const V8f b_pair = {q.b[0], q.b[1], q.b[2], 0.0f, q.b[0], q.b[1], q.b[2], 0.0f};
-  const V8f av[3] = {{q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1]},
-                     {q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0]},
-                     {q.a[1], q.a[2], q.a[0], q.a[1], q.a[2], q.a[0], q.a[1], q.a[2]}};
-  const V8f bv[3] = {{q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1]},
-                     {q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0]},
-                     {q.b[1], q.b[2], q.b[0], q.b[1], q.b[2], q.b[0], q.b[1], q.b[2]}};
+  V8f av[3], bv[3];
+  for (int v = 0; v < 3; ++v) load8(av[v], q.a_packed + 8 * v), load8(bv[v], q.b_packed + 8 * v);
   const V8u color = {~0u, ~0u, ~0u, 0u, ~0u, ~0u, ~0u, 0u};
   const V8u all = {~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u};
   int i = 0;
@@ -780,10 +776,8 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
   __m512 av[3], bv[3];
   for (int v = 0; v < 3; ++v) {
     pack[v] = _mm512_loadu_si512(reinterpret_cast<const void*>(kPack[v].data()));
-    alignas(64) float a[16], b[16];
-    for (int l = 0; l < 16; ++l) a[l] = q.a[(16 * v + l) % 3], b[l] = q.b[(16 * v + l) % 3];
-    av[v] = _mm512_load_ps(a);
-    bv[v] = _mm512_load_ps(b);
+    av[v] = _mm512_load_ps(q.a_packed + 16 * v);
+    bv[v] = _mm512_load_ps(q.b_packed + 16 * v);
   }
   const __m512i spread = _mm512_loadu_si512(reinterpret_cast<const void*>(kSpread.data()));
   // Byte 2 of lanes 0–15 of the first vector and of the second (colour lanes 0–31), then the
@@ -925,6 +919,7 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
     ratio[l] = p.ratio[c];
   }
   for (int l = 0; l < 16; ++l) q.ratio_lanes[l] = l % 4 == 3 ? 1.0f : ratio[l % 4];
+  for (int l = 0; l < 48; ++l) q.a_packed[l] = q.a[l % 3], q.b_packed[l] = q.b[l % 3];
   q.floor = p.gamma_floor;
   q.inverse_floor = p.inverse_floor;
   const int w = p.src->width;

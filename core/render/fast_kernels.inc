@@ -669,8 +669,22 @@ enum class EncodeRange {
   return _mm512_testn_epi32_mask(w, _mm512_set1_epi32(0xFFFF & ~(2 * kSrgbPolyGuard - 1)));
 }
 
+// srgb_encode16 in two steps, so that blocks test the linear segment once for several vectors:
+// srgb_word16 gives w = Y + 2^15 + G as a float from the polynomial, with the lanes below the
+// breakpoint in lin (their w is not yet right); srgb_word16_linear sets those lanes' w from the
+// linear segment. The 2^15 + G is folded into the polynomial's offset (one rounding, w < 2^24:
+// an error of ≤ 1/2 unit, within what the guard allows for float arithmetic).
+struct SrgbWord {
+  __m512 w;       // Y + 2^15 + G, lanes in lin excepted
+  __m512 x;       // the value encoded (r, clamped)
+  __mmask16 lin;  // lanes below kSrgbPolyLinearBelow
+};
+
+constexpr float kSrgbWordOffset = kSrgbPolyOffset - (32768 + kSrgbPolyGuard);
+constexpr float kSrgbWordLinearOffset = 32768 + kSrgbPolyGuard;
+
 template <EncodeRange kRange>
-[[gnu::always_inline]] inline __m512i srgb_encode16(const SrgbPolyRegs& t, __m512 r) {
+[[gnu::always_inline]] inline SrgbWord srgb_word16(const SrgbPolyRegs& t, __m512 r) {
   const __m512 hi = _mm512_castsi512_ps(_mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits)));
   __m512 x = r;
   if (kRange == EncodeRange::Any) x = _mm512_max_ps(x, _mm512_setzero_ps());  // NaN → 0
@@ -687,14 +701,27 @@ template <EncodeRange kRange>
   __m512 p = _mm512_fmadd_ps(_mm512_permutex2var_ps(t.c2[0], jm, t.c2[1]), m,
                              _mm512_permutex2var_ps(t.c1[0], jm, t.c1[1]));
   p = _mm512_fmadd_ps(p, m, _mm512_permutex2var_ps(t.c0[0], jm, t.c0[1]));
-  __m512 y =
-      _mm512_fmsub_ps(p, _mm512_permutexvar_ps(je, t.scale), _mm512_set1_ps(kSrgbPolyOffset));
+  const __m512 w =
+      _mm512_fmsub_ps(p, _mm512_permutexvar_ps(je, t.scale), _mm512_set1_ps(kSrgbWordOffset));
   // x < the breakpoint, compared as integers (x ≥ 0 here, so its bits order like its values)
   const __mmask16 lin =
       _mm512_cmplt_epu32_mask(bits, _mm512_castps_si512(_mm512_set1_ps(kSrgbPolyLinearBelow)));
-  y = _mm512_mask_mul_ps(y, lin, x, _mm512_set1_ps(kSrgbPolyLinearScale));
-  // w = round(Y) + 2^15 + G: code = w >> 16; undecided where the low 16 bits are < 2G.
-  return _mm512_add_epi32(_mm512_cvtps_epi32(y), _mm512_set1_epi32(32768 + kSrgbPolyGuard));
+  return SrgbWord{w, x, lin};
+}
+
+[[gnu::always_inline]] inline void srgb_word16_linear(SrgbWord& s) {
+  s.w = _mm512_mask_mov_ps(s.w, s.lin,
+                           _mm512_fmadd_ps(s.x, _mm512_set1_ps(kSrgbPolyLinearScale),
+                                           _mm512_set1_ps(kSrgbWordLinearOffset)));
+}
+
+// w = round(Y) + 2^15 + G (± the rounding above): code = w >> 16; undecided where the low 16 bits
+// are < 2G.
+template <EncodeRange kRange>
+[[gnu::always_inline]] inline __m512i srgb_encode16(const SrgbPolyRegs& t, __m512 r) {
+  SrgbWord s = srgb_word16<kRange>(t, r);
+  srgb_word16_linear(s);
+  return _mm512_cvtps_epi32(s.w);
 }
 
 // The undecided lanes of srgb_encode16 take the table encode.
@@ -848,12 +875,24 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     __m512 decoded[3];
     decode48(planes, dspread, raw, decoded);
     __m512i code[3];  // byte 2 of each lane
+    SrgbWord word[3];
     __m512 r[3];
     for (int v = 0; v < 3; ++v) {
       const __m512 k = _mm512_permutex2var_ps(quad[v], pack[v], quad[v + 1]);
       const __m512 c0 = _mm512_sub_ps(bv[v], _mm512_mul_ps(av[v], k));
       r[v] = _mm512_add_ps(_mm512_mul_ps(decoded[v], k), c0);
-      code[v] = kSrgb ? srgb_encode16<kRange>(poly, r[v]) : linear_encode16(r[v]);
+      if (kSrgb)
+        word[v] = srgb_word16<kRange>(poly, r[v]);
+      else
+        code[v] = linear_encode16(r[v]);
+    }
+    // The linear segment (x < 0.0031308): apply and transfer test once for the step (their
+    // outputs are rarely that dark); remove, whose outputs often clamp to 0, always takes it.
+    if (kSrgb) {
+      if (kOp == RenderOp::Remove ||
+          __builtin_expect((word[0].lin | word[1].lin | word[2].lin) != 0, 0))
+        for (int v = 0; v < 3; ++v) srgb_word16_linear(word[v]);
+      for (int v = 0; v < 3; ++v) code[v] = _mm512_cvtps_epi32(word[v].w);
     }
     // Lanes the polynomial left undecided (low 16 bits of the code word < 2G, ≈ 2e-4 of lanes):
     // one test for the step, on the smallest low half of the three vectors' lanes, then, rarely,

@@ -620,13 +620,14 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
 #endif
 
 #if defined(AERIAL_KERNEL_AVX512)
-// The vector sRGB encode's tables (srgb_codec.hpp, SrgbEncodePoly) in registers.
+// The vector sRGB encode's tables (srgb_codec.hpp, SrgbEncodePoly) in registers, 16 entries each:
+// every lookup is a single-register permute.
 struct SrgbPolyRegs {
-  __m512 c0[2], c1[2], c2[2], scale;  // coefficients j = 0…15 and 16…31
+  __m512 c0, c1, c2, scale;
   explicit SrgbPolyRegs(const SrgbEncodePoly& t)
-      : c0{_mm512_load_ps(t.coef[0]), _mm512_load_ps(t.coef[0] + 16)},
-        c1{_mm512_load_ps(t.coef[1]), _mm512_load_ps(t.coef[1] + 16)},
-        c2{_mm512_load_ps(t.coef[2]), _mm512_load_ps(t.coef[2] + 16)},
+      : c0(_mm512_load_ps(t.coef[0])),
+        c1(_mm512_load_ps(t.coef[1])),
+        c2(_mm512_load_ps(t.coef[2])),
         scale(_mm512_load_ps(t.scale)) {}
 };
 
@@ -690,17 +691,15 @@ template <EncodeRange kRange>
   if (kRange == EncodeRange::Any) x = _mm512_max_ps(x, _mm512_setzero_ps());  // NaN → 0
   if (kRange != EncodeRange::UpToOne) x = _mm512_min_ps(x, hi);
   const __m512i bits = _mm512_castps_si512(x);
-  // Permutes read the low 4 (one table) or 5 bits (two tables) of each index: the biased
-  // exponent's low 4, the mantissa's top 5.
+  // Permutes read the low 4 bits of each index: the biased exponent's low 4, the mantissa's top 4.
   const __m512i je = _mm512_srli_epi32(bits, 23);
-  const __m512i jm = _mm512_srli_epi32(bits, 18);
+  const __m512i jm = _mm512_srli_epi32(bits, 23 - kSrgbPolyIntervalsLog2);
   // m = the mantissa with a zero exponent (vgetmantps for x ≥ 2^-126; x below takes the linear
   // segment), by one integer op: (bits & 0x7FFFFF) | 0x3F800000.
   const __m512 m = _mm512_castsi512_ps(_mm512_ternarylogic_epi32(
       bits, _mm512_set1_epi32(0x007FFFFF), _mm512_set1_epi32(0x3F800000), 0xEA));
-  __m512 p = _mm512_fmadd_ps(_mm512_permutex2var_ps(t.c2[0], jm, t.c2[1]), m,
-                             _mm512_permutex2var_ps(t.c1[0], jm, t.c1[1]));
-  p = _mm512_fmadd_ps(p, m, _mm512_permutex2var_ps(t.c0[0], jm, t.c0[1]));
+  __m512 p = _mm512_fmadd_ps(_mm512_permutexvar_ps(jm, t.c2), m, _mm512_permutexvar_ps(jm, t.c1));
+  p = _mm512_fmadd_ps(p, m, _mm512_permutexvar_ps(jm, t.c0));
   const __m512 w =
       _mm512_fmsub_ps(p, _mm512_permutexvar_ps(je, t.scale), _mm512_set1_ps(kSrgbWordOffset));
   // x < the breakpoint, compared as integers (x ≥ 0 here, so its bits order like its values)

@@ -49,8 +49,9 @@ const SrgbEncodePoly& srgb_encode_poly() {
   static const SrgbEncodePoly poly = [] {
     SrgbEncodePoly t{};
     constexpr int kDegree = 2;
-    constexpr double kH = 1.0 / 32;  // m ∈ [1 + j·kH, 1 + (j + 1)·kH)
-    for (int j = 0; j < 32; ++j) {
+    constexpr int kIntervals = 1 << kSrgbPolyIntervalsLog2;
+    constexpr double kH = 1.0 / kIntervals;  // m ∈ [1 + j·kH, 1 + (j + 1)·kH)
+    for (int j = 0; j < kIntervals; ++j) {
       // Interpolate m^(5/12) at the Chebyshev nodes of the interval, in Newton form, then expand
       // to monomials in m.
       double node[kDegree + 1], dd[kDegree + 1];

@@ -36,21 +36,24 @@ const SrgbEncodeTable& srgb_encode_table();
 // The same encode for vector kernels without a table read per lane (gathers are slow on some
 // CPUs: bench/render_bench BM_EncodeSrgb, bench/RESULTS.md). Above kSrgbPolyLinearBelow,
 //   Y = 2^16·255·(1.055·x^(5/12) − 0.055) = scale[e]·P_j(m) − kSrgbPolyOffset,
-// with x = 2^e·m, m ∈ [1, 2) (the mantissa bits under a zero exponent), j the top 5 bits of the
+// with x = 2^e·m, m ∈ [1, 2) (the mantissa bits under a zero exponent), j the top 4 bits of the
 // mantissa, scale[e] = 2^16·255·1.055·2^(5e/12) and P_j a quadratic in m (the Chebyshev
-// interpolant of m^(5/12) on [1 + j/32, 1 + (j + 1)/32): truncation error ≤ max|f‴|/3!·(h/2)³/2²
-// = 6.1e-8 relative, 1.6e-5 codes); below it Y = kSrgbPolyLinearScale·x. Coefficients and scales
-// are looked up by register permutes (32 and 16 entries) indexed by the float's own bits. Y is the
-// code in units of 2^-16 (a power-of-two scaling: the same roundings as in codes), so with
-// w = round(Y) + 2^15 + G,
+// interpolant of m^(5/12) on [1 + j/16, 1 + (j + 1)/16): truncation error ≤ max|f‴|/3!·(h/2)³/2²
+// = 4.9e-7 relative, 1.0e-4 codes in the top binade); below it Y = kSrgbPolyLinearScale·x.
+// Coefficients and scales are looked up by single-register permutes (16 entries each) indexed by
+// the float's own bits (32 intervals, read by two-register permutes, erred 8× less but ran
+// slower: bench/RESULTS.md). Y is the code in units of 2^-16 (a power-of-two scaling: the same
+// roundings as in codes), so with w = round(Y) + 2^15 + G,
 //   code = w >> 16 (byte 2 of w),
 // which is srgb_encode_u8(x) unless the low 16 bits of w are < 2G, i.e. Y is within
-// G = kSrgbPolyGuard units of a half-integer code: Y errs by < 2 units in float arithmetic
-// (measured over every float below 1: G = 1 fails, G = 2 holds), and G = 8 is 4× that. Lanes
-// inside the band (~2.4e-4 of an image's lanes) take the table encode. A test runs the vector
-// encode over every float in [2^-13, 1) and samples of all others against the table.
+// G = kSrgbPolyGuard units of a half-integer code: round(Y) errs by ≤ 7.6 units, truncation and
+// float arithmetic together (measured over every float in [kSrgbPolyLinearBelow, 1); with G = 4
+// the test below fails, with G = 8 it holds). Lanes inside the band (2G/2^16 ≈ 2.4e-4 of an
+// image's lanes) take the table encode. A test runs the vector encode over every float in
+// [2^-13, 1) and samples of all others against the table, so the guard is checked, not assumed.
+constexpr int kSrgbPolyIntervalsLog2 = 4;  // intervals of m per binade: 16
 struct SrgbEncodePoly {
-  alignas(64) float coef[3][32];  // coef[k][j]: the m^k coefficient of P_j
+  alignas(64) float coef[3][16];  // coef[k][j]: the m^k coefficient of P_j
   alignas(64) float scale[16];    // indexed by the low 4 bits of the biased exponent (114…126)
 };
 constexpr float kSrgbPolyOffset = static_cast<float>(65536.0 * 255.0 * kSrgbOffset);

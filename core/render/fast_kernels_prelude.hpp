@@ -12,7 +12,18 @@
 #include <limits>
 
 #if defined(__x86_64__)
+// GCC 12 reports "'__Y' may be used uninitialized" hundreds of times from inside its own AVX-512
+// headers (the _mm512_undefined_* operands of unmasked intrinsics; GCC bug 105593, fixed in 13):
+// nothing in the kernels. The warning is placed at the header's lines, so it is turned off for
+// the header alone.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
+#else
+#include <immintrin.h>
+#endif
 #endif
 
 #include "core/common/srgb.hpp"

@@ -1,7 +1,17 @@
 #include "core/estimate/turbidity_fit.hpp"
 
 #include <ceres/jet.h>
+// TinySolver::Solve reads cost_ after an Update that, when the residual function fails, returns
+// before setting it; GCC warns of that at the header's line. The residuals here never fail (their
+// operator() always returns true), so the read is always of a set value: off for this header.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <ceres/tiny_solver.h>
+#pragma GCC diagnostic pop
+#else
+#include <ceres/tiny_solver.h>
+#endif
 #include <ceres/tiny_solver_autodiff_function.h>
 
 #include <Eigen/Dense>

@@ -11,6 +11,10 @@ project(aerial VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Turbidity-based aerial perspective for outdoor mixed reality")
 set(AERIAL_ABI_VERSION 1)
 
+# compile_commands.json in the build tree: bench/kernel_ab.py compiles the render kernels with
+# the very command the build uses (and editors find the include paths).
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
 include(CMakeDependentOption)
 include(FeatureSummary)
 include(GNUInstallDirs)

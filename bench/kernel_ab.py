@@ -10,8 +10,9 @@ kernel's own cost is timed, not the machine's spare memory bandwidth; --full tim
 
 How: the kernel files of REV (core/render/fast_kernels*.{inc,cpp,hpp}, depth_scan.inc) are
 written to a scratch directory that shadows the tree's (-iquote), and fast_kernels_<isa>.cpp is
-compiled twice, old and new, with its namespace renamed; both link against BUILD's
-libaerial_core.a, whose plan, block and tables they share. So REV must differ from the working
+compiled twice, old and new, with its namespace renamed and the build's own command for that
+file (BUILD/compile_commands.json); both link against BUILD's libaerial_core.a, whose plan,
+block and tables they share. So REV must differ from the working
 tree in those kernel files only: anything else under core/ that differs is refused.
 
 Usage: bench/kernel_ab.py REV [--isa avx512|avx2] [--build build] [--repetitions 200] [--full]
@@ -22,8 +23,10 @@ ratio new/old. Exits 1 when the outputs differ (unless --allow-differ), 77 when 
 the instruction set, 2 on a usage or build error.
 """
 import argparse
+import json
 import os
 import re
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -50,12 +53,31 @@ def cpu_has(isa):
     return all(f in flags for f in ISA_FLAGS[isa])
 
 
-def compiler(build):
-    cache = os.path.join(build, "CMakeCache.txt")
-    for line in open(cache):
-        if line.startswith("CMAKE_CXX_COMPILER:"):
-            return line.split("=", 1)[1].strip()
-    raise SystemExit(f"kernel_ab.py: no CMAKE_CXX_COMPILER in {cache}")
+def kernel_flags(build, src):
+    """The build's command for SRC (compile_commands.json, which CMakeLists.txt exports): the
+    compiler, its flags less the source, the output and the dependency-file options, and the
+    directory it runs in."""
+    db = os.path.join(build, "compile_commands.json")
+    if not os.path.exists(db):
+        raise SystemExit(f"kernel_ab.py: no {db} (re-run cmake on {build}: CMakeLists.txt sets "
+                         "CMAKE_EXPORT_COMPILE_COMMANDS)")
+    for entry in json.load(open(db)):
+        if os.path.realpath(entry["file"]) == os.path.realpath(os.path.join(ROOT, src)):
+            argv = entry["arguments"] if "arguments" in entry else shlex.split(entry["command"])
+            flags, skip = [], False
+            for a in argv[1:]:
+                if skip:
+                    skip = False
+                elif a in ("-o", "-MT", "-MF", "-MQ"):
+                    skip = True
+                elif a in ("-c", "-MD", "-MMD") or os.path.realpath(
+                        os.path.join(entry["directory"], a)) == os.path.realpath(
+                        os.path.join(ROOT, src)):
+                    pass
+                else:
+                    flags.append(a)
+            return argv[0], flags, entry["directory"]
+    raise SystemExit(f"kernel_ab.py: {src} is not in {db}")
 
 
 def main():
@@ -88,10 +110,8 @@ def main():
         raise SystemExit(f"kernel_ab.py: {args.rev} differs from the working tree outside the "
                          f"kernel files ({', '.join(others)}); the two builds would not share "
                          f"the library's types")
-    cxx = compiler(args.build)
-    # aerial_core's compile options in CMakeLists.txt (Release): keep the two lists alike
-    flags = ["-std=c++17", "-O3", "-DNDEBUG", "-ffp-contract=off", "-fno-trapping-math",
-             f"-I{ROOT}", f"-I{os.path.join(args.build, 'generated')}"]
+    src = f"core/render/fast_kernels_{args.isa}.cpp"
+    cxx, flags, cwd = kernel_flags(args.build, src)  # exactly the library's build of that file
     with tempfile.TemporaryDirectory() as tmp:
         old = os.path.join(tmp, "old")
         os.makedirs(os.path.join(old, "core", "render"))
@@ -99,7 +119,6 @@ def main():
             if KERNEL_FILE.match(f):
                 with open(os.path.join(old, f), "w") as out:
                     out.write(git("show", f"{args.rev}:{f}"))
-        src = f"core/render/fast_kernels_{args.isa}.cpp"
         jobs = [
             [cxx, *flags, f"-iquote{old}", f"-Dkernels_{args.isa}=kernels_ab_old", "-c",
              os.path.join(old, src), "-o", os.path.join(tmp, "old.o")],
@@ -108,7 +127,7 @@ def main():
             [cxx, *flags, "-c", os.path.join(HERE, "kernel_ab.cpp"), "-o",
              os.path.join(tmp, "main.o")],
         ]
-        procs = [subprocess.Popen(j, stderr=subprocess.PIPE, text=True) for j in jobs]
+        procs = [subprocess.Popen(j, stderr=subprocess.PIPE, text=True, cwd=cwd) for j in jobs]
         for j, p in zip(jobs, procs):
             _, err = p.communicate()
             if p.returncode != 0:

@@ -83,12 +83,15 @@ int main(int argc, char** argv) {
       const int ch = channel_count(pf);
       const std::int64_t stride = std::int64_t{w} * bytes_per_pixel(pf);
       const std::size_t floats = static_cast<std::size_t>(stride * h / 4 + 1);
-      std::vector<float> src(floats), out_old(floats), out_new(floats);
+      // One output buffer for both kernels' timed runs: with two, their placement (pages,
+      // alignment against the input) made identical kernels differ by up to 8 % on full frames.
+      // Each kernel's bytes are compared after the timing, from one more run each.
+      std::vector<float> src(floats), out(floats), out_old(floats);
       const Transfer tr = fmt == 0 ? Transfer::Linear : Transfer::Srgb;
       const ImageView sv{src.data(), w, h, stride, pf, tr};
       ImageView ov = sv, nv = sv;
-      ov.data = out_old.data();
-      nv.data = out_new.data();
+      ov.data = out.data();
+      nv.data = out.data();
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
           for (int c = 0; c < ch; ++c) {
@@ -121,7 +124,11 @@ int main(int argc, char** argv) {
         t_new.push_back(b);
         ratio.push_back(b / a);
       }
-      const bool same = std::memcmp(out_old.data(), out_new.data(), floats * sizeof(float)) == 0;
+      f_old(po, 0, h, block);
+      out_old = out;
+      std::fill(out.begin(), out.end(), 0.0f);
+      f_new(pn, 0, h, block);
+      const bool same = std::memcmp(out_old.data(), out.data(), floats * sizeof(float)) == 0;
       std::sort(t_old.begin(), t_old.end());
       std::sort(t_new.begin(), t_new.end());
       std::sort(ratio.begin(), ratio.end());

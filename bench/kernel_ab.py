@@ -6,7 +6,8 @@ Why: on a shared machine the speed drifts by up to 2x within minutes, so two ben
 two binaries (bench/render_ab.py) cannot resolve a change of a few per cent. Here every repetition
 runs both kernels back to back on the same frame, alternating which goes first, and the ratio is
 the median of the per-pair ratios. The frame is small by default (1920x64: in cache), so the
-kernel's own cost is timed, not the machine's spare memory bandwidth; --full times 1920x1080.
+kernel's own cost is timed, not the machine's spare memory bandwidth; --full times 1920x1080 and
+--size WxH any frame (3840x2160: outputs past the streaming-store threshold).
 
 How: the kernel files of REV (core/render/fast_kernels*.{inc,cpp,hpp}, depth_scan.inc) are
 written to a scratch directory that shadows the tree's (-iquote), and fast_kernels_<isa>.cpp is
@@ -15,7 +16,8 @@ file (BUILD/compile_commands.json); both link against BUILD's libaerial_core.a, 
 block and tables they share. So REV must differ from the working
 tree in those kernel files only: anything else under core/ that differs is refused.
 
-Usage: bench/kernel_ab.py REV [--isa avx512|avx2] [--build build] [--repetitions 200] [--full]
+Usage: bench/kernel_ab.py REV [--isa avx512|avx2] [--build build] [--repetitions 200]
+                              [--full | --size WxH]
                               [--allow-differ]
 Example: bench/kernel_ab.py HEAD            (the uncommitted kernel change against the last commit)
 Prints per format and operation the old and new best time (ns per pixel) and the paired median
@@ -86,10 +88,18 @@ def main():
     ap.add_argument("--isa", choices=sorted(ISA_FLAGS), default="avx512")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--repetitions", type=int, default=200)
-    ap.add_argument("--full", action="store_true", help="1920x1080 instead of 1920x64")
+    size = ap.add_mutually_exclusive_group()
+    size.add_argument("--full", action="store_true", help="1920x1080 instead of 1920x64")
+    size.add_argument("--size", metavar="WxH", help="another frame size, e.g. 3840x2160")
     ap.add_argument("--allow-differ", action="store_true",
                     help="a change meant to change the output bytes")
     args = ap.parse_args()
+    w, h = 1920, 1080 if args.full else 64
+    if args.size:
+        m = re.fullmatch(r"([1-9][0-9]{0,4})x([1-9][0-9]{0,4})", args.size)
+        if not m:
+            ap.error(f"--size {args.size}: expected WxH, e.g. 3840x2160")
+        w, h = int(m.group(1)), int(m.group(2))
     if not cpu_has(args.isa):
         print(f"kernel_ab.py: this CPU has no {args.isa}", file=sys.stderr)
         return 77
@@ -140,10 +150,9 @@ def main():
         if subprocess.run(link).returncode != 0:
             print("kernel_ab.py: link failed", file=sys.stderr)
             return 2
-        h = 1080 if args.full else 64
-        out = subprocess.run([exe, "1920", str(h), str(args.repetitions)], check=True,
+        out = subprocess.run([exe, str(w), str(h), str(args.repetitions)], check=True,
                              capture_output=True, text=True).stdout
-    print(f"{args.isa} kernels, 1920x{h}, one thread, {args.repetitions} paired repetitions; "
+    print(f"{args.isa} kernels, {w}x{h}, one thread, {args.repetitions} paired repetitions; "
           f"old = {args.rev}, new = working tree")
     print("| format | operation | old ns/px (best) | new ns/px (best) | new / old (paired median) "
           "| bytes |")

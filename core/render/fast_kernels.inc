@@ -1014,8 +1014,11 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   constexpr int kScratchPx = kChunk;
   // Large out-of-place outputs are written with streaming stores (no read-for-ownership of lines
   // that are only overwritten): float blocks store them directly, 8-bit blocks render into L1
-  // scratch first (their vector stores overlap and are unaligned) and stream it out.
-  const bool stream = AERIAL_STREAM_STORES && !p.in_place &&
+  // scratch first (their vector stores overlap and are unaligned) and stream it out. Except 8-bit
+  // apply, the cheapest 8-bit kernel and still compute-bound, for which that extra pass over the
+  // block cost more than the reads it saves (bench/RESULTS.md: 3840×2160, paired, 0.96–0.99 of
+  // the time without streaming; remove and transfer gained nothing clear from dropping it).
+  const bool stream = AERIAL_STREAM_STORES && !p.in_place && (kFloat || kOp != RenderOp::Apply) &&
                       static_cast<std::int64_t>(w) * p.src->height * px_bytes >= kStreamBytes;
   for (int y = y_begin; y < y_end; ++y) {
     const unsigned char* srow = p.src->row<const unsigned char>(y);

@@ -623,6 +623,7 @@ void block_u8_fused(const FastParams& q, const std::uint8_t* __restrict in,
 // The vector sRGB encode's tables (srgb_codec.hpp, SrgbEncodePoly) in registers, 16 entries each:
 // every lookup is a single-register permute.
 struct SrgbPolyRegs {
+  static_assert(kSrgbPolyIntervalsLog2 == 4, "one 16-entry register per coefficient");
   __m512 c0, c1, c2, scale;
   explicit SrgbPolyRegs(const SrgbEncodePoly& t)
       : c0(_mm512_load_ps(t.coef[0])),

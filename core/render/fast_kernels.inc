@@ -682,9 +682,6 @@ struct SrgbWord {
   __mmask16 lin;  // lanes below kSrgbPolyLinearBelow
 };
 
-constexpr float kSrgbWordOffset = kSrgbPolyOffset - (32768 + kSrgbPolyGuard);
-constexpr float kSrgbWordLinearOffset = 32768 + kSrgbPolyGuard;
-
 template <EncodeRange kRange>
 [[gnu::always_inline]] inline SrgbWord srgb_word16(const SrgbPolyRegs& t, __m512 r) {
   const __m512 hi = _mm512_castsi512_ps(_mm512_set1_epi32(static_cast<int>(kSrgbEncodeHiBits)));
@@ -886,19 +883,17 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       else
         code[v] = linear_encode16(r[v]);
     }
-    // The linear segment (x < 0.0031308): apply and transfer test once for the step (their
-    // outputs are rarely that dark); remove, whose outputs often clamp to 0, always takes it.
     if (kSrgb) {
+      // The linear segment (x < 0.0031308): apply and transfer test once for the step (their
+      // outputs are rarely that dark); remove, whose outputs often clamp to 0, always takes it.
       if (kOp == RenderOp::Remove ||
           __builtin_expect((word[0].lin | word[1].lin | word[2].lin) != 0, 0))
         for (int v = 0; v < 3; ++v) srgb_word16_linear(word[v]);
       for (int v = 0; v < 3; ++v) code[v] = _mm512_cvtps_epi32(word[v].w);
-    }
-    // Lanes the polynomial left undecided (low 16 bits of the code word < 2G, ≈ 2e-4 of lanes):
-    // one test for the step, on the smallest low half of the three vectors' lanes, then, rarely,
-    // each vector's (a test and a branch per vector made the step up to 4 % slower while the
-    // machine was contended, no slower while it was quiet: bench/RESULTS.md).
-    if (kSrgb) {
+      // Lanes the polynomial left undecided (low 16 bits of the code word < 2G, ≈ 2e-4 of
+      // lanes): one test for the step, on the smallest low half of the three vectors' lanes, then,
+      // rarely, each vector's (a test and a branch per vector made the step up to 4 % slower while
+      // the machine was contended, no slower while it was quiet: bench/RESULTS.md).
       const __m512i low = _mm512_min_epu16(_mm512_min_epu16(code[0], code[1]), code[2]);
       if (__builtin_expect(srgb_undecided16(low) != 0, 0))
         for (int v = 0; v < 3; ++v) {

@@ -41,16 +41,17 @@ const SrgbEncodeTable& srgb_encode_table();
 // interpolant of m^(5/12) on [1 + j/16, 1 + (j + 1)/16): truncation error ≤ max|f‴|/3!·(h/2)³/2²
 // = 4.9e-7 relative, 1.0e-4 codes in the top binade); below it Y = kSrgbPolyLinearScale·x.
 // Coefficients and scales are looked up by single-register permutes (16 entries each) indexed by
-// the float's own bits (32 intervals, read by two-register permutes, erred 8× less but ran
-// slower: bench/RESULTS.md). Y is the code in units of 2^-16 (a power-of-two scaling: the same
-// roundings as in codes), so with w = round(Y) + 2^15 + G,
+// the float's own bits (32 intervals, read by two-register permutes, have an 8× smaller
+// truncation error but ran slower: bench/RESULTS.md). Y is the code in units of 2^-16 (a
+// power-of-two scaling: the same roundings as in codes), so with w = round(Y) + 2^15 + G,
 //   code = w >> 16 (byte 2 of w),
 // which is srgb_encode_u8(x) unless the low 16 bits of w are < 2G, i.e. Y is within
 // G = kSrgbPolyGuard units of a half-integer code: round(Y) errs by ≤ 7.6 units, truncation and
-// float arithmetic together (measured over every float in [kSrgbPolyLinearBelow, 1); with G = 4
-// the test below fails, with G = 8 it holds). Lanes inside the band (2G/2^16 ≈ 2.4e-4 of an
-// image's lanes) take the table encode. A test runs the vector encode over every float in
-// [2^-13, 1) and samples of all others against the table, so the guard is checked, not assumed.
+// float arithmetic together (SrgbEncodePoly.ErrsWithinTheGuardOnEveryFloat measures it over every
+// float in [2^-13, 1) and prints it; with G = 4 the kernels' every-float test fails). Lanes inside
+// the band (2G/2^16 ≈ 2.4e-4 of an image's lanes) take the table encode. A test runs the vector
+// encode over every float in [2^-13, 1) and samples of all others against the table, so the guard
+// is checked, not assumed.
 constexpr int kSrgbPolyIntervalsLog2 = 4;  // intervals of m per binade: 16
 struct SrgbEncodePoly {
   alignas(64) float coef[3][16];  // coef[k][j]: the m^k coefficient of P_j
@@ -60,6 +61,10 @@ constexpr float kSrgbPolyOffset = static_cast<float>(65536.0 * 255.0 * kSrgbOffs
 constexpr float kSrgbPolyLinearScale = static_cast<float>(65536.0 * 255.0 * kSrgbLinearSlope);
 constexpr float kSrgbPolyLinearBelow = static_cast<float>(kSrgbLinearBelow);
 constexpr int kSrgbPolyGuard = 8;  // G, in units of 2^-16 codes
+// The code word w = Y + 2^15 + G in one rounding: the offsets the polynomial (w = scale·P − this)
+// and the linear segment (w = kSrgbPolyLinearScale·x + this) subtract and add.
+constexpr float kSrgbWordOffset = kSrgbPolyOffset - (32768 + kSrgbPolyGuard);
+constexpr float kSrgbWordLinearOffset = 32768 + kSrgbPolyGuard;
 
 const SrgbEncodePoly& srgb_encode_poly();
 

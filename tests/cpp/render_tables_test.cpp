@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -86,6 +88,40 @@ TEST(SrgbEncodeFast, RandomAndSpecialValues) {
 TEST(SrgbEncodeFast, RoundTripsEveryCode) {
   const auto& dec = srgb_decode_table();
   for (int c = 0; c < 256; ++c) EXPECT_EQ(srgb_encode_fast(srgb_encode_table(), dec[c]), c);
+}
+
+// The AVX-512 encode's code word (fast_kernels.inc, srgb_word16 and srgb_word16_linear), lane by
+// lane in scalar IEEE arithmetic (fmaf rounds once, like the vector FMAs), against its exact value
+// 2^16·255·encode(x) + 2^15 + G on every float in [2^-13, 1). Its decided lanes are right only if
+// the rounded word errs by less than the guard G; the margin is printed (srgb_codec.hpp quotes it).
+// Runs on any CPU, so the guard is checked where the AVX-512 kernels cannot run.
+TEST(SrgbEncodePoly, ErrsWithinTheGuardOnEveryFloat) {
+  const SrgbEncodePoly& t = srgb_encode_poly();
+  std::uint32_t linear_below;
+  std::memcpy(&linear_below, &kSrgbPolyLinearBelow, 4);
+  double worst = 0.0;
+  float worst_at = 0.0f;
+  for (std::uint32_t bits = kSrgbEncodeLoBits; bits < 0x3F800000u; ++bits) {
+    float x, m;
+    std::memcpy(&x, &bits, 4);
+    const std::uint32_t mbits = (bits & 0x007FFFFFu) | 0x3F800000u;
+    std::memcpy(&m, &mbits, 4);
+    const int j = static_cast<int>(bits >> (23 - kSrgbPolyIntervalsLog2)) & 15;
+    const int e = static_cast<int>(bits >> 23) & 15;
+    const float w =
+        bits < linear_below
+            ? std::fmaf(x, kSrgbPolyLinearScale, kSrgbWordLinearOffset)
+            : std::fmaf(std::fmaf(std::fmaf(t.coef[2][j], m, t.coef[1][j]), m, t.coef[0][j]),
+                        t.scale[e], -kSrgbWordOffset);
+    const double exact = 65536.0 * 255.0 * srgb_encode(x) + 32768 + kSrgbPolyGuard;
+    const double err = std::fabs(std::nearbyint(static_cast<double>(w)) - exact);  // cvtps2dq
+    if (err > worst) worst = err, worst_at = x;
+  }
+  std::printf(
+      "sRGB encode polynomial: the code word errs by at most %.2f units of 2^-16 codes "
+      "(at x = %.9g); guard %d\n",
+      worst, worst_at, kSrgbPolyGuard);
+  EXPECT_LT(worst, kSrgbPolyGuard);
 }
 
 // A synthetic, deliberately non-physical Γ: two exponentials per channel with different weights.

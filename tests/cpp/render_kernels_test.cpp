@@ -289,7 +289,7 @@ TEST(RenderKernels, ReferenceIsTheDocumentedUpdate) {
 // likewise, and on [2^-13, 1) also against 255·v rounded to nearest.
 TEST(RenderKernels, EightBitEncodeMatchesTheReferenceOnEveryFloat) {
   constexpr std::uint32_t kLo = 0x39000000u, kHi = 0x3F800000u;  // 2^-13, 1
-  constexpr double kLinearRoundingSlack = 0x1p-15;               // codes
+  constexpr double kLinearRoundingSlack = 0x1p-16;               // codes
   constexpr std::size_t kChunkFloats = std::size_t{1} << 20;
   std::vector<float> in(kChunkFloats);
   std::vector<std::uint8_t> got(kChunkFloats), want(kChunkFloats);
@@ -314,7 +314,7 @@ TEST(RenderKernels, EightBitEncodeMatchesTheReferenceOnEveryFloat) {
             first_bad = static_cast<std::uint32_t>(b0 + i);
         // The linear encode is also held against what it means, independently of how any set
         // computes it (the reference's own is linear_encode_u8): the nearest code to 255·v, up to
-        // the two float roundings of v·255 + 0.5 (each ≤ 2^-16 below 256).
+        // the two float roundings of v·255 + 0.5 (each ≤ half an ulp, 2^-17, below 256).
         if (t == Transfer::Linear)
           for (std::size_t i = 0; i < n; ++i)
             if (std::fabs(got[i] - 255.0 * in[i]) > 0.5 + kLinearRoundingSlack && mismatches++ == 0)

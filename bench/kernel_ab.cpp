@@ -10,17 +10,20 @@
 // every pixel processed, one thread, out of place. The kernel is called directly on a plan (no
 // depth scan), so only the kernel is timed.
 //
-// Usage: kernel_ab WIDTH HEIGHT REPETITIONS  → one line per format and operation:
+// Usage: kernel_ab WIDTH HEIGHT REPETITIONS ISA  → one line per format and operation:
 //   fmt op old_min_ns_per_px new_min_ns_per_px paired_median_ratio outputs(same|DIFFER)
+// Exits 77 when this CPU cannot run ISA (not in available_render_isas()).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "bench/bench_frames.hpp"
 #include "core/common/context.hpp"
+#include "core/render/kernel_dispatch.hpp"
 #include "core/render/render_cache.hpp"
 #include "core/render/render_image.hpp"
 #include "core/render/render_plan.hpp"
@@ -47,9 +50,14 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: kernel_ab WIDTH HEIGHT REPETITIONS\n");
+  if (argc != 5) {
+    std::fprintf(stderr, "usage: kernel_ab WIDTH HEIGHT REPETITIONS ISA\n");
     return 2;
+  }
+  const std::vector<std::string> isas = available_render_isas();
+  if (std::find(isas.begin(), isas.end(), argv[4]) == isas.end()) {
+    std::fprintf(stderr, "kernel_ab: this CPU has no %s\n", argv[4]);
+    return 77;
   }
   const int w = std::atoi(argv[1]), h = std::atoi(argv[2]), reps = std::atoi(argv[3]);
   if (w < 16 || h < 1 || reps < 1) {

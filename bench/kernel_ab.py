@@ -38,21 +38,12 @@ ROOT = os.path.dirname(HERE)
 KERNEL_FILE = re.compile(r"^core/render/(fast_kernels[^/]*\.(inc|cpp|hpp)|depth_scan\.inc)$")
 FORMATS = ["RGB32F", "RGB8", "RGBA8", "BGR8"]
 OPS = ["apply", "remove", "transfer"]
-ISA_FLAGS = {"avx512": ["avx512f", "avx512bw", "avx512dq", "avx512vl", "avx512vbmi"],
-             "avx2": ["avx2", "fma"]}
+ISAS = ["avx512", "avx2"]
 
 
 def git(*args):
     return subprocess.run(["git", "-C", ROOT, *args], check=True, capture_output=True,
                           text=True).stdout
-
-
-def cpu_has(isa):
-    try:
-        flags = open("/proc/cpuinfo").read().split()
-    except OSError:
-        return False
-    return all(f in flags for f in ISA_FLAGS[isa])
 
 
 def kernel_flags(build, src):
@@ -63,29 +54,28 @@ def kernel_flags(build, src):
     if not os.path.exists(db):
         raise SystemExit(f"kernel_ab.py: no {db} (re-run cmake on {build}: CMakeLists.txt sets "
                          "CMAKE_EXPORT_COMPILE_COMMANDS)")
+    target = os.path.realpath(os.path.join(ROOT, src))
     for entry in json.load(open(db)):
-        if os.path.realpath(entry["file"]) == os.path.realpath(os.path.join(ROOT, src)):
-            argv = entry["arguments"] if "arguments" in entry else shlex.split(entry["command"])
-            flags, skip = [], False
-            for a in argv[1:]:
-                if skip:
-                    skip = False
-                elif a in ("-o", "-MT", "-MF", "-MQ"):
-                    skip = True
-                elif a in ("-c", "-MD", "-MMD") or os.path.realpath(
-                        os.path.join(entry["directory"], a)) == os.path.realpath(
-                        os.path.join(ROOT, src)):
-                    pass
-                else:
-                    flags.append(a)
-            return argv[0], flags, entry["directory"]
+        cwd = entry["directory"]
+        if os.path.realpath(os.path.join(cwd, entry["file"])) != target:
+            continue
+        argv = entry["arguments"] if "arguments" in entry else shlex.split(entry["command"])
+        flags, skip = [], False
+        for a in argv[1:]:
+            if skip:
+                skip = False
+            elif a in ("-o", "-MT", "-MF", "-MQ"):
+                skip = True
+            elif a not in ("-c", "-MD", "-MMD") and os.path.realpath(os.path.join(cwd, a)) != target:
+                flags.append(a)
+        return argv[0], flags, cwd
     raise SystemExit(f"kernel_ab.py: {src} is not in {db}")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("rev", help="the older revision (git rev), e.g. HEAD")
-    ap.add_argument("--isa", choices=sorted(ISA_FLAGS), default="avx512")
+    ap.add_argument("--isa", choices=ISAS, default="avx512")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--repetitions", type=int, default=200)
     size = ap.add_mutually_exclusive_group()
@@ -100,9 +90,6 @@ def main():
         if not m:
             ap.error(f"--size {args.size}: expected WxH, e.g. 3840x2160")
         w, h = int(m.group(1)), int(m.group(2))
-    if not cpu_has(args.isa):
-        print(f"kernel_ab.py: this CPU has no {args.isa}", file=sys.stderr)
-        return 77
     try:
         in_git = subprocess.run(["git", "-C", ROOT, "rev-parse", "--git-dir"],
                                 capture_output=True, text=True).returncode == 0
@@ -150,8 +137,12 @@ def main():
         if subprocess.run(link).returncode != 0:
             print("kernel_ab.py: link failed", file=sys.stderr)
             return 2
-        out = subprocess.run([exe, str(w), str(h), str(args.repetitions)], check=True,
-                             capture_output=True, text=True).stdout
+        run = subprocess.run([exe, str(w), str(h), str(args.repetitions), args.isa],
+                             capture_output=True, text=True)
+        if run.returncode != 0:
+            print(run.stderr, end="", file=sys.stderr)
+            return run.returncode  # 77: this CPU lacks the instruction set
+        out = run.stdout
     print(f"{args.isa} kernels, {w}x{h}, one thread, {args.repetitions} paired repetitions; "
           f"old = {args.rev}, new = working tree")
     print("| format | operation | old ns/px (best) | new ns/px (best) | new / old (paired median) "

@@ -54,8 +54,8 @@ const SrgbEncodeTable& srgb_encode_table();
 // is checked, not assumed.
 constexpr int kSrgbPolyIntervalsLog2 = 4;  // intervals of m per binade: 16
 struct SrgbEncodePoly {
-  alignas(64) float coef[3][16];  // coef[k][j]: the m^k coefficient of P_j
-  alignas(64) float scale[16];    // indexed by the low 4 bits of the biased exponent (114…126)
+  alignas(64) float coef[3][1 << kSrgbPolyIntervalsLog2];  // coef[k][j]: m^k's coefficient in P_j
+  alignas(64) float scale[16];  // indexed by the low 4 bits of the biased exponent (114…126)
 };
 constexpr float kSrgbPolyOffset = static_cast<float>(65536.0 * 255.0 * kSrgbOffset);
 constexpr float kSrgbPolyLinearScale = static_cast<float>(65536.0 * 255.0 * kSrgbLinearSlope);

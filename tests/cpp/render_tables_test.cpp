@@ -106,7 +106,8 @@ TEST(SrgbEncodePoly, ErrsWithinTheGuardOnEveryFloat) {
     std::memcpy(&x, &bits, 4);
     const std::uint32_t mbits = (bits & 0x007FFFFFu) | 0x3F800000u;
     std::memcpy(&m, &mbits, 4);
-    const int j = static_cast<int>(bits >> (23 - kSrgbPolyIntervalsLog2)) & 15;
+    const int j = static_cast<int>(bits >> (23 - kSrgbPolyIntervalsLog2)) &
+                  ((1 << kSrgbPolyIntervalsLog2) - 1);
     const int e = static_cast<int>(bits >> 23) & 15;
     const float w =
         bits < linear_below

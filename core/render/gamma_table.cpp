@@ -40,6 +40,9 @@ GammaTable::GammaTable(const GammaFunction& gamma) {
     }
   }
   std::copy_n(knots_.begin() + 4 * (knots - 1), 4, knots_.begin() + 4 * knots);  // j + 1 at hi
+  for (int j = 0; j + 1 < knots; ++j)
+    for (int c = 0; c < 3; ++c)
+      if (knots_[4 * (j + 1) + c] > knots_[4 * j + c]) non_increasing_ = false;
 }
 
 }  // namespace aerial

@@ -43,6 +43,10 @@ class GammaTable {
     return b;
   }
   static constexpr int kShift = 23 - kKnotsPerOctaveLog2;
+  // Whether every channel's knots are non-increasing in distance (true of Eq. 17; the
+  // constructor does not require it). Then Γ interpolated anywhere past knot j is ≤ knot j's
+  // (lo + f·(hi − lo) with hi ≤ lo rounds to ≤ lo), which kernels use to bound a block's Γ.
+  bool non_increasing() const { return non_increasing_; }
 
   // Interpolated Γ_r, Γ_g, Γ_b at distance s (any float ≥ 0, +inf allowed; NaN gives Γ(lo)).
   inline void lookup(float s, float* gamma_rgb) const {
@@ -64,6 +68,7 @@ class GammaTable {
   std::vector<float> knots_;  // (Γ_r, Γ_g, Γ_b, 0) per knot, plus one duplicate past the end
   float lo_ = 1.0f, hi_ = 1.0f;
   std::uint32_t lo_bits_ = 0;
+  bool non_increasing_ = true;
 };
 
 }  // namespace aerial

@@ -190,6 +190,24 @@ TEST(GammaTable, RangeCoversTheHaze) {
   EXPECT_LT(table.knot_count(), 4096);  // stays a few tens of KB
 }
 
+// The flag the 8-bit apply kernels bound a block's Γ with: set for Eq. 17 (physical and
+// synthetic), cleared by one knot that rises.
+TEST(GammaTable, NonIncreasingIsDetected) {
+  EXPECT_TRUE(GammaTable(synthetic_gamma()).non_increasing());
+  const Context ctx(5.0, 1);
+  Atmosphere a;
+  a.turbidity = 4.36;
+  const AttenuationModel model(ctx.response(), a);
+  EXPECT_TRUE(GammaTable([&](double s) { return model.gamma(s); }).non_increasing());
+  const auto g = synthetic_gamma();
+  const GammaTable bumped([&](double s) {
+    auto v = g(s);
+    if (s > 900.0 && s < 1000.0) v[1] = std::min(1.0, v[1] * 1.5);  // a rise in green only
+    return v;
+  });
+  EXPECT_FALSE(bumped.non_increasing());
+}
+
 TEST(RenderAtmosphere, SkipDistanceIsTheHazeThreshold) {
   const auto a = make_render_atmosphere(synthetic_gamma());
   const auto below = synthetic_gamma()(a->skip_distance_m);

@@ -28,7 +28,34 @@ struct FastParams {
   // vectors of up to 16 lanes; 1 in the · lanes.
   alignas(64) float ratio_lanes[16];
   float floor, inverse_floor;
+  // sRGB apply: blocks whose nearest processed pixel's j1 is ≥ this encode no value in the
+  // linear segment (apply_linear_free_j1); UINT32_MAX if none.
+  std::uint32_t linear_free_j1;
 };
+
+// The smallest j1 (4 × knot index) from which no value an sRGB apply block encodes can fall in
+// the linear segment, when its nearest processed pixel has that j1 or more; UINT32_MAX if none.
+// Every lane's r = I·K + C0 ≥ C0 = B − A·K (I ≥ 0, K ≥ 0, A ≥ 0; float rounding is monotone), and
+// with the table non-increasing (GammaTable::non_increasing) K ≤ the nearest pixel's knot, so
+// C0 ≥ B − A·knot, computed here with the kernel's own float operations; that bound only grows
+// with the knot index.
+inline std::uint32_t apply_linear_free_j1(const FastParams& q, bool non_increasing, int knots) {
+  if (!non_increasing) return ~0u;
+  for (int l = 0; l < 3; ++l)
+    if (!(q.a[l] >= 0.0f)) return ~0u;
+  auto free = [&](int j) {
+    for (int l = 0; l < 3; ++l)
+      if (!(q.b[l] - q.a[l] * q.knots1[4 * j + q.tc[l]] >= kSrgbPolyLinearBelow)) return false;
+    return true;
+  };
+  if (!free(knots - 1)) return ~0u;
+  int lo = -1, hi = knots - 1;  // free(hi), !free(lo) (lo = −1: none tested)
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    (free(mid) ? hi : lo) = mid;
+  }
+  return static_cast<std::uint32_t>(4 * hi);
+}
 
 // Float images: one pixel per step with 4-lane vectors (GCC/Clang vector extensions, any target):
 // both knots of a pixel's Γ are one 16-byte load each (r, g, b, 0), instead of six gathers.
@@ -42,11 +69,13 @@ typedef std::uint32_t V4u __attribute__((vector_size(16)));
 // Passes A and B, shared by the float and 8-bit blocks (inlined into each SIMD clone).
 // Pass A (vectorised): per pixel the process flag and, per table, the knot index and weight.
 // Returns how many pixels of the block are processed, so blocks where all are (or none is) skip
-// the per-lane keep logic.
-template <RenderOp kOp, bool kMask, typename T>
+// the per-lane keep logic. kNearest: *nearest_j1 = the smallest j1 of a processed pixel (that of
+// the nearest one; UINT32_MAX when none is).
+template <RenderOp kOp, bool kMask, typename T, bool kNearest = false>
 [[gnu::always_inline]] inline int pass_a(const FastParams& q, const std::uint32_t* __restrict d,
                                          const std::uint8_t* __restrict m, const T* __restrict in,
-                                         int n, int lanes_per_px, Block& blk) {
+                                         int n, int lanes_per_px, Block& blk,
+                                         std::uint32_t* nearest_j1 = nullptr) {
   // The next block's pixels and depths are requested now, while this one computes.
   for (int o = 0; o < lanes_per_px * n; o += 64 / static_cast<int>(sizeof(T)))  // a line each
     __builtin_prefetch(in + lanes_per_px * n + o);
@@ -58,7 +87,7 @@ template <RenderOp kOp, bool kMask, typename T>
   float* __restrict f2 = blk.f2;
   constexpr std::uint32_t kFrac = (1u << GammaTable::kShift) - 1;
   constexpr float kScale = 1.0f / (1u << GammaTable::kShift);
-  std::uint32_t count = 0;
+  std::uint32_t count = 0, c_min = ~0u;
   for (int i = 0; i < n; ++i) {
     const std::uint32_t s = d[i];
     std::uint32_t on = (s > q.skip_bits) & (s < kInfBits);
@@ -67,6 +96,10 @@ template <RenderOp kOp, bool kMask, typename T>
     need[i] = 0u - on;
     std::uint32_t c = s > q.lo1 ? s : q.lo1;
     c = (c < q.hi1 ? c : q.hi1) - q.lo1;
+    if (kNearest) {
+      const std::uint32_t c_on = c | (on - 1u);  // ~0 where not processed
+      c_min = c_on < c_min ? c_on : c_min;
+    }
     j1[i] = (c >> GammaTable::kShift) * 4;
     f1[i] = static_cast<float>(static_cast<int>(c & kFrac)) * kScale;
     if (kOp == RenderOp::Transfer) {
@@ -76,6 +109,7 @@ template <RenderOp kOp, bool kMask, typename T>
       f2[i] = static_cast<float>(static_cast<int>(c2 & kFrac)) * kScale;
     }
   }
+  if (kNearest) *nearest_j1 = c_min == ~0u ? ~0u : (c_min >> GammaTable::kShift) * 4;
   return static_cast<int>(count);
 }
 
@@ -796,6 +830,58 @@ template <RenderOp kOp, bool kBgr>
   return out;
 }
 
+// A step's output bytes from its 48 codes (byte 2 of each lane of three vectors): byte 2 of the
+// lanes in order by two two-vector byte permutes; RGBA8's alpha bytes from the input; with
+// kBlend, the input's bytes where pixels are left alone (blk.need).
+template <int kC>
+struct U8Bytes {
+  static constexpr __mmask64 step = kC == 4 ? ~__mmask64{0} : (__mmask64{1} << 48) - 1;
+  __m512i pick01, pick2, spread;
+  U8Bytes() {
+    // Byte 2 of lanes 0–15 of the first vector and of the second (colour lanes 0–31), then the
+    // step's bytes: colour lane j < 32 from those, j ≥ 32 from byte 2 of the third vector's lane
+    // j − 32 (RGBA8: the colour lane of byte 4p + c is 3p + c; alpha bytes come later).
+    static constexpr std::array<std::array<std::uint8_t, 64>, 2> kPick = [] {
+      std::array<std::array<std::uint8_t, 64>, 2> a{};
+      for (int k = 0; k < 64; ++k) {
+        a[0][k] = static_cast<std::uint8_t>(k < 16   ? 4 * k + 2
+                                            : k < 32 ? 64 + 4 * (k - 16) + 2
+                                                     : 0);
+        const int j = kC == 4 ? (k % 4 == 3 ? 0 : 3 * (k / 4) + k % 4) : k;  // colour lane
+        a[1][k] = static_cast<std::uint8_t>(j < 32 ? j : j < 48 ? 64 + 4 * (j - 32) + 2 : 0);
+      }
+      return a;
+    }();
+    // Byte l (< 16·kC) of a step's pixels: pixel l / kC's need byte.
+    static constexpr std::array<std::uint8_t, 64> kSpread = [] {
+      std::array<std::uint8_t, 64> a{};
+      for (int l = 0; l < 64; ++l) a[l] = static_cast<std::uint8_t>(l < 16 * kC ? l / kC : 0);
+      return a;
+    }();
+    pick01 = _mm512_loadu_si512(reinterpret_cast<const void*>(kPick[0].data()));
+    pick2 = _mm512_loadu_si512(reinterpret_cast<const void*>(kPick[1].data()));
+    spread = _mm512_loadu_si512(reinterpret_cast<const void*>(kSpread.data()));
+  }
+  // The bytes of the step at pixel i (need from blk).
+  template <bool kBlend>
+  [[gnu::always_inline]] __m512i bytes(const __m512i code[3], __m512i raw, const Block& blk,
+                                       int i) const {
+    constexpr __mmask64 kAlpha = 0x8888888888888888ull;  // RGBA8's alpha bytes
+    __m512i b = _mm512_permutex2var_epi8(_mm512_permutex2var_epi8(code[0], pick01, code[1]), pick2,
+                                         code[2]);
+    if (kC == 4) b = _mm512_mask_blend_epi8(kAlpha, b, raw);
+    if (kBlend) {
+      // need (0 or ~0 per pixel) → one byte per pixel → one mask bit per lane.
+      const __m128i need8 =
+          _mm512_cvtepi32_epi8(_mm512_loadu_si512(reinterpret_cast<const void*>(blk.need + i)));
+      const __mmask64 on =
+          _mm512_movepi8_mask(_mm512_permutexvar_epi8(spread, _mm512_castsi128_si512(need8)));
+      b = _mm512_mask_blend_epi8(on, raw, b);
+    }
+    return b;
+  }
+};
+
 // 8-bit blocks (RGB8, BGR8, RGBA8), passes B and C fused, 16 pixels per step: their 48 colour
 // lanes as three 16-lane vectors, decoded in registers (decode48; RGBA8's alpha bytes dropped by
 // the same permute), no gather: K of four pixels (r, g, b, ·) to a vector (k_quad), packed like
@@ -803,10 +889,17 @@ template <RenderOp kOp, bool kBgr>
 // codes gathered into the pixels' bytes by two byte permutes (RGBA8: alpha bytes from the input),
 // blended with the input's bytes where pixels are left alone (kBlend), and stored at once. The last
 // < 16 pixels go through pass_b + pass_c_u8.
-template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange>
-void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
-                     std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
-                     const SrgbEncodeTable& table) {
+// kDeferred (sRGB apply on blocks where no value to encode falls in the linear segment,
+// block_u8_pick): no test of the linear segment, and no branch for the lanes the polynomial leaves
+// undecided: each step's undecided lanes go to blk.redo and its values to blk.redo_values, and
+// u8_finish_steps encodes the ≈ 1 % of steps with any exactly after the loop. (The test and
+// branch per step cost ~5–8 %, the linear segment's test ~4 %: bench/RESULTS.md.)
+template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange,
+          bool kDeferred = false>
+[[gnu::noinline]] void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
+                                       std::uint8_t* __restrict out, int n, Block& blk,
+                                       const float* __restrict dec, const SrgbEncodeTable& table) {
+  static_assert(!kDeferred || (kSrgb && kOp == RenderOp::Apply), "deferred: sRGB apply only");
   const SrgbPolyRegs poly(srgb_encode_poly());
   const DecodeRegs planes(decode_planes<kSrgb>());
   const std::uint32_t* __restrict enc = table.entry;
@@ -826,12 +919,6 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       }
     return a;
   }();
-  // Byte l (< 16·kC) of a step's pixels: pixel l / kC's need byte.
-  static constexpr std::array<std::uint8_t, 64> kSpread = [] {
-    std::array<std::uint8_t, 64> a{};
-    for (int l = 0; l < 64; ++l) a[l] = static_cast<std::uint8_t>(l < 16 * kC ? l / kC : 0);
-    return a;
-  }();
   static constexpr std::array<std::uint8_t, 64> kDecodeSpread = decode_spread<kC>();
   const __m512i dspread = _mm512_loadu_si512(reinterpret_cast<const void*>(kDecodeSpread.data()));
   __m512i pack[3];
@@ -841,22 +928,7 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     av[v] = _mm512_load_ps(q.a_packed + 16 * v);
     bv[v] = _mm512_load_ps(q.b_packed + 16 * v);
   }
-  const __m512i spread = _mm512_loadu_si512(reinterpret_cast<const void*>(kSpread.data()));
-  // Byte 2 of lanes 0–15 of the first vector and of the second (colour lanes 0–31), then the
-  // step's bytes: colour lane j < 32 from those, j ≥ 32 from byte 2 of the third vector's lane
-  // j − 32 (RGBA8: the colour lane of byte 4p + c is 3p + c; alpha bytes come later).
-  static constexpr std::array<std::array<std::uint8_t, 64>, 2> kPick = [] {
-    std::array<std::array<std::uint8_t, 64>, 2> a{};
-    for (int k = 0; k < 64; ++k) {
-      a[0][k] = static_cast<std::uint8_t>(k < 16 ? 4 * k + 2 : k < 32 ? 64 + 4 * (k - 16) + 2 : 0);
-      const int j = kC == 4 ? (k % 4 == 3 ? 0 : 3 * (k / 4) + k % 4) : k;  // colour lane
-      a[1][k] = static_cast<std::uint8_t>(j < 32 ? j : j < 48 ? 64 + 4 * (j - 32) + 2 : 0);
-    }
-    return a;
-  }();
-  constexpr __mmask64 kAlpha = 0x8888888888888888ull;  // RGBA8's alpha bytes
-  const __m512i pick01 = _mm512_loadu_si512(reinterpret_cast<const void*>(kPick[0].data()));
-  const __m512i pick2 = _mm512_loadu_si512(reinterpret_cast<const void*>(kPick[1].data()));
+  const U8Bytes<kC> bytes_of;
   constexpr __mmask64 k48 = (__mmask64{1} << 48) - 1;
   int i = 0;
   for (; i + 16 <= n; i += 16) {
@@ -878,6 +950,7 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       const __m512 k = _mm512_permutex2var_ps(quad[v], pack[v], quad[v + 1]);
       const __m512 c0 = _mm512_sub_ps(bv[v], _mm512_mul_ps(av[v], k));
       r[v] = _mm512_add_ps(_mm512_mul_ps(decoded[v], k), c0);
+      if (kDeferred) _mm512_store_ps(blk.redo_values + 3 * i + 16 * v, r[v]);
       if (kSrgb)
         word[v] = srgb_word16<kRange>(poly, r[v]);
       else
@@ -886,8 +959,8 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     if (kSrgb) {
       // The linear segment (x < 0.0031308): apply and transfer test once for the step (their
       // outputs are rarely that dark); remove, whose outputs often clamp to 0, always takes it.
-      if (kOp == RenderOp::Remove ||
-          __builtin_expect((word[0].lin | word[1].lin | word[2].lin) != 0, 0))
+      if (!kDeferred && (kOp == RenderOp::Remove ||
+                         __builtin_expect((word[0].lin | word[1].lin | word[2].lin) != 0, 0)))
         for (int v = 0; v < 3; ++v) srgb_word16_linear(word[v]);
       for (int v = 0; v < 3; ++v) code[v] = _mm512_cvtps_epi32(word[v].w);
       // Lanes the polynomial left undecided (low 16 bits of the code word < 2G, ≈ 2e-4 of
@@ -895,24 +968,15 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
       // rarely, each vector's (a test and a branch per vector made the step up to 4 % slower while
       // the machine was contended, no slower while it was quiet: bench/RESULTS.md).
       const __m512i low = _mm512_min_epu16(_mm512_min_epu16(code[0], code[1]), code[2]);
-      if (__builtin_expect(srgb_undecided16(low) != 0, 0))
+      if (kDeferred)
+        blk.redo[i / 16] = srgb_undecided16(low);
+      else if (__builtin_expect(srgb_undecided16(low) != 0, 0))
         for (int v = 0; v < 3; ++v) {
           const __mmask16 undecided = srgb_undecided16(code[v]);
           if (undecided != 0) code[v] = srgb_encode16_resolve(enc, code[v], r[v], undecided);
         }
     }
-    // Byte 2 of the 48 lanes, in order: two two-vector byte permutes.
-    __m512i bytes = _mm512_permutex2var_epi8(_mm512_permutex2var_epi8(code[0], pick01, code[1]),
-                                             pick2, code[2]);
-    if (kC == 4) bytes = _mm512_mask_blend_epi8(kAlpha, bytes, raw);
-    if (kBlend) {
-      // need (0 or ~0 per pixel) → one byte per pixel → one mask bit per lane.
-      const __m128i need8 =
-          _mm512_cvtepi32_epi8(_mm512_loadu_si512(reinterpret_cast<const void*>(blk.need + i)));
-      const __mmask64 on =
-          _mm512_movepi8_mask(_mm512_permutexvar_epi8(spread, _mm512_castsi128_si512(need8)));
-      bytes = _mm512_mask_blend_epi8(on, raw, bytes);
-    }
+    const __m512i bytes = bytes_of.template bytes<kBlend>(code, raw, blk, i);
     // RGB: 64-byte stores whose last 16 bytes the next step overwrites; the block's last step
     // stores its 48 bytes only (masked stores are slower on some CPUs).
     if (kC == 4 || i + 32 <= n)
@@ -920,20 +984,73 @@ void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
     else
       _mm512_mask_storeu_epi8(out + kC * i, k48, bytes);
   }
+  // (kDeferred: block_u8_deferred, after the steps are finished: the tail moves blk's pass A
+  // results, blk.need included.)
+  if (!kDeferred && i < n) block_u8_tail<kOp, kC, kSrgb, kBgr>(q, in, out, i, n, blk, dec, table);
+}
+
+// The lanes a kDeferred block_u8_avx512 block left undecided (blk.redo: per step, the lanes l for
+// which one of its three vectors' lane l is), encoded exactly from their values
+// (blk.redo_values) one by one (srgb_encode_fast, the reference's encode: what
+// srgb_encode16_resolve gives) and their bytes stored again. Not inlined (rare).
+template <int kC, bool kBlend>
+[[gnu::noinline]] void u8_finish_steps(std::uint8_t* __restrict out, int n, const Block& blk,
+                                       const SrgbEncodeTable& table) {
+  for (int s = 0; s < n / 16; ++s) {
+    for (unsigned lanes = blk.redo[s]; lanes != 0; lanes &= lanes - 1) {
+      const int l = __builtin_ctz(lanes);
+      for (int v = 0; v < 3; ++v) {
+        const int j = 16 * v + l, p = 16 * s + j / 3;  // colour lane j of the step, its pixel
+        if (kBlend && blk.need[p] == 0) continue;
+        out[kC * p + j % 3] = srgb_encode_fast(table, blk.redo_values[48 * s + j]);
+      }
+    }
+  }
+}
+
+// block_u8_avx512, kDeferred, then the steps it left.
+template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange>
+void block_u8_deferred(const FastParams& q, const std::uint8_t* __restrict in,
+                       std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
+                       const SrgbEncodeTable& table) {
+  // The finish runs unconditionally: a branch on whether any step was noted resolves only
+  // after the loop's last step and mispredicts for ~13 % of blocks; the finish's per-step tests
+  // read notes stored long before (~1 % faster: bench/RESULTS.md).
+  block_u8_avx512<kOp, kC, kSrgb, kBgr, kBlend, kRange, true>(q, in, out, n, blk, dec, table);
+  u8_finish_steps<kC, kBlend>(out, n, blk, table);
+  const int i = n & ~15;  // the vector loop's end
   if (i < n) block_u8_tail<kOp, kC, kSrgb, kBgr>(q, in, out, i, n, blk, dec, table);
 }
 #endif
 
 #if defined(AERIAL_KERNEL_AVX512)
-// block_u8_avx512 with what is known of the block: whether every pixel is processed, and the
-// range of the values to encode.
+// block_u8_avx512 with what is known of the block: whether every pixel is processed, the range
+// of the values to encode and, for sRGB apply, whether any can fall in the linear segment
+// (FastParams::linear_free_j1).
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr>
 void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
-                   std::uint8_t* __restrict out, int n, int count, Block& blk,
-                   const float* __restrict dec, const SrgbEncodeTable& enc) {
+                   std::uint8_t* __restrict out, int n, int count, std::uint32_t nearest_j1,
+                   Block& blk, const float* __restrict dec, const SrgbEncodeTable& enc) {
   constexpr EncodeRange kR = kOp == RenderOp::Apply ? EncodeRange::NonNegative : EncodeRange::Any;
   const bool up_to_one =
       kOp == RenderOp::Apply && q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f;
+  if constexpr (kOp == RenderOp::Apply && kSrgb) {
+    if (nearest_j1 != ~0u && nearest_j1 >= q.linear_free_j1) {
+      constexpr EncodeRange kU = EncodeRange::UpToOne;
+      if (count == n) {
+        if (up_to_one)
+          block_u8_deferred<kOp, kC, kSrgb, kBgr, false, kU>(q, in, out, n, blk, dec, enc);
+        else
+          block_u8_deferred<kOp, kC, kSrgb, kBgr, false, kR>(q, in, out, n, blk, dec, enc);
+      } else {
+        if (up_to_one)
+          block_u8_deferred<kOp, kC, kSrgb, kBgr, true, kU>(q, in, out, n, blk, dec, enc);
+        else
+          block_u8_deferred<kOp, kC, kSrgb, kBgr, true, kR>(q, in, out, n, blk, dec, enc);
+      }
+      return;
+    }
+  }
   if (count == n) {
     if (up_to_one)
       block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne>(q, in, out, n, blk, dec,
@@ -957,7 +1074,14 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
               const std::uint8_t* __restrict m, const std::uint8_t* __restrict in,
               std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
               const SrgbEncodeTable& enc) {
-  const int count = pass_a<kOp, kMask>(q, d, m, in, n, kC, blk);
+#if defined(AERIAL_KERNEL_AVX512)
+  constexpr bool kNearest = kOp == RenderOp::Apply && kSrgb;
+#else
+  constexpr bool kNearest = false;
+#endif
+  std::uint32_t nearest_j1 = ~0u;
+  const int count =
+      pass_a<kOp, kMask, std::uint8_t, kNearest>(q, d, m, in, n, kC, blk, &nearest_j1);
   const int lanes = kC * n;
   if (count == 0) {
     std::memcpy(out, in, lanes);
@@ -965,7 +1089,7 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
   }
 #if defined(AERIAL_FUSED_U8)
 #if defined(AERIAL_KERNEL_AVX512)
-  block_u8_pick<kOp, kC, kSrgb, kBgr>(q, in, out, n, count, blk, dec, enc);
+  block_u8_pick<kOp, kC, kSrgb, kBgr>(q, in, out, n, count, nearest_j1, blk, dec, enc);
 #else
   if (count == n)
     block_u8_fused<kOp, kC, kSrgb, kBgr, false>(q, in, out, n, blk, dec, enc);
@@ -1004,6 +1128,10 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   for (int l = 0; l < 48; ++l) q.a_packed[l] = q.a[l % 3], q.b_packed[l] = q.b[l % 3];
   q.floor = p.gamma_floor;
   q.inverse_floor = p.inverse_floor;
+  q.linear_free_j1 =
+      kOp == RenderOp::Apply && !kFloat && kSrgb
+          ? apply_linear_free_j1(q, p.from->table.non_increasing(), p.from->table.knot_count())
+          : ~0u;
   const int w = p.src->width;
   // In place, each block is first copied to L1 so the kernel's in and out never alias.
   unsigned char* scratch = reinterpret_cast<unsigned char*>(blk.scratch);

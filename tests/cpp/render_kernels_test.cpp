@@ -351,7 +351,9 @@ TEST(RenderKernels, EightBitEncodeMatchesTheReferenceOnEveryFloat) {
 // within ~1e-5 of the threshold on either side — for many lanes inside the vector encode's guard
 // band (srgb_codec.hpp: kSrgbPolyGuard), where they must take the table encode. The output must be
 // the reference's; the case must also reach what it is about: lanes inside the band (counted from
-// Eq. 16 in double) and both codes of each boundary in the output.
+// Eq. 16 in double) and both codes of each boundary in the output. Then again with every third
+// pixel masked out: blocks where some pixels keep their input, whose undecided lanes the AVX-512
+// apply finishes after its loop (fast_kernels.inc, kDeferred) without touching those pixels.
 TEST(RenderKernels, LanesOnCodeBoundariesMatchTheReference) {
   const int w = 301, h = 9;
   const int codes[3] = {37, 128, 211};
@@ -370,60 +372,65 @@ TEST(RenderKernels, LanesOnCodeBoundariesMatchTheReference) {
   s_hi = s_lo;
   while (gamma(s_hi, true) > 1e-7 && s_hi < atm_a().table.distance_hi_m()) s_hi *= 1.01;
   ASSERT_GT(s_hi, 1.2 * s_lo);
-  for (PixelFormat f : {PixelFormat::RGB8, PixelFormat::BGR8, PixelFormat::RGBA8})
-    for (RenderOp op : {RenderOp::Apply, RenderOp::Transfer}) {
-      std::vector<std::vector<unsigned char>> outs;
-      const std::vector<std::string> isas = render::available_render_isas();  // reference last
-      for (const std::string& isa : isas) {
-        std::mt19937 rng(11);
-        Buffer src(w, h, f, Transfer::Srgb, 0);
-        Buffer depth(w, h, PixelFormat::R32F, Transfer::Linear, 0);
-        Buffer dst(w, h, f, Transfer::Srgb, 0);
-        fill_pixels(rng, src);
-        for (int y = 0; y < h; ++y)
-          for (int x = 0; x < w; ++x)
-            depth.view.row<float>(y)[x] = static_cast<float>(
-                s_lo * std::pow(s_hi / s_lo, std::uniform_real_distribution<double>(0, 1)(rng)));
-        RenderOptions o;
-        o.airlight_rgb = {threshold[0], threshold[1], threshold[2]};
-        o.target_airlight_rgb = o.airlight_rgb;
-        render::set_render_kernels_for_testing(isa);
-        render_aerial_perspective(op, atm_a(), op == RenderOp::Transfer ? &atm_a() : nullptr,
-                                  src.view, depth.view, dst.view, o, 1);
-        render::set_render_kernels_for_testing("");
-        outs.emplace_back(dst.bytes(), dst.bytes() + dst.size());
-        if (isa != "reference") continue;
-        const int ch = channel_count(f);
-        for (int c = 0; c < 3; ++c) {
-          const int lane = f == PixelFormat::BGR8 ? 2 - c : c;
-          int below = 0, above = 0, in_band = 0;
+  for (bool masked : {false, true})
+    for (PixelFormat f : {PixelFormat::RGB8, PixelFormat::BGR8, PixelFormat::RGBA8})
+      for (RenderOp op : {RenderOp::Apply, RenderOp::Transfer}) {
+        std::vector<std::vector<unsigned char>> outs;
+        const std::vector<std::string> isas = render::available_render_isas();  // reference last
+        for (const std::string& isa : isas) {
+          std::mt19937 rng(11);
+          Buffer src(w, h, f, Transfer::Srgb, 0);
+          Buffer depth(w, h, PixelFormat::R32F, Transfer::Linear, 0);
+          Buffer dst(w, h, f, Transfer::Srgb, 0);
+          Buffer mask(w, h, PixelFormat::R8, Transfer::Linear, 0);
+          fill_pixels(rng, src);
           for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-              const int v = dst.view.row<unsigned char>(y)[ch * x + lane];
-              below += v == codes[c];
-              above += v == codes[c] + 1;
-              float g[3];
-              atm_a().table.lookup(depth.view.row<float>(y)[x], g);
-              const double i = srgb_decode(src.view.row<unsigned char>(y)[ch * x + lane] / 255.0);
-              const double r = threshold[c] + (i - threshold[c]) * g[c];
-              const double code = 255.0 * srgb_encode(r);
-              in_band += std::fabs(code - (codes[c] + 0.5)) < kSrgbPolyGuard / 65536.0;
-            }
-          EXPECT_GT(below, 0) << "channel " << c;
-          EXPECT_GT(above, 0) << "channel " << c;
-          EXPECT_GT(in_band, w * h / 50) << "channel " << c;
-          if (f == PixelFormat::RGB8 && op == RenderOp::Apply)
-            std::printf("channel %d: %d of %d lanes inside the guard band\n", c, in_band, w * h);
+            for (int x = 0; x < w; ++x) mask.view.row<unsigned char>(y)[x] = (x + y) % 3 != 0;
+          for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+              depth.view.row<float>(y)[x] = static_cast<float>(
+                  s_lo * std::pow(s_hi / s_lo, std::uniform_real_distribution<double>(0, 1)(rng)));
+          RenderOptions o;
+          o.airlight_rgb = {threshold[0], threshold[1], threshold[2]};
+          o.target_airlight_rgb = o.airlight_rgb;
+          o.mask = masked ? &mask.view : nullptr;
+          render::set_render_kernels_for_testing(isa);
+          render_aerial_perspective(op, atm_a(), op == RenderOp::Transfer ? &atm_a() : nullptr,
+                                    src.view, depth.view, dst.view, o, 1);
+          render::set_render_kernels_for_testing("");
+          outs.emplace_back(dst.bytes(), dst.bytes() + dst.size());
+          if (isa != "reference" || masked) continue;
+          const int ch = channel_count(f);
+          for (int c = 0; c < 3; ++c) {
+            const int lane = f == PixelFormat::BGR8 ? 2 - c : c;
+            int below = 0, above = 0, in_band = 0;
+            for (int y = 0; y < h; ++y)
+              for (int x = 0; x < w; ++x) {
+                const int v = dst.view.row<unsigned char>(y)[ch * x + lane];
+                below += v == codes[c];
+                above += v == codes[c] + 1;
+                float g[3];
+                atm_a().table.lookup(depth.view.row<float>(y)[x], g);
+                const double i = srgb_decode(src.view.row<unsigned char>(y)[ch * x + lane] / 255.0);
+                const double r = threshold[c] + (i - threshold[c]) * g[c];
+                const double code = 255.0 * srgb_encode(r);
+                in_band += std::fabs(code - (codes[c] + 0.5)) < kSrgbPolyGuard / 65536.0;
+              }
+            EXPECT_GT(below, 0) << "channel " << c;
+            EXPECT_GT(above, 0) << "channel " << c;
+            EXPECT_GT(in_band, w * h / 50) << "channel " << c;
+            if (f == PixelFormat::RGB8 && op == RenderOp::Apply)
+              std::printf("channel %d: %d of %d lanes inside the guard band\n", c, in_band, w * h);
+          }
+        }
+        for (std::size_t i = 0; i + 1 < outs.size(); ++i) {
+          const auto diff = std::mismatch(outs[i].begin(), outs[i].end(), outs.back().begin());
+          EXPECT_TRUE(diff.first == outs[i].end())
+              << isas[i] << (masked ? " masked" : "") << " format " << static_cast<int>(f) << " op "
+              << static_cast<int>(op) << ": first differing byte " << (diff.first - outs[i].begin())
+              << " (fast " << int(*diff.first) << ", reference " << int(*diff.second) << ")";
         }
       }
-      for (std::size_t i = 0; i + 1 < outs.size(); ++i) {
-        const auto diff = std::mismatch(outs[i].begin(), outs[i].end(), outs.back().begin());
-        EXPECT_TRUE(diff.first == outs[i].end())
-            << isas[i] << " format " << static_cast<int>(f) << " op " << static_cast<int>(op)
-            << ": first differing byte " << (diff.first - outs[i].begin()) << " (fast "
-            << int(*diff.first) << ", reference " << int(*diff.second) << ")";
-      }
-    }
 }
 
 }  // namespace

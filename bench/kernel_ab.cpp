@@ -7,8 +7,8 @@
 // does not fails here.
 //
 // Frames as render_bench's BM_AerialFormat (bench/bench_frames.hpp: pixels, depth, atmospheres),
-// every pixel processed, one thread, out of place. The kernel is called directly on a plan (no
-// depth scan), so only the kernel is timed.
+// every pixel processed, one thread, out of place. The kernel is called directly on a plan (the
+// depth scan runs once before, untimed), so only the kernel is timed.
 //
 // Usage: kernel_ab WIDTH HEIGHT REPETITIONS ISA  → one line per format and operation:
 //   fmt op old_min_ns_per_px new_min_ns_per_px paired_median_ratio outputs(same|DIFFER)
@@ -115,7 +115,16 @@ int main(int argc, char** argv) {
       const RenderAtmosphere* target = op == 2 ? to.get() : nullptr;
       Plan po = make_plan(rop, *from, target, sv, dv, ov, o, 1);
       Plan pn = make_plan(rop, *from, target, sv, dv, nv, o, 1);
-      for (Plan* p : {&po, &pn}) p->x0 = 0, p->x1 = w, p->y0 = 0, p->y1 = h;
+      // The scan's row marks, which kernels may use (the scan runs once, untimed, as it is not
+      // the kernel).
+      std::vector<std::uint8_t> row_fast(static_cast<std::size_t>(h));
+      for (Plan* p : {&po, &pn}) {
+        p->x0 = 0, p->x1 = w, p->y0 = 0, p->y1 = h;
+        p->row_fast = row_fast.data();
+        p->row_fast_count = h;
+      }
+      StripeScan scan;
+      kernels_ab_new::kernels().scan_rows(pn, 0, h, scan);
       const RowsFn f_old = kernels_ab_old::kernels().rows(rop, pf, sv.transfer);
       const RowsFn f_new = kernels_ab_new::kernels().rows(rop, pf, sv.transfer);
       std::vector<double> t_old, t_new, ratio;

@@ -2,7 +2,8 @@
 // namespace (fast_kernels_*.cpp: compiled for that instruction set; reference_kernel.cpp): per row,
 // validate depth (NaN or negative is an error; −0, 0 and +inf are "no geometry") and the view
 // azimuth where a pixel is processed, count the processed pixels and those beyond the clamp's
-// distance, and grow the bounding box. Integer tests on the float bits keep the loop
+// distance, mark rows where every pixel is processed and none is near (Plan::row_fast), and grow
+// the bounding box. Integer tests on the float bits keep the loop
 // vectorisable. Needs <algorithm>, <cfloat>, <cmath> and render_plan.hpp before it.
 
 template <bool kMask, bool kAzimuth>
@@ -17,6 +18,7 @@ void scan_row(const Plan& p, int y, StripeScan& out) {
   const std::uint32_t* db = reinterpret_cast<const std::uint32_t*>(d);
   const std::uint32_t skip = float_bits(p.skip_m), floor_b = float_bits(p.floor_m);
   std::uint32_t bad = 0, bad_az = 0, need_count = 0, below = 0;  // w ≤ 65536: no overflow
+  std::uint32_t nearest = ~0u;  // the smallest depth bits of a processed pixel
   for (int x = 0; x < w; ++x) {
     const std::uint32_t v = db[x];
     bad |= (v > kInfBits) & (v != kNegZeroBits);
@@ -26,7 +28,12 @@ void scan_row(const Plan& p, int y, StripeScan& out) {
       bad_az |= need & ((reinterpret_cast<const std::uint32_t*>(az)[x] & 0x7fffffffu) >= kInfBits);
     need_count += need;
     below += need & (v > floor_b);
+    const std::uint32_t v_need = v | (need - 1u);  // ~0 where not processed
+    nearest = v_need < nearest ? v_need : nearest;
   }
+  if (y < p.row_fast_count)
+    p.row_fast[y] = need_count == static_cast<std::uint32_t>(w) &&
+                    nearest >= p.apply_above_linear_bits && !(bad | bad_az);
   auto needed = [&](int x) {
     const std::uint32_t v = db[x];
     return v > skip && v < kInfBits && (!kMask || m[x] != 0);

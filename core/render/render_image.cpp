@@ -113,6 +113,11 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   const int stripes = std::max(1, std::min({thread_count, height, kMaxStripes}));
 
   // ---- scan ----
+  // Rows the fast kernels may take without per-block checks (Plan::row_fast; beyond the first
+  // kMaxFastRows they take them).
+  std::uint8_t row_fast[kMaxFastRows];
+  p.row_fast = row_fast;
+  p.row_fast_count = std::min(height, kMaxFastRows);
   StripeScan scans[kMaxStripes];
   run_parallel(ScanBody(p, fast_kernels().scan_rows, scans, stripes), stripes);
   StripeScan total;

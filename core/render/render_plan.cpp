@@ -9,6 +9,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/image_view_check.hpp"
+#include "core/render/srgb_codec.hpp"
 
 namespace aerial::render {
 namespace {
@@ -65,6 +66,26 @@ void check_airlight(const std::array<double, 3>& a, const char* name, bool posit
 }
 
 }  // namespace
+
+std::uint32_t apply_above_linear_bits(const GammaTable& table, const float airlight[3]) {
+  if (!table.non_increasing()) return ~0u;
+  for (int c = 0; c < 3; ++c)
+    if (!(airlight[c] >= 0.0f)) return ~0u;
+  const float* knots = table.knots();
+  auto above = [&](int j) {  // the kernels' c0 = B − A·K (B = A), in float
+    for (int c = 0; c < 3; ++c)
+      if (!(airlight[c] - airlight[c] * knots[4 * j + c] >= kSrgbPolyLinearBelow)) return false;
+    return true;
+  };
+  const int knot_count = table.knot_count();
+  if (knot_count < 1 || !above(knot_count - 1)) return ~0u;
+  int lo = -1, hi = knot_count - 1;  // above(hi); lo = −1 or !above(lo); above only grows with j
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    (above(mid) ? hi : lo) = mid;
+  }
+  return table.lo_bits() + (static_cast<std::uint32_t>(hi) << GammaTable::kShift);
+}
 
 Plan make_plan(RenderOp op, const RenderAtmosphere& from, const RenderAtmosphere* to,
                const ImageView& src, const ImageView& depth, const ImageView& dst,
@@ -214,6 +235,8 @@ Plan make_plan(RenderOp op, const RenderAtmosphere& from, const RenderAtmosphere
   }
 
   p.skip_distance_m = skip;
+  p.apply_above_linear_bits =
+      op == RenderOp::Apply ? apply_above_linear_bits(from.table, p.airlight) : ~0u;
   return p;
 }
 

@@ -61,7 +61,22 @@ struct Plan {
   double skip_distance_m;  // the skip distance before rounding to float (reported)
   // Processing bounding box [x0, x1) × [y0, y1) from the scan.
   int x0, x1, y0, y1;
+  // Apply on the table path: pixels at depths whose bits are ≥ this give values I·Γ + A·(1 − Γ)
+  // at or above the sRGB encode's linear segment (kSrgbPolyLinearBelow), with I ≥ 0 and the
+  // kernels' float operations; UINT32_MAX when no depth is known to (apply_above_linear_bits).
+  std::uint32_t apply_above_linear_bits;
+  // Rows y < row_fast_count, set by the scan when row_fast is not null: 1 where every pixel of the
+  // row is processed and none is nearer than apply_above_linear_bits (render_image.cpp).
+  std::uint8_t* row_fast = nullptr;
+  int row_fast_count = 0;
 };
+constexpr int kMaxFastRows = 4320;  // the rows render_image.cpp keeps Plan::row_fast for (8K UHD)
+
+// The smallest depth bits of a table knot from which apply stays above the sRGB linear segment
+// (Plan::apply_above_linear_bits), for airlight A: with the table's knots non-increasing
+// (GammaTable::non_increasing), Γ at any depth past knot j is ≤ knot j's, and
+// r = I·Γ + (A − A·Γ) ≥ A − A·Γ(knot j) under monotone float rounding (I, Γ, A ≥ 0).
+std::uint32_t apply_above_linear_bits(const GammaTable& table, const float airlight[3]);
 
 // Validates every argument (InvalidArgument / Unsupported naming it) and fills the plan up to the
 // bounding box, which the scan sets.

@@ -2,6 +2,8 @@
 // against Eq. 17, and the per-context render cache.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -18,6 +20,7 @@
 #include "core/render/gamma_table.hpp"
 #include "core/render/render_atmosphere.hpp"
 #include "core/render/render_cache.hpp"
+#include "core/render/render_plan.hpp"
 #include "core/render/srgb_codec.hpp"
 
 namespace aerial {
@@ -206,6 +209,38 @@ TEST(GammaTable, NonIncreasingIsDetected) {
     return v;
   });
   EXPECT_FALSE(bumped.non_increasing());
+}
+
+// Plan::apply_above_linear_bits: from the knot it names on, A − A·Γ (the least value apply can
+// give, in the kernels' float operations) is at or above the sRGB linear segment in every
+// channel, at the knots and between them; at the knot before, it is not.
+TEST(RenderPlan, ApplyAboveLinearBitsIsTheFirstSuchKnot) {
+  const GammaTable table(synthetic_gamma());
+  for (const std::array<float, 3>& a :
+       {std::array<float, 3>{0.8f, 0.85f, 0.9f}, std::array<float, 3>{0.05f, 0.3f, 1.0f}}) {
+    const std::uint32_t bits = render::apply_above_linear_bits(table, a.data());
+    ASSERT_NE(bits, ~0u);
+    auto least = [&](std::uint32_t b) {  // min over channels of A − A·Γ at the depth with bits b
+      float s, g[3];
+      std::memcpy(&s, &b, 4);
+      table.lookup(s, g);
+      float m = 1e30f;
+      for (int c = 0; c < 3; ++c) m = std::min(m, a[c] - a[c] * g[c]);
+      return m;
+    };
+    for (std::uint32_t b = bits; b < bits + (64u << GammaTable::kShift); b += 977)
+      EXPECT_GE(least(b), kSrgbPolyLinearBelow);
+    EXPECT_LT(least(bits - (1u << GammaTable::kShift)), kSrgbPolyLinearBelow);
+  }
+  // A rising table gives no such bound.
+  const auto g = synthetic_gamma();
+  const GammaTable bumped([&](double s) {
+    auto v = g(s);
+    if (s > 900.0 && s < 1000.0) v[1] = std::min(1.0, v[1] * 1.5);
+    return v;
+  });
+  const float a[3] = {0.8f, 0.85f, 0.9f};
+  EXPECT_EQ(render::apply_above_linear_bits(bumped, a), ~0u);
 }
 
 TEST(RenderAtmosphere, SkipDistanceIsTheHazeThreshold) {

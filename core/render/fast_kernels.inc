@@ -29,33 +29,9 @@ struct FastParams {
   alignas(64) float ratio_lanes[16];
   float floor, inverse_floor;
   // sRGB apply: blocks whose nearest processed pixel's j1 is ≥ this encode no value in the
-  // linear segment (apply_linear_free_j1); UINT32_MAX if none.
+  // linear segment (Plan::apply_above_linear_bits as a j1); UINT32_MAX if none.
   std::uint32_t linear_free_j1;
 };
-
-// The smallest j1 (4 × knot index) from which no value an sRGB apply block encodes can fall in
-// the linear segment, when its nearest processed pixel has that j1 or more; UINT32_MAX if none.
-// Every lane's r = I·K + C0 ≥ C0 = B − A·K (I ≥ 0, K ≥ 0, A ≥ 0; float rounding is monotone), and
-// with the table non-increasing (GammaTable::non_increasing) K ≤ the nearest pixel's knot, so
-// C0 ≥ B − A·knot, computed here with the kernel's own float operations; that bound only grows
-// with the knot index.
-inline std::uint32_t apply_linear_free_j1(const FastParams& q, bool non_increasing, int knots) {
-  if (!non_increasing) return ~0u;
-  for (int l = 0; l < 3; ++l)
-    if (!(q.a[l] >= 0.0f)) return ~0u;
-  auto free = [&](int j) {
-    for (int l = 0; l < 3; ++l)
-      if (!(q.b[l] - q.a[l] * q.knots1[4 * j + q.tc[l]] >= kSrgbPolyLinearBelow)) return false;
-    return true;
-  };
-  if (!free(knots - 1)) return ~0u;
-  int lo = -1, hi = knots - 1;  // free(hi), !free(lo) (lo = −1: none tested)
-  while (hi - lo > 1) {
-    const int mid = lo + (hi - lo) / 2;
-    (free(mid) ? hi : lo) = mid;
-  }
-  return static_cast<std::uint32_t>(4 * hi);
-}
 
 // Float images: one pixel per step with 4-lane vectors (GCC/Clang vector extensions, any target):
 // both knots of a pixel's Γ are one 16-byte load each (r, g, b, 0), instead of six gathers.
@@ -882,6 +858,24 @@ struct U8Bytes {
   }
 };
 
+// Pass A's knot indices (j1, stored to j) and weights (returned) of 16 pixels from their depth
+// bits, as pass_a computes them (apply: the first table only).
+[[gnu::always_inline]] inline __m512 pass_a_step(const FastParams& q,
+                                                 const std::uint32_t* __restrict d,
+                                                 std::uint32_t* __restrict j) {
+  const __m512i lo = _mm512_set1_epi32(static_cast<int>(q.lo1));
+  const __m512i hi = _mm512_set1_epi32(static_cast<int>(q.hi1));
+  const __m512i c = _mm512_sub_epi32(
+      _mm512_min_epu32(_mm512_max_epu32(_mm512_loadu_si512(reinterpret_cast<const void*>(d)), lo),
+                       hi),
+      lo);
+  _mm512_store_si512(reinterpret_cast<void*>(j),
+                     _mm512_slli_epi32(_mm512_srli_epi32(c, GammaTable::kShift), 2));
+  return _mm512_mul_ps(
+      _mm512_cvtepi32_ps(_mm512_and_si512(c, _mm512_set1_epi32((1 << GammaTable::kShift) - 1))),
+      _mm512_set1_ps(1.0f / (1u << GammaTable::kShift)));
+}
+
 // 8-bit blocks (RGB8, BGR8, RGBA8), passes B and C fused, 16 pixels per step: their 48 colour
 // lanes as three 16-lane vectors, decoded in registers (decode48; RGBA8's alpha bytes dropped by
 // the same permute), no gather: K of four pixels (r, g, b, ·) to a vector (k_quad), packed like
@@ -895,11 +889,18 @@ struct U8Bytes {
 // u8_finish_steps encodes the ≈ 1 % of steps with any exactly after the loop. (The test and
 // branch per step cost ~5–8 %, the linear segment's test ~4 %: bench/RESULTS.md.)
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange,
-          bool kDeferred = false>
+          bool kDeferred = false, bool kPassA = false>
 [[gnu::noinline]] void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
                                        std::uint8_t* __restrict out, int n, Block& blk,
-                                       const float* __restrict dec, const SrgbEncodeTable& table) {
+                                       const float* __restrict dec, const SrgbEncodeTable& table,
+                                       const std::uint32_t* __restrict d = nullptr) {
   static_assert(!kDeferred || (kSrgb && kOp == RenderOp::Apply), "deferred: sRGB apply only");
+  static_assert(!kPassA || (kDeferred && !kBlend), "pass A in the loop: rows of block_u8_row");
+  // kPassA: each step's knot indices and weights come from its depths (d) one step ahead, through
+  // a two-step buffer, so that its knot loads read indices stored a step earlier.
+  alignas(64) std::uint32_t jb[2][16];
+  __m512 f_next = _mm512_setzero_ps();
+  if (kPassA && n >= 16) f_next = pass_a_step(q, d, jb[0]);
   const SrgbPolyRegs poly(srgb_encode_poly());
   const DecodeRegs planes(decode_planes<kSrgb>());
   const std::uint32_t* __restrict enc = table.entry;
@@ -936,7 +937,15 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
     const __m512 f16 = _mm512_loadu_ps(blk.f1 + i);
     const __m512 h16 = kOp == RenderOp::Transfer ? _mm512_loadu_ps(blk.f2 + i) : f16;
     __m512 quad[4];
-    for (int t = 0; t < 4; ++t) quad[t] = k_quad<kOp, kSwap>(q, blk, i + 4 * t, t, f16, h16);
+    if constexpr (kPassA) {
+      const __m512 f = f_next;
+      const std::uint32_t* j = jb[(i / 16) & 1];
+      for (int t = 0; t < 4; ++t) quad[t] = gamma_quad(q.knots1, j + 4 * t, t, f);
+      if (i + 32 <= n) f_next = pass_a_step(q, d + i + 16, jb[((i / 16) + 1) & 1]);
+      (void)f16;
+    } else {
+      for (int t = 0; t < 4; ++t) quad[t] = k_quad<kOp, kSwap>(q, blk, i + 4 * t, t, f16, h16);
+    }
     // The step's 16·kC bytes: a full load (RGB: while the block has 16 more bytes, else masked).
     const __m512i raw = kC == 4 || i + 32 <= n
                             ? _mm512_loadu_si512(reinterpret_cast<const void*>(in + kC * i))
@@ -1069,11 +1078,36 @@ void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
 
 // 8-bit: pass C decodes each lane through the 256-entry table, applies I·K + C0 and re-encodes
 // exactly (srgb_codec.hpp); kept lanes take their byte back.
+// row_fast (AVX-512 sRGB apply): every pixel of the block is processed and none is nearer than
+// Plan::apply_above_linear_bits (the scan's Plan::row_fast): no pass A over the block; its
+// groups of 16 pixels take block_u8_avx512 with pass A in the loop, the rest this function.
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kMask>
 void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
               const std::uint8_t* __restrict m, const std::uint8_t* __restrict in,
               std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
-              const SrgbEncodeTable& enc) {
+              const SrgbEncodeTable& enc, bool row_fast = false) {
+#if defined(AERIAL_KERNEL_AVX512)
+  if constexpr (kOp == RenderOp::Apply && kSrgb) {
+    if (row_fast) {
+      const int n16 = n & ~15;
+      if (n16 > 0) {
+        for (int o = 0; o < kC * n; o += 64) __builtin_prefetch(in + kC * n + o);
+        for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
+        if (q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f)
+          block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne, true, true>(
+              q, in, out, n16, blk, dec, enc, d);
+        else
+          block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::NonNegative, true, true>(
+              q, in, out, n16, blk, dec, enc, d);
+        u8_finish_steps<kC, false>(out, n16, blk, enc);
+      }
+      if (n16 < n)
+        block_u8<kOp, kC, kSrgb, kBgr, kMask>(q, d + n16, kMask ? m + n16 : nullptr, in + kC * n16,
+                                              out + kC * n16, n - n16, blk, dec, enc);
+      return;
+    }
+  }
+#endif
 #if defined(AERIAL_KERNEL_AVX512)
   constexpr bool kNearest = kOp == RenderOp::Apply && kSrgb;
 #else
@@ -1128,10 +1162,9 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   for (int l = 0; l < 48; ++l) q.a_packed[l] = q.a[l % 3], q.b_packed[l] = q.b[l % 3];
   q.floor = p.gamma_floor;
   q.inverse_floor = p.inverse_floor;
-  q.linear_free_j1 =
-      kOp == RenderOp::Apply && !kFloat && kSrgb
-          ? apply_linear_free_j1(q, p.from->table.non_increasing(), p.from->table.knot_count())
-          : ~0u;
+  q.linear_free_j1 = p.apply_above_linear_bits == ~0u
+                         ? ~0u
+                         : ((p.apply_above_linear_bits - q.lo1) >> GammaTable::kShift) * 4;
   const int w = p.src->width;
   // In place, each block is first copied to L1 so the kernel's in and out never alias.
   unsigned char* scratch = reinterpret_cast<unsigned char*>(blk.scratch);
@@ -1157,6 +1190,7 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
     }
     const std::uint32_t* d = p.depth->row<const std::uint32_t>(y);
     const std::uint8_t* m = p.mask ? p.mask->row<const std::uint8_t>(y) : nullptr;
+    const bool row_fast = y < p.row_fast_count && p.row_fast[y] != 0;
     for (int x = p.x0; x < p.x1;) {
       const int n = p.in_place ? std::min(kScratchPx, p.x1 - x) : p.x1 - x;
       const unsigned char* in = srow + x * px_bytes;
@@ -1187,14 +1221,18 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
           std::uint8_t* o8 = stream ? reinterpret_cast<std::uint8_t*>(blk.scratch) : dst8;
           if (kC == 3 && p.lane[0] == 2) {  // BGR8
             if (m)
-              block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+              block_u8<kOp, kC, kSrgb, true, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
+                                                   row_fast);
             else
-              block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+              block_u8<kOp, kC, kSrgb, true, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
+                                                    row_fast);
           } else {
             if (m)
-              block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+              block_u8<kOp, kC, kSrgb, false, true>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
+                                                    row_fast);
             else
-              block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc);
+              block_u8<kOp, kC, kSrgb, false, false>(q, d + x + b0, mi, i8, o8, bn, blk, dec, enc,
+                                                     row_fast);
           }
           if (stream) stream_copy(dst8, o8, static_cast<std::size_t>(kC) * bn);
         }

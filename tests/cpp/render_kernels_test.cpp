@@ -51,7 +51,7 @@ struct Buffer {
   std::size_t size() const { return storage.size() * sizeof(float); }
 };
 
-enum class Geometry { Full, Scattered, Band, None };
+enum class Geometry { Full, Scattered, Band, None, Far };
 
 struct Case {
   RenderOp op;
@@ -64,7 +64,7 @@ struct Case {
 
 std::string describe(const Case& c, const std::string& isa) {
   const char* ops[] = {"apply", "remove", "transfer"};
-  const char* geo[] = {"full", "scattered", "band", "none"};
+  const char* geo[] = {"full", "scattered", "band", "none", "far"};
   return isa + " " + ops[static_cast<int>(c.op)] + " format " +
          std::to_string(static_cast<int>(c.format)) +
          (c.transfer == Transfer::Srgb ? " srgb " : " linear ") + std::to_string(c.width) + "x" +
@@ -73,9 +73,30 @@ std::string describe(const Case& c, const std::string& isa) {
          geo[static_cast<int>(c.geometry)];
 }
 
-// The depth values the kernels branch on, and ordinary ones (log-uniform 1 m – 2e6 m).
+// A distance beyond which 1 − Γ ≥ 0.01 in every channel of atm_a: there apply's values
+// I·Γ + A·(1 − Γ) stay above the sRGB linear segment (x < 0.0031308) for the tests' airlights.
+float far_m() {
+  static const float s = [] {
+    float d = 1.0f, g[3];
+    for (;; d *= 1.05f) {
+      atm_a().table.lookup(d, g);
+      if (std::max({g[0], g[1], g[2]}) <= 0.99f) return d;
+    }
+  }();
+  return s;
+}
+
+// The depth values the kernels branch on, and ordinary ones (log-uniform 1 m – 2e6 m). Far: every
+// pixel processed and beyond far_m(), so that the scan marks the rows for the AVX-512 apply's
+// path without per-block pass A (Plan::row_fast), except every fourth row, which has one near
+// pixel, and every fifth, which has one without geometry.
 float random_depth(std::mt19937& rng, Geometry g, int x, int y, int w, int h) {
   if (g == Geometry::None) return (rng() & 1) ? 0.0f : kInf;
+  if (g == Geometry::Far) {
+    if (y % 4 == 1 && x == (7 * y) % w) return 60.0f;
+    if (y % 5 == 2 && x == (3 * y) % w) return 0.0f;
+    return std::exp(std::uniform_real_distribution<float>(std::log(far_m()), std::log(2e6f))(rng));
+  }
   if (g == Geometry::Band && (y < h / 3 || y >= 2 * h / 3 || x < w / 4)) return 0.0f;
   if (g == Geometry::Scattered && rng() % 10 >= 3) return (rng() & 1) ? 0.0f : kInf;
   switch (rng() % 16) {
@@ -204,7 +225,8 @@ TEST(RenderKernels, FastKernelsMatchTheReferenceBitForBit) {
     for (PixelFormat f : formats)
       for (Transfer t : {Transfer::Linear, Transfer::Srgb}) {
         if (is_float(f) && t == Transfer::Srgb) continue;
-        for (Geometry g : {Geometry::Full, Geometry::Scattered, Geometry::Band, Geometry::None})
+        for (Geometry g :
+             {Geometry::Full, Geometry::Scattered, Geometry::Band, Geometry::None, Geometry::Far})
           for (int layout = 0; layout < 4; ++layout) {
             // 301 px rows: blocks of 256 plus a tail, and odd 8-pixel remainders.
             Case c{op, f, t, 301, 23, (layout & 1) ? 3 : 0, (layout & 2) != 0, (layout & 1) != 0,

@@ -885,17 +885,21 @@ struct U8Bytes {
 // < 16 pixels go through pass_b + pass_c_u8.
 // kDeferred (sRGB apply on blocks where no value to encode falls in the linear segment,
 // block_u8_pick): no test of the linear segment, and no branch for the lanes the polynomial leaves
-// undecided: each step's undecided lanes go to blk.redo and its values to blk.redo_values, and
-// u8_finish_steps encodes the ≈ 1 % of steps with any exactly after the loop. (The test and
-// branch per step cost ~5–8 %, the linear segment's test ~4 %: bench/RESULTS.md.)
+// undecided: each step's undecided lanes go to blk.redo, its values to blk.redo_values and a bit
+// per step with any to the return value, and u8_finish_steps encodes the ≈ 1 % of steps with any
+// exactly after the loop. (The test and branch per step cost ~5–8 %, the linear segment's test
+// ~4 %: bench/RESULTS.md.)
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange,
           bool kDeferred = false, bool kPassA = false>
-[[gnu::noinline]] void block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
-                                       std::uint8_t* __restrict out, int n, Block& blk,
-                                       const float* __restrict dec, const SrgbEncodeTable& table,
-                                       const std::uint32_t* __restrict d = nullptr) {
+[[gnu::noinline]] unsigned block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
+                                           std::uint8_t* __restrict out, int n, Block& blk,
+                                           const float* __restrict dec,
+                                           const SrgbEncodeTable& table,
+                                           const std::uint32_t* __restrict d = nullptr) {
+  unsigned noted = 0;  // kDeferred: bit s set where blk.redo[s] ≠ 0
   static_assert(!kDeferred || (kSrgb && kOp == RenderOp::Apply), "deferred: sRGB apply only");
-  static_assert(!kPassA || (kDeferred && !kBlend), "pass A in the loop: rows of block_u8_row");
+  static_assert(!kPassA || (kDeferred && !kBlend),
+                "pass A in the loop: the rows block_u8 takes row_fast");
   // kPassA: each step's knot indices and weights come from its depths (d) one step ahead, through
   // a two-step buffer, so that its knot loads read indices stored a step earlier.
   alignas(64) std::uint32_t jb[2][16];
@@ -977,9 +981,14 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       // rarely, each vector's (a test and a branch per vector made the step up to 4 % slower while
       // the machine was contended, no slower while it was quiet: bench/RESULTS.md).
       const __m512i low = _mm512_min_epu16(_mm512_min_epu16(code[0], code[1]), code[2]);
-      if (kDeferred)
-        blk.redo[i / 16] = srgb_undecided16(low);
-      else if (__builtin_expect(srgb_undecided16(low) != 0, 0))
+      if (kDeferred) {
+        // Through a general register: a store from a mask register (kmovw) does not forward to
+        // the finish's loads, which then wait for it to reach the cache (~8 % of the time).
+        unsigned undecided = _cvtmask16_u32(srgb_undecided16(low));
+        __asm__("" : "+r"(undecided));
+        blk.redo[i / 16] = static_cast<std::uint16_t>(undecided);
+        noted |= (undecided != 0 ? 1u : 0u) << (i / 16);
+      } else if (__builtin_expect(srgb_undecided16(low) != 0, 0))
         for (int v = 0; v < 3; ++v) {
           const __mmask16 undecided = srgb_undecided16(code[v]);
           if (undecided != 0) code[v] = srgb_encode16_resolve(enc, code[v], r[v], undecided);
@@ -996,16 +1005,19 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
   // (kDeferred: block_u8_deferred, after the steps are finished: the tail moves blk's pass A
   // results, blk.need included.)
   if (!kDeferred && i < n) block_u8_tail<kOp, kC, kSrgb, kBgr>(q, in, out, i, n, blk, dec, table);
+  return noted;
 }
 
-// The lanes a kDeferred block_u8_avx512 block left undecided (blk.redo: per step, the lanes l for
-// which one of its three vectors' lane l is), encoded exactly from their values
-// (blk.redo_values) one by one (srgb_encode_fast, the reference's encode: what
-// srgb_encode16_resolve gives) and their bytes stored again. Not inlined (rare).
+// The lanes a kDeferred block_u8_avx512 block left undecided, in the steps s whose bit is set in
+// noted (its return value; blk.redo[s]: the lanes l for which one of the step's three vectors'
+// lane l is), encoded exactly from their values (blk.redo_values) one by one
+// (srgb_encode_fast, the reference's encode: what srgb_encode16_resolve gives) and their bytes
+// stored again. Not inlined (rare: ≈ 13 % of blocks).
 template <int kC, bool kBlend>
-[[gnu::noinline]] void u8_finish_steps(std::uint8_t* __restrict out, int n, const Block& blk,
-                                       const SrgbEncodeTable& table) {
-  for (int s = 0; s < n / 16; ++s) {
+[[gnu::noinline]] void u8_finish_steps(std::uint8_t* __restrict out, unsigned noted,
+                                       const Block& blk, const SrgbEncodeTable& table) {
+  for (; noted != 0; noted &= noted - 1) {
+    const int s = __builtin_ctz(noted);
     for (unsigned lanes = blk.redo[s]; lanes != 0; lanes &= lanes - 1) {
       const int l = __builtin_ctz(lanes);
       for (int v = 0; v < 3; ++v) {
@@ -1022,11 +1034,9 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
 void block_u8_deferred(const FastParams& q, const std::uint8_t* __restrict in,
                        std::uint8_t* __restrict out, int n, Block& blk, const float* __restrict dec,
                        const SrgbEncodeTable& table) {
-  // The finish runs unconditionally: a branch on whether any step was noted resolves only
-  // after the loop's last step and mispredicts for ~13 % of blocks; the finish's per-step tests
-  // read notes stored long before (~1 % faster: bench/RESULTS.md).
-  block_u8_avx512<kOp, kC, kSrgb, kBgr, kBlend, kRange, true>(q, in, out, n, blk, dec, table);
-  u8_finish_steps<kC, kBlend>(out, n, blk, table);
+  const unsigned noted =
+      block_u8_avx512<kOp, kC, kSrgb, kBgr, kBlend, kRange, true>(q, in, out, n, blk, dec, table);
+  if (noted != 0) u8_finish_steps<kC, kBlend>(out, noted, blk, table);
   const int i = n & ~15;  // the vector loop's end
   if (i < n) block_u8_tail<kOp, kC, kSrgb, kBgr>(q, in, out, i, n, blk, dec, table);
 }
@@ -1093,13 +1103,13 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
       if (n16 > 0) {
         for (int o = 0; o < kC * n; o += 64) __builtin_prefetch(in + kC * n + o);
         for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
-        if (q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f)
-          block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne, true, true>(
-              q, in, out, n16, blk, dec, enc, d);
-        else
-          block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::NonNegative, true, true>(
-              q, in, out, n16, blk, dec, enc, d);
-        u8_finish_steps<kC, false>(out, n16, blk, enc);
+        const unsigned noted =
+            q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f
+                ? block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne, true, true>(
+                      q, in, out, n16, blk, dec, enc, d)
+                : block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::NonNegative, true,
+                                  true>(q, in, out, n16, blk, dec, enc, d);
+        if (noted != 0) u8_finish_steps<kC, false>(out, noted, blk, enc);
       }
       if (n16 < n)
         block_u8<kOp, kC, kSrgb, kBgr, kMask>(q, d + n16, kMask ? m + n16 : nullptr, in + kC * n16,

@@ -858,6 +858,34 @@ struct U8Bytes {
   }
 };
 
+// The lanes a kDeferred block_u8_avx512 block left undecided, in the steps s whose bit is set in
+// noted (its return value; blk.redo[s]: the lanes l for which one of the step's three vectors'
+// lane l is), encoded exactly from their values (blk.redo_values) one by one
+// (srgb_encode_fast, the reference's encode: what srgb_encode16_resolve gives) and their bytes
+// stored again. Not inlined (rare: ≈ 13 % of blocks).
+template <int kC, bool kBlend>
+[[gnu::always_inline]] inline void u8_finish_steps_inline(std::uint8_t* __restrict out,
+                                                          unsigned noted, const Block& blk,
+                                                          const SrgbEncodeTable& table) {
+  for (; noted != 0; noted &= noted - 1) {
+    const int s = __builtin_ctz(noted);
+    for (unsigned lanes = blk.redo[s]; lanes != 0; lanes &= lanes - 1) {
+      const int l = __builtin_ctz(lanes);
+      for (int v = 0; v < 3; ++v) {
+        const int j = 16 * v + l, p = 16 * s + j / 3;  // colour lane j of the step, its pixel
+        if (kBlend && blk.need[p] == 0) continue;
+        out[kC * p + j % 3] = srgb_encode_fast(table, blk.redo_values[48 * s + j]);
+      }
+    }
+  }
+}
+
+template <int kC, bool kBlend>
+[[gnu::noinline]] void u8_finish_steps(std::uint8_t* __restrict out, unsigned noted,
+                                       const Block& blk, const SrgbEncodeTable& table) {
+  u8_finish_steps_inline<kC, kBlend>(out, noted, blk, table);
+}
+
 // Pass A's knot indices (j1, stored to j) and weights (returned) of 16 pixels from their depth
 // bits, as pass_a computes them (apply: the first table only).
 [[gnu::always_inline]] inline __m512 pass_a_step(const FastParams& q,
@@ -946,6 +974,8 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       const std::uint32_t* j = jb[(i / 16) & 1];
       for (int t = 0; t < 4; ++t) quad[t] = gamma_quad(q.knots1, j + 4 * t, t, f);
       if (i + 32 <= n) f_next = pass_a_step(q, d + i + 16, jb[((i / 16) + 1) & 1]);
+      __builtin_prefetch(d + i + kChunk);  // the next chunk's (pass_a prefetches per block)
+      __builtin_prefetch(in + kC * (i + kChunk));
       (void)f16;
     } else {
       for (int t = 0; t < 4; ++t) quad[t] = k_quad<kOp, kSwap>(q, blk, i + 4 * t, t, f16, h16);
@@ -963,7 +993,7 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       const __m512 k = _mm512_permutex2var_ps(quad[v], pack[v], quad[v + 1]);
       const __m512 c0 = _mm512_sub_ps(bv[v], _mm512_mul_ps(av[v], k));
       r[v] = _mm512_add_ps(_mm512_mul_ps(decoded[v], k), c0);
-      if (kDeferred) _mm512_store_ps(blk.redo_values + 3 * i + 16 * v, r[v]);
+      if (kDeferred) _mm512_store_ps(blk.redo_values + 3 * (i % kChunk) + 16 * v, r[v]);
       if (kSrgb)
         word[v] = srgb_word16<kRange>(poly, r[v]);
       else
@@ -986,8 +1016,8 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
         // the finish's loads, which then wait for it to reach the cache (~8 % of the time).
         unsigned undecided = _cvtmask16_u32(srgb_undecided16(low));
         __asm__("" : "+r"(undecided));
-        blk.redo[i / 16] = static_cast<std::uint16_t>(undecided);
-        noted |= (undecided != 0 ? 1u : 0u) << (i / 16);
+        blk.redo[(i % kChunk) / 16] = static_cast<std::uint16_t>(undecided);
+        noted |= (undecided != 0 ? 1u : 0u) << ((i % kChunk) / 16);
       } else if (__builtin_expect(srgb_undecided16(low) != 0, 0))
         for (int v = 0; v < 3; ++v) {
           const __mmask16 undecided = srgb_undecided16(code[v]);
@@ -1001,32 +1031,20 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       _mm512_storeu_si512(reinterpret_cast<void*>(out + kC * i), bytes);
     else
       _mm512_mask_storeu_epi8(out + kC * i, k48, bytes);
+    if constexpr (kPassA) {
+      // kPassA takes whole rows: the notes of each chunk of kChunk pixels are finished before
+      // the next chunk's overwrite them.
+      if ((i + 16) % kChunk == 0 || i + 32 > n) {
+        if (noted != 0)
+          u8_finish_steps_inline<kC, false>(out + kC * (i / kChunk * kChunk), noted, blk, table);
+        noted = 0;
+      }
+    }
   }
   // (kDeferred: block_u8_deferred, after the steps are finished: the tail moves blk's pass A
   // results, blk.need included.)
   if (!kDeferred && i < n) block_u8_tail<kOp, kC, kSrgb, kBgr>(q, in, out, i, n, blk, dec, table);
   return noted;
-}
-
-// The lanes a kDeferred block_u8_avx512 block left undecided, in the steps s whose bit is set in
-// noted (its return value; blk.redo[s]: the lanes l for which one of the step's three vectors'
-// lane l is), encoded exactly from their values (blk.redo_values) one by one
-// (srgb_encode_fast, the reference's encode: what srgb_encode16_resolve gives) and their bytes
-// stored again. Not inlined (rare: ≈ 13 % of blocks).
-template <int kC, bool kBlend>
-[[gnu::noinline]] void u8_finish_steps(std::uint8_t* __restrict out, unsigned noted,
-                                       const Block& blk, const SrgbEncodeTable& table) {
-  for (; noted != 0; noted &= noted - 1) {
-    const int s = __builtin_ctz(noted);
-    for (unsigned lanes = blk.redo[s]; lanes != 0; lanes &= lanes - 1) {
-      const int l = __builtin_ctz(lanes);
-      for (int v = 0; v < 3; ++v) {
-        const int j = 16 * v + l, p = 16 * s + j / 3;  // colour lane j of the step, its pixel
-        if (kBlend && blk.need[p] == 0) continue;
-        out[kC * p + j % 3] = srgb_encode_fast(table, blk.redo_values[48 * s + j]);
-      }
-    }
-  }
 }
 
 // block_u8_avx512, kDeferred, then the steps it left.
@@ -1101,8 +1119,6 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
     if (row_fast) {
       const int n16 = n & ~15;
       if (n16 > 0) {
-        for (int o = 0; o < kC * n; o += 64) __builtin_prefetch(in + kC * n + o);
-        for (int o = 0; o < n; o += 16) __builtin_prefetch(d + n + o);
         const unsigned noted =
             q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f
                 ? block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne, true, true>(
@@ -1223,6 +1239,18 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
       } else {
         const std::uint8_t* bin = in;
         std::uint8_t* bout = drow + x * px_bytes;
+#if defined(AERIAL_KERNEL_AVX512)
+        if (kOp == RenderOp::Apply && kSrgb && row_fast && !stream) {  // the row's span at once
+          if (kC == 3 && p.lane[0] == 2)
+            block_u8<kOp, kC, kSrgb, true, false>(q, d + x, m ? m + x : nullptr, bin, bout, n, blk,
+                                                  dec, enc, true);
+          else
+            block_u8<kOp, kC, kSrgb, false, false>(q, d + x, m ? m + x : nullptr, bin, bout, n, blk,
+                                                   dec, enc, true);
+          x += n;
+          continue;
+        }
+#endif
         for (int b0 = 0; b0 < n; b0 += kChunk) {
           const int bn = std::min(kChunk, n - b0);
           const std::uint8_t* mi = m ? m + x + b0 : nullptr;

@@ -1013,7 +1013,7 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       const __m512i low = _mm512_min_epu16(_mm512_min_epu16(code[0], code[1]), code[2]);
       if (kDeferred) {
         // Through a general register: a store from a mask register (kmovw) does not forward to
-        // the finish's loads, which then wait for it to reach the cache (~8 % of the time).
+        // the finish's loads, which then wait for it to reach the cache.
         unsigned undecided = _cvtmask16_u32(srgb_undecided16(low));
         __asm__("" : "+r"(undecided));
         blk.redo[(i % kChunk) / 16] = static_cast<std::uint16_t>(undecided);

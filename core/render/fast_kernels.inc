@@ -924,7 +924,7 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
                                            const float* __restrict dec,
                                            const SrgbEncodeTable& table,
                                            const std::uint32_t* __restrict d = nullptr) {
-  unsigned noted = 0;  // kDeferred: bit s set where blk.redo[s] ≠ 0
+  unsigned noted = 0;  // kDeferred: bit s set where blk.redo[s] ≠ 0 (kPassA: reset per chunk)
   static_assert(!kDeferred || (kSrgb && kOp == RenderOp::Apply), "deferred: sRGB apply only");
   static_assert(!kPassA || (kDeferred && !kBlend),
                 "pass A in the loop: the rows block_u8 takes row_fast");
@@ -1119,13 +1119,13 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
     if (row_fast) {
       const int n16 = n & ~15;
       if (n16 > 0) {
-        const unsigned noted =
-            q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f
-                ? block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne, true, true>(
-                      q, in, out, n16, blk, dec, enc, d)
-                : block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::NonNegative, true,
-                                  true>(q, in, out, n16, blk, dec, enc, d);
-        if (noted != 0) u8_finish_steps<kC, false>(out, noted, blk, enc);
+        // (kPassA finishes its chunks' noted steps itself: nothing comes back to finish.)
+        if (q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f)
+          block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne, true, true>(
+              q, in, out, n16, blk, dec, enc, d);
+        else
+          block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::NonNegative, true, true>(
+              q, in, out, n16, blk, dec, enc, d);
       }
       if (n16 < n)
         block_u8<kOp, kC, kSrgb, kBgr, kMask>(q, d + n16, kMask ? m + n16 : nullptr, in + kC * n16,
@@ -1241,12 +1241,13 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
         std::uint8_t* bout = drow + x * px_bytes;
 #if defined(AERIAL_KERNEL_AVX512)
         if (kOp == RenderOp::Apply && kSrgb && row_fast && !stream) {  // the row's span at once
+          // (every pixel of a marked row is processed: no mask to read)
           if (kC == 3 && p.lane[0] == 2)
-            block_u8<kOp, kC, kSrgb, true, false>(q, d + x, m ? m + x : nullptr, bin, bout, n, blk,
-                                                  dec, enc, true);
+            block_u8<kOp, kC, kSrgb, true, false>(q, d + x, nullptr, bin, bout, n, blk, dec, enc,
+                                                  true);
           else
-            block_u8<kOp, kC, kSrgb, false, false>(q, d + x, m ? m + x : nullptr, bin, bout, n, blk,
-                                                   dec, enc, true);
+            block_u8<kOp, kC, kSrgb, false, false>(q, d + x, nullptr, bin, bout, n, blk, dec, enc,
+                                                   true);
           x += n;
           continue;
         }

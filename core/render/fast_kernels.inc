@@ -860,30 +860,53 @@ struct U8Bytes {
 
 // The lanes a kDeferred block_u8_avx512 block left undecided, in the steps s whose bit is set in
 // noted (its return value; blk.redo[s]: the lanes l for which one of the step's three vectors'
-// lane l is), encoded exactly from their values (blk.redo_values) one by one
-// (srgb_encode_fast, the reference's encode: what srgb_encode16_resolve gives) and their bytes
-// stored again. Not inlined (rare: ≈ 13 % of blocks).
+// lane l is), encoded exactly one by one (srgb_encode_fast, the reference's encode: what
+// srgb_encode16_resolve gives) and their bytes stored again. The value to encode is computed
+// again from the pixel (its depth d, or pass A's blk.j1 and blk.f1 where d is null) by the
+// vector loop's operations in the same order, so it has the same bits: reading the loop's own
+// values back from memory instead waits for its recent vector stores (the stores do not forward
+// to narrower loads), which cost several per cent of the whole loop. kDeferred is sRGB apply
+// only: K = Γ.
 template <int kC, bool kBlend>
-[[gnu::always_inline]] inline void u8_finish_steps_inline(std::uint8_t* __restrict out,
-                                                          unsigned noted, const Block& blk,
-                                                          const SrgbEncodeTable& table) {
+[[gnu::always_inline]] inline void u8_finish_steps_inline(
+    const FastParams& q, const std::uint8_t* __restrict in, const std::uint32_t* __restrict d,
+    std::uint8_t* __restrict out, unsigned noted, const Block& blk, const float* __restrict dec,
+    const SrgbEncodeTable& table) {
+  constexpr std::uint32_t kFrac = (1u << GammaTable::kShift) - 1;
+  constexpr float kScale = 1.0f / (1u << GammaTable::kShift);
   for (; noted != 0; noted &= noted - 1) {
     const int s = __builtin_ctz(noted);
     for (unsigned lanes = blk.redo[s]; lanes != 0; lanes &= lanes - 1) {
       const int l = __builtin_ctz(lanes);
       for (int v = 0; v < 3; ++v) {
-        const int j = 16 * v + l, p = 16 * s + j / 3;  // colour lane j of the step, its pixel
+        const int j = 16 * v + l, p = 16 * s + j / 3, c = j % 3;  // colour lane, pixel, lane
         if (kBlend && blk.need[p] == 0) continue;
-        out[kC * p + j % 3] = srgb_encode_fast(table, blk.redo_values[48 * s + j]);
+        std::uint32_t jp;
+        float f;
+        if (d != nullptr) {  // pass_a_step's arithmetic
+          std::uint32_t x = d[p] > q.lo1 ? d[p] : q.lo1;
+          x = (x < q.hi1 ? x : q.hi1) - q.lo1;
+          jp = (x >> GammaTable::kShift) * 4;
+          f = static_cast<float>(static_cast<int>(x & kFrac)) * kScale;
+        } else {
+          jp = blk.j1[p];
+          f = blk.f1[p];
+        }
+        const float* knot = q.knots1 + jp + q.tc[c];
+        const float k = knot[0] + f * (knot[4] - knot[0]);
+        const float c0 = q.b[c] - q.a[c] * k;
+        out[kC * p + c] = srgb_encode_fast(table, dec[in[kC * p + c]] * k + c0);
       }
     }
   }
 }
 
 template <int kC, bool kBlend>
-[[gnu::noinline]] void u8_finish_steps(std::uint8_t* __restrict out, unsigned noted,
-                                       const Block& blk, const SrgbEncodeTable& table) {
-  u8_finish_steps_inline<kC, kBlend>(out, noted, blk, table);
+[[gnu::noinline]] void u8_finish_steps(const FastParams& q, const std::uint8_t* __restrict in,
+                                       std::uint8_t* __restrict out, unsigned noted,
+                                       const Block& blk, const float* __restrict dec,
+                                       const SrgbEncodeTable& table) {
+  u8_finish_steps_inline<kC, kBlend>(q, in, nullptr, out, noted, blk, dec, table);
 }
 
 // Pass A's knot indices (j1, stored to j) and weights (returned) of 16 pixels from their depth
@@ -913,10 +936,9 @@ template <int kC, bool kBlend>
 // < 16 pixels go through pass_b + pass_c_u8.
 // kDeferred (sRGB apply on blocks where no value to encode falls in the linear segment,
 // block_u8_pick): no test of the linear segment, and no branch for the lanes the polynomial leaves
-// undecided: each step's undecided lanes go to blk.redo, its values to blk.redo_values and a bit
-// per step with any to the return value, and u8_finish_steps encodes the ≈ 1 % of steps with any
-// exactly after the loop. (The test and branch per step cost ~5–8 %, the linear segment's test
-// ~4 %: bench/RESULTS.md.)
+// undecided: each step's undecided lanes go to blk.redo and a bit per step with any to the return
+// value, and u8_finish_steps encodes the ≈ 1 % of steps with any exactly after the loop. (The test
+// and branch per step cost ~5–8 %, the linear segment's test ~4 %: bench/RESULTS.md.)
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange,
           bool kDeferred = false, bool kPassA = false>
 [[gnu::noinline]] unsigned block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
@@ -993,7 +1015,6 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       const __m512 k = _mm512_permutex2var_ps(quad[v], pack[v], quad[v + 1]);
       const __m512 c0 = _mm512_sub_ps(bv[v], _mm512_mul_ps(av[v], k));
       r[v] = _mm512_add_ps(_mm512_mul_ps(decoded[v], k), c0);
-      if (kDeferred) _mm512_store_ps(blk.redo_values + 3 * (i % kChunk) + 16 * v, r[v]);
       if (kSrgb)
         word[v] = srgb_word16<kRange>(poly, r[v]);
       else
@@ -1036,7 +1057,9 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       // the next chunk's overwrite them.
       if ((i + 16) % kChunk == 0 || i + 32 > n) {
         if (noted != 0)
-          u8_finish_steps_inline<kC, false>(out + kC * (i / kChunk * kChunk), noted, blk, table);
+          u8_finish_steps_inline<kC, false>(
+              q, in + kC * (i / kChunk * kChunk), d + i / kChunk * kChunk,
+              out + kC * (i / kChunk * kChunk), noted, blk, dec, table);
         noted = 0;
       }
     }
@@ -1054,7 +1077,7 @@ void block_u8_deferred(const FastParams& q, const std::uint8_t* __restrict in,
                        const SrgbEncodeTable& table) {
   const unsigned noted =
       block_u8_avx512<kOp, kC, kSrgb, kBgr, kBlend, kRange, true>(q, in, out, n, blk, dec, table);
-  if (noted != 0) u8_finish_steps<kC, kBlend>(out, noted, blk, table);
+  if (noted != 0) u8_finish_steps<kC, kBlend>(q, in, out, noted, blk, dec, table);
   const int i = n & ~15;  // the vector loop's end
   if (i < n) block_u8_tail<kOp, kC, kSrgb, kBgr>(q, in, out, i, n, blk, dec, table);
 }

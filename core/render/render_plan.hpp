@@ -102,9 +102,8 @@ struct Block {
   alignas(64) float c0[4 * kChunk + 4];  // B − A·K per lane
   alignas(64) std::uint32_t need[kChunk], j1[kChunk], j2[kChunk];
   // Per 16-pixel step of an 8-bit block, a kernel's note that the step must be finished after its
-  // vector loop (nonzero), and the step's 48 values to encode.
+  // vector loop (nonzero: the lanes to encode again).
   alignas(64) std::uint16_t redo[kChunk / 16];
-  alignas(64) float redo_values[48 * (kChunk / 16)];
   alignas(64) float f1[kChunk], f2[kChunk];
   alignas(64) float scratch[4 * kChunk];  // in place: the block's input pixels
 };

@@ -985,8 +985,8 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
   }
   const U8Bytes<kC> bytes_of;
   constexpr __mmask64 k48 = (__mmask64{1} << 48) - 1;
-  int i = 0;
-  for (; i + 16 <= n; i += 16) {
+  // One step: pixels i … i + 15.
+  auto step = [&](int i) __attribute__((always_inline)) {
     // K of pixels 4t … 4t + 3, (r, g, b, ·) each
     const __m512 f16 = _mm512_loadu_ps(blk.f1 + i);
     const __m512 h16 = kOp == RenderOp::Transfer ? _mm512_loadu_ps(blk.f2 + i) : f16;
@@ -1052,17 +1052,24 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       _mm512_storeu_si512(reinterpret_cast<void*>(out + kC * i), bytes);
     else
       _mm512_mask_storeu_epi8(out + kC * i, k48, bytes);
-    if constexpr (kPassA) {
-      // kPassA takes whole rows: the notes of each chunk of kChunk pixels are finished before
-      // the next chunk's overwrite them.
-      if ((i + 16) % kChunk == 0 || i + 32 > n) {
-        if (noted != 0)
-          u8_finish_steps_inline<kC, false>(
-              q, in + kC * (i / kChunk * kChunk), d + i / kChunk * kChunk,
-              out + kC * (i / kChunk * kChunk), noted, blk, dec, table);
-        noted = 0;
-      }
+  };
+  int i = 0;
+  if constexpr (kPassA) {
+    // kPassA takes whole rows: the notes of each chunk of kChunk pixels are finished before the
+    // next chunk's overwrite them (a loop per chunk, with no test for the chunk's end in every
+    // step: RGBA8 apply 0.96-0.98 paired, RGB8 and BGR8 0.99-1.01).
+    const int n16 = n & ~15;
+    for (int c = 0; c < n16; c += kChunk) {
+      const int e = std::min(c + kChunk, n16);
+      for (i = c; i < e; i += 16) step(i);
+      if (noted != 0)
+        u8_finish_steps_inline<kC, false>(q, in + kC * c, d + c, out + kC * c, noted, blk, dec,
+                                          table);
+      noted = 0;
     }
+    i = n16;
+  } else {
+    for (; i + 16 <= n; i += 16) step(i);
   }
   // (kDeferred: block_u8_deferred, after the steps are finished: the tail moves blk's pass A
   // results, blk.need included.)

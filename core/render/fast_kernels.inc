@@ -910,16 +910,16 @@ template <int kC, bool kBlend>
 }
 
 // Pass A's knot indices (j1, stored to j) and weights (returned) of 16 pixels from their depth
-// bits, as pass_a computes them (apply: the first table only).
+// bits, as pass_a computes them (apply: the first table only), in the rows the scan marked
+// (Plan::row_fast): there every depth is ≥ Plan::apply_above_linear_bits, a knot's depth, so ≥
+// lo1, and pass_a's clamp from below changes nothing and is left out.
 [[gnu::always_inline]] inline __m512 pass_a_step(const FastParams& q,
                                                  const std::uint32_t* __restrict d,
                                                  std::uint32_t* __restrict j) {
   const __m512i lo = _mm512_set1_epi32(static_cast<int>(q.lo1));
   const __m512i hi = _mm512_set1_epi32(static_cast<int>(q.hi1));
   const __m512i c = _mm512_sub_epi32(
-      _mm512_min_epu32(_mm512_max_epu32(_mm512_loadu_si512(reinterpret_cast<const void*>(d)), lo),
-                       hi),
-      lo);
+      _mm512_min_epu32(_mm512_loadu_si512(reinterpret_cast<const void*>(d)), hi), lo);
   _mm512_store_si512(reinterpret_cast<void*>(j),
                      _mm512_slli_epi32(_mm512_srli_epi32(c, GammaTable::kShift), 2));
   return _mm512_mul_ps(

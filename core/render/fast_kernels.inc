@@ -47,6 +47,18 @@ typedef std::uint32_t V4u __attribute__((vector_size(16)));
 // Returns how many pixels of the block are processed, so blocks where all are (or none is) skip
 // the per-lane keep logic. kNearest: *nearest_j1 = the smallest j1 of a processed pixel (that of
 // the nearest one; UINT32_MAX when none is).
+// A depth's knot (its first float in the table: 4·index) and weight in a table [lo, hi], as pass A
+// computes them: the depth bits clamped to the table, the knot from the high bits, the weight from
+// the low ones.
+[[gnu::always_inline]] inline void knot_of_depth(std::uint32_t s, std::uint32_t lo,
+                                                 std::uint32_t hi, std::uint32_t& j, float& f) {
+  std::uint32_t c = s > lo ? s : lo;
+  c = (c < hi ? c : hi) - lo;
+  j = (c >> GammaTable::kShift) * 4;
+  f = static_cast<float>(static_cast<int>(c & ((1u << GammaTable::kShift) - 1))) *
+      (1.0f / (1u << GammaTable::kShift));
+}
+
 template <RenderOp kOp, bool kMask, typename T, bool kNearest = false>
 [[gnu::always_inline]] inline int pass_a(const FastParams& q, const std::uint32_t* __restrict d,
                                          const std::uint8_t* __restrict m, const T* __restrict in,
@@ -61,31 +73,29 @@ template <RenderOp kOp, bool kMask, typename T, bool kNearest = false>
   std::uint32_t* __restrict j2 = blk.j2;
   float* __restrict f1 = blk.f1;
   float* __restrict f2 = blk.f2;
-  constexpr std::uint32_t kFrac = (1u << GammaTable::kShift) - 1;
-  constexpr float kScale = 1.0f / (1u << GammaTable::kShift);
-  std::uint32_t count = 0, c_min = ~0u;
+  std::uint32_t count = 0, j_min = ~0u;
   for (int i = 0; i < n; ++i) {
     const std::uint32_t s = d[i];
     std::uint32_t on = (s > q.skip_bits) & (s < kInfBits);
     if (kMask) on &= (m[i] != 0);
     count += on;
     need[i] = 0u - on;
-    std::uint32_t c = s > q.lo1 ? s : q.lo1;
-    c = (c < q.hi1 ? c : q.hi1) - q.lo1;
+    std::uint32_t j;
+    float f;
+    knot_of_depth(s, q.lo1, q.hi1, j, f);
+    j1[i] = j;
+    f1[i] = f;
     if (kNearest) {
-      const std::uint32_t c_on = c | (on - 1u);  // ~0 where not processed
-      c_min = c_on < c_min ? c_on : c_min;
+      const std::uint32_t j_on = j | (on - 1u);  // ~0 where not processed
+      j_min = j_on < j_min ? j_on : j_min;
     }
-    j1[i] = (c >> GammaTable::kShift) * 4;
-    f1[i] = static_cast<float>(static_cast<int>(c & kFrac)) * kScale;
     if (kOp == RenderOp::Transfer) {
-      std::uint32_t c2 = s > q.lo2 ? s : q.lo2;
-      c2 = (c2 < q.hi2 ? c2 : q.hi2) - q.lo2;
-      j2[i] = (c2 >> GammaTable::kShift) * 4;
-      f2[i] = static_cast<float>(static_cast<int>(c2 & kFrac)) * kScale;
+      knot_of_depth(s, q.lo2, q.hi2, j, f);
+      j2[i] = j;
+      f2[i] = f;
     }
   }
-  if (kNearest) *nearest_j1 = c_min == ~0u ? ~0u : (c_min >> GammaTable::kShift) * 4;
+  if (kNearest) *nearest_j1 = j_min;
   return static_cast<int>(count);
 }
 
@@ -864,16 +874,14 @@ struct U8Bytes {
 // srgb_encode16_resolve gives) and their bytes stored again. The value to encode is computed
 // again from the pixel (its depth d, or pass A's blk.j1 and blk.f1 where d is null) by the
 // vector loop's operations in the same order, so it has the same bits: reading the loop's own
-// values back from memory instead waits for its recent vector stores (the stores do not forward
-// to narrower loads), which cost several per cent of the whole loop. kDeferred is sRGB apply
-// only: K = Γ.
+// values back from memory instead waits for its recent vector stores (they do not forward to
+// narrower loads), which cost 2–4 % of the whole loop (bench/RESULTS.md). kDeferred is sRGB
+// apply only: K = Γ.
 template <int kC, bool kBlend>
 [[gnu::always_inline]] inline void u8_finish_steps_inline(
     const FastParams& q, const std::uint8_t* __restrict in, const std::uint32_t* __restrict d,
     std::uint8_t* __restrict out, unsigned noted, const Block& blk, const float* __restrict dec,
     const SrgbEncodeTable& table) {
-  constexpr std::uint32_t kFrac = (1u << GammaTable::kShift) - 1;
-  constexpr float kScale = 1.0f / (1u << GammaTable::kShift);
   for (; noted != 0; noted &= noted - 1) {
     const int s = __builtin_ctz(noted);
     for (unsigned lanes = blk.redo[s]; lanes != 0; lanes &= lanes - 1) {
@@ -883,15 +891,10 @@ template <int kC, bool kBlend>
         if (kBlend && blk.need[p] == 0) continue;
         std::uint32_t jp;
         float f;
-        if (d != nullptr) {  // pass_a_step's arithmetic
-          std::uint32_t x = d[p] > q.lo1 ? d[p] : q.lo1;
-          x = (x < q.hi1 ? x : q.hi1) - q.lo1;
-          jp = (x >> GammaTable::kShift) * 4;
-          f = static_cast<float>(static_cast<int>(x & kFrac)) * kScale;
-        } else {
-          jp = blk.j1[p];
-          f = blk.f1[p];
-        }
+        if (d != nullptr)
+          knot_of_depth(d[p], q.lo1, q.hi1, jp, f);  // what pass_a_step gave
+        else
+          jp = blk.j1[p], f = blk.f1[p];
         const float* knot = q.knots1 + jp + q.tc[c];
         const float k = knot[0] + f * (knot[4] - knot[0]);
         const float c0 = q.b[c] - q.a[c] * k;

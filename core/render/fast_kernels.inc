@@ -712,10 +712,11 @@ template <EncodeRange kRange>
   // Permutes read the low 4 bits of each index: the biased exponent's low 4, the mantissa's top 4.
   const __m512i je = _mm512_srli_epi32(bits, 23);
   const __m512i jm = _mm512_srli_epi32(bits, 23 - kSrgbPolyIntervalsLog2);
-  // m = the mantissa with a zero exponent (vgetmantps for x ≥ 2^-126; x below takes the linear
-  // segment), by one integer op: (bits & 0x7FFFFF) | 0x3F800000.
-  const __m512 m = _mm512_castsi512_ps(_mm512_ternarylogic_epi32(
-      bits, _mm512_set1_epi32(0x007FFFFF), _mm512_set1_epi32(0x3F800000), 0xEA));
+  // m = the mantissa with a zero exponent, (bits & 0x7FFFFF) | 0x3F800000 for x ≥ 2^-126 (below,
+  // zero and subnormals, x takes the linear segment), by vgetmantps: it needs no constant
+  // registers, which the step is short of (the integer ternary-logic form, with two, was 1–2 %
+  // slower for apply, paired: bench/RESULTS.md).
+  const __m512 m = _mm512_getmant_ps(x, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
   __m512 p = _mm512_fmadd_ps(_mm512_permutexvar_ps(jm, t.c2), m, _mm512_permutexvar_ps(jm, t.c1));
   p = _mm512_fmadd_ps(p, m, _mm512_permutexvar_ps(jm, t.c0));
   const __m512 w =

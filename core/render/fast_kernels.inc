@@ -939,10 +939,12 @@ template <int kC, bool kBlend>
 // blended with the input's bytes where pixels are left alone (kBlend), and stored at once. The last
 // < 16 pixels go through pass_b + pass_c_u8.
 // kDeferred (sRGB apply on blocks where no value to encode falls in the linear segment,
-// block_u8_pick): no test of the linear segment, and no branch for the lanes the polynomial leaves
-// undecided: each step's undecided lanes go to blk.redo and a bit per step with any to the return
-// value, and u8_finish_steps encodes the ≈ 1 % of steps with any exactly after the loop. (The test
-// and branch per step cost ~5–8 %, the linear segment's test ~4 %: bench/RESULTS.md.)
+// block_u8_pick): no test of the linear segment, and the lanes the polynomial leaves undecided
+// are not resolved in the loop: a step with any (≈ 1 % of steps; a branch that is rarely taken, so
+// rarely mispredicted) notes them in blk.redo and its bit in the return value, and
+// u8_finish_steps encodes them exactly after the loop. (Resolving them in the loop, test and
+// branch per step, cost ~5–8 %, the linear segment's test ~4 %; writing the note in every step
+// instead of branching around it ~2–4 %: bench/RESULTS.md.)
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange,
           bool kDeferred = false, bool kPassA = false>
 [[gnu::noinline]] unsigned block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
@@ -1041,8 +1043,10 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
         // the finish's loads, which then wait for it to reach the cache.
         unsigned undecided = _cvtmask16_u32(srgb_undecided16(low));
         __asm__("" : "+r"(undecided));
-        blk.redo[(i % kChunk) / 16] = static_cast<std::uint16_t>(undecided);
-        noted |= (undecided != 0 ? 1u : 0u) << ((i % kChunk) / 16);
+        if (__builtin_expect(undecided != 0, 0)) {
+          blk.redo[(i % kChunk) / 16] = static_cast<std::uint16_t>(undecided);
+          noted |= 1u << ((i % kChunk) / 16);
+        }
       } else if (__builtin_expect(srgb_undecided16(low) != 0, 0))
         for (int v = 0; v < 3; ++v) {
           const __mmask16 undecided = srgb_undecided16(code[v]);

@@ -101,8 +101,8 @@ struct Block {
   alignas(64) std::uint8_t on[4 * kChunk];
   alignas(64) float c0[4 * kChunk + 4];  // B − A·K per lane
   alignas(64) std::uint32_t need[kChunk], j1[kChunk], j2[kChunk];
-  // Per 16-pixel step of an 8-bit block, a kernel's note that the step must be finished after its
-  // vector loop (nonzero: the lanes to encode again).
+  // Per 16-pixel step of an 8-bit block, a kernel's note of the lanes to encode again after its
+  // vector loop, written only for the steps whose bit the kernel returns (or, kPassA, keeps).
   alignas(64) std::uint16_t redo[kChunk / 16];
   alignas(64) float f1[kChunk], f2[kChunk];
   alignas(64) float scratch[4 * kChunk];  // in place: the block's input pixels

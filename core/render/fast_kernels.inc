@@ -38,15 +38,6 @@ struct FastParams {
 typedef float V4f __attribute__((vector_size(16)));
 typedef std::uint32_t V4u __attribute__((vector_size(16)));
 
-// Two passes over a block of ≤ kChunk pixels that stays in L1: (1) per pixel, Γ from the table as
-// one 4-lane vector, K and the lane mask stored interleaved like the pixels (16-byte stores at a
-// stride of kC floats; the buffers have one pixel of slack); (2) a flat, auto-vectorised loop over
-// all lanes: out = on ? B + (in − A)·K : in, with A and B as per-lane patterns.
-// Passes A and B, shared by the float and 8-bit blocks (inlined into each SIMD clone).
-// Pass A (vectorised): per pixel the process flag and, per table, the knot index and weight.
-// Returns how many pixels of the block are processed, so blocks where all are (or none is) skip
-// the per-lane keep logic. kNearest: *nearest_j1 = the smallest j1 of a processed pixel (that of
-// the nearest one; UINT32_MAX when none is).
 // A depth's knot (its first float in the table: 4·index) and weight in a table [lo, hi], as pass A
 // computes them: the depth bits clamped to the table, the knot from the high bits, the weight from
 // the low ones.
@@ -59,6 +50,15 @@ typedef std::uint32_t V4u __attribute__((vector_size(16)));
       (1.0f / (1u << GammaTable::kShift));
 }
 
+// Two passes over a block of ≤ kChunk pixels that stays in L1: (1) per pixel, Γ from the table as
+// one 4-lane vector, K and the lane mask stored interleaved like the pixels (16-byte stores at a
+// stride of kC floats; the buffers have one pixel of slack); (2) a flat, auto-vectorised loop over
+// all lanes: out = on ? B + (in − A)·K : in, with A and B as per-lane patterns.
+// Passes A and B, shared by the float and 8-bit blocks (inlined into each SIMD clone).
+// Pass A (vectorised): per pixel the process flag and, per table, the knot index and weight.
+// Returns how many pixels of the block are processed, so blocks where all are (or none is) skip
+// the per-lane keep logic. kNearest: *nearest_j1 = the smallest j1 of a processed pixel (that of
+// the nearest one; UINT32_MAX when none is).
 template <RenderOp kOp, bool kMask, typename T, bool kNearest = false>
 [[gnu::always_inline]] inline int pass_a(const FastParams& q, const std::uint32_t* __restrict d,
                                          const std::uint8_t* __restrict m, const T* __restrict in,
@@ -994,8 +994,6 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
   // One step: pixels i … i + 15.
   auto step = [&](int i) __attribute__((always_inline)) {
     // K of pixels 4t … 4t + 3, (r, g, b, ·) each
-    const __m512 f16 = _mm512_loadu_ps(blk.f1 + i);
-    const __m512 h16 = kOp == RenderOp::Transfer ? _mm512_loadu_ps(blk.f2 + i) : f16;
     __m512 quad[4];
     if constexpr (kPassA) {
       const __m512 f = f_next;
@@ -1004,8 +1002,9 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       if (i + 32 <= n) f_next = pass_a_step(q, d + i + 16, jb[((i / 16) + 1) & 1]);
       __builtin_prefetch(d + i + kChunk);  // the next chunk's (pass_a prefetches per block)
       __builtin_prefetch(in + kC * (i + kChunk));
-      (void)f16;
     } else {
+      const __m512 f16 = _mm512_loadu_ps(blk.f1 + i);
+      const __m512 h16 = kOp == RenderOp::Transfer ? _mm512_loadu_ps(blk.f2 + i) : f16;
       for (int t = 0; t < 4; ++t) quad[t] = k_quad<kOp, kSwap>(q, blk, i + 4 * t, t, f16, h16);
     }
     // The step's 16·kC bytes: a full load (RGB: while the block has 16 more bytes, else masked).
@@ -1099,6 +1098,11 @@ void block_u8_deferred(const FastParams& q, const std::uint8_t* __restrict in,
 #endif
 
 #if defined(AERIAL_KERNEL_AVX512)
+// A ≤ 1 in every channel: apply's values are ≤ 1 up to rounding (EncodeRange::UpToOne).
+[[gnu::always_inline]] inline bool airlight_up_to_one(const FastParams& q) {
+  return q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f;
+}
+
 // block_u8_avx512 with what is known of the block: whether every pixel is processed, the range
 // of the values to encode and, for sRGB apply, whether any can fall in the linear segment
 // (FastParams::linear_free_j1).
@@ -1107,8 +1111,7 @@ void block_u8_pick(const FastParams& q, const std::uint8_t* __restrict in,
                    std::uint8_t* __restrict out, int n, int count, std::uint32_t nearest_j1,
                    Block& blk, const float* __restrict dec, const SrgbEncodeTable& enc) {
   constexpr EncodeRange kR = kOp == RenderOp::Apply ? EncodeRange::NonNegative : EncodeRange::Any;
-  const bool up_to_one =
-      kOp == RenderOp::Apply && q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f;
+  const bool up_to_one = kOp == RenderOp::Apply && airlight_up_to_one(q);
   if constexpr (kOp == RenderOp::Apply && kSrgb) {
     if (nearest_j1 != ~0u && nearest_j1 >= q.linear_free_j1) {
       constexpr EncodeRange kU = EncodeRange::UpToOne;
@@ -1158,7 +1161,7 @@ void block_u8(const FastParams& q, const std::uint32_t* __restrict d,
       const int n16 = n & ~15;
       if (n16 > 0) {
         // (kPassA finishes its chunks' noted steps itself: nothing comes back to finish.)
-        if (q.a[0] <= 1.0f && q.a[1] <= 1.0f && q.a[2] <= 1.0f)
+        if (airlight_up_to_one(q))
           block_u8_avx512<kOp, kC, kSrgb, kBgr, false, EncodeRange::UpToOne, true, true>(
               q, in, out, n16, blk, dec, enc, d);
         else
@@ -1226,9 +1229,11 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   for (int l = 0; l < 48; ++l) q.a_packed[l] = q.a[l % 3], q.b_packed[l] = q.b[l % 3];
   q.floor = p.gamma_floor;
   q.inverse_floor = p.inverse_floor;
-  q.linear_free_j1 = p.apply_above_linear_bits == ~0u
-                         ? ~0u
-                         : ((p.apply_above_linear_bits - q.lo1) >> GammaTable::kShift) * 4;
+  q.linear_free_j1 = ~0u;
+  if (p.apply_above_linear_bits != ~0u) {  // as a j1: the knot pass A gives that depth
+    float unused;
+    knot_of_depth(p.apply_above_linear_bits, q.lo1, q.hi1, q.linear_free_j1, unused);
+  }
   const int w = p.src->width;
   // In place, each block is first copied to L1 so the kernel's in and out never alias.
   unsigned char* scratch = reinterpret_cast<unsigned char*>(blk.scratch);

@@ -14,7 +14,9 @@ written to a scratch directory that shadows the tree's (-iquote), and fast_kerne
 compiled twice, old and new, with its namespace renamed and the build's own command for that
 file (BUILD/compile_commands.json); both link against BUILD's libaerial_core.a, whose plan,
 block and tables they share. So REV must differ from the working
-tree in those kernel files only: anything else under core/ that differs is refused.
+tree in those kernel files only: anything else under core/ that differs is refused, unless it
+differs in comments and blank space only (the compiler's own comment stripping, `-fpreprocessed
+-E`, then the tokens compared), which cannot change what the two builds share.
 
 Usage: bench/kernel_ab.py REV [--isa avx512|avx2] [--build build] [--repetitions 200]
                               [--full | --size WxH]
@@ -44,6 +46,26 @@ ISAS = ["avx512", "avx2"]
 def git(*args):
     return subprocess.run(["git", "-C", ROOT, *args], check=True, capture_output=True,
                           text=True).stdout
+
+
+def code_tokens(cxx, text):
+    """TEXT (a C++ source) without its comments, by the compiler's preprocessor in its
+    already-preprocessed mode (comments removed, no include or macro expanded), as its
+    whitespace-separated tokens; None where the compiler cannot read it."""
+    r = subprocess.run([cxx, "-fpreprocessed", "-dD", "-E", "-P", "-x", "c++", "-"], input=text,
+                       capture_output=True, text=True)
+    return r.stdout.split() if r.returncode == 0 else None
+
+
+def comment_only(cxx, rev, path):
+    """Whether PATH differs between REV and the working tree in comments and blank space only."""
+    try:
+        old = git("show", f"{rev}:{path}")
+        new = open(os.path.join(ROOT, path)).read()
+    except (subprocess.CalledProcessError, OSError):
+        return False  # added or removed
+    a, b = code_tokens(cxx, old), code_tokens(cxx, new)
+    return a is not None and a == b
 
 
 def kernel_flags(build, src):
@@ -101,14 +123,14 @@ def main():
     lib = os.path.join(args.build, "libaerial_core.a")
     if not os.path.exists(lib):
         raise SystemExit(f"kernel_ab.py: {lib} not built (cmake --build {args.build})")
-    changed = [f for f in git("diff", "--name-only", args.rev, "--", "core").split() if f]
-    others = [f for f in changed if not KERNEL_FILE.match(f)]
-    if others:
-        raise SystemExit(f"kernel_ab.py: {args.rev} differs from the working tree outside the "
-                         f"kernel files ({', '.join(others)}); the two builds would not share "
-                         f"the library's types")
     src = f"core/render/fast_kernels_{args.isa}.cpp"
     cxx, flags, cwd = kernel_flags(args.build, src)  # exactly the library's build of that file
+    changed = [f for f in git("diff", "--name-only", args.rev, "--", "core").split() if f]
+    others = [f for f in changed if not KERNEL_FILE.match(f) and not comment_only(cxx, args.rev, f)]
+    if others:
+        raise SystemExit(f"kernel_ab.py: {args.rev} differs from the working tree outside the "
+                         f"kernel files, in more than comments ({', '.join(others)}); the two "
+                         f"builds would not share the library's types")
     with tempfile.TemporaryDirectory() as tmp:
         old = os.path.join(tmp, "old")
         os.makedirs(os.path.join(old, "core", "render"))

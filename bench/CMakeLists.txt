@@ -42,4 +42,11 @@ if(TARGET aerial_core)
            COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/kernel_ab.py HEAD --isa avx2
                    --build ${CMAKE_BINARY_DIR} --repetitions 3)
   set_tests_properties(bench.kernel_ab_smoke PROPERTIES LABELS "bench;python" SKIP_RETURN_CODE 77)
+  # Its test of the comment-only comparison that lets a pair through a core/ change outside the
+  # kernels (comments judged alike, any code change, one inside a string literal included, not).
+  add_test(NAME bench.kernel_ab_comment_filter
+           COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/kernel_ab.py HEAD
+                   --build ${CMAKE_BINARY_DIR} --check-comment-filter)
+  set_tests_properties(bench.kernel_ab_comment_filter PROPERTIES LABELS "bench;python"
+                       SKIP_RETURN_CODE 77)
 endif()

@@ -20,7 +20,7 @@ differs in comments and blank space only (the compiler's own comment stripping, 
 
 Usage: bench/kernel_ab.py REV [--isa avx512|avx2] [--build build] [--repetitions 200]
                               [--full | --size WxH]
-                              [--allow-differ]
+                              [--allow-differ] [--check-comment-filter]
 Example: bench/kernel_ab.py HEAD            (the uncommitted kernel change against the last commit)
 Prints per format and operation the old and new best time (ns per pixel) and the paired median
 ratio new/old. Exits 1 when the outputs differ (unless --allow-differ), 77 when this CPU lacks
@@ -55,6 +55,23 @@ def code_tokens(cxx, text):
     r = subprocess.run([cxx, "-fpreprocessed", "-dD", "-E", "-P", "-x", "c++", "-"], input=text,
                        capture_output=True, text=True)
     return r.stdout.split() if r.returncode == 0 else None
+
+
+def check_comment_filter(cxx):
+    """code_tokens' own test (--check-comment-filter): sources that differ in comments and blank
+    space only compare equal, and any change of code, one inside a string literal that looks like
+    a comment included, does not. Returns the failures."""
+    base = "static const char* s = \"a // b /* c */\";\nint f(int x) { return x + 1; }\n"
+    same = [base.replace("return", "/* one */ return") + "// trailing\n",
+            base.replace("{ ", "{\n  // a comment line\n  ").replace("; }", ";\n}\n\n")]
+    differ = [base.replace("x + 1", "x + 2"), base.replace("a // b", "a "),
+              base.replace("/* c */", ""), base.replace("int f", "long f")]
+    want = code_tokens(cxx, base)
+    if want is None:
+        return [f"{cxx} cannot strip comments (-fpreprocessed -E)"]
+    bad = [f"judged different: {t!r}" for t in same if code_tokens(cxx, t) != want]
+    bad += [f"judged a comment-only change: {t!r}" for t in differ if code_tokens(cxx, t) == want]
+    return bad
 
 
 def comment_only(cxx, rev, path):
@@ -103,6 +120,8 @@ def main():
     size = ap.add_mutually_exclusive_group()
     size.add_argument("--full", action="store_true", help="1920x1080 instead of 1920x64")
     size.add_argument("--size", metavar="WxH", help="another frame size, e.g. 3840x2160")
+    ap.add_argument("--check-comment-filter", action="store_true",
+                    help="only test the comment-only comparison of core/ files, then exit")
     ap.add_argument("--allow-differ", action="store_true",
                     help="a change meant to change the output bytes")
     args = ap.parse_args()
@@ -125,6 +144,11 @@ def main():
         raise SystemExit(f"kernel_ab.py: {lib} not built (cmake --build {args.build})")
     src = f"core/render/fast_kernels_{args.isa}.cpp"
     cxx, flags, cwd = kernel_flags(args.build, src)  # exactly the library's build of that file
+    if args.check_comment_filter:
+        failures = check_comment_filter(cxx)
+        for f in failures:
+            print(f"kernel_ab.py: comment filter: {f}", file=sys.stderr)
+        return 1 if failures else 0
     changed = [f for f in git("diff", "--name-only", args.rev, "--", "core").split() if f]
     others = [f for f in changed if not KERNEL_FILE.match(f) and not comment_only(cxx, args.rev, f)]
     if others:

@@ -32,6 +32,19 @@ if(TARGET render_bench)
                        SKIP_RETURN_CODE 77)
 endif()
 
+# bench/quiet_run.py probes the machine and runs render_compare.py in quiet windows: a smoke run
+# whose limits every probe meets (one run of --quick, short cases), so that a probe case
+# render_bench no longer reports, or a run that fails, fails here.
+if(TARGET render_bench)
+  add_test(NAME bench.quiet_run_smoke
+           COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/quiet_run.py
+                   --bench $<TARGET_FILE:render_bench> --out ${CMAKE_CURRENT_BINARY_DIR}/quiet-runs
+                   --runs 1 --interval 0 --memcpy-ms 1e9 --float-ms 1e9
+                   -- --quick --repetitions 1 --min-time 0.01)
+  set_tests_properties(bench.quiet_run_smoke PROPERTIES LABELS "bench;python"
+                       SKIP_RETURN_CODE 77)
+endif()
+
 # bench/kernel_ab.py builds the fast kernels of a git revision beside the working tree's and times
 # them call by call (bench/RESULTS.md): a smoke run against HEAD (the AVX2 set, a few repetitions)
 # so that a header change that breaks its build, or a kernel change that changes bytes without

@@ -52,7 +52,7 @@ def code_tokens(cxx, text):
     """TEXT (a C++ source) without its comments, by the compiler's preprocessor in its
     already-preprocessed mode (comments removed, no include or macro expanded), as its
     whitespace-separated tokens; None where the compiler cannot read it."""
-    r = subprocess.run([cxx, "-fpreprocessed", "-dD", "-E", "-P", "-x", "c++", "-"], input=text,
+    r = subprocess.run([cxx, "-fpreprocessed", "-E", "-P", "-x", "c++", "-"], input=text,
                        capture_output=True, text=True)
     return r.stdout.split() if r.returncode == 0 else None
 

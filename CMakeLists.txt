@@ -21,7 +21,7 @@ include(GNUInstallDirs)
 
 # The media component (libaerial_media.so, a module libaerial loads on first use): PNG/JPEG files
 # (opencv_imgcodecs), video files (opencv_videoio) and, with AERIAL_WITH_LIBCAMERA, camera capture.
-# The core library never links them (issue 8 item 2: a lean core); EXR stays in the core.
+# The core library never links them (a lean core); EXR stays in the core.
 option(AERIAL_WITH_MEDIA "Build the media component libaerial_media (PNG/JPEG, video, capture)" ON)
 set(AERIAL_WITH_LIBCAMERA "AUTO" CACHE STRING "Camera capture through libcamera (in the media component): ON, OFF or AUTO")
 set_property(CACHE AERIAL_WITH_LIBCAMERA PROPERTY STRINGS ON OFF AUTO)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Formatting check (issue 9): every C and C++ file of the formatted folders must be as clang-format
+# Formatting check: every C and C++ file of the formatted folders must be as clang-format
 # (the repository's .clang-format: Google style, 100 columns) writes it. Exits non-zero, listing
 # each file and line, when one is not. Fix with: bash .ci/format.sh --fix
 # The public headers (capi/include/aerial/*.h) are laid out by hand and say so with

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ThreadSanitizer job (issue 10 deliverable 5): builds ${AERIAL_BUILD_DIR:-build-tsan} with
+# ThreadSanitizer job: builds ${AERIAL_BUILD_DIR:-build-tsan} with
 # -DAERIAL_SANITIZE=thread and runs the native tests that exercise concurrency — the render tests
 # (concurrent calls on one context, the shared render cache, thread-count independence) and the
 # estimate and tracker C ABI tests — with TSAN_OPTIONS=halt_on_error=1. Exits non-zero on any report.

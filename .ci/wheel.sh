@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Python wheel carries its library (issue 8 item 4): builds the wheel of bindings/python with
+# The Python wheel carries its library: builds the wheel of bindings/python with
 # scikit-build-core (libaerial compiled into aerial/_lib/), installs it into a venv of its own and,
 # from outside the checkout and with no AERIAL_LIBRARY, makes a call and checks that the library
 # it loaded is the packaged one; then runs the Python suite against the installed package.

@@ -1,4 +1,4 @@
-// Run time against error for Γ_c(s) and LUT building (issue 2).
+// Run time against error for Γ_c(s) and LUT building.
 //
 //   build/bin/attenuation_bench --benchmark_counters_tabular=true
 //

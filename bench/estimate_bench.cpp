@@ -1,4 +1,4 @@
-// Turbidity estimation speed (issue 3). One estimate from a 1920×1080 upward-fisheye frame:
+// Turbidity estimation speed. One estimate from a 1920×1080 upward-fisheye frame:
 // sampling N pixels, coarse scan + Levenberg–Marquardt (ceres::TinySolver), airlight; with and
 // without RANSAC; 8-bit sRGB and float frames; N ∈ {25, 50, 100, 200, 400}. Each sweep benchmark
 // also reports, as counters, the error of T over 100 seeds (abs_err = |mean − T|, sd), so the
@@ -96,7 +96,7 @@ BENCHMARK(BM_EstimateFrame)
     ->ArgsProduct({{25, 50, 100, 200, 400}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
-// Hosek–Wilkie against Preetham in the same run (issue 7: goal ≤ 2×): the same 1920×1080 8-bit
+// Hosek–Wilkie against Preetham in the same run (goal ≤ 2×): the same 1920×1080 8-bit
 // fisheye, each model's own sky (T = 5, Hosek–Wilkie albedo 0.2) estimated with that model, N =
 // 100, robust auto, sun refinement off / full (zenith and azimuth) / azimuth only.
 struct ModelFrames {

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The turbidity fit in C++ (ceres::TinySolver) against scipy.optimize.least_squares(method='lm')
-on the same 100 sky samples, in one run (issue 3).
+on the same 100 sky samples, in one run.
 
 Both solve Eq. 9 on log luminance with a fitted scale, r_i(T, a) = log F(θ_i, γ_i; T) + a − log y_i
 (core/estimate/turbidity_fit.hpp), with the same 32-point coarse scan of Err(T) before LM; scipy gets

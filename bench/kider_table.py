@@ -1,4 +1,4 @@
-"""Measured-sky table for bench/RESULTS.md (issue 7): each Kider et al. 2014 capture of 2013-05-27
+"""Measured-sky table for bench/RESULTS.md: each Kider et al. 2014 capture of 2013-05-27
 (tests/data/kider) estimated through the Python binding as a user would (all 81 samples, sun from
 aerial's SPA at the capture's UTC time, refine_sun="azimuth", robust auto), for both sky models.
 

@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
-"""Waits for a quiet machine, then runs bench/render_compare.py (issue 9's 8-bit/float ratios).
+"""Waits for a quiet machine, then runs bench/render_compare.py (its 8-bit/float ratios).
 
 Why: on a shared machine the one-thread float apply is memory-bound and the 8-bit one is not, so
-load from neighbours moves their ratio either way (0.84-1.35x at 1080p has been printed for the
-same code). A run is worth quoting only when the machine is quiet; this script finds such windows
+load from neighbours moves their ratio either way, by more than the differences worth measuring. A run is worth quoting only when the machine is quiet; this script finds such windows
 instead of a person re-running by hand.
 
 How: every --interval seconds, a probe (render_bench: the one-thread memcpy of the 1080p float

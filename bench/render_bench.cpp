@@ -1,4 +1,4 @@
-// CPU rendering benchmark (issue 4): aerial's Eq. 16 kernel vs an OpenCV cv::Mat-expression
+// CPU rendering benchmark: aerial's Eq. 16 kernel vs an OpenCV cv::Mat-expression
 // implementation and vs memcpy of the same bytes (the memory roofline), on the same frames.
 // bench/render_numpy.py times the numpy version of the same work; bench/render_compare.py runs
 // both and prints the table recorded in bench/RESULTS.md.
@@ -129,7 +129,7 @@ void BM_AerialInPlaceScatter30(benchmark::State& state) {
   run_aerial(state, Geometry::Scatter30, true);
 }
 
-// ---- every pixel format and operation (issue 9: the 8-bit path at float speed) ---------------
+// ---- every pixel format and operation (the 8-bit path at float speed) ---------------
 // Arguments: width, height, format (0 RGB32F, 1 RGB8 sRGB, 2 RGBA8 sRGB, 3 BGR8 sRGB), operation
 // (0 apply, 1 remove, 2 transfer to a hazier atmosphere), threads. The pixels are those of the
 // frames above (alpha 255), all geometry, out of place.

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Runs bench/render_bench (aerial, OpenCV expressions, memcpy) and bench/render_numpy.py on the same
-frames and prints one table with ratios (issue 4). Timings: median of --repetitions runs each.
+frames and prints one table with ratios. Timings: median of --repetitions runs each.
 
 Usage: bench/render_compare.py [--bench BUILD/bin/render_bench] [--repetitions 5] [--quick]
                                [--min-time 0.1]
 Goals checked: float RGB ≥ 50 % of the memcpy roofline, ≥ 10× numpy, ≥ 3× OpenCV expressions;
 30 % geometry ≥ 2× faster than full geometry; every 8-bit format (RGB8, RGBA8, BGR8, sRGB) within
-1.2× of RGB32F for apply, remove and transfer, one thread (issue 9). AERIAL_RENDER_ISA=avx2 (or
+1.2× of RGB32F for apply, remove and transfer, one thread. AERIAL_RENDER_ISA=avx2 (or
 baseline) times a narrower kernel set than the CPU's widest. Exits 77 when this interpreter has no
 numpy (the comparison needs it), 1 when a table row is missing (a case render_bench no longer
 reports as this script reads it); ctest's bench.render_compare_smoke runs it with --repetitions 1
@@ -113,7 +113,7 @@ def main():
             skip_goal.append((f"{w}×{h}, {th} thread(s)", vals[3] / vals[4], vals[3] / vals[5],
                               vals[0] / vals[1]))
     print()
-    # Issue 9: every 8-bit format and operation against RGB32F on the same frame, one thread; and
+    # Every 8-bit format and operation against RGB32F on the same frame, one thread; and
     # what a second thread gives.
     print("| frame | operation | RGB32F ms | RGB8 ms | × RGB32F | RGBA8 ms | × RGB32F | BGR8 ms | "
           "× RGB32F | 8-bit 2 threads / 1 (RGB8, RGBA8, BGR8) |")

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Vectorised numpy version of the CPU rendering benchmark (issue 4), for bench/render_compare.py.
+"""Vectorised numpy version of the CPU rendering benchmark, for bench/render_compare.py.
 
 Same frames and the same work as bench/render_bench.cpp's baselines: Eq. 16 with Γ_c = exp(−β_c·s)
 (one β per channel, fitted to Γ(1 km) at T = 4.36), pixels without geometry left as they are;

@@ -1,4 +1,4 @@
-// Throughput of single AVX-512 instructions on this CPU (bench/RESULTS.md, issue 9): twelve
+// Throughput of single AVX-512 instructions on this CPU (bench/RESULTS.md): twelve
 // independent chains of one instruction, so that issue width, not latency, sets the time. The
 // counter ns_per_op is the time per instruction; vaddps issues 2 per cycle on the CPUs this was
 // written for, so 1 / (2 · its ns_per_op) is the clock in GHz, and the others' ns_per_op against

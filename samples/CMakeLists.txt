@@ -3,8 +3,8 @@ file(GLOB AERIAL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aeria
 add_executable(aerial_cli ${AERIAL_CLI_SOURCES})
 set_target_properties(aerial_cli PROPERTIES OUTPUT_NAME aerial RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(aerial_cli PRIVATE aerial m)
-# No printf-family call takes a format that is not a string literal (issue 10 row 2: capture passed
-# its -o value to snprintf as the format): -Wformat=2 with the non-literal and security checks as
+# No printf-family call takes a format that is not a string literal (a user's -o pattern
+# handed to snprintf as the format would be a format-string hole): -Wformat=2 with the non-literal and security checks as
 # errors, for the CLI and every sample.
 set(AERIAL_SAMPLE_FORMAT_FLAGS $<$<C_COMPILER_ID:GNU,Clang>:-Wformat=2 -Werror=format-security
   -Werror=format-nonliteral>)

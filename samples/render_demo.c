@@ -1,4 +1,4 @@
-/* Aerial perspective on a built-in scene (issue 4): a row of coloured blocks from 500 m to 60 km
+/* Aerial perspective on a built-in scene: a row of coloured blocks from 500 m to 60 km
  * standing on terrain that recedes to the horizon, under a sky with no geometry. Writes the scene
  * before haze, with the haze of T = 1.9 and T = 4.36 (Eq. 16), the T = 1.9 image re-rendered as
  * T = 4.36 (Eq. 18), and the haze removed again (inverse Eq. 16), as PNGs into DIR.

@@ -38,11 +38,11 @@ foreach(src ${AERIAL_CAPI_TESTS})
 endforeach()
 # writes crafted EXR files (a data window far from the origin) with OpenEXR's own API
 target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
-# reads the LUT EXR's header attributes and pixels back with OpenEXR (issue 8 deliverable 6)
+# reads the LUT EXR's header attributes and pixels back with OpenEXR
 target_link_libraries(lut_exr_test PRIVATE OpenEXR::OpenEXR)
 # writes its test video and PNG frames with OpenCV itself (the core links neither imgcodecs nor videoio)
 target_link_libraries(video_reader_test PRIVATE opencv_imgcodecs opencv_videoio)
-# writes an MJPG/AVI video with OpenCV's VideoWriter, then cuts it short (issue 10 row 11); the
+# writes an MJPG/AVI video with OpenCV's VideoWriter, then cuts it short; the
 # media component reads it (found next to libaerial)
 target_link_libraries(video_truncated_test PRIVATE opencv_core opencv_videoio)
 if(TARGET aerial_cli)
@@ -85,7 +85,7 @@ else()
 endif()
 set_tests_properties(c.struct_size_probe_test PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-# No default, bound or enum value is written twice (issue 9): the grep over core/, capi/src and
+# No default, bound or enum value is written twice: the grep over core/, capi/src and
 # bindings/ for the header's constants and documented defaults, from the header model (clang-14).
 # Without clang-14 or python3 it fails, saying so.
 add_test(NAME abi.single_definition
@@ -125,7 +125,7 @@ add_test(NAME abi.versions
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_versions.cmake)
 set_tests_properties(abi.versions PROPERTIES LABELS "c")
 
-# A lean core (issue 8 item 2): `ldd libaerial.so` printed, at most 40 entries.
+# A lean core: `ldd libaerial.so` printed, at most 40 entries.
 set(_aerial_media_file)
 if(TARGET aerial_media)
   set(_aerial_media_file -DMEDIA=$<TARGET_FILE:aerial_media>)
@@ -209,7 +209,7 @@ foreach(src ${AERIAL_FUZZ_TARGETS})
   target_link_libraries(${name} PRIVATE ${_link})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # each target's seeds: tests/fuzz/corpus/<target>/ (tests/fuzz/make_corpus.py writes the ones
-  # that replay issue 10's rows)
+  # that replay the hostile inputs)
   file(GLOB _corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name}/*)
   add_test(NAME fuzz.${name} COMMAND ${name} -runs=${_runs} ${_corpus})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz")

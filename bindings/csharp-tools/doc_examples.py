@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
-"""The C# examples of the docs, made compilable (issue 9: the README's frame loop in C# was checked
-by hand only). Every ```csharp block of README.md, bindings/README.md and the Unity package's
+"""The C# examples of the docs, made compilable, so that none is checked by hand only. Every ```csharp block of README.md, bindings/README.md and the Unity package's
 Documentation~/aerial.md becomes one method of a generated file, which run_tests.sh compiles with
 mcs against the binding (Aerial.dll) and the UnityEngine stubs, warnings as errors. A block that
 no longer matches the API fails the build, naming the file and line of the block.

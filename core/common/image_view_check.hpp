@@ -1,5 +1,5 @@
-// The one validation of an image view's fields (issue 9: views were checked twice, by capi and by
-// core, with different rules). Called once per view: by the C ABI's translation (capi/src/
+// The one validation of an image view's fields, so that capi and core cannot apply
+// different rules. Called once per view: by the C ABI's translation (capi/src/
 // status.cpp, to_core_image) for the entry points whose core functions take views as given, and by
 // the render planner (core/render/render_plan.cpp) for the render entry points, whose capi
 // translation only maps the enums (to_core_image_fields).

@@ -1,4 +1,4 @@
-// Does a sky carry the structure a turbidity fit needs? (issue 10, row 8.) A fit always returns
+// Does a sky carry the structure a turbidity fit needs? A fit always returns
 // some T; on a sky without usable structure that T is the model's flattest shape (a uniform grey
 // sky gives T ≈ 20), or whatever a handful of pixels fit exactly (a 2×2 frame gives σ ≈ 1e-11).
 // This check runs after the fit and marks such results instead of letting them read "converged":

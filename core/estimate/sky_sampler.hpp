@@ -45,7 +45,7 @@ struct SkySamplerReport {
   long long outside = 0, low = 0, masked = 0, near_sun = 0, saturated = 0, dark = 0, not_finite = 0;
 };
 
-// Bounds on the work one call may do (issue 10 row 7): sample_count ≤ 100000, and at most
+// Bounds on the work one call may do: sample_count ≤ 100000, and at most
 // min(1000·N + 100000, 4·10^6) draws, so any frame (an all-black one keeps nothing) returns within
 // about a second.
 constexpr int kMaxSampleCount = 100000;

@@ -49,7 +49,7 @@ bool TurbidityTracker::sky_changed(const ImageView& frame, const Projector& proj
                                    const Direction& sun, const SkySamplerOptions& sampling) {
   // The probes are pixels of the frame geometry they were drawn for: a frame of another size (or
   // seen through another projection) gets new probes and counts as changed. Reading the old ones
-  // read past a smaller frame's buffer (issue 10 row 1).
+  // read past a smaller frame's buffer.
   if (!probes_.empty() &&
       (frame.width != probe_projection_.width || frame.height != probe_projection_.height ||
        !same_projection(projector.projection(), probe_projection_))) {

@@ -18,7 +18,7 @@
 // LUT test: the LUT's T is replaced by the filtered T only when max_c,s |Γ_c(s; T) − Γ_c(s; T_lut)|
 // over 33 distances in [0, lut_max_distance_m] exceeds lut_tolerance (default 1/1024).
 //
-// What the frame loop needs (issue 9 deliverable 5): each update also returns the atmosphere to
+// What the frame loop needs: each update also returns the atmosphere to
 // render through — {filtered T, options.observer_height_m, options.model}, to pass unchanged to
 // LUT fill and apply — the sky model of the estimates, and a filtered airlight I∞,c (Eq. 16).
 // Airlight: linear RGB in the frame's scale (8-bit frames decoded to 0–1, float frames as given),

@@ -1,4 +1,4 @@
-// Writing output files so that they are never lost (issue 10): the bytes go to a new temporary
+// Writing output files so that they are never lost: the bytes go to a new temporary
 // file in the target's directory, every write is checked, the file is fsync'ed and closed (both
 // checked), then renamed over the target (and the directory fsync'ed). On any failure the
 // temporary file is removed, the old target is untouched, and an Error (Io) is thrown.

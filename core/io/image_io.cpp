@@ -71,7 +71,7 @@ namespace {
 // The PNG's bytes with only the chunks that shape its pixels: IHDR, PLTE, tRNS, IDAT, IEND.
 // Colour-management and text chunks (iCCP, sRGB, gAMA, cHRM, tEXt, ...) do not change what OpenCV
 // decodes, but a malformed one makes libpng print "libpng warning: iCCP: ..." straight to stderr,
-// between the CLI's own lines (issue 10 row 11). A file that is not a well-formed chunk sequence is
+// between the CLI's own lines. A file that is not a well-formed chunk sequence is
 // refused (ErrorKind::Parse) when it ends inside a chunk; a bad signature is left to the decoder.
 std::vector<unsigned char> png_pixel_chunks(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,4 +1,4 @@
-// Bounded decoding (issue 10): every image decoder checks the size a file declares against a pixel
+// Bounded decoding: every image decoder checks the size a file declares against a pixel
 // limit before it allocates anything, so a few-KB file that claims 20000×20000 pixels fails at
 // once with InvalidArgument instead of allocating gigabytes.
 //

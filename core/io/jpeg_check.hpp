@@ -1,4 +1,4 @@
-// Truncated JPEG detection (issue 10, row 8). libjpeg only warns ("Premature end of JPEG file") on
+// Truncated JPEG detection. libjpeg only warns ("Premature end of JPEG file") on
 // a file cut short and OpenCV returns the decoded part padded with grey, which then fits as a
 // sky. A complete JPEG has an EOI marker (FF D9) after its last start-of-scan (FF DA) marker.
 #pragma once

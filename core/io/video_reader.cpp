@@ -65,7 +65,7 @@ bool VideoReader::read(OwnedImage* frame) {
   if (!has_frame) {
     // The container declares its frame count (AVI/MP4/MOV headers: exact; otherwise FFmpeg's
     // duration × fps, hence a 1 % slack on long videos). Ending before it is a file cut short or
-    // corrupt, not the end of the video (issue 10 row 11: a truncated video ended with exit 0).
+    // corrupt, not the end of the video, so it is an error, not a shorter video.
     if (declared_frames_ > 0 && index_ < declared_frames_ - declared_frames_ / 100)
       fail(ErrorKind::Parse, "video '", source_, "': ends after ", index_, " of its ",
            declared_frames_, " frames (the file is truncated or corrupt)");

@@ -1,4 +1,4 @@
-/* The media component's interface (libaerial_media.so, issue 8 item 2: a lean core).
+/* The media component's interface (libaerial_media.so: it keeps the core lean).
  * libaerial loads the module on first use (core/io/media.cpp) and calls its one exported symbol,
  * aerial_media_module(AERIAL_MEDIA_API_VERSION), which returns this table, or NULL when the module
  * speaks another version. Only C types cross the boundary: a call returns 0 on success; otherwise

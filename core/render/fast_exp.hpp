@@ -5,7 +5,7 @@
 // Horner steps and the reduction (≤ ~1.8e-7 together); 2^n is exact. A test checks the bound
 // against std::exp over [−60, 0]. x below −60 returns exp(−60) ≈ 8.8e-27 rather than a smaller
 // value: Γ never resolves that, and products with weights ≥ kMinWeight stay normal floats —
-// denormal arithmetic costs ~100 cycles per operation and made LUT fills 10× slower.
+// denormal arithmetic takes a microcode assist on x86, many times the cost of a normal operation.
 #pragma once
 
 #include <cstdint>

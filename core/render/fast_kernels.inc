@@ -256,7 +256,7 @@ template <bool kStream>
 // Its own (cloned) function, so block_float's other paths keep their code. kBlend: some pixels of
 // the block are left alone (blk.need = 0): they get their input bits back through a per-lane
 // select, so a block with scattered geometry costs the same as a full one instead of taking the
-// K/C0 buffer passes (which made 30 % scattered geometry slower than full geometry).
+// K/C0 buffer passes (which would make scattered geometry slower than full geometry).
 template <bool kStream, bool kBlend>
 void apply_rgb_all(const FastParams& q, const float* __restrict in, float* __restrict out, int n,
                    const Block& blk) {
@@ -714,8 +714,8 @@ template <EncodeRange kRange>
   const __m512i jm = _mm512_srli_epi32(bits, 23 - kSrgbPolyIntervalsLog2);
   // m = the mantissa with a zero exponent, (bits & 0x7FFFFF) | 0x3F800000 for x ≥ 2^-126 (below,
   // zero and subnormals, x takes the linear segment), by vgetmantps: it needs no constant
-  // registers, which the step is short of (the integer ternary-logic form, with two, was 1–2 %
-  // slower for apply, paired: bench/RESULTS.md).
+  // registers, which the step is short of (the integer ternary-logic form needs two, which the
+  // compiler would rebuild from general registers every step).
   const __m512 m = _mm512_getmant_ps(x, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
   __m512 p = _mm512_fmadd_ps(_mm512_permutexvar_ps(jm, t.c2), m, _mm512_permutexvar_ps(jm, t.c1));
   p = _mm512_fmadd_ps(p, m, _mm512_permutexvar_ps(jm, t.c0));
@@ -876,7 +876,7 @@ struct U8Bytes {
 // again from the pixel (its depth d, or pass A's blk.j1 and blk.f1 where d is null) by the
 // vector loop's operations in the same order, so it has the same bits: reading the loop's own
 // values back from memory instead waits for its recent vector stores (they do not forward to
-// narrower loads), which cost 2–4 % of the whole loop (bench/RESULTS.md). kDeferred is sRGB
+// narrower loads). kDeferred is sRGB
 // apply only: K = Γ.
 template <int kC, bool kBlend>
 [[gnu::always_inline]] inline void u8_finish_steps_inline(
@@ -942,9 +942,9 @@ template <int kC, bool kBlend>
 // block_u8_pick): no test of the linear segment, and the lanes the polynomial leaves undecided
 // are not resolved in the loop: a step with any (≈ 1 % of steps; a branch that is rarely taken, so
 // rarely mispredicted) notes them in blk.redo and its bit in the return value, and
-// u8_finish_steps encodes them exactly after the loop. (Resolving them in the loop, test and
-// branch per step, cost ~5–8 %, the linear segment's test ~4 %; writing the note in every step
-// instead of branching around it ~2–4 %: bench/RESULTS.md.)
+// u8_finish_steps encodes them exactly after the loop. (Resolving them in the loop would put a
+// test and a branch in every step, and so would the linear segment's test; a note written in
+// every step would be a store every step, where the rare branch costs almost nothing.)
 template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange kRange,
           bool kDeferred = false, bool kPassA = false>
 [[gnu::noinline]] unsigned block_u8_avx512(const FastParams& q, const std::uint8_t* __restrict in,
@@ -1034,8 +1034,7 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
       for (int v = 0; v < 3; ++v) code[v] = _mm512_cvtps_epi32(word[v].w);
       // Lanes the polynomial left undecided (low 16 bits of the code word < 2G, ≈ 2e-4 of
       // lanes): one test for the step, on the smallest low half of the three vectors' lanes, then,
-      // rarely, each vector's (a test and a branch per vector made the step up to 4 % slower while
-      // the machine was contended, no slower while it was quiet: bench/RESULTS.md).
+      // rarely, each vector's (one test per step instead of a test and a branch per vector).
       const __m512i low = _mm512_min_epu16(_mm512_min_epu16(code[0], code[1]), code[2]);
       if (kDeferred) {
         // Through a general register: a store from a mask register (kmovw) does not forward to
@@ -1063,8 +1062,8 @@ template <RenderOp kOp, int kC, bool kSrgb, bool kBgr, bool kBlend, EncodeRange 
   int i = 0;
   if constexpr (kPassA) {
     // kPassA takes whole rows: the notes of each chunk of kChunk pixels are finished before the
-    // next chunk's overwrite them (a loop per chunk, with no test for the chunk's end in every
-    // step: RGBA8 apply 0.96-0.98 paired, RGB8 and BGR8 0.99-1.01).
+    // next chunk's overwrite them (a loop per chunk, so that no step tests for the chunk's
+    // end).
     const int n16 = n & ~15;
     for (int c = 0; c < n16; c += kChunk) {
       const int e = std::min(c + kChunk, n16);
@@ -1242,8 +1241,8 @@ void fused_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
   // that are only overwritten): float blocks store them directly, 8-bit blocks render into L1
   // scratch first (their vector stores overlap and are unaligned) and stream it out. Except 8-bit
   // apply, the cheapest 8-bit kernel and still compute-bound, for which that extra pass over the
-  // block cost more than the reads it saves (bench/RESULTS.md: 3840×2160, paired, 0.96–0.99 of
-  // the time without streaming; remove and transfer gained nothing clear from dropping it).
+  // block costs more than the reads it saves (remove and transfer keep streaming: dropping it gains
+  // them nothing).
   const bool stream = AERIAL_STREAM_STORES && !p.in_place && (kFloat || kOp != RenderOp::Apply) &&
                       static_cast<std::int64_t>(w) * p.src->height * px_bytes >= kStreamBytes;
   for (int y = y_begin; y < y_end; ++y) {

@@ -1,4 +1,4 @@
-// Per-atmosphere tables cached for the CPU render kernels (issue 4). A Context owns one; the
+// Per-atmosphere tables cached for the CPU render kernels. A Context owns one; the
 // camera response is the context's, so Context::set_camera clears it.
 //
 // Thread safety: get() may be called concurrently (a mutex guards the map; a miss builds the

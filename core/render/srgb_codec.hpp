@@ -34,7 +34,7 @@ struct SrgbEncodeTable {
 const SrgbEncodeTable& srgb_encode_table();
 
 // The same encode for vector kernels without a table read per lane (gathers are slow on some
-// CPUs: bench/render_bench BM_EncodeSrgb, bench/RESULTS.md). Above kSrgbPolyLinearBelow,
+// CPUs: bench/render_bench BM_EncodeSrgb compares them). Above kSrgbPolyLinearBelow,
 //   Y = 2^16·255·(1.055·x^(5/12) − 0.055) = scale[e]·P_j(m) − kSrgbPolyOffset,
 // with x = 2^e·m, m ∈ [1, 2) (the mantissa bits under a zero exponent), j the top 4 bits of the
 // mantissa, scale[e] = 2^16·255·1.055·2^(5e/12) and P_j a quadratic in m (the Chebyshev
@@ -42,8 +42,9 @@ const SrgbEncodeTable& srgb_encode_table();
 // = 4.9e-7 relative, 1.0e-4 codes in the top binade); below it Y = kSrgbPolyLinearScale·x.
 // Coefficients and scales are looked up by single-register permutes (16 entries each) indexed by
 // the float's own bits (32 intervals, read by two-register permutes, have an 8× smaller
-// truncation error but ran slower: bench/RESULTS.md). Y is the code in units of 2^-16 (a
-// power-of-two scaling: the same roundings as in codes), so with w = round(Y) + 2^15 + G,
+// truncation error but need a second table register per lookup, which the kernels are short of).
+// Y is the code in units of 2^-16 (a power-of-two scaling: the same roundings as in codes), so
+// with w = round(Y) + 2^15 + G,
 //   code = w >> 16 (byte 2 of w),
 // which is srgb_encode_u8(x) unless the low 16 bits of w are < 2G, i.e. Y is within
 // G = kSrgbPolyGuard units of a half-integer code: round(Y) errs by ≤ 7.6 units, truncation and

@@ -7,7 +7,7 @@
 
 /* The frame path from PATTERN: "%%" is a '%', and one "%d" (or "%0Nd", "%Nd" with N ≤ 32) is the
  * frame number; nothing else of the pattern is a conversion, so a path
- * like "cap_%s.png" is refused instead of being handed to printf as a format (issue 10 row 2).
+ * like "cap_%s.png" is refused instead of being handed to printf as a format.
  * Returns 0, or 1 for a bad pattern, 2 for a path that does not fit in cap bytes. */
 static int frame_path(char* out, size_t cap, const char* pattern, int frame) {
   size_t n = 0;

@@ -11,12 +11,12 @@ int cmd_cameras(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_capture(int argc, char** argv);
 int cmd_track(int argc, char** argv);
-/* estimation (issue 3): add cmd_estimate, cmd_estimate_samples, cmd_sun, cmd_sky here */
+/* estimation */
 int cmd_estimate(int argc, char** argv);
 int cmd_estimate_samples(int argc, char** argv);
 int cmd_sun(int argc, char** argv);
 int cmd_sky(int argc, char** argv);
-/* CPU rendering (issue 4) */
+/* CPU rendering */
 int cmd_apply(int argc, char** argv);
 int cmd_remove(int argc, char** argv);
 int cmd_transfer(int argc, char** argv);

@@ -24,7 +24,7 @@ static const command k_commands[] = {
     {"estimate-samples", cmd_estimate_samples, "turbidity from explicit sky samples (CSV)"},
     {"sun", cmd_sun, "solar position from UTC time and place (NREL SPA)"},
     {"sky", cmd_sky, "render a Preetham or Hosek–Wilkie sky into a projection"},
-    /* estimation (issue 3) and CPU rendering (issue 4) register here */
+    /* CPU rendering */
     {"apply", cmd_apply, "add haze to an image with a depth map (Eq. 16)"},
     {"remove", cmd_remove, "remove haze from an image with a depth map (inverse Eq. 16)"},
     {"transfer", cmd_transfer, "re-render an image for another turbidity (Eq. 18)"},

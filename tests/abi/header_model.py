@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A machine-read model of the public header, capi/include/aerial/aerial.h (issue 9).
+"""A machine-read model of the public header, capi/include/aerial/aerial.h.
 
 Nothing here is listed by hand: clang reads the header and the C compiler lays out its structs.
   - clang-14 -Xclang -ast-dump=json -fsyntax-only: every function (name, return type, parameter

@@ -1,4 +1,4 @@
-# The core library's dependency count (issue 8 item 2: a lean core). Prints `ldd libaerial.so`,
+# The core library's dependency count (a lean core). Prints `ldd libaerial.so`,
 # its entry count and the list, and fails above MAX (default 40). PNG/JPEG, video files and
 # libcamera are in the media component (libaerial_media.so, dlopen()ed on first use), which is
 # measured and printed too, for comparison, but not limited.

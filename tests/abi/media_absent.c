@@ -1,4 +1,4 @@
-/* libaerial without its media component (issue 8 item 2: a lean core). Run with
+/* libaerial without its media component (a lean core). Run with
  * AERIAL_MEDIA_MODULE=/nonexistent/libaerial_media.so (tests/CMakeLists.txt), which makes libaerial
  * load that file only: every call that needs the component returns AERIAL_ERROR_UNSUPPORTED with a
  * message naming it, and EXR files, which the core reads itself, still work. */

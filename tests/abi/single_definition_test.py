@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""No default, bound or enum value is written twice (issue 9, "Must show: show the grep").
+"""No default, bound or enum value is written twice: a grep of the tree for each one.
 
 The one definition of each value:
   - a numeric constant (bound, default, flag): its macro in capi/include/aerial/constants.h (or

@@ -1,4 +1,4 @@
-/* Struct-size probe (issue 9): every extensible struct (first field `uint32_t struct_size`) and
+/* Struct-size probe: every extensible struct (first field `uint32_t struct_size`) and
  * every entry point that takes one, for every struct_size from 0 to sizeof + 8.
  *
  * The structs, their fields (offsetof/sizeof) and the list of entry points come from the header's
@@ -417,7 +417,7 @@ static void probe_use(const aerial_probe_struct* S, const char* fn, int param, i
 static void probe_initialiser(const aerial_probe_struct* S, const char* fn) {
   /* struct_size is the initialiser's output (callers need not set it): it writes the whole
    * struct, every byte of sizeof and none past it, and sets struct_size = sizeof. A caller built
-   * against an older, smaller struct is therefore overrun (reported on issue 9). */
+   * against an older, smaller struct is therefore overrun. */
   unsigned char buf[4096 + SLACK];
   size_t b;
   uint32_t got;

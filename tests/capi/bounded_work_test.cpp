@@ -1,5 +1,5 @@
-// Issue 10 row 7 / deliverable 3: bounded work. The sampler allowed 1000·N + 10^5 draws, so
-// sample_count = 10^6 on a black sky ran 10^9 draws (past 120 s). sample_count is now at most
+// Bounded work. A draw budget of 1000·N + 10^5 would let sample_count = 10^6 on a black sky run
+// 10^9 draws (minutes). sample_count is at most
 // 100000 (INVALID_ARGUMENT naming it beyond) and the draw budget is capped at 4·10^6, so any input
 // returns a status within seconds.
 #include <gtest/gtest.h>

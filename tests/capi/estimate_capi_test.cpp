@@ -1,5 +1,5 @@
 // C ABI of projections, sun, estimation and sky synthesis: results through the public header only,
-// and every bad input of issue 3 answered with a status and a message naming the argument.
+// and every bad input answered with a status and a message naming the argument.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Issue 10 row 4 / deliverable 2: files are never lost. Every writer (aerial_image_save for PNG,
+// Files are never lost. Every writer (aerial_image_save for PNG,
 // JPEG and EXR; aerial_lut_write_exr) writes a temporary file beside the target, checks every
 // write, the fsync and the close, then renames it over the target. A failure leaves the old file
 // intact, no temporary file behind, and a non-zero status. A full disk is simulated with

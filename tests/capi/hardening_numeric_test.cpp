@@ -1,6 +1,5 @@
-// Issue 10 through the C ABI: no NaN/Inf with status OK (row 6), skies without structure never
-// "converged" (row 8), a tracker that cannot be poisoned (row 9), saturation_level that cannot
-// overflow (row 10).
+// Hostile input through the C ABI: no NaN/Inf with status OK, skies without structure never
+// "converged", a tracker that cannot be poisoned, saturation_level that cannot overflow.
 #include <gtest/gtest.h>
 
 #include <cfloat>
@@ -60,7 +59,7 @@ struct Render : ::testing::Test {
   void TearDown() override { aerial_context_destroy(ctx); }
 };
 
-// ---- row 6 ----------------------------------------------------------------------------------
+// ---- no NaN/Inf with status OK ------------------------------------------------------------------
 TEST_F(Render, AirlightAboveFltMaxRefused) {
   o.airlight_rgb[0] = 1e39;
   EXPECT_EQ(aerial_apply(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr),
@@ -122,7 +121,7 @@ TEST(SkyRender, HugeExposureRefused) {
   EXPECT_TRUE(all_finite(im));
 }
 
-// ---- row 8 ----------------------------------------------------------------------------------
+// ---- skies without structure --------------------------------------------------------------------
 aerial_status estimate(Image& sky, aerial_estimate_result* r,
                        aerial_estimate_options* o = nullptr) {
   aerial_projection p;
@@ -230,7 +229,7 @@ TEST(NoStructure, TruncatedJpegRefused) {
   std::remove(cut.c_str());
 }
 
-// ---- row 9 ----------------------------------------------------------------------------------
+// ---- a tracker that cannot be poisoned ----------------------------------------------------------
 struct Track : ::testing::Test {
   aerial_context* ctx = nullptr;
   aerial_tracker* tr = nullptr;
@@ -305,7 +304,7 @@ TEST_F(Track, SkyWithoutStructureIsNotFused) {
   EXPECT_EQ(r.turbidity, t0);
 }
 
-// ---- row 10 ---------------------------------------------------------------------------------
+// ---- saturation_level that cannot overflow ------------------------------------------------------
 TEST(Saturation, HugeSaturationLevelRejectsNothing) {
   Image sky(160, 160, AERIAL_PIXEL_RGB8);
   aerial_sky_render_desc d;

@@ -1,7 +1,6 @@
-// Issue 10 row 5: integer and pointer overflow. A view with stride_bytes = 2^62 passed validation
-// and the kernels' byte range (view_range: stride × (height − 1)) overflowed (UBSan); an EXR whose
-// data window starts at y = 10^9 made exr.cpp compute a pointer a data window away from its buffer.
-// Both are now statuses.
+// Integer and pointer overflow. A view with stride_bytes = 2^62 would overflow the kernels' byte
+// range (view_range: stride × (height − 1)); an EXR whose data window starts at y = 10^9 would
+// put a pointer a data window away from its buffer. Both are statuses.
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>

@@ -1,4 +1,4 @@
-// Measured skies as golden data (issue 7): the 15 captures of Kider et al. 2014 (tests/data/kider,
+// Measured skies as golden data: the 15 captures of Kider et al. 2014 (tests/data/kider,
 // one clear morning, 81 scanner directions each), estimated through the C ABI as a user would:
 // every direction, the sun from the library's SPA at the capture's UTC time, azimuth refinement and
 // the default robust mode, for both sky models. The independent scipy fit of the same data is

@@ -1,4 +1,4 @@
-// The LUT EXR cannot be read wrong (issue 8 deliverable 6): the header carries the descriptor
+// The LUT EXR cannot be read wrong: the header carries the descriptor
 // (aerial.* attributes), and the row order is stated and selectable. A loader that puts scanline 0
 // at the bottom of the texture (three.js's EXRLoader: its output row k is scanline H−1−k, and the
 // texture's v = 0 is output row 0) reads a default (top-down) file with T_min and T_max swapped;
@@ -186,7 +186,7 @@ TEST_F(LutExr, BottomUpLoaderNeedsTheBottomUpOption) {
     EXPECT_NEAR(td_read_td.sample(u, v, 1), want, 2.0 / 1024) << "T " << T;
     EXPECT_NEAR(bu_read_bu.sample(u, v, 1), want, 2.0 / 1024) << "T " << T;
     // Without the option the bottom-up reading is wrong: row 0 of its texture is T_max, so at
-    // T_min it returns Γ(T_max) and the other way round (issue 8: 0.005 instead of 0.577).
+    // T_min it returns Γ(T_max) and the other way round (0.005 instead of 0.577).
     const double other =
         exact(s, T == desc.turbidity_min ? desc.turbidity_max : desc.turbidity_min);
     EXPECT_NEAR(bu_read_td.sample(u, v, 1), other, 2.0 / 1024) << "T " << T;

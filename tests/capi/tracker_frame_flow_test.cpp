@@ -1,4 +1,4 @@
-// The frame loop through the C ABI (issue 9 deliverable 5): aerial_tracker_update returns the
+// The frame loop through the C ABI: aerial_tracker_update returns the
 // atmosphere and a filtered airlight that go straight into aerial_lut_fill and aerial_apply.
 // Public header only.
 #include <gtest/gtest.h>

@@ -1,7 +1,6 @@
-// Issue 10 row 1: the tracker drew its probe pixels on the first frame and read them from every
-// later frame, so a smaller frame (256, then 128 px) was read out of bounds (ASan: heap overflow in
-// read_linear_rgb from sky_changed). Probes are now drawn again when the frame size or projection
-// changes, and such a frame counts as a changed sky.
+// The tracker's probe pixels are drawn for one frame size: read from a smaller later frame (256,
+// then 128 px) they would be out of bounds (read_linear_rgb from sky_changed). Probes are drawn
+// again when the frame size or projection changes, and such a frame counts as a changed sky.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -83,7 +83,7 @@ TEST(VideoApi, MissingSourceIsAStatus) {
 }
 
 TEST(AirlightRingApi, SunSideSectorIsBrighter) {
-  // The horizon of a Preetham sky is brightest below the sun: the ring must show it (a scalar
+  // The horizon of a Preetham sky is brightest below the sun: the ring shows it (a scalar
   // airlight cannot), with every value finite and ≥ 0.
   const aerial_direction sun{30 * kDeg, 0.0};
   aerial_image_view v;

@@ -1,8 +1,8 @@
-// Issue 10 row 11: a video file that ends early (truncated download, a copy cut short) was read as
-// a shorter video: aerial_video_read said "no more frames" and `aerial track` ended with exit 0.
-// The reader now compares the frames it decoded with the count the container declares, and a video
-// that ends early is AERIAL_ERROR_PARSE ("ends after N of its M frames"), exit 2 from `aerial
-// track`. A complete video still reads to its end with AERIAL_OK and exit 0.
+// A video file that ends early (truncated download, a copy cut short) must not read as a shorter
+// video ("no more frames", `aerial track` exit 0). The reader compares the frames it decoded with
+// the count the container declares, and a video that ends early is AERIAL_ERROR_PARSE ("ends after
+// N of its M frames"), exit 2 from `aerial track`. A complete video still reads to its end with
+// AERIAL_OK and exit 0.
 //
 // The video is written here with OpenCV's VideoWriter (MJPG in AVI: in Debian's OpenCV without any
 // extra codec) from rendered skies, then cut with `head -c`.

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Issue 10 row 2: `aerial capture -o 'cap_%s.png'` handed the -o value to snprintf as the format (a
-# crash with a camera). PATTERN now allows one %d (%03d, %5d) for the frame number and %% only, and
+# `aerial capture -o 'cap_%s.png'` must not hand the -o value to snprintf as the format (a crash
+# with a camera). PATTERN allows one %d (%03d, %5d) for the frame number and %% only, and
 # is checked before any camera is opened, so this test needs no camera: a bad pattern is a usage
 # error (exit 2) naming PATTERN; a good one gets past the check (it then fails for want of a camera
 # or of libcamera, exit 1, or captures, exit 0). The compile side: samples/ build with
 # -Werror=format-nonliteral -Werror=format-security, so no printf-family call takes a non-literal
-# format (checked here too, by grep, for the one that was). $1 = path of the aerial binary.
+# format (checked here too, by grep, for capture's). $1 = path of the aerial binary.
 set -u
 AERIAL="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 src="$(cd "$(dirname "$0")/../.." && pwd)/samples"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Executed examples (issue 8 item 7): every fenced example of README.md, bindings/README.md and
+# Executed examples: every fenced example of README.md, bindings/README.md and
 # bindings/python/README.md is run, by its fence's language tag.
 #   docs_examples.sh sh     AERIAL_BINARY          ```sh blocks: each `aerial ...` command
 #   docs_examples.sh python PYTHON BUILD_DIR       ```python blocks (AERIAL_LIBRARY=BUILD_DIR)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Docs that cannot drift (issue 8 item 7):
+# Docs that cannot drift:
 #  1. for every subcommand that `aerial help` lists, the flags of its `--help` flag table (the
 #     "flags:" block, generated from the command's one flag table, which also drives its parsing)
 #     and the flags of its bullet in docs/cli.md ("Subcommands ...") are the same set, and every

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI contract of issue 3: sky → estimate round trip, estimate-samples, sun, and bad input exit codes.
+# CLI contract of estimation: sky → estimate round trip, estimate-samples, sun, and bad input exit codes.
 # $1 = path of the aerial binary.
 set -u
 A="$1"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Issue 10 through the CLI: skies without structure (row 8), integer flags that must not wrap
-# (row 10), statuses, exit codes and messages (row 11). $1 = path of the aerial binary.
+# Hostile input through the CLI: skies without structure, integer flags that must not wrap,
+# statuses, exit codes and messages. $1 = path of the aerial binary.
 set -u
 A=${1:?usage: hardening_test.sh path/to/aerial}
 PY=${AERIAL_PYTHON:-python3}
@@ -30,7 +30,7 @@ with open(out + "/big.csv", "w") as f:
     f.write("wavelength_nm,r,g,b\n380," + "x" * 100000 + ",0.1,0.1\n")
 EOF
 
-# ---- row 8: no "converged" on skies without structure -------------------------------------------
+# ---- no "converged" on skies without structure -------------------------------------------
 for sky in uniform noise tiny; do
   "$A" estimate "$T/$sky.png" $SUN --json >"$T/$sky.json" 2>"$T/$sky.err"
   rc=$?
@@ -51,13 +51,13 @@ head -c 2500 "$T/sky.jpg" >"$T/cut.jpg"
 "$A" estimate "$T/sky.jpg" $SUN --json >"$T/o" 2>"$T/e" && grep -q '"converged"' "$T/o" && ok \
   || bad "complete jpeg: $(cat "$T/e")"
 
-# ---- row 10: integers never wrap -----------------------------------------------------------------
+# ---- integers never wrap -----------------------------------------------------------------
 "$A" sky --turbidity 3 $SUN --size 4294967306 -o "$T/wrap.png" >"$T/o" 2>"$T/e"
 [ $? = 2 ] && grep -q -- "--size" "$T/e" && [ ! -e "$T/wrap.png" ] && ok || bad "--size 4294967306: $(cat "$T/e")"
 "$A" sky --turbidity 3 $SUN --size 16x4294967312 -o "$T/wrap.png" >"$T/o" 2>"$T/e"
 [ $? = 2 ] && [ ! -e "$T/wrap.png" ] && ok || bad "--size 16x4294967312: $(cat "$T/e")"
 
-# ---- row 11: statuses, exit codes, messages ------------------------------------------------------
+# ---- statuses, exit codes, messages ------------------------------------------------------
 "$A" >"$T/o" 2>"$T/e"
 [ $? = 2 ] && grep -q "usage" "$T/e" && [ ! -s "$T/o" ] && ok || bad "bare aerial: usage on stderr, exit 2"
 "$A" estimate "$T" $SUN >"$T/o" 2>"$T/e"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Issue 10 row 11: a PNG with a malformed colour chunk (an iCCP profile that is too short, an sRGB
-# chunk with an invalid rendering intent) made libpng print "libpng warning: ..." to stderr through
-# OpenCV, between the CLI's own lines. The loader now decodes only the chunks that shape the pixels:
+# A PNG with a malformed colour chunk (an iCCP profile that is too short, an sRGB
+# chunk with an invalid rendering intent) makes libpng print "libpng warning: ..." to stderr through
+# OpenCV, between the CLI's own lines. The loader decodes only the chunks that shape the pixels:
 # stderr holds only the CLI's lines, and the pixels (hence the estimate) are those of the clean PNG.
 set -u
 AERIAL=${1:?usage: png_warnings_test.sh path/to/aerial}

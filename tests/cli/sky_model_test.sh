@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 7 (CLI): --sky-model / --ground-albedo on sky, estimate, estimate-samples and track; the
+# Sky models through the CLI: --sky-model / --ground-albedo on sky, estimate, estimate-samples and track; the
 # attenuation turbidity, residual and poor-fit keys; 'warning:' lines for a wrong sun; usage errors;
 # every flag of the four commands' --help documented in docs/cli.md.
 # $1 = path of the aerial binary.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Solar position against pvlib's NREL SPA (pvlib.spa.solar_position) at 300 random times
 # (1950–2050) and places: |Δzenith|, |Δapparent zenith| and the angle between the two sun
-# directions must stay within 0.01° (issue 3; the SPA itself claims ±0.0003°). The 300 cases go
+# directions must stay within 0.01° (the SPA itself claims ±0.0003°). The 300 cases go
 # through libaerial's aerial_sun_position_compute by ctypes (the library the binary loads, found
 # with ldd); the first 5 also through `aerial sun --json`, the CLI contract. Skips (exit 0 with a
 # note) when pvlib is not installed. $1 = path of the aerial binary. Python: $AERIAL_PYTHON (CMake's

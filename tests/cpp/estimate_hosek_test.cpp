@@ -1,10 +1,10 @@
-// Hosek–Wilkie skies rendered by the library and estimated back (issue 7, "Must show"):
+// Hosek–Wilkie skies rendered by the library and estimated back:
 //   - with the Hosek–Wilkie model, T = 1.5–9.5, several suns, every projection: |mean − T| ≤ 0.5 %
 //     from float frames and ≤ 2 % from 8-bit sRGB frames (20 sample draws each);
 //   - with the Preetham model (the paper's), the fit of a Hosek–Wilkie sky does not scatter or jump
 //     basins: sd ≤ 0.1 over 20 draws, every draw within 0.3 of the median (a basin jump moves T by
 //     whole units), and its attenuation_turbidity close to the documented Preetham equivalent.
-// Bounds: float pixels carry float32 rounding only, so 0.5 % is the issue's bound with a wide
+// Bounds: float pixels carry float32 rounding only, so the 0.5 % bound has a wide
 // margin (the fit is exact on model data to ~1e-5); 8-bit sRGB quantisation gives σ_T ≈ 0.5–2 %
 // per draw at T = 9 (Table 1's Preetham figures), so the mean over 20 draws sits well inside 2 %.
 #include <gtest/gtest.h>
@@ -197,8 +197,8 @@ TEST(AttenuationTurbidity, HosekEquivalentIsMonotoneAndPreethamIsItself) {
 namespace aerial {
 namespace {
 
-// Issue 7 item 5: a given sun 60° from the sky's gave T = 21 "converged" with nothing said. With
-// sun refinement a wrong sun is now flagged (the search finds the sky's sun and SUN_MOVED says how
+// A given sun 60° from the sky's can fit T = 21 and read "converged". With
+// sun refinement a wrong sun is flagged (the search finds the sky's sun and SUN_MOVED says how
 // far it was, or LM wanders off and says so); a good fit is flagged in no mode. Without
 // refinement only the residual, the inliers and the bound can reveal a wrong sun: the table
 // printed below shows that a Preetham fit can absorb a 60° error with an RMS (0.15–0.21) close to

@@ -1,6 +1,6 @@
 // Paper Table 1, reproduced and beaten: Preetham skies at T = 2, 5, 7, 9 rendered to an upward
 // fisheye frame, turbidity estimated 100 times with 100 random samples each (seeds 1..100).
-// Bounds (issue 3): 8-bit sRGB |mean − T| ≤ 0.02 and σ ≤ 0.03; float ≤ 0.002 for both.
+// Bounds: 8-bit sRGB |mean − T| ≤ 0.02 and σ ≤ 0.03; float ≤ 0.002 for both.
 // Why they hold: on float frames the only error is float32 rounding (~1e-7 relative) so the fit is
 // exact to ~1e-4 in T; on 8-bit frames quantisation leaves ~0.3 % relative noise per sample, and
 // the fitted scale k (instead of one noisy reference pixel) keeps σ_T small.

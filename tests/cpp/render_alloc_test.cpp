@@ -1,4 +1,4 @@
-// Once an atmosphere's tables are cached, a render call allocates nothing (issue 4). Counted by
+// Once an atmosphere's tables are cached, a render call allocates nothing. Counted by
 // replacing the global operator new in this test binary; one thread, so no thread pool runs.
 #include <gtest/gtest.h>
 

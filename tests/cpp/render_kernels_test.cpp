@@ -1,4 +1,4 @@
-// Issue 9 deliverable 3: every fast kernel (each instruction set compiled in that this CPU runs,
+// Every fast kernel (each instruction set compiled in that this CPU runs,
 // forced through the test hook) gives the same bits as the scalar reference kernel, on every pixel
 // format, transfer, operation and layout: packed and padded strides, in place and out of place,
 // with and without a mask, full, scattered, banded and absent geometry, and outputs past the

@@ -1,4 +1,4 @@
-// Fuzz target: the image loaders through the C ABI (issue 10 rows 5, 7 and 11, deliverable 3).
+// Fuzz target: the image loaders through the C ABI.
 // The first input byte picks the extension (0 .png, 1 .jpg, 2 .exr); the rest is written to a file
 // and loaded through a context whose pixel limit is 4096, so no input can make a decoder allocate
 // more than a 64×64 image: a header that claims more is refused before decoding. Seeds

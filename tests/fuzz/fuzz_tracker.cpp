@@ -1,4 +1,4 @@
-// Fuzz target: the tracker through the C ABI (issue 10 deliverable 6). The input is decoded into a
+// Fuzz target: the tracker through the C ABI. The input is decoded into a
 // tracker configuration and a sequence of up to 8 frames, each of a random size (1–64 px), pixel
 // format, transfer, stride, projection, sun and time — a time that steps forward, back, or jumps to
 // a raw double (NaN, ±Inf, ±1.7e308) — whose pixels are either a rendered sky of a random turbidity

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Regenerates the seed corpora of the fuzz targets that reproduce issue 10's rows (standard library
-only). Each seed is committed under tests/fuzz/corpus/<target>/ and named after the row it
+"""Regenerates the seed corpora of the fuzz targets, one seed per hostile input (standard library
+only). Each seed is committed under tests/fuzz/corpus/<target>/ and named after the input it
 replays; the driver (standalone_main.cpp, or libFuzzer) runs every seed first, then mutates them.
 
     python3 tests/fuzz/make_corpus.py        # rewrites the generated seeds in place
@@ -86,11 +86,11 @@ def exr(w, h, y0=0, with_pixels=True):
 def image_seeds():
     t = "fuzz_image_load"
     write(t, "png_ok_4x3.png", b"\x00" + png(4, 3, bytes(range(36))))
-    write(t, "jpg_header_20000.jpg", b"\x01" + jpeg_header(20000, 20000))  # row 7
-    write(t, "jpg_header_65535.jpg", b"\x01" + jpeg_header(65535, 65535))  # row 7
+    write(t, "jpg_header_20000.jpg", b"\x01" + jpeg_header(20000, 20000))  # beyond the pixel limit
+    write(t, "jpg_header_65535.jpg", b"\x01" + jpeg_header(65535, 65535))  # beyond the pixel limit
     write(t, "exr_ok_4x3.exr", b"\x02" + exr(4, 3))
-    write(t, "exr_window_y1e9.exr", b"\x02" + exr(4, 3, y0=10 ** 9))  # row 5: data window far away
-    for n in (20000, 65536, 100000):  # row 7 / deliverable 3: headers claiming n×n pixels
+    write(t, "exr_window_y1e9.exr", b"\x02" + exr(4, 3, y0=10 ** 9))  # data window far away
+    for n in (20000, 65536, 100000):  # headers claiming n×n pixels
         write(t, "png_header_%d.png" % n, b"\x00" + png(n, n))
         write(t, "exr_header_%d.exr" % n, b"\x02" + exr(n, n, with_pixels=False))
 
@@ -128,13 +128,13 @@ def tracker_frame(kind, w, h, fmt=3, proj=2, sun_zenith_deg=40, turbidity=3.0, t
 def tracker_seeds():
     t = "fuzz_tracker"
     head = bytes([0, 63, 56, 1])  # cfg, 64 probes, 64 samples, seed
-    # row 1: the probes of a 64×32 frame read from a smaller later frame
+    # the probes of a 64×32 frame read from a smaller later frame
     write(t, "row01_smaller_later_frame.bin", head + tracker_frame(1, 64, 32) +
           tracker_frame(1, 32, 16) + tracker_frame(1, 64, 32))
-    # row 9: a time step that overflows (−1.7e308 → 1.7e308), then an ordinary frame
+    # a time step that overflows (−1.7e308 → 1.7e308), then an ordinary frame
     write(t, "row09_time_overflow.bin", head + tracker_frame(1 | (4 << 2), 32, 16) +
           tracker_frame(1 | (2 << 2), 32, 16, time=1.7e308) + tracker_frame(1, 32, 16))
-    # row 9: a huge process noise
+    # a huge process noise
     write(t, "row09_huge_process_noise.bin", bytes([1, 63]) + struct.pack("<d", 1e300) +
           bytes([56, 1]) + tracker_frame(1, 32, 16) + tracker_frame(1, 32, 16, turbidity=8.0))
 

@@ -1,4 +1,4 @@
-# The installed tree works like a system library (issue 8 item 3). Installs the build into
+# The installed tree works like a system library. Installs the build into
 # WORK_DIR/prefix, then, with LD_LIBRARY_PATH unset throughout:
 #   1. the headers are complete: consumer.c compiles with -I<prefix>/include alone (aerial.h's
 #      generated aerial/version.h is installed beside it; no -I<build>/generated);

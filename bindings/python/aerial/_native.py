@@ -232,7 +232,7 @@ class TrackerOptions_c(_Struct):
                 ("lut_tolerance", ctypes.c_double), ("lut_max_distance_m", ctypes.c_double),
                 ("observer_height_m", ctypes.c_double), ("model", ctypes.c_int32),
                 ("reset_sigma", ctypes.c_double),
-                # appended for the frame flow (issue 9)
+                # appended for the frame flow
                 ("airlight_time_constant_s", ctypes.c_double),
                 ("airlight_outlier_ratio", ctypes.c_double)]
 
@@ -245,7 +245,7 @@ class TrackerResult_c(_Struct):
                 # appended in 0.2.0
                 ("attenuation_turbidity", ctypes.c_double),
                 ("attenuation_turbidity_sigma", ctypes.c_double),
-                # appended for the frame flow (issue 9)
+                # appended for the frame flow
                 ("atmosphere", Atmosphere_c), ("sky_model", ctypes.c_int32),
                 ("airlight_valid", ctypes.c_int32), ("airlight_rgb", ctypes.c_double * 3)]
 

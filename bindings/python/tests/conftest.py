@@ -45,7 +45,7 @@ def pytest_configure(config):
 
 def pytest_runtest_setup(item):
     """A test marked with support.requires(...) fails, naming them, when libaerial lacks one of
-    the exports it needs (issue 9: a dropped export must not pass CI as a skip)."""
+    the exports it needs (a dropped export must not pass CI as a skip)."""
     import pytest
     from support import missing_exports
 

@@ -24,7 +24,7 @@ def missing_exports(symbols):
 
 def requires(*symbols):
     """The exports a test needs. A missing one FAILS the test (conftest.py's setup hook names the
-    missing symbols): a dropped export is a failure, never a skip (issue 9). Use as a decorator or
+    missing symbols): a dropped export is a failure, never a skip. Use as a decorator or
     as a module's `pytestmark`."""
     return pytest.mark.aerial_requires(*symbols)
 

@@ -1,4 +1,4 @@
-"""The public surface (issue 8 item 4): __all__ and star imports, PEP 484 hints on every public
+"""The public surface: __all__ and star imports, PEP 484 hints on every public
 function and class, the py.typed marker in the package and the wheel, keyword errors in the
 caller's terms."""
 

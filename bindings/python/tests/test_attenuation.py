@@ -1,4 +1,4 @@
-"""Issue 2 must-show: Γ (Eq. 17) against an independent numpy integration, docs/equations.md §1 check values,
+"""Γ (Eq. 17) against an independent numpy integration, docs/equations.md §1 check values,
 and the analytic properties of Γ.
 
 The numpy model (support.py) re-types docs/equations.md §1 and integrates Eq. 17 as a 1 nm trapezoid over
@@ -22,7 +22,8 @@ HEIGHTS_M = (0.0, 250.0, 1000.0, 2000.0)
 DISTANCES_M = np.unique(np.concatenate([100e3 * np.linspace(0.0, 1.0, 41) ** 3,
                                         np.linspace(0.0, 100e3, 21)]))
 
-# Issue 2: "max |ΔΓ| ≤ 2e-4" between the library and the independent 1 nm integration.
+# The accuracy target for Γ: max |ΔΓ| ≤ 2e-4 between the library and the independent 1 nm
+# integration.
 GAMMA_TOLERANCE = 2e-4
 
 ATTENUATION_SYMBOLS = ("aerial_context_create", "aerial_context_set_camera", "aerial_attenuation")

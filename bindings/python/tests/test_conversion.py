@@ -1,4 +1,4 @@
-"""Array inputs (issue 8 item 4): float64 (numpy's default), float16, integers, lists and
+"""Array inputs: float64 (numpy's default), float16, integers, lists and
 non-contiguous views are accepted wherever float32 images, depths or arrays are read, converted
 once (a copy) to float32; C-contiguous and row-strided uint8/float32 arrays are used in place;
 out= arrays are never converted (the exact dtype, else TypeError naming out)."""

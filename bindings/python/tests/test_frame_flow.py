@@ -1,4 +1,4 @@
-"""The frame loop through the Python binding (issue 9 deliverable 5): Tracker.update returns the
+"""The frame loop through the Python binding: Tracker.update returns the
 atmosphere and a filtered airlight that go straight into aerial.lut() and aerial.apply(). The C ABI
 test tests/capi/tracker_frame_flow_test.cpp checks the same flow in full (band quantiles, struct
 sizes); this one checks that the binding carries it unchanged."""

@@ -1,4 +1,4 @@
-"""Fuzz of the Python conversion layer (issue 10, deliver item 6): arrays, ints, strings and
+"""Fuzz of the Python conversion layer: arrays, ints, strings and
 options of every kind go through the binding's conversions; the binding must never crash and
 every error must be one of the package's error types or a TypeError/ValueError/OverflowError.
 A fixed, derandomized budget keeps it a few seconds in CI."""

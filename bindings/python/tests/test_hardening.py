@@ -1,5 +1,5 @@
-"""Issue 10 (hostile input through Python): read-only outputs (row 3), integer wrap-around and
-output dtypes (row 10), NUL characters in paths (row 11)."""
+"""Hostile input through Python: read-only outputs, integer wrap-around and output dtypes, NUL
+characters in paths."""
 
 import os
 
@@ -19,7 +19,7 @@ def _depth(h=8, w=8):
     return np.full((h, w), 5000.0, dtype=np.float32)
 
 
-# ---- row 3: out= never writes into read-only memory ---------------------------------------------
+# ---- out= never writes into read-only memory ---------------------------------------------
 def test_apply_in_place_read_only_array_refused():
     img = _image()
     img.flags.writeable = False
@@ -70,7 +70,7 @@ def test_sky_render_and_lut_out_read_only_refused():
     assert not lut.any()
 
 
-# ---- row 10: integers never wrap, output dtypes are checked --------------------------------------
+# ---- integers never wrap, output dtypes are checked --------------------------------------
 def test_lut_width_beyond_int32_refused():
     with pytest.raises(OverflowError, match="width"):
         aerial.lut(width=2**32 + 256)
@@ -104,7 +104,7 @@ def test_lut_out_float64_refused():
     assert good[0, 0, 0] == pytest.approx(1.0, abs=1e-3)
 
 
-# ---- row 11: a NUL in a path or name is refused, not cut short -----------------------------------
+# ---- a NUL in a path or name is refused, not cut short -----------------------------------
 def test_nul_in_path_refused(tmp_path):
     img = (np.ones((4, 4, 3)) * 128).astype(np.uint8)
     target = tmp_path / "a.png"
@@ -120,7 +120,7 @@ def test_nul_in_path_refused(tmp_path):
         aerial.Context(camera="cie1931\0-extra")
 
 
-# ---- row 11: a wavelength step too small for the grid is a named argument error ------------------
+# ---- a wavelength step too small for the grid is a named argument error ------------------
 def test_tiny_wavelength_step_is_invalid_argument():
     for step in (400 / 2**31, 1e-3):
         with pytest.raises(aerial.InvalidArgumentError, match="wavelength_step_nm"):
@@ -136,7 +136,7 @@ def test_csv_error_does_not_echo_a_huge_field(tmp_path):
     assert len(str(e.value)) < 600
 
 
-# ---- row 8: a sky without structure warns and reports σ = inf, not "converged" -------------------
+# ---- a sky without structure warns and reports σ = inf, not "converged" -------------------
 @pytest.mark.parametrize("kind", ["uniform", "noise", "tiny"])
 def test_sky_without_structure_is_flagged(kind):
     rng = np.random.default_rng(2)

@@ -1,4 +1,4 @@
-"""The bindings checked mechanically against the header (issue 9, deliverable 1).
+"""The bindings checked mechanically against the header.
 
 tests/abi/header_model.py reads capi/include/aerial/aerial.h with clang-14 (AST as JSON, and
 `-dM -E` for the macros) and lays out its structs with the C compiler (a generated probe). These

@@ -1,5 +1,4 @@
-"""The header's "Default X" comments checked against what the library's *_defaults() write
-(issue 9).
+"""The header's "Default X" comments checked against what the library's *_defaults() write.
 
 The ABI defaults come from core's option structs (capi/src copies them, nothing is retyped there);
 the comments in aerial.h are documentation of those values. Each struct field's trailing comment is

@@ -1,4 +1,4 @@
-"""The decoders' pixel limit through the binding (issue 10 row 7): the default is the header's
+"""The decoders' pixel limit through the binding: the default is the header's
 AERIAL_DEFAULT_MAX_IMAGE_PIXELS, a file whose header declares more pixels than the limit is refused
 before decoding with the library's InvalidArgument error, and 0 restores the default."""
 import ctypes
@@ -28,7 +28,7 @@ def test_limit_default_set_and_restore(tmp_path):
 
 
 def test_limit_per_context(tmp_path):
-    """Deliverable 3: the limit is configurable in the context, independent of the process-wide
+    """The limit is configurable in the context, independent of the process-wide
     one and of other contexts; image sequences opened through the context use it too."""
     png = str(tmp_path / "small.png")
     exr = str(tmp_path / "frame_0.exr")

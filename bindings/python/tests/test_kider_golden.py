@@ -8,7 +8,7 @@ zenith, i.e. with refraction), refine_sun="azimuth", robust_mode auto; Hosek–W
 0.2. The reference drops sample 0 and directions within 10° of the sun, fits log k, the azimuth
 offset Δφ and T by plain least squares on log luminance.
 
-Held (issue 7): Preetham T within 0.1 of the reference's; the refined sun azimuth minus SPA's
+Held: Preetham T within 0.1 of the reference's; the refined sun azimuth minus SPA's
 within 3° of the reference's Δφ for each model; the sd of Preetham T over the day ≤ 0.05; the sd
 of attenuation_turbidity over the day ≤ 0.05 for each model; the two models' attenuation_turbidity
 within 0.15 of each other per capture (it is the same atmosphere).

@@ -1,6 +1,6 @@
 """LUT textures: the texel ↔ (distance, turbidity | elevation) mapping documented at
-aerial_lut_fill in aerial.h, re-implemented in numpy; texel contents; bilinear accuracy (issue 2:
-within 1/1024 of the exact Γ at the default resolution); EXR round trip."""
+aerial_lut_fill in aerial.h, re-implemented in numpy; texel contents; bilinear accuracy
+(within 1/1024 of the exact Γ at the default resolution); EXR round trip."""
 
 import math
 
@@ -12,7 +12,8 @@ from support import requires
 
 EPS = 0.25  # AERIAL_LUT_TURBIDITY_EPSILON, aerial.h
 HALF_PI = math.pi / 2
-# issue 2: "at the default resolution, bilinear lookup stays within 1/1024 of the exact Γ"
+# The LUT contract (aerial.h): at the default resolution, bilinear lookup stays within 1/1024 of
+# the exact Γ.
 BILINEAR_TOLERANCE = 1.0 / 1024.0
 
 LUT_SYMBOLS = ("aerial_lut_desc_defaults", "aerial_lut_fill", "aerial_lut_size_bytes",

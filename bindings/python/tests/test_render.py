@@ -1,4 +1,4 @@
-"""Issue 4: apply (Eq. 16), remove (inverse Eq. 16) and transfer (Eq. 18) against numpy.
+"""Apply (Eq. 16), remove (inverse Eq. 16) and transfer (Eq. 18) against numpy.
 
 The expected images are computed here in numpy from Γ that the library's aerial_attenuation()
 returns for each pixel's depth (Γ itself is tested against an independent integration in
@@ -12,7 +12,7 @@ import pytest
 import aerial
 from support import requires, srgb_decode, srgb_encode
 
-# aerial.h / issue 4: Γ from the LUT is within 1/1024 of the exact Γ; float32 arithmetic adds
+# aerial.h: Γ from the LUT is within 1/1024 of the exact Γ; float32 arithmetic adds
 # ≈ 1e-6 on values of order 1.
 LUT_GAMMA_TOLERANCE = 1.0 / 1024.0
 FLOAT_TOLERANCE = 1e-5
@@ -102,7 +102,7 @@ def test_apply_in_place_leaves_no_geometry_bit_identical(ctx):
 
 @requires(*RENDER_SYMBOLS, "aerial_apply")
 def test_apply_8bit_srgb_agrees_with_float(ctx):
-    """u8 sRGB: decode, Eq. 16 in linear, encode. Within one code value of numpy (issue 4:
+    """u8 sRGB: decode, Eq. 16 in linear, encode. Within one code value of numpy (the
     8-bit and float paths agree within 1/255)."""
     rng = np.random.default_rng(11)
     h, w = 40, 56
@@ -119,7 +119,7 @@ def test_apply_8bit_srgb_agrees_with_float(ctx):
 
 @requires(*RENDER_SYMBOLS, "aerial_apply")
 def test_8bit_and_float_paths_agree(ctx):
-    """Issue 4: the library's u8 sRGB path and its float path agree within 1/255 (one code value
+    """The library's u8 sRGB path and its float path agree within 1/255 (one code value
     after encoding), Γ from the LUT in both."""
     rng = np.random.default_rng(12)
     u8 = rng.integers(0, 256, (32, 48, 3), dtype=np.uint8)

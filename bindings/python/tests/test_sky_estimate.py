@@ -153,7 +153,7 @@ SUN = (math.radians(50.0), math.radians(200.0))
 def test_estimate_recovers_rendered_turbidity(T, dtype):
     sky = aerial.sky_render(256, 256, turbidity=T, sun=SUN, dtype=dtype)
     assert sky.dtype == dtype and sky.shape == (256, 256, 3)
-    # issue 3: |mean − T| ≤ 0.002 (float) / 0.02 (8-bit) over 100 runs; one run of 100 samples
+    # Table 1 bounds: |mean − T| ≤ 0.002 (float) / 0.02 (8-bit) over 100 runs; one run of 100 samples
     # is held to 5× that (σ of one run ≤ 0.03 for 8-bit).
     tol = 0.01 if dtype == np.float32 else 0.1
     temps = []

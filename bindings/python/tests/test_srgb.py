@@ -1,4 +1,4 @@
-"""aerial.srgb_to_linear / aerial.linear_to_srgb (issue 8 item 4): the IEC 61966-2-1 curves, and
+"""aerial.srgb_to_linear / aerial.linear_to_srgb: the IEC 61966-2-1 curves, and
 bit-for-bit the library's own 8-bit decode (its 256-entry table) and encode (its correctly
 rounded writer), checked through image round trips."""
 

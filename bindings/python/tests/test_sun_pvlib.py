@@ -1,4 +1,4 @@
-"""Issue 3: solar position against pvlib's implementation of NREL SPA (Reda & Andreas 2008).
+"""Solar position against pvlib's implementation of NREL SPA (Reda & Andreas 2008).
 
 Hundreds of random UTC times 1950–2050 and places over the whole globe; the zenith without
 refraction, the azimuth and the apparent (refracted) zenith must agree within 0.01° (docs/conventions.md "Tolerances":
@@ -18,7 +18,7 @@ from support import requires
 # not a skip, so the SPA comparison cannot silently disappear.
 import pvlib.solarposition as pvlib_solarposition  # noqa: E402
 
-TOLERANCE_DEG = 0.01  # docs/conventions.md "Tolerances" / issue 3
+TOLERANCE_DEG = 0.01  # docs/conventions.md "Tolerances"
 SAMPLES = 400
 T0 = pd.Timestamp("1950-01-01T00:00:00Z").timestamp()
 T1 = pd.Timestamp("2051-01-01T00:00:00Z").timestamp()

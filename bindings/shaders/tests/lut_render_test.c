@@ -5,7 +5,7 @@
  * and row parameters, and the read-back values are compared with the C API:
  *   - the shader's texture coordinates against aerial_lut_params_to_uv()      (UV_TOLERANCE)
  *   - the sampled Γ and Eq. 16 against aerial_attenuation() at the same (s, T | α)
- *     within 1/1024 (the LUT's bilinear accuracy, issue 2) + float tolerance (GAMMA_TOLERANCE)
+ *     within 1/1024 (the LUT's bilinear accuracy) + float tolerance (GAMMA_TOLERANCE)
  *
  * Usage: lut_render_test PATH/TO/aerial.glsl
  * Exit status 0 when every case passes, 1 on a failed comparison, 2 when GL/EGL is unusable.
@@ -25,7 +25,7 @@
 /* uv from float32 pow/log in the shader vs the double C mapping: GLSL ES 3.00 gives pow/log a few
  * ULP (≈ 1e-6 relative); 1e-5 is 1/400 of a texel of a 256-wide LUT. */
 static const double UV_TOLERANCE = 1e-5;
-/* The LUT's bilinear interpolation error bound (issue 2: ≤ 1/1024 at the default resolution),
+/* The LUT's bilinear interpolation error bound (≤ 1/1024 at the default resolution),
  * plus float32 texel storage and shader arithmetic (a few 1e-7) with margin. */
 static const double GAMMA_TOLERANCE = 1.0 / 1024.0 + 2e-5;
 /* RGBA16F texels add half-float rounding: 2^-11 relative on Γ ≤ 1. */

@@ -401,7 +401,7 @@ namespace Aerial
         public double ObserverHeightM;       // atmosphere of the LUT test
         public int Model;                    // ScatteringModel
         public double ResetSigma;            // a measurement this many σ away restarts the filter
-        // appended for the frame flow (issue 9)
+        // appended for the frame flow
         public double AirlightTimeConstantS; // τ (s) of the airlight filter; 0 = no smoothing
         public double AirlightOutlierRatio;  // > 1: a measured airlight beyond ×/÷ this in luminance is not fused
 
@@ -428,7 +428,7 @@ namespace Aerial
         // appended in 0.2.0
         public double AttenuationTurbidity;      // filtered attenuation T (the filter runs on it)
         public double AttenuationTurbiditySigma; // its filtered 1σ
-        // appended for the frame flow (issue 9)
+        // appended for the frame flow
         public Atmosphere Atmosphere;        // pass as is to LUT fill (when LutRebuilt) and apply
         public int SkyModel;                 // SkyModel of the estimate the filter last took
         public int AirlightValid;            // bool: AirlightRgb holds a filtered airlight

@@ -616,7 +616,7 @@ namespace Aerial.Tests
         [Test]
         public void UniformSkyHasNoStructure()
         {
-            // 60 distinct directions of one luminance: nothing to fit (issue 10 row 8).
+            // 60 distinct directions of one luminance: nothing to fit.
             var dirs = new Direction[60];
             var lum = new double[60];
             for (int i = 0; i < 60; ++i)

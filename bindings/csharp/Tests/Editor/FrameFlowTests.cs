@@ -1,4 +1,4 @@
-// The frame loop through the C# binding (issue 9 deliverable 5): Tracker.Update returns the
+// The frame loop through the C# binding: Tracker.Update returns the
 // atmosphere and a filtered airlight that go straight into Context.LutFill and Render.Apply. The C
 // ABI test tests/capi/tracker_frame_flow_test.cpp checks the flow in full; this checks that the
 // binding carries it unchanged.

@@ -46,7 +46,7 @@ if(TARGET render_bench)
 endif()
 
 # bench/kernel_ab.py builds the fast kernels of a git revision beside the working tree's and times
-# them call by call (bench/RESULTS.md): a smoke run against HEAD (the AVX2 set, a few repetitions)
+# them call by call (bench/NOTES.md): a smoke run against HEAD (the AVX2 set, a few repetitions)
 # so that a header change that breaks its build, or a kernel change that changes bytes without
 # saying so, fails here. Skipped (77) outside a git checkout or on a CPU without AVX2; labelled
 # python so that the sanitizer job, whose libaerial_core.a it cannot link, leaves it out.

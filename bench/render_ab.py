@@ -8,7 +8,7 @@ For a change to the fast kernels alone, bench/kernel_ab.py resolves much smaller
 frames and anything else render_bench covers.
 
 Usage: bench/render_ab.py OLD_BENCH NEW_BENCH [--filter REGEX] [--rounds 5]
-Example (bench/RESULTS.md, before/after):
+Example (before/after):
   git worktree add /tmp/old eb0f417
   cmake -S /tmp/old -B /tmp/old/build -G Ninja -DCMAKE_BUILD_TYPE=Release
   cmake --build /tmp/old/build --target render_bench

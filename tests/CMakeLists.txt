@@ -94,6 +94,14 @@ add_test(NAME abi.single_definition
                  --build ${PROJECT_BINARY_DIR})
 set_tests_properties(abi.single_definition PROPERTIES LABELS "c")
 
+# The product speaks of itself: no tracked file tells the history of its making (the words are
+# listed in tests/abi/narrative_test.py; history is in the commit messages). Standard library only;
+# the reasoned exceptions are tests/abi/narrative_allowlist.txt.
+add_test(NAME abi.narrative
+         COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/abi/narrative_test.py
+                 --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(abi.narrative PROPERTIES LABELS "c")
+
 # The public header compiles as strict C99 on its own.
 add_library(aerial_header_c99 OBJECT abi/header_c99.c)
 target_link_libraries(aerial_header_c99 PRIVATE aerial)

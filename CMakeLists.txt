@@ -115,6 +115,9 @@ add_feature_info(libcamera AERIAL_HAVE_LIBCAMERA "camera capture through libcame
 # --- generated headers (into the build tree, never the source tree) ------------------------------
 set(AERIAL_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 configure_file(cmake/version.h.in ${AERIAL_GENERATED_DIR}/aerial/version.h @ONLY)
+# The numeric constants are the core's (core/common/constants.h, C99 macros); aerial.h includes
+# them as "aerial/constants.h": copied here for the build tree, installed under that name below.
+configure_file(core/common/constants.h ${AERIAL_GENERATED_DIR}/aerial/constants.h COPYONLY)
 
 # --- core: C++17 implementation, no C ABI types ---------------------------------------------------
 include(cmake/embed_text.cmake)
@@ -149,7 +152,7 @@ target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall 
 # --- media: the optional component libaerial_media.so (PNG/JPEG, video files, libcamera) ---------
 # A MODULE that libaerial dlopen()s on first use (core/io/media.cpp: AERIAL_MEDIA_MODULE, then
 # libaerial's own directory, then the default search path). It exports one symbol,
-# aerial_media_module (core/media/media_api.h: a versioned table of C functions). It sits next to
+# aerial_media_module (core/io/media_api.h: a versioned table of C functions). It sits next to
 # libaerial in the build tree, the install (lib/) and the Python wheel (aerial/_lib).
 if(AERIAL_WITH_MEDIA)
   add_library(aerial_media MODULE core/media/media_module.cpp core/media/capture_libcamera.cpp)
@@ -213,9 +216,10 @@ else()
   if(TARGET aerial_media)
     install(TARGETS aerial_media LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()
-  # aerial.h includes aerial/constants.h and the generated aerial/version.h: all go to
-  # <prefix>/include/aerial, so -I<prefix>/include (pkg-config --cflags aerial) is all a compile needs.
-  install(FILES capi/include/aerial/aerial.h capi/include/aerial/constants.h
+  # aerial.h includes aerial/constants.h (core/common/constants.h) and the generated
+  # aerial/version.h: all go to <prefix>/include/aerial, so -I<prefix>/include (pkg-config --cflags
+  # aerial) is all a compile needs.
+  install(FILES capi/include/aerial/aerial.h ${AERIAL_GENERATED_DIR}/aerial/constants.h
           ${AERIAL_GENERATED_DIR}/aerial/version.h
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aerial)
   install(EXPORT aerialTargets NAMESPACE aerial:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerial)

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "bench/bench_frames.hpp"
-#include "core/common/context.hpp"
+#include "core/context/context.hpp"
 #include "core/render/kernel_dispatch.hpp"
 #include "core/render/render_cache.hpp"
 #include "core/render/render_image.hpp"

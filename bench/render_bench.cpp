@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "bench/bench_frames.hpp"
-#include "core/common/context.hpp"
 #include "core/common/srgb.hpp"
+#include "core/context/aerial_perspective.hpp"
 #include "core/render/kernel_dispatch.hpp"
 #include "core/render/render_image.hpp"
 

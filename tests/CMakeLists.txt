@@ -75,7 +75,7 @@ if(AERIAL_CLANG_14 AND AERIAL_PROBE_PYTHON)
             --build ${PROJECT_BINARY_DIR} --fields-header ${_aerial_probe_dir}/probe_fields.h
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/abi/header_model.py
             ${PROJECT_SOURCE_DIR}/capi/include/aerial/aerial.h
-            ${PROJECT_SOURCE_DIR}/capi/include/aerial/constants.h ${AERIAL_GENERATED_DIR}/aerial/version.h
+            ${PROJECT_SOURCE_DIR}/core/common/constants.h ${AERIAL_GENERATED_DIR}/aerial/version.h
     COMMENT "struct-size probe tables from the AST of aerial.h")
   target_sources(c_struct_size_probe_test PRIVATE ${_aerial_probe_dir}/probe_fields.h)
   target_include_directories(c_struct_size_probe_test PRIVATE ${_aerial_probe_dir})
@@ -93,6 +93,12 @@ add_test(NAME abi.single_definition
                  ${AERIAL_PROBE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/abi/single_definition_test.py
                  --build ${PROJECT_BINARY_DIR})
 set_tests_properties(abi.single_definition PROPERTIES LABELS "c")
+
+# Dependencies point one way: core/ never includes capi/, core/common/ no other core
+# folder, and each core folder only the folders before it in the test's ORDER (its #include scan).
+add_test(NAME layering.includes
+         COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layering/include_layering_test.py)
+set_tests_properties(layering.includes PROPERTIES LABELS "c")
 
 # The public header compiles as strict C99 on its own.
 add_library(aerial_header_c99 OBJECT abi/header_c99.c)

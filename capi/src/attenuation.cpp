@@ -1,12 +1,11 @@
 // Attenuation Γ_c(s) and LUTs.
 #include "core/render/attenuation.hpp"
 
-#include <cmath>
 #include <cstddef>
 
 #include "capi/src/context.hpp"
 #include "capi/src/firewall.hpp"
-#include "core/common/validate.hpp"
+#include "core/io/lut_exr.hpp"
 #include "core/render/lut.hpp"
 
 using namespace aerial;
@@ -21,32 +20,6 @@ static_assert(AERIAL_LUT_ROWS_TOP_DOWN == static_cast<int>(LutRowOrder::TopDown)
 static_assert(AERIAL_LUT_ROWS_BOTTOM_UP == static_cast<int>(LutRowOrder::BottomUp));
 
 namespace {
-
-void check_distances(const double* distance_m, int32_t count, double* gamma_rgb) {
-  check_not_null(distance_m, "distance_m");
-  check_not_null(gamma_rgb, "gamma_rgb");
-  if (count < 0 || count > (1 << 28))
-    fail(ErrorKind::InvalidArgument, "count = ", count, ": must be in [0, 2^28]");
-  for (int32_t i = 0; i < count; ++i) {
-    if (!std::isfinite(distance_m[i]) || distance_m[i] < 0)
-      fail(ErrorKind::InvalidArgument, "distance_m[", i, "] = ", distance_m[i],
-           ": distances must be finite and >= 0");
-  }
-}
-
-void check_elevation(double e) {
-  require_range(e, -M_PI / 2 - 1e-12, M_PI / 2 + 1e-12, "elevation_rad");
-}
-
-// Shared body of aerial_attenuation and aerial_attenuation_reference.
-void gamma_for(const CameraResponse& response, const Atmosphere& a, double elevation_rad,
-               const double* distance_m, int32_t count, double* gamma_rgb) {
-  const AttenuationModel model(response, a);
-  for (int32_t i = 0; i < count; ++i) {
-    const auto g = model.gamma(distance_m[i], elevation_rad);
-    for (int k = 0; k < 3; ++k) gamma_rgb[3 * i + k] = g[k];
-  }
-}
 
 // The first published aerial_lut_desc ended at elevation_max_rad (row_order appended).
 constexpr std::size_t kLutDescV1 = offsetof(aerial_lut_desc, elevation_max_rad) + sizeof(double);
@@ -83,9 +56,7 @@ aerial_status aerial_attenuation(const aerial_context* context, const aerial_atm
   AERIAL_TRY
   const Context& c = to_core_context(context, "context");
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
-  check_elevation(elevation_rad);
-  check_distances(distance_m, count, gamma_rgb);
-  gamma_for(c.response(), a, elevation_rad, distance_m, count, gamma_rgb);
+  gamma_at_distances(c.response(), a, elevation_rad, distance_m, count, gamma_rgb);
   AERIAL_CATCH
 }
 
@@ -96,10 +67,7 @@ aerial_status aerial_attenuation_reference(const aerial_context* context,
   AERIAL_TRY
   const Context& c = to_core_context(context, "context");
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
-  check_elevation(elevation_rad);
-  check_distances(distance_m, count, gamma_rgb);
-  gamma_for(make_response(c.camera(), make_grid(1.0)), a, elevation_rad, distance_m, count,
-            gamma_rgb);
+  gamma_reference_at_distances(c.camera(), a, elevation_rad, distance_m, count, gamma_rgb);
   AERIAL_CATCH
 }
 
@@ -182,12 +150,11 @@ aerial_status aerial_lut_texel_to_params(const aerial_lut_desc* desc, double x, 
                                          double* distance_m, double* row_parameter) {
   AERIAL_TRY
   const LutDesc d = to_core_lut(desc);
-  require_range(x, 0.0, d.width - 1.0, "x");
-  require_range(y, 0.0, lut_rows(d) - 1.0, "y");
   check_not_null(distance_m, "distance_m");
   check_not_null(row_parameter, "row_parameter");
-  *distance_m = lut_column_distance_m(d, x);
-  *row_parameter = lut_row_parameter(d, lut_buffer_row(d, y));  // buffer row → LUT row
+  const auto p = lut_texel_params(d, x, y);
+  *distance_m = p[0];
+  *row_parameter = p[1];
   AERIAL_CATCH
 }
 
@@ -195,12 +162,11 @@ aerial_status aerial_lut_params_to_uv(const aerial_lut_desc* desc, double distan
                                       double row_parameter, double* u_tex, double* v_tex) {
   AERIAL_TRY
   const LutDesc d = to_core_lut(desc);
-  require_finite(distance_m, "distance_m");
-  require_finite(row_parameter, "row_parameter");
   check_not_null(u_tex, "u_tex");
   check_not_null(v_tex, "v_tex");
-  *u_tex = (lut_distance_column(d, distance_m) + 0.5) / d.width;
-  *v_tex = (lut_buffer_row(d, lut_parameter_row(d, row_parameter)) + 0.5) / lut_rows(d);
+  const auto uv = lut_texture_coordinates(d, distance_m, row_parameter);
+  *u_tex = uv[0];
+  *v_tex = uv[1];
   AERIAL_CATCH
 }
 

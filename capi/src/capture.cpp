@@ -1,5 +1,5 @@
 // Camera capture through libcamera.
-#include "core/camera/capture.hpp"
+#include "core/io/capture.hpp"
 
 #include <cstdlib>
 #include <cstring>

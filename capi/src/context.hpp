@@ -3,7 +3,7 @@
 
 #include "aerial/aerial.h"
 #include "core/atmosphere/atmosphere.hpp"
-#include "core/common/context.hpp"
+#include "core/context/context.hpp"
 
 struct aerial_context {
   aerial_context(double step_nm, int threads, std::int64_t max_image_pixels)

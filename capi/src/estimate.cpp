@@ -1,17 +1,14 @@
 // C ABI: turbidity estimation (paper Sect. 3, Eq. 9) and airlight (shims over core/estimate).
-#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <vector>
 
 #include "capi/src/estimate_convert.hpp"
 #include "capi/src/projection_convert.hpp"
-#include "core/common/validate.hpp"
 #include "core/estimate/airlight.hpp"
-#include "core/estimate/estimate_quality.hpp"
 #include "core/estimate/frame_estimate.hpp"
+#include "core/estimate/sample_estimate.hpp"
 #include "core/estimate/turbidity_estimator.hpp"
-#include "core/sky/preetham.hpp"
 
 namespace aerial::capi {
 namespace {
@@ -94,27 +91,19 @@ aerial_status aerial_estimate_turbidity_samples(const aerial_direction* directio
                                                 aerial_estimate_result* result) {
   AERIAL_TRY
   check_struct(result, "result", kResultMinSize);
-  if (count < 0 || count > 10000000)
-    fail(ErrorKind::InvalidArgument, "count = ", count, ": must be in [0, 10000000]");
-  if (count < 3) fail(ErrorKind::NoData, "count = ", count, ": at least 3 samples are needed");
-  check_not_null(directions, "directions");
-  check_not_null(luminance, "luminance");
   const aerial_estimate_options o = read_estimate_options(options);
   const TurbidityEstimateOptions co = to_core_estimate_options(o);
   const Direction s = to_core_sun(sun);
-  std::vector<glm::dvec3> views(count);
-  std::vector<double> lum(luminance, luminance + count);
-  for (int32_t i = 0; i < count; ++i) {
-    if (!std::isfinite(directions[i].zenith_rad) || !std::isfinite(directions[i].azimuth_rad))
-      fail(ErrorKind::InvalidArgument, "directions[", i, "]: zenith and azimuth must be finite");
-    if (directions[i].zenith_rad < 0 || directions[i].zenith_rad >= M_PI / 2)
-      fail(ErrorKind::OutOfDomain, "directions[", i, "].zenith_rad = ", directions[i].zenith_rad,
-           ": must be in [0, pi/2) (above the horizon)");
-    views[i] = to_vector({directions[i].zenith_rad, directions[i].azimuth_rad});
+  // aerial_direction → Direction; a count or pointer core refuses is passed on for its message.
+  std::vector<Direction> views;
+  if (directions != nullptr && count > 0 && count <= kMaxExplicitSamples) {
+    views.resize(count);
+    for (int32_t i = 0; i < count; ++i)
+      views[i] = {directions[i].zenith_rad, directions[i].azimuth_rad};
   }
-  TurbidityEstimate e = estimate_turbidity(views, lum, s, co);
-  const std::string note = assess_sky_structure(views, lum, nullptr, co, &e);
-  return write_result(e, nullptr, note, result);
+  const SampleEstimate e =
+      estimate_turbidity_samples(views.empty() ? nullptr : views.data(), luminance, count, s, co);
+  return write_result(e.estimate, nullptr, e.structure_note, result);
   AERIAL_CATCH
 }
 

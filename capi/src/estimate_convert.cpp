@@ -1,7 +1,5 @@
 #include "capi/src/estimate_convert.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstring>
 
 #include "core/common/validate.hpp"
@@ -16,7 +14,7 @@ static_assert(AERIAL_SKY_MODEL_HOSEK_WILKIE == static_cast<int>(SkyModel::HosekW
 // The ABI has one seed, for the sampler and the fit: their defaults must agree.
 static_assert(SkySamplerOptions{}.seed == TurbidityEstimateOptions{}.seed);
 // The domain bounds, the default albedo and the AERIAL_ESTIMATE_* flags need no assert: core
-// defines them from aerial/constants.h.
+// defines them from core/common/constants.h.
 static_assert(AERIAL_TERMINATION_CONVERGED == static_cast<int>(FitTermination::Converged));
 static_assert(AERIAL_TERMINATION_NO_CONVERGENCE == static_cast<int>(FitTermination::NoConvergence));
 static_assert(AERIAL_TERMINATION_FAILURE == static_cast<int>(FitTermination::Failure));
@@ -108,12 +106,7 @@ SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o,
   so.seed = o.seed;
   so.min_elevation_rad = o.min_elevation_rad;
   so.sun_exclusion_rad = o.sun_exclusion_rad;
-  // code/255 ≥ level: any level above 1 rejects no code, any below 0 every code. Clamped to
-  // [-1, 2] (same meaning) so that the sampler's integer code threshold cannot overflow (≥ 8.4e6
-  // wrapped to a negative code: every sample "saturated").
-  so.saturation_level = std::isfinite(o.saturation_level)
-                            ? std::min(std::max(o.saturation_level, -1.0), 2.0)
-                            : o.saturation_level;
+  so.saturation_level = o.saturation_level;
   so.dark_level = o.dark_level;
   for (int c = 0; c < 3; ++c) so.luminance_weights[c] = o.luminance_weights[c];
   if (o.sky_mask) {

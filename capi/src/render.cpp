@@ -1,18 +1,14 @@
-// CPU rendering: Eq. 16, its inverse, Eq. 18 (core/render/render_image.hpp does the work).
-#include <cfloat>
+// CPU rendering: Eq. 16, its inverse, Eq. 18 (core/context/aerial_perspective.hpp does the work;
+// every rule on the options is core's: core/render/render_plan.hpp, check_render_options).
 #include <climits>
-#include <cmath>
 #include <cstddef>
 
 #include "capi/src/context.hpp"
 #include "capi/src/firewall.hpp"
-#include "core/render/render_image.hpp"
+#include "core/context/aerial_perspective.hpp"
 
 namespace aerial::capi {
 namespace {
-
-constexpr double kMinGammaFloor = 1e-6;
-constexpr double kMaxTransferGain = 1e30;
 
 // The first published aerial_render_options ended at target_airlight_rgb.
 constexpr std::size_t kRenderOptionsV1 =
@@ -49,22 +45,6 @@ void translate_options(const aerial_render_options* options, Options* out) {
     c.airlight_rgb[i] = o.airlight_rgb[i];
     c.target_airlight_rgb[i] = o.target_airlight_rgb[i];
   }
-  // The kernels compute in float: an airlight beyond FLT_MAX becomes inf and the output NaN, a
-  // floor below ~1e-38 flushes to 0 (1/floor = inf), and transfer's gain I∞²/I∞¹ must stay a
-  // finite float. Refused here, naming the field, before anything is written.
-  for (int i = 0; i < 3; ++i) {
-    if (std::isfinite(o.airlight_rgb[i]) && o.airlight_rgb[i] > FLT_MAX)
-      fail(ErrorKind::InvalidArgument, "options->airlight_rgb[", i, "] = ", o.airlight_rgb[i],
-           ": must be ≤ FLT_MAX (3.4e38; the kernels compute in float)");
-    if (std::isfinite(o.target_airlight_rgb[i]) && o.target_airlight_rgb[i] > FLT_MAX)
-      fail(ErrorKind::InvalidArgument, "options->target_airlight_rgb[", i,
-           "] = ", o.target_airlight_rgb[i],
-           ": must be ≤ FLT_MAX (3.4e38; the kernels compute in float)");
-  }
-  if (std::isfinite(o.remove_gamma_floor) && o.remove_gamma_floor > 0 &&
-      o.remove_gamma_floor < kMinGammaFloor)
-    fail(ErrorKind::InvalidArgument, "options->remove_gamma_floor = ", o.remove_gamma_floor,
-         ": must be in [1e-6, 1] (smaller floors amplify haze removal beyond float range)");
   c.remove_gamma_floor = o.remove_gamma_floor;
   c.airlight_ring_rgb = o.airlight_ring_rgb;
   c.airlight_ring_count = o.airlight_ring_count;
@@ -110,25 +90,6 @@ void run_single_atmosphere(Op op, const aerial_context* context,
   translate_options(options, &o);
   check_report(report);
   write_report(op(ctx, a, s, d, t, o.core), report);
-}
-
-// Transfer: the source airlight must be a normal float and the gain target/source ≤ 1e30, so that
-// I∞² + (I − I∞¹)·gain·min(Γ²/Γ¹, 1/floor) stays finite for images of ordinary range.
-void check_transfer_airlight(const aerial_render_options* options) {
-  aerial_render_options d;
-  aerial_render_options_defaults(&d);
-  const aerial_render_options o =
-      options ? read_struct(options, d, {kRenderOptionsV1, kRenderOptionsV2}) : d;
-  for (int i = 0; i < 3; ++i) {
-    const double a = o.airlight_rgb[i], b = o.target_airlight_rgb[i];
-    if (!(std::isfinite(a) && std::isfinite(b))) continue;  // the core names those
-    if (a > 0 && a < FLT_MIN)
-      fail(ErrorKind::InvalidArgument, "options->airlight_rgb[", i, "] = ", a,
-           ": the source airlight of transfer must be ≥ 1.2e-38 (FLT_MIN; Eq. 18 divides by it)");
-    if (a > 0 && b / a > kMaxTransferGain)
-      fail(ErrorKind::InvalidArgument, "options->target_airlight_rgb[", i, "] = ", b,
-           " / airlight_rgb[", i, "] = ", a, ": the transfer gain must be ≤ 1e30");
-  }
 }
 
 }  // namespace
@@ -201,7 +162,6 @@ aerial_status aerial_transfer(const aerial_context* context, const aerial_atmosp
   const ImageView t = to_core_image_fields(dst, "dst");
   Options o;
   translate_options(options, &o);
-  check_transfer_airlight(options);
   check_report(report);
   write_report(transfer_aerial_perspective(ctx, a, b, s, d, t, o.core), report);
   AERIAL_CATCH

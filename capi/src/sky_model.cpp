@@ -37,13 +37,8 @@ aerial_status aerial_sky_xyY(double turbidity, aerial_direction sun, aerial_dire
 aerial_status aerial_sky_zenith_xyY(double turbidity, double sun_zenith_rad, double xyY[3]) {
   AERIAL_TRY
   check_not_null(xyY, "xyY");
-  check_sky_turbidity(turbidity);
-  check_above_horizon(Direction{sun_zenith_rad, 0.0}, "sun");
-  const auto xy = zenith_chromaticity(turbidity, sun_zenith_rad);
-  const double Y = zenith_luminance_cd_per_m2(turbidity, sun_zenith_rad);
-  xyY[0] = xy[0];
-  xyY[1] = xy[1];
-  xyY[2] = Y;
+  const auto c = zenith_xyY(turbidity, sun_zenith_rad);
+  for (int i = 0; i < 3; ++i) xyY[i] = c[i];
   AERIAL_CATCH
 }
 

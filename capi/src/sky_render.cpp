@@ -1,7 +1,6 @@
 // C ABI: sky synthesis (Preetham or Hosek–Wilkie) into a sky frame (shim over core/sky/sky_render).
 #include "core/sky/sky_render.hpp"
 
-#include <cmath>
 #include <cstring>
 
 #include "capi/src/projection_convert.hpp"
@@ -53,11 +52,6 @@ aerial_status aerial_sky_render(const aerial_sky_render_desc* desc, aerial_image
   SkyRenderParams params;
   params.turbidity = d.turbidity;
   params.sun = {d.sun.zenith_rad, d.sun.azimuth_rad};
-  // linear RGB = exposure · XYZ (kcd/m²; a clear sky's peak is ~1e2): beyond 1e30 the texels
-  // would overflow float (1e39 gave inf).
-  if (std::isfinite(d.exposure) && d.exposure > 1e30)
-    fail(ErrorKind::InvalidArgument, "desc->exposure = ", d.exposure,
-         ": must be in (0, 1e30] (larger exposures overflow the texels)");
   params.exposure = d.exposure;
   if (d.sky_model != AERIAL_SKY_MODEL_PREETHAM && d.sky_model != AERIAL_SKY_MODEL_HOSEK_WILKIE)
     fail(ErrorKind::InvalidArgument, "desc->sky_model = ", d.sky_model,

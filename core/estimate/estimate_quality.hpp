@@ -28,7 +28,8 @@
 
 namespace aerial {
 
-constexpr std::uint32_t kEstimateNoStructure = AERIAL_ESTIMATE_NO_STRUCTURE;  // aerial/constants.h
+// AERIAL_ESTIMATE_NO_STRUCTURE: core/common/constants.h
+constexpr std::uint32_t kEstimateNoStructure = AERIAL_ESTIMATE_NO_STRUCTURE;
 
 constexpr int kMinDirectionsPerParameter = 4;
 // Relative noise assumed for samples given without σ (explicit samples): a spread of log luminance

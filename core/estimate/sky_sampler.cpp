@@ -11,17 +11,6 @@
 namespace aerial {
 namespace {
 
-// 8-bit channel codes of a pixel in R, G, B order.
-inline void read_codes(const ImageView& f, int x, int y, int c[3]) {
-  const unsigned char* p =
-      f.row<unsigned char>(y) + static_cast<std::ptrdiff_t>(x) * bytes_per_pixel(f.format);
-  if (f.format == PixelFormat::BGR8) {
-    c[0] = p[2], c[1] = p[1], c[2] = p[0];
-  } else {
-    c[0] = p[0], c[1] = p[1], c[2] = p[2];
-  }
-}
-
 // σ of Y = w·RGB from the frame's own quantisation (uniform rounding error: step / √12 per
 // channel).
 double luminance_sigma(const ImageView& f, int x, int y, const std::array<double, 3>& w) {
@@ -53,31 +42,6 @@ double luminance_sigma(const ImageView& f, int x, int y, const std::array<double
 
 }  // namespace
 
-void check_sky_frame(const ImageView& frame, const char* name) {
-  if (frame.data == nullptr) fail(ErrorKind::InvalidArgument, name, ".data is NULL");
-  if (frame.width <= 0 || frame.height <= 0)
-    fail(ErrorKind::InvalidArgument, name, " size ", frame.width, "x", frame.height,
-         ": must be positive");
-  if (frame.format == PixelFormat::R32F || frame.format == PixelFormat::R8)
-    fail(ErrorKind::InvalidArgument, name,
-         ".format: a sky frame must be RGB8, RGBA8, BGR8, RGB32F "
-         "or RGBA32F");
-}
-
-std::array<double, 3> read_linear_rgb(const ImageView& f, int x, int y) {
-  if (is_float(f.format)) {
-    const float* p = f.row<float>(y) + static_cast<std::ptrdiff_t>(x) * channel_count(f.format);
-    return {p[0], p[1], p[2]};
-  }
-  int c[3];
-  read_codes(f, x, y, c);
-  if (f.transfer == Transfer::Srgb) {
-    const auto& t = srgb_decode_table();
-    return {t[c[0]], t[c[1]], t[c[2]]};
-  }
-  return {c[0] / 255.0, c[1] / 255.0, c[2] / 255.0};
-}
-
 std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& projector,
                                   const Direction& sun, const SkySamplerOptions& o,
                                   SkySamplerReport* report) {
@@ -106,7 +70,11 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
   const double sin_min_elevation = std::sin(o.min_elevation_rad);
   const double cos_exclusion = std::cos(o.sun_exclusion_rad);
   const bool eight_bit = !is_float(frame.format);
-  const int saturation_code = static_cast<int>(std::ceil(o.saturation_level * 255.0 - 1e-9));
+  // code/255 ≥ level: any level above 1 rejects no code, any below 0 every code. Clamped to
+  // [-1, 2] (same meaning) so that the integer code threshold cannot overflow (≥ 8.4e6 wrapped to
+  // a negative code: every sample "saturated").
+  const double saturation_level = std::min(std::max(o.saturation_level, -1.0), 2.0);
+  const int saturation_code = static_cast<int>(std::ceil(saturation_level * 255.0 - 1e-9));
   const long long budget = std::min(1000LL * o.sample_count + 100000, kMaxSampleDraws);
 
   SkySamplerReport r;

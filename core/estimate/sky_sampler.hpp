@@ -17,6 +17,7 @@
 #include "core/camera/projection.hpp"
 #include "core/common/direction.hpp"
 #include "core/common/image_view.hpp"
+#include "core/common/sky_frame.hpp"  // check_sky_frame, read_linear_rgb
 
 namespace aerial {
 
@@ -57,11 +58,5 @@ constexpr long long kMaxSampleDraws = 4000000;
 std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& projector,
                                   const Direction& sun, const SkySamplerOptions& options,
                                   SkySamplerReport* report = nullptr);
-
-// Linear RGB of one pixel (8-bit sRGB decoded, BGR reordered). No checks: the caller validated.
-std::array<double, 3> read_linear_rgb(const ImageView& frame, int x, int y);
-
-// Throws InvalidArgument unless frame is an RGB(A)/BGR colour view with data.
-void check_sky_frame(const ImageView& frame, const char* name);
 
 }  // namespace aerial

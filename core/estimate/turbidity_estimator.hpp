@@ -37,7 +37,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
+#include "core/common/constants.h"  // the numeric constants: their one definition
 #include "core/common/direction.hpp"
 #include "core/estimate/turbidity_fit.hpp"
 #include "core/sky/sky_model.hpp"
@@ -46,7 +46,7 @@ namespace aerial {
 
 enum class RobustMode { Auto = 0, Off = 1, Ransac = 2 };
 
-// The C ABI's AERIAL_ESTIMATE_* flags (aerial/constants.h, their one definition).
+// The C ABI's AERIAL_ESTIMATE_* flags (core/common/constants.h, their one definition).
 constexpr std::uint32_t kEstimateRansacSkipped = AERIAL_ESTIMATE_RANSAC_SKIPPED;
 constexpr std::uint32_t kEstimateRansacUsed = AERIAL_ESTIMATE_RANSAC_USED;
 constexpr std::uint32_t kEstimateSunRefined = AERIAL_ESTIMATE_SUN_REFINED;

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string>
 
-#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
+#include "core/common/constants.h"  // the numeric constants: their one definition
 
 namespace aerial {
 

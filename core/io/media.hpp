@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "core/media/media_api.h"
+#include "core/io/media_api.h"
 
 namespace aerial {
 

@@ -1,7 +1,7 @@
 // The media component, libaerial_media.so: PNG/JPEG through opencv_imgcodecs, video files through
 // opencv_videoio (FFmpeg), camera capture through libcamera (capture_libcamera.cpp). libaerial
 // loads it on first use (core/io/media.cpp); everything crosses as C types
-// (core/media/media_api.h).
+// (core/io/media_api.h).
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -15,7 +15,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/image_io.hpp"
-#include "core/media/media_api.h"
+#include "core/io/media_api.h"
 
 namespace aerial::media {
 bool capture_available();

@@ -62,11 +62,57 @@ double AttenuationModel::distance_where_haze_reaches(double threshold, double el
   return lo;  // haze(lo) < threshold: every pixel nearer than lo changes by less than threshold
 }
 
+const SpectralGrid& reference_grid() {
+  static const SpectralGrid grid = make_grid(kReferenceStepNm);
+  return grid;
+}
+
 std::array<double, 3> gamma_reference(const CameraSensitivity& camera, const Atmosphere& atmosphere,
                                       double distance_m, double elevation_rad) {
-  static const SpectralGrid grid_1nm = make_grid(1.0);
-  return AttenuationModel(make_response(camera, grid_1nm), atmosphere)
+  return AttenuationModel(make_response(camera, reference_grid()), atmosphere)
       .gamma(distance_m, elevation_rad);
+}
+
+namespace {
+
+// Slack on the elevation bounds ±π/2: a caller's π/2 computed in another way may differ from
+// M_PI / 2 in the last bits.
+constexpr double kElevationSlackRad = 1e-12;
+
+void check_distances(double elevation_rad, const double* distance_m, std::int64_t count,
+                     const double* gamma_rgb) {
+  require_range(elevation_rad, -M_PI / 2 - kElevationSlackRad, M_PI / 2 + kElevationSlackRad,
+                "elevation_rad");
+  if (distance_m == nullptr) fail(ErrorKind::InvalidArgument, "distance_m is NULL");
+  if (gamma_rgb == nullptr) fail(ErrorKind::InvalidArgument, "gamma_rgb is NULL");
+  if (count < 0 || count > kMaxGammaDistances)
+    fail(ErrorKind::InvalidArgument, "count = ", count, ": must be in [0, 2^28]");
+  for (std::int64_t i = 0; i < count; ++i) {
+    if (!std::isfinite(distance_m[i]) || distance_m[i] < 0)
+      fail(ErrorKind::InvalidArgument, "distance_m[", i, "] = ", distance_m[i],
+           ": distances must be finite and >= 0");
+  }
+}
+
+}  // namespace
+
+void gamma_at_distances(const CameraResponse& response, const Atmosphere& atmosphere,
+                        double elevation_rad, const double* distance_m, std::int64_t count,
+                        double* gamma_rgb) {
+  check_distances(elevation_rad, distance_m, count, gamma_rgb);
+  const AttenuationModel model(response, atmosphere);
+  for (std::int64_t i = 0; i < count; ++i) {
+    const auto g = model.gamma(distance_m[i], elevation_rad);
+    for (int c = 0; c < 3; ++c) gamma_rgb[3 * i + c] = g[c];
+  }
+}
+
+void gamma_reference_at_distances(const CameraSensitivity& camera, const Atmosphere& atmosphere,
+                                  double elevation_rad, const double* distance_m,
+                                  std::int64_t count, double* gamma_rgb) {
+  check_distances(elevation_rad, distance_m, count, gamma_rgb);
+  gamma_at_distances(make_response(camera, reference_grid()), atmosphere, elevation_rad, distance_m,
+                     count, gamma_rgb);
 }
 
 }  // namespace aerial

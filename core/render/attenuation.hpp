@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/atmosphere/atmosphere.hpp"
@@ -35,7 +36,24 @@ class AttenuationModel {
 };
 
 // Reference path: 1 nm grid, double precision, independent of any context step.
+constexpr double kReferenceStepNm = 1.0;
+const SpectralGrid& reference_grid();  // 380–780 nm every kReferenceStepNm
 std::array<double, 3> gamma_reference(const CameraSensitivity& camera, const Atmosphere& atmosphere,
                                       double distance_m, double elevation_rad = 0.0);
+
+// Largest distance count of one gamma_at_distances call.
+constexpr std::int64_t kMaxGammaDistances = std::int64_t{1} << 28;
+
+// Γ_c(s_i) (Eq. 17) for count distances s_i (m) along elevation α (rad, [−π/2, π/2]):
+// gamma_rgb[3i + c]. Validates everything before writing (naming the argument): elevation_rad
+// (OutOfDomain), count in [0, kMaxGammaDistances], each distance_m[i] finite and ≥ 0, the arrays
+// not NULL (InvalidArgument), the atmosphere (AttenuationModel).
+void gamma_at_distances(const CameraResponse& response, const Atmosphere& atmosphere,
+                        double elevation_rad, const double* distance_m, std::int64_t count,
+                        double* gamma_rgb);
+// The same on the reference path: camera's response on reference_grid().
+void gamma_reference_at_distances(const CameraSensitivity& camera, const Atmosphere& atmosphere,
+                                  double elevation_rad, const double* distance_m,
+                                  std::int64_t count, double* gamma_rgb);
 
 }  // namespace aerial

@@ -10,7 +10,6 @@
 #include "core/atmosphere/scattering.hpp"
 #include "core/common/error.hpp"
 #include "core/common/validate.hpp"
-#include "core/io/exr.hpp"
 #include "core/render/fast_exp.hpp"
 
 namespace aerial {
@@ -127,6 +126,21 @@ double lut_parameter_row(const LutDesc& d, double p) {
 
 double lut_buffer_row(const LutDesc& d, double row) {
   return d.row_order == LutRowOrder::BottomUp ? (lut_rows(d) - 1) - row : row;
+}
+
+std::array<double, 2> lut_texel_params(const LutDesc& d, double x, double y) {
+  require_range(x, 0.0, d.width - 1.0, "x");
+  require_range(y, 0.0, lut_rows(d) - 1.0, "y");
+  return {lut_column_distance_m(d, x), lut_row_parameter(d, lut_buffer_row(d, y))};
+}
+
+std::array<double, 2> lut_texture_coordinates(const LutDesc& d, double distance_m,
+                                              double row_parameter) {
+  require_finite(distance_m, "distance_m");
+  require_finite(row_parameter, "row_parameter");
+  // Texel centres: column i and buffer row r sit at (i + 1/2)/W and (r + 1/2)/H.
+  return {(lut_distance_column(d, distance_m) + 0.5) / d.width,
+          (lut_buffer_row(d, lut_parameter_row(d, row_parameter)) + 0.5) / lut_rows(d)};
 }
 
 namespace {
@@ -292,31 +306,6 @@ std::string lut_row_order_string(const LutDesc& d) {
            ", scanline H-1 is row 0 = " + lo +
            " (for loaders that put scanline 0 at v=1, e.g. three.js EXRLoader)";
   return std::string("top-down: scanline 0 is row 0 = ") + lo + ", scanline H-1 is row H-1 = " + hi;
-}
-
-void write_lut_exr(const LutDesc& d, const void* texels, const std::string& path,
-                   const std::string& version) {
-  check_lut_desc(d);
-  ExrAttributes a;
-  static const char* layouts[3] = {"distance", "distance-turbidity", "distance-elevation"};
-  a.strings.emplace_back("aerial.layout", layouts[static_cast<int>(d.layout)]);
-  a.ints.emplace_back("aerial.width", d.width);
-  a.ints.emplace_back("aerial.height", lut_rows(d));
-  a.floats.emplace_back("aerial.maxDistanceM", static_cast<float>(d.max_distance_m));
-  if (d.layout == LutLayout::DistanceTurbidity) {
-    a.floats.emplace_back("aerial.turbidityMin", static_cast<float>(d.turbidity_min));
-    a.floats.emplace_back("aerial.turbidityMax", static_cast<float>(d.turbidity_max));
-  }
-  if (d.layout == LutLayout::DistanceElevation) {
-    a.floats.emplace_back("aerial.elevationMinRad", static_cast<float>(d.elevation_min_rad));
-    a.floats.emplace_back("aerial.elevationMaxRad", static_cast<float>(d.elevation_max_rad));
-  }
-  a.strings.emplace_back("aerial.mapping", lut_mapping_string(d));
-  a.strings.emplace_back("aerial.rowOrder", lut_row_order_string(d));
-  a.strings.emplace_back("aerial.textureFormat",
-                         d.format == TexelFormat::Rgba16f ? "rgba16f" : "rgba32f");
-  if (!version.empty()) a.strings.emplace_back("aerial.version", version);
-  write_exr_rgba(path, d.width, lut_rows(d), texels, d.format == TexelFormat::Rgba16f, &a);
 }
 
 }  // namespace aerial

@@ -18,8 +18,8 @@
 #include <cstdint>
 #include <string>
 
-#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
 #include "core/atmosphere/atmosphere.hpp"
+#include "core/common/constants.h"  // the numeric constants: their one definition
 #include "core/spectral/grid.hpp"
 
 namespace aerial {
@@ -58,6 +58,15 @@ double lut_parameter_row(const LutDesc& d, double parameter);     // inverse, cl
 // LUT row (y above, v·(H−1)) ↔ buffer row / EXR scanline per row_order (its own inverse).
 double lut_buffer_row(const LutDesc& d, double row);
 
+// What texel (x, y) of the buffer holds (x ∈ [0, W−1], y ∈ [0, H−1] a buffer row, OutOfDomain
+// naming x or y otherwise): {distance (m), row parameter (turbidity or elevation, rad)}.
+std::array<double, 2> lut_texel_params(const LutDesc& d, double x, double y);
+// Texture coordinates (u, v) ∈ [0, 1]² of (distance, row parameter) in the buffer, texel centres
+// at ((i + 1/2)/W, (r + 1/2)/H) as a GPU samples them; both clamped to the LUT's range
+// (InvalidArgument naming a value that is not finite).
+std::array<double, 2> lut_texture_coordinates(const LutDesc& d, double distance_m,
+                                              double row_parameter);
+
 // Fills texels (lut_size_bytes bytes, row-major RGBA; LUT row j at buffer row lut_buffer_row(j)).
 // Distance/DistanceElevation use atmosphere.turbidity; DistanceTurbidity ignores it.
 void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, const LutDesc& d,
@@ -67,13 +76,8 @@ void fill_lut(const CameraResponse& response, const Atmosphere& atmosphere, cons
 std::array<double, 3> sample_lut(const LutDesc& d, const void* texels, double distance_m,
                                  double parameter);
 
-// Writes an EXR (R, G, B, A; FLOAT or HALF per format; scanline r = buffer row r) whose header
-// carries the descriptor (lut_exr_attributes): layout, size, ranges, mapping, row order, version.
-void write_lut_exr(const LutDesc& d, const void* texels, const std::string& path,
-                   const std::string& version = "");
-
-// The descriptor as the EXR header's attributes (names "aerial.*", see aerial.h,
-// aerial_lut_write_exr); the CLI's --json prints the same values.
+// The descriptor's mapping and row order as text (the EXR header's "aerial.mapping" and
+// "aerial.rowOrder", core/io/lut_exr.hpp; the CLI's --json prints the same values).
 std::string lut_mapping_string(const LutDesc& d);
 std::string lut_row_order_string(const LutDesc& d);
 

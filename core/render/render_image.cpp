@@ -164,40 +164,4 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   return report;
 }
 
-namespace {
-int threads_of(const Context& context, const RenderOptions& o) {
-  if (o.thread_count < 0 || o.thread_count > 1024)
-    fail(ErrorKind::InvalidArgument, "thread_count = ", o.thread_count, ": must be in [0, 1024]");
-  return o.thread_count > 0 ? o.thread_count : context.thread_count();
-}
-}  // namespace
-
-RenderReport apply_aerial_perspective(const Context& context, const Atmosphere& atmosphere,
-                                      const ImageView& src, const ImageView& depth,
-                                      const ImageView& dst, const RenderOptions& options) {
-  const int threads = threads_of(context, options);
-  auto a = context.render_cache().get(context.response(), atmosphere);
-  return render_aerial_perspective(RenderOp::Apply, *a, nullptr, src, depth, dst, options, threads);
-}
-
-RenderReport remove_aerial_perspective(const Context& context, const Atmosphere& atmosphere,
-                                       const ImageView& src, const ImageView& depth,
-                                       const ImageView& dst, const RenderOptions& options) {
-  const int threads = threads_of(context, options);
-  auto a = context.render_cache().get(context.response(), atmosphere);
-  return render_aerial_perspective(RenderOp::Remove, *a, nullptr, src, depth, dst, options,
-                                   threads);
-}
-
-RenderReport transfer_aerial_perspective(const Context& context, const Atmosphere& from,
-                                         const Atmosphere& to, const ImageView& src,
-                                         const ImageView& depth, const ImageView& dst,
-                                         const RenderOptions& options) {
-  const int threads = threads_of(context, options);
-  auto a = context.render_cache().get(context.response(), from);
-  auto b = context.render_cache().get(context.response(), to);
-  return render_aerial_perspective(RenderOp::Transfer, *a, b.get(), src, depth, dst, options,
-                                   threads);
-}
-
 }  // namespace aerial

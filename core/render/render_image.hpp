@@ -24,7 +24,6 @@
 #include <cstdint>
 
 #include "core/atmosphere/atmosphere.hpp"
-#include "core/common/context.hpp"
 #include "core/common/image_view.hpp"
 #include "core/render/render_atmosphere.hpp"
 
@@ -59,17 +58,5 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
                                        const RenderAtmosphere* to, const ImageView& src,
                                        const ImageView& depth, const ImageView& dst,
                                        const RenderOptions& options, int thread_count);
-
-// Eq. 16 through `atmosphere` (tables from the context's render cache).
-RenderReport apply_aerial_perspective(const Context& context, const Atmosphere& atmosphere,
-                                      const ImageView& src, const ImageView& depth,
-                                      const ImageView& dst, const RenderOptions& options);
-RenderReport remove_aerial_perspective(const Context& context, const Atmosphere& atmosphere,
-                                       const ImageView& src, const ImageView& depth,
-                                       const ImageView& dst, const RenderOptions& options);
-RenderReport transfer_aerial_perspective(const Context& context, const Atmosphere& from,
-                                         const Atmosphere& to, const ImageView& src,
-                                         const ImageView& depth, const ImageView& dst,
-                                         const RenderOptions& options);
 
 }  // namespace aerial

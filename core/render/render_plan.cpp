@@ -56,16 +56,81 @@ bool overlaps(const ImageView& a, const ImageView& b) {
   return a0 < b1 && b0 < a1;
 }
 
+// The kernels compute in float: an airlight beyond FLT_MAX becomes inf and the output NaN.
 void check_airlight(const std::array<double, 3>& a, const char* name, bool positive) {
   for (int c = 0; c < 3; ++c) {
     if (!std::isfinite(a[c]) || a[c] < 0 || (positive && a[c] == 0))
       fail(ErrorKind::InvalidArgument, name, "[", c, "] = ", a[c],
            positive ? ": must be finite and > 0 (Eq. 18 divides by it)"
                     : ": must be finite and ≥ 0");
+    if (a[c] > FLT_MAX)
+      fail(ErrorKind::InvalidArgument, name, "[", c, "] = ", a[c],
+           ": must be ≤ FLT_MAX (3.4e38; the kernels compute in float)");
   }
 }
 
 }  // namespace
+
+void check_render_options(RenderOp op, const RenderOptions& o) {
+  const bool transfer = op == RenderOp::Transfer;
+  check_airlight(o.airlight_rgb, "airlight_rgb", transfer);
+  if (!transfer) {  // unused by apply and remove, but never beyond float range
+    for (int c = 0; c < 3; ++c)
+      if (std::isfinite(o.target_airlight_rgb[c]) && o.target_airlight_rgb[c] > FLT_MAX)
+        fail(ErrorKind::InvalidArgument, "target_airlight_rgb[", c,
+             "] = ", o.target_airlight_rgb[c],
+             ": must be ≤ FLT_MAX (3.4e38; the kernels compute in float)");
+  } else {
+    check_airlight(o.target_airlight_rgb, "target_airlight_rgb", false);
+    // Eq. 18 divides by the source airlight: a normal float, and the gain I∞²/I∞¹ bounded.
+    for (int c = 0; c < 3; ++c) {
+      const double a = o.airlight_rgb[c], b = o.target_airlight_rgb[c];
+      if (a < FLT_MIN)
+        fail(ErrorKind::InvalidArgument, "airlight_rgb[", c, "] = ", a,
+             ": the source airlight of transfer must be ≥ 1.2e-38 (FLT_MIN; Eq. 18 divides by "
+             "it)");
+      if (b / a > kMaxTransferGain)
+        fail(ErrorKind::InvalidArgument, "target_airlight_rgb[", c, "] = ", b, " / airlight_rgb[",
+             c, "] = ", a, ": the transfer gain must be ≤ 1e30");
+    }
+  }
+  // A floor below kMinGammaFloor is refused for every operation (apply ignores the floor).
+  if (std::isfinite(o.remove_gamma_floor) && o.remove_gamma_floor > 0 &&
+      o.remove_gamma_floor < kMinGammaFloor)
+    fail(ErrorKind::InvalidArgument, "remove_gamma_floor = ", o.remove_gamma_floor,
+         ": must be in [1e-6, 1] (smaller floors amplify haze removal beyond float range)");
+  if (op != RenderOp::Apply && !(o.remove_gamma_floor > 0.0 && o.remove_gamma_floor <= 1.0))
+    fail(ErrorKind::InvalidArgument, "remove_gamma_floor = ", o.remove_gamma_floor,
+         ": must be in (0, 1]");
+  const bool ring = o.airlight_ring_rgb != nullptr || o.airlight_ring_count != 0;
+  if (ring) {
+    if (transfer)
+      fail(ErrorKind::Unsupported,
+           "airlight_ring_rgb: transfer takes one airlight per atmosphere "
+           "(airlight_rgb, target_airlight_rgb); pass airlight_ring_rgb = NULL");
+    if (o.airlight_ring_rgb == nullptr)
+      fail(ErrorKind::InvalidArgument,
+           "airlight_ring_rgb is NULL with airlight_ring_count = ", o.airlight_ring_count);
+    if (o.airlight_ring_count < 1 || o.airlight_ring_count > 65536)
+      fail(ErrorKind::InvalidArgument, "airlight_ring_count = ", o.airlight_ring_count,
+           ": must be in [1, 65536]");
+    for (int i = 0; i < 3 * o.airlight_ring_count; ++i)
+      if (!(o.airlight_ring_rgb[i] >= 0.0f && o.airlight_ring_rgb[i] <= FLT_MAX))
+        fail(ErrorKind::InvalidArgument, "airlight_ring_rgb[", i, "] = ", o.airlight_ring_rgb[i],
+             ": must be finite and ≥ 0");
+    if (o.view_azimuth == nullptr)
+      fail(ErrorKind::InvalidArgument,
+           "view_azimuth is NULL: the airlight ring needs each "
+           "pixel's view azimuth (R32F, rad)");
+  }
+  render_thread_count(o, 1);
+}
+
+int render_thread_count(const RenderOptions& o, int default_thread_count) {
+  if (o.thread_count < 0 || o.thread_count > 1024)
+    fail(ErrorKind::InvalidArgument, "thread_count = ", o.thread_count, ": must be in [0, 1024]");
+  return o.thread_count > 0 ? o.thread_count : default_thread_count;
+}
 
 std::uint32_t apply_above_linear_bits(const GammaTable& table, const float airlight[3]) {
   if (!table.non_increasing()) return ~0u;
@@ -135,31 +200,9 @@ Plan make_plan(RenderOp op, const RenderAtmosphere& from, const RenderAtmosphere
   }
   if (op == RenderOp::Transfer && to == nullptr)
     fail(ErrorKind::InvalidArgument, "to is NULL: transfer needs a destination atmosphere");
-  check_airlight(o.airlight_rgb, "airlight_rgb", op == RenderOp::Transfer);
-  if (op == RenderOp::Transfer) check_airlight(o.target_airlight_rgb, "target_airlight_rgb", false);
-  if (op != RenderOp::Apply && !(o.remove_gamma_floor > 0.0 && o.remove_gamma_floor <= 1.0))
-    fail(ErrorKind::InvalidArgument, "remove_gamma_floor = ", o.remove_gamma_floor,
-         ": must be in (0, 1]");
+  check_render_options(op, o);
   const bool ring = o.airlight_ring_rgb != nullptr || o.airlight_ring_count != 0;
   if (ring) {
-    if (op == RenderOp::Transfer)
-      fail(ErrorKind::Unsupported,
-           "airlight_ring_rgb: transfer takes one airlight per atmosphere "
-           "(airlight_rgb, target_airlight_rgb); pass airlight_ring_rgb = NULL");
-    if (o.airlight_ring_rgb == nullptr)
-      fail(ErrorKind::InvalidArgument,
-           "airlight_ring_rgb is NULL with airlight_ring_count = ", o.airlight_ring_count);
-    if (o.airlight_ring_count < 1 || o.airlight_ring_count > 65536)
-      fail(ErrorKind::InvalidArgument, "airlight_ring_count = ", o.airlight_ring_count,
-           ": must be in [1, 65536]");
-    for (int i = 0; i < 3 * o.airlight_ring_count; ++i)
-      if (!(o.airlight_ring_rgb[i] >= 0.0f && o.airlight_ring_rgb[i] <= FLT_MAX))
-        fail(ErrorKind::InvalidArgument, "airlight_ring_rgb[", i, "] = ", o.airlight_ring_rgb[i],
-             ": must be finite and ≥ 0");
-    if (o.view_azimuth == nullptr)
-      fail(ErrorKind::InvalidArgument,
-           "view_azimuth is NULL: the airlight ring needs each "
-           "pixel's view azimuth (R32F, rad)");
     check_image_view(*o.view_azimuth, "options->view_azimuth");
     if (o.view_azimuth->format != PixelFormat::R32F)
       fail(ErrorKind::InvalidArgument,

@@ -78,7 +78,30 @@ constexpr int kMaxFastRows = 4320;  // the rows render_image.cpp keeps Plan::row
 // r = I·Γ + (A − A·Γ) ≥ A − A·Γ(knot j) under monotone float rounding (I, Γ, A ≥ 0).
 std::uint32_t apply_above_linear_bits(const GammaTable& table, const float airlight[3]);
 
-// Validates every argument (InvalidArgument / Unsupported naming it) and fills the plan up to the
+// The rules of a render call's options that need no image, for operation op (InvalidArgument /
+// Unsupported naming the field): the airlights finite, ≥ 0 and ≤ FLT_MAX (the kernels compute in
+// float; transfer's source airlight > 0 and ≥ FLT_MIN, its gain target/source ≤
+// kMaxTransferGain); remove_gamma_floor in [kMinGammaFloor, 1] (remove, transfer; for apply, which
+// ignores it, a positive floor below kMinGammaFloor is refused too); the airlight ring (not for
+// transfer; airlight_ring_rgb and airlight_ring_count given together, count in [1, 65536], values
+// finite and ≥ 0, a view_azimuth image given with it); thread_count in [0, 1024]. make_plan runs
+// these after the image views' own checks, then the rules that relate options to images (mask and
+// view_azimuth format, size, overlap).
+void check_render_options(RenderOp op, const RenderOptions& options);
+
+// Smallest accepted positive remove_gamma_floor: below it 1/floor amplifies haze removal beyond
+// float range (and below ~1e-38 the float floor flushes to 0).
+constexpr double kMinGammaFloor = 1e-6;
+// Largest transfer gain I∞²/I∞¹ per channel: I∞² + (I − I∞¹)·gain·min(Γ²/Γ¹, 1/floor) stays a
+// finite float for images of ordinary range.
+constexpr double kMaxTransferGain = 1e30;
+
+// Worker threads of a render call: options.thread_count (checked in [0, 1024]), 0 →
+// default_thread_count.
+int render_thread_count(const RenderOptions& options, int default_thread_count);
+
+// Validates every argument (InvalidArgument / Unsupported naming it: the views, then
+// check_render_options, then the options against the views) and fills the plan up to the
 // bounding box, which the scan sets.
 Plan make_plan(RenderOp op, const RenderAtmosphere& from, const RenderAtmosphere* to,
                const ImageView& src, const ImageView& depth, const ImageView& dst,

@@ -14,7 +14,7 @@
 
 #include <array>
 
-#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
+#include "core/common/constants.h"  // the numeric constants: their one definition
 
 namespace aerial {
 

@@ -66,6 +66,13 @@ double luminance_ratio(double T, const Direction& sun, const Direction& view,
   return luminance_ratio_unchecked(T, sun, view, reference);
 }
 
+std::array<double, 3> zenith_xyY(double turbidity, double sun_zenith_rad) {
+  check_sky_turbidity(turbidity);
+  check_above_horizon(Direction{sun_zenith_rad, 0.0}, "sun");
+  const auto xy = zenith_chromaticity(turbidity, sun_zenith_rad);
+  return {xy[0], xy[1], zenith_luminance_cd_per_m2(turbidity, sun_zenith_rad)};
+}
+
 std::array<double, 3> sky_xyY(double T, const Direction& sun, const Direction& view) {
   check_sky_turbidity(T);
   check_above_horizon(sun, "sun");

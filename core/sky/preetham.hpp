@@ -21,6 +21,9 @@ double zenith_luminance_cd_per_m2(double turbidity, double sun_zenith_rad);
 // θ_s = 0.
 std::array<double, 2> zenith_chromaticity(double turbidity, double sun_zenith_rad);
 
+// Zenith colour (x_z, y_z, Y_z in cd/m²). Checked: T in the domain, the sun above the horizon.
+std::array<double, 3> zenith_xyY(double turbidity, double sun_zenith_rad);
+
 // Y(view)/Y(reference) = F(θ,γ)/F(θ_ref,γ_ref) (Eq. 6 and 9; Y_z cancels). No domain checks: the
 // estimator's inner loop calls it; the caller checks once.
 double luminance_ratio_unchecked(double turbidity, const Direction& sun, const Direction& view,

@@ -1,5 +1,5 @@
 // The sky models the library can fit and render, and their domains. One definition of each
-// bound: aerial/constants.h (the C ABI's macros, exported through aerial.h); the constexprs here
+// bound: core/common/constants.h (C99 macros, published through aerial.h); the constexprs here
 // are defined from those, and the estimator's defaults come from here.
 //
 // Preetham et al. 1999 (docs/equations.md §2; the paper's model, the default) and Hosek & Wilkie
@@ -8,7 +8,7 @@
 // core/estimate/attenuation_turbidity.hpp before it drives attenuation.
 #pragma once
 
-#include "capi/include/aerial/constants.h"  // the C ABI's constants: their one definition
+#include "core/common/constants.h"  // the numeric constants: their one definition
 
 namespace aerial {
 

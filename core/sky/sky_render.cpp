@@ -23,6 +23,11 @@ double render_sky(const SkyRenderParams& params, const Projection& projection,
   else
     check_sky_turbidity(params.turbidity);
   require_positive(params.exposure, "exposure");
+  // linear RGB = exposure · XYZ (kcd/m²; a clear sky's peak is ~1e2): beyond kMaxSkyExposure the
+  // texels would overflow float (1e39 gave inf).
+  if (params.exposure > kMaxSkyExposure)
+    fail(ErrorKind::InvalidArgument, "exposure = ", params.exposure,
+         ": must be in (0, 1e30] (larger exposures overflow the texels)");
   if (image.data == nullptr) fail(ErrorKind::InvalidArgument, "image.data is NULL");
   if (projection.width != image.width || projection.height != image.height)
     fail(ErrorKind::InvalidArgument, "projection size ", projection.width, "x", projection.height,

@@ -13,6 +13,9 @@
 
 namespace aerial {
 
+// Largest exposure render_sky accepts: exposure · XYZ (kcd/m²) stays a finite float.
+constexpr double kMaxSkyExposure = 1e30;
+
 struct SkyRenderParams {
   SkyModel sky_model = SkyModel::Preetham;
   double ground_albedo = kDefaultGroundAlbedo;  // Hosek–Wilkie only
@@ -24,7 +27,7 @@ struct SkyRenderParams {
 // Renders into image (RGB8, RGBA8, BGR8 sRGB-encoded, or linear codes if image.transfer is Linear;
 // RGB32F, RGBA32F linear; alpha = opaque). The projection's size must equal the image's. Returns
 // the peak luminance Y in cd/m². Throws OutOfDomain for T, albedo or a sun outside the sky model's
-// domain.
+// domain, InvalidArgument for an exposure outside (0, kMaxSkyExposure].
 double render_sky(const SkyRenderParams& params, const Projection& projection,
                   const ImageView& image);
 

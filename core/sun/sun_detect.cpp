@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/common/sky_frame.hpp"
 #include "core/common/srgb.hpp"
-#include "core/estimate/sky_sampler.hpp"
 
 namespace aerial {
 namespace {

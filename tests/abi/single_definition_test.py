@@ -2,8 +2,9 @@
 """No default, bound or enum value is written twice (issue 9, "Must show: show the grep").
 
 The one definition of each value:
-  - a numeric constant (bound, default, flag): its macro in capi/include/aerial/constants.h (or
-    aerial.h); core defines its constexpr from the macro;
+  - a numeric constant (bound, default, flag): its macro in core/common/constants.h (installed
+    as aerial/constants.h, which aerial.h includes) or aerial.h; core defines its constexpr from
+    the macro;
   - an ABI default: the default member initialiser of core's option struct; capi/src copies it in
     aerial_*_defaults() (the header's "Default X" comment is documentation, checked against the
     library by bindings/python/tests/test_header_defaults.py);
@@ -44,6 +45,8 @@ NOT_SCANNED = {
     "bindings/shaders/tests": "tests state expected values independently, on purpose",
     "bindings/csharp-tools": "build/check tools of the C# package (reference.c prints offsets)",
     "core/spectral/data": "data tables",
+    "core/common/constants.h": "the one definition of the numeric constants (the macros the "
+                               "header model reads through aerial.h)",
 }
 # Header macros that are no domain value (versions) or have no core counterpart to repeat them.
 CONSTANTS_NOT_CHECKED = {
@@ -137,8 +140,8 @@ def source_files():
             dirs[:] = sorted(x for x in dirs
                              if os.path.join(rel_d, x).replace(os.sep, "/") not in NOT_SCANNED)
             for f in sorted(files):
-                if f.endswith(EXTENSIONS):
-                    rel = os.path.relpath(os.path.join(d, f), ROOT).replace(os.sep, "/")
+                rel = os.path.relpath(os.path.join(d, f), ROOT).replace(os.sep, "/")
+                if f.endswith(EXTENSIONS) and rel not in NOT_SCANNED:
                     yield rel, open(os.path.join(d, f), encoding="utf-8", errors="replace").read()
 
 

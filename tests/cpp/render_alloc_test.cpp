@@ -7,7 +7,7 @@
 #include <new>
 #include <vector>
 
-#include "core/common/context.hpp"
+#include "core/context/aerial_perspective.hpp"
 #include "core/render/render_image.hpp"
 
 namespace {

@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include "core/common/context.hpp"
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
+#include "core/context/aerial_perspective.hpp"
 #include "core/render/attenuation.hpp"
 #include "tests/cpp/synthetic_atmospheres.hpp"
 

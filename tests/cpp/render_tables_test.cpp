@@ -13,9 +13,9 @@
 #include <thread>
 #include <vector>
 
-#include "core/common/context.hpp"
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
+#include "core/context/context.hpp"
 #include "core/render/attenuation.hpp"
 #include "core/render/gamma_table.hpp"
 #include "core/render/render_atmosphere.hpp"

@@ -1,4 +1,4 @@
-#include "core/common/context.hpp"
+#include "core/context/context.hpp"
 
 #include <thread>
 

@@ -1,11 +1,14 @@
 /* clang-format off */
 /*
- * aerial — the numeric constants of the C ABI (domain bounds, defaults, result flags).
+ * aerial — the numeric constants (domain bounds, defaults, result flags): facts of the core,
+ * published through the C ABI.
  *
- * Included by aerial.h (include that, not this); installed with it. C99, macros only: no types,
- * no functions. This file is the one definition of each value: the library's core defines its
- * constexprs from these macros (core/sky/perez.hpp, core/sky/sky_model.hpp, core/render/lut.hpp,
- * core/io/image_limits.hpp, core/estimate/turbidity_estimator.hpp, estimate_quality.hpp), and
+ * Core headers include this file as "core/common/constants.h" and define their constexprs from
+ * these macros (core/sky/perez.hpp, core/sky/sky_model.hpp, core/render/lut.hpp,
+ * core/io/image_limits.hpp, core/estimate/turbidity_estimator.hpp, estimate_quality.hpp). The build
+ * copies it to <build>/generated/aerial/constants.h and installs it as <prefix>/include/aerial/
+ * constants.h, where aerial.h includes it as "aerial/constants.h" (include aerial.h, not this).
+ * C99, macros only: no types, no functions. This file is the one definition of each value:
  * tests/abi/single_definition_test.py fails when one of the values is typed again in core/,
  * capi/src/ or bindings/. The bindings' and shaders' copies are checked against the header by
  * bindings/python/tests/test_header_bindings.py.

@@ -1,6 +1,6 @@
 // Camera capture lives in the media component (libaerial_media.so, built with libcamera when
 // AERIAL_WITH_LIBCAMERA finds it); the core only forwards to it.
-#include "core/camera/capture.hpp"
+#include "core/io/capture.hpp"
 
 #include <cstring>
 

@@ -6,6 +6,7 @@
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
 #include "core/common/validate.hpp"
+#include "core/common/work_counters.hpp"
 #include "core/estimate/random.hpp"
 
 namespace aerial {
@@ -157,6 +158,7 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
     }
     out.push_back({v, Y, luminance_sigma(frame, x, y, o.luminance_weights), rgb});
   }
+  count_work(work_counters().sky_draws, r.draws);
   if (report) *report = r;
   return out;
 }

@@ -15,6 +15,7 @@
 #include <exception>
 
 #include "core/common/error.hpp"
+#include "core/common/work_counters.hpp"
 #include "core/io/file_write.hpp"
 #include "core/io/image_limits.hpp"
 
@@ -89,6 +90,7 @@ OwnedImage read_exr(const std::string& path, std::int64_t max_pixels) {
   }
   try {
     check_exr_header_pixels(path, max_pixels);
+    count_work(work_counters().image_decodes, 1);
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     // In 64 bits: max − min + 1 overflows an int for a hostile window (min = −2^31, max = 2^31 −
@@ -117,6 +119,7 @@ OwnedImage read_exr(const std::string& path, std::int64_t max_pixels) {
                                                : PixelFormat::R32F;
     OwnedImage img =
         make_owned_image(static_cast<int>(w), static_cast<int>(h), format, Transfer::Linear);
+    count_work(work_counters().image_bytes, static_cast<std::int64_t>(img.bytes.size()));
     float* pixels = reinterpret_cast<float*>(img.bytes.data());
     Imf::FrameBuffer fb;
     const std::size_t xs = sizeof(float) * channels, ys = xs * static_cast<std::size_t>(w);

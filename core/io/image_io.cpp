@@ -9,6 +9,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
+#include "core/common/work_counters.hpp"
 #include "core/io/exr.hpp"
 #include "core/io/file_write.hpp"
 #include "core/io/image_limits.hpp"
@@ -118,11 +119,13 @@ OwnedImage load_image(const std::string& path, std::int64_t max_pixels) {
   const std::vector<unsigned char> bytes = e == "png" ? png_pixel_chunks(path) : file_bytes(path);
   aerial_media_pixels px{};
   aerial_media_error err{};
+  count_work(work_counters().image_decodes, 1);
   if (media.image_decode(bytes.data(), bytes.size(), &px, &err) != 0)
     media_fail(err, "path '" + path + "': ");
   // The module's buffer comes from malloc (media_api.h) and is taken over as it is.
   const PixelFormat pf = px.channels == 4 ? PixelFormat::RGBA8 : PixelFormat::RGB8;
   const std::size_t n = static_cast<std::size_t>(px.width) * px.channels * px.height;
+  count_work(work_counters().image_bytes, static_cast<std::int64_t>(n));
   return make_view(MallocBytes::adopt(px.data, n), px.width, px.height, pf, Transfer::Srgb);
 }
 

@@ -4,13 +4,13 @@
 // pixel limit with INVALID_ARGUMENT before allocating: the context's (aerial_context_options
 // .max_image_pixels, for aerial_context_image_load / aerial_context_video_open) or, for the loaders
 // without a context, the process-wide one (aerial_set_max_image_pixels); both default to 2^27.
-// Outside sanitizer builds the test runs under a 4 GiB address-space limit (RLIMIT_AS); ASan
-// reserves terabytes of shadow memory, so there the limit is skipped (the timing still holds).
+// The refusal is checked as counts of the work done (capi/src/testing_hooks.h): no decode started,
+// no image byte allocated. Outside sanitizer builds the test also runs under a 4 GiB address-space
+// limit (RLIMIT_AS); ASan reserves terabytes of shadow memory, so there only the counts hold.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <climits>
 #include <cstddef>
 #include <cstdio>
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "aerial/aerial.h"
+#include "capi/src/testing_hooks.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define AERIAL_TEST_ASAN 1
@@ -155,20 +156,38 @@ aerial_context* default_context() {
   return ctx;
 }
 
+// The decoder work done since `before`: decodes started and image bytes allocated.
+struct Work {
+  int64_t decodes, bytes;
+};
+Work work_since(const aerial_testing_work_counts& before) {
+  aerial_testing_work_counts now{};
+  aerial_testing_work_counts_get(&now);
+  return Work{now.image_decodes - before.image_decodes, now.image_bytes - before.image_bytes};
+}
+aerial_testing_work_counts work_now() {
+  aerial_testing_work_counts c{};
+  aerial_testing_work_counts_get(&c);
+  return c;
+}
+
 void expect_refused(const std::string& path, const char* what, bool remove = true) {
-  const auto t0 = std::chrono::steady_clock::now();
+  aerial_testing_work_counts t0 = work_now();
   aerial_image_view img{};
   const aerial_status s = aerial_image_load(path.c_str(), &img);
-  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Work w = work_since(t0);
   EXPECT_EQ(s, AERIAL_ERROR_INVALID_ARGUMENT)
       << what << ": " << aerial_status_name(s) << " " << aerial_last_error();
   EXPECT_NE(std::string(aerial_last_error()).find("more than the limit"), std::string::npos)
       << what << ": " << aerial_last_error();
-  EXPECT_LT(sec, 5.0) << what;
+  EXPECT_EQ(w.decodes, 0) << what << ": the decoder ran on a file over the limit";
+  EXPECT_EQ(w.bytes, 0) << what << ": image bytes allocated for a file over the limit";
   if (s == AERIAL_OK) aerial_image_free(&img);
-  const auto t1 = std::chrono::steady_clock::now();
+  t0 = work_now();
   const aerial_status sc = aerial_context_image_load(default_context(), path.c_str(), &img);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(), 5.0);
+  const Work wc = work_since(t0);
+  EXPECT_EQ(wc.decodes, 0) << what << " (context loader)";
+  EXPECT_EQ(wc.bytes, 0) << what << " (context loader)";
   EXPECT_EQ(sc, AERIAL_ERROR_INVALID_ARGUMENT)
       << what << " (context loader): " << aerial_status_name(sc) << " " << aerial_last_error();
   if (sc == AERIAL_OK) aerial_image_free(&img);
@@ -202,8 +221,13 @@ TEST(DecodeLimits, TheLimitIsConfigurable) {
     aerial_image_view img{};
     EXPECT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_ERROR_INVALID_ARGUMENT) << ext;
     ASSERT_EQ(aerial_set_max_image_pixels(256), AERIAL_OK);
+    const aerial_testing_work_counts t0 = work_now();
     ASSERT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_OK)
         << ext << ": " << aerial_last_error();
+    // the counters see a load that is let through: one decode, the image's own bytes
+    const Work w = work_since(t0);
+    EXPECT_EQ(w.decodes, 1) << ext;
+    EXPECT_EQ(w.bytes, img.stride_bytes * img.height) << ext;
     aerial_image_free(&img);
     ASSERT_EQ(aerial_set_max_image_pixels(0), AERIAL_OK);  // back to the default
     std::remove(path.c_str());

@@ -70,6 +70,15 @@ std::vector<std::string> available_render_isas() {
   return names;
 }
 
+std::vector<std::string> compiled_render_isas() {
+  // the names only: a set's kernels() is compiled for its instruction set, not called here
+#if AERIAL_X86_KERNELS
+  return {"avx512", "avx2", "baseline"};
+#else
+  return {"baseline"};
+#endif
+}
+
 void set_render_kernels_for_testing(const std::string& isa) {
   if (isa.empty()) {
     g_forced.store(nullptr, std::memory_order_release);

@@ -18,6 +18,10 @@ const KernelSet& fast_kernels();
 // The instruction sets compiled in that this CPU runs, widest first, then "reference".
 std::vector<std::string> available_render_isas();
 
+// Every fast instruction set compiled in, widest first, whether or not this CPU runs it (tests
+// report the ones they cannot run; AERIAL_REQUIRE_ISAS makes that a failure).
+std::vector<std::string> compiled_render_isas();
+
 // Test hook: render every following call with `isa` (one of available_render_isas(); "reference"
 // sends the table path to the reference kernel too); "" restores the automatic choice. Not for
 // concurrent use with rendering. Throws InvalidArgument for an isa that is not available.

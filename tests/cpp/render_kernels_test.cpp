@@ -455,5 +455,71 @@ TEST(RenderKernels, LanesOnCodeBoundariesMatchTheReference) {
       }
 }
 
+// ---- which instruction sets were tested -----------------------------------------------------
+// The tests above compare every set this CPU runs; a set compiled in that the CPU lacks is not
+// compared. One test per compiled set says so: it passes where the set runs, is skipped where the
+// CPU lacks it, and fails there instead when $AERIAL_REQUIRE_ISAS (comma-separated, e.g.
+// "avx2,avx512"; .ci/test.sh sets it to what the CPU reports) names it.
+
+std::vector<std::string> required_isas() {
+  std::vector<std::string> v;
+  const char* env = std::getenv("AERIAL_REQUIRE_ISAS");
+  std::string s = env ? env : "";
+  for (std::size_t start = 0; start <= s.size();) {
+    std::size_t end = s.find(',', start);
+    if (end == std::string::npos) end = s.size();
+    std::string name = s.substr(start, end - start);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    if (!name.empty()) v.push_back(name);
+    start = end + 1;
+  }
+  return v;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+TEST(RenderKernels, RequiredInstructionSetsAreCompiledIn) {
+  const std::vector<std::string> compiled = render::compiled_render_isas();
+  for (const std::string& isa : required_isas())
+    EXPECT_TRUE(contains(compiled, isa))
+        << "AERIAL_REQUIRE_ISAS names '" << isa << "', which is not a render instruction set "
+        << "compiled in here";
+  std::printf("AERIAL_REQUIRE_ISAS: %s\n",
+              std::getenv("AERIAL_REQUIRE_ISAS") ? std::getenv("AERIAL_REQUIRE_ISAS") : "(unset)");
+}
+
+class RenderInstructionSet : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RenderInstructionSet, IsComparedWithTheReference) {
+  const std::string isa = GetParam();
+  if (!contains(fast_isas(), isa)) {
+    if (contains(required_isas(), isa))
+      FAIL() << isa << " is named in AERIAL_REQUIRE_ISAS but this CPU cannot run it: its kernels "
+             << "were not tested";
+    GTEST_SKIP() << isa << " is compiled in but this CPU cannot run it: not tested here";
+  }
+  render::set_render_kernels_for_testing(isa);
+  EXPECT_EQ(std::string(render::fast_kernels().isa), isa);
+  render::set_render_kernels_for_testing("");
+  // one case of each operation, 8-bit sRGB and float, through this set and the reference
+  unsigned seed = 9000;
+  for (RenderOp op : {RenderOp::Apply, RenderOp::Remove, RenderOp::Transfer})
+    for (PixelFormat f : {PixelFormat::RGB8, PixelFormat::RGBA32F}) {
+      const Case c{op,    f,    is_float(f) ? Transfer::Linear : Transfer::Srgb,
+                   301,   23,   3,
+                   false, true, Geometry::Scattered};
+      const std::vector<unsigned char> ref = run(c, "reference", seed);
+      EXPECT_TRUE(run(c, isa, seed++) == ref) << describe(c, isa);
+    }
+  std::printf("tested: %s\n", isa.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(RenderKernels, RenderInstructionSet,
+                         ::testing::ValuesIn(render::compiled_render_isas()),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
 }  // namespace
 }  // namespace aerial

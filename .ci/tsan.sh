@@ -1,17 +1,25 @@
 #!/usr/bin/env bash
-# ThreadSanitizer job (issue 10 deliverable 5): builds ${AERIAL_BUILD_DIR:-build-tsan} with
+# ThreadSanitizer job: builds ${AERIAL_BUILD_DIR:-build-tsan} with
 # -DAERIAL_SANITIZE=thread and runs the native tests that exercise concurrency — the render tests
 # (concurrent calls on one context, the shared render cache, thread-count independence) and the
 # estimate and tracker C ABI tests — with TSAN_OPTIONS=halt_on_error=1. Exits non-zero on any report.
 # Where this machine's TSan runtime cannot run (some kernels map memory where TSan's shadow must go;
 # `setarch -R` — no address randomisation — often fixes that, and is used when it is needed), the
-# script says why and exits 0 without running the job.
+# script says why and records the skip (.ci/skips.py record tsan tsan.sh ...): with CI=true it then
+# exits 1 unless .ci/skip-allowlist.txt has an entry `tsan:tsan.sh | reason`; elsewhere it exits 0.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${AERIAL_BUILD_DIR:-build-tsan}
 CXX_BIN=${CXX:-c++}
 targets=(render_image_test render_tables_test render_test estimate_capi_test tracker_test
          tracker_frame_size_test)
+
+# The job cannot run here: say why, and let the allow-list judge (exit 1 in CI when not listed).
+skip_job() {  # skip_job REASON (the details are printed by the caller)
+  echo "tsan: SKIPPED — $1"
+  "${AERIAL_PYTHON:-python3}" .ci/skips.py record tsan tsan.sh "$1"
+  exit $?
+}
 
 # 1. Does a trivial TSan program run here, and does it report a deliberate race?
 probe=$(mktemp -d)
@@ -28,9 +36,8 @@ int main(int argc, char**) {  // an argument: two threads write `shared` unsynch
 EOF
 if ! "$CXX_BIN" -fsanitize=thread -g -O1 "$probe/race.cpp" -o "$probe/race" -pthread \
     >"$probe/cc.log" 2>&1; then
-  echo "tsan: SKIPPED — $CXX_BIN cannot build a -fsanitize=thread program (no TSan runtime?):"
   sed 's/^/  /' "$probe/cc.log" | head -5
-  exit 0
+  skip_job "$CXX_BIN cannot build a -fsanitize=thread program (no TSan runtime?)"
 fi
 # TSan needs its shadow memory where the kernel may have put the program's mappings: a trivial
 # program can run while a big one (dozens of shared libraries) dies at start with SIGSEGV, as on
@@ -43,10 +50,8 @@ if command -v setarch >/dev/null && setarch "$(uname -m)" -R true 2>/dev/null &&
   runner=(setarch "$(uname -m)" -R)
   echo "tsan: running with address randomisation off (${runner[*]})"
 elif ! TSAN_OPTIONS=halt_on_error=1 "$probe/race" >"$probe/run.log" 2>&1; then
-  echo "tsan: SKIPPED — a trivial TSan program does not run on this machine (kernel $(uname -r)),"
-  echo "      neither under setarch -R nor directly:"
   sed 's/^/  /' "$probe/run.log" | head -5
-  exit 0
+  skip_job "TSan cannot run here: a trivial TSan program does not run on this machine (kernel $(uname -r)), neither under setarch -R nor directly"
 fi
 # ... and a race must be reported, or a green run would mean nothing.
 if TSAN_OPTIONS=halt_on_error=1 "${runner[@]}" "$probe/race" x >"$probe/race.log" 2>&1 ||

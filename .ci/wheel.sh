@@ -50,6 +50,8 @@ print("wheel: PNG round trip through", media)
 PY
 if [ "${AERIAL_WHEEL_SUITE:-1}" != "0" ]; then
   echo "wheel: Python suite against the installed package"
-  (cd /tmp && env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME="${HOME:-/tmp}" \
+  # (CI and the skip ledger pass through: the suite's skips are judged as in the other runs)
+  (cd /tmp && env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME="${HOME:-/tmp}" CI="${CI:-}" \
+    AERIAL_STRICT_SKIPS="${AERIAL_STRICT_SKIPS:-}" AERIAL_SKIP_LEDGER="${AERIAL_SKIP_LEDGER:-}" \
     "$py" -m pytest -q -p no:cacheprovider "$repo/bindings/python/tests")
 fi

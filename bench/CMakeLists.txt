@@ -63,3 +63,14 @@ if(TARGET aerial_core)
   set_tests_properties(bench.kernel_ab_comment_filter PROPERTIES LABELS "bench;python"
                        SKIP_RETURN_CODE 77)
 endif()
+
+# Every test has a TIMEOUT (ctest.every_test_has_a_timeout, tests/CMakeLists.txt, checks it): the
+# default on each benchmark smoke test registered above without one.
+set(AERIAL_BENCH_TEST_TIMEOUT_S 300 CACHE STRING "default ctest TIMEOUT (seconds) of the bench tests")
+get_property(_aerial_bench_tests DIRECTORY PROPERTY TESTS)
+foreach(_t ${_aerial_bench_tests})
+  get_test_property(${_t} TIMEOUT _aerial_timeout)
+  if(NOT _aerial_timeout)
+    set_tests_properties(${_t} PROPERTIES TIMEOUT ${AERIAL_BENCH_TEST_TIMEOUT_S})
+  endif()
+endforeach()

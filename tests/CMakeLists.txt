@@ -5,6 +5,14 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
+# Every test has a TIMEOUT (ctest.every_test_has_a_timeout checks the whole build tree): this
+# default, set at the end of this file on each test that has none, and larger ones named below
+# with the reason. A hung test then fails by itself, long before CI's own limit.
+set(AERIAL_TEST_TIMEOUT_S 300 CACHE STRING "default ctest TIMEOUT (seconds) of the tests")
+# A GoogleTest test that calls GTEST_SKIP() exits 0 and prints "[  SKIPPED ] Suite.Name": ctest
+# reports it as skipped, not passed (.ci/skips.py lists and judges every skip in CI).
+set(AERIAL_GTEST_SKIP_REGEX "  SKIPPED ] ")
+
 # Programs that link the core statically (aerial_core) are not next to the media component
 # (libaerial_media.so, in the build folder beside libaerial): AERIAL_MEDIA_MODULE names it for them.
 set(AERIAL_TEST_MEDIA_ENV)
@@ -22,9 +30,12 @@ function(aerial_add_gtest src link)
   if(link STREQUAL "aerial_core" AND AERIAL_TEST_MEDIA_ENV)
     add_dependencies(${name} aerial_media)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cpp"
-                         ENVIRONMENT "${AERIAL_TEST_MEDIA_ENV}")
+                         ENVIRONMENT "${AERIAL_TEST_MEDIA_ENV}" TIMEOUT ${AERIAL_TEST_TIMEOUT_S}
+                         SKIP_REGULAR_EXPRESSION "${AERIAL_GTEST_SKIP_REGEX}")
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cpp")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cpp"
+                         TIMEOUT ${AERIAL_TEST_TIMEOUT_S}
+                         SKIP_REGULAR_EXPRESSION "${AERIAL_GTEST_SKIP_REGEX}")
   endif()
 endfunction()
 
@@ -152,7 +163,8 @@ file(GLOB AERIAL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_t
 foreach(src ${AERIAL_CLI_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${src} $<TARGET_FILE:aerial_cli>)
-  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+  # a script that cannot run its check says "SKIP: why" and exits 0: ctest reports it skipped
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli" SKIP_REGULAR_EXPRESSION "SKIP: ")
   if(AERIAL_PYTHON)
     set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "AERIAL_PYTHON=${AERIAL_PYTHON}")
   endif()
@@ -242,3 +254,19 @@ add_test(NAME install.tree
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
 # (the consumer is not built with sanitizers: labelled "install" so the ASan job leaves it out)
 set_tests_properties(install.tree PROPERTIES LABELS "install" RUN_SERIAL TRUE)
+
+# ctest.every_test_has_a_timeout: every test of the build tree (this folder's, the benchmarks',
+# the discovered GoogleTest cases) has a TIMEOUT property (ctest --show-only=json-v1).
+add_test(NAME ctest.every_test_has_a_timeout
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/.ci/check_test_timeouts.cmake)
+set_tests_properties(ctest.every_test_has_a_timeout PROPERTIES LABELS "c")
+
+# The default TIMEOUT on every test registered above without one.
+get_property(_aerial_tests DIRECTORY PROPERTY TESTS)
+foreach(_t ${_aerial_tests})
+  get_test_property(${_t} TIMEOUT _aerial_timeout)
+  if(NOT _aerial_timeout)
+    set_tests_properties(${_t} PROPERTIES TIMEOUT ${AERIAL_TEST_TIMEOUT_S})
+  endif()
+endforeach()

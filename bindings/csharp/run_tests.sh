@@ -68,6 +68,7 @@ if command -v glslangValidator >/dev/null; then
   done
 else
   echo "skip glslangValidator missing (apt-get install glslang-tools)"
+  "$python" "$repo/.ci/skips.py" record shaders csharp-haze-pass "glslangValidator missing"
 fi
 
 echo "== mcs: P/Invoke layer, Unity stubs, Runtime / Editor / Samples~ scripts"
@@ -129,3 +130,6 @@ export AERIAL_CSHARP_REFERENCE="$work/reference.csv"
 export AERIAL_CSHARP_LAYOUT="$work/layout.csv"
 cd "$work"
 nunit-console -nologo -labels "$work/Aerial.Tests.dll" -xml="$work/TestResult.xml"
+# ignored and not-run tests (Assert.Ignore, [Ignore]) listed and judged (.ci/skips.py; in CI an
+# ignore that .ci/skip-allowlist.txt does not list fails the suite)
+"$python" "$repo/.ci/skips.py" nunit "$work/TestResult.xml"

@@ -54,3 +54,56 @@ def pytest_runtest_setup(item):
     if missing:
         pytest.fail("libaerial does not export: " + ", ".join(sorted(set(missing))),
                     pytrace=False)
+
+
+# ---- skips, listed and judged (.ci/skips.py, .ci/skip-allowlist.txt) ------------------------------
+# Every skipped test (and every skipped module) is listed at the end of the run with its reason.
+# With CI=true (or AERIAL_STRICT_SKIPS=1) a skip that the allow-list has no entry for fails the
+# run. Test ids in the allow-list: pytest:<file>::<test>, e.g. pytest:test_plot.py::test_figure.
+_SKIPS = []
+_SKIP_REPORT = []
+_CI_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".ci"))
+
+
+def _skip_id(nodeid):
+    path, _, rest = nodeid.partition("::")
+    return os.path.basename(path) + ("::" + rest if rest else "")
+
+
+def _skip_reason(report):
+    longrepr = report.longrepr
+    if isinstance(longrepr, tuple) and len(longrepr) == 3:
+        return str(longrepr[2]).replace("Skipped: ", "", 1)
+    return str(longrepr)
+
+
+def pytest_runtest_logreport(report):
+    if report.skipped and not hasattr(report, "wasxfail"):
+        _SKIPS.append(("pytest", _skip_id(report.nodeid), _skip_reason(report)))
+
+
+def pytest_collectreport(report):
+    if report.skipped:
+        _SKIPS.append(("pytest", _skip_id(report.nodeid), _skip_reason(report)))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    import importlib.util
+    import io
+
+    spec = importlib.util.spec_from_file_location("aerial_ci_skips",
+                                                  os.path.join(_CI_DIR, "skips.py"))
+    skips = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(skips)
+    out = io.StringIO()
+    out.write("skips: pytest, %d skipped\n" % len(_SKIPS))
+    bad = skips.judge(_SKIPS, out=out)
+    _SKIP_REPORT.append(out.getvalue())
+    if bad and skips.strict() and session.exitstatus == 0:
+        session.exitstatus = 1
+
+
+def pytest_terminal_summary(terminalreporter):
+    for text in _SKIP_REPORT:
+        for line in text.splitlines():
+            terminalreporter.write_line(line)

@@ -59,7 +59,9 @@ def pytest_runtest_setup(item):
 # ---- skips, listed and judged (.ci/skips.py, .ci/skip-allowlist.txt) ------------------------------
 # Every skipped test (and every skipped module) is listed at the end of the run with its reason.
 # With CI=true (or AERIAL_STRICT_SKIPS=1) a skip that the allow-list has no entry for fails the
-# run. Test ids in the allow-list: pytest:<file>::<test>, e.g. pytest:test_plot.py::test_figure.
+# run. Test ids in the allow-list: pytest:<file>::<test> for the in-tree package's run
+# (bindings/run_tests.sh), pytest-wheel:<file>::<test> for an installed package's (.ci/wheel.sh).
+_RUNNER = "pytest-wheel" if _installed_elsewhere() else "pytest"
 _SKIPS = []
 _SKIP_REPORT = []
 _CI_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".ci"))
@@ -79,12 +81,12 @@ def _skip_reason(report):
 
 def pytest_runtest_logreport(report):
     if report.skipped and not hasattr(report, "wasxfail"):
-        _SKIPS.append(("pytest", _skip_id(report.nodeid), _skip_reason(report)))
+        _SKIPS.append((_RUNNER, _skip_id(report.nodeid), _skip_reason(report)))
 
 
 def pytest_collectreport(report):
     if report.skipped:
-        _SKIPS.append(("pytest", _skip_id(report.nodeid), _skip_reason(report)))
+        _SKIPS.append((_RUNNER, _skip_id(report.nodeid), _skip_reason(report)))
 
 
 def pytest_sessionfinish(session, exitstatus):
@@ -96,7 +98,7 @@ def pytest_sessionfinish(session, exitstatus):
     skips = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(skips)
     out = io.StringIO()
-    out.write("skips: pytest, %d skipped\n" % len(_SKIPS))
+    out.write("skips: %s, %d skipped\n" % (_RUNNER, len(_SKIPS)))
     bad = skips.judge(_SKIPS, out=out)
     _SKIP_REPORT.append(out.getvalue())
     if bad and skips.strict() and session.exitstatus == 0:

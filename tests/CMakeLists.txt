@@ -6,11 +6,11 @@ find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
 # Every test has a TIMEOUT (ctest.every_test_has_a_timeout checks the whole build tree): this
-# default, set at the end of this file on each test that has none, and larger ones named below
-# with the reason. A hung test then fails by itself, long before CI's own limit.
-# 300 s is several times the slowest test of a Release build on a loaded 2-core machine. Sanitizer
-# builds (AERIAL_SANITIZE: ASan/UBSan, TSan) run the same tests several times slower, the CLI
-# tests and the fuzz regression runs most: their default is 4 times as long.
+# default, set at the end of this file on each test that has none, is ample for every test of a
+# Release build on a loaded 2-core machine; a test that needs longer sets its own TIMEOUT beside
+# its add_test, saying why (none does). A hung test then fails by itself, long before CI's own
+# limit. Sanitizer builds (AERIAL_SANITIZE: ASan/UBSan, TSan) run the same tests several times
+# slower, the CLI tests and the fuzz regression runs most: their default is 4 times as long.
 set(AERIAL_TEST_TIMEOUT_S 300 CACHE STRING "default ctest TIMEOUT (seconds) of the tests")
 if(AERIAL_SANITIZE)
   math(EXPR AERIAL_TEST_TIMEOUT_S "${AERIAL_TEST_TIMEOUT_S} * 4")

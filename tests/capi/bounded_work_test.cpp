@@ -1,4 +1,4 @@
-// Bounded work (issue 10 row 7). The sampler allowed 1000·N + 10^5 draws, so sample_count = 10^6
+// Bounded work. The sampler allowed 1000·N + 10^5 draws, so sample_count = 10^6
 // on a black sky ran 10^9 draws. sample_count is now at most 100000 (INVALID_ARGUMENT naming it
 // beyond) and the draw budget is capped at 4·10^6. The bound is checked as a count of the work done
 // (the library's draw counter, capi/src/testing_hooks.h), not as elapsed time: a machine that is

@@ -1,5 +1,5 @@
-// Issue 10 row 7 / deliverable 3: bounded memory. A 12 KB EXR claiming 20000×20000 pixels took
-// 5.4 GB and 22 s before failing; a PNG claiming 100000² was AERIAL_ERROR_INTERNAL. Every decoder
+// Bounded memory. A 12 KB EXR claiming 20000×20000 pixels was allocated in full (4.8 GB of float
+// RGB) before failing; a PNG claiming 100000² was AERIAL_ERROR_INTERNAL. Every decoder
 // now reads the declared size first (PNG IHDR, JPEG SOFn, EXR dataWindow) and refuses more than the
 // pixel limit with INVALID_ARGUMENT before allocating: the context's (aerial_context_options
 // .max_image_pixels, for aerial_context_image_load / aerial_context_video_open) or, for the loaders
@@ -251,7 +251,7 @@ aerial_context* context_with_limit(int64_t max_pixels, uint32_t struct_size = 0)
 }
 }  // namespace
 
-// Deliverable 3: the limit is configurable in the context, and one context's limit neither sees
+// The limit is configurable in the context, and one context's limit neither sees
 // nor changes another's or the process-wide one.
 TEST(DecodeLimits, TheLimitIsPerContext) {
   std::vector<unsigned char> px(16 * 16 * 3, 100);

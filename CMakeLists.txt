@@ -7,7 +7,7 @@ cmake_minimum_required(VERSION 3.22)
 # - the ABI version, one integer bumped on any incompatible change of aerial.h (CHANGELOG.md says
 #   why): AERIAL_ABI_VERSION and aerial_abi_version() (cmake/version.h.in), and the shared
 #   library's SOVERSION, so the SONAME is libaerial.so.<ABI version>.
-project(aerial VERSION 0.1.0 LANGUAGES C CXX
+project(aerial VERSION 1.0.0 LANGUAGES C CXX
         DESCRIPTION "Turbidity-based aerial perspective for outdoor mixed reality")
 set(AERIAL_ABI_VERSION 1)
 

@@ -4,7 +4,7 @@
 //
 // Every LUT benchmark also reports, as counters, the worst |Γ_LUT − Γ_ref| over the LUT's range:
 // the LUT sampled bilinearly (as a GPU does) at 4 points per texel against the 1 nm
-// double-precision reference (aerial_attenuation_reference's path). The in-run baseline
+// double-precision reference (aerial_attenuation_compute_reference's path). The in-run baseline
 // "BM_LutNaive" computes the same LUT with a double std::exp per texel and wavelength (the
 // straightforward implementation).
 #include <benchmark/benchmark.h>
@@ -131,7 +131,7 @@ BENCHMARK(BM_LutNaive)
     ->Args({256, 64})
     ->Unit(benchmark::kMicrosecond);
 
-// Γ for an array of distances through the double path (what aerial_attenuation does).
+// Γ for an array of distances through the double path (what aerial_attenuation_compute does).
 void BM_AttenuationArray(benchmark::State& state) {
   const CameraResponse r =
       make_response(builtin_camera("srgb"), make_grid(static_cast<double>(state.range(0))));

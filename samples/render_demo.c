@@ -13,14 +13,23 @@
 
 static int check(aerial_status s, const char* what) {
   if (s == AERIAL_OK) return 0;
-  fprintf(stderr, "render_demo: %s: %s: %s\n", what, aerial_status_name(s), aerial_last_error());
+  const char* name = aerial_status_name(s);
+  fprintf(stderr, "render_demo: %s: %s: %s\n", what, name ? name : "unknown status",
+          aerial_last_error());
   return 1;
+}
+
+/* A zeroed owned image (*image) and a view of its pixels (*view). */
+static aerial_status create(int32_t format, int32_t transfer, aerial_image** image,
+                            aerial_image_view* view) {
+  aerial_status s = aerial_image_create(W, H, format, transfer, image);
+  return s == AERIAL_OK ? aerial_image_borrow(*image, view) : s;
 }
 
 static int save(const char* dir, const char* name, const aerial_image_view* image) {
   char path[1024];
   snprintf(path, sizeof path, "%s/%s", dir, name);
-  if (check(aerial_image_save(path, image), path)) return 1;
+  if (check(aerial_image_save(path, image, NULL), path)) return 1;
   printf("wrote %s\n", path);
   return 0;
 }
@@ -35,18 +44,21 @@ int main(int argc, char** argv) {
   aerial_render_options opt;
   aerial_render_report rep;
   aerial_image_view scene, depth, out, back;
+  aerial_image *scene_image = NULL, *depth_image = NULL, *out_image = NULL, *back_image = NULL;
   int x, y, k, rc = 1;
   memset(&scene, 0, sizeof scene);
   memset(&depth, 0, sizeof depth);
   memset(&out, 0, sizeof out);
   memset(&back, 0, sizeof back);
   if (check(aerial_context_create(NULL, &ctx), "context")) return 1;
-  if (check(aerial_image_allocate(W, H, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &scene),
+  if (check(create(AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB, &scene_image, &scene),
             "scene") ||
-      check(aerial_image_allocate(W, H, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, &depth),
+      check(create(AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR, &depth_image, &depth),
             "depth") ||
-      check(aerial_image_allocate(W, H, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &out), "out") ||
-      check(aerial_image_allocate(W, H, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &back), "back"))
+      check(create(AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB, &out_image, &out),
+            "out") ||
+      check(create(AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB, &back_image, &back),
+            "back"))
     goto done;
 
   /* Sky above the horizon (row H/2): blue gradient, depth +inf = no geometry. Terrain below: a
@@ -93,27 +105,28 @@ int main(int argc, char** argv) {
   opt.airlight_rgb[0] = 0.75, opt.airlight_rgb[1] = 0.82, opt.airlight_rgb[2] = 0.92;
   for (k = 0; k < 3; ++k) opt.target_airlight_rgb[k] = opt.airlight_rgb[k];
 
-  if (check(aerial_apply(ctx, &clear, &scene, &depth, &out, &opt, &rep), "apply T = 1.9"))
+  if (check(aerial_render_apply(ctx, &clear, &scene, &depth, &out, &opt, &rep), "apply T = 1.9"))
     goto done;
   printf("apply T = 1.9: %lld processed, %lld skipped, skip distance %.1f m\n",
          (long long)rep.pixels_processed, (long long)rep.pixels_skipped, rep.skip_distance_m);
   if (save(dir, "render_after_T1.9.png", &out)) goto done;
-  if (check(aerial_transfer(ctx, &clear, &hazy, &out, &depth, &back, &opt, &rep), "transfer"))
+  if (check(aerial_render_transfer(ctx, &clear, &hazy, &out, &depth, &back, &opt, &rep),
+            "transfer"))
     goto done;
   if (save(dir, "render_transfer_T1.9_to_T4.36.png", &back)) goto done;
-  if (check(aerial_apply(ctx, &hazy, &scene, &depth, &out, &opt, &rep), "apply T = 4.36"))
+  if (check(aerial_render_apply(ctx, &hazy, &scene, &depth, &out, &opt, &rep), "apply T = 4.36"))
     goto done;
   if (save(dir, "render_after_T4.36.png", &out)) goto done;
-  if (check(aerial_remove(ctx, &hazy, &out, &depth, &back, &opt, &rep), "remove")) goto done;
-  printf("remove T = 4.36: %d pixels beyond the Γ floor %.2f (clamped)\n", rep.pixels_below_floor,
-         opt.remove_gamma_floor);
+  if (check(aerial_render_remove(ctx, &hazy, &out, &depth, &back, &opt, &rep), "remove")) goto done;
+  printf("remove T = 4.36: %lld pixels beyond the Γ floor %.2f (clamped)\n",
+         (long long)rep.pixels_below_floor, opt.remove_gamma_floor);
   if (save(dir, "render_removed_T4.36.png", &back)) goto done;
   rc = 0;
 done:
-  aerial_image_free(&scene);
-  aerial_image_free(&depth);
-  aerial_image_free(&out);
-  aerial_image_free(&back);
+  aerial_image_destroy(scene_image);
+  aerial_image_destroy(depth_image);
+  aerial_image_destroy(out_image);
+  aerial_image_destroy(back_image);
   aerial_context_destroy(ctx);
   return rc;
 }

@@ -2,8 +2,8 @@
  *   1. fill the default distance LUT for an atmosphere (the texture to upload),
  *   2. look Γ up the way a GPU bilinear sampler does, with the documented texel mapping
  *      (u = cbrt(s / s_max), half-texel offsets) re-implemented here as a shader would,
- *   3. compare with aerial_attenuation at distances between texels, and apply Eq. 16 to a pixel.
- * Exit status 0 when every lookup is within 1/1024 of the exact Γ (the LUT's contract). */
+ *   3. compare with aerial_attenuation_compute at distances between texels, and apply Eq. 16 to a
+ * pixel. Exit status 0 when every lookup is within 1/1024 of the exact Γ (the LUT's contract). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -49,7 +49,7 @@ int main(void) {
     double s = desc.max_distance_m * pow((k + 0.37) / 2000.0, 2.0), gamma[3], u;
     /* the shader's mapping, written out: u = cbrt(s/s_max), texel centres at (i + 0.5)/W */
     u = (cbrt(s / desc.max_distance_m) * (desc.width - 1) + 0.5) / desc.width;
-    if (aerial_attenuation(ctx, &atm, 0.0, &s, 1, gamma) != AERIAL_OK) {
+    if (aerial_attenuation_compute(ctx, &atm, 0.0, &s, 1, gamma) != AERIAL_OK) {
       fprintf(stderr, "texture: %s\n", aerial_last_error());
       return 1;
     }
@@ -65,7 +65,7 @@ int main(void) {
   {
     /* Eq. 16 for one pixel of a virtual object 8 km away */
     double s = 8000.0, g[3], object[3] = {0.20, 0.35, 0.10}, airlight[3] = {0.80, 0.85, 0.95};
-    aerial_attenuation(ctx, &atm, 0.0, &s, 1, g);
+    aerial_attenuation_compute(ctx, &atm, 0.0, &s, 1, g);
     printf("object at 8 km: (%.3f %.3f %.3f) -> (%.3f %.3f %.3f) through T = %.1f\n", object[0],
            object[1], object[2], object[0] * g[0] + airlight[0] * (1 - g[0]),
            object[1] * g[1] + airlight[1] * (1 - g[1]), object[2] * g[2] + airlight[2] * (1 - g[2]),

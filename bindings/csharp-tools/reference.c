@@ -41,7 +41,7 @@ int main(void) {
             atm.observer_height_m = heights[h];
             atm.model = model;
             double g[3 * 6];
-            CHECK(aerial_attenuation(ctx, &atm, elevations[e], distances, nd, g));
+            CHECK(aerial_attenuation_compute(ctx, &atm, elevations[e], distances, nd, g));
             for (int i = 0; i < nd; ++i)
               printf("%d,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g\n", model, atm.turbidity,
                      atm.observer_height_m, elevations[e], cameras[c], distances[i], g[3 * i],

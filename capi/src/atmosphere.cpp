@@ -8,13 +8,13 @@
 using namespace aerial;
 using namespace aerial::capi;
 
-static_assert(AERIAL_WEATHER_EXCEPTIONALLY_CLEAR ==
+static_assert(AERIAL_WEATHER_CLASS_EXCEPTIONALLY_CLEAR ==
               static_cast<int>(WeatherClass::ExceptionallyClear));
-static_assert(AERIAL_WEATHER_VERY_CLEAR == static_cast<int>(WeatherClass::VeryClear));
-static_assert(AERIAL_WEATHER_CLEAR == static_cast<int>(WeatherClass::Clear));
-static_assert(AERIAL_WEATHER_LIGHT_HAZE == static_cast<int>(WeatherClass::LightHaze));
-static_assert(AERIAL_WEATHER_HAZE == static_cast<int>(WeatherClass::Haze));
-static_assert(AERIAL_WEATHER_FOG == static_cast<int>(WeatherClass::Fog));
+static_assert(AERIAL_WEATHER_CLASS_VERY_CLEAR == static_cast<int>(WeatherClass::VeryClear));
+static_assert(AERIAL_WEATHER_CLASS_CLEAR == static_cast<int>(WeatherClass::Clear));
+static_assert(AERIAL_WEATHER_CLASS_LIGHT_HAZE == static_cast<int>(WeatherClass::LightHaze));
+static_assert(AERIAL_WEATHER_CLASS_HAZE == static_cast<int>(WeatherClass::Haze));
+static_assert(AERIAL_WEATHER_CLASS_FOG == static_cast<int>(WeatherClass::Fog));
 
 extern "C" {
 
@@ -38,13 +38,14 @@ aerial_status aerial_atmosphere_defaults(aerial_atmosphere* a) {
   a->struct_size = sizeof(*a);
   a->turbidity = c.turbidity;
   a->observer_height_m = c.observer_height_m;
-  a->model = static_cast<int32_t>(c.model);
+  a->scattering_model = static_cast<int32_t>(c.model);
   AERIAL_CATCH
 }
 
-aerial_status aerial_scattering_coefficients(const aerial_atmosphere* atmosphere,
-                                             double wavelength_nm, double* beta_rayleigh_per_m,
-                                             double* beta_mie_per_m) {
+aerial_status aerial_atmosphere_scattering_coefficients(const aerial_atmosphere* atmosphere,
+                                                        double wavelength_nm,
+                                                        double* beta_rayleigh_per_m,
+                                                        double* beta_mie_per_m) {
   AERIAL_TRY
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   require_range(wavelength_nm, 300.0, 1000.0, "wavelength_nm");
@@ -77,7 +78,8 @@ aerial_status aerial_turbidity_from_visibility(const aerial_atmosphere* atmosphe
   AERIAL_CATCH
 }
 
-aerial_status aerial_weather_class_of(const aerial_atmosphere* atmosphere, int32_t* weather_class) {
+aerial_status aerial_atmosphere_weather_class(const aerial_atmosphere* atmosphere,
+                                              int32_t* weather_class) {
   AERIAL_TRY
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   check_not_null(weather_class, "weather_class");
@@ -88,6 +90,18 @@ aerial_status aerial_weather_class_of(const aerial_atmosphere* atmosphere, int32
 const char* aerial_weather_class_name(int32_t c) {
   if (c < 0 || c > 5) return nullptr;
   return weather_class_name(static_cast<WeatherClass>(c));
+}
+
+aerial_status aerial_weather_class_from_name(const char* name, int32_t* weather_class) {
+  AERIAL_TRY
+  static const char* const names[] = {weather_class_name(WeatherClass::ExceptionallyClear),
+                                      weather_class_name(WeatherClass::VeryClear),
+                                      weather_class_name(WeatherClass::Clear),
+                                      weather_class_name(WeatherClass::LightHaze),
+                                      weather_class_name(WeatherClass::Haze),
+                                      weather_class_name(WeatherClass::Fog)};
+  enum_from_name(names, 6, name, weather_class, "weather_class");
+  AERIAL_CATCH
 }
 
 }  // extern "C"

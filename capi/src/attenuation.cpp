@@ -12,22 +12,24 @@
 using namespace aerial;
 using namespace aerial::capi;
 
-static_assert(AERIAL_LUT_DISTANCE == static_cast<int>(LutLayout::Distance));
-static_assert(AERIAL_LUT_DISTANCE_TURBIDITY == static_cast<int>(LutLayout::DistanceTurbidity));
-static_assert(AERIAL_LUT_DISTANCE_ELEVATION == static_cast<int>(LutLayout::DistanceElevation));
-static_assert(AERIAL_TEXEL_RGBA32F == static_cast<int>(TexelFormat::Rgba32f));
-static_assert(AERIAL_TEXEL_RGBA16F == static_cast<int>(TexelFormat::Rgba16f));
-static_assert(AERIAL_LUT_ROWS_TOP_DOWN == static_cast<int>(LutRowOrder::TopDown));
-static_assert(AERIAL_LUT_ROWS_BOTTOM_UP == static_cast<int>(LutRowOrder::BottomUp));
+static_assert(AERIAL_LUT_LAYOUT_DISTANCE == static_cast<int>(LutLayout::Distance));
+static_assert(AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY ==
+              static_cast<int>(LutLayout::DistanceTurbidity));
+static_assert(AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION ==
+              static_cast<int>(LutLayout::DistanceElevation));
+static_assert(AERIAL_TEXEL_FORMAT_RGBA32F == static_cast<int>(TexelFormat::Rgba32f));
+static_assert(AERIAL_TEXEL_FORMAT_RGBA16F == static_cast<int>(TexelFormat::Rgba16f));
+static_assert(AERIAL_LUT_ROW_ORDER_TOP_DOWN == static_cast<int>(LutRowOrder::TopDown));
+static_assert(AERIAL_LUT_ROW_ORDER_BOTTOM_UP == static_cast<int>(LutRowOrder::BottomUp));
 
 namespace {
 
-void check_distances(const double* distance_m, int32_t count, double* gamma_rgb) {
+void check_distances(const double* distance_m, int64_t count, double* gamma_rgb) {
   check_not_null(distance_m, "distance_m");
   check_not_null(gamma_rgb, "gamma_rgb");
-  if (count < 0 || count > (1 << 28))
+  if (count < 0 || count > (int64_t{1} << 28))
     fail(ErrorKind::InvalidArgument, "count = ", count, ": must be in [0, 2^28]");
-  for (int32_t i = 0; i < count; ++i) {
+  for (int64_t i = 0; i < count; ++i) {
     if (!std::isfinite(distance_m[i]) || distance_m[i] < 0)
       fail(ErrorKind::InvalidArgument, "distance_m[", i, "] = ", distance_m[i],
            ": distances must be finite and >= 0");
@@ -38,11 +40,11 @@ void check_elevation(double e) {
   require_range(e, -M_PI / 2 - 1e-12, M_PI / 2 + 1e-12, "elevation_rad");
 }
 
-// Shared body of aerial_attenuation and aerial_attenuation_reference.
+// Shared body of aerial_attenuation_compute and aerial_attenuation_compute_reference.
 void gamma_for(const CameraResponse& response, const Atmosphere& a, double elevation_rad,
-               const double* distance_m, int32_t count, double* gamma_rgb) {
+               const double* distance_m, int64_t count, double* gamma_rgb) {
   const AttenuationModel model(response, a);
-  for (int32_t i = 0; i < count; ++i) {
+  for (int64_t i = 0; i < count; ++i) {
     const auto g = model.gamma(distance_m[i], elevation_rad);
     for (int k = 0; k < 3; ++k) gamma_rgb[3 * i + k] = g[k];
   }
@@ -61,7 +63,7 @@ LutDesc to_core_lut(const aerial_lut_desc* desc) {
   LutDesc o;
   o.layout = static_cast<LutLayout>(d->layout);
   o.width = d->width;
-  o.height = d->layout == AERIAL_LUT_DISTANCE ? 1 : d->height;
+  o.height = d->layout == AERIAL_LUT_LAYOUT_DISTANCE ? 1 : d->height;
   o.format = static_cast<TexelFormat>(d->texel_format);
   o.max_distance_m = d->max_distance_m;
   o.turbidity_min = d->turbidity_min;
@@ -77,28 +79,29 @@ LutDesc to_core_lut(const aerial_lut_desc* desc) {
 
 extern "C" {
 
-aerial_status aerial_attenuation(const aerial_context* context, const aerial_atmosphere* atmosphere,
-                                 double elevation_rad, const double* distance_m, int32_t count,
-                                 double* gamma_rgb) {
+aerial_status aerial_attenuation_compute(const aerial_context* context,
+                                         const aerial_atmosphere* atmosphere, double elevation_rad,
+                                         const double* distance_m, int64_t count,
+                                         double* gamma_rgb) {
   AERIAL_TRY
-  const Context& c = to_core_context(context, "context");
+  const ContextUse c(context, "context");
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   check_elevation(elevation_rad);
   check_distances(distance_m, count, gamma_rgb);
-  gamma_for(c.response(), a, elevation_rad, distance_m, count, gamma_rgb);
+  gamma_for(c->response(), a, elevation_rad, distance_m, count, gamma_rgb);
   AERIAL_CATCH
 }
 
-aerial_status aerial_attenuation_reference(const aerial_context* context,
-                                           const aerial_atmosphere* atmosphere,
-                                           double elevation_rad, const double* distance_m,
-                                           int32_t count, double* gamma_rgb) {
+aerial_status aerial_attenuation_compute_reference(const aerial_context* context,
+                                                   const aerial_atmosphere* atmosphere,
+                                                   double elevation_rad, const double* distance_m,
+                                                   int64_t count, double* gamma_rgb) {
   AERIAL_TRY
-  const Context& c = to_core_context(context, "context");
+  const ContextUse c(context, "context");
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   check_elevation(elevation_rad);
   check_distances(distance_m, count, gamma_rgb);
-  gamma_for(make_response(c.camera(), make_grid(1.0)), a, elevation_rad, distance_m, count,
+  gamma_for(make_response(c->camera(), make_grid(1.0)), a, elevation_rad, distance_m, count,
             gamma_rgb);
   AERIAL_CATCH
 }
@@ -109,24 +112,48 @@ aerial_status aerial_lut_layout_from_name(const char* name, int32_t* layout) {
   check_not_null(layout, "layout");
   const std::string n(name);
   if (n == "distance")
-    *layout = AERIAL_LUT_DISTANCE;
+    *layout = AERIAL_LUT_LAYOUT_DISTANCE;
   else if (n == "distance-turbidity")
-    *layout = AERIAL_LUT_DISTANCE_TURBIDITY;
+    *layout = AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY;
   else if (n == "distance-elevation")
-    *layout = AERIAL_LUT_DISTANCE_ELEVATION;
+    *layout = AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION;
   else
     fail(ErrorKind::NotFound, "layout '", n,
          "': expected distance, distance-turbidity or distance-elevation");
   AERIAL_CATCH
 }
 
+const char* aerial_texel_format_name(int32_t texel_format) {
+  static const char* const names[] = {"rgba32f", "rgba16f"};
+  return enum_name(names, 2, texel_format);
+}
+
+aerial_status aerial_texel_format_from_name(const char* name, int32_t* texel_format) {
+  AERIAL_TRY
+  static const char* const names[] = {"rgba32f", "rgba16f"};
+  enum_from_name(names, 2, name, texel_format, "texel_format");
+  AERIAL_CATCH
+}
+
+const char* aerial_lut_row_order_name(int32_t row_order) {
+  static const char* const names[] = {"top-down", "bottom-up"};
+  return enum_name(names, 2, row_order);
+}
+
+aerial_status aerial_lut_row_order_from_name(const char* name, int32_t* row_order) {
+  AERIAL_TRY
+  static const char* const names[] = {"top-down", "bottom-up"};
+  enum_from_name(names, 2, name, row_order, "row_order");
+  AERIAL_CATCH
+}
+
 const char* aerial_lut_layout_name(int32_t layout) {
   switch (layout) {
-    case AERIAL_LUT_DISTANCE:
+    case AERIAL_LUT_LAYOUT_DISTANCE:
       return "distance";
-    case AERIAL_LUT_DISTANCE_TURBIDITY:
+    case AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY:
       return "distance-turbidity";
-    case AERIAL_LUT_DISTANCE_ELEVATION:
+    case AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION:
       return "distance-elevation";
     default:
       return nullptr;
@@ -162,7 +189,7 @@ aerial_status aerial_lut_size_bytes(const aerial_lut_desc* desc, uint64_t* size_
 aerial_status aerial_lut_fill(const aerial_context* context, const aerial_atmosphere* atmosphere,
                               const aerial_lut_desc* desc, void* texels, uint64_t capacity_bytes) {
   AERIAL_TRY
-  const Context& c = to_core_context(context, "context");
+  const ContextUse c(context, "context");
   const LutDesc d = to_core_lut(desc);
   aerial_atmosphere probe;
   check_struct(atmosphere, "atmosphere");
@@ -174,7 +201,7 @@ aerial_status aerial_lut_fill(const aerial_context* context, const aerial_atmosp
   if (capacity_bytes < need)
     fail(ErrorKind::BufferTooSmall, "capacity_bytes = ", capacity_bytes, ": the ", d.width, "x",
          lut_rows(d), " LUT needs ", need, " bytes");
-  fill_lut(c.response(), a, d, texels);
+  fill_lut(c->response(), a, d, texels);
   AERIAL_CATCH
 }
 

@@ -14,26 +14,27 @@ extern "C" {
 
 int32_t aerial_capture_available(void) { return capture_available() ? 1 : 0; }
 
-aerial_status aerial_capture_camera_count(int32_t* count) {
+aerial_status aerial_capture_camera_count(int64_t* count) {
   AERIAL_TRY
   check_not_null(count, "count");
-  *count = static_cast<int32_t>(capture_camera_ids().size());
+  *count = static_cast<int64_t>(capture_camera_ids().size());
   AERIAL_CATCH
 }
 
-aerial_status aerial_capture_camera_id(int32_t index, char* buffer, int32_t capacity) {
+aerial_status aerial_capture_camera_id(int64_t index, char* buffer, int32_t capacity) {
   AERIAL_TRY
   const auto ids = capture_camera_ids();
-  if (index < 0 || index >= static_cast<int32_t>(ids.size()))
+  if (index < 0 || index >= static_cast<int64_t>(ids.size()))
     fail(ErrorKind::NotFound, "index = ", index, ": ", ids.size(), " camera(s) available");
-  copy_string(ids[index], buffer, capacity, "buffer");
+  copy_string(ids[static_cast<std::size_t>(index)], buffer, capacity, "buffer");
   AERIAL_CATCH
 }
 
-aerial_status aerial_capture_frame(int32_t index, int32_t timeout_ms, aerial_image_view* image) {
+aerial_status aerial_capture_frame(int64_t index, int32_t timeout_ms, aerial_image** image) {
   AERIAL_TRY
   check_not_null(image, "image");
-  export_owned_image(capture_frame(index, timeout_ms), image);
+  *image = nullptr;
+  *image = export_owned_image(capture_frame(to_core_count(index, "index"), timeout_ms));
   AERIAL_CATCH
 }
 

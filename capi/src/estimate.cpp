@@ -16,25 +16,18 @@
 namespace aerial::capi {
 namespace {
 
+const char* const kRobustModeNames[] = {"auto", "off", "ransac"};  // by value (aerial.h)
+const char* const kTerminationNames[] = {"converged", "no-convergence", "failure"};
+
 // The smallest struct_size accepted: up to and including turbidity (the first version's
 // essentials); smaller sizes are INVALID_ARGUMENT.
 constexpr std::size_t kResultMinSize = kEstimateResultFieldEnds[1];
-
-std::size_t whole_fields(std::size_t size) {
-  std::size_t n = 0;
-  for (std::size_t end : kEstimateResultFieldEnds)
-    if (end <= size) n = end;
-  return n;
-}
 
 // Fills the caller's result (whole fields inside its struct_size) and maps a failed fit to
 // NOT_CONVERGED.
 aerial_status write_result(const TurbidityEstimate& e, const std::array<double, 3>* airlight,
                            const std::string& structure_note, aerial_estimate_result* result) {
-  const aerial_estimate_result r = to_public_result(e, airlight);
-  const uint32_t size = result->struct_size;
-  std::memcpy(result, &r, whole_fields(size < sizeof r ? size : sizeof r));
-  result->struct_size = size;
+  write_estimate_result(to_public_result(e, airlight), result);
   if (e.termination == FitTermination::Failure)
     return set_error(AERIAL_ERROR_NOT_CONVERGED, "turbidity fit failed (" +
                                                      std::to_string(e.samples_used) +
@@ -54,6 +47,26 @@ using namespace aerial::capi;
 
 extern "C" {
 
+const char* aerial_robust_mode_name(int32_t robust_mode) {
+  return enum_name(kRobustModeNames, 3, robust_mode);
+}
+
+aerial_status aerial_robust_mode_from_name(const char* name, int32_t* robust_mode) {
+  AERIAL_TRY
+  enum_from_name(kRobustModeNames, 3, name, robust_mode, "robust_mode");
+  AERIAL_CATCH
+}
+
+const char* aerial_termination_name(int32_t termination) {
+  return enum_name(kTerminationNames, 3, termination);
+}
+
+aerial_status aerial_termination_from_name(const char* name, int32_t* termination) {
+  AERIAL_TRY
+  enum_from_name(kTerminationNames, 3, name, termination, "termination");
+  AERIAL_CATCH
+}
+
 aerial_status aerial_estimate_options_defaults(aerial_estimate_options* options) {
   AERIAL_TRY
   check_not_null(options, "options");
@@ -68,7 +81,7 @@ aerial_status aerial_estimate_result_defaults(aerial_estimate_result* result) {
   AERIAL_CATCH
 }
 
-aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
+aerial_status aerial_turbidity_estimate(const aerial_image_view* sky,
                                         const aerial_projection* projection, aerial_direction sun,
                                         const aerial_estimate_options* options,
                                         aerial_estimate_result* result) {
@@ -87,8 +100,8 @@ aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
   AERIAL_CATCH
 }
 
-aerial_status aerial_estimate_turbidity_samples(const aerial_direction* directions,
-                                                const double* luminance, int32_t count,
+aerial_status aerial_turbidity_estimate_samples(const aerial_direction* directions,
+                                                const double* luminance, int64_t count,
                                                 aerial_direction sun,
                                                 const aerial_estimate_options* options,
                                                 aerial_estimate_result* result) {
@@ -104,7 +117,7 @@ aerial_status aerial_estimate_turbidity_samples(const aerial_direction* directio
   const Direction s = to_core_sun(sun);
   std::vector<glm::dvec3> views(count);
   std::vector<double> lum(luminance, luminance + count);
-  for (int32_t i = 0; i < count; ++i) {
+  for (int64_t i = 0; i < count; ++i) {
     if (!std::isfinite(directions[i].zenith_rad) || !std::isfinite(directions[i].azimuth_rad))
       fail(ErrorKind::InvalidArgument, "directions[", i, "]: zenith and azimuth must be finite");
     if (directions[i].zenith_rad < 0 || directions[i].zenith_rad >= M_PI / 2)
@@ -132,7 +145,7 @@ aerial_status aerial_airlight_estimate(const aerial_image_view* sky,
 
 aerial_status aerial_airlight_ring_estimate(const aerial_image_view* sky,
                                             const aerial_projection* projection, double band_rad,
-                                            double percentile, int32_t ring_count,
+                                            double percentile, int64_t ring_count,
                                             float* ring_rgb) {
   AERIAL_TRY
   const ImageView frame = to_core_image(sky, "sky");
@@ -141,7 +154,7 @@ aerial_status aerial_airlight_ring_estimate(const aerial_image_view* sky,
     fail(ErrorKind::InvalidArgument, "ring_count = ", ring_count, ": must be in [1, 4096]");
   const Projector projector(to_core_projection(projection, "projection"));
   const std::vector<double> ring =
-      estimate_airlight_ring(frame, projector, band_rad, percentile, ring_count);
+      estimate_airlight_ring(frame, projector, band_rad, percentile, static_cast<int>(ring_count));
   for (std::size_t i = 0; i < ring.size(); ++i) ring_rgb[i] = static_cast<float>(ring[i]);
   AERIAL_CATCH
 }

@@ -20,9 +20,9 @@ static_assert(SkySamplerOptions{}.seed == TurbidityEstimateOptions{}.seed);
 static_assert(AERIAL_TERMINATION_CONVERGED == static_cast<int>(FitTermination::Converged));
 static_assert(AERIAL_TERMINATION_NO_CONVERGENCE == static_cast<int>(FitTermination::NoConvergence));
 static_assert(AERIAL_TERMINATION_FAILURE == static_cast<int>(FitTermination::Failure));
-static_assert(AERIAL_ROBUST_AUTO == static_cast<int>(RobustMode::Auto));
-static_assert(AERIAL_ROBUST_OFF == static_cast<int>(RobustMode::Off));
-static_assert(AERIAL_ROBUST_RANSAC == static_cast<int>(RobustMode::Ransac));
+static_assert(AERIAL_ROBUST_MODE_AUTO == static_cast<int>(RobustMode::Auto));
+static_assert(AERIAL_ROBUST_MODE_OFF == static_cast<int>(RobustMode::Off));
+static_assert(AERIAL_ROBUST_MODE_RANSAC == static_cast<int>(RobustMode::Ransac));
 
 aerial_estimate_options estimate_options_defaults() {
   aerial_estimate_options o;
@@ -74,10 +74,10 @@ aerial_estimate_options read_estimate_options(const aerial_estimate_options* opt
 TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options& o) {
   if (o.robust_mode < 0 || o.robust_mode > 2)
     fail(ErrorKind::InvalidArgument, "options->robust_mode = ", o.robust_mode,
-         ": expected AERIAL_ROBUST_AUTO (0), _OFF (1) or _RANSAC (2)");
+         ": expected AERIAL_ROBUST_MODE_AUTO (0), _OFF (1) or _RANSAC (2)");
   TurbidityEstimateOptions c;
   c.robust_mode = static_cast<RobustMode>(o.robust_mode);
-  c.ransac_iterations = o.ransac_iterations;
+  c.ransac_iterations = to_core_count(o.ransac_iterations, "options->ransac_iterations");
   c.ransac_threshold = o.ransac_threshold;
   if (o.refine_sun < AERIAL_REFINE_SUN_OFF || o.refine_sun > AERIAL_REFINE_SUN_AZIMUTH)
     fail(ErrorKind::InvalidArgument, "options->refine_sun = ", o.refine_sun,
@@ -104,7 +104,7 @@ TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options&
 SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o,
                                           ImageView* mask_storage) {
   SkySamplerOptions so;
-  so.sample_count = o.sample_count;
+  so.sample_count = to_core_count(o.sample_count, "options->sample_count");
   so.seed = o.seed;
   so.min_elevation_rad = o.min_elevation_rad;
   so.sun_exclusion_rad = o.sun_exclusion_rad;
@@ -129,6 +129,15 @@ Direction to_core_sun(aerial_direction sun) {
   const Direction d{sun.zenith_rad, sun.azimuth_rad};
   check_above_horizon(d, "sun");
   return d;
+}
+
+void write_estimate_result(const aerial_estimate_result& r, aerial_estimate_result* out) {
+  const uint32_t size = out->struct_size;
+  std::size_t n = 0;
+  for (std::size_t end : kEstimateResultFieldEnds)
+    if (end <= size) n = end;
+  std::memcpy(out, &r, n);
+  out->struct_size = size;
 }
 
 aerial_estimate_result to_public_result(const TurbidityEstimate& e,

@@ -29,7 +29,7 @@ Direction to_core_sun(aerial_direction sun);
 
 // Where each field of aerial_estimate_result ends, in order: a caller's struct_size is honoured
 // down to the last whole field inside it, so an odd size never receives half a double (the
-// estimate entry points, and the tracker result that embeds an estimate result).
+// estimate entry points and aerial_tracker_update's estimate).
 #define AERIAL_FIELD_END(f) \
   (offsetof(aerial_estimate_result, f) + sizeof(aerial_estimate_result::f))
 inline constexpr std::size_t kEstimateResultFieldEnds[] = {
@@ -56,6 +56,10 @@ inline constexpr std::size_t kEstimateResultFieldEnds[] = {
 #undef AERIAL_FIELD_END
 static_assert(std::end(kEstimateResultFieldEnds)[-1] == sizeof(aerial_estimate_result),
               "kEstimateResultFieldEnds must end with aerial_estimate_result's last field");
+
+// r into the caller's result: the whole fields inside its struct_size (checked by the caller),
+// nothing past them; struct_size kept.
+void write_estimate_result(const aerial_estimate_result& r, aerial_estimate_result* out);
 
 // The public result of a core estimate (airlight when given).
 aerial_estimate_result to_public_result(const TurbidityEstimate& e,

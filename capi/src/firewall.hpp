@@ -11,6 +11,8 @@
 // AERIAL_ERROR_INTERNAL, keeping the message. Nothing escapes.
 #pragma once
 
+#include <atomic>
+#include <climits>
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
@@ -35,13 +37,39 @@ inline void check_not_null(const void* p, const char* name) {
   if (p == nullptr) fail(ErrorKind::InvalidArgument, name, " is NULL");
 }
 
-// Options structs: non-NULL and struct_size at least the first version's size (the prefix up to
-// and including `min_field_end`). A larger struct_size (newer caller) is accepted.
+// The public name of each struct with a struct_size, for the messages below.
+#define AERIAL_STRUCT_NAME(T) \
+  inline constexpr const char* struct_name(const T*) { return #T; }
+AERIAL_STRUCT_NAME(aerial_atmosphere)
+AERIAL_STRUCT_NAME(aerial_context_options)
+AERIAL_STRUCT_NAME(aerial_camera_info)
+AERIAL_STRUCT_NAME(aerial_lut_desc)
+AERIAL_STRUCT_NAME(aerial_image_save_options)
+AERIAL_STRUCT_NAME(aerial_projection)
+AERIAL_STRUCT_NAME(aerial_sun_query)
+AERIAL_STRUCT_NAME(aerial_sun_position)
+AERIAL_STRUCT_NAME(aerial_estimate_options)
+AERIAL_STRUCT_NAME(aerial_estimate_result)
+AERIAL_STRUCT_NAME(aerial_tracker_options)
+AERIAL_STRUCT_NAME(aerial_tracker_result)
+AERIAL_STRUCT_NAME(aerial_sky_render_desc)
+AERIAL_STRUCT_NAME(aerial_render_options)
+AERIAL_STRUCT_NAME(aerial_render_report)
+#undef AERIAL_STRUCT_NAME
+
+// Structs with a struct_size (input or output): non-NULL, struct_size at least the 1.0 size
+// (min_size: the prefix up to and including the field before the first appended one) and at most
+// this library's (a larger one comes from a newer aerial.h: refused, nothing is read or written).
 template <typename T>
 void check_struct(const T* p, const char* name, std::size_t min_size = sizeof(T)) {
   check_not_null(p, name);
   const std::uint32_t size = p->struct_size;
-  if (size < min_size || size > (1u << 20))
+  if (size > sizeof(T))
+    fail(ErrorKind::InvalidArgument, struct_name(p), ".struct_size = ", size,
+         " is larger than this library's ", sizeof(T),
+         ": the program was built against a newer aerial.h (AERIAL_VERSION ", AERIAL_VERSION_STRING,
+         "); run it with that library");
+  if (size < min_size)
     fail(ErrorKind::InvalidArgument, name, "->struct_size = ", size, ": expected ", sizeof(T),
          " (fill it with the matching aerial_*_defaults())");
 }
@@ -74,9 +102,46 @@ ImageView to_core_image(const aerial_image_view* v, const char* name);
 // itself (the render calls: core/render/render_plan.cpp), so that each view is validated once.
 ImageView to_core_image_fields(const aerial_image_view* v, const char* name);
 
-// Hands a core-owned image to a C caller without a copy: its malloc'd pixels (freed by
-// aerial_image_free) and their layout into *out.
-void export_owned_image(OwnedImage&& image, aerial_image_view* out);
+// Hands a core-owned image to a C caller without a copy: a new aerial_image owning its malloc'd
+// pixels (freed by aerial_image_destroy).
+aerial_image* export_owned_image(OwnedImage&& image);
+
+// A second call on a handle (tracker, video) while one runs, or a context changed while in use:
+// AERIAL_ERROR_BUSY (handle_current_exception maps it). No core error kind: only the ABI has it.
+struct BusyError {
+  std::string message;
+};
+
+// Holds a handle's in-use flag for one call (acquire on entry, release on exit): a second caller
+// meanwhile gets BusyError naming the handle.
+class HandleUse {
+ public:
+  HandleUse(std::atomic<bool>& in_use, const char* name) : in_use_(in_use) {
+    if (in_use_.exchange(true, std::memory_order_acquire))
+      throw BusyError{std::string(name) +
+                      " is in use by another thread (one call at a time on a tracker or video)"};
+  }
+  ~HandleUse() { in_use_.store(false, std::memory_order_release); }
+  HandleUse(const HandleUse&) = delete;
+  HandleUse& operator=(const HandleUse&) = delete;
+
+ private:
+  std::atomic<bool>& in_use_;
+};
+
+// A count or index (int64_t in the ABI) for core's int fields: beyond int's range it is refused
+// naming `name`; within it, core checks its own bounds.
+inline int to_core_count(std::int64_t v, const char* name) {
+  if (v < INT32_MIN || v > INT32_MAX)
+    fail(ErrorKind::InvalidArgument, name, " = ", v, ": out of range");
+  return static_cast<int>(v);
+}
+
+// Enum names: names[v] is value v's (an array of n). enum_name: NULL outside [0, n).
+// enum_from_name: the value whose name is `name`, else NotFound listing them (`what`: the enum).
+const char* enum_name(const char* const* names, int n, std::int32_t value);
+void enum_from_name(const char* const* names, int n, const char* name, std::int32_t* value,
+                    const char* what);
 
 aerial_status copy_string(const std::string& s, char* buffer, std::int32_t capacity,
                           const char* buffer_name);

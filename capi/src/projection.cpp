@@ -10,23 +10,24 @@
 
 namespace aerial::capi {
 
-static_assert(AERIAL_PROJECTION_FISHEYE_EQUIDISTANT ==
+static_assert(AERIAL_PROJECTION_KIND_FISHEYE_EQUIDISTANT ==
               static_cast<int>(ProjectionKind::FisheyeEquidistant));
-static_assert(AERIAL_PROJECTION_FISHEYE_EQUISOLID ==
+static_assert(AERIAL_PROJECTION_KIND_FISHEYE_EQUISOLID ==
               static_cast<int>(ProjectionKind::FisheyeEquisolid));
-static_assert(AERIAL_PROJECTION_EQUIRECTANGULAR ==
+static_assert(AERIAL_PROJECTION_KIND_EQUIRECTANGULAR ==
               static_cast<int>(ProjectionKind::Equirectangular));
-static_assert(AERIAL_PROJECTION_KANNALA_BRANDT == static_cast<int>(ProjectionKind::KannalaBrandt));
+static_assert(AERIAL_PROJECTION_KIND_KANNALA_BRANDT ==
+              static_cast<int>(ProjectionKind::KannalaBrandt));
 
 namespace {
 struct KindName {
   int32_t kind;
   const char* name;
 };
-constexpr KindName kKinds[] = {{AERIAL_PROJECTION_FISHEYE_EQUIDISTANT, "fisheye-equidistant"},
-                               {AERIAL_PROJECTION_FISHEYE_EQUISOLID, "fisheye-equisolid"},
-                               {AERIAL_PROJECTION_EQUIRECTANGULAR, "equirectangular"},
-                               {AERIAL_PROJECTION_KANNALA_BRANDT, "kannala-brandt"}};
+constexpr KindName kKinds[] = {{AERIAL_PROJECTION_KIND_FISHEYE_EQUIDISTANT, "fisheye-equidistant"},
+                               {AERIAL_PROJECTION_KIND_FISHEYE_EQUISOLID, "fisheye-equisolid"},
+                               {AERIAL_PROJECTION_KIND_EQUIRECTANGULAR, "equirectangular"},
+                               {AERIAL_PROJECTION_KIND_KANNALA_BRANDT, "kannala-brandt"}};
 }  // namespace
 
 aerial_projection projection_defaults() {
@@ -71,7 +72,7 @@ using namespace aerial::capi;
 
 extern "C" {
 
-aerial_status aerial_projection_from_name(const char* name, int32_t* kind) {
+aerial_status aerial_projection_kind_from_name(const char* name, int32_t* kind) {
   AERIAL_TRY
   check_not_null(name, "name");
   check_not_null(kind, "kind");
@@ -85,7 +86,7 @@ aerial_status aerial_projection_from_name(const char* name, int32_t* kind) {
   AERIAL_CATCH
 }
 
-const char* aerial_projection_name(int32_t kind) {
+const char* aerial_projection_kind_name(int32_t kind) {
   for (const auto& k : kKinds)
     if (k.kind == kind) return k.name;
   return nullptr;
@@ -109,7 +110,7 @@ aerial_status aerial_projection_load_calibration(aerial_projection* projection, 
   load_kannala_brandt_calibration(path, &core);
   for (int i = 0; i < 9; ++i) p.camera_matrix[i] = core.camera_matrix[i];
   for (int i = 0; i < 4; ++i) p.distortion[i] = core.distortion[i];
-  p.kind = AERIAL_PROJECTION_KANNALA_BRANDT;
+  p.kind = AERIAL_PROJECTION_KIND_KANNALA_BRANDT;
   p.width = core.width;
   p.height = core.height;
   const uint32_t size = projection->struct_size;

@@ -20,7 +20,7 @@ constexpr std::size_t kRenderOptionsV1 =
 constexpr std::size_t kRenderOptionsV2 =
     offsetof(aerial_render_options, remove_fail_below_floor) + sizeof(std::int32_t);
 constexpr std::size_t kRenderReportV1 =
-    offsetof(aerial_render_report, pixels_below_floor) + sizeof(std::int32_t);
+    offsetof(aerial_render_report, pixels_below_floor) + sizeof(std::int64_t);
 
 // Holds the translated optional views so RenderOptions can point at them.
 struct Options {
@@ -67,7 +67,10 @@ void translate_options(const aerial_render_options* options, Options* out) {
          ": must be in [1e-6, 1] (smaller floors amplify haze removal beyond float range)");
   c.remove_gamma_floor = o.remove_gamma_floor;
   c.airlight_ring_rgb = o.airlight_ring_rgb;
-  c.airlight_ring_count = o.airlight_ring_count;
+  if (o.airlight_ring_count < 0 || o.airlight_ring_count > 65536)
+    fail(ErrorKind::InvalidArgument, "options->airlight_ring_count = ", o.airlight_ring_count,
+         ": must be in [1, 65536] with a ring, 0 without");
+  c.airlight_ring_count = static_cast<int>(o.airlight_ring_count);
   if (o.mask) {
     out->mask = to_core_image_fields(o.mask, "options->mask");
     c.mask = &out->mask;
@@ -85,8 +88,7 @@ void write_report(const RenderReport& r, aerial_render_report* report) {
   out.pixels_processed = r.pixels_processed;
   out.pixels_skipped = r.pixels_skipped;
   out.skip_distance_m = r.skip_distance_m;
-  out.pixels_below_floor = static_cast<std::int32_t>(
-      r.pixels_below_floor > INT32_MAX ? INT32_MAX : r.pixels_below_floor);
+  out.pixels_below_floor = r.pixels_below_floor;
   const std::size_t n = report->struct_size < sizeof(out) ? report->struct_size : sizeof(out);
   std::memcpy(report, &out, n);
 }
@@ -95,13 +97,14 @@ void check_report(const aerial_render_report* report) {
   if (report != nullptr) check_struct(report, "report", kRenderReportV1);
 }
 
-// Shared body of aerial_apply and aerial_remove: translate, run `op` (a core kernel), report.
+// Shared body of aerial_render_apply and aerial_render_remove: translate, run `op` (a core
+// kernel), report.
 template <typename Op>
 void run_single_atmosphere(Op op, const aerial_context* context,
                            const aerial_atmosphere* atmosphere, const aerial_image_view* src,
                            const aerial_image_view* depth, aerial_image_view* dst,
                            const aerial_render_options* options, aerial_render_report* report) {
-  const Context& ctx = to_core_context(context, "context");
+  const ContextUse ctx(context, "context");
   const Atmosphere a = to_core_atmosphere(atmosphere, "atmosphere");
   const ImageView s = to_core_image_fields(src, "src");
   const ImageView d = to_core_image_fields(depth, "depth");
@@ -109,7 +112,7 @@ void run_single_atmosphere(Op op, const aerial_context* context,
   Options o;
   translate_options(options, &o);
   check_report(report);
-  write_report(op(ctx, a, s, d, t, o.core), report);
+  write_report(op(*ctx, a, s, d, t, o.core), report);
 }
 
 // Transfer: the source airlight must be a normal float and the gain target/source ≤ 1e30, so that
@@ -168,32 +171,35 @@ aerial_status aerial_render_report_defaults(aerial_render_report* report) {
   AERIAL_CATCH
 }
 
-aerial_status aerial_apply(const aerial_context* context, const aerial_atmosphere* atmosphere,
-                           const aerial_image_view* src, const aerial_image_view* depth,
-                           aerial_image_view* dst, const aerial_render_options* options,
-                           aerial_render_report* report) {
+aerial_status aerial_render_apply(const aerial_context* context,
+                                  const aerial_atmosphere* atmosphere, const aerial_image_view* src,
+                                  const aerial_image_view* depth, aerial_image_view* dst,
+                                  const aerial_render_options* options,
+                                  aerial_render_report* report) {
   AERIAL_TRY
   run_single_atmosphere(apply_aerial_perspective, context, atmosphere, src, depth, dst, options,
                         report);
   AERIAL_CATCH
 }
 
-aerial_status aerial_remove(const aerial_context* context, const aerial_atmosphere* atmosphere,
-                            const aerial_image_view* src, const aerial_image_view* depth,
-                            aerial_image_view* dst, const aerial_render_options* options,
-                            aerial_render_report* report) {
+aerial_status aerial_render_remove(const aerial_context* context,
+                                   const aerial_atmosphere* atmosphere,
+                                   const aerial_image_view* src, const aerial_image_view* depth,
+                                   aerial_image_view* dst, const aerial_render_options* options,
+                                   aerial_render_report* report) {
   AERIAL_TRY
   run_single_atmosphere(remove_aerial_perspective, context, atmosphere, src, depth, dst, options,
                         report);
   AERIAL_CATCH
 }
 
-aerial_status aerial_transfer(const aerial_context* context, const aerial_atmosphere* from,
-                              const aerial_atmosphere* to, const aerial_image_view* src,
-                              const aerial_image_view* depth, aerial_image_view* dst,
-                              const aerial_render_options* options, aerial_render_report* report) {
+aerial_status aerial_render_transfer(const aerial_context* context, const aerial_atmosphere* from,
+                                     const aerial_atmosphere* to, const aerial_image_view* src,
+                                     const aerial_image_view* depth, aerial_image_view* dst,
+                                     const aerial_render_options* options,
+                                     aerial_render_report* report) {
   AERIAL_TRY
-  const Context& ctx = to_core_context(context, "context");
+  const ContextUse ctx(context, "context");
   const Atmosphere a = to_core_atmosphere(from, "from");
   const Atmosphere b = to_core_atmosphere(to, "to");
   const ImageView s = to_core_image_fields(src, "src");
@@ -203,7 +209,7 @@ aerial_status aerial_transfer(const aerial_context* context, const aerial_atmosp
   translate_options(options, &o);
   check_transfer_airlight(options);
   check_report(report);
-  write_report(transfer_aerial_perspective(ctx, a, b, s, d, t, o.core), report);
+  write_report(transfer_aerial_perspective(*ctx, a, b, s, d, t, o.core), report);
   AERIAL_CATCH
 }
 

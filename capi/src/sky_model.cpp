@@ -53,6 +53,14 @@ const char* aerial_sky_model_name(int32_t sky_model) {
   return sky_model_name(static_cast<SkyModel>(sky_model));
 }
 
+aerial_status aerial_sky_model_from_name(const char* name, int32_t* sky_model) {
+  AERIAL_TRY
+  static const char* const names[] = {sky_model_name(SkyModel::Preetham),
+                                      sky_model_name(SkyModel::HosekWilkie)};
+  enum_from_name(names, 2, name, sky_model, "sky_model");
+  AERIAL_CATCH
+}
+
 aerial_status aerial_sky_hosek_wilkie_xyz(double turbidity, double ground_albedo,
                                           double sun_elevation_rad, double view_zenith_rad,
                                           double gamma_rad, double xyz[3]) {
@@ -64,9 +72,9 @@ aerial_status aerial_sky_hosek_wilkie_xyz(double turbidity, double ground_albedo
   AERIAL_CATCH
 }
 
-aerial_status aerial_attenuation_turbidity_of_hosek_wilkie(double turbidity, double ground_albedo,
-                                                           double sun_zenith_rad,
-                                                           double* attenuation_turbidity) {
+aerial_status aerial_attenuation_turbidity_from_hosek_wilkie(double turbidity, double ground_albedo,
+                                                             double sun_zenith_rad,
+                                                             double* attenuation_turbidity) {
   AERIAL_TRY
   check_not_null(attenuation_turbidity, "attenuation_turbidity");
   require_finite(sun_zenith_rad, "sun_zenith_rad");

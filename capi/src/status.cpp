@@ -1,5 +1,7 @@
 // Status names, thread-local error text, version queries, and the exception mapping.
 #include <cstdint>
+#include <cstring>
+#include <iterator>
 #include <new>
 #include <opencv2/core.hpp>
 
@@ -8,18 +10,40 @@
 
 namespace aerial::capi {
 
-static_assert(AERIAL_PIXEL_RGB8 == static_cast<int>(PixelFormat::RGB8));
-static_assert(AERIAL_PIXEL_RGBA8 == static_cast<int>(PixelFormat::RGBA8));
-static_assert(AERIAL_PIXEL_BGR8 == static_cast<int>(PixelFormat::BGR8));
-static_assert(AERIAL_PIXEL_RGB32F == static_cast<int>(PixelFormat::RGB32F));
-static_assert(AERIAL_PIXEL_RGBA32F == static_cast<int>(PixelFormat::RGBA32F));
-static_assert(AERIAL_PIXEL_R32F == static_cast<int>(PixelFormat::R32F));
-static_assert(AERIAL_PIXEL_R8 == static_cast<int>(PixelFormat::R8));
-// transfer is translated by name (AERIAL_TRANSFER_SRGB → Transfer::Srgb), not cast
+static_assert(AERIAL_PIXEL_FORMAT_RGB8 == static_cast<int>(PixelFormat::RGB8));
+static_assert(AERIAL_PIXEL_FORMAT_RGBA8 == static_cast<int>(PixelFormat::RGBA8));
+static_assert(AERIAL_PIXEL_FORMAT_BGR8 == static_cast<int>(PixelFormat::BGR8));
+static_assert(AERIAL_PIXEL_FORMAT_RGB32F == static_cast<int>(PixelFormat::RGB32F));
+static_assert(AERIAL_PIXEL_FORMAT_RGBA32F == static_cast<int>(PixelFormat::RGBA32F));
+static_assert(AERIAL_PIXEL_FORMAT_R32F == static_cast<int>(PixelFormat::R32F));
+static_assert(AERIAL_PIXEL_FORMAT_R8 == static_cast<int>(PixelFormat::R8));
+// transfer is translated by name (AERIAL_TRANSFER_FUNCTION_SRGB → Transfer::Srgb), not cast
 
 namespace {
 thread_local std::string t_last_error;
 }
+
+// Names by value (aerial.h).
+static const char* const kStatusNames[] = {"AERIAL_OK",
+                                           "AERIAL_ERROR_INVALID_ARGUMENT",
+                                           "AERIAL_ERROR_OUT_OF_DOMAIN",
+                                           "AERIAL_ERROR_BUFFER_TOO_SMALL",
+                                           "AERIAL_ERROR_IO",
+                                           "AERIAL_ERROR_PARSE",
+                                           "AERIAL_ERROR_NOT_FOUND",
+                                           "AERIAL_ERROR_NO_DATA",
+                                           "AERIAL_ERROR_NOT_CONVERGED",
+                                           "AERIAL_ERROR_UNSUPPORTED",
+                                           "AERIAL_ERROR_OUT_OF_MEMORY",
+                                           "AERIAL_ERROR_INTERNAL",
+                                           "AERIAL_ERROR_BUSY"};
+static_assert(std::size(kStatusNames) == AERIAL_ERROR_BUSY + 1);
+static const char* const kPixelFormatNames[] = {"rgb8",    "rgba8", "bgr8", "rgb32f",
+                                                "rgba32f", "r32f",  "r8"};
+static_assert(std::size(kPixelFormatNames) == AERIAL_PIXEL_FORMAT_R8 + 1);
+static const char* const kTransferNames[] = {"linear", "srgb"};
+static const char* const kExrCompressionNames[] = {"none", "rle", "zips", "zip", "piz"};
+static_assert(std::size(kExrCompressionNames) == AERIAL_EXR_COMPRESSION_PIZ + 1);
 
 void clear_error() { t_last_error.clear(); }
 
@@ -54,9 +78,30 @@ static aerial_status status_of(ErrorKind kind) {
   return AERIAL_ERROR_INTERNAL;
 }
 
+const char* enum_name(const char* const* names, int n, std::int32_t value) {
+  return value >= 0 && value < n ? names[value] : nullptr;
+}
+
+void enum_from_name(const char* const* names, int n, const char* name, std::int32_t* value,
+                    const char* what) {
+  check_not_null(name, "name");
+  check_not_null(value, what);
+  std::string known;
+  for (int i = 0; i < n; ++i) {
+    if (std::strcmp(names[i], name) == 0) {
+      *value = i;
+      return;
+    }
+    known += (i ? ", '" : "'") + std::string(names[i]) + "'";
+  }
+  fail(ErrorKind::NotFound, what, " name '", name, "': expected one of ", known);
+}
+
 aerial_status handle_current_exception() {
   try {
     throw;
+  } catch (const BusyError& e) {
+    return set_error(AERIAL_ERROR_BUSY, e.message);
   } catch (const Error& e) {
     return set_error(status_of(e.kind()), e.what());
   } catch (const std::bad_alloc&) {
@@ -84,7 +129,8 @@ ImageView to_core_image_fields(const aerial_image_view* v, const char* name) {
   check_not_null(v, name);
   if (aerial_pixel_format_bytes(v->format) == 0)
     fail(ErrorKind::InvalidArgument, name, "->format = ", v->format, ": unknown pixel format");
-  if (v->transfer != AERIAL_TRANSFER_LINEAR && v->transfer != AERIAL_TRANSFER_SRGB)
+  if (v->transfer != AERIAL_TRANSFER_FUNCTION_LINEAR &&
+      v->transfer != AERIAL_TRANSFER_FUNCTION_SRGB)
     fail(ErrorKind::InvalidArgument, name, "->transfer = ", v->transfer,
          ": expected 0 (linear) or 1 (sRGB)");
   ImageView out;
@@ -93,7 +139,7 @@ ImageView to_core_image_fields(const aerial_image_view* v, const char* name) {
   out.height = v->height;
   out.stride_bytes = v->stride_bytes;
   out.format = static_cast<PixelFormat>(v->format);
-  out.transfer = v->transfer == AERIAL_TRANSFER_SRGB ? Transfer::Srgb : Transfer::Linear;
+  out.transfer = v->transfer == AERIAL_TRANSFER_FUNCTION_SRGB ? Transfer::Srgb : Transfer::Linear;
   return out;
 }
 
@@ -109,34 +155,14 @@ using namespace aerial::capi;
 
 extern "C" {
 
-const char* aerial_status_name(aerial_status status) {
-  switch (status) {
-    case AERIAL_OK:
-      return "AERIAL_OK";
-    case AERIAL_ERROR_INVALID_ARGUMENT:
-      return "AERIAL_ERROR_INVALID_ARGUMENT";
-    case AERIAL_ERROR_OUT_OF_DOMAIN:
-      return "AERIAL_ERROR_OUT_OF_DOMAIN";
-    case AERIAL_ERROR_BUFFER_TOO_SMALL:
-      return "AERIAL_ERROR_BUFFER_TOO_SMALL";
-    case AERIAL_ERROR_IO:
-      return "AERIAL_ERROR_IO";
-    case AERIAL_ERROR_PARSE:
-      return "AERIAL_ERROR_PARSE";
-    case AERIAL_ERROR_NOT_FOUND:
-      return "AERIAL_ERROR_NOT_FOUND";
-    case AERIAL_ERROR_NO_DATA:
-      return "AERIAL_ERROR_NO_DATA";
-    case AERIAL_ERROR_NOT_CONVERGED:
-      return "AERIAL_ERROR_NOT_CONVERGED";
-    case AERIAL_ERROR_UNSUPPORTED:
-      return "AERIAL_ERROR_UNSUPPORTED";
-    case AERIAL_ERROR_OUT_OF_MEMORY:
-      return "AERIAL_ERROR_OUT_OF_MEMORY";
-    case AERIAL_ERROR_INTERNAL:
-      return "AERIAL_ERROR_INTERNAL";
-  }
-  return "AERIAL_STATUS_UNKNOWN";
+const char* aerial_status_name(int32_t status) {
+  return enum_name(kStatusNames, std::size(kStatusNames), status);
+}
+
+aerial_status aerial_status_from_name(const char* name, int32_t* status) {
+  AERIAL_TRY
+  enum_from_name(kStatusNames, std::size(kStatusNames), name, status, "status");
+  AERIAL_CATCH
 }
 
 const char* aerial_last_error(void) { return last_error_c_str(); }
@@ -145,20 +171,53 @@ uint32_t aerial_abi_version(void) { return AERIAL_ABI_VERSION; }
 
 const char* aerial_version_string(void) { return AERIAL_VERSION_STRING; }
 
+uint32_t aerial_version_number(void) { return AERIAL_VERSION_NUMBER; }
+
+const char* aerial_pixel_format_name(int32_t format) {
+  return enum_name(kPixelFormatNames, std::size(kPixelFormatNames), format);
+}
+
+aerial_status aerial_pixel_format_from_name(const char* name, int32_t* format) {
+  AERIAL_TRY
+  enum_from_name(kPixelFormatNames, std::size(kPixelFormatNames), name, format, "format");
+  AERIAL_CATCH
+}
+
+const char* aerial_transfer_function_name(int32_t transfer) {
+  return enum_name(kTransferNames, std::size(kTransferNames), transfer);
+}
+
+aerial_status aerial_transfer_function_from_name(const char* name, int32_t* transfer) {
+  AERIAL_TRY
+  enum_from_name(kTransferNames, std::size(kTransferNames), name, transfer, "transfer");
+  AERIAL_CATCH
+}
+
+const char* aerial_exr_compression_name(int32_t compression) {
+  return enum_name(kExrCompressionNames, std::size(kExrCompressionNames), compression);
+}
+
+aerial_status aerial_exr_compression_from_name(const char* name, int32_t* compression) {
+  AERIAL_TRY
+  enum_from_name(kExrCompressionNames, std::size(kExrCompressionNames), name, compression,
+                 "compression");
+  AERIAL_CATCH
+}
+
 int32_t aerial_pixel_format_bytes(int32_t format) {
   switch (format) {
-    case AERIAL_PIXEL_RGB8:
-    case AERIAL_PIXEL_BGR8:
+    case AERIAL_PIXEL_FORMAT_RGB8:
+    case AERIAL_PIXEL_FORMAT_BGR8:
       return 3;
-    case AERIAL_PIXEL_RGBA8:
+    case AERIAL_PIXEL_FORMAT_RGBA8:
       return 4;
-    case AERIAL_PIXEL_RGB32F:
+    case AERIAL_PIXEL_FORMAT_RGB32F:
       return 12;
-    case AERIAL_PIXEL_RGBA32F:
+    case AERIAL_PIXEL_FORMAT_RGBA32F:
       return 16;
-    case AERIAL_PIXEL_R32F:
+    case AERIAL_PIXEL_FORMAT_R32F:
       return 4;
-    case AERIAL_PIXEL_R8:
+    case AERIAL_PIXEL_FORMAT_R8:
       return 1;
     default:
       return 0;

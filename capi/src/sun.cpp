@@ -67,7 +67,7 @@ aerial_status aerial_sun_position_compute(const aerial_sun_query* query,
   AERIAL_CATCH
 }
 
-aerial_status aerial_parse_utc(const char* text, double* unix_time_s) {
+aerial_status aerial_utc_parse(const char* text, double* unix_time_s) {
   AERIAL_TRY
   check_not_null(text, "text");
   check_not_null(unix_time_s, "unix_time_s");

@@ -243,7 +243,7 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     out.lut_rebuilt = true;
   }
   out.lut_turbidity = lut_t_;
-  out.atmosphere = Atmosphere{t_, options_.observer_height_m, options_.model};
+  out.atmosphere = atmosphere();
   out.sky_model = sky_model_;
   out.airlight_valid = have_airlight_;
   out.airlight_rgb = airlight_;

@@ -104,6 +104,12 @@ class TurbidityTracker {
 
   int frames() const { return frames_; }
   int estimates() const { return estimates_; }
+  // The atmosphere to render through, as the last update's: {filtered T, options.observer_height_m,
+  // options.model}. Meaningful once has_state() (after the first estimate).
+  bool has_state() const { return have_state_; }
+  Atmosphere atmosphere() const {
+    return Atmosphere{t_, options_.observer_height_m, options_.model};
+  }
 
  private:
   bool sky_changed(const ImageView& frame, const Projector& projector, const Direction& sun,

@@ -126,7 +126,8 @@ OwnedImage load_image(const std::string& path, std::int64_t max_pixels) {
   return make_view(MallocBytes::adopt(px.data, n), px.width, px.height, pf, Transfer::Srgb);
 }
 
-void save_image(const std::string& path, const ImageView& img) {
+void save_image(const std::string& path, const ImageView& img,
+                const ImageSaveOptions& /*options: the encoders' fixed settings, image_io.hpp*/) {
   const std::string e = extension(path);
   const int ch = channel_count(img.format);
   if (e == "exr") {

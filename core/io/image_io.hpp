@@ -15,7 +15,7 @@
 namespace aerial {
 
 // Pixels in one malloc'd block, so that the C ABI can hand them to its caller as they are (freed
-// with free() by aerial_image_free): a decoder writes into the buffer it returns, with no copy
+// with free() by aerial_image_destroy): a decoder writes into the buffer it returns, with no copy
 // between the decoder and the caller.
 class MallocBytes {
  public:
@@ -61,8 +61,19 @@ OwnedImage make_owned_image(int width, int height, PixelFormat format, Transfer 
 // allocated; image_limits.hpp).
 OwnedImage load_image(const std::string& path, std::int64_t max_pixels);
 inline OwnedImage load_image(const std::string& path) {
-  return load_image(path, max_image_pixels());
+  return load_image(path, kDefaultMaxImagePixels);
 }
-void save_image(const std::string& path, const ImageView& image);
+// The encoders' settings (aerial_image_save_options; the C ABI validates them). The encoders take
+// them as today's fixed settings: EXR ZIP, PNG level 1 and JPEG quality 95 (OpenCV's defaults),
+// EXR encoded on the calling thread.
+enum class ExrCompression { None, Rle, Zips, Zip, Piz };  // all lossless
+struct ImageSaveOptions {
+  ExrCompression exr_compression = ExrCompression::Zip;
+  int png_level = 1;
+  int jpeg_quality = 95;
+  int thread_count = 0;  // 0: all cores
+};
+void save_image(const std::string& path, const ImageView& image,
+                const ImageSaveOptions& options = {});
 
 }  // namespace aerial

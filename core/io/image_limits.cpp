@@ -1,6 +1,5 @@
 #include "core/io/image_limits.hpp"
 
-#include <atomic>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -9,8 +8,6 @@
 
 namespace aerial {
 namespace {
-
-std::atomic<std::int64_t> g_max_pixels{kDefaultMaxImagePixels};
 
 struct File {
   std::FILE* f;
@@ -33,17 +30,11 @@ std::int32_t le32(const unsigned char* p) {
 
 }  // namespace
 
-std::int64_t max_image_pixels() { return g_max_pixels.load(std::memory_order_relaxed); }
-
 std::int64_t checked_max_image_pixels(std::int64_t max_pixels, const char* name) {
   if (max_pixels < 0 || max_pixels > kMaxImagePixelsLimit)
     fail(ErrorKind::InvalidArgument, name, " = ", max_pixels,
          ": must be in [1, 2^32] (0 = the default ", kDefaultMaxImagePixels, ")");
   return max_pixels == 0 ? kDefaultMaxImagePixels : max_pixels;
-}
-
-void set_max_image_pixels(std::int64_t max_pixels) {
-  g_max_pixels.store(checked_max_image_pixels(max_pixels, "max_pixels"), std::memory_order_relaxed);
 }
 
 void check_image_pixels(const std::string& path, std::int64_t width, std::int64_t height,
@@ -52,8 +43,8 @@ void check_image_pixels(const std::string& path, std::int64_t width, std::int64_
   if (width > 0 && height > 0 && width * height > limit)
     fail(ErrorKind::InvalidArgument, "path '", path, "': the file declares ", width, "x", height,
          " = ", width * height, " pixels, more than the limit of ", limit,
-         " (max_image_pixels: the context's option, or aerial_set_max_image_pixels for the "
-         "loaders without a context)");
+         " (aerial_context_options.max_image_pixels; without a context the default ",
+         kDefaultMaxImagePixels, ")");
 }
 
 void check_png_jpeg_header_pixels(const std::string& path, std::int64_t limit) {

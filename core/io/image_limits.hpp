@@ -3,8 +3,8 @@
 // once with InvalidArgument instead of allocating gigabytes.
 //
 // The limit is a parameter of every loader: a context's (aerial_context_options.max_image_pixels,
-// used by aerial_context_image_load / aerial_context_video_open) or, for the loaders that take no
-// context, the process-wide one (aerial_set_max_image_pixels). Default 2^27 = 134,217,728 pixels: a
+// used by aerial_image_load / aerial_video_open), kDefaultMaxImagePixels without a context; there
+// is no process-wide setting. Default 2^27 = 134,217,728 pixels: a
 // 16384×8192 equirectangular frame fits; the decoded RGBA float image stays ≤ 2 GiB; a 20000×20000
 // (4·10^8) claim is refused.
 #pragma once
@@ -23,10 +23,6 @@ constexpr std::int64_t kMaxImagePixelsLimit = std::int64_t{1} << 32;
 // A limit as given by a caller: 0 means the default; otherwise it must be in [1, 2^32]
 // (InvalidArgument naming `name`). Returns the effective limit.
 std::int64_t checked_max_image_pixels(std::int64_t max_pixels, const char* name);
-
-// The process-wide limit of the loaders that take no context (thread-safe).
-std::int64_t max_image_pixels();
-void set_max_image_pixels(std::int64_t max_pixels);  // 0 restores the default
 
 // Throws InvalidArgument (naming the path, the declared size and the limit) when w×h exceeds it.
 void check_image_pixels(const std::string& path, std::int64_t width, std::int64_t height,

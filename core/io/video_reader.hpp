@@ -15,7 +15,7 @@ class VideoReader {
  public:
   // Io / Parse / NotFound (empty pattern). max_pixels bounds each image-sequence frame the way it
   // bounds load_image.
-  explicit VideoReader(const std::string& source, std::int64_t max_pixels = max_image_pixels());
+  explicit VideoReader(const std::string& source, std::int64_t max_pixels = kDefaultMaxImagePixels);
   ~VideoReader();
   VideoReader(const VideoReader&) = delete;
   VideoReader& operator=(const VideoReader&) = delete;

@@ -108,7 +108,7 @@ static int common_default(const char* flag, char* buf, size_t cap) {
   aerial_atmosphere_defaults(&atm);
   if (strcmp(flag, "--height-m") == 0) return snprintf(buf, cap, "%g", atm.observer_height_m) > 0;
   if (strcmp(flag, "--model") == 0)
-    return snprintf(buf, cap, "%s", aerial_scattering_model_name(atm.model)) > 0;
+    return snprintf(buf, cap, "%s", aerial_scattering_model_name(atm.scattering_model)) > 0;
   return 0;
 }
 
@@ -286,8 +286,32 @@ int cli_usage_error(const char* command, const char* fmt, ...) {
   return CLI_EXIT_USAGE;
 }
 
+static aerial_status borrow_or_destroy(aerial_status s, aerial_image** image,
+                                       aerial_image_view* view) {
+  if (s == AERIAL_OK) s = aerial_image_borrow(*image, view);
+  if (s != AERIAL_OK) {
+    aerial_image_destroy(*image);
+    *image = NULL;
+  }
+  return s;
+}
+
+aerial_status cli_image_load(const char* path, aerial_image** image, aerial_image_view* view) {
+  memset(view, 0, sizeof *view);
+  return borrow_or_destroy(aerial_image_load(NULL, path, image), image, view);
+}
+
+aerial_status cli_image_create(int32_t width, int32_t height, int32_t format, int32_t transfer,
+                               aerial_image** image, aerial_image_view* view) {
+  memset(view, 0, sizeof *view);
+  return borrow_or_destroy(aerial_image_create(width, height, format, transfer, image), image,
+                           view);
+}
+
 int cli_status_error(const char* command, aerial_status status) {
-  fprintf(stderr, "aerial %s: %s: %s\n", command, aerial_status_name(status), aerial_last_error());
+  const char* name = aerial_status_name(status);
+  fprintf(stderr, "aerial %s: %s: %s\n", command, name ? name : "unknown status",
+          aerial_last_error());
   switch (status) {
     case AERIAL_ERROR_INVALID_ARGUMENT:
     case AERIAL_ERROR_OUT_OF_DOMAIN:
@@ -398,7 +422,7 @@ int cli_parse_atmosphere(const char* command, int argc, char** argv, int with_tu
   if (!model && cli_has(argc, argv, "--model"))
     return cli_usage_error(command, "--model needs a value (morales2014, zhao or preetham1999)");
   if (model) {
-    aerial_status s = aerial_scattering_model_from_name(model, &atm->model);
+    aerial_status s = aerial_scattering_model_from_name(model, &atm->scattering_model);
     if (s != AERIAL_OK) return cli_status_error(command, s);
   }
   return 0;
@@ -425,14 +449,14 @@ int cli_parse_projection(const char* command, int argc, char** argv, int width, 
   p->width = width;
   p->height = height;
   if (name) {
-    aerial_status s = aerial_projection_from_name(name, &p->kind);
+    aerial_status s = aerial_projection_kind_from_name(name, &p->kind);
     if (s != AERIAL_OK) return cli_status_error(command, s);
   }
   if ((rc = cli_double(command, argc, argv, "--fov-deg", 0, &fov_deg))) return rc;
   if ((rc = cli_double(command, argc, argv, "--north-deg", 0, &north_deg))) return rc;
   p->fov_rad = fov_deg * 3.14159265358979323846 / 180.0;
   p->north_rad = north_deg * 3.14159265358979323846 / 180.0;
-  if (p->kind == AERIAL_PROJECTION_KANNALA_BRANDT) {
+  if (p->kind == AERIAL_PROJECTION_KIND_KANNALA_BRANDT) {
     aerial_status s;
     if (!calib) return cli_usage_error(command, "--projection kannala-brandt needs --calib FILE");
     s = aerial_projection_load_calibration(p, calib);

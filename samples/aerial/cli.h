@@ -103,6 +103,13 @@ int cli_usage_error(const char* command, const char* fmt, ...);
 /* Print "aerial CMD: STATUS_NAME: aerial_last_error()" and map the status to an exit code. */
 int cli_status_error(const char* command, aerial_status status);
 
+/* Images: a new owned image (*image; NULL on failure) and a view of its pixels (*view, zeroed on
+ * failure). Release with aerial_image_destroy(*image). cli_image_load uses the default pixel
+ * limit (no context). */
+aerial_status cli_image_load(const char* path, aerial_image** image, aerial_image_view* view);
+aerial_status cli_image_create(int32_t width, int32_t height, int32_t format, int32_t transfer,
+                               aerial_image** image, aerial_image_view* view);
+
 /* Common option groups. Each returns 0 or an exit code after printing the error. */
 /* Defaults, then --turbidity (only when with_turbidity: a command whose table has it), --height-m,
  * --model. */

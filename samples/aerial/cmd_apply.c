@@ -97,23 +97,25 @@ static double now_s(void) {
 
 /* First channel of a loaded image as a new R32F (depth) or R8 (mask) image. */
 static aerial_status first_channel(const aerial_image_view* in, int32_t format,
-                                   aerial_image_view* out) {
+                                   aerial_image** out_image, aerial_image_view* out) {
   int x, y, bpp = aerial_pixel_format_bytes(in->format);
   aerial_status s;
-  if (format == AERIAL_PIXEL_R32F && in->format == AERIAL_PIXEL_R32F) {
+  if (format == AERIAL_PIXEL_FORMAT_R32F && in->format == AERIAL_PIXEL_FORMAT_R32F) {
     *out = *in;
     return AERIAL_OK;
   }
-  s = aerial_image_allocate(in->width, in->height, format, AERIAL_TRANSFER_LINEAR, out);
+  s = cli_image_create(in->width, in->height, format, AERIAL_TRANSFER_FUNCTION_LINEAR, out_image,
+                       out);
   if (s != AERIAL_OK) return s;
   for (y = 0; y < in->height; ++y) {
     const unsigned char* row = (const unsigned char*)in->data + in->stride_bytes * y;
     unsigned char* orow = (unsigned char*)out->data + out->stride_bytes * y;
     for (x = 0; x < in->width; ++x) {
       const unsigned char* px = row + (size_t)x * (size_t)bpp;
-      int is_float = in->format == AERIAL_PIXEL_RGB32F || in->format == AERIAL_PIXEL_RGBA32F ||
-                     in->format == AERIAL_PIXEL_R32F;
-      if (format == AERIAL_PIXEL_R32F) {
+      int is_float = in->format == AERIAL_PIXEL_FORMAT_RGB32F ||
+                     in->format == AERIAL_PIXEL_FORMAT_RGBA32F ||
+                     in->format == AERIAL_PIXEL_FORMAT_R32F;
+      if (format == AERIAL_PIXEL_FORMAT_R32F) {
         float v = 0.0f;
         if (is_float)
           memcpy(&v, px, sizeof v);
@@ -125,7 +127,7 @@ static aerial_status first_channel(const aerial_image_view* in, int32_t format,
         if (is_float)
           memcpy(&v, px, sizeof v);
         else
-          v = (float)px[in->format == AERIAL_PIXEL_BGR8 ? 2 : 0];
+          v = (float)px[in->format == AERIAL_PIXEL_FORMAT_BGR8 ? 2 : 0];
         orow[x] = v != 0.0f ? 255 : 0;
       }
     }
@@ -150,9 +152,11 @@ static int run(enum render_kind kind, int argc, char** argv) {
   aerial_context* ctx = NULL;
   aerial_context_options copt;
   aerial_image_view img, depth_file, depth, mask_file, mask, out;
+  aerial_image *img_image = NULL, *depth_file_image = NULL, *depth_image = NULL;
+  aerial_image *mask_file_image = NULL, *mask_image = NULL, *out_image = NULL;
   const char *path, *depth_path, *mask_path, *out_path, *sky_path;
   const cli_command* spec = &k_render[kind];
-  int rc = 0, threads, owns_depth = 0;
+  int rc = 0, threads;
   double t0, seconds, floor;
   aerial_status s;
 
@@ -205,49 +209,54 @@ static int run(enum render_kind kind, int argc, char** argv) {
   if ((s = aerial_context_create(&copt, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((rc = cli_apply_camera(cmd, argc, argv, ctx))) goto done;
 
-  if ((s = aerial_image_load(path, &img)) != AERIAL_OK) goto status_error;
-  if ((s = aerial_image_load(depth_path, &depth_file)) != AERIAL_OK) goto status_error;
-  if (depth_file.format != AERIAL_PIXEL_R32F && depth_file.format != AERIAL_PIXEL_RGB32F &&
-      depth_file.format != AERIAL_PIXEL_RGBA32F) {
+  if ((s = cli_image_load(path, &img_image, &img)) != AERIAL_OK) goto status_error;
+  if ((s = cli_image_load(depth_path, &depth_file_image, &depth_file)) != AERIAL_OK)
+    goto status_error;
+  if (depth_file.format != AERIAL_PIXEL_FORMAT_R32F &&
+      depth_file.format != AERIAL_PIXEL_FORMAT_RGB32F &&
+      depth_file.format != AERIAL_PIXEL_FORMAT_RGBA32F) {
     rc = cli_usage_error(cmd, "--depth %s: expected a float EXR depth map in metres", depth_path);
     goto done;
   }
-  if ((s = first_channel(&depth_file, AERIAL_PIXEL_R32F, &depth)) != AERIAL_OK) goto status_error;
-  owns_depth = depth.data != depth_file.data;
+  if ((s = first_channel(&depth_file, AERIAL_PIXEL_FORMAT_R32F, &depth_image, &depth)) != AERIAL_OK)
+    goto status_error;
   if (mask_path) {
-    if ((s = aerial_image_load(mask_path, &mask_file)) != AERIAL_OK) goto status_error;
-    if ((s = first_channel(&mask_file, AERIAL_PIXEL_R8, &mask)) != AERIAL_OK) goto status_error;
+    if ((s = cli_image_load(mask_path, &mask_file_image, &mask_file)) != AERIAL_OK)
+      goto status_error;
+    if ((s = first_channel(&mask_file, AERIAL_PIXEL_FORMAT_R8, &mask_image, &mask)) != AERIAL_OK)
+      goto status_error;
     opt.mask = &mask;
   }
   if (sky_path) {
     aerial_image_view sky;
+    aerial_image* sky_image = NULL;
     aerial_projection proj;
     double band_deg = cli_default_number("--sky-band-deg");
     memset(&sky, 0, sizeof sky);
     if ((rc = cli_double(cmd, argc, argv, "--sky-band-deg", 0, &band_deg))) goto done;
-    if ((s = aerial_image_load(sky_path, &sky)) != AERIAL_OK) goto status_error;
+    if ((s = cli_image_load(sky_path, &sky_image, &sky)) != AERIAL_OK) goto status_error;
     if ((rc = cli_parse_projection(cmd, argc, argv, sky.width, sky.height, &proj))) {
-      aerial_image_free(&sky);
+      aerial_image_destroy(sky_image);
       goto done;
     }
     s = aerial_airlight_estimate(&sky, &proj, band_deg * PI / 180.0, 95.0, opt.airlight_rgb);
-    aerial_image_free(&sky);
+    aerial_image_destroy(sky_image);
     if (s != AERIAL_OK) goto status_error;
   }
 
-  if ((s = aerial_image_allocate(img.width, img.height, img.format, img.transfer, &out)) !=
+  if ((s = cli_image_create(img.width, img.height, img.format, img.transfer, &out_image, &out)) !=
       AERIAL_OK)
     goto status_error;
   t0 = now_s();
   if (kind == RENDER_APPLY)
-    s = aerial_apply(ctx, &atm, &img, &depth, &out, &opt, &rep);
+    s = aerial_render_apply(ctx, &atm, &img, &depth, &out, &opt, &rep);
   else if (kind == RENDER_REMOVE)
-    s = aerial_remove(ctx, &atm, &img, &depth, &out, &opt, &rep);
+    s = aerial_render_remove(ctx, &atm, &img, &depth, &out, &opt, &rep);
   else
-    s = aerial_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
+    s = aerial_render_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
   seconds = now_s() - t0;
   if (s != AERIAL_OK) goto status_error;
-  if ((s = aerial_image_save(out_path, &out)) != AERIAL_OK) goto status_error;
+  if ((s = aerial_image_save(out_path, &out, NULL)) != AERIAL_OK) goto status_error;
 
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
@@ -257,7 +266,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
     json_int(&j, "pixels_skipped", (long long)rep.pixels_skipped);
     json_number(&j, "seconds", seconds);
     json_number(&j, "skip_distance_m", rep.skip_distance_m);
-    if (kind != RENDER_APPLY) json_int(&j, "pixels_below_floor", rep.pixels_below_floor);
+    if (kind != RENDER_APPLY) json_int(&j, "pixels_below_floor", (long long)rep.pixels_below_floor);
     json_numbers(&j, "airlight_rgb", opt.airlight_rgb, 3);
     json_end_object(&j);
     json_finish(&j);
@@ -268,20 +277,20 @@ static int run(enum render_kind kind, int argc, char** argv) {
         cmd, out_path, img.width, img.height, (long long)rep.pixels_processed,
         (long long)rep.pixels_skipped, rep.skip_distance_m, seconds);
     if (kind != RENDER_APPLY && rep.pixels_below_floor > 0)
-      printf("%s: %d pixels were beyond the Γ floor %g and clamped\n", cmd, rep.pixels_below_floor,
-             opt.remove_gamma_floor);
+      printf("%s: %lld pixels were beyond the Γ floor %g and clamped\n", cmd,
+             (long long)rep.pixels_below_floor, opt.remove_gamma_floor);
   }
   goto done;
 
 status_error:
   rc = cli_status_error(cmd, s);
 done:
-  aerial_image_free(&img);
-  if (owns_depth) aerial_image_free(&depth);
-  aerial_image_free(&depth_file);
-  aerial_image_free(&mask);
-  aerial_image_free(&mask_file);
-  aerial_image_free(&out);
+  aerial_image_destroy(img_image);
+  aerial_image_destroy(depth_image); /* NULL when depth is depth_file's view */
+  aerial_image_destroy(depth_file_image);
+  aerial_image_destroy(mask_image);
+  aerial_image_destroy(mask_file_image);
+  aerial_image_destroy(out_image);
   aerial_context_destroy(ctx);
   return rc;
 }

@@ -54,9 +54,9 @@ int cmd_attenuation(int argc, char** argv) {
   if ((rc = cli_double_list(cmd, "--distance-m", list, distances, 4096, &n))) return rc;
   if ((s = aerial_context_create(NULL, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((rc = cli_apply_camera(cmd, argc, argv, ctx))) goto done;
-  s = aerial_attenuation(ctx, &atm, elevation_deg * 3.14159265358979323846 / 180.0, distances, n,
-                         gamma);
-  if (s == AERIAL_OK) s = aerial_scattering_coefficients(&atm, 550.0, &beta_r, &beta_m);
+  s = aerial_attenuation_compute(ctx, &atm, elevation_deg * 3.14159265358979323846 / 180.0,
+                                 distances, n, gamma);
+  if (s == AERIAL_OK) s = aerial_atmosphere_scattering_coefficients(&atm, 550.0, &beta_r, &beta_m);
   if (s == AERIAL_OK) s = aerial_visibility_from_turbidity(&atm, &vis);
   if (s == AERIAL_OK) s = aerial_context_camera_name(ctx, camera, (int32_t)sizeof camera);
   if (s != AERIAL_OK) {
@@ -66,7 +66,7 @@ int cmd_attenuation(int argc, char** argv) {
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
     json_begin_object(&j, NULL);
-    json_string(&j, "model", aerial_scattering_model_name(atm.model));
+    json_string(&j, "model", aerial_scattering_model_name(atm.scattering_model));
     json_number(&j, "turbidity", atm.turbidity);
     json_number(&j, "height_m", atm.observer_height_m);
     json_string(&j, "camera", camera);
@@ -81,8 +81,8 @@ int cmd_attenuation(int argc, char** argv) {
     json_finish(&j);
   } else {
     printf("model %s, T = %g, h0 = %g m, camera %s, visibility %.3f km\n",
-           aerial_scattering_model_name(atm.model), atm.turbidity, atm.observer_height_m, camera,
-           vis / 1000.0);
+           aerial_scattering_model_name(atm.scattering_model), atm.turbidity, atm.observer_height_m,
+           camera, vis / 1000.0);
     printf("%14s %10s %10s %10s\n", "distance_m", "gamma_r", "gamma_g", "gamma_b");
     for (i = 0; i < n; ++i)
       printf("%14.1f %10.6f %10.6f %10.6f\n", distances[i], gamma[3 * i], gamma[3 * i + 1],
@@ -115,7 +115,8 @@ int cmd_visibility(int argc, char** argv) {
   }
   if ((s = aerial_visibility_from_turbidity(&atm, &vis_m)) != AERIAL_OK)
     return cli_status_error(cmd, s);
-  if ((s = aerial_weather_class_of(&atm, &wc)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((s = aerial_atmosphere_weather_class(&atm, &wc)) != AERIAL_OK)
+    return cli_status_error(cmd, s);
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
     json_begin_object(&j, NULL);
@@ -132,7 +133,7 @@ int cmd_visibility(int argc, char** argv) {
 }
 
 int cmd_cameras(int argc, char** argv) {
-  int32_t n = 0, i;
+  int64_t n = 0, i;
   aerial_status s;
   int json, rc;
   cli_json j = {0, {0}};
@@ -146,7 +147,7 @@ int cmd_cameras(int argc, char** argv) {
   for (i = 0; i < n; ++i) {
     aerial_camera_info info;
     info.struct_size = (uint32_t)sizeof info;
-    if ((s = aerial_camera_get_info(i, &info)) != AERIAL_OK) return cli_status_error("cameras", s);
+    if ((s = aerial_camera_describe(i, &info)) != AERIAL_OK) return cli_status_error("cameras", s);
     if (json) {
       double range[2];
       range[0] = info.wavelength_min_nm;

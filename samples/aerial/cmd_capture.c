@@ -65,7 +65,7 @@ int cmd_capture(int argc, char** argv) {
   const char* cmd = "capture";
   const char* pattern;
   int index, count, timeout_ms, rc, k;
-  int32_t n = 0;
+  int64_t n = 0;
   char id[256], path[4096];
   aerial_status s;
   cli_json j = {0, {0}};
@@ -103,7 +103,8 @@ int cmd_capture(int argc, char** argv) {
     return CLI_EXIT_FAILURE;
   }
   if (index < 0 || index >= n)
-    return cli_usage_error(cmd, "--camera %d: %d camera(s) available (0..%d)", index, n, n - 1);
+    return cli_usage_error(cmd, "--camera %d: %lld camera(s) available (0..%lld)", index,
+                           (long long)n, (long long)n - 1);
   if ((s = aerial_capture_camera_id(index, id, (int32_t)sizeof id)) != AERIAL_OK)
     return cli_status_error(cmd, s);
   if (cli_has(argc, argv, "--json")) {
@@ -112,16 +113,16 @@ int cmd_capture(int argc, char** argv) {
     json_begin_array(&j, "frames");
   }
   for (k = 0; k < count; ++k) {
+    aerial_image* frame = NULL;
     aerial_image_view img;
     if (frame_path(path, sizeof path, pattern, k) != 0) { /* a longer frame number */
       fprintf(stderr, "aerial capture: -o: the path for frame %d is too long\n", k);
       return CLI_EXIT_USAGE;
     }
-    s = aerial_capture_frame(index, timeout_ms, &img);
-    if (s == AERIAL_OK) {
-      s = aerial_image_save(path, &img);
-      aerial_image_free(&img);
-    }
+    s = aerial_capture_frame(index, timeout_ms, &frame);
+    if (s == AERIAL_OK) s = aerial_image_borrow(frame, &img);
+    if (s == AERIAL_OK) s = aerial_image_save(path, &img, NULL);
+    aerial_image_destroy(frame);
     if (s != AERIAL_OK) {
       cli_status_error(cmd, s);
       return CLI_EXIT_FAILURE;

@@ -154,12 +154,14 @@ static int write_curves(const char* cmd, aerial_context* ctx, double estimated, 
   const int W = 960, H = 540, left = 80, right = 250, top = 50, bottom = 70, scale = 2;
   const int pw = W - left - right, ph = H - top - bottom;
   const double max_km = 30.0;
+  aerial_image* owner = NULL;
   aerial_image_view img;
   aerial_atmosphere atm;
   double dist[301], gam[3 * 301];
   char label[64];
   int i, k, x, y;
-  aerial_status s = aerial_image_allocate(W, H, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &img);
+  aerial_status s =
+      cli_image_create(W, H, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB, &owner, &img);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   memset(img.data, 255, (size_t)img.stride_bytes * H);
   /* grid, axes, ticks and their numbers: every 5 km, every 0.1 of Γ (numbers every 0.2) */
@@ -195,9 +197,9 @@ static int write_curves(const char* cmd, aerial_context* ctx, double estimated, 
     int legend_y = top + 20 + 30 * k, lx = left + pw + 20;
     rgb8 c = k < 5 ? colours[k] : est_colour;
     atm.turbidity = k < 5 ? turbidities[k] : estimated;
-    s = aerial_attenuation(ctx, &atm, 0.0, dist, 301, gam);
+    s = aerial_attenuation_compute(ctx, &atm, 0.0, dist, 301, gam);
     if (s != AERIAL_OK) {
-      aerial_image_free(&img);
+      aerial_image_destroy(owner);
       return cli_status_error(cmd, s);
     }
     for (i = 1; i <= 300; ++i) {
@@ -227,8 +229,8 @@ static int write_curves(const char* cmd, aerial_context* ctx, double estimated, 
   plot_line_w(&img, left + pw + 10, top + 36 + 30 * 5, W - 8, top + 36 + 30 * 5, black, 1, 0);
   plot_line_w(&img, left + pw + 10, top + 4, left + pw + 10, top + 36 + 30 * 5, black, 1, 0);
   plot_line_w(&img, W - 8, top + 4, W - 8, top + 36 + 30 * 5, black, 1, 0);
-  s = aerial_image_save(path, &img);
-  aerial_image_free(&img);
+  s = aerial_image_save(path, &img, NULL);
+  aerial_image_destroy(owner);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   printf(
       "  %s: Γ_g(s), 0–%.0f km, T = 1 (black), 2 (blue), 4 (green), 8 (orange), 16 (red), "
@@ -256,7 +258,7 @@ static int write_lut(const char* cmd, aerial_context* ctx, int32_t layout, doubl
   free(texels);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   printf("  %s: %s LUT %dx%d, 0–%.0f km\n", path, aerial_lut_layout_name(layout), desc.width,
-         layout == AERIAL_LUT_DISTANCE ? 1 : desc.height, desc.max_distance_m / 1000.0);
+         layout == AERIAL_LUT_LAYOUT_DISTANCE ? 1 : desc.height, desc.max_distance_m / 1000.0);
   return 0;
 }
 
@@ -303,8 +305,9 @@ static void sample_panorama(const aerial_image_view* pano, double azimuth_deg, d
  * (depth = D·(0.6 + 0.4·e^{(e − e_top)/6°}) for a ray at elevation e under a skyline at e_top),
  * so the depth is a continuous function of the pixel within each ridge and jumps only where a
  * nearer ridge hides a farther one. view_azimuth gets each pixel's azimuth (radians). */
-static int make_scene(const char* cmd, double turbidity, aerial_image_view* img,
-                      aerial_image_view* depth, aerial_image_view* view_azimuth) {
+static int make_scene(const char* cmd, double turbidity, aerial_image* images[3],
+                      aerial_image_view* img, aerial_image_view* depth,
+                      aerial_image_view* view_azimuth) {
   static const double ridge_m[] = {60000, 30000, 15000, 7000, 3000, 1200, 500};
   /* skyline elevation (degrees) of ridge k: level + amplitude·(two smooth waves) */
   static const double level_deg[] = {1.2, 0.3, -0.9, -2.4, -4.3, -6.8, -9.8};
@@ -316,18 +319,23 @@ static int make_scene(const char* cmd, double turbidity, aerial_image_view* img,
   scene_camera cam = {W, H, W / HFOV_DEG, 0.42 * H};
   aerial_sky_render_desc desc;
   aerial_projection proj;
+  aerial_image* pano_image = NULL;
   aerial_image_view pano = {0};
   int x, y, k;
-  aerial_status s = aerial_image_allocate(W, H, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR, img);
+  aerial_status s = cli_image_create(W, H, AERIAL_PIXEL_FORMAT_RGB32F,
+                                     AERIAL_TRANSFER_FUNCTION_LINEAR, &images[0], img);
   if (s == AERIAL_OK)
-    s = aerial_image_allocate(W, H, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, depth);
+    s = cli_image_create(W, H, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR,
+                         &images[1], depth);
   if (s == AERIAL_OK)
-    s = aerial_image_allocate(W, H, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, view_azimuth);
+    s = cli_image_create(W, H, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR,
+                         &images[2], view_azimuth);
   if (s == AERIAL_OK)
-    s = aerial_image_allocate(PW, PH, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR, &pano);
+    s = cli_image_create(PW, PH, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR,
+                         &pano_image, &pano);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   aerial_projection_defaults(&proj);
-  proj.kind = AERIAL_PROJECTION_EQUIRECTANGULAR;
+  proj.kind = AERIAL_PROJECTION_KIND_EQUIRECTANGULAR;
   proj.width = PW;
   proj.height = PH;
   aerial_sky_render_desc_defaults(&desc);
@@ -337,7 +345,7 @@ static int make_scene(const char* cmd, double turbidity, aerial_image_view* img,
   desc.projection = &proj;
   s = aerial_sky_render(&desc, &pano, NULL);
   if (s != AERIAL_OK) {
-    aerial_image_free(&pano);
+    aerial_image_destroy(pano_image);
     return cli_status_error(cmd, s);
   }
   for (y = 0; y < H; ++y) {
@@ -375,13 +383,14 @@ static int make_scene(const char* cmd, double turbidity, aerial_image_view* img,
       }
     }
   }
-  aerial_image_free(&pano);
+  aerial_image_destroy(pano_image);
   return 0;
 }
 
 static int haze_scene(const char* cmd, aerial_context* ctx, double turbidity, const float* ring,
                       const aerial_image_view* scene, const aerial_image_view* depth,
                       const aerial_image_view* view_azimuth, const char* path) {
+  aerial_image* out_image = NULL;
   aerial_image_view out;
   aerial_atmosphere atm;
   aerial_render_options opt;
@@ -394,12 +403,12 @@ static int haze_scene(const char* cmd, aerial_context* ctx, double turbidity, co
   opt.airlight_ring_count = RING_SECTORS;
   opt.view_azimuth = view_azimuth;
   aerial_render_report_defaults(&report);
-  if ((s = aerial_image_allocate(scene->width, scene->height, scene->format, scene->transfer,
-                                 &out)) != AERIAL_OK)
+  if ((s = cli_image_create(scene->width, scene->height, scene->format, scene->transfer, &out_image,
+                            &out)) != AERIAL_OK)
     return cli_status_error(cmd, s);
-  s = aerial_apply(ctx, &atm, scene, depth, &out, &opt, &report);
-  if (s == AERIAL_OK) s = aerial_image_save(path, &out);
-  aerial_image_free(&out);
+  s = aerial_render_apply(ctx, &atm, scene, depth, &out, &opt, &report);
+  if (s == AERIAL_OK) s = aerial_image_save(path, &out, NULL);
+  aerial_image_destroy(out_image);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   printf(
       "  %s: Eq. 16 at T = %.3f, airlight of the ring at each pixel's azimuth; %lld pixels hazed, "
@@ -422,6 +431,7 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
                             float ring[3 * RING_SECTORS]) {
   aerial_sky_render_desc desc;
   aerial_projection proj;
+  aerial_image* sky_image = NULL;
   aerial_image_view sky;
   aerial_estimate_options opt;
   aerial_estimate_result res;
@@ -435,14 +445,14 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
   desc.sun.zenith_rad = SUN_ZENITH_DEG * k_deg;
   desc.sun.azimuth_rad = SUN_AZIMUTH_DEG * k_deg;
   desc.projection = &proj;
-  if ((s = aerial_image_allocate(512, 512, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &sky)) !=
-      AERIAL_OK)
+  if ((s = cli_image_create(512, 512, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB,
+                            &sky_image, &sky)) != AERIAL_OK)
     return cli_status_error(cmd, s);
   s = aerial_sky_render(&desc, &sky, &lmax);
   snprintf(path, sizeof path, "%s/sky.png", dir);
-  if (s == AERIAL_OK) s = aerial_image_save(path, &sky);
+  if (s == AERIAL_OK) s = aerial_image_save(path, &sky, NULL);
   if (s != AERIAL_OK) {
-    aerial_image_free(&sky);
+    aerial_image_destroy(sky_image);
     return cli_status_error(cmd, s);
   }
   printf(
@@ -451,20 +461,20 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
       path, truth, SUN_ZENITH_DEG, SUN_AZIMUTH_DEG);
   aerial_estimate_options_defaults(&opt);
   aerial_estimate_result_defaults(&res);
-  s = aerial_estimate_turbidity(&sky, &proj, desc.sun, &opt, &res);
+  s = aerial_turbidity_estimate(&sky, &proj, desc.sun, &opt, &res);
   if (s == AERIAL_OK)
     s = aerial_airlight_ring_estimate(&sky, &proj, AIRLIGHT_BAND_DEG * k_deg, AIRLIGHT_PERCENTILE,
                                       RING_SECTORS, ring);
   if (s == AERIAL_OK)
     s = aerial_airlight_estimate(&sky, &proj, AIRLIGHT_BAND_DEG * k_deg, AIRLIGHT_PERCENTILE,
                                  band_all);
-  aerial_image_free(&sky);
+  aerial_image_destroy(sky_image);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   printf(
-      "  estimated turbidity %.4f ± %.4f (truth %.2f, error %+.2f %%) from %d samples, %d "
+      "  estimated turbidity %.4f ± %.4f (truth %.2f, error %+.2f %%) from %lld samples, %lld "
       "iterations%s\n",
       res.turbidity, res.turbidity_sigma, truth, 100.0 * (res.turbidity - truth) / truth,
-      res.samples_used, res.iterations, res.robust_used ? ", RANSAC" : "");
+      (long long)res.samples_used, (long long)res.iterations, res.robust_used ? ", RANSAC" : "");
   *estimate = res.turbidity;
   ring_at(ring, VIEW_AZIMUTH_DEG, view);
   ring_at(ring, SUN_AZIMUTH_DEG, sunward);
@@ -500,6 +510,7 @@ int cmd_demo(int argc, char** argv) {
   double estimated = 0;
   float ring[3 * RING_SECTORS];
   aerial_image_view scene = {0}, depth = {0}, view_azimuth = {0};
+  aerial_image* images[3] = {NULL, NULL, NULL}; /* scene, depth, view_azimuth */
   if ((rc = cli_begin(&k_demo, argc, argv)) != CLI_CONTINUE) return rc;
   dir = cli_flag(argc, argv, "-o");
   if (!dir) dir = cli_find_flag(&k_demo, "-o")->def;
@@ -510,17 +521,17 @@ int cmd_demo(int argc, char** argv) {
   snprintf(path, sizeof path, "%s/attenuation_curves.png", dir);
   if ((rc = write_curves(cmd, ctx, estimated, path))) goto done;
   snprintf(path, sizeof path, "%s/lut_distance.exr", dir);
-  if ((rc = write_lut(cmd, ctx, AERIAL_LUT_DISTANCE, estimated, path))) goto done;
+  if ((rc = write_lut(cmd, ctx, AERIAL_LUT_LAYOUT_DISTANCE, estimated, path))) goto done;
   snprintf(path, sizeof path, "%s/lut_distance_turbidity.exr", dir);
-  if ((rc = write_lut(cmd, ctx, AERIAL_LUT_DISTANCE_TURBIDITY, estimated, path))) goto done;
-  if ((rc = make_scene(cmd, truth_turbidity, &scene, &depth, &view_azimuth))) goto done;
+  if ((rc = write_lut(cmd, ctx, AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY, estimated, path))) goto done;
+  if ((rc = make_scene(cmd, truth_turbidity, images, &scene, &depth, &view_azimuth))) goto done;
   snprintf(path, sizeof path, "%s/scene_before.png", dir);
-  if ((s = aerial_image_save(path, &scene)) != AERIAL_OK) {
+  if ((s = aerial_image_save(path, &scene, NULL)) != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
     goto done;
   }
   snprintf(path, sizeof path, "%s/depth.exr", dir);
-  if ((s = aerial_image_save(path, &depth)) != AERIAL_OK) {
+  if ((s = aerial_image_save(path, &depth, NULL)) != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
     goto done;
   }
@@ -533,9 +544,9 @@ int cmd_demo(int argc, char** argv) {
   snprintf(path, sizeof path, "%s/scene_hazy.png", dir);
   if ((rc = haze_scene(cmd, ctx, 10.0, ring, &scene, &depth, &view_azimuth, path))) goto done;
 done:
-  aerial_image_free(&scene);
-  aerial_image_free(&depth);
-  aerial_image_free(&view_azimuth);
+  aerial_image_destroy(images[0]);
+  aerial_image_destroy(images[1]);
+  aerial_image_destroy(images[2]);
   aerial_context_destroy(ctx);
   return rc;
 }

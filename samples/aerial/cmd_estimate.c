@@ -57,7 +57,9 @@ const cli_flag_spec est_image_flags[] = {
     CLI_FLAGS_END};
 
 static const char* robust_name(int32_t mode) {
-  return mode == AERIAL_ROBUST_OFF ? "off" : mode == AERIAL_ROBUST_RANSAC ? "ransac" : "auto";
+  return mode == AERIAL_ROBUST_MODE_OFF      ? "off"
+         : mode == AERIAL_ROBUST_MODE_RANSAC ? "ransac"
+                                             : "auto";
 }
 
 int est_defaults(const char* flag, char* buf, size_t cap) {
@@ -114,11 +116,11 @@ int est_parse_options(const char* cmd, int argc, char** argv, int image, aerial_
   }
   if (robust) {
     if (strcmp(robust, "auto") == 0)
-      o->robust_mode = AERIAL_ROBUST_AUTO;
+      o->robust_mode = AERIAL_ROBUST_MODE_AUTO;
     else if (strcmp(robust, "off") == 0)
-      o->robust_mode = AERIAL_ROBUST_OFF;
+      o->robust_mode = AERIAL_ROBUST_MODE_OFF;
     else if (strcmp(robust, "ransac") == 0)
-      o->robust_mode = AERIAL_ROBUST_RANSAC;
+      o->robust_mode = AERIAL_ROBUST_MODE_RANSAC;
     else
       return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
   } else if (cli_has(argc, argv, "--robust")) {
@@ -196,10 +198,11 @@ int est_warnings(const aerial_estimate_result* r, const aerial_estimate_options*
              "(--poor-fit-residual-rms); the sky does not match the %s model with this sun",
              r->residual_rms, o->poor_fit_residual_rms, cli_sky_model_title(r->sky_model));
   if (r->flags & AERIAL_ESTIMATE_FEW_INLIERS) {
-    const int fitted = r->samples_used - r->circumsolar_excluded;
+    const long long fitted = (long long)(r->samples_used - r->circumsolar_excluded);
     snprintf(w[n++], EST_WARNING_CHARS,
-             "few inliers: %d of %d fitted samples (%.0f%%) < %.0f%% (--poor-fit-inlier-fraction)",
-             r->inliers, fitted, fitted > 0 ? 100.0 * r->inliers / fitted : 0.0,
+             "few inliers: %lld of %lld fitted samples (%.0f%%) < %.0f%% "
+             "(--poor-fit-inlier-fraction)",
+             (long long)r->inliers, fitted, fitted > 0 ? 100.0 * (double)r->inliers / fitted : 0.0,
              100.0 * o->poor_fit_inlier_fraction);
   }
   if (r->flags & AERIAL_ESTIMATE_AT_BOUND) {
@@ -369,12 +372,14 @@ void est_print(int json, const aerial_estimate_result* r, int runs, double secon
       else
         printf(" (σ %.4f)", r[0].attenuation_turbidity_sigma);
     }
-    printf(", %d samples, %d inliers, %s%s, sun zenith %.2f° azimuth %.2f°, %.1f µs/run\n",
-           r[0].samples_used, r[0].inliers, est_termination_name(r[0].termination),
-           r[0].robust_used ? ", RANSAC" : "", r[0].sun.zenith_rad * 180.0 / EST_PI,
-           r[0].sun.azimuth_rad * 180.0 / EST_PI, 1e6 * seconds_total / runs);
-    printf("residual RMS %.4f (log luminance), %d samples within %.1f° of the sun not fitted\n",
-           r[0].residual_rms, r[0].circumsolar_excluded, o->circumsolar_rad * 180.0 / EST_PI);
+    printf(", %lld samples, %lld inliers, %s%s, sun zenith %.2f° azimuth %.2f°, %.1f µs/run\n",
+           (long long)r[0].samples_used, (long long)r[0].inliers,
+           est_termination_name(r[0].termination), r[0].robust_used ? ", RANSAC" : "",
+           r[0].sun.zenith_rad * 180.0 / EST_PI, r[0].sun.azimuth_rad * 180.0 / EST_PI,
+           1e6 * seconds_total / runs);
+    printf("residual RMS %.4f (log luminance), %lld samples within %.1f° of the sun not fitted\n",
+           r[0].residual_rms, (long long)r[0].circumsolar_excluded,
+           o->circumsolar_rad * 180.0 / EST_PI);
     if (with_airlight && (r[0].flags & AERIAL_ESTIMATE_AIRLIGHT_SET))
       printf("airlight (linear RGB) %.4f %.4f %.4f\n", r[0].airlight_rgb[0], r[0].airlight_rgb[1],
              r[0].airlight_rgb[2]);
@@ -385,19 +390,20 @@ void est_print(int json, const aerial_estimate_result* r, int runs, double secon
 /* Mask image (any 8-bit format) → R8, non-zero first channel = sky. */
 static int load_mask(const char* cmd, const char* path, int w, int h, aerial_image_view* out,
                      unsigned char** buffer) {
+  aerial_image* owner = NULL;
   aerial_image_view m;
-  aerial_status s = aerial_image_load(path, &m);
+  aerial_status s = cli_image_load(path, &owner, &m);
   int x, y, bpp;
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   if (m.width != w || m.height != h) {
-    aerial_image_free(&m);
+    aerial_image_destroy(owner);
     return cli_usage_error(cmd, "--mask %s: %dx%d, expected the frame's size %dx%d", path, m.width,
                            m.height, w, h);
   }
   bpp = aerial_pixel_format_bytes(m.format);
   *buffer = (unsigned char*)malloc((size_t)w * h);
   if (!*buffer) {
-    aerial_image_free(&m);
+    aerial_image_destroy(owner);
     fprintf(stderr, "aerial %s: out of memory\n", cmd);
     return CLI_EXIT_FAILURE;
   }
@@ -406,21 +412,21 @@ static int load_mask(const char* cmd, const char* path, int w, int h, aerial_ima
     for (x = 0; x < w; ++x) {
       const unsigned char* px = row + (size_t)x * bpp;
       int on;
-      if (m.format == AERIAL_PIXEL_RGB32F || m.format == AERIAL_PIXEL_RGBA32F ||
-          m.format == AERIAL_PIXEL_R32F)
+      if (m.format == AERIAL_PIXEL_FORMAT_RGB32F || m.format == AERIAL_PIXEL_FORMAT_RGBA32F ||
+          m.format == AERIAL_PIXEL_FORMAT_R32F)
         on = *(const float*)px > 0.0f;
       else
         on = px[0] != 0;
       (*buffer)[(size_t)y * w + x] = on ? 255 : 0;
     }
   }
-  aerial_image_free(&m);
+  aerial_image_destroy(owner);
   out->data = *buffer;
   out->width = w;
   out->height = h;
   out->stride_bytes = w;
-  out->format = AERIAL_PIXEL_R8;
-  out->transfer = AERIAL_TRANSFER_LINEAR;
+  out->format = AERIAL_PIXEL_FORMAT_R8;
+  out->transfer = AERIAL_TRANSFER_FUNCTION_LINEAR;
   return 0;
 }
 
@@ -460,6 +466,7 @@ int cmd_estimate(int argc, char** argv) {
   const char* path;
   const char* mask_path;
   aerial_image_view img, mask;
+  aerial_image* img_image = NULL;
   unsigned char* mask_buffer = NULL;
   aerial_projection proj;
   aerial_estimate_options o;
@@ -489,7 +496,7 @@ int cmd_estimate(int argc, char** argv) {
     aerial_sun_query_defaults(&q);
     if (!utc)
       return cli_usage_error(cmd, "--utc needs a value (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
-    if ((s = aerial_parse_utc(utc, &q.unix_time_s)) != AERIAL_OK) return cli_status_error(cmd, s);
+    if ((s = aerial_utc_parse(utc, &q.unix_time_s)) != AERIAL_OK) return cli_status_error(cmd, s);
     if ((rc = cli_double(cmd, argc, argv, "--lat", 1, &q.latitude_deg))) return rc;
     if ((rc = cli_double(cmd, argc, argv, "--lon", 1, &q.longitude_deg))) return rc;
     if ((rc = cli_double(cmd, argc, argv, "--elevation-m", 0, &q.elevation_m))) return rc;
@@ -498,7 +505,7 @@ int cmd_estimate(int argc, char** argv) {
     sun.zenith_rad = pos.apparent_zenith_rad; /* the sky camera sees the refracted sun */
     sun.azimuth_rad = pos.azimuth_rad;
   }
-  if ((s = aerial_image_load(path, &img)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((s = cli_image_load(path, &img_image, &img)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((rc = cli_parse_projection(cmd, argc, argv, img.width, img.height, &proj))) goto done;
   if (cli_has(argc, argv, "--detect-sun")) {
     double confidence = 0;
@@ -527,7 +534,7 @@ int cmd_estimate(int argc, char** argv) {
   for (k = 0; k < runs; ++k) {
     o.seed = seed + (uint64_t)k;
     aerial_estimate_result_defaults(&results[k]);
-    if ((s = aerial_estimate_turbidity(&img, &proj, sun, &o, &results[k])) != AERIAL_OK) {
+    if ((s = aerial_turbidity_estimate(&img, &proj, sun, &o, &results[k])) != AERIAL_OK) {
       rc = cli_status_error(cmd, s);
       goto done;
     }
@@ -537,6 +544,6 @@ int cmd_estimate(int argc, char** argv) {
 done:
   free(results);
   free(mask_buffer);
-  aerial_image_free(&img);
+  aerial_image_destroy(img_image);
   return rc;
 }

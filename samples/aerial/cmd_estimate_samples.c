@@ -144,7 +144,7 @@ int cmd_estimate_samples(int argc, char** argv) {
   for (k = 0; k < runs; ++k) {
     o.seed = seed + (uint64_t)k;
     aerial_estimate_result_defaults(&results[k]);
-    s = aerial_estimate_turbidity_samples(dirs, lum, count, sun, &o, &results[k]);
+    s = aerial_turbidity_estimate_samples(dirs, lum, count, sun, &o, &results[k]);
     if (s != AERIAL_OK) {
       rc = cli_status_error(cmd, s);
       goto done;

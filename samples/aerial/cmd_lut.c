@@ -77,7 +77,7 @@ int cmd_lut(int argc, char** argv) {
         cmd, "--layout is required (distance, distance-turbidity or distance-elevation)");
   if ((s = aerial_lut_layout_from_name(layout, &desc.layout)) != AERIAL_OK)
     return cli_status_error(cmd, s);
-  if (desc.layout != AERIAL_LUT_DISTANCE_TURBIDITY && !cli_has(argc, argv, "--turbidity"))
+  if (desc.layout != AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY && !cli_has(argc, argv, "--turbidity"))
     return cli_usage_error(cmd, "--turbidity is required for layout %s", layout);
   if ((rc = cli_int(cmd, argc, argv, "--width", 1, &desc.width))) return rc;
   if ((rc = cli_int(cmd, argc, argv, "--height", 0, &desc.height))) return rc;
@@ -88,10 +88,11 @@ int cmd_lut(int argc, char** argv) {
   if ((rc = cli_double(cmd, argc, argv, "--elevation-max-deg", 0, &emax))) return rc;
   desc.elevation_min_rad = emin * k_pi / 180.0;
   desc.elevation_max_rad = emax * k_pi / 180.0;
-  desc.texel_format = cli_has(argc, argv, "--half") ? AERIAL_TEXEL_RGBA16F : AERIAL_TEXEL_RGBA32F;
-  desc.row_order =
-      cli_has(argc, argv, "--bottom-up") ? AERIAL_LUT_ROWS_BOTTOM_UP : AERIAL_LUT_ROWS_TOP_DOWN;
-  if (desc.layout == AERIAL_LUT_DISTANCE) desc.height = 1;
+  desc.texel_format =
+      cli_has(argc, argv, "--half") ? AERIAL_TEXEL_FORMAT_RGBA16F : AERIAL_TEXEL_FORMAT_RGBA32F;
+  desc.row_order = cli_has(argc, argv, "--bottom-up") ? AERIAL_LUT_ROW_ORDER_BOTTOM_UP
+                                                      : AERIAL_LUT_ROW_ORDER_TOP_DOWN;
+  if (desc.layout == AERIAL_LUT_LAYOUT_DISTANCE) desc.height = 1;
   if (!out) return cli_usage_error(cmd, "-o FILE.exr is required");
   if ((s = aerial_lut_size_bytes(&desc, &bytes)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((s = aerial_context_create(NULL, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
@@ -110,21 +111,23 @@ int cmd_lut(int argc, char** argv) {
   }
   /* The same strings as the EXR's "aerial.mapping" and "aerial.rowOrder" attributes
    * (core/render/lut.cpp; tests/cli/lut_exr_test.sh compares them with the file's header). */
-  mapping = desc.layout == AERIAL_LUT_DISTANCE_TURBIDITY
+  mapping = desc.layout == AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY
                 ? "cbrt-distance/log-turbidity: u=cbrt(s/s_max) (column i: s=s_max*(i/(W-1))^3); "
                   "v=ln(1+(T-T_min)/eps)/ln(1+(T_max-T_min)/eps), eps=0.25 (row j: v=j/(H-1)); "
                   "texture coords ((u*(W-1)+0.5)/W, (v*(H-1)+0.5)/H)"
-            : desc.layout == AERIAL_LUT_DISTANCE_ELEVATION
+            : desc.layout == AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION
                 ? "cbrt-distance/sqrt-elevation: u=cbrt(s/s_max) (column i: s=s_max*(i/(W-1))^3); "
                   "v=(w(a)-w(a_min))/(w(a_max)-w(a_min)), w(a)=sign(a)*sqrt(|a|/(pi/2)) (row j: "
                   "v=j/(H-1)); texture coords ((u*(W-1)+0.5)/W, (v*(H-1)+0.5)/H)"
                 : "cbrt-distance: u=cbrt(s/s_max) (column i: s=s_max*(i/(W-1))^3)";
   {
-    const char* lo = desc.layout == AERIAL_LUT_DISTANCE_ELEVATION ? "elevation min" : "T_min";
-    const char* hi = desc.layout == AERIAL_LUT_DISTANCE_ELEVATION ? "elevation max" : "T_max";
-    if (desc.layout == AERIAL_LUT_DISTANCE)
+    const char* lo =
+        desc.layout == AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION ? "elevation min" : "T_min";
+    const char* hi =
+        desc.layout == AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION ? "elevation max" : "T_max";
+    if (desc.layout == AERIAL_LUT_LAYOUT_DISTANCE)
       snprintf(row_order, sizeof row_order, "top-down: one row (scanline 0)");
-    else if (desc.row_order == AERIAL_LUT_ROWS_BOTTOM_UP)
+    else if (desc.row_order == AERIAL_LUT_ROW_ORDER_BOTTOM_UP)
       snprintf(row_order, sizeof row_order,
                "bottom-up: scanline 0 is row H-1 = %s, scanline H-1 is row 0 = %s (for loaders "
                "that put scanline 0 at v=1, e.g. three.js EXRLoader)",
@@ -140,11 +143,11 @@ int cmd_lut(int argc, char** argv) {
     json_int(&j, "width", desc.width);
     json_int(&j, "height", desc.height);
     json_number(&j, "max_distance_m", desc.max_distance_m);
-    if (desc.layout == AERIAL_LUT_DISTANCE_TURBIDITY) {
+    if (desc.layout == AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY) {
       json_number(&j, "turbidity_min", desc.turbidity_min);
       json_number(&j, "turbidity_max", desc.turbidity_max);
     }
-    if (desc.layout == AERIAL_LUT_DISTANCE_ELEVATION) {
+    if (desc.layout == AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION) {
       json_number(&j, "elevation_min_rad", desc.elevation_min_rad);
       json_number(&j, "elevation_max_rad", desc.elevation_max_rad);
     }
@@ -153,9 +156,9 @@ int cmd_lut(int argc, char** argv) {
     json_string(&j, "shader_function", "aerial_lut_uv");
     json_end_object(&j);
     json_string(&j, "row_order", row_order);
-    json_bool(&j, "bottom_up", desc.row_order == AERIAL_LUT_ROWS_BOTTOM_UP);
+    json_bool(&j, "bottom_up", desc.row_order == AERIAL_LUT_ROW_ORDER_BOTTOM_UP);
     json_string(&j, "texel_format",
-                desc.texel_format == AERIAL_TEXEL_RGBA16F ? "rgba16f" : "rgba32f");
+                desc.texel_format == AERIAL_TEXEL_FORMAT_RGBA16F ? "rgba16f" : "rgba32f");
     json_string(&j, "version", aerial_version_string());
     json_string(&j, "file", out);
     json_end_object(&j);
@@ -163,7 +166,7 @@ int cmd_lut(int argc, char** argv) {
   } else {
     printf("wrote %s: %s LUT %dx%d (%s), max distance %g m\n%s (shader: aerial_lut_uv)\nrows: %s\n",
            out, aerial_lut_layout_name(desc.layout), desc.width, desc.height,
-           desc.texel_format == AERIAL_TEXEL_RGBA16F ? "half" : "float", desc.max_distance_m,
+           desc.texel_format == AERIAL_TEXEL_FORMAT_RGBA16F ? "half" : "float", desc.max_distance_m,
            mapping, row_order);
   }
 done:

@@ -55,6 +55,7 @@ int cmd_sky(int argc, char** argv) {
   const char* out;
   aerial_sky_render_desc d;
   aerial_projection proj;
+  aerial_image* owner = NULL;
   aerial_image_view img;
   aerial_status s;
   double z = 0, a = 0, lmax = 0;
@@ -94,16 +95,17 @@ int cmd_sky(int argc, char** argv) {
     return cli_usage_error(cmd, "-o %s: expected a .exr, .png or .jpg file", out);
   if ((rc = cli_parse_projection(cmd, argc, argv, w, h, &proj))) return rc;
   d.projection = &proj;
-  s = aerial_image_allocate(w, h, is_exr ? AERIAL_PIXEL_RGB32F : AERIAL_PIXEL_RGB8,
-                            is_exr ? AERIAL_TRANSFER_LINEAR : AERIAL_TRANSFER_SRGB, &img);
+  s = cli_image_create(w, h, is_exr ? AERIAL_PIXEL_FORMAT_RGB32F : AERIAL_PIXEL_FORMAT_RGB8,
+                       is_exr ? AERIAL_TRANSFER_FUNCTION_LINEAR : AERIAL_TRANSFER_FUNCTION_SRGB,
+                       &owner, &img);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   if ((s = aerial_sky_render(&d, &img, &lmax)) != AERIAL_OK ||
-      (s = aerial_image_save(out, &img)) != AERIAL_OK) {
+      (s = aerial_image_save(out, &img, NULL)) != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
-    aerial_image_free(&img);
+    aerial_image_destroy(owner);
     return rc;
   }
-  aerial_image_free(&img);
+  aerial_image_destroy(owner);
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
     json_begin_object(&j, NULL);
@@ -114,7 +116,7 @@ int cmd_sky(int argc, char** argv) {
     json_end_object(&j);
     json_finish(&j);
   } else {
-    printf("wrote %s (%dx%d, %s, %s sky", out, w, h, aerial_projection_name(proj.kind),
+    printf("wrote %s (%dx%d, %s, %s sky", out, w, h, aerial_projection_kind_name(proj.kind),
            cli_sky_model_title(d.sky_model));
     if (d.sky_model == AERIAL_SKY_MODEL_HOSEK_WILKIE) printf(", ground albedo %g", d.ground_albedo);
     printf("), peak luminance %.0f cd/m²\n", lmax);

@@ -45,7 +45,7 @@ int cmd_sun(int argc, char** argv) {
   aerial_sun_query_defaults(&q);
   if (!utc)
     return cli_usage_error(cmd, "--utc TIME is required (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
-  if ((s = aerial_parse_utc(utc, &q.unix_time_s)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((s = aerial_utc_parse(utc, &q.unix_time_s)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((rc = cli_double(cmd, argc, argv, "--lat", 1, &q.latitude_deg))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--lon", 1, &q.longitude_deg))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--elevation-m", 0, &q.elevation_m))) return rc;

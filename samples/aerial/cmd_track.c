@@ -80,7 +80,11 @@ int cmd_track(int argc, char** argv) {
         cmd,
         "give either --sun-zenith-deg/--sun-azimuth-deg or --utc-start with --fps, --lat, --lon");
   aerial_estimate_options_defaults(&opt);
-  if ((rc = cli_int(cmd, argc, argv, "--samples", 0, &opt.sample_count))) return rc;
+  {
+    int samples = (int)opt.sample_count;
+    if ((rc = cli_int(cmd, argc, argv, "--samples", 0, &samples))) return rc;
+    opt.sample_count = samples;
+  }
   {
     double seed = cli_default_number("--seed");
     if ((rc = cli_double(cmd, argc, argv, "--seed", 0, &seed))) return rc;
@@ -90,11 +94,11 @@ int cmd_track(int argc, char** argv) {
   }
   if (robust) {
     if (strcmp(robust, "auto") == 0)
-      opt.robust_mode = AERIAL_ROBUST_AUTO;
+      opt.robust_mode = AERIAL_ROBUST_MODE_AUTO;
     else if (strcmp(robust, "off") == 0)
-      opt.robust_mode = AERIAL_ROBUST_OFF;
+      opt.robust_mode = AERIAL_ROBUST_MODE_OFF;
     else if (strcmp(robust, "ransac") == 0)
-      opt.robust_mode = AERIAL_ROBUST_RANSAC;
+      opt.robust_mode = AERIAL_ROBUST_MODE_RANSAC;
     else
       return cli_usage_error(cmd, "--robust '%s': expected auto, off or ransac", robust);
   }
@@ -103,7 +107,7 @@ int cmd_track(int argc, char** argv) {
   if ((rc = cli_parse_atmosphere(cmd, argc, argv, 0, &atm))) return rc;
   aerial_tracker_options_defaults(&topt);
   topt.observer_height_m = atm.observer_height_m;
-  topt.model = atm.model;
+  topt.scattering_model = atm.scattering_model;
   if ((rc = cli_double(cmd, argc, argv, "--fps", 0, &fps))) return rc;
   if (cli_has(argc, argv, "--fps") && !(fps > 0))
     return cli_usage_error(cmd, "--fps %g: must be > 0", fps);
@@ -116,17 +120,17 @@ int cmd_track(int argc, char** argv) {
     if (!utc)
       return cli_usage_error(cmd,
                              "--utc-start needs a value (ISO 8601, e.g. 2013-05-27T15:45:00Z)");
-    if ((s = aerial_parse_utc(utc, &utc_start)) != AERIAL_OK) return cli_status_error(cmd, s);
+    if ((s = aerial_utc_parse(utc, &utc_start)) != AERIAL_OK) return cli_status_error(cmd, s);
     if ((rc = cli_double(cmd, argc, argv, "--lat", 1, &query.latitude_deg))) return rc;
     if ((rc = cli_double(cmd, argc, argv, "--lon", 1, &query.longitude_deg))) return rc;
     if ((rc = cli_double(cmd, argc, argv, "--elevation-m", 0, &query.elevation_m))) return rc;
   }
-  if ((s = aerial_video_open(source, &video)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((s = aerial_video_open(NULL, source, &video)) != AERIAL_OK) return cli_status_error(cmd, s);
   if (!(fps > 0)) {
     aerial_video_fps(video, &fps);
     if (!(fps > 0)) {
       if (!fixed_sun) {
-        aerial_video_close(video);
+        aerial_video_destroy(video);
         return cli_usage_error(cmd, "--fps is required for an image sequence with --utc-start");
       }
       fps = 1.0;
@@ -139,20 +143,24 @@ int cmd_track(int argc, char** argv) {
     goto done;
   }
   for (;;) {
+    aerial_image* frame = NULL;
     aerial_image_view img;
     aerial_projection proj;
     aerial_direction sun;
     aerial_tracker_result res;
+    aerial_estimate_result est;
+    aerial_atmosphere render_atm;
     int32_t has = 0;
     const double t = frame_no / fps;
     double t0;
-    if ((s = aerial_video_read(video, &img, &has)) != AERIAL_OK) {
+    if ((s = aerial_video_read(video, &frame, &has)) != AERIAL_OK) {
       rc = cli_status_error(cmd, s);
       goto done;
     }
     if (!has) break;
+    aerial_image_borrow(frame, &img);
     if ((rc = cli_parse_projection(cmd, argc, argv, img.width, img.height, &proj))) {
-      aerial_image_free(&img);
+      aerial_image_destroy(frame);
       goto done;
     }
     if (fixed_sun) {
@@ -163,7 +171,7 @@ int cmd_track(int argc, char** argv) {
       pos.struct_size = sizeof pos;
       query.unix_time_s = utc_start + t;
       if ((s = aerial_sun_position_compute(&query, &pos)) != AERIAL_OK) {
-        aerial_image_free(&img);
+        aerial_image_destroy(frame);
         rc = cli_status_error(cmd, s);
         goto done;
       }
@@ -171,9 +179,12 @@ int cmd_track(int argc, char** argv) {
       sun.azimuth_rad = pos.azimuth_rad;
     }
     aerial_tracker_result_defaults(&res);
+    aerial_estimate_result_defaults(&est);
+    aerial_atmosphere_defaults(&render_atm);
     t0 = now_s();
-    s = aerial_tracker_update(tracker, &img, &proj, sun, t, &opt, &res);
-    aerial_image_free(&img);
+    s = aerial_tracker_update(tracker, &img, &proj, sun, t, &opt, &res, &est);
+    aerial_image_destroy(frame);
+    if (s == AERIAL_OK) s = aerial_tracker_atmosphere(tracker, &render_atm);
     if (s == AERIAL_ERROR_NO_DATA) {
       /* no usable sky in any frame so far (a dark or covered start): report the frame as not
        * estimated and go on; the video may show sky later */
@@ -205,10 +216,10 @@ int cmd_track(int argc, char** argv) {
     }
     have_state = 1;
     {
-      const int estimated = res.estimated && res.estimate.termination != AERIAL_TERMINATION_FAILURE;
+      const int estimated = res.estimated && est.termination != AERIAL_TERMINATION_FAILURE;
       char w[EST_MAX_WARNINGS][EST_WARNING_CHARS];
       char prefix[32];
-      const int nw = estimated ? est_warnings(&res.estimate, &opt, sun, w) : 0;
+      const int nw = estimated ? est_warnings(&est, &opt, sun, w) : 0;
       int k;
       if (json) {
         cli_json j = {0, {0}};
@@ -226,8 +237,8 @@ int cmd_track(int argc, char** argv) {
         json_number(&j, "attenuation_turbidity", res.attenuation_turbidity);
         json_number(&j, "attenuation_turbidity_sigma", res.attenuation_turbidity_sigma);
         /* what to render the frame with: the tracker's atmosphere and filtered airlight */
-        json_number(&j, "observer_height_m", res.atmosphere.observer_height_m);
-        json_string(&j, "model", aerial_scattering_model_name(res.atmosphere.model));
+        json_number(&j, "observer_height_m", render_atm.observer_height_m);
+        json_string(&j, "model", aerial_scattering_model_name(render_atm.scattering_model));
         if (res.airlight_valid) {
           json_begin_array(&j, "airlight_rgb");
           for (k = 0; k < 3; ++k) json_number(&j, NULL, res.airlight_rgb[k]);
@@ -236,11 +247,10 @@ int cmd_track(int argc, char** argv) {
           json_number(&j, "airlight_rgb", NAN);
         }
         /* this frame's fit (null when the frame was not estimated) */
-        json_number(&j, "frame_turbidity", estimated ? res.estimate.turbidity : NAN);
-        json_number(&j, "residual_rms", estimated ? res.estimate.residual_rms : NAN);
-        json_number(&j, "circumsolar_excluded",
-                    estimated ? (double)res.estimate.circumsolar_excluded : NAN);
-        json_bool(&j, "poor_fit", estimated && (res.estimate.flags & AERIAL_ESTIMATE_POOR_FIT));
+        json_number(&j, "frame_turbidity", estimated ? est.turbidity : NAN);
+        json_number(&j, "residual_rms", estimated ? est.residual_rms : NAN);
+        json_number(&j, "circumsolar_excluded", estimated ? (double)est.circumsolar_excluded : NAN);
+        json_bool(&j, "poor_fit", estimated && (est.flags & AERIAL_ESTIMATE_POOR_FIT));
         json_begin_array(&j, "warnings");
         for (k = 0; k < nw; ++k) json_string(&j, NULL, w[k]);
         json_end_array(&j);
@@ -251,7 +261,7 @@ int cmd_track(int argc, char** argv) {
                res.turbidity_sigma);
         if (opt.sky_model == AERIAL_SKY_MODEL_HOSEK_WILKIE) {
           if (estimated)
-            printf("  (attenuation T; Hosek–Wilkie T %.4f)", res.estimate.turbidity);
+            printf("  (attenuation T; Hosek–Wilkie T %.4f)", est.turbidity);
           else
             printf("  (attenuation T)");
         }
@@ -270,6 +280,6 @@ int cmd_track(int argc, char** argv) {
 done:
   aerial_tracker_destroy(tracker);
   aerial_context_destroy(ctx);
-  aerial_video_close(video);
+  aerial_video_destroy(video);
   return rc;
 }

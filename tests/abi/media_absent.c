@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
   const char* dir = argc > 1 ? argv[1] : ".";
   char png[4096], jpg[4096], exr[4096], avi[4096], seq[4096];
   aerial_image_view img, back;
-  int32_t count = -1;
+  int64_t count = -1;
   char id[64];
+  aerial_image *owner = NULL, *loaded = NULL;
   aerial_video* video = NULL;
   snprintf(png, sizeof png, "%s/media_absent.png", dir);
   snprintf(jpg, sizeof jpg, "%s/media_absent.jpg", dir);
@@ -67,12 +68,15 @@ int main(int argc, char** argv) {
 
   memset(&img, 0, sizeof img);
   memset(&back, 0, sizeof back);
-  EXPECT_UNSUPPORTED(aerial_image_load(png, &back));
-  CHECK_OK(aerial_image_allocate(4, 3, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR, &img));
+  EXPECT_UNSUPPORTED(aerial_image_load(NULL, png, &loaded));
+  if (loaded) ++g_failures;
+  CHECK_OK(aerial_image_create(4, 3, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR,
+                               &owner));
+  CHECK_OK(aerial_image_borrow(owner, &img));
   ((float*)img.data)[0] = 0.25f;
-  EXPECT_UNSUPPORTED(aerial_image_save(png, &img));
-  EXPECT_UNSUPPORTED(aerial_image_save(jpg, &img));
-  EXPECT_UNSUPPORTED(aerial_video_open(avi, &video));
+  EXPECT_UNSUPPORTED(aerial_image_save(png, &img, NULL));
+  EXPECT_UNSUPPORTED(aerial_image_save(jpg, &img, NULL));
+  EXPECT_UNSUPPORTED(aerial_video_open(NULL, avi, &video));
   if (video) ++g_failures;
   if (aerial_capture_available() != 0) {
     ++g_failures;
@@ -80,11 +84,13 @@ int main(int argc, char** argv) {
   }
   EXPECT_UNSUPPORTED(aerial_capture_camera_count(&count));
   EXPECT_UNSUPPORTED(aerial_capture_camera_id(0, id, (int32_t)sizeof id));
-  EXPECT_UNSUPPORTED(aerial_capture_frame(0, 100, &back));
+  EXPECT_UNSUPPORTED(aerial_capture_frame(0, 100, &loaded));
+  if (loaded) ++g_failures;
 
   /* EXR is the core's own: save, load, and an EXR image sequence through aerial_video_*. */
-  CHECK_OK(aerial_image_save(exr, &img));
-  CHECK_OK(aerial_image_load(exr, &back));
+  CHECK_OK(aerial_image_save(exr, &img, NULL));
+  CHECK_OK(aerial_image_load(NULL, exr, &loaded));
+  if (loaded) CHECK_OK(aerial_image_borrow(loaded, &back));
   if (back.width != 4 || back.height != 3 || !back.data || ((float*)back.data)[0] != 0.25f) {
     ++g_failures;
     fprintf(stderr, "EXR round trip: %dx%d, first value wrong\n", (int)back.width,
@@ -92,16 +98,17 @@ int main(int argc, char** argv) {
   } else {
     printf("EXR round trip without the media component: ok\n");
   }
-  aerial_image_free(&back);
-  CHECK_OK(aerial_video_open(seq, &video));
+  aerial_image_destroy(loaded);
+  loaded = NULL;
+  CHECK_OK(aerial_video_open(NULL, seq, &video));
   if (video) {
     int32_t has = 0;
-    CHECK_OK(aerial_video_read(video, &back, &has));
-    if (!has) ++g_failures;
-    aerial_image_free(&back);
-    aerial_video_close(video);
+    CHECK_OK(aerial_video_read(video, &loaded, &has));
+    if (!has || !loaded) ++g_failures;
+    aerial_image_destroy(loaded);
+    aerial_video_destroy(video);
   }
-  aerial_image_free(&img);
+  aerial_image_destroy(owner);
   remove(png);
   remove(jpg);
   remove(exr);

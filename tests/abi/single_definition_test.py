@@ -84,7 +84,7 @@ ALLOWED = [
      "estimate_airlight's own parameter (the airlight band's sampler), no ABI option"),
     ("core/sun/sun_detect.hpp", "double saturation_level = 0.98)",
      "detect_sun's own parameter (the clip level of the sun disk), no ABI option"),
-    ("capi/src/attenuation.cpp", "*layout = AERIAL_LUT_DISTANCE;",
+    ("capi/src/attenuation.cpp", "*layout = AERIAL_LUT_LAYOUT_DISTANCE;",
      "aerial_lut_layout_from_name: the value of the name \"distance\", not a default"),
     # --- error messages: an ABI value is frozen (changing it breaks the ABI), so a message that
     # quotes it next to its name cannot drift from it

@@ -37,7 +37,21 @@ static void test_versions(void) {
   CHECK(strcmp(aerial_version_string(), AERIAL_VERSION_STRING) == 0);
   CHECK(strcmp(aerial_status_name(AERIAL_OK), "AERIAL_OK") == 0);
   CHECK(strcmp(aerial_status_name(AERIAL_ERROR_OUT_OF_DOMAIN), "AERIAL_ERROR_OUT_OF_DOMAIN") == 0);
-  CHECK(strcmp(aerial_status_name((aerial_status)999), "AERIAL_STATUS_UNKNOWN") == 0);
+  CHECK(strcmp(aerial_status_name(AERIAL_ERROR_BUSY), "AERIAL_ERROR_BUSY") == 0);
+  CHECK(aerial_status_name(999) == NULL);
+  CHECK(aerial_status_name(-1) == NULL);
+  {
+    int32_t st = -1;
+    CHECK(aerial_status_from_name("AERIAL_ERROR_BUSY", &st) == AERIAL_OK && st == 12);
+    CHECK(aerial_status_from_name("AERIAL_BUSY", &st) == AERIAL_ERROR_NOT_FOUND);
+  }
+  CHECK(aerial_version_number() == AERIAL_VERSION_NUMBER);
+  CHECK(AERIAL_VERSION_NUMBER ==
+        AERIAL_VERSION_MAJOR * 10000 + AERIAL_VERSION_MINOR * 100 + AERIAL_VERSION_PATCH);
+  CHECK(AERIAL_VERSION_AT_LEAST(1, 0, 0));
+  CHECK(AERIAL_VERSION_AT_LEAST(AERIAL_VERSION_MAJOR, AERIAL_VERSION_MINOR, AERIAL_VERSION_PATCH));
+  CHECK(!AERIAL_VERSION_AT_LEAST(AERIAL_VERSION_MAJOR, AERIAL_VERSION_MINOR,
+                                 AERIAL_VERSION_PATCH + 1));
   CHECK(aerial_scattering_model_name(0) != NULL && aerial_scattering_model_name(9) == NULL);
 }
 
@@ -47,71 +61,75 @@ static void test_attenuation_errors(aerial_context* ctx) {
   double g[9];
   int i;
   aerial_atmosphere_defaults(&atm);
-  CHECK(aerial_attenuation(ctx, &atm, 0.0, d, 3, g) == AERIAL_OK);
+  CHECK(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g) == AERIAL_OK);
   CHECK(g[0] == 1.0 && g[1] == 1.0 && g[2] == 1.0);
   for (i = 0; i < 9; ++i) CHECK(g[i] >= 0.0 && g[i] <= 1.0);
-  EXPECT_ERROR(aerial_attenuation(NULL, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(NULL, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "context");
-  EXPECT_ERROR(aerial_attenuation(ctx, NULL, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, NULL, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "atmosphere");
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, NULL, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
-               "distance_m");
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, NULL), AERIAL_ERROR_INVALID_ARGUMENT,
-               "gamma_rgb");
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, -1, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, NULL, 3, g),
+               AERIAL_ERROR_INVALID_ARGUMENT, "distance_m");
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, NULL),
+               AERIAL_ERROR_INVALID_ARGUMENT, "gamma_rgb");
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, -1, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "count");
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, NAN, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, NAN, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "elevation_rad");
   d[1] = -1.0;
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "distance_m[1]");
   d[1] = NAN;
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "distance_m[1]");
   d[1] = INFINITY;
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "distance_m[1]");
   d[1] = 1000.0;
   atm.turbidity = 0.9;
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_OUT_OF_DOMAIN,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_OUT_OF_DOMAIN,
                "turbidity");
   atm.turbidity = NAN;
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "turbidity");
   atm.turbidity = -INFINITY;
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "turbidity");
   atm.turbidity = 2.0;
-  atm.model = 42;
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT, "model");
-  atm.model = AERIAL_MODEL_MORALES2014;
+  atm.scattering_model = 42;
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+               "model");
+  atm.scattering_model = AERIAL_SCATTERING_MODEL_MORALES2014;
   atm.struct_size = 3;
-  EXPECT_ERROR(aerial_attenuation(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
+  EXPECT_ERROR(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g), AERIAL_ERROR_INVALID_ARGUMENT,
                "struct_size");
   /* the message of the last failure is cleared by the next successful call */
   aerial_atmosphere_defaults(&atm);
-  CHECK(aerial_attenuation(ctx, &atm, 0.0, d, 3, g) == AERIAL_OK && aerial_last_error()[0] == '\0');
+  CHECK(aerial_attenuation_compute(ctx, &atm, 0.0, d, 3, g) == AERIAL_OK &&
+        aerial_last_error()[0] == '\0');
 }
 
 static void test_names(aerial_context* ctx) {
-  int32_t m = -1, n = 0, i;
+  int32_t m = -1;
+  int64_t n = 0, i;
   char buf[8];
   aerial_camera_info info;
   EXPECT_ERROR(aerial_scattering_model_from_name("rayleigh-only", &m), AERIAL_ERROR_NOT_FOUND,
                "rayleigh-only");
   EXPECT_ERROR(aerial_scattering_model_from_name(NULL, &m), AERIAL_ERROR_INVALID_ARGUMENT, "name");
-  CHECK(aerial_scattering_model_from_name("zhao", &m) == AERIAL_OK && m == AERIAL_MODEL_ZHAO);
+  CHECK(aerial_scattering_model_from_name("zhao", &m) == AERIAL_OK &&
+        m == AERIAL_SCATTERING_MODEL_ZHAO);
   EXPECT_ERROR(aerial_context_set_camera(ctx, "phone-x"), AERIAL_ERROR_NOT_FOUND, "phone-x");
   EXPECT_ERROR(aerial_context_set_camera(NULL, "srgb"), AERIAL_ERROR_INVALID_ARGUMENT, "context");
   CHECK(aerial_camera_count(&n) == AERIAL_OK && n >= 3);
   info.struct_size = 0;
-  EXPECT_ERROR(aerial_camera_get_info(0, &info), AERIAL_ERROR_INVALID_ARGUMENT, "struct_size");
+  EXPECT_ERROR(aerial_camera_describe(0, &info), AERIAL_ERROR_INVALID_ARGUMENT, "struct_size");
   info.struct_size = (uint32_t)sizeof info;
   for (i = 0; i < n; ++i) {
-    CHECK(aerial_camera_get_info(i, &info) == AERIAL_OK);
+    CHECK(aerial_camera_describe(i, &info) == AERIAL_OK);
     CHECK(aerial_context_set_camera(ctx, info.name) == AERIAL_OK);
   }
-  EXPECT_ERROR(aerial_camera_get_info(n, &info), AERIAL_ERROR_INVALID_ARGUMENT, "index");
+  EXPECT_ERROR(aerial_camera_describe(n, &info), AERIAL_ERROR_INVALID_ARGUMENT, "index");
   EXPECT_ERROR(aerial_context_camera_name(ctx, buf, (int32_t)sizeof buf),
                AERIAL_ERROR_BUFFER_TOO_SMALL, "capacity");
   CHECK(aerial_context_set_camera(ctx, "srgb") == AERIAL_OK);
@@ -204,19 +222,19 @@ static void test_atmosphere(void) {
   int32_t wc = -1;
   aerial_atmosphere_defaults(&atm);
   atm.turbidity = 1.6;
-  CHECK(aerial_scattering_coefficients(&atm, 550.0, &br, &bm) == AERIAL_OK);
+  CHECK(aerial_atmosphere_scattering_coefficients(&atm, 550.0, &br, &bm) == AERIAL_OK);
   CHECK(fabs(br * 1000.0 - 0.0141) < 1e-6 && fabs(bm * 1000.0 - 0.0639) < 0.0639 * 0.0055);
-  EXPECT_ERROR(aerial_scattering_coefficients(&atm, 200.0, &br, &bm), AERIAL_ERROR_OUT_OF_DOMAIN,
-               "wavelength_nm");
+  EXPECT_ERROR(aerial_atmosphere_scattering_coefficients(&atm, 200.0, &br, &bm),
+               AERIAL_ERROR_OUT_OF_DOMAIN, "wavelength_nm");
   CHECK(aerial_visibility_from_turbidity(&atm, &vis) == AERIAL_OK && vis > 40000.0);
   CHECK(aerial_turbidity_from_visibility(&atm, vis, &t) == AERIAL_OK && fabs(t - 1.6) < 1e-9);
   EXPECT_ERROR(aerial_turbidity_from_visibility(&atm, 0.0, &t), AERIAL_ERROR_INVALID_ARGUMENT,
                "visibility_m");
   EXPECT_ERROR(aerial_turbidity_from_visibility(&atm, 1e9, &t), AERIAL_ERROR_OUT_OF_DOMAIN,
                "visibility_m");
-  CHECK(aerial_weather_class_of(&atm, &wc) == AERIAL_OK &&
-        wc == AERIAL_WEATHER_EXCEPTIONALLY_CLEAR);
-  CHECK(strcmp(aerial_weather_class_name(AERIAL_WEATHER_FOG), "fog") == 0);
+  CHECK(aerial_atmosphere_weather_class(&atm, &wc) == AERIAL_OK &&
+        wc == AERIAL_WEATHER_CLASS_EXCEPTIONALLY_CLEAR);
+  CHECK(strcmp(aerial_weather_class_name(AERIAL_WEATHER_CLASS_FOG), "fog") == 0);
 }
 
 static void test_context_options(void) {

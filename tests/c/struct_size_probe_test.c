@@ -11,6 +11,8 @@
  * bytes past it) a canary pattern. Then:
  *  - struct_size below the end of the struct's first ABI version (the fields before the header's
  *    "--- appended ... ---" comment) must give a status, not AERIAL_OK (see kMinAccepted);
+ *  - struct_size above sizeof (a newer header's struct) is refused with
+ *    AERIAL_ERROR_INVALID_ARGUMENT and a message saying so, and the struct is not written;
  *  - an input (pointer to const) is never written, not one byte;
  *  - an output is written only in whole fields inside struct_size: every byte of a cut field and
  *    every byte past struct_size still holds the canary (before the fix struct_size 12 of the
@@ -63,7 +65,7 @@ static void view(aerial_image_view* v, void* data, int w, int h, int channels, i
   v->height = h;
   v->stride_bytes = (int64_t)w * channels * (int64_t)sizeof(float);
   v->format = format;
-  v->transfer = AERIAL_TRANSFER_LINEAR;
+  v->transfer = AERIAL_TRANSFER_FUNCTION_LINEAR;
 }
 
 /* The valid content of a struct (its defaults, with the fixtures' sizes) into buf. */
@@ -85,7 +87,7 @@ static int base_content(const char* name, void* buf) {
   if (!strcmp(name, "aerial_lut_desc")) {
     aerial_lut_desc* d = (aerial_lut_desc*)buf;
     if (aerial_lut_desc_defaults(d) != AERIAL_OK) return 0;
-    d->layout = AERIAL_LUT_DISTANCE_TURBIDITY;
+    d->layout = AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY;
     d->width = 8;
     d->height = 4;
     return 1;
@@ -125,6 +127,8 @@ static int base_content(const char* name, void* buf) {
     return aerial_render_options_defaults((aerial_render_options*)buf) == AERIAL_OK;
   if (!strcmp(name, "aerial_render_report"))
     return aerial_render_report_defaults((aerial_render_report*)buf) == AERIAL_OK;
+  if (!strcmp(name, "aerial_image_save_options"))
+    return aerial_image_save_options_defaults((aerial_image_save_options*)buf) == AERIAL_OK;
   return 0; /* a struct new to the header: no content known here */
 }
 
@@ -179,28 +183,29 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
   aerial_render_report_defaults(&rr);
   aerial_tracker_options_defaults(&to);
   aerial_tracker_result_defaults(&tr);
-  if (IS("aerial_scattering_coefficients", 0))
-    return aerial_scattering_coefficients((aerial_atmosphere*)s, 550.0, &o[0], &o[1]);
+  if (IS("aerial_atmosphere_scattering_coefficients", 0))
+    return aerial_atmosphere_scattering_coefficients((aerial_atmosphere*)s, 550.0, &o[0], &o[1]);
   if (IS("aerial_visibility_from_turbidity", 0))
     return aerial_visibility_from_turbidity((aerial_atmosphere*)s, &o[0]);
   if (IS("aerial_turbidity_from_visibility", 0))
     return aerial_turbidity_from_visibility((aerial_atmosphere*)s, 20000.0, &o[0]);
-  if (IS("aerial_weather_class_of", 0))
-    return aerial_weather_class_of((aerial_atmosphere*)s, (int32_t*)out);
+  if (IS("aerial_atmosphere_weather_class", 0))
+    return aerial_atmosphere_weather_class((aerial_atmosphere*)s, (int32_t*)out);
   if (IS("aerial_context_create", 0)) {
     aerial_context* c = NULL;
     st = aerial_context_create((aerial_context_options*)s, &c);
     if (st == AERIAL_OK) {
       st = aerial_context_max_image_pixels(c, (int64_t*)out);
-      if (st == AERIAL_OK) st = aerial_attenuation(c, &a1, 0.1, g_lum, 4, &o[1]);
+      if (st == AERIAL_OK) st = aerial_attenuation_compute(c, &a1, 0.1, g_lum, 4, &o[1]);
     }
     aerial_context_destroy(c);
     return st;
   }
-  if (IS("aerial_camera_get_info", 1)) return aerial_camera_get_info(1, (aerial_camera_info*)s);
-  if (IS("aerial_attenuation", 1) || IS("aerial_attenuation_reference", 1)) {
+  if (IS("aerial_camera_describe", 1)) return aerial_camera_describe(1, (aerial_camera_info*)s);
+  if (IS("aerial_attenuation_compute", 1) || IS("aerial_attenuation_compute_reference", 1)) {
     static const double dist[4] = {0.0, 100.0, 5000.0, 40000.0};
-    return (!strcmp(fn, "aerial_attenuation") ? aerial_attenuation : aerial_attenuation_reference)(
+    return (!strcmp(fn, "aerial_attenuation_compute") ? aerial_attenuation_compute
+                                                      : aerial_attenuation_compute_reference)(
         g_ctx, (aerial_atmosphere*)s, 0.1, dist, 4, o);
   }
   if (IS("aerial_lut_size_bytes", 0))
@@ -219,14 +224,16 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
       return AERIAL_ERROR_INTERNAL;
     st = aerial_lut_write_exr((aerial_lut_desc*)s, texels, g_exr);
     if (st == AERIAL_OK) { /* the file's pixels: what the descriptor made of them */
+      aerial_image* owner = NULL;
       aerial_image_view img;
       memset(&img, 0, sizeof img);
-      if (aerial_image_load(g_exr, &img) == AERIAL_OK) {
+      if (aerial_image_load(NULL, g_exr, &owner) == AERIAL_OK &&
+          aerial_image_borrow(owner, &img) == AERIAL_OK) {
         o[0] = img.width;
         o[1] = img.height;
         o[2] = img.format;
-        aerial_image_free(&img);
       }
+      aerial_image_destroy(owner);
     }
     remove(g_exr);
     return st;
@@ -250,16 +257,16 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
   }
   if (IS("aerial_sun_detect", 1))
     return aerial_sun_detect(&g_sky_view, (aerial_projection*)s, (aerial_direction*)out, &o[2]);
-  if (IS("aerial_estimate_turbidity", 1) || IS("aerial_estimate_turbidity", 3) ||
-      IS("aerial_estimate_turbidity", 4)) {
-    st = aerial_estimate_turbidity(&g_sky_view, ARG(1, aerial_projection, p), g_sun,
+  if (IS("aerial_turbidity_estimate", 1) || IS("aerial_turbidity_estimate", 3) ||
+      IS("aerial_turbidity_estimate", 4)) {
+    st = aerial_turbidity_estimate(&g_sky_view, ARG(1, aerial_projection, p), g_sun,
                                    ARG(3, aerial_estimate_options, eo),
                                    ARG(4, aerial_estimate_result, er));
     if (param != 4) memcpy(out, &er, sizeof er);
     return st;
   }
-  if (IS("aerial_estimate_turbidity_samples", 4) || IS("aerial_estimate_turbidity_samples", 5)) {
-    st = aerial_estimate_turbidity_samples(g_dirs, g_lum, NSAMPLES, g_sun,
+  if (IS("aerial_turbidity_estimate_samples", 4) || IS("aerial_turbidity_estimate_samples", 5)) {
+    st = aerial_turbidity_estimate_samples(g_dirs, g_lum, NSAMPLES, g_sun,
                                            ARG(4, aerial_estimate_options, eo),
                                            ARG(5, aerial_estimate_result, er));
     if (param != 5) memcpy(out, &er, sizeof er);
@@ -271,35 +278,60 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
     return aerial_airlight_ring_estimate(&g_sky_view, (aerial_projection*)s, 0.2, 95.0, 4,
                                          (float*)out);
   if (IS("aerial_tracker_create", 1) || IS("aerial_tracker_update", 2) ||
-      IS("aerial_tracker_update", 5) || IS("aerial_tracker_update", 6)) {
+      IS("aerial_tracker_update", 5) || IS("aerial_tracker_update", 6) ||
+      IS("aerial_tracker_update", 7)) {
     aerial_tracker* t = NULL;
     st = aerial_tracker_create(g_ctx, ARG(1, aerial_tracker_options, to), &t);
     if (st == AERIAL_OK) {
       st = aerial_tracker_update(t, &g_sky_view, ARG(2, aerial_projection, p), g_sun, 0.0,
                                  ARG(5, aerial_estimate_options, eo),
-                                 ARG(6, aerial_tracker_result, tr));
+                                 ARG(6, aerial_tracker_result, tr),
+                                 ARG(7, aerial_estimate_result, er));
       if (param != 6) memcpy(out, &tr, sizeof tr);
+      if (param != 7) memcpy(out + sizeof tr, &er, sizeof er);
     }
     aerial_tracker_destroy(t);
     return st;
   }
+  if (IS("aerial_tracker_atmosphere", 1)) {
+    aerial_tracker* t = NULL;
+    st = aerial_tracker_create(g_ctx, NULL, &t);
+    if (st == AERIAL_OK)
+      st = aerial_tracker_update(t, &g_sky_view, &p, g_sun, 0.0, NULL, &tr, NULL);
+    if (st == AERIAL_OK) st = aerial_tracker_atmosphere(t, (aerial_atmosphere*)s);
+    aerial_tracker_destroy(t);
+    return st;
+  }
+  if (IS("aerial_image_save", 2)) {
+    static const char* path = "struct_size_probe_image.exr";
+    aerial_image* owner = NULL;
+    aerial_image_view back;
+    st = aerial_image_save(path, &g_src_view, (aerial_image_save_options*)s);
+    if (st == AERIAL_OK && aerial_image_load(NULL, path, &owner) == AERIAL_OK &&
+        aerial_image_borrow(owner, &back) == AERIAL_OK)
+      memcpy(out, back.data, sizeof g_src); /* the pixels written */
+    aerial_image_destroy(owner);
+    remove(path);
+    return st;
+  }
   if (IS("aerial_sky_render", 0)) {
     aerial_image_view v;
-    view(&v, out, RENDER, RENDER, 3, AERIAL_PIXEL_RGB32F);
+    view(&v, out, RENDER, RENDER, 3, AERIAL_PIXEL_FORMAT_RGB32F);
     return aerial_sky_render((aerial_sky_render_desc*)s, &v, (double*)(out + RENDER * RENDER * 12));
   }
-  if (!strcmp(fn, "aerial_apply") || !strcmp(fn, "aerial_remove") ||
-      !strcmp(fn, "aerial_transfer")) {
-    const int transfer = !strcmp(fn, "aerial_transfer");
+  if (!strcmp(fn, "aerial_render_apply") || !strcmp(fn, "aerial_render_remove") ||
+      !strcmp(fn, "aerial_render_transfer")) {
+    const int transfer = !strcmp(fn, "aerial_render_transfer");
     const int p_opts = transfer ? 6 : 5, p_report = transfer ? 7 : 6;
     aerial_render_options* opt = param == p_opts ? (aerial_render_options*)s : &ro;
     aerial_render_report* rep = param == p_report ? (aerial_render_report*)s : &rr;
     memset(g_dst, 0, sizeof g_dst);
     if (transfer)
-      st = aerial_transfer(g_ctx, ARG(1, aerial_atmosphere, a1), ARG(2, aerial_atmosphere, a2),
-                           &g_src_view, &g_depth_view, &g_dst_view, opt, rep);
+      st = aerial_render_transfer(g_ctx, ARG(1, aerial_atmosphere, a1),
+                                  ARG(2, aerial_atmosphere, a2), &g_src_view, &g_depth_view,
+                                  &g_dst_view, opt, rep);
     else
-      st = (!strcmp(fn, "aerial_apply") ? aerial_apply : aerial_remove)(
+      st = (!strcmp(fn, "aerial_render_apply") ? aerial_render_apply : aerial_render_remove)(
           g_ctx, ARG(1, aerial_atmosphere, a1), &g_src_view, &g_depth_view, &g_dst_view, opt, rep);
     memcpy(out, g_dst, sizeof g_dst);
     if (param != p_report) memcpy(out + sizeof g_dst, &rr, sizeof rr);
@@ -387,6 +419,15 @@ static void probe_use(const aerial_probe_struct* S, const char* fn, int param, i
       FAIL("%s (parameter %d, %s): the probe has no call for it", fn, param, S->name);
       return;
     }
+    if (size > S->size) { /* a newer header's struct: refused, not one byte written */
+      if (st != AERIAL_ERROR_INVALID_ARGUMENT ||
+          !strstr(aerial_last_error(), "is larger than this library's"))
+        FAIL("%s: %s.struct_size %zu > sizeof %zu: status %d '%s', expected a refusal", fn, S->name,
+             size, S->size, (int)st, aerial_last_error());
+      if (memcmp(buf, before, S->size + SLACK) != 0)
+        FAIL("%s: %s.struct_size %zu > sizeof: the struct was written", fn, S->name, size);
+      continue;
+    }
     if (st == AERIAL_OK && accepted++ == 0) first_ok = size;
     if (st == AERIAL_OK && size < min_accepted(S))
       FAIL("%s: %s.struct_size %zu accepted, below the first version's %zu", fn, S->name, size,
@@ -410,8 +451,8 @@ static void probe_use(const aerial_probe_struct* S, const char* fn, int param, i
           fn, S->name, size, whole, field_at(S, whole), (int)st, whole, (int)st_ref);
   }
   if (accepted == 0) FAIL("%s: no struct_size of %s accepted (not even sizeof)", fn, S->name);
-  printf("  %-40s %-24s %-3s struct_size 0..%zu: %zu accepted (from %zu)\n", fn, S->name,
-         input ? "in" : "out", S->size + 8, accepted, first_ok);
+  printf("  %-40s %-24s %-3s struct_size 0..%zu: %zu accepted (from %zu), above %zu refused\n", fn,
+         S->name, input ? "in" : "out", S->size + 8, accepted, first_ok, S->size);
 }
 
 static void probe_initialiser(const aerial_probe_struct* S, const char* fn) {
@@ -456,7 +497,7 @@ static int setup(void) {
     g_dirs[i].azimuth_rad = (37 * i % 360) * deg;
     if (aerial_sky_luminance_ratio(3.0, g_sun, g_dirs[i], ref, &g_lum[i]) != AERIAL_OK) return 0;
   }
-  view(&g_sky_view, g_sky, SKY, SKY, 3, AERIAL_PIXEL_RGB32F);
+  view(&g_sky_view, g_sky, SKY, SKY, 3, AERIAL_PIXEL_FORMAT_RGB32F);
   aerial_sky_render_desc_defaults(&desc);
   desc.turbidity = 3.0;
   desc.sun = g_sun;
@@ -467,9 +508,9 @@ static int setup(void) {
     g_src[3 * i + 2] = 0.9f;
     g_depth[i] = (float)(100 * i * i);
   }
-  view(&g_src_view, g_src, IMG_W, IMG_H, 3, AERIAL_PIXEL_RGB32F);
-  view(&g_dst_view, g_dst, IMG_W, IMG_H, 3, AERIAL_PIXEL_RGB32F);
-  view(&g_depth_view, g_depth, IMG_W, IMG_H, 1, AERIAL_PIXEL_R32F);
+  view(&g_src_view, g_src, IMG_W, IMG_H, 3, AERIAL_PIXEL_FORMAT_RGB32F);
+  view(&g_dst_view, g_dst, IMG_W, IMG_H, 3, AERIAL_PIXEL_FORMAT_RGB32F);
+  view(&g_depth_view, g_depth, IMG_W, IMG_H, 1, AERIAL_PIXEL_FORMAT_R32F);
   f = fopen(g_calib, "w");
   if (!f) return 0;
   fputs(
@@ -530,7 +571,8 @@ int main(void) {
   }
   printf(
       "struct_size probe: %d structs, %d entry-point parameters, struct_size 0 to sizeof + 8: "
-      "statuses below the first version, whole fields inside the size, inputs untouched\n",
+      "statuses below the first version and above sizeof, whole fields inside the size, inputs "
+      "untouched\n",
       AERIAL_PROBE_STRUCT_COUNT, probed);
   return 0;
 }

@@ -14,7 +14,8 @@ namespace {
 
 struct Black {
   std::vector<unsigned char> px = std::vector<unsigned char>(512 * 512 * 3, 0);
-  aerial_image_view view{px.data(), 512, 512, 512 * 3, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB};
+  aerial_image_view view{
+      px.data(), 512, 512, 512 * 3, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB};
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -34,7 +35,7 @@ aerial_status estimate_black_sky(int32_t sample_count, double* seconds) {
   aerial_estimate_result_defaults(&r);
   const auto t0 = std::chrono::steady_clock::now();
   const aerial_status s =
-      aerial_estimate_turbidity(&black.view, &proj, aerial_direction{0.7, 2.3}, &o, &r);
+      aerial_turbidity_estimate(&black.view, &proj, aerial_direction{0.7, 2.3}, &o, &r);
   *seconds = seconds_since(t0);
   return s;
 }

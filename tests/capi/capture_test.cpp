@@ -9,7 +9,7 @@
 #include "aerial/aerial.h"
 
 TEST(Capture, CountAndMissingCameraAreStatuses) {
-  int32_t n = -1;
+  int64_t n = -1;
   const aerial_status s = aerial_capture_camera_count(&n);
   if (!aerial_capture_available()) {
     EXPECT_EQ(s, AERIAL_ERROR_UNSUPPORTED);
@@ -18,12 +18,11 @@ TEST(Capture, CountAndMissingCameraAreStatuses) {
   }
   ASSERT_EQ(s, AERIAL_OK) << aerial_last_error();
   ASSERT_GE(n, 0);
-  aerial_image_view img;
-  std::memset(&img, 0, sizeof img);
+  aerial_image* img = nullptr;
   EXPECT_EQ(aerial_capture_frame(n, 1000, &img), AERIAL_ERROR_NOT_FOUND);  // one past the last
   EXPECT_NE(std::string(aerial_last_error()).find("camera index"), std::string::npos)
       << aerial_last_error();
-  EXPECT_EQ(img.data, nullptr);
+  EXPECT_EQ(img, nullptr);
   char id[8];
   EXPECT_EQ(aerial_capture_camera_id(n, id, sizeof id), AERIAL_ERROR_NOT_FOUND);
   EXPECT_EQ(aerial_capture_frame(0, 1000, nullptr), AERIAL_ERROR_INVALID_ARGUMENT);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "aerial/aerial.h"
+#include "tests/capi/owned_image.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define AERIAL_TEST_ASAN 1
@@ -157,21 +158,19 @@ aerial_context* default_context() {
 
 void expect_refused(const std::string& path, const char* what, bool remove = true) {
   const auto t0 = std::chrono::steady_clock::now();
-  aerial_image_view img{};
-  const aerial_status s = aerial_image_load(path.c_str(), &img);
+  TestImage img;
+  const aerial_status s = img.load(path.c_str());
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(s, AERIAL_ERROR_INVALID_ARGUMENT)
       << what << ": " << aerial_status_name(s) << " " << aerial_last_error();
   EXPECT_NE(std::string(aerial_last_error()).find("more than the limit"), std::string::npos)
       << what << ": " << aerial_last_error();
   EXPECT_LT(sec, 5.0) << what;
-  if (s == AERIAL_OK) aerial_image_free(&img);
   const auto t1 = std::chrono::steady_clock::now();
-  const aerial_status sc = aerial_context_image_load(default_context(), path.c_str(), &img);
+  const aerial_status sc = img.load(default_context(), path.c_str());
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(), 5.0);
   EXPECT_EQ(sc, AERIAL_ERROR_INVALID_ARGUMENT)
       << what << " (context loader): " << aerial_status_name(sc) << " " << aerial_last_error();
-  if (sc == AERIAL_OK) aerial_image_free(&img);
   if (remove) std::remove(path.c_str());
 }
 
@@ -189,30 +188,26 @@ TEST(DecodeLimits, CraftedHeadersAreRefusedBeforeAllocating) {
   expect_refused(write_temp("20000.jpg", crafted_jpeg(20000, 20000)), "JPEG 20000²");
 }
 
-TEST(DecodeLimits, TheLimitIsConfigurable) {
-  int64_t limit = 0;
-  ASSERT_EQ(aerial_get_max_image_pixels(&limit), AERIAL_OK);
-  EXPECT_EQ(limit, AERIAL_DEFAULT_MAX_IMAGE_PIXELS);
+// Without a context (NULL) the loaders use the default limit; there is no process-wide setting.
+TEST(DecodeLimits, NoContextMeansTheDefaultLimit) {
   std::vector<unsigned char> px(16 * 16 * 3, 100);
-  aerial_image_view v{px.data(), 16, 16, 48, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB};
-  for (const char* ext : {"png", "exr", "jpg"}) {
-    const std::string path = write_temp(std::string("small.") + ext, "");
-    ASSERT_EQ(aerial_image_save(path.c_str(), &v), AERIAL_OK) << aerial_last_error();
-    ASSERT_EQ(aerial_set_max_image_pixels(255), AERIAL_OK);
-    aerial_image_view img{};
-    EXPECT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_ERROR_INVALID_ARGUMENT) << ext;
-    ASSERT_EQ(aerial_set_max_image_pixels(256), AERIAL_OK);
-    ASSERT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_OK)
-        << ext << ": " << aerial_last_error();
-    aerial_image_free(&img);
-    ASSERT_EQ(aerial_set_max_image_pixels(0), AERIAL_OK);  // back to the default
-    std::remove(path.c_str());
-  }
-  ASSERT_EQ(aerial_get_max_image_pixels(&limit), AERIAL_OK);
-  EXPECT_EQ(limit, AERIAL_DEFAULT_MAX_IMAGE_PIXELS);
-  EXPECT_EQ(aerial_set_max_image_pixels(-1), AERIAL_ERROR_INVALID_ARGUMENT);
-  EXPECT_NE(std::string(aerial_last_error()).find("max_pixels"), std::string::npos);
-  EXPECT_EQ(aerial_get_max_image_pixels(nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
+  aerial_image_view v{
+      px.data(), 16, 16, 48, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB};
+  const std::string path = write_temp("small.exr", "");
+  ASSERT_EQ(aerial_image_save(path.c_str(), &v, nullptr), AERIAL_OK) << aerial_last_error();
+  TestImage img;
+  ASSERT_EQ(img.load(nullptr, path.c_str()), AERIAL_OK) << aerial_last_error();
+  EXPECT_EQ(img.view.width, 16);
+  std::remove(path.c_str());
+  // A file declaring more than the default is refused without a context.
+  const std::string big = write_temp("big.exr", crafted_exr(20000, 20000));
+  EXPECT_EQ(img.load(nullptr, big.c_str()), AERIAL_ERROR_INVALID_ARGUMENT);
+  const std::string msg = aerial_last_error();
+  EXPECT_NE(msg.find("more than the limit of " + std::to_string(AERIAL_DEFAULT_MAX_IMAGE_PIXELS)),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(img.image, nullptr);
+  std::remove(big.c_str());
 }
 
 namespace {
@@ -227,11 +222,12 @@ aerial_context* context_with_limit(int64_t max_pixels, uint32_t struct_size = 0)
 }
 }  // namespace
 
-// Deliverable 3: the limit is configurable in the context, and one context's limit neither sees
-// nor changes another's or the process-wide one.
+// The limit is configurable in the context, and one context's limit neither sees nor changes
+// another's.
 TEST(DecodeLimits, TheLimitIsPerContext) {
   std::vector<unsigned char> px(16 * 16 * 3, 100);
-  aerial_image_view v{px.data(), 16, 16, 48, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB};
+  aerial_image_view v{
+      px.data(), 16, 16, 48, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB};
   aerial_context* small = context_with_limit(255);
   aerial_context* exact = context_with_limit(256);
   aerial_context* dflt = context_with_limit(0);  // 0 = the default
@@ -243,29 +239,19 @@ TEST(DecodeLimits, TheLimitIsPerContext) {
   EXPECT_EQ(limit, AERIAL_DEFAULT_MAX_IMAGE_PIXELS);
   for (const char* ext : {"png", "exr", "jpg"}) {
     const std::string path = write_temp(std::string("ctx.") + ext, "");
-    ASSERT_EQ(aerial_image_save(path.c_str(), &v), AERIAL_OK) << aerial_last_error();
-    aerial_image_view img{};
-    EXPECT_EQ(aerial_context_image_load(small, path.c_str(), &img), AERIAL_ERROR_INVALID_ARGUMENT)
-        << ext;
+    ASSERT_EQ(aerial_image_save(path.c_str(), &v, nullptr), AERIAL_OK) << aerial_last_error();
+    TestImage img;
+    EXPECT_EQ(img.load(small, path.c_str()), AERIAL_ERROR_INVALID_ARGUMENT) << ext;
     const std::string msg = aerial_last_error();
     EXPECT_NE(msg.find("256 pixels, more than the limit of 255"), std::string::npos) << msg;
     EXPECT_NE(msg.find("max_image_pixels"), std::string::npos) << msg;
-    EXPECT_EQ(img.data, nullptr);
-    ASSERT_EQ(aerial_context_image_load(exact, path.c_str(), &img), AERIAL_OK)
-        << aerial_last_error();
-    EXPECT_EQ(img.width, 16);
-    EXPECT_EQ(img.height, 16);
-    aerial_image_free(&img);
-    // The process-wide limit is the context-free loaders' only: a tight one leaves the default
-    // context alone, and a tight context leaves aerial_image_load alone.
-    ASSERT_EQ(aerial_set_max_image_pixels(10), AERIAL_OK);
-    EXPECT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_ERROR_INVALID_ARGUMENT) << ext;
-    ASSERT_EQ(aerial_context_image_load(dflt, path.c_str(), &img), AERIAL_OK)
-        << aerial_last_error();
-    aerial_image_free(&img);
-    ASSERT_EQ(aerial_set_max_image_pixels(0), AERIAL_OK);
-    ASSERT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_OK) << aerial_last_error();
-    aerial_image_free(&img);
+    EXPECT_EQ(img.image, nullptr);
+    ASSERT_EQ(img.load(exact, path.c_str()), AERIAL_OK) << aerial_last_error();
+    EXPECT_EQ(img.view.width, 16);
+    EXPECT_EQ(img.view.height, 16);
+    // A tight context leaves the default context and the context-free loader alone.
+    ASSERT_EQ(img.load(dflt, path.c_str()), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(img.load(nullptr, path.c_str()), AERIAL_OK) << aerial_last_error();
     std::remove(path.c_str());
   }
   aerial_context_destroy(small);
@@ -275,12 +261,13 @@ TEST(DecodeLimits, TheLimitIsPerContext) {
 
 TEST(DecodeLimits, ContextVideoFramesUseTheContextLimit) {
   std::vector<float> px(12 * 10 * 3, 0.5f);
-  aerial_image_view v{px.data(), 12, 10, 12 * 12, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR};
+  aerial_image_view v{
+      px.data(), 12, 10, 12 * 12, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR};
   const std::string stem = write_temp("seq_", "");
   std::remove(stem.c_str());
   for (int i = 0; i < 2; ++i) {
     const std::string p = stem + std::to_string(i) + ".exr";
-    ASSERT_EQ(aerial_image_save(p.c_str(), &v), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(aerial_image_save(p.c_str(), &v, nullptr), AERIAL_OK) << aerial_last_error();
   }
   const std::string pattern = stem + "*.exr";
   aerial_context* small = context_with_limit(119);
@@ -288,10 +275,9 @@ TEST(DecodeLimits, ContextVideoFramesUseTheContextLimit) {
   ASSERT_TRUE(small && exact);
   for (aerial_context* c : {small, exact}) {
     aerial_video* video = nullptr;
-    ASSERT_EQ(aerial_context_video_open(c, pattern.c_str(), &video), AERIAL_OK)
-        << aerial_last_error();
+    ASSERT_EQ(aerial_video_open(c, pattern.c_str(), &video), AERIAL_OK) << aerial_last_error();
     aerial_context_destroy(c);  // the limit is copied into the video
-    aerial_image_view frame{};
+    aerial_image* frame = nullptr;
     int32_t has_frame = 0;
     const aerial_status s = aerial_video_read(video, &frame, &has_frame);
     if (c == small) {
@@ -300,19 +286,21 @@ TEST(DecodeLimits, ContextVideoFramesUseTheContextLimit) {
                 std::string::npos)
           << aerial_last_error();
       EXPECT_EQ(has_frame, 0);
+      EXPECT_EQ(frame, nullptr);
     } else {
       EXPECT_EQ(s, AERIAL_OK) << aerial_last_error();
       EXPECT_EQ(has_frame, 1);
-      EXPECT_EQ(frame.width, 12);
-      aerial_image_free(&frame);
+      aerial_image_view fv{};
+      ASSERT_EQ(aerial_image_borrow(frame, &fv), AERIAL_OK);
+      EXPECT_EQ(fv.width, 12);
+      aerial_image_destroy(frame);
     }
-    aerial_video_close(video);
+    aerial_video_destroy(video);
   }
   for (int i = 0; i < 2; ++i) std::remove((stem + std::to_string(i) + ".exr").c_str());
   aerial_video* video = nullptr;
-  EXPECT_EQ(aerial_context_video_open(nullptr, pattern.c_str(), &video),
-            AERIAL_ERROR_INVALID_ARGUMENT);
-  EXPECT_NE(std::string(aerial_last_error()).find("context"), std::string::npos);
+  EXPECT_EQ(aerial_video_open(nullptr, nullptr, &video), AERIAL_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(aerial_last_error()).find("source"), std::string::npos);
   EXPECT_EQ(video, nullptr);
 }
 
@@ -338,9 +326,8 @@ TEST(DecodeLimits, ContextOptionIsRangeCheckedAndOptional) {
   EXPECT_EQ(limit, AERIAL_DEFAULT_MAX_IMAGE_PIXELS);
   EXPECT_EQ(aerial_context_max_image_pixels(old, nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(aerial_context_max_image_pixels(nullptr, &limit), AERIAL_ERROR_INVALID_ARGUMENT);
-  aerial_image_view img{};
-  EXPECT_EQ(aerial_context_image_load(nullptr, "x.png", &img), AERIAL_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(aerial_context_image_load(old, nullptr, &img), AERIAL_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(aerial_context_image_load(old, "x.png", nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
+  aerial_image* img = nullptr;
+  EXPECT_EQ(aerial_image_load(old, nullptr, &img), AERIAL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(aerial_image_load(old, "x.png", nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
   aerial_context_destroy(old);
 }

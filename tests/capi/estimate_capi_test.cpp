@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "aerial/aerial.h"
+#include "tests/capi/owned_image.hpp"
 
 namespace {
 
@@ -61,13 +62,13 @@ void expect_error(aerial_status s, aerial_status expected, const char* word) {
 }
 
 TEST(EstimateCapi, EstimatesTheRenderedTurbidity) {
-  Image img = render_sky(4.0, 512, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
+  Image img = render_sky(4.0, 512, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
   aerial_projection p = fisheye(512, 512);
   aerial_estimate_options o;
   aerial_estimate_options_defaults(&o);
   aerial_estimate_result r;
   aerial_estimate_result_defaults(&r);
-  ASSERT_EQ(aerial_estimate_turbidity(&img.view, &p, sun_dir(), &o, &r), AERIAL_OK)
+  ASSERT_EQ(aerial_turbidity_estimate(&img.view, &p, sun_dir(), &o, &r), AERIAL_OK)
       << aerial_last_error();
   EXPECT_NEAR(r.turbidity, 4.0, 1e-3);  // float frame: only float32 rounding remains
   EXPECT_EQ(r.termination, AERIAL_TERMINATION_CONVERGED);
@@ -81,7 +82,7 @@ TEST(EstimateCapi, EstimatesTheRenderedTurbidity) {
   // The same seed gives the same result.
   aerial_estimate_result r2;
   aerial_estimate_result_defaults(&r2);
-  ASSERT_EQ(aerial_estimate_turbidity(&img.view, &p, sun_dir(), &o, &r2), AERIAL_OK);
+  ASSERT_EQ(aerial_turbidity_estimate(&img.view, &p, sun_dir(), &o, &r2), AERIAL_OK);
   EXPECT_EQ(r.turbidity, r2.turbidity);
 }
 
@@ -103,15 +104,15 @@ TEST(EstimateCapi, ExplicitSamples) {
   }
   aerial_estimate_result r;
   aerial_estimate_result_defaults(&r);
-  ASSERT_EQ(aerial_estimate_turbidity_samples(d.data(), y.data(), static_cast<int32_t>(d.size()),
+  ASSERT_EQ(aerial_turbidity_estimate_samples(d.data(), y.data(), static_cast<int32_t>(d.size()),
                                               sun_dir(), nullptr, &r),
             AERIAL_OK)
       << aerial_last_error();
   EXPECT_NEAR(r.turbidity, 6.0, 1e-6);
-  expect_error(aerial_estimate_turbidity_samples(d.data(), y.data(), 0, sun_dir(), nullptr, &r),
+  expect_error(aerial_turbidity_estimate_samples(d.data(), y.data(), 0, sun_dir(), nullptr, &r),
                AERIAL_ERROR_NO_DATA, "count");
   y[3] = NAN;
-  expect_error(aerial_estimate_turbidity_samples(d.data(), y.data(), static_cast<int32_t>(d.size()),
+  expect_error(aerial_turbidity_estimate_samples(d.data(), y.data(), static_cast<int32_t>(d.size()),
                                                  sun_dir(), nullptr, &r),
                AERIAL_ERROR_INVALID_ARGUMENT, "luminance[3]");
 }
@@ -123,56 +124,57 @@ TEST(EstimateCapi, BadInputGetsAStatusAndAMessage) {
   aerial_estimate_result r;
   aerial_estimate_result_defaults(&r);
 
-  Image black(256, 256, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
-  expect_error(aerial_estimate_turbidity(&black.view, &p, sun_dir(), &o, &r), AERIAL_ERROR_NO_DATA,
+  Image black(256, 256, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
+  expect_error(aerial_turbidity_estimate(&black.view, &p, sun_dir(), &o, &r), AERIAL_ERROR_NO_DATA,
                "dark");
-  Image white(256, 256, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
+  Image white(256, 256, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
   std::fill(white.bytes.begin(), white.bytes.end(), 255);
-  expect_error(aerial_estimate_turbidity(&white.view, &p, sun_dir(), &o, &r), AERIAL_ERROR_NO_DATA,
+  expect_error(aerial_turbidity_estimate(&white.view, &p, sun_dir(), &o, &r), AERIAL_ERROR_NO_DATA,
                "saturated");
 
-  Image sky = render_sky(3.0, 256, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
-  Image mask(256, 256, AERIAL_PIXEL_R8, AERIAL_TRANSFER_LINEAR);  // all zero: empty
+  Image sky = render_sky(3.0, 256, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
+  Image mask(256, 256, AERIAL_PIXEL_FORMAT_R8, AERIAL_TRANSFER_FUNCTION_LINEAR);  // all zero: empty
   o.sky_mask = &mask.view;
-  expect_error(aerial_estimate_turbidity(&sky.view, &p, sun_dir(), &o, &r), AERIAL_ERROR_NO_DATA,
+  expect_error(aerial_turbidity_estimate(&sky.view, &p, sun_dir(), &o, &r), AERIAL_ERROR_NO_DATA,
                "masked");
   o.sky_mask = nullptr;
 
-  expect_error(aerial_estimate_turbidity(&sky.view, &p, {100 * kDeg, 0}, &o, &r),
+  expect_error(aerial_turbidity_estimate(&sky.view, &p, {100 * kDeg, 0}, &o, &r),
                AERIAL_ERROR_OUT_OF_DOMAIN, "sun");
   o.sample_count = 0;
-  expect_error(aerial_estimate_turbidity(&sky.view, &p, sun_dir(), &o, &r),
+  expect_error(aerial_turbidity_estimate(&sky.view, &p, sun_dir(), &o, &r),
                AERIAL_ERROR_INVALID_ARGUMENT, "sample_count");
   aerial_estimate_options_defaults(&o);
 
-  Image one(1, 1, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
+  Image one(1, 1, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
   one.bytes = {100, 120, 200};
   one.view.data = one.bytes.data();
   aerial_projection p1 = fisheye(1, 1);
-  const aerial_status s1 = aerial_estimate_turbidity(&one.view, &p1, sun_dir(), &o, &r);
+  const aerial_status s1 = aerial_turbidity_estimate(&one.view, &p1, sun_dir(), &o, &r);
   EXPECT_EQ(s1, AERIAL_ERROR_NO_DATA) << aerial_last_error();
   EXPECT_NE(std::string(aerial_last_error()).find("samples"), std::string::npos);
 
-  Image nan(64, 64, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
+  Image nan(64, 64, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
   float* f = reinterpret_cast<float*>(nan.bytes.data());
   for (int i = 0; i < 64 * 64 * 3; ++i) f[i] = NAN;
   aerial_projection p64 = fisheye(64, 64);
-  expect_error(aerial_estimate_turbidity(&nan.view, &p64, sun_dir(), &o, &r), AERIAL_ERROR_NO_DATA,
+  expect_error(aerial_turbidity_estimate(&nan.view, &p64, sun_dir(), &o, &r), AERIAL_ERROR_NO_DATA,
                "not finite");
 
-  expect_error(aerial_estimate_turbidity(nullptr, &p, sun_dir(), &o, &r),
+  expect_error(aerial_turbidity_estimate(nullptr, &p, sun_dir(), &o, &r),
                AERIAL_ERROR_INVALID_ARGUMENT, "sky");
   aerial_projection wrong = fisheye(300, 256);
-  expect_error(aerial_estimate_turbidity(&sky.view, &wrong, sun_dir(), &o, &r),
+  expect_error(aerial_turbidity_estimate(&sky.view, &wrong, sun_dir(), &o, &r),
                AERIAL_ERROR_INVALID_ARGUMENT, "projection");
   o.robust_mode = 7;
-  expect_error(aerial_estimate_turbidity(&sky.view, &p, sun_dir(), &o, &r),
+  expect_error(aerial_turbidity_estimate(&sky.view, &p, sun_dir(), &o, &r),
                AERIAL_ERROR_INVALID_ARGUMENT, "robust_mode");
 }
 
 TEST(EstimateCapi, FilesAndCalibration) {
-  aerial_image_view img{};
-  expect_error(aerial_image_load("/nonexistent/sky.png", &img), AERIAL_ERROR_IO, "sky.png");
+  TestImage img_owner;
+  aerial_image_view& img = img_owner.view;
+  expect_error(img_owner.load("/nonexistent/sky.png"), AERIAL_ERROR_IO, "sky.png");
   const std::string dir = ::testing::TempDir();
   const std::string noK = dir + "/noK.yaml", noD = dir + "/noD.json", ok = dir + "/ok.yaml";
   std::ofstream(noK) << "%YAML:1.0\n---\nD: !!opencv-matrix\n   rows: 4\n   cols: 1\n   dt: d\n"
@@ -189,7 +191,7 @@ TEST(EstimateCapi, FilesAndCalibration) {
   expect_error(aerial_projection_load_calibration(&p, "/nonexistent/calib.yaml"), AERIAL_ERROR_IO,
                "calib.yaml");
   ASSERT_EQ(aerial_projection_load_calibration(&p, ok.c_str()), AERIAL_OK) << aerial_last_error();
-  EXPECT_EQ(p.kind, AERIAL_PROJECTION_KANNALA_BRANDT);
+  EXPECT_EQ(p.kind, AERIAL_PROJECTION_KIND_KANNALA_BRANDT);
   EXPECT_DOUBLE_EQ(p.camera_matrix[4], 301.0);
   aerial_direction d;
   int32_t valid = 0;
@@ -200,10 +202,12 @@ TEST(EstimateCapi, FilesAndCalibration) {
 
 TEST(EstimateCapi, ProjectionNamesAndConventions) {
   int32_t kind = -1;
-  ASSERT_EQ(aerial_projection_from_name("equirectangular", &kind), AERIAL_OK);
-  EXPECT_EQ(kind, AERIAL_PROJECTION_EQUIRECTANGULAR);
-  EXPECT_STREQ(aerial_projection_name(AERIAL_PROJECTION_FISHEYE_EQUISOLID), "fisheye-equisolid");
-  expect_error(aerial_projection_from_name("pinhole", &kind), AERIAL_ERROR_NOT_FOUND, "pinhole");
+  ASSERT_EQ(aerial_projection_kind_from_name("equirectangular", &kind), AERIAL_OK);
+  EXPECT_EQ(kind, AERIAL_PROJECTION_KIND_EQUIRECTANGULAR);
+  EXPECT_STREQ(aerial_projection_kind_name(AERIAL_PROJECTION_KIND_FISHEYE_EQUISOLID),
+               "fisheye-equisolid");
+  expect_error(aerial_projection_kind_from_name("pinhole", &kind), AERIAL_ERROR_NOT_FOUND,
+               "pinhole");
   aerial_projection p = fisheye(100, 100);
   aerial_direction d;
   int32_t valid = 0;
@@ -219,8 +223,8 @@ TEST(EstimateCapi, ProjectionNamesAndConventions) {
 
 TEST(SunCapi, PositionParseAndDetect) {
   double t = 0;
-  ASSERT_EQ(aerial_parse_utc("2003-10-17T19:30:30Z", &t), AERIAL_OK);
-  expect_error(aerial_parse_utc("2003-10-17 19:30", &t), AERIAL_ERROR_PARSE, "2003-10-17 19:30");
+  ASSERT_EQ(aerial_utc_parse("2003-10-17T19:30:30Z", &t), AERIAL_OK);
+  expect_error(aerial_utc_parse("2003-10-17 19:30", &t), AERIAL_ERROR_PARSE, "2003-10-17 19:30");
   aerial_sun_query q;
   aerial_sun_query_defaults(&q);
   q.unix_time_s = t;
@@ -240,7 +244,7 @@ TEST(SunCapi, PositionParseAndDetect) {
 
   // Detection on an 8-bit sky with a clipped sun disk of 1° radius painted in.
   // Exposed for the sky (zenith ≈ 0.1 linear), as a sky camera would be; only the disk clips.
-  Image img = render_sky(2.5, 512, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, 0.02);
+  Image img = render_sky(2.5, 512, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB, 0.02);
   aerial_projection p = fisheye(512, 512);
   for (int y = 0; y < 512; ++y)
     for (int x = 0; x < 512; ++x) {
@@ -265,7 +269,7 @@ TEST(SunCapi, PositionParseAndDetect) {
 }
 
 TEST(SkyCapi, RenderRejectsBadDesc) {
-  Image img(64, 64, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
+  Image img(64, 64, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
   aerial_sky_render_desc d;
   aerial_sky_render_desc_defaults(&d);
   d.turbidity = 0.5;
@@ -274,12 +278,12 @@ TEST(SkyCapi, RenderRejectsBadDesc) {
   d.sun.zenith_rad = 2.0;
   expect_error(aerial_sky_render(&d, &img.view, nullptr), AERIAL_ERROR_OUT_OF_DOMAIN, "sun");
   aerial_sky_render_desc_defaults(&d);
-  Image depth(64, 64, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR);
+  Image depth(64, 64, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
   expect_error(aerial_sky_render(&d, &depth.view, nullptr), AERIAL_ERROR_INVALID_ARGUMENT,
                "format");
   double airlight[3];
   aerial_projection p = fisheye(64, 64);
-  Image sky = render_sky(3.0, 64, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
+  Image sky = render_sky(3.0, 64, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
   ASSERT_EQ(aerial_airlight_estimate(&sky.view, &p, 10 * kDeg, 95, airlight), AERIAL_OK)
       << aerial_last_error();
   EXPECT_GT(airlight[0], 0);

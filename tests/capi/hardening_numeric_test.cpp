@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aerial/aerial.h"
+#include "tests/capi/owned_image.hpp"
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
@@ -22,7 +23,8 @@ bool message_has(const char* what) {
 
 struct Image {
   std::vector<unsigned char> bytes;
-  aerial_image_view v{};
+  TestImage v_owner;
+  aerial_image_view& v = v_owner.view;
   Image(int w, int h, int format) {
     const int bpp = aerial_pixel_format_bytes(format);
     bytes.assign(static_cast<std::size_t>(w) * h * bpp, 0);
@@ -31,7 +33,8 @@ struct Image {
     v.height = h;
     v.stride_bytes = static_cast<int64_t>(w) * bpp;
     v.format = format;
-    v.transfer = format == AERIAL_PIXEL_RGB8 ? AERIAL_TRANSFER_SRGB : AERIAL_TRANSFER_LINEAR;
+    v.transfer = format == AERIAL_PIXEL_FORMAT_RGB8 ? AERIAL_TRANSFER_FUNCTION_SRGB
+                                                    : AERIAL_TRANSFER_FUNCTION_LINEAR;
   }
   float* f() { return reinterpret_cast<float*>(bytes.data()); }
 };
@@ -46,8 +49,8 @@ bool all_finite(Image& im) {
 struct Render : ::testing::Test {
   aerial_context* ctx = nullptr;
   aerial_atmosphere atm{};
-  Image src{16, 16, AERIAL_PIXEL_RGB32F}, depth{16, 16, AERIAL_PIXEL_R32F},
-      dst{16, 16, AERIAL_PIXEL_RGB32F};
+  Image src{16, 16, AERIAL_PIXEL_FORMAT_RGB32F}, depth{16, 16, AERIAL_PIXEL_FORMAT_R32F},
+      dst{16, 16, AERIAL_PIXEL_FORMAT_RGB32F};
   aerial_render_options o{};
   void SetUp() override {
     ASSERT_EQ(aerial_context_create(nullptr, &ctx), AERIAL_OK);
@@ -63,13 +66,13 @@ struct Render : ::testing::Test {
 // ---- row 6 ----------------------------------------------------------------------------------
 TEST_F(Render, AirlightAboveFltMaxRefused) {
   o.airlight_rgb[0] = 1e39;
-  EXPECT_EQ(aerial_apply(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr),
+  EXPECT_EQ(aerial_render_apply(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr),
             AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_TRUE(message_has("airlight_rgb[0]")) << aerial_last_error();
-  EXPECT_EQ(aerial_remove(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr),
+  EXPECT_EQ(aerial_render_remove(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr),
             AERIAL_ERROR_INVALID_ARGUMENT);
   o.airlight_rgb[0] = FLT_MAX;  // the largest float is still accepted
-  EXPECT_EQ(aerial_apply(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr), AERIAL_OK)
+  EXPECT_EQ(aerial_render_apply(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr), AERIAL_OK)
       << aerial_last_error();
   EXPECT_TRUE(all_finite(dst));
 }
@@ -79,7 +82,7 @@ TEST_F(Render, TinyRemoveFloorRefused) {
     for (int exact : {0, 1}) {
       o.remove_gamma_floor = floor;
       o.exact = exact;
-      EXPECT_EQ(aerial_remove(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr),
+      EXPECT_EQ(aerial_render_remove(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr),
                 AERIAL_ERROR_INVALID_ARGUMENT)
           << floor;
       EXPECT_TRUE(message_has("remove_gamma_floor")) << aerial_last_error();
@@ -87,7 +90,7 @@ TEST_F(Render, TinyRemoveFloorRefused) {
   }
   o.remove_gamma_floor = 1e-6;
   o.exact = 1;
-  EXPECT_EQ(aerial_remove(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr), AERIAL_OK)
+  EXPECT_EQ(aerial_render_remove(ctx, &atm, &src.v, &depth.v, &dst.v, &o, nullptr), AERIAL_OK)
       << aerial_last_error();
   EXPECT_TRUE(all_finite(dst));
 }
@@ -96,22 +99,23 @@ TEST_F(Render, TransferFromTinyAirlightRefused) {
   aerial_atmosphere to = atm;
   to.turbidity = 6;
   for (int c = 0; c < 3; ++c) o.airlight_rgb[c] = 1e-300;
-  EXPECT_EQ(aerial_transfer(ctx, &atm, &to, &src.v, &depth.v, &dst.v, &o, nullptr),
+  EXPECT_EQ(aerial_render_transfer(ctx, &atm, &to, &src.v, &depth.v, &dst.v, &o, nullptr),
             AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_TRUE(message_has("airlight_rgb[0]")) << aerial_last_error();
   for (int c = 0; c < 3; ++c) o.airlight_rgb[c] = 1e-20;  // a normal float, but a gain of 1e20
   for (int c = 0; c < 3; ++c) o.target_airlight_rgb[c] = 1e12;
-  EXPECT_EQ(aerial_transfer(ctx, &atm, &to, &src.v, &depth.v, &dst.v, &o, nullptr),
+  EXPECT_EQ(aerial_render_transfer(ctx, &atm, &to, &src.v, &depth.v, &dst.v, &o, nullptr),
             AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_TRUE(message_has("gain")) << aerial_last_error();
   for (int c = 0; c < 3; ++c) o.airlight_rgb[c] = o.target_airlight_rgb[c] = 0.8;
-  EXPECT_EQ(aerial_transfer(ctx, &atm, &to, &src.v, &depth.v, &dst.v, &o, nullptr), AERIAL_OK)
+  EXPECT_EQ(aerial_render_transfer(ctx, &atm, &to, &src.v, &depth.v, &dst.v, &o, nullptr),
+            AERIAL_OK)
       << aerial_last_error();
   EXPECT_TRUE(all_finite(dst));
 }
 
 TEST(SkyRender, HugeExposureRefused) {
-  Image im(32, 32, AERIAL_PIXEL_RGB32F);
+  Image im(32, 32, AERIAL_PIXEL_FORMAT_RGB32F);
   aerial_sky_render_desc d;
   aerial_sky_render_desc_defaults(&d);
   d.exposure = 1e39;
@@ -130,7 +134,7 @@ aerial_status estimate(Image& sky, aerial_estimate_result* r,
   p.width = sky.v.width;
   p.height = sky.v.height;
   aerial_estimate_result_defaults(r);
-  return aerial_estimate_turbidity(&sky.v, &p, kSun, o, r);
+  return aerial_turbidity_estimate(&sky.v, &p, kSun, o, r);
 }
 
 void expect_no_structure(const aerial_estimate_result& r, const char* what) {
@@ -143,7 +147,7 @@ void expect_no_structure(const aerial_estimate_result& r, const char* what) {
 }
 
 TEST(NoStructure, UniformGreySky) {
-  Image sky(192, 192, AERIAL_PIXEL_RGB8);
+  Image sky(192, 192, AERIAL_PIXEL_FORMAT_RGB8);
   std::fill(sky.bytes.begin(), sky.bytes.end(), 128);
   aerial_estimate_result r;
   ASSERT_EQ(estimate(sky, &r), AERIAL_OK) << aerial_last_error();
@@ -152,7 +156,7 @@ TEST(NoStructure, UniformGreySky) {
 
 TEST(NoStructure, RandomNoiseSky) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
-    Image sky(192, 192, AERIAL_PIXEL_RGB8);
+    Image sky(192, 192, AERIAL_PIXEL_FORMAT_RGB8);
     std::mt19937 g(seed);
     std::uniform_int_distribution<int> u(20, 249);
     for (auto& b : sky.bytes) b = static_cast<unsigned char>(u(g));
@@ -163,7 +167,7 @@ TEST(NoStructure, RandomNoiseSky) {
 }
 
 TEST(NoStructure, TwoByTwoSky) {
-  Image sky(2, 2, AERIAL_PIXEL_RGB8);
+  Image sky(2, 2, AERIAL_PIXEL_FORMAT_RGB8);
   const unsigned char px[12] = {100, 120, 200, 90, 110, 190, 80, 100, 180, 70, 90, 170};
   std::copy(px, px + 12, sky.bytes.begin());
   aerial_estimate_result r;
@@ -181,13 +185,13 @@ TEST(NoStructure, ExplicitSamplesFromFewDirections) {
   }
   aerial_estimate_result r;
   aerial_estimate_result_defaults(&r);
-  ASSERT_EQ(aerial_estimate_turbidity_samples(d.data(), y.data(), 60, kSun, nullptr, &r), AERIAL_OK)
+  ASSERT_EQ(aerial_turbidity_estimate_samples(d.data(), y.data(), 60, kSun, nullptr, &r), AERIAL_OK)
       << aerial_last_error();
   expect_no_structure(r, "3 directions");
 }
 
 TEST(NoStructure, ModelSkyStillConverges) {
-  Image sky(192, 192, AERIAL_PIXEL_RGB32F);
+  Image sky(192, 192, AERIAL_PIXEL_FORMAT_RGB32F);
   aerial_sky_render_desc d;
   aerial_sky_render_desc_defaults(&d);
   d.turbidity = 4;
@@ -202,14 +206,14 @@ TEST(NoStructure, ModelSkyStillConverges) {
 }
 
 TEST(NoStructure, TruncatedJpegRefused) {
-  Image sky(160, 160, AERIAL_PIXEL_RGB8);
+  Image sky(160, 160, AERIAL_PIXEL_FORMAT_RGB8);
   aerial_sky_render_desc d;
   aerial_sky_render_desc_defaults(&d);
   d.sun = kSun;
   ASSERT_EQ(aerial_sky_render(&d, &sky.v, nullptr), AERIAL_OK);
   const std::string full = std::string(AERIAL_BINARY_DIR) + "/hardening_full.jpg";
   const std::string cut = std::string(AERIAL_BINARY_DIR) + "/hardening_cut.jpg";
-  ASSERT_EQ(aerial_image_save(full.c_str(), &sky.v), AERIAL_OK) << aerial_last_error();
+  ASSERT_EQ(aerial_image_save(full.c_str(), &sky.v, nullptr), AERIAL_OK) << aerial_last_error();
   std::FILE* f = std::fopen(full.c_str(), "rb");
   ASSERT_TRUE(f);
   std::vector<unsigned char> b(1 << 20);
@@ -220,10 +224,11 @@ TEST(NoStructure, TruncatedJpegRefused) {
   ASSERT_TRUE(f);
   std::fwrite(b.data(), 1, b.size() * 2 / 3, f);
   std::fclose(f);
-  aerial_image_view v{};
-  ASSERT_EQ(aerial_image_load(full.c_str(), &v), AERIAL_OK) << aerial_last_error();
-  aerial_image_free(&v);
-  EXPECT_EQ(aerial_image_load(cut.c_str(), &v), AERIAL_ERROR_PARSE);
+  TestImage v_owner;
+  aerial_image_view& v = v_owner.view;
+  ASSERT_EQ(v_owner.load(full.c_str()), AERIAL_OK) << aerial_last_error();
+  v_owner.reset();
+  EXPECT_EQ(v_owner.load(cut.c_str()), AERIAL_ERROR_PARSE);
   EXPECT_TRUE(message_has("hardening_cut.jpg")) << aerial_last_error();
   EXPECT_TRUE(message_has("truncated")) << aerial_last_error();
   std::remove(full.c_str());
@@ -234,7 +239,7 @@ TEST(NoStructure, TruncatedJpegRefused) {
 struct Track : ::testing::Test {
   aerial_context* ctx = nullptr;
   aerial_tracker* tr = nullptr;
-  Image sky{128, 128, AERIAL_PIXEL_RGB32F};
+  Image sky{128, 128, AERIAL_PIXEL_FORMAT_RGB32F};
   aerial_projection p{};
   void SetUp() override {
     ASSERT_EQ(aerial_context_create(nullptr, &ctx), AERIAL_OK);
@@ -251,7 +256,7 @@ struct Track : ::testing::Test {
   }
   aerial_status update(double t, aerial_tracker_result* r) {
     aerial_tracker_result_defaults(r);
-    return aerial_tracker_update(tr, &sky.v, &p, kSun, t, nullptr, r);
+    return aerial_tracker_update(tr, &sky.v, &p, kSun, t, nullptr, r, nullptr);
   }
   void TearDown() override {
     aerial_tracker_destroy(tr);
@@ -307,7 +312,7 @@ TEST_F(Track, SkyWithoutStructureIsNotFused) {
 
 // ---- row 10 ---------------------------------------------------------------------------------
 TEST(Saturation, HugeSaturationLevelRejectsNothing) {
-  Image sky(160, 160, AERIAL_PIXEL_RGB8);
+  Image sky(160, 160, AERIAL_PIXEL_FORMAT_RGB8);
   aerial_sky_render_desc d;
   aerial_sky_render_desc_defaults(&d);
   d.sun = kSun;

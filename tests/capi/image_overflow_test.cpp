@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "aerial/aerial.h"
+#include "tests/capi/owned_image.hpp"
 
 namespace {
 
@@ -25,7 +26,8 @@ aerial_image_view view(void* data, int w, int h, int64_t stride, int32_t format)
   v.height = h;
   v.stride_bytes = stride;
   v.format = format;
-  v.transfer = format == AERIAL_PIXEL_R32F ? AERIAL_TRANSFER_LINEAR : AERIAL_TRANSFER_SRGB;
+  v.transfer = format == AERIAL_PIXEL_FORMAT_R32F ? AERIAL_TRANSFER_FUNCTION_LINEAR
+                                                  : AERIAL_TRANSFER_FUNCTION_SRGB;
   return v;
 }
 
@@ -40,34 +42,36 @@ TEST(ImageOverflow, HugeStrideIsInvalidArgument) {
   std::vector<float> depth(4 * 4, 1000.0f);
   const int64_t huge = int64_t{1} << 62;
   for (int which = 0; which < 3; ++which) {
-    aerial_image_view s = view(rgb.data(), 4, 4, 12, AERIAL_PIXEL_RGB8);
-    aerial_image_view d = view(depth.data(), 4, 4, 16, AERIAL_PIXEL_R32F);
-    aerial_image_view t = view(out.data(), 4, 4, 12, AERIAL_PIXEL_RGB8);
+    aerial_image_view s = view(rgb.data(), 4, 4, 12, AERIAL_PIXEL_FORMAT_RGB8);
+    aerial_image_view d = view(depth.data(), 4, 4, 16, AERIAL_PIXEL_FORMAT_R32F);
+    aerial_image_view t = view(out.data(), 4, 4, 12, AERIAL_PIXEL_FORMAT_RGB8);
     const char* field = which == 0 ? "src" : which == 1 ? "depth" : "dst";
     (which == 0 ? s : which == 1 ? d : t).stride_bytes = huge;
     for (int op = 0; op < 3; ++op) {
       aerial_status st;
       if (op == 0)
-        st = aerial_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr);
+        st = aerial_render_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr);
       else if (op == 1)
-        st = aerial_remove(ctx, &atm, &s, &d, &t, nullptr, nullptr);
+        st = aerial_render_remove(ctx, &atm, &s, &d, &t, nullptr, nullptr);
       else
-        st = aerial_transfer(ctx, &atm, &atm, &s, &d, &t, nullptr, nullptr);
+        st = aerial_render_transfer(ctx, &atm, &atm, &s, &d, &t, nullptr, nullptr);
       EXPECT_EQ(st, AERIAL_ERROR_INVALID_ARGUMENT) << field << " op " << op;
       const std::string msg = aerial_last_error();
       EXPECT_NE(msg.find(std::string(field) + "->stride_bytes"), std::string::npos) << msg;
     }
   }
   // stride × (height − 1) wrapping int64 exactly, and a span past the end of the address space
-  aerial_image_view s = view(rgb.data(), 4, 3, (int64_t{1} << 62) + 4, AERIAL_PIXEL_RGB8);
-  aerial_image_view d = view(depth.data(), 4, 3, 16, AERIAL_PIXEL_R32F);
-  aerial_image_view t = view(out.data(), 4, 3, 12, AERIAL_PIXEL_RGB8);
-  EXPECT_EQ(aerial_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
+  aerial_image_view s = view(rgb.data(), 4, 3, (int64_t{1} << 62) + 4, AERIAL_PIXEL_FORMAT_RGB8);
+  aerial_image_view d = view(depth.data(), 4, 3, 16, AERIAL_PIXEL_FORMAT_R32F);
+  aerial_image_view t = view(out.data(), 4, 3, 12, AERIAL_PIXEL_FORMAT_RGB8);
+  EXPECT_EQ(aerial_render_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr),
+            AERIAL_ERROR_INVALID_ARGUMENT);
   s.stride_bytes = INT64_MAX;
-  EXPECT_EQ(aerial_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr), AERIAL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(aerial_render_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr),
+            AERIAL_ERROR_INVALID_ARGUMENT);
   // a plain, valid call still works
   s.stride_bytes = 12;
-  EXPECT_EQ(aerial_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr), AERIAL_OK)
+  EXPECT_EQ(aerial_render_apply(ctx, &atm, &s, &d, &t, nullptr, nullptr), AERIAL_OK)
       << aerial_last_error();
   aerial_context_destroy(ctx);
 }
@@ -94,13 +98,14 @@ TEST(ImageOverflow, ExrDataWindowFarFromOriginIsLoaded) {
     f.setFrameBuffer(fb);
     f.writePixels(H);
   }
-  aerial_image_view img;
-  ASSERT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_OK) << aerial_last_error();
+  TestImage img_owner;
+  aerial_image_view& img = img_owner.view;
+  ASSERT_EQ(img_owner.load(path.c_str()), AERIAL_OK) << aerial_last_error();
   EXPECT_EQ(img.width, W);
   EXPECT_EQ(img.height, H);
-  EXPECT_EQ(img.format, AERIAL_PIXEL_RGBA32F);
+  EXPECT_EQ(img.format, AERIAL_PIXEL_FORMAT_RGBA32F);
   const float* p = static_cast<const float*>(img.data);
   for (std::size_t i = 0; i < px.size(); ++i) ASSERT_EQ(p[i], px[i]) << i;
-  aerial_image_free(&img);
+  img_owner.reset();
   std::remove(path.c_str());
 }

@@ -64,7 +64,7 @@ std::vector<Capture> load_captures() {
 aerial_direction spa_sun(const std::string& utc) {
   aerial_sun_query q;
   aerial_sun_query_defaults(&q);
-  EXPECT_EQ(aerial_parse_utc(utc.c_str(), &q.unix_time_s), AERIAL_OK) << utc;
+  EXPECT_EQ(aerial_utc_parse(utc.c_str(), &q.unix_time_s), AERIAL_OK) << utc;
   q.latitude_deg = kLatitudeDeg;
   q.longitude_deg = kLongitudeDeg;
   q.elevation_m = kElevationM;
@@ -109,7 +109,7 @@ TEST(KiderGolden, BothModelsAgreeOverTheMorning) {
       o.refine_sun = AERIAL_REFINE_SUN_AZIMUTH;
       o.sky_model = m == 0 ? AERIAL_SKY_MODEL_PREETHAM : AERIAL_SKY_MODEL_HOSEK_WILKIE;
       aerial_estimate_result_defaults(&r[m]);
-      ASSERT_EQ(aerial_estimate_turbidity_samples(c.directions.data(), c.luminance.data(),
+      ASSERT_EQ(aerial_turbidity_estimate_samples(c.directions.data(), c.luminance.data(),
                                                   static_cast<int32_t>(c.luminance.size()), sun, &o,
                                                   &r[m]),
                 AERIAL_OK)

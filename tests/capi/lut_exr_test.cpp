@@ -2,8 +2,8 @@
 // (aerial.* attributes), and the row order is stated and selectable. A loader that puts scanline 0
 // at the bottom of the texture (three.js's EXRLoader: its output row k is scanline H−1−k, and the
 // texture's v = 0 is output row 0) reads a default (top-down) file with T_min and T_max swapped;
-// with row_order = AERIAL_LUT_ROWS_BOTTOM_UP the same loader sees T_min at v = 0, so the shader's
-// aerial_lut_uv() (the top-down v) gives the right Γ.
+// with row_order = AERIAL_LUT_ROW_ORDER_BOTTOM_UP the same loader sees T_min at v = 0, so the
+// shader's aerial_lut_uv() (the top-down v) gives the right Γ.
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -86,7 +86,7 @@ class LutExr : public ::testing::Test {
     ASSERT_EQ(aerial_context_create(nullptr, &ctx), AERIAL_OK);
     aerial_atmosphere_defaults(&atm);
     aerial_lut_desc_defaults(&desc);
-    desc.layout = AERIAL_LUT_DISTANCE_TURBIDITY;
+    desc.layout = AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY;
     desc.width = 256;
     desc.height = 64;
     desc.turbidity_min = 1.0;
@@ -107,7 +107,7 @@ class LutExr : public ::testing::Test {
     aerial_atmosphere a = atm;
     a.turbidity = T;
     double g[3];
-    EXPECT_EQ(aerial_attenuation(ctx, &a, 0.0, &s, 1, g), AERIAL_OK);
+    EXPECT_EQ(aerial_attenuation_compute(ctx, &a, 0.0, &s, 1, g), AERIAL_OK);
     return g[1];
   }
   aerial_context* ctx = nullptr;
@@ -118,12 +118,12 @@ class LutExr : public ::testing::Test {
 TEST_F(LutExr, DefaultIsTopDown) {
   aerial_lut_desc d;
   aerial_lut_desc_defaults(&d);
-  EXPECT_EQ(d.row_order, AERIAL_LUT_ROWS_TOP_DOWN);
+  EXPECT_EQ(d.row_order, AERIAL_LUT_ROW_ORDER_TOP_DOWN);
   EXPECT_EQ(d.struct_size, sizeof(aerial_lut_desc));
 }
 
 TEST_F(LutExr, HeaderCarriesEveryAttribute) {
-  for (int order : {AERIAL_LUT_ROWS_TOP_DOWN, AERIAL_LUT_ROWS_BOTTOM_UP}) {
+  for (int order : {AERIAL_LUT_ROW_ORDER_TOP_DOWN, AERIAL_LUT_ROW_ORDER_BOTTOM_UP}) {
     aerial_lut_desc d = desc;
     d.row_order = order;
     const std::string path = write(d, order ? "attr_bu" : "attr_td");
@@ -140,7 +140,7 @@ TEST_F(LutExr, HeaderCarriesEveryAttribute) {
     EXPECT_EQ(mapping.rfind("cbrt-distance/log-turbidity: u=cbrt(s/s_max)", 0), 0u) << mapping;
     EXPECT_NE(mapping.find("eps=0.25"), std::string::npos) << mapping;
     const std::string rows = str_attr(h, "aerial.rowOrder");
-    if (order == AERIAL_LUT_ROWS_TOP_DOWN)
+    if (order == AERIAL_LUT_ROW_ORDER_TOP_DOWN)
       EXPECT_EQ(rows.rfind("top-down: scanline 0 is row 0 = T_min", 0), 0u) << rows;
     else
       EXPECT_EQ(rows.rfind("bottom-up: scanline 0 is row H-1 = T_max", 0), 0u) << rows;
@@ -152,7 +152,7 @@ TEST_F(LutExr, HeaderCarriesEveryAttribute) {
   }
   // distance-elevation: the elevation range instead of the turbidity range.
   aerial_lut_desc d = desc;
-  d.layout = AERIAL_LUT_DISTANCE_ELEVATION;
+  d.layout = AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION;
   d.elevation_min_rad = -0.1;
   d.elevation_max_rad = 1.0;
   const std::string path = write(d, "attr_el");
@@ -171,7 +171,7 @@ TEST_F(LutExr, HeaderCarriesEveryAttribute) {
 // Γ at 10 km for T_min and T_max, read as a top-down and as a bottom-up loader would.
 TEST_F(LutExr, BottomUpLoaderNeedsTheBottomUpOption) {
   aerial_lut_desc bu = desc;
-  bu.row_order = AERIAL_LUT_ROWS_BOTTOM_UP;
+  bu.row_order = AERIAL_LUT_ROW_ORDER_BOTTOM_UP;
   const std::string td_path = write(desc, "td"), bu_path = write(bu, "bu");
   const Texture td_read_td = read_pixels(td_path, false);  // OpenEXR order, default file
   const Texture bu_read_td = read_pixels(td_path, true);   // three.js order, default file

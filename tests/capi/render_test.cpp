@@ -1,5 +1,5 @@
-// aerial_apply / aerial_remove / aerial_transfer through the public header only: statuses and
-// messages for bad input, reports, options versions, in place, memory bounds.
+// aerial_render_apply / aerial_render_remove / aerial_render_transfer through the public header
+// only: statuses and messages for bad input, reports, options versions, in place, memory bounds.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,37 +66,40 @@ void fill(Buffer& b, float v) {
 }
 
 TEST_F(RenderApi, ApplyRemoveRoundTripAndReport) {
-  Buffer src(64, 8, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR, 4);
-  Buffer depth(64, 8, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR);
-  Buffer hazy(64, 8, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
-  Buffer back(64, 8, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
+  Buffer src(64, 8, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR, 4);
+  Buffer depth(64, 8, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  Buffer hazy(64, 8, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  Buffer back(64, 8, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
   fill(src, 0.1f);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 64; ++x)
       depth.frow(y)[x] = x < 16 ? 0.0f : 40.0f * x;  // ≤ 2.5 km: Γ > 0.05 at T = 4.36
-  ASSERT_EQ(aerial_apply(ctx, &atm, &src.view, &depth.view, &hazy.view, &opt, &rep), AERIAL_OK)
+  ASSERT_EQ(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &hazy.view, &opt, &rep),
+            AERIAL_OK)
       << aerial_last_error();
   EXPECT_EQ(rep.pixels_processed + rep.pixels_skipped, 64 * 8);
   EXPECT_EQ(rep.pixels_processed, 48 * 8);
   EXPECT_GT(rep.skip_distance_m, 0.1);    // T = 4.36: β_sc(450 nm) ≈ 5e-4 m⁻¹, 1/2048 at ~1 m
   EXPECT_LT(rep.skip_distance_m, 640.0);  // the nearest geometry (640 m) is hazed
-  ASSERT_EQ(aerial_remove(ctx, &atm, &hazy.view, &depth.view, &back.view, &opt, &rep), AERIAL_OK)
+  ASSERT_EQ(aerial_render_remove(ctx, &atm, &hazy.view, &depth.view, &back.view, &opt, &rep),
+            AERIAL_OK)
       << aerial_last_error();
   EXPECT_EQ(rep.pixels_below_floor, 0);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 64 * 3; ++x) EXPECT_NEAR(back.frow(y)[x], src.frow(y)[x], 1e-5);
   // Exact Γ agrees with the table within 1/1024.
-  Buffer exact(64, 8, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
+  Buffer exact(64, 8, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
   opt.exact = 1;
-  ASSERT_EQ(aerial_apply(ctx, &atm, &src.view, &depth.view, &exact.view, &opt, nullptr), AERIAL_OK);
+  ASSERT_EQ(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &exact.view, &opt, nullptr),
+            AERIAL_OK);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 64 * 3; ++x) EXPECT_NEAR(exact.frow(y)[x], hazy.frow(y)[x], 1.0 / 1024);
   EXPECT_TRUE(hazy.guard_intact());
 }
 
 TEST_F(RenderApi, TransferEqualIsIdentityInPlace) {
-  Buffer img(31, 7, AERIAL_PIXEL_RGBA8, AERIAL_TRANSFER_SRGB, 3);
-  Buffer depth(31, 7, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR);
+  Buffer img(31, 7, AERIAL_PIXEL_FORMAT_RGBA8, AERIAL_TRANSFER_FUNCTION_SRGB, 3);
+  Buffer depth(31, 7, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
   for (int y = 0; y < 7; ++y)
     for (int x = 0; x < 31; ++x) {
       for (int c = 0; c < 4; ++c) img.row(y)[4 * x + c] = static_cast<unsigned char>(x * 8 + c + y);
@@ -104,16 +107,16 @@ TEST_F(RenderApi, TransferEqualIsIdentityInPlace) {
     }
   std::vector<unsigned char> before = img.bytes;
   for (int i = 0; i < 3; ++i) opt.target_airlight_rgb[i] = opt.airlight_rgb[i];
-  ASSERT_EQ(aerial_transfer(ctx, &atm, &atm, &img.view, &depth.view, &img.view, &opt, &rep),
+  ASSERT_EQ(aerial_render_transfer(ctx, &atm, &atm, &img.view, &depth.view, &img.view, &opt, &rep),
             AERIAL_OK)
       << aerial_last_error();
   EXPECT_EQ(img.bytes, before);
 }
 
 TEST_F(RenderApi, BadInputStatusesNameTheArgument) {
-  Buffer src(8, 4, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
-  Buffer depth(8, 4, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR);
-  Buffer dst(8, 4, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR);
+  Buffer src(8, 4, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  Buffer depth(8, 4, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  Buffer dst(8, 4, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 8; ++x) depth.frow(y)[x] = 1000.0f;
   auto expect = [&](aerial_status got, aerial_status want, const char* needle) {
@@ -123,81 +126,84 @@ TEST_F(RenderApi, BadInputStatusesNameTheArgument) {
   };
   rep.pixels_processed = -7;
   // size mismatch
-  Buffer depth_small(8, 3, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR);
-  expect(aerial_apply(ctx, &atm, &src.view, &depth_small.view, &dst.view, &opt, &rep),
+  Buffer depth_small(8, 3, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  expect(aerial_render_apply(ctx, &atm, &src.view, &depth_small.view, &dst.view, &opt, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "depth size 8x3");
   // NaN and negative depth
   depth.frow(2)[5] = std::nanf("");
-  expect(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &opt, &rep),
+  expect(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &opt, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "depth(5, 2)");
   depth.frow(2)[5] = -3.0f;
-  expect(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &opt, &rep),
+  expect(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &opt, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "depth(5, 2) = -3");
   depth.frow(2)[5] = 1000.0f;
   // unsupported format
-  Buffer r8(8, 4, AERIAL_PIXEL_R8, AERIAL_TRANSFER_LINEAR);
-  expect(aerial_apply(ctx, &atm, &r8.view, &depth.view, &r8.view, &opt, &rep),
+  Buffer r8(8, 4, AERIAL_PIXEL_FORMAT_R8, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  expect(aerial_render_apply(ctx, &atm, &r8.view, &depth.view, &r8.view, &opt, &rep),
          AERIAL_ERROR_UNSUPPORTED, "src.format");
   // NULL data, NULL views, NULL context
   aerial_image_view null_data = src.view;
   null_data.data = nullptr;
-  expect(aerial_apply(ctx, &atm, &null_data, &depth.view, &dst.view, &opt, &rep),
+  expect(aerial_render_apply(ctx, &atm, &null_data, &depth.view, &dst.view, &opt, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "src->data is NULL");
-  expect(aerial_apply(ctx, &atm, &src.view, nullptr, &dst.view, &opt, &rep),
+  expect(aerial_render_apply(ctx, &atm, &src.view, nullptr, &dst.view, &opt, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "depth is NULL");
-  expect(aerial_apply(nullptr, &atm, &src.view, &depth.view, &dst.view, &opt, &rep),
+  expect(aerial_render_apply(nullptr, &atm, &src.view, &depth.view, &dst.view, &opt, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "context is NULL");
   // stride too small
   aerial_image_view narrow = dst.view;
   narrow.stride_bytes = 8 * 12 - 4;
-  expect(aerial_apply(ctx, &atm, &src.view, &depth.view, &narrow, &opt, &rep),
+  expect(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &narrow, &opt, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "dst->stride_bytes");
   // src/dst formats differ
-  Buffer dst8(8, 4, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
-  expect(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst8.view, &opt, &rep),
+  Buffer dst8(8, 4, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
+  expect(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &dst8.view, &opt, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "dst.format");
   // bad options
   aerial_render_options bad = opt;
   bad.struct_size = 8;
-  expect(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &bad, &rep),
+  expect(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &bad, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "options->struct_size");
   bad = opt;
   bad.airlight_rgb[2] = -1;
-  expect(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &bad, &rep),
+  expect(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &bad, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "airlight_rgb[2]");
   bad = opt;
   bad.airlight_ring_count = 4;  // ring pointer NULL
-  expect(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &bad, &rep),
+  expect(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &bad, &rep),
          AERIAL_ERROR_INVALID_ARGUMENT, "airlight_ring_rgb is NULL");
   aerial_atmosphere bad_atm = atm;
   bad_atm.turbidity = 0.5;
-  EXPECT_NE(aerial_apply(ctx, &bad_atm, &src.view, &depth.view, &dst.view, &opt, &rep), AERIAL_OK);
+  EXPECT_NE(aerial_render_apply(ctx, &bad_atm, &src.view, &depth.view, &dst.view, &opt, &rep),
+            AERIAL_OK);
   // remove with Γ below the floor, asked to fail: OUT_OF_DOMAIN, nothing written
   for (int y = 0; y < 4; ++y) depth.frow(y)[0] = 5e5f;  // Γ(500 km) ≈ 0
   aerial_render_options strict = opt;
   strict.remove_fail_below_floor = 1;
-  expect(aerial_remove(ctx, &atm, &src.view, &depth.view, &dst.view, &strict, &rep),
+  expect(aerial_render_remove(ctx, &atm, &src.view, &depth.view, &dst.view, &strict, &rep),
          AERIAL_ERROR_OUT_OF_DOMAIN, "remove_gamma_floor");
   EXPECT_EQ(rep.pixels_processed, -7);  // report untouched on failure
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 24; ++x) EXPECT_EQ(dst.frow(y)[x], 0.0f);
   EXPECT_TRUE(dst.guard_intact());
   // … and by default clamps and counts.
-  ASSERT_EQ(aerial_remove(ctx, &atm, &src.view, &depth.view, &dst.view, &opt, &rep), AERIAL_OK);
+  ASSERT_EQ(aerial_render_remove(ctx, &atm, &src.view, &depth.view, &dst.view, &opt, &rep),
+            AERIAL_OK);
   EXPECT_EQ(rep.pixels_below_floor, 4);
 }
 
 TEST_F(RenderApi, OlderOptionsAndNullOptions) {
-  Buffer src(4, 2, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
-  Buffer depth(4, 2, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR);
-  Buffer dst(4, 2, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB);
+  Buffer src(4, 2, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
+  Buffer depth(4, 2, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  Buffer dst(4, 2, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 4; ++x) depth.frow(y)[x] = kInf;
-  EXPECT_EQ(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, nullptr, nullptr),
+  EXPECT_EQ(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &dst.view, nullptr, nullptr),
             AERIAL_OK);
   aerial_render_options old = opt;
   old.struct_size = offsetof(aerial_render_options, remove_fail_below_floor);
-  EXPECT_EQ(aerial_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &old, &rep), AERIAL_OK)
+  EXPECT_EQ(aerial_render_apply(ctx, &atm, &src.view, &depth.view, &dst.view, &old, &rep),
+            AERIAL_OK)
       << aerial_last_error();
   EXPECT_EQ(rep.pixels_processed, 0);
   EXPECT_EQ(rep.pixels_skipped, 8);

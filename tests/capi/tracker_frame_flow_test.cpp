@@ -1,5 +1,5 @@
 // The frame loop through the C ABI (issue 9 deliverable 5): aerial_tracker_update returns the
-// atmosphere and a filtered airlight that go straight into aerial_lut_fill and aerial_apply.
+// atmosphere and a filtered airlight that go straight into aerial_lut_fill and aerial_render_apply.
 // Public header only.
 #include <gtest/gtest.h>
 
@@ -30,8 +30,8 @@ Frame render_sky(double turbidity, aerial_direction sun,
   f.view.data = f.px.data();
   f.view.width = f.view.height = kSize;
   f.view.stride_bytes = kSize * 12;
-  f.view.format = AERIAL_PIXEL_RGB32F;
-  f.view.transfer = AERIAL_TRANSFER_LINEAR;
+  f.view.format = AERIAL_PIXEL_FORMAT_RGB32F;
+  f.view.transfer = AERIAL_TRANSFER_FUNCTION_LINEAR;
   aerial_sky_render_desc d;
   aerial_sky_render_desc_defaults(&d);
   d.turbidity = turbidity;
@@ -96,7 +96,7 @@ TEST(TrackerFrameFlow, AtmosphereAndAirlightGoStraightIntoLutFillAndApply) {
   aerial_tracker_options o;
   ASSERT_EQ(aerial_tracker_options_defaults(&o), AERIAL_OK);
   o.observer_height_m = 250.0;  // not the defaults: the result must take them from the options
-  o.model = AERIAL_MODEL_ZHAO;
+  o.scattering_model = AERIAL_SCATTERING_MODEL_ZHAO;
   o.airlight_time_constant_s = 0.5;
   aerial_tracker* tr = make_tracker(o);
   ASSERT_NE(tr, nullptr);
@@ -106,6 +106,8 @@ TEST(TrackerFrameFlow, AtmosphereAndAirlightGoStraightIntoLutFillAndApply) {
 
   // 1 s of sky A, then 3 s (6τ) of sky B, every 0.1 s.
   aerial_tracker_result r, rebuilt;
+  aerial_estimate_result est;
+  aerial_atmosphere atm, rebuilt_atm;
   std::array<double, 3> m_a{}, m_b{};
   const double t_last_a = 0.9;
   int lut_rebuilds = 0;
@@ -113,30 +115,35 @@ TEST(TrackerFrameFlow, AtmosphereAndAirlightGoStraightIntoLutFillAndApply) {
   for (int k = 0; k < 40; ++k) {
     const double t = 0.1 * k;
     ASSERT_EQ(aerial_tracker_result_defaults(&r), AERIAL_OK);
-    ASSERT_EQ(aerial_tracker_update(tr, k < 10 ? &a.view : &b.view, &proj, sun, t, nullptr, &r),
-              AERIAL_OK)
+    ASSERT_EQ(aerial_estimate_result_defaults(&est), AERIAL_OK);
+    ASSERT_EQ(
+        aerial_tracker_update(tr, k < 10 ? &a.view : &b.view, &proj, sun, t, nullptr, &r, &est),
+        AERIAL_OK)
         << aerial_last_error();
+    ASSERT_EQ(aerial_atmosphere_defaults(&atm), AERIAL_OK);
+    ASSERT_EQ(aerial_tracker_atmosphere(tr, &atm), AERIAL_OK) << aerial_last_error();
     // The atmosphere is what an app would have restated by hand.
-    EXPECT_EQ(r.atmosphere.struct_size, sizeof(aerial_atmosphere));
-    EXPECT_EQ(r.atmosphere.turbidity, r.turbidity) << "frame " << k;
-    EXPECT_EQ(r.atmosphere.turbidity, r.attenuation_turbidity) << "frame " << k;
-    EXPECT_EQ(r.atmosphere.observer_height_m, o.observer_height_m);
-    EXPECT_EQ(r.atmosphere.model, o.model);
+    EXPECT_EQ(atm.struct_size, sizeof(aerial_atmosphere));
+    EXPECT_EQ(atm.turbidity, r.turbidity) << "frame " << k;
+    EXPECT_EQ(atm.turbidity, r.attenuation_turbidity) << "frame " << k;
+    EXPECT_EQ(atm.observer_height_m, o.observer_height_m);
+    EXPECT_EQ(atm.scattering_model, o.scattering_model);
     EXPECT_EQ(r.sky_model, AERIAL_SKY_MODEL_PREETHAM);  // the estimate options' (NULL: default)
     if (r.lut_rebuilt) {
-      EXPECT_EQ(r.atmosphere.turbidity, r.lut_turbidity);  // refill with the atmosphere as is
+      EXPECT_EQ(atm.turbidity, r.lut_turbidity);  // refill with the atmosphere as is
       rebuilt = r;
+      rebuilt_atm = atm;
       ++lut_rebuilds;
     }
     ASSERT_EQ(r.airlight_valid, 1) << "frame " << k;
     if (k == 0) {
-      ASSERT_TRUE(r.estimate.flags & AERIAL_ESTIMATE_AIRLIGHT_SET);
-      for (int c = 0; c < 3; ++c) m_a[c] = r.estimate.airlight_rgb[c];
+      ASSERT_TRUE(est.flags & AERIAL_ESTIMATE_AIRLIGHT_SET);
+      for (int c = 0; c < 3; ++c) m_a[c] = est.airlight_rgb[c];
     }
     if (k == 10) {
       ASSERT_EQ(r.estimated, 1);  // the sky changed
-      ASSERT_TRUE(r.estimate.flags & AERIAL_ESTIMATE_AIRLIGHT_SET);
-      for (int c = 0; c < 3; ++c) m_b[c] = r.estimate.airlight_rgb[c];
+      ASSERT_TRUE(est.flags & AERIAL_ESTIMATE_AIRLIGHT_SET);
+      for (int c = 0; c < 3; ++c) m_b[c] = est.airlight_rgb[c];
     }
     for (int c = 0; c < 3; ++c) {
       if (k < 10) {
@@ -179,14 +186,17 @@ TEST(TrackerFrameFlow, AtmosphereAndAirlightGoStraightIntoLutFillAndApply) {
   dark.data = black.data();
   aerial_tracker_result held;
   aerial_tracker_result_defaults(&held);
-  ASSERT_EQ(aerial_tracker_update(tr, &dark, &proj, sun, 4.0, nullptr, &held), AERIAL_OK)
+  ASSERT_EQ(aerial_tracker_update(tr, &dark, &proj, sun, 4.0, nullptr, &held, nullptr), AERIAL_OK)
       << aerial_last_error();
   EXPECT_EQ(held.estimated, 0);
   EXPECT_EQ(held.airlight_valid, 1);
   EXPECT_EQ(std::memcmp(held.airlight_rgb, r.airlight_rgb, sizeof r.airlight_rgb), 0);
-  EXPECT_EQ(held.atmosphere.turbidity, r.atmosphere.turbidity);
-  EXPECT_EQ(held.atmosphere.observer_height_m, r.atmosphere.observer_height_m);
-  EXPECT_EQ(held.atmosphere.model, r.atmosphere.model);
+  aerial_atmosphere held_atm;
+  aerial_atmosphere_defaults(&held_atm);
+  ASSERT_EQ(aerial_tracker_atmosphere(tr, &held_atm), AERIAL_OK);
+  EXPECT_EQ(held_atm.turbidity, atm.turbidity);
+  EXPECT_EQ(held_atm.observer_height_m, atm.observer_height_m);
+  EXPECT_EQ(held_atm.scattering_model, atm.scattering_model);
 
   // The returned atmosphere, unmodified, fills the same LUT and renders the same pixels as the
   // atmosphere restated by hand.
@@ -196,13 +206,13 @@ TEST(TrackerFrameFlow, AtmosphereAndAirlightGoStraightIntoLutFillAndApply) {
   aerial_atmosphere_defaults(&by_hand);
   by_hand.turbidity = rebuilt.lut_turbidity;
   by_hand.observer_height_m = o.observer_height_m;
-  by_hand.model = o.model;
+  by_hand.scattering_model = o.scattering_model;
   aerial_lut_desc desc;
   aerial_lut_desc_defaults(&desc);
   uint64_t bytes = 0;
   ASSERT_EQ(aerial_lut_size_bytes(&desc, &bytes), AERIAL_OK);
   std::vector<unsigned char> lut1(bytes), lut2(bytes);
-  ASSERT_EQ(aerial_lut_fill(ctx, &rebuilt.atmosphere, &desc, lut1.data(), bytes), AERIAL_OK)
+  ASSERT_EQ(aerial_lut_fill(ctx, &rebuilt_atm, &desc, lut1.data(), bytes), AERIAL_OK)
       << aerial_last_error();
   ASSERT_EQ(aerial_lut_fill(ctx, &by_hand, &desc, lut2.data(), bytes), AERIAL_OK);
   EXPECT_EQ(lut1, lut2);
@@ -226,19 +236,20 @@ TEST(TrackerFrameFlow, AtmosphereAndAirlightGoStraightIntoLutFillAndApply) {
     iv.height = h;
     iv.stride_bytes = static_cast<int64_t>(w) * channels * 4;
     iv.format = format;
-    iv.transfer = AERIAL_TRANSFER_LINEAR;
+    iv.transfer = AERIAL_TRANSFER_FUNCTION_LINEAR;
     return iv;
   };
-  aerial_image_view src = view(scene, AERIAL_PIXEL_RGB32F, 3),
-                    dv = view(depth, AERIAL_PIXEL_R32F, 1), d1 = view(out1, AERIAL_PIXEL_RGB32F, 3),
-                    d2 = view(out2, AERIAL_PIXEL_RGB32F, 3);
+  aerial_image_view src = view(scene, AERIAL_PIXEL_FORMAT_RGB32F, 3),
+                    dv = view(depth, AERIAL_PIXEL_FORMAT_R32F, 1),
+                    d1 = view(out1, AERIAL_PIXEL_FORMAT_RGB32F, 3),
+                    d2 = view(out2, AERIAL_PIXEL_FORMAT_RGB32F, 3);
   aerial_render_options ro;
   aerial_render_options_defaults(&ro);
   for (int c = 0; c < 3; ++c) ro.airlight_rgb[c] = r.airlight_rgb[c];
   by_hand.turbidity = r.turbidity;
-  ASSERT_EQ(aerial_apply(ctx, &r.atmosphere, &src, &dv, &d1, &ro, nullptr), AERIAL_OK)
+  ASSERT_EQ(aerial_render_apply(ctx, &atm, &src, &dv, &d1, &ro, nullptr), AERIAL_OK)
       << aerial_last_error();
-  ASSERT_EQ(aerial_apply(ctx, &by_hand, &src, &dv, &d2, &ro, nullptr), AERIAL_OK);
+  ASSERT_EQ(aerial_render_apply(ctx, &by_hand, &src, &dv, &d2, &ro, nullptr), AERIAL_OK);
   EXPECT_EQ(std::memcmp(out1.data(), out2.data(), out1.size() * 4), 0);
   // Premise: apply did something, and the far pixels went to the airlight.
   EXPECT_NE(std::memcmp(out1.data(), scene.data(), out1.size() * 4), 0);
@@ -260,11 +271,16 @@ TEST(TrackerFrameFlow, SkyModelIsTheEstimatesOne) {
   eo.sky_model = AERIAL_SKY_MODEL_HOSEK_WILKIE;
   aerial_tracker_result r;
   aerial_tracker_result_defaults(&r);
-  ASSERT_EQ(aerial_tracker_update(tr, &f.view, &proj, sun, 0.0, &eo, &r), AERIAL_OK)
+  aerial_estimate_result est;
+  aerial_estimate_result_defaults(&est);
+  ASSERT_EQ(aerial_tracker_update(tr, &f.view, &proj, sun, 0.0, &eo, &r, &est), AERIAL_OK)
       << aerial_last_error();
   EXPECT_EQ(r.sky_model, AERIAL_SKY_MODEL_HOSEK_WILKIE);
-  EXPECT_EQ(r.estimate.sky_model, AERIAL_SKY_MODEL_HOSEK_WILKIE);
-  EXPECT_EQ(r.atmosphere.turbidity, r.estimate.attenuation_turbidity);  // the first measurement
+  EXPECT_EQ(est.sky_model, AERIAL_SKY_MODEL_HOSEK_WILKIE);
+  aerial_atmosphere atm;
+  aerial_atmosphere_defaults(&atm);
+  ASSERT_EQ(aerial_tracker_atmosphere(tr, &atm), AERIAL_OK);
+  EXPECT_EQ(atm.turbidity, est.attenuation_turbidity);  // the first measurement
   aerial_tracker_destroy(tr);
 }
 
@@ -273,14 +289,11 @@ TEST(TrackerFrameFlow, DefaultsAndAirlightOptions) {
   ASSERT_EQ(aerial_tracker_result_defaults(&r), AERIAL_OK);
   aerial_atmosphere a;
   aerial_atmosphere_defaults(&a);
-  EXPECT_EQ(r.atmosphere.struct_size, a.struct_size);
-  EXPECT_EQ(r.atmosphere.observer_height_m, a.observer_height_m);
-  EXPECT_EQ(r.atmosphere.model, a.model);
   EXPECT_EQ(r.airlight_valid, 0);
   aerial_tracker_options o;
   aerial_tracker_options_defaults(&o);
   EXPECT_EQ(o.observer_height_m, a.observer_height_m);  // core's Atmosphere defaults
-  EXPECT_EQ(o.model, a.model);
+  EXPECT_EQ(o.scattering_model, a.scattering_model);
   EXPECT_GT(o.airlight_time_constant_s, 0);
   EXPECT_GT(o.airlight_outlier_ratio, 1);
   aerial_context* ctx = nullptr;
@@ -317,32 +330,11 @@ TEST(TrackerFrameFlow, DefaultsAndAirlightOptions) {
 }
 
 // Struct-size probe of the tracker result (tests/c/struct_size_probe_test.c probes every struct;
-// this one also checks what is written): for every struct_size from 0 to sizeof + 8 the update
-// returns a status below the first version's size (up to and including estimate), else writes
-// every whole field inside the size — airlight_valid only together with airlight_rgb — and
-// nothing else.
+// this one also checks what is written): the tracker result takes exactly its 1.0 size (every
+// other struct_size is INVALID_ARGUMENT and nothing is written), and this frame's estimate
+// (aerial_tracker_update's `estimate`) is written in whole fields inside its struct_size, from the
+// end of turbidity up to sizeof; a larger one is refused.
 TEST(TrackerFrameFlow, ResultStructSizeProbe) {
-#define F(f) \
-  { offsetof(aerial_tracker_result, f), sizeof(((aerial_tracker_result*)0)->f), #f }
-  struct Field {
-    std::size_t offset, size;
-    const char* name;
-  };
-  const Field fields[] = {F(struct_size),
-                          F(turbidity),
-                          F(turbidity_sigma),
-                          F(estimated),
-                          F(sky_changed),
-                          F(lut_rebuilt),
-                          F(lut_turbidity),
-                          F(estimate),
-                          F(attenuation_turbidity),
-                          F(attenuation_turbidity_sigma),
-                          F(atmosphere),
-                          F(sky_model),
-                          F(airlight_valid),
-                          F(airlight_rgb)};
-#undef F
   constexpr unsigned char kPattern = 0xA5;
   aerial_tracker_options o;
   aerial_tracker_options_defaults(&o);
@@ -351,49 +343,71 @@ TEST(TrackerFrameFlow, ResultStructSizeProbe) {
   const aerial_direction sun{40 * kDeg, 135 * kDeg};
   const Frame f = render_sky(3.0, sun);
   const aerial_projection proj = fisheye();
-  const std::size_t v1 = offsetof(aerial_tracker_result, estimate) + sizeof(aerial_estimate_result);
-  int accepted = 0, frame = 0;
-  for (std::size_t size = 0; size <= sizeof(aerial_tracker_result) + 8; ++size) {
+  int frame = 0;
+  for (std::size_t size = 4; size <= sizeof(aerial_tracker_result) + 8; ++size) {
     std::vector<unsigned char> buf(sizeof(aerial_tracker_result) + 16, kPattern);
     const uint32_t size32 = static_cast<uint32_t>(size);
-    if (size >= sizeof size32) std::memcpy(buf.data(), &size32, sizeof size32);
+    std::memcpy(buf.data(), &size32, sizeof size32);
+    const std::vector<unsigned char> before = buf;
     const aerial_status s =
         aerial_tracker_update(tr, &f.view, &proj, sun, 0.1 * frame++, nullptr,
-                              reinterpret_cast<aerial_tracker_result*>(buf.data()));
-    if (size < sizeof size32) continue;  // struct_size itself does not fit: nothing to check
-    if (size < v1) {
+                              reinterpret_cast<aerial_tracker_result*>(buf.data()), nullptr);
+    if (size != sizeof(aerial_tracker_result)) {
       EXPECT_EQ(s, AERIAL_ERROR_INVALID_ARGUMENT) << "struct_size " << size;
+      EXPECT_EQ(buf, before) << "struct_size " << size << ": written";
       continue;
     }
-    ASSERT_EQ(s, AERIAL_OK) << "struct_size " << size << ": " << aerial_last_error();
-    ++accepted;
+    ASSERT_EQ(s, AERIAL_OK) << aerial_last_error();
     for (std::size_t i = size; i < buf.size(); ++i)
-      ASSERT_EQ(buf[i], kPattern) << "struct_size " << size << ": byte " << i << " written";
-    for (const Field& fd : fields) {
-      const bool fits = fd.offset + fd.size <= size;
-      bool touched = false;
-      for (std::size_t i = fd.offset; i < fd.offset + fd.size && i < size; ++i)
-        touched |= buf[i] != kPattern;
-      if (!fits) {
-        EXPECT_FALSE(touched) << "struct_size " << size << ": part of " << fd.name << " written";
-        continue;
-      }
-      const bool valid_without_rgb =
-          std::strcmp(fd.name, "airlight_valid") == 0 &&
-          offsetof(aerial_tracker_result, airlight_rgb) + 3 * sizeof(double) > size;
-      EXPECT_EQ(touched, !valid_without_rgb)
-          << "struct_size " << size << ": whole field " << fd.name
-          << (valid_without_rgb ? " written without airlight_rgb" : " inside it not written");
-    }
-    aerial_tracker_result r;
-    std::memcpy(&r, buf.data(), sizeof r);
-    EXPECT_EQ(r.struct_size, size32);  // the caller's size is kept
-    EXPECT_EQ(r.estimate.struct_size, sizeof(aerial_estimate_result));
-    if (size >= sizeof(aerial_tracker_result)) {
-      EXPECT_EQ(r.atmosphere.struct_size, sizeof(aerial_atmosphere));
-      EXPECT_EQ(r.airlight_valid, 1);
-    }
+      ASSERT_EQ(buf[i], kPattern) << "byte " << i << " past sizeof written";
   }
-  EXPECT_EQ(accepted, static_cast<int>(sizeof(aerial_tracker_result) + 8 - v1 + 1));
+  // The estimate's whole fields (capi/src/estimate_convert.hpp's list, restated from the header).
+#define F(f) offsetof(aerial_estimate_result, f) + sizeof(((aerial_estimate_result*)0)->f)
+  const std::size_t ends[] = {F(struct_size),
+                              F(turbidity),
+                              F(turbidity_sigma),
+                              F(termination),
+                              F(iterations),
+                              F(initial_cost),
+                              F(final_cost),
+                              F(samples_used),
+                              F(inliers),
+                              F(robust_used),
+                              F(flags),
+                              F(sun),
+                              F(airlight_rgb),
+                              F(sky_model),
+                              F(circumsolar_excluded),
+                              F(ground_albedo),
+                              F(attenuation_turbidity),
+                              F(attenuation_turbidity_sigma),
+                              F(residual_rms),
+                              F(model_sigma)};
+#undef F
+  for (std::size_t size = 4; size <= sizeof(aerial_estimate_result) + 8; ++size) {
+    aerial_tracker_result r;
+    aerial_tracker_result_defaults(&r);
+    std::vector<unsigned char> buf(sizeof(aerial_estimate_result) + 16, kPattern);
+    const uint32_t size32 = static_cast<uint32_t>(size);
+    std::memcpy(buf.data(), &size32, sizeof size32);
+    const std::vector<unsigned char> before = buf;
+    const aerial_status s =
+        aerial_tracker_update(tr, &f.view, &proj, sun, 0.1 * frame++, nullptr, &r,
+                              reinterpret_cast<aerial_estimate_result*>(buf.data()));
+    if (size < ends[1] || size > sizeof(aerial_estimate_result)) {
+      EXPECT_EQ(s, AERIAL_ERROR_INVALID_ARGUMENT) << "estimate struct_size " << size;
+      EXPECT_EQ(buf, before) << "estimate struct_size " << size << ": written";
+      continue;
+    }
+    ASSERT_EQ(s, AERIAL_OK) << "estimate struct_size " << size << ": " << aerial_last_error();
+    std::size_t whole = 0;
+    for (std::size_t e : ends)
+      if (e <= size) whole = e;
+    for (std::size_t i = whole; i < buf.size(); ++i)
+      ASSERT_EQ(buf[i], kPattern) << "estimate struct_size " << size << ": byte " << i;
+    double t = 0;
+    std::memcpy(&t, buf.data() + offsetof(aerial_estimate_result, turbidity), sizeof t);
+    EXPECT_NEAR(t, 3.0, 0.1) << "estimate struct_size " << size;
+  }
   aerial_tracker_destroy(tr);
 }

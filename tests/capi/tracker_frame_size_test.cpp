@@ -19,8 +19,8 @@ std::unique_ptr<float[]> render(int size, aerial_direction sun, aerial_image_vie
   view->data = px.get();
   view->width = view->height = size;
   view->stride_bytes = static_cast<int64_t>(size) * 12;
-  view->format = AERIAL_PIXEL_RGB32F;
-  view->transfer = AERIAL_TRANSFER_LINEAR;
+  view->format = AERIAL_PIXEL_FORMAT_RGB32F;
+  view->transfer = AERIAL_TRANSFER_FUNCTION_LINEAR;
   aerial_sky_render_desc d;
   aerial_sky_render_desc_defaults(&d);
   d.turbidity = 3.0;
@@ -48,7 +48,7 @@ TEST(TrackerFrameSize, SmallerLaterFrameIsNotReadOutOfBounds) {
     proj.width = proj.height = sizes[k];
     aerial_tracker_result r;
     aerial_tracker_result_defaults(&r);
-    ASSERT_EQ(aerial_tracker_update(tr, &v, &proj, sun, k * 0.1, nullptr, &r), AERIAL_OK)
+    ASSERT_EQ(aerial_tracker_update(tr, &v, &proj, sun, k * 0.1, nullptr, &r, nullptr), AERIAL_OK)
         << "frame " << k << ": " << aerial_last_error();
     EXPECT_TRUE(r.sky_changed) << "frame " << k << " has a new size: a changed sky";
     EXPECT_TRUE(r.estimated) << "frame " << k;

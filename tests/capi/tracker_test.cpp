@@ -15,8 +15,8 @@ std::vector<float> sky(double turbidity, aerial_direction sun, aerial_image_view
   view->data = px.data();
   view->width = view->height = 128;
   view->stride_bytes = 128 * 12;
-  view->format = AERIAL_PIXEL_RGB32F;
-  view->transfer = AERIAL_TRANSFER_LINEAR;
+  view->format = AERIAL_PIXEL_FORMAT_RGB32F;
+  view->transfer = AERIAL_TRANSFER_FUNCTION_LINEAR;
   aerial_sky_render_desc d;
   aerial_sky_render_desc_defaults(&d);
   d.turbidity = turbidity;
@@ -39,27 +39,30 @@ TEST(TrackerApi, TracksASequence) {
   aerial_projection_defaults(&proj);
   proj.width = proj.height = 128;
   aerial_tracker_result r;
+  aerial_estimate_result e;
   int estimated = 0, rebuilt = 0;
   for (int k = 0; k < 10; ++k) {
     aerial_tracker_result_defaults(&r);
-    ASSERT_EQ(aerial_tracker_update(tr, k < 5 ? &a : &b, &proj, sun, k * 0.1, nullptr, &r),
+    aerial_estimate_result_defaults(&e);
+    ASSERT_EQ(aerial_tracker_update(tr, k < 5 ? &a : &b, &proj, sun, k * 0.1, nullptr, &r, &e),
               AERIAL_OK)
         << aerial_last_error();
     estimated += r.estimated;
     rebuilt += r.lut_rebuilt;
-    if (r.estimated) EXPECT_EQ(r.estimate.termination, AERIAL_TERMINATION_CONVERGED);
+    if (r.estimated) EXPECT_EQ(e.termination, AERIAL_TERMINATION_CONVERGED);
   }
   EXPECT_EQ(estimated, 2);
   EXPECT_EQ(rebuilt, 2);
   EXPECT_NEAR(r.turbidity, 6.0, 0.01);  // float frames: Table 1's float accuracy
   EXPECT_NEAR(r.lut_turbidity, r.turbidity, 0.01);
   // time going backwards, NULLs, bad options
-  EXPECT_EQ(aerial_tracker_update(tr, &b, &proj, sun, 0.0, nullptr, &r),
+  EXPECT_EQ(aerial_tracker_update(tr, &b, &proj, sun, 0.0, nullptr, &r, nullptr),
             AERIAL_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(aerial_last_error()).find("time_s"), std::string::npos);
-  EXPECT_EQ(aerial_tracker_update(nullptr, &b, &proj, sun, 5.0, nullptr, &r),
+  EXPECT_EQ(aerial_tracker_update(nullptr, &b, &proj, sun, 5.0, nullptr, &r, nullptr),
             AERIAL_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(aerial_tracker_update(tr, &b, &proj, aerial_direction{100 * kDeg, 0}, 5.0, nullptr, &r),
+  EXPECT_EQ(aerial_tracker_update(tr, &b, &proj, aerial_direction{100 * kDeg, 0}, 5.0, nullptr, &r,
+                                  nullptr),
             AERIAL_ERROR_OUT_OF_DOMAIN);
   aerial_tracker_destroy(tr);
   aerial_tracker_options o;
@@ -75,11 +78,11 @@ TEST(TrackerApi, TracksASequence) {
 
 TEST(VideoApi, MissingSourceIsAStatus) {
   aerial_video* v = nullptr;
-  EXPECT_EQ(aerial_video_open("/nonexistent/clip.mp4", &v), AERIAL_ERROR_IO);
+  EXPECT_EQ(aerial_video_open(nullptr, "/nonexistent/clip.mp4", &v), AERIAL_ERROR_IO);
   EXPECT_NE(std::string(aerial_last_error()).find("/nonexistent/clip.mp4"), std::string::npos);
-  EXPECT_EQ(aerial_video_open("/nonexistent/*.png", &v), AERIAL_ERROR_NOT_FOUND);
+  EXPECT_EQ(aerial_video_open(nullptr, "/nonexistent/*.png", &v), AERIAL_ERROR_NOT_FOUND);
   EXPECT_EQ(v, nullptr);
-  EXPECT_EQ(aerial_video_close(nullptr), AERIAL_OK);
+  EXPECT_EQ(aerial_video_destroy(nullptr), AERIAL_OK);
 }
 
 TEST(AirlightRingApi, SunSideSectorIsBrighter) {

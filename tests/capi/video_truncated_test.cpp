@@ -66,8 +66,8 @@ class VideoTruncated : public ::testing::Test {
                           96,
                           96,
                           static_cast<int64_t>(bgr.step[0]),
-                          AERIAL_PIXEL_BGR8,
-                          AERIAL_TRANSFER_SRGB};
+                          AERIAL_PIXEL_FORMAT_BGR8,
+                          AERIAL_TRANSFER_FUNCTION_SRGB};
       aerial_sky_render_desc d;
       aerial_sky_render_desc_defaults(&d);
       d.turbidity = 3.0 + 0.2 * k;
@@ -87,18 +87,18 @@ class VideoTruncated : public ::testing::Test {
   // Frames read through the C ABI before the end (or the error); *status: the status that ended it.
   static int read_all(const std::string& path, aerial_status* status) {
     aerial_video* v = nullptr;
-    *status = aerial_video_open(path.c_str(), &v);
+    *status = aerial_video_open(nullptr, path.c_str(), &v);
     if (*status != AERIAL_OK) return 0;
     int n = 0;
     for (;;) {
-      aerial_image_view img;
+      aerial_image* img = nullptr;
       int32_t has = 0;
       *status = aerial_video_read(v, &img, &has);
+      aerial_image_destroy(img);
       if (*status != AERIAL_OK || !has) break;
-      aerial_image_free(&img);
       ++n;
     }
-    aerial_video_close(v);
+    aerial_video_destroy(v);
     return n;
   }
 };

@@ -113,6 +113,7 @@ c)
 int main(void) {
   /* the inputs a reader has: a sky frame, its projection and sun, an atmosphere; a scene image
      (RGB8 sRGB) and its depth map (R32F metres, 100 m to 20 km) */
+  aerial_image *sky_image = NULL, *image_image = NULL, *depth_image = NULL;
   aerial_image_view sky, image, depth;
   aerial_projection projection;
   aerial_direction sun = {0.698, 2.356};
@@ -123,10 +124,16 @@ int main(void) {
   projection.width = projection.height = 256;
   aerial_sky_render_desc_defaults(&sky_desc);
   sky_desc.sun = sun;
-  if (aerial_image_allocate(256, 256, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &sky) != AERIAL_OK ||
+  if (aerial_image_create(256, 256, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB,
+                          &sky_image) != AERIAL_OK ||
+      aerial_image_borrow(sky_image, &sky) != AERIAL_OK ||
       aerial_sky_render(&sky_desc, &sky, NULL) != AERIAL_OK) return 3;
-  if (aerial_image_allocate(64, 48, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB, &image) != AERIAL_OK ||
-      aerial_image_allocate(64, 48, AERIAL_PIXEL_R32F, AERIAL_TRANSFER_LINEAR, &depth) != AERIAL_OK)
+  if (aerial_image_create(64, 48, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB,
+                          &image_image) != AERIAL_OK ||
+      aerial_image_create(64, 48, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR,
+                          &depth_image) != AERIAL_OK ||
+      aerial_image_borrow(image_image, &image) != AERIAL_OK ||
+      aerial_image_borrow(depth_image, &depth) != AERIAL_OK)
     return 3;
   {
     int i_;
@@ -141,9 +148,9 @@ C
       cat <<'C'
   }
   (void)atm;
-  aerial_image_free(&sky);
-  aerial_image_free(&image);
-  aerial_image_free(&depth);
+  aerial_image_destroy(sky_image);
+  aerial_image_destroy(image_image);
+  aerial_image_destroy(depth_image);
   return 0;
 }
 C

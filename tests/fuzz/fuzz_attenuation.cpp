@@ -13,7 +13,7 @@ namespace {
 [[noreturn]] void die(const char* what, const aerial_atmosphere& a, double e, double x) {
   std::fprintf(stderr,
                "fuzz_attenuation: %s: T=%.17g h0=%.17g model=%d elevation=%.17g value=%.17g\n",
-               what, a.turbidity, a.observer_height_m, a.model, e, x);
+               what, a.turbidity, a.observer_height_m, a.scattering_model, e, x);
   std::abort();
 }
 double take(const std::uint8_t*& p, std::size_t& n) {
@@ -39,13 +39,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   aerial_atmosphere_defaults(&atm);
   atm.turbidity = take(p, n);
   atm.observer_height_m = take(p, n);
-  atm.model = static_cast<int32_t>(static_cast<std::int64_t>(take(p, n)) % 5);
+  atm.scattering_model = static_cast<int32_t>(static_cast<std::int64_t>(take(p, n)) % 5);
   const double elevation = take(p, n);
   std::vector<double> s;
   while (n >= sizeof(double) && s.size() < 64) s.push_back(take(p, n));
   std::vector<double> g(3 * s.size() + 3, -1.0);
-  if (aerial_attenuation(ctx, &atm, elevation, s.data(), static_cast<int32_t>(s.size()),
-                         g.data()) == AERIAL_OK)
+  if (aerial_attenuation_compute(ctx, &atm, elevation, s.data(), static_cast<int32_t>(s.size()),
+                                 g.data()) == AERIAL_OK)
     for (std::size_t i = 0; i < 3 * s.size(); ++i)
       if (!(g[i] >= 0.0 && g[i] <= 1.0)) die("gamma outside [0,1]", atm, elevation, g[i]);
   aerial_lut_desc d;

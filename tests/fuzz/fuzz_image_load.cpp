@@ -13,6 +13,7 @@
 #include <string>
 
 #include "aerial/aerial.h"
+#include "tests/capi/owned_image.hpp"
 
 namespace {
 constexpr int64_t kLimit = 4096;
@@ -46,8 +47,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool written = std::fwrite(data + 1, 1, size - 1, f) == size - 1;
   if (std::fclose(f) != 0 || !written) return 0;
 
-  aerial_image_view v{};
-  const aerial_status s = aerial_context_image_load(ctx, path.c_str(), &v);
+  TestImage v_owner;
+  aerial_image_view& v = v_owner.view;
+  const aerial_status s = v_owner.load(ctx, path.c_str());
   std::remove(path.c_str());
   if (s != AERIAL_OK) {
     const char* msg = aerial_last_error();
@@ -64,6 +66,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   unsigned sum = 0;
   for (int64_t i = 0; i < v.stride_bytes * v.height; ++i) sum += p[i];
   (void)sum;
-  aerial_image_free(&v);
+  v_owner.reset();
   return 0;
 }

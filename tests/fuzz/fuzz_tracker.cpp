@@ -7,7 +7,7 @@
 // Every aerial_tracker_update must return a status; on AERIAL_OK the filtered turbidity, its σ,
 // the LUT turbidity and the attenuation turbidity are finite (never NaN/Inf with OK), the returned
 // atmosphere is that T with the options' height and model, and a valid airlight is one
-// aerial_apply accepts (finite, ≥ 0, ≤ FLT_MAX).
+// aerial_render_apply accepts (finite, ≥ 0, ≤ FLT_MAX).
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -105,7 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     sun.zenith_rad = (in.byte() % 100) * kDeg;
     sun.azimuth_rad = in.byte() * (360.0 / 256) * kDeg;
 
-    if ((kind & 3) != 0 && v.format <= AERIAL_PIXEL_RGBA32F && pad != 4) {
+    if ((kind & 3) != 0 && v.format <= AERIAL_PIXEL_FORMAT_RGBA32F && pad != 4) {
       // a sky the estimator can fit (its own projection: the frame's size)
       aerial_sky_render_desc d;
       aerial_sky_render_desc_defaults(&d);
@@ -114,8 +114,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       aerial_projection rp = proj;
       rp.width = w;
       rp.height = h;
-      if (rp.kind == AERIAL_PROJECTION_KANNALA_BRANDT)
-        rp.kind = AERIAL_PROJECTION_FISHEYE_EQUIDISTANT;
+      if (rp.kind == AERIAL_PROJECTION_KIND_KANNALA_BRANDT)
+        rp.kind = AERIAL_PROJECTION_KIND_FISHEYE_EQUIDISTANT;
       if (!(rp.fov_rad > 0 && rp.fov_rad <= 2 * M_PI)) rp.fov_rad = M_PI;
       d.projection = &rp;
       if (aerial_sky_render(&d, &v, nullptr) != AERIAL_OK)
@@ -154,7 +154,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     aerial_tracker_result r;
     aerial_tracker_result_defaults(&r);
-    const aerial_status s = aerial_tracker_update(tr, &v, &proj, sun, t, &eo, &r);
+    const aerial_status s = aerial_tracker_update(tr, &v, &proj, sun, t, &eo, &r, nullptr);
     if (s == AERIAL_OK) {
       if (!std::isfinite(r.turbidity)) die("turbidity not finite", frame, r.turbidity);
       if (!(r.turbidity_sigma >= 0) || !std::isfinite(r.turbidity_sigma))
@@ -162,11 +162,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!std::isfinite(r.lut_turbidity)) die("lut_turbidity not finite", frame, r.lut_turbidity);
       if (!std::isfinite(r.attenuation_turbidity))
         die("attenuation_turbidity not finite", frame, r.attenuation_turbidity);
-      if (r.atmosphere.turbidity != r.turbidity || r.atmosphere.model != to.model ||
-          r.atmosphere.observer_height_m != to.observer_height_m ||
-          r.atmosphere.struct_size != sizeof(aerial_atmosphere))
-        die("atmosphere is not {turbidity, options' height and model}", frame,
-            r.atmosphere.turbidity);
+      aerial_atmosphere atm;
+      aerial_atmosphere_defaults(&atm);
+      if (aerial_tracker_atmosphere(tr, &atm) != AERIAL_OK) die("no atmosphere", frame, 0);
+      if (atm.turbidity != r.turbidity || atm.scattering_model != to.scattering_model ||
+          atm.observer_height_m != to.observer_height_m ||
+          atm.struct_size != sizeof(aerial_atmosphere))
+        die("atmosphere is not {turbidity, options' height and model}", frame, atm.turbidity);
       for (int c = 0; c < 3 && r.airlight_valid; ++c)
         if (!(r.airlight_rgb[c] >= 0 && r.airlight_rgb[c] <= FLT_MAX))
           die("airlight not in [0, FLT_MAX]", frame, r.airlight_rgb[c]);

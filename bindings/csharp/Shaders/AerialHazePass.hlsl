@@ -10,7 +10,7 @@
 // uv: the screen position in [0, 1]², y up (Unity's Blit texcoord); raw_depth: the depth buffer
 // value there; color: the linear scene colour. lut_params = _AerialLutParams (layout, max distance
 // in m, row range), meters_per_unit = _AerialMetersPerUnit. Pixels without geometry (raw depth
-// at the far plane) are returned unchanged, as aerial_apply() does.
+// at the far plane) are returned unchanged, as aerial_render_apply() does.
 float3 aerial_haze_pass(float3 color, float raw_depth, float2 uv, float4x4 inverse_projection,
                         Texture2D<float4> lut, SamplerState lut_sampler, float4 lut_params,
                         float3 airlight, float meters_per_unit) {

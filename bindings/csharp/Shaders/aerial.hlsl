@@ -50,9 +50,9 @@
 #endif
 
 // aerial_lut_layout values (aerial.h)
-#define AERIAL_LUT_DISTANCE 0
-#define AERIAL_LUT_DISTANCE_TURBIDITY 1
-#define AERIAL_LUT_DISTANCE_ELEVATION 2
+#define AERIAL_LUT_LAYOUT_DISTANCE 0
+#define AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY 1
+#define AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION 2
 // AERIAL_LUT_TURBIDITY_EPSILON (aerial.h): spacing constant of the logarithmic turbidity rows
 #define AERIAL_LUT_TURBIDITY_EPSILON 0.25
 
@@ -87,11 +87,11 @@ float aerial_lut_elevation_coord(float elevation_rad, float elevation_min_rad,
 
 // Texture coordinates to sample the LUT at for (distance, row parameter), half-texel offsets
 // included (= aerial_lut_params_to_uv()).
-//   lut_layout:     AERIAL_LUT_DISTANCE | _DISTANCE_TURBIDITY | _DISTANCE_ELEVATION
-//   lut_size:       (W, H) in texels (H = 1 for AERIAL_LUT_DISTANCE)
+//   lut_layout:     AERIAL_LUT_LAYOUT_DISTANCE | _DISTANCE_TURBIDITY | _DISTANCE_ELEVATION
+//   lut_size:       (W, H) in texels (H = 1 for AERIAL_LUT_LAYOUT_DISTANCE)
 //   max_distance_m: aerial_lut_desc.max_distance_m
 //   row_range:      (turbidity_min, turbidity_max) or (elevation_min_rad, elevation_max_rad);
-//                   ignored for AERIAL_LUT_DISTANCE
+//                   ignored for AERIAL_LUT_LAYOUT_DISTANCE
 //   row_parameter:  T (distance-turbidity) or view elevation α in rad (distance-elevation)
 // v is measured from LUT row 0 (T_min / elevation min). Which v to sample, by row order
 // (aerial_lut_desc.row_order, the EXR's "aerial.rowOrder"):
@@ -105,9 +105,9 @@ float2 aerial_lut_uv(float distance_m, float row_parameter, int lut_layout, floa
                      float max_distance_m, float2 row_range) {
   float u = aerial_lut_distance_coord(distance_m, max_distance_m);
   float v = 0.0;
-  if (lut_layout == AERIAL_LUT_DISTANCE_TURBIDITY) {
+  if (lut_layout == AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY) {
     v = aerial_lut_turbidity_coord(row_parameter, row_range.x, row_range.y);
-  } else if (lut_layout == AERIAL_LUT_DISTANCE_ELEVATION) {
+  } else if (lut_layout == AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION) {
     v = aerial_lut_elevation_coord(row_parameter, row_range.x, row_range.y);
   }
   return (float2(u, v) * (lut_size - 1.0) + 0.5) / lut_size;
@@ -129,7 +129,7 @@ float3 aerial_apply_haze(float3 color, float3 gamma, float3 airlight) {
   return color * gamma + airlight * (1.0 - gamma);
 }
 
-// Inverse Eq. 16 (haze removal) as aerial_remove() computes it:
+// Inverse Eq. 16 (haze removal) as aerial_render_remove() computes it:
 //   I0 = I∞ + (I − I∞) / max(Γ, gamma_floor), clamped below at 0,
 // with gamma_floor = aerial_render_options.remove_gamma_floor (default 0.05): the inverse blows
 // up as Γ → 0, so far pixels are only partly dehazed.

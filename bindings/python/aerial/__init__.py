@@ -85,7 +85,7 @@ def last_error() -> str:
     return _native.last_error()
 
 
-__version__ = "0.1.0"
+__version__ = "1.0.0"
 
 
 # The public names: what `from aerial import *` binds. aerial.IOError (an alias of AerialIOError)

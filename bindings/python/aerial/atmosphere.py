@@ -121,7 +121,7 @@ def scattering_coefficients(wavelength_nm: ArrayLike, atmosphere: Any = None,
     bm = np.empty(wl.shape)
     r, m = ctypes.c_double(), ctypes.c_double()
     for idx, w in np.ndenumerate(wl):
-        N.call("aerial_scattering_coefficients", ctypes.byref(c), float(w), ctypes.byref(r),
+        N.call("aerial_atmosphere_scattering_coefficients", ctypes.byref(c), float(w), ctypes.byref(r),
                ctypes.byref(m))
         br[idx], bm[idx] = r.value, m.value
     if wl.ndim == 0:
@@ -150,7 +150,7 @@ def weather_class(atmosphere: Any = None, **kw: Any) -> Tuple[int, Optional[str]
     """(class index, name) — McCartney's class from β_M(550 nm)."""
     c = _c_atmosphere("weather_class", atmosphere, kw)
     k = ctypes.c_int32()
-    N.call("aerial_weather_class_of", ctypes.byref(c), ctypes.byref(k))
+    N.call("aerial_atmosphere_weather_class", ctypes.byref(c), ctypes.byref(k))
     return k.value, weather_class_name(k.value)
 
 

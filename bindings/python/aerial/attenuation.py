@@ -52,7 +52,7 @@ def attenuation(distances_m: ArrayLike, atmosphere: AtmosphereLike = None, *,
     """
     check_keywords("attenuation", atmosphere_fields, _ATMOSPHERE_FIELDS,
                    ("distances_m", "atmosphere", "elevation_rad", "context", "camera"))
-    return _gamma("aerial_attenuation", distances_m, atmosphere, elevation_rad, context, camera,
+    return _gamma("aerial_attenuation_compute", distances_m, atmosphere, elevation_rad, context, camera,
                   atmosphere_fields)
 
 
@@ -62,7 +62,7 @@ def attenuation_reference(distances_m: ArrayLike, atmosphere: AtmosphereLike = N
     """As attenuation(), through the library's 1 nm double-precision reference path."""
     check_keywords("attenuation_reference", atmosphere_fields, _ATMOSPHERE_FIELDS,
                    ("distances_m", "atmosphere", "elevation_rad", "context", "camera"))
-    return _gamma("aerial_attenuation_reference", distances_m, atmosphere, elevation_rad, context,
+    return _gamma("aerial_attenuation_compute_reference", distances_m, atmosphere, elevation_rad, context,
                   camera, atmosphere_fields)
 
 

@@ -32,7 +32,7 @@ def cameras() -> List[CameraInfo]:
     for i in range(n.value):
         info = N.CameraInfo_c()
         info.struct_size = ctypes.sizeof(info)
-        N.call("aerial_camera_get_info", i, ctypes.byref(info))
+        N.call("aerial_camera_describe", i, ctypes.byref(info))
         out.append(CameraInfo(N.decode(info.name.value), N.decode(info.source.value),
                               info.wavelength_min_nm, info.wavelength_max_nm))
     return out

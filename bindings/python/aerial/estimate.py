@@ -262,7 +262,7 @@ def estimate_turbidity(sky: ArrayLike, sun: DirectionLike, projection: Projectio
         o.sky_mask = mask_view.pointer
     r = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
     sun_c = as_direction(sun, "sun")
-    return _run("aerial_estimate_turbidity",
+    return _run("aerial_turbidity_estimate",
                 (v.ref, ctypes.byref(proj), sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 
 
@@ -282,7 +282,7 @@ def estimate_turbidity_samples(directions: ArrayLike, luminance: ArrayLike, sun:
     o = _estimate_options(options)
     r = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
     sun_c = as_direction(sun, "sun")
-    return _run("aerial_estimate_turbidity_samples",
+    return _run("aerial_turbidity_estimate_samples",
                 (dirs, lum.ctypes.data_as(N.c_double_p) if lum.size else None, int(lum.shape[0]),
                  sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 

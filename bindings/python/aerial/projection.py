@@ -15,12 +15,12 @@ from .sky import Direction, as_direction
 
 def projection_from_name(name: str) -> int:
     out = ctypes.c_int32()
-    N.call("aerial_projection_from_name", N.encode(name, "name"), ctypes.byref(out))
+    N.call("aerial_projection_kind_from_name", N.encode(name, "name"), ctypes.byref(out))
     return out.value
 
 
 def projection_name(kind: int) -> Optional[str]:
-    return N.decode(N.call_value("aerial_projection_name", int(kind)))
+    return N.decode(N.call_value("aerial_projection_kind_name", int(kind)))
 
 
 class Projection:

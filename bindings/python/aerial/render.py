@@ -136,7 +136,7 @@ def apply(image: ArrayLike, depth: ArrayLike, atmosphere: AtmosphereLike = None,
     observer_height_m=, model= (override `atmosphere`)."""
     check_keywords("apply", atmosphere_fields, _ATMOSPHERE_FIELDS, _APPLY_NAMED)
     o = render_options(airlight_rgb, exact=exact, thread_count=thread_count)
-    return _run("aerial_apply", context, [as_atmosphere(atmosphere, **atmosphere_fields)], image,
+    return _run("aerial_render_apply", context, [as_atmosphere(atmosphere, **atmosphere_fields)], image,
                 depth, out, format, transfer, o, mask, view_azimuth, airlight_ring, return_report)
 
 
@@ -156,7 +156,7 @@ def remove(image: ArrayLike, depth: ArrayLike, atmosphere: AtmosphereLike = None
     o = render_options(airlight_rgb, exact=exact, thread_count=thread_count,
                        remove_gamma_floor=remove_gamma_floor,
                        remove_fail_below_floor=remove_fail_below_floor)
-    return _run("aerial_remove", context, [as_atmosphere(atmosphere, **atmosphere_fields)], image,
+    return _run("aerial_render_remove", context, [as_atmosphere(atmosphere, **atmosphere_fields)], image,
                 depth, out, format, transfer, o, mask, view_azimuth, airlight_ring, return_report)
 
 
@@ -173,7 +173,7 @@ def transfer(image: ArrayLike, depth: ArrayLike, from_atmosphere: AtmosphereLike
     I = I∞² + (I − I∞¹)·(I∞²/I∞¹)·min(Γ²/Γ¹, 1/remove_gamma_floor), clamped below at 0."""
     o = render_options(from_airlight_rgb, exact=exact, thread_count=thread_count,
                        target_airlight_rgb=to_airlight_rgb, remove_gamma_floor=remove_gamma_floor)
-    return _run("aerial_transfer", context,
+    return _run("aerial_render_transfer", context,
                 [as_atmosphere(from_atmosphere), as_atmosphere(to_atmosphere)], image, depth, out,
                 format, transfer, o, mask, view_azimuth, airlight_ring, return_report)
 

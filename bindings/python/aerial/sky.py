@@ -89,7 +89,7 @@ def attenuation_turbidity_of_hosek_wilkie(turbidity: float, ground_albedo: float
     ground albedo and sun zenith: the T that drives Γ, LUTs and apply (an estimate's
     attenuation_turbidity for sky_model='hosek-wilkie')."""
     out = ctypes.c_double()
-    N.call("aerial_attenuation_turbidity_of_hosek_wilkie", float(turbidity), float(ground_albedo),
+    N.call("aerial_attenuation_turbidity_from_hosek_wilkie", float(turbidity), float(ground_albedo),
            float(sun_zenith_rad), ctypes.byref(out))
     return out.value
 

@@ -24,7 +24,7 @@ class SunPosition(NamedTuple):
 def parse_utc(text: str) -> float:
     """ISO 8601 UTC time ('2013-05-27T15:45:00Z') → seconds since the Unix epoch."""
     out = ctypes.c_double()
-    N.call("aerial_parse_utc", N.encode(text, "text"), ctypes.byref(out))
+    N.call("aerial_utc_parse", N.encode(text, "text"), ctypes.byref(out))
     return out.value
 
 

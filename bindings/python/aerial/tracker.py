@@ -167,7 +167,7 @@ class Video(NativeHandle):
     nothing, ParseError for a file OpenCV cannot decode.
     """
 
-    _destroy = "aerial_video_close"
+    _destroy = "aerial_video_destroy"
     _label = "video"
 
     def __init__(self, source: PathLike, context: Optional[Context] = None) -> None:

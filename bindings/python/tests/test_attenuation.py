@@ -25,7 +25,7 @@ DISTANCES_M = np.unique(np.concatenate([100e3 * np.linspace(0.0, 1.0, 41) ** 3,
 # Issue 2: "max |ΔΓ| ≤ 2e-4" between the library and the independent 1 nm integration.
 GAMMA_TOLERANCE = 2e-4
 
-ATTENUATION_SYMBOLS = ("aerial_context_create", "aerial_context_set_camera", "aerial_attenuation")
+ATTENUATION_SYMBOLS = ("aerial_context_create", "aerial_context_set_camera", "aerial_attenuation_compute")
 
 
 @pytest.fixture(scope="module", params=CAMERAS)
@@ -60,7 +60,7 @@ def test_gamma_default_context_matches_numpy(camera_context):
     assert err <= GAMMA_TOLERANCE, "max |ΔΓ| = %.3g at %s" % (err, where)
 
 
-@requires("aerial_context_create", "aerial_context_set_camera", "aerial_attenuation_reference")
+@requires("aerial_context_create", "aerial_context_set_camera", "aerial_attenuation_compute_reference")
 def test_gamma_reference_matches_numpy(camera_context):
     """The library's 1 nm double reference agrees with numpy's (same recipe) within 2e-4."""
     camera, ctx = camera_context
@@ -80,7 +80,7 @@ def test_gamma_slanted_path_matches_numpy(camera_context, elevation_rad):
 # ------------------------------------------------------------------------------------------------
 # docs/equations.md §1 check values
 # ------------------------------------------------------------------------------------------------
-@requires("aerial_scattering_coefficients")
+@requires("aerial_atmosphere_scattering_coefficients")
 def test_rayleigh_check_values():
     # SPEC: β_R(550 nm, 0 m) = 0.01356 km⁻¹ without K_R, 0.0141 km⁻¹ with K_R. The values are given
     # to 4 digits: accept half a unit of the last digit.
@@ -94,7 +94,7 @@ def test_rayleigh_check_values():
     assert aerial.scattering_coefficients(550.0, turbidity=9.0)[0] == pytest.approx(br_mor, rel=1e-14)
 
 
-@requires("aerial_scattering_coefficients")
+@requires("aerial_atmosphere_scattering_coefficients")
 def test_mie_check_values():
     _, bm = aerial.scattering_coefficients(550.0, turbidity=1.6, model="morales2014")
     # McCartney's "exceptionally clear" 0.0639 km⁻¹ is what K_M was fitted to; K_M = 0.0092 is quoted
@@ -108,7 +108,7 @@ def test_mie_check_values():
         assert bm * 1e3 == pytest.approx(0.1064 * (t - 1.0), rel=5e-4)
 
 
-@requires("aerial_scattering_coefficients")
+@requires("aerial_atmosphere_scattering_coefficients")
 @pytest.mark.parametrize("model", MODELS)
 def test_scattering_coefficients_match_spec_formulas(model):
     """β_R and β_M at several wavelengths, heights and T equal the re-typed SPEC formulas.
@@ -134,7 +134,7 @@ def test_visibility_is_koschmieder_and_round_trips(model):
         assert aerial.turbidity_from_visibility(v, atm) == pytest.approx(t, rel=1e-7)
 
 
-@requires("aerial_weather_class_of", "aerial_weather_class_name")
+@requires("aerial_atmosphere_weather_class", "aerial_weather_class_name")
 def test_weather_classes_follow_mccartney():
     # β_M(550) class bounds (km⁻¹); pick T in the middle of each class from the numpy β_M.
     bounds = [0.0, 0.0639, 0.1819, 0.3769, 0.9399, 1.9459, 4.0]
@@ -165,8 +165,8 @@ def test_gamma_properties(camera_context, model):
         previous = g
 
 
-@requires("aerial_context_create", "aerial_context_set_camera_sensitivity", "aerial_attenuation",
-          "aerial_attenuation_reference")
+@requires("aerial_context_create", "aerial_context_set_camera_sensitivity", "aerial_attenuation_compute",
+          "aerial_attenuation_compute_reference")
 def test_narrow_band_camera_gives_beer_lambert():
     """A camera seeing one wavelength per channel: Γ_c(s) = exp(−β(λ_c)·s) exactly (a homogeneous
     slab). Each channel is given at 1 nm and is non-zero at λ_c only, so on the 1 nm reference
@@ -214,7 +214,7 @@ def test_attenuation_keeps_shape():
 
 
 @requires("aerial_context_create", "aerial_context_load_camera_csv", "aerial_context_set_camera",
-          "aerial_context_set_camera_sensitivity", "aerial_attenuation")
+          "aerial_context_set_camera_sensitivity", "aerial_attenuation_compute")
 def test_camera_by_name_csv_and_array_agree():
     """The built-in Canon curve, the same data loaded from its CSV file, and the same data passed as
     an N×4 array give the same Γ (the built-in tables are compiled from these CSVs)."""

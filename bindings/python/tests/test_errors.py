@@ -71,7 +71,7 @@ def test_null_camera_name(ctx):
     _raises(aerial.InvalidArgumentError, "name", ctx.set_camera, None)
 
 
-@requires(*CTX, "aerial_attenuation")
+@requires(*CTX, "aerial_attenuation_compute")
 def test_attenuation_bad_distances(ctx):
     _raises(aerial.InvalidArgumentError, "distance", aerial.attenuation, [10.0, math.nan],
             turbidity=2.0, context=ctx)
@@ -81,7 +81,7 @@ def test_attenuation_bad_distances(ctx):
     _raises(aerial.InvalidArgumentError, "distance", aerial.attenuation, None, context=ctx)
 
 
-@requires(*CTX, "aerial_attenuation")
+@requires(*CTX, "aerial_attenuation_compute")
 def test_attenuation_bad_turbidity(ctx):
     _raises(aerial.OutOfDomainError, "turbidity", aerial.attenuation, [1.0], turbidity=0.99,
             context=ctx)
@@ -97,7 +97,7 @@ def test_unknown_model():
     _raises(aerial.NotFoundError, "mars", aerial.scattering_coefficients, 550.0, model="mars")
 
 
-@requires("aerial_scattering_coefficients")
+@requires("aerial_atmosphere_scattering_coefficients")
 def test_bad_wavelength_and_height():
     _raises((aerial.InvalidArgumentError, aerial.OutOfDomainError), "wavelength",
             aerial.scattering_coefficients, 1500.0)
@@ -155,12 +155,12 @@ def test_camera_name_buffer_too_small(ctx):
     assert "capacity" in aerial.last_error()
 
 
-@requires("aerial_attenuation", "aerial_atmosphere_defaults")
+@requires("aerial_attenuation_compute", "aerial_atmosphere_defaults")
 def test_raw_null_pointers():
     atm = N.defaults(N.Atmosphere_c, "aerial_atmosphere_defaults")
     d = (ctypes.c_double * 1)(100.0)
     out = (ctypes.c_double * 3)()
-    fn = N.LIB.function("aerial_attenuation")
+    fn = N.LIB.function("aerial_attenuation_compute")
     assert fn(None, ctypes.byref(atm), 0.0, d, 1, out) == 1
     assert "context" in aerial.last_error()
     with aerial.Context() as ctx:
@@ -202,7 +202,7 @@ def test_image_load_errors(tmp_path):
     _raises((aerial.AerialIOError, aerial.ParseError), "truncated.png", aerial.image_load, str(p))
 
 
-@requires(*CTX, "aerial_apply")
+@requires(*CTX, "aerial_render_apply")
 def test_apply_bad_images(ctx):
     img = np.zeros((8, 8, 3), dtype=np.float32)
     depth = np.ones((8, 9), dtype=np.float32)
@@ -220,7 +220,7 @@ def test_apply_bad_images(ctx):
         aerial.apply(np.zeros((8, 8, 2), np.float64), np.ones((8, 8), np.float32), context=ctx)
 
 
-@requires("aerial_estimate_turbidity", "aerial_projection_defaults",
+@requires("aerial_turbidity_estimate", "aerial_projection_defaults",
           "aerial_estimate_options_defaults")
 def test_estimate_bad_input():
     black = np.zeros((64, 64, 3), dtype=np.uint8)

@@ -56,7 +56,7 @@ PY_CONSTANTS_NOT_MIRRORED = {
         "INVALID_ARGUMENT", "OUT_OF_DOMAIN", "BUFFER_TOO_SMALL", "IO", "PARSE", "NOT_FOUND",
         "NO_DATA", "NOT_CONVERGED", "UNSUPPORTED", "OUT_OF_MEMORY", "INTERNAL")},
     # the row order is taken as the strings 'top-down' / 'bottom-up' (attenuation.LutDesc)
-    "AERIAL_LUT_ROWS_TOP_DOWN": "strings", "AERIAL_LUT_ROWS_BOTTOM_UP": "strings",
+    "AERIAL_LUT_ROW_ORDER_TOP_DOWN": "strings", "AERIAL_LUT_ROW_ORDER_BOTTOM_UP": "strings",
 }
 # Python names that differ from the header's (AERIAL_ prefix dropped is the rule).
 PY_CONSTANT_ALIASES = {"AERIAL_ABI_VERSION": "EXPECTED_ABI_VERSION", "AERIAL_OK": "AERIAL_OK"}
@@ -67,7 +67,7 @@ CS_CONSTANTS_NOT_MIRRORED = {
     "AERIAL_VERSION_MINOR": "run-time version (Api.VersionString)",
     "AERIAL_VERSION_PATCH": "run-time version (Api.VersionString)",
     # the C# binding has no LUT row-order enum: LutDesc.RowOrder is an int (0 top-down, 1 bottom-up)
-    "AERIAL_LUT_ROWS_TOP_DOWN": "int field", "AERIAL_LUT_ROWS_BOTTOM_UP": "int field",
+    "AERIAL_LUT_ROW_ORDER_TOP_DOWN": "int field", "AERIAL_LUT_ROW_ORDER_BOTTOM_UP": "int field",
     # the default pixel limit is documented on ContextOptions.MaxImagePixels, not a constant
     "AERIAL_DEFAULT_MAX_IMAGE_PIXELS": "doc comment only",
 }

@@ -12,7 +12,7 @@ let it pass).
 
 Values understood: numbers with optional `°` (degrees → radians), `π`, `a/b`, `a^b`; `(a,b,c)`
 for arrays; `identity` for a 3×3 array; `zenith A°, azimuth B°` for an aerial_direction; an
-enumerator or macro by its full name (AERIAL_MODEL_MORALES2014), by its suffix in the field's
+enumerator or macro by its full name (AERIAL_SCATTERING_MODEL_MORALES2014), by its suffix in the field's
 enum (MORALES2014, AUTO) or by its lower-case spelling (fisheye-equidistant); named vectors in
 VALUE_WORDS. `AERIAL_CHECK_HEADER=/path/aerial.h` checks a copy of the header (docs/abi_checks.md).
 """

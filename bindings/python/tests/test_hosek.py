@@ -140,8 +140,8 @@ def test_sky_model_names_and_constants():
 # ------------------------------------------------------------------------------------------------
 # Rendered Hosek–Wilkie skies, estimated back
 # ------------------------------------------------------------------------------------------------
-RENDER = ("aerial_sky_render", "aerial_estimate_turbidity", "aerial_sky_hosek_wilkie_xyz",
-          "aerial_attenuation_turbidity_of_hosek_wilkie")
+RENDER = ("aerial_sky_render", "aerial_turbidity_estimate", "aerial_sky_hosek_wilkie_xyz",
+          "aerial_attenuation_turbidity_from_hosek_wilkie")
 CASES = [  # (T, sun zenith °, sun azimuth °, albedo)
     (1.6, 30.0, 120.0, 0.2),
     (2.5, 45.0, 180.0, 0.2),
@@ -198,7 +198,7 @@ def test_preetham_fit_of_a_hosek_wilkie_sky_is_its_attenuation_turbidity(T, zen,
     assert abs(r.attenuation_turbidity - want) <= 0.1, (r.attenuation_turbidity, want)
 
 
-@requires("aerial_attenuation_turbidity_of_hosek_wilkie")
+@requires("aerial_attenuation_turbidity_from_hosek_wilkie")
 def test_attenuation_turbidity_of_hosek_wilkie_domain_and_monotony():
     z = math.radians(35.0)
     values = [aerial.attenuation_turbidity_of_hosek_wilkie(T, 0.3, z) for T in (1, 2, 4, 6, 8, 10)]
@@ -212,7 +212,7 @@ def test_attenuation_turbidity_of_hosek_wilkie_domain_and_monotony():
         aerial.attenuation_turbidity_of_hosek_wilkie(3.0, 0.3, math.nan)
 
 
-@requires("aerial_attenuation_turbidity_of_hosek_wilkie")
+@requires("aerial_attenuation_turbidity_from_hosek_wilkie")
 @pytest.mark.parametrize("T", [2.0, 3.0, 4.0, 6.0, 8.0])
 def test_attenuation_turbidity_matches_an_independent_preetham_fit_of_hosek_wilkie(T):
     """The conversion against kider_reference.preetham_equivalent_turbidity: numpy's Hosek–Wilkie

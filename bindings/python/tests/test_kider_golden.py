@@ -31,7 +31,7 @@ ALBEDO = 0.2
 CAPTURES = kr.capture_files()
 IDS = [os.path.basename(p)[11:16] for p in CAPTURES]
 
-pytestmark = requires("aerial_estimate_turbidity_samples", "aerial_sun_position_compute",
+pytestmark = requires("aerial_turbidity_estimate_samples", "aerial_sun_position_compute",
                       "aerial_sky_hosek_wilkie_xyz")
 
 

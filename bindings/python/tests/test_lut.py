@@ -16,7 +16,7 @@ HALF_PI = math.pi / 2
 BILINEAR_TOLERANCE = 1.0 / 1024.0
 
 LUT_SYMBOLS = ("aerial_lut_desc_defaults", "aerial_lut_fill", "aerial_lut_size_bytes",
-               "aerial_attenuation")
+               "aerial_attenuation_compute")
 
 
 def warp(a):

@@ -12,7 +12,7 @@ import kider_reference as kr
 from support import requires
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
-pytestmark = requires("aerial_estimate_turbidity_samples", "aerial_sky_hosek_wilkie_xyz",
+pytestmark = requires("aerial_turbidity_estimate_samples", "aerial_sky_hosek_wilkie_xyz",
                       "aerial_sky_luminance_ratio", "aerial_sun_position_compute")
 
 

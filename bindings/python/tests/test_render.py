@@ -1,6 +1,6 @@
 """Issue 4: apply (Eq. 16), remove (inverse Eq. 16) and transfer (Eq. 18) against numpy.
 
-The expected images are computed here in numpy from Γ that the library's aerial_attenuation()
+The expected images are computed here in numpy from Γ that the library's aerial_attenuation_compute()
 returns for each pixel's depth (Γ itself is tested against an independent integration in
 test_attenuation.py), so these tests check the rendering equations and the image plumbing:
 formats, strides, sRGB decode/encode, no-geometry pixels, masks and in-place operation.
@@ -16,7 +16,7 @@ from support import requires, srgb_decode, srgb_encode
 # ≈ 1e-6 on values of order 1.
 LUT_GAMMA_TOLERANCE = 1.0 / 1024.0
 FLOAT_TOLERANCE = 1e-5
-RENDER_SYMBOLS = ("aerial_context_create", "aerial_attenuation", "aerial_render_options_defaults")
+RENDER_SYMBOLS = ("aerial_context_create", "aerial_attenuation_compute", "aerial_render_options_defaults")
 
 AIRLIGHT = np.array([0.82, 0.86, 0.93])
 AIRLIGHT_2 = np.array([0.70, 0.74, 0.80])
@@ -48,7 +48,7 @@ def _eq16(i0, gamma, airlight):
     return i0 * gamma + airlight * (1.0 - gamma)
 
 
-@requires(*RENDER_SYMBOLS, "aerial_apply")
+@requires(*RENDER_SYMBOLS, "aerial_render_apply")
 @pytest.mark.parametrize("exact,tolerance", [(1, FLOAT_TOLERANCE),
                                              (0, LUT_GAMMA_TOLERANCE + FLOAT_TOLERANCE)])
 def test_apply_float_matches_eq16(ctx, exact, tolerance):
@@ -71,7 +71,7 @@ def test_apply_float_matches_eq16(ctx, exact, tolerance):
     assert report.pixels_skipped == int((no_geo | near).sum())
 
 
-@requires(*RENDER_SYMBOLS, "aerial_apply")
+@requires(*RENDER_SYMBOLS, "aerial_render_apply")
 def test_apply_limits(ctx):
     """Eq. 16 at s → 0 is the object, at s → ∞ the airlight."""
     image = np.full((4, 8, 3), 0.25, dtype=np.float32)
@@ -83,7 +83,7 @@ def test_apply_limits(ctx):
     np.testing.assert_allclose(out[2:], np.broadcast_to(AIRLIGHT, (2, 8, 3)), atol=1e-6)
 
 
-@requires(*RENDER_SYMBOLS, "aerial_apply")
+@requires(*RENDER_SYMBOLS, "aerial_render_apply")
 def test_apply_in_place_leaves_no_geometry_bit_identical(ctx):
     image, depth, no_geo = _scene(seed=5)
     # negative zero in no-geometry pixels must survive bit for bit
@@ -100,7 +100,7 @@ def test_apply_in_place_leaves_no_geometry_bit_identical(ctx):
     assert not np.array_equal(before[~mask], image[~mask])
 
 
-@requires(*RENDER_SYMBOLS, "aerial_apply")
+@requires(*RENDER_SYMBOLS, "aerial_render_apply")
 def test_apply_8bit_srgb_agrees_with_float(ctx):
     """u8 sRGB: decode, Eq. 16 in linear, encode. Within one code value of numpy (issue 4:
     8-bit and float paths agree within 1/255)."""
@@ -117,7 +117,7 @@ def test_apply_8bit_srgb_agrees_with_float(ctx):
     np.testing.assert_array_equal(out[no_geo], u8[no_geo])
 
 
-@requires(*RENDER_SYMBOLS, "aerial_apply")
+@requires(*RENDER_SYMBOLS, "aerial_render_apply")
 def test_8bit_and_float_paths_agree(ctx):
     """Issue 4: the library's u8 sRGB path and its float path agree within 1/255 (one code value
     after encoding), Γ from the LUT in both."""
@@ -131,7 +131,7 @@ def test_8bit_and_float_paths_agree(ctx):
     assert np.abs(out8.astype(np.float64) - srgb_encode(outf)).max() <= 1.0
 
 
-@requires(*RENDER_SYMBOLS, "aerial_apply")
+@requires(*RENDER_SYMBOLS, "aerial_render_apply")
 def test_apply_rgba_and_bgr_and_strided(ctx):
     image, depth, no_geo = _scene(seed=13)
     atm = aerial.Atmosphere(turbidity=2.2)
@@ -157,7 +157,7 @@ def test_apply_rgba_and_bgr_and_strided(ctx):
     np.testing.assert_array_equal(bgr_out[..., ::-1], rgb_out)
 
 
-@requires(*RENDER_SYMBOLS, "aerial_apply")
+@requires(*RENDER_SYMBOLS, "aerial_render_apply")
 def test_apply_mask(ctx):
     image, depth, _ = _scene(seed=17)
     depth[~np.isfinite(depth) | (depth == 0)] = 5000.0
@@ -170,7 +170,7 @@ def test_apply_mask(ctx):
     np.testing.assert_allclose(out[:, ::2], want[:, ::2], atol=FLOAT_TOLERANCE)
 
 
-@requires(*RENDER_SYMBOLS, "aerial_apply", "aerial_remove")
+@requires(*RENDER_SYMBOLS, "aerial_render_apply", "aerial_render_remove")
 def test_remove_inverts_apply_and_matches_numpy(ctx):
     image, depth, no_geo = _scene(seed=19, max_distance_m=20e3)
     atm = aerial.Atmosphere(turbidity=2.8)
@@ -197,7 +197,7 @@ def _eq18(i1, g1, g2, a1, a2):
     return i1 * (a2 * g2) / (a1 * g1) + a2 * (1.0 - g2 / g1)
 
 
-@requires(*RENDER_SYMBOLS, "aerial_transfer")
+@requires(*RENDER_SYMBOLS, "aerial_render_transfer")
 def test_transfer_matches_numpy_eq18(ctx):
     image, depth, no_geo = _scene(seed=23, max_distance_m=15e3)
     t1 = aerial.Atmosphere(turbidity=1.9)
@@ -217,7 +217,7 @@ def test_transfer_matches_numpy_eq18(ctx):
     assert np.all(np.abs(out_lut - want)[geo] <= bound[geo])
 
 
-@requires(*RENDER_SYMBOLS, "aerial_transfer")
+@requires(*RENDER_SYMBOLS, "aerial_render_transfer")
 def test_transfer_identity(ctx):
     image, depth, no_geo = _scene(seed=29)
     atm = aerial.Atmosphere(turbidity=3.3, observer_height_m=500.0)

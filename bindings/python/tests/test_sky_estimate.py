@@ -146,7 +146,7 @@ def test_equirectangular_conventions():
 SUN = (math.radians(50.0), math.radians(200.0))
 
 
-@requires("aerial_sky_render", "aerial_sky_render_desc_defaults", "aerial_estimate_turbidity",
+@requires("aerial_sky_render", "aerial_sky_render_desc_defaults", "aerial_turbidity_estimate",
           "aerial_estimate_options_defaults", "aerial_estimate_result_defaults")
 @pytest.mark.parametrize("T", [2.0, 5.0, 9.0])
 @pytest.mark.parametrize("dtype", [np.float32, np.uint8])
@@ -165,7 +165,7 @@ def test_estimate_recovers_rendered_turbidity(T, dtype):
     assert abs(np.mean(temps) - T) <= tol, temps
 
 
-@requires("aerial_estimate_turbidity_samples", "aerial_estimate_options_defaults",
+@requires("aerial_turbidity_estimate_samples", "aerial_estimate_options_defaults",
           "aerial_estimate_result_defaults")
 @pytest.mark.parametrize("T", [1.9, 3.0, 6.5, 15.0])
 def test_estimate_from_samples_of_numpy_perez(T):

@@ -14,7 +14,7 @@ from aerial import _native as N
 from support import requires
 
 SUN = (math.radians(40.0), math.radians(135.0))
-EST = ("aerial_estimate_turbidity_samples", "aerial_estimate_options_defaults",
+EST = ("aerial_turbidity_estimate_samples", "aerial_estimate_options_defaults",
        "aerial_estimate_result_defaults")
 
 
@@ -289,7 +289,7 @@ def test_bad_refine_sun_is_invalid_argument():
     with pytest.raises(aerial.InvalidArgumentError) as e:  # an int out of range: the library's
         aerial.estimate_turbidity_samples(dirs, lum, SUN, refine_sun=3)
     assert "refine_sun" in e.value.message
-    assert e.value.function == "aerial_estimate_turbidity_samples"
+    assert e.value.function == "aerial_turbidity_estimate_samples"
 
 
 @requires(*EST)
@@ -321,7 +321,7 @@ def test_sky_render_model_keywords():
         aerial.sky_render(16, 16, turbidity=12.0, sun=SUN, sky_model="hosek-wilkie")
 
 
-@requires("aerial_tracker_update", "aerial_sky_render", "aerial_attenuation_turbidity_of_hosek_wilkie")
+@requires("aerial_tracker_update", "aerial_sky_render", "aerial_attenuation_turbidity_from_hosek_wilkie")
 def test_tracker_filters_the_attenuation_turbidity():
     T = 4.0
     frame = aerial.sky_render(128, 128, turbidity=T, sun=SUN, sky_model="hosek-wilkie")

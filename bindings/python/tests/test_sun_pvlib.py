@@ -84,7 +84,7 @@ def test_sun_query_defaults_are_documented_values():
         assert abs(math.degrees(got.apparent_zenith_rad) - app) <= TOLERANCE_DEG
 
 
-@requires("aerial_parse_utc", "aerial_sun_query_defaults", "aerial_sun_position_compute")
+@requires("aerial_utc_parse", "aerial_sun_query_defaults", "aerial_sun_position_compute")
 def test_iso_time_and_paper_example():
     # The paper's capture: 2013-05-27 15:45 UTC; a place in Tokyo.
     t = aerial.parse_utc("2013-05-27T15:45:00Z")

@@ -15,7 +15,7 @@ float4 main(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
   float s = aerial_view_distance(0.5, uv, u_inverse_projection) +
             aerial_linear_depth(0.5, 0.1, 1000.0) +
             aerial_view_distance_from_linear_depth(10.0, float3(uv, -1.0));
-  float3 g = aerial_lut_gamma(u_lut, u_lut_sampler, s, 3.0, AERIAL_LUT_DISTANCE_TURBIDITY, 1e5,
+  float3 g = aerial_lut_gamma(u_lut, u_lut_sampler, s, 3.0, AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY, 1e5,
                               float2(1.0, 20.0));
   float3 c = aerial_apply_haze(u_color, g, u_airlight);
   return float4(c + aerial_remove_haze(c, g, u_airlight, 0.05), 1.0);
@@ -24,7 +24,7 @@ float4 main(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
 // Shader Graph Custom Function variants (compiled as a second entry point)
 float4 main_shader_graph(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
   float2 lut_uv;
-  aerial_lut_uv_float(100.0, 3.0, AERIAL_LUT_DISTANCE_TURBIDITY, float2(256.0, 64.0), 1e5,
+  aerial_lut_uv_float(100.0, 3.0, AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY, float2(256.0, 64.0), 1e5,
                       float2(1.0, 20.0), lut_uv);
   float s, z, s2;
   aerial_view_distance_float(0.5, uv, u_inverse_projection, s);

@@ -4,7 +4,7 @@
  * pass evaluates aerial_lut_uv() / aerial_lut_gamma() / aerial_apply_haze() for known distances
  * and row parameters, and the read-back values are compared with the C API:
  *   - the shader's texture coordinates against aerial_lut_params_to_uv()      (UV_TOLERANCE)
- *   - the sampled Γ and Eq. 16 against aerial_attenuation() at the same (s, T | α)
+ *   - the sampled Γ and Eq. 16 against aerial_attenuation_compute() at the same (s, T | α)
  *     within 1/1024 (the LUT's bilinear accuracy, issue 2) + float tolerance (GAMMA_TOLERANCE)
  *
  * Usage: lut_render_test PATH/TO/aerial.glsl
@@ -151,13 +151,13 @@ static void reference_gamma(const aerial_context* ctx, const aerial_atmosphere* 
                             const lut_case* c, double s, double row, double g[3]) {
   aerial_atmosphere atm = *base;
   double elevation = 0.0;
-  if (c->layout == AERIAL_LUT_DISTANCE_TURBIDITY) atm.turbidity = row;
-  if (c->layout == AERIAL_LUT_DISTANCE_ELEVATION) {
+  if (c->layout == AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY) atm.turbidity = row;
+  if (c->layout == AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION) {
     /* float(π/2) is 4e-8 above π/2: keep the C call inside its documented domain */
     const double half_pi = 1.57079632679489661923;
     elevation = row > half_pi ? half_pi : (row < -half_pi ? -half_pi : row);
   }
-  AERIAL_CHECK(aerial_attenuation(ctx, &atm, elevation, &s, 1, g));
+  AERIAL_CHECK(aerial_attenuation_compute(ctx, &atm, elevation, &s, 1, g));
 }
 
 static void run_case(const aerial_context* ctx, GLuint program, const lut_case* c) {
@@ -168,10 +168,10 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
   desc.width = c->width;
   desc.height = c->height;
   desc.max_distance_m = c->max_distance_m;
-  if (c->layout == AERIAL_LUT_DISTANCE_TURBIDITY) {
+  if (c->layout == AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY) {
     desc.turbidity_min = c->row_min;
     desc.turbidity_max = c->row_max;
-  } else if (c->layout == AERIAL_LUT_DISTANCE_ELEVATION) {
+  } else if (c->layout == AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION) {
     desc.elevation_min_rad = c->row_min;
     desc.elevation_max_rad = c->row_max;
   }
@@ -182,7 +182,7 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
 
   uint64_t bytes = 0;
   AERIAL_CHECK(aerial_lut_size_bytes(&desc, &bytes));
-  int32_t height = c->layout == AERIAL_LUT_DISTANCE ? 1 : c->height;
+  int32_t height = c->layout == AERIAL_LUT_LAYOUT_DISTANCE ? 1 : c->height;
   void* texels = malloc(bytes);
   AERIAL_CHECK(aerial_lut_fill(ctx, &atm, &desc, texels, bytes));
 
@@ -190,7 +190,7 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
   glGenTextures(1, &lut_tex);
   glBindTexture(GL_TEXTURE_2D, lut_tex);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  if (c->texel_format == AERIAL_TEXEL_RGBA16F)
+  if (c->texel_format == AERIAL_TEXEL_FORMAT_RGBA16F)
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, c->width, height, 0, GL_RGBA, GL_HALF_FLOAT, texels);
   else
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, c->width, height, 0, GL_RGBA, GL_FLOAT, texels);
@@ -211,13 +211,13 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
       double x = (double)(k % 8) / 7.0 * (c->width - 1);
       double y = (double)(k / 8) / 7.0 * (height - 1);
       AERIAL_CHECK(aerial_lut_texel_to_params(&desc, x, y, &s, &row));
-      if (c->layout == AERIAL_LUT_DISTANCE) row = 0.0;
+      if (c->layout == AERIAL_LUT_LAYOUT_DISTANCE) row = 0.0;
     }
     if (k >= GRID * (GRID - 1)) { /* out of range: clamped by both sides */
       s = c->max_distance_m * (1.0 + 2.0 * a);
       row = (k & 2) ? c->row_max + 3.0 * b : c->row_min - 3.0 * b;
     }
-    if (c->layout == AERIAL_LUT_DISTANCE) row = 0.0;
+    if (c->layout == AERIAL_LUT_LAYOUT_DISTANCE) row = 0.0;
     params[4 * k + 0] = (float)s;
     params[4 * k + 1] = (float)row;
     params[4 * k + 2] = 0.0f;
@@ -267,7 +267,7 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
   }
 
   double tol_gamma =
-      GAMMA_TOLERANCE + (c->texel_format == AERIAL_TEXEL_RGBA16F ? HALF_EXTRA_TOLERANCE : 0);
+      GAMMA_TOLERANCE + (c->texel_format == AERIAL_TEXEL_FORMAT_RGBA16F ? HALF_EXTRA_TOLERANCE : 0);
   double max_uv = 0, max_gamma = 0, max_haze = 0, max_remove = 0;
   int worst_k = -1, case_failures = 0;
   for (int k = 0; k < GRID * GRID; ++k) {
@@ -299,7 +299,7 @@ static void run_case(const aerial_context* ctx, GLuint program, const lut_case* 
           fprintf(stderr, "%s: s=%g p=%g ch=%d: shader Γ %.6f vs C %.6f; Eq. 16 %.6f vs %.6f\n",
                   c->name, s, row, ch, out[1][4 * k + ch], g[ch], out[2][4 * k + ch], want);
       }
-      /* inverse Eq. 16 on the shader's own hazy value and Γ, as aerial_remove() documents it:
+      /* inverse Eq. 16 on the shader's own hazy value and Γ, as aerial_render_remove() documents it:
        * I0 = I∞ + (I − I∞)/max(Γ, 0.05), ≥ 0. float32 rounding of I is amplified by ≤ 1/0.05. */
       double gs = out[1][4 * k + ch], hazy = out[2][4 * k + ch];
       double want_removed = fmax(airlight[ch] + (hazy - airlight[ch]) / fmax(gs, 0.05), 0.0);
@@ -511,18 +511,18 @@ int main(int argc, char** argv) {
 
   const double pi = 3.14159265358979323846;
   const lut_case cases[] = {
-      {"distance 256 rgba32f", AERIAL_LUT_DISTANCE, AERIAL_TEXEL_RGBA32F, 256, 1, 100000.0, 0, 0},
-      {"distance 1000 rgba32f (30 km)", AERIAL_LUT_DISTANCE, AERIAL_TEXEL_RGBA32F, 1000, 1, 30000.0,
+      {"distance 256 rgba32f", AERIAL_LUT_LAYOUT_DISTANCE, AERIAL_TEXEL_FORMAT_RGBA32F, 256, 1, 100000.0, 0, 0},
+      {"distance 1000 rgba32f (30 km)", AERIAL_LUT_LAYOUT_DISTANCE, AERIAL_TEXEL_FORMAT_RGBA32F, 1000, 1, 30000.0,
        0, 0},
-      {"distance-turbidity 256x64 rgba32f", AERIAL_LUT_DISTANCE_TURBIDITY, AERIAL_TEXEL_RGBA32F,
+      {"distance-turbidity 256x64 rgba32f", AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY, AERIAL_TEXEL_FORMAT_RGBA32F,
        256, 64, 100000.0, 1.0, 20.0},
-      {"distance-turbidity 256x64 rgba16f", AERIAL_LUT_DISTANCE_TURBIDITY, AERIAL_TEXEL_RGBA16F,
+      {"distance-turbidity 256x64 rgba16f", AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY, AERIAL_TEXEL_FORMAT_RGBA16F,
        256, 64, 100000.0, 1.0, 20.0},
-      {"distance-turbidity 512x96 [1.5,9]", AERIAL_LUT_DISTANCE_TURBIDITY, AERIAL_TEXEL_RGBA32F,
+      {"distance-turbidity 512x96 [1.5,9]", AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY, AERIAL_TEXEL_FORMAT_RGBA32F,
        512, 96, 60000.0, 1.5, 9.0},
-      {"distance-elevation 256x64 rgba32f", AERIAL_LUT_DISTANCE_ELEVATION, AERIAL_TEXEL_RGBA32F,
+      {"distance-elevation 256x64 rgba32f", AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION, AERIAL_TEXEL_FORMAT_RGBA32F,
        256, 64, 100000.0, 0.0, pi / 2},
-      {"distance-elevation 256x64 [-0.2,1]", AERIAL_LUT_DISTANCE_ELEVATION, AERIAL_TEXEL_RGBA32F,
+      {"distance-elevation 256x64 [-0.2,1]", AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION, AERIAL_TEXEL_FORMAT_RGBA32F,
        256, 64, 100000.0, -0.2, 1.0},
   };
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) run_case(ctx, program, &cases[i]);

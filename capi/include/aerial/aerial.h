@@ -6,21 +6,35 @@
  * Equation numbers (Eq. N) refer to Morales, Oishi, Ikeuchi, "Turbidity-based Aerial Perspective
  * Rendering for Mixed Reality", IPSJ CVIM 2014.
  *
- * Conventions
+ * Conventions (docs/conventions.md states them in full)
+ *  - Names: functions are aerial_<object>_<verb> (aerial_<object>_<property> for a pure accessor),
+ *    conversions aerial_<to>_from_<from>; every handle is released by aerial_<object>_destroy (NULL
+ *    allowed, always AERIAL_OK); every enum aerial_E has aerial_E_name (NULL for an unknown value)
+ *    and aerial_E_from_name (AERIAL_ERROR_NOT_FOUND for an unknown name); its constants are
+ *    AERIAL_<E>_<VALUE>. Counts (of pixels, samples, distances, …) and indices into them are int64_t.
  *  - Every function returns aerial_status (AERIAL_OK = 0) unless it is a pure query (version, names);
  *    results come back through out-pointers, which are left untouched on failure unless stated.
- *  - On failure aerial_last_error() returns a message naming the argument and its value. The text is
- *    thread-local and stays valid until the next aerial_* call on the same thread.
+ *  - Error message: every aerial_* call except aerial_last_error and the pure name/version queries
+ *    clears the calling thread's message on entry; a failing call sets it (naming the argument and
+ *    its value). A successful call sets it only to describe a warning it also reports in a result
+ *    flag: aerial_turbidity_estimate and aerial_turbidity_estimate_samples with
+ *    AERIAL_ESTIMATE_NO_STRUCTURE. The pointer stays valid until the thread's next aerial_* call.
  *  - Units are in names: _m metres, _nm nanometres, _rad radians, _deg degrees, _per_m per metre,
  *    _s seconds. Zenith angle θ is measured from straight up; azimuth φ clockwise from north
  *    (east = π/2), as in solar-position practice.
- *  - Options and descriptor structs start with `uint32_t struct_size`; fill them with the matching
- *    aerial_*_defaults() call, then change fields. Newer libraries accept older (smaller) structs.
+ *  - Options, descriptor and result structs start with `uint32_t struct_size`; fill them with the
+ *    matching aerial_*_defaults() call, then change fields. A smaller struct_size (a program built
+ *    against an older header) is accepted down to the struct's 1.0 size: input fields beyond it read
+ *    as their defaults, output fields beyond it are not written. A larger one (a newer header) is
+ *    refused with AERIAL_ERROR_INVALID_ARGUMENT and nothing is written. No struct holds another
+ *    struct with a struct_size by value.
  *  - Booleans are int32_t (0 = false). Strings are UTF-8. Caller-owned output buffers come with a
  *    capacity that is checked.
  *  - Thread safety: a configured aerial_context is read-only during computation and all compute
- *    calls on one context may run concurrently; calls documented "changes the context" need external
- *    synchronisation. Functions without a context are thread-safe.
+ *    calls on one context may run concurrently. A call documented "changes the context" run while
+ *    another call uses that context (or a compute call while one changes it) returns
+ *    AERIAL_ERROR_BUSY instead. A tracker or video is used by one thread at a time: a second call on
+ *    it while one runs returns AERIAL_ERROR_BUSY. Functions without a handle are thread-safe.
  */
 #ifndef AERIAL_AERIAL_H
 #define AERIAL_AERIAL_H
@@ -64,11 +78,16 @@ typedef enum aerial_status {
   AERIAL_ERROR_NOT_CONVERGED = 8,     /* a solver gave up; the result's fields say how far it got */
   AERIAL_ERROR_UNSUPPORTED = 9,       /* a component absent (media, libcamera) or a format not handled */
   AERIAL_ERROR_OUT_OF_MEMORY = 10,
-  AERIAL_ERROR_INTERNAL = 11          /* a bug: please report the message */
+  AERIAL_ERROR_INTERNAL = 11,         /* a bug: please report the message */
+  AERIAL_ERROR_BUSY = 12              /* a tracker or video used from a second thread while a call on
+                                         it runs, or a context changed while in use (or used while
+                                         being changed): nothing was done; retry or serialise */
 } aerial_status;
 
-/* Name of a status ("AERIAL_ERROR_INVALID_ARGUMENT"); "AERIAL_STATUS_UNKNOWN" for other values. */
-AERIAL_API const char* aerial_status_name(aerial_status status);
+/* Name of a status ("AERIAL_ERROR_INVALID_ARGUMENT"); NULL for an unknown value. */
+AERIAL_API const char* aerial_status_name(int32_t status);
+/* Parse a status name ("AERIAL_OK", "AERIAL_ERROR_BUSY", …) into *status. */
+AERIAL_API aerial_status aerial_status_from_name(const char* name, int32_t* status);
 
 /* Message of the last failed call on this thread ("" if none). Valid until the next aerial_* call
  * on this thread. */
@@ -80,14 +99,18 @@ AERIAL_API uint32_t aerial_abi_version(void);
 /* "MAJOR.MINOR.PATCH" of the loaded library. */
 AERIAL_API const char* aerial_version_string(void);
 
+/* AERIAL_VERSION_NUMBER of the loaded library: MAJOR·10000 + MINOR·100 + PATCH (10000 for 1.0.0).
+ * Compare with AERIAL_VERSION_AT_LEAST(major, minor, patch) at compile time. */
+AERIAL_API uint32_t aerial_version_number(void);
+
 /* ---------------------------------------------------------------------------------------------- */
 /* Atmosphere: scattering (docs/equations.md §1, Eq. 3–5, 10–14)                                               */
 /* ---------------------------------------------------------------------------------------------- */
 
 typedef enum aerial_scattering_model {
-  AERIAL_MODEL_MORALES2014 = 0,   /* the paper's corrected model (K_R, K_M = 0.0092), default */
-  AERIAL_MODEL_ZHAO = 1,          /* c(T) = (0.6544T − 0.6510)e-18, Preetham's K(λ), no K_R */
-  AERIAL_MODEL_PREETHAM1999 = 2   /* c(T) as printed by Preetham: (0.6544T − 0.6510)e-16 */
+  AERIAL_SCATTERING_MODEL_MORALES2014 = 0,  /* the paper's corrected model (K_R, K_M = 0.0092), default */
+  AERIAL_SCATTERING_MODEL_ZHAO = 1,         /* c(T) = (0.6544T − 0.6510)e-18, Preetham's K(λ), no K_R */
+  AERIAL_SCATTERING_MODEL_PREETHAM1999 = 2  /* c(T) as printed by Preetham: (0.6544T − 0.6510)e-16 */
 } aerial_scattering_model;
 
 /* Parse "morales2014" | "zhao" | "preetham1999" into *model (AERIAL_ERROR_NOT_FOUND otherwise). */
@@ -99,16 +122,15 @@ typedef struct aerial_atmosphere {
   uint32_t struct_size;
   double turbidity;          /* T ≥ 1 (T = 1: pure Rayleigh). Default 2.0 */
   double observer_height_m;  /* h0 above sea level, [-500, 20000]. Default 0 */
-  int32_t model;             /* aerial_scattering_model. Default AERIAL_MODEL_MORALES2014 */
+  int32_t scattering_model;  /* aerial_scattering_model. Default AERIAL_SCATTERING_MODEL_MORALES2014 */
 } aerial_atmosphere;
 
 AERIAL_API aerial_status aerial_atmosphere_defaults(aerial_atmosphere* atmosphere);
 
 /* β_R and β_M (per metre) at one wavelength (nm, [300, 1000]) at the observer height. */
-AERIAL_API aerial_status aerial_scattering_coefficients(const aerial_atmosphere* atmosphere,
-                                                        double wavelength_nm,
-                                                        double* beta_rayleigh_per_m,
-                                                        double* beta_mie_per_m);
+AERIAL_API aerial_status aerial_atmosphere_scattering_coefficients(
+    const aerial_atmosphere* atmosphere, double wavelength_nm, double* beta_rayleigh_per_m,
+    double* beta_mie_per_m);
 
 /* Meteorological visibility (Koschmieder, 2 % contrast) V = 3.912 / β_sc(550 nm), in metres. */
 AERIAL_API aerial_status aerial_visibility_from_turbidity(const aerial_atmosphere* atmosphere,
@@ -121,19 +143,21 @@ AERIAL_API aerial_status aerial_turbidity_from_visibility(const aerial_atmospher
                                                           double visibility_m, double* turbidity);
 
 typedef enum aerial_weather_class {
-  AERIAL_WEATHER_EXCEPTIONALLY_CLEAR = 0, /* β_M(550) ≤ 0.0639 km⁻¹ (McCartney, paper Table 3) */
-  AERIAL_WEATHER_VERY_CLEAR = 1,          /* ≤ 0.1819 */
-  AERIAL_WEATHER_CLEAR = 2,               /* ≤ 0.3769 */
-  AERIAL_WEATHER_LIGHT_HAZE = 3,          /* ≤ 0.9399 */
-  AERIAL_WEATHER_HAZE = 4,                /* ≤ 1.9459 */
-  AERIAL_WEATHER_FOG = 5                  /* > 1.9459 */
+  AERIAL_WEATHER_CLASS_EXCEPTIONALLY_CLEAR = 0, /* β_M(550) ≤ 0.0639 km⁻¹ (McCartney, paper Table 3) */
+  AERIAL_WEATHER_CLASS_VERY_CLEAR = 1,    /* ≤ 0.1819 */
+  AERIAL_WEATHER_CLASS_CLEAR = 2,         /* ≤ 0.3769 */
+  AERIAL_WEATHER_CLASS_LIGHT_HAZE = 3,    /* ≤ 0.9399 */
+  AERIAL_WEATHER_CLASS_HAZE = 4,          /* ≤ 1.9459 */
+  AERIAL_WEATHER_CLASS_FOG = 5           /* > 1.9459 */
 } aerial_weather_class;
 
 /* McCartney weather class of the atmosphere from its β_M at 550 nm. */
-AERIAL_API aerial_status aerial_weather_class_of(const aerial_atmosphere* atmosphere,
-                                                 int32_t* weather_class);
+AERIAL_API aerial_status aerial_atmosphere_weather_class(const aerial_atmosphere* atmosphere,
+                                                         int32_t* weather_class);
 /* "exceptionally clear", "very clear", "clear", "light haze", "haze", "fog"; NULL if unknown. */
 AERIAL_API const char* aerial_weather_class_name(int32_t weather_class);
+/* Parse one of those names into *weather_class. */
+AERIAL_API aerial_status aerial_weather_class_from_name(const char* name, int32_t* weather_class);
 
 /* ---------------------------------------------------------------------------------------------- */
 /* Sky model: Perez distribution and Preetham sky (docs/equations.md §2, Eq. 6)                                */
@@ -178,6 +202,8 @@ typedef enum aerial_sky_model {
 
 /* "preetham" or "hosek-wilkie"; NULL for an unknown value. */
 AERIAL_API const char* aerial_sky_model_name(int32_t sky_model);
+/* Parse "preetham" | "hosek-wilkie" into *sky_model. */
+AERIAL_API aerial_status aerial_sky_model_from_name(const char* name, int32_t* sky_model);
 
 /* Hosek–Wilkie radiance F·L_M of the X, Y, Z channels (xyz[3]; Y·683 is cd/m²) at view zenith θ and
  * angle γ to the sun, for a sun elevation η (taken as plain numbers: docs/equations.md §6's check values). */
@@ -190,10 +216,8 @@ AERIAL_API aerial_status aerial_sky_hosek_wilkie_xyz(double turbidity, double gr
  * matches it (the estimator's log-luminance fit over an even spread of directions; see
  * core/estimate/attenuation_turbidity.hpp). A Hosek–Wilkie estimate's attenuation_turbidity is this
  * of its own T at its final sun. */
-AERIAL_API aerial_status aerial_attenuation_turbidity_of_hosek_wilkie(double turbidity,
-                                                                      double ground_albedo,
-                                                                      double sun_zenith_rad,
-                                                                      double* attenuation_turbidity);
+AERIAL_API aerial_status aerial_attenuation_turbidity_from_hosek_wilkie(
+    double turbidity, double ground_albedo, double sun_zenith_rad, double* attenuation_turbidity);
 
 /* ---------------------------------------------------------------------------------------------- */
 /* Context: spectral integration grid and camera sensitivity                                      */
@@ -206,11 +230,13 @@ typedef struct aerial_context_options {
   double wavelength_step_nm;  /* integration step over 380–780 nm, in [0.01, 400]; must divide
                                  400. Default 5 */
   int32_t thread_count;       /* worker threads for image kernels; 0 = all cores. Default 0 */
-  /* --- appended for the per-context pixel limit (a shorter struct_size reads as the default) --- */
-  int64_t max_image_pixels;   /* pixel limit of the decoders for images loaded through this
-                                 context (aerial_context_image_load, aerial_context_video_open):
-                                 in [1, 2^32], 0 = the default AERIAL_DEFAULT_MAX_IMAGE_PIXELS
-                                 (see aerial_image_load). Default 2^27 */
+  /* --- appended after the first two fields (a shorter struct_size reads as the default) --- */
+  int64_t max_image_pixels;   /* pixel limit of the decoders (aerial_image_load, image-sequence
+                                 frames of aerial_video_open): in [1, 2^32], 0 = the default
+                                 AERIAL_DEFAULT_MAX_IMAGE_PIXELS (aerial/constants.h) = 2^27 =
+                                 134217728: a 16384×8192 equirectangular frame fits, its RGBA float
+                                 decode stays ≤ 2 GiB, and a small file claiming 20000×20000 pixels
+                                 is refused at once. Default 2^27 */
 } aerial_context_options;
 
 AERIAL_API aerial_status aerial_context_options_defaults(aerial_context_options* options);
@@ -224,7 +250,8 @@ AERIAL_API aerial_status aerial_context_max_image_pixels(const aerial_context* c
 /* Destroy a context; NULL is allowed. Always AERIAL_OK. */
 AERIAL_API aerial_status aerial_context_destroy(aerial_context* context);
 
-/* Select a built-in camera sensitivity by name (see aerial_camera_info). Changes the context. */
+/* Select a built-in camera sensitivity by name (see aerial_camera_info). Changes the context
+ * (AERIAL_ERROR_BUSY while another call uses it). */
 AERIAL_API aerial_status aerial_context_set_camera(aerial_context* context, const char* name);
 
 /* Use caller sensitivities: count samples of wavelength_nm (strictly increasing, within [300, 1000])
@@ -233,7 +260,7 @@ AERIAL_API aerial_status aerial_context_set_camera(aerial_context* context, cons
  * Changes the context. */
 AERIAL_API aerial_status aerial_context_set_camera_sensitivity(aerial_context* context,
                                                                const double* wavelength_nm,
-                                                               const double* rgb, int32_t count,
+                                                               const double* rgb, int64_t count,
                                                                const char* label);
 
 /* Load sensitivities from a CSV file: header "wavelength_nm,r,g,b" (any case), '#' comment lines.
@@ -253,9 +280,9 @@ typedef struct aerial_camera_info {
 } aerial_camera_info;
 
 /* Number of built-in cameras. */
-AERIAL_API aerial_status aerial_camera_count(int32_t* count);
+AERIAL_API aerial_status aerial_camera_count(int64_t* count);
 /* Description of built-in camera index ∈ [0, count); info->struct_size must be set by the caller. */
-AERIAL_API aerial_status aerial_camera_get_info(int32_t index, aerial_camera_info* info);
+AERIAL_API aerial_status aerial_camera_describe(int64_t index, aerial_camera_info* info);
 
 /* ---------------------------------------------------------------------------------------------- */
 /* Attenuation Γ_c(s) (Eq. 17) and textures                                                        */
@@ -263,23 +290,23 @@ AERIAL_API aerial_status aerial_camera_get_info(int32_t index, aerial_camera_inf
 
 /* Γ_c(s) for count distances (m, ≥ 0, finite) along a path of elevation angle elevation_rad
  * (0 = horizontal; [-π/2, π/2]) into gamma_rgb (count×3). Uses the context's grid (fast path). */
-AERIAL_API aerial_status aerial_attenuation(const aerial_context* context,
-                                            const aerial_atmosphere* atmosphere,
-                                            double elevation_rad, const double* distance_m,
-                                            int32_t count, double* gamma_rgb);
+AERIAL_API aerial_status aerial_attenuation_compute(const aerial_context* context,
+                                                    const aerial_atmosphere* atmosphere,
+                                                    double elevation_rad, const double* distance_m,
+                                                    int64_t count, double* gamma_rgb);
 
-/* As aerial_attenuation, but the double-precision reference: 1 nm trapezoid over 380–780 nm with
- * per-wavelength exp, whatever the context's step. Slow; for tests and error tables. */
-AERIAL_API aerial_status aerial_attenuation_reference(const aerial_context* context,
-                                                      const aerial_atmosphere* atmosphere,
-                                                      double elevation_rad,
-                                                      const double* distance_m, int32_t count,
-                                                      double* gamma_rgb);
+/* As aerial_attenuation_compute, but the double-precision reference: 1 nm trapezoid over 380–780 nm
+ * with per-wavelength exp, whatever the context's step. Slow; for tests and error tables. */
+AERIAL_API aerial_status aerial_attenuation_compute_reference(const aerial_context* context,
+                                                              const aerial_atmosphere* atmosphere,
+                                                              double elevation_rad,
+                                                              const double* distance_m,
+                                                              int64_t count, double* gamma_rgb);
 
 typedef enum aerial_lut_layout {
-  AERIAL_LUT_DISTANCE = 0,             /* W×1: Γ(s) for the atmosphere's T and h0 */
-  AERIAL_LUT_DISTANCE_TURBIDITY = 1,   /* W×H: rows span [turbidity_min, turbidity_max] */
-  AERIAL_LUT_DISTANCE_ELEVATION = 2    /* W×H: rows span view elevation [elevation_min, _max] */
+  AERIAL_LUT_LAYOUT_DISTANCE = 0,             /* W×1: Γ(s) for the atmosphere's T and h0 */
+  AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY = 1,   /* W×H: rows span [turbidity_min, turbidity_max] */
+  AERIAL_LUT_LAYOUT_DISTANCE_ELEVATION = 2    /* W×H: rows span view elevation [elevation_min, _max] */
 } aerial_lut_layout;
 
 /* Parse "distance" | "distance-turbidity" | "distance-elevation". */
@@ -287,9 +314,13 @@ AERIAL_API aerial_status aerial_lut_layout_from_name(const char* name, int32_t* 
 AERIAL_API const char* aerial_lut_layout_name(int32_t layout);
 
 typedef enum aerial_texel_format {
-  AERIAL_TEXEL_RGBA32F = 0,  /* 4 × float32 per texel: Γ_r, Γ_g, Γ_b, 1 */
-  AERIAL_TEXEL_RGBA16F = 1   /* 4 × IEEE half per texel */
+  AERIAL_TEXEL_FORMAT_RGBA32F = 0,  /* 4 × float32 per texel: Γ_r, Γ_g, Γ_b, 1 */
+  AERIAL_TEXEL_FORMAT_RGBA16F = 1   /* 4 × IEEE half per texel */
 } aerial_texel_format;
+
+/* "rgba32f" | "rgba16f" (the EXR's "aerial.textureFormat"); NULL for an unknown value. */
+AERIAL_API const char* aerial_texel_format_name(int32_t texel_format);
+AERIAL_API aerial_status aerial_texel_format_from_name(const char* name, int32_t* texel_format);
 
 /* Which row of the texel buffer (= EXR scanline) holds the first LUT row (v = 0: T_min or
  * elevation_min). TOP_DOWN: buffer row / scanline 0 is LUT row 0 (T_min); right for uploading the
@@ -299,23 +330,27 @@ typedef enum aerial_texel_format {
  * bottom of the image, i.e. at v = 1 (three.js's EXRLoader): they then hand the shader a texture with
  * T_min at v = 0, so aerial_lut_uv() is used unchanged. The EXR's "aerial.rowOrder" says which. */
 typedef enum aerial_lut_row_order {
-  AERIAL_LUT_ROWS_TOP_DOWN = 0,
-  AERIAL_LUT_ROWS_BOTTOM_UP = 1
+  AERIAL_LUT_ROW_ORDER_TOP_DOWN = 0,
+  AERIAL_LUT_ROW_ORDER_BOTTOM_UP = 1
 } aerial_lut_row_order;
+
+/* "top-down" | "bottom-up"; NULL for an unknown value. */
+AERIAL_API const char* aerial_lut_row_order_name(int32_t row_order);
+AERIAL_API aerial_status aerial_lut_row_order_from_name(const char* name, int32_t* row_order);
 
 typedef struct aerial_lut_desc {
   uint32_t struct_size;
-  int32_t layout;            /* aerial_lut_layout. Default AERIAL_LUT_DISTANCE */
+  int32_t layout;            /* aerial_lut_layout. Default AERIAL_LUT_LAYOUT_DISTANCE */
   int32_t width;             /* distance texels, [2, 16384]. Default 256 */
-  int32_t height;            /* rows, [1, 16384]; forced to 1 for AERIAL_LUT_DISTANCE. Default 64 */
-  int32_t texel_format;      /* aerial_texel_format. Default AERIAL_TEXEL_RGBA32F */
+  int32_t height;            /* rows, [1, 16384]; forced to 1 for AERIAL_LUT_LAYOUT_DISTANCE. Default 64 */
+  int32_t texel_format;      /* aerial_texel_format. Default AERIAL_TEXEL_FORMAT_RGBA32F */
   double max_distance_m;     /* s at the last texel column, > 0. Default 100000 */
   double turbidity_min;      /* distance-turbidity rows. Default 1 */
   double turbidity_max;      /* Default 20 */
   double elevation_min_rad;  /* distance-elevation rows. Default 0 */
   double elevation_max_rad;  /* Default π/2 */
-  /* --- appended for the row order (a shorter struct_size reads as AERIAL_LUT_ROWS_TOP_DOWN) --- */
-  int32_t row_order;         /* aerial_lut_row_order. Default AERIAL_LUT_ROWS_TOP_DOWN */
+  /* --- appended for the row order (a shorter struct_size reads as AERIAL_LUT_ROW_ORDER_TOP_DOWN) --- */
+  int32_t row_order;         /* aerial_lut_row_order. Default AERIAL_LUT_ROW_ORDER_TOP_DOWN */
 } aerial_lut_desc;
 
 AERIAL_API aerial_status aerial_lut_desc_defaults(aerial_lut_desc* desc);
@@ -323,7 +358,7 @@ AERIAL_API aerial_status aerial_lut_desc_defaults(aerial_lut_desc* desc);
 /* Bytes a LUT with this descriptor needs (width × height × 4 × 4 or 2; rows packed, no padding). */
 AERIAL_API aerial_status aerial_lut_size_bytes(const aerial_lut_desc* desc, uint64_t* size_bytes);
 
-/* Fill a LUT into texels (capacity_bytes checked). For AERIAL_LUT_DISTANCE_TURBIDITY the
+/* Fill a LUT into texels (capacity_bytes checked). For AERIAL_LUT_LAYOUT_DISTANCE_TURBIDITY the
  * atmosphere's turbidity is ignored; for the other layouts it is used. Row-major, buffer row 0
  * first; buffer row r holds LUT row j = r (row_order TOP_DOWN, the default) or j = H−1−r (BOTTOM_UP).
  *
@@ -377,22 +412,30 @@ AERIAL_API aerial_status aerial_lut_write_exr(const aerial_lut_desc* desc, const
 /* ---------------------------------------------------------------------------------------------- */
 
 typedef enum aerial_pixel_format {
-  AERIAL_PIXEL_RGB8 = 0,
-  AERIAL_PIXEL_RGBA8 = 1,
-  AERIAL_PIXEL_BGR8 = 2,
-  AERIAL_PIXEL_RGB32F = 3,
-  AERIAL_PIXEL_RGBA32F = 4,
-  AERIAL_PIXEL_R32F = 5,   /* depth (m) or luminance */
-  AERIAL_PIXEL_R8 = 6      /* masks: 0 = off, non-zero = on */
+  AERIAL_PIXEL_FORMAT_RGB8 = 0,
+  AERIAL_PIXEL_FORMAT_RGBA8 = 1,
+  AERIAL_PIXEL_FORMAT_BGR8 = 2,
+  AERIAL_PIXEL_FORMAT_RGB32F = 3,
+  AERIAL_PIXEL_FORMAT_RGBA32F = 4,
+  AERIAL_PIXEL_FORMAT_R32F = 5,   /* depth (m) or luminance */
+  AERIAL_PIXEL_FORMAT_R8 = 6      /* masks: 0 = off, non-zero = on */
 } aerial_pixel_format;
 
+/* "rgb8" | "rgba8" | "bgr8" | "rgb32f" | "rgba32f" | "r32f" | "r8"; NULL for an unknown value. */
+AERIAL_API const char* aerial_pixel_format_name(int32_t format);
+AERIAL_API aerial_status aerial_pixel_format_from_name(const char* name, int32_t* format);
+
 typedef enum aerial_transfer_function {
-  AERIAL_TRANSFER_LINEAR = 0,
-  AERIAL_TRANSFER_SRGB = 1  /* IEC 61966-2-1 encoding; the default meaning of 8-bit colour */
+  AERIAL_TRANSFER_FUNCTION_LINEAR = 0,
+  AERIAL_TRANSFER_FUNCTION_SRGB = 1  /* IEC 61966-2-1 encoding; the default meaning of 8-bit colour */
 } aerial_transfer_function;
 
-/* Non-owning view of pixels. stride_bytes ≥ width × bytes per pixel; float formats need data and
- * stride_bytes 4-byte aligned. */
+/* "linear" | "srgb"; NULL for an unknown value. */
+AERIAL_API const char* aerial_transfer_function_name(int32_t transfer);
+AERIAL_API aerial_status aerial_transfer_function_from_name(const char* name, int32_t* transfer);
+
+/* Non-owning view of pixels (only ever borrowed: nothing frees a view). stride_bytes ≥ width ×
+ * bytes per pixel; float formats need data and stride_bytes 4-byte aligned. */
 typedef struct aerial_image_view {
   void* data;
   int32_t width;
@@ -405,45 +448,67 @@ typedef struct aerial_image_view {
 /* Bytes per pixel of a format (0 for an unknown one). */
 AERIAL_API int32_t aerial_pixel_format_bytes(int32_t format);
 
+/* An image the library allocated (aerial_image_create, aerial_image_load, aerial_video_read,
+ * aerial_capture_frame): opaque, owns its pixels; released by aerial_image_destroy. */
+typedef struct aerial_image aerial_image;
+
+/* A zeroed image of a format; width and height in [1, 65536], rows packed. */
+AERIAL_API aerial_status aerial_image_create(int32_t width, int32_t height, int32_t format,
+                                             int32_t transfer, aerial_image** image);
+
 /* Load PNG/JPEG (8-bit sRGB → RGB8 or RGBA8) or EXR (linear → RGB32F, RGBA32F or R32F for one
- * channel) by extension. The library allocates *image->data; free it with aerial_image_free.
- * The size the file declares (PNG IHDR, JPEG SOFn, EXR dataWindow) is checked against the pixel
- * limit (aerial_set_max_image_pixels) before anything is allocated: AERIAL_ERROR_INVALID_ARGUMENT
- * naming the size and the limit. aerial_video_read of an image sequence loads the same way.
- * PNG/JPEG (load and save) need the media component, libaerial_media.so, which libaerial loads on
- * first use from $AERIAL_MEDIA_MODULE when set (that file only), else from its own directory, else
- * the default library search path. Without it they return AERIAL_ERROR_UNSUPPORTED, the message
- * naming the component; EXR is in the core library and always works. */
-AERIAL_API aerial_status aerial_image_load(const char* path, aerial_image_view* image);
-/* aerial_image_load with the context's pixel limit (aerial_context_options.max_image_pixels)
- * instead of the process-wide one: a service that decodes untrusted uploads can bound them per
- * context while other contexts keep theirs. */
-AERIAL_API aerial_status aerial_context_image_load(const aerial_context* context, const char* path,
-                                                   aerial_image_view* image);
+ * channel) by extension into a new image. The size the file declares (PNG IHDR, JPEG SOFn, EXR
+ * dataWindow) is checked against the context's pixel limit (aerial_context_options.max_image_pixels;
+ * context NULL: AERIAL_DEFAULT_MAX_IMAGE_PIXELS) before anything is allocated:
+ * AERIAL_ERROR_INVALID_ARGUMENT naming the size and the limit. aerial_video_read of an image
+ * sequence loads the same way. PNG/JPEG (load and save) need the media component,
+ * libaerial_media.so, which libaerial loads on first use from $AERIAL_MEDIA_MODULE when set (that
+ * file only), else from its own directory, else the default library search path. Without it they
+ * return AERIAL_ERROR_UNSUPPORTED, the message naming the component; EXR is in the core library and
+ * always works. */
+AERIAL_API aerial_status aerial_image_load(const aerial_context* context, const char* path,
+                                           aerial_image** image);
+
+/* A view of the image's pixels, valid until aerial_image_destroy (write through it freely). */
+AERIAL_API aerial_status aerial_image_borrow(const aerial_image* image, aerial_image_view* view);
+
+/* Free an image and its pixels; NULL is allowed. Always AERIAL_OK. */
+AERIAL_API aerial_status aerial_image_destroy(aerial_image* image);
+
+typedef enum aerial_exr_compression { /* all lossless */
+  AERIAL_EXR_COMPRESSION_NONE = 0,
+  AERIAL_EXR_COMPRESSION_RLE = 1,
+  AERIAL_EXR_COMPRESSION_ZIPS = 2,   /* zlib, one scanline per block */
+  AERIAL_EXR_COMPRESSION_ZIP = 3,    /* zlib, 16 scanlines per block */
+  AERIAL_EXR_COMPRESSION_PIZ = 4     /* wavelet + Huffman */
+} aerial_exr_compression;
+
+/* "none" | "rle" | "zips" | "zip" | "piz"; NULL for an unknown value. */
+AERIAL_API const char* aerial_exr_compression_name(int32_t compression);
+AERIAL_API aerial_status aerial_exr_compression_from_name(const char* name, int32_t* compression);
+
+typedef struct aerial_image_save_options {
+  uint32_t struct_size;
+  int32_t exr_compression;  /* aerial_exr_compression. Default AERIAL_EXR_COMPRESSION_ZIP */
+  int32_t png_level;        /* zlib level, [0, 9] (0: stored, 9: smallest). Default 1: a fast level
+                               (photographs gain little from higher ones) */
+  int32_t jpeg_quality;     /* [1, 100]. Default 95 */
+  int32_t thread_count;     /* EXR encode/decode threads, [0, 1024]; 0 = all cores. Default 0 */
+} aerial_image_save_options;
+
+AERIAL_API aerial_status aerial_image_save_options_defaults(aerial_image_save_options* options);
+
 /* Save a view: PNG/JPEG (8-bit formats, or float encoded to sRGB 8-bit) or EXR (float, or 8-bit
- * decoded to linear float) by extension. Like every file the library writes (aerial_lut_write_exr
- * too), the file is never lost: it is encoded in memory, written to a temporary file in the
- * target's directory (every write checked), fsync'ed, closed and renamed over the target. On any
- * failure (a full disk, EFBIG, EIO) the status is AERIAL_ERROR_IO, an existing file is unchanged and
- * the temporary file is removed. A symlink is followed (the file it points to is replaced, the link
- * stays); a target that is not a regular file (a directory, /dev/full or another device, a FIFO, a
- * link to one, a dangling link) is refused with AERIAL_ERROR_IO and nothing is written. An
- * existing file keeps its permission bits; a new one gets 0666 & ~umask. */
-AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image);
-/* Pixel limit of the image decoders that take no context (aerial_image_load, image-sequence frames
- * of a video from aerial_video_open): process-wide; thread-safe. The loaders that take a context
- * (aerial_context_image_load, aerial_context_video_open) use the context's limit instead. Default 2^27 = 134217728 pixels
- * (AERIAL_DEFAULT_MAX_IMAGE_PIXELS): a 16384×8192 equirectangular frame fits, its RGBA float decode
- * stays ≤ 2 GiB, and a small file claiming 20000×20000 (4·10^8) pixels is refused at once.
- * max_pixels in [1, 2^32]; 0 restores the default. AERIAL_DEFAULT_MAX_IMAGE_PIXELS is defined in
- * aerial/constants.h. */
-AERIAL_API aerial_status aerial_set_max_image_pixels(int64_t max_pixels);
-AERIAL_API aerial_status aerial_get_max_image_pixels(int64_t* max_pixels);
-/* Allocate a zeroed image of a format (free with aerial_image_free). */
-AERIAL_API aerial_status aerial_image_allocate(int32_t width, int32_t height, int32_t format,
-                                               int32_t transfer, aerial_image_view* image);
-/* Free pixels allocated by aerial_image_load/aerial_image_allocate; sets data to NULL. NULL ok. */
-AERIAL_API aerial_status aerial_image_free(aerial_image_view* image);
+ * decoded to linear float) by extension; options NULL: the defaults. Like every file the library
+ * writes (aerial_lut_write_exr too), the file is never lost: it is encoded in memory, written to a
+ * temporary file in the target's directory (every write checked), fsync'ed, closed and renamed over
+ * the target. On any failure (a full disk, EFBIG, EIO) the status is AERIAL_ERROR_IO, an existing
+ * file is unchanged and the temporary file is removed. A symlink is followed (the file it points to
+ * is replaced, the link stays); a target that is not a regular file (a directory, /dev/full or
+ * another device, a FIFO, a link to one, a dangling link) is refused with AERIAL_ERROR_IO and
+ * nothing is written. An existing file keeps its permission bits; a new one gets 0666 & ~umask. */
+AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image,
+                                           const aerial_image_save_options* options);
 
 /* ---------------------------------------------------------------------------------------------- */
 /* Camera capture (libcamera)                                                                     */
@@ -454,28 +519,28 @@ AERIAL_API aerial_status aerial_image_free(aerial_image_view* image);
 AERIAL_API int32_t aerial_capture_available(void);
 /* Number of cameras libcamera sees (0 on a machine without any). AERIAL_ERROR_UNSUPPORTED, the
  * message naming what is missing, without the media component or without libcamera. */
-AERIAL_API aerial_status aerial_capture_camera_count(int32_t* count);
+AERIAL_API aerial_status aerial_capture_camera_count(int64_t* count);
 /* libcamera id of camera index ∈ [0, count) into buffer. */
-AERIAL_API aerial_status aerial_capture_camera_id(int32_t index, char* buffer, int32_t capacity);
-/* Capture one still frame (8-bit sRGB, RGB8 or BGR8) from camera index, waiting at most
- * timeout_ms. The library allocates image->data; free it with aerial_image_free. Not thread-safe
- * with other capture calls on the same camera (serialised internally). */
-AERIAL_API aerial_status aerial_capture_frame(int32_t index, int32_t timeout_ms, aerial_image_view* image);
+AERIAL_API aerial_status aerial_capture_camera_id(int64_t index, char* buffer, int32_t capacity);
+/* Capture one still frame (8-bit sRGB, RGB8 or BGR8) from camera index into a new image, waiting at
+ * most timeout_ms. Calls on the same camera are serialised internally. */
+AERIAL_API aerial_status aerial_capture_frame(int64_t index, int32_t timeout_ms,
+                                              aerial_image** image);
 
 /* ---------------------------------------------------------------------------------------------- */
 /* Camera projections (sky frames)                                                                 */
 /* ---------------------------------------------------------------------------------------------- */
 
 typedef enum aerial_projection_kind {
-  AERIAL_PROJECTION_FISHEYE_EQUIDISTANT = 0, /* r = f·θ; circle of radius min(W,H)/2 spans fov */
-  AERIAL_PROJECTION_FISHEYE_EQUISOLID = 1,   /* r = 2f·sin(θ/2) */
-  AERIAL_PROJECTION_EQUIRECTANGULAR = 2,     /* top row zenith, bottom nadir, left edge = north_rad */
-  AERIAL_PROJECTION_KANNALA_BRANDT = 3       /* OpenCV cv::fisheye with K and D */
+  AERIAL_PROJECTION_KIND_FISHEYE_EQUIDISTANT = 0, /* r = f·θ; circle of radius min(W,H)/2 spans fov */
+  AERIAL_PROJECTION_KIND_FISHEYE_EQUISOLID = 1,   /* r = 2f·sin(θ/2) */
+  AERIAL_PROJECTION_KIND_EQUIRECTANGULAR = 2,     /* top row zenith, bottom nadir, left edge = north */
+  AERIAL_PROJECTION_KIND_KANNALA_BRANDT = 3       /* OpenCV cv::fisheye with K and D */
 } aerial_projection_kind;
 
 /* Parse "fisheye-equidistant" | "fisheye-equisolid" | "equirectangular" | "kannala-brandt". */
-AERIAL_API aerial_status aerial_projection_from_name(const char* name, int32_t* kind);
-AERIAL_API const char* aerial_projection_name(int32_t kind);
+AERIAL_API aerial_status aerial_projection_kind_from_name(const char* name, int32_t* kind);
+AERIAL_API const char* aerial_projection_kind_name(int32_t kind);
 
 typedef struct aerial_projection {
   uint32_t struct_size;
@@ -542,7 +607,7 @@ AERIAL_API aerial_status aerial_sun_position_compute(const aerial_sun_query* que
                                                      aerial_sun_position* position);
 
 /* Parse an ISO 8601 UTC time ("2013-05-27T15:45:00Z") into seconds since the Unix epoch. */
-AERIAL_API aerial_status aerial_parse_utc(const char* text, double* unix_time_s);
+AERIAL_API aerial_status aerial_utc_parse(const char* text, double* unix_time_s);
 
 /* Find the sun in a sky frame (saturated disk, else brightest blob). *confidence ∈ [0,1]. */
 AERIAL_API aerial_status aerial_sun_detect(const aerial_image_view* sky,
@@ -554,16 +619,24 @@ AERIAL_API aerial_status aerial_sun_detect(const aerial_image_view* sky,
 /* ---------------------------------------------------------------------------------------------- */
 
 typedef enum aerial_robust_mode {
-  AERIAL_ROBUST_AUTO = 0,    /* RANSAC only when the clean fit's residuals show outliers */
-  AERIAL_ROBUST_OFF = 1,
-  AERIAL_ROBUST_RANSAC = 2
+  AERIAL_ROBUST_MODE_AUTO = 0,    /* RANSAC only when the clean fit's residuals show outliers */
+  AERIAL_ROBUST_MODE_OFF = 1,
+  AERIAL_ROBUST_MODE_RANSAC = 2
 } aerial_robust_mode;
+
+/* "auto" | "off" | "ransac"; NULL for an unknown value. */
+AERIAL_API const char* aerial_robust_mode_name(int32_t robust_mode);
+AERIAL_API aerial_status aerial_robust_mode_from_name(const char* name, int32_t* robust_mode);
 
 typedef enum aerial_termination {
   AERIAL_TERMINATION_CONVERGED = 0,      /* T is a minimum of Eq. 9; usable */
   AERIAL_TERMINATION_NO_CONVERGENCE = 1, /* iteration limit; T is the best seen, usable with care */
   AERIAL_TERMINATION_FAILURE = 2         /* T is not usable */
 } aerial_termination;
+
+/* "converged" | "no-convergence" | "failure"; NULL for an unknown value. */
+AERIAL_API const char* aerial_termination_name(int32_t termination);
+AERIAL_API aerial_status aerial_termination_from_name(const char* name, int32_t* termination);
 
 /* Flags in aerial_estimate_result.flags: AERIAL_ESTIMATE_RANSAC_SKIPPED, _RANSAC_USED, _SUN_REFINED,
  * _AT_BOUND, _AIRLIGHT_SET, _POOR_FIT, _HIGH_RESIDUAL, _FEW_INLIERS, _SUN_MOVED and _NO_STRUCTURE,
@@ -578,12 +651,12 @@ typedef enum aerial_termination {
 
 typedef struct aerial_estimate_options {
   uint32_t struct_size;
-  int32_t sample_count;        /* N random sky pixels, in [1, 100000]. Default 100. The sampler
+  int64_t sample_count;        /* N random sky pixels, in [1, 100000]. Default 100. The sampler
                                   draws at most min(1000·N + 100000, 4·10^6) pixels, so a frame
                                   with no usable sky returns NO_DATA within about a second */
   uint64_t seed;               /* Default 1; the same seed gives the same result */
   int32_t robust_mode;         /* aerial_robust_mode. Default AUTO */
-  int32_t ransac_iterations;   /* Default 50 */
+  int64_t ransac_iterations;   /* Default 50 */
   double ransac_threshold;     /* inlier threshold on the relative residual |model − image| / model
                                   of the luminance ratios (auto mode: RANSAC runs when more than
                                   max(2, N/50) samples exceed it). Default 0.05 */
@@ -621,18 +694,18 @@ typedef struct aerial_estimate_result {
   double turbidity_sigma;     /* 1σ from the fit's curvature and residuals; +inf where the sky
                                  has no usable structure (AERIAL_ESTIMATE_NO_STRUCTURE) */
   int32_t termination;        /* aerial_termination */
-  int32_t iterations;         /* LM iterations of the final fit */
+  int64_t iterations;         /* LM iterations of the final fit */
   double initial_cost;        /* Eq. 9 / 2 at the start of the final LM */
   double final_cost;
-  int32_t samples_used;
-  int32_t inliers;
+  int64_t samples_used;
+  int64_t inliers;
   int32_t robust_used;        /* 1 if RANSAC decided the result */
   uint32_t flags;             /* AERIAL_ESTIMATE_* */
   aerial_direction sun;       /* the sun used (refined if asked) */
   double airlight_rgb[3];     /* linear, same scale as the frame; set when AIRLIGHT_SET */
   /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   int32_t sky_model;          /* the model fitted (aerial_sky_model) */
-  int32_t circumsolar_excluded; /* samples left out within circumsolar_rad of the sun */
+  int64_t circumsolar_excluded; /* samples left out within circumsolar_rad of the sun */
   double ground_albedo;       /* the albedo assumed (Hosek–Wilkie) */
   double attenuation_turbidity;       /* the T that drives Γ, LUTs and apply (= turbidity for
                                          Preetham; the Preetham equivalent for Hosek–Wilkie) */
@@ -646,8 +719,10 @@ AERIAL_API aerial_status aerial_estimate_result_defaults(aerial_estimate_result*
 /* Estimate T from a sky frame and the sun direction. Reads only the sampled pixels (and 128 random
  * pixels of the 10° horizon band for airlight_rgb). AERIAL_ERROR_NO_DATA (with the rejection counts
  * in the message) when fewer than 3 usable sky samples are found; AERIAL_ERROR_NOT_CONVERGED when
- * the fit failed, with *result filled (termination = FAILURE). */
-AERIAL_API aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
+ * the fit failed, with *result filled (termination = FAILURE). On a sky without usable structure
+ * the status is AERIAL_OK, result->flags has AERIAL_ESTIMATE_NO_STRUCTURE and aerial_last_error()
+ * says why (the one success that sets the message; aerial_turbidity_estimate_samples too). */
+AERIAL_API aerial_status aerial_turbidity_estimate(const aerial_image_view* sky,
                                                    const aerial_projection* projection,
                                                    aerial_direction sun,
                                                    const aerial_estimate_options* options,
@@ -655,8 +730,8 @@ AERIAL_API aerial_status aerial_estimate_turbidity(const aerial_image_view* sky,
 
 /* Estimate T from explicit samples (sky scanners, spectroradiometers): count directions and
  * relative luminances (any positive scale). sample_count and the image filters are ignored. */
-AERIAL_API aerial_status aerial_estimate_turbidity_samples(const aerial_direction* directions,
-                                                           const double* luminance, int32_t count,
+AERIAL_API aerial_status aerial_turbidity_estimate_samples(const aerial_direction* directions,
+                                                           const double* luminance, int64_t count,
                                                            aerial_direction sun,
                                                            const aerial_estimate_options* options,
                                                            aerial_estimate_result* result);
@@ -675,7 +750,7 @@ AERIAL_API aerial_status aerial_airlight_estimate(const aerial_image_view* sky,
 AERIAL_API aerial_status aerial_airlight_ring_estimate(const aerial_image_view* sky,
                                                        const aerial_projection* projection,
                                                        double band_rad, double percentile,
-                                                       int32_t ring_count, float* ring_rgb);
+                                                       int64_t ring_count, float* ring_rgb);
 
 /* ---------------------------------------------------------------------------------------------- */
 /* Video: the turbidity tracker and frame sources                                                  */
@@ -685,7 +760,8 @@ AERIAL_API aerial_status aerial_airlight_ring_estimate(const aerial_image_view* 
  * a scalar Kalman filter (T as a random walk), skips re-estimation while a fixed set of probe
  * pixels and the sun are unchanged, and says when the attenuation LUT must be refilled: only when
  * Γ at the filtered T differs from Γ at the LUT's T by more than lut_tolerance somewhere in
- * [0, lut_max_distance_m]. A tracker is not thread-safe: one thread updates it. */
+ * [0, lut_max_distance_m]. One thread at a time: a call on a tracker while another runs on it
+ * returns AERIAL_ERROR_BUSY. */
 typedef struct aerial_tracker aerial_tracker;
 
 typedef struct aerial_tracker_options {
@@ -694,13 +770,13 @@ typedef struct aerial_tracker_options {
   double measurement_sigma_min;    /* floor on a frame's σ_T. Default 0.01 */
   double sky_change_threshold;     /* mean relative |ΔY| of the probes that counts as a change.
                                       Default 0.01 */
-  int32_t probe_count;             /* probe pixels. Default 64 */
+  int64_t probe_count;             /* probe pixels. Default 64 */
   double sun_change_rad;           /* re-estimate when the sun moved more. Default 0.25° */
   double max_skip_s;               /* re-estimate at least this often. Default 30 */
   double lut_tolerance;            /* Default 1/1024 */
   double lut_max_distance_m;       /* Default 100000 */
   double observer_height_m;        /* atmosphere of the LUT test. Default 0 */
-  int32_t model;                   /* aerial_scattering_model. Default MORALES2014 */
+  int32_t scattering_model;        /* aerial_scattering_model. Default MORALES2014 */
   double reset_sigma;              /* a measurement this many σ from the state restarts the
                                       filter. Default 6 */
   /* --- appended for the frame flow (a shorter struct_size reads as the defaults) --- */
@@ -731,62 +807,64 @@ typedef struct aerial_tracker_result {
   int32_t sky_changed;     /* 1 if the probes changed (always 1 on the first frame) */
   int32_t lut_rebuilt;     /* 1 if lut_turbidity changed: refill the texture with it */
   double lut_turbidity;    /* the T the LUT should hold */
-  aerial_estimate_result estimate; /* this frame's estimate when estimated (else termination FAILURE) */
-  /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   double attenuation_turbidity;       /* filtered attenuation T (the filter runs on the estimates'
                                          attenuation_turbidity; `turbidity` above is the same) */
   double attenuation_turbidity_sigma; /* its filtered 1σ */
-  /* --- appended for the frame flow (a shorter struct_size is accepted) --- */
-  aerial_atmosphere atmosphere; /* the atmosphere to render through, ready for aerial_lut_fill
-                                   (when lut_rebuilt: its turbidity is then lut_turbidity) and
-                                   aerial_apply: turbidity = the filtered attenuation T
-                                   (= `turbidity`), observer_height_m and model = the tracker
-                                   options'; struct_size set */
-  int32_t sky_model;            /* aerial_sky_model of the estimate the filter last took */
-  int32_t airlight_valid;       /* 1 once a frame's horizon band was measured (airlight_rgb set) */
-  double airlight_rgb[3];       /* filtered airlight I∞,c for aerial_render_options.airlight_rgb:
-                                   linear RGB in the frame's scale, as estimate.airlight_rgb (8-bit
-                                   frames 0–1). Measured on every frame with a usable sky (skipped
-                                   frames too), filtered with airlight_time_constant_s, held on
-                                   frames without a usable sky; outliers are not fused
-                                   (airlight_outlier_ratio). 0 while airlight_valid is 0 */
+  int32_t sky_model;       /* aerial_sky_model of the estimate the filter last took */
+  int32_t airlight_valid;  /* 1 once a frame's horizon band was measured (airlight_rgb set) */
+  double airlight_rgb[3];  /* filtered airlight I∞,c for aerial_render_options.airlight_rgb: linear
+                              RGB in the frame's scale, as aerial_estimate_result.airlight_rgb
+                              (8-bit frames 0–1). Measured on every frame with a usable sky (skipped
+                              frames too), filtered with airlight_time_constant_s, held on frames
+                              without a usable sky; outliers are not fused (airlight_outlier_ratio).
+                              0 while airlight_valid is 0 */
 } aerial_tracker_result;
 
 AERIAL_API aerial_status aerial_tracker_result_defaults(aerial_tracker_result* result);
 
 /* Feed one frame taken at time_s (seconds, non-decreasing). options: as for
- * aerial_estimate_turbidity (NULL = defaults). AERIAL_ERROR_NO_DATA until a first frame with a
- * usable sky; later frames without one are reported as not estimated. result->struct_size may be
- * an older (smaller) size, down to the first version's (up to and including estimate): only the
- * whole fields inside it are written (atmosphere as a whole; airlight_valid only with
- * airlight_rgb). The frame loop:
- *   aerial_tracker_update(tracker, &frame, &projection, sun, time_s, NULL, &r);
- *   if (r.lut_rebuilt) aerial_lut_fill(context, &r.atmosphere, &desc, texels, capacity);
+ * aerial_turbidity_estimate (NULL = defaults). AERIAL_ERROR_NO_DATA until a first frame with a
+ * usable sky; later frames without one are reported as not estimated. estimate (NULL ok) gets this
+ * frame's estimate when result->estimated is 1, else its defaults (termination FAILURE); its
+ * struct_size is honoured as for aerial_turbidity_estimate. The frame loop:
+ *   aerial_tracker_update(tracker, &frame, &projection, sun, time_s, NULL, &r, NULL);
+ *   aerial_tracker_atmosphere(tracker, &atmosphere);
+ *   if (r.lut_rebuilt) aerial_lut_fill(context, &atmosphere, &desc, texels, capacity);
  *   render_options.airlight_rgb[c] = r.airlight_rgb[c];  (when r.airlight_valid)
- *   aerial_apply(context, &r.atmosphere, &scene, &depth, &out, &render_options, NULL); */
+ *   aerial_render_apply(context, &atmosphere, &scene, &depth, &out, &render_options, NULL); */
 AERIAL_API aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_view* frame,
                                                const aerial_projection* projection,
                                                aerial_direction sun, double time_s,
                                                const aerial_estimate_options* options,
-                                               aerial_tracker_result* result);
+                                               aerial_tracker_result* result,
+                                               aerial_estimate_result* estimate);
+
+/* The atmosphere to render through, ready for aerial_lut_fill and aerial_render_apply: turbidity =
+ * the filtered attenuation T (the last result's `turbidity`, = lut_turbidity when lut_rebuilt),
+ * observer_height_m and scattering_model = the tracker options'. AERIAL_ERROR_NO_DATA before the
+ * first estimate (*atmosphere untouched). atmosphere->struct_size must be set
+ * (aerial_atmosphere_defaults). */
+AERIAL_API aerial_status aerial_tracker_atmosphere(const aerial_tracker* tracker,
+                                                   aerial_atmosphere* atmosphere);
 
 /* Frames from a video file (OpenCV videoio, in the media component libaerial_media.so; without it
  * AERIAL_ERROR_UNSUPPORTED naming it) or an image sequence given as a glob pattern with * or ?
- * (e.g. "frames/frame_*.png"; expanded and sorted; EXR frames need no media component). */
+ * (e.g. "frames/frame_*.png"; expanded and sorted; EXR frames need no media component).
+ * One thread at a time: a call on a video while another runs on it returns AERIAL_ERROR_BUSY. */
 typedef struct aerial_video aerial_video;
 
-AERIAL_API aerial_status aerial_video_open(const char* source, aerial_video** video);
-/* aerial_video_open whose image-sequence frames are bounded by the context's pixel limit
- * (aerial_context_options.max_image_pixels). The limit is copied: the context may be destroyed first. */
-AERIAL_API aerial_status aerial_context_video_open(const aerial_context* context, const char* source,
-                                                   aerial_video** video);
+/* Image-sequence frames are bounded by the context's pixel limit
+ * (aerial_context_options.max_image_pixels; context NULL: AERIAL_DEFAULT_MAX_IMAGE_PIXELS). The
+ * limit is copied: the context may be destroyed first. */
+AERIAL_API aerial_status aerial_video_open(const aerial_context* context, const char* source,
+                                           aerial_video** video);
 /* NULL is allowed. Always AERIAL_OK. */
-AERIAL_API aerial_status aerial_video_close(aerial_video* video);
+AERIAL_API aerial_status aerial_video_destroy(aerial_video* video);
 /* Frames per second of a video file, 0 when unknown (image sequences). */
 AERIAL_API aerial_status aerial_video_fps(const aerial_video* video, double* fps);
-/* Next frame into *image (library-allocated; free with aerial_image_free). *has_frame = 0 at the
- * end (image untouched). */
-AERIAL_API aerial_status aerial_video_read(aerial_video* video, aerial_image_view* image,
+/* Next frame into a new *image (release it with aerial_image_destroy). *has_frame = 0 at the end
+ * (*image then NULL). */
+AERIAL_API aerial_status aerial_video_read(aerial_video* video, aerial_image** image,
                                            int32_t* has_frame);
 
 /* ---------------------------------------------------------------------------------------------- */
@@ -828,7 +906,7 @@ typedef struct aerial_render_options {
   const float* airlight_ring_rgb;  /* optional: ring_count×3 linear RGB, sector k centred at
                                       azimuth 2πk/ring_count, interpolated linearly between
                                       sector centres; needs view_azimuth; apply/remove only */
-  int32_t airlight_ring_count;     /* [1, 65536] with a ring, 0 without */
+  int64_t airlight_ring_count;     /* [1, 65536] with a ring, 0 without */
   const aerial_image_view* view_azimuth; /* R32F azimuth (rad, clockwise from north) of each
                                       pixel's view ray; finite where a pixel is processed */
   const aerial_image_view* mask;   /* optional R8: 0 = leave the pixel alone */
@@ -849,14 +927,14 @@ typedef struct aerial_render_report {
   int64_t pixels_skipped;          /* no geometry, masked, nearer than skip_distance_m, outside bbox */
   double skip_distance_m;          /* below it 1 − Γ < 1/2048 in every channel: left unchanged
                                       (transfer with different airlights: 0, nothing is skipped) */
-  int32_t pixels_below_floor;      /* remove()/transfer(): pixels beyond the distance where the
-                                      floor clamps (saturates at INT32_MAX) */
+  int64_t pixels_below_floor;      /* remove()/transfer(): pixels beyond the distance where the
+                                      floor clamps */
 } aerial_render_report;
 
 /* Zero a report and set its struct_size (a report passed to the calls below needs it). */
 AERIAL_API aerial_status aerial_render_report_defaults(aerial_render_report* report);
 
-/* Common to aerial_apply, aerial_remove, aerial_transfer:
+/* Common to aerial_render_apply, aerial_render_remove, aerial_render_transfer:
  *  - src: RGB8/RGBA8/BGR8 (sRGB: decoded to linear, processed, re-encoded exactly; linear 8-bit is
  *    value/255) or RGB32F/RGBA32F (linear; sRGB float is AERIAL_ERROR_UNSUPPORTED). Alpha is untouched.
  *    Float views (and depth, view_azimuth) need data and stride_bytes that are multiples of 4.
@@ -871,31 +949,34 @@ AERIAL_API aerial_status aerial_render_report_defaults(aerial_render_report* rep
  *    cached (the context keeps the last 16 atmospheres). */
 
 /* Eq. 16: I = I0·Γ + I∞·(1 − Γ) over src into dst. */
-AERIAL_API aerial_status aerial_apply(const aerial_context* context,
-                                      const aerial_atmosphere* atmosphere,
-                                      const aerial_image_view* src, const aerial_image_view* depth,
-                                      aerial_image_view* dst, const aerial_render_options* options,
-                                      aerial_render_report* report);
+AERIAL_API aerial_status aerial_render_apply(const aerial_context* context,
+                                             const aerial_atmosphere* atmosphere,
+                                             const aerial_image_view* src,
+                                             const aerial_image_view* depth, aerial_image_view* dst,
+                                             const aerial_render_options* options,
+                                             aerial_render_report* report);
 
 /* Inverse Eq. 16 (haze removal): I0 = I∞ + (I − I∞)/max(Γ, remove_gamma_floor); results below 0
  * are clamped to 0. */
-AERIAL_API aerial_status aerial_remove(const aerial_context* context,
-                                       const aerial_atmosphere* atmosphere,
-                                       const aerial_image_view* src, const aerial_image_view* depth,
-                                       aerial_image_view* dst, const aerial_render_options* options,
-                                       aerial_render_report* report);
+AERIAL_API aerial_status aerial_render_remove(const aerial_context* context,
+                                              const aerial_atmosphere* atmosphere,
+                                              const aerial_image_view* src,
+                                              const aerial_image_view* depth, aerial_image_view* dst,
+                                              const aerial_render_options* options,
+                                              aerial_render_report* report);
 
 /* Eq. 18: re-render src seen through atmosphere `from` (airlight options->airlight_rgb) as if seen
  * through `to` (airlight options->target_airlight_rgb):
  *   I = I∞² + (I − I∞¹)·(I∞²/I∞¹)·min(Γ²/Γ¹, 1/remove_gamma_floor), clamped below at 0.
  * With different airlights every geometry pixel is processed (Eq. 18 rescales even near ones). */
-AERIAL_API aerial_status aerial_transfer(const aerial_context* context,
-                                         const aerial_atmosphere* from,
-                                         const aerial_atmosphere* to,
-                                         const aerial_image_view* src,
-                                         const aerial_image_view* depth, aerial_image_view* dst,
-                                         const aerial_render_options* options,
-                                         aerial_render_report* report);
+AERIAL_API aerial_status aerial_render_transfer(const aerial_context* context,
+                                                const aerial_atmosphere* from,
+                                                const aerial_atmosphere* to,
+                                                const aerial_image_view* src,
+                                                const aerial_image_view* depth,
+                                                aerial_image_view* dst,
+                                                const aerial_render_options* options,
+                                                aerial_render_report* report);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -71,8 +71,8 @@ namespace Aerial
         public static void ScatteringCoefficients(Atmosphere atmosphere, double wavelengthNm,
                                                   out double betaRayleighPerM, out double betaMiePerM)
         {
-            Check(Native.aerial_scattering_coefficients(ref atmosphere, wavelengthNm, out betaRayleighPerM,
-                                                        out betaMiePerM), "aerial_scattering_coefficients");
+            Check(Native.aerial_atmosphere_scattering_coefficients(ref atmosphere, wavelengthNm, out betaRayleighPerM,
+                                                        out betaMiePerM), "aerial_atmosphere_scattering_coefficients");
         }
 
         public static double VisibilityM(Atmosphere atmosphere)
@@ -124,8 +124,8 @@ namespace Aerial
         {
             Loader.EnsureLoaded();
             double t;
-            Check(Native.aerial_attenuation_turbidity_of_hosek_wilkie(turbidity, groundAlbedo, sunZenithRad, out t),
-                  "aerial_attenuation_turbidity_of_hosek_wilkie");
+            Check(Native.aerial_attenuation_turbidity_from_hosek_wilkie(turbidity, groundAlbedo, sunZenithRad, out t),
+                  "aerial_attenuation_turbidity_from_hosek_wilkie");
             return t;
         }
 
@@ -137,12 +137,12 @@ namespace Aerial
             return Math.Acos(Math.Max(-1.0, Math.Min(1.0, c)));
         }
 
-        /// <summary>Estimate T from a sky frame (aerial_estimate_turbidity). The projection's size
+        /// <summary>Estimate T from a sky frame (aerial_turbidity_estimate). The projection's size
         /// must match the frame. Throws on failure (Status.NotConverged: the fit gave up).</summary>
         public static Estimate EstimateTurbidity(ImageView sky, Projection projection, Direction sun, EstimateOptions options)
         {
             var r = EstimateResult.Defaults();
-            Check(Native.aerial_estimate_turbidity(ref sky, ref projection, sun, ref options, ref r), "aerial_estimate_turbidity");
+            Check(Native.aerial_turbidity_estimate(ref sky, ref projection, sun, ref options, ref r), "aerial_turbidity_estimate");
             return new Estimate(r, options, sun);
         }
 
@@ -155,8 +155,8 @@ namespace Aerial
             if (luminance == null || luminance.Length != directions.Length)
                 throw new ArgumentException("luminance must hold one value per direction", "luminance");
             var r = EstimateResult.Defaults();
-            Check(Native.aerial_estimate_turbidity_samples(directions, luminance, directions.Length, sun, ref options, ref r),
-                  "aerial_estimate_turbidity_samples");
+            Check(Native.aerial_turbidity_estimate_samples(directions, luminance, directions.Length, sun, ref options, ref r),
+                  "aerial_turbidity_estimate_samples");
             return new Estimate(r, options, sun);
         }
 
@@ -187,7 +187,7 @@ namespace Aerial
             for (int i = 0; i < n; ++i)
             {
                 var info = new CameraInfoNative { StructSize = (uint)Marshal.SizeOf(typeof(CameraInfoNative)) };
-                Check(Native.aerial_camera_get_info(i, ref info), "aerial_camera_get_info");
+                Check(Native.aerial_camera_describe(i, ref info), "aerial_camera_describe");
                 list[i] = new CameraInfo
                 {
                     Name = Utf8Fixed(info.Name, 64),
@@ -310,8 +310,8 @@ namespace Aerial
         {
             if (distancesM == null) throw new ArgumentNullException("distancesM");
             var g = new double[3 * distancesM.Length];
-            Api.Check(Native.aerial_attenuation(Handle, ref atmosphere, elevationRad, distancesM, distancesM.Length, g),
-                      "aerial_attenuation");
+            Api.Check(Native.aerial_attenuation_compute(Handle, ref atmosphere, elevationRad, distancesM, distancesM.Length, g),
+                      "aerial_attenuation_compute");
             return g;
         }
 
@@ -319,8 +319,8 @@ namespace Aerial
         {
             if (distancesM == null) throw new ArgumentNullException("distancesM");
             var g = new double[3 * distancesM.Length];
-            Api.Check(Native.aerial_attenuation_reference(Handle, ref atmosphere, elevationRad, distancesM,
-                                                          distancesM.Length, g), "aerial_attenuation_reference");
+            Api.Check(Native.aerial_attenuation_compute_reference(Handle, ref atmosphere, elevationRad, distancesM,
+                                                          distancesM.Length, g), "aerial_attenuation_compute_reference");
             return g;
         }
 
@@ -838,7 +838,7 @@ namespace Aerial
             return Projection.Create(image.Width, image.Height);
         }
 
-        /// <summary>Estimate T from a sky frame (aerial_estimate_turbidity). projection: null = the
+        /// <summary>Estimate T from a sky frame (aerial_turbidity_estimate). projection: null = the
         /// default fisheye-equidistant of the frame's size; skyMask: optional R8 mask (0 = not sky),
         /// same size. Throws AerialException (Status.NoData, NotConverged, …) on failure.</summary>
         public static Estimate EstimateTurbidity(Image sky, Direction sun, EstimateOptions? options = null,
@@ -854,7 +854,7 @@ namespace Aerial
                 var given = o;
                 if (skyMask != null) o.SkyMask = pins.ViewPointer(skyMask);
                 var r = EstimateResult.Defaults();
-                Api.Check(Native.aerial_estimate_turbidity(ref v, ref p, sun, ref o, ref r), "aerial_estimate_turbidity");
+                Api.Check(Native.aerial_turbidity_estimate(ref v, ref p, sun, ref o, ref r), "aerial_turbidity_estimate");
                 given.SkyMask = IntPtr.Zero;
                 return new Estimate(r, given, sun);
             }
@@ -948,13 +948,13 @@ namespace Aerial
             return Api.SunPosition(q);
         }
 
-        /// <summary>Seconds since the Unix epoch of an ISO 8601 UTC time (aerial_parse_utc).</summary>
+        /// <summary>Seconds since the Unix epoch of an ISO 8601 UTC time (aerial_utc_parse).</summary>
         public static double ParseUtc(string utc)
         {
             if (utc == null) throw new ArgumentNullException("utc");
             Loader.EnsureLoaded();
             double t;
-            Api.Check(Native.aerial_parse_utc(Api.Utf8(utc), out t), "aerial_parse_utc");
+            Api.Check(Native.aerial_utc_parse(Api.Utf8(utc), out t), "aerial_utc_parse");
             return t;
         }
 
@@ -1009,14 +1009,14 @@ namespace Aerial
         {
             Loader.EnsureLoaded();
             int m;
-            Api.Check(Native.aerial_projection_from_name(Api.Utf8(name), out m), "aerial_projection_from_name");
+            Api.Check(Native.aerial_projection_kind_from_name(Api.Utf8(name), out m), "aerial_projection_kind_from_name");
             return (ProjectionKind)m;
         }
 
         public static string ProjectionName(ProjectionKind kind)
         {
             Loader.EnsureLoaded();
-            return Api.Utf8(Native.aerial_projection_name((int)kind));
+            return Api.Utf8(Native.aerial_projection_kind_name((int)kind));
         }
 
         public static string LutLayoutName(LutLayout layout)
@@ -1046,7 +1046,7 @@ namespace Aerial
         }
     }
 
-    /// <summary>Eq. 16, its inverse and Eq. 18 on managed images (aerial_apply / _remove / _transfer).
+    /// <summary>Eq. 16, its inverse and Eq. 18 on managed images (aerial_render_apply / _remove / _transfer).
     /// src: RGB8/RGBA8/BGR8 (sRGB or linear) or RGB32F/RGBA32F (linear); depth: R32F metres, same size
     /// (0 or +inf: no geometry); dst: same size and format as src (may be src: in place).
     /// mask (R8), viewAzimuth (R32F) and airlightRing (ringCount×3 floats) are optional and set
@@ -1093,9 +1093,9 @@ namespace Aerial
         {
             if (context == null) throw new ArgumentNullException("context");
             var h = context.Handle;
-            return Run("aerial_apply", src, depth, dst, options, mask, viewAzimuth, airlightRing,
+            return Run("aerial_render_apply", src, depth, dst, options, mask, viewAzimuth, airlightRing,
                        (ref ImageView s, ref ImageView d, ref ImageView t, ref RenderOptions o, ref RenderReport r) =>
-                           Native.aerial_apply(h, ref atmosphere, ref s, ref d, ref t, ref o, ref r));
+                           Native.aerial_render_apply(h, ref atmosphere, ref s, ref d, ref t, ref o, ref r));
         }
 
         /// <summary>Eq. 16 into a new image of src's size and format.</summary>
@@ -1113,9 +1113,9 @@ namespace Aerial
         {
             if (context == null) throw new ArgumentNullException("context");
             var h = context.Handle;
-            return Run("aerial_remove", src, depth, dst, options, mask, viewAzimuth, airlightRing,
+            return Run("aerial_render_remove", src, depth, dst, options, mask, viewAzimuth, airlightRing,
                        (ref ImageView s, ref ImageView d, ref ImageView t, ref RenderOptions o, ref RenderReport r) =>
-                           Native.aerial_remove(h, ref atmosphere, ref s, ref d, ref t, ref o, ref r));
+                           Native.aerial_render_remove(h, ref atmosphere, ref s, ref d, ref t, ref o, ref r));
         }
 
         public static Image Remove(Context context, Atmosphere atmosphere, Image src, Image depth, RenderOptions? options = null)
@@ -1132,9 +1132,9 @@ namespace Aerial
         {
             if (context == null) throw new ArgumentNullException("context");
             var h = context.Handle;
-            return Run("aerial_transfer", src, depth, dst, options, mask, null, null,
+            return Run("aerial_render_transfer", src, depth, dst, options, mask, null, null,
                        (ref ImageView s, ref ImageView d, ref ImageView t, ref RenderOptions o, ref RenderReport r) =>
-                           Native.aerial_transfer(h, ref from, ref to, ref s, ref d, ref t, ref o, ref r));
+                           Native.aerial_render_transfer(h, ref from, ref to, ref s, ref d, ref t, ref o, ref r));
         }
 
         public static Image Transfer(Context context, Atmosphere from, Atmosphere to, Image src, Image depth,

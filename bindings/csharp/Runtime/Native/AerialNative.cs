@@ -634,14 +634,14 @@ namespace Aerial
         }
     }
 
-    /// <summary>Owns an aerial_video*; released with aerial_video_close.</summary>
+    /// <summary>Owns an aerial_video*; released with aerial_video_destroy.</summary>
     public sealed class VideoHandle : SafeHandle
     {
         public VideoHandle() : base(IntPtr.Zero, true) { }
         public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
         protected override bool ReleaseHandle()
         {
-            return Native.aerial_video_close(handle) == Status.Ok;
+            return Native.aerial_video_destroy(handle) == Status.Ok;
         }
     }
 
@@ -678,10 +678,10 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_scattering_model_from_name(byte[] name, out int model);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_scattering_model_name(int model);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_atmosphere_defaults(ref Atmosphere atmosphere);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_scattering_coefficients(ref Atmosphere atmosphere, double wavelengthNm, out double betaRayleighPerM, out double betaMiePerM);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_atmosphere_scattering_coefficients(ref Atmosphere atmosphere, double wavelengthNm, out double betaRayleighPerM, out double betaMiePerM);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_visibility_from_turbidity(ref Atmosphere atmosphere, out double visibilityM);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_from_visibility(ref Atmosphere atmosphere, double visibilityM, out double turbidity);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_weather_class_of(ref Atmosphere atmosphere, out int weatherClass);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_atmosphere_weather_class(ref Atmosphere atmosphere, out int weatherClass);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_weather_class_name(int weatherClass);
 
         // sky model
@@ -690,7 +690,7 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_zenith_xyY(double turbidity, double sunZenithRad, [Out] double[] xyY);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_sky_model_name(int skyModel);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_hosek_wilkie_xyz(double turbidity, double groundAlbedo, double sunElevationRad, double viewZenithRad, double gammaRad, [Out] double[] xyz);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_turbidity_of_hosek_wilkie(double turbidity, double groundAlbedo, double sunZenithRad, out double attenuationTurbidity);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_turbidity_from_hosek_wilkie(double turbidity, double groundAlbedo, double sunZenithRad, out double attenuationTurbidity);
 
         // context and cameras
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_options_defaults(ref ContextOptions options);
@@ -702,12 +702,12 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_load_camera_csv(ContextHandle context, byte[] path);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_camera_name(ContextHandle context, [Out] byte[] buffer, int capacity);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_count(out int count);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_get_info(int index, ref CameraInfoNative info);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_describe(int index, ref CameraInfoNative info);
 
         // attenuation and LUTs
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, int count, [Out] double[] gammaRgb);
-        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_attenuation")] public static extern Status aerial_attenuation_ptr(IntPtr context, IntPtr atmosphere, double elevationRad, IntPtr distanceM, int count, IntPtr gammaRgb);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_reference(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, int count, [Out] double[] gammaRgb);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_compute(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, int count, [Out] double[] gammaRgb);
+        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_attenuation_compute")] public static extern Status aerial_attenuation_ptr(IntPtr context, IntPtr atmosphere, double elevationRad, IntPtr distanceM, int count, IntPtr gammaRgb);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_compute_reference(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, int count, [Out] double[] gammaRgb);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_lut_layout_from_name(byte[] name, out int layout);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_lut_layout_name(int layout);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_lut_desc_defaults(ref LutDesc desc);
@@ -736,8 +736,8 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_frame(int index, int timeoutMs, out ImageView image);
 
         // projections
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_from_name(byte[] name, out int kind);
-        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_projection_name(int kind);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_kind_from_name(byte[] name, out int kind);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_projection_kind_name(int kind);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_defaults(ref Projection projection);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_load_calibration(ref Projection projection, byte[] path);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_pixel_to_direction(ref Projection projection, double x, double y, out Direction direction, out int valid);
@@ -748,14 +748,14 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_position_compute(ref SunQuery query, ref SunPosition position);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_position_defaults(ref SunPosition position);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_ring_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, int ringCount, [Out] float[] ringRgb);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_parse_utc(byte[] text, out double unixTimeS);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_utc_parse(byte[] text, out double unixTimeS);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_detect(ref ImageView sky, ref Projection projection, out Direction sun, out double confidence);
 
         // estimation
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_options_defaults(ref EstimateOptions options);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_result_defaults(ref EstimateResult result);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_turbidity(ref ImageView sky, ref Projection projection, Direction sun, ref EstimateOptions options, ref EstimateResult result);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_turbidity_samples(Direction[] directions, double[] luminance, int count, Direction sun, ref EstimateOptions options, ref EstimateResult result);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate(ref ImageView sky, ref Projection projection, Direction sun, ref EstimateOptions options, ref EstimateResult result);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate_samples(Direction[] directions, double[] luminance, int count, Direction sun, ref EstimateOptions options, ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, [Out] double[] airlightRgb);
 
         // video: the turbidity tracker and frame sources
@@ -766,7 +766,7 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_result_defaults(ref TrackerResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_update(TrackerHandle tracker, ref ImageView frame, ref Projection projection, Direction sun, double timeS, ref EstimateOptions options, ref TrackerResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_open(byte[] source, out VideoHandle video);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_close(IntPtr video);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_destroy(IntPtr video);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_fps(VideoHandle video, out double fps);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_read(VideoHandle video, ref ImageView image, out int hasFrame);
 
@@ -777,9 +777,9 @@ namespace Aerial
         // CPU rendering
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_render_options_defaults(ref RenderOptions options);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_render_report_defaults(ref RenderReport report);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_apply(ContextHandle context, ref Atmosphere atmosphere, ref ImageView src, ref ImageView depth, ref ImageView dst, ref RenderOptions options, ref RenderReport report);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_remove(ContextHandle context, ref Atmosphere atmosphere, ref ImageView src, ref ImageView depth, ref ImageView dst, ref RenderOptions options, ref RenderReport report);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_transfer(ContextHandle context, ref Atmosphere from, ref Atmosphere to, ref ImageView src, ref ImageView depth, ref ImageView dst, ref RenderOptions options, ref RenderReport report);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_render_apply(ContextHandle context, ref Atmosphere atmosphere, ref ImageView src, ref ImageView depth, ref ImageView dst, ref RenderOptions options, ref RenderReport report);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_render_remove(ContextHandle context, ref Atmosphere atmosphere, ref ImageView src, ref ImageView depth, ref ImageView dst, ref RenderOptions options, ref RenderReport report);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_render_transfer(ContextHandle context, ref Atmosphere from, ref Atmosphere to, ref ImageView src, ref ImageView depth, ref ImageView dst, ref RenderOptions options, ref RenderReport report);
     }
 
 }

@@ -310,7 +310,7 @@ namespace Aerial.Tests
     [TestFixture]
     public class RenderAndSunTests
     {
-        // Eq. 16 through aerial_apply on a float RGB image (pinned managed arrays as image views)
+        // Eq. 16 through aerial_render_apply on a float RGB image (pinned managed arrays as image views)
         // against I0·Γ + I∞·(1 − Γ) with Γ from Attenuation (exact per pixel: float tolerance).
         [Test]
         public void ApplyMatchesEq16()
@@ -339,7 +339,7 @@ namespace Aerial.Tests
                 var report = RenderReport.Defaults();
                 using (var ctx = new Context("canon-eos-5d-mark-ii"))
                 {
-                    Api.Check(Native.aerial_apply(ctx.Handle, ref atm, ref src, ref dep, ref dst, ref o, ref report), "aerial_apply");
+                    Api.Check(Native.aerial_render_apply(ctx.Handle, ref atm, ref src, ref dep, ref dst, ref o, ref report), "aerial_render_apply");
                     var s = new double[w * h];
                     for (int i = 0; i < s.Length; ++i) s[i] = depth[i];
                     var g = ctx.Attenuation(atm, s);
@@ -361,7 +361,7 @@ namespace Aerial.Tests
         public void SunPositionIsSane()
         {
             double t;
-            Api.Check(Native.aerial_parse_utc(Api.Utf8("2013-05-27T03:00:00Z"), out t), "aerial_parse_utc");
+            Api.Check(Native.aerial_utc_parse(Api.Utf8("2013-05-27T03:00:00Z"), out t), "aerial_utc_parse");
             Assert.AreEqual(1369623600.0, t);
             var q = SunQuery.Defaults();
             Assert.AreEqual(1013.25, q.PressureMbar);

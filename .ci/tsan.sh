@@ -2,7 +2,8 @@
 # ThreadSanitizer job (issue 10 deliverable 5): builds ${AERIAL_BUILD_DIR:-build-tsan} with
 # -DAERIAL_SANITIZE=thread and runs the native tests that exercise concurrency — the render tests
 # (concurrent calls on one context, the shared render cache, thread-count independence) and the
-# estimate and tracker C ABI tests — with TSAN_OPTIONS=halt_on_error=1. Exits non-zero on any report.
+# estimate and tracker C ABI tests, and the thread-safety test of every thread-safe C function and of
+# AERIAL_ERROR_BUSY — with TSAN_OPTIONS=halt_on_error=1. Exits non-zero on any report.
 # Where this machine's TSan runtime cannot run (some kernels map memory where TSan's shadow must go;
 # `setarch -R` — no address randomisation — often fixes that, and is used when it is needed), the
 # script says why and exits 0 without running the job.
@@ -11,7 +12,7 @@ cd "$(dirname "$0")/.."
 BUILD_DIR=${AERIAL_BUILD_DIR:-build-tsan}
 CXX_BIN=${CXX:-c++}
 targets=(render_image_test render_tables_test render_test estimate_capi_test tracker_test
-         tracker_frame_size_test)
+         tracker_frame_size_test thread_safety_test)
 
 # 1. Does a trivial TSan program run here, and does it report a deliberate race?
 probe=$(mktemp -d)

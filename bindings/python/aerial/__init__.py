@@ -17,7 +17,7 @@ package is typed (PEP 561: py.typed); `__all__` lists the public names.
 
 from . import _native
 from ._native import has_symbol, library_path, status_name
-from .errors import (AerialError, AerialIOError, BufferTooSmallError, InternalError,
+from .errors import (AerialError, AerialIOError, BufferTooSmallError, BusyError, InternalError,
                      InvalidArgumentError, LibraryNotFoundError, NoDataError, NotConvergedError,
                      NotFoundError, OutOfDomainError, OutOfMemoryError, ParseError,
                      PoorFitWarning, SymbolNotAvailableError, UnsupportedError)
@@ -27,9 +27,9 @@ from .context import CameraInfo, Context, cameras
 from .attenuation import (LutDesc, attenuation, attenuation_reference, lut, lut_layout_from_name,
                           lut_layout_name, lut_params_to_uv, lut_size_bytes, lut_texel_to_params,
                           lut_write_exr, write_exr)
-from .images import (DEFAULT_MAX_IMAGE_PIXELS, capture_available, capture_cameras, capture_frame,
-                     get_max_image_pixels, image_allocate, image_load, image_save,
-                     pixel_format_bytes, set_max_image_pixels)
+from .images import (DEFAULT_MAX_IMAGE_PIXELS, EXR_COMPRESSIONS, OwnedImage, capture_available,
+                     capture_cameras, capture_frame, image_create, image_load, image_save,
+                     image_save_options, pixel_format_bytes)
 from .sky import (SKY_MODELS, Direction, attenuation_turbidity_of_hosek_wilkie, hosek_wilkie_xyz,
                   luminance_ratio, sky_model_from, sky_model_name, sky_render, xyY, zenith_xyY)
 from .sky import hosek_wilkie_xyz as sky_hosek_wilkie_xyz
@@ -90,8 +90,10 @@ __version__ = "1.0.0"
 
 # The public names: what `from aerial import *` binds. aerial.IOError (an alias of AerialIOError)
 # is left out so that a star import never shadows the built-in IOError (= OSError).
-__all__ = ["AerialError", "AerialIOError", "Atmosphere", "BufferTooSmallError", "CameraInfo",
+__all__ = ["AerialError", "AerialIOError", "Atmosphere", "BufferTooSmallError", "BusyError",
+           "CameraInfo",
            "Context", "DEFAULT_GROUND_ALBEDO", "DEFAULT_MAX_IMAGE_PIXELS", "Direction",
+           "EXR_COMPRESSIONS",
            "ESTIMATE_AIRLIGHT_SET", "ESTIMATE_AT_BOUND", "ESTIMATE_FEW_INLIERS",
            "ESTIMATE_HIGH_RESIDUAL", "ESTIMATE_POOR_FIT", "ESTIMATE_RANSAC_SKIPPED",
            "ESTIMATE_RANSAC_USED", "ESTIMATE_SUN_MOVED", "ESTIMATE_SUN_REFINED",
@@ -99,20 +101,20 @@ __all__ = ["AerialError", "AerialIOError", "Atmosphere", "BufferTooSmallError", 
            "InternalError", "InvalidArgumentError", "LUT_TURBIDITY_EPSILON",
            "LibraryNotFoundError", "LutDesc", "MODELS", "NoDataError", "NotConvergedError",
            "NotFoundError", "OutOfDomainError", "OutOfMemoryError", "ParseError",
-           "PoorFitWarning", "Projection", "RenderReport", "SKY_MODELS", "SKY_MODEL_HOSEK_WILKIE",
+           "OwnedImage", "PoorFitWarning", "Projection", "RenderReport", "SKY_MODELS", "SKY_MODEL_HOSEK_WILKIE",
            "SKY_MODEL_PREETHAM", "SKY_TURBIDITY_MAX", "SKY_TURBIDITY_MIN", "SunPosition",
            "SymbolNotAvailableError", "Tracker", "TrackerResult", "UnsupportedError", "Video",
            "abi_version", "airlight_estimate", "airlight_ring_estimate", "apply", "attenuation",
            "attenuation_reference", "attenuation_turbidity_of_hosek_wilkie", "cameras",
            "capture_available", "capture_cameras", "capture_frame", "effective_turbidity_bounds",
            "estimate_options", "estimate_turbidity", "estimate_turbidity_samples", "fit_samples",
-           "get_max_image_pixels", "has_symbol", "hosek_wilkie_xyz", "image_allocate",
-           "image_load", "image_save", "last_error", "library_path", "linear_to_srgb",
+           "has_symbol", "hosek_wilkie_xyz", "image_create",
+           "image_load", "image_save", "image_save_options", "last_error", "library_path", "linear_to_srgb",
            "luminance_ratio", "lut", "lut_layout_from_name", "lut_layout_name",
            "lut_params_to_uv", "lut_size_bytes", "lut_texel_to_params", "lut_write_exr",
            "model_from_name", "model_name", "parse_utc", "pixel_format_bytes", "plot_fit",
            "projection_from_name", "projection_name", "remove", "scattering_coefficients",
-           "set_max_image_pixels", "sky_hosek_wilkie_xyz", "sky_luminance_ratio",
+           "sky_hosek_wilkie_xyz", "sky_luminance_ratio",
            "sky_model_from", "sky_model_name", "sky_render", "sky_xyY", "sky_zenith_xyY",
            "srgb_to_linear", "status_name", "sun_detect", "sun_position", "tracker_options",
            "transfer", "turbidity_from_visibility", "version", "visibility", "weather_class",

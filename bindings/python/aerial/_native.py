@@ -21,9 +21,9 @@ EXPECTED_ABI_VERSION = 1  # AERIAL_ABI_VERSION this binding was written against
 
 AERIAL_OK = 0
 
-MODEL_MORALES2014 = 0
-MODEL_ZHAO = 1
-MODEL_PREETHAM1999 = 2
+SCATTERING_MODEL_MORALES2014 = 0
+SCATTERING_MODEL_ZHAO = 1
+SCATTERING_MODEL_PREETHAM1999 = 2
 
 WEATHER_CLASS_NAMES = ("exceptionally clear", "very clear", "clear", "light haze", "haze", "fog")
 
@@ -36,36 +36,42 @@ HOSEK_TURBIDITY_MIN = 1.0
 HOSEK_TURBIDITY_MAX = 10.0
 DEFAULT_GROUND_ALBEDO = 0.2
 
-LUT_DISTANCE = 0
-LUT_DISTANCE_TURBIDITY = 1
-LUT_DISTANCE_ELEVATION = 2
+LUT_LAYOUT_DISTANCE = 0
+LUT_LAYOUT_DISTANCE_TURBIDITY = 1
+LUT_LAYOUT_DISTANCE_ELEVATION = 2
 LUT_TURBIDITY_EPSILON = 0.25
 
-TEXEL_RGBA32F = 0
-TEXEL_RGBA16F = 1
+TEXEL_FORMAT_RGBA32F = 0
+TEXEL_FORMAT_RGBA16F = 1
 
-PIXEL_RGB8 = 0
-PIXEL_RGBA8 = 1
-PIXEL_BGR8 = 2
-PIXEL_RGB32F = 3
-PIXEL_RGBA32F = 4
-PIXEL_R32F = 5
-PIXEL_R8 = 6
+PIXEL_FORMAT_RGB8 = 0
+PIXEL_FORMAT_RGBA8 = 1
+PIXEL_FORMAT_BGR8 = 2
+PIXEL_FORMAT_RGB32F = 3
+PIXEL_FORMAT_RGBA32F = 4
+PIXEL_FORMAT_R32F = 5
+PIXEL_FORMAT_R8 = 6
 
-TRANSFER_LINEAR = 0
-TRANSFER_SRGB = 1
+TRANSFER_FUNCTION_LINEAR = 0
+TRANSFER_FUNCTION_SRGB = 1
 
-PROJECTION_FISHEYE_EQUIDISTANT = 0
-PROJECTION_FISHEYE_EQUISOLID = 1
-PROJECTION_EQUIRECTANGULAR = 2
-PROJECTION_KANNALA_BRANDT = 3
+EXR_COMPRESSION_NONE = 0
+EXR_COMPRESSION_RLE = 1
+EXR_COMPRESSION_ZIPS = 2
+EXR_COMPRESSION_ZIP = 3
+EXR_COMPRESSION_PIZ = 4
+
+PROJECTION_KIND_FISHEYE_EQUIDISTANT = 0
+PROJECTION_KIND_FISHEYE_EQUISOLID = 1
+PROJECTION_KIND_EQUIRECTANGULAR = 2
+PROJECTION_KIND_KANNALA_BRANDT = 3
 
 REFINE_SUN_OFF = 0
 REFINE_SUN_FULL = 1
 REFINE_SUN_AZIMUTH = 2
-ROBUST_AUTO = 0
-ROBUST_OFF = 1
-ROBUST_RANSAC = 2
+ROBUST_MODE_AUTO = 0
+ROBUST_MODE_OFF = 1
+ROBUST_MODE_RANSAC = 2
 
 TERMINATION_CONVERGED = 0
 TERMINATION_NO_CONVERGENCE = 1
@@ -135,11 +141,12 @@ class _Struct(ctypes.Structure):
 c_double_p = ctypes.POINTER(ctypes.c_double)
 c_float_p = ctypes.POINTER(ctypes.c_float)
 c_int32_p = ctypes.POINTER(ctypes.c_int32)
+c_int64_p = ctypes.POINTER(ctypes.c_int64)
 
 
 class Atmosphere_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
-                ("observer_height_m", ctypes.c_double), ("model", ctypes.c_int32)]
+                ("observer_height_m", ctypes.c_double), ("scattering_model", ctypes.c_int32)]
 
 
 class Direction_c(_Struct):
@@ -193,9 +200,9 @@ class SunPosition_c(_Struct):
 
 
 class EstimateOptions_c(_Struct):
-    _fields_ = [("struct_size", ctypes.c_uint32), ("sample_count", ctypes.c_int32),
+    _fields_ = [("struct_size", ctypes.c_uint32), ("sample_count", ctypes.c_int64),
                 ("seed", ctypes.c_uint64), ("robust_mode", ctypes.c_int32),
-                ("ransac_iterations", ctypes.c_int32), ("ransac_threshold", ctypes.c_double),
+                ("ransac_iterations", ctypes.c_int64), ("ransac_threshold", ctypes.c_double),
                 ("refine_sun", ctypes.c_int32), ("min_elevation_rad", ctypes.c_double),
                 ("sun_exclusion_rad", ctypes.c_double), ("saturation_level", ctypes.c_double),
                 ("dark_level", ctypes.c_double), ("turbidity_min", ctypes.c_double),
@@ -212,13 +219,13 @@ class EstimateOptions_c(_Struct):
 class EstimateResult_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("turbidity_sigma", ctypes.c_double), ("termination", ctypes.c_int32),
-                ("iterations", ctypes.c_int32), ("initial_cost", ctypes.c_double),
-                ("final_cost", ctypes.c_double), ("samples_used", ctypes.c_int32),
-                ("inliers", ctypes.c_int32), ("robust_used", ctypes.c_int32),
+                ("iterations", ctypes.c_int64), ("initial_cost", ctypes.c_double),
+                ("final_cost", ctypes.c_double), ("samples_used", ctypes.c_int64),
+                ("inliers", ctypes.c_int64), ("robust_used", ctypes.c_int32),
                 ("flags", ctypes.c_uint32), ("sun", Direction_c),
                 ("airlight_rgb", ctypes.c_double * 3),
                 # appended in 0.2.0
-                ("sky_model", ctypes.c_int32), ("circumsolar_excluded", ctypes.c_int32),
+                ("sky_model", ctypes.c_int32), ("circumsolar_excluded", ctypes.c_int64),
                 ("ground_albedo", ctypes.c_double), ("attenuation_turbidity", ctypes.c_double),
                 ("attenuation_turbidity_sigma", ctypes.c_double),
                 ("residual_rms", ctypes.c_double), ("model_sigma", ctypes.c_double)]
@@ -227,10 +234,10 @@ class EstimateResult_c(_Struct):
 class TrackerOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("process_noise_per_sqrt_s", ctypes.c_double),
                 ("measurement_sigma_min", ctypes.c_double),
-                ("sky_change_threshold", ctypes.c_double), ("probe_count", ctypes.c_int32),
+                ("sky_change_threshold", ctypes.c_double), ("probe_count", ctypes.c_int64),
                 ("sun_change_rad", ctypes.c_double), ("max_skip_s", ctypes.c_double),
                 ("lut_tolerance", ctypes.c_double), ("lut_max_distance_m", ctypes.c_double),
-                ("observer_height_m", ctypes.c_double), ("model", ctypes.c_int32),
+                ("observer_height_m", ctypes.c_double), ("scattering_model", ctypes.c_int32),
                 ("reset_sigma", ctypes.c_double),
                 # appended for the frame flow (issue 9)
                 ("airlight_time_constant_s", ctypes.c_double),
@@ -241,12 +248,10 @@ class TrackerResult_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("turbidity", ctypes.c_double),
                 ("turbidity_sigma", ctypes.c_double), ("estimated", ctypes.c_int32),
                 ("sky_changed", ctypes.c_int32), ("lut_rebuilt", ctypes.c_int32),
-                ("lut_turbidity", ctypes.c_double), ("estimate", EstimateResult_c),
-                # appended in 0.2.0
+                ("lut_turbidity", ctypes.c_double),
                 ("attenuation_turbidity", ctypes.c_double),
                 ("attenuation_turbidity_sigma", ctypes.c_double),
-                # appended for the frame flow (issue 9)
-                ("atmosphere", Atmosphere_c), ("sky_model", ctypes.c_int32),
+                ("sky_model", ctypes.c_int32),
                 ("airlight_valid", ctypes.c_int32), ("airlight_rgb", ctypes.c_double * 3)]
 
 
@@ -261,7 +266,7 @@ class SkyRenderDesc_c(_Struct):
 class RenderOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("exact", ctypes.c_int32),
                 ("thread_count", ctypes.c_int32), ("airlight_rgb", ctypes.c_double * 3),
-                ("airlight_ring_rgb", c_float_p), ("airlight_ring_count", ctypes.c_int32),
+                ("airlight_ring_rgb", c_float_p), ("airlight_ring_count", ctypes.c_int64),
                 ("view_azimuth", ctypes.POINTER(ImageView_c)),
                 ("mask", ctypes.POINTER(ImageView_c)), ("remove_gamma_floor", ctypes.c_double),
                 ("target_airlight_rgb", ctypes.c_double * 3),
@@ -271,37 +276,48 @@ class RenderOptions_c(_Struct):
 class RenderReport_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("pixels_processed", ctypes.c_int64),
                 ("pixels_skipped", ctypes.c_int64), ("skip_distance_m", ctypes.c_double),
-                ("pixels_below_floor", ctypes.c_int32)]
+                ("pixels_below_floor", ctypes.c_int64)]
+
+
+class ImageSaveOptions_c(_Struct):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("exr_compression", ctypes.c_int32),
+                ("png_level", ctypes.c_int32), ("jpeg_quality", ctypes.c_int32),
+                ("thread_count", ctypes.c_int32)]
 
 
 P = ctypes.POINTER
 _st = ctypes.c_int  # aerial_status (a C enum: int)
 _ctx = ctypes.c_void_p  # aerial_context*
 _str = ctypes.c_char_p
+_img = ctypes.c_void_p  # aerial_image*
 
 # name: (restype, argtypes) — every function of aerial.h.
 PROTOTYPES = {
     # status, errors, version
-    "aerial_status_name": (_str, [ctypes.c_int]),
+    "aerial_status_name": (_str, [ctypes.c_int32]),
+    "aerial_status_from_name": (_st, [_str, c_int32_p]),
     "aerial_last_error": (_str, []),
     "aerial_abi_version": (ctypes.c_uint32, []),
     "aerial_version_string": (_str, []),
+    "aerial_version_number": (ctypes.c_uint32, []),
     # atmosphere
     "aerial_scattering_model_from_name": (_st, [_str, c_int32_p]),
     "aerial_scattering_model_name": (_str, [ctypes.c_int32]),
     "aerial_atmosphere_defaults": (_st, [P(Atmosphere_c)]),
-    "aerial_atmosphere_scattering_coefficients": (_st, [P(Atmosphere_c), ctypes.c_double, c_double_p,
-                                             c_double_p]),
+    "aerial_atmosphere_scattering_coefficients": (_st, [P(Atmosphere_c), ctypes.c_double,
+                                                        c_double_p, c_double_p]),
     "aerial_visibility_from_turbidity": (_st, [P(Atmosphere_c), c_double_p]),
     "aerial_turbidity_from_visibility": (_st, [P(Atmosphere_c), ctypes.c_double, c_double_p]),
     "aerial_atmosphere_weather_class": (_st, [P(Atmosphere_c), c_int32_p]),
     "aerial_weather_class_name": (_str, [ctypes.c_int32]),
+    "aerial_weather_class_from_name": (_st, [_str, c_int32_p]),
     # sky model
     "aerial_sky_luminance_ratio": (_st, [ctypes.c_double, Direction_c, Direction_c, Direction_c,
                                          c_double_p]),
     "aerial_sky_xyY": (_st, [ctypes.c_double, Direction_c, Direction_c, c_double_p]),
     "aerial_sky_zenith_xyY": (_st, [ctypes.c_double, ctypes.c_double, c_double_p]),
     "aerial_sky_model_name": (_str, [ctypes.c_int32]),
+    "aerial_sky_model_from_name": (_st, [_str, c_int32_p]),
     "aerial_sky_hosek_wilkie_xyz": (_st, [ctypes.c_double, ctypes.c_double, ctypes.c_double,
                                           ctypes.c_double, ctypes.c_double, c_double_p]),
     "aerial_attenuation_turbidity_from_hosek_wilkie": (_st, [ctypes.c_double, ctypes.c_double,
@@ -311,19 +327,23 @@ PROTOTYPES = {
     "aerial_context_create": (_st, [P(ContextOptions_c), P(_ctx)]),
     "aerial_context_destroy": (_st, [_ctx]),
     "aerial_context_set_camera": (_st, [_ctx, _str]),
-    "aerial_context_set_camera_sensitivity": (_st, [_ctx, c_double_p, c_double_p, ctypes.c_int32,
+    "aerial_context_set_camera_sensitivity": (_st, [_ctx, c_double_p, c_double_p, ctypes.c_int64,
                                                     _str]),
     "aerial_context_load_camera_csv": (_st, [_ctx, _str]),
     "aerial_context_camera_name": (_st, [_ctx, ctypes.c_char_p, ctypes.c_int32]),
-    "aerial_camera_count": (_st, [c_int32_p]),
-    "aerial_camera_describe": (_st, [ctypes.c_int32, P(CameraInfo_c)]),
+    "aerial_camera_count": (_st, [c_int64_p]),
+    "aerial_camera_describe": (_st, [ctypes.c_int64, P(CameraInfo_c)]),
     # attenuation and LUTs
     "aerial_attenuation_compute": (_st, [_ctx, P(Atmosphere_c), ctypes.c_double, c_double_p,
-                                 ctypes.c_int32, c_double_p]),
-    "aerial_attenuation_compute_reference": (_st, [_ctx, P(Atmosphere_c), ctypes.c_double, c_double_p,
-                                           ctypes.c_int32, c_double_p]),
+                                         ctypes.c_int64, c_double_p]),
+    "aerial_attenuation_compute_reference": (_st, [_ctx, P(Atmosphere_c), ctypes.c_double,
+                                                   c_double_p, ctypes.c_int64, c_double_p]),
     "aerial_lut_layout_from_name": (_st, [_str, c_int32_p]),
     "aerial_lut_layout_name": (_str, [ctypes.c_int32]),
+    "aerial_texel_format_name": (_str, [ctypes.c_int32]),
+    "aerial_texel_format_from_name": (_st, [_str, c_int32_p]),
+    "aerial_lut_row_order_name": (_str, [ctypes.c_int32]),
+    "aerial_lut_row_order_from_name": (_st, [_str, c_int32_p]),
     "aerial_lut_desc_defaults": (_st, [P(LutDesc_c)]),
     "aerial_lut_size_bytes": (_st, [P(LutDesc_c), P(ctypes.c_uint64)]),
     "aerial_lut_fill": (_st, [_ctx, P(Atmosphere_c), P(LutDesc_c), ctypes.c_void_p,
@@ -334,21 +354,26 @@ PROTOTYPES = {
                                       c_double_p, c_double_p]),
     "aerial_lut_write_exr": (_st, [P(LutDesc_c), ctypes.c_void_p, _str]),
     # images
+    "aerial_pixel_format_name": (_str, [ctypes.c_int32]),
+    "aerial_pixel_format_from_name": (_st, [_str, c_int32_p]),
+    "aerial_transfer_function_name": (_str, [ctypes.c_int32]),
+    "aerial_transfer_function_from_name": (_st, [_str, c_int32_p]),
     "aerial_pixel_format_bytes": (ctypes.c_int32, [ctypes.c_int32]),
-    "aerial_image_load": (_st, [_str, P(ImageView_c)]),
-    "aerial_context_image_load": (_st, [_ctx, _str, P(ImageView_c)]),
+    "aerial_image_create": (_st, [ctypes.c_int32, ctypes.c_int32, ctypes.c_int32, ctypes.c_int32,
+                                  P(_img)]),
+    "aerial_image_load": (_st, [_ctx, _str, P(_img)]),
+    "aerial_image_borrow": (_st, [_img, P(ImageView_c)]),
+    "aerial_image_destroy": (_st, [_img]),
+    "aerial_exr_compression_name": (_str, [ctypes.c_int32]),
+    "aerial_exr_compression_from_name": (_st, [_str, c_int32_p]),
+    "aerial_image_save_options_defaults": (_st, [P(ImageSaveOptions_c)]),
+    "aerial_image_save": (_st, [_str, P(ImageView_c), P(ImageSaveOptions_c)]),
     "aerial_context_max_image_pixels": (_st, [_ctx, P(ctypes.c_int64)]),
-    "aerial_image_save": (_st, [_str, P(ImageView_c)]),
-    "aerial_image_allocate": (_st, [ctypes.c_int32, ctypes.c_int32, ctypes.c_int32,
-                                    ctypes.c_int32, P(ImageView_c)]),
-    "aerial_image_free": (_st, [P(ImageView_c)]),
-    "aerial_set_max_image_pixels": (_st, [ctypes.c_int64]),
-    "aerial_get_max_image_pixels": (_st, [ctypes.POINTER(ctypes.c_int64)]),
     # camera capture (libcamera)
     "aerial_capture_available": (ctypes.c_int32, []),
-    "aerial_capture_camera_count": (_st, [c_int32_p]),
-    "aerial_capture_camera_id": (_st, [ctypes.c_int32, ctypes.c_char_p, ctypes.c_int32]),
-    "aerial_capture_frame": (_st, [ctypes.c_int32, ctypes.c_int32, P(ImageView_c)]),
+    "aerial_capture_camera_count": (_st, [c_int64_p]),
+    "aerial_capture_camera_id": (_st, [ctypes.c_int64, ctypes.c_char_p, ctypes.c_int32]),
+    "aerial_capture_frame": (_st, [ctypes.c_int64, ctypes.c_int32, P(_img)]),
     # projections
     "aerial_projection_kind_from_name": (_st, [_str, c_int32_p]),
     "aerial_projection_kind_name": (_str, [ctypes.c_int32]),
@@ -365,17 +390,21 @@ PROTOTYPES = {
     "aerial_utc_parse": (_st, [_str, c_double_p]),
     "aerial_sun_detect": (_st, [P(ImageView_c), P(Projection_c), P(Direction_c), c_double_p]),
     # estimation
+    "aerial_robust_mode_name": (_str, [ctypes.c_int32]),
+    "aerial_robust_mode_from_name": (_st, [_str, c_int32_p]),
+    "aerial_termination_name": (_str, [ctypes.c_int32]),
+    "aerial_termination_from_name": (_st, [_str, c_int32_p]),
     "aerial_estimate_options_defaults": (_st, [P(EstimateOptions_c)]),
     "aerial_estimate_result_defaults": (_st, [P(EstimateResult_c)]),
     "aerial_turbidity_estimate": (_st, [P(ImageView_c), P(Projection_c), Direction_c,
                                         P(EstimateOptions_c), P(EstimateResult_c)]),
-    "aerial_turbidity_estimate_samples": (_st, [P(Direction_c), c_double_p, ctypes.c_int32,
+    "aerial_turbidity_estimate_samples": (_st, [P(Direction_c), c_double_p, ctypes.c_int64,
                                                 Direction_c, P(EstimateOptions_c),
                                                 P(EstimateResult_c)]),
     "aerial_airlight_estimate": (_st, [P(ImageView_c), P(Projection_c), ctypes.c_double,
                                        ctypes.c_double, c_double_p]),
     "aerial_airlight_ring_estimate": (_st, [P(ImageView_c), P(Projection_c), ctypes.c_double,
-                                            ctypes.c_double, ctypes.c_int32,
+                                            ctypes.c_double, ctypes.c_int64,
                                             ctypes.POINTER(ctypes.c_float)]),
     # video: the turbidity tracker and frame sources
     "aerial_tracker_options_defaults": (_st, [P(TrackerOptions_c)]),
@@ -383,12 +412,13 @@ PROTOTYPES = {
     "aerial_tracker_destroy": (_st, [ctypes.c_void_p]),
     "aerial_tracker_result_defaults": (_st, [P(TrackerResult_c)]),
     "aerial_tracker_update": (_st, [ctypes.c_void_p, P(ImageView_c), P(Projection_c), Direction_c,
-                                    ctypes.c_double, P(EstimateOptions_c), P(TrackerResult_c)]),
-    "aerial_video_open": (_st, [_str, P(ctypes.c_void_p)]),
-    "aerial_context_video_open": (_st, [_ctx, _str, P(ctypes.c_void_p)]),
+                                    ctypes.c_double, P(EstimateOptions_c), P(TrackerResult_c),
+                                    P(EstimateResult_c)]),
+    "aerial_tracker_atmosphere": (_st, [ctypes.c_void_p, P(Atmosphere_c)]),
+    "aerial_video_open": (_st, [_ctx, _str, P(ctypes.c_void_p)]),
     "aerial_video_destroy": (_st, [ctypes.c_void_p]),
     "aerial_video_fps": (_st, [ctypes.c_void_p, c_double_p]),
-    "aerial_video_read": (_st, [ctypes.c_void_p, P(ImageView_c), c_int32_p]),
+    "aerial_video_read": (_st, [ctypes.c_void_p, P(_img), c_int32_p]),
     # sky synthesis
     "aerial_sky_render_desc_defaults": (_st, [P(SkyRenderDesc_c)]),
     "aerial_sky_render": (_st, [P(SkyRenderDesc_c), P(ImageView_c), c_double_p]),

@@ -59,13 +59,14 @@ class Atmosphere:
         if self.observer_height_m is not None:
             c.observer_height_m = float(self.observer_height_m)
         if self.model is not None:
-            c.model = model_from_name(self.model) if isinstance(self.model, str) else int(self.model)
+            c.scattering_model = (model_from_name(self.model) if isinstance(self.model, str)
+                                  else int(self.model))
         return c
 
     @classmethod
     def defaults(cls) -> "Atmosphere":
         c = N.defaults(N.Atmosphere_c, "aerial_atmosphere_defaults")
-        return cls(c.turbidity, c.observer_height_m, c.model)
+        return cls(c.turbidity, c.observer_height_m, c.scattering_model)
 
     # convenience methods
     def scattering_coefficients(self, wavelength_nm: ArrayLike) -> Tuple[Any, Any]:

@@ -69,8 +69,8 @@ def attenuation_reference(distances_m: ArrayLike, atmosphere: AtmosphereLike = N
 # ------------------------------------------------------------------------------------------------
 # LUTs
 # ------------------------------------------------------------------------------------------------
-_LAYOUT_NAMES = {"distance": N.LUT_DISTANCE, "distance-turbidity": N.LUT_DISTANCE_TURBIDITY,
-                 "distance-elevation": N.LUT_DISTANCE_ELEVATION}
+_LAYOUT_NAMES = {"distance": N.LUT_LAYOUT_DISTANCE, "distance-turbidity": N.LUT_LAYOUT_DISTANCE_TURBIDITY,
+                 "distance-elevation": N.LUT_LAYOUT_DISTANCE_ELEVATION}
 
 
 def lut_layout_from_name(name: str) -> int:
@@ -104,7 +104,7 @@ class LutDesc:
         self.height = height
         self.texel_format = texel_format
         if half is not None:
-            self.texel_format = N.TEXEL_RGBA16F if half else N.TEXEL_RGBA32F
+            self.texel_format = N.TEXEL_FORMAT_RGBA16F if half else N.TEXEL_FORMAT_RGBA32F
         self.max_distance_m = max_distance_m
         self.turbidity_min = turbidity_min
         self.turbidity_max = turbidity_max
@@ -125,8 +125,8 @@ class LutDesc:
                 v = lut_layout_from_name(v)
             elif f == "texel_format" and isinstance(v, str):
                 try:
-                    v = {"rgba32f": N.TEXEL_RGBA32F, "rgba16f": N.TEXEL_RGBA16F,
-                         "float": N.TEXEL_RGBA32F, "half": N.TEXEL_RGBA16F}[v.lower()]
+                    v = {"rgba32f": N.TEXEL_FORMAT_RGBA32F, "rgba16f": N.TEXEL_FORMAT_RGBA16F,
+                         "float": N.TEXEL_FORMAT_RGBA32F, "half": N.TEXEL_FORMAT_RGBA16F}[v.lower()]
                 except KeyError:
                     raise InvalidArgumentError("texel_format = %r: expected 'rgba32f' or 'rgba16f'"
                                                % v) from None
@@ -173,7 +173,7 @@ def _as_desc(desc: LutDescLike, fields: Optional[Dict[str, Any]],
         d = LutDesc(**{f: getattr(desc, f) for f in LutDesc._FIELDS})
         for k, v in fields.items():
             if k == "half":
-                d.texel_format = N.TEXEL_RGBA16F if v else N.TEXEL_RGBA32F
+                d.texel_format = N.TEXEL_FORMAT_RGBA16F if v else N.TEXEL_FORMAT_RGBA32F
             elif k in LutDesc._FIELDS:
                 setattr(d, k, v)
             else:
@@ -208,8 +208,8 @@ def lut(desc: LutDescLike = None, atmosphere: AtmosphereLike = None, *,
     d = _as_desc(desc, fields)
     c = d.to_c()
     atm = as_atmosphere(atmosphere, **atm_kw).to_c()
-    height = 1 if c.layout == N.LUT_DISTANCE else c.height
-    dtype = np.float16 if c.texel_format == N.TEXEL_RGBA16F else np.float32
+    height = 1 if c.layout == N.LUT_LAYOUT_DISTANCE else c.height
+    dtype = np.float16 if c.texel_format == N.TEXEL_FORMAT_RGBA16F else np.float32
     if out is None:
         out = np.empty((max(height, 0), max(c.width, 0), 4), dtype=dtype)
     else:
@@ -228,7 +228,7 @@ def lut_write_exr(path: PathLike, texels: ArrayLike, desc: LutDescLike = None,
     another float or integer dtype are converted (one copy) to the texel format's dtype."""
     d = _as_desc(desc, fields, "lut_write_exr")
     c = d.to_c()
-    want = np.float16 if c.texel_format == N.TEXEL_RGBA16F else np.float32
+    want = np.float16 if c.texel_format == N.TEXEL_FORMAT_RGBA16F else np.float32
     t = np.asarray(texels)
     if t.dtype != want and t.dtype.kind in "biuf":
         t = np.ascontiguousarray(t, dtype=want)  # a copy, only when the dtype differs

@@ -21,6 +21,7 @@ STATUS_NAMES = {
     9: "AERIAL_ERROR_UNSUPPORTED",
     10: "AERIAL_ERROR_OUT_OF_MEMORY",
     11: "AERIAL_ERROR_INTERNAL",
+    12: "AERIAL_ERROR_BUSY",
 }
 
 
@@ -113,6 +114,13 @@ class InternalError(AerialError):
     status = 11
 
 
+class BusyError(AerialError, RuntimeError):
+    """A tracker or video was in use by another thread (or a context was being changed): nothing
+    was done. The binding's own handles serialise their calls, so this comes from sharing a raw
+    handle."""
+    status = 12
+
+
 class SymbolNotAvailableError(UnsupportedError, NotImplementedError):
     """The loaded libaerial does not export this function (older or partial build)."""
     status = None
@@ -137,7 +145,7 @@ class PoorFitWarning(UserWarning):
 _BY_STATUS = {cls.status: cls for cls in (
     InvalidArgumentError, OutOfDomainError, BufferTooSmallError, AerialIOError, ParseError,
     NotFoundError, NoDataError, NotConvergedError, UnsupportedError, OutOfMemoryError,
-    InternalError)}
+    InternalError, BusyError)}
 
 
 def from_status(status: int, message: Optional[str],

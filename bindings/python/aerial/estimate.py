@@ -25,7 +25,7 @@ from .projection import ProjectionLike, as_projection
 from .sky import Direction, DirectionLike, as_direction, sky_model_from, sky_model_name
 
 _REFINE_SUN = {"off": N.REFINE_SUN_OFF, "full": N.REFINE_SUN_FULL, "azimuth": N.REFINE_SUN_AZIMUTH}
-_ROBUST = {"auto": N.ROBUST_AUTO, "off": N.ROBUST_OFF, "ransac": N.ROBUST_RANSAC}
+_ROBUST = {"auto": N.ROBUST_MODE_AUTO, "off": N.ROBUST_MODE_OFF, "ransac": N.ROBUST_MODE_RANSAC}
 _TERMINATION = {N.TERMINATION_CONVERGED: "converged",
                 N.TERMINATION_NO_CONVERGENCE: "no_convergence", N.TERMINATION_FAILURE: "failure"}
 _OPTION_FIELDS = ("sample_count", "seed", "robust_mode", "ransac_iterations", "ransac_threshold",

@@ -24,31 +24,32 @@ import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
 
 from . import _native as N
+from ._handle import NativeHandle
 from ._types import PathLike
 from .errors import InvalidArgumentError
 
 FormatLike = Union[str, int]
 TransferLike = Union[str, int]
 
-_FORMAT_NAMES = {"rgb8": N.PIXEL_RGB8, "rgba8": N.PIXEL_RGBA8, "bgr8": N.PIXEL_BGR8,
-                 "rgb32f": N.PIXEL_RGB32F, "rgba32f": N.PIXEL_RGBA32F, "r32f": N.PIXEL_R32F,
-                 "r8": N.PIXEL_R8}
-_FORMAT_LAYOUT = {N.PIXEL_RGB8: (np.uint8, 3), N.PIXEL_RGBA8: (np.uint8, 4),
-                  N.PIXEL_BGR8: (np.uint8, 3), N.PIXEL_RGB32F: (np.float32, 3),
-                  N.PIXEL_RGBA32F: (np.float32, 4), N.PIXEL_R32F: (np.float32, 1),
-                  N.PIXEL_R8: (np.uint8, 1)}
+_FORMAT_NAMES = {"rgb8": N.PIXEL_FORMAT_RGB8, "rgba8": N.PIXEL_FORMAT_RGBA8, "bgr8": N.PIXEL_FORMAT_BGR8,
+                 "rgb32f": N.PIXEL_FORMAT_RGB32F, "rgba32f": N.PIXEL_FORMAT_RGBA32F, "r32f": N.PIXEL_FORMAT_R32F,
+                 "r8": N.PIXEL_FORMAT_R8}
+_FORMAT_LAYOUT = {N.PIXEL_FORMAT_RGB8: (np.uint8, 3), N.PIXEL_FORMAT_RGBA8: (np.uint8, 4),
+                  N.PIXEL_FORMAT_BGR8: (np.uint8, 3), N.PIXEL_FORMAT_RGB32F: (np.float32, 3),
+                  N.PIXEL_FORMAT_RGBA32F: (np.float32, 4), N.PIXEL_FORMAT_R32F: (np.float32, 1),
+                  N.PIXEL_FORMAT_R8: (np.uint8, 1)}
 
 
 def _transfer_code(transfer: Optional[TransferLike], fmt: int) -> int:
     if transfer is None:
-        return N.TRANSFER_SRGB if fmt in (N.PIXEL_RGB8, N.PIXEL_RGBA8, N.PIXEL_BGR8) \
-            else N.TRANSFER_LINEAR
+        return N.TRANSFER_FUNCTION_SRGB if fmt in (N.PIXEL_FORMAT_RGB8, N.PIXEL_FORMAT_RGBA8, N.PIXEL_FORMAT_BGR8) \
+            else N.TRANSFER_FUNCTION_LINEAR
     if isinstance(transfer, str):
         t = transfer.lower()
         if t == "srgb":
-            return N.TRANSFER_SRGB
+            return N.TRANSFER_FUNCTION_SRGB
         if t == "linear":
-            return N.TRANSFER_LINEAR
+            return N.TRANSFER_FUNCTION_LINEAR
         raise InvalidArgumentError("transfer = %r: expected 'srgb' or 'linear'" % transfer)
     return int(transfer)
 
@@ -75,9 +76,9 @@ def format_of(array: Any, format: Optional[FormatLike] = None, convert: bool = F
     a = array
     channels = 1 if a.ndim == 2 else (a.shape[2] if a.ndim == 3 else None)
     if a.dtype == np.uint8:
-        fmt = {1: N.PIXEL_R8, 3: N.PIXEL_RGB8, 4: N.PIXEL_RGBA8}.get(channels)
+        fmt = {1: N.PIXEL_FORMAT_R8, 3: N.PIXEL_FORMAT_RGB8, 4: N.PIXEL_FORMAT_RGBA8}.get(channels)
     elif a.dtype == np.float32 or (convert and _convertible(a.dtype, np.float32)):
-        fmt = {1: N.PIXEL_R32F, 3: N.PIXEL_RGB32F, 4: N.PIXEL_RGBA32F}.get(channels)
+        fmt = {1: N.PIXEL_FORMAT_R32F, 3: N.PIXEL_FORMAT_RGB32F, 4: N.PIXEL_FORMAT_RGBA32F}.get(channels)
     else:
         fmt = None
     if fmt is None:
@@ -187,28 +188,68 @@ def pixel_format_bytes(format: FormatLike) -> int:
     return N.call_value("aerial_pixel_format_bytes", int(format))
 
 
-def _free_view(data: int, width: int, height: int, stride_bytes: int, format: int,
-               transfer: int) -> None:
-    v = N.ImageView_c(data, width, height, stride_bytes, format, transfer)
-    N.call("aerial_image_free", ctypes.byref(v))
+class OwnedImage(NativeHandle):
+    """An aerial_image the library allocated (load, create, a video frame, a capture): it owns its
+    pixels and is released by aerial_image_destroy (close(), a `with` block, or garbage
+    collection). array() views its pixels as a numpy array without a copy; the image stays alive
+    while any such array does (close() then releases it when the last one goes)."""
+
+    _destroy = "aerial_image_destroy"
+    _label = "image"
+
+    def __init__(self, handle: Any) -> None:
+        self._handle = handle
+        self._arrays = 0  # live arrays over the pixels
+        self._closing = False
+
+    def close(self) -> None:
+        self._closing = True
+        if self._arrays == 0:
+            NativeHandle.close(self)
+
+    def _array_gone(self) -> None:
+        self._arrays -= 1
+        if self._arrays == 0 and self._closing:
+            NativeHandle.close(self)
+
+    def view(self) -> Any:
+        """The image's aerial_image_view (aerial_image_borrow), valid while the image lives."""
+        v = N.ImageView_c()
+        N.call("aerial_image_borrow", self.handle, ctypes.byref(v))
+        return v
+
+    @property
+    def transfer(self) -> str:
+        return "srgb" if self.view().transfer == N.TRANSFER_FUNCTION_SRGB else "linear"
+
+    @property
+    def format(self) -> int:
+        return self.view().format
+
+    def array(self) -> np.ndarray:
+        """A numpy array over the pixels (no copy); it keeps this image alive."""
+        v = self.view()
+        dtype, channels = _FORMAT_LAYOUT[v.format]
+        itemsize = np.dtype(dtype).itemsize
+        row_bytes = v.width * channels * itemsize
+        buf = (ctypes.c_uint8 * (v.stride_bytes * (v.height - 1) + row_bytes)).from_address(v.data)
+        # the buffer holds the image: released when the last array over it goes
+        self._arrays += 1
+        self._closing = True
+        weakref.finalize(buf, OwnedImage._array_gone, self)
+        if channels == 1:
+            shape, strides = (v.height, v.width), (v.stride_bytes, itemsize)
+        else:
+            shape = (v.height, v.width, channels)
+            strides = (v.stride_bytes, channels * itemsize, itemsize)
+        return np.ndarray(shape, dtype=dtype, buffer=buf, strides=strides)
 
 
-def _array_from_view(v: Any) -> np.ndarray:
-    """A numpy array over a library-allocated view, taking the pixels over without a copy: they
-    are freed (aerial_image_free) when the last array that uses them goes. The caller must not
-    free v itself."""
-    dtype, channels = _FORMAT_LAYOUT[v.format]
-    itemsize = np.dtype(dtype).itemsize
-    row_bytes = v.width * channels * itemsize
-    buf = (ctypes.c_uint8 * (v.stride_bytes * (v.height - 1) + row_bytes)).from_address(v.data)
-    weakref.finalize(buf, _free_view, v.data, v.width, v.height, v.stride_bytes, v.format,
-                     v.transfer)
-    if channels == 1:
-        shape, strides = (v.height, v.width), (v.stride_bytes, itemsize)
-    else:
-        shape = (v.height, v.width, channels)
-        strides = (v.stride_bytes, channels * itemsize, itemsize)
-    return np.ndarray(shape, dtype=dtype, buffer=buf, strides=strides)
+def _owned(call_name: str, *args: Any) -> OwnedImage:
+    """Call a function whose last argument is aerial_image** and wrap the new image."""
+    handle = ctypes.c_void_p()
+    N.call(call_name, *args, ctypes.byref(handle))
+    return OwnedImage(handle)
 
 
 def image_load(path: PathLike, return_transfer: bool = False, *, context: Any = None
@@ -217,61 +258,60 @@ def image_load(path: PathLike, return_transfer: bool = False, *, context: Any = 
 
     The array owns the pixels the decoder wrote (no copy; freed with the array). The size the
     file declares is checked against the pixel limit before anything is allocated: the
-    context's (Context(max_image_pixels=...)) when `context` is given, else the process-wide
-    one (set_max_image_pixels)."""
-    v = N.ImageView_c()
-    if context is None:
-        N.call("aerial_image_load", N.encode(path, "path"), ctypes.byref(v))
-    else:
-        N.call("aerial_context_image_load", context.handle, N.encode(path, "path"),
-               ctypes.byref(v))
-    transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
-    try:
-        a = _array_from_view(v)
-    except BaseException:
-        N.call("aerial_image_free", ctypes.byref(v))
-        raise
+    context's (Context(max_image_pixels=...)) when `context` is given, else the default
+    (DEFAULT_MAX_IMAGE_PIXELS)."""
+    image = _owned("aerial_image_load", context.handle if context is not None else None,
+                   N.encode(path, "path"))
+    transfer = image.transfer
+    a = image.array()
     return (a, transfer) if return_transfer else a
 
 
+EXR_COMPRESSIONS = ("none", "rle", "zips", "zip", "piz")  # aerial_exr_compression by value
+
+
+def image_save_options(exr_compression: Union[str, int, None] = None,
+                       png_level: Optional[int] = None, jpeg_quality: Optional[int] = None,
+                       thread_count: Optional[int] = None) -> Any:
+    """aerial_image_save_options from its defaults (EXR ZIP, PNG level 1, JPEG 95, all cores)
+    with the given fields changed; exr_compression may be a name ('none', 'rle', 'zips', 'zip',
+    'piz')."""
+    o = N.defaults(N.ImageSaveOptions_c, "aerial_image_save_options_defaults")
+    if exr_compression is not None:
+        if isinstance(exr_compression, str):
+            code = ctypes.c_int32()
+            N.call("aerial_exr_compression_from_name", N.encode(exr_compression, "exr_compression"),
+                   ctypes.byref(code))
+            exr_compression = code.value
+        o.exr_compression = N.check_int(exr_compression, ctypes.c_int32, "exr_compression")
+    for name, value in (("png_level", png_level), ("jpeg_quality", jpeg_quality),
+                        ("thread_count", thread_count)):
+        if value is not None:
+            setattr(o, name, N.check_int(value, ctypes.c_int32, name))
+    return o
+
+
 def image_save(path: PathLike, array: ArrayLike,
-               transfer: Optional[TransferLike] = None, format: Optional[FormatLike] = None) -> None:
-    """Save an array: PNG/JPEG or EXR by the path's extension."""
+               transfer: Optional[TransferLike] = None, format: Optional[FormatLike] = None, *,
+               exr_compression: Union[str, int, None] = None, png_level: Optional[int] = None,
+               jpeg_quality: Optional[int] = None, thread_count: Optional[int] = None) -> None:
+    """Save an array: PNG/JPEG or EXR by the path's extension, with the encoders' settings
+    (image_save_options; None: the defaults)."""
     v = View(array, "image", format=format, transfer=transfer)
-    N.call("aerial_image_save", N.encode(path, "path"), v.ref)
-
-
-def set_max_image_pixels(max_pixels: int) -> None:
-    """Pixel limit of the image decoders used without a context, process-wide
-    (aerial_set_max_image_pixels): a file whose header declares more pixels is refused before
-    anything is allocated. 0 restores the default, DEFAULT_MAX_IMAGE_PIXELS = 2**27. Loads
-    through a context (image_load(..., context=ctx), Video(..., context=ctx)) use the context's
-    own limit, Context(max_image_pixels=...)."""
-    N.call("aerial_set_max_image_pixels", int(max_pixels))
-
-
-def get_max_image_pixels() -> int:
-    """The decoders' current pixel limit (see set_max_image_pixels)."""
-    n = ctypes.c_int64()
-    N.call("aerial_get_max_image_pixels", ctypes.byref(n))
-    return n.value
+    o = image_save_options(exr_compression, png_level, jpeg_quality, thread_count)
+    N.call("aerial_image_save", N.encode(path, "path"), v.ref, ctypes.byref(o))
 
 
 DEFAULT_MAX_IMAGE_PIXELS = 134217728  # AERIAL_DEFAULT_MAX_IMAGE_PIXELS
 
 
-def image_allocate(width: int, height: int, format: FormatLike,
-                   transfer: Optional[TransferLike] = None) -> np.ndarray:
-    """A zeroed image allocated by the library, as a numpy array that owns it (mainly for tests)."""
+def image_create(width: int, height: int, format: FormatLike,
+                 transfer: Optional[TransferLike] = None) -> np.ndarray:
+    """A zeroed image allocated by the library (aerial_image_create), as a numpy array that keeps
+    it alive (mainly for tests)."""
     fmt = format_of(None, format) if isinstance(format, str) else int(format)
-    v = N.ImageView_c()
-    N.call("aerial_image_allocate", int(width), int(height), fmt, _transfer_code(transfer, fmt),
-           ctypes.byref(v))
-    try:
-        return _array_from_view(v)
-    except BaseException:
-        N.call("aerial_image_free", ctypes.byref(v))
-        raise
+    return _owned("aerial_image_create", int(width), int(height), fmt,
+                  _transfer_code(transfer, fmt)).array()
 
 
 # ------------------------------------------------------------------------------------------------
@@ -284,7 +324,7 @@ def capture_available() -> bool:
 
 def capture_cameras() -> List[str]:
     """libcamera ids of the cameras present (UnsupportedError when built without libcamera)."""
-    n = ctypes.c_int32()
+    n = ctypes.c_int64()
     N.call("aerial_capture_camera_count", ctypes.byref(n))
     ids = []
     for i in range(n.value):
@@ -297,12 +337,7 @@ def capture_cameras() -> List[str]:
 def capture_frame(index: int = 0, timeout_ms: int = 5000) -> Tuple[np.ndarray, str]:
     """One still frame from camera `index` → uint8 H×W×3 (RGB, or BGR as the library reports:
     returned as (array, format_name))."""
-    v = N.ImageView_c()
-    N.call("aerial_capture_frame", int(index), int(timeout_ms), ctypes.byref(v))
-    name = {N.PIXEL_RGB8: "rgb8", N.PIXEL_BGR8: "bgr8"}.get(v.format, str(v.format))
-    try:
-        a = _array_from_view(v)
-    except BaseException:
-        N.call("aerial_image_free", ctypes.byref(v))
-        raise
-    return a, name
+    image = _owned("aerial_capture_frame", int(index), int(timeout_ms))
+    fmt = image.format
+    name = {N.PIXEL_FORMAT_RGB8: "rgb8", N.PIXEL_FORMAT_BGR8: "bgr8"}.get(fmt, str(fmt))
+    return image.array(), name

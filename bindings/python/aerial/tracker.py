@@ -29,7 +29,7 @@ from .errors import InvalidArgumentError
 from ._keywords import check_keywords
 from ._types import ArrayLike, PathLike
 from .estimate import _OPTION_FIELDS, EstimateResult, _estimate_options, warn_poor_fit
-from .images import TransferLike, View, _array_from_view
+from .images import OwnedImage, TransferLike, View
 from .projection import ProjectionLike, as_projection
 from .sky import DirectionLike, as_direction, sky_model_name
 
@@ -38,6 +38,8 @@ _TRACKER_FIELDS = ("process_noise_per_sqrt_s", "measurement_sigma_min", "sky_cha
                    "lut_max_distance_m", "observer_height_m", "model", "reset_sigma",
                    "airlight_time_constant_s", "airlight_outlier_ratio")
 _TRACKER_INT_FIELDS = ("probe_count", "model")
+# keyword -> aerial_tracker_options field where they differ (model= as for Atmosphere)
+_TRACKER_C_FIELDS = {"model": "scattering_model"}
 
 
 def tracker_options(**options: Any) -> Any:
@@ -54,7 +56,7 @@ def _tracker_options(options: dict) -> Any:
             continue
         if k == "model" and isinstance(v, str):
             v = model_from_name(v)
-        setattr(o, k, int(v) if k in _TRACKER_INT_FIELDS else float(v))
+        setattr(o, _TRACKER_C_FIELDS.get(k, k), int(v) if k in _TRACKER_INT_FIELDS else float(v))
     return o
 
 
@@ -89,13 +91,15 @@ class TrackerResult:
     airlight_rgb: Optional[np.ndarray] = None
 
     @classmethod
-    def from_c(cls, r: Any, options: Any = None, given_sun: Any = None) -> "TrackerResult":
-        a = r.atmosphere
+    def from_c(cls, r: Any, estimate: Any, atmosphere: Any, options: Any = None,
+               given_sun: Any = None) -> "TrackerResult":
+        """From aerial_tracker_update's result and estimate and aerial_tracker_atmosphere's."""
+        a = atmosphere
         return cls(r.turbidity, r.turbidity_sigma, bool(r.estimated), bool(r.sky_changed),
                    bool(r.lut_rebuilt), r.lut_turbidity,
-                   EstimateResult.from_c(r.estimate, options, given_sun) if r.estimated else None,
+                   EstimateResult.from_c(estimate, options, given_sun) if r.estimated else None,
                    r.attenuation_turbidity, r.attenuation_turbidity_sigma,
-                   Atmosphere(a.turbidity, a.observer_height_m, a.model),
+                   Atmosphere(a.turbidity, a.observer_height_m, a.scattering_model),
                    sky_model_name(r.sky_model), bool(r.airlight_valid),
                    np.array(r.airlight_rgb[:]) if r.airlight_valid else None)
 
@@ -107,8 +111,10 @@ class Tracker(NativeHandle):
     context: a Context whose camera response the tracker copies (None: a temporary context with
     `camera`, default "srgb"). options: aerial_tracker_options fields (process_noise_per_sqrt_s=,
     probe_count=, max_skip_s=, lut_tolerance=, observer_height_m=, model= (the atmosphere it
-    reports), airlight_time_constant_s=, airlight_outlier_ratio=, ...). Use as a context
-    manager, or call close(). The C tracker is not thread-safe; this wrapper serialises update() with a lock.
+    reports; the C field scattering_model), airlight_time_constant_s=, airlight_outlier_ratio=,
+    ...). Use as a context manager, or call close(). The C tracker takes one call at a time
+    (AERIAL_ERROR_BUSY otherwise): this wrapper serialises update() and close() with a lock, so
+    threads may share it.
     """
 
     _destroy = "aerial_tracker_destroy"
@@ -124,6 +130,15 @@ class Tracker(NativeHandle):
         self._handle = handle
         self._lock = threading.Lock()
         self.options = o
+
+    def close(self) -> None:
+        """Destroy the tracker, after an update() running on another thread has returned."""
+        lock = getattr(self, "_lock", None)  # None when __init__ failed before it
+        if lock is None:
+            NativeHandle.close(self)
+            return
+        with lock:
+            NativeHandle.close(self)
 
     def update(self, frame: ArrayLike, sun: DirectionLike, time_s: float,
                projection: ProjectionLike = None, *, sky_mask: Optional[ArrayLike] = None,
@@ -147,11 +162,14 @@ class Tracker(NativeHandle):
             mask_view = View(sky_mask, "sky_mask", format="r8")
             o.sky_mask = mask_view.pointer
         r = N.defaults(N.TrackerResult_c, "aerial_tracker_result_defaults")
+        e = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
+        a = N.defaults(N.Atmosphere_c, "aerial_atmosphere_defaults")
         sun_c = as_direction(sun, "sun")
         with self._lock:
             N.call("aerial_tracker_update", self.handle, v.ref, ctypes.byref(proj), sun_c,
-                   float(time_s), ctypes.byref(o), ctypes.byref(r))
-        result = TrackerResult.from_c(r, o, sun_c)
+                   float(time_s), ctypes.byref(o), ctypes.byref(r), ctypes.byref(e))
+            N.call("aerial_tracker_atmosphere", self.handle, ctypes.byref(a))
+        result = TrackerResult.from_c(r, e, a, o, sun_c)
         warn_poor_fit(result.estimate, "aerial_tracker_update", stacklevel=2)
         return result
 
@@ -172,36 +190,40 @@ class Video(NativeHandle):
 
     def __init__(self, source: PathLike, context: Optional[Context] = None) -> None:
         handle = ctypes.c_void_p()
-        if context is None:
-            N.call("aerial_video_open", N.encode(source, "source"), ctypes.byref(handle))
-        else:  # image-sequence frames bounded by the context's max_image_pixels
-            N.call("aerial_context_video_open", context.handle, N.encode(source, "source"),
-                   ctypes.byref(handle))
+        # image-sequence frames bounded by the context's max_image_pixels (None: the default)
+        N.call("aerial_video_open", context.handle if context is not None else None,
+               N.encode(source, "source"), ctypes.byref(handle))
         self._handle = handle
+        self._lock = threading.Lock()  # one call at a time on the C video (read, fps, close)
         self.source = source
         self.transfer = None
 
+    def close(self) -> None:
+        lock = getattr(self, "_lock", None)
+        if lock is None:
+            NativeHandle.close(self)
+            return
+        with lock:
+            NativeHandle.close(self)
 
     @property
     def fps(self) -> float:
         f = ctypes.c_double()
-        N.call("aerial_video_fps", self.handle, ctypes.byref(f))
+        with self._lock:
+            N.call("aerial_video_fps", self.handle, ctypes.byref(f))
         return f.value
 
     def read(self) -> Optional[np.ndarray]:
         """The next frame as a numpy array, or None at the end."""
-        v = N.ImageView_c()
+        handle = ctypes.c_void_p()
         has = ctypes.c_int32()
-        N.call("aerial_video_read", self.handle, ctypes.byref(v), ctypes.byref(has))
+        with self._lock:
+            N.call("aerial_video_read", self.handle, ctypes.byref(handle), ctypes.byref(has))
         if not has.value:
             return None
-        self.transfer = "srgb" if v.transfer == N.TRANSFER_SRGB else "linear"
-        try:
-            a = _array_from_view(v)  # takes the frame's pixels over (no copy)
-        except BaseException:
-            N.call("aerial_image_free", ctypes.byref(v))
-            raise
-        return a
+        frame = OwnedImage(handle)  # the frame's pixels, viewed without a copy
+        self.transfer = frame.transfer
+        return frame.array()
 
     def __iter__(self) -> "Video":
         return self

@@ -71,6 +71,7 @@ STRUCTS = [
     ("aerial_sky_render_desc_defaults", N.SkyRenderDesc_c),
     ("aerial_render_options_defaults", N.RenderOptions_c),
     ("aerial_render_report_defaults", N.RenderReport_c),
+    ("aerial_image_save_options_defaults", N.ImageSaveOptions_c),
 ]
 
 
@@ -96,6 +97,7 @@ CTYPES_MIRRORS = {
     "aerial_estimate_result": N.EstimateResult_c, "aerial_tracker_options": N.TrackerOptions_c,
     "aerial_tracker_result": N.TrackerResult_c, "aerial_sky_render_desc": N.SkyRenderDesc_c,
     "aerial_render_options": N.RenderOptions_c, "aerial_render_report": N.RenderReport_c,
+    "aerial_image_save_options": N.ImageSaveOptions_c,
 }
 
 
@@ -125,7 +127,7 @@ def test_image_views_do_not_copy():
     a = np.zeros((10, 12, 3), np.float32)
     v = View(a, "a")
     assert v.c.data == a.ctypes.data and v.c.stride_bytes == 12 * 3 * 4
-    assert (v.c.width, v.c.height, v.c.format) == (12, 10, N.PIXEL_RGB32F)
+    assert (v.c.width, v.c.height, v.c.format) == (12, 10, N.PIXEL_FORMAT_RGB32F)
     crop = a[2:7, 3:9]
     v = View(crop, "crop", writable=True)
     assert v.c.data == crop.ctypes.data and v.c.stride_bytes == 12 * 3 * 4
@@ -134,7 +136,7 @@ def test_image_views_do_not_copy():
     with pytest.raises(aerial.InvalidArgumentError, match="contiguous"):
         View(t, "t", writable=True)
     d = np.zeros((4, 5), np.float32)
-    assert View(d, "depth").c.format == N.PIXEL_R32F
+    assert View(d, "depth").c.format == N.PIXEL_FORMAT_R32F
     u = np.zeros((4, 5, 4), np.uint8)
     vu = View(u, "u")
-    assert vu.c.format == N.PIXEL_RGBA8 and vu.c.transfer == N.TRANSFER_SRGB
+    assert vu.c.format == N.PIXEL_FORMAT_RGBA8 and vu.c.transfer == N.TRANSFER_FUNCTION_SRGB

@@ -68,7 +68,7 @@ def test_airlight_options_and_defaults():
     o = aerial.tracker_options()
     assert o.airlight_time_constant_s > 0 and o.airlight_outlier_ratio > 1
     d = aerial.Atmosphere.defaults()
-    assert (o.observer_height_m, o.model) == (d.observer_height_m, d.model)
+    assert (o.observer_height_m, o.scattering_model) == (d.observer_height_m, d.model)
     for bad in ({"airlight_time_constant_s": -1.0}, {"airlight_outlier_ratio": 1.0}):
         try:
             aerial.Tracker(**bad)

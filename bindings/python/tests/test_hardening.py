@@ -80,9 +80,9 @@ def test_lut_width_beyond_int32_refused():
 
 def test_struct_int_fields_range_checked():
     with pytest.raises(OverflowError, match="probe_count"):
-        aerial.tracker_options(probe_count=2**32 + 5)
+        aerial.tracker_options(probe_count=2**63 + 5)
     with pytest.raises(OverflowError, match="sample_count"):
-        aerial.estimate_options(sample_count=2**31)
+        aerial.estimate_options(sample_count=2**63)
     with pytest.raises(OverflowError, match="seed"):
         aerial.estimate_options(seed=-1)
     with pytest.raises(OverflowError):

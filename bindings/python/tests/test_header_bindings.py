@@ -49,12 +49,12 @@ PY_CONSTANTS_NOT_MIRRORED = {
     "AERIAL_VERSION_MAJOR": "run-time version", "AERIAL_VERSION_MINOR": "run-time version",
     "AERIAL_VERSION_PATCH": "run-time version",
     # weather classes are exposed by name (WEATHER_CLASS_NAMES, index = value; checked below)
-    **{"AERIAL_WEATHER_" + n: "WEATHER_CLASS_NAMES" for n in (
+    **{"AERIAL_WEATHER_CLASS_" + n: "WEATHER_CLASS_NAMES" for n in (
         "EXCEPTIONALLY_CLEAR", "VERY_CLEAR", "CLEAR", "LIGHT_HAZE", "HAZE", "FOG")},
     # statuses are errors.STATUS_NAMES (value -> name) and one exception class each (checked below)
     **{"AERIAL_ERROR_" + n: "errors.STATUS_NAMES" for n in (
         "INVALID_ARGUMENT", "OUT_OF_DOMAIN", "BUFFER_TOO_SMALL", "IO", "PARSE", "NOT_FOUND",
-        "NO_DATA", "NOT_CONVERGED", "UNSUPPORTED", "OUT_OF_MEMORY", "INTERNAL")},
+        "NO_DATA", "NOT_CONVERGED", "UNSUPPORTED", "OUT_OF_MEMORY", "INTERNAL", "BUSY")},
     # the row order is taken as the strings 'top-down' / 'bottom-up' (attenuation.LutDesc)
     "AERIAL_LUT_ROW_ORDER_TOP_DOWN": "strings", "AERIAL_LUT_ROW_ORDER_BOTTOM_UP": "strings",
 }

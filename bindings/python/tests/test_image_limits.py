@@ -1,6 +1,6 @@
-"""The decoders' pixel limit through the binding (issue 10 row 7): the default is the header's
-AERIAL_DEFAULT_MAX_IMAGE_PIXELS, a file whose header declares more pixels than the limit is refused
-before decoding with the library's InvalidArgument error, and 0 restores the default."""
+"""The decoders' pixel limit through the binding: a context's (default: the header's
+AERIAL_DEFAULT_MAX_IMAGE_PIXELS); a file whose header declares more pixels than the limit is
+refused before decoding with the library's InvalidArgument error."""
 import ctypes
 
 import numpy as np
@@ -9,27 +9,21 @@ import pytest
 import aerial
 
 
-def test_limit_default_set_and_restore(tmp_path):
-    assert aerial.get_max_image_pixels() == aerial.DEFAULT_MAX_IMAGE_PIXELS == 2 ** 27
+def test_without_a_context_the_limit_is_the_default(tmp_path):
+    """No process-wide setting: without a context the loaders use DEFAULT_MAX_IMAGE_PIXELS (the
+    header's AERIAL_DEFAULT_MAX_IMAGE_PIXELS)."""
+    assert aerial.DEFAULT_MAX_IMAGE_PIXELS == 2 ** 27
+    assert not hasattr(aerial, "set_max_image_pixels")
     path = str(tmp_path / "small.png")
     aerial.image_save(path, np.zeros((20, 30, 3), np.uint8))
-    try:
-        aerial.set_max_image_pixels(599)  # the file declares 600 pixels
-        assert aerial.get_max_image_pixels() == 599
-        with pytest.raises(aerial.InvalidArgumentError):
-            aerial.image_load(path)
-        aerial.set_max_image_pixels(600)
-        assert aerial.image_load(path).shape == (20, 30, 3)
-    finally:
-        aerial.set_max_image_pixels(0)
-    assert aerial.get_max_image_pixels() == aerial.DEFAULT_MAX_IMAGE_PIXELS
-    with pytest.raises(aerial.InvalidArgumentError):
-        aerial.set_max_image_pixels(-5)
+    assert aerial.image_load(path).shape == (20, 30, 3)
+    with aerial.Context() as ctx:
+        assert ctx.max_image_pixels == aerial.DEFAULT_MAX_IMAGE_PIXELS
 
 
 def test_limit_per_context(tmp_path):
-    """Deliverable 3: the limit is configurable in the context, independent of the process-wide
-    one and of other contexts; image sequences opened through the context use it too."""
+    """The limit is configurable in the context, independent of other contexts and of the
+    loaders without a context; image sequences opened through the context use it too."""
     png = str(tmp_path / "small.png")
     exr = str(tmp_path / "frame_0.exr")
     aerial.image_save(png, np.zeros((20, 30, 3), np.uint8))
@@ -41,14 +35,7 @@ def test_limit_per_context(tmp_path):
             with pytest.raises(aerial.InvalidArgumentError, match="more than the limit of 599"):
                 aerial.image_load(path, context=tight)
             assert aerial.image_load(path, context=roomy).shape == (20, 30, 3)
-            assert aerial.image_load(path).shape == (20, 30, 3)  # process-wide: untouched
-        try:
-            aerial.set_max_image_pixels(10)
-            assert aerial.image_load(exr, context=roomy).shape == (20, 30, 3)
-            with pytest.raises(aerial.InvalidArgumentError):
-                aerial.image_load(exr)
-        finally:
-            aerial.set_max_image_pixels(0)
+            assert aerial.image_load(path).shape == (20, 30, 3)  # no context: untouched
         with aerial.Video(str(tmp_path / "frame_*.exr"), context=tight) as v:
             with pytest.raises(aerial.InvalidArgumentError, match="limit of 599"):
                 v.read()

@@ -67,7 +67,7 @@ def test_render_and_tracker_defaults():
     d = N.defaults(N.SkyRenderDesc_c, "aerial_sky_render_desc_defaults")
     assert (d.sky_model, d.ground_albedo, d.turbidity) == (0, 0.2, 2.5)
     r = N.defaults(N.TrackerResult_c, "aerial_tracker_result_defaults")
-    assert r.estimate.termination == N.TERMINATION_FAILURE
+    assert (r.estimated, r.airlight_valid) == (0, 0)
     assert (r.attenuation_turbidity, r.attenuation_turbidity_sigma) == (0.0, 0.0)
     e = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
     assert e.termination == N.TERMINATION_FAILURE and e.sky_model == 0

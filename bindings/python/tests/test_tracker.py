@@ -68,7 +68,7 @@ def test_tracker_options_context_and_lifetime():
     r = tracker.update(sky(4.0), SUN, 0.0, projection="fisheye-equidistant", sample_count=500)
     assert r.estimated and r.lut_rebuilt
     assert tracker.options.probe_count == 16
-    assert tracker.options.model == aerial.model_from_name("zhao")
+    assert tracker.options.scattering_model == aerial.model_from_name("zhao")
     tracker.close()
     tracker.close()
     with pytest.raises(aerial.InvalidArgumentError, match="after close"):
@@ -135,3 +135,48 @@ def test_video_missing_sources(tmp_path):
     assert missing in e.value.message
     with pytest.raises(aerial.NotFoundError):
         aerial.Video(str(tmp_path / "nothing_*.png"))
+
+
+@requires(*TRACKER_SYMBOLS)
+def test_close_takes_the_lock_of_a_running_update(monkeypatch):
+    """Tracker.close() from another thread waits for an update() in progress: the C tracker is
+    destroyed only after its update has returned (the C side would answer a second call with
+    AERIAL_ERROR_BUSY, or a destroy during an update would free a tracker in use)."""
+    import threading
+    import time
+    from aerial import _handle, _native
+
+    events = []
+    real_call, real_close = _native.call, _handle.NativeHandle.close
+    inside = threading.Event()
+
+    def slow_call(name, *args):
+        status = real_call(name, *args)
+        if name == "aerial_tracker_update":
+            inside.set()
+            time.sleep(0.3)  # still inside update(), the lock held
+            events.append("update returned")
+        return status
+
+    def recording_close(self):
+        if self._handle is not None and isinstance(self, aerial.Tracker):
+            events.append("destroy")
+        real_close(self)
+
+    monkeypatch.setattr(_native, "call", slow_call)
+    monkeypatch.setattr(_handle.NativeHandle, "close", recording_close)
+    tracker = aerial.Tracker()
+    worker = threading.Thread(target=tracker.update, args=(sky(3.0), SUN, 0.0))
+    worker.start()
+    assert inside.wait(10)
+    tracker.close()
+    worker.join()
+    assert events == ["update returned", "destroy"]
+    with pytest.raises(aerial.InvalidArgumentError, match="used after close"):
+        tracker.update(sky(3.0), SUN, 1.0)
+
+
+def test_busy_status_is_its_own_exception():
+    from aerial import errors
+    e = errors.from_status(12, "tracker is in use by another thread")
+    assert isinstance(e, aerial.BusyError) and e.status_name == "AERIAL_ERROR_BUSY"

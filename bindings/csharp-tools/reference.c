@@ -39,7 +39,7 @@ int main(void) {
             CHECK(aerial_atmosphere_defaults(&atm));
             atm.turbidity = turbidities[t];
             atm.observer_height_m = heights[h];
-            atm.model = model;
+            atm.scattering_model = model;
             double g[3 * 6];
             CHECK(aerial_attenuation_compute(ctx, &atm, elevations[e], distances, nd, g));
             for (int i = 0; i < nd; ++i)

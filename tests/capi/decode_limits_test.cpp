@@ -2,8 +2,8 @@
 // 5.4 GB and 22 s before failing; a PNG claiming 100000² was AERIAL_ERROR_INTERNAL. Every decoder
 // now reads the declared size first (PNG IHDR, JPEG SOFn, EXR dataWindow) and refuses more than the
 // pixel limit with INVALID_ARGUMENT before allocating: the context's (aerial_context_options
-// .max_image_pixels, for aerial_context_image_load / aerial_context_video_open) or, for the loaders
-// without a context, the process-wide one (aerial_set_max_image_pixels); both default to 2^27.
+// .max_image_pixels, which aerial_image_load / aerial_video_open take first); without a context
+// (NULL) the default, 2^27.
 // Outside sanitizer builds the test runs under a 4 GiB address-space limit (RLIMIT_AS); ASan
 // reserves terabytes of shadow memory, so there the limit is skipped (the timing still holds).
 #include <gtest/gtest.h>

@@ -50,9 +50,9 @@ namespace Aerial.Unity.Editor
                 return;
             }
             EditorGUILayout.LabelField("LUT turbidity", source.LutTurbidity.ToString("F3"));
-            if (source.LastResult.HasValue)
+            if (source.LastResult != null)
             {
-                var r = source.LastResult.Value;
+                var r = source.LastResult;
                 EditorGUILayout.LabelField("Filtered T ± σ", r.Turbidity.ToString("F3") + " ± " + r.TurbiditySigma.ToString("F3"));
                 EditorGUILayout.LabelField("Last frame estimated", r.IsEstimated ? "yes" : "no (skipped: sky unchanged)");
             }

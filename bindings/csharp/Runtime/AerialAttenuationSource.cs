@@ -4,7 +4,7 @@
 //   _AerialAirlight       I∞ (linear RGB), _AerialMetersPerUnit: scene units → metres
 // T comes from a tracker (aerial_tracker) fed with sky frames: a readable sky texture (skyTexture,
 // re-read every estimateIntervalS), or frames you pass to Feed(); or is set by hand (SetTurbidity).
-// The LUT is refilled only when the tracker says so (TrackerResult.LutRebuilt), with the
+// The LUT is refilled only when the tracker says so (TrackerUpdate.IsLutRebuilt), with the
 // atmosphere the tracker returns (T, observerHeightM, model: nothing restated here), and the
 // airlight follows the tracker's filtered one (airlightFromTracker).
 using System;
@@ -61,7 +61,7 @@ namespace Aerial.Unity
         /// <summary>The T the LUT currently holds.</summary>
         public double LutTurbidity { get { return lutTurbidity; } }
         /// <summary>The last tracker result (null before the first estimated frame).</summary>
-        public Aerial.TrackerResult? LastResult { get; private set; }
+        public Aerial.TrackerUpdate LastResult { get; private set; }
         public Texture2D Lut { get { return lut; } }
         /// <summary>The last error of the tracker (e.g. no usable sky yet), null if none.</summary>
         public string LastError { get; private set; }
@@ -86,7 +86,7 @@ namespace Aerial.Unity
                 context = new Aerial.Context(cameraName);
                 var options = Aerial.TrackerOptions.Defaults();
                 options.ObserverHeightM = observerHeightM;  // the atmosphere the tracker reports
-                options.Model = (int)scatteringModel;
+                options.ScatteringModel = (int)scatteringModel;
                 tracker = new Aerial.Tracker(context, options);
                 desc = Aerial.LutDesc.Defaults();
                 desc.Layout = (int)Aerial.LutLayout.Distance;
@@ -170,7 +170,7 @@ namespace Aerial.Unity
             SetAtmosphere(Atmosphere(turbidity));
         }
 
-        /// <summary>Refill the LUT for an atmosphere as is (e.g. TrackerResult.Atmosphere).</summary>
+        /// <summary>Refill the LUT for an atmosphere as is (e.g. TrackerUpdate.Atmosphere).</summary>
         public void SetAtmosphere(Aerial.Atmosphere atmosphere)
         {
             if (context == null || lut == null) return;

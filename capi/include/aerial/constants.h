@@ -28,7 +28,7 @@
 /* ε of the distance-turbidity LUT rows (aerial_lut_fill in aerial.h gives the mapping). */
 #define AERIAL_LUT_TURBIDITY_EPSILON 0.25
 
-/* Default pixel limit of the image decoders, 2^27 (aerial_set_max_image_pixels in aerial.h). */
+/* Default pixel limit of the image decoders, 2^27 (aerial_context_options.max_image_pixels). */
 #define AERIAL_DEFAULT_MAX_IMAGE_PIXELS 134217728
 
 /* Flags in aerial_estimate_result.flags */

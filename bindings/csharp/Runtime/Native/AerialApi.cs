@@ -58,8 +58,11 @@ namespace Aerial
         }
 
         public static string LastError() { Loader.EnsureLoaded(); return Utf8(Native.aerial_last_error()); }
-        public static string StatusName(Status s) { Loader.EnsureLoaded(); return Utf8(Native.aerial_status_name(s)); }
+        /// <summary>"AERIAL_ERROR_INVALID_ARGUMENT", …; null for an unknown value.</summary>
+        public static string StatusName(Status s) { Loader.EnsureLoaded(); return Utf8(Native.aerial_status_name((int)s)); }
         public static string VersionString { get { Loader.EnsureLoaded(); return Utf8(Native.aerial_version_string()); } }
+        /// <summary>MAJOR·10000 + MINOR·100 + PATCH of the loaded library (10000 for 1.0.0).</summary>
+        public static uint VersionNumber { get { Loader.EnsureLoaded(); return Native.aerial_version_number(); } }
         public static uint AbiVersion { get { Loader.EnsureLoaded(); return Native.aerial_abi_version(); } }
 
         /// <summary>Throws the status's exception (with aerial_last_error()) unless Ok.</summary>
@@ -181,10 +184,10 @@ namespace Aerial
         public static unsafe CameraInfo[] Cameras()
         {
             Loader.EnsureLoaded();
-            int n;
+            long n;
             Check(Native.aerial_camera_count(out n), "aerial_camera_count");
             var list = new CameraInfo[n];
-            for (int i = 0; i < n; ++i)
+            for (long i = 0; i < n; ++i)
             {
                 var info = new CameraInfoNative { StructSize = (uint)Marshal.SizeOf(typeof(CameraInfoNative)) };
                 Check(Native.aerial_camera_describe(i, ref info), "aerial_camera_describe");
@@ -222,9 +225,9 @@ namespace Aerial
         public double GroundAlbedo { get { return Result.GroundAlbedo; } }
         public double ResidualRms { get { return Result.ResidualRms; } }
         public double ModelSigma { get { return Result.ModelSigma; } }
-        public int SamplesUsed { get { return Result.SamplesUsed; } }
-        public int Inliers { get { return Result.Inliers; } }
-        public int CircumsolarExcluded { get { return Result.CircumsolarExcluded; } }
+        public long SamplesUsed { get { return Result.SamplesUsed; } }
+        public long Inliers { get { return Result.Inliers; } }
+        public long CircumsolarExcluded { get { return Result.CircumsolarExcluded; } }
         public Termination Termination { get { return (Termination)Result.Termination; } }
         public EstimateFlags Flags { get { return (EstimateFlags)Result.Flags; } }
         public Direction Sun { get { return Result.Sun; } }
@@ -367,10 +370,43 @@ namespace Aerial
         }
     }
 
+    /// <summary>One Tracker.Update: the tracker's result, this frame's estimate and the atmosphere
+    /// to render through (aerial_tracker_update, aerial_tracker_atmosphere).</summary>
+    public sealed class TrackerUpdate
+    {
+        public TrackerResult Result { get; private set; }
+        /// <summary>This frame's estimate when IsEstimated (else its defaults, termination Failure).</summary>
+        public EstimateResult Estimate { get; private set; }
+        /// <summary>Pass as is to LUT fill (when IsLutRebuilt) and apply: the filtered T, the
+        /// tracker options' height and scattering model.</summary>
+        public Atmosphere Atmosphere { get; private set; }
+
+        public TrackerUpdate(TrackerResult result, EstimateResult estimate, Atmosphere atmosphere)
+        {
+            Result = result;
+            Estimate = estimate;
+            Atmosphere = atmosphere;
+        }
+
+        public double Turbidity { get { return Result.Turbidity; } }
+        public double TurbiditySigma { get { return Result.TurbiditySigma; } }
+        public double AttenuationTurbidity { get { return Result.AttenuationTurbidity; } }
+        public double AttenuationTurbiditySigma { get { return Result.AttenuationTurbiditySigma; } }
+        public double LutTurbidity { get { return Result.LutTurbidity; } }
+        public bool IsEstimated { get { return Result.IsEstimated; } }
+        public bool IsSkyChanged { get { return Result.IsSkyChanged; } }
+        public bool IsLutRebuilt { get { return Result.IsLutRebuilt; } }
+        public bool IsAirlightValid { get { return Result.IsAirlightValid; } }
+        public SkyModel Model { get { return Result.Model; } }
+        /// <summary>The filtered airlight (for RenderOptions.SetAirlight), or null until measured.</summary>
+        public double[] GetAirlight() { return Result.GetAirlight(); }
+    }
+
     /// <summary>Tracks T over a video (aerial_tracker): a scalar Kalman filter over per-frame
     /// estimates that skips frames whose probes and sun did not change and says when the
-    /// attenuation LUT must be refilled (TrackerResult.LutRebuilt, LutTurbidity). The native
-    /// tracker is not thread-safe: Update is serialised with a lock.</summary>
+    /// attenuation LUT must be refilled (TrackerUpdate.IsLutRebuilt, LutTurbidity). The native
+    /// tracker takes one call at a time (AERIAL_ERROR_BUSY otherwise): Update and Dispose are
+    /// serialised with a lock.</summary>
     public sealed class Tracker : IDisposable
     {
         readonly TrackerHandle handle;
@@ -395,31 +431,54 @@ namespace Aerial
             }
         }
 
-        public void Dispose() { if (handle != null) handle.Dispose(); }
+        public void Dispose()
+        {
+            lock (gate)  // after an Update running on another thread
+            {
+                if (handle != null) handle.Dispose();
+            }
+        }
+
+        /// <summary>The atmosphere to render through (aerial_tracker_atmosphere); throws
+        /// AerialException (Status.NoData) before the first estimate.</summary>
+        public Atmosphere Atmosphere
+        {
+            get
+            {
+                var a = Atmosphere.Defaults();
+                lock (gate)
+                    Api.Check(Native.aerial_tracker_atmosphere(Handle, ref a), "aerial_tracker_atmosphere");
+                return a;
+            }
+        }
 
         /// <summary>Feed one frame taken at timeS (seconds, non-decreasing). The projection's size
         /// must match the frame. Throws AerialException (Status.NoData) until a first frame with
         /// a usable sky; AerialInvalidArgumentException when timeS decreases.</summary>
-        public TrackerResult Update(ImageView frame, Projection projection, Direction sun, double timeS,
+        public TrackerUpdate Update(ImageView frame, Projection projection, Direction sun, double timeS,
                                     EstimateOptions options)
         {
             var r = TrackerResult.Defaults();
+            var e = EstimateResult.Defaults();
+            var a = Atmosphere.Defaults();
             lock (gate)
             {
-                Api.Check(Native.aerial_tracker_update(Handle, ref frame, ref projection, sun, timeS, ref options, ref r),
+                Api.Check(Native.aerial_tracker_update(Handle, ref frame, ref projection, sun, timeS, ref options, ref r,
+                                                       ref e),
                           "aerial_tracker_update");
+                Api.Check(Native.aerial_tracker_atmosphere(Handle, ref a), "aerial_tracker_atmosphere");
             }
-            return r;
+            return new TrackerUpdate(r, e, a);
         }
 
-        public TrackerResult Update(ImageView frame, Projection projection, Direction sun, double timeS)
+        public TrackerUpdate Update(ImageView frame, Projection projection, Direction sun, double timeS)
         {
             return Update(frame, projection, sun, timeS, EstimateOptions.Defaults());
         }
 
         /// <summary>A managed frame (any format the estimator takes: 8-bit sRGB or linear float);
         /// projection: null = the default fisheye-equidistant of the frame's size.</summary>
-        public TrackerResult Update(Image frame, Direction sun, double timeS, EstimateOptions? options = null,
+        public TrackerUpdate Update(Image frame, Direction sun, double timeS, EstimateOptions? options = null,
                                     Projection? projection = null)
         {
             if (frame == null) throw new ArgumentNullException("frame");
@@ -430,7 +489,7 @@ namespace Aerial
 
         /// <summary>A linear RGB32F frame (width×height×3 floats, row-major) seen through the
         /// default fisheye-equidistant projection of its size.</summary>
-        public TrackerResult Update(float[] rgb, int width, int height, Direction sun, double timeS)
+        public TrackerUpdate Update(float[] rgb, int width, int height, Direction sun, double timeS)
         {
             if (rgb == null) throw new ArgumentNullException("rgb");
             if (width <= 0 || height <= 0 || rgb.Length != (long)width * height * 3)
@@ -475,22 +534,23 @@ namespace Aerial
     public sealed class Video : IDisposable
     {
         readonly VideoHandle handle;
+        readonly object gate = new object();  // one call at a time on the native video
 
+        /// <summary>Image-sequence frames bounded by the default pixel limit.</summary>
         public Video(string source)
         {
             if (source == null) throw new ArgumentNullException("source");
             Loader.EnsureLoaded();
-            Api.Check(Native.aerial_video_open(Api.Utf8(source), out handle), "aerial_video_open");
+            Api.Check(Native.aerial_video_open_default(IntPtr.Zero, Api.Utf8(source), out handle), "aerial_video_open");
         }
 
-        /// <summary>Image-sequence frames bounded by the context's MaxImagePixels
-        /// (aerial_context_video_open).</summary>
+        /// <summary>Image-sequence frames bounded by the context's MaxImagePixels (the limit is
+        /// copied: the context may be disposed first).</summary>
         public Video(string source, Context context)
         {
             if (source == null) throw new ArgumentNullException("source");
             if (context == null) throw new ArgumentNullException("context");
-            Api.Check(Native.aerial_context_video_open(context.Handle, Api.Utf8(source), out handle),
-                      "aerial_context_video_open");
+            Api.Check(Native.aerial_video_open(context.Handle, Api.Utf8(source), out handle), "aerial_video_open");
         }
 
         public VideoHandle Handle
@@ -502,7 +562,13 @@ namespace Aerial
             }
         }
 
-        public void Dispose() { if (handle != null) handle.Dispose(); }
+        public void Dispose()
+        {
+            lock (gate)
+            {
+                if (handle != null) handle.Dispose();
+            }
+        }
 
         /// <summary>Frames per second of a video file, 0 when unknown (image sequences).</summary>
         public double Fps
@@ -510,7 +576,8 @@ namespace Aerial
             get
             {
                 double fps;
-                Api.Check(Native.aerial_video_fps(Handle, out fps), "aerial_video_fps");
+                lock (gate)
+                    Api.Check(Native.aerial_video_fps(Handle, out fps), "aerial_video_fps");
                 return fps;
             }
         }
@@ -519,12 +586,14 @@ namespace Aerial
         public bool Read(out VideoFrame frame)
         {
             frame = null;
-            var v = new ImageView();
+            ImageHandle image;
             int has;
-            Api.Check(Native.aerial_video_read(Handle, ref v, out has), "aerial_video_read");
-            if (has == 0) return false;
-            try
+            lock (gate)
+                Api.Check(Native.aerial_video_read(Handle, out image, out has), "aerial_video_read");
+            using (image)
             {
+                if (has == 0) return false;
+                var v = image.Borrow();
                 int row = v.Width * Native.aerial_pixel_format_bytes(v.Format);
                 var pixels = new byte[(long)row * v.Height];
                 for (int y = 0; y < v.Height; ++y)
@@ -535,7 +604,6 @@ namespace Aerial
                     Transfer = (TransferFunction)v.Transfer, Pixels = pixels,
                 };
             }
-            finally { Native.aerial_image_free(ref v); }
             return true;
         }
     }
@@ -711,26 +779,24 @@ namespace Aerial
         {
             if (path == null) throw new ArgumentNullException("path");
             Loader.EnsureLoaded();
-            var v = new ImageView();
-            Api.Check(Native.aerial_image_load(Api.Utf8(path), out v), "aerial_image_load");
-            try { return FromNative(v); }
-            finally { Native.aerial_image_free(ref v); }
+            ImageHandle image;
+            Api.Check(Native.aerial_image_load_default(IntPtr.Zero, Api.Utf8(path), out image), "aerial_image_load");
+            using (image) return FromNative(image.Borrow());
         }
 
-        /// <summary>Load with the context's pixel limit (aerial_context_image_load) instead of the
-        /// process-wide one.</summary>
+        /// <summary>Load with the context's pixel limit (aerial_context_options.max_image_pixels)
+        /// instead of the default one.</summary>
         public static Image Load(string path, Context context)
         {
             if (path == null) throw new ArgumentNullException("path");
             if (context == null) throw new ArgumentNullException("context");
-            var v = new ImageView();
-            Api.Check(Native.aerial_context_image_load(context.Handle, Api.Utf8(path), out v),
-                      "aerial_context_image_load");
-            try { return FromNative(v); }
-            finally { Native.aerial_image_free(ref v); }
+            ImageHandle image;
+            Api.Check(Native.aerial_image_load(context.Handle, Api.Utf8(path), out image), "aerial_image_load");
+            using (image) return FromNative(image.Borrow());
         }
 
-        /// <summary>A managed copy of a library-allocated view (the view is not freed here).</summary>
+        /// <summary>A managed copy of a view (an ImageHandle's Borrow(); the image is not
+        /// released here).</summary>
         public static Image FromNative(ImageView v)
         {
             var img = new Image(v.Width, v.Height, (PixelFormat)v.Format, (TransferFunction)v.Transfer);
@@ -746,14 +812,18 @@ namespace Aerial
 
         /// <summary>Save as PNG/JPEG (8-bit, or float encoded to sRGB) or EXR (float, or 8-bit decoded
         /// to linear) by extension (aerial_image_save).</summary>
-        public void Save(string path)
+        public void Save(string path) { Save(path, ImageSaveOptions.Defaults()); }
+
+        /// <summary>Save with the encoders' settings (EXR compression, PNG level, JPEG quality,
+        /// threads; ImageSaveOptions.Defaults() then change fields).</summary>
+        public void Save(string path, ImageSaveOptions options)
         {
             if (path == null) throw new ArgumentNullException("path");
             Loader.EnsureLoaded();
             using (var pin = Pin())
             {
                 var v = pin.View;
-                Api.Check(Native.aerial_image_save(Api.Utf8(path), ref v), "aerial_image_save");
+                Api.Check(Native.aerial_image_save(Api.Utf8(path), ref v, ref options), "aerial_image_save");
             }
         }
 
@@ -1155,11 +1225,11 @@ namespace Aerial
         public static string[] CameraIds()
         {
             Loader.EnsureLoaded();
-            int n;
+            long n;
             Api.Check(Native.aerial_capture_camera_count(out n), "aerial_capture_camera_count");
             var ids = new string[n];
             var buf = new byte[512];
-            for (int i = 0; i < n; ++i)
+            for (long i = 0; i < n; ++i)
             {
                 Api.Check(Native.aerial_capture_camera_id(i, buf, buf.Length), "aerial_capture_camera_id");
                 int z = Array.IndexOf(buf, (byte)0);
@@ -1171,10 +1241,9 @@ namespace Aerial
         public static Image Frame(int index, int timeoutMs = 5000)
         {
             Loader.EnsureLoaded();
-            var v = new ImageView();
-            Api.Check(Native.aerial_capture_frame(index, timeoutMs, out v), "aerial_capture_frame");
-            try { return Image.FromNative(v); }
-            finally { Native.aerial_image_free(ref v); }
+            ImageHandle image;
+            Api.Check(Native.aerial_capture_frame(index, timeoutMs, out image), "aerial_capture_frame");
+            using (image) return Image.FromNative(image.Borrow());
         }
     }
 }

@@ -30,12 +30,16 @@ namespace Aerial
         Unsupported = 9,
         OutOfMemory = 10,
         Internal = 11,
+        Busy = 12,        // a tracker or video used by a second thread at once, or a context changed while in use
     }
 
     public enum ScatteringModel { Morales2014 = 0, Zhao = 1, Preetham1999 = 2 }
     public enum WeatherClass { ExceptionallyClear = 0, VeryClear = 1, Clear = 2, LightHaze = 3, Haze = 4, Fog = 5 }
     public enum LutLayout { Distance = 0, DistanceTurbidity = 1, DistanceElevation = 2 }
     public enum TexelFormat { Rgba32F = 0, Rgba16F = 1 }
+    public enum LutRowOrder { TopDown = 0, BottomUp = 1 }
+    /// <summary>aerial_exr_compression (ImageSaveOptions.ExrCompression): all lossless.</summary>
+    public enum ExrCompression { None = 0, Rle = 1, Zips = 2, Zip = 3, Piz = 4 }
     public enum PixelFormat { Rgb8 = 0, Rgba8 = 1, Bgr8 = 2, Rgb32F = 3, Rgba32F = 4, R32F = 5, R8 = 6 }
     public enum TransferFunction { Linear = 0, Srgb = 1 }
     public enum ProjectionKind { FisheyeEquidistant = 0, FisheyeEquisolid = 1, Equirectangular = 2, KannalaBrandt = 3 }
@@ -67,7 +71,7 @@ namespace Aerial
         public uint StructSize;
         public double Turbidity;          // T >= 1
         public double ObserverHeightM;    // h0, [-500, 20000] m
-        public int Model;                 // ScatteringModel
+        public int ScatteringModel;       // ScatteringModel
 
         public static Atmosphere Defaults()
         {
@@ -78,12 +82,12 @@ namespace Aerial
         }
 
         public static Atmosphere Create(double turbidity, double observerHeightM = 0.0,
-                                        ScatteringModel model = ScatteringModel.Morales2014)
+                                        Aerial.ScatteringModel model = Aerial.ScatteringModel.Morales2014)
         {
             var a = Defaults();
             a.Turbidity = turbidity;
             a.ObserverHeightM = observerHeightM;
-            a.Model = (int)model;
+            a.ScatteringModel = (int)model;
             return a;
         }
     }
@@ -102,8 +106,9 @@ namespace Aerial
         public uint StructSize;
         public double WavelengthStepNm;
         public int ThreadCount;
-        /// <summary>Pixel limit of images loaded through this context (Image.Load(path, context),
-        /// new Video(source, context)); 0 = the default 2^27; at most 2^32.</summary>
+        /// <summary>Pixel limit of the image decoders for loads through this context
+        /// (Image.Load(path, context), new Video(source, context)); 0 = the default 2^27
+        /// (AERIAL_DEFAULT_MAX_IMAGE_PIXELS, also the limit without a context); at most 2^32.</summary>
         public long MaxImagePixels;
 
         public static ContextOptions Defaults()
@@ -138,7 +143,7 @@ namespace Aerial
         public double TurbidityMax;
         public double ElevationMinRad;
         public double ElevationMaxRad;
-        public int RowOrder;             // 0 top-down (default), 1 bottom-up (aerial_lut_row_order)
+        public int RowOrder;             // LutRowOrder: 0 top-down (default), 1 bottom-up
 
         public static LutDesc Defaults()
         {
@@ -236,10 +241,10 @@ namespace Aerial
     public unsafe struct EstimateOptions
     {
         public uint StructSize;
-        public int SampleCount;
+        public long SampleCount;
         public ulong Seed;
         public int RobustMode;           // RobustMode
-        public int RansacIterations;
+        public long RansacIterations;
         public double RansacThreshold;
         public int RefineSun;            // RefineSunMode (set it through RefineSunMode): 0 off, 1 full, 2 azimuth only
         public double MinElevationRad;
@@ -309,18 +314,18 @@ namespace Aerial
         public double Turbidity;
         public double TurbiditySigma;
         public int Termination;          // Termination
-        public int Iterations;
+        public long Iterations;
         public double InitialCost;
         public double FinalCost;
-        public int SamplesUsed;
-        public int Inliers;
+        public long SamplesUsed;
+        public long Inliers;
         public int RobustUsed;           // bool
         public uint Flags;               // EstimateFlags
         public Direction Sun;
         public fixed double AirlightRgb[3];
         // appended in 0.2.0
         public int SkyModel;             // SkyModel fitted
-        public int CircumsolarExcluded;  // samples left out within CircumsolarRad of the sun
+        public long CircumsolarExcluded; // samples left out within CircumsolarRad of the sun
         public double GroundAlbedo;      // the albedo assumed (Hosek–Wilkie)
         public double AttenuationTurbidity;      // the T that drives Γ, LUTs and apply (= Turbidity for Preetham)
         public double AttenuationTurbiditySigma; // its 1σ
@@ -346,7 +351,7 @@ namespace Aerial
                                     ResidualRms, options.PoorFitResidualRms));
             if ((Flags & (uint)EstimateFlags.FewInliers) != 0)
             {
-                int fitted = SamplesUsed - CircumsolarExcluded;
+                long fitted = SamplesUsed - CircumsolarExcluded;
                 w.Add(string.Format(inv, "few inliers: {0} of {1} fitted samples ({2:F0} %) < PoorFitInlierFraction {3:F0} %",
                                     Inliers, fitted, fitted > 0 ? 100.0 * Inliers / fitted : 0.0,
                                     100.0 * options.PoorFitInlierFraction));
@@ -393,13 +398,13 @@ namespace Aerial
         public double ProcessNoisePerSqrtS;  // σ of T's drift after 1 s
         public double MeasurementSigmaMin;   // floor on a frame's σ_T
         public double SkyChangeThreshold;    // mean relative |ΔY| of the probes that counts as a change
-        public int ProbeCount;
+        public long ProbeCount;
         public double SunChangeRad;          // re-estimate when the sun moved more
         public double MaxSkipS;              // re-estimate at least this often
         public double LutTolerance;
         public double LutMaxDistanceM;
         public double ObserverHeightM;       // atmosphere of the LUT test
-        public int Model;                    // ScatteringModel
+        public int ScatteringModel;          // ScatteringModel
         public double ResetSigma;            // a measurement this many σ away restarts the filter
         // appended for the frame flow (issue 9)
         public double AirlightTimeConstantS; // τ (s) of the airlight filter; 0 = no smoothing
@@ -424,12 +429,8 @@ namespace Aerial
         public int SkyChanged;               // bool: the probes changed (always 1 on the first frame)
         public int LutRebuilt;               // bool: LutTurbidity changed: refill the texture with it
         public double LutTurbidity;          // the T the LUT should hold
-        public EstimateResult Estimate;      // this frame's estimate when Estimated (else termination Failure)
-        // appended in 0.2.0
         public double AttenuationTurbidity;      // filtered attenuation T (the filter runs on it)
         public double AttenuationTurbiditySigma; // its filtered 1σ
-        // appended for the frame flow (issue 9)
-        public Atmosphere Atmosphere;        // pass as is to LUT fill (when LutRebuilt) and apply
         public int SkyModel;                 // SkyModel of the estimate the filter last took
         public int AirlightValid;            // bool: AirlightRgb holds a filtered airlight
         public fixed double AirlightRgb[3];  // filtered I∞: linear RGB, the frame's scale (0–1 for 8-bit)
@@ -491,7 +492,7 @@ namespace Aerial
         public int ThreadCount;
         public fixed double AirlightRgb[3];
         public IntPtr AirlightRingRgb;   // const float* ring_count×3
-        public int AirlightRingCount;
+        public long AirlightRingCount;
         public IntPtr ViewAzimuth;       // const aerial_image_view*
         public IntPtr Mask;              // const aerial_image_view*
         public double RemoveGammaFloor;
@@ -527,7 +528,7 @@ namespace Aerial
         public long PixelsProcessed;
         public long PixelsSkipped;
         public double SkipDistanceM;
-        public int PixelsBelowFloor;
+        public long PixelsBelowFloor;
 
         public static RenderReport Defaults()
         {
@@ -535,6 +536,24 @@ namespace Aerial
             var r = new RenderReport { StructSize = (uint)Marshal.SizeOf(typeof(RenderReport)) };
             Api.Check(Native.aerial_render_report_defaults(ref r), "aerial_render_report_defaults");
             return r;
+        }
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct ImageSaveOptions
+    {
+        public uint StructSize;
+        public int ExrCompression;       // ExrCompression. Default Zip
+        public int PngLevel;             // zlib level [0, 9]. Default 1 (fast)
+        public int JpegQuality;          // [1, 100]. Default 95
+        public int ThreadCount;          // EXR threads; 0 = all cores. Default 0
+
+        public static ImageSaveOptions Defaults()
+        {
+            Loader.EnsureLoaded();
+            var o = new ImageSaveOptions { StructSize = (uint)Marshal.SizeOf(typeof(ImageSaveOptions)) };
+            Api.Check(Native.aerial_image_save_options_defaults(ref o), "aerial_image_save_options_defaults");
+            return o;
         }
     }
 
@@ -565,6 +584,7 @@ namespace Aerial
                 case Status.BufferTooSmall: return new AerialBufferTooSmallException(function, message);
                 case Status.Io: return new AerialIOException(function, message);
                 case Status.NotFound: return new AerialNotFoundException(function, message);
+                case Status.Busy: return new AerialBusyException(function, message);
                 default: return new AerialException(status, function, message);
             }
         }
@@ -593,6 +613,14 @@ namespace Aerial
     public class AerialNotFoundException : AerialException
     {
         public AerialNotFoundException(string f, string m) : base(Status.NotFound, f, m) { }
+    }
+
+    /// <summary>AERIAL_ERROR_BUSY: a tracker or video was in use by another thread (or a context
+    /// was being changed); nothing was done. The safe layer's Tracker and Video serialise their
+    /// calls, so this comes from sharing a raw handle.</summary>
+    public class AerialBusyException : AerialException
+    {
+        public AerialBusyException(string f, string m) : base(Status.Busy, f, m) { }
     }
 
     /// <summary>libaerial could not be loaded (or lacks a function, or is of another ABI): the
@@ -645,6 +673,27 @@ namespace Aerial
         }
     }
 
+    /// <summary>Owns an aerial_image* (pixels the library allocated); released with
+    /// aerial_image_destroy.</summary>
+    public sealed class ImageHandle : SafeHandle
+    {
+        public ImageHandle() : base(IntPtr.Zero, true) { }
+        public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+        protected override bool ReleaseHandle()
+        {
+            return Native.aerial_image_destroy(handle) == Status.Ok;
+        }
+
+        /// <summary>A view of the image's pixels (aerial_image_borrow), valid while this handle
+        /// is open.</summary>
+        public ImageView Borrow()
+        {
+            ImageView v;
+            Api.Check(Native.aerial_image_borrow(this, out v), "aerial_image_borrow");
+            return v;
+        }
+    }
+
     // ------------------------------------------------------------------------------------------
     // P/Invoke declarations: every function of aerial.h
     // ------------------------------------------------------------------------------------------
@@ -669,10 +718,12 @@ namespace Aerial
         const CallingConvention CC = CallingConvention.Cdecl;
 
         // status, errors, version
-        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_status_name(Status status);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_status_name(int status);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_status_from_name(byte[] name, out int status);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_last_error();
         [DllImport(Library, CallingConvention = CC)] public static extern uint aerial_abi_version();
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_version_string();
+        [DllImport(Library, CallingConvention = CC)] public static extern uint aerial_version_number();
 
         // atmosphere
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_scattering_model_from_name(byte[] name, out int model);
@@ -683,12 +734,14 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_from_visibility(ref Atmosphere atmosphere, double visibilityM, out double turbidity);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_atmosphere_weather_class(ref Atmosphere atmosphere, out int weatherClass);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_weather_class_name(int weatherClass);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_weather_class_from_name(byte[] name, out int weatherClass);
 
         // sky model
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_luminance_ratio(double turbidity, Direction sun, Direction view, Direction reference, out double ratio);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_xyY(double turbidity, Direction sun, Direction view, [Out] double[] xyY);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_zenith_xyY(double turbidity, double sunZenithRad, [Out] double[] xyY);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_sky_model_name(int skyModel);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_model_from_name(byte[] name, out int skyModel);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_hosek_wilkie_xyz(double turbidity, double groundAlbedo, double sunElevationRad, double viewZenithRad, double gammaRad, [Out] double[] xyz);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_turbidity_from_hosek_wilkie(double turbidity, double groundAlbedo, double sunZenithRad, out double attenuationTurbidity);
 
@@ -698,18 +751,22 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_context_create")] public static extern Status aerial_context_create_default(IntPtr nullOptions, out ContextHandle context);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_destroy(IntPtr context);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_set_camera(ContextHandle context, byte[] name);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_set_camera_sensitivity(ContextHandle context, double[] wavelengthNm, double[] rgb, int count, byte[] label);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_set_camera_sensitivity(ContextHandle context, double[] wavelengthNm, double[] rgb, long count, byte[] label);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_load_camera_csv(ContextHandle context, byte[] path);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_camera_name(ContextHandle context, [Out] byte[] buffer, int capacity);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_count(out int count);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_describe(int index, ref CameraInfoNative info);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_count(out long count);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_describe(long index, ref CameraInfoNative info);
 
         // attenuation and LUTs
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_compute(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, int count, [Out] double[] gammaRgb);
-        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_attenuation_compute")] public static extern Status aerial_attenuation_ptr(IntPtr context, IntPtr atmosphere, double elevationRad, IntPtr distanceM, int count, IntPtr gammaRgb);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_compute_reference(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, int count, [Out] double[] gammaRgb);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_compute(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, long count, [Out] double[] gammaRgb);
+        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_attenuation_compute")] public static extern Status aerial_attenuation_ptr(IntPtr context, IntPtr atmosphere, double elevationRad, IntPtr distanceM, long count, IntPtr gammaRgb);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_attenuation_compute_reference(ContextHandle context, ref Atmosphere atmosphere, double elevationRad, double[] distanceM, long count, [Out] double[] gammaRgb);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_lut_layout_from_name(byte[] name, out int layout);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_lut_layout_name(int layout);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_texel_format_name(int texelFormat);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_texel_format_from_name(byte[] name, out int texelFormat);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_lut_row_order_name(int rowOrder);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_lut_row_order_from_name(byte[] name, out int rowOrder);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_lut_desc_defaults(ref LutDesc desc);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_lut_size_bytes(ref LutDesc desc, out ulong sizeBytes);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_lut_fill(ContextHandle context, ref Atmosphere atmosphere, ref LutDesc desc, IntPtr texels, ulong capacityBytes);
@@ -718,22 +775,27 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_lut_write_exr(ref LutDesc desc, IntPtr texels, byte[] path);
 
         // images
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_pixel_format_name(int format);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_pixel_format_from_name(byte[] name, out int format);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_transfer_function_name(int transfer);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_transfer_function_from_name(byte[] name, out int transfer);
         [DllImport(Library, CallingConvention = CC)] public static extern int aerial_pixel_format_bytes(int format);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_load(byte[] path, out ImageView image);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_save(byte[] path, ref ImageView image);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_allocate(int width, int height, int format, int transfer, out ImageView image);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_free(ref ImageView image);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_set_max_image_pixels(long maxPixels);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_image_load(ContextHandle context, byte[] path, out ImageView image);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_create(int width, int height, int format, int transfer, out ImageHandle image);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_load(ContextHandle context, byte[] path, out ImageHandle image);
+        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_image_load")] public static extern Status aerial_image_load_default(IntPtr nullContext, byte[] path, out ImageHandle image);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_borrow(ImageHandle image, out ImageView view);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_destroy(IntPtr image);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_exr_compression_name(int compression);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_exr_compression_from_name(byte[] name, out int compression);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_save_options_defaults(ref ImageSaveOptions options);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_save(byte[] path, ref ImageView image, ref ImageSaveOptions options);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_max_image_pixels(ContextHandle context, out long maxImagePixels);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_context_video_open(ContextHandle context, byte[] source, out VideoHandle video);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_get_max_image_pixels(out long maxPixels);
 
         // camera capture (libcamera)
         [DllImport(Library, CallingConvention = CC)] public static extern int aerial_capture_available();
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_camera_count(out int count);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_camera_id(int index, [Out] byte[] buffer, int capacity);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_frame(int index, int timeoutMs, out ImageView image);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_camera_count(out long count);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_camera_id(long index, [Out] byte[] buffer, int capacity);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_capture_frame(long index, int timeoutMs, out ImageHandle image);
 
         // projections
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_kind_from_name(byte[] name, out int kind);
@@ -747,15 +809,19 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_query_defaults(ref SunQuery query);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_position_compute(ref SunQuery query, ref SunPosition position);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_position_defaults(ref SunPosition position);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_ring_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, int ringCount, [Out] float[] ringRgb);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_ring_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, long ringCount, [Out] float[] ringRgb);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_utc_parse(byte[] text, out double unixTimeS);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_detect(ref ImageView sky, ref Projection projection, out Direction sun, out double confidence);
 
         // estimation
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_robust_mode_name(int robustMode);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_robust_mode_from_name(byte[] name, out int robustMode);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_termination_name(int termination);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_termination_from_name(byte[] name, out int termination);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_options_defaults(ref EstimateOptions options);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_result_defaults(ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate(ref ImageView sky, ref Projection projection, Direction sun, ref EstimateOptions options, ref EstimateResult result);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate_samples(Direction[] directions, double[] luminance, int count, Direction sun, ref EstimateOptions options, ref EstimateResult result);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate_samples(Direction[] directions, double[] luminance, long count, Direction sun, ref EstimateOptions options, ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, [Out] double[] airlightRgb);
 
         // video: the turbidity tracker and frame sources
@@ -764,11 +830,13 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_tracker_create")] public static extern Status aerial_tracker_create_default(ContextHandle context, IntPtr nullOptions, out TrackerHandle tracker);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_destroy(IntPtr tracker);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_result_defaults(ref TrackerResult result);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_update(TrackerHandle tracker, ref ImageView frame, ref Projection projection, Direction sun, double timeS, ref EstimateOptions options, ref TrackerResult result);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_open(byte[] source, out VideoHandle video);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_update(TrackerHandle tracker, ref ImageView frame, ref Projection projection, Direction sun, double timeS, ref EstimateOptions options, ref TrackerResult result, ref EstimateResult estimate);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_atmosphere(TrackerHandle tracker, ref Atmosphere atmosphere);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_open(ContextHandle context, byte[] source, out VideoHandle video);
+        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_video_open")] public static extern Status aerial_video_open_default(IntPtr nullContext, byte[] source, out VideoHandle video);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_destroy(IntPtr video);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_fps(VideoHandle video, out double fps);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_read(VideoHandle video, ref ImageView image, out int hasFrame);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_read(VideoHandle video, out ImageHandle image, out int hasFrame);
 
         // sky synthesis
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_render_desc_defaults(ref SkyRenderDesc desc);

@@ -20,7 +20,9 @@ namespace Aerial.Tests
             Assert.AreEqual(Native.ExpectedAbiVersion, Api.AbiVersion);
             StringAssert.IsMatch(@"^\d+\.\d+\.\d+$", Api.VersionString);
             Assert.AreEqual("AERIAL_ERROR_NOT_FOUND", Api.StatusName(Status.NotFound));
-            Assert.AreEqual("AERIAL_STATUS_UNKNOWN", Api.StatusName((Status)999));
+            Assert.AreEqual("AERIAL_ERROR_BUSY", Api.StatusName(Status.Busy));
+            Assert.IsNull(Api.StatusName((Status)999));
+            Assert.AreEqual(10000u, Api.VersionNumber - Api.VersionNumber % 10000u);  // 1.x.y
         }
 
         // Each *_defaults() writes struct_size = sizeof(the C struct) (checked by the library:
@@ -40,6 +42,7 @@ namespace Aerial.Tests
             Assert.AreEqual(Marshal.SizeOf(typeof(RenderReport)), (int)RenderReport.Defaults().StructSize);
             Assert.AreEqual(Marshal.SizeOf(typeof(TrackerOptions)), (int)TrackerOptions.Defaults().StructSize);
             Assert.AreEqual(Marshal.SizeOf(typeof(TrackerResult)), (int)TrackerResult.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(ImageSaveOptions)), (int)ImageSaveOptions.Defaults().StructSize);
             Assert.AreEqual(32, Marshal.SizeOf(typeof(Atmosphere)));
             Assert.AreEqual(32, Marshal.SizeOf(typeof(ImageView)));
             // struct_size (4) + name[64] + source[192] = 260, padded to 264 for the doubles, + 16
@@ -61,6 +64,7 @@ namespace Aerial.Tests
             { "aerial_estimate_result", typeof(EstimateResult) }, { "aerial_tracker_options", typeof(TrackerOptions) },
             { "aerial_tracker_result", typeof(TrackerResult) }, { "aerial_sky_render_desc", typeof(SkyRenderDesc) },
             { "aerial_render_options", typeof(RenderOptions) }, { "aerial_render_report", typeof(RenderReport) },
+            { "aerial_image_save_options", typeof(ImageSaveOptions) },
         };
 
         static string Pascal(string snake)
@@ -115,7 +119,7 @@ namespace Aerial.Tests
             var a = Atmosphere.Defaults();
             Assert.AreEqual(2.0, a.Turbidity);
             Assert.AreEqual(0.0, a.ObserverHeightM);
-            Assert.AreEqual((int)ScatteringModel.Morales2014, a.Model);
+            Assert.AreEqual((int)ScatteringModel.Morales2014, a.ScatteringModel);
             var d = LutDesc.Defaults();
             Assert.AreEqual(256, d.Width);
             Assert.AreEqual(64, d.Height);
@@ -401,7 +405,7 @@ namespace Aerial.Tests
             using (var ctx = new Context()) tracker = new Tracker(ctx);  // keeps its own camera response
             using (tracker)
             {
-                var results = new TrackerResult[frames.Length];
+                var results = new TrackerUpdate[frames.Length];
                 for (int k = 0; k < frames.Length; ++k)
                 {
                     results[k] = tracker.Update(frames[k], Size, Size, Sun, 0.1 * k);
@@ -507,7 +511,7 @@ namespace Aerial.Tests
                     var loaded = Image.Load(path, roomy);
                     Assert.AreEqual(30, loaded.Width);
                     Assert.AreEqual(0.25f, loaded.Floats[0]);
-                    Assert.AreEqual(30, Image.Load(path).Width);  // the process-wide limit is untouched
+                    Assert.AreEqual(30, Image.Load(path).Width);  // no context: the default limit
                     using (var video = new Video(Path.Combine(dir, "f_*.exr"), tight))
                     {
                         VideoFrame f;
@@ -540,7 +544,8 @@ namespace Aerial.Tests
                     {
                         var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = w, Height = h, StrideBytes = w * 3,
                                                 Format = (int)PixelFormat.Rgb8, Transfer = (int)TransferFunction.Srgb };
-                        Api.Check(Native.aerial_image_save(Api.Utf8(Path.Combine(dir, name)), ref v), "aerial_image_save");
+                        var so = ImageSaveOptions.Defaults();
+                        Api.Check(Native.aerial_image_save(Api.Utf8(Path.Combine(dir, name)), ref v, ref so), "aerial_image_save");
                     }
                     finally { pin.Free(); }
                 }

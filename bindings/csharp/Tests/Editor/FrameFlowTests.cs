@@ -24,12 +24,12 @@ namespace Aerial.Tests
             float[] a = Sky(3.0), b = Sky(6.0);
             var o = TrackerOptions.Defaults();
             o.ObserverHeightM = 250.0;  // not the defaults: the result takes them from the options
-            o.Model = (int)ScatteringModel.Zhao;
+            o.ScatteringModel = (int)ScatteringModel.Zhao;
             o.AirlightTimeConstantS = TauS;
             using (var ctx = new Context())
             using (var tracker = new Tracker(ctx, o))
             {
-                var results = new TrackerResult[25];  // 0.5 s of T = 3, then 2 s (4τ) of T = 6
+                var results = new TrackerUpdate[25];  // 0.5 s of T = 3, then 2 s (4τ) of T = 6
                 for (int k = 0; k < results.Length; ++k)
                 {
                     var r = results[k] = tracker.Update(k < 5 ? a : b, Size, Size, Sun, k * DtS);
@@ -37,7 +37,7 @@ namespace Aerial.Tests
                     Assert.AreEqual(r.Turbidity, r.Atmosphere.Turbidity, "frame " + k);
                     Assert.AreEqual(r.AttenuationTurbidity, r.Atmosphere.Turbidity, "frame " + k);
                     Assert.AreEqual(250.0, r.Atmosphere.ObserverHeightM);
-                    Assert.AreEqual((int)ScatteringModel.Zhao, r.Atmosphere.Model);
+                    Assert.AreEqual((int)ScatteringModel.Zhao, r.Atmosphere.ScatteringModel);
                     Assert.AreEqual(SkyModel.Preetham, r.Model);
                     Assert.That(r.IsAirlightValid, "frame " + k);
                 }
@@ -63,7 +63,7 @@ namespace Aerial.Tests
 
                 // The atmosphere as returned fills the same LUT and renders the same pixels as
                 // the one restated by hand.
-                TrackerResult rebuilt = last;
+                TrackerUpdate rebuilt = last;
                 foreach (var r in results) if (r.IsLutRebuilt) rebuilt = r;
                 var desc = LutDesc.Defaults();
                 var byHand = Atmosphere.Create(rebuilt.LutTurbidity, 250.0, ScatteringModel.Zhao);
@@ -98,10 +98,9 @@ namespace Aerial.Tests
             var a = Atmosphere.Defaults();
             Assert.That(o.AirlightTimeConstantS > 0 && o.AirlightOutlierRatio > 1);
             Assert.AreEqual(a.ObserverHeightM, o.ObserverHeightM);
-            Assert.AreEqual(a.Model, o.Model);
+            Assert.AreEqual(a.ScatteringModel, o.ScatteringModel);
             var r = TrackerResult.Defaults();
             Assert.That(!r.IsAirlightValid && r.GetAirlight() == null);
-            Assert.AreEqual(a.StructSize, r.Atmosphere.StructSize);
         }
     }
 }

@@ -2,7 +2,8 @@
 # ThreadSanitizer job: builds ${AERIAL_BUILD_DIR:-build-tsan} with
 # -DAERIAL_SANITIZE=thread and runs the native tests that exercise concurrency — the render tests
 # (concurrent calls on one context, the shared render cache, thread-count independence) and the
-# estimate and tracker C ABI tests — with TSAN_OPTIONS=halt_on_error=1. Exits non-zero on any report.
+# estimate and tracker C ABI tests, and the thread-safety test of every thread-safe C function and of
+# AERIAL_ERROR_BUSY — with TSAN_OPTIONS=halt_on_error=1. Exits non-zero on any report.
 # Where this machine's TSan runtime cannot run (some kernels map memory where TSan's shadow must go;
 # `setarch -R` — no address randomisation — often fixes that, and is used when it is needed), the
 # script says why and records the skip (.ci/skips.py record tsan tsan.sh ...): with CI=true it then
@@ -12,7 +13,7 @@ cd "$(dirname "$0")/.."
 BUILD_DIR=${AERIAL_BUILD_DIR:-build-tsan}
 CXX_BIN=${CXX:-c++}
 targets=(render_image_test render_tables_test render_test estimate_capi_test tracker_test
-         tracker_frame_size_test)
+         tracker_frame_size_test thread_safety_test)
 
 # The job cannot run here: say why, and let the allow-list judge (exit 1 in CI when not listed).
 skip_job() {  # skip_job REASON (the details are printed by the caller)

@@ -11,7 +11,7 @@ extern "C" {
 #endif
 
 typedef struct aerial_testing_work_counts {
-  int64_t sky_draws;     /* pixels the sky sampler drew (aerial_estimate_turbidity, trackers) */
+  int64_t sky_draws;     /* pixels the sky sampler drew (aerial_turbidity_estimate, trackers) */
   int64_t image_decodes; /* PNG/JPEG/EXR decodes started (files past the pixel-limit check) */
   int64_t image_bytes;   /* bytes of decoded-image buffers allocated */
 } aerial_testing_work_counts;

@@ -33,8 +33,8 @@ aerial_status estimate(const unsigned char* pixels, int32_t sample_count, int64_
                          kSide,
                          kSide,
                          kSide * 3,
-                         AERIAL_PIXEL_RGB8,
-                         AERIAL_TRANSFER_SRGB};
+                         AERIAL_PIXEL_FORMAT_RGB8,
+                         AERIAL_TRANSFER_FUNCTION_SRGB};
   aerial_projection proj;
   aerial_projection_defaults(&proj);
   proj.width = proj.height = kSide;
@@ -45,7 +45,7 @@ aerial_status estimate(const unsigned char* pixels, int32_t sample_count, int64_
   aerial_estimate_result_defaults(&r);
   const int64_t before = draws_so_far();
   const aerial_status s =
-      aerial_estimate_turbidity(&view, &proj, aerial_direction{0.7, 2.3}, &o, &r);
+      aerial_turbidity_estimate(&view, &proj, aerial_direction{0.7, 2.3}, &o, &r);
   *draws = draws_so_far() - before;
   return s;
 }

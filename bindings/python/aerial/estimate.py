@@ -25,7 +25,7 @@ from .projection import ProjectionLike, as_projection
 from .sky import Direction, DirectionLike, as_direction, sky_model_from, sky_model_name
 
 _REFINE_SUN = {"off": N.REFINE_SUN_OFF, "full": N.REFINE_SUN_FULL, "azimuth": N.REFINE_SUN_AZIMUTH}
-_ROBUST = {"auto": N.ROBUST_AUTO, "off": N.ROBUST_OFF, "ransac": N.ROBUST_RANSAC}
+_ROBUST = {"auto": N.ROBUST_MODE_AUTO, "off": N.ROBUST_MODE_OFF, "ransac": N.ROBUST_MODE_RANSAC}
 _TERMINATION = {N.TERMINATION_CONVERGED: "converged",
                 N.TERMINATION_NO_CONVERGENCE: "no_convergence", N.TERMINATION_FAILURE: "failure"}
 _OPTION_FIELDS = ("sample_count", "seed", "robust_mode", "ransac_iterations", "ransac_threshold",
@@ -262,7 +262,7 @@ def estimate_turbidity(sky: ArrayLike, sun: DirectionLike, projection: Projectio
         o.sky_mask = mask_view.pointer
     r = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
     sun_c = as_direction(sun, "sun")
-    return _run("aerial_estimate_turbidity",
+    return _run("aerial_turbidity_estimate",
                 (v.ref, ctypes.byref(proj), sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 
 
@@ -282,7 +282,7 @@ def estimate_turbidity_samples(directions: ArrayLike, luminance: ArrayLike, sun:
     o = _estimate_options(options)
     r = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
     sun_c = as_direction(sun, "sun")
-    return _run("aerial_estimate_turbidity_samples",
+    return _run("aerial_turbidity_estimate_samples",
                 (dirs, lum.ctypes.data_as(N.c_double_p) if lum.size else None, int(lum.shape[0]),
                  sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 

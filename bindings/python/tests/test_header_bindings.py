@@ -49,14 +49,14 @@ PY_CONSTANTS_NOT_MIRRORED = {
     "AERIAL_VERSION_MAJOR": "run-time version", "AERIAL_VERSION_MINOR": "run-time version",
     "AERIAL_VERSION_PATCH": "run-time version",
     # weather classes are exposed by name (WEATHER_CLASS_NAMES, index = value; checked below)
-    **{"AERIAL_WEATHER_" + n: "WEATHER_CLASS_NAMES" for n in (
+    **{"AERIAL_WEATHER_CLASS_" + n: "WEATHER_CLASS_NAMES" for n in (
         "EXCEPTIONALLY_CLEAR", "VERY_CLEAR", "CLEAR", "LIGHT_HAZE", "HAZE", "FOG")},
     # statuses are errors.STATUS_NAMES (value -> name) and one exception class each (checked below)
     **{"AERIAL_ERROR_" + n: "errors.STATUS_NAMES" for n in (
         "INVALID_ARGUMENT", "OUT_OF_DOMAIN", "BUFFER_TOO_SMALL", "IO", "PARSE", "NOT_FOUND",
-        "NO_DATA", "NOT_CONVERGED", "UNSUPPORTED", "OUT_OF_MEMORY", "INTERNAL")},
+        "NO_DATA", "NOT_CONVERGED", "UNSUPPORTED", "OUT_OF_MEMORY", "INTERNAL", "BUSY")},
     # the row order is taken as the strings 'top-down' / 'bottom-up' (attenuation.LutDesc)
-    "AERIAL_LUT_ROWS_TOP_DOWN": "strings", "AERIAL_LUT_ROWS_BOTTOM_UP": "strings",
+    "AERIAL_LUT_ROW_ORDER_TOP_DOWN": "strings", "AERIAL_LUT_ROW_ORDER_BOTTOM_UP": "strings",
 }
 # Python names that differ from the header's (AERIAL_ prefix dropped is the rule).
 PY_CONSTANT_ALIASES = {"AERIAL_ABI_VERSION": "EXPECTED_ABI_VERSION", "AERIAL_OK": "AERIAL_OK"}
@@ -67,7 +67,7 @@ CS_CONSTANTS_NOT_MIRRORED = {
     "AERIAL_VERSION_MINOR": "run-time version (Api.VersionString)",
     "AERIAL_VERSION_PATCH": "run-time version (Api.VersionString)",
     # the C# binding has no LUT row-order enum: LutDesc.RowOrder is an int (0 top-down, 1 bottom-up)
-    "AERIAL_LUT_ROWS_TOP_DOWN": "int field", "AERIAL_LUT_ROWS_BOTTOM_UP": "int field",
+    "AERIAL_LUT_ROW_ORDER_TOP_DOWN": "int field", "AERIAL_LUT_ROW_ORDER_BOTTOM_UP": "int field",
     # the default pixel limit is documented on ContextOptions.MaxImagePixels, not a constant
     "AERIAL_DEFAULT_MAX_IMAGE_PIXELS": "doc comment only",
 }

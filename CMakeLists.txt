@@ -152,11 +152,14 @@ target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall 
 # aerial_media_module (core/media/media_api.h: a versioned table of C functions). It sits next to
 # libaerial in the build tree, the install (lib/) and the Python wheel (aerial/_lib).
 if(AERIAL_WITH_MEDIA)
-  add_library(aerial_media MODULE core/media/media_module.cpp core/media/capture_libcamera.cpp)
+  find_package(ZLIB REQUIRED)  # PNG encoding (core/media/png_encode.cpp)
+  add_library(aerial_media MODULE core/media/media_module.cpp core/media/png_encode.cpp
+                                  core/media/capture_libcamera.cpp)
   set_target_properties(aerial_media PROPERTIES PREFIX "lib" OUTPUT_NAME aerial_media
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} INSTALL_RPATH "")
   target_include_directories(aerial_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(aerial_media PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+  target_link_libraries(aerial_media PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
+                                             ZLIB::ZLIB Threads::Threads)
   target_compile_options(aerial_media PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>)
   if(AERIAL_HAVE_LIBCAMERA)
     target_link_libraries(aerial_media PRIVATE PkgConfig::LIBCAMERA)

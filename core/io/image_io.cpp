@@ -4,7 +4,7 @@
 #include <cctype>
 #include <cstring>
 #include <fstream>
-#include <iterator>
+#include <thread>
 #include <vector>
 
 #include "core/common/error.hpp"
@@ -29,11 +29,16 @@ bool is_8bit_ext(const std::string& e) { return e == "png" || e == "jpg" || e ==
 
 constexpr const char* kNeedsMedia = "PNG/JPEG images need";
 
+// The whole file, read in one call of its size.
 std::vector<unsigned char> file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)),
-                               std::istreambuf_iterator<char>());
-  if (in.bad()) fail(ErrorKind::Io, "path '", path, "': read error");
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
+  const std::streamoff size = in.tellg();
+  if (size < 0) fail(ErrorKind::Io, "path '", path, "': read error");
+  std::vector<unsigned char> b(static_cast<std::size_t>(size));
+  in.seekg(0);
+  if (size > 0 && !in.read(reinterpret_cast<char*>(b.data()), size))
+    fail(ErrorKind::Io, "path '", path, "': read error");
   return b;
 }
 
@@ -74,9 +79,7 @@ namespace {
 // between the CLI's own lines (issue 10 row 11). A file that is not a well-formed chunk sequence is
 // refused (ErrorKind::Parse) when it ends inside a chunk; a bad signature is left to the decoder.
 std::vector<unsigned char> png_pixel_chunks(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)),
-                               std::istreambuf_iterator<char>());
+  std::vector<unsigned char> b = file_bytes(path);
   static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (b.size() < 8 || std::memcmp(b.data(), sig, 8) != 0) return b;
   std::vector<unsigned char> out(b.begin(), b.begin() + 8);
@@ -101,9 +104,9 @@ std::vector<unsigned char> png_pixel_chunks(const std::string& path) {
 
 }  // namespace
 
-OwnedImage load_image(const std::string& path, std::int64_t max_pixels) {
+OwnedImage load_image(const std::string& path, std::int64_t max_pixels, int thread_count) {
   const std::string e = extension(path);
-  if (e == "exr") return read_exr(path, max_pixels);  // decoded into the returned buffer
+  if (e == "exr") return read_exr(path, max_pixels, thread_count);  // into the returned buffer
   if (!is_8bit_ext(e))
     fail(ErrorKind::Unsupported, "path '", path, "': unknown image extension '.", e,
          "' (expected .png, .jpg, .jpeg or .exr)");
@@ -126,61 +129,88 @@ OwnedImage load_image(const std::string& path, std::int64_t max_pixels) {
   return make_view(MallocBytes::adopt(px.data, n), px.width, px.height, pf, Transfer::Srgb);
 }
 
-void save_image(const std::string& path, const ImageView& img) {
+void check_image_save_options(const ImageSaveOptions& o) {
+  const int c = static_cast<int>(o.exr_compression);
+  if (c < static_cast<int>(ExrCompression::None) || c > static_cast<int>(ExrCompression::Piz))
+    fail(ErrorKind::InvalidArgument, "exr_compression = ", c,
+         ": expected 0 (none), 1 (rle), 2 (zips), 3 (zip) or 4 (piz)");
+  if (o.png_level < 0 || o.png_level > 9)
+    fail(ErrorKind::InvalidArgument, "png_level = ", o.png_level, ": expected a zlib level 0 to 9");
+  if (o.jpeg_quality < 1 || o.jpeg_quality > 100)
+    fail(ErrorKind::InvalidArgument, "jpeg_quality = ", o.jpeg_quality, ": expected 1 to 100");
+  if (o.thread_count < 0)
+    fail(ErrorKind::InvalidArgument, "thread_count = ", o.thread_count,
+         ": expected 0 (all cores) or more");
+}
+
+void save_image(const std::string& path, const ImageView& img, const ImageSaveOptions& options) {
+  check_image_save_options(options);
   const std::string e = extension(path);
   const int ch = channel_count(img.format);
+  const std::size_t row_values = static_cast<std::size_t>(img.width) * ch;
   if (e == "exr") {
-    std::vector<float> px(static_cast<std::size_t>(img.width) * img.height * ch);
+    if (is_float(img.format)) {  // written from the caller's rows, no copy
+      write_exr_float(path, img.width, img.height, ch, &img.row<const float>(0)[0],
+                      static_cast<std::size_t>(img.stride_bytes) / sizeof(float),
+                      options.exr_compression, options.thread_count);
+      return;
+    }
+    std::vector<float> px(row_values * img.height);
     const auto& dec = srgb_decode_table();
-    for (int y = 0; y < img.height; ++y)
+    const bool srgb = img.transfer == Transfer::Srgb && img.format != PixelFormat::R8;
+    for (int y = 0; y < img.height; ++y) {
+      const unsigned char* src = img.row<const unsigned char>(y);
+      float* dst = px.data() + static_cast<std::size_t>(y) * row_values;
       for (int x = 0; x < img.width; ++x)
         for (int c = 0; c < ch; ++c) {
-          float v;
-          if (is_float(img.format)) {
-            v = img.row<const float>(y)[x * ch + c];
-          } else {
-            const int src_c = img.format == PixelFormat::BGR8 ? 2 - c : c;
-            const unsigned char b = img.row<const unsigned char>(y)[x * ch + src_c];
-            const bool alpha = c == 3;
-            v = (img.transfer == Transfer::Srgb && !alpha && img.format != PixelFormat::R8)
-                    ? dec[b]
-                    : b / 255.0f;
-          }
-          px[(static_cast<std::size_t>(y) * img.width + x) * ch + c] = v;
+          const int src_c = img.format == PixelFormat::BGR8 ? 2 - c : c;
+          const unsigned char b = src[x * ch + src_c];
+          dst[x * ch + c] = srgb && c != 3 ? dec[b] : b / 255.0f;
         }
-    write_exr_float(path, img.width, img.height, ch, px.data(),
-                    static_cast<std::size_t>(img.width) * ch);
+    }
+    write_exr_float(path, img.width, img.height, ch, px.data(), row_values, options.exr_compression,
+                    options.thread_count);
     return;
   }
   if (!is_8bit_ext(e))
     fail(ErrorKind::Unsupported, "path '", path, "': unknown image extension '.", e,
          "' (expected .png, .jpg, .jpeg or .exr)");
   const aerial_media_api& media = require_media(kNeedsMedia);
-  std::vector<unsigned char> out(static_cast<std::size_t>(img.width) * img.height * ch);
-  for (int y = 0; y < img.height; ++y) {
-    unsigned char* dst = out.data() + static_cast<std::size_t>(y) * img.width * ch;
-    for (int x = 0; x < img.width; ++x)
-      for (int c = 0; c < ch; ++c) {
-        unsigned char b;
-        if (is_float(img.format)) {
-          const float v = img.row<const float>(y)[x * ch + c];
-          b = (c == 3 || img.transfer == Transfer::Srgb)
-                  ? static_cast<unsigned char>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f)
-                  : srgb_encode_u8(v);
-        } else {
-          b = img.row<const unsigned char>(y)[x * ch + c];
-        }
-        dst[x * ch + c] = b;
+  // 8-bit rows that are packed go to the encoder as they are; float ones are encoded to 8 bits.
+  std::vector<unsigned char> converted;
+  const unsigned char* pixels = img.row<const unsigned char>(0);
+  const bool packed = static_cast<std::size_t>(img.stride_bytes) == row_values;
+  if (is_float(img.format) || !packed) {
+    converted.resize(row_values * img.height);
+    for (int y = 0; y < img.height; ++y) {
+      unsigned char* dst = converted.data() + static_cast<std::size_t>(y) * row_values;
+      if (!is_float(img.format)) {
+        std::memcpy(dst, img.row<const unsigned char>(y), row_values);
+        continue;
       }
+      const float* src = img.row<const float>(y);
+      for (std::size_t i = 0; i < row_values; ++i) {
+        const bool linear_colour = !(i % ch == 3 || img.transfer == Transfer::Srgb);
+        dst[i] = linear_colour
+                     ? srgb_encode_u8(src[i])
+                     : static_cast<unsigned char>(std::clamp(src[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+      }
+    }
+    pixels = converted.data();
   }
   // Encoded in memory, then written by write_file_replace (temporary file, checked writes, fsync,
   // rename): cv::imwrite reports success for a file a full disk cut to 0 bytes.
-  aerial_media_pixels px{out.data(), img.width, img.height, ch,
+  aerial_media_pixels px{const_cast<unsigned char*>(pixels), img.width, img.height, ch,
                          img.format == PixelFormat::BGR8 ? 1 : 0};
+  const int threads = options.thread_count > 0
+                          ? options.thread_count
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  aerial_media_encode_options eo{sizeof(aerial_media_encode_options), options.png_level,
+                                 options.jpeg_quality, threads};
   unsigned char* encoded = nullptr;
   std::size_t size = 0;
   aerial_media_error err{};
-  if (media.image_encode(e.c_str(), &px, &encoded, &size, &err) != 0)
+  if (media.image_encode(e.c_str(), &px, &eo, &encoded, &size, &err) != 0)
     media_fail(err, "path '" + path + "': ");
   MediaBuffer hold{&media, encoded};
   if (!encoded || size == 0) fail(ErrorKind::Io, "path '", path, "': cannot encode image");

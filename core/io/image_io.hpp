@@ -58,11 +58,39 @@ struct OwnedImage {
 OwnedImage make_owned_image(int width, int height, PixelFormat format, Transfer transfer);
 
 // Loads by extension. max_pixels bounds the size the file declares (checked before anything is
-// allocated; image_limits.hpp).
-OwnedImage load_image(const std::string& path, std::int64_t max_pixels);
+// allocated; image_limits.hpp); thread_count: EXR decode threads (0 = all cores; exr.hpp says
+// how OpenEXR's pool is used).
+OwnedImage load_image(const std::string& path, std::int64_t max_pixels, int thread_count = 0);
 inline OwnedImage load_image(const std::string& path) {
   return load_image(path, max_image_pixels());
 }
-void save_image(const std::string& path, const ImageView& image);
+
+// OpenEXR's lossless compressions (the values of aerial_exr_compression).
+enum class ExrCompression : int { None = 0, Rle = 1, Zips = 2, Zip = 3, Piz = 4 };
+
+// The zlib level PNGs are written with unless the caller picks one: 1 (Z_BEST_SPEED), the
+// fastest level that compresses. On photographic content level 1 gives files within about 10% of
+// level 6's or 9's in about half their encode time; level 0 stores the filtered rows uncompressed
+// (files about 1.5 times larger, encoded almost at memory speed). bench/RESULTS-cli.md has the
+// measured table.
+constexpr int kDefaultPngLevel = 1;
+constexpr int kDefaultJpegQuality = 95;
+
+struct ImageSaveOptions {
+  ExrCompression exr_compression = ExrCompression::Zip;
+  int png_level = kDefaultPngLevel;        // zlib level, 0 to 9
+  int jpeg_quality = kDefaultJpegQuality;  // 1 to 100
+  int thread_count = 0;                    // EXR encode threads; 0 = all cores
+};
+
+// Checks the options (ErrorKind::InvalidArgument naming the field and its value).
+void check_image_save_options(const ImageSaveOptions& options);
+
+// Saves by extension: EXR (float written as it is, 8-bit decoded to linear float) with
+// options.exr_compression on options.thread_count threads; PNG/JPEG (8-bit as it is, float
+// encoded to 8-bit sRGB) with options.png_level / options.jpeg_quality. The file is replaced only
+// once it is complete and on disk (file_write.hpp).
+void save_image(const std::string& path, const ImageView& image,
+                const ImageSaveOptions& options = ImageSaveOptions{});
 
 }  // namespace aerial

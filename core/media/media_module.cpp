@@ -1,4 +1,5 @@
-// The media component, libaerial_media.so: PNG/JPEG through opencv_imgcodecs, video files through
+// The media component, libaerial_media.so: PNG/JPEG decoding and JPEG encoding through
+// opencv_imgcodecs, PNG encoding on threads (png_encode.cpp), video files through
 // opencv_videoio (FFmpeg), camera capture through libcamera (capture_libcamera.cpp). libaerial
 // loads it on first use (core/io/media.cpp); everything crosses as C types
 // (core/media/media_api.h).
@@ -16,6 +17,7 @@
 #include "core/common/error.hpp"
 #include "core/io/image_io.hpp"
 #include "core/media/media_api.h"
+#include "core/media/png_encode.hpp"
 
 namespace aerial::media {
 bool capture_available();
@@ -95,11 +97,35 @@ int32_t image_decode(const unsigned char* bytes, size_t size, aerial_media_pixel
   });
 }
 
-int32_t image_encode(const char* ext, const aerial_media_pixels* in, unsigned char** bytes,
+int32_t image_encode(const char* ext, const aerial_media_pixels* in,
+                     const aerial_media_encode_options* options, unsigned char** bytes,
                      size_t* size, aerial_media_error* err) {
   return guarded(err, [&] {
+    if (!options || options->struct_size < sizeof(aerial_media_encode_options))
+      fail(ErrorKind::InvalidArgument, "encode options missing or too small");
     const int ch = in->channels;
     if (ch < 1 || ch > 4) fail(ErrorKind::InvalidArgument, ch, " channels (expected 1 to 4)");
+    const bool png = std::strcmp(ext, "png") == 0;
+    if (png && (options->png_level < 0 || options->png_level > 9))
+      fail(ErrorKind::InvalidArgument, "png_level = ", options->png_level,
+           ": expected a zlib level 0 to 9");
+    if (!png && (options->jpeg_quality < 1 || options->jpeg_quality > 100))
+      fail(ErrorKind::InvalidArgument, "jpeg_quality = ", options->jpeg_quality,
+           ": expected 1 to 100");
+    if (png) {
+      if (options->thread_count < 1)
+        fail(ErrorKind::InvalidArgument, "thread_count = ", options->thread_count,
+             ": expected 1 or more");
+      const std::vector<unsigned char> encoded =
+          aerial::media::encode_png(in->data, in->width, in->height, ch, in->bgr != 0,
+                                    options->png_level, options->thread_count);
+      auto* data = static_cast<unsigned char*>(std::malloc(encoded.size()));
+      if (!data) throw std::bad_alloc();
+      std::memcpy(data, encoded.data(), encoded.size());
+      *bytes = data;
+      *size = encoded.size();
+      return;
+    }
     cv::Mat src(in->height, in->width, CV_8UC(ch), in->data,
                 static_cast<std::size_t>(in->width) * ch);
     cv::Mat out;
@@ -109,10 +135,11 @@ int32_t image_encode(const char* ext, const aerial_media_pixels* in, unsigned ch
       cv::cvtColor(src, out, cv::COLOR_RGBA2BGRA);
     else
       out = src;
+    const std::vector<int> params{cv::IMWRITE_JPEG_QUALITY, options->jpeg_quality};
     std::vector<unsigned char> encoded;
     bool ok = false;
     try {
-      ok = cv::imencode(std::string(".") + ext, out, encoded);
+      ok = cv::imencode(std::string(".") + ext, out, encoded, params);
     } catch (const cv::Exception& ex) {
       fail(ErrorKind::Io, "cannot encode image: ", ex.what());
     }

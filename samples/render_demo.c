@@ -20,7 +20,7 @@ static int check(aerial_status s, const char* what) {
 static int save(const char* dir, const char* name, const aerial_image_view* image) {
   char path[1024];
   snprintf(path, sizeof path, "%s/%s", dir, name);
-  if (check(aerial_image_save(path, image), path)) return 1;
+  if (check(aerial_image_save(path, image, NULL), path)) return 1;
   printf("wrote %s\n", path);
   return 0;
 }

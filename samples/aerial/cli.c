@@ -383,6 +383,29 @@ const cli_flag_spec cli_sky_model_flags[] = {
     {"--sky-model", CLI_TEXT, "M", "sky model: preetham, hosek-wilkie", NULL, NULL},
     {"--ground-albedo", CLI_NUMBER, "A", "Hosek–Wilkie ground albedo, 0–1", NULL, NULL},
     CLI_FLAGS_END};
+const cli_flag_spec cli_image_save_flags[] = {
+    {"--compression", CLI_TEXT, "C", "EXR outputs: none, rle, zips, zip or piz (all lossless)",
+     NULL, NULL},
+    {"--png-level", CLI_INTEGER, "L", "PNG outputs: zlib level 0 (store) to 9", NULL, NULL},
+    CLI_FLAGS_END};
+
+int cli_parse_image_save(const char* command, int argc, char** argv,
+                         aerial_image_save_options* options) {
+  const char* compression = cli_flag(argc, argv, "--compression");
+  int level, rc;
+  aerial_image_save_options_defaults(options);
+  if (compression &&
+      aerial_exr_compression_from_name(compression, &options->exr_compression) != AERIAL_OK)
+    return cli_usage_error(command, "--compression = '%s': expected none, rle, zips, zip or piz",
+                           compression);
+  level = options->png_level;
+  if ((rc = cli_int(command, argc, argv, "--png-level", 0, &level))) return rc;
+  if (level < 0 || level > 9)
+    return cli_usage_error(command, "--png-level = %d: expected a zlib level 0 to 9", level);
+  options->png_level = level;
+  return 0;
+}
+
 const cli_flag_spec cli_json_flag[] = {
     {"--json", CLI_SWITCH, NULL, "print one JSON object on stdout", NULL, NULL}, CLI_FLAGS_END};
 

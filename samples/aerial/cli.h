@@ -74,6 +74,8 @@ extern const cli_flag_spec cli_camera_flags[];     /* --camera NAME, --camera-cs
 extern const cli_flag_spec cli_projection_flags[];
 extern const cli_flag_spec cli_sky_model_flags[]; /* --sky-model, --ground-albedo */
 extern const cli_flag_spec cli_json_flag[];       /* --json */
+/* --compression C (EXR outputs), --png-level L (PNG outputs) */
+extern const cli_flag_spec cli_image_save_flags[];
 
 /* Value following --name (as "--name VALUE" or "--name=VALUE"), or NULL. */
 const char* cli_flag(int argc, char** argv, const char* name);
@@ -118,6 +120,9 @@ int cli_parse_projection(const char* command, int argc, char** argv, int width, 
  * The albedo's range is checked by the library (its status message). */
 int cli_parse_sky_model(const char* command, int argc, char** argv, int32_t* sky_model,
                         double* ground_albedo);
+/* The library's save defaults, then --compression and --png-level (cli_image_save_flags). */
+int cli_parse_image_save(const char* command, int argc, char** argv,
+                         aerial_image_save_options* options);
 /* "Preetham" / "Hosek–Wilkie" for human output. */
 const char* cli_sky_model_title(int32_t sky_model);
 

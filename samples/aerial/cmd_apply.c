@@ -38,6 +38,7 @@ static const cli_flag_spec k_common_flags[] = {
      NULL},
     {"--threads", CLI_INTEGER, "N", "worker threads, 0 = all cores", "0", NULL},
     {"-o", CLI_TEXT, "OUT", "output image (by extension)", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_image_save_flags),
     CLI_FLAGS_INCLUDE(cli_json_flag),
     CLI_FLAGS_END};
 static const cli_flag_spec k_floor_flags[] = {
@@ -149,6 +150,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
   aerial_render_report rep;
   aerial_context* ctx = NULL;
   aerial_context_options copt;
+  aerial_image_save_options save;
   aerial_image_view img, depth_file, depth, mask_file, mask, out;
   const char *path, *depth_path, *mask_path, *out_path, *sky_path;
   const cli_command* spec = &k_render[kind];
@@ -192,6 +194,8 @@ static int run(enum render_kind kind, int argc, char** argv) {
   if ((rc = cli_int(cmd, argc, argv, "--threads", 0, &threads))) return rc;
   if (threads < 0)
     return cli_usage_error(cmd, "--threads = %d: expected ≥ 0 (0 = all cores)", threads);
+  if ((rc = cli_parse_image_save(cmd, argc, argv, &save))) return rc;
+  save.thread_count = threads;
   floor = opt.remove_gamma_floor; /* the library's default */
   if (kind != RENDER_APPLY) {
     if ((rc = cli_double(cmd, argc, argv, "--gamma-floor", 0, &floor))) return rc;
@@ -205,8 +209,9 @@ static int run(enum render_kind kind, int argc, char** argv) {
   if ((s = aerial_context_create(&copt, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((rc = cli_apply_camera(cmd, argc, argv, ctx))) goto done;
 
-  if ((s = aerial_image_load(path, &img)) != AERIAL_OK) goto status_error;
-  if ((s = aerial_image_load(depth_path, &depth_file)) != AERIAL_OK) goto status_error;
+  /* through the context: its pixel limit and its threads (EXR decoding) */
+  if ((s = aerial_context_image_load(ctx, path, &img)) != AERIAL_OK) goto status_error;
+  if ((s = aerial_context_image_load(ctx, depth_path, &depth_file)) != AERIAL_OK) goto status_error;
   if (depth_file.format != AERIAL_PIXEL_R32F && depth_file.format != AERIAL_PIXEL_RGB32F &&
       depth_file.format != AERIAL_PIXEL_RGBA32F) {
     rc = cli_usage_error(cmd, "--depth %s: expected a float EXR depth map in metres", depth_path);
@@ -247,7 +252,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
     s = aerial_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
   seconds = now_s() - t0;
   if (s != AERIAL_OK) goto status_error;
-  if ((s = aerial_image_save(out_path, &out)) != AERIAL_OK) goto status_error;
+  if ((s = aerial_image_save(out_path, &out, &save)) != AERIAL_OK) goto status_error;
 
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};

@@ -52,6 +52,7 @@ static const cli_flag_spec k_capture_flags[] = {
     {"--count", CLI_INTEGER, "N", "frames to capture, 1..100000", "1", NULL},
     {"--timeout-ms", CLI_INTEGER, "T", "wait per frame, milliseconds", "5000", NULL},
     {"-o", CLI_TEXT, "PATTERN", "output path, one %d for the frame number", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_image_save_flags),
     CLI_FLAGS_INCLUDE(cli_json_flag),
     CLI_FLAGS_END};
 
@@ -67,6 +68,7 @@ int cmd_capture(int argc, char** argv) {
   int index, count, timeout_ms, rc, k;
   int32_t n = 0;
   char id[256], path[4096];
+  aerial_image_save_options save;
   aerial_status s;
   cli_json j = {0, {0}};
   if ((rc = cli_begin(&k_capture, argc, argv)) != CLI_CONTINUE) return rc;
@@ -77,6 +79,7 @@ int cmd_capture(int argc, char** argv) {
   if ((rc = cli_int(cmd, argc, argv, "--camera", 0, &index))) return rc;
   if ((rc = cli_int(cmd, argc, argv, "--count", 0, &count))) return rc;
   if ((rc = cli_int(cmd, argc, argv, "--timeout-ms", 0, &timeout_ms))) return rc;
+  if ((rc = cli_parse_image_save(cmd, argc, argv, &save))) return rc;
   if (!pattern) return cli_usage_error(cmd, "-o PATTERN is required");
   switch (frame_path(path, sizeof path, pattern, 0)) {
     case 1:
@@ -119,7 +122,7 @@ int cmd_capture(int argc, char** argv) {
     }
     s = aerial_capture_frame(index, timeout_ms, &img);
     if (s == AERIAL_OK) {
-      s = aerial_image_save(path, &img);
+      s = aerial_image_save(path, &img, &save);
       aerial_image_free(&img);
     }
     if (s != AERIAL_OK) {

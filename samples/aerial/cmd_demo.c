@@ -146,6 +146,9 @@ static int text_width(const char* text, int scale) {
   return n * 6 * scale - scale;
 }
 
+/* How the demo writes its images (--compression, --png-level). */
+static aerial_image_save_options g_save;
+
 static int write_curves(const char* cmd, aerial_context* ctx, double estimated, const char* path) {
   static const double turbidities[] = {1.0, 2.0, 4.0, 8.0, 16.0};
   static const rgb8 colours[] = {
@@ -227,7 +230,7 @@ static int write_curves(const char* cmd, aerial_context* ctx, double estimated, 
   plot_line_w(&img, left + pw + 10, top + 36 + 30 * 5, W - 8, top + 36 + 30 * 5, black, 1, 0);
   plot_line_w(&img, left + pw + 10, top + 4, left + pw + 10, top + 36 + 30 * 5, black, 1, 0);
   plot_line_w(&img, W - 8, top + 4, W - 8, top + 36 + 30 * 5, black, 1, 0);
-  s = aerial_image_save(path, &img);
+  s = aerial_image_save(path, &img, &g_save);
   aerial_image_free(&img);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   printf(
@@ -398,7 +401,7 @@ static int haze_scene(const char* cmd, aerial_context* ctx, double turbidity, co
                                  &out)) != AERIAL_OK)
     return cli_status_error(cmd, s);
   s = aerial_apply(ctx, &atm, scene, depth, &out, &opt, &report);
-  if (s == AERIAL_OK) s = aerial_image_save(path, &out);
+  if (s == AERIAL_OK) s = aerial_image_save(path, &out, &g_save);
   aerial_image_free(&out);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   printf(
@@ -440,7 +443,7 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
     return cli_status_error(cmd, s);
   s = aerial_sky_render(&desc, &sky, &lmax);
   snprintf(path, sizeof path, "%s/sky.png", dir);
-  if (s == AERIAL_OK) s = aerial_image_save(path, &sky);
+  if (s == AERIAL_OK) s = aerial_image_save(path, &sky, &g_save);
   if (s != AERIAL_OK) {
     aerial_image_free(&sky);
     return cli_status_error(cmd, s);
@@ -483,10 +486,12 @@ static int sky_and_estimate(const char* cmd, const char* dir, double truth, doub
 }
 
 static const cli_flag_spec k_demo_flags[] = {
-    {"-o", CLI_TEXT, "DIR", "folder for the images and LUTs", "aerial-demo", NULL}, CLI_FLAGS_END};
+    {"-o", CLI_TEXT, "DIR", "folder for the images and LUTs", "aerial-demo", NULL},
+    CLI_FLAGS_INCLUDE(cli_image_save_flags),
+    CLI_FLAGS_END};
 
 static const cli_command k_demo = {
-    "demo", "demo [-o DIR]", k_demo_flags,
+    "demo", "demo [-o DIR] [flags]", k_demo_flags,
     "Runs the whole pipeline on built-in data and writes images into DIR.\n", NULL};
 
 int cmd_demo(int argc, char** argv) {
@@ -503,6 +508,7 @@ int cmd_demo(int argc, char** argv) {
   if ((rc = cli_begin(&k_demo, argc, argv)) != CLI_CONTINUE) return rc;
   dir = cli_flag(argc, argv, "-o");
   if (!dir) dir = cli_find_flag(&k_demo, "-o")->def;
+  if ((rc = cli_parse_image_save(cmd, argc, argv, &g_save))) return rc;
   mkdir(dir, 0755);
   if ((s = aerial_context_create(NULL, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
   printf("aerial %s demo → %s/\n", aerial_version_string(), dir);
@@ -515,12 +521,12 @@ int cmd_demo(int argc, char** argv) {
   if ((rc = write_lut(cmd, ctx, AERIAL_LUT_DISTANCE_TURBIDITY, estimated, path))) goto done;
   if ((rc = make_scene(cmd, truth_turbidity, &scene, &depth, &view_azimuth))) goto done;
   snprintf(path, sizeof path, "%s/scene_before.png", dir);
-  if ((s = aerial_image_save(path, &scene)) != AERIAL_OK) {
+  if ((s = aerial_image_save(path, &scene, &g_save)) != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
     goto done;
   }
   snprintf(path, sizeof path, "%s/depth.exr", dir);
-  if ((s = aerial_image_save(path, &depth)) != AERIAL_OK) {
+  if ((s = aerial_image_save(path, &depth, &g_save)) != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
     goto done;
   }

@@ -37,6 +37,7 @@ static const cli_flag_spec k_sky_flags[] = {
     {"--exposure", CLI_NUMBER, "E", "linear RGB = E · XYZ (kcd/m²)", NULL, NULL},
     CLI_FLAGS_INCLUDE(cli_sky_model_flags),
     {"-o", CLI_TEXT, "FILE", "output image (.exr linear, .png/.jpg sRGB)", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_image_save_flags),
     CLI_FLAGS_INCLUDE(cli_json_flag),
     CLI_FLAGS_END};
 
@@ -56,6 +57,7 @@ int cmd_sky(int argc, char** argv) {
   aerial_sky_render_desc d;
   aerial_projection proj;
   aerial_image_view img;
+  aerial_image_save_options save;
   aerial_status s;
   double z = 0, a = 0, lmax = 0;
   int rc, w = 0, h = 0, is_exr;
@@ -69,6 +71,7 @@ int cmd_sky(int argc, char** argv) {
   if ((rc = cli_double(cmd, argc, argv, "--sun-azimuth-deg", 1, &a))) return rc;
   if ((rc = cli_double(cmd, argc, argv, "--exposure", 0, &d.exposure))) return rc;
   if ((rc = cli_parse_sky_model(cmd, argc, argv, &d.sky_model, &d.ground_albedo))) return rc;
+  if ((rc = cli_parse_image_save(cmd, argc, argv, &save))) return rc;
   d.sun.zenith_rad = z * deg_to_rad;
   d.sun.azimuth_rad = a * deg_to_rad;
   if (!size) return cli_usage_error(cmd, "--size W[xH] is required");
@@ -98,7 +101,7 @@ int cmd_sky(int argc, char** argv) {
                             is_exr ? AERIAL_TRANSFER_LINEAR : AERIAL_TRANSFER_SRGB, &img);
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   if ((s = aerial_sky_render(&d, &img, &lmax)) != AERIAL_OK ||
-      (s = aerial_image_save(out, &img)) != AERIAL_OK) {
+      (s = aerial_image_save(out, &img, &save)) != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
     aerial_image_free(&img);
     return rc;

@@ -70,8 +70,8 @@ int main(int argc, char** argv) {
   EXPECT_UNSUPPORTED(aerial_image_load(png, &back));
   CHECK_OK(aerial_image_allocate(4, 3, AERIAL_PIXEL_RGB32F, AERIAL_TRANSFER_LINEAR, &img));
   ((float*)img.data)[0] = 0.25f;
-  EXPECT_UNSUPPORTED(aerial_image_save(png, &img));
-  EXPECT_UNSUPPORTED(aerial_image_save(jpg, &img));
+  EXPECT_UNSUPPORTED(aerial_image_save(png, &img, NULL));
+  EXPECT_UNSUPPORTED(aerial_image_save(jpg, &img, NULL));
   EXPECT_UNSUPPORTED(aerial_video_open(avi, &video));
   if (video) ++g_failures;
   if (aerial_capture_available() != 0) {
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   EXPECT_UNSUPPORTED(aerial_capture_frame(0, 100, &back));
 
   /* EXR is the core's own: save, load, and an EXR image sequence through aerial_video_*. */
-  CHECK_OK(aerial_image_save(exr, &img));
+  CHECK_OK(aerial_image_save(exr, &img, NULL));
   CHECK_OK(aerial_image_load(exr, &back));
   if (back.width != 4 || back.height != 3 || !back.data || ((float*)back.data)[0] != 0.25f) {
     ++g_failures;

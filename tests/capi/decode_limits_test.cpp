@@ -197,7 +197,7 @@ TEST(DecodeLimits, TheLimitIsConfigurable) {
   aerial_image_view v{px.data(), 16, 16, 48, AERIAL_PIXEL_RGB8, AERIAL_TRANSFER_SRGB};
   for (const char* ext : {"png", "exr", "jpg"}) {
     const std::string path = write_temp(std::string("small.") + ext, "");
-    ASSERT_EQ(aerial_image_save(path.c_str(), &v), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(aerial_image_save(path.c_str(), &v, nullptr), AERIAL_OK) << aerial_last_error();
     ASSERT_EQ(aerial_set_max_image_pixels(255), AERIAL_OK);
     aerial_image_view img{};
     EXPECT_EQ(aerial_image_load(path.c_str(), &img), AERIAL_ERROR_INVALID_ARGUMENT) << ext;
@@ -243,7 +243,7 @@ TEST(DecodeLimits, TheLimitIsPerContext) {
   EXPECT_EQ(limit, AERIAL_DEFAULT_MAX_IMAGE_PIXELS);
   for (const char* ext : {"png", "exr", "jpg"}) {
     const std::string path = write_temp(std::string("ctx.") + ext, "");
-    ASSERT_EQ(aerial_image_save(path.c_str(), &v), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(aerial_image_save(path.c_str(), &v, nullptr), AERIAL_OK) << aerial_last_error();
     aerial_image_view img{};
     EXPECT_EQ(aerial_context_image_load(small, path.c_str(), &img), AERIAL_ERROR_INVALID_ARGUMENT)
         << ext;
@@ -280,7 +280,7 @@ TEST(DecodeLimits, ContextVideoFramesUseTheContextLimit) {
   std::remove(stem.c_str());
   for (int i = 0; i < 2; ++i) {
     const std::string p = stem + std::to_string(i) + ".exr";
-    ASSERT_EQ(aerial_image_save(p.c_str(), &v), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(aerial_image_save(p.c_str(), &v, nullptr), AERIAL_OK) << aerial_last_error();
   }
   const std::string pattern = stem + "*.exr";
   aerial_context* small = context_with_limit(119);

@@ -111,8 +111,8 @@ TEST(FileWrite, FailedWriteKeepsTheOldFile) {
   for (const char* ext : {"png", "jpg", "exr"}) {
     const std::string keep = dir.path + "/keep." + ext;
     write_all(keep, old_bytes);
-    const aerial_status s =
-        with_file_size_limit(4096, [&] { return aerial_image_save(keep.c_str(), &noise.view); });
+    const aerial_status s = with_file_size_limit(
+        4096, [&] { return aerial_image_save(keep.c_str(), &noise.view, nullptr); });
     EXPECT_EQ(s, AERIAL_ERROR_IO) << ext << ": " << aerial_last_error();
     EXPECT_TRUE(read_all(keep) == old_bytes) << ext << ": the old file was changed";
   }
@@ -125,9 +125,9 @@ TEST(FileWrite, FailedWriteKeepsTheOldFile) {
   }
   // a new file that cannot be written completely is not left behind half-written
   const std::string fresh = dir.path + "/new.png";
-  EXPECT_EQ(
-      with_file_size_limit(4096, [&] { return aerial_image_save(fresh.c_str(), &noise.view); }),
-      AERIAL_ERROR_IO);
+  EXPECT_EQ(with_file_size_limit(
+                4096, [&] { return aerial_image_save(fresh.c_str(), &noise.view, nullptr); }),
+            AERIAL_ERROR_IO);
   struct stat st;
   EXPECT_NE(stat(fresh.c_str(), &st), 0) << "a partial new.png was left behind";
   // no temporary files left: only the four old files
@@ -140,7 +140,8 @@ TEST(FileWrite, SuccessfulWriteReplacesAndKeepsPermissions) {
   const std::string keep = dir.path + "/keep.png";
   write_all(keep, "old");
   chmod(keep.c_str(), 0640);
-  ASSERT_EQ(aerial_image_save(keep.c_str(), &noise.view), AERIAL_OK) << aerial_last_error();
+  ASSERT_EQ(aerial_image_save(keep.c_str(), &noise.view, nullptr), AERIAL_OK)
+      << aerial_last_error();
   struct stat st;
   ASSERT_EQ(stat(keep.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0640u);
@@ -157,7 +158,7 @@ TEST(FileWrite, SymlinkToDevFullIsAnError) {
   for (const char* ext : {"png", "jpg", "exr"}) {
     const std::string link = dir.path + "/out." + ext;
     ASSERT_EQ(symlink("/dev/full", link.c_str()), 0);
-    EXPECT_EQ(aerial_image_save(link.c_str(), &noise.view), AERIAL_ERROR_IO) << ext;
+    EXPECT_EQ(aerial_image_save(link.c_str(), &noise.view, nullptr), AERIAL_ERROR_IO) << ext;
     EXPECT_NE(std::string(aerial_last_error()).find("not a regular file"), std::string::npos)
         << aerial_last_error();
     struct stat st;
@@ -170,7 +171,7 @@ TEST(FileWrite, SymlinkToDevFullIsAnError) {
   // a directory is not a file either
   const std::string sub = dir.path + "/sub.png";
   ASSERT_EQ(mkdir(sub.c_str(), 0755), 0);
-  EXPECT_EQ(aerial_image_save(sub.c_str(), &noise.view), AERIAL_ERROR_IO);
+  EXPECT_EQ(aerial_image_save(sub.c_str(), &noise.view, nullptr), AERIAL_ERROR_IO);
   rmdir(sub.c_str());
 }
 
@@ -180,7 +181,8 @@ TEST(FileWrite, SymlinkToRegularFileIsWrittenThrough) {
   const std::string real = dir.path + "/real.png", link = dir.path + "/link.png";
   write_all(real, "old");
   ASSERT_EQ(symlink("real.png", link.c_str()), 0);
-  ASSERT_EQ(aerial_image_save(link.c_str(), &noise.view), AERIAL_OK) << aerial_last_error();
+  ASSERT_EQ(aerial_image_save(link.c_str(), &noise.view, nullptr), AERIAL_OK)
+      << aerial_last_error();
   struct stat st;
   ASSERT_EQ(lstat(link.c_str(), &st), 0);
   EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link stays a link";

@@ -209,7 +209,7 @@ TEST(NoStructure, TruncatedJpegRefused) {
   ASSERT_EQ(aerial_sky_render(&d, &sky.v, nullptr), AERIAL_OK);
   const std::string full = std::string(AERIAL_BINARY_DIR) + "/hardening_full.jpg";
   const std::string cut = std::string(AERIAL_BINARY_DIR) + "/hardening_cut.jpg";
-  ASSERT_EQ(aerial_image_save(full.c_str(), &sky.v), AERIAL_OK) << aerial_last_error();
+  ASSERT_EQ(aerial_image_save(full.c_str(), &sky.v, nullptr), AERIAL_OK) << aerial_last_error();
   std::FILE* f = std::fopen(full.c_str(), "rb");
   ASSERT_TRUE(f);
   std::vector<unsigned char> b(1 << 20);

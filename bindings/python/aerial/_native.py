@@ -338,7 +338,7 @@ PROTOTYPES = {
     "aerial_image_load": (_st, [_str, P(ImageView_c)]),
     "aerial_context_image_load": (_st, [_ctx, _str, P(ImageView_c)]),
     "aerial_context_max_image_pixels": (_st, [_ctx, P(ctypes.c_int64)]),
-    "aerial_image_save": (_st, [_str, P(ImageView_c)]),
+    "aerial_image_save": (_st, [_str, P(ImageView_c), ctypes.c_void_p]),
     "aerial_image_allocate": (_st, [ctypes.c_int32, ctypes.c_int32, ctypes.c_int32,
                                     ctypes.c_int32, P(ImageView_c)]),
     "aerial_image_free": (_st, [P(ImageView_c)]),

@@ -238,7 +238,7 @@ def image_save(path: PathLike, array: ArrayLike,
                transfer: Optional[TransferLike] = None, format: Optional[FormatLike] = None) -> None:
     """Save an array: PNG/JPEG or EXR by the path's extension."""
     v = View(array, "image", format=format, transfer=transfer)
-    N.call("aerial_image_save", N.encode(path, "path"), v.ref)
+    N.call("aerial_image_save", N.encode(path, "path"), v.ref, None)  # NULL: default options
 
 
 def set_max_image_pixels(max_pixels: int) -> None:

@@ -413,13 +413,50 @@ AERIAL_API int32_t aerial_pixel_format_bytes(int32_t format);
  * PNG/JPEG (load and save) need the media component, libaerial_media.so, which libaerial loads on
  * first use from $AERIAL_MEDIA_MODULE when set (that file only), else from its own directory, else
  * the default library search path. Without it they return AERIAL_ERROR_UNSUPPORTED, the message
- * naming the component; EXR is in the core library and always works. */
+ * naming the component; EXR is in the core library and always works. EXR decodes on all cores
+ * (OpenEXR's worker pool, see aerial_image_save_options). */
 AERIAL_API aerial_status aerial_image_load(const char* path, aerial_image_view* image);
 /* aerial_image_load with the context's pixel limit (aerial_context_options.max_image_pixels)
  * instead of the process-wide one: a service that decodes untrusted uploads can bound them per
- * context while other contexts keep theirs. */
+ * context while other contexts keep theirs. EXR decodes on the context's thread_count threads. */
 AERIAL_API aerial_status aerial_context_image_load(const aerial_context* context, const char* path,
                                                    aerial_image_view* image);
+/* OpenEXR's lossless compressions for aerial_image_save. NONE writes at memory speed (files as
+ * large as the pixels); RLE is nearly as fast and shrinks flat areas; ZIPS (one scanline per
+ * block) and ZIP (16) deflate; PIZ (wavelet + Huffman) suits noisy photographic content. */
+typedef enum aerial_exr_compression {
+  AERIAL_EXR_COMPRESSION_NONE = 0,
+  AERIAL_EXR_COMPRESSION_RLE = 1,
+  AERIAL_EXR_COMPRESSION_ZIPS = 2,
+  AERIAL_EXR_COMPRESSION_ZIP = 3,
+  AERIAL_EXR_COMPRESSION_PIZ = 4
+} aerial_exr_compression;            /* all lossless */
+
+/* Parse "none" | "rle" | "zips" | "zip" | "piz" into *compression (AERIAL_ERROR_NOT_FOUND
+ * otherwise). */
+AERIAL_API aerial_status aerial_exr_compression_from_name(const char* name, int32_t* compression);
+/* Canonical name of a compression, or NULL for an unknown value. */
+AERIAL_API const char* aerial_exr_compression_name(int32_t compression);
+
+/* How aerial_image_save encodes. Bad values: AERIAL_ERROR_INVALID_ARGUMENT naming the field.
+ * Threads: OpenEXR 3.1 compresses on one process-wide worker pool (Imf::globalThreadCount, 0 unless
+ * the program sets it). An EXR save or load on N > 1 threads keeps N blocks in flight and, when that
+ * pool is smaller than N, grows it to N (Imf::setGlobalThreadCount); it never shrinks it. A host
+ * that manages the pool itself passes thread_count = 1 and sets its own size. PNG is encoded by
+ * horizontal strips, one per thread (each strip's deflate stream starts afresh: files grow by well
+ * under 1%). */
+typedef struct aerial_image_save_options {
+  uint32_t struct_size;
+  int32_t exr_compression;  /* aerial_exr_compression. Default ZIP */
+  int32_t png_level;        /* zlib level 0–9. Default 1 (Z_BEST_SPEED): the fastest level that
+                               compresses; on photographic content within about 10% of level 6's
+                               size in about half the time. 0 stores (about 1.5× larger files) */
+  int32_t jpeg_quality;     /* 1–100. Default 95 */
+  int32_t thread_count;     /* EXR encode/decode threads (and PNG encode threads); 0 = all cores.
+                               Default 0 */
+} aerial_image_save_options;
+AERIAL_API aerial_status aerial_image_save_options_defaults(aerial_image_save_options* options);
+
 /* Save a view: PNG/JPEG (8-bit formats, or float encoded to sRGB 8-bit) or EXR (float, or 8-bit
  * decoded to linear float) by extension. Like every file the library writes (aerial_lut_write_exr
  * too), the file is never lost: it is encoded in memory, written to a temporary file in the
@@ -428,8 +465,10 @@ AERIAL_API aerial_status aerial_context_image_load(const aerial_context* context
  * the temporary file is removed. A symlink is followed (the file it points to is replaced, the link
  * stays); a target that is not a regular file (a directory, /dev/full or another device, a FIFO, a
  * link to one, a dangling link) is refused with AERIAL_ERROR_IO and nothing is written. An
- * existing file keeps its permission bits; a new one gets 0666 & ~umask. */
-AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image);
+ * existing file keeps its permission bits; a new one gets 0666 & ~umask. options: the EXR
+ * compression, PNG level, JPEG quality and threads (aerial_image_save_options; NULL: defaults). */
+AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image,
+                                           const aerial_image_save_options* options /* NULL: defaults */);
 /* Pixel limit of the image decoders that take no context (aerial_image_load, image-sequence frames
  * of a video from aerial_video_open): process-wide; thread-safe. The loaders that take a context
  * (aerial_context_image_load, aerial_context_video_open) use the context's limit instead. Default 2^27 = 134217728 pixels

@@ -753,7 +753,7 @@ namespace Aerial
             using (var pin = Pin())
             {
                 var v = pin.View;
-                Api.Check(Native.aerial_image_save(Api.Utf8(path), ref v), "aerial_image_save");
+                Api.Check(Native.aerial_image_save(Api.Utf8(path), ref v, IntPtr.Zero), "aerial_image_save");
             }
         }
 

@@ -720,7 +720,7 @@ namespace Aerial
         // images
         [DllImport(Library, CallingConvention = CC)] public static extern int aerial_pixel_format_bytes(int format);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_load(byte[] path, out ImageView image);
-        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_save(byte[] path, ref ImageView image);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_save(byte[] path, ref ImageView image, IntPtr options);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_allocate(int width, int height, int format, int transfer, out ImageView image);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_image_free(ref ImageView image);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_set_max_image_pixels(long maxPixels);

@@ -540,7 +540,7 @@ namespace Aerial.Tests
                     {
                         var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = w, Height = h, StrideBytes = w * 3,
                                                 Format = (int)PixelFormat.Rgb8, Transfer = (int)TransferFunction.Srgb };
-                        Api.Check(Native.aerial_image_save(Api.Utf8(Path.Combine(dir, name)), ref v), "aerial_image_save");
+                        Api.Check(Native.aerial_image_save(Api.Utf8(Path.Combine(dir, name)), ref v, IntPtr.Zero), "aerial_image_save");
                     }
                     finally { pin.Free(); }
                 }

@@ -63,3 +63,13 @@ if(TARGET aerial_core)
   set_tests_properties(bench.kernel_ab_comment_filter PROPERTIES LABELS "bench;python"
                        SKIP_RETURN_CODE 77)
 endif()
+
+# bench/cli_wall.py times `aerial apply` end to end against its kernel time (bench/RESULTS-cli.md):
+# a smoke run on a small image, one repetition per row, so that a CLI flag it passes or a --json
+# key it reads that changes fails here. Timings are printed, not asserted.
+if(TARGET aerial_cli)
+  add_test(NAME bench.cli_wall_smoke
+           COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli_wall.py
+                   --aerial $<TARGET_FILE:aerial_cli> --size 256x144 --repetitions 1 --png-levels)
+  set_tests_properties(bench.cli_wall_smoke PROPERTIES LABELS "bench;python")
+endif()

@@ -69,10 +69,10 @@ inline OwnedImage load_image(const std::string& path) {
 enum class ExrCompression : int { None = 0, Rle = 1, Zips = 2, Zip = 3, Piz = 4 };
 
 // The zlib level PNGs are written with unless the caller picks one: 1 (Z_BEST_SPEED), the
-// fastest level that compresses. On photographic content level 1 gives files within about 10% of
-// level 6's or 9's in about half their encode time; level 0 stores the filtered rows uncompressed
-// (files about 1.5 times larger, encoded almost at memory speed). bench/RESULTS-cli.md has the
-// measured table.
+// fastest level that compresses. On photographic content its files are about 15% larger than
+// level 6's for a fraction of the encode time (levels 7 to 9 cost several times more for a few
+// percent); level 0 stores the filtered rows (files about 5 times larger). bench/RESULTS-cli.md has
+// the measured table (bench/cli_wall.py --png-levels).
 constexpr int kDefaultPngLevel = 1;
 constexpr int kDefaultJpegQuality = 95;
 

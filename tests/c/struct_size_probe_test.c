@@ -123,6 +123,8 @@ static int base_content(const char* name, void* buf) {
     return aerial_sky_render_desc_defaults((aerial_sky_render_desc*)buf) == AERIAL_OK;
   if (!strcmp(name, "aerial_render_options"))
     return aerial_render_options_defaults((aerial_render_options*)buf) == AERIAL_OK;
+  if (!strcmp(name, "aerial_image_save_options"))
+    return aerial_image_save_options_defaults((aerial_image_save_options*)buf) == AERIAL_OK;
   if (!strcmp(name, "aerial_render_report"))
     return aerial_render_report_defaults((aerial_render_report*)buf) == AERIAL_OK;
   return 0; /* a struct new to the header: no content known here */
@@ -281,6 +283,16 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
       if (param != 6) memcpy(out, &tr, sizeof tr);
     }
     aerial_tracker_destroy(t);
+    return st;
+  }
+  if (IS("aerial_image_save", 2)) { /* the pixels read back from the file are the output */
+    aerial_image_view back;
+    st =
+        aerial_image_save("struct_size_probe_save.exr", &g_src_view, (aerial_image_save_options*)s);
+    if (st != AERIAL_OK) return st;
+    if ((st = aerial_image_load("struct_size_probe_save.exr", &back)) != AERIAL_OK) return st;
+    memcpy(out, back.data, sizeof g_src);
+    aerial_image_free(&back);
     return st;
   }
   if (IS("aerial_sky_render", 0)) {

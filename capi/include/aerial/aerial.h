@@ -449,8 +449,8 @@ typedef struct aerial_image_save_options {
   uint32_t struct_size;
   int32_t exr_compression;  /* aerial_exr_compression. Default ZIP */
   int32_t png_level;        /* zlib level 0–9. Default 1 (Z_BEST_SPEED): the fastest level that
-                               compresses; on photographic content within about 10% of level 6's
-                               size in about half the time. 0 stores (about 1.5× larger files) */
+                               compresses; on photographic content files about 15% larger than
+                               level 6's for a fraction of its encode time. 0 stores */
   int32_t jpeg_quality;     /* 1–100. Default 95 */
   int32_t thread_count;     /* EXR encode/decode threads (and PNG encode threads); 0 = all cores.
                                Default 0 */

@@ -109,13 +109,16 @@ aerial_status aerial_image_load(const aerial_context* context, const char* path,
   check_not_null(image, "image");
   *image = nullptr;
   check_not_null(path, "path");
+  // The context's pixel limit and its threads (EXR decoding); NULL: the default limit, all cores.
   std::int64_t max_pixels = kDefaultMaxImagePixels;
+  int threads = 0;
   if (context) {
     const ContextUse use(context, "context");
     max_pixels = use->max_image_pixels();
+    threads = use->thread_count();
   }
   check_jpeg_complete(path);  // libjpeg only warns on a truncated file
-  *image = export_owned_image(load_image(path, max_pixels));
+  *image = export_owned_image(load_image(path, max_pixels, threads));
   AERIAL_CATCH
 }
 

@@ -74,6 +74,8 @@ extern const cli_flag_spec cli_camera_flags[];     /* --camera NAME, --camera-cs
 extern const cli_flag_spec cli_projection_flags[];
 extern const cli_flag_spec cli_sky_model_flags[]; /* --sky-model, --ground-albedo */
 extern const cli_flag_spec cli_json_flag[];       /* --json */
+/* --compression C (EXR outputs), --png-level L (PNG outputs) */
+extern const cli_flag_spec cli_image_save_flags[];
 
 /* Value following --name (as "--name VALUE" or "--name=VALUE"), or NULL. */
 const char* cli_flag(int argc, char** argv, const char* name);
@@ -104,9 +106,10 @@ int cli_usage_error(const char* command, const char* fmt, ...);
 int cli_status_error(const char* command, aerial_status status);
 
 /* Images: a new owned image (*image; NULL on failure) and a view of its pixels (*view, zeroed on
- * failure). Release with aerial_image_destroy(*image). cli_image_load uses the default pixel
- * limit (no context). */
-aerial_status cli_image_load(const char* path, aerial_image** image, aerial_image_view* view);
+ * failure). Release with aerial_image_destroy(*image). cli_image_load decodes with the context's
+ * pixel limit and threads (context NULL: the default limit, all cores). */
+aerial_status cli_image_load(const aerial_context* context, const char* path, aerial_image** image,
+                             aerial_image_view* view);
 aerial_status cli_image_create(int32_t width, int32_t height, int32_t format, int32_t transfer,
                                aerial_image** image, aerial_image_view* view);
 
@@ -125,6 +128,9 @@ int cli_parse_projection(const char* command, int argc, char** argv, int width, 
  * The albedo's range is checked by the library (its status message). */
 int cli_parse_sky_model(const char* command, int argc, char** argv, int32_t* sky_model,
                         double* ground_albedo);
+/* The library's save defaults, then --compression and --png-level (cli_image_save_flags). */
+int cli_parse_image_save(const char* command, int argc, char** argv,
+                         aerial_image_save_options* options);
 /* "Preetham" / "Hosek–Wilkie" for human output. */
 const char* cli_sky_model_title(int32_t sky_model);
 

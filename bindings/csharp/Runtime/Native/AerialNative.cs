@@ -546,7 +546,7 @@ namespace Aerial
         public int ExrCompression;       // ExrCompression. Default Zip
         public int PngLevel;             // zlib level [0, 9]. Default 1 (fast)
         public int JpegQuality;          // [1, 100]. Default 95
-        public int ThreadCount;          // EXR threads; 0 = all cores. Default 0
+        public int ThreadCount;          // EXR and PNG encode threads; 0 = all cores. Default 0
 
         public static ImageSaveOptions Defaults()
         {

@@ -58,22 +58,40 @@ struct OwnedImage {
 OwnedImage make_owned_image(int width, int height, PixelFormat format, Transfer transfer);
 
 // Loads by extension. max_pixels bounds the size the file declares (checked before anything is
-// allocated; image_limits.hpp).
-OwnedImage load_image(const std::string& path, std::int64_t max_pixels);
+// allocated; image_limits.hpp); thread_count: EXR decode threads (0 = all cores; exr.hpp says
+// how OpenEXR's pool is used).
+OwnedImage load_image(const std::string& path, std::int64_t max_pixels, int thread_count = 0);
 inline OwnedImage load_image(const std::string& path) {
   return load_image(path, kDefaultMaxImagePixels);
 }
-// The encoders' settings (aerial_image_save_options; the C ABI validates them). The encoders take
-// them as today's fixed settings: EXR ZIP, PNG level 1 and JPEG quality 95 (OpenCV's defaults),
-// EXR encoded on the calling thread.
-enum class ExrCompression { None, Rle, Zips, Zip, Piz };  // all lossless
+
+// OpenEXR's lossless compressions (the values of aerial_exr_compression).
+enum class ExrCompression : int { None = 0, Rle = 1, Zips = 2, Zip = 3, Piz = 4 };
+
+// The zlib level PNGs are written with unless the caller picks one: 1 (Z_BEST_SPEED), the
+// fastest level that compresses. On photographic content its files are about 15% larger than
+// level 6's for a fraction of the encode time (levels 7 to 9 cost several times more for a few
+// percent); level 0 stores the filtered rows (files about 5 times larger). bench/RESULTS.md has
+// the measured table (bench/cli_wall.py --png-levels).
+constexpr int kDefaultPngLevel = 1;
+constexpr int kDefaultJpegQuality = 95;
+
 struct ImageSaveOptions {
   ExrCompression exr_compression = ExrCompression::Zip;
-  int png_level = 1;
-  int jpeg_quality = 95;
-  int thread_count = 0;  // 0: all cores
+  int png_level = kDefaultPngLevel;        // zlib level, 0 to 9
+  int jpeg_quality = kDefaultJpegQuality;  // 1 to 100
+  int thread_count = 0;                    // EXR and PNG encode threads; 0 = all cores
 };
+
+// Checks the options (ErrorKind::InvalidArgument naming the field and its value).
+void check_image_save_options(const ImageSaveOptions& options);
+
+// Saves by extension: EXR (float written as it is, 8-bit decoded to linear float) with
+// options.exr_compression on options.thread_count threads; PNG/JPEG (8-bit as it is, float
+// encoded to 8-bit sRGB) with options.png_level (PNG in strips on options.thread_count threads) /
+// options.jpeg_quality. The file is replaced only
+// once it is complete and on disk (file_write.hpp).
 void save_image(const std::string& path, const ImageView& image,
-                const ImageSaveOptions& options = {});
+                const ImageSaveOptions& options = ImageSaveOptions{});
 
 }  // namespace aerial

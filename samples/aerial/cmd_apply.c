@@ -38,6 +38,7 @@ static const cli_flag_spec k_common_flags[] = {
      NULL},
     {"--threads", CLI_INTEGER, "N", "worker threads, 0 = all cores", "0", NULL},
     {"-o", CLI_TEXT, "OUT", "output image (by extension)", NULL, NULL},
+    CLI_FLAGS_INCLUDE(cli_image_save_flags),
     CLI_FLAGS_INCLUDE(cli_json_flag),
     CLI_FLAGS_END};
 static const cli_flag_spec k_floor_flags[] = {
@@ -151,6 +152,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
   aerial_render_report rep;
   aerial_context* ctx = NULL;
   aerial_context_options copt;
+  aerial_image_save_options save;
   aerial_image_view img, depth_file, depth, mask_file, mask, out;
   aerial_image *img_image = NULL, *depth_file_image = NULL, *depth_image = NULL;
   aerial_image *mask_file_image = NULL, *mask_image = NULL, *out_image = NULL;
@@ -196,6 +198,8 @@ static int run(enum render_kind kind, int argc, char** argv) {
   if ((rc = cli_int(cmd, argc, argv, "--threads", 0, &threads))) return rc;
   if (threads < 0)
     return cli_usage_error(cmd, "--threads = %d: expected ≥ 0 (0 = all cores)", threads);
+  if ((rc = cli_parse_image_save(cmd, argc, argv, &save))) return rc;
+  save.thread_count = threads;
   floor = opt.remove_gamma_floor; /* the library's default */
   if (kind != RENDER_APPLY) {
     if ((rc = cli_double(cmd, argc, argv, "--gamma-floor", 0, &floor))) return rc;
@@ -209,8 +213,9 @@ static int run(enum render_kind kind, int argc, char** argv) {
   if ((s = aerial_context_create(&copt, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((rc = cli_apply_camera(cmd, argc, argv, ctx))) goto done;
 
-  if ((s = cli_image_load(path, &img_image, &img)) != AERIAL_OK) goto status_error;
-  if ((s = cli_image_load(depth_path, &depth_file_image, &depth_file)) != AERIAL_OK)
+  /* through the context: its pixel limit and its threads (EXR decoding) */
+  if ((s = cli_image_load(ctx, path, &img_image, &img)) != AERIAL_OK) goto status_error;
+  if ((s = cli_image_load(ctx, depth_path, &depth_file_image, &depth_file)) != AERIAL_OK)
     goto status_error;
   if (depth_file.format != AERIAL_PIXEL_FORMAT_R32F &&
       depth_file.format != AERIAL_PIXEL_FORMAT_RGB32F &&
@@ -221,7 +226,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
   if ((s = first_channel(&depth_file, AERIAL_PIXEL_FORMAT_R32F, &depth_image, &depth)) != AERIAL_OK)
     goto status_error;
   if (mask_path) {
-    if ((s = cli_image_load(mask_path, &mask_file_image, &mask_file)) != AERIAL_OK)
+    if ((s = cli_image_load(ctx, mask_path, &mask_file_image, &mask_file)) != AERIAL_OK)
       goto status_error;
     if ((s = first_channel(&mask_file, AERIAL_PIXEL_FORMAT_R8, &mask_image, &mask)) != AERIAL_OK)
       goto status_error;
@@ -234,7 +239,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
     double band_deg = cli_default_number("--sky-band-deg");
     memset(&sky, 0, sizeof sky);
     if ((rc = cli_double(cmd, argc, argv, "--sky-band-deg", 0, &band_deg))) goto done;
-    if ((s = cli_image_load(sky_path, &sky_image, &sky)) != AERIAL_OK) goto status_error;
+    if ((s = cli_image_load(ctx, sky_path, &sky_image, &sky)) != AERIAL_OK) goto status_error;
     if ((rc = cli_parse_projection(cmd, argc, argv, sky.width, sky.height, &proj))) {
       aerial_image_destroy(sky_image);
       goto done;
@@ -256,7 +261,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
     s = aerial_render_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
   seconds = now_s() - t0;
   if (s != AERIAL_OK) goto status_error;
-  if ((s = aerial_image_save(out_path, &out, NULL)) != AERIAL_OK) goto status_error;
+  if ((s = aerial_image_save(out_path, &out, &save)) != AERIAL_OK) goto status_error;
 
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};

@@ -392,7 +392,7 @@ static int load_mask(const char* cmd, const char* path, int w, int h, aerial_ima
                      unsigned char** buffer) {
   aerial_image* owner = NULL;
   aerial_image_view m;
-  aerial_status s = cli_image_load(path, &owner, &m);
+  aerial_status s = cli_image_load(NULL, path, &owner, &m);
   int x, y, bpp;
   if (s != AERIAL_OK) return cli_status_error(cmd, s);
   if (m.width != w || m.height != h) {
@@ -505,7 +505,8 @@ int cmd_estimate(int argc, char** argv) {
     sun.zenith_rad = pos.apparent_zenith_rad; /* the sky camera sees the refracted sun */
     sun.azimuth_rad = pos.azimuth_rad;
   }
-  if ((s = cli_image_load(path, &img_image, &img)) != AERIAL_OK) return cli_status_error(cmd, s);
+  if ((s = cli_image_load(NULL, path, &img_image, &img)) != AERIAL_OK)
+    return cli_status_error(cmd, s);
   if ((rc = cli_parse_projection(cmd, argc, argv, img.width, img.height, &proj))) goto done;
   if (cli_has(argc, argv, "--detect-sun")) {
     double confidence = 0;

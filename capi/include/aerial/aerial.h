@@ -465,7 +465,8 @@ AERIAL_API aerial_status aerial_image_create(int32_t width, int32_t height, int3
  * libaerial_media.so, which libaerial loads on first use from $AERIAL_MEDIA_MODULE when set (that
  * file only), else from its own directory, else the default library search path. Without it they
  * return AERIAL_ERROR_UNSUPPORTED, the message naming the component; EXR is in the core library and
- * always works. */
+ * always works. EXR decodes on the context's thread_count threads (context NULL: all cores; OpenEXR's
+ * worker pool as aerial_image_save_options describes). */
 AERIAL_API aerial_status aerial_image_load(const aerial_context* context, const char* path,
                                            aerial_image** image);
 
@@ -483,17 +484,27 @@ typedef enum aerial_exr_compression { /* all lossless */
   AERIAL_EXR_COMPRESSION_PIZ = 4     /* wavelet + Huffman */
 } aerial_exr_compression;
 
-/* "none" | "rle" | "zips" | "zip" | "piz"; NULL for an unknown value. */
+/* NONE writes at memory speed (files as large as the pixels); RLE is nearly as fast and shrinks flat
+ * areas; ZIPS and ZIP deflate; PIZ suits noisy photographic content.
+ * "none" | "rle" | "zips" | "zip" | "piz"; NULL for an unknown value. */
 AERIAL_API const char* aerial_exr_compression_name(int32_t compression);
 AERIAL_API aerial_status aerial_exr_compression_from_name(const char* name, int32_t* compression);
 
+/* How aerial_image_save encodes. Bad values: AERIAL_ERROR_INVALID_ARGUMENT naming the field.
+ * Threads: OpenEXR compresses on one process-wide worker pool (Imf::globalThreadCount, 0 unless the
+ * program sets it). An EXR save or load on N > 1 threads keeps N blocks in flight and, when that
+ * pool is smaller than N, grows it to N (Imf::setGlobalThreadCount); it never shrinks it. A host
+ * that manages the pool itself passes thread_count = 1 and sets its own size. PNG is encoded by
+ * horizontal strips, one per thread (each strip's deflate stream starts afresh: files grow by well
+ * under 1%). */
 typedef struct aerial_image_save_options {
   uint32_t struct_size;
   int32_t exr_compression;  /* aerial_exr_compression. Default AERIAL_EXR_COMPRESSION_ZIP */
   int32_t png_level;        /* zlib level, [0, 9] (0: stored, 9: smallest). Default 1: a fast level
                                (photographs gain little from higher ones) */
   int32_t jpeg_quality;     /* [1, 100]. Default 95 */
-  int32_t thread_count;     /* EXR encode/decode threads, [0, 1024]; 0 = all cores. Default 0 */
+  int32_t thread_count;     /* EXR encode and PNG encode threads, [0, 1024]; 0 = all cores.
+                               Default 0 */
 } aerial_image_save_options;
 
 AERIAL_API aerial_status aerial_image_save_options_defaults(aerial_image_save_options* options);

@@ -23,6 +23,9 @@ static_assert(AERIAL_TERMINATION_FAILURE == static_cast<int>(FitTermination::Fai
 static_assert(AERIAL_ROBUST_AUTO == static_cast<int>(RobustMode::Auto));
 static_assert(AERIAL_ROBUST_OFF == static_cast<int>(RobustMode::Off));
 static_assert(AERIAL_ROBUST_RANSAC == static_cast<int>(RobustMode::Ransac));
+static_assert(AERIAL_RESPONSE_MODE_AUTO == static_cast<int>(ResponseMode::Auto));
+static_assert(AERIAL_RESPONSE_MODE_HELD == static_cast<int>(ResponseMode::Held));
+static_assert(AERIAL_RESPONSE_MODE_FIT_EXPONENT == static_cast<int>(ResponseMode::FitExponent));
 
 aerial_estimate_options estimate_options_defaults() {
   aerial_estimate_options o;
@@ -54,6 +57,8 @@ aerial_estimate_options estimate_options_defaults() {
   o.poor_fit_residual_rms = core.poor_fit_residual_rms;
   o.poor_fit_inlier_fraction = core.poor_fit_inlier_fraction;
   o.poor_fit_sun_moved_rad = core.poor_fit_sun_moved_rad;
+  o.response_mode = static_cast<int32_t>(core.response_mode);
+  o.response_exponent = core.response_exponent;
   return o;
 }
 
@@ -97,6 +102,12 @@ TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options&
   c.poor_fit_residual_rms = o.poor_fit_residual_rms;
   c.poor_fit_inlier_fraction = o.poor_fit_inlier_fraction;
   c.poor_fit_sun_moved_rad = o.poor_fit_sun_moved_rad;
+  if (o.response_mode < AERIAL_RESPONSE_MODE_AUTO ||
+      o.response_mode > AERIAL_RESPONSE_MODE_FIT_EXPONENT)
+    fail(ErrorKind::InvalidArgument, "options->response_mode = ", o.response_mode,
+         ": expected AERIAL_RESPONSE_MODE_AUTO (0), _HELD (1) or _FIT_EXPONENT (2)");
+  c.response_mode = static_cast<ResponseMode>(o.response_mode);
+  c.response_exponent = o.response_exponent;
   validate_estimate_options(c);
   return c;
 }
@@ -155,6 +166,12 @@ aerial_estimate_result to_public_result(const TurbidityEstimate& e,
   r.attenuation_turbidity_sigma = e.attenuation_turbidity_sigma;
   r.residual_rms = e.residual_rms;
   r.model_sigma = e.model_sigma;
+  r.response_exponent = e.response_exponent;
+  r.response_exponent_sigma = e.response_exponent_sigma;
+  r.turbidity_response_correlation = e.turbidity_response_correlation;
+  r.turbidity_sigma_fit = e.turbidity_sigma_fit;
+  r.turbidity_sigma_sky = e.turbidity_sigma_sky;
+  r.sun_mismatch_cost_ratio = e.sun_mismatch_cost_ratio;
   return r;
 }
 

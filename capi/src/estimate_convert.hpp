@@ -52,7 +52,13 @@ inline constexpr std::size_t kEstimateResultFieldEnds[] = {
     AERIAL_FIELD_END(attenuation_turbidity),
     AERIAL_FIELD_END(attenuation_turbidity_sigma),
     AERIAL_FIELD_END(residual_rms),
-    AERIAL_FIELD_END(model_sigma)};
+    AERIAL_FIELD_END(model_sigma),
+    AERIAL_FIELD_END(response_exponent),
+    AERIAL_FIELD_END(response_exponent_sigma),
+    AERIAL_FIELD_END(turbidity_response_correlation),
+    AERIAL_FIELD_END(turbidity_sigma_fit),
+    AERIAL_FIELD_END(turbidity_sigma_sky),
+    AERIAL_FIELD_END(sun_mismatch_cost_ratio)};
 #undef AERIAL_FIELD_END
 static_assert(std::end(kEstimateResultFieldEnds)[-1] == sizeof(aerial_estimate_result),
               "kEstimateResultFieldEnds must end with aerial_estimate_result's last field");

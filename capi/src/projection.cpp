@@ -17,6 +17,10 @@ static_assert(AERIAL_PROJECTION_FISHEYE_EQUISOLID ==
 static_assert(AERIAL_PROJECTION_EQUIRECTANGULAR ==
               static_cast<int>(ProjectionKind::Equirectangular));
 static_assert(AERIAL_PROJECTION_KANNALA_BRANDT == static_cast<int>(ProjectionKind::KannalaBrandt));
+static_assert(AERIAL_PROJECTION_FISHEYE_POLYNOMIAL ==
+              static_cast<int>(ProjectionKind::FisheyePolynomial));
+static_assert(AERIAL_PROJECTION_PINHOLE == static_cast<int>(ProjectionKind::Pinhole));
+static_assert(kRadialPolynomialTerms == 6);
 
 namespace {
 struct KindName {
@@ -26,7 +30,9 @@ struct KindName {
 constexpr KindName kKinds[] = {{AERIAL_PROJECTION_FISHEYE_EQUIDISTANT, "fisheye-equidistant"},
                                {AERIAL_PROJECTION_FISHEYE_EQUISOLID, "fisheye-equisolid"},
                                {AERIAL_PROJECTION_EQUIRECTANGULAR, "equirectangular"},
-                               {AERIAL_PROJECTION_KANNALA_BRANDT, "kannala-brandt"}};
+                               {AERIAL_PROJECTION_KANNALA_BRANDT, "kannala-brandt"},
+                               {AERIAL_PROJECTION_FISHEYE_POLYNOMIAL, "fisheye-polynomial"},
+                               {AERIAL_PROJECTION_PINHOLE, "pinhole"}};
 }  // namespace
 
 aerial_projection projection_defaults() {
@@ -42,15 +48,21 @@ aerial_projection projection_defaults() {
   for (int i = 0; i < 9; ++i) p.camera_matrix[i] = c.camera_matrix[i];
   for (int i = 0; i < 4; ++i) p.distortion[i] = c.distortion[i];
   for (int i = 0; i < 9; ++i) p.rotation[i] = c.rotation[i];
+  for (int i = 0; i < 2; ++i) p.center_offset_px[i] = c.center_offset_px[i];
+  p.radius_px = c.radius_px;
+  for (int i = 0; i < kRadialPolynomialTerms; ++i) p.radial_polynomial[i] = c.radial_polynomial[i];
+  p.mirrored = c.mirrored ? 1 : 0;
   return p;
 }
 
 Projection to_core_projection(const aerial_projection* cp, const char* name) {
   check_struct(cp, name);
   const aerial_projection p = read_struct(cp, projection_defaults());
-  if (p.kind < 0 || p.kind > 3)
+  if (p.kind < 0 || p.kind > 5)
     fail(ErrorKind::InvalidArgument, name, "->kind = ", p.kind,
-         ": expected an aerial_projection_kind (0..3)");
+         ": expected an aerial_projection_kind (0..5)");
+  if (p.mirrored != 0 && p.mirrored != 1)
+    fail(ErrorKind::InvalidArgument, name, "->mirrored = ", p.mirrored, ": expected 0 or 1");
   Projection out;
   out.kind = static_cast<ProjectionKind>(p.kind);
   out.width = p.width;
@@ -60,6 +72,11 @@ Projection to_core_projection(const aerial_projection* cp, const char* name) {
   for (int i = 0; i < 9; ++i) out.camera_matrix[i] = p.camera_matrix[i];
   for (int i = 0; i < 4; ++i) out.distortion[i] = p.distortion[i];
   for (int i = 0; i < 9; ++i) out.rotation[i] = p.rotation[i];
+  for (int i = 0; i < 2; ++i) out.center_offset_px[i] = p.center_offset_px[i];
+  out.radius_px = p.radius_px;
+  for (int i = 0; i < kRadialPolynomialTerms; ++i)
+    out.radial_polynomial[i] = p.radial_polynomial[i];
+  out.mirrored = p.mirrored != 0;
   validate_projection(out);
   return out;
 }
@@ -81,7 +98,8 @@ aerial_status aerial_projection_from_name(const char* name, int32_t* kind) {
       return AERIAL_OK;
     }
   fail(ErrorKind::NotFound, "projection name '", name,
-       "': expected fisheye-equidistant, fisheye-equisolid, equirectangular or kannala-brandt");
+       "': expected fisheye-equidistant, fisheye-equisolid, equirectangular, kannala-brandt, "
+       "fisheye-polynomial or pinhole");
   AERIAL_CATCH
 }
 

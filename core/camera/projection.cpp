@@ -22,6 +22,49 @@ double kb_theta_d_derivative(const std::array<double, 4>& k, double theta) {
   return 1 + t2 * (3 * k[0] + t2 * (5 * k[1] + t2 * (7 * k[2] + t2 * 9 * k[3])));
 }
 
+// P(θ) = c1θ + … + c6θ⁶ and its derivative (fisheye polynomial).
+double poly_r(const std::array<double, kRadialPolynomialTerms>& c, double t) {
+  double r = 0;
+  for (int k = kRadialPolynomialTerms - 1; k >= 0; --k) r = (r + c[k]) * t;
+  return r;
+}
+double poly_r_derivative(const std::array<double, kRadialPolynomialTerms>& c, double t) {
+  double d = 0;
+  for (int k = kRadialPolynomialTerms - 1; k >= 0; --k) d = d * t + (k + 1) * c[k];
+  return d;
+}
+
+// OpenCV's pinhole distortion of normalised coordinates (k1, k2 radial; p1, p2 tangential).
+void pinhole_distort(const std::array<double, 4>& d, double x, double y, double* xd, double* yd) {
+  const double r2 = x * x + y * y, radial = 1 + r2 * (d[0] + r2 * d[1]);
+  *xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
+  *yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
+}
+
+// Its inverse by fixed-point iteration (as cv::undistortPoints); false when it does not settle.
+bool pinhole_undistort(const std::array<double, 4>& d, double xd, double yd, double* x, double* y) {
+  double u = xd, v = yd;
+  for (int it = 0; it < 50; ++it) {
+    const double r2 = u * u + v * v, radial = 1 + r2 * (d[0] + r2 * d[1]);
+    if (!(radial > 0)) return false;
+    const double dx = 2 * d[2] * u * v + d[3] * (r2 + 2 * u * u);
+    const double dy = d[2] * (r2 + 2 * v * v) + 2 * d[3] * u * v;
+    u = (xd - dx) / radial;
+    v = (yd - dy) / radial;
+  }
+  double cx, cy;
+  pinhole_distort(d, u, v, &cx, &cy);
+  if (!(std::hypot(cx - xd, cy - yd) <= 1e-9 * (1 + std::hypot(xd, yd)))) return false;
+  *x = u;
+  *y = v;
+  return true;
+}
+
+bool is_fisheye(ProjectionKind k) {
+  return k == ProjectionKind::FisheyeEquidistant || k == ProjectionKind::FisheyeEquisolid ||
+         k == ProjectionKind::FisheyePolynomial;
+}
+
 }  // namespace
 
 void validate_projection(const Projection& p) {
@@ -33,10 +76,25 @@ void validate_projection(const Projection& p) {
     case ProjectionKind::FisheyeEquisolid:
     case ProjectionKind::Equirectangular:
     case ProjectionKind::KannalaBrandt:
+    case ProjectionKind::FisheyePolynomial:
+    case ProjectionKind::Pinhole:
       break;
     default:
       fail(ErrorKind::InvalidArgument, "projection.kind = ", static_cast<int>(p.kind),
-           ": expected 0..3");
+           ": expected 0..5");
+  }
+  require_finite(p.center_offset_px[0], "projection.center_offset_px[0]");
+  require_finite(p.center_offset_px[1], "projection.center_offset_px[1]");
+  require_finite(p.radius_px, "projection.radius_px");
+  if (p.radius_px < 0)
+    fail(ErrorKind::InvalidArgument, "projection.radius_px = ", p.radius_px,
+         ": must be >= 0 (0: half the smaller image side)");
+  if (p.kind == ProjectionKind::FisheyePolynomial) {
+    for (int i = 0; i < kRadialPolynomialTerms; ++i)
+      require_finite(p.radial_polynomial[i], "projection.radial_polynomial");
+    if (!(p.radial_polynomial[0] > 0))
+      fail(ErrorKind::InvalidArgument, "projection.radial_polynomial[0] = ", p.radial_polynomial[0],
+           ": c1 must be > 0 (r must grow with the zenith angle)");
   }
   require_finite(p.north_rad, "projection.north_rad");
   require_finite(p.fov_rad, "projection.fov_rad");
@@ -45,7 +103,7 @@ void validate_projection(const Projection& p) {
       fail(ErrorKind::InvalidArgument, "projection.fov_rad = ", p.fov_rad,
            ": fisheye field of view must be in (0, 2*pi]");
   }
-  if (p.kind == ProjectionKind::KannalaBrandt) {
+  if (p.kind == ProjectionKind::KannalaBrandt || p.kind == ProjectionKind::Pinhole) {
     for (int i = 0; i < 9; ++i) require_finite(p.camera_matrix[i], "projection.camera_matrix");
     for (int i = 0; i < 4; ++i) require_finite(p.distortion[i], "projection.distortion");
     if (!(p.camera_matrix[0] > 0) || !(p.camera_matrix[4] > 0))
@@ -74,6 +132,20 @@ Projector::Projector(const Projection& p) : p_(p) {
   cx_ = 0.5 * p.width;
   cy_ = 0.5 * p.height;
   radius_ = 0.5 * std::min(p.width, p.height);
+  if (is_fisheye(p.kind)) {
+    cx_ += p.center_offset_px[0];
+    cy_ += p.center_offset_px[1];
+    if (p.radius_px > 0) radius_ = p.radius_px;
+  }
+  if (p.kind == ProjectionKind::FisheyePolynomial) {
+    // Invertible while r grows: stop at the first turning point (or at π).
+    poly_theta_max_ = M_PI;
+    for (double t = 0; t <= M_PI; t += 1e-3)
+      if (poly_r_derivative(p.radial_polynomial, t) <= 0) {
+        poly_theta_max_ = t;
+        break;
+      }
+  }
   const double half_fov = 0.5 * p.fov_rad;
   if (p.kind == ProjectionKind::FisheyeEquidistant) focal_ = radius_ / half_fov;
   if (p.kind == ProjectionKind::FisheyeEquisolid)
@@ -147,7 +219,42 @@ bool Projector::pixel_to_vector(double x, double y, glm::dvec3* out) const {
       u = std::cos(theta);
       break;
     }
+    case ProjectionKind::FisheyePolynomial: {
+      const double dx = x - cx_, dy = y - cy_;
+      const double rho = std::hypot(dx, dy) / radius_;  // = P(θ)
+      if (rho > poly_r(p_.radial_polynomial, poly_theta_max_)) return false;
+      // Newton on P(θ) = ρ, monotonic on [0, θ_max]; start from the linear term.
+      double theta = std::min(rho / p_.radial_polynomial[0], poly_theta_max_);
+      for (int it = 0; it < 30; ++it) {
+        const double f = poly_r(p_.radial_polynomial, theta) - rho;
+        const double df = poly_r_derivative(p_.radial_polynomial, theta);
+        if (!(df > 0)) break;
+        const double step = f / df;
+        theta = std::clamp(theta - step, 0.0, poly_theta_max_);
+        if (std::fabs(step) < 1e-14) break;
+      }
+      if (std::fabs(poly_r(p_.radial_polynomial, theta) - rho) > 1e-9) return false;
+      const double r = rho * radius_, s = std::sin(theta);
+      e = r > 0 ? -dx / r * s : 0;
+      n = r > 0 ? -dy / r * s : 0;
+      u = std::cos(theta);
+      break;
+    }
+    case ProjectionKind::Pinhole: {
+      if (x < 0 || y < 0 || x > p_.width || y > p_.height) return false;
+      const auto& K = p_.camera_matrix;
+      const double yd = (y - 0.5 - K[5]) / K[4];
+      const double xd = (x - 0.5 - K[2] - K[1] * yd) / K[0];
+      double xn, yn;
+      if (!pinhole_undistort(p_.distortion, xd, yd, &xn, &yn)) return false;
+      const double len = std::sqrt(xn * xn + yn * yn + 1);
+      e = -xn / len;  // camera axes as Kannala–Brandt's: X west, Y south, Z up
+      n = -yn / len;
+      u = 1 / len;
+      break;
+    }
   }
+  if (p_.mirrored) e = -e;
   {
     // Azimuth offset: φ = north_rad + φ_local (clockwise from north).
     const double cn = cos_north_, sn = sin_north_;
@@ -186,7 +293,8 @@ bool Projector::vector_to_pixel(const glm::dvec3& v, double* x, double* y) const
                    R[2] * w.x + R[5] * w.y + R[8] * w.z);
   }
   const double cn = cos_north_, sn = sin_north_;
-  const glm::dvec3 local(w.x * cn - w.y * sn, w.y * cn + w.x * sn, w.z);
+  glm::dvec3 local(w.x * cn - w.y * sn, w.y * cn + w.x * sn, w.z);
+  if (p_.mirrored) local.x = -local.x;
   return local_to_pixel(local, x, y);
 }
 
@@ -221,6 +329,22 @@ bool Projector::local_to_pixel(const glm::dvec3& v, double* x, double* y) const 
       const auto& K = p_.camera_matrix;
       px = K[0] * a + K[1] * b + K[2] + 0.5;
       py = K[4] * b + K[5] + 0.5;
+      break;
+    }
+    case ProjectionKind::FisheyePolynomial: {
+      if (theta > poly_theta_max_) return false;
+      const double r = radius_ * poly_r(p_.radial_polynomial, theta);
+      px = horiz > 0 ? cx_ - r * v.x / horiz : cx_;
+      py = horiz > 0 ? cy_ - r * v.y / horiz : cy_;
+      break;
+    }
+    case ProjectionKind::Pinhole: {
+      if (!(v.z > 0)) return false;
+      double xd, yd;
+      pinhole_distort(p_.distortion, -v.x / v.z, -v.y / v.z, &xd, &yd);
+      const auto& K = p_.camera_matrix;
+      px = K[0] * xd + K[1] * yd + K[2] + 0.5;
+      py = K[4] * yd + K[5] + 0.5;
       break;
     }
   }

@@ -15,6 +15,17 @@
 //    coordinates, centre of the first pixel at 0, so u = x − 0.5). OpenCV's camera axes (X right,
 //    Y down, Z forward) map to the upward camera as X = west, Y = south, Z = up, which gives the
 //    same "north at top, east at left" picture as the fisheye kinds; north_rad rotates as for them.
+//  - fisheye polynomial (real fisheye lenses, e.g. the Sigma 8 mm of the Kider rig): a ray at θ
+//    lands at radius r = R·(c1θ + c2θ² + … + c6θ⁶) from the optical centre, R = radius_px;
+//    oriented like the other fisheye kinds.
+//  - pinhole (an ordinary camera, OpenCV's model with K and D = k1, k2, p1, p2): a ray with camera
+//    coordinates (X, Y, Z), Z > 0, lands at x' = X/Z, y' = Y/Z distorted radially and
+//    tangentially, u = fx·x'' + s·y'' + cx, v = fy·y'' + cy (OpenCV pixel coordinates as for
+//    Kannala–Brandt, same camera axes). Only the half-space in front of the camera is in view.
+//  - center_offset_px moves the optical centre of the fisheye kinds (equidistant, equisolid,
+//    polynomial) from the image centre: real lenses sit a few pixels off it.
+//  - mirrored: the image is a map of the sky (east right of north) rather than the sky seen from
+//    below (east left of north, the default): the east–west axis is flipped before north_rad.
 //  - rotation (camera → world, row-major) is applied last, for tilted rigs: the direction computed
 //    as for an upward camera is rotated by it.
 #pragma once
@@ -29,8 +40,12 @@ enum class ProjectionKind {
   FisheyeEquidistant = 0,
   FisheyeEquisolid = 1,
   Equirectangular = 2,
-  KannalaBrandt = 3
+  KannalaBrandt = 3,
+  FisheyePolynomial = 4,
+  Pinhole = 5
 };
+
+constexpr int kRadialPolynomialTerms = 6;
 
 struct Projection {
   ProjectionKind kind = ProjectionKind::FisheyeEquidistant;
@@ -39,12 +54,17 @@ struct Projection {
   double fov_rad = M_PI;
   double north_rad = 0;
   std::array<double, 9> camera_matrix{1, 0, 0, 0, 1, 0, 0, 0, 1};  // K, row-major
-  std::array<double, 4> distortion{0, 0, 0, 0};                    // k1..k4
-  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};       // camera → world, row-major
+  std::array<double, 4> distortion{0, 0, 0, 0};  // Kannala–Brandt k1..k4; pinhole k1, k2, p1, p2
+  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // camera → world, row-major
+  std::array<double, 2> center_offset_px{0, 0};  // fisheye optical centre − image centre (x, y)
+  double radius_px = 0;  // fisheye image-circle radius; 0: min(width, height)/2
+  std::array<double, kRadialPolynomialTerms> radial_polynomial{};  // c1..c6 (fisheye polynomial)
+  bool mirrored = false;
 };
 
 // Throws InvalidArgument naming the field for sizes ≤ 0, non-finite values, fov outside (0, 2π],
-// a K with fx, fy ≤ 0, or a rotation that is not orthonormal with determinant +1 (tolerance 1e-6).
+// a K with fx, fy ≤ 0, a rotation that is not orthonormal with determinant +1 (tolerance 1e-6), a
+// negative radius, or a radial polynomial that does not start increasing (c1 ≤ 0).
 void validate_projection(const Projection& p);
 
 // A projection prepared for fast per-pixel use (validated once, focal lengths precomputed).
@@ -68,7 +88,8 @@ class Projector {
   Projection p_;
   double cx_ = 0, cy_ = 0, radius_ = 0, focal_ = 0;
   double cos_north_ = 1, sin_north_ = 0;
-  double kb_theta_max_ = M_PI;  // Kannala–Brandt: θ where θ_d(θ) stops increasing (or π)
+  double kb_theta_max_ = M_PI;    // Kannala–Brandt: θ where θ_d(θ) stops increasing (or π)
+  double poly_theta_max_ = M_PI;  // fisheye polynomial: θ where r(θ) stops increasing (or π)
   bool identity_rotation_ = true;
 };
 

@@ -6,6 +6,15 @@
 #include "core/sky/preetham.hpp"
 
 namespace aerial {
+namespace {
+
+// 8-bit frames are display-referred: a camera's tone curve sits between them and luminance.
+bool is_display_referred(const ImageView& frame) {
+  return frame.format == PixelFormat::RGB8 || frame.format == PixelFormat::RGBA8 ||
+         frame.format == PixelFormat::BGR8 || frame.format == PixelFormat::R8;
+}
+
+}  // namespace
 
 FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& projector,
                                        const Direction& sun, const SkySamplerOptions& sampling,
@@ -13,7 +22,15 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
   check_above_horizon(sun, "sun");
   validate_estimate_options(options);
   FrameEstimate out;
-  const std::vector<SkySample> samples = sample_sky(frame, projector, sun, sampling, &out.sampling);
+  TurbidityEstimateOptions o = options;
+  if (o.response_mode == ResponseMode::Auto)
+    o.response_mode = is_display_referred(frame) ? ResponseMode::FitExponent : ResponseMode::Held;
+  // The bloom and the tone curve's shoulder around a clipped sun belong to a camera whose response
+  // is unknown; a frame with a known response (a calibrated camera, a render) keeps its unclipped
+  // pixels there.
+  SkySamplerOptions so = sampling;
+  so.exclude_bloom = sampling.exclude_bloom && o.response_mode == ResponseMode::FitExponent;
+  const std::vector<SkySample> samples = sample_sky(frame, projector, sun, so, &out.sampling);
   if (samples.size() < 3) {
     const SkySamplerReport& r = out.sampling;
     fail(ErrorKind::NoData, "sky: ", samples.size(), " usable sky samples of ",
@@ -29,8 +46,8 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
     luminance[i] = samples[i].luminance;
     sigma[i] = samples[i].luminance_sigma;
   }
-  out.estimate = estimate_turbidity(views, luminance, sun, options, &sigma);
-  out.structure_note = assess_sky_structure(views, luminance, &sigma, options, &out.estimate);
+  out.estimate = estimate_turbidity(views, luminance, sun, o, &sigma);
+  out.structure_note = assess_sky_structure(views, luminance, &sigma, o, &out.estimate);
   if (measure_frame_airlight(frame, projector, sampling.mask, &out.airlight_rgb)) {
     out.airlight_set = true;
     out.estimate.flags |= kEstimateAirlightSet;

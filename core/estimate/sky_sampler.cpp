@@ -104,12 +104,14 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
   }
   const glm::dvec3 sun_v = to_vector(sun);
   const double sin_min_elevation = std::sin(o.min_elevation_rad);
-  const double cos_exclusion = std::cos(o.sun_exclusion_rad);
   const bool eight_bit = !is_float(frame.format);
   const int saturation_code = static_cast<int>(std::ceil(o.saturation_level * 255.0 - 1e-9));
   const long long budget = std::min(1000LL * o.sample_count + 100000, kMaxSampleDraws);
 
   SkySamplerReport r;
+  if (eight_bit && o.exclude_bloom)
+    r.bloom_rad = bloom_radius(frame, projector, sun_v, saturation_code);
+  const double cos_exclusion = std::cos(std::max(o.sun_exclusion_rad, r.bloom_rad));
   std::vector<SkySample> out;
   out.reserve(o.sample_count);
   SplitMix64 rng(o.seed);
@@ -159,6 +161,35 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
   }
   if (report) *report = r;
   return out;
+}
+
+double bloom_radius(const ImageView& frame, const Projector& projector, const glm::dvec3& sun,
+                    int saturation_code) {
+  // An orthonormal frame about the sun: ring points are cos γ·s + sin γ·(cos t·e1 + sin t·e2).
+  const glm::dvec3 helper = std::fabs(sun.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
+  const glm::dvec3 e1 = glm::normalize(glm::cross(sun, helper)), e2 = glm::cross(sun, e1);
+  const int rings = static_cast<int>(std::lround(kBloomMaxRad / kBloomRingRad));
+  for (int k = 0; k < rings; ++k) {
+    const double g = (k + 0.5) * kBloomRingRad;
+    int seen = 0, clipped = 0;
+    for (int j = 0; j < kBloomRingPixels; ++j) {
+      const double t = 2 * M_PI * (j + 0.5) / kBloomRingPixels;
+      const glm::dvec3 v = std::cos(g) * sun + std::sin(g) * (std::cos(t) * e1 + std::sin(t) * e2);
+      if (v.z <= 0) continue;
+      double x, y;
+      if (!projector.vector_to_pixel(v, &x, &y)) continue;
+      const int xi = static_cast<int>(std::floor(x)), yi = static_cast<int>(std::floor(y));
+      if (xi < 0 || yi < 0 || xi >= frame.width || yi >= frame.height) continue;
+      int c[3];
+      read_codes(frame, xi, yi, c);
+      ++seen;
+      clipped += std::max({c[0], c[1], c[2]}) >= saturation_code;
+    }
+    // A ring out of view says nothing; the first ring in view with few clipped pixels ends it.
+    if (seen == 0) continue;
+    if (clipped < kBloomSaturatedFraction * seen) return k * kBloomRingRad;
+  }
+  return kBloomMaxRad;
 }
 
 }  // namespace aerial

@@ -8,6 +8,15 @@
 // saturation_level; float frames are taken as unclipped HDR), finite, and not dark (Y ≤ dark_level,
 // Y in the frame's linear units: 0–1 for 8-bit). 8-bit sRGB is decoded with the IEC 61966-2-1
 // curve; Y = w·(R, G, B) with the caller's luminance weights (Rec.709 by default).
+//
+// The sun's bloom (exclude_bloom, 8-bit frames; the frame estimate sets it for frames whose
+// response is fitted): a camera that clips the sun clips a disc around
+// it many times the sun's size (the bloom, and a sky bright enough to clip one channel), and the
+// pixels just outside sit on the shoulder of its tone curve, which no power-law response follows.
+// The sampler measures that disc on the frame before it draws: on rings of kBloomRingRad about the
+// sun it counts the saturated pixels, and from the sun outwards the first ring where fewer than
+// kBloomSaturatedFraction of them clip ends the bloom. Pixels within that radius are left out like
+// those within sun_exclusion_rad (the larger of the two applies).
 #pragma once
 
 #include <array>
@@ -37,12 +46,26 @@ struct SkySamplerOptions {
   double dark_level = 0.002;
   std::array<double, 3> luminance_weights{0.2126, 0.7152, 0.0722};
   const ImageView* mask = nullptr;
+  bool exclude_bloom = true;
 };
+
+constexpr double kBloomRingRad = M_PI / 180.0;        // ring width of the bloom profile
+constexpr double kBloomMaxRad = 60.0 * M_PI / 180.0;  // the profile's reach
+constexpr int kBloomRingPixels = 90;                  // pixels read per ring
+// Fraction of a ring's pixels that clip below which the bloom has ended: a ring of clear sky
+// outside the bloom has none; 5 % allows a few clipped specks (a lens ghost, an aircraft).
+constexpr double kBloomSaturatedFraction = 0.05;
+
+// The bloom radius of an 8-bit frame (0 when no ring next to the sun clips, or the sun is out of
+// view): see the header comment. saturation_code as the sampler's.
+double bloom_radius(const ImageView& frame, const Projector& projector, const glm::dvec3& sun,
+                    int saturation_code);
 
 // Why drawn pixels were rejected (counts), for the report.
 struct SkySamplerReport {
   long long draws = 0;
   long long outside = 0, low = 0, masked = 0, near_sun = 0, saturated = 0, dark = 0, not_finite = 0;
+  double bloom_rad = 0;  // the bloom radius measured (exclude_bloom), 0 when none
 };
 
 // Bounds on the work one call may do (issue 10 row 7): sample_count ≤ 100000, and at most

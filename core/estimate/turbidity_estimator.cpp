@@ -1,6 +1,8 @@
 #include "core/estimate/turbidity_estimator.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -15,7 +17,9 @@
 namespace aerial {
 namespace {
 
-constexpr int kRansacSubset = 4;
+// RANSAC subsets: the unknowns (T, a, and p when fitted) and two spare samples against degenerate
+// fits.
+constexpr int kRansacSubsetSpare = 2;
 constexpr int kMinSamples = 3;
 constexpr double kMedianChi2OneDof = 0.45493642311957;  // median of χ²₁
 constexpr double kOutlierSigmas = 3.0;
@@ -210,6 +214,7 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
   }
 
   // Step 4: RANSAC with least-median-of-squares scoring.
+  const int kRansacSubset = (fo.fit_response_exponent ? 3 : 2) + kRansacSubsetSpare;
   if (run_ransac && n >= 2 * kRansacSubset) {
     TurbidityFitOptions so = fo;
     so.refine_sun = false;
@@ -290,6 +295,110 @@ Pass robust_fit(const LuminanceSamples& all, const Direction& sun0, TurbidityFit
   return out;
 }
 
+// Sector of a sample for the jackknife: kJackknifeAzimuths azimuth sectors (about the zenith) times
+// two zenith bands split at 45°: each a contiguous part of the sky, so that a cloud, a haze layer
+// or a vignetted rim falls mostly into few of them.
+constexpr int kJackknifeAzimuths = 8;
+constexpr int kJackknifeSectors = 2 * kJackknifeAzimuths;
+constexpr int kJackknifeMinSectors = 4;  // fewer non-empty sectors: no jackknife
+
+int sector_of(const glm::dvec3& v) {
+  double az = std::atan2(v.x, v.y);
+  if (az < 0) az += 2 * M_PI;
+  const int a =
+      std::min(static_cast<int>(az / (2 * M_PI) * kJackknifeAzimuths), kJackknifeAzimuths - 1);
+  return a + (v.z < std::cos(M_PI / 4) ? kJackknifeAzimuths : 0);
+}
+
+// Delete-one-sector jackknife of T over the inliers of s (sun held at the fit's, LM from the fit's
+// T): σ² = (G − 1)/G·Σ_g (T_(g) − T̄)², G the non-empty sectors. +inf when a refit fails; NaN when
+// fewer than kJackknifeMinSectors sectors hold samples (no estimate).
+double sector_jackknife_sigma(const LuminanceSamples& s, const std::vector<int>& inliers,
+                              const TurbidityFit& fit, TurbidityFitOptions fo) {
+  std::array<std::vector<int>, kJackknifeSectors> rest;
+  std::array<int, kJackknifeSectors> count{};
+  for (int i : inliers) ++count[sector_of(s.view[i])];
+  int groups = 0;
+  for (int c : count) groups += c > 0;
+  if (groups < kJackknifeMinSectors) return std::numeric_limits<double>::quiet_NaN();
+  fo.refine_sun = false;
+  fo.start_turbidity = std::clamp(fit.turbidity, fo.turbidity_min, fo.turbidity_max);
+  std::vector<double> t;
+  for (int g = 0; g < kJackknifeSectors; ++g) {
+    if (count[g] == 0) continue;
+    std::vector<int> keep;
+    keep.reserve(inliers.size());
+    for (int i : inliers)
+      if (sector_of(s.view[i]) != g) keep.push_back(i);
+    const TurbidityFit f = fit_turbidity(s, keep, fit.sun, fo);
+    if (f.termination == FitTermination::Failure) return std::numeric_limits<double>::infinity();
+    t.push_back(f.turbidity);
+  }
+  const double mean = std::accumulate(t.begin(), t.end(), 0.0) / static_cast<double>(t.size());
+  double ss = 0;
+  for (double v : t) ss += (v - mean) * (v - mean);
+  const double G = static_cast<double>(t.size());
+  return std::sqrt((G - 1) / G * ss);
+}
+
+// The whole-sky check of the sun: the lowest mean squared log residual (weighted as in the fit)
+// over suns at least poor_fit_sun_moved_rad from the fitted one — a kSunCheckStepRad grid of
+// zenith rings with azimuth steps of about the same arc, each scanned over kSunCheckScanPoints
+// uniform turbidities with the linear unknowns eliminated, the best kSunCheckRefits of them fitted
+// in full — over the fit's own. At most kSunCheckSamples inliers (evenly spaced) take part. 1 when
+// no far sun does better.
+constexpr double kSunCheckStepRad = 15.0 * kDegree;
+constexpr int kSunCheckScanPoints = 24;  // uniform in T: ΔT ≈ 1 over Preetham's domain
+constexpr int kSunCheckSamples = 64;
+constexpr int kSunCheckRefits = 3;
+double far_sun_cost_ratio(const LuminanceSamples& s, const std::vector<int>& inliers,
+                          const std::vector<double>& r, const Direction& sun,
+                          TurbidityFitOptions fo, const TurbidityEstimateOptions& o) {
+  const int n = static_cast<int>(inliers.size());
+  if (n < 10) return 1.0;
+  std::vector<int> pick;
+  const int m = std::min(n, kSunCheckSamples);
+  for (int k = 0; k < m; ++k) pick.push_back(inliers[static_cast<long long>(k) * n / m]);
+  const LuminanceSamples in = subset_samples(s, pick);
+  double sw = 0, own = 0;
+  for (int k = 0; k < m; ++k) {
+    const double w = in.w.empty() ? 1.0 : in.w[k], ri = r[pick[k]];
+    sw += w * w, own += w * w * ri * ri;
+  }
+  own /= sw;
+  if (!(own > 0) || !std::isfinite(own)) return 1.0;
+  fo.refine_sun = false;
+  std::vector<std::pair<double, Direction>> far;
+  for (double zenith = 0.5 * kSunCheckStepRad; zenith < M_PI / 2; zenith += kSunCheckStepRad) {
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(2 * M_PI * std::sin(zenith) / kSunCheckStepRad)));
+    for (int j = 0; j < steps; ++j) {
+      const Direction d{zenith, 2 * M_PI * j / steps};
+      if (angle_between(d, sun) < o.poor_fit_sun_moved_rad) continue;
+      far.push_back({scan_mean_cost(in, d, fo, o.circumsolar_rad, kSunCheckScanPoints, false), d});
+    }
+  }
+  // The best few far suns of the coarse scan get a full fit (scan and LM in T), whose weighted mean
+  // squared residual is compared with the fit's own.
+  const int keep = std::min<int>(kSunCheckRefits, static_cast<int>(far.size()));
+  std::partial_sort(far.begin(), far.begin() + keep, far.end(),
+                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> rf;
+  for (int k = 0; k < keep; ++k) {
+    const TurbidityFit f = fit_turbidity(in, {}, far[k].second, fo);
+    if (f.termination == FitTermination::Failure) continue;
+    log_residuals(in, f, fo, &rf);
+    double c = 0;
+    for (int i = 0; i < m; ++i) {
+      const double w = in.w.empty() ? 1.0 : in.w[i];
+      c += w * w * rf[i] * rf[i];
+    }
+    best = std::min(best, c / sw);
+  }
+  return std::min(1.0, best / own);
+}
+
 }  // namespace
 
 double effective_turbidity_min(const TurbidityEstimateOptions& o) {
@@ -315,6 +424,12 @@ void validate_estimate_options(const TurbidityEstimateOptions& o) {
   require_positive(o.poor_fit_residual_rms, "poor_fit_residual_rms");
   require_range(o.poor_fit_inlier_fraction, 0.0, 1.0, "poor_fit_inlier_fraction");
   require_positive(o.poor_fit_sun_moved_rad, "poor_fit_sun_moved_rad");
+  if (o.response_mode != ResponseMode::Auto && o.response_mode != ResponseMode::Held &&
+      o.response_mode != ResponseMode::FitExponent)
+    fail(ErrorKind::InvalidArgument, "response_mode = ", static_cast<int>(o.response_mode),
+         ": expected 0 (auto), 1 (held) or 2 (fit exponent)");
+  require_range(o.response_exponent, TurbidityFitOptions{}.response_exponent_min,
+                TurbidityFitOptions{}.response_exponent_max, "response_exponent");
   require_finite(o.turbidity_min, "turbidity_min");
   require_finite(o.turbidity_max, "turbidity_max");
   const double lo = effective_turbidity_min(o), hi = effective_turbidity_max(o);
@@ -382,6 +497,8 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   fo.scan_points = o.sky_model == SkyModel::HosekWilkie ? 16 : 32;
   fo.refine_sun = o.refine_sun && n_all >= 5;
   fo.refine_sun_zenith = o.refine_sun_zenith;
+  fo.fit_response_exponent = o.response_mode == ResponseMode::FitExponent;
+  fo.response_exponent = o.response_exponent;
 
   // Step 1: sun search. Steps 2–4 from that sun; with sun refinement they are redone once from the
   // refined sun when it moves the circumsolar cap onto other samples, so that the samples left
@@ -433,6 +550,10 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
   out.final_cost = fit.final_cost;
   out.sun = fit.sun;
   out.model_sigma = sigma_m;
+  out.response_exponent = fit.response_exponent;
+  out.response_exponent_sigma = fit.response_exponent_sigma;
+  out.turbidity_response_correlation = fit.turbidity_response_correlation;
+  if (fo.fit_response_exponent) out.flags |= kEstimateResponseFitted;
   if (fo.refine_sun && fit.termination != FitTermination::Failure) out.flags |= kEstimateSunRefined;
   if (fit.at_bound) out.flags |= kEstimateAtBound;
   if (fit.termination == FitTermination::Failure) return out;
@@ -447,8 +568,30 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
     if (out.inliers < o.poor_fit_inlier_fraction * n) out.flags |= kEstimateFewInliers;
     if (fo.refine_sun && angle_between(out.sun, sun) > o.poor_fit_sun_moved_rad)
       out.flags |= kEstimateSunMoved;
+
+    // A sky the model fits to within its noise (σ_model at most the median σ_log) leaves
+    // independent residuals: the curvature σ holds, and no far sun can halve a residual that is
+    // the noise itself. Only a sky with model error gets the jackknife and the whole-sky check.
+    const bool model_error = !(sigma_m <= median_noise(pass.s));
+    out.turbidity_sigma_fit = fit.turbidity_sigma;
+    out.turbidity_sigma_sky = model_error ? sector_jackknife_sigma(pass.s, inliers, fit, fo)
+                                          : std::numeric_limits<double>::quiet_NaN();
+    if (std::isfinite(out.turbidity_sigma_sky))
+      out.turbidity_sigma = std::max(out.turbidity_sigma, out.turbidity_sigma_sky);
+    if (fo.fit_response_exponent &&
+        (fit.response_at_bound ||
+         !(std::fabs(fit.turbidity_response_correlation) <= kResponseSeparableCorrelation)))
+      out.flags |= kEstimateNotSeparable;
+    if (!fit.at_bound && std::isfinite(out.turbidity_sigma) &&
+        (out.turbidity - out.turbidity_sigma <= fo.turbidity_min ||
+         out.turbidity + out.turbidity_sigma >= fo.turbidity_max))
+      out.flags |= kEstimateNearBound;
+    if (model_error)
+      out.sun_mismatch_cost_ratio = far_sun_cost_ratio(pass.s, inliers, r, fit.sun, fo, o);
+    if (out.sun_mismatch_cost_ratio < kSunMismatchCostRatio) out.flags |= kEstimateSunMismatch;
     if (out.flags &
-        (kEstimateHighResidual | kEstimateFewInliers | kEstimateSunMoved | kEstimateAtBound))
+        (kEstimateHighResidual | kEstimateFewInliers | kEstimateSunMoved | kEstimateAtBound |
+         kEstimateNotSeparable | kEstimateNearBound | kEstimateSunMismatch))
       out.flags |= kEstimatePoorFit;
   }
 

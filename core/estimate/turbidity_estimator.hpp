@@ -30,6 +30,15 @@
 //    loss at τ.
 // 5. Report: residual RMS (log) over the inliers, inlier fraction, bound, how far the sun moved;
 //    a poor fit is flagged (kEstimatePoorFit and the reason), never silently "converged".
+//    σ_T is the larger of the fit's curvature σ (which assumes independent residuals) and a
+//    delete-one-sector jackknife over kJackknifeSectors parts of the sky: a real sky's residuals
+//    (thin cirrus, haze layers, the model's misfit, a camera's vignetting) are correlated across
+//    it, so the samples are worth far fewer independent ones than their count, and only a
+//    resampling by region sees that. On a model sky with independent noise the two agree.
+//    Flags also mark T within one σ of a bound, T and the response exponent not separable, and a
+//    sky whose structure points to a sun far from the fitted one (a wrong sun or projection): the
+//    inliers are scanned for suns on a kSunCheckStepRad grid over the whole sky, each with T and
+//    the linear unknowns eliminated as in the sun search.
 // 6. attenuation_turbidity: the T that drives Γ (Eq. 17 is defined through Preetham's T). Equal to
 //    T for Preetham; for Hosek–Wilkie the Preetham T of the same sky (attenuation_turbidity.hpp).
 #pragma once
@@ -45,6 +54,9 @@
 namespace aerial {
 
 enum class RobustMode { Auto = 0, Off = 1, Ransac = 2 };
+// How the frame's values relate to luminance (turbidity_fit.hpp, "Camera response"). Auto: fitted
+// for display-referred frames (8-bit), held at 1 for linear ones (float frames, explicit samples).
+enum class ResponseMode { Auto = 0, Held = 1, FitExponent = 2 };
 
 // The C ABI's AERIAL_ESTIMATE_* flags (aerial/constants.h, their one definition).
 constexpr std::uint32_t kEstimateRansacSkipped = AERIAL_ESTIMATE_RANSAC_SKIPPED;
@@ -60,6 +72,12 @@ constexpr std::uint32_t kEstimateHighResidual = AERIAL_ESTIMATE_HIGH_RESIDUAL;
 constexpr std::uint32_t kEstimateFewInliers = AERIAL_ESTIMATE_FEW_INLIERS;
 // refined sun > poor_fit_sun_moved_rad away
 constexpr std::uint32_t kEstimateSunMoved = AERIAL_ESTIMATE_SUN_MOVED;
+constexpr std::uint32_t kEstimateResponseFitted = AERIAL_ESTIMATE_RESPONSE_FITTED;
+constexpr std::uint32_t kEstimateNotSeparable = AERIAL_ESTIMATE_NOT_SEPARABLE;
+constexpr std::uint32_t kEstimateNearBound = AERIAL_ESTIMATE_NEAR_BOUND;
+constexpr std::uint32_t kEstimateSunMismatch = AERIAL_ESTIMATE_SUN_MISMATCH;
+constexpr double kResponseSeparableCorrelation = AERIAL_RESPONSE_SEPARABLE_CORRELATION;
+constexpr double kSunMismatchCostRatio = AERIAL_SUN_MISMATCH_COST_RATIO;
 
 constexpr double kDegree = M_PI / 180.0;
 
@@ -83,6 +101,8 @@ struct TurbidityEstimateOptions {
   double poor_fit_residual_rms = 0.2;
   double poor_fit_inlier_fraction = 0.5;
   double poor_fit_sun_moved_rad = 20 * kDegree;
+  ResponseMode response_mode = ResponseMode::Auto;  // estimate_turbidity reads Auto as Held
+  double response_exponent = kLinearResponseExponent;                   // p when held
   std::uint64_t seed = 1;
 };
 
@@ -101,8 +121,15 @@ struct TurbidityEstimate {
   int circumsolar_excluded = 0;  // of those, left out within circumsolar_rad of the sun
   int inliers = 0;               // of the fitted ones (samples_used − circumsolar_excluded)
   bool robust_used = false;
-  double residual_rms = 0;  // RMS log residual over the inliers
-  double model_sigma = 0;   // σ_model of step 3
+  double residual_rms = 0;                    // RMS log residual over the inliers
+  double model_sigma = 0;                     // σ_model of step 3
+  double response_exponent = kLinearResponseExponent;               // p, fitted or held
+  double response_exponent_sigma = 0;         // its 1σ (0 when held)
+  double turbidity_response_correlation = 0;  // corr(T, p) (0 when p is held)
+  double turbidity_sigma_fit = 0;  // σ_T from the fit's curvature alone (independent residuals)
+  double turbidity_sigma_sky =
+      0;  // σ_T from the sector jackknife (residuals correlated in the sky)
+  double sun_mismatch_cost_ratio = 1;  // best far sun's mean squared residual / the fitted sun's
   std::uint32_t flags = 0;
   Direction sun;
 };

@@ -68,15 +68,40 @@ std::vector<double> scan_grid(double t_min, double t_max, int points, bool geome
 // only picks basins). Preetham on a uniform grid: its coefficients are linear in T, so
 // exp(B(T)/c) and exp(D(T)·γ) step by a constant factor per grid step (two exp per sample, not two
 // per sample and grid point). Hosek–Wilkie: the parameters of every grid T are evaluated once.
+//
+// With the response exponent p fitted, Err(T) = min over p and a of Σw²(log y − p·log F − a)²:
+// a weighted regression of log y on log F per grid point, from five sums (p clamped to its range).
 std::vector<double> scan_errors(const Geometry& g, const SkyShape& shape,
-                                const std::vector<double>& grid, bool uniform) {
+                                const std::vector<double>& grid, bool uniform,
+                                const TurbidityFitOptions& o) {
   const int points = static_cast<int>(grid.size());
   std::vector<double> err(points, std::numeric_limits<double>::infinity());
+  // d = log y − p·log F for a held p; for a fitted p the sums of log F, log F², log F·log y.
   std::vector<double> sd(points, 0.0), sdd(points, 0.0);
-  double sw = 0;
-  for (int i = 0; i < g.size(); ++i) sw += g.w[i] * g.w[i];
+  std::vector<double> sf(points, 0.0), sff(points, 0.0), sfy(points, 0.0);
+  const bool fit_p = o.fit_response_exponent;
+  const double p_held = o.response_exponent;
+  double sw = 0, sy = 0, syy = 0;
+  for (int i = 0; i < g.size(); ++i) {
+    const double w2 = g.w[i] * g.w[i];
+    sw += w2, sy += w2 * g.log_y[i], syy += w2 * g.log_y[i] * g.log_y[i];
+  }
   if (!(sw > 0) || points < 2) return err;
   std::vector<double> lf(points);
+  auto accumulate = [&](int i) {
+    const double w2 = g.w[i] * g.w[i], ly = g.log_y[i];
+    if (fit_p) {
+      for (int j = 0; j < points; ++j) {
+        const double f = lf[j];
+        sf[j] += w2 * f, sff[j] += w2 * f * f, sfy[j] += w2 * f * ly;
+      }
+    } else {
+      for (int j = 0; j < points; ++j) {
+        const double d = ly - p_held * lf[j];
+        sd[j] += w2 * d, sdd[j] += w2 * d * d;
+      }
+    }
+  };
   if (shape.model() == SkyModel::Preetham) {
     const PerezLinearY& L = perez_linear_y();
     std::vector<double> A(points), C(points), E(points);
@@ -106,11 +131,7 @@ std::vector<double> scan_errors(const Geometry& g, const SkyShape& shape,
           lf[j] = fast_log_positive(std::max(F, kMinShape));
         }
       }
-      const double w2 = g.w[i] * g.w[i], ly = g.log_y[i];
-      for (int j = 0; j < points; ++j) {
-        const double d = ly - lf[j];
-        sd[j] += w2 * d, sdd[j] += w2 * d * d;
-      }
+      accumulate(i);
     }
   } else {
     std::vector<std::array<double, kHosekParams>> p(points);
@@ -126,15 +147,20 @@ std::vector<double> scan_errors(const Geometry& g, const SkyShape& shape,
                          (k[2] + k[3] * std::exp(k[4] * gm) + k[5] * c2 + k[6] * chi + k[8] * sc);
         lf[j] = fast_log_positive(std::max(F, kMinShape));
       }
-      const double w2 = g.w[i] * g.w[i], ly = g.log_y[i];
-      for (int j = 0; j < points; ++j) {
-        const double d = ly - lf[j];
-        sd[j] += w2 * d, sdd[j] += w2 * d * d;
-      }
+      accumulate(i);
     }
   }
   for (int j = 0; j < points; ++j) {
-    const double e = sdd[j] - sd[j] * sd[j] / sw;
+    double e;
+    if (fit_p) {
+      const double vff = sff[j] - sf[j] * sf[j] / sw, vfy = sfy[j] - sf[j] * sy / sw;
+      const double vyy = syy - sy * sy / sw;
+      const double p = std::clamp(vff > 0 ? vfy / vff : o.response_exponent,
+                                  o.response_exponent_min, o.response_exponent_max);
+      e = vyy - 2 * p * vfy + p * p * vff;
+    } else {
+      e = sdd[j] - sd[j] * sd[j] / sw;
+    }
     if (std::isfinite(e)) err[j] = std::max(e, 0.0);
   }
   return err;
@@ -160,61 +186,83 @@ std::vector<double> scan_starts(const std::vector<double>& err, const std::vecto
   return starts;
 }
 
-// a* = Σw²(log y − log F)/Σw² at a given T.
-double best_log_scale(const Geometry& g, const SkyShape& shape, double T) {
-  double sw = 0, sd = 0;
+// The linear unknowns at a given T: a* = Σw²(log y − p·log F)/Σw² with p held, or the weighted
+// regression of log y on log F (p clamped to its range) when p is fitted.
+struct LinearUnknowns {
+  double log_scale = 0, response_exponent = kLinearResponseExponent;
+};
+LinearUnknowns best_linear_unknowns(const Geometry& g, const SkyShape& shape, double T,
+                                    const TurbidityFitOptions& o) {
+  double sw = 0, sf = 0, sy = 0, sff = 0, sfy = 0;
   for (int i = 0; i < g.size(); ++i) {
     const double w2 = g.w[i] * g.w[i];
-    sw += w2;
-    sd += w2 * (g.log_y[i] - shape.log_F(T, g.c[i], g.gamma[i], g.cos_gamma[i]));
+    const double f = shape.log_F(T, g.c[i], g.gamma[i], g.cos_gamma[i]), y = g.log_y[i];
+    sw += w2, sf += w2 * f, sy += w2 * y, sff += w2 * f * f, sfy += w2 * f * y;
   }
-  return sw > 0 ? sd / sw : 0.0;
+  LinearUnknowns u;
+  u.response_exponent = o.response_exponent;
+  if (!(sw > 0)) return u;
+  if (o.fit_response_exponent) {
+    const double vff = sff - sf * sf / sw, vfy = sfy - sf * sy / sw;
+    u.response_exponent = std::clamp(vff > 0 ? vfy / vff : o.response_exponent,
+                                     o.response_exponent_min, o.response_exponent_max);
+  }
+  u.log_scale = (sy - u.response_exponent * sf) / sw;
+  return u;
 }
 
-// r_i(T, a) = w_i·(log F(θ_i, γ_i; T) + a − log y_i) for a fixed sun (docs/equations.md §3, Eq. 6
-// and 9), with the Jacobian from a one-dimensional dual number in T (∂r/∂a = w_i): half the work of
-// automatic differentiation in both parameters. T is evaluated clamped to the bounds: zero slope
-// beyond.
+// r_i(T, a[, p]) = w_i·(p·log F(θ_i, γ_i; T) + a − log y_i) for a fixed sun (docs/equations.md §3,
+// Eq. 6 and 9), with the Jacobian from a one-dimensional dual number in T (∂r/∂a = w_i,
+// ∂r/∂p = w_i·log F): a fraction of the work of automatic differentiation in every parameter. T
+// and p are evaluated clamped to their bounds: zero slope beyond. FitP: p is parameter 2, else
+// held at p_held.
+template <bool FitP>
 struct FixedSunResiduals {
   using Scalar = double;
-  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = 2 };
+  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = FitP ? 3 : 2 };
   const Geometry* g;
   const SkyShape* shape;
   double t_min, t_max;
+  double p_held, p_min, p_max;
   mutable std::vector<double> lf;                      // scratch: log F of every sample
   mutable std::vector<ceres::Jet<double, 1>> lf_dual;  // with ∂/∂T
   int NumResiduals() const { return g->size(); }
-  bool operator()(const double* p, double* r, double* J) const {
+  bool operator()(const double* x, double* r, double* J) const {
     using Dual = ceres::Jet<double, 1>;
-    const bool inside = p[0] >= t_min && p[0] <= t_max;
-    const Dual T(std::clamp(p[0], t_min, t_max), 0);
+    const bool inside = x[0] >= t_min && x[0] <= t_max;
+    const Dual T(std::clamp(x[0], t_min, t_max), 0);
+    const bool p_inside = !FitP || (x[2] >= p_min && x[2] <= p_max);
+    const double p = FitP ? std::clamp(x[2], p_min, p_max) : p_held;
     const int n = g->size();
     if (J) {
       lf_dual.resize(n);
       shape->log_F_many(T, n, g->c.data(), g->gamma.data(), g->cos_gamma.data(), lf_dual.data());
       for (int i = 0; i < n; ++i) {
         const double w = g->w[i];
-        r[i] = w * (lf_dual[i].a + p[1] - g->log_y[i]);
-        J[i] = inside ? w * lf_dual[i].v[0] : 0.0;
+        r[i] = w * (p * lf_dual[i].a + x[1] - g->log_y[i]);
+        J[i] = inside ? w * p * lf_dual[i].v[0] : 0.0;
         J[n + i] = w;
+        if constexpr (FitP) J[2 * n + i] = p_inside ? w * lf_dual[i].a : 0.0;
       }
     } else {
       lf.resize(n);
       shape->log_F_many(T.a, n, g->c.data(), g->gamma.data(), g->cos_gamma.data(), lf.data());
-      for (int i = 0; i < n; ++i) r[i] = g->w[i] * (lf[i] + p[1] - g->log_y[i]);
+      for (int i = 0; i < n; ++i) r[i] = g->w[i] * (p * lf[i] + x[1] - g->log_y[i]);
     }
     return std::isfinite(r[0]);
   }
 };
 
-// Joint residuals with the sun as parameters: (T, a, θ_s, φ_s), or (T, a, φ_s) with the zenith held
-// (AzimuthOnly). θ_s is kept above the horizon by clamping like T.
-template <bool AzimuthOnly>
+// Joint residuals with the sun as parameters: (T, a, [p,] θ_s, φ_s), or (T, a, [p,] φ_s) with the
+// zenith held (AzimuthOnly). θ_s is kept above the horizon by clamping like T; p like T.
+template <bool AzimuthOnly, bool FitP>
 struct SunResiduals {
+  static constexpr int kSun = FitP ? 3 : 2;  // index of the sun's first parameter
   const LuminanceSamples* s;
   const std::vector<int>* index;
   SkyModel model;
   double albedo, t_min, t_max, fixed_zenith;
+  double p_held, p_min, p_max;
   int NumResiduals() const { return index->empty() ? s->size() : static_cast<int>(index->size()); }
   template <typename S>
   bool operator()(const S* p, S* r) const {
@@ -222,8 +270,14 @@ struct SunResiduals {
     S T = p[0];
     if (hosek_detail::scalar_of(T) < t_min) T = S(t_min);
     if (hosek_detail::scalar_of(T) > t_max) T = S(t_max);
-    S theta_s = AzimuthOnly ? S(fixed_zenith) : p[2];
-    const S& phi_s = p[AzimuthOnly ? 2 : 3];
+    S gain = S(p_held);
+    if constexpr (FitP) {
+      gain = p[2];
+      if (hosek_detail::scalar_of(gain) < p_min) gain = S(p_min);
+      if (hosek_detail::scalar_of(gain) > p_max) gain = S(p_max);
+    }
+    S theta_s = AzimuthOnly ? S(fixed_zenith) : p[kSun];
+    const S& phi_s = p[AzimuthOnly ? kSun : kSun + 1];
     if (hosek_detail::scalar_of(theta_s) < 0.0) theta_s = -theta_s;
     if (hosek_detail::scalar_of(theta_s) > M_PI / 2 - 1e-3) theta_s = S(M_PI / 2 - 1e-3);
     const S sx = sin(theta_s) * sin(phi_s), sy = sin(theta_s) * cos(phi_s), sz = cos(theta_s);
@@ -241,7 +295,7 @@ struct SunResiduals {
       const S F = model == SkyModel::HosekWilkie
                       ? hosek_F(hp, S(std::max(s->cos_theta[i], 0.0)), gm, cg)
                       : perez_y_F(k, std::max(s->cos_theta[i], kMinCosZenith), gm, cg);
-      r[j] = (s->w.empty() ? 1.0 : s->w[i]) * (log_shape(F) + p[1] - s->log_y[i]);
+      r[j] = (s->w.empty() ? 1.0 : s->w[i]) * (gain * log_shape(F) + p[1] - s->log_y[i]);
     }
     return true;
   }
@@ -263,47 +317,69 @@ FitTermination termination_of(int status) {
                                               : FitTermination::Converged;
 }
 
-// σ of parameter 0 from s²·(JᵀJ)⁻¹ with J the n×p Jacobian.
-double sigma_of_first(const Eigen::MatrixXd& J, const Eigen::VectorXd& r) {
-  const int n = static_cast<int>(J.rows()), p = static_cast<int>(J.cols());
-  if (n <= p) return std::numeric_limits<double>::infinity();
-  const double s2 = r.squaredNorm() / (n - p);
+// σ_T (parameter 0) and, when p is fitted (parameter 2), σ_p and corr(T, p), from s²·(JᵀJ)⁻¹
+// with J the n×k Jacobian.
+void set_sigmas(const Eigen::MatrixXd& J, const Eigen::VectorXd& r, bool fit_p, TurbidityFit* fit) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(J.rows()), k = static_cast<int>(J.cols());
+  fit->turbidity_sigma = kInf;
+  fit->response_exponent_sigma = fit_p ? kInf : 0.0;
+  fit->turbidity_response_correlation = fit_p ? 1.0 : 0.0;
+  if (n <= k) return;
+  const double s2 = r.squaredNorm() / (n - k);
   const Eigen::MatrixXd JtJ = J.transpose() * J;
   Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
-  if (!lu.isInvertible()) return std::numeric_limits<double>::infinity();
-  const double v = lu.inverse()(0, 0) * s2;
-  return v >= 0 ? std::sqrt(v) : std::numeric_limits<double>::infinity();
+  if (!lu.isInvertible()) return;
+  const Eigen::MatrixXd C = lu.inverse() * s2;
+  if (C(0, 0) >= 0) fit->turbidity_sigma = std::sqrt(C(0, 0));
+  if (!fit_p) return;
+  if (C(2, 2) >= 0) fit->response_exponent_sigma = std::sqrt(C(2, 2));
+  const double d = std::sqrt(std::max(C(0, 0) * C(2, 2), 0.0));
+  // A parameter held at its bound has a zero Jacobian column: the matrix is then singular and
+  // handled above; here both variances are positive.
+  if (d > 0) fit->turbidity_response_correlation = std::clamp(C(0, 2) / d, -1.0, 1.0);
 }
 
-// Joint LM over T, a and the sun from the fixed-sun solution x; fills fit.
-template <bool AzimuthOnly>
+// Joint LM over T, a, [p] and the sun from the fixed-sun solution x (T, a, p); fills fit.
+template <bool AzimuthOnly, bool FitP>
 void refine_with_sun(const LuminanceSamples& s, const std::vector<int>& index, const Direction& sun,
-                     const TurbidityFitOptions& o, const Eigen::Vector2d& x, int n,
+                     const TurbidityFitOptions& o, const Eigen::Vector3d& x, int n,
                      TurbidityFit* fit) {
-  constexpr int kParams = AzimuthOnly ? 3 : 4;
-  SunResiduals<AzimuthOnly> sf{
-      &s, &index, o.sky_model, o.ground_albedo, o.turbidity_min, o.turbidity_max, sun.zenith_rad};
-  using AutoDiff =
-      ceres::TinySolverAutoDiffFunction<SunResiduals<AzimuthOnly>, Eigen::Dynamic, kParams>;
+  using Residuals = SunResiduals<AzimuthOnly, FitP>;
+  constexpr int kSun = Residuals::kSun;
+  constexpr int kParams = kSun + (AzimuthOnly ? 1 : 2);
+  Residuals sf{&s,
+               &index,
+               o.sky_model,
+               o.ground_albedo,
+               o.turbidity_min,
+               o.turbidity_max,
+               sun.zenith_rad,
+               o.response_exponent,
+               o.response_exponent_min,
+               o.response_exponent_max};
+  using AutoDiff = ceres::TinySolverAutoDiffFunction<Residuals, Eigen::Dynamic, kParams>;
   AutoDiff ad(sf);
   ceres::TinySolver<AutoDiff> sun_solver;
   Eigen::Matrix<double, kParams, 1> p;
   p[0] = std::clamp(x[0], o.turbidity_min, o.turbidity_max);
   p[1] = x[1];
+  if constexpr (FitP) p[2] = x[2];
   if constexpr (AzimuthOnly) {
-    p[2] = sun.azimuth_rad;
+    p[kSun] = sun.azimuth_rad;
   } else {
-    p[2] = sun.zenith_rad;
-    p[3] = sun.azimuth_rad;
+    p[kSun] = sun.zenith_rad;
+    p[kSun + 1] = sun.azimuth_rad;
   }
   configure(&sun_solver, o, std::max(fit->final_cost, 1e-300));
   const auto& ss = sun_solver.Solve(ad, &p);
   fit->turbidity = p[0];
   fit->log_scale = p[1];
+  if constexpr (FitP) fit->response_exponent = p[2];
   fit->iterations += ss.iterations;
   fit->final_cost = ss.final_cost;
   fit->termination = termination_of<ceres::TinySolver<AutoDiff>>(ss.status);
-  double theta_s = AzimuthOnly ? sun.zenith_rad : std::fabs(p[2]);
+  double theta_s = AzimuthOnly ? sun.zenith_rad : std::fabs(p[kSun]);
   theta_s = std::min(theta_s, M_PI / 2 - 1e-3);
   double az = std::fmod(p[kParams - 1], 2 * M_PI);
   if (az < 0) az += 2 * M_PI;
@@ -311,7 +387,58 @@ void refine_with_sun(const LuminanceSamples& s, const std::vector<int>& index, c
   Eigen::MatrixXd J(n, kParams);
   Eigen::VectorXd r(n);
   ad(p.data(), r.data(), J.data());
-  fit->turbidity_sigma = sigma_of_first(J, r);
+  set_sigmas(J, r, FitP, fit);
+}
+
+// The fixed-sun LM from every start (T, its linear unknowns), the lowest cost kept: fills fit's
+// T, a, p, iterations, costs and termination, and *x; false when no start gave a finite cost.
+template <bool FitP>
+bool fit_fixed_sun(const Geometry& g, const SkyShape& shape, const std::vector<double>& starts,
+                   const TurbidityFitOptions& o, TurbidityFit* fit, Eigen::Vector3d* x) {
+  FixedSunResiduals<FitP> f{&g,
+                            &shape,
+                            o.turbidity_min,
+                            o.turbidity_max,
+                            o.response_exponent,
+                            o.response_exponent_min,
+                            o.response_exponent_max,
+                            {},
+                            {}};
+  using Params = Eigen::Matrix<double, FitP ? 3 : 2, 1>;
+  ceres::TinySolver<FixedSunResiduals<FitP>> solver;
+  double best_cost = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd r0(g.size());
+  Params best;
+  for (double t0 : starts) {
+    const LinearUnknowns u = best_linear_unknowns(g, shape, t0, o);
+    Params xs;
+    xs[0] = t0, xs[1] = u.log_scale;
+    if constexpr (FitP) xs[2] = u.response_exponent;
+    f(xs.data(), r0.data(), nullptr);
+    configure(&solver, o, 0.5 * r0.squaredNorm());
+    const auto& summary = solver.Solve(f, &xs);
+    if (!(summary.final_cost < best_cost)) continue;
+    best_cost = summary.final_cost;
+    best = xs;
+    fit->iterations = summary.iterations;
+    fit->initial_cost = summary.initial_cost;
+    fit->final_cost = summary.final_cost;
+    fit->termination = termination_of<ceres::TinySolver<FixedSunResiduals<FitP>>>(summary.status);
+  }
+  if (!std::isfinite(best_cost)) return false;
+  (*x)[0] = best[0], (*x)[1] = best[1], (*x)[2] = o.response_exponent;
+  if constexpr (FitP) (*x)[2] = best[2];
+  fit->turbidity = (*x)[0];
+  fit->log_scale = (*x)[1];
+  fit->response_exponent = (*x)[2];
+  if (!o.refine_sun) {
+    const int n = g.size();
+    Eigen::MatrixXd J(n, FitP ? 3 : 2);
+    Eigen::VectorXd r(n);
+    f(best.data(), r.data(), J.data());
+    set_sigmas(J, r, FitP, fit);
+  }
+  return true;
 }
 
 }  // namespace
@@ -372,38 +499,20 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
   const std::vector<double> starts =
       o.start_turbidity > 0
           ? std::vector<double>{std::clamp(o.start_turbidity, o.turbidity_min, o.turbidity_max)}
-          : scan_starts(scan_errors(g, shape, grid, true), grid, o.max_starts);
-  FixedSunResiduals f{&g, &shape, o.turbidity_min, o.turbidity_max, {}, {}};
-  ceres::TinySolver<FixedSunResiduals> solver;
-  Eigen::Vector2d x;
-  double best_cost = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd r0(n);
-  for (double t0 : starts) {
-    Eigen::Vector2d xs(t0, best_log_scale(g, shape, t0));
-    f(xs.data(), r0.data(), nullptr);
-    configure(&solver, o, 0.5 * r0.squaredNorm());
-    const auto& summary = solver.Solve(f, &xs);
-    if (!(summary.final_cost < best_cost)) continue;
-    best_cost = summary.final_cost;
-    x = xs;
-    fit.iterations = summary.iterations;
-    fit.initial_cost = summary.initial_cost;
-    fit.final_cost = summary.final_cost;
-    fit.termination = termination_of<ceres::TinySolver<FixedSunResiduals>>(summary.status);
-  }
-  if (!std::isfinite(best_cost)) return fit;  // Failure
-  fit.turbidity = x[0];
-  fit.log_scale = x[1];
+          : scan_starts(scan_errors(g, shape, grid, true, o), grid, o.max_starts);
+  Eigen::Vector3d x;
+  const bool fit_p = o.fit_response_exponent;
+  const bool ok = fit_p ? fit_fixed_sun<true>(g, shape, starts, o, &fit, &x)
+                        : fit_fixed_sun<false>(g, shape, starts, o, &fit, &x);
+  if (!ok) return fit;  // Failure
 
-  if (o.refine_sun && o.refine_sun_zenith) {
-    refine_with_sun<false>(s, index, sun, o, x, n, &fit);
-  } else if (o.refine_sun) {
-    refine_with_sun<true>(s, index, sun, o, x, n, &fit);
-  } else {
-    Eigen::MatrixXd J(n, 2);
-    Eigen::VectorXd r(n);
-    f(x.data(), r.data(), J.data());
-    fit.turbidity_sigma = sigma_of_first(J, r);
+  if (o.refine_sun) {
+    if (o.refine_sun_zenith)
+      fit_p ? refine_with_sun<false, true>(s, index, sun, o, x, n, &fit)
+            : refine_with_sun<false, false>(s, index, sun, o, x, n, &fit);
+    else
+      fit_p ? refine_with_sun<true, true>(s, index, sun, o, x, n, &fit)
+            : refine_with_sun<true, false>(s, index, sun, o, x, n, &fit);
   }
 
   if (!std::isfinite(fit.turbidity) || !std::isfinite(fit.final_cost) ||
@@ -415,16 +524,22 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
     fit.at_bound = true;
     fit.turbidity = std::clamp(fit.turbidity, o.turbidity_min, o.turbidity_max);
   }
+  if (fit_p && (fit.response_exponent <= o.response_exponent_min + 1e-9 ||
+                fit.response_exponent >= o.response_exponent_max - 1e-9)) {
+    fit.response_at_bound = true;
+    fit.response_exponent =
+        std::clamp(fit.response_exponent, o.response_exponent_min, o.response_exponent_max);
+  }
   return fit;
 }
 
 double scan_mean_cost(const LuminanceSamples& s, const Direction& sun, const TurbidityFitOptions& o,
-                      double exclusion_rad, int points) {
+                      double exclusion_rad, int points, bool geometric) {
   const SkyShape shape(o.sky_model, o.ground_albedo, sun.zenith_rad);
   const Geometry g = make_geometry(s, {}, to_vector(sun), shape, exclusion_rad);
   if (g.size() < 3) return std::numeric_limits<double>::infinity();
-  const std::vector<double> err =
-      scan_errors(g, shape, scan_grid(o.turbidity_min, o.turbidity_max, points, true), false);
+  const std::vector<double> err = scan_errors(
+      g, shape, scan_grid(o.turbidity_min, o.turbidity_max, points, geometric), !geometric, o);
   double sw = 0;
   for (double w : g.w) sw += w * w;
   return *std::min_element(err.begin(), err.end()) / sw;
@@ -438,8 +553,9 @@ void log_residuals(const LuminanceSamples& s, const TurbidityFit& fit, const Tur
   out->resize(s.size());
   for (int i = 0; i < s.size(); ++i) {
     const double cg = std::clamp(glm::dot(s.view[i], sun), -1.0, 1.0);
-    (*out)[i] = shape.log_F(T, shape.view_cos(s.cos_theta[i]), std::acos(cg), cg) + fit.log_scale -
-                s.log_y[i];
+    (*out)[i] =
+        fit.response_exponent * shape.log_F(T, shape.view_cos(s.cos_theta[i]), std::acos(cg), cg) +
+        fit.log_scale - s.log_y[i];
   }
 }
 

@@ -21,6 +21,16 @@
 //
 // With sun refinement the sun's zenith and azimuth are two more LM parameters, started from the
 // given sun (or the coarse azimuth search of search_sun_azimuth) and the T-only fit.
+//
+// Camera response. A display-referred frame (8-bit JPEG/PNG from a camera with an unknown tone
+// curve) decoded as sRGB gives values y ≈ c·Y^p, p the response exponent (1 for a linear camera;
+// sky cameras' tone curves give p ≈ 0.4–0.7). Then log y = p·log F(T) + a: the residual becomes
+//     r_i(T, a, p) = w_i·(p·log F(θ_i, γ_i; T) + a − log y_i).
+// p scales every log contrast of the sky alike, while T changes the shape (the circumsolar peak
+// against the horizon brightening against the zenith), so on a frame with enough of the sky the
+// two are told apart: p is fitted with T (fit_response_exponent), a third LM parameter that is
+// linear like a, so the coarse scan still eliminates it in closed form. Where they cannot be told
+// apart (a narrow slice of sky), the correlation of T and p in the fit's covariance says so.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +41,9 @@
 #include "core/sky/sky_model.hpp"
 
 namespace aerial {
+
+// The response exponent of a linear frame (float HDR, explicit samples): values ∝ luminance.
+constexpr double kLinearResponseExponent = 1.0;
 
 enum class FitTermination { Converged = 0, NoConvergence = 1, Failure = 2 };
 
@@ -45,12 +58,24 @@ struct TurbidityFitOptions {
   double start_turbidity = 0;  // > 0: no scan, LM starts here (a refit of the same basin)
   bool refine_sun = false;
   bool refine_sun_zenith = true;  // false: only the sun's azimuth is refined (zenith as given)
+  // The response exponent p: fitted within [response_exponent_min, response_exponent_max] when
+  // fit_response_exponent, else held at response_exponent (1: a linear frame). Bounds: no camera
+  // response compresses log contrast below a fifth or expands it threefold; beyond them the
+  // exponent only trades against T.
+  bool fit_response_exponent = false;
+  double response_exponent = kLinearResponseExponent;
+  double response_exponent_min = 0.2;
+  double response_exponent_max = 3.0;
 };
 
 struct TurbidityFit {
   double turbidity = 0;
-  double log_scale = 0;        // a = log k
-  double turbidity_sigma = 0;  // √(s²·(JᵀJ)⁻¹_TT), s² = Σr² / (n − parameters)
+  double log_scale = 0;          // a = log k
+  double turbidity_sigma = 0;    // √(s²·(JᵀJ)⁻¹_TT), s² = Σr² / (n − parameters)
+  double response_exponent = kLinearResponseExponent;  // p (fitted, or as given)
+  double response_exponent_sigma = 0;         // its 1σ (0 when held)
+  double turbidity_response_correlation = 0;  // corr(T, p) of the covariance (0 when p is held)
+  bool response_at_bound = false;             // p ended on a bound of its range
   FitTermination termination = FitTermination::Failure;
   int iterations = 0;
   double initial_cost = 0;  // ½Σr² at the LM start (after the scan)
@@ -89,8 +114,11 @@ TurbidityFit fit_turbidity(const LuminanceSamples& s, const std::vector<int>& in
 // turbidities for one sun, over the
 // samples farther than exclusion_rad from that sun (∞ when fewer than 3 remain). The cheap
 // objective of the coarse sun search.
+// geometric: the grid is geometric (finer at low T, for the sun search); else uniform, which for
+// Preetham costs two exponentials per sample instead of two per sample and grid point.
 double scan_mean_cost(const LuminanceSamples& s, const Direction& sun,
-                      const TurbidityFitOptions& options, double exclusion_rad, int points);
+                      const TurbidityFitOptions& options, double exclusion_rad, int points,
+                      bool geometric = true);
 
 // Signed log residuals log(k·F_i(T)) − log y_i of every sample for a fitted model (unweighted).
 void log_residuals(const LuminanceSamples& s, const TurbidityFit& fit,

@@ -372,12 +372,22 @@ const cli_flag_spec cli_camera_flags[] = {
     CLI_FLAGS_END};
 const cli_flag_spec cli_projection_flags[] = {
     {"--projection", CLI_TEXT, "P",
-     "sky projection: fisheye-equidistant, fisheye-equisolid, equirectangular, kannala-brandt",
+     "sky projection: fisheye-equidistant, fisheye-equisolid, equirectangular, kannala-brandt, "
+     "fisheye-polynomial, pinhole",
      "fisheye-equidistant", NULL},
     {"--fov-deg", CLI_NUMBER, "F", "field of view of the fisheye circle", "180", NULL},
     {"--north-deg", CLI_NUMBER, "A", "azimuth at the top (fisheye) or left edge of the image", "0",
      NULL},
-    {"--calib", CLI_TEXT, "FILE", "OpenCV YAML/JSON with K and D (kannala-brandt)", NULL, NULL},
+    {"--calib", CLI_TEXT, "FILE", "OpenCV YAML/JSON with K and D (kannala-brandt, pinhole)", NULL,
+     NULL},
+    {"--center-offset-px", CLI_TEXT, "X,Y", "fisheye optical centre minus the image centre, pixels",
+     "0,0", NULL},
+    {"--radius-px", CLI_NUMBER, "R",
+     "fisheye image-circle radius in pixels (0: half the smaller side)", "0", NULL},
+    {"--radial-poly", CLI_TEXT, "C1,..",
+     "fisheye-polynomial: r/R = C1·θ + C2·θ² + … (θ in radians, up to 6)", NULL, NULL},
+    {"--mirrored", CLI_SWITCH, NULL, "the image is a map of the sky (east right of north)", NULL,
+     NULL},
     CLI_FLAGS_END};
 const cli_flag_spec cli_sky_model_flags[] = {
     {"--sky-model", CLI_TEXT, "M", "sky model: preetham, hosek-wilkie", NULL, NULL},
@@ -432,11 +442,33 @@ int cli_parse_projection(const char* command, int argc, char** argv, int width, 
   if ((rc = cli_double(command, argc, argv, "--north-deg", 0, &north_deg))) return rc;
   p->fov_rad = fov_deg * 3.14159265358979323846 / 180.0;
   p->north_rad = north_deg * 3.14159265358979323846 / 180.0;
-  if (p->kind == AERIAL_PROJECTION_KANNALA_BRANDT) {
+  {
+    const char* offset = cli_flag(argc, argv, "--center-offset-px");
+    const char* poly = cli_flag(argc, argv, "--radial-poly");
+    int n = 0;
+    if (offset) {
+      if ((rc = cli_double_list(command, "--center-offset-px", offset, p->center_offset_px, 2, &n)))
+        return rc;
+      if (n != 2) return cli_usage_error(command, "--center-offset-px: expected two numbers X,Y");
+    }
+    if ((rc = cli_double(command, argc, argv, "--radius-px", 0, &p->radius_px))) return rc;
+    if (poly) {
+      if ((rc = cli_double_list(command, "--radial-poly", poly, p->radial_polynomial, 6, &n)))
+        return rc;
+    }
+    if ((poly != NULL) != (p->kind == AERIAL_PROJECTION_FISHEYE_POLYNOMIAL))
+      return cli_usage_error(command, "--radial-poly goes with --projection fisheye-polynomial");
+    p->mirrored = cli_has(argc, argv, "--mirrored");
+  }
+  if (p->kind == AERIAL_PROJECTION_KANNALA_BRANDT || p->kind == AERIAL_PROJECTION_PINHOLE) {
     aerial_status s;
-    if (!calib) return cli_usage_error(command, "--projection kannala-brandt needs --calib FILE");
+    const int32_t kind = p->kind;
+    if (!calib)
+      return cli_usage_error(command, "--projection %s needs --calib FILE",
+                             kind == AERIAL_PROJECTION_PINHOLE ? "pinhole" : "kannala-brandt");
     s = aerial_projection_load_calibration(p, calib);
     if (s != AERIAL_OK) return cli_status_error(command, s);
+    p->kind = kind; /* the file's K and D, read for either model */
   }
   return 0;
 }

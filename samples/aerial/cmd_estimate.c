@@ -35,6 +35,10 @@ const cli_flag_spec est_model_flags[] = {
      NULL, NULL},
     {"--poor-fit-inlier-fraction", CLI_NUMBER, "F", "poor fit below this fraction of inliers", NULL,
      NULL},
+    {"--response", CLI_TEXT, "auto|held|fit",
+     "camera response: fit its exponent with T (auto: for 8-bit frames)", NULL, NULL},
+    {"--response-exponent", CLI_NUMBER, "P", "--response held: values ∝ luminance^P, 0.2–3", NULL,
+     NULL},
     CLI_FLAGS_END};
 const cli_flag_spec est_sun_search_flags[] = {
     {"--sun-search-deg", CLI_NUMBER, "D", "--refine-sun: search the sun this far first, 0–180",
@@ -55,6 +59,12 @@ const cli_flag_spec est_image_flags[] = {
     {"--min-elevation-deg", CLI_NUMBER, "E", "do not sample below this elevation", NULL, NULL},
     {"--sun-exclusion-deg", CLI_NUMBER, "R", "do not sample this close to the sun", NULL, NULL},
     CLI_FLAGS_END};
+
+static const char* response_name(int32_t mode) {
+  return mode == AERIAL_RESPONSE_MODE_HELD           ? "held"
+         : mode == AERIAL_RESPONSE_MODE_FIT_EXPONENT ? "fit"
+                                                     : "auto";
+}
 
 static const char* robust_name(int32_t mode) {
   return mode == AERIAL_ROBUST_OFF ? "off" : mode == AERIAL_ROBUST_RANSAC ? "ransac" : "auto";
@@ -77,6 +87,10 @@ int est_defaults(const char* flag, char* buf, size_t cap) {
     return snprintf(buf, cap, "%g", d.sun_search_rad * k) > 0;
   if (strcmp(flag, "--poor-fit-sun-moved-deg") == 0)
     return snprintf(buf, cap, "%g", d.poor_fit_sun_moved_rad * k) > 0;
+  if (strcmp(flag, "--response") == 0)
+    return snprintf(buf, cap, "%s", response_name(d.response_mode)) > 0;
+  if (strcmp(flag, "--response-exponent") == 0)
+    return snprintf(buf, cap, "%g", d.response_exponent) > 0;
   if (strcmp(flag, "--samples") == 0) return snprintf(buf, cap, "%d", (int)d.sample_count) > 0;
   if (strcmp(flag, "--robust") == 0)
     return snprintf(buf, cap, "%s", robust_name(d.robust_mode)) > 0;
@@ -172,6 +186,25 @@ int est_parse_model_options(const char* cmd, int argc, char** argv, int with_sun
   if ((rc = cli_double(cmd, argc, argv, "--poor-fit-inlier-fraction", 0,
                        &o->poor_fit_inlier_fraction)))
     return rc;
+  {
+    const char* response = cli_flag(argc, argv, "--response");
+    if (response) {
+      if (strcmp(response, "auto") == 0)
+        o->response_mode = AERIAL_RESPONSE_MODE_AUTO;
+      else if (strcmp(response, "held") == 0)
+        o->response_mode = AERIAL_RESPONSE_MODE_HELD;
+      else if (strcmp(response, "fit") == 0)
+        o->response_mode = AERIAL_RESPONSE_MODE_FIT_EXPONENT;
+      else
+        return cli_usage_error(cmd, "--response '%s': expected auto, held or fit", response);
+    } else if (cli_has(argc, argv, "--response")) {
+      return cli_usage_error(cmd, "--response needs a value (auto, held or fit)");
+    }
+  }
+  if ((rc = cli_double(cmd, argc, argv, "--response-exponent", 0, &o->response_exponent)))
+    return rc;
+  if (cli_has(argc, argv, "--response-exponent") && o->response_mode != AERIAL_RESPONSE_MODE_HELD)
+    return cli_usage_error(cmd, "--response-exponent: needs --response held");
   return 0; /* albedo, RMS and fraction ranges: the library's status message */
 }
 
@@ -221,6 +254,23 @@ int est_warnings(const aerial_estimate_result* r, const aerial_estimate_options*
              o->poor_fit_sun_moved_rad * 180.0 / EST_PI, r->sun.zenith_rad * 180.0 / EST_PI,
              r->sun.azimuth_rad * 180.0 / EST_PI, given_sun.zenith_rad * 180.0 / EST_PI,
              given_sun.azimuth_rad * 180.0 / EST_PI);
+  if (r->flags & AERIAL_ESTIMATE_NOT_SEPARABLE)
+    snprintf(w[n++], EST_WARNING_CHARS,
+             "T and the camera response cannot be told apart on this frame (response exponent "
+             "%.3f, correlation with T %.2f): T = %.3f is not determined; give the camera's "
+             "response (--response held --response-exponent P) or more of the sky",
+             r->response_exponent, r->turbidity_response_correlation, r->turbidity);
+  if (r->flags & AERIAL_ESTIMATE_NEAR_BOUND)
+    snprintf(w[n++], EST_WARNING_CHARS,
+             "T = %.3f lies within one sigma (%.3f) of the fitted range's bound: the sky does not "
+             "decide T inside the model's domain",
+             r->turbidity, r->turbidity_sigma);
+  if (r->flags & AERIAL_ESTIMATE_SUN_MISMATCH)
+    snprintf(w[n++], EST_WARNING_CHARS,
+             "the sky points to another sun: a sun far from the one used fits with %.0f%% of its "
+             "residual; the sun's direction or the projection (--projection, --north-deg, "
+             "--fov-deg, --mirrored) is likely wrong",
+             100.0 * r->sun_mismatch_cost_ratio);
   if (n == 0) /* a reason this CLI does not know yet */
     snprintf(w[n++], EST_WARNING_CHARS, "poor fit (flags 0x%x): do not trust T",
              (unsigned)r->flags);
@@ -336,6 +386,12 @@ void est_print(int json, const aerial_estimate_result* r, int runs, double secon
       json_number(&j, "attenuation_turbidity_sigma", r[i].attenuation_turbidity_sigma);
       json_number(&j, "residual_rms", r[i].residual_rms);
       json_number(&j, "model_sigma", r[i].model_sigma);
+      json_number(&j, "response_exponent", r[i].response_exponent);
+      json_number(&j, "response_exponent_sigma", r[i].response_exponent_sigma);
+      json_number(&j, "turbidity_response_correlation", r[i].turbidity_response_correlation);
+      json_number(&j, "turbidity_sigma_fit", r[i].turbidity_sigma_fit);
+      json_number(&j, "turbidity_sigma_sky", r[i].turbidity_sigma_sky);
+      json_number(&j, "sun_mismatch_cost_ratio", r[i].sun_mismatch_cost_ratio);
       json_int(&j, "circumsolar_excluded", r[i].circumsolar_excluded);
       json_bool(&j, "poor_fit", (r[i].flags & AERIAL_ESTIMATE_POOR_FIT) != 0);
       json_begin_array(&j, "warnings");

@@ -36,7 +36,7 @@ int est_parse_options(const char* cmd, int argc, char** argv, int image, aerial_
 /* --sun-zenith-deg Z --sun-azimuth-deg A into *sun; *given = 0 when neither flag is present. */
 int est_parse_sun_angles(const char* cmd, int argc, char** argv, aerial_direction* sun, int* given);
 
-#define EST_MAX_WARNINGS 5
+#define EST_MAX_WARNINGS 8
 #define EST_WARNING_CHARS 320
 
 /* The reasons of a POOR_FIT result as sentences (none when the flag is clear): high residual RMS,

@@ -203,7 +203,11 @@ TEST(EstimateCapi, ProjectionNamesAndConventions) {
   ASSERT_EQ(aerial_projection_from_name("equirectangular", &kind), AERIAL_OK);
   EXPECT_EQ(kind, AERIAL_PROJECTION_EQUIRECTANGULAR);
   EXPECT_STREQ(aerial_projection_name(AERIAL_PROJECTION_FISHEYE_EQUISOLID), "fisheye-equisolid");
-  expect_error(aerial_projection_from_name("pinhole", &kind), AERIAL_ERROR_NOT_FOUND, "pinhole");
+  expect_error(aerial_projection_from_name("stereographic", &kind), AERIAL_ERROR_NOT_FOUND,
+               "stereographic");
+  ASSERT_EQ(aerial_projection_from_name("pinhole", &kind), AERIAL_OK);
+  EXPECT_EQ(kind, AERIAL_PROJECTION_PINHOLE);
+  EXPECT_STREQ(aerial_projection_name(AERIAL_PROJECTION_FISHEYE_POLYNOMIAL), "fisheye-polynomial");
   aerial_projection p = fisheye(100, 100);
   aerial_direction d;
   int32_t valid = 0;

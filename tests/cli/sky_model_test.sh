@@ -68,10 +68,12 @@ grep -q "attenuation" "$T/human" && fail "preetham human output shows an attenua
 # --- a sun 60° from the rendered one (40°/135° → 40°/237.1°), no refinement ----------------------
 # Measured: Preetham T = 21–23 for the true 3 with residual RMS 0.30–0.33 over 30 seeds (threshold
 # 0.2); Hosek–Wilkie T on its bound 1 and RMS 0.22–0.48. Other geometries are not always flagged
-# (see docs/cli.md): this test pins the flagged case.
+# (see docs/cli.md): this test pins the flagged case. The renders are linear light encoded as sRGB,
+# so the response is held (--response held): the default fits its exponent on 8-bit frames, which
+# flags this sun too (checked after the loop) but for other reasons.
 for sky in "p.png preetham" "hw.png hosek-wilkie"; do
   set -- $sky
-  "$A" estimate "$T/$1" --sky-model "$2" --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --json > "$T/w.json" 2> "$T/w.err" \
+  "$A" estimate "$T/$1" --sky-model "$2" --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --response held --json > "$T/w.json" 2> "$T/w.err" \
     || fail "wrong sun ($2): exit $?"
   [ "$(num "$T/w.json" "len(d['warnings']) > 0 and $r0['poor_fit'] and $r0['warnings'] == d['warnings']")" = True ] \
     || fail "wrong sun ($2): no warnings $(cat "$T/w.json")"
@@ -87,14 +89,18 @@ assert lines == ["warning: " + w for w in d["warnings"]], (lines, d["warnings"])
 PY
 done
 grep -q "model's bound \[1, 10\]" "$T/w.err" || fail "hosek-wilkie wrong sun: no at-bound warning $(cat "$T/w.err")"
+"$A" estimate "$T/p.png" --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --json > "$T/wf.json" 2> "$T/wf.err" \
+  || fail "wrong sun, response fitted: exit $?"
+[ "$(num "$T/wf.json" "$r0['poor_fit'] and len(d['warnings']) > 0")" = True ] \
+  || fail "wrong sun, response fitted: not flagged $(cat "$T/wf.json")"
 # With refinement the same start recovers the sun and says how far it moved.
 "$A" estimate "$T/hw.png" --sky-model hosek-wilkie --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --refine-sun \
-  --json > "$T/r.json" 2> "$T/r.err" || fail "refine from 60°"
+  --response held --json > "$T/r.json" 2> "$T/r.err" || fail "refine from 60°"
 [ "$(num "$T/r.json" "abs($r0['turbidity'] - 4) < 0.03 and any(w.startswith('refined sun moved') for w in d['warnings'])")" = True ] \
   || fail "refine from 60°: $(cat "$T/r.json")"
 grep -q '^warning: refined sun moved 60\.' "$T/r.err" || fail "refine from 60°: stderr $(cat "$T/r.err")"
 # several runs: one summary line per reason
-"$A" estimate "$T/p.png" --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --runs 3 --json > "$T/w3.json" 2> "$T/w3.err" \
+"$A" estimate "$T/p.png" --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --runs 3 --response held --json > "$T/w3.json" 2> "$T/w3.err" \
   || fail "wrong sun, 3 runs"
 [ "$(num "$T/w3.json" "d['warnings'][0].startswith('3 of 3 runs') and all(r['warnings'] for r in d['runs'])")" = True ] \
   || fail "3 runs warnings $(cat "$T/w3.json")"
@@ -151,7 +157,7 @@ assert rows[1]["frame_turbidity"] is None and rows[1]["residual_rms"] is None, r
 assert rows[2]["attenuation_turbidity"] > rows[0]["attenuation_turbidity"], rows
 PY
 [ -s "$T/tr.err" ] && fail "clean track wrote to stderr: $(cat "$T/tr.err")"
-"$A" track "$T/f_*.png" --sky-model hosek-wilkie --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --fps 5 --json > "$T/tr" 2> "$T/tr.err" \
+"$A" track "$T/f_*.png" --sky-model hosek-wilkie --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --fps 5 --response held --json > "$T/tr" 2> "$T/tr.err" \
   || fail "track wrong sun"
 grep -q '^warning: frame 0: ' "$T/tr.err" || fail "track wrong sun: stderr $(cat "$T/tr.err")"
 [ "$(head -1 "$T/tr" | python3 -c "import json,sys; r=json.load(sys.stdin); print(r['poor_fit'] and len(r['warnings']) > 0)")" = True ] \

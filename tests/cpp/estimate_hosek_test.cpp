@@ -69,6 +69,9 @@ Stats estimate_runs(const ImageView& img, const Projection& p, const Direction& 
     eo.seed = 1 + r;
     eo.sky_model = model;
     eo.ground_albedo = albedo;
+    // The frames are the library's own renders (8-bit: linear light encoded as sRGB), so their
+    // response is known to be linear: held, as for a calibrated camera.
+    eo.response_mode = ResponseMode::Held;
     const FrameEstimate e = estimate_turbidity_frame(img, Projector(p), sun, so, eo);
     EXPECT_NE(e.estimate.termination, FitTermination::Failure);
     t.push_back(e.estimate.turbidity);

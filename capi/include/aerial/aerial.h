@@ -470,10 +470,13 @@ typedef enum aerial_projection_kind {
   AERIAL_PROJECTION_FISHEYE_EQUIDISTANT = 0, /* r = f·θ; circle of radius min(W,H)/2 spans fov */
   AERIAL_PROJECTION_FISHEYE_EQUISOLID = 1,   /* r = 2f·sin(θ/2) */
   AERIAL_PROJECTION_EQUIRECTANGULAR = 2,     /* top row zenith, bottom nadir, left edge = north_rad */
-  AERIAL_PROJECTION_KANNALA_BRANDT = 3       /* OpenCV cv::fisheye with K and D */
+  AERIAL_PROJECTION_KANNALA_BRANDT = 3,      /* OpenCV cv::fisheye with K and D */
+  AERIAL_PROJECTION_FISHEYE_POLYNOMIAL = 4,  /* r = radius_px·(c1θ + c2θ² + … + c6θ⁶) */
+  AERIAL_PROJECTION_PINHOLE = 5              /* OpenCV pinhole: K and D = (k1, k2, p1, p2) */
 } aerial_projection_kind;
 
-/* Parse "fisheye-equidistant" | "fisheye-equisolid" | "equirectangular" | "kannala-brandt". */
+/* Parse "fisheye-equidistant" | "fisheye-equisolid" | "equirectangular" | "kannala-brandt" |
+ * "fisheye-polynomial" | "pinhole". */
 AERIAL_API aerial_status aerial_projection_from_name(const char* name, int32_t* kind);
 AERIAL_API const char* aerial_projection_name(int32_t kind);
 
@@ -489,6 +492,14 @@ typedef struct aerial_projection {
   double distortion[4];    /* Kannala–Brandt D (k1..k4) */
   double rotation[9];      /* camera→world (ENU-up frame) rotation for tilted rigs, row-major.
                               Default identity (optical axis = zenith) */
+  double center_offset_px[2]; /* fisheye kinds: optical centre − image centre (x right, y down).
+                                 Default (0, 0) */
+  double radius_px;        /* fisheye kinds: image-circle radius in pixels; 0 = min(W,H)/2.
+                              Default 0 */
+  double radial_polynomial[6]; /* fisheye polynomial: c1..c6 of r/radius_px = Σ c_k θ^k; c1 > 0
+                                  (the Kider rig's Sigma 8 mm: 0.7230, 0.0252, −0.0499, −0.0004325) */
+  int32_t mirrored;        /* 1: the image is a map of the sky (east right of north), not the sky
+                              seen from below. Default 0 */
 } aerial_projection;
 
 AERIAL_API aerial_status aerial_projection_defaults(aerial_projection* projection);
@@ -576,6 +587,17 @@ typedef enum aerial_termination {
                                        elevation; a camera's heading (compass) error moves only the
                                        azimuth */
 
+/* A display-referred camera frame (8-bit JPEG/PNG) holds values ∝ luminance^p after its sRGB
+ * decode, p the response exponent of its unknown tone curve (sky cameras: 0.4–0.7). p scales every
+ * log contrast of the sky alike while T changes its shape, so on a frame with enough sky the two
+ * are fitted together (docs/equations.md §3). */
+typedef enum aerial_response_mode {
+  AERIAL_RESPONSE_MODE_AUTO = 0,         /* fit p for 8-bit frames; hold p = response_exponent for
+                                            float frames and explicit samples */
+  AERIAL_RESPONSE_MODE_HELD = 1,         /* p = options.response_exponent */
+  AERIAL_RESPONSE_MODE_FIT_EXPONENT = 2  /* fit p in [0.2, 3] with T */
+} aerial_response_mode;
+
 typedef struct aerial_estimate_options {
   uint32_t struct_size;
   int32_t sample_count;        /* N random sky pixels, in [1, 100000]. Default 100. The sampler
@@ -611,6 +633,10 @@ typedef struct aerial_estimate_options {
                                       (a clear measured sky: 0.09–0.14) */
   double poor_fit_inlier_fraction; /* POOR_FIT below this inlier fraction. Default 0.5 */
   double poor_fit_sun_moved_rad;   /* POOR_FIT when the refined sun moved more. Default 20° */
+  int32_t response_mode;       /* aerial_response_mode: how the frame's values relate to luminance.
+                                  Default AUTO */
+  double response_exponent;    /* p with AERIAL_RESPONSE_MODE_HELD (value ∝ luminance^p after the
+                                  frame's transfer is decoded), in [0.2, 3]. Default 1 (linear) */
 } aerial_estimate_options;
 
 AERIAL_API aerial_status aerial_estimate_options_defaults(aerial_estimate_options* options);
@@ -639,6 +665,15 @@ typedef struct aerial_estimate_result {
   double attenuation_turbidity_sigma; /* its 1σ */
   double residual_rms;        /* RMS log-luminance residual over the inliers (≈ relative) */
   double model_sigma;         /* the model-error scale found beyond the input's noise */
+  double response_exponent;   /* p: fitted (flag RESPONSE_FITTED) or as held */
+  double response_exponent_sigma;        /* its 1σ; 0 when held */
+  double turbidity_response_correlation; /* corr(T, p) of the fit; 0 when p is held */
+  double turbidity_sigma_fit; /* σ_T from the fit's curvature alone (independent residuals) */
+  double turbidity_sigma_sky; /* σ_T from a jackknife over 16 sectors of the sky (correlated
+                                 residuals); turbidity_sigma is the larger of the two */
+  double sun_mismatch_cost_ratio; /* the lowest mean squared residual of a sun far from the fitted
+                                     one over the fitted sun's (1: none fits better; below
+                                     AERIAL_SUN_MISMATCH_COST_RATIO: flag SUN_MISMATCH) */
 } aerial_estimate_result;
 
 AERIAL_API aerial_status aerial_estimate_result_defaults(aerial_estimate_result* result);

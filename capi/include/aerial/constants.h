@@ -48,5 +48,23 @@
  * attenuation_turbidity_sigma = +inf, termination = NO_CONVERGENCE, the status stays OK and
  * aerial_last_error() gives the reason. */
 #define AERIAL_ESTIMATE_NO_STRUCTURE 0x200u
+/* The camera's response exponent p (decoded value ∝ luminance^p) was fitted with T. */
+#define AERIAL_ESTIMATE_RESPONSE_FITTED 0x400u
+/* T and the response exponent cannot be told apart on this frame (|corr(T, p)| above
+ * AERIAL_RESPONSE_SEPARABLE_CORRELATION, or p on a bound of its range): POOR_FIT is set too. */
+#define AERIAL_ESTIMATE_NOT_SEPARABLE 0x800u
+/* T lies within one σ_T of a bound of the fitted range: POOR_FIT is set too. */
+#define AERIAL_ESTIMATE_NEAR_BOUND 0x1000u
+/* The sky's structure points to another sun: a sun at least poor_fit_sun_moved_rad from the one
+ * fitted explains the samples with less than AERIAL_SUN_MISMATCH_COST_RATIO of its mean squared
+ * residual (a sun given 180° off, a misread projection or north). POOR_FIT is set too. */
+#define AERIAL_ESTIMATE_SUN_MISMATCH 0x2000u
+
+/* |corr(T, p)| above which T and the response exponent are not separable: the variance of T is
+ * then at least 1/(1 − 0.9²) ≈ 5.3 times what it would be with p known. */
+#define AERIAL_RESPONSE_SEPARABLE_CORRELATION 0.9
+/* A far sun must halve the mean squared log residual to count: a right sun on a real sky leaves
+ * residuals (clouds, haze layers, the model's 10–20 % misfit) that no other sun halves. */
+#define AERIAL_SUN_MISMATCH_COST_RATIO 0.5
 
 #endif /* AERIAL_CONSTANTS_H */

@@ -101,8 +101,8 @@ struct TurbidityEstimateOptions {
   double poor_fit_residual_rms = 0.2;
   double poor_fit_inlier_fraction = 0.5;
   double poor_fit_sun_moved_rad = 20 * kDegree;
-  ResponseMode response_mode = ResponseMode::Auto;  // estimate_turbidity reads Auto as Held
-  double response_exponent = kLinearResponseExponent;                   // p when held
+  ResponseMode response_mode = ResponseMode::Auto;     // estimate_turbidity reads Auto as Held
+  double response_exponent = kLinearResponseExponent;  // p when held
   std::uint64_t seed = 1;
 };
 
@@ -121,11 +121,11 @@ struct TurbidityEstimate {
   int circumsolar_excluded = 0;  // of those, left out within circumsolar_rad of the sun
   int inliers = 0;               // of the fitted ones (samples_used − circumsolar_excluded)
   bool robust_used = false;
-  double residual_rms = 0;                    // RMS log residual over the inliers
-  double model_sigma = 0;                     // σ_model of step 3
-  double response_exponent = kLinearResponseExponent;               // p, fitted or held
-  double response_exponent_sigma = 0;         // its 1σ (0 when held)
-  double turbidity_response_correlation = 0;  // corr(T, p) (0 when p is held)
+  double residual_rms = 0;                             // RMS log residual over the inliers
+  double model_sigma = 0;                              // σ_model of step 3
+  double response_exponent = kLinearResponseExponent;  // p, fitted or held
+  double response_exponent_sigma = 0;                  // its 1σ (0 when held)
+  double turbidity_response_correlation = 0;           // corr(T, p) (0 when p is held)
   double turbidity_sigma_fit = 0;  // σ_T from the fit's curvature alone (independent residuals)
   double turbidity_sigma_sky =
       0;  // σ_T from the sector jackknife (residuals correlated in the sky)

@@ -70,10 +70,10 @@ struct TurbidityFitOptions {
 
 struct TurbidityFit {
   double turbidity = 0;
-  double log_scale = 0;          // a = log k
-  double turbidity_sigma = 0;    // √(s²·(JᵀJ)⁻¹_TT), s² = Σr² / (n − parameters)
+  double log_scale = 0;        // a = log k
+  double turbidity_sigma = 0;  // √(s²·(JᵀJ)⁻¹_TT), s² = Σr² / (n − parameters)
   double response_exponent = kLinearResponseExponent;  // p (fitted, or as given)
-  double response_exponent_sigma = 0;         // its 1σ (0 when held)
+  double response_exponent_sigma = 0;                  // its 1σ (0 when held)
   double turbidity_response_correlation = 0;  // corr(T, p) of the covariance (0 when p is held)
   bool response_at_bound = false;             // p ended on a bound of its range
   FitTermination termination = FitTermination::Failure;

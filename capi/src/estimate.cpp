@@ -15,6 +15,7 @@ namespace {
 
 const char* const kRobustModeNames[] = {"auto", "off", "ransac"};  // by value (aerial.h)
 const char* const kTerminationNames[] = {"converged", "no-convergence", "failure"};
+const char* const kResponseModeNames[] = {"auto", "held", "fit-exponent"};  // by value (aerial.h)
 
 // The smallest struct_size accepted: up to and including turbidity (the first version's
 // essentials); smaller sizes are INVALID_ARGUMENT.
@@ -51,6 +52,16 @@ const char* aerial_robust_mode_name(int32_t robust_mode) {
 aerial_status aerial_robust_mode_from_name(const char* name, int32_t* robust_mode) {
   AERIAL_TRY
   enum_from_name(kRobustModeNames, 3, name, robust_mode, "robust_mode");
+  AERIAL_CATCH
+}
+
+const char* aerial_response_mode_name(int32_t response_mode) {
+  return enum_name(kResponseModeNames, 3, response_mode);
+}
+
+aerial_status aerial_response_mode_from_name(const char* name, int32_t* response_mode) {
+  AERIAL_TRY
+  enum_from_name(kResponseModeNames, 3, name, response_mode, "response_mode");
   AERIAL_CATCH
 }
 

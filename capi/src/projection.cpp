@@ -16,7 +16,8 @@ static_assert(AERIAL_PROJECTION_KIND_FISHEYE_EQUISOLID ==
               static_cast<int>(ProjectionKind::FisheyeEquisolid));
 static_assert(AERIAL_PROJECTION_KIND_EQUIRECTANGULAR ==
               static_cast<int>(ProjectionKind::Equirectangular));
-static_assert(AERIAL_PROJECTION_KIND_KANNALA_BRANDT == static_cast<int>(ProjectionKind::KannalaBrandt));
+static_assert(AERIAL_PROJECTION_KIND_KANNALA_BRANDT ==
+              static_cast<int>(ProjectionKind::KannalaBrandt));
 static_assert(AERIAL_PROJECTION_KIND_FISHEYE_POLYNOMIAL ==
               static_cast<int>(ProjectionKind::FisheyePolynomial));
 static_assert(AERIAL_PROJECTION_KIND_PINHOLE == static_cast<int>(ProjectionKind::Pinhole));

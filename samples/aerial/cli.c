@@ -484,7 +484,8 @@ int cli_parse_projection(const char* command, int argc, char** argv, int width, 
       return cli_usage_error(command, "--radial-poly goes with --projection fisheye-polynomial");
     p->mirrored = cli_has(argc, argv, "--mirrored");
   }
-  if (p->kind == AERIAL_PROJECTION_KIND_KANNALA_BRANDT || p->kind == AERIAL_PROJECTION_KIND_PINHOLE) {
+  if (p->kind == AERIAL_PROJECTION_KIND_KANNALA_BRANDT ||
+      p->kind == AERIAL_PROJECTION_KIND_PINHOLE) {
     aerial_status s;
     const int32_t kind = p->kind;
     if (!calib)

@@ -23,6 +23,8 @@ static const command k_commands[] = {
     {"estimate", cmd_estimate, "turbidity of a sky frame (Eq. 9)"},
     {"estimate-samples", cmd_estimate_samples, "turbidity from explicit sky samples (CSV)"},
     {"sun", cmd_sun, "solar position from UTC time and place (NREL SPA)"},
+    {"calibrate-geometry", cmd_calibrate_geometry,
+     "a fisheye's centre, scale, north and clock offset from suns in frames"},
     {"sky", cmd_sky, "render a Preetham or Hosek–Wilkie sky into a projection"},
     /* CPU rendering */
     {"apply", cmd_apply, "add haze to an image with a depth map (Eq. 16)"},

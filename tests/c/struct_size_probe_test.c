@@ -129,6 +129,16 @@ static int base_content(const char* name, void* buf) {
     return aerial_render_report_defaults((aerial_render_report*)buf) == AERIAL_OK;
   if (!strcmp(name, "aerial_image_save_options"))
     return aerial_image_save_options_defaults((aerial_image_save_options*)buf) == AERIAL_OK;
+  if (!strcmp(name, "aerial_sun_fit_options")) {
+    aerial_sun_fit_options* f = (aerial_sun_fit_options*)buf;
+    if (aerial_sun_fit_options_defaults(f) != AERIAL_OK) return 0;
+    f->latitude_deg = 35.7;
+    f->longitude_deg = 139.7;
+    f->width = f->height = SKY;
+    return 1;
+  }
+  if (!strcmp(name, "aerial_sun_fit_result"))
+    return aerial_sun_fit_result_defaults((aerial_sun_fit_result*)buf) == AERIAL_OK;
   return 0; /* a struct new to the header: no content known here */
 }
 
@@ -253,6 +263,37 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
     aerial_sun_position_defaults(&pos);
     st = aerial_sun_position_compute(ARG(0, aerial_sun_query, q), ARG(1, aerial_sun_position, pos));
     if (param == 0) memcpy(out, &pos, sizeof pos);
+    return st;
+  }
+  if (IS("aerial_projection_fit_to_sun", 2) || IS("aerial_projection_fit_to_sun", 3) ||
+      IS("aerial_projection_fit_to_sun", 4)) {
+    /* suns of a Tokyo morning every 30 min through the fixture's projection */
+    aerial_sun_fix fix[6];
+    aerial_sun_fit_options fo;
+    aerial_projection fp;
+    aerial_sun_fit_result fr;
+    int k;
+    base_content("aerial_sun_fit_options", &fo);
+    base_content("aerial_projection", &fp);
+    aerial_sun_fit_result_defaults(&fr);
+    for (k = 0; k < 6; ++k) {
+      aerial_sun_query q;
+      aerial_sun_position sp;
+      aerial_direction d;
+      int32_t valid = 0;
+      base_content("aerial_sun_query", &q);
+      q.unix_time_s += 1800.0 * k;
+      aerial_sun_position_defaults(&sp);
+      aerial_sun_position_compute(&q, &sp);
+      d.zenith_rad = sp.apparent_zenith_rad;
+      d.azimuth_rad = sp.azimuth_rad;
+      fix[k].unix_time_s = q.unix_time_s;
+      aerial_projection_direction_to_pixel(&fp, d, &fix[k].x, &fix[k].y, &valid);
+    }
+    st = aerial_projection_fit_to_sun(fix, 6, ARG(2, aerial_sun_fit_options, fo),
+                                      ARG(3, aerial_projection, fp),
+                                      ARG(4, aerial_sun_fit_result, fr));
+    if (param == 2) memcpy(out, &fr, sizeof fr);
     return st;
   }
   if (IS("aerial_sun_detect", 1))

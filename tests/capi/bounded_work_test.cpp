@@ -29,12 +29,9 @@ int64_t draws_so_far() {
 // An estimate of a 512² fisheye sky from `pixels` with `sample_count` samples; *draws: how many
 // pixels the sampler drew.
 aerial_status estimate(const unsigned char* pixels, int32_t sample_count, int64_t* draws) {
-  aerial_image_view view{const_cast<unsigned char*>(pixels),
-                         kSide,
-                         kSide,
-                         kSide * 3,
-                         AERIAL_PIXEL_FORMAT_RGB8,
-                         AERIAL_TRANSFER_FUNCTION_SRGB};
+  aerial_image_view view{
+      const_cast<unsigned char*>(pixels), kSide, kSide, kSide * 3, AERIAL_PIXEL_FORMAT_RGB8,
+      AERIAL_TRANSFER_FUNCTION_SRGB};
   aerial_projection proj;
   aerial_projection_defaults(&proj);
   proj.width = proj.height = kSide;

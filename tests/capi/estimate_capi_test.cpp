@@ -204,12 +204,14 @@ TEST(EstimateCapi, ProjectionNamesAndConventions) {
   int32_t kind = -1;
   ASSERT_EQ(aerial_projection_kind_from_name("equirectangular", &kind), AERIAL_OK);
   EXPECT_EQ(kind, AERIAL_PROJECTION_KIND_EQUIRECTANGULAR);
-  EXPECT_STREQ(aerial_projection_kind_name(AERIAL_PROJECTION_KIND_FISHEYE_EQUISOLID), "fisheye-equisolid");
+  EXPECT_STREQ(aerial_projection_kind_name(AERIAL_PROJECTION_KIND_FISHEYE_EQUISOLID),
+               "fisheye-equisolid");
   expect_error(aerial_projection_kind_from_name("stereographic", &kind), AERIAL_ERROR_NOT_FOUND,
                "stereographic");
   ASSERT_EQ(aerial_projection_kind_from_name("pinhole", &kind), AERIAL_OK);
   EXPECT_EQ(kind, AERIAL_PROJECTION_KIND_PINHOLE);
-  EXPECT_STREQ(aerial_projection_kind_name(AERIAL_PROJECTION_KIND_FISHEYE_POLYNOMIAL), "fisheye-polynomial");
+  EXPECT_STREQ(aerial_projection_kind_name(AERIAL_PROJECTION_KIND_FISHEYE_POLYNOMIAL),
+               "fisheye-polynomial");
   aerial_projection p = fisheye(100, 100);
   aerial_direction d;
   int32_t valid = 0;

@@ -164,6 +164,8 @@ std::map<std::string, Call> thread_safe_calls() {
   name_pair("aerial_projection_kind_name", aerial_projection_kind_name,
             aerial_projection_kind_from_name, 4);
   name_pair("aerial_robust_mode_name", aerial_robust_mode_name, aerial_robust_mode_from_name, 3);
+  name_pair("aerial_response_mode_name", aerial_response_mode_name, aerial_response_mode_from_name,
+            3);
   name_pair("aerial_termination_name", aerial_termination_name, aerial_termination_from_name, 3);
 
   c["aerial_last_error"] = [](int) {  // thread-local: each thread sees its own failure
@@ -193,6 +195,8 @@ std::map<std::string, Call> thread_safe_calls() {
   DEFAULTS(aerial_lut_desc, aerial_lut_desc_defaults)
   DEFAULTS(aerial_image_save_options, aerial_image_save_options_defaults)
   DEFAULTS(aerial_projection, aerial_projection_defaults)
+  DEFAULTS(aerial_sun_fit_options, aerial_sun_fit_options_defaults)
+  DEFAULTS(aerial_sun_fit_result, aerial_sun_fit_result_defaults)
   DEFAULTS(aerial_sun_query, aerial_sun_query_defaults)
   DEFAULTS(aerial_sun_position, aerial_sun_position_defaults)
   DEFAULTS(aerial_estimate_options, aerial_estimate_options_defaults)
@@ -415,6 +419,40 @@ std::map<std::string, Call> thread_safe_calls() {
     aerial_sun_position_defaults(&p);
     Out o;
     return o.st(aerial_sun_position_compute(&q, &p)).d(&p.zenith_rad, 1).text();
+  };
+  c["aerial_projection_fit_to_sun"] = [&f](int) {
+    // suns of a Tokyo morning, every 30 minutes, through the fixture's projection
+    std::vector<aerial_sun_fix> fixes;
+    for (int k = 0; k < 6; ++k) {
+      aerial_sun_query q;
+      aerial_sun_query_defaults(&q);
+      q.unix_time_s = 1369641600 + 1800.0 * k;
+      q.latitude_deg = 35.7;
+      q.longitude_deg = 139.7;
+      aerial_sun_position p;
+      aerial_sun_position_defaults(&p);
+      aerial_sun_position_compute(&q, &p);
+      aerial_sun_fix x{q.unix_time_s, 0, 0};
+      int32_t valid = 0;
+      aerial_projection_direction_to_pixel(&f.proj, {p.apparent_zenith_rad, p.azimuth_rad}, &x.x,
+                                           &x.y, &valid);
+      fixes.push_back(x);
+    }
+    aerial_sun_fit_options so;
+    aerial_sun_fit_options_defaults(&so);
+    so.latitude_deg = 35.7;
+    so.longitude_deg = 139.7;
+    so.width = f.proj.width;
+    so.height = f.proj.height;
+    aerial_projection fitted;
+    aerial_projection_defaults(&fitted);
+    aerial_sun_fit_result r;
+    aerial_sun_fit_result_defaults(&r);
+    Out o;
+    return o.st(aerial_projection_fit_to_sun(fixes.data(), 6, &so, &fitted, &r))
+        .d(&fitted.north_rad, 1)
+        .d(&r.rms_px, 1)
+        .text();
   };
   c["aerial_utc_parse"] = [](int) {
     double t = 0;

@@ -382,7 +382,13 @@ TEST(TrackerFrameFlow, ResultStructSizeProbe) {
                               F(attenuation_turbidity),
                               F(attenuation_turbidity_sigma),
                               F(residual_rms),
-                              F(model_sigma)};
+                              F(model_sigma),
+                              F(response_exponent),
+                              F(response_exponent_sigma),
+                              F(turbidity_response_correlation),
+                              F(turbidity_sigma_fit),
+                              F(turbidity_sigma_sky),
+                              F(sun_mismatch_cost_ratio)};
 #undef F
   for (std::size_t size = 4; size <= sizeof(aerial_estimate_result) + 8; ++size) {
     aerial_tracker_result r;

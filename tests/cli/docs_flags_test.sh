@@ -75,6 +75,9 @@ grep -rnoIE --exclude-dir=data --exclude='*.meta' --exclude=docs_flags_test.sh \
 while IFS= read -r line; do
   where="${line%:*}" ref="${line##*:}"
   case "$ref" in
+    # The real camera frames are read in place beside the checkout (their licences keep them out
+    # of the repository); the tests and benchmarks that read them say so when they are absent.
+    *shared/data/cam*) ;;
     *shared/*) fail "$where cites '$ref', outside the repository (ship it under docs/ or tests/data/)" ;;
     docs/*) [ -f "$ref" ] || fail "$where cites '$ref', which does not exist" ;;
     *) base="${ref##*/}"

@@ -5,6 +5,8 @@
 # camera:
 #  - the Wolf clear day (pyclamster, 23 frames): at least 80 % not flagged poor, and frames at most
 #    10 min apart consistent within their reported σ;
+#  - its geometry from the hand-labelled suns (calibrate-geometry): the predicted sun within 0.5°
+#    rms, and the names' UTC+1 read as UTC found as a −1 h clock offset, not a moved centre;
 #  - a wrong geometry on a real frame (north 180° off, a fisheye read as equirectangular, a
 #    mirrored image) is flagged;
 #  - the thin overcast of the Wettermast (6 frames) never gives a confident T: each is flagged or
@@ -61,6 +63,30 @@ for (t1, a), (t2, b) in zip(frames, frames[1:]):
     d = abs(b["attenuation_turbidity"] - a["attenuation_turbidity"])
     s = math.hypot(a["attenuation_turbidity_sigma"], b["attenuation_turbidity_sigma"])
     check(d <= 2 * s, "Wolf %s-%s: |dT| %.3f within 2 sigma (%.3f)" % (t1.strftime("%H:%M"), t2.strftime("%H:%M"), d, 2 * s))
+
+# --- the Wolf geometry from its hand-labelled suns, and a clock read one hour wrong -----------------
+import csv, tempfile
+labels_rows = [r for r in csv.DictReader(open(os.path.join(cam, "pyclamster_uhh/sun_labels.csv")))
+               if r["site"] == "hungriger_wolf"]
+with tempfile.TemporaryDirectory() as tmp:
+    for name, column, suffix, offset in [("UTC", "timestamp_utc", "", 0),
+                                          ("the names' UTC+1 read as UTC", "time_in_name_utc_plus_1", "Z", -1)]:
+        path = os.path.join(tmp, "fixes.csv")
+        with open(path, "w") as f:
+            f.write("utc,x,y\n")
+            for r in labels_rows:  # label = pixel index: its centre is index + 0.5
+                f.write("%s%s,%s,%s\n" % (r[column], suffix, float(r["sun_col"]) + 0.5, float(r["sun_row"]) + 0.5))
+        p = subprocess.run([aerial, "calibrate-geometry", path, "--size", "1920x1920", "--lat", "53.99777",
+                            "--lon", "9.56673", "--json"], capture_output=True, text=True)
+        check(p.returncode == 0, "calibrate-geometry (%s): exit %d %s" % (name, p.returncode, p.stderr.strip()))
+        if p.returncode == 0:
+            g = json.loads(p.stdout)
+            check(g["rms_deg"] <= 0.5, "Wolf geometry (%s): predicted sun %.3f deg rms from the labels (<= 0.5)" % (name, g["rms_deg"]))
+            check(g["clock_offset_h"] == offset, "Wolf geometry (%s): clock offset %+d h (expected %+d)" % (name, g["clock_offset_h"], offset))
+            check(abs(g["north_deg"] - 344.53) < 0.5 and not g["mirrored"] and
+                  max(abs(c) for c in g["center_offset_px"]) < 8,
+                  "Wolf geometry (%s): north %.2f, centre offset %s, mirrored %s" % (
+                      name, g["north_deg"], g["center_offset_px"], g["mirrored"]))
 
 # --- a wrong geometry on a real frame is flagged ----------------------------------------------------
 f = glob.glob(os.path.join(cam, "pyclamster_uhh/wolf_20160530/*_120400_*.jpg"))[0]

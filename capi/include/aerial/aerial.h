@@ -620,6 +620,50 @@ AERIAL_API aerial_status aerial_sun_position_compute(const aerial_sun_query* que
 /* Parse an ISO 8601 UTC time ("2013-05-27T15:45:00Z") into seconds since the Unix epoch. */
 AERIAL_API aerial_status aerial_utc_parse(const char* text, double* unix_time_s);
 
+/* A fisheye's geometry from the sun. Each fix is a frame's time as its clock gives it and the
+ * sun's pixel in it (found or hand-labelled). For each handedness and each whole-hour clock offset
+ * in [−max_clock_offset_h, +max], the sun's apparent direction at that time comes from the solar
+ * position and Gauss–Newton fits the optical centre, the scale (equidistant, r = k·θ) and north to
+ * the pixels; the lowest RMS wins. A clock off by whole hours comes out as clock_offset_h, not as
+ * a lens centre moved to fit the wrong suns. */
+typedef struct aerial_sun_fix {
+  double unix_time_s;  /* the frame's time by its own clock (UTC seconds as it reads them) */
+  double x;            /* the sun's pixel (pixel centres at integer + 0.5) */
+  double y;
+} aerial_sun_fix;
+
+typedef struct aerial_sun_fit_options {
+  uint32_t struct_size;
+  double latitude_deg;        /* [-90, 90], north positive */
+  double longitude_deg;       /* [-180, 180], east positive */
+  double elevation_m;         /* observer elevation. Default 0 */
+  int32_t width;              /* the frames' size in pixels */
+  int32_t height;
+  int32_t max_clock_offset_h; /* whole-hour clock offsets searched, [0, 24]. Default 14 */
+} aerial_sun_fit_options;
+
+AERIAL_API aerial_status aerial_sun_fit_options_defaults(aerial_sun_fit_options* options);
+
+typedef struct aerial_sun_fit_result {
+  uint32_t struct_size;
+  int32_t clock_offset_h;  /* hours to add to the frames' clock to get UTC */
+  double pixels_per_rad;   /* k of r = k·θ */
+  double rms_px;           /* RMS distance of the predicted sun from the fixes */
+  double rms_rad;          /* the same as an angle */
+  int64_t fix_count;       /* the fixes used */
+} aerial_sun_fit_result;
+
+AERIAL_API aerial_status aerial_sun_fit_result_defaults(aerial_sun_fit_result* result);
+
+/* Fit an equidistant fisheye to count ≥ 4 fixes: *projection gets kind, width, height,
+ * center_offset_px, radius_px (half the smaller side), fov_rad, north_rad and mirrored (every other
+ * field its default); *result the clock offset and the residual. NO_DATA when no offset puts the
+ * sun above the horizon at every fix. */
+AERIAL_API aerial_status aerial_projection_fit_to_sun(const aerial_sun_fix* fixes, int64_t count,
+                                                      const aerial_sun_fit_options* options,
+                                                      aerial_projection* projection,
+                                                      aerial_sun_fit_result* result);
+
 /* Find the sun in a sky frame (saturated disk, else brightest blob). *confidence ∈ [0,1]. */
 AERIAL_API aerial_status aerial_sun_detect(const aerial_image_view* sky,
                                            const aerial_projection* projection,
@@ -670,6 +714,10 @@ typedef enum aerial_response_mode {
   AERIAL_RESPONSE_MODE_HELD = 1,         /* p = options.response_exponent */
   AERIAL_RESPONSE_MODE_FIT_EXPONENT = 2  /* fit p in [0.2, 3] with T */
 } aerial_response_mode;
+
+/* "auto" | "held" | "fit-exponent"; NULL for an unknown value. */
+AERIAL_API const char* aerial_response_mode_name(int32_t response_mode);
+AERIAL_API aerial_status aerial_response_mode_from_name(const char* name, int32_t* response_mode);
 
 typedef struct aerial_estimate_options {
   uint32_t struct_size;

@@ -31,7 +31,11 @@ def fmt(v, spec="%.3f"):
     return "—" if v is None else (spec % v if abs(v) < 1e300 else "∞")
 
 
+SUMMARY = []
+
+
 def table(title, rows, aerial):
+    results = []
     print("\n### %s\n" % title)
     print("| frame | T | σ_T | σ fit / sky | p | residual | time ms | warnings |")
     print("|---|---|---|---|---|---|---|---|")
@@ -41,12 +45,29 @@ def table(title, rows, aerial):
             print("| %s | — | — | — | — | — | — | %s |" % (name, err))
             continue
         r = d["runs"][0]
+        results.append((r, d["seconds_per_run"]))
         warn = "; ".join(w.split(":")[0][:48] for w in r["warnings"]) or "—"
         print("| %s | %s | %s | %s / %s | %s | %s | %.1f | %s |" % (
             name, fmt(r["turbidity"], "%.2f"), fmt(r["turbidity_sigma"], "%.2f"),
             fmt(r.get("turbidity_sigma_fit"), "%.2f"), fmt(r.get("turbidity_sigma_sky"), "%.2f"),
             fmt(r.get("response_exponent"), "%.2f"), fmt(r["residual_rms"]),
             1000 * d["seconds_per_run"], warn))
+    SUMMARY.append((title.split(",")[0], len(rows), results))
+
+
+def summary():
+    def rng(v, spec="%.2f"):
+        v = [x for x in v if x is not None and abs(x) < 1e300]
+        return "—" if not v else (spec % min(v)) + "–" + (spec % max(v))
+    print("\n### Summary\n")
+    print("| source | frames | not flagged | T | σ_T | p | residual | ms / frame |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, n, res in SUMMARY:
+        rs = [r for r, _ in res]
+        print("| %s | %d | %d | %s | %s | %s | %s | %s |" % (
+            name, n, sum(not r["poor_fit"] for r in rs), rng([r["turbidity"] for r in rs]),
+            rng([r["turbidity_sigma"] for r in rs]), rng([r.get("response_exponent") for r in rs]),
+            rng([r["residual_rms"] for r in rs], "%.3f"), rng([1000 * t for _, t in res], "%.1f")))
 
 
 def main():
@@ -96,6 +117,7 @@ def main():
           [("15:00 UTC", f, ["--utc", "2017-05-20T15:00:00Z", "--lat", "37.424107", "--lon", "-122.174199",
                               "--fov-deg", "180", "--radius-px", "966", "--center-offset-px", "-18.4,-59.5",
                               "--north-deg", "14.036"])], a.aerial)
+    summary()
 
 
 if __name__ == "__main__":

@@ -67,6 +67,13 @@ ESTIMATE_POOR_FIT = _native.ESTIMATE_POOR_FIT
 ESTIMATE_HIGH_RESIDUAL = _native.ESTIMATE_HIGH_RESIDUAL
 ESTIMATE_FEW_INLIERS = _native.ESTIMATE_FEW_INLIERS
 ESTIMATE_SUN_MOVED = _native.ESTIMATE_SUN_MOVED
+ESTIMATE_NO_STRUCTURE = _native.ESTIMATE_NO_STRUCTURE
+ESTIMATE_RESPONSE_FITTED = _native.ESTIMATE_RESPONSE_FITTED
+ESTIMATE_NOT_SEPARABLE = _native.ESTIMATE_NOT_SEPARABLE
+ESTIMATE_NEAR_BOUND = _native.ESTIMATE_NEAR_BOUND
+ESTIMATE_SUN_MISMATCH = _native.ESTIMATE_SUN_MISMATCH
+RESPONSE_SEPARABLE_CORRELATION = _native.RESPONSE_SEPARABLE_CORRELATION
+SUN_MISMATCH_COST_RATIO = _native.SUN_MISMATCH_COST_RATIO
 MODELS = ("morales2014", "zhao", "preetham1999")
 
 
@@ -95,14 +102,18 @@ __all__ = ["AerialError", "AerialIOError", "Atmosphere", "BufferTooSmallError", 
            "Context", "DEFAULT_GROUND_ALBEDO", "DEFAULT_MAX_IMAGE_PIXELS", "Direction",
            "EXR_COMPRESSIONS",
            "ESTIMATE_AIRLIGHT_SET", "ESTIMATE_AT_BOUND", "ESTIMATE_FEW_INLIERS",
-           "ESTIMATE_HIGH_RESIDUAL", "ESTIMATE_POOR_FIT", "ESTIMATE_RANSAC_SKIPPED",
-           "ESTIMATE_RANSAC_USED", "ESTIMATE_SUN_MOVED", "ESTIMATE_SUN_REFINED",
+           "ESTIMATE_HIGH_RESIDUAL", "ESTIMATE_NEAR_BOUND", "ESTIMATE_NOT_SEPARABLE",
+           "ESTIMATE_NO_STRUCTURE", "ESTIMATE_POOR_FIT", "ESTIMATE_RANSAC_SKIPPED",
+           "ESTIMATE_RANSAC_USED", "ESTIMATE_RESPONSE_FITTED", "ESTIMATE_SUN_MISMATCH",
+           "ESTIMATE_SUN_MOVED", "ESTIMATE_SUN_REFINED",
            "EXPECTED_ABI_VERSION", "EstimateResult", "HOSEK_TURBIDITY_MAX", "HOSEK_TURBIDITY_MIN",
            "InternalError", "InvalidArgumentError", "LUT_TURBIDITY_EPSILON",
            "LibraryNotFoundError", "LutDesc", "MODELS", "NoDataError", "NotConvergedError",
            "NotFoundError", "OutOfDomainError", "OutOfMemoryError", "ParseError",
-           "OwnedImage", "PoorFitWarning", "Projection", "RenderReport", "SKY_MODELS", "SKY_MODEL_HOSEK_WILKIE",
-           "SKY_MODEL_PREETHAM", "SKY_TURBIDITY_MAX", "SKY_TURBIDITY_MIN", "SunPosition",
+           "OwnedImage", "PoorFitWarning", "Projection", "RESPONSE_SEPARABLE_CORRELATION",
+           "RenderReport", "SKY_MODELS", "SKY_MODEL_HOSEK_WILKIE",
+           "SKY_MODEL_PREETHAM", "SKY_TURBIDITY_MAX", "SKY_TURBIDITY_MIN",
+           "SUN_MISMATCH_COST_RATIO", "SunPosition",
            "SymbolNotAvailableError", "Tracker", "TrackerResult", "UnsupportedError", "Video",
            "abi_version", "airlight_estimate", "airlight_ring_estimate", "apply", "attenuation",
            "attenuation_reference", "attenuation_turbidity_of_hosek_wilkie", "cameras",

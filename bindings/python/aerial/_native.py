@@ -65,6 +65,8 @@ PROJECTION_KIND_FISHEYE_EQUIDISTANT = 0
 PROJECTION_KIND_FISHEYE_EQUISOLID = 1
 PROJECTION_KIND_EQUIRECTANGULAR = 2
 PROJECTION_KIND_KANNALA_BRANDT = 3
+PROJECTION_KIND_FISHEYE_POLYNOMIAL = 4
+PROJECTION_KIND_PINHOLE = 5
 
 REFINE_SUN_OFF = 0
 REFINE_SUN_FULL = 1
@@ -87,6 +89,16 @@ ESTIMATE_HIGH_RESIDUAL = 0x40
 ESTIMATE_FEW_INLIERS = 0x80
 ESTIMATE_SUN_MOVED = 0x100
 ESTIMATE_NO_STRUCTURE = 0x200
+ESTIMATE_RESPONSE_FITTED = 0x400
+ESTIMATE_NOT_SEPARABLE = 0x800
+ESTIMATE_NEAR_BOUND = 0x1000
+ESTIMATE_SUN_MISMATCH = 0x2000
+
+RESPONSE_MODE_AUTO = 0
+RESPONSE_MODE_HELD = 1
+RESPONSE_MODE_FIT_EXPONENT = 2
+RESPONSE_SEPARABLE_CORRELATION = 0.9
+SUN_MISMATCH_COST_RATIO = 0.5
 
 # ------------------------------------------------------------------------------------------------
 # Structs (same field order and types as the header; ctypes applies the C ABI's alignment).
@@ -184,7 +196,10 @@ class Projection_c(_Struct):
                 ("width", ctypes.c_int32), ("height", ctypes.c_int32),
                 ("fov_rad", ctypes.c_double), ("north_rad", ctypes.c_double),
                 ("camera_matrix", ctypes.c_double * 9), ("distortion", ctypes.c_double * 4),
-                ("rotation", ctypes.c_double * 9)]
+                ("rotation", ctypes.c_double * 9),
+                # appended for the camera geometry (fisheye centre and radius, polynomial, mirror)
+                ("center_offset_px", ctypes.c_double * 2), ("radius_px", ctypes.c_double),
+                ("radial_polynomial", ctypes.c_double * 6), ("mirrored", ctypes.c_int32)]
 
 
 class SunQuery_c(_Struct):
@@ -197,6 +212,23 @@ class SunQuery_c(_Struct):
 class SunPosition_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("zenith_rad", ctypes.c_double),
                 ("azimuth_rad", ctypes.c_double), ("apparent_zenith_rad", ctypes.c_double)]
+
+
+class SunFix_c(_Struct):
+    _fields_ = [("unix_time_s", ctypes.c_double), ("x", ctypes.c_double), ("y", ctypes.c_double)]
+
+
+class SunFitOptions_c(_Struct):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("latitude_deg", ctypes.c_double),
+                ("longitude_deg", ctypes.c_double), ("elevation_m", ctypes.c_double),
+                ("width", ctypes.c_int32), ("height", ctypes.c_int32),
+                ("max_clock_offset_h", ctypes.c_int32)]
+
+
+class SunFitResult_c(_Struct):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("clock_offset_h", ctypes.c_int32),
+                ("pixels_per_rad", ctypes.c_double), ("rms_px", ctypes.c_double),
+                ("rms_rad", ctypes.c_double), ("fix_count", ctypes.c_int64)]
 
 
 class EstimateOptions_c(_Struct):
@@ -213,7 +245,9 @@ class EstimateOptions_c(_Struct):
                 ("sun_search_rad", ctypes.c_double), ("circumsolar_rad", ctypes.c_double),
                 ("poor_fit_residual_rms", ctypes.c_double),
                 ("poor_fit_inlier_fraction", ctypes.c_double),
-                ("poor_fit_sun_moved_rad", ctypes.c_double)]
+                ("poor_fit_sun_moved_rad", ctypes.c_double),
+                # appended for the camera response
+                ("response_mode", ctypes.c_int32), ("response_exponent", ctypes.c_double)]
 
 
 class EstimateResult_c(_Struct):
@@ -228,7 +262,13 @@ class EstimateResult_c(_Struct):
                 ("sky_model", ctypes.c_int32), ("circumsolar_excluded", ctypes.c_int64),
                 ("ground_albedo", ctypes.c_double), ("attenuation_turbidity", ctypes.c_double),
                 ("attenuation_turbidity_sigma", ctypes.c_double),
-                ("residual_rms", ctypes.c_double), ("model_sigma", ctypes.c_double)]
+                ("residual_rms", ctypes.c_double), ("model_sigma", ctypes.c_double),
+                # appended for the camera response and the sigma's parts
+                ("response_exponent", ctypes.c_double),
+                ("response_exponent_sigma", ctypes.c_double),
+                ("turbidity_response_correlation", ctypes.c_double),
+                ("turbidity_sigma_fit", ctypes.c_double), ("turbidity_sigma_sky", ctypes.c_double),
+                ("sun_mismatch_cost_ratio", ctypes.c_double)]
 
 
 class TrackerOptions_c(_Struct):
@@ -388,12 +428,18 @@ PROTOTYPES = {
     "aerial_sun_position_compute": (_st, [P(SunQuery_c), P(SunPosition_c)]),
     "aerial_sun_position_defaults": (_st, [P(SunPosition_c)]),
     "aerial_utc_parse": (_st, [_str, c_double_p]),
+    "aerial_sun_fit_options_defaults": (_st, [P(SunFitOptions_c)]),
+    "aerial_sun_fit_result_defaults": (_st, [P(SunFitResult_c)]),
+    "aerial_projection_fit_to_sun": (_st, [P(SunFix_c), ctypes.c_int64, P(SunFitOptions_c),
+                                           P(Projection_c), P(SunFitResult_c)]),
     "aerial_sun_detect": (_st, [P(ImageView_c), P(Projection_c), P(Direction_c), c_double_p]),
     # estimation
     "aerial_robust_mode_name": (_str, [ctypes.c_int32]),
     "aerial_robust_mode_from_name": (_st, [_str, c_int32_p]),
     "aerial_termination_name": (_str, [ctypes.c_int32]),
     "aerial_termination_from_name": (_st, [_str, c_int32_p]),
+    "aerial_response_mode_name": (_str, [ctypes.c_int32]),
+    "aerial_response_mode_from_name": (_st, [_str, c_int32_p]),
     "aerial_estimate_options_defaults": (_st, [P(EstimateOptions_c)]),
     "aerial_estimate_result_defaults": (_st, [P(EstimateResult_c)]),
     "aerial_turbidity_estimate": (_st, [P(ImageView_c), P(Projection_c), Direction_c,

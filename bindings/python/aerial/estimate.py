@@ -26,6 +26,10 @@ from .sky import Direction, DirectionLike, as_direction, sky_model_from, sky_mod
 
 _REFINE_SUN = {"off": N.REFINE_SUN_OFF, "full": N.REFINE_SUN_FULL, "azimuth": N.REFINE_SUN_AZIMUTH}
 _ROBUST = {"auto": N.ROBUST_MODE_AUTO, "off": N.ROBUST_MODE_OFF, "ransac": N.ROBUST_MODE_RANSAC}
+# response=: aerial_response_mode by the CLI's names (--response auto|held|fit); the library's
+# name of the last (aerial_response_mode_name) is "fit-exponent", taken too
+_RESPONSE = {"auto": N.RESPONSE_MODE_AUTO, "held": N.RESPONSE_MODE_HELD,
+             "fit": N.RESPONSE_MODE_FIT_EXPONENT, "fit-exponent": N.RESPONSE_MODE_FIT_EXPONENT}
 _TERMINATION = {N.TERMINATION_CONVERGED: "converged",
                 N.TERMINATION_NO_CONVERGENCE: "no_convergence", N.TERMINATION_FAILURE: "failure"}
 _OPTION_FIELDS = ("sample_count", "seed", "robust_mode", "ransac_iterations", "ransac_threshold",
@@ -33,9 +37,13 @@ _OPTION_FIELDS = ("sample_count", "seed", "robust_mode", "ransac_iterations", "r
                   "dark_level", "turbidity_min", "turbidity_max", "luminance_weights",
                   # appended in 0.2.0
                   "sky_model", "ground_albedo", "sun_search_rad", "circumsolar_rad",
-                  "poor_fit_residual_rms", "poor_fit_inlier_fraction", "poor_fit_sun_moved_rad")
+                  "poor_fit_residual_rms", "poor_fit_inlier_fraction", "poor_fit_sun_moved_rad",
+                  # the camera response (keyword response= sets the C field response_mode)
+                  "response", "response_exponent")
 _INT_OPTIONS = ("sample_count", "robust_mode", "ransac_iterations", "refine_sun", "seed",
-                "sky_model")
+                "sky_model", "response")
+# keyword -> aerial_estimate_options field where they differ
+_OPTION_C_FIELDS = {"response": "response_mode"}
 # The sky models' turbidity domains: what turbidity_min/max = 0 stands for.
 _MODEL_DOMAIN = {N.SKY_MODEL_PREETHAM: (N.SKY_TURBIDITY_MIN, N.SKY_TURBIDITY_MAX),
                  N.SKY_MODEL_HOSEK_WILKIE: (N.HOSEK_TURBIDITY_MIN, N.HOSEK_TURBIDITY_MAX)}
@@ -94,6 +102,24 @@ def poor_fit_reasons(result: Any, options: Any, given_sun: Any = None) -> List[s
         else:
             reasons.append("sun moved: the refined sun is more than poor_fit_sun_moved_rad %.1f° "
                            "from the given one" % math.degrees(options.poor_fit_sun_moved_rad))
+    if f & N.ESTIMATE_NOT_SEPARABLE:
+        reasons.append("T and the camera response cannot be told apart on this frame (response "
+                       "exponent %.3f, correlation with T %.2f): T = %.3f is not determined; give "
+                       "the camera's response (response='held', response_exponent=p) or more of "
+                       "the sky" % (result.response_exponent, result.turbidity_response_correlation,
+                                    result.turbidity))
+    if f & N.ESTIMATE_NEAR_BOUND:
+        lo, hi = effective_turbidity_bounds(result.sky_model, options.turbidity_min,
+                                            options.turbidity_max)
+        reasons.append("T = %.3f lies within one sigma (%.3f) of a bound of the fitted range "
+                       "[%g, %g]: the sky does not decide T inside it"
+                       % (result.turbidity, result.turbidity_sigma, lo, hi))
+    if f & N.ESTIMATE_SUN_MISMATCH:
+        reasons.append("the sky points to another sun: a sun far from the one used fits with "
+                       "%.0f %% of its residual (< SUN_MISMATCH_COST_RATIO %.0f %%); the sun's "
+                       "direction or the projection (kind, north_rad, fov_rad, mirrored) is likely "
+                       "wrong" % (100 * result.sun_mismatch_cost_ratio,
+                                  100 * N.SUN_MISMATCH_COST_RATIO))
     if f & N.ESTIMATE_POOR_FIT and not reasons:
         reasons.append("poor fit (flags 0x%x)" % f)
     return reasons
@@ -103,11 +129,13 @@ def _options_dict(o):
     """The option values a fit used (plain Python; sky_mask left out)."""
     d = {}
     for k in _OPTION_FIELDS:
-        v = getattr(o, k)
+        v = getattr(o, _OPTION_C_FIELDS.get(k, k))
         d[k] = list(v) if k == "luminance_weights" else v
     d["sky_model"] = sky_model_name(o.sky_model) or o.sky_model
     d["robust_mode"] = {v: k for k, v in _ROBUST.items()}.get(o.robust_mode, o.robust_mode)
     d["refine_sun"] = {v: k for k, v in _REFINE_SUN.items()}.get(o.refine_sun, o.refine_sun)
+    d["response"] = {v: k for k, v in _RESPONSE.items() if k != "fit-exponent"}.get(
+        o.response_mode, o.response_mode)
     return d
 
 
@@ -116,7 +144,15 @@ class EstimateResult:
     """aerial_estimate_result. turbidity is the fitted model's own T; attenuation_turbidity the T
     that drives Γ (= turbidity for Preetham, its Preetham equivalent for Hosek–Wilkie).
     warnings: one human-readable string per poor-fit reason (empty for a trusted fit); options:
-    the option values the fit used."""
+    the option values the fit used.
+
+    The camera response: response_exponent p (decoded value ∝ luminance^p; fitted when flags has
+    ESTIMATE_RESPONSE_FITTED, else as held) with its σ and corr(T, p) (0 when held). The parts of
+    turbidity_sigma (the larger of the two): turbidity_sigma_fit from the fit's curvature and
+    turbidity_sigma_sky from a jackknife over sectors of the sky (NaN when the model fits the sky
+    within its noise: no jackknife is run, turbidity_sigma = turbidity_sigma_fit). sun_mismatch_cost_ratio: the
+    lowest mean squared residual of a far sun over the fitted sun's (1: none fits better; below
+    SUN_MISMATCH_COST_RATIO the flag ESTIMATE_SUN_MISMATCH)."""
     turbidity: float
     turbidity_sigma: float
     termination: str
@@ -136,6 +172,12 @@ class EstimateResult:
     attenuation_turbidity_sigma: float = 0.0
     residual_rms: float = 0.0
     model_sigma: float = 0.0
+    response_exponent: float = 1.0
+    response_exponent_sigma: float = 0.0
+    turbidity_response_correlation: float = 0.0
+    turbidity_sigma_fit: float = 0.0
+    turbidity_sigma_sky: float = 0.0
+    sun_mismatch_cost_ratio: float = 1.0
     warnings: List[str] = field(default_factory=list)
     options: Optional[Dict[str, Any]] = field(repr=False, default=None)
 
@@ -143,6 +185,11 @@ class EstimateResult:
     def usable(self) -> bool:
         """False when the fit failed or the sky has no usable structure (ESTIMATE_NO_STRUCTURE)."""
         return self.termination != "failure" and not self.flags & N.ESTIMATE_NO_STRUCTURE
+
+    @property
+    def response_fitted(self) -> bool:
+        """AERIAL_ESTIMATE_RESPONSE_FITTED: response_exponent was fitted with T."""
+        return bool(self.flags & N.ESTIMATE_RESPONSE_FITTED)
 
     @property
     def poor_fit(self) -> bool:
@@ -167,6 +214,11 @@ class EstimateResult:
             attenuation_turbidity=r.attenuation_turbidity,
             attenuation_turbidity_sigma=r.attenuation_turbidity_sigma,
             residual_rms=r.residual_rms, model_sigma=r.model_sigma,
+            response_exponent=r.response_exponent,
+            response_exponent_sigma=r.response_exponent_sigma,
+            turbidity_response_correlation=r.turbidity_response_correlation,
+            turbidity_sigma_fit=r.turbidity_sigma_fit, turbidity_sigma_sky=r.turbidity_sigma_sky,
+            sun_mismatch_cost_ratio=r.sun_mismatch_cost_ratio,
             warnings=poor_fit_reasons(r, options, given_sun),
             options=_options_dict(options))
 
@@ -186,7 +238,11 @@ def estimate_options(**options: Any) -> Any:
     robust_mode may be 'auto' | 'off' | 'ransac'; refine_sun 'off' | 'full' (zenith and azimuth;
     True) | 'azimuth' (only the azimuth: for a sun from time and place); sky_model 'preetham' |
     'hosek-wilkie' (or the aerial_sky_model int); ground_albedo ∈ [0, 1] (Hosek–Wilkie);
-    turbidity_min/max 0 (the default) = the sky model's domain. sky_mask (R8 uint8 H×W) is handled
+    turbidity_min/max 0 (the default) = the sky model's domain. response (the C field
+    response_mode): 'auto' (default: fit the exponent for 8-bit frames, hold response_exponent for
+    float frames and samples) | 'held' (value ∝ luminance^response_exponent after the frame's
+    transfer is decoded) | 'fit' (fit the exponent in [0.2, 3] with T); response_exponent: the
+    held p, default 1 (linear). sky_mask (R8 uint8 H×W) is handled
     by the callers (it must stay alive during the call).
     """
     check_keywords("estimate_options", options, _OPTION_FIELDS)
@@ -207,6 +263,12 @@ def _estimate_options(options: Dict[str, Any]) -> Any:
                     from None
         if k == "sky_model":
             v = sky_model_from(v)
+        if k == "response" and isinstance(v, str):
+            try:
+                v = _RESPONSE[v.lower()]
+            except KeyError:
+                raise InvalidArgumentError("response = %r: expected auto, held or fit" % v) \
+                    from None
         if k == "refine_sun":
             if isinstance(v, str):
                 try:
@@ -222,7 +284,7 @@ def _estimate_options(options: Dict[str, Any]) -> Any:
             v = int(v)
         else:
             v = float(v)
-        setattr(o, k, v)
+        setattr(o, _OPTION_C_FIELDS.get(k, k), v)
     return o
 
 
@@ -246,7 +308,8 @@ def estimate_turbidity(sky: ArrayLike, sun: DirectionLike, projection: Projectio
 
     projection: Projection / kind name / None (fisheye-equidistant of the frame's size).
     options: aerial_estimate_options fields (sample_count=, seed=, robust_mode=, refine_sun=,
-    sky_model='preetham'|'hosek-wilkie', ground_albedo=, circumsolar_rad=, poor_fit_*=, ...).
+    sky_model='preetham'|'hosek-wilkie', ground_albedo=, circumsolar_rad=, poor_fit_*=,
+    response='auto'|'held'|'fit', response_exponent=, ...; see estimate_options()).
     Raises NotConvergedError (with .result) when the solver gave up; warns PoorFitWarning (the
     reasons also in result.warnings) when the library flags the fit as poor. A float64 (or other
     non-float32) sky is converted to float32 (one copy); uint8/float32 are read in place.

@@ -25,16 +25,29 @@ def projection_name(kind: int) -> Optional[str]:
 
 class Projection:
     """aerial_projection. kind: name ('fisheye-equidistant', 'fisheye-equisolid',
-    'equirectangular', 'kannala-brandt') or enum value; None fields keep library defaults."""
+    'equirectangular', 'kannala-brandt', 'fisheye-polynomial', 'pinhole') or enum value; None
+    fields keep library defaults.
+
+    camera_matrix (9, row-major K) and distortion (4: Kannala–Brandt k1..k4, pinhole k1, k2, p1,
+    p2); rotation (9): camera→world. The fisheye kinds: center_offset_px (2: optical centre −
+    image centre, x right, y down), radius_px (the image circle's radius; 0 = min(W, H)/2);
+    radial_polynomial (6: c1..c6 of r/radius_px = Σ c_k θ^k, fisheye-polynomial). mirrored: True
+    when the image is a map of the sky (east right of north) rather than the sky seen from below.
+    """
 
     _FIELDS = ("kind", "width", "height", "fov_rad", "north_rad", "camera_matrix", "distortion",
-               "rotation")
+               "rotation", "center_offset_px", "radius_px", "radial_polynomial", "mirrored")
+    _ARRAYS = (("camera_matrix", 9), ("distortion", 4), ("rotation", 9), ("center_offset_px", 2),
+               ("radial_polynomial", 6))
 
     def __init__(self, kind: Union[str, int, None] = None, width: Optional[int] = None,
                  height: Optional[int] = None, fov_rad: Optional[float] = None,
                  north_rad: Optional[float] = None, camera_matrix: Optional[ArrayLike] = None,
                  distortion: Optional[ArrayLike] = None,
-                 rotation: Optional[ArrayLike] = None) -> None:
+                 rotation: Optional[ArrayLike] = None,
+                 center_offset_px: Optional[ArrayLike] = None, radius_px: Optional[float] = None,
+                 radial_polynomial: Optional[ArrayLike] = None,
+                 mirrored: Optional[bool] = None) -> None:
         self.kind = kind
         self.width = width
         self.height = height
@@ -43,6 +56,10 @@ class Projection:
         self.camera_matrix = camera_matrix
         self.distortion = distortion
         self.rotation = rotation
+        self.center_offset_px = center_offset_px
+        self.radius_px = radius_px
+        self.radial_polynomial = radial_polynomial
+        self.mirrored = mirrored
         self._calibration_c = None
 
     def __repr__(self) -> str:
@@ -69,10 +86,12 @@ class Projection:
         for f in ("width", "height"):
             if getattr(self, f) is not None:
                 setattr(c, f, int(getattr(self, f)))
-        for f in ("fov_rad", "north_rad"):
+        for f in ("fov_rad", "north_rad", "radius_px"):
             if getattr(self, f) is not None:
                 setattr(c, f, float(getattr(self, f)))
-        for f, n in (("camera_matrix", 9), ("distortion", 4), ("rotation", 9)):
+        if self.mirrored is not None:
+            c.mirrored = int(self.mirrored)
+        for f, n in self._ARRAYS:
             v = getattr(self, f)
             if v is not None:
                 a = np.asarray(v, dtype=np.float64).reshape(-1)

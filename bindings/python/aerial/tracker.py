@@ -148,7 +148,8 @@ class Tracker(NativeHandle):
 
         projection: as for estimate_turbidity (None: fisheye-equidistant of the frame's size).
         estimate_opts: aerial_estimate_options fields (sample_count=, seed=, robust_mode=,
-        sky_model='preetham'|'hosek-wilkie', ground_albedo=, ...). Raises NoDataError until a
+        sky_model='preetham'|'hosek-wilkie', ground_albedo=, response='auto'|'held'|'fit',
+        response_exponent=, ...; see estimate_options()). Raises NoDataError until a
         first frame with a usable sky; InvalidArgumentError when time_s decreases. A frame whose
         estimate is flagged poor warns PoorFitWarning (reasons in result.estimate.warnings).
         """

@@ -72,6 +72,8 @@ STRUCTS = [
     ("aerial_render_options_defaults", N.RenderOptions_c),
     ("aerial_render_report_defaults", N.RenderReport_c),
     ("aerial_image_save_options_defaults", N.ImageSaveOptions_c),
+    ("aerial_sun_fit_options_defaults", N.SunFitOptions_c),
+    ("aerial_sun_fit_result_defaults", N.SunFitResult_c),
 ]
 
 
@@ -97,7 +99,8 @@ CTYPES_MIRRORS = {
     "aerial_estimate_result": N.EstimateResult_c, "aerial_tracker_options": N.TrackerOptions_c,
     "aerial_tracker_result": N.TrackerResult_c, "aerial_sky_render_desc": N.SkyRenderDesc_c,
     "aerial_render_options": N.RenderOptions_c, "aerial_render_report": N.RenderReport_c,
-    "aerial_image_save_options": N.ImageSaveOptions_c,
+    "aerial_image_save_options": N.ImageSaveOptions_c, "aerial_sun_fix": N.SunFix_c,
+    "aerial_sun_fit_options": N.SunFitOptions_c, "aerial_sun_fit_result": N.SunFitResult_c,
 }
 
 

@@ -225,6 +225,14 @@ namespace Aerial
         public double GroundAlbedo { get { return Result.GroundAlbedo; } }
         public double ResidualRms { get { return Result.ResidualRms; } }
         public double ModelSigma { get { return Result.ModelSigma; } }
+        /// <summary>p of value ∝ luminance^p: fitted when IsResponseFitted, else as held.</summary>
+        public double ResponseExponent { get { return Result.ResponseExponent; } }
+        public double ResponseExponentSigma { get { return Result.ResponseExponentSigma; } }   // 0 when held
+        public double TurbidityResponseCorrelation { get { return Result.TurbidityResponseCorrelation; } } // 0 when held
+        public bool IsResponseFitted { get { return Result.IsResponseFitted; } }
+        public double TurbiditySigmaFit { get { return Result.TurbiditySigmaFit; } }           // σ_T from the curvature
+        public double TurbiditySigmaSky { get { return Result.TurbiditySigmaSky; } }           // σ_T from the sector jackknife (NaN: not run)
+        public double SunMismatchCostRatio { get { return Result.SunMismatchCostRatio; } }     // < Native.SunMismatchCostRatio: SunMismatch
         public long SamplesUsed { get { return Result.SamplesUsed; } }
         public long Inliers { get { return Result.Inliers; } }
         public long CircumsolarExcluded { get { return Result.CircumsolarExcluded; } }

@@ -42,11 +42,22 @@ namespace Aerial
     public enum ExrCompression { None = 0, Rle = 1, Zips = 2, Zip = 3, Piz = 4 }
     public enum PixelFormat { Rgb8 = 0, Rgba8 = 1, Bgr8 = 2, Rgb32F = 3, Rgba32F = 4, R32F = 5, R8 = 6 }
     public enum TransferFunction { Linear = 0, Srgb = 1 }
-    public enum ProjectionKind { FisheyeEquidistant = 0, FisheyeEquisolid = 1, Equirectangular = 2, KannalaBrandt = 3 }
+    public enum ProjectionKind
+    {
+        FisheyeEquidistant = 0, FisheyeEquisolid = 1, Equirectangular = 2, KannalaBrandt = 3,
+        FisheyePolynomial = 4,  // r = RadiusPx·(c1θ + c2θ² + … + c6θ⁶): SetRadialPolynomial
+        Pinhole = 5,            // OpenCV pinhole: CameraMatrix and Distortion = (k1, k2, p1, p2)
+    }
     public enum RobustMode { Auto = 0, Off = 1, Ransac = 2 }
     public enum Termination { Converged = 0, NoConvergence = 1, Failure = 2 }
     /// <summary>aerial_sky_model: the sky model an estimate fits or a sky render draws.</summary>
     public enum SkyModel { Preetham = 0, HosekWilkie = 1 }
+
+    /// <summary>aerial_response_mode (EstimateOptions.Response): how a frame's values relate to
+    /// luminance. Auto fits the exponent p for 8-bit frames and holds ResponseExponent for float
+    /// frames and explicit samples; Held: value ∝ luminance^ResponseExponent after the frame's
+    /// transfer is decoded; FitExponent fits p in [0.2, 3] with T.</summary>
+    public enum ResponseMode { Auto = 0, Held = 1, FitExponent = 2 }
 
     /// <summary>aerial_estimate_options.refine_sun (AERIAL_REFINE_SUN_*).</summary>
     public enum RefineSunMode { Off = 0, Full = 1, Azimuth = 2 }
@@ -60,6 +71,10 @@ namespace Aerial
         FewInliers = 0x80,    // inliers < PoorFitInlierFraction of the fitted samples
         SunMoved = 0x100,     // the refined sun is > PoorFitSunMovedRad from the given one
         NoStructure = 0x200,  // the sky has no usable structure (uniform, noise, too few directions): σ = inf
+        ResponseFitted = 0x400, // the response exponent p was fitted with T
+        NotSeparable = 0x800,   // |corr(T, p)| > ResponseSeparableCorrelation or p on a bound: PoorFit too
+        NearBound = 0x1000,     // T within one σ of a bound of the fitted range: PoorFit too
+        SunMismatch = 0x2000,   // a far sun fits with < SunMismatchCostRatio of the residual: PoorFit too
     }
 
     // ------------------------------------------------------------------------------------------
@@ -177,6 +192,11 @@ namespace Aerial
         public fixed double CameraMatrix[9];
         public fixed double Distortion[4];
         public fixed double Rotation[9];
+        // appended for the camera geometry
+        public fixed double CenterOffsetPx[2]; // fisheye kinds: optical centre − image centre (x right, y down). Default (0, 0)
+        public double RadiusPx;          // fisheye kinds: image-circle radius in pixels; 0 = min(W,H)/2. Default 0
+        public fixed double RadialPolynomial[6]; // fisheye polynomial: c1..c6 of r/RadiusPx = Σ c_k θ^k; c1 > 0
+        public int Mirrored;             // bool: the image is a map of the sky (east right of north). Default 0
 
         /// <summary>Kannala–Brandt K, row-major (fx 0 cx; 0 fy cy; 0 0 1): 9 values.</summary>
         public double[] GetCameraMatrix() { fixed (double* p = CameraMatrix) return Api.CopyOut(p, 9); }
@@ -187,6 +207,19 @@ namespace Aerial
         /// <summary>Camera→world (ENU-up) rotation, row-major: 9 values.</summary>
         public double[] GetRotation() { fixed (double* p = Rotation) return Api.CopyOut(p, 9); }
         public void SetRotation(double[] r) { fixed (double* p = Rotation) Api.CopyIn(r, p, 9, "r"); }
+        /// <summary>Fisheye optical centre − image centre in pixels (x right, y down): 2 values.</summary>
+        public double[] GetCenterOffsetPx() { fixed (double* p = CenterOffsetPx) return Api.CopyOut(p, 2); }
+        public void SetCenterOffsetPx(double x, double y) { fixed (double* p = CenterOffsetPx) { p[0] = x; p[1] = y; } }
+        /// <summary>FisheyePolynomial's c1..c6 (r/RadiusPx = Σ c_k θ^k): 6 values.</summary>
+        public double[] GetRadialPolynomial() { fixed (double* p = RadialPolynomial) return Api.CopyOut(p, 6); }
+        public void SetRadialPolynomial(double[] c) { fixed (double* p = RadialPolynomial) Api.CopyIn(c, p, 6, "c"); }
+        /// <summary>Mirrored as a bool: true when the image is a map of the sky (east right of
+        /// north), not the sky seen from below.</summary>
+        public bool IsMirrored
+        {
+            get { return Mirrored != 0; }
+            set { Mirrored = value ? 1 : 0; }
+        }
 
         /// <summary>The defaults (fisheye-equidistant, 180°, zenith up) for a frame of this size.</summary>
         public static Projection Create(int width, int height, ProjectionKind kind = ProjectionKind.FisheyeEquidistant)
@@ -237,6 +270,57 @@ namespace Aerial
         public double ApparentZenithRad;
     }
 
+    /// <summary>aerial_sun_fix: a frame's time by its own clock and the sun's pixel in it.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct SunFix
+    {
+        public double UnixTimeS;         // the frame's time by its own clock (UTC seconds as it reads them)
+        public double X;                 // the sun's pixel (pixel centres at integer + 0.5)
+        public double Y;
+        public SunFix(double unixTimeS, double x, double y) { UnixTimeS = unixTimeS; X = x; Y = y; }
+    }
+
+    /// <summary>aerial_sun_fit_options (aerial_projection_fit_to_sun).</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct SunFitOptions
+    {
+        public uint StructSize;
+        public double LatitudeDeg;       // [-90, 90], north positive
+        public double LongitudeDeg;      // [-180, 180], east positive
+        public double ElevationM;        // observer elevation. Default 0
+        public int Width;                // the frames' size in pixels
+        public int Height;
+        public int MaxClockOffsetH;      // whole-hour clock offsets searched, [0, 24]. Default 14
+
+        public static SunFitOptions Defaults()
+        {
+            Loader.EnsureLoaded();
+            var o = new SunFitOptions { StructSize = (uint)Marshal.SizeOf(typeof(SunFitOptions)) };
+            Api.Check(Native.aerial_sun_fit_options_defaults(ref o), "aerial_sun_fit_options_defaults");
+            return o;
+        }
+    }
+
+    /// <summary>aerial_sun_fit_result (aerial_projection_fit_to_sun).</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct SunFitResult
+    {
+        public uint StructSize;
+        public int ClockOffsetH;         // hours to add to the frames' clock to get UTC
+        public double PixelsPerRad;      // k of r = k·θ
+        public double RmsPx;             // RMS distance of the predicted sun from the fixes
+        public double RmsRad;            // the same as an angle
+        public long FixCount;            // the fixes used
+
+        public static SunFitResult Defaults()
+        {
+            Loader.EnsureLoaded();
+            var r = new SunFitResult { StructSize = (uint)Marshal.SizeOf(typeof(SunFitResult)) };
+            Api.Check(Native.aerial_sun_fit_result_defaults(ref r), "aerial_sun_fit_result_defaults");
+            return r;
+        }
+    }
+
     [StructLayout(LayoutKind.Sequential)]
     public unsafe struct EstimateOptions
     {
@@ -263,6 +347,16 @@ namespace Aerial
         public double PoorFitResidualRms;    // PoorFit above this RMS log residual. Default 0.2
         public double PoorFitInlierFraction; // PoorFit below this inlier fraction. Default 0.5
         public double PoorFitSunMovedRad;    // PoorFit when the refined sun moved more. Default 20°
+        // appended for the camera response
+        public int ResponseMode;         // ResponseMode (set it through Response). Default Auto
+        public double ResponseExponent;  // p with ResponseMode.Held, in [0.2, 3]. Default 1 (linear)
+
+        /// <summary>ResponseMode as the enum.</summary>
+        public Aerial.ResponseMode Response
+        {
+            get { return (Aerial.ResponseMode)ResponseMode; }
+            set { ResponseMode = (int)value; }
+        }
 
         /// <summary>SkyModel as the enum.</summary>
         public Aerial.SkyModel Model
@@ -331,7 +425,15 @@ namespace Aerial
         public double AttenuationTurbiditySigma; // its 1σ
         public double ResidualRms;       // RMS log-luminance residual over the inliers
         public double ModelSigma;        // model-error scale beyond the input's noise
+        // appended for the camera response and the sigma's parts
+        public double ResponseExponent;  // p: fitted (flag ResponseFitted) or as held
+        public double ResponseExponentSigma;        // its 1σ; 0 when held
+        public double TurbidityResponseCorrelation; // corr(T, p) of the fit; 0 when p is held
+        public double TurbiditySigmaFit; // σ_T from the fit's curvature alone
+        public double TurbiditySigmaSky; // σ_T from a sector jackknife (NaN when the model fits within the noise); TurbiditySigma is the larger
+        public double SunMismatchCostRatio; // best far sun's mean squared residual / the fitted sun's (1: none better)
 
+        public bool IsResponseFitted { get { return (Flags & (uint)EstimateFlags.ResponseFitted) != 0; } }
         public Aerial.SkyModel Model { get { return (Aerial.SkyModel)SkyModel; } }
         /// <summary>AirlightRgb as an array (linear, the frame's scale; set when AirlightSet).</summary>
         public double[] GetAirlight() { fixed (double* p = AirlightRgb) return Api.CopyOut(p, 3); }
@@ -339,7 +441,8 @@ namespace Aerial
         public bool IsPoorFit { get { return (Flags & (uint)EstimateFlags.PoorFit) != 0; } }
 
         /// <summary>One human-readable reason per poor-fit flag (high residual, few inliers, T at a
-        /// bound, sun moved), with the values and the thresholds of `options` (the options of the
+        /// bound, sun moved, no structure, T and the response not separable, T near a bound, the
+        /// sky pointing to another sun), with the values and the thresholds of `options` (the options of the
         /// fit); givenSun: the sun passed in, for how far the refined one moved (null: not said).</summary>
         public List<string> GetWarnings(EstimateOptions options, Direction? givenSun)
         {
@@ -378,6 +481,21 @@ namespace Aerial
             }
             if ((Flags & (uint)EstimateFlags.NoStructure) != 0)
                 w.Add("no structure: the sky has no usable structure (uniform, noise or too few distinct directions); T is not measured (sigma = inf)");
+            if ((Flags & (uint)EstimateFlags.NotSeparable) != 0)
+                w.Add(string.Format(inv, "T and the camera response cannot be told apart on this frame (response exponent {0:F3}, correlation with T {1:F2}): T = {2:F3} is not determined; give the camera's response (Response = ResponseMode.Held, ResponseExponent = p) or more of the sky",
+                                    ResponseExponent, TurbidityResponseCorrelation, Turbidity));
+            if ((Flags & (uint)EstimateFlags.NearBound) != 0)
+            {
+                var o = options;
+                o.SkyModel = SkyModel;
+                double lo, hi;
+                o.EffectiveTurbidityBounds(out lo, out hi);
+                w.Add(string.Format(inv, "T = {0:F3} lies within one sigma ({1:F3}) of a bound of the fitted range [{2}, {3}]: the sky does not decide T inside it",
+                                    Turbidity, TurbiditySigma, lo, hi));
+            }
+            if ((Flags & (uint)EstimateFlags.SunMismatch) != 0)
+                w.Add(string.Format(inv, "the sky points to another sun: a sun far from the one used fits with {0:F0} % of its residual (< SunMismatchCostRatio {1:F0} %); the sun's direction or the projection (Kind, NorthRad, FovRad, Mirrored) is likely wrong",
+                                    100.0 * SunMismatchCostRatio, 100.0 * Native.SunMismatchCostRatio));
             if (IsPoorFit && w.Count == 0) w.Add(string.Format(inv, "poor fit (flags 0x{0:x})", Flags));
             return w;
         }
@@ -715,6 +833,8 @@ namespace Aerial
         public const double HosekTurbidityMin = 1.0;      // AERIAL_HOSEK_TURBIDITY_MIN
         public const double HosekTurbidityMax = 10.0;     // AERIAL_HOSEK_TURBIDITY_MAX
         public const double DefaultGroundAlbedo = 0.2;    // AERIAL_DEFAULT_GROUND_ALBEDO
+        public const double ResponseSeparableCorrelation = 0.9; // AERIAL_RESPONSE_SEPARABLE_CORRELATION: |corr(T, p)| above it: NotSeparable
+        public const double SunMismatchCostRatio = 0.5;   // AERIAL_SUN_MISMATCH_COST_RATIO: a far sun below it: SunMismatch
         const CallingConvention CC = CallingConvention.Cdecl;
 
         // status, errors, version
@@ -811,6 +931,9 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_position_defaults(ref SunPosition position);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_ring_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, long ringCount, [Out] float[] ringRgb);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_utc_parse(byte[] text, out double unixTimeS);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_fit_options_defaults(ref SunFitOptions options);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_fit_result_defaults(ref SunFitResult result);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_fit_to_sun(SunFix[] fixes, long count, ref SunFitOptions options, ref Projection projection, ref SunFitResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sun_detect(ref ImageView sky, ref Projection projection, out Direction sun, out double confidence);
 
         // estimation
@@ -818,6 +941,8 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_robust_mode_from_name(byte[] name, out int robustMode);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_termination_name(int termination);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_termination_from_name(byte[] name, out int termination);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_response_mode_name(int responseMode);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_response_mode_from_name(byte[] name, out int responseMode);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_options_defaults(ref EstimateOptions options);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_result_defaults(ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate(ref ImageView sky, ref Projection projection, Direction sun, ref EstimateOptions options, ref EstimateResult result);

@@ -43,6 +43,8 @@ namespace Aerial.Tests
             Assert.AreEqual(Marshal.SizeOf(typeof(TrackerOptions)), (int)TrackerOptions.Defaults().StructSize);
             Assert.AreEqual(Marshal.SizeOf(typeof(TrackerResult)), (int)TrackerResult.Defaults().StructSize);
             Assert.AreEqual(Marshal.SizeOf(typeof(ImageSaveOptions)), (int)ImageSaveOptions.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(SunFitOptions)), (int)SunFitOptions.Defaults().StructSize);
+            Assert.AreEqual(Marshal.SizeOf(typeof(SunFitResult)), (int)SunFitResult.Defaults().StructSize);
             Assert.AreEqual(32, Marshal.SizeOf(typeof(Atmosphere)));
             Assert.AreEqual(32, Marshal.SizeOf(typeof(ImageView)));
             // struct_size (4) + name[64] + source[192] = 260, padded to 264 for the doubles, + 16
@@ -64,7 +66,8 @@ namespace Aerial.Tests
             { "aerial_estimate_result", typeof(EstimateResult) }, { "aerial_tracker_options", typeof(TrackerOptions) },
             { "aerial_tracker_result", typeof(TrackerResult) }, { "aerial_sky_render_desc", typeof(SkyRenderDesc) },
             { "aerial_render_options", typeof(RenderOptions) }, { "aerial_render_report", typeof(RenderReport) },
-            { "aerial_image_save_options", typeof(ImageSaveOptions) },
+            { "aerial_image_save_options", typeof(ImageSaveOptions) }, { "aerial_sun_fix", typeof(SunFix) },
+            { "aerial_sun_fit_options", typeof(SunFitOptions) }, { "aerial_sun_fit_result", typeof(SunFitResult) },
         };
 
         static string Pascal(string snake)

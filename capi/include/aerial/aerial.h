@@ -754,8 +754,7 @@ typedef struct aerial_estimate_options {
                                       (a clear measured sky: 0.09–0.14) */
   double poor_fit_inlier_fraction; /* POOR_FIT below this inlier fraction. Default 0.5 */
   double poor_fit_sun_moved_rad;   /* POOR_FIT when the refined sun moved more. Default 20° */
-  int32_t response_mode;       /* aerial_response_mode: how the frame's values relate to luminance.
-                                  Default AUTO */
+  int32_t response_mode;       /* aerial_response_mode. Default AUTO */
   double response_exponent;    /* p with AERIAL_RESPONSE_MODE_HELD (value ∝ luminance^p after the
                                   frame's transfer is decoded), in [0.2, 3]. Default 1 (linear) */
 } aerial_estimate_options;
@@ -791,7 +790,8 @@ typedef struct aerial_estimate_result {
   double turbidity_response_correlation; /* corr(T, p) of the fit; 0 when p is held */
   double turbidity_sigma_fit; /* σ_T from the fit's curvature alone (independent residuals) */
   double turbidity_sigma_sky; /* σ_T from a jackknife over 16 sectors of the sky (correlated
-                                 residuals); turbidity_sigma is the larger of the two */
+                                 residuals); turbidity_sigma is the larger of the two. NaN
+                                 when not run: a sky the model fits to within its noise */
   double sun_mismatch_cost_ratio; /* the lowest mean squared residual of a sun far from the fitted
                                      one over the fitted sun's (1: none fits better; below
                                      AERIAL_SUN_MISMATCH_COST_RATIO: flag SUN_MISMATCH) */

@@ -546,10 +546,13 @@ typedef enum aerial_projection_kind {
   AERIAL_PROJECTION_KIND_FISHEYE_EQUIDISTANT = 0, /* r = f·θ; circle of radius min(W,H)/2 spans fov */
   AERIAL_PROJECTION_KIND_FISHEYE_EQUISOLID = 1,   /* r = 2f·sin(θ/2) */
   AERIAL_PROJECTION_KIND_EQUIRECTANGULAR = 2,     /* top row zenith, bottom nadir, left edge = north */
-  AERIAL_PROJECTION_KIND_KANNALA_BRANDT = 3       /* OpenCV cv::fisheye with K and D */
+  AERIAL_PROJECTION_KIND_KANNALA_BRANDT = 3,      /* OpenCV cv::fisheye with K and D */
+  AERIAL_PROJECTION_KIND_FISHEYE_POLYNOMIAL = 4,  /* r = radius_px·(c1θ + c2θ² + … + c6θ⁶) */
+  AERIAL_PROJECTION_KIND_PINHOLE = 5              /* OpenCV pinhole: K and D = (k1, k2, p1, p2) */
 } aerial_projection_kind;
 
-/* Parse "fisheye-equidistant" | "fisheye-equisolid" | "equirectangular" | "kannala-brandt". */
+/* Parse "fisheye-equidistant" | "fisheye-equisolid" | "equirectangular" | "kannala-brandt" |
+ * "fisheye-polynomial" | "pinhole". */
 AERIAL_API aerial_status aerial_projection_kind_from_name(const char* name, int32_t* kind);
 AERIAL_API const char* aerial_projection_kind_name(int32_t kind);
 
@@ -565,6 +568,14 @@ typedef struct aerial_projection {
   double distortion[4];    /* Kannala–Brandt D (k1..k4) */
   double rotation[9];      /* camera→world (ENU-up frame) rotation for tilted rigs, row-major.
                               Default identity (optical axis = zenith) */
+  double center_offset_px[2]; /* fisheye kinds: optical centre − image centre (x right, y down).
+                                 Default (0, 0) */
+  double radius_px;        /* fisheye kinds: image-circle radius in pixels; 0 = min(W,H)/2.
+                              Default 0 */
+  double radial_polynomial[6]; /* fisheye polynomial: c1..c6 of r/radius_px = Σ c_k θ^k; c1 > 0
+                                  (the Kider rig's Sigma 8 mm: 0.7230, 0.0252, −0.0499, −0.0004325) */
+  int32_t mirrored;        /* 1: the image is a map of the sky (east right of north), not the sky
+                              seen from below. Default 0 */
 } aerial_projection;
 
 AERIAL_API aerial_status aerial_projection_defaults(aerial_projection* projection);
@@ -620,6 +631,50 @@ AERIAL_API aerial_status aerial_sun_position_compute(const aerial_sun_query* que
 /* Parse an ISO 8601 UTC time ("2013-05-27T15:45:00Z") into seconds since the Unix epoch. */
 AERIAL_API aerial_status aerial_utc_parse(const char* text, double* unix_time_s);
 
+/* A fisheye's geometry from the sun. Each fix is a frame's time as its clock gives it and the
+ * sun's pixel in it (found or hand-labelled). For each handedness and each whole-hour clock offset
+ * in [−max_clock_offset_h, +max], the sun's apparent direction at that time comes from the solar
+ * position and Gauss–Newton fits the optical centre, the scale (equidistant, r = k·θ) and north to
+ * the pixels; the lowest RMS wins. A clock off by whole hours comes out as clock_offset_h, not as
+ * a lens centre moved to fit the wrong suns. */
+typedef struct aerial_sun_fix {
+  double unix_time_s;  /* the frame's time by its own clock (UTC seconds as it reads them) */
+  double x;            /* the sun's pixel (pixel centres at integer + 0.5) */
+  double y;
+} aerial_sun_fix;
+
+typedef struct aerial_sun_fit_options {
+  uint32_t struct_size;
+  double latitude_deg;        /* [-90, 90], north positive */
+  double longitude_deg;       /* [-180, 180], east positive */
+  double elevation_m;         /* observer elevation. Default 0 */
+  int32_t width;              /* the frames' size in pixels */
+  int32_t height;
+  int32_t max_clock_offset_h; /* whole-hour clock offsets searched, [0, 24]. Default 14 */
+} aerial_sun_fit_options;
+
+AERIAL_API aerial_status aerial_sun_fit_options_defaults(aerial_sun_fit_options* options);
+
+typedef struct aerial_sun_fit_result {
+  uint32_t struct_size;
+  int32_t clock_offset_h;  /* hours to add to the frames' clock to get UTC */
+  double pixels_per_rad;   /* k of r = k·θ */
+  double rms_px;           /* RMS distance of the predicted sun from the fixes */
+  double rms_rad;          /* the same as an angle */
+  int64_t fix_count;       /* the fixes used */
+} aerial_sun_fit_result;
+
+AERIAL_API aerial_status aerial_sun_fit_result_defaults(aerial_sun_fit_result* result);
+
+/* Fit an equidistant fisheye to count ≥ 4 fixes: *projection gets kind, width, height,
+ * center_offset_px, radius_px (half the smaller side), fov_rad, north_rad and mirrored (every other
+ * field its default); *result the clock offset and the residual. NO_DATA when no offset puts the
+ * sun above the horizon at every fix. */
+AERIAL_API aerial_status aerial_projection_fit_to_sun(const aerial_sun_fix* fixes, int64_t count,
+                                                      const aerial_sun_fit_options* options,
+                                                      aerial_projection* projection,
+                                                      aerial_sun_fit_result* result);
+
 /* Find the sun in a sky frame (saturated disk, else brightest blob). *confidence ∈ [0,1]. */
 AERIAL_API aerial_status aerial_sun_detect(const aerial_image_view* sky,
                                            const aerial_projection* projection,
@@ -660,6 +715,21 @@ AERIAL_API aerial_status aerial_termination_from_name(const char* name, int32_t*
                                        elevation; a camera's heading (compass) error moves only the
                                        azimuth */
 
+/* A display-referred camera frame (8-bit JPEG/PNG) holds values ∝ luminance^p after its sRGB
+ * decode, p the response exponent of its unknown tone curve (sky cameras: 0.4–0.7). p scales every
+ * log contrast of the sky alike while T changes its shape, so on a frame with enough sky the two
+ * are fitted together (docs/equations.md §3). */
+typedef enum aerial_response_mode {
+  AERIAL_RESPONSE_MODE_AUTO = 0,         /* fit p for 8-bit frames; hold p = response_exponent for
+                                            float frames and explicit samples */
+  AERIAL_RESPONSE_MODE_HELD = 1,         /* p = options.response_exponent */
+  AERIAL_RESPONSE_MODE_FIT_EXPONENT = 2  /* fit p in [0.2, 3] with T */
+} aerial_response_mode;
+
+/* "auto" | "held" | "fit-exponent"; NULL for an unknown value. */
+AERIAL_API const char* aerial_response_mode_name(int32_t response_mode);
+AERIAL_API aerial_status aerial_response_mode_from_name(const char* name, int32_t* response_mode);
+
 typedef struct aerial_estimate_options {
   uint32_t struct_size;
   int64_t sample_count;        /* N random sky pixels, in [1, 100000]. Default 100. The sampler
@@ -695,6 +765,9 @@ typedef struct aerial_estimate_options {
                                       (a clear measured sky: 0.09–0.14) */
   double poor_fit_inlier_fraction; /* POOR_FIT below this inlier fraction. Default 0.5 */
   double poor_fit_sun_moved_rad;   /* POOR_FIT when the refined sun moved more. Default 20° */
+  int32_t response_mode;       /* aerial_response_mode. Default AUTO */
+  double response_exponent;    /* p with AERIAL_RESPONSE_MODE_HELD (value ∝ luminance^p after the
+                                  frame's transfer is decoded), in [0.2, 3]. Default 1 (linear) */
 } aerial_estimate_options;
 
 AERIAL_API aerial_status aerial_estimate_options_defaults(aerial_estimate_options* options);
@@ -723,6 +796,16 @@ typedef struct aerial_estimate_result {
   double attenuation_turbidity_sigma; /* its 1σ */
   double residual_rms;        /* RMS log-luminance residual over the inliers (≈ relative) */
   double model_sigma;         /* the model-error scale found beyond the input's noise */
+  double response_exponent;   /* p: fitted (flag RESPONSE_FITTED) or as held */
+  double response_exponent_sigma;        /* its 1σ; 0 when held */
+  double turbidity_response_correlation; /* corr(T, p) of the fit; 0 when p is held */
+  double turbidity_sigma_fit; /* σ_T from the fit's curvature alone (independent residuals) */
+  double turbidity_sigma_sky; /* σ_T from a jackknife over 16 sectors of the sky (correlated
+                                 residuals); turbidity_sigma is the larger of the two. NaN
+                                 when not run: a sky the model fits to within its noise */
+  double sun_mismatch_cost_ratio; /* the lowest mean squared residual of a sun far from the fitted
+                                     one over the fitted sun's (1: none fits better; below
+                                     AERIAL_SUN_MISMATCH_COST_RATIO: flag SUN_MISMATCH) */
 } aerial_estimate_result;
 
 AERIAL_API aerial_status aerial_estimate_result_defaults(aerial_estimate_result* result);

@@ -19,10 +19,10 @@ include(CMakeDependentOption)
 include(FeatureSummary)
 include(GNUInstallDirs)
 
-# The media component (libaerial_media.so, a module libaerial loads on first use): PNG/JPEG files
-# (opencv_imgcodecs), video files (opencv_videoio) and, with AERIAL_WITH_LIBCAMERA, camera capture.
-# The core library never links them (a lean core); EXR stays in the core.
-option(AERIAL_WITH_MEDIA "Build the media component libaerial_media (PNG/JPEG, video, capture)" ON)
+# The media component (libaerial_media.so, a module libaerial loads on first use): video files
+# (opencv_videoio) and, with AERIAL_WITH_LIBCAMERA, camera capture. The core library never links
+# them (a lean core); PNG (libpng, zlib), JPEG (libjpeg) and EXR (OpenEXR) are in the core.
+option(AERIAL_WITH_MEDIA "Build the media component libaerial_media (video, capture)" ON)
 set(AERIAL_WITH_LIBCAMERA "AUTO" CACHE STRING "Camera capture through libcamera (in the media component): ON, OFF or AUTO")
 set_property(CACHE AERIAL_WITH_LIBCAMERA PROPERTY STRINGS ON OFF AUTO)
 set(AERIAL_SANITIZE "" CACHE STRING "Sanitizers for all targets, e.g. 'address;undefined'")
@@ -78,7 +78,7 @@ endif()
 
 # --- dependencies (Debian bookworm packages; .ci/setup installs them) ---------------------------
 if(AERIAL_WITH_MEDIA)
-  find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+  find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc calib3d videoio)
 else()
   find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core imgproc calib3d)
 endif()
@@ -88,11 +88,16 @@ find_package(Ceres 2 CONFIG REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenEXR 3 CONFIG REQUIRED)
+find_package(PNG REQUIRED)   # libpng16: PNG decoding (core/io/png_decode.cpp)
+find_package(JPEG REQUIRED)  # libjpeg(-turbo): JPEG decoding and encoding (core/io/jpeg_codec.cpp)
+find_package(ZLIB REQUIRED)  # PNG encoding (core/io/png_encode.cpp)
 find_package(Threads REQUIRED)
 set_package_properties(OpenCV PROPERTIES TYPE REQUIRED PURPOSE "image I/O, projections, fisheye model")
 set_package_properties(Ceres PROPERTIES TYPE REQUIRED PURPOSE "Levenberg–Marquardt turbidity fit")
 set_package_properties(glm PROPERTIES TYPE REQUIRED PURPOSE "vector maths of sky directions")
 set_package_properties(OpenEXR PROPERTIES TYPE REQUIRED PURPOSE "float images and textures")
+set_package_properties(PNG PROPERTIES TYPE REQUIRED PURPOSE "PNG images")
+set_package_properties(JPEG PROPERTIES TYPE REQUIRED PURPOSE "JPEG images")
 
 set(AERIAL_HAVE_LIBCAMERA OFF)
 if(NOT AERIAL_WITH_MEDIA AND AERIAL_WITH_LIBCAMERA STREQUAL "ON")
@@ -109,7 +114,7 @@ if(AERIAL_WITH_MEDIA AND NOT AERIAL_WITH_LIBCAMERA STREQUAL "OFF")
     message(FATAL_ERROR "AERIAL_WITH_LIBCAMERA=ON but libcamera was not found (apt-get install libcamera-dev)")
   endif()
 endif()
-add_feature_info(media AERIAL_WITH_MEDIA "libaerial_media: PNG/JPEG and video files (OpenCV imgcodecs/videoio)")
+add_feature_info(media AERIAL_WITH_MEDIA "libaerial_media: video files (OpenCV videoio)")
 add_feature_info(libcamera AERIAL_HAVE_LIBCAMERA "camera capture through libcamera (in libaerial_media)")
 
 # --- generated headers (into the build tree, never the source tree) ------------------------------
@@ -136,7 +141,8 @@ list(FILTER AERIAL_CORE_SOURCES EXCLUDE REGEX "/core/media/")
 add_library(aerial_core STATIC ${AERIAL_CORE_SOURCES} ${AERIAL_GENERATED_DIR}/embedded_tables.cpp)
 target_include_directories(aerial_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${AERIAL_GENERATED_DIR})
 target_link_libraries(aerial_core PUBLIC opencv_core opencv_imgproc opencv_calib3d
-  Eigen3::Eigen glm::glm OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS})
+  Eigen3::Eigen glm::glm OpenEXR::OpenEXR PNG::PNG JPEG::JPEG ZLIB::ZLIB Threads::Threads
+  ${CMAKE_DL_LIBS})
 target_include_directories(aerial_core SYSTEM PUBLIC
   $<BUILD_INTERFACE:$<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>>)
 target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>
@@ -149,20 +155,18 @@ target_compile_options(aerial_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall 
   # reference kernel's bits, and results must not depend on the CPU the library runs on.
   $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 
-# --- media: the optional component libaerial_media.so (PNG/JPEG, video files, libcamera) ---------
+# --- media: the optional component libaerial_media.so (video files, libcamera) -------------------
 # A MODULE that libaerial dlopen()s on first use (core/io/media.cpp: AERIAL_MEDIA_MODULE, then
 # libaerial's own directory, then the default search path). It exports one symbol,
 # aerial_media_module (core/io/media_api.h: a versioned table of C functions). It sits next to
 # libaerial in the build tree, the install (lib/) and the Python wheel (aerial/_lib).
 if(AERIAL_WITH_MEDIA)
-  find_package(ZLIB REQUIRED)  # PNG encoding (core/media/png_encode.cpp)
-  add_library(aerial_media MODULE core/media/media_module.cpp core/media/png_encode.cpp
-                                  core/media/capture_libcamera.cpp)
+  add_library(aerial_media MODULE core/media/media_module.cpp core/media/capture_libcamera.cpp)
   set_target_properties(aerial_media PROPERTIES PREFIX "lib" OUTPUT_NAME aerial_media
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} INSTALL_RPATH "")
   target_include_directories(aerial_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(aerial_media PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
-                                             ZLIB::ZLIB Threads::Threads)
+  target_link_libraries(aerial_media PRIVATE opencv_core opencv_imgproc opencv_videoio
+                                             Threads::Threads)
   target_compile_options(aerial_media PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>)
   if(AERIAL_HAVE_LIBCAMERA)
     target_link_libraries(aerial_media PRIVATE PkgConfig::LIBCAMERA)

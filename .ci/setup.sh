@@ -15,7 +15,7 @@ source "$here/apt.sh"
 
 BUILD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libopencv-dev libceres-dev libglm-dev libopenexr-dev
+  libopencv-dev libceres-dev libglm-dev libopenexr-dev libpng-dev libjpeg62-turbo-dev
 )
 TEST_PACKAGES=(
   libcamera-dev libgtest-dev libbenchmark-dev

@@ -57,6 +57,8 @@ endforeach()
 target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
 # reads the LUT EXR's header attributes and pixels back with OpenEXR
 target_link_libraries(lut_exr_test PRIVATE OpenEXR::OpenEXR)
+# writes PNGs of every colour type with libpng itself, and fixes a CRC with zlib's crc32
+target_link_libraries(image_codecs_test PRIVATE PNG::PNG ZLIB::ZLIB)
 # writes its test video and PNG frames with OpenCV itself (the core links neither imgcodecs nor videoio)
 target_link_libraries(video_reader_test PRIVATE opencv_imgcodecs opencv_videoio)
 # writes an MJPG/AVI video with OpenCV's VideoWriter, then cuts it short; the
@@ -165,8 +167,8 @@ add_test(NAME abi.lean_core
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/lean_core.cmake)
 set_tests_properties(abi.lean_core PROPERTIES LABELS "c")
 
-# Without the media component (AERIAL_MEDIA_MODULE names a file that does not exist): PNG/JPEG,
-# video files and capture return AERIAL_ERROR_UNSUPPORTED naming it; EXR still works.
+# Without the media component (AERIAL_MEDIA_MODULE names a file that does not exist):
+# video files and capture return AERIAL_ERROR_UNSUPPORTED naming it; PNG, JPEG and EXR still work.
 add_executable(c_media_absent abi/media_absent.c)
 target_link_libraries(c_media_absent PRIVATE aerial)
 target_compile_options(c_media_absent PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)

@@ -7,7 +7,6 @@
 
 #include "capi/src/context.hpp"
 #include "capi/src/firewall.hpp"
-#include "core/io/jpeg_check.hpp"
 
 // The opaque owned image: its malloc'd pixels (MallocBytes) and their layout.
 struct aerial_image {
@@ -117,7 +116,6 @@ aerial_status aerial_image_load(const aerial_context* context, const char* path,
     max_pixels = use->max_image_pixels();
     threads = use->thread_count();
   }
-  check_jpeg_complete(path);  // libjpeg only warns on a truncated file
   *image = export_owned_image(load_image(path, max_pixels, threads));
   AERIAL_CATCH
 }

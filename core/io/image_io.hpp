@@ -1,5 +1,6 @@
-// Image files for the CLI and samples: PNG/JPEG (8-bit sRGB) through the media component, EXR
-// (linear float) through OpenEXR, chosen by extension.
+// Image files for the CLI and samples: PNG (libpng to read, png_encode.hpp to write) and JPEG
+// (libjpeg) as 8-bit sRGB, EXR (linear float) through OpenEXR, chosen by extension. A file whose
+// first bytes are not its extension's format is refused (image_signature.hpp).
 #pragma once
 
 #include <cstddef>

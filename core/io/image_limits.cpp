@@ -19,7 +19,6 @@ struct File {
   int getc() { return f ? std::fgetc(f) : EOF; }
 };
 
-std::uint32_t be16(const unsigned char* p) { return (p[0] << 8) | p[1]; }
 std::uint32_t be32(const unsigned char* p) {
   return (std::uint32_t{p[0]} << 24) | (p[1] << 16) | (p[2] << 8) | p[3];
 }
@@ -45,39 +44,6 @@ void check_image_pixels(const std::string& path, std::int64_t width, std::int64_
          " = ", width * height, " pixels, more than the limit of ", limit,
          " (aerial_context_options.max_image_pixels; without a context the default ",
          kDefaultMaxImagePixels, ")");
-}
-
-void check_png_jpeg_header_pixels(const std::string& path, std::int64_t limit) {
-  File f(path);
-  unsigned char h[24];
-  if (!f.read(h, 2)) return;
-  if (h[0] == 0x89 && h[1] == 'P') {  // PNG: signature (8), IHDR length (4), "IHDR", w, h
-    if (!f.read(h + 2, 22) || std::memcmp(h + 12, "IHDR", 4) != 0) return;
-    check_image_pixels(path, be32(h + 16), be32(h + 20), limit);
-    return;
-  }
-  if (h[0] != 0xFF || h[1] != 0xD8) return;  // JPEG SOI; walk the segments to the first SOFn
-  for (int segments = 0; segments < 4096; ++segments) {
-    int c = f.getc();
-    while (c == 0xFF) c = f.getc();  // fill bytes
-    if (c == EOF) return;
-    const int marker = c;
-    if (marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) continue;
-    if (marker == 0xD9 || marker == 0xDA) return;  // EOI / SOS before any frame header
-    unsigned char len[2];
-    if (!f.read(len, 2)) return;
-    const std::uint32_t n = be16(len);
-    if (n < 2) return;
-    const bool sof =
-        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
-    if (sof) {
-      unsigned char s[5];  // precision, height, width
-      if (!f.read(s, 5)) return;
-      check_image_pixels(path, be16(s + 3), be16(s + 1), limit);
-      return;
-    }
-    if (std::fseek(f.f, static_cast<long>(n) - 2, SEEK_CUR) != 0) return;
-  }
 }
 
 void check_exr_header_pixels(const std::string& path, std::int64_t limit) {

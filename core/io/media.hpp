@@ -1,5 +1,5 @@
-// The optional media component (libaerial_media.so: PNG/JPEG, video files, libcamera capture).
-// The core never links OpenCV imgcodecs/videoio or libcamera; it loads the module on first use:
+// The optional media component (libaerial_media.so: video files, libcamera capture).
+// The core never links OpenCV videoio or libcamera; it loads the module on first use:
 //   1. $AERIAL_MEDIA_MODULE when set and not empty: that file only (a path that does not load
 //      means "no media component": tests use it to run a build as one without the module);
 //   2. libaerial_media.so in the directory of the library (or program) that holds the core;

@@ -3,9 +3,11 @@
  * aerial_media_module(AERIAL_MEDIA_API_VERSION), which returns this table, or NULL when the module
  * speaks another version. Only C types cross the boundary: a call returns 0 on success; otherwise
  * it fills err (kind: an aerial::ErrorKind value, message: NUL-terminated) and returns non-zero.
- * Buffers the module returns (pixels, encoded bytes) are released with api->release.
+ * Buffers the module returns (pixels) are released with api->release.
  * The version changes whenever a function's signature or the table's layout does: version 2 gave
- * image_encode its aerial_media_encode_options (the PNG zlib level, the JPEG quality). */
+ * image_encode its aerial_media_encode_options (the PNG zlib level, the JPEG quality); version 3
+ * removed image_decode and image_encode (PNG and JPEG are the core's own, core/io/png_decode.hpp,
+ * core/io/jpeg_codec.hpp): the module holds video files and camera capture only. */
 #ifndef AERIAL_MEDIA_API_H
 #define AERIAL_MEDIA_API_H
 
@@ -16,7 +18,7 @@
 extern "C" {
 #endif
 
-#define AERIAL_MEDIA_API_VERSION 2u
+#define AERIAL_MEDIA_API_VERSION 3u
 #define AERIAL_MEDIA_ENTRY "aerial_media_module"
 
 typedef struct aerial_media_error {
@@ -29,30 +31,14 @@ typedef struct aerial_media_pixels {
   unsigned char* data;
   int32_t width;
   int32_t height;
-  int32_t channels; /* decoded: 3 or 4; to encode: 1 to 4 */
+  int32_t channels; /* 3 */
   int32_t bgr;      /* 1: B, G, R byte order (libcamera RGB888); 0: R, G, B(, A) */
 } aerial_media_pixels;
-
-/* How image_encode compresses. */
-typedef struct aerial_media_encode_options {
-  uint32_t struct_size;
-  int32_t png_level;    /* zlib level 0 to 9 */
-  int32_t jpeg_quality; /* 1 to 100 */
-  int32_t thread_count; /* PNG encode threads, ≥ 1 */
-} aerial_media_encode_options;
 
 typedef struct aerial_media_api {
   uint32_t struct_size;
   uint32_t version; /* AERIAL_MEDIA_API_VERSION */
   const char* description;
-  /* PNG/JPEG bytes → RGB8 or RGBA8 (16-bit files are scaled to 8 bits). */
-  int32_t (*image_decode)(const unsigned char* bytes, size_t size, aerial_media_pixels* out,
-                          aerial_media_error* err);
-  /* 8-bit pixels (R, RGB or BGR when in->bgr, RGBA) → a PNG/JPEG file's bytes; ext is "png", "jpg"
-   * or "jpeg". The encoder only reads in->data. */
-  int32_t (*image_encode)(const char* ext, const aerial_media_pixels* in,
-                          const aerial_media_encode_options* options, unsigned char** bytes,
-                          size_t* size, aerial_media_error* err);
   /* A video file (FFmpeg). fps: 0 when unknown; declared_frames: the container's count, 0 when
    * unknown. */
   int32_t (*video_open)(const char* path, void** video, double* fps, int64_t* declared_frames,

@@ -1,14 +1,12 @@
-// The media component, libaerial_media.so: PNG/JPEG decoding and JPEG encoding through
-// opencv_imgcodecs, PNG encoding on threads (png_encode.cpp), video files through
-// opencv_videoio (FFmpeg), camera capture through libcamera (capture_libcamera.cpp). libaerial
-// loads it on first use (core/io/media.cpp); everything crosses as C types
-// (core/io/media_api.h).
+// The media component, libaerial_media.so: video files through opencv_videoio (FFmpeg), camera
+// capture through libcamera (capture_libcamera.cpp). PNG and JPEG files are the core's own
+// (core/io/png_decode.hpp, core/io/jpeg_codec.hpp). libaerial loads the module on first use
+// (core/io/media.cpp); everything crosses as C types (core/io/media_api.h).
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <new>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
@@ -17,7 +15,6 @@
 #include "core/common/error.hpp"
 #include "core/io/image_io.hpp"
 #include "core/io/media_api.h"
-#include "core/media/png_encode.hpp"
 
 namespace aerial::media {
 bool capture_available();
@@ -67,89 +64,6 @@ void export_mat(const cv::Mat& m, int channels, bool bgr, aerial_media_pixels* o
   out->height = m.rows;
   out->channels = channels;
   out->bgr = bgr ? 1 : 0;
-}
-
-int32_t image_decode(const unsigned char* bytes, size_t size, aerial_media_pixels* out,
-                     aerial_media_error* err) {
-  return guarded(err, [&] {
-    const cv::Mat buf(1, static_cast<int>(size), CV_8U, const_cast<unsigned char*>(bytes));
-    cv::Mat m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
-    if (m.empty()) fail(ErrorKind::Parse, "not a readable PNG/JPEG image");
-    if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
-    if (m.depth() != CV_8U) fail(ErrorKind::Unsupported, "pixel depth not 8/16-bit");
-    cv::Mat rgb;
-    int ch = 3;
-    switch (m.channels()) {
-      case 1:
-        cv::cvtColor(m, rgb, cv::COLOR_GRAY2RGB);
-        break;
-      case 3:
-        cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
-        break;
-      case 4:
-        cv::cvtColor(m, rgb, cv::COLOR_BGRA2RGBA);
-        ch = 4;
-        break;
-      default:
-        fail(ErrorKind::Unsupported, m.channels(), " channels");
-    }
-    export_mat(rgb, ch, false, out);
-  });
-}
-
-int32_t image_encode(const char* ext, const aerial_media_pixels* in,
-                     const aerial_media_encode_options* options, unsigned char** bytes,
-                     size_t* size, aerial_media_error* err) {
-  return guarded(err, [&] {
-    if (!options || options->struct_size < sizeof(aerial_media_encode_options))
-      fail(ErrorKind::InvalidArgument, "encode options missing or too small");
-    const int ch = in->channels;
-    if (ch < 1 || ch > 4) fail(ErrorKind::InvalidArgument, ch, " channels (expected 1 to 4)");
-    const bool png = std::strcmp(ext, "png") == 0;
-    if (png && (options->png_level < 0 || options->png_level > 9))
-      fail(ErrorKind::InvalidArgument, "png_level = ", options->png_level,
-           ": expected a zlib level 0 to 9");
-    if (!png && (options->jpeg_quality < 1 || options->jpeg_quality > 100))
-      fail(ErrorKind::InvalidArgument, "jpeg_quality = ", options->jpeg_quality,
-           ": expected 1 to 100");
-    if (png) {
-      if (options->thread_count < 1)
-        fail(ErrorKind::InvalidArgument, "thread_count = ", options->thread_count,
-             ": expected 1 or more");
-      const std::vector<unsigned char> encoded =
-          aerial::media::encode_png(in->data, in->width, in->height, ch, in->bgr != 0,
-                                    options->png_level, options->thread_count);
-      auto* data = static_cast<unsigned char*>(std::malloc(encoded.size()));
-      if (!data) throw std::bad_alloc();
-      std::memcpy(data, encoded.data(), encoded.size());
-      *bytes = data;
-      *size = encoded.size();
-      return;
-    }
-    cv::Mat src(in->height, in->width, CV_8UC(ch), in->data,
-                static_cast<std::size_t>(in->width) * ch);
-    cv::Mat out;
-    if (ch == 3 && !in->bgr)
-      cv::cvtColor(src, out, cv::COLOR_RGB2BGR);
-    else if (ch == 4)
-      cv::cvtColor(src, out, cv::COLOR_RGBA2BGRA);
-    else
-      out = src;
-    const std::vector<int> params{cv::IMWRITE_JPEG_QUALITY, options->jpeg_quality};
-    std::vector<unsigned char> encoded;
-    bool ok = false;
-    try {
-      ok = cv::imencode(std::string(".") + ext, out, encoded, params);
-    } catch (const cv::Exception& ex) {
-      fail(ErrorKind::Io, "cannot encode image: ", ex.what());
-    }
-    if (!ok || encoded.empty()) fail(ErrorKind::Io, "cannot encode image");
-    auto* data = static_cast<unsigned char*>(std::malloc(encoded.size()));
-    if (!data) throw std::bad_alloc();
-    std::memcpy(data, encoded.data(), encoded.size());
-    *bytes = data;
-    *size = encoded.size();
-  });
 }
 
 int32_t video_open(const char* path, void** video, double* fps, int64_t* declared_frames,
@@ -233,12 +147,10 @@ extern "C" __attribute__((visibility("default"))) const aerial_media_api* aerial
     sizeof(aerial_media_api),
     AERIAL_MEDIA_API_VERSION,
 #if defined(AERIAL_HAVE_LIBCAMERA)
-    "aerial media component: PNG/JPEG (OpenCV imgcodecs), video (OpenCV videoio), libcamera",
+    "aerial media component: video (OpenCV videoio), libcamera",
 #else
-    "aerial media component: PNG/JPEG (OpenCV imgcodecs), video (OpenCV videoio)",
+    "aerial media component: video (OpenCV videoio)",
 #endif
-    image_decode,
-    image_encode,
     video_open,
     video_read,
     video_close,

@@ -1,7 +1,8 @@
 /* libaerial without its media component (a lean core). Run with
  * AERIAL_MEDIA_MODULE=/nonexistent/libaerial_media.so (tests/CMakeLists.txt), which makes libaerial
- * load that file only: every call that needs the component returns AERIAL_ERROR_UNSUPPORTED with a
- * message naming it, and EXR files, which the core reads itself, still work. */
+ * load that file only: every call that needs the component (video files, capture) returns
+ * AERIAL_ERROR_UNSUPPORTED with a message naming it, and PNG, JPEG and EXR files, which the core
+ * reads and writes itself, still work. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,7 +34,7 @@ static int g_failures = 0;
     }                                                                                              \
   } while (0)
 
-/* A 1x1 RGBA PNG: its header is checked before the decoder (the component) is needed. */
+/* A 1x1 RGBA PNG (one pixel, 0, 0, 0, 0). */
 static const unsigned char k_png[] = {
     0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48,
     0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x06, 0x00, 0x00,
@@ -68,14 +69,41 @@ int main(int argc, char** argv) {
 
   memset(&img, 0, sizeof img);
   memset(&back, 0, sizeof back);
-  EXPECT_UNSUPPORTED(aerial_image_load(NULL, png, &loaded));
-  if (loaded) ++g_failures;
+  /* PNG and JPEG are the core's own: a load, then a save and a load back of each. */
+  CHECK_OK(aerial_image_load(NULL, png, &loaded));
+  if (loaded) CHECK_OK(aerial_image_borrow(loaded, &back));
+  if (back.width != 1 || back.height != 1 || back.format != AERIAL_PIXEL_FORMAT_RGBA8) {
+    ++g_failures;
+    fprintf(stderr, "PNG load: %dx%d format %d, expected 1x1 RGBA8\n", (int)back.width,
+            (int)back.height, (int)back.format);
+  }
+  aerial_image_destroy(loaded);
+  loaded = NULL;
   CHECK_OK(aerial_image_create(4, 3, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR,
                                &owner));
   CHECK_OK(aerial_image_borrow(owner, &img));
   ((float*)img.data)[0] = 0.25f;
-  EXPECT_UNSUPPORTED(aerial_image_save(png, &img, NULL));
-  EXPECT_UNSUPPORTED(aerial_image_save(jpg, &img, NULL));
+  {
+    const char* files[2];
+    int i;
+    files[0] = png;
+    files[1] = jpg;
+    for (i = 0; i < 2; ++i) {
+      memset(&back, 0, sizeof back);
+      CHECK_OK(aerial_image_save(files[i], &img, NULL));
+      CHECK_OK(aerial_image_load(NULL, files[i], &loaded));
+      if (loaded) CHECK_OK(aerial_image_borrow(loaded, &back));
+      if (back.width != 4 || back.height != 3 || back.format != AERIAL_PIXEL_FORMAT_RGB8) {
+        ++g_failures;
+        fprintf(stderr, "%s round trip: %dx%d format %d\n", files[i], (int)back.width,
+                (int)back.height, (int)back.format);
+      } else {
+        printf("%s round trip without the media component: ok\n", files[i]);
+      }
+      aerial_image_destroy(loaded);
+      loaded = NULL;
+    }
+  }
   EXPECT_UNSUPPORTED(aerial_video_open(NULL, avi, &video));
   if (video) ++g_failures;
   if (aerial_capture_available() != 0) {

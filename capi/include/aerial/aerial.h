@@ -456,16 +456,16 @@ typedef struct aerial_image aerial_image;
 AERIAL_API aerial_status aerial_image_create(int32_t width, int32_t height, int32_t format,
                                              int32_t transfer, aerial_image** image);
 
-/* Load PNG/JPEG (8-bit sRGB → RGB8 or RGBA8) or EXR (linear → RGB32F, RGBA32F or R32F for one
- * channel) by extension into a new image. The size the file declares (PNG IHDR, JPEG SOFn, EXR
- * dataWindow) is checked against the context's pixel limit (aerial_context_options.max_image_pixels;
- * context NULL: AERIAL_DEFAULT_MAX_IMAGE_PIXELS) before anything is allocated:
- * AERIAL_ERROR_INVALID_ARGUMENT naming the size and the limit. aerial_video_read of an image
- * sequence loads the same way. PNG/JPEG (load and save) need the media component,
- * libaerial_media.so, which libaerial loads on first use from $AERIAL_MEDIA_MODULE when set (that
- * file only), else from its own directory, else the default library search path. Without it they
- * return AERIAL_ERROR_UNSUPPORTED, the message naming the component; EXR is in the core library and
- * always works. EXR decodes on the context's thread_count threads (context NULL: all cores; OpenEXR's
+/* Load PNG/JPEG (8-bit sRGB → RGB8 or RGBA8; palette, grey and 16-bit PNGs are converted) or EXR
+ * (linear → RGB32F, RGBA32F or R32F for one channel) by extension into a new image. The file's first
+ * bytes must be its extension's format (another format, e.g. a WebP named .png:
+ * AERIAL_ERROR_UNSUPPORTED; no known format: AERIAL_ERROR_PARSE). The size the file declares (PNG
+ * IHDR, JPEG SOFn, EXR dataWindow) is checked against the context's pixel limit
+ * (aerial_context_options.max_image_pixels; context NULL: AERIAL_DEFAULT_MAX_IMAGE_PIXELS) before
+ * anything is allocated: AERIAL_ERROR_INVALID_ARGUMENT naming the size and the limit. A damaged file
+ * (cut short, a bad CRC, corrupt compressed data) is AERIAL_ERROR_PARSE naming it, never a partly
+ * decoded image; the decoders print nothing. aerial_video_read of an image sequence loads the same
+ * way. All three formats are in the core library (no media component needed). EXR decodes on the context's thread_count threads (context NULL: all cores; OpenEXR's
  * worker pool as aerial_image_save_options describes). */
 AERIAL_API aerial_status aerial_image_load(const aerial_context* context, const char* path,
                                            aerial_image** image);
@@ -525,7 +525,7 @@ AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_
 /* Camera capture (libcamera)                                                                     */
 /* ---------------------------------------------------------------------------------------------- */
 
-/* Capture is in the media component (libaerial_media.so, see aerial_image_load), built with
+/* Capture is in the media component (libaerial_media.so, see aerial_video_open), built with
  * libcamera (AERIAL_WITH_LIBCAMERA). 1 if that component is present and has libcamera, else 0. */
 AERIAL_API int32_t aerial_capture_available(void);
 /* Number of cameras libcamera sees (0 on a machine without any). AERIAL_ERROR_UNSUPPORTED, the
@@ -858,9 +858,11 @@ AERIAL_API aerial_status aerial_tracker_update(aerial_tracker* tracker, const ae
 AERIAL_API aerial_status aerial_tracker_atmosphere(const aerial_tracker* tracker,
                                                    aerial_atmosphere* atmosphere);
 
-/* Frames from a video file (OpenCV videoio, in the media component libaerial_media.so; without it
- * AERIAL_ERROR_UNSUPPORTED naming it) or an image sequence given as a glob pattern with * or ?
- * (e.g. "frames/frame_*.png"; expanded and sorted; EXR frames need no media component).
+/* Frames from a video file (OpenCV videoio, in the media component libaerial_media.so, which
+ * libaerial loads on first use from $AERIAL_MEDIA_MODULE when set (that file only), else from its
+ * own directory, else the default library search path; without it AERIAL_ERROR_UNSUPPORTED naming
+ * it) or an image sequence given as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded
+ * and sorted; image frames need no media component).
  * One thread at a time: a call on a video while another runs on it returns AERIAL_ERROR_BUSY. */
 typedef struct aerial_video aerial_video;
 

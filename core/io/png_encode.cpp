@@ -1,4 +1,4 @@
-#include "core/media/png_encode.hpp"
+#include "core/io/png_encode.hpp"
 
 #include <zlib.h>
 
@@ -10,7 +10,7 @@
 
 #include "core/common/error.hpp"
 
-namespace aerial::media {
+namespace aerial {
 namespace {
 
 void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
@@ -145,4 +145,4 @@ std::vector<unsigned char> encode_png(const unsigned char* pixels, int width, in
   return out;
 }
 
-}  // namespace aerial::media
+}  // namespace aerial

@@ -1,4 +1,4 @@
-// PNG encoding for the media component: the image is cut into horizontal strips that are filtered
+// PNG encoding (zlib only): the image is cut into horizontal strips that are filtered
 // and deflated on their own threads, and the strips' deflate streams are joined into the file's
 // one zlib stream (every strip but the last ends on a byte boundary with a sync flush; the Adler-32
 // checksums are combined), so a large image encodes in about 1/threads of one thread's time and
@@ -10,11 +10,11 @@
 #include <cstdint>
 #include <vector>
 
-namespace aerial::media {
+namespace aerial {
 
 // 8-bit pixels, rows packed (stride = width·channels): 1 = grey, 2 = grey + alpha, 3 = RGB (B, G, R
 // when bgr), 4 = RGBA. level: zlib 0 (stored) to 9; threads ≥ 1.
 std::vector<unsigned char> encode_png(const unsigned char* pixels, int width, int height,
                                       int channels, bool bgr, int level, int threads);
 
-}  // namespace aerial::media
+}  // namespace aerial

@@ -1,0 +1,21 @@
+// Image file signatures: the first bytes that name a file's format. A decoder accepts a file only
+// by its own format's signature, whatever the file's name says, and names the format it found
+// instead (a WebP or GIF named .png is refused, not decoded).
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace aerial {
+
+constexpr std::size_t kSignatureBytes = 12;  // enough for every format signature_format knows
+
+// "PNG", "JPEG", "EXR", "WebP", "GIF", "BMP", "TIFF", or "" for none of them.
+const char* signature_format(const unsigned char* bytes, std::size_t size);
+
+// Throws naming the path, the format expected and what the bytes are instead: Unsupported for
+// another known image format, Parse for bytes of no known format (an empty or cut file too).
+[[noreturn]] void fail_signature(const std::string& path, const char* expected,
+                                 const unsigned char* bytes, std::size_t size);
+
+}  // namespace aerial

@@ -74,7 +74,7 @@ python)
   mkdir -p "$T/work/frames" && cd "$T/work"
   cat > "$T/prelude.py" <<'PY'
 import numpy as np, aerial
-# The sun of the bindings README's example (12:45 in Tokyo): its frames must show that sky.
+# The sun of the bindings README's example (12:45 in Tokyo): the frames are rendered under it.
 _s = aerial.sun_position("2013-05-27T03:45:00Z", 35.66, 139.68)
 _sun = (_s.zenith_rad, _s.azimuth_rad)
 sky_image = aerial.sky_render(256, 256, turbidity=3.0, sun=_sun, dtype=np.uint8)

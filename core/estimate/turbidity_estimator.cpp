@@ -24,6 +24,9 @@ constexpr int kMinSamples = 3;
 constexpr double kMedianChi2OneDof = 0.45493642311957;  // median of χ²₁
 constexpr double kOutlierSigmas = 3.0;
 constexpr int kConsensusRounds = 8;
+// A model error below 0.1 % of luminance (a float render's rounding) is far below what either sky
+// model fits a real sky to (10–20 %): no other sun or sky sector can change T through it.
+constexpr double kNegligibleModelSigma = 1e-3;
 constexpr double kSunSearchStepRad = 5.0 * kDegree;
 constexpr int kSunSearchScanPoints = 12;
 
@@ -569,10 +572,11 @@ TurbidityEstimate estimate_turbidity(const std::vector<glm::dvec3>& views,
     if (fo.refine_sun && angle_between(out.sun, sun) > o.poor_fit_sun_moved_rad)
       out.flags |= kEstimateSunMoved;
 
-    // A sky the model fits to within its noise (σ_model at most the median σ_log) leaves
-    // independent residuals: the curvature σ holds, and no far sun can halve a residual that is
-    // the noise itself. Only a sky with model error gets the jackknife and the whole-sky check.
-    const bool model_error = !(sigma_m <= median_noise(pass.s));
+    // A sky the model fits to within its noise (σ_model at most the median σ_log), or to within
+    // kNegligibleModelSigma, leaves residuals that move T by nothing that matters: the curvature
+    // σ holds, and no far sun can halve a residual that is the noise itself. Only a sky with
+    // model error gets the jackknife and the whole-sky check.
+    const bool model_error = !(sigma_m <= std::max(median_noise(pass.s), kNegligibleModelSigma));
     out.turbidity_sigma_fit = fit.turbidity_sigma;
     out.turbidity_sigma_sky = model_error ? sector_jackknife_sigma(pass.s, inliers, fit, fo)
                                           : std::numeric_limits<double>::quiet_NaN();

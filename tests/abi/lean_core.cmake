@@ -8,9 +8,12 @@ if(NOT MAX)
   set(MAX 40)
 endif()
 # The libraries libaerial may name itself (its transitive ones are bounded by MAX): OpenCV core,
-# OpenEXR (and Imath, IlmThread, Iex), libpng16 and libjpeg (PNG and JPEG files), zlib (OpenEXR's
-# too), the C/C++ runtime, and the sanitizers' runtimes in an AERIAL_SANITIZE build.
-set(ALLOWED libopencv_core libOpenEXR libImath libIlmThread libIex libpng16 libjpeg libz
+# imgproc and calib3d (the lean core's OpenCV; calib3d's own features2d and flann are named too
+# where the linker keeps unused entries, as in the sanitizer builds), OpenEXR (and Imath,
+# IlmThread, Iex), libpng16 and libjpeg (PNG and JPEG files), zlib (OpenEXR's too), the C/C++
+# runtime, and the sanitizers' runtimes in an AERIAL_SANITIZE build.
+set(ALLOWED libopencv_core libopencv_imgproc libopencv_calib3d libopencv_features2d libopencv_flann
+    libOpenEXR libImath libIlmThread libIex libpng16 libjpeg libz
     libstdc[+][+] libm libgcc_s libc libdl libpthread librt ld-linux
     libasan libubsan libtsan liblsan)
 function(ldd_list lib outvar)

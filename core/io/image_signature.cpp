@@ -32,4 +32,17 @@ void fail_signature(const std::string& path, const char* expected, const unsigne
        size == 0 ? "the file is empty" : "its first bytes are not the signature of one", ")");
 }
 
+std::FILE* open_with_signature(const std::string& path, const char* expected) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
+  unsigned char sig[kSignatureBytes];
+  const std::size_t n = std::fread(sig, 1, sizeof sig, f);
+  if (std::strcmp(signature_format(sig, n), expected) != 0) {
+    std::fclose(f);
+    fail_signature(path, expected, sig, n);
+  }
+  std::rewind(f);
+  return f;
+}
+
 }  // namespace aerial

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdio>
 #include <string>
 
 namespace aerial {
@@ -17,5 +18,10 @@ const char* signature_format(const unsigned char* bytes, std::size_t size);
 // another known image format, Parse for bytes of no known format (an empty or cut file too).
 [[noreturn]] void fail_signature(const std::string& path, const char* expected,
                                  const unsigned char* bytes, std::size_t size);
+
+// Opens path for reading and checks that its first bytes are `expected`'s signature (one of
+// signature_format's names): returns the file positioned at its start, or throws (Io when it
+// cannot be opened, else as fail_signature) with nothing left open.
+std::FILE* open_with_signature(const std::string& path, const char* expected);
 
 }  // namespace aerial

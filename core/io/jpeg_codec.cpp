@@ -149,15 +149,7 @@ bool encode(JpegWrite* wr, const unsigned char* pixels, int width, int height, i
 OwnedImage decode_jpeg(const std::string& path, std::int64_t max_pixels) {
   JpegRead r{};
   r.max_pixels = max_pixels;
-  r.file = std::fopen(path.c_str(), "rb");
-  if (!r.file) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
-  unsigned char sig[kSignatureBytes];
-  const std::size_t n = std::fread(sig, 1, sizeof sig, r.file);
-  if (n < 3 || sig[0] != 0xFF || sig[1] != 0xD8 || sig[2] != 0xFF) {
-    std::fclose(r.file);
-    fail_signature(path, "JPEG", sig, n);
-  }
-  std::rewind(r.file);
+  r.file = open_with_signature(path, "JPEG");
   const bool ok = decode(&r);
   const std::int64_t width = r.cinfo.image_width, height = r.cinfo.image_height;
   if (r.created) jpeg_destroy_decompress(&r.cinfo);

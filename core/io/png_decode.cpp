@@ -123,14 +123,7 @@ bool decode(PngRead* r) {
 OwnedImage decode_png(const std::string& path, std::int64_t max_pixels) {
   PngRead r{};
   r.max_pixels = max_pixels;
-  r.file = std::fopen(path.c_str(), "rb");
-  if (!r.file) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
-  unsigned char sig[kSignatureBytes];
-  const std::size_t n = std::fread(sig, 1, sizeof sig, r.file);
-  if (n < 8 || png_sig_cmp(sig, 0, 8) != 0) {
-    std::fclose(r.file);
-    fail_signature(path, "PNG", sig, n);
-  }
+  r.file = open_with_signature(path, "PNG");
   std::fseek(r.file, 8, SEEK_SET);
   r.offset = 8;
   const bool ok = decode(&r);

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The product speaks of itself, not of how it was made: no tracked file (code, comments, tests,
-docs, CHANGELOG) refers to issue numbers, work sessions, deliverables or "must show" items.
+docs, CHANGELOG) tells the history of its own making (the words PATTERNS lists).
 History belongs in commit messages.
 
 Files: `git ls-files` in the repository root, or, outside a git checkout, every file under it except

@@ -96,12 +96,12 @@ aerial_status aerial_turbidity_estimate(const aerial_image_view* sky,
   AERIAL_TRY
   const ImageView frame = to_core_image(sky, "sky");
   check_struct(result, "result", kResultMinSize);
-  const Projector projector(to_core_projection(projection, "projection"));
   const aerial_estimate_options o = read_estimate_options(options);
   const TurbidityEstimateOptions co = to_core_estimate_options(o);
   const Direction s = to_core_sun(sun);
   ImageView mask;
   const SkySamplerOptions so = to_core_sampler_options(o, &mask);
+  const Projector projector(frame_projection(projection, so.profile, "projection"));
   const FrameEstimate fe = estimate_turbidity_frame(frame, projector, s, so, co);
   return write_result(fe.estimate, fe.airlight_set ? &fe.airlight_rgb : nullptr, fe.structure_note,
                       result);

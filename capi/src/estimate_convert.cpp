@@ -1,7 +1,9 @@
 #include "capi/src/estimate_convert.hpp"
 
+#include <cstddef>
 #include <cstring>
 
+#include "capi/src/camera_profile_convert.hpp"
 #include "core/common/validate.hpp"
 #include "core/estimate/estimate_quality.hpp"
 #include "core/sky/preetham.hpp"
@@ -57,6 +59,7 @@ aerial_estimate_options estimate_options_defaults() {
   o.poor_fit_sun_moved_rad = core.poor_fit_sun_moved_rad;
   o.response_mode = static_cast<int32_t>(core.response_mode);
   o.response_exponent = core.response_exponent;
+  o.camera_profile = nullptr;  // sampler.profile: none
   return o;
 }
 
@@ -70,8 +73,12 @@ aerial_estimate_result estimate_result_defaults() {
 
 aerial_estimate_options read_estimate_options(const aerial_estimate_options* options) {
   if (options == nullptr) return estimate_options_defaults();
-  check_struct(options, "options");
-  return read_struct(options, estimate_options_defaults());
+  // Accepted down to the size before camera_profile (whole fields only): a program built against
+  // the header before it reads NULL there.
+  constexpr std::size_t kBeforeProfile = offsetof(aerial_estimate_options, response_exponent) +
+                                         sizeof(aerial_estimate_options::response_exponent);
+  check_struct(options, "options", kBeforeProfile);
+  return read_struct(options, estimate_options_defaults(), {kBeforeProfile, sizeof *options});
 }
 
 TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options& o) {
@@ -124,7 +131,18 @@ SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o,
     *mask_storage = to_core_image(o.sky_mask, "options->sky_mask");
     so.mask = mask_storage;
   }
+  so.profile = core_profile(o.camera_profile);
   return so;
+}
+
+Projection frame_projection(const aerial_projection* projection, const CameraProfile* profile,
+                            const char* name) {
+  if (projection == nullptr && profile != nullptr && profile->has_geometry)
+    return profile->geometry;
+  if (projection == nullptr)
+    fail(ErrorKind::InvalidArgument, name,
+         " is NULL (and no camera profile with a geometry is given)");
+  return to_core_projection(projection, name);
 }
 
 Direction to_core_sun(aerial_direction sun) {

@@ -8,6 +8,7 @@
 
 #include "aerial/aerial.h"
 #include "capi/src/firewall.hpp"
+#include "capi/src/projection_convert.hpp"
 #include "core/estimate/sky_sampler.hpp"
 #include "core/estimate/turbidity_estimator.hpp"
 
@@ -23,6 +24,11 @@ TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options&
 // Sampler options; the mask (if any) is translated into *mask_storage, which must outlive use.
 SkySamplerOptions to_core_sampler_options(const aerial_estimate_options& o,
                                           ImageView* mask_storage);
+
+// The projection of a frame: *projection, or (projection NULL) the profile's geometry; NULL
+// without a profile geometry is InvalidArgument naming `name`.
+Projection frame_projection(const aerial_projection* projection, const CameraProfile* profile,
+                            const char* name);
 
 // Finite, above the horizon (OutOfDomain naming "sun" otherwise).
 Direction to_core_sun(aerial_direction sun);

@@ -82,6 +82,23 @@ Projection to_core_projection(const aerial_projection* cp, const char* name) {
   return out;
 }
 
+aerial_projection from_core_projection(const Projection& c) {
+  aerial_projection p = projection_defaults();
+  p.kind = static_cast<int32_t>(c.kind);
+  p.width = c.width;
+  p.height = c.height;
+  p.fov_rad = c.fov_rad;
+  p.north_rad = c.north_rad;
+  for (int i = 0; i < 9; ++i) p.camera_matrix[i] = c.camera_matrix[i];
+  for (int i = 0; i < 4; ++i) p.distortion[i] = c.distortion[i];
+  for (int i = 0; i < 9; ++i) p.rotation[i] = c.rotation[i];
+  for (int i = 0; i < 2; ++i) p.center_offset_px[i] = c.center_offset_px[i];
+  p.radius_px = c.radius_px;
+  for (int i = 0; i < kRadialPolynomialTerms; ++i) p.radial_polynomial[i] = c.radial_polynomial[i];
+  p.mirrored = c.mirrored ? 1 : 0;
+  return p;
+}
+
 }  // namespace aerial::capi
 
 using namespace aerial;

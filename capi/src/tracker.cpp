@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
+#include <memory>
 #include <new>
 
+#include "capi/src/camera_profile_convert.hpp"
 #include "capi/src/context.hpp"
 #include "capi/src/estimate_convert.hpp"
 #include "capi/src/projection_convert.hpp"
@@ -16,7 +18,8 @@
 struct aerial_tracker {
   aerial_tracker(const aerial::CameraResponse& r, const aerial::TrackerOptions& o) : impl(r, o) {}
   aerial::TurbidityTracker impl;
-  mutable std::atomic<bool> in_use{false};  // one call at a time (AERIAL_ERROR_BUSY)
+  std::shared_ptr<const aerial::CameraProfile> profile;  // options' camera_profile, copied
+  mutable std::atomic<bool> in_use{false};               // one call at a time (AERIAL_ERROR_BUSY)
 };
 
 struct aerial_video {
@@ -36,7 +39,8 @@ namespace {
 constexpr std::size_t kOptionsV1 = AERIAL_OPTIONS_END(reset_sigma);
 constexpr std::size_t kOptionsTimeConstantEnd = AERIAL_OPTIONS_END(airlight_time_constant_s);
 constexpr std::size_t kOptionsOutlierRatioEnd = AERIAL_OPTIONS_END(airlight_outlier_ratio);
-static_assert(kOptionsOutlierRatioEnd == sizeof(aerial_tracker_options),
+constexpr std::size_t kOptionsProfileEnd = AERIAL_OPTIONS_END(camera_profile);
+static_assert(kOptionsProfileEnd == sizeof(aerial_tracker_options),
               "the tracker options' field ends must end with its last field");
 #undef AERIAL_OPTIONS_END
 
@@ -58,6 +62,7 @@ aerial_tracker_options tracker_defaults() {
   o.reset_sigma = c.reset_sigma;
   o.airlight_time_constant_s = c.airlight_time_constant_s;
   o.airlight_outlier_ratio = c.airlight_outlier_ratio;
+  o.camera_profile = nullptr;
   return o;
 }
 
@@ -112,10 +117,12 @@ aerial_status aerial_tracker_create(const aerial_context* context,
   aerial_tracker_options o = tracker_defaults();
   if (options) {
     check_struct(options, "options", kOptionsV1);
-    o = read_struct(options, tracker_defaults(),
-                    {kOptionsV1, kOptionsTimeConstantEnd, kOptionsOutlierRatioEnd});
+    o = read_struct(
+        options, tracker_defaults(),
+        {kOptionsV1, kOptionsTimeConstantEnd, kOptionsOutlierRatioEnd, kOptionsProfileEnd});
   }
   *tracker = new aerial_tracker(c->response(), to_core_tracker_options(o));
+  if (o.camera_profile) (*tracker)->profile = o.camera_profile->impl;
   AERIAL_CATCH
 }
 
@@ -142,11 +149,12 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
   const ImageView f = to_core_image(frame, "frame");
   check_struct(result, "result");
   if (estimate) check_struct(estimate, "estimate", kEstimateResultFieldEnds[1]);
-  const Projector projector(to_core_projection(projection, "projection"));
   const aerial_estimate_options o = read_estimate_options(options);
   const TurbidityEstimateOptions eo = to_core_estimate_options(o);
   ImageView mask;
-  const SkySamplerOptions so = to_core_sampler_options(o, &mask);
+  SkySamplerOptions so = to_core_sampler_options(o, &mask);
+  if (!so.profile) so.profile = tracker->profile.get();
+  const Projector projector(frame_projection(projection, so.profile, "projection"));
   const Direction s = to_core_sun(sun);
   require_finite(time_s, "time_s");
   const TrackerUpdate u = tracker->impl.update(f, projector, s, time_s, so, eo);

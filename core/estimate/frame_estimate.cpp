@@ -23,13 +23,19 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
   validate_estimate_options(options);
   FrameEstimate out;
   TurbidityEstimateOptions o = options;
+  // A camera profile's response replaces the fitted exponent: the frame is linear once through it.
+  const bool known_response = sampling.profile && sampling.profile->has_response;
   if (o.response_mode == ResponseMode::Auto)
-    o.response_mode = is_display_referred(frame) ? ResponseMode::FitExponent : ResponseMode::Held;
+    o.response_mode = is_display_referred(frame) && !known_response ? ResponseMode::FitExponent
+                                                                    : ResponseMode::Held;
   // The bloom and the tone curve's shoulder around a clipped sun belong to a camera whose response
   // is unknown; a frame with a known response (a calibrated camera, a render) keeps its unclipped
   // pixels there.
   SkySamplerOptions so = sampling;
   so.exclude_bloom = sampling.exclude_bloom && o.response_mode == ResponseMode::FitExponent;
+  // The profile's saturation level is the camera's own: it replaces the sampler's default.
+  if (sampling.profile && sampling.profile->has_saturation_level)
+    so.saturation_level = sampling.profile->saturation_level;
   const std::vector<SkySample> samples = sample_sky(frame, projector, sun, so, &out.sampling);
   if (samples.size() < 3) {
     const SkySamplerReport& r = out.sampling;

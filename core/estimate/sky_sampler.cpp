@@ -41,6 +41,22 @@ double luminance_sigma(const ImageView& f, int x, int y, const std::array<double
   return std::sqrt(std::max(var, 1e-300));
 }
 
+// The same through a camera profile: 8-bit, the code step through its table (step_rgb); float,
+// float32 rounding of the linear value.
+double profile_luminance_sigma(const ImageView& f, const std::array<double, 3>& rgb,
+                               const std::array<double, 3>& step_rgb,
+                               const std::array<double, 3>& w) {
+  constexpr double kInvSqrt12 = 0.28867513459481287;
+  double var = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double d = is_float(f.format)
+                         ? std::max(std::fabs(rgb[c]), 1e-30) * 0x1.0p-24 * kInvSqrt12
+                         : step_rgb[c] * kInvSqrt12;
+    var += w[c] * w[c] * d * d;
+  }
+  return std::sqrt(std::max(var, 1e-300));
+}
+
 }  // namespace
 
 std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& projector,
@@ -115,7 +131,15 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
         continue;
       }
     }
-    const std::array<double, 3> rgb = read_linear_rgb(frame, x, y);
+    std::array<double, 3> rgb, step_rgb{0, 0, 0};
+    if (o.profile) {
+      if (!profile_linear_rgb(*o.profile, frame, x, y, &rgb, &step_rgb)) {
+        ++r.saturated;
+        continue;
+      }
+    } else {
+      rgb = read_linear_rgb(frame, x, y);
+    }
     const double Y = o.luminance_weights[0] * rgb[0] + o.luminance_weights[1] * rgb[1] +
                      o.luminance_weights[2] * rgb[2];
     if (!std::isfinite(Y)) {
@@ -126,7 +150,10 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
       ++r.dark;
       continue;
     }
-    out.push_back({v, Y, luminance_sigma(frame, x, y, o.luminance_weights), rgb});
+    const double sigma = o.profile
+                             ? profile_luminance_sigma(frame, rgb, step_rgb, o.luminance_weights)
+                             : luminance_sigma(frame, x, y, o.luminance_weights);
+    out.push_back({v, Y, sigma, rgb});
   }
   count_work(work_counters().sky_draws, r.draws);
   if (report) *report = r;

@@ -6,8 +6,9 @@
 // min_elevation_rad above the horizon, inside the optional mask (R8, non-zero = sky), more than
 // sun_exclusion_rad from the sun, not saturated (8-bit frames: any channel code/255 ≥
 // saturation_level; float frames are taken as unclipped HDR), finite, and not dark (Y ≤ dark_level,
-// Y in the frame's linear units: 0–1 for 8-bit). 8-bit sRGB is decoded with the IEC 61966-2-1
-// curve; Y = w·(R, G, B) with the caller's luminance weights (Rec.709 by default).
+// Y in the frame's linear units: 0–1 for 8-bit). With a camera profile a pixel is linearised
+// through it instead (SkySamplerOptions::profile). Without one, 8-bit sRGB is decoded with the IEC
+// 61966-2-1 curve; Y = w·(R, G, B) with the caller's luminance weights (Rec.709 by default).
 //
 // The sun's bloom (exclude_bloom, 8-bit frames; the frame estimate sets it for frames whose
 // response is fitted): a camera that clips the sun clips a disc around
@@ -23,6 +24,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/camera/camera_profile.hpp"
 #include "core/camera/projection.hpp"
 #include "core/common/direction.hpp"
 #include "core/common/image_view.hpp"
@@ -48,6 +50,11 @@ struct SkySamplerOptions {
   std::array<double, 3> luminance_weights{0.2126, 0.7152, 0.0722};
   const ImageView* mask = nullptr;
   bool exclude_bloom = true;
+  // A camera profile (core/camera/camera_profile.hpp): each drawn pixel is linearised through it
+  // (black level, inverse response per channel, vignetting division) instead of the frame's
+  // transfer decode; a float channel at or above its saturation level counts as saturated (8-bit:
+  // saturation_level above, which the caller sets from the profile). nullptr: the frame's transfer.
+  const CameraProfile* profile = nullptr;
 };
 
 constexpr double kBloomRingRad = M_PI / 180.0;        // ring width of the bloom profile

@@ -391,9 +391,13 @@ const cli_flag_spec cli_atmosphere_flags[] = {
      NULL},
     CLI_FLAGS_END};
 const cli_flag_spec cli_camera_flags[] = {
-    {"--camera", CLI_TEXT, "NAME", "built-in camera sensitivity (see 'aerial cameras')", NULL,
-     NULL},
+    {"--camera", CLI_TEXT, "NAME|FILE",
+     "built-in camera sensitivity (see 'aerial cameras') or a camera profile .json", NULL, NULL},
     {"--camera-csv", CLI_TEXT, "FILE", "camera sensitivity CSV wavelength_nm,r,g,b", NULL, NULL},
+    CLI_FLAGS_END};
+const cli_flag_spec cli_camera_profile_flags[] = {
+    {"--camera", CLI_TEXT, "FILE|NAME",
+     "camera profile .json (response, vignetting, geometry) or a built-in camera name", NULL, NULL},
     CLI_FLAGS_END};
 const cli_flag_spec cli_projection_flags[] = {
     {"--projection", CLI_TEXT, "P",
@@ -462,14 +466,92 @@ int cli_parse_atmosphere(const char* command, int argc, char** argv, int with_tu
   return 0;
 }
 
-int cli_apply_camera(const char* command, int argc, char** argv, aerial_context* ctx) {
+int cli_is_profile_path(const char* value) {
+  const size_t n = strlen(value);
+  if (strchr(value, '/') != NULL) return 1;
+  return n >= 5 && tolower((unsigned char)value[n - 5]) == '.' &&
+         tolower((unsigned char)value[n - 4]) == 'j' &&
+         tolower((unsigned char)value[n - 3]) == 's' &&
+         tolower((unsigned char)value[n - 2]) == 'o' && tolower((unsigned char)value[n - 1]) == 'n';
+}
+
+int cli_load_camera(const char* command, int argc, char** argv, aerial_context* ctx,
+                    aerial_camera_profile** profile) {
   const char* name = cli_flag(argc, argv, "--camera");
-  const char* csv = cli_flag(argc, argv, "--camera-csv");
+  /* --camera-csv only where the command takes it (apply, lut, attenuation) */
+  const char* csv =
+      cli_find_flag(cli_current(), "--camera-csv") ? cli_flag(argc, argv, "--camera-csv") : NULL;
   aerial_status s = AERIAL_OK;
+  aerial_camera_profile* p = NULL;
+  char sensitivity[64] = "";
+  if (profile) *profile = NULL;
+  if (!name && cli_has(argc, argv, "--camera"))
+    return cli_usage_error(command,
+                           "--camera needs a value (a built-in camera name or a .json "
+                           "camera profile)");
   if (name && csv) return cli_usage_error(command, "give --camera or --camera-csv, not both");
-  if (name) s = aerial_context_set_camera(ctx, name);
+  if (name && cli_is_profile_path(name)) {
+    if ((s = aerial_camera_profile_load(ctx, name, &p)) != AERIAL_OK)
+      return cli_status_error(command, s);
+    if ((s = aerial_camera_profile_sensitivity(p, sensitivity, sizeof sensitivity)) != AERIAL_OK) {
+      aerial_camera_profile_destroy(p);
+      return cli_status_error(command, s);
+    }
+    name = sensitivity[0] ? sensitivity : NULL;
+  }
+  if (name) {
+    if (ctx) {
+      s = aerial_context_set_camera(ctx, name);
+    } else { /* no context to set: the name is still checked */
+      aerial_context* check = NULL;
+      s = aerial_context_create(NULL, &check);
+      if (s == AERIAL_OK) s = aerial_context_set_camera(check, name);
+      aerial_context_destroy(check);
+    }
+  }
   if (csv) s = aerial_context_load_camera_csv(ctx, csv);
-  if (s != AERIAL_OK) return cli_status_error(command, s);
+  if (s != AERIAL_OK) {
+    aerial_camera_profile_destroy(p);
+    return cli_status_error(command, s);
+  }
+  if (profile)
+    *profile = p;
+  else
+    aerial_camera_profile_destroy(p);
+  return 0;
+}
+
+int cli_apply_camera(const char* command, int argc, char** argv, aerial_context* ctx) {
+  return cli_load_camera(command, argc, argv, ctx, NULL);
+}
+
+int cli_parse_frame_projection(const char* command, int argc, char** argv, int width, int height,
+                               const aerial_camera_profile* profile, aerial_projection* p) {
+  static const char* const geometry_flags[] = {"--projection",  "--fov-deg",          "--north-deg",
+                                               "--calib",       "--center-offset-px", "--radius-px",
+                                               "--radial-poly", "--mirrored"};
+  aerial_camera_profile_info info;
+  aerial_status s;
+  size_t i;
+  if (!profile) return cli_parse_projection(command, argc, argv, width, height, p);
+  info.struct_size = sizeof info;
+  if ((s = aerial_camera_profile_describe(profile, &info)) != AERIAL_OK)
+    return cli_status_error(command, s);
+  if (!info.has_geometry) return cli_parse_projection(command, argc, argv, width, height, p);
+  for (i = 0; i < sizeof geometry_flags / sizeof geometry_flags[0]; ++i)
+    if (cli_has(argc, argv, geometry_flags[i]))
+      return cli_usage_error(command,
+                             "%s: the --camera profile gives the geometry (drop the flag, "
+                             "or the profile's \"geometry\")",
+                             geometry_flags[i]);
+  aerial_projection_defaults(p);
+  if ((s = aerial_camera_profile_projection(profile, p)) != AERIAL_OK)
+    return cli_status_error(command, s);
+  if (p->width != width || p->height != height)
+    return cli_usage_error(command,
+                           "the --camera profile's geometry is for %dx%d frames, this "
+                           "frame is %dx%d",
+                           (int)p->width, (int)p->height, width, height);
   return 0;
 }
 

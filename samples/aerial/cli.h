@@ -69,7 +69,9 @@ double cli_default_number(const char* name);
 
 /* Shared flag groups for CLI_FLAGS_INCLUDE, read by the cli_parse_* helpers below. */
 extern const cli_flag_spec cli_atmosphere_flags[]; /* --height-m, --model (not --turbidity) */
-extern const cli_flag_spec cli_camera_flags[];     /* --camera NAME, --camera-csv FILE */
+extern const cli_flag_spec cli_camera_flags[];     /* --camera NAME|FILE, --camera-csv FILE */
+/* --camera FILE|NAME alone (estimate, track: a camera profile, docs/camera_profile.md) */
+extern const cli_flag_spec cli_camera_profile_flags[];
 /* --projection, --fov-deg, --north-deg, --calib */
 extern const cli_flag_spec cli_projection_flags[];
 extern const cli_flag_spec cli_sky_model_flags[]; /* --sky-model, --ground-albedo */
@@ -119,6 +121,19 @@ aerial_status cli_image_create(int32_t width, int32_t height, int32_t format, in
 int cli_parse_atmosphere(const char* command, int argc, char** argv, int with_turbidity,
                          aerial_atmosphere* atm);
 int cli_apply_camera(const char* command, int argc, char** argv, aerial_context* ctx);
+/* --camera NAME|FILE (and --camera-csv where the command takes it): a value with a '/' or ending in
+ * .json is a camera profile (docs/camera_profile.md), loaded into *profile (NULL when none; the
+ * caller destroys it) with its "sensitivity" set on ctx; else a built-in sensitivity name set on
+ * ctx (ctx NULL: only checked). profile NULL: the profile's sensitivity is used, the rest dropped
+ * (cli_apply_camera). */
+int cli_load_camera(const char* command, int argc, char** argv, aerial_context* ctx,
+                    aerial_camera_profile** profile);
+/* 1 when a --camera value names a profile file. */
+int cli_is_profile_path(const char* value);
+/* The projection of a frame: the profile's geometry when it has one (then no projection flag may be
+ * given, and its size must be the frame's), else cli_parse_projection. */
+int cli_parse_frame_projection(const char* command, int argc, char** argv, int width, int height,
+                               const aerial_camera_profile* profile, aerial_projection* projection);
 /* --projection, --fov-deg, --north-deg, --calib for an image of width×height. */
 int cli_parse_projection(const char* command, int argc, char** argv, int width, int height,
                          aerial_projection* projection);

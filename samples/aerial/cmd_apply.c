@@ -151,6 +151,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
   aerial_render_options opt;
   aerial_render_report rep;
   aerial_context* ctx = NULL;
+  aerial_camera_profile* profile = NULL;
   aerial_context_options copt;
   aerial_image_save_options save;
   aerial_image_view img, depth_file, depth, mask_file, mask, out;
@@ -211,7 +212,8 @@ static int run(enum render_kind kind, int argc, char** argv) {
   aerial_context_options_defaults(&copt);
   copt.thread_count = threads;
   if ((s = aerial_context_create(&copt, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
-  if ((rc = cli_apply_camera(cmd, argc, argv, ctx))) goto done;
+  /* --camera FILE: the profile's sensitivity, and its geometry for --sky */
+  if ((rc = cli_load_camera(cmd, argc, argv, ctx, &profile))) goto done;
 
   /* through the context: its pixel limit and its threads (EXR decoding) */
   if ((s = cli_image_load(ctx, path, &img_image, &img)) != AERIAL_OK) goto status_error;
@@ -240,7 +242,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
     memset(&sky, 0, sizeof sky);
     if ((rc = cli_double(cmd, argc, argv, "--sky-band-deg", 0, &band_deg))) goto done;
     if ((s = cli_image_load(ctx, sky_path, &sky_image, &sky)) != AERIAL_OK) goto status_error;
-    if ((rc = cli_parse_projection(cmd, argc, argv, sky.width, sky.height, &proj))) {
+    if ((rc = cli_parse_frame_projection(cmd, argc, argv, sky.width, sky.height, profile, &proj))) {
       aerial_image_destroy(sky_image);
       goto done;
     }
@@ -296,6 +298,7 @@ done:
   aerial_image_destroy(mask_image);
   aerial_image_destroy(mask_file_image);
   aerial_image_destroy(out_image);
+  aerial_camera_profile_destroy(profile);
   aerial_context_destroy(ctx);
   return rc;
 }

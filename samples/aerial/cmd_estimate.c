@@ -487,6 +487,7 @@ static int load_mask(const char* cmd, const char* path, int w, int h, aerial_ima
 }
 
 static const cli_flag_spec k_estimate_flags[] = {
+    CLI_FLAGS_INCLUDE(cli_camera_profile_flags),
     CLI_FLAGS_INCLUDE(cli_projection_flags),
     {"--sun-zenith-deg", CLI_NUMBER, "Z", "sun zenith angle (with --sun-azimuth-deg)", NULL, NULL},
     {"--sun-azimuth-deg", CLI_NUMBER, "A", "sun azimuth, clockwise from north", NULL, NULL},
@@ -514,7 +515,9 @@ static const cli_command k_estimate = {
     "sun within D first (--refine-sun-azimuth: only its azimuth, for a sun from --utc). A\n"
     "poor fit (residual RMS > X, inliers < F, T at the model's bound, or the refined sun\n"
     "moved > M) prints 'warning: ...' lines on stderr (exit status 0).\n"
-    "attenuation_turbidity is the Preetham T that drives Γ and LUTs (= T for Preetham).\n",
+    "attenuation_turbidity is the Preetham T that drives Γ and LUTs (= T for Preetham).\n"
+    "--camera FILE: the sampled pixels are linearised through the camera profile (its response\n"
+    "replaces the fitted exponent) and its geometry replaces the projection flags.\n",
     est_defaults};
 
 int cmd_estimate(int argc, char** argv) {
@@ -527,6 +530,7 @@ int cmd_estimate(int argc, char** argv) {
   aerial_projection proj;
   aerial_estimate_options o;
   aerial_estimate_result* results = NULL;
+  aerial_camera_profile* profile = NULL;
   aerial_direction sun = {0, 0};
   aerial_status s;
   uint64_t seed = 1;
@@ -561,9 +565,14 @@ int cmd_estimate(int argc, char** argv) {
     sun.zenith_rad = pos.apparent_zenith_rad; /* the sky camera sees the refracted sun */
     sun.azimuth_rad = pos.azimuth_rad;
   }
-  if ((s = cli_image_load(NULL, path, &img_image, &img)) != AERIAL_OK)
+  if ((rc = cli_load_camera(cmd, argc, argv, NULL, &profile))) return rc;
+  o.camera_profile = profile;
+  if ((s = cli_image_load(NULL, path, &img_image, &img)) != AERIAL_OK) {
+    aerial_camera_profile_destroy(profile);
     return cli_status_error(cmd, s);
-  if ((rc = cli_parse_projection(cmd, argc, argv, img.width, img.height, &proj))) goto done;
+  }
+  if ((rc = cli_parse_frame_projection(cmd, argc, argv, img.width, img.height, profile, &proj)))
+    goto done;
   if (cli_has(argc, argv, "--detect-sun")) {
     double confidence = 0;
     if ((s = aerial_sun_detect(&img, &proj, &sun, &confidence)) != AERIAL_OK) {
@@ -602,5 +611,6 @@ done:
   free(results);
   free(mask_buffer);
   aerial_image_destroy(img_image);
+  aerial_camera_profile_destroy(profile);
   return rc;
 }

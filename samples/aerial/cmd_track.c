@@ -18,6 +18,7 @@ static double now_s(void) {
 }
 
 static const cli_flag_spec k_track_flags[] = {
+    CLI_FLAGS_INCLUDE(cli_camera_profile_flags),
     CLI_FLAGS_INCLUDE(cli_projection_flags),
     {"--sun-zenith-deg", CLI_NUMBER, "Z", "a fixed sun: zenith angle (with --sun-azimuth-deg)",
      NULL, NULL},
@@ -66,6 +67,7 @@ int cmd_track(int argc, char** argv) {
   aerial_atmosphere atm;
   aerial_context* ctx = NULL;
   aerial_tracker* tracker = NULL;
+  aerial_camera_profile* profile = NULL;
   aerial_video* video = NULL;
   aerial_status s;
   if ((rc = cli_begin(&k_track, argc, argv)) != CLI_CONTINUE) return rc;
@@ -137,7 +139,14 @@ int cmd_track(int argc, char** argv) {
     }
   }
   s = aerial_context_create(NULL, &ctx);
-  if (s == AERIAL_OK) s = aerial_tracker_create(ctx, &topt, &tracker);
+  if (s != AERIAL_OK) {
+    rc = cli_status_error(cmd, s);
+    goto done;
+  }
+  /* the profile's sensitivity on the tracker's context; the tracker keeps its own copy */
+  if ((rc = cli_load_camera(cmd, argc, argv, ctx, &profile))) goto done;
+  topt.camera_profile = profile;
+  s = aerial_tracker_create(ctx, &topt, &tracker);
   if (s != AERIAL_OK) {
     rc = cli_status_error(cmd, s);
     goto done;
@@ -159,7 +168,7 @@ int cmd_track(int argc, char** argv) {
     }
     if (!has) break;
     aerial_image_borrow(frame, &img);
-    if ((rc = cli_parse_projection(cmd, argc, argv, img.width, img.height, &proj))) {
+    if ((rc = cli_parse_frame_projection(cmd, argc, argv, img.width, img.height, profile, &proj))) {
       aerial_image_destroy(frame);
       goto done;
     }
@@ -278,6 +287,7 @@ int cmd_track(int argc, char** argv) {
   else if (!have_state)
     rc = cli_usage_error(cmd, "'%s': no usable sky in any of its %d frames", source, frame_no);
 done:
+  aerial_camera_profile_destroy(profile);
   aerial_tracker_destroy(tracker);
   aerial_context_destroy(ctx);
   aerial_video_destroy(video);

@@ -50,6 +50,7 @@ int main(void) {
 /* ---------------------------------------------------------------------------------------------- */
 enum { SKY = 48, IMG_W = 8, IMG_H = 4, RENDER = 16, NSAMPLES = 40 };
 static aerial_context* g_ctx;
+static aerial_camera_profile* g_profile; /* with every section, for its describe and projection */
 static float g_sky[SKY * SKY * 3];
 static aerial_image_view g_sky_view;
 static float g_src[IMG_W * IMG_H * 3], g_dst[IMG_W * IMG_H * 3], g_depth[IMG_W * IMG_H];
@@ -139,6 +140,12 @@ static int base_content(const char* name, void* buf) {
   }
   if (!strcmp(name, "aerial_sun_fit_result"))
     return aerial_sun_fit_result_defaults((aerial_sun_fit_result*)buf) == AERIAL_OK;
+  if (!strcmp(name, "aerial_camera_profile_info")) { /* no initialiser: zeros and the size */
+    aerial_camera_profile_info* c = (aerial_camera_profile_info*)buf;
+    memset(c, 0, sizeof *c);
+    c->struct_size = sizeof *c;
+    return 1;
+  }
   return 0; /* a struct new to the header: no content known here */
 }
 
@@ -212,6 +219,10 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
     return st;
   }
   if (IS("aerial_camera_describe", 1)) return aerial_camera_describe(1, (aerial_camera_info*)s);
+  if (IS("aerial_camera_profile_describe", 1))
+    return aerial_camera_profile_describe(g_profile, (aerial_camera_profile_info*)s);
+  if (IS("aerial_camera_profile_projection", 1))
+    return aerial_camera_profile_projection(g_profile, (aerial_projection*)s);
   if (IS("aerial_attenuation_compute", 1) || IS("aerial_attenuation_compute_reference", 1)) {
     static const double dist[4] = {0.0, 100.0, 5000.0, 40000.0};
     return (!strcmp(fn, "aerial_attenuation_compute") ? aerial_attenuation_compute
@@ -531,6 +542,15 @@ static int setup(void) {
   FILE* f;
   int i;
   if (aerial_context_create(NULL, &g_ctx) != AERIAL_OK) return 0;
+  {
+    static const char profile[] =
+        "{\"aerial_camera_profile\": 1, \"response\": {\"kind\": \"gamma\", \"exponent\": 2},"
+        " \"vignetting\": {\"center_px\": [8, 8], \"radius_px\": 8, \"coefficients\": [-0.1]},"
+        " \"geometry\": {\"kind\": \"fisheye-equisolid\", \"width\": 16, \"height\": 16},"
+        " \"exposure\": {\"iso\": 200}}";
+    if (aerial_camera_profile_from_json(profile, (int64_t)strlen(profile), &g_profile) != AERIAL_OK)
+      return 0;
+  }
   g_sun.zenith_rad = 40 * deg;
   g_sun.azimuth_rad = 135 * deg;
   for (i = 0; i < NSAMPLES; ++i) {
@@ -605,6 +625,7 @@ int main(void) {
     ++probed;
   }
   remove(g_calib);
+  aerial_camera_profile_destroy(g_profile);
   aerial_context_destroy(g_ctx);
   if (failures) {
     fprintf(stderr, "struct_size probe: %d failure(s)\n", failures);

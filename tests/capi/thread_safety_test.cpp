@@ -47,7 +47,8 @@ struct Fixture {
   aerial_projection proj{};
   aerial_atmosphere atm{};
   TestImage owned;  // an aerial_image read by several threads (borrow)
-  std::string dir, exr, calib, frames;
+  std::string dir, exr, calib, frames, profile;
+  aerial_camera_profile* shared_profile = nullptr;
 
   Fixture() {
     aerial_context_create(nullptr, &ctx);
@@ -86,8 +87,18 @@ struct Fixture {
                             "D: !!opencv-matrix\n   rows: 4\n   cols: 1\n   dt: d\n"
                             "   data: [ 0.1, 0.01, 0.0, 0.0 ]\n";
     owned.create(8, 8, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB);
+    profile = dir + "/profile.json";
+    std::ofstream(profile) << R"({"aerial_camera_profile": 1, "name": "shared",
+        "sensitivity": "srgb", "response": {"kind": "table", "inverse": [[0, 0.2, 1],
+        [0, 0.3, 1], [0, 0.4, 1]]}, "vignetting": {"center_px": [48, 48], "radius_px": 48,
+        "coefficients": [-0.2]}, "geometry": {"kind": "fisheye-equidistant", "width": 96,
+        "height": 96}})";
+    aerial_camera_profile_load(ctx, profile.c_str(), &shared_profile);
   }
-  ~Fixture() { aerial_context_destroy(ctx); }
+  ~Fixture() {
+    aerial_camera_profile_destroy(shared_profile);
+    aerial_context_destroy(ctx);
+  }
 };
 
 Fixture& fx() {
@@ -164,6 +175,8 @@ std::map<std::string, Call> thread_safe_calls() {
   name_pair("aerial_projection_kind_name", aerial_projection_kind_name,
             aerial_projection_kind_from_name, 4);
   name_pair("aerial_robust_mode_name", aerial_robust_mode_name, aerial_robust_mode_from_name, 3);
+  name_pair("aerial_response_kind_name", aerial_response_kind_name, aerial_response_kind_from_name,
+            4);
   name_pair("aerial_response_mode_name", aerial_response_mode_name, aerial_response_mode_from_name,
             3);
   name_pair("aerial_termination_name", aerial_termination_name, aerial_termination_from_name, 3);
@@ -279,6 +292,63 @@ std::map<std::string, Call> thread_safe_calls() {
     int64_t n = 0;
     Out o;
     return o.st(aerial_camera_count(&n)).v(n).text();
+  };
+  // one profile read by every thread (loaded by several at once too)
+  c["aerial_camera_profile_load"] = [&f](int) {
+    aerial_camera_profile* p = nullptr;
+    Out o;
+    o.st(aerial_camera_profile_load(f.ctx, f.profile.c_str(), &p));
+    aerial_camera_profile_info info;
+    info.struct_size = sizeof info;
+    o.st(aerial_camera_profile_describe(p, &info)).v(info.response_table_count);
+    aerial_camera_profile_destroy(p);
+    return o.text();
+  };
+  c["aerial_camera_profile_from_json"] = [](int) {
+    const std::string text = R"({"aerial_camera_profile": 1, "response": {"kind": "srgb"}})";
+    aerial_camera_profile* p = nullptr;
+    Out o;
+    o.st(aerial_camera_profile_from_json(text.data(), static_cast<int64_t>(text.size()), &p));
+    aerial_camera_profile_destroy(p);
+    return o.text();
+  };
+  c["aerial_camera_profile_describe"] = [&f](int) {
+    aerial_camera_profile_info info;
+    info.struct_size = sizeof info;
+    Out o;
+    o.st(aerial_camera_profile_describe(f.shared_profile, &info))
+        .v(info.response_kind)
+        .d(info.response_table_green, 3)
+        .d(info.vignetting_coefficients, 3);
+    return o.text();
+  };
+  c["aerial_camera_profile_name"] = [&f](int) {
+    char name[64];
+    Out o;
+    return o.st(aerial_camera_profile_name(f.shared_profile, name, sizeof name)).str(name).text();
+  };
+  c["aerial_camera_profile_sensitivity"] = [&f](int) {
+    char name[64];
+    Out o;
+    return o.st(aerial_camera_profile_sensitivity(f.shared_profile, name, sizeof name))
+        .str(name)
+        .text();
+  };
+  c["aerial_camera_profile_projection"] = [&f](int) {
+    aerial_projection p;
+    aerial_projection_defaults(&p);
+    Out o;
+    return o.st(aerial_camera_profile_projection(f.shared_profile, &p)).v(p.kind).v(p.width).text();
+  };
+  c["aerial_camera_profile_linear_rgb"] = [&f](int) {
+    double rgb[3] = {0, 0, 0};
+    int32_t clipped = -1;
+    Out o;
+    return o
+        .st(aerial_camera_profile_linear_rgb(f.shared_profile, &f.sky_view, 40, 50, rgb, &clipped))
+        .d(rgb, 3)
+        .v(clipped)
+        .text();
   };
   c["aerial_camera_describe"] = [](int) {
     aerial_camera_info info;

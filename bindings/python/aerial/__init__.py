@@ -43,6 +43,7 @@ from .estimate import (EstimateResult, airlight_estimate, airlight_ring_estimate
                        estimate_turbidity_samples)
 from .render import RenderReport, apply, remove, transfer
 from .tracker import Tracker, TrackerResult, Video, tracker_options
+from .camera_profile import CameraProfile
 from .plot import plot_fit, fit_samples
 from .srgb import linear_to_srgb, srgb_to_linear
 
@@ -98,6 +99,7 @@ __version__ = "1.0.0"
 # The public names: what `from aerial import *` binds. aerial.IOError (an alias of AerialIOError)
 # is left out so that a star import never shadows the built-in IOError (= OSError).
 __all__ = ["AerialError", "AerialIOError", "Atmosphere", "BufferTooSmallError", "BusyError",
+           "CameraProfile",
            "CameraInfo",
            "Context", "DEFAULT_GROUND_ALBEDO", "DEFAULT_MAX_IMAGE_PIXELS", "Direction",
            "EXR_COMPRESSIONS",

@@ -75,6 +75,11 @@ ROBUST_MODE_AUTO = 0
 ROBUST_MODE_OFF = 1
 ROBUST_MODE_RANSAC = 2
 
+RESPONSE_KIND_LINEAR = 0
+RESPONSE_KIND_SRGB = 1
+RESPONSE_KIND_GAMMA = 2
+RESPONSE_KIND_TABLE = 3
+
 TERMINATION_CONVERGED = 0
 TERMINATION_NO_CONVERGENCE = 1
 TERMINATION_FAILURE = 2
@@ -231,6 +236,23 @@ class SunFitResult_c(_Struct):
                 ("rms_rad", ctypes.c_double), ("fix_count", ctypes.c_int64)]
 
 
+class CameraProfileInfo_c(_Struct):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("version", ctypes.c_int32),
+                ("has_response", ctypes.c_int32), ("response_kind", ctypes.c_int32),
+                ("response_exponent", ctypes.c_double), ("response_table_count", ctypes.c_int64),
+                ("response_table_red", ctypes.POINTER(ctypes.c_double)),
+                ("response_table_green", ctypes.POINTER(ctypes.c_double)),
+                ("response_table_blue", ctypes.POINTER(ctypes.c_double)),
+                ("black_level", ctypes.c_double), ("saturation_level", ctypes.c_double),
+                ("has_saturation_level", ctypes.c_int32), ("has_vignetting", ctypes.c_int32),
+                ("vignetting_center_px", ctypes.c_double * 2),
+                ("vignetting_radius_px", ctypes.c_double),
+                ("vignetting_coefficients", ctypes.c_double * 3),
+                ("has_geometry", ctypes.c_int32), ("has_exposure", ctypes.c_int32),
+                ("exposure_time_s", ctypes.c_double), ("exposure_iso", ctypes.c_double),
+                ("exposure_f_number", ctypes.c_double)]
+
+
 class EstimateOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("sample_count", ctypes.c_int64),
                 ("seed", ctypes.c_uint64), ("robust_mode", ctypes.c_int32),
@@ -247,7 +269,9 @@ class EstimateOptions_c(_Struct):
                 ("poor_fit_inlier_fraction", ctypes.c_double),
                 ("poor_fit_sun_moved_rad", ctypes.c_double),
                 # appended for the camera response
-                ("response_mode", ctypes.c_int32), ("response_exponent", ctypes.c_double)]
+                ("response_mode", ctypes.c_int32), ("response_exponent", ctypes.c_double),
+                # appended for camera profiles (aerial_camera_profile*)
+                ("camera_profile", ctypes.c_void_p)]
 
 
 class EstimateResult_c(_Struct):
@@ -281,7 +305,9 @@ class TrackerOptions_c(_Struct):
                 ("reset_sigma", ctypes.c_double),
                 # appended for the frame flow
                 ("airlight_time_constant_s", ctypes.c_double),
-                ("airlight_outlier_ratio", ctypes.c_double)]
+                ("airlight_outlier_ratio", ctypes.c_double),
+                # appended for camera profiles (aerial_camera_profile*)
+                ("camera_profile", ctypes.c_void_p)]
 
 
 class TrackerResult_c(_Struct):
@@ -423,6 +449,20 @@ PROTOTYPES = {
                                                    ctypes.c_double, P(Direction_c), c_int32_p]),
     "aerial_projection_direction_to_pixel": (_st, [P(Projection_c), Direction_c, c_double_p,
                                                    c_double_p, c_int32_p]),
+    # camera profiles
+    "aerial_response_kind_name": (_str, [ctypes.c_int32]),
+    "aerial_response_kind_from_name": (_st, [_str, c_int32_p]),
+    "aerial_camera_profile_load": (_st, [_ctx, _str, P(ctypes.c_void_p)]),
+    "aerial_camera_profile_from_json": (_st, [ctypes.c_char_p, ctypes.c_int64,
+                                              P(ctypes.c_void_p)]),
+    "aerial_camera_profile_destroy": (_st, [ctypes.c_void_p]),
+    "aerial_camera_profile_describe": (_st, [ctypes.c_void_p, P(CameraProfileInfo_c)]),
+    "aerial_camera_profile_name": (_st, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int32]),
+    "aerial_camera_profile_sensitivity": (_st, [ctypes.c_void_p, ctypes.c_char_p,
+                                                ctypes.c_int32]),
+    "aerial_camera_profile_projection": (_st, [ctypes.c_void_p, P(Projection_c)]),
+    "aerial_camera_profile_linear_rgb": (_st, [ctypes.c_void_p, P(ImageView_c), ctypes.c_int64,
+                                               ctypes.c_int64, c_double_p, c_int32_p]),
     # sun
     "aerial_sun_query_defaults": (_st, [P(SunQuery_c)]),
     "aerial_sun_position_compute": (_st, [P(SunQuery_c), P(SunPosition_c)]),

@@ -20,6 +20,7 @@ from . import _native as N
 from .errors import InvalidArgumentError, NotConvergedError, PoorFitWarning
 from ._keywords import check_keywords
 from ._types import ArrayLike, SkyModelLike
+from .camera_profile import CameraProfile, CameraProfileLike, as_camera_profile
 from .images import TransferLike, View
 from .projection import ProjectionLike, as_projection
 from .sky import Direction, DirectionLike, as_direction, sky_model_from, sky_model_name
@@ -303,6 +304,7 @@ def _run(fn, args, result, options, given_sun):
 def estimate_turbidity(sky: ArrayLike, sun: DirectionLike, projection: ProjectionLike = None, *,
                        sky_mask: Optional[ArrayLike] = None,
                        transfer: Optional[TransferLike] = None,
+                       camera_profile: CameraProfileLike = None,
                        **options: Any) -> EstimateResult:
     """Estimate T from a sky frame (uint8 sRGB or float32 linear, H×W×3|4) and the sun direction.
 
@@ -310,15 +312,21 @@ def estimate_turbidity(sky: ArrayLike, sun: DirectionLike, projection: Projectio
     options: aerial_estimate_options fields (sample_count=, seed=, robust_mode=, refine_sun=,
     sky_model='preetham'|'hosek-wilkie', ground_albedo=, circumsolar_rad=, poor_fit_*=,
     response='auto'|'held'|'fit', response_exponent=, ...; see estimate_options()).
+    camera_profile: a CameraProfile or a profile path (docs/camera_profile.md): the sampled pixels
+    are linearised through it, its response replaces the fitted exponent, and with projection
+    None its geometry (when it has one) is the projection.
     Raises NotConvergedError (with .result) when the solver gave up; warns PoorFitWarning (the
     reasons also in result.warnings) when the library flags the fit as poor. A float64 (or other
     non-float32) sky is converted to float32 (one copy); uint8/float32 are read in place.
     """
     check_keywords("estimate_turbidity", options, _OPTION_FIELDS,
-                   ("sky", "sun", "projection", "sky_mask", "transfer"))
+                   ("sky", "sun", "projection", "sky_mask", "transfer", "camera_profile"))
     v = View(sky, "sky", transfer=transfer)
-    proj = as_projection(projection, width=v.c.width, height=v.c.height)
+    profile = as_camera_profile(camera_profile)
+    proj_ref = profile_projection_ref(projection, profile, v)
     o = _estimate_options(options)
+    if profile is not None:
+        o.camera_profile = profile.handle
     mask_view = None
     if sky_mask is not None:
         mask_view = View(sky_mask, "sky_mask", format="r8")
@@ -326,7 +334,16 @@ def estimate_turbidity(sky: ArrayLike, sun: DirectionLike, projection: Projectio
     r = N.defaults(N.EstimateResult_c, "aerial_estimate_result_defaults")
     sun_c = as_direction(sun, "sun")
     return _run("aerial_turbidity_estimate",
-                (v.ref, ctypes.byref(proj), sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
+                (v.ref, proj_ref, sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
+
+
+def profile_projection_ref(projection: ProjectionLike, profile: Optional[CameraProfile],
+                           view: Any) -> Any:
+    """The projection argument of a frame call: NULL (the profile's geometry) when projection is
+    None and the profile has a geometry, else the projection for the frame's size."""
+    if projection is None and profile is not None and profile.has_geometry:
+        return None
+    return ctypes.byref(as_projection(projection, width=view.c.width, height=view.c.height))
 
 
 def estimate_turbidity_samples(directions: ArrayLike, luminance: ArrayLike, sun: DirectionLike,

@@ -30,6 +30,8 @@ from ._keywords import check_keywords
 from ._types import ArrayLike, PathLike
 from .estimate import _OPTION_FIELDS, EstimateResult, _estimate_options, warn_poor_fit
 from .images import OwnedImage, TransferLike, View
+from .camera_profile import CameraProfileLike, as_camera_profile
+from .estimate import profile_projection_ref
 from .projection import ProjectionLike, as_projection
 from .sky import DirectionLike, as_direction, sky_model_name
 
@@ -121,9 +123,15 @@ class Tracker(NativeHandle):
     _label = "tracker"
 
     def __init__(self, context: Optional[Context] = None, *, camera: Any = None,
-                 **options: Any) -> None:
-        check_keywords("Tracker", options, _TRACKER_FIELDS, ("context", "camera"))
+                 camera_profile: CameraProfileLike = None, **options: Any) -> None:
+        check_keywords("Tracker", options, _TRACKER_FIELDS,
+                       ("context", "camera", "camera_profile"))
         o = _tracker_options(options)
+        # the tracker keeps its own copy of the profile (frames without one in update() use it)
+        profile = as_camera_profile(camera_profile)
+        self._profile_geometry = profile is not None and profile.has_geometry
+        if profile is not None:
+            o.camera_profile = profile.handle
         handle = ctypes.c_void_p()
         with context_for(context, camera) as ctx:
             N.call("aerial_tracker_create", ctx.handle, ctypes.byref(o), ctypes.byref(handle))
@@ -142,11 +150,14 @@ class Tracker(NativeHandle):
 
     def update(self, frame: ArrayLike, sun: DirectionLike, time_s: float,
                projection: ProjectionLike = None, *, sky_mask: Optional[ArrayLike] = None,
-               transfer: Optional[TransferLike] = None, **estimate_opts: Any) -> TrackerResult:
+               transfer: Optional[TransferLike] = None, camera_profile: CameraProfileLike = None,
+               **estimate_opts: Any) -> TrackerResult:
         """Feed one frame (uint8 sRGB or float32 linear, H×W×3|4) taken at time_s (seconds,
         non-decreasing) with the sun direction → TrackerResult.
 
-        projection: as for estimate_turbidity (None: fisheye-equidistant of the frame's size).
+        projection: as for estimate_turbidity (None: the camera profile's geometry, this call's or
+        the tracker's, else fisheye-equidistant of the frame's size). camera_profile: as for
+        estimate_turbidity; None: the tracker's (Tracker(camera_profile=...)), if any.
         estimate_opts: aerial_estimate_options fields (sample_count=, seed=, robust_mode=,
         sky_model='preetham'|'hosek-wilkie', ground_albedo=, response='auto'|'held'|'fit',
         response_exponent=, ...; see estimate_options()). Raises NoDataError until a
@@ -154,10 +165,17 @@ class Tracker(NativeHandle):
         estimate is flagged poor warns PoorFitWarning (reasons in result.estimate.warnings).
         """
         check_keywords("Tracker.update", estimate_opts, _OPTION_FIELDS,
-                       ("frame", "sun", "time_s", "projection", "sky_mask", "transfer"))
+                       ("frame", "sun", "time_s", "projection", "sky_mask", "transfer",
+                        "camera_profile"))
         v = View(frame, "frame", transfer=transfer)
-        proj = as_projection(projection, width=v.c.width, height=v.c.height)
+        profile = as_camera_profile(camera_profile)
+        if projection is None and profile is None and self._profile_geometry:
+            proj_ref = None  # the tracker's profile's geometry
+        else:
+            proj_ref = profile_projection_ref(projection, profile, v)
         o = _estimate_options(estimate_opts)
+        if profile is not None:
+            o.camera_profile = profile.handle
         mask_view = None  # a local: keeps the mask's array alive during the call
         if sky_mask is not None:
             mask_view = View(sky_mask, "sky_mask", format="r8")
@@ -167,7 +185,7 @@ class Tracker(NativeHandle):
         a = N.defaults(N.Atmosphere_c, "aerial_atmosphere_defaults")
         sun_c = as_direction(sun, "sun")
         with self._lock:
-            N.call("aerial_tracker_update", self.handle, v.ref, ctypes.byref(proj), sun_c,
+            N.call("aerial_tracker_update", self.handle, v.ref, proj_ref, sun_c,
                    float(time_s), ctypes.byref(o), ctypes.byref(r), ctypes.byref(e))
             N.call("aerial_tracker_atmosphere", self.handle, ctypes.byref(a))
         result = TrackerResult.from_c(r, e, a, o, sun_c)

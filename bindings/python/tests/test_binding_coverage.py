@@ -101,6 +101,7 @@ CTYPES_MIRRORS = {
     "aerial_render_options": N.RenderOptions_c, "aerial_render_report": N.RenderReport_c,
     "aerial_image_save_options": N.ImageSaveOptions_c, "aerial_sun_fix": N.SunFix_c,
     "aerial_sun_fit_options": N.SunFitOptions_c, "aerial_sun_fit_result": N.SunFitResult_c,
+    "aerial_camera_profile_info": N.CameraProfileInfo_c,
 }
 
 

@@ -598,6 +598,89 @@ AERIAL_API aerial_status aerial_projection_direction_to_pixel(const aerial_proje
                                                              int32_t* valid);
 
 /* ---------------------------------------------------------------------------------------------- */
+/* Camera profiles (docs/camera_profile.md)                                                        */
+/* ---------------------------------------------------------------------------------------------- */
+
+/* What a camera does to the light between the sky and the frame's values: its inverse response per
+ * channel, black and saturation levels, vignetting, geometry (an aerial_projection), exposure. Read
+ * from a versioned JSON file ({"aerial_camera_profile": 1, ...}; unknown keys are refused, naming
+ * them). Immutable once loaded: every call on a profile is thread-safe. Estimation linearises the
+ * pixels it samples through it (aerial_estimate_options.camera_profile). */
+typedef struct aerial_camera_profile aerial_camera_profile;
+
+typedef enum aerial_response_kind {
+  AERIAL_RESPONSE_KIND_LINEAR = 0, /* linear radiance = u (u: the code value, black level removed) */
+  AERIAL_RESPONSE_KIND_SRGB = 1,   /* the IEC 61966-2-1 decode of u */
+  AERIAL_RESPONSE_KIND_GAMMA = 2,  /* u^exponent */
+  AERIAL_RESPONSE_KIND_TABLE = 3   /* per channel, N samples of the inverse response at u = k/(N−1),
+                                      linearly interpolated */
+} aerial_response_kind;
+
+/* "linear" | "srgb" | "gamma" | "table"; NULL for an unknown value. */
+AERIAL_API const char* aerial_response_kind_name(int32_t response_kind);
+AERIAL_API aerial_status aerial_response_kind_from_name(const char* name, int32_t* response_kind);
+
+typedef struct aerial_camera_profile_info {
+  uint32_t struct_size;
+  int32_t version;              /* the file's "aerial_camera_profile" */
+  int32_t has_response;         /* 0: the file has no response (the frame's transfer applies) */
+  int32_t response_kind;        /* aerial_response_kind (LINEAR when has_response is 0) */
+  double response_exponent;     /* GAMMA's exponent; 1 otherwise */
+  int64_t response_table_count; /* TABLE: N samples per channel; 0 otherwise */
+  const double* response_table_red;   /* TABLE: the inverse responses (N each), owned by the */
+  const double* response_table_green; /* profile (valid until its destroy); NULL otherwise */
+  const double* response_table_blue;
+  double black_level;           /* normalised code value of no light (0 when the file has none) */
+  double saturation_level;      /* normalised code value from which a channel is clipped (1 when
+                                   the file has none) */
+  int32_t has_saturation_level; /* 1 when the file gives it (it then replaces
+                                   aerial_estimate_options.saturation_level) */
+  int32_t has_vignetting;
+  double vignetting_center_px[2];    /* observed = true·(1 + a2ρ² + a4ρ⁴ + a6ρ⁶), */
+  double vignetting_radius_px;       /* ρ = distance from the centre / radius_px */
+  double vignetting_coefficients[3]; /* a2, a4, a6 */
+  int32_t has_geometry;         /* 1: aerial_camera_profile_projection gives it */
+  int32_t has_exposure;
+  double exposure_time_s;       /* NaN when not given (informational) */
+  double exposure_iso;
+  double exposure_f_number;
+} aerial_camera_profile_info;
+
+/* Read a profile from a JSON file: a regular file of at most 4 MiB, nested at most 16 levels.
+ * AERIAL_ERROR_IO when it cannot be read, AERIAL_ERROR_PARSE naming the file and the key (and the
+ * line) when it is malformed, has an unknown key or a value out of range, or a newer version.
+ * context may be NULL (a profile does not depend on one). */
+AERIAL_API aerial_status aerial_camera_profile_load(const aerial_context* context, const char* path,
+                                                    aerial_camera_profile** profile);
+/* The same from JSON text of length bytes (not NUL-terminated necessarily). */
+AERIAL_API aerial_status aerial_camera_profile_from_json(const char* text, int64_t length,
+                                                         aerial_camera_profile** profile);
+/* NULL is allowed. Always AERIAL_OK. A tracker keeps its own copy: destroying the profile after
+ * aerial_tracker_create is allowed; an estimate's options must not outlive it. */
+AERIAL_API aerial_status aerial_camera_profile_destroy(aerial_camera_profile* profile);
+/* The profile's fields into *info (info->struct_size set by the caller: aerial_camera_profile_info
+ * of this header). */
+AERIAL_API aerial_status aerial_camera_profile_describe(const aerial_camera_profile* profile,
+                                                        aerial_camera_profile_info* info);
+/* Its "name" and "sensitivity" (a built-in camera name for aerial_context_set_camera) into buffer;
+ * "" when the file has none. */
+AERIAL_API aerial_status aerial_camera_profile_name(const aerial_camera_profile* profile,
+                                                    char* buffer, int32_t capacity);
+AERIAL_API aerial_status aerial_camera_profile_sensitivity(const aerial_camera_profile* profile,
+                                                           char* buffer, int32_t capacity);
+/* Its geometry into *projection (struct_size set by the caller); AERIAL_ERROR_NO_DATA when the
+ * file has none. */
+AERIAL_API aerial_status aerial_camera_profile_projection(const aerial_camera_profile* profile,
+                                                          aerial_projection* projection);
+/* Pixel (x, y) of a frame linearised as estimation does: rgb[3] = relative linear radiance (black
+ * level removed, inverse response, divided by the vignetting gain); *clipped = 1 when a channel is
+ * at or above the saturation level (rgb then as computed). */
+AERIAL_API aerial_status aerial_camera_profile_linear_rgb(const aerial_camera_profile* profile,
+                                                          const aerial_image_view* frame,
+                                                          int64_t x, int64_t y, double rgb[3],
+                                                          int32_t* clipped);
+
+/* ---------------------------------------------------------------------------------------------- */
 /* Sun                                                                                            */
 /* ---------------------------------------------------------------------------------------------- */
 
@@ -768,6 +851,13 @@ typedef struct aerial_estimate_options {
   int32_t response_mode;       /* aerial_response_mode. Default AUTO */
   double response_exponent;    /* p with AERIAL_RESPONSE_MODE_HELD (value ∝ luminance^p after the
                                   frame's transfer is decoded), in [0.2, 3]. Default 1 (linear) */
+  /* --- appended for camera profiles (a shorter struct_size reads as NULL) --- */
+  const aerial_camera_profile* camera_profile; /* NULL (the defaults): none. Sampled pixels are
+                                  linearised through it (black level, inverse response,
+                                  vignetting); its response replaces the fitted exponent (AUTO
+                                  holds p = response_exponent); its saturation level, when given,
+                                  replaces saturation_level; its geometry is used when the
+                                  projection argument is NULL. Borrowed for the call */
 } aerial_estimate_options;
 
 AERIAL_API aerial_status aerial_estimate_options_defaults(aerial_estimate_options* options);
@@ -815,7 +905,8 @@ AERIAL_API aerial_status aerial_estimate_result_defaults(aerial_estimate_result*
  * in the message) when fewer than 3 usable sky samples are found; AERIAL_ERROR_NOT_CONVERGED when
  * the fit failed, with *result filled (termination = FAILURE). On a sky without usable structure
  * the status is AERIAL_OK, result->flags has AERIAL_ESTIMATE_NO_STRUCTURE and aerial_last_error()
- * says why (the one success that sets the message; aerial_turbidity_estimate_samples too). */
+ * says why (the one success that sets the message; aerial_turbidity_estimate_samples too).
+ * projection may be NULL when options->camera_profile has a geometry (that geometry is used). */
 AERIAL_API aerial_status aerial_turbidity_estimate(const aerial_image_view* sky,
                                                    const aerial_projection* projection,
                                                    aerial_direction sun,
@@ -881,6 +972,10 @@ typedef struct aerial_tracker_options {
                                       times (or less than 1/this of) the filtered one is not fused;
                                       a second one in a row that agrees with it restarts the filter
                                       there (a real change). Default 4 */
+  /* --- appended for camera profiles (a shorter struct_size reads as NULL) --- */
+  const aerial_camera_profile* camera_profile; /* the profile of frames whose estimate options
+                                      carry none (and its geometry for a NULL projection); copied
+                                      at create. NULL (the defaults): none */
 } aerial_tracker_options;
 
 AERIAL_API aerial_status aerial_tracker_options_defaults(aerial_tracker_options* options);
@@ -920,7 +1015,8 @@ AERIAL_API aerial_status aerial_tracker_result_defaults(aerial_tracker_result* r
  * aerial_turbidity_estimate (NULL = defaults). AERIAL_ERROR_NO_DATA until a first frame with a
  * usable sky; later frames without one are reported as not estimated. estimate (NULL ok) gets this
  * frame's estimate when result->estimated is 1, else its defaults (termination FAILURE); its
- * struct_size is honoured as for aerial_turbidity_estimate. The frame loop:
+ * struct_size is honoured as for aerial_turbidity_estimate. projection may be NULL when the
+ * options' camera_profile (else the tracker's) has a geometry. The frame loop:
  *   aerial_tracker_update(tracker, &frame, &projection, sun, time_s, NULL, &r, NULL);
  *   aerial_tracker_atmosphere(tracker, &atmosphere);
  *   if (r.lut_rebuilt) aerial_lut_fill(context, &atmosphere, &desc, texels, capacity);

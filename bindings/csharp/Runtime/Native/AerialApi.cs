@@ -142,6 +142,19 @@ namespace Aerial
 
         /// <summary>Estimate T from a sky frame (aerial_turbidity_estimate). The projection's size
         /// must match the frame. Throws on failure (Status.NotConverged: the fit gave up).</summary>
+        /// <summary>Estimate T through a camera profile: its geometry is the projection and the
+        /// sampled pixels are linearised through it (aerial_turbidity_estimate with
+        /// options.camera_profile and a NULL projection).</summary>
+        public static Estimate EstimateTurbidity(ImageView sky, Direction sun, CameraProfile profile, EstimateOptions options)
+        {
+            if (profile == null) throw new ArgumentNullException("profile");
+            var r = EstimateResult.Defaults();
+            options.CameraProfile = profile.Pointer;
+            Check(Native.aerial_turbidity_estimate_profile_geometry(ref sky, IntPtr.Zero, sun, ref options, ref r), "aerial_turbidity_estimate");
+            GC.KeepAlive(profile);
+            return new Estimate(r, options, sun);
+        }
+
         public static Estimate EstimateTurbidity(ImageView sky, Projection projection, Direction sun, EstimateOptions options)
         {
             var r = EstimateResult.Defaults();
@@ -415,6 +428,106 @@ namespace Aerial
     /// attenuation LUT must be refilled (TrackerUpdate.IsLutRebuilt, LutTurbidity). The native
     /// tracker takes one call at a time (AERIAL_ERROR_BUSY otherwise): Update and Dispose are
     /// serialised with a lock.</summary>
+    /// <summary>A camera profile (docs/camera_profile.md): the camera's inverse response,
+    /// black and saturation levels, vignetting, geometry and exposure, read from a versioned JSON
+    /// file. Estimation linearises the pixels it samples through it (Api.EstimateTurbidity with a
+    /// profile; Tracker with one). Immutable: one profile may be used from several threads.</summary>
+    public sealed class CameraProfile : IDisposable
+    {
+        readonly CameraProfileHandle handle;
+
+        CameraProfile(CameraProfileHandle h) { handle = h; }
+
+        /// <summary>Read a profile file; throws naming the file and the key when it is malformed.</summary>
+        public static CameraProfile Load(string path)
+        {
+            Loader.EnsureLoaded();
+            CameraProfileHandle h;
+            Api.Check(Native.aerial_camera_profile_load(IntPtr.Zero, Api.Utf8(path), out h), "aerial_camera_profile_load");
+            return new CameraProfile(h);
+        }
+
+        /// <summary>A profile from JSON text.</summary>
+        public static CameraProfile FromJson(string text)
+        {
+            Loader.EnsureLoaded();
+            if (text == null) throw new ArgumentNullException("text");
+            var bytes = Encoding.UTF8.GetBytes(text);
+            CameraProfileHandle h;
+            Api.Check(Native.aerial_camera_profile_from_json(bytes, bytes.Length, out h), "aerial_camera_profile_from_json");
+            return new CameraProfile(h);
+        }
+
+        public CameraProfileHandle Handle
+        {
+            get
+            {
+                if (handle == null || handle.IsClosed || handle.IsInvalid) throw new ObjectDisposedException("Aerial.CameraProfile");
+                return handle;
+            }
+        }
+
+        /// <summary>The pointer for EstimateOptions.CameraProfile / TrackerOptions.CameraProfile;
+        /// valid while this profile is not disposed.</summary>
+        public IntPtr Pointer { get { return Handle.DangerousGetHandle(); } }
+
+        public void Dispose() { if (handle != null) handle.Dispose(); }
+
+        public CameraProfileInfo Info
+        {
+            get
+            {
+                var info = new CameraProfileInfo { StructSize = (uint)Marshal.SizeOf(typeof(CameraProfileInfo)) };
+                Api.Check(Native.aerial_camera_profile_describe(Handle, ref info), "aerial_camera_profile_describe");
+                return info;
+            }
+        }
+
+        string Text(Func<CameraProfileHandle, byte[], int, Status> f, string function)
+        {
+            var buf = new byte[4096];
+            Api.Check(f(Handle, buf, buf.Length), function);
+            int n = Array.IndexOf(buf, (byte)0);
+            return Encoding.UTF8.GetString(buf, 0, n < 0 ? buf.Length : n);
+        }
+
+        /// <summary>The file's "name" ("" when none).</summary>
+        public string Name { get { return Text(Native.aerial_camera_profile_name, "aerial_camera_profile_name"); } }
+        /// <summary>The built-in sensitivity name ("" when none), for Context.SetCamera.</summary>
+        public string Sensitivity { get { return Text(Native.aerial_camera_profile_sensitivity, "aerial_camera_profile_sensitivity"); } }
+
+        /// <summary>The geometry; throws (Status.NoData) when the profile has none.</summary>
+        public Projection GetProjection()
+        {
+            var p = Projection.Defaults();
+            Api.Check(Native.aerial_camera_profile_projection(Handle, ref p), "aerial_camera_profile_projection");
+            return p;
+        }
+
+        /// <summary>A channel's tabulated inverse response (a copy), or null unless Table.</summary>
+        public double[] GetResponseTable(int channel)
+        {
+            var info = Info;
+            IntPtr p = info.ResponseTablePointer(channel);
+            if (p == IntPtr.Zero) return null;
+            var a = new double[info.ResponseTableCount];
+            Marshal.Copy(p, a, 0, a.Length);
+            GC.KeepAlive(this);
+            return a;
+        }
+
+        /// <summary>Pixel (x, y) linearised as estimation does; clipped: a channel at or above the
+        /// saturation level.</summary>
+        public double[] LinearRgb(ImageView frame, long x, long y, out bool clipped)
+        {
+            var rgb = new double[3];
+            int c;
+            Api.Check(Native.aerial_camera_profile_linear_rgb(Handle, ref frame, x, y, rgb, out c), "aerial_camera_profile_linear_rgb");
+            clipped = c != 0;
+            return rgb;
+        }
+    }
+
     public sealed class Tracker : IDisposable
     {
         readonly TrackerHandle handle;
@@ -428,6 +541,17 @@ namespace Aerial
         {
             if (context == null) throw new ArgumentNullException("context");
             Api.Check(Native.aerial_tracker_create(context.Handle, ref options, out handle), "aerial_tracker_create");
+        }
+
+        /// <summary>A tracker whose frames are linearised through a camera profile (copied: the
+        /// profile may be disposed afterwards); UpdateWithProfileGeometry takes its geometry.</summary>
+        public Tracker(Context context, TrackerOptions options, CameraProfile profile)
+        {
+            if (context == null) throw new ArgumentNullException("context");
+            if (profile == null) throw new ArgumentNullException("profile");
+            options.CameraProfile = profile.Pointer;
+            Api.Check(Native.aerial_tracker_create(context.Handle, ref options, out handle), "aerial_tracker_create");
+            GC.KeepAlive(profile);
         }
 
         public TrackerHandle Handle
@@ -473,6 +597,23 @@ namespace Aerial
             {
                 Api.Check(Native.aerial_tracker_update(Handle, ref frame, ref projection, sun, timeS, ref options, ref r,
                                                        ref e),
+                          "aerial_tracker_update");
+                Api.Check(Native.aerial_tracker_atmosphere(Handle, ref a), "aerial_tracker_atmosphere");
+            }
+            return new TrackerUpdate(r, e, a);
+        }
+
+        /// <summary>A frame whose projection is the tracker's camera profile's geometry (the tracker
+        /// was created with a profile that has one; aerial_tracker_update with a NULL projection).</summary>
+        public TrackerUpdate UpdateWithProfileGeometry(ImageView frame, Direction sun, double timeS, EstimateOptions options)
+        {
+            var r = TrackerResult.Defaults();
+            var e = EstimateResult.Defaults();
+            var a = Atmosphere.Defaults();
+            lock (gate)
+            {
+                Api.Check(Native.aerial_tracker_update_profile_geometry(Handle, ref frame, IntPtr.Zero, sun, timeS, ref options,
+                                                                        ref r, ref e),
                           "aerial_tracker_update");
                 Api.Check(Native.aerial_tracker_atmosphere(Handle, ref a), "aerial_tracker_atmosphere");
             }

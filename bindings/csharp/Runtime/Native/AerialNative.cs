@@ -59,6 +59,9 @@ namespace Aerial
     /// transfer is decoded; FitExponent fits p in [0.2, 3] with T.</summary>
     public enum ResponseMode { Auto = 0, Held = 1, FitExponent = 2 }
 
+    /// <summary>aerial_response_kind: a camera profile's inverse response.</summary>
+    public enum ResponseKind { Linear = 0, Srgb = 1, Gamma = 2, Table = 3 }
+
     /// <summary>aerial_estimate_options.refine_sun (AERIAL_REFINE_SUN_*).</summary>
     public enum RefineSunMode { Off = 0, Full = 1, Azimuth = 2 }
 
@@ -321,6 +324,43 @@ namespace Aerial
         }
     }
 
+    /// <summary>aerial_camera_profile_info (aerial_camera_profile_describe; Aerial.CameraProfile.Info).</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public unsafe struct CameraProfileInfo
+    {
+        public uint StructSize;
+        public int Version;              // the file's "aerial_camera_profile"
+        public int HasResponse;          // bool
+        public int ResponseKind;         // ResponseKind (Linear when HasResponse is 0)
+        public double ResponseExponent;  // Gamma's exponent; 1 otherwise
+        public long ResponseTableCount;  // Table: N per channel; 0 otherwise
+        public IntPtr ResponseTableRed;  // const double*, N values, owned by the profile (Table; else zero)
+        public IntPtr ResponseTableGreen;
+        public IntPtr ResponseTableBlue;
+        public double BlackLevel;
+        public double SaturationLevel;
+        public int HasSaturationLevel;   // bool
+        public int HasVignetting;        // bool
+        public fixed double VignettingCenterPx[2];
+        public double VignettingRadiusPx;
+        public fixed double VignettingCoefficients[3]; // a2, a4, a6
+        public int HasGeometry;          // bool
+        public int HasExposure;          // bool
+        public double ExposureTimeS;     // NaN when not given
+        public double ExposureIso;
+        public double ExposureFNumber;
+
+        /// <summary>a2, a4, a6 of the vignetting gain 1 + a2ρ² + a4ρ⁴ + a6ρ⁶.</summary>
+        public double[] GetVignettingCoefficients() { fixed (double* p = VignettingCoefficients) return Api.CopyOut(p, 3); }
+        public double[] GetVignettingCenterPx() { fixed (double* p = VignettingCenterPx) return Api.CopyOut(p, 2); }
+        /// <summary>The pointer of a channel's table (IntPtr.Zero unless Table).</summary>
+        public IntPtr ResponseTablePointer(int channel)
+        {
+            if (channel < 0 || channel > 2) throw new ArgumentOutOfRangeException("channel");
+            return channel == 0 ? ResponseTableRed : channel == 1 ? ResponseTableGreen : ResponseTableBlue;
+        }
+    }
+
     [StructLayout(LayoutKind.Sequential)]
     public unsafe struct EstimateOptions
     {
@@ -350,6 +390,8 @@ namespace Aerial
         // appended for the camera response
         public int ResponseMode;         // ResponseMode (set it through Response). Default Auto
         public double ResponseExponent;  // p with ResponseMode.Held, in [0.2, 3]. Default 1 (linear)
+        // appended for camera profiles
+        public IntPtr CameraProfile;     // const aerial_camera_profile* (Aerial.CameraProfile.Pointer); NULL: none
 
         /// <summary>ResponseMode as the enum.</summary>
         public Aerial.ResponseMode Response
@@ -527,6 +569,8 @@ namespace Aerial
         // appended for the frame flow
         public double AirlightTimeConstantS; // τ (s) of the airlight filter; 0 = no smoothing
         public double AirlightOutlierRatio;  // > 1: a measured airlight beyond ×/÷ this in luminance is not fused
+        // appended for camera profiles
+        public IntPtr CameraProfile;         // const aerial_camera_profile*, copied at create; NULL: none
 
         public static TrackerOptions Defaults()
         {
@@ -769,6 +813,17 @@ namespace Aerial
         }
     }
 
+    /// <summary>Owns an aerial_camera_profile*; released with aerial_camera_profile_destroy.</summary>
+    public sealed class CameraProfileHandle : SafeHandle
+    {
+        public CameraProfileHandle() : base(IntPtr.Zero, true) { }
+        public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+        protected override bool ReleaseHandle()
+        {
+            return Native.aerial_camera_profile_destroy(handle) == Status.Ok;
+        }
+    }
+
     /// <summary>Owns an aerial_tracker*; released with aerial_tracker_destroy.</summary>
     public sealed class TrackerHandle : SafeHandle
     {
@@ -921,6 +976,16 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_kind_from_name(byte[] name, out int kind);
         [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_projection_kind_name(int kind);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_defaults(ref Projection projection);
+        [DllImport(Library, CallingConvention = CC)] public static extern IntPtr aerial_response_kind_name(int responseKind);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_response_kind_from_name(byte[] name, out int responseKind);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_profile_load(IntPtr context, byte[] path, out CameraProfileHandle profile);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_profile_from_json(byte[] text, long length, out CameraProfileHandle profile);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_profile_destroy(IntPtr profile);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_profile_describe(CameraProfileHandle profile, ref CameraProfileInfo info);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_profile_name(CameraProfileHandle profile, [Out] byte[] buffer, int capacity);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_profile_sensitivity(CameraProfileHandle profile, [Out] byte[] buffer, int capacity);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_profile_projection(CameraProfileHandle profile, ref Projection projection);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_camera_profile_linear_rgb(CameraProfileHandle profile, ref ImageView frame, long x, long y, [Out] double[] rgb, out int clipped);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_load_calibration(ref Projection projection, byte[] path);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_pixel_to_direction(ref Projection projection, double x, double y, out Direction direction, out int valid);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_projection_direction_to_pixel(ref Projection projection, Direction direction, out double x, out double y, out int valid);
@@ -946,6 +1011,7 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_options_defaults(ref EstimateOptions options);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_result_defaults(ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate(ref ImageView sky, ref Projection projection, Direction sun, ref EstimateOptions options, ref EstimateResult result);
+        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_turbidity_estimate")] public static extern Status aerial_turbidity_estimate_profile_geometry(ref ImageView sky, IntPtr nullProjection, Direction sun, ref EstimateOptions options, ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate_samples(Direction[] directions, double[] luminance, long count, Direction sun, ref EstimateOptions options, ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, [Out] double[] airlightRgb);
 
@@ -956,6 +1022,7 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_destroy(IntPtr tracker);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_result_defaults(ref TrackerResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_update(TrackerHandle tracker, ref ImageView frame, ref Projection projection, Direction sun, double timeS, ref EstimateOptions options, ref TrackerResult result, ref EstimateResult estimate);
+        [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_tracker_update")] public static extern Status aerial_tracker_update_profile_geometry(TrackerHandle tracker, ref ImageView frame, IntPtr nullProjection, Direction sun, double timeS, ref EstimateOptions options, ref TrackerResult result, ref EstimateResult estimate);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_tracker_atmosphere(TrackerHandle tracker, ref Atmosphere atmosphere);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_video_open(ContextHandle context, byte[] source, out VideoHandle video);
         [DllImport(Library, CallingConvention = CC, EntryPoint = "aerial_video_open")] public static extern Status aerial_video_open_default(IntPtr nullContext, byte[] source, out VideoHandle video);

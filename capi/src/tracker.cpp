@@ -91,6 +91,24 @@ aerial_tracker_result tracker_result_defaults() {
   return r;
 }
 
+// aerial_tracker_result's 1.0 size and the end of each field appended after it.
+constexpr std::size_t kResultV1 = offsetof(aerial_tracker_result, airlight_rgb) + 3 * sizeof(double);
+constexpr std::size_t kResultFieldEnds[] = {
+    kResultV1, offsetof(aerial_tracker_result, measurement_held) + sizeof(int32_t),
+    offsetof(aerial_tracker_result, filter_restarted) + sizeof(int32_t)};
+static_assert(std::end(kResultFieldEnds)[-1] == sizeof(aerial_tracker_result),
+              "kResultFieldEnds must end with aerial_tracker_result's last field");
+
+// r into the caller's result: the whole fields inside its struct_size, nothing past them.
+void write_tracker_result(const aerial_tracker_result& r, aerial_tracker_result* out) {
+  const std::uint32_t size = out->struct_size;
+  std::size_t n = 0;
+  for (std::size_t end : kResultFieldEnds)
+    if (end <= size) n = end;
+  std::memcpy(out, &r, n);
+  out->struct_size = size;
+}
+
 }  // namespace
 
 extern "C" {
@@ -140,7 +158,7 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
   check_not_null(tracker, "tracker");
   const HandleUse use(tracker->in_use, "tracker");
   const ImageView f = to_core_image(frame, "frame");
-  check_struct(result, "result");
+  check_struct(result, "result", kResultV1);
   if (estimate) check_struct(estimate, "estimate", kEstimateResultFieldEnds[1]);
   const Projector projector(to_core_projection(projection, "projection"));
   const aerial_estimate_options o = read_estimate_options(options);
@@ -162,7 +180,9 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
   r.sky_model = static_cast<int32_t>(u.sky_model);
   r.airlight_valid = u.airlight_valid ? 1 : 0;
   for (int c = 0; c < 3; ++c) r.airlight_rgb[c] = u.airlight_rgb[c];
-  *result = r;
+  r.measurement_held = u.measurement_held ? 1 : 0;
+  r.filter_restarted = u.filter_restarted ? 1 : 0;
+  write_tracker_result(r, result);
   if (estimate)
     write_estimate_result(
         u.measurement

@@ -156,7 +156,7 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     have_state_ = false;
     p_ = 0;
     last_estimate_s_ = -1e300;
-    have_airlight_ = have_outlier_ = false;
+    have_airlight_ = have_outlier_ = have_jump_ = false;
     fail(ErrorKind::InvalidArgument, "time_s = ", time_s, ": the step from the previous frame (",
          previous, ") is not finite; the tracker was reset");
   }
@@ -182,13 +182,25 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
       have_state_ = true;
       return;
     }
-    // A measurement further than reset_sigma combined σ from the state is a change of weather
-    // the random walk cannot explain (a front, fog rolling in): restart from it.
+    // A measurement further than reset_sigma combined σ from the state is either a bad frame or
+    // a change of weather the random walk cannot explain (a front, fog rolling in). One frame
+    // cannot tell them apart: hold it, and restart from it when the next measurement agrees.
     if (std::fabs(t_m - t_) > options_.reset_sigma * std::sqrt(p_ + r)) {
-      t_ = t_m;
-      p_ = r;
+      if (have_jump_ &&
+          std::fabs(t_m - jump_t_) <= options_.reset_sigma * std::sqrt(jump_variance_ + r)) {
+        t_ = t_m;
+        p_ = r;
+        have_jump_ = false;
+        out.filter_restarted = true;
+        return;
+      }
+      jump_t_ = t_m;
+      jump_variance_ = r;
+      have_jump_ = true;
+      out.measurement_held = true;
       return;
     }
+    have_jump_ = false;
     const double k = p_ / (p_ + r);
     t_ += k * (t_m - t_);
     p_ *= 1.0 - k;

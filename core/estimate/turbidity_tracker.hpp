@@ -8,8 +8,11 @@
 // q²·Δt; a frame's estimate T_m with σ_m (floored at measurement_sigma_min, since the fit's σ on a
 // clean sky can be unrealistically small) is fused by the scalar Kalman update
 //   K = P / (P + σ_m²),  T ← T + K (T_m − T),  P ← (1 − K) P,
-// except that a measurement more than reset_sigma·sqrt(P + σ_m²) away restarts the filter at it
-// (weather changes the random walk cannot follow).
+// except for a jump: a measurement more than reset_sigma·sqrt(P + σ_m²) away is held, not fused
+// (one bad frame: a misread projection, a wrong sun, a lens flare must not move the state), and
+// restarts the filter at it only when the next measurement agrees with it within
+// reset_sigma·sqrt(σ_1² + σ_2²) (weather changes the random walk cannot follow: a front, fog).
+// A held measurement that the next one does not confirm is dropped.
 // Skip test: a fixed set of probe pixels (drawn once, deterministic) is read each frame; when their
 // mean relative luminance change since the last estimate is below sky_change_threshold, the sun has
 // moved less than sun_change_rad and the last estimate is younger than max_skip_s, the frame is not
@@ -80,6 +83,9 @@ struct TrackerUpdate {
   bool sky_changed = false;    // probes say the sky changed (true on the first frame)
   bool lut_rebuilt = false;    // lut_turbidity changed this frame: refill the texture
   double lut_turbidity = 0;    // the T the LUT should hold
+  bool measurement_held = false;  // this frame's measurement jumped beyond reset_sigma: held until
+                                  // a second one agrees (turbidity is the previous state)
+  bool filter_restarted = false;  // a held jump was confirmed: the filter restarted at this frame
   std::optional<FrameEstimate> measurement;  // this frame's estimate, when estimated
   // The frame loop's inputs: the atmosphere {turbidity, options.observer_height_m, options.model}
   // for LUT fill (when lut_rebuilt; its T is then lut_turbidity) and apply, the sky model of the
@@ -135,6 +141,8 @@ class TurbidityTracker {
   bool have_airlight_ = false;
   std::array<double, 3> airlight_{0, 0, 0};  // filter state
   double airlight_time_s_ = 0;               // time of the airlight state
+  bool have_jump_ = false;  // the previous measurement jumped and is held (see the header comment)
+  double jump_t_ = 0, jump_variance_ = 0;
   bool have_outlier_ = false;                // the previous measurement was rejected: it is
   std::array<double, 3> outlier_{0, 0, 0};   // kept to tell a change from a one-frame glint
   int frames_ = 0, estimates_ = 0;

@@ -230,6 +230,8 @@ int cmd_track(int argc, char** argv) {
         json_number(&j, "turbidity_sigma", res.turbidity_sigma);
         json_bool(&j, "estimated", res.estimated);
         json_bool(&j, "lut_rebuilt", res.lut_rebuilt);
+        json_bool(&j, "measurement_held", res.measurement_held);
+        json_bool(&j, "filter_restarted", res.filter_restarted);
         json_number(&j, "lut_turbidity", res.lut_turbidity);
         json_number(&j, "seconds", now_s() - t0);
         json_string(&j, "sky_model", aerial_sky_model_name(res.sky_model));
@@ -265,7 +267,10 @@ int cmd_track(int argc, char** argv) {
           else
             printf("  (attenuation T)");
         }
-        printf("  %s%s\n", res.estimated ? "estimated" : "skipped  ",
+        printf("  %s%s%s\n", res.estimated ? "estimated" : "skipped  ",
+               res.measurement_held  ? "  jump held"
+               : res.filter_restarted ? "  restarted"
+                                      : "",
                res.lut_rebuilt ? "  LUT rebuilt" : "");
       }
       snprintf(prefix, sizeof prefix, "frame %d: ", frame_no);

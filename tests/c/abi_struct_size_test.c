@@ -139,6 +139,34 @@ static void older_outputs_not_written_beyond(void) {
     }
 }
 
+static void older_tracker_result_not_written_beyond(void) {
+  /* a 1.0 tracker result (up to airlight_rgb): accepted, written up to its end, not past it */
+  unsigned char buf[sizeof(aerial_tracker_result) + 16];
+  aerial_tracker_result r;
+  const size_t v1_0 = offsetof(aerial_tracker_result, measurement_held);
+  uint32_t size = (uint32_t)v1_0;
+  aerial_context* ctx = NULL;
+  aerial_tracker* tr = NULL;
+  size_t i;
+  memset(buf, 0xA5, sizeof buf);
+  memcpy(buf, &size, sizeof size);
+  aerial_context_create(NULL, &ctx);
+  aerial_tracker_create(ctx, NULL, &tr);
+  CHECK(aerial_tracker_update(tr, &g_view, &g_proj, g_sun, 0.0, NULL, (aerial_tracker_result*)buf,
+                              NULL) == AERIAL_OK,
+        "%s", aerial_last_error());
+  memcpy(&r, buf, sizeof r);
+  CHECK(r.struct_size == v1_0, "struct_size kept: %u", r.struct_size);
+  CHECK(r.estimated == 1 && fabs(r.turbidity - 3.0) < 0.05, "T %g written", r.turbidity);
+  for (i = v1_0; i < sizeof buf; ++i)
+    if (buf[i] != 0xA5) {
+      CHECK(0, "tracker result: byte %zu beyond the 1.0 size written", i);
+      break;
+    }
+  aerial_tracker_destroy(tr);
+  aerial_context_destroy(ctx);
+}
+
 static void newer_structs_refused(void) {
   grown_estimate_result g;
   unsigned char before[sizeof g];
@@ -203,7 +231,10 @@ static void tracker_result_layout_is_frozen(void) {
            {"sky_model", offsetof(aerial_tracker_result, sky_model), 64},
            {"airlight_valid", offsetof(aerial_tracker_result, airlight_valid), 68},
            {"airlight_rgb", offsetof(aerial_tracker_result, airlight_rgb), 72},
-           {"(sizeof)", sizeof(aerial_tracker_result), 96}};
+           /* appended after 1.0 */
+           {"measurement_held", offsetof(aerial_tracker_result, measurement_held), 96},
+           {"filter_restarted", offsetof(aerial_tracker_result, filter_restarted), 100},
+           {"(sizeof)", sizeof(aerial_tracker_result), 104}};
   size_t i;
   if (sizeof(void*) != 8) {
     printf("tracker result layout: frozen offsets are LP64's; not checked on this target\n");
@@ -221,6 +252,7 @@ int main(void) {
   }
   older_inputs_read_defaults();
   older_outputs_not_written_beyond();
+  older_tracker_result_not_written_beyond();
   newer_structs_refused();
   tracker_result_layout_is_frozen();
   printf("%s\n", g_failures ? "FAILED" : "struct_size both directions: ok");

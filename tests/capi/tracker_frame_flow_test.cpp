@@ -352,14 +352,19 @@ TEST(TrackerFrameFlow, ResultStructSizeProbe) {
     const aerial_status s =
         aerial_tracker_update(tr, &f.view, &proj, sun, 0.1 * frame++, nullptr,
                               reinterpret_cast<aerial_tracker_result*>(buf.data()), nullptr);
-    if (size != sizeof(aerial_tracker_result)) {
+    // Accepted: the 1.0 size (up to airlight_rgb) through this library's; written: the whole
+    // fields inside the size (the appended int32 fields end at v1_0 + 4 and v1_0 + 8).
+    const std::size_t v1_0 = offsetof(aerial_tracker_result, measurement_held);
+    if (size < v1_0 || size > sizeof(aerial_tracker_result)) {
       EXPECT_EQ(s, AERIAL_ERROR_INVALID_ARGUMENT) << "struct_size " << size;
       EXPECT_EQ(buf, before) << "struct_size " << size << ": written";
       continue;
     }
-    ASSERT_EQ(s, AERIAL_OK) << aerial_last_error();
-    for (std::size_t i = size; i < buf.size(); ++i)
-      ASSERT_EQ(buf[i], kPattern) << "byte " << i << " past sizeof written";
+    ASSERT_EQ(s, AERIAL_OK) << "struct_size " << size << ": " << aerial_last_error();
+    const std::size_t whole = size >= v1_0 + 8 ? v1_0 + 8 : size >= v1_0 + 4 ? v1_0 + 4 : v1_0;
+    for (std::size_t i = whole; i < buf.size(); ++i)
+      ASSERT_EQ(buf[i], kPattern) << "struct_size " << size << ": byte " << i << " written";
+    ASSERT_NE(buf[whole - 1], kPattern) << "struct_size " << size << ": last whole field unwritten";
   }
   // The estimate's whole fields (capi/src/estimate_convert.hpp's list, restated from the header).
 #define F(f) offsetof(aerial_estimate_result, f) + sizeof(((aerial_estimate_result*)0)->f)

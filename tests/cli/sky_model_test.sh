@@ -135,7 +135,7 @@ PY
 
 # --- track --------------------------------------------------------------------------------------
 i=0
-for t in 3 3 6; do
+for t in 3 3 6 6; do
   "$A" sky --sky-model hosek-wilkie --turbidity $t --sun-zenith-deg 40 --sun-azimuth-deg 135 --size 192 -o "$T/f_$i.png" \
     > /dev/null || fail "sky frame $i"
   i=$((i + 1))
@@ -147,14 +147,16 @@ import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
 keys = {"turbidity", "attenuation_turbidity", "attenuation_turbidity_sigma", "sky_model", "ground_albedo",
         "frame_turbidity", "residual_rms", "circumsolar_excluded", "poor_fit", "warnings"}
-assert len(rows) == 3 and all(keys <= set(r) for r in rows), rows
+assert len(rows) == 4 and all(keys <= set(r) for r in rows), rows
 assert all(r["sky_model"] == "hosek-wilkie" and r["warnings"] == [] for r in rows), rows
 # the filter runs on the attenuation T: `turbidity` is the filtered attenuation_turbidity
 assert all(r["attenuation_turbidity"] == r["turbidity"] for r in rows), rows
-assert [r["estimated"] for r in rows] == [True, False, True], rows
+assert [r["estimated"] for r in rows] == [True, False, True, False], rows
 assert abs(rows[0]["frame_turbidity"] - 3) < 0.03 and abs(rows[2]["frame_turbidity"] - 6) < 0.03, rows
 assert rows[1]["frame_turbidity"] is None and rows[1]["residual_rms"] is None, rows
-assert rows[2]["attenuation_turbidity"] > rows[0]["attenuation_turbidity"], rows
+# the step is held for a frame and the filter restarts at it when the next frame agrees
+assert rows[2]["measurement_held"] and rows[3]["filter_restarted"], rows
+assert rows[3]["attenuation_turbidity"] > rows[0]["attenuation_turbidity"], rows
 PY
 [ -s "$T/tr.err" ] && fail "clean track wrote to stderr: $(cat "$T/tr.err")"
 "$A" track "$T/f_*.png" --sky-model hosek-wilkie --sun-zenith-deg 40 --sun-azimuth-deg 237.1 --fps 5 --response held --json > "$T/tr" 2> "$T/tr.err" \

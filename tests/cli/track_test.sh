@@ -26,7 +26,11 @@ assert rows[1]["airlight_rgb"] == rows[0]["airlight_rgb"] != rows[3]["airlight_r
 keys = {"frame", "turbidity", "turbidity_sigma", "estimated", "lut_rebuilt", "seconds"}
 assert len(rows) == 6 and all(keys <= set(r) for r in rows), rows
 assert [r["estimated"] for r in rows] == [True, False, False, True, False, False], rows
-assert [r["lut_rebuilt"] for r in rows] == [True, False, False, True, False, False], rows
+# the step to T = 6 is hundreds of σ: held at frame 3, confirmed at 4 (the filter restarts, the
+# LUT is rebuilt); one frame alone never moves the state
+assert [r["lut_rebuilt"] for r in rows] == [True, False, False, False, True, False], rows
+assert [r["measurement_held"] for r in rows] == [False, False, False, True, False, False], rows
+assert [r["filter_restarted"] for r in rows] == [False, False, False, False, True, False], rows
 # 8-bit frames of model skies: Table 1's 8-bit accuracy (0.02) plus the filter's lag (none: reset)
 assert abs(rows[2]["turbidity"] - 3) < 0.02 and abs(rows[5]["turbidity"] - 6) < 0.03, rows
 PY

@@ -129,6 +129,37 @@ TEST(Tracker, SkippingDoesNotChangeTheOutput) {
   EXPECT_NEAR(u1.turbidity, 5.0, 0.01);  // converged after the step
 }
 
+TEST(Tracker, OneFrameJumpIsHeldAndTwoAgreeingFramesRestartTheFilter) {
+  // T = 3, one frame of T = 12 (a flare, a misread frame), T = 3 again, then a real change to 6
+  // that persists. Float model skies: every σ_m is the floor (0.01), so each jump is hundreds of σ.
+  const Projection p = fisheye();
+  const Projector proj(p);
+  const Direction sun{0.7, 2.0};
+  const Frame a = render(3.0, sun, p), glitch = render(12.0, sun, p), b = render(6.0, sun, p);
+  TurbidityTracker tracker(response(), TrackerOptions{});
+  SkySamplerOptions s;
+  TurbidityEstimateOptions e;
+  const ImageView* frames[] = {&a.view, &glitch.view, &a.view, &a.view, &b.view, &b.view};
+  std::vector<TrackerUpdate> u;
+  for (int k = 0; k < 6; ++k) u.push_back(tracker.update(*frames[k], proj, sun, k, s, e));
+  // Float frames of model data: T to the fit's precision (Table 1's float bound).
+  constexpr double kFitPrecision = 0.002;
+  ASSERT_TRUE(u[1].estimated);
+  EXPECT_TRUE(u[1].measurement_held);  // the jump is held: the state stays at 3
+  EXPECT_NEAR(u[1].turbidity, 3.0, kFitPrecision);
+  EXPECT_FALSE(u[1].lut_rebuilt);
+  EXPECT_FALSE(u[2].measurement_held);  // 3 again: the held 12 is dropped
+  EXPECT_FALSE(u[2].filter_restarted);
+  EXPECT_NEAR(u[3].turbidity, 3.0, kFitPrecision);
+  EXPECT_TRUE(u[4].measurement_held);  // the change to 6: held for one frame
+  EXPECT_NEAR(u[4].turbidity, 3.0, kFitPrecision);
+  EXPECT_TRUE(u[5].filter_restarted);  // confirmed by the next frame (skipped: the same sky)
+  EXPECT_FALSE(u[5].estimated);
+  EXPECT_NEAR(u[5].turbidity, 6.0, kFitPrecision);
+  EXPECT_TRUE(u[5].lut_rebuilt);
+  EXPECT_EQ(tracker.estimates(), 4);  // frames 0, 1, 2 and 4
+}
+
 TEST(Tracker, FilterFusesNoisyMeasurements) {
   // Measurements alternate 4.0/4.4 with σ = 0.2: the filtered T stays between them and its σ
   // drops below a single measurement's.

@@ -292,7 +292,9 @@ class TrackerResult_c(_Struct):
                 ("attenuation_turbidity", ctypes.c_double),
                 ("attenuation_turbidity_sigma", ctypes.c_double),
                 ("sky_model", ctypes.c_int32),
-                ("airlight_valid", ctypes.c_int32), ("airlight_rgb", ctypes.c_double * 3)]
+                ("airlight_valid", ctypes.c_int32), ("airlight_rgb", ctypes.c_double * 3),
+                # appended after 1.0
+                ("measurement_held", ctypes.c_int32), ("filter_restarted", ctypes.c_int32)]
 
 
 class SkyRenderDesc_c(_Struct):

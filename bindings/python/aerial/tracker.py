@@ -75,7 +75,11 @@ class TrackerResult:
     airlight_rgb, the filtered airlight I∞ (3 floats, linear RGB in the frame's scale: 0–1 for
     uint8 frames) for apply's airlight_rgb, None until a frame's horizon band has been measured
     (airlight_valid). The airlight is filtered with time constant airlight_time_constant_s and
-    held on frames without a usable sky."""
+    held on frames without a usable sky.
+
+    measurement_held: this frame's estimate jumped more than reset_sigma from the filtered T and
+    was held, not fused (one bad frame never moves the state); filter_restarted: the next frame
+    agreed with a held jump and the filter restarted at it (a real change costs one frame)."""
     turbidity: float
     turbidity_sigma: float
     estimated: bool
@@ -89,6 +93,8 @@ class TrackerResult:
     sky_model: Optional[str] = None
     airlight_valid: bool = False
     airlight_rgb: Optional[np.ndarray] = None
+    measurement_held: bool = False
+    filter_restarted: bool = False
 
     @classmethod
     def from_c(cls, r: Any, estimate: Any, atmosphere: Any, options: Any = None,
@@ -101,7 +107,8 @@ class TrackerResult:
                    r.attenuation_turbidity, r.attenuation_turbidity_sigma,
                    Atmosphere(a.turbidity, a.observer_height_m, a.scattering_model),
                    sky_model_name(r.sky_model), bool(r.airlight_valid),
-                   np.array(r.airlight_rgb[:]) if r.airlight_valid else None)
+                   np.array(r.airlight_rgb[:]) if r.airlight_valid else None,
+                   bool(r.measurement_held), bool(r.filter_restarted))
 
 
 class Tracker(NativeHandle):

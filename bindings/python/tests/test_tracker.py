@@ -43,7 +43,12 @@ def test_tracker_follows_a_turbidity_step():
     want = [True, False, False, False, True, False, False, False]
     assert [r.estimated for r in results] == want
     assert [r.sky_changed for r in results] == want
-    assert [r.lut_rebuilt for r in results] == want
+    # the step is a jump of hundreds of σ (float frames): held at the step, confirmed by the next
+    # frame, which restarts the filter and rebuilds the LUT
+    assert [r.lut_rebuilt for r in results] == [True, False, False, False, False, True, False, False]
+    assert [r.measurement_held for r in results] == [k == 4 for k in range(8)]
+    assert [r.filter_restarted for r in results] == [k == 5 for k in range(8)]
+    assert abs(results[4].turbidity - 3.0) <= FLOAT_T_TOLERANCE  # the held jump moved nothing
     for k, r in enumerate(results):
         assert isinstance(r, aerial.TrackerResult)
         if r.estimated:

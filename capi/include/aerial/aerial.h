@@ -871,8 +871,10 @@ typedef struct aerial_tracker_options {
   double lut_max_distance_m;       /* Default 100000 */
   double observer_height_m;        /* atmosphere of the LUT test. Default 0 */
   int32_t scattering_model;        /* aerial_scattering_model. Default MORALES2014 */
-  double reset_sigma;              /* a measurement this many σ from the state restarts the
-                                      filter. Default 6 */
+  double reset_sigma;              /* a measurement this many σ from the state is held, not
+                                      fused; the next one, if it agrees with it within this many
+                                      σ, restarts the filter there (one bad frame never moves the
+                                      state; a real change costs one frame). Default 6 */
   /* --- appended for the frame flow (a shorter struct_size reads as the defaults) --- */
   double airlight_time_constant_s; /* τ (s) of the airlight filter, per channel:
                                       A += (1 − exp(−Δt/τ))·(A_measured − A); 0 = no smoothing.
@@ -912,6 +914,10 @@ typedef struct aerial_tracker_result {
                               frames too), filtered with airlight_time_constant_s, held on frames
                               without a usable sky; outliers are not fused (airlight_outlier_ratio).
                               0 while airlight_valid is 0 */
+  /* --- appended after 1.0 (a 1.0 struct_size is accepted and written up to airlight_rgb) --- */
+  int32_t measurement_held;  /* 1: this frame's estimate jumped beyond reset_sigma and was held,
+                                not fused (turbidity is the state before it) */
+  int32_t filter_restarted;  /* 1: a held jump was confirmed by this frame: the filter restarted */
 } aerial_tracker_result;
 
 AERIAL_API aerial_status aerial_tracker_result_defaults(aerial_tracker_result* result);

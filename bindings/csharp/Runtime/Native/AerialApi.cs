@@ -405,6 +405,11 @@ namespace Aerial
         public bool IsSkyChanged { get { return Result.IsSkyChanged; } }
         public bool IsLutRebuilt { get { return Result.IsLutRebuilt; } }
         public bool IsAirlightValid { get { return Result.IsAirlightValid; } }
+        /// <summary>This frame's estimate jumped beyond ResetSigma: held, not fused, until a
+        /// second frame agrees.</summary>
+        public bool IsMeasurementHeld { get { return Result.IsMeasurementHeld; } }
+        /// <summary>A held jump was confirmed by this frame: the filter restarted at it.</summary>
+        public bool IsFilterRestarted { get { return Result.IsFilterRestarted; } }
         public SkyModel Model { get { return Result.Model; } }
         /// <summary>The filtered airlight (for RenderOptions.SetAirlight), or null until measured.</summary>
         public double[] GetAirlight() { return Result.GetAirlight(); }

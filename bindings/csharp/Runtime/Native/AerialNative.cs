@@ -552,11 +552,16 @@ namespace Aerial
         public int SkyModel;                 // SkyModel of the estimate the filter last took
         public int AirlightValid;            // bool: AirlightRgb holds a filtered airlight
         public fixed double AirlightRgb[3];  // filtered I∞: linear RGB, the frame's scale (0–1 for 8-bit)
+        // appended after 1.0
+        public int MeasurementHeld;          // bool: this frame's estimate jumped beyond ResetSigma and was held
+        public int FilterRestarted;          // bool: a held jump was confirmed: the filter restarted here
 
         public bool IsEstimated { get { return Estimated != 0; } }
         public bool IsSkyChanged { get { return SkyChanged != 0; } }
         public bool IsLutRebuilt { get { return LutRebuilt != 0; } }
         public bool IsAirlightValid { get { return AirlightValid != 0; } }
+        public bool IsMeasurementHeld { get { return MeasurementHeld != 0; } }
+        public bool IsFilterRestarted { get { return FilterRestarted != 0; } }
         public Aerial.SkyModel Model { get { return (Aerial.SkyModel)SkyModel; } }
         /// <summary>The filtered airlight as an array (for RenderOptions.SetAirlight), or null
         /// until a frame's horizon band has been measured.</summary>

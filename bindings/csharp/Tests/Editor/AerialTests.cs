@@ -404,6 +404,8 @@ namespace Aerial.Tests
             float[] a = Sky(3.0), b = Sky(6.0);
             var frames = new[] { a, a, a, b, b, b };
             var want = new[] { true, false, false, true, false, false };
+            // the step is a jump of hundreds of σ: held at frame 3, confirmed (and the LUT rebuilt) at 4
+            var wantLut = new[] { true, false, false, false, true, false };
             Tracker tracker;
             using (var ctx = new Context()) tracker = new Tracker(ctx);  // keeps its own camera response
             using (tracker)
@@ -413,16 +415,18 @@ namespace Aerial.Tests
                 {
                     results[k] = tracker.Update(frames[k], Size, Size, Sun, 0.1 * k);
                     Assert.AreEqual(want[k], results[k].IsEstimated, "estimated, frame " + k);
-                    Assert.AreEqual(want[k], results[k].IsLutRebuilt, "lut_rebuilt, frame " + k);
+                    Assert.AreEqual(wantLut[k], results[k].IsLutRebuilt, "lut_rebuilt, frame " + k);
+                    Assert.AreEqual(k == 3, results[k].IsMeasurementHeld, "measurement held, frame " + k);
+                    Assert.AreEqual(k == 4, results[k].IsFilterRestarted, "filter restarted, frame " + k);
                     if (results[k].IsEstimated)
                     {
                         Assert.AreEqual((int)Termination.Converged, results[k].Estimate.Termination);
                         Assert.AreEqual(k < 3 ? 3.0 : 6.0, results[k].Estimate.Turbidity, FloatTTolerance, "estimate, frame " + k);
                     }
-                    else
+                    if (!results[k].IsLutRebuilt)
                         Assert.AreEqual(results[k - 1].LutTurbidity, results[k].LutTurbidity, "LUT kept, frame " + k);
                 }
-                Assert.AreEqual(3.0, results[2].Turbidity, FloatTTolerance);
+                Assert.AreEqual(3.0, results[3].Turbidity, FloatTTolerance);  // the held jump moved nothing
                 Assert.AreEqual(6.0, results[5].Turbidity, FloatTTolerance);
                 Assert.AreEqual(6.0, results[5].LutTurbidity, FloatTTolerance);
                 var e = Assert.Throws<AerialInvalidArgumentException>(() => tracker.Update(b, Size, Size, Sun, 0.0));

@@ -268,7 +268,7 @@ int cmd_track(int argc, char** argv) {
             printf("  (attenuation T)");
         }
         printf("  %s%s%s\n", res.estimated ? "estimated" : "skipped  ",
-               res.measurement_held  ? "  jump held"
+               res.measurement_held   ? "  jump held"
                : res.filter_restarted ? "  restarted"
                                       : "",
                res.lut_rebuilt ? "  LUT rebuilt" : "");

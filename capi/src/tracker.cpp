@@ -92,7 +92,8 @@ aerial_tracker_result tracker_result_defaults() {
 }
 
 // aerial_tracker_result's 1.0 size and the end of each field appended after it.
-constexpr std::size_t kResultV1 = offsetof(aerial_tracker_result, airlight_rgb) + 3 * sizeof(double);
+constexpr std::size_t kResultV1 =
+    offsetof(aerial_tracker_result, airlight_rgb) + 3 * sizeof(double);
 constexpr std::size_t kResultFieldEnds[] = {
     kResultV1, offsetof(aerial_tracker_result, measurement_held) + sizeof(int32_t),
     offsetof(aerial_tracker_result, filter_restarted) + sizeof(int32_t)};

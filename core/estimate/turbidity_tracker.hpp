@@ -77,12 +77,12 @@ struct TrackerOptions {
 void validate_tracker_options(const TrackerOptions& o);
 
 struct TrackerUpdate {
-  double turbidity = 0;        // filtered attenuation_turbidity
-  double turbidity_sigma = 0;  // filtered 1σ
-  bool estimated = false;      // this frame was estimated (false: skipped or no usable sky)
-  bool sky_changed = false;    // probes say the sky changed (true on the first frame)
-  bool lut_rebuilt = false;    // lut_turbidity changed this frame: refill the texture
-  double lut_turbidity = 0;    // the T the LUT should hold
+  double turbidity = 0;           // filtered attenuation_turbidity
+  double turbidity_sigma = 0;     // filtered 1σ
+  bool estimated = false;         // this frame was estimated (false: skipped or no usable sky)
+  bool sky_changed = false;       // probes say the sky changed (true on the first frame)
+  bool lut_rebuilt = false;       // lut_turbidity changed this frame: refill the texture
+  double lut_turbidity = 0;       // the T the LUT should hold
   bool measurement_held = false;  // this frame's measurement jumped beyond reset_sigma: held until
                                   // a second one agrees (turbidity is the previous state)
   bool filter_restarted = false;  // a held jump was confirmed: the filter restarted at this frame
@@ -143,8 +143,8 @@ class TurbidityTracker {
   double airlight_time_s_ = 0;               // time of the airlight state
   bool have_jump_ = false;  // the previous measurement jumped and is held (see the header comment)
   double jump_t_ = 0, jump_variance_ = 0;
-  bool have_outlier_ = false;                // the previous measurement was rejected: it is
-  std::array<double, 3> outlier_{0, 0, 0};   // kept to tell a change from a one-frame glint
+  bool have_outlier_ = false;               // the previous measurement was rejected: it is
+  std::array<double, 3> outlier_{0, 0, 0};  // kept to tell a change from a one-frame glint
   int frames_ = 0, estimates_ = 0;
 };
 

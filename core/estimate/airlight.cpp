@@ -26,7 +26,8 @@ struct BandPixel {
 
 std::vector<BandPixel> band_pixels(const ImageView& frame, const Projector& projector,
                                    double band_rad, double percentile, const ImageView* mask,
-                                   int samples, std::uint64_t seed) {
+                                   int samples, std::uint64_t seed,
+                                   const CameraProfile* profile = nullptr) {
   check_sky_frame(frame, "sky");
   const Projection& p = projector.projection();
   if (p.width != frame.width || p.height != frame.height)
@@ -55,7 +56,12 @@ std::vector<BandPixel> band_pixels(const ImageView& frame, const Projector& proj
     const int x = std::min(static_cast<int>(fx), frame.width - 1);
     const int y = std::min(static_cast<int>(fy), frame.height - 1);
     if (mask && mask->row<unsigned char>(y)[x] == 0) continue;
-    const auto rgb = read_linear_rgb(frame, x, y);
+    std::array<double, 3> rgb;
+    if (profile) {
+      if (!profile_linear_rgb(*profile, frame, x, y, &rgb, nullptr)) continue;
+    } else {
+      rgb = read_linear_rgb(frame, x, y);
+    }
     if (!std::isfinite(rgb[0]) || !std::isfinite(rgb[1]) || !std::isfinite(rgb[2])) continue;
     out.push_back({az, rgb});
   }
@@ -80,8 +86,17 @@ std::array<double, 3> percentile_rgb(const std::vector<BandPixel>& px, double pe
 std::array<double, 3> estimate_airlight(const ImageView& frame, const Projector& projector,
                                         double band_rad, double percentile, const ImageView* mask,
                                         int samples, std::uint64_t seed) {
-  return percentile_rgb(band_pixels(frame, projector, band_rad, percentile, mask, samples, seed),
-                        percentile);
+  return estimate_airlight_through(frame, projector, band_rad, percentile, mask, samples, seed,
+                                   nullptr);
+}
+
+std::array<double, 3> estimate_airlight_through(const ImageView& frame, const Projector& projector,
+                                                double band_rad, double percentile,
+                                                const ImageView* mask, int samples,
+                                                std::uint64_t seed, const CameraProfile* profile) {
+  return percentile_rgb(
+      band_pixels(frame, projector, band_rad, percentile, mask, samples, seed, profile),
+      percentile);
 }
 
 std::vector<double> estimate_airlight_ring(const ImageView& frame, const Projector& projector,

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/camera/camera_profile.hpp"
 #include "core/camera/projection.hpp"
 #include "core/common/image_view.hpp"
 
@@ -20,6 +21,14 @@ std::array<double, 3> estimate_airlight(const ImageView& frame, const Projector&
                                         double band_rad, double percentile,
                                         const ImageView* mask = nullptr, int samples = 1024,
                                         std::uint64_t seed = 1);
+
+// The same with each pixel linearised through a camera profile (core/camera/camera_profile.hpp:
+// black level, inverse response, vignetting; a pixel it clips is left out) instead of the
+// frame's transfer decode; profile nullptr: estimate_airlight.
+std::array<double, 3> estimate_airlight_through(const ImageView& frame, const Projector& projector,
+                                                double band_rad, double percentile,
+                                                const ImageView* mask, int samples,
+                                                std::uint64_t seed, const CameraProfile* profile);
 
 // Per-azimuth ring: sector k centred at azimuth 2πk/count; sectors without band pixels get the
 // overall value. out has count×3 values.

@@ -54,7 +54,8 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
   }
   out.estimate = estimate_turbidity(views, luminance, sun, o, &sigma);
   out.structure_note = assess_sky_structure(views, luminance, &sigma, o, &out.estimate);
-  if (measure_frame_airlight(frame, projector, sampling.mask, &out.airlight_rgb)) {
+  if (measure_frame_airlight(frame, projector, sampling.mask, &out.airlight_rgb,
+                             sampling.profile)) {
     out.airlight_set = true;
     out.estimate.flags |= kEstimateAirlightSet;
   }
@@ -62,10 +63,12 @@ FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& 
 }
 
 bool measure_frame_airlight(const ImageView& frame, const Projector& projector,
-                            const ImageView* mask, std::array<double, 3>* airlight_rgb) {
+                            const ImageView* mask, std::array<double, 3>* airlight_rgb,
+                            const CameraProfile* profile) {
   try {
-    *airlight_rgb = estimate_airlight(frame, projector, kAirlightBandRad, kAirlightPercentile, mask,
-                                      kAirlightSamples, kAirlightSeed);
+    *airlight_rgb =
+        estimate_airlight_through(frame, projector, kAirlightBandRad, kAirlightPercentile, mask,
+                                  kAirlightSamples, kAirlightSeed, profile);
     return true;
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::NoData) throw;  // no horizon band in view: no airlight

@@ -28,8 +28,10 @@ constexpr std::uint64_t kAirlightSeed = 0xA1B1u;
 // The result's airlight I∞,c of a frame (linear RGB, the frame's scale): the kAirlightPercentile
 // per channel of kAirlightSamples band pixels below kAirlightBandRad drawn with kAirlightSeed
 // (core/estimate/airlight.hpp). False when no band pixel is in view (or all are masked).
+// profile: the pixels linearised through it (as the sampler's).
 bool measure_frame_airlight(const ImageView& frame, const Projector& projector,
-                            const ImageView* mask, std::array<double, 3>* airlight_rgb);
+                            const ImageView* mask, std::array<double, 3>* airlight_rgb,
+                            const CameraProfile* profile = nullptr);
 
 // NoData (with the rejection counts in the message) when fewer than 3 sky samples survive.
 FrameEstimate estimate_turbidity_frame(const ImageView& frame, const Projector& projector,

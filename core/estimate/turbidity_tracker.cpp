@@ -242,7 +242,7 @@ TrackerUpdate TurbidityTracker::update(const ImageView& frame, const Projector& 
     // The airlight is measured anyway (128 band pixels, below the probes' elevations): an
     // estimate would measure the same, and the horizon may change while the probes do not.
     std::array<double, 3> a;
-    if (measure_frame_airlight(frame, projector, sampling.mask, &a))
+    if (measure_frame_airlight(frame, projector, sampling.mask, &a, sampling.profile))
       out.airlight_fused = fuse_airlight(a, time_s, sampling.luminance_weights);
   }
   if (!have_state_)

@@ -271,6 +271,19 @@ TEST(CameraProfile, VignettingDividedOutGivesTBack) {
   EXPECT_NEAR(with.estimate.attenuation_turbidity, kT, 0.01 * kT);
   EXPECT_EQ(with.estimate.response_exponent, 1.0);  // the profile's response: p held at 1
   EXPECT_EQ(with.estimate.flags & kEstimateResponseFitted, 0u);
+  // The horizon airlight through the profile: the same band pixels (a fixed seed) with the
+  // fall-off divided out, so the unvignetted frame's airlight within the 8-bit quantisation there
+  // (one sRGB code at the horizon's 0.4–0.8 is ≤ 0.6 %, divided by the rim's gain 0.65: ≤ 1 %);
+  // without the profile it is the rim's, 35 % low.
+  std::array<double, 3> a_plain, a_vignetted, a_with;
+  ASSERT_TRUE(measure_frame_airlight(u8_plain, projector, nullptr, &a_plain));
+  ASSERT_TRUE(measure_frame_airlight(u8_vignetted, projector, nullptr, &a_vignetted));
+  ASSERT_TRUE(with.airlight_set);
+  a_with = with.airlight_rgb;
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(a_with[c], a_plain[c], 0.01 * a_plain[c]) << "channel " << c;
+    EXPECT_LT(a_vignetted[c], 0.8 * a_plain[c]) << "channel " << c;
+  }
 }
 
 // A profile's saturation level rejects the channels it clips; a float frame is clipped too.

@@ -57,6 +57,7 @@ AERIAL_STRUCT_NAME(aerial_render_options)
 AERIAL_STRUCT_NAME(aerial_render_report)
 AERIAL_STRUCT_NAME(aerial_sun_fit_options)
 AERIAL_STRUCT_NAME(aerial_sun_fit_result)
+AERIAL_STRUCT_NAME(aerial_sky_mask_options)
 #undef AERIAL_STRUCT_NAME
 
 // Structs with a struct_size (input or output): non-NULL, struct_size at least the 1.0 size

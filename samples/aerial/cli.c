@@ -234,6 +234,19 @@ const char* cli_positional(int argc, char** argv, const cli_command* spec) {
   return NULL;
 }
 
+int cli_positionals(int argc, char** argv, const cli_command* spec, const char** out, int cap) {
+  int i, n = 0;
+  for (i = 1; i < argc; ++i) {
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      if (takes_value(argv[i], spec)) ++i;
+      continue;
+    }
+    if (n < cap) out[n] = argv[i];
+    ++n;
+  }
+  return n;
+}
+
 /* The flag of the table that arg names ("--name" or "--name=value"), or NULL; "--help" is in
  * every table. */
 static const char* known_flag(const cli_command* spec, const char* a, char* buf, size_t cap) {

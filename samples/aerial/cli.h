@@ -84,6 +84,8 @@ int cli_has(int argc, char** argv, const char* name);
 /* First argument that is not a flag or a flag's value (the flags of spec's table that take a
  * value), or NULL. */
 const char* cli_positional(int argc, char** argv, const cli_command* spec);
+/* Every such argument, in order: the first cap into out; returns how many there are. */
+int cli_positionals(int argc, char** argv, const cli_command* spec, const char** out, int cap);
 /* Reject any --flag not in spec's table (and any flag given twice); prints the error. 0 = ok, else
  * CLI_EXIT_USAGE. (cli_begin calls it.) */
 int cli_check_flags(const cli_command* spec, int argc, char** argv);

@@ -443,6 +443,28 @@ void est_print(int json, const aerial_estimate_result* r, int runs, double secon
   est_print_warnings("", summary, n_summary);
 }
 
+/* The frame's own occluder mask (aerial_sky_mask_compute with the defaults) into a new R8 buffer.
+ */
+static int auto_mask(const char* cmd, const aerial_image_view* frame, const aerial_projection* proj,
+                     aerial_image_view* out, unsigned char** buffer) {
+  aerial_status s;
+  *buffer = (unsigned char*)malloc((size_t)frame->width * (size_t)frame->height);
+  if (!*buffer) {
+    fprintf(stderr, "aerial %s: out of memory\n", cmd);
+    return CLI_EXIT_FAILURE;
+  }
+  memset(out, 0, sizeof *out);
+  out->data = *buffer;
+  out->width = frame->width;
+  out->height = frame->height;
+  out->stride_bytes = frame->width;
+  out->format = AERIAL_PIXEL_FORMAT_R8;
+  out->transfer = AERIAL_TRANSFER_FUNCTION_LINEAR;
+  if ((s = aerial_sky_mask_compute(frame, 1, proj, NULL, out)) != AERIAL_OK)
+    return cli_status_error(cmd, s);
+  return 0;
+}
+
 /* Mask image (any 8-bit format) → R8, non-zero first channel = sky. */
 static int load_mask(const char* cmd, const char* path, int w, int h, aerial_image_view* out,
                      unsigned char** buffer) {
@@ -497,8 +519,9 @@ static const cli_flag_spec k_estimate_flags[] = {
     {"--detect-sun", CLI_SWITCH, NULL, "find the sun in the frame", NULL, NULL},
     CLI_FLAGS_INCLUDE(est_image_flags),
     CLI_FLAGS_INCLUDE(est_run_flags),
-    {"--mask", CLI_TEXT, "FILE", "image whose first channel is 0 where the frame is not sky", NULL,
-     NULL},
+    {"--mask", CLI_TEXT, "FILE|auto|none",
+     "image whose first channel is 0 where the frame is not sky; auto: the frame's own sky-mask",
+     "none", NULL},
     CLI_FLAGS_INCLUDE(est_model_flags),
     CLI_FLAGS_INCLUDE(est_sun_search_flags),
     CLI_FLAGS_INCLUDE(cli_json_flag),
@@ -574,12 +597,17 @@ int cmd_estimate(int argc, char** argv) {
       printf("sun detected at zenith %.2f° azimuth %.2f° (confidence %.2f)\n",
              sun.zenith_rad * 180.0 / EST_PI, sun.azimuth_rad * 180.0 / EST_PI, confidence);
   }
-  if (mask_path) {
+  if (!mask_path && cli_has(argc, argv, "--mask")) {
+    rc = cli_usage_error(cmd, "--mask needs a value (FILE, auto or none)");
+    goto done;
+  }
+  if (mask_path && strcmp(mask_path, "auto") == 0) {
+    /* the occluders the frame itself shows (aerial sky-mask of this one frame) */
+    if ((rc = auto_mask(cmd, &img, &proj, &mask, &mask_buffer))) goto done;
+    o.sky_mask = &mask;
+  } else if (mask_path && strcmp(mask_path, "none") != 0) {
     if ((rc = load_mask(cmd, mask_path, img.width, img.height, &mask, &mask_buffer))) goto done;
     o.sky_mask = &mask;
-  } else if (cli_has(argc, argv, "--mask")) {
-    rc = cli_usage_error(cmd, "--mask needs a value");
-    goto done;
   }
   results = (aerial_estimate_result*)calloc((size_t)runs, sizeof *results);
   if (!results) {

@@ -16,6 +16,7 @@ int cmd_estimate(int argc, char** argv);
 int cmd_estimate_samples(int argc, char** argv);
 int cmd_sun(int argc, char** argv);
 int cmd_calibrate_geometry(int argc, char** argv);
+int cmd_sky_mask(int argc, char** argv);
 int cmd_sky(int argc, char** argv);
 /* CPU rendering */
 int cmd_apply(int argc, char** argv);

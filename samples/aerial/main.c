@@ -25,6 +25,7 @@ static const command k_commands[] = {
     {"sun", cmd_sun, "solar position from UTC time and place (NREL SPA)"},
     {"calibrate-geometry", cmd_calibrate_geometry,
      "a fisheye's centre, scale, north and clock offset from suns in frames"},
+    {"sky-mask", cmd_sky_mask, "occluder mask of sky frames: trees, buildings, masts, the border"},
     {"sky", cmd_sky, "render a Preetham or Hosek–Wilkie sky into a projection"},
     /* CPU rendering */
     {"apply", cmd_apply, "add haze to an image with a depth map (Eq. 16)"},

@@ -139,6 +139,8 @@ static int base_content(const char* name, void* buf) {
   }
   if (!strcmp(name, "aerial_sun_fit_result"))
     return aerial_sun_fit_result_defaults((aerial_sun_fit_result*)buf) == AERIAL_OK;
+  if (!strcmp(name, "aerial_sky_mask_options"))
+    return aerial_sky_mask_options_defaults((aerial_sky_mask_options*)buf) == AERIAL_OK;
   return 0; /* a struct new to the header: no content known here */
 }
 
@@ -312,6 +314,19 @@ static aerial_status call(const char* fn, int param, void* s, unsigned char* out
                                            ARG(5, aerial_estimate_result, er));
     if (param != 5) memcpy(out, &er, sizeof er);
     return st;
+  }
+  if (IS("aerial_sky_mask_compute", 2) || IS("aerial_sky_mask_compute", 3)) {
+    aerial_sky_mask_options mo;
+    aerial_image_view m;
+    aerial_sky_mask_options_defaults(&mo);
+    memset(&m, 0, sizeof m);
+    m.data = out; /* SKY × SKY bytes, within OUT_CAP */
+    m.width = m.height = SKY;
+    m.stride_bytes = SKY;
+    m.format = AERIAL_PIXEL_FORMAT_R8;
+    m.transfer = AERIAL_TRANSFER_FUNCTION_LINEAR;
+    return aerial_sky_mask_compute(&g_sky_view, 1, ARG(2, aerial_projection, p),
+                                   ARG(3, aerial_sky_mask_options, mo), &m);
   }
   if (IS("aerial_airlight_estimate", 1))
     return aerial_airlight_estimate(&g_sky_view, (aerial_projection*)s, 0.2, 95.0, o);

@@ -206,6 +206,7 @@ std::map<std::string, Call> thread_safe_calls() {
   DEFAULTS(aerial_sky_render_desc, aerial_sky_render_desc_defaults)
   DEFAULTS(aerial_render_options, aerial_render_options_defaults)
   DEFAULTS(aerial_render_report, aerial_render_report_defaults)
+  DEFAULTS(aerial_sky_mask_options, aerial_sky_mask_options_defaults)
 #undef DEFAULTS
 
   c["aerial_atmosphere_scattering_coefficients"] = [&f](int) {
@@ -489,6 +490,17 @@ std::map<std::string, Call> thread_safe_calls() {
     return o.st(aerial_turbidity_estimate_samples(dirs.data(), lum.data(), 40, kSun, nullptr, &r))
         .d(&r.turbidity, 1)
         .text();
+  };
+  c["aerial_sky_mask_compute"] = [&f](int) {
+    std::vector<unsigned char> m(96 * 96);
+    const aerial_image_view mv = {
+        m.data(), 96, 96, 96, AERIAL_PIXEL_FORMAT_R8, AERIAL_TRANSFER_FUNCTION_LINEAR};
+    aerial_image_view out = mv;
+    Out o;
+    o.st(aerial_sky_mask_compute(&f.sky_view, 1, &f.proj, nullptr, &out));
+    long sky = 0;
+    for (unsigned char v : m) sky += v != 0;
+    return o.v(sky).text();
   };
   c["aerial_airlight_estimate"] = [&f](int) {
     double a[3];

@@ -40,7 +40,7 @@ from .projection import Projection, projection_from_name, projection_name
 from .sun import SunPosition, parse_utc, sun_detect, sun_position
 from .estimate import (EstimateResult, airlight_estimate, airlight_ring_estimate,
                        effective_turbidity_bounds, estimate_options, estimate_turbidity,
-                       estimate_turbidity_samples)
+                       estimate_turbidity_samples, sky_mask)
 from .render import RenderReport, apply, remove, transfer
 from .tracker import Tracker, TrackerResult, Video, tracker_options
 from .plot import plot_fit, fit_samples
@@ -126,7 +126,7 @@ __all__ = ["AerialError", "AerialIOError", "Atmosphere", "BufferTooSmallError", 
            "model_from_name", "model_name", "parse_utc", "pixel_format_bytes", "plot_fit",
            "projection_from_name", "projection_name", "remove", "scattering_coefficients",
            "sky_hosek_wilkie_xyz", "sky_luminance_ratio",
-           "sky_model_from", "sky_model_name", "sky_render", "sky_xyY", "sky_zenith_xyY",
+           "sky_mask", "sky_model_from", "sky_model_name", "sky_render", "sky_xyY", "sky_zenith_xyY",
            "srgb_to_linear", "status_name", "sun_detect", "sun_position", "tracker_options",
            "transfer", "turbidity_from_visibility", "version", "visibility", "weather_class",
            "weather_class_name", "write_exr", "xyY", "zenith_xyY"]

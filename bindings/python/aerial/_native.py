@@ -231,6 +231,14 @@ class SunFitResult_c(_Struct):
                 ("rms_rad", ctypes.c_double), ("fix_count", ctypes.c_int64)]
 
 
+class SkyMaskOptions_c(_Struct):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("dark_ratio", ctypes.c_double),
+                ("foliage_ratio", ctypes.c_double), ("blue_ratio", ctypes.c_double),
+                ("min_sky_fraction", ctypes.c_double),
+                ("margin_px", ctypes.c_int32), ("min_elevation_rad", ctypes.c_double),
+                ("luminance_weights", ctypes.c_double * 3)]
+
+
 class EstimateOptions_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("sample_count", ctypes.c_int64),
                 ("seed", ctypes.c_uint64), ("robust_mode", ctypes.c_int32),
@@ -449,6 +457,9 @@ PROTOTYPES = {
     "aerial_turbidity_estimate_samples": (_st, [P(Direction_c), c_double_p, ctypes.c_int64,
                                                 Direction_c, P(EstimateOptions_c),
                                                 P(EstimateResult_c)]),
+    "aerial_sky_mask_options_defaults": (_st, [P(SkyMaskOptions_c)]),
+    "aerial_sky_mask_compute": (_st, [P(ImageView_c), ctypes.c_int64, P(Projection_c),
+                                      P(SkyMaskOptions_c), P(ImageView_c)]),
     "aerial_airlight_estimate": (_st, [P(ImageView_c), P(Projection_c), ctypes.c_double,
                                        ctypes.c_double, c_double_p]),
     "aerial_airlight_ring_estimate": (_st, [P(ImageView_c), P(Projection_c), ctypes.c_double,

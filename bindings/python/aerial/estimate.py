@@ -350,6 +350,45 @@ def estimate_turbidity_samples(directions: ArrayLike, luminance: ArrayLike, sun:
                  sun_c, ctypes.byref(o), ctypes.byref(r)), r, o, sun_c)
 
 
+_SKY_MASK_FIELDS = ("dark_ratio", "foliage_ratio", "blue_ratio", "min_sky_fraction", "margin_px",
+                    "min_elevation_rad", "luminance_weights")
+
+
+def sky_mask(frames: Any, projection: ProjectionLike = None,
+             transfer: Optional[TransferLike] = None, **options: Any) -> np.ndarray:
+    """Occluder mask of a whole-sky camera (aerial_sky_mask_compute): a uint8 H×W array, 255
+    where the frames see the sky and 0 where they do not (outside the view, below
+    min_elevation_rad, dark occluders, vegetation). frames: one sky frame (H×W×3|4, uint8 sRGB or
+    float32 linear) or a sequence of frames of one camera; a series keeps a pixel as sky when at
+    least min_sky_fraction of the frames see it. For estimate_turbidity(sky_mask=...).
+    options: dark_ratio, foliage_ratio, blue_ratio, min_sky_fraction, margin_px, min_elevation_rad,
+    luminance_weights (aerial_sky_mask_options)."""
+    check_keywords("sky_mask", options, _SKY_MASK_FIELDS, ("frames", "projection", "transfer"))
+    if isinstance(frames, np.ndarray) and frames.ndim == 3:
+        frames = [frames]
+    views = [View(f, "frames[%d]" % i, transfer=transfer) for i, f in enumerate(frames)]
+    if not views:
+        raise InvalidArgumentError("frames is empty: give at least one sky frame")
+    c_views = (N.ImageView_c * len(views))(*[v.c for v in views])
+    proj = as_projection(projection, width=views[0].c.width, height=views[0].c.height)
+    o = N.defaults(N.SkyMaskOptions_c, "aerial_sky_mask_options_defaults")
+    for name, value in options.items():
+        if name == "luminance_weights":
+            w = [float(x) for x in value]
+            if len(w) != 3:
+                raise InvalidArgumentError("luminance_weights: expected 3 values, got %d" % len(w))
+            o.luminance_weights[:] = w
+        elif name == "margin_px":
+            o.margin_px = N.check_int(value, ctypes.c_int32, name)
+        else:
+            setattr(o, name, float(value))
+    out = np.zeros((views[0].c.height, views[0].c.width), dtype=np.uint8)
+    m = View(out, "mask", format="r8", writable=True)
+    N.call("aerial_sky_mask_compute", c_views, len(views), ctypes.byref(proj), ctypes.byref(o),
+           m.ref)
+    return out
+
+
 def airlight_estimate(sky: ArrayLike, projection: ProjectionLike = None,
                       band_rad: float = float(np.radians(10.0)), percentile: float = 95.0,
                       transfer: Optional[TransferLike] = None) -> np.ndarray:

@@ -74,6 +74,7 @@ STRUCTS = [
     ("aerial_image_save_options_defaults", N.ImageSaveOptions_c),
     ("aerial_sun_fit_options_defaults", N.SunFitOptions_c),
     ("aerial_sun_fit_result_defaults", N.SunFitResult_c),
+    ("aerial_sky_mask_options_defaults", N.SkyMaskOptions_c),
 ]
 
 
@@ -101,6 +102,7 @@ CTYPES_MIRRORS = {
     "aerial_render_options": N.RenderOptions_c, "aerial_render_report": N.RenderReport_c,
     "aerial_image_save_options": N.ImageSaveOptions_c, "aerial_sun_fix": N.SunFix_c,
     "aerial_sun_fit_options": N.SunFitOptions_c, "aerial_sun_fit_result": N.SunFitResult_c,
+    "aerial_sky_mask_options": N.SkyMaskOptions_c,
 }
 
 

@@ -846,6 +846,37 @@ AERIAL_API aerial_status aerial_airlight_ring_estimate(const aerial_image_view* 
                                                        double band_rad, double percentile,
                                                        int64_t ring_count, float* ring_rgb);
 
+/* Occluder mask of a whole-sky camera (core/estimate/sky_mask.hpp): which pixels of its frames see
+ * the sky, for aerial_estimate_options.sky_mask. Not sky: outside the projection or below
+ * min_elevation_rad; dark and not blue (luminance below dark_ratio times the sky's upper quartile
+ * at that zenith angle, blue at most blue_ratio times max(R, G): trees, buildings, masts, the
+ * housing); green (G above foliage_ratio times
+ * max(R, B), linear: vegetation). Clouds are sky (the fit's RANSAC rejects them). A series of
+ * frames of one camera keeps a pixel as sky when at least min_sky_fraction of them see it there,
+ * so static occluders are masked and what passes over the sky is not. Occluders then grow by
+ * margin_px pixels (their mixed edge pixels). */
+typedef struct aerial_sky_mask_options {
+  uint32_t struct_size;
+  double dark_ratio;           /* ∈ [0, 1]. Default 0.2 */
+  double foliage_ratio;        /* ≥ 1. Default 1.4 (the Preetham sky's greenest: 1.30) */
+  double blue_ratio;           /* ≥ 1: a dark pixel whose B is above this times max(R, G) is still
+                                  sky (the deep blue opposite the sun). Default 1.1 */
+  double min_sky_fraction;     /* ∈ (0, 1]. Default 0.5 */
+  int32_t margin_px;           /* ∈ [0, 64]. Default 2 */
+  double min_elevation_rad;    /* Default 0 (the horizon) */
+  double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix. Default Rec.709 */
+} aerial_sky_mask_options;
+
+AERIAL_API aerial_status aerial_sky_mask_options_defaults(aerial_sky_mask_options* options);
+
+/* frames: frame_count (≥ 1) colour sky frames, as aerial_turbidity_estimate takes them, of one
+ * camera, all of the projection's size. mask: an R8 view of that size, written 255 (sky) or 0.
+ * options NULL = defaults. Reads every pixel of every frame. */
+AERIAL_API aerial_status aerial_sky_mask_compute(const aerial_image_view* frames, int64_t frame_count,
+                                                 const aerial_projection* projection,
+                                                 const aerial_sky_mask_options* options,
+                                                 aerial_image_view* mask);
+
 /* ---------------------------------------------------------------------------------------------- */
 /* Video: the turbidity tracker and frame sources                                                  */
 /* ---------------------------------------------------------------------------------------------- */

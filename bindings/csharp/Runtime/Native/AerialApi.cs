@@ -950,6 +950,32 @@ namespace Aerial
             return Api.EstimateTurbiditySamples(directions, luminance, sun, options ?? EstimateOptions.Defaults());
         }
 
+        /// <summary>Occluder mask of a whole-sky camera (aerial_sky_mask_compute): an R8 image, 255
+        /// where the frames see the sky, 0 elsewhere (outside the view, dark occluders, vegetation).
+        /// A series of frames keeps a pixel as sky when at least MinSkyFraction of them see it; pass
+        /// the result as EstimateTurbidity's skyMask.</summary>
+        public static Image SkyMask(Image[] frames, SkyMaskOptions? options = null, Projection? projection = null)
+        {
+            if (frames == null) throw new ArgumentNullException("frames");
+            if (frames.Length == 0) throw new ArgumentException("give at least one frame", "frames");
+            for (int i = 0; i < frames.Length; ++i)
+            {
+                if (frames[i] == null) throw new ArgumentNullException("frames[" + i + "]");
+                frames[0].CheckSameSize(frames[i], "frames[" + i + "]");
+            }
+            var o = options ?? SkyMaskOptions.Defaults();
+            var p = ProjectionFor(frames[0], projection);
+            var mask = new Image(frames[0].Width, frames[0].Height, PixelFormat.R8, TransferFunction.Linear);
+            using (var pins = new PinSet())
+            {
+                var views = new ImageView[frames.Length];
+                for (int i = 0; i < frames.Length; ++i) views[i] = pins.View(frames[i]);
+                var m = pins.View(mask);
+                Api.Check(Native.aerial_sky_mask_compute(views, frames.Length, ref p, ref o, ref m), "aerial_sky_mask_compute");
+            }
+            return mask;
+        }
+
         /// <summary>Airlight I∞ (linear RGB): the percentile of the horizon band (aerial_airlight_estimate).</summary>
         public static double[] EstimateAirlight(Image sky, Projection? projection = null, double bandRad = 10 * Math.PI / 180,
                                                 double percentile = 95.0)

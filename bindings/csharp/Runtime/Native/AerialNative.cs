@@ -301,6 +301,28 @@ namespace Aerial
         }
     }
 
+    /// <summary>aerial_sky_mask_options (aerial_sky_mask_compute).</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public unsafe struct SkyMaskOptions
+    {
+        public uint StructSize;
+        public double DarkRatio;          // below this fraction of the ring's upper-quartile Y: not sky. Default 0.2
+        public double FoliageRatio;       // G above this times max(R, B), linear: not sky. Default 1.4
+        public double BlueRatio;          // a dark pixel with B above this times max(R, G) is still sky. Default 1.1
+        public double MinSkyFraction;     // a series: sky in at least this fraction of the frames. Default 0.5
+        public int MarginPx;              // occluders grown by this many pixels. Default 2
+        public double MinElevationRad;    // below: not sky. Default 0
+        public fixed double LuminanceWeights[3];  // Y row of the camera RGB→XYZ matrix. Default Rec.709
+
+        public static SkyMaskOptions Defaults()
+        {
+            Loader.EnsureLoaded();
+            var o = new SkyMaskOptions { StructSize = (uint)Marshal.SizeOf(typeof(SkyMaskOptions)) };
+            Api.Check(Native.aerial_sky_mask_options_defaults(ref o), "aerial_sky_mask_options_defaults");
+            return o;
+        }
+    }
+
     /// <summary>aerial_sun_fit_result (aerial_projection_fit_to_sun).</summary>
     [StructLayout(LayoutKind.Sequential)]
     public struct SunFitResult
@@ -952,6 +974,8 @@ namespace Aerial
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_estimate_result_defaults(ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate(ref ImageView sky, ref Projection projection, Direction sun, ref EstimateOptions options, ref EstimateResult result);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_turbidity_estimate_samples(Direction[] directions, double[] luminance, long count, Direction sun, ref EstimateOptions options, ref EstimateResult result);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_mask_options_defaults(ref SkyMaskOptions options);
+        [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_sky_mask_compute([In] ImageView[] frames, long frameCount, ref Projection projection, ref SkyMaskOptions options, ref ImageView mask);
         [DllImport(Library, CallingConvention = CC)] public static extern Status aerial_airlight_estimate(ref ImageView sky, ref Projection projection, double bandRad, double percentile, [Out] double[] airlightRgb);
 
         // video: the turbidity tracker and frame sources

@@ -68,6 +68,7 @@ namespace Aerial.Tests
             { "aerial_render_options", typeof(RenderOptions) }, { "aerial_render_report", typeof(RenderReport) },
             { "aerial_image_save_options", typeof(ImageSaveOptions) }, { "aerial_sun_fix", typeof(SunFix) },
             { "aerial_sun_fit_options", typeof(SunFitOptions) }, { "aerial_sun_fit_result", typeof(SunFitResult) },
+            { "aerial_sky_mask_options", typeof(SkyMaskOptions) },
         };
 
         static string Pascal(string snake)

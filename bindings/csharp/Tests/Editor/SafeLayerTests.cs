@@ -78,6 +78,34 @@ namespace Aerial.Tests
         }
 
         [Test]
+        public void SkyMaskOfAModelSkyIsItsImageCircleAndAMastIsMasked()
+        {
+            const int size = 96;
+            var sky = SkyImage(3.0, size);
+            var withMast = SkyImage(3.0, size);
+            for (int y = size / 2 + 12; y < size; ++y)  // a dark grey mast up from the bottom rim
+                for (int x = size / 2 - 1; x <= size / 2 + 1; ++x)
+                    for (int c = 0; c < 3; ++c) withMast.Floats[(y * size + x) * 3 + c] = 0.001f;
+            var o = SkyMaskOptions.Defaults();
+            o.MarginPx = 0;
+            var m = Sky.SkyMask(new[] { sky }, o);
+            Assert.AreEqual(PixelFormat.R8, m.Format);
+            Assert.AreEqual(255, m.Bytes[(size / 2) * size + size / 2], "the zenith is sky");
+            Assert.AreEqual(0, m.Bytes[0], "a corner, outside the image circle, is not");
+            var masked = Sky.SkyMask(new[] { withMast }, o);
+            Assert.AreEqual(0, masked.Bytes[(size - 10) * size + size / 2], "the mast is masked");
+            Assert.AreEqual(255, masked.Bytes[(size - 10) * size + size / 2 + 10], "the sky beside it is not");
+            // a series: the mast in one of two frames only stays sky with MinSkyFraction 0.5
+            var series = Sky.SkyMask(new[] { sky, withMast }, o);
+            Assert.AreEqual(255, series.Bytes[(size - 10) * size + size / 2]);
+            Assert.Throws<ArgumentException>(() => Sky.SkyMask(new Image[0]));
+            Assert.Throws<ArgumentException>(() => Sky.SkyMask(new[] { sky, SkyImage(3.0, 64) }));
+            o.DarkRatio = 2;
+            var e = Assert.Throws<AerialOutOfDomainException>(() => Sky.SkyMask(new[] { sky }, o));
+            StringAssert.Contains("dark_ratio", e.LibraryMessage);
+        }
+
+        [Test]
         public void AirlightAndSunFromAFrame()
         {
             var sky = SkyImage(3.0);

@@ -62,6 +62,13 @@ else()
   endif()
 endif()
 set(CMAKE_INSTALL_RPATH "${_aerial_rpath}")
+# Build-tree programs and tests find libaerial through $ORIGIN-relative runpaths (the build
+# folder can move). No runpath may have an empty entry ("dir:" : the loader reads it as the
+# working directory), and CMake pads the build-tree runpath of a target whose install rewrites it
+# with a trailing ':': so no built target's runpath is rewritten at install. libaerial and the
+# media component have none; the installed CLI is linked with its install runpath
+# (samples/CMakeLists.txt).
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -1,16 +1,26 @@
 # C programs written only against the public header: they prove the ABI is enough.
+# The CLI is linked twice from one set of objects: bin/aerial for the build tree (runpath
+# $ORIGIN/.., the build folder's libaerial) and the installed one, linked with its install
+# runpath ($ORIGIN/../lib) from the start, so that no runpath is rewritten at install (CMake pads
+# a runpath it will rewrite with a trailing ':', an empty entry: the working directory).
 file(GLOB AERIAL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aerial/*.c)
-add_executable(aerial_cli ${AERIAL_CLI_SOURCES})
-set_target_properties(aerial_cli PROPERTIES OUTPUT_NAME aerial RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(aerial_cli PRIVATE aerial m)
+add_library(aerial_cli_objects OBJECT ${AERIAL_CLI_SOURCES})
+target_link_libraries(aerial_cli_objects PRIVATE aerial)
 # No printf-family call takes a format that is not a string literal (a user's -o pattern
 # handed to snprintf as the format would be a format-string hole): -Wformat=2 with the non-literal and security checks as
 # errors, for the CLI and every sample.
 set(AERIAL_SAMPLE_FORMAT_FLAGS $<$<C_COMPILER_ID:GNU,Clang>:-Wformat=2 -Werror=format-security
   -Werror=format-nonliteral>)
-target_compile_options(aerial_cli PRIVATE $<$<C_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>
+target_compile_options(aerial_cli_objects PRIVATE $<$<C_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>
   ${AERIAL_SAMPLE_FORMAT_FLAGS})
-install(TARGETS aerial_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(aerial_cli $<TARGET_OBJECTS:aerial_cli_objects>)
+set_target_properties(aerial_cli PROPERTIES OUTPUT_NAME aerial RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(aerial_cli PRIVATE aerial m)
+add_executable(aerial_cli_installed $<TARGET_OBJECTS:aerial_cli_objects>)
+set_target_properties(aerial_cli_installed PROPERTIES OUTPUT_NAME aerial
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/install-bin BUILD_WITH_INSTALL_RPATH ON)
+target_link_libraries(aerial_cli_installed PRIVATE aerial m)
+install(TARGETS aerial_cli_installed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Small single-file samples: samples/<name>.c → bin/sample_<name>
 file(GLOB AERIAL_SAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)

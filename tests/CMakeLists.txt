@@ -177,6 +177,40 @@ add_test(NAME c.media_absent COMMAND c_media_absent ${CMAKE_CURRENT_BINARY_DIR}/
 set_tests_properties(c.media_absent PROPERTIES LABELS "c"
   ENVIRONMENT "AERIAL_MEDIA_MODULE=${CMAKE_CURRENT_BINARY_DIR}/media-absent/no-such-libaerial_media.so")
 
+# The module search (tests/media/media_search.c): libaerial loaded through a relative path, then
+# a chdir to a folder holding booby-trapped libaerial_media.so files; and a copy of libaerial in a
+# folder of its own with an empty LD_LIBRARY_PATH entry. No trap is loaded.
+add_library(aerial_test_media_trap MODULE media/media_trap.c)
+add_library(aerial_test_media_stub MODULE media/media_stub.c)
+target_include_directories(aerial_test_media_stub PRIVATE ${PROJECT_SOURCE_DIR})
+add_executable(c_media_search media/media_search.c)
+target_link_libraries(c_media_search PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(c_media_search PRIVATE -Wall -Wextra -Werror)
+add_dependencies(c_media_search aerial aerial_test_media_trap)
+set(_aerial_real_media)
+if(TARGET aerial_media)
+  set(_aerial_real_media $<TARGET_FILE:aerial_media>)
+endif()
+add_test(NAME c.media_search_relative_library
+         COMMAND c_media_search relative $<TARGET_FILE:aerial> $<TARGET_FILE:aerial_test_media_trap>
+                 ${CMAKE_CURRENT_BINARY_DIR}/media-search-relative ${_aerial_real_media})
+add_test(NAME c.media_search_empty_ld_library_path
+         COMMAND c_media_search lonely $<TARGET_FILE:aerial> $<TARGET_FILE:aerial_test_media_trap>
+                 ${CMAKE_CURRENT_BINARY_DIR}/media-search-lonely)
+set_tests_properties(c.media_search_relative_library PROPERTIES LABELS "c")
+set_tests_properties(c.media_search_empty_ld_library_path PROPERTIES LABELS "c"
+                     ENVIRONMENT "LD_LIBRARY_PATH=:")
+# A media component is checked, not trusted (tests/capi/media_module_test.cpp, with the stub module
+# tests/media/media_stub.c).
+target_compile_definitions(media_module_test PRIVATE
+                           AERIAL_TEST_MEDIA_STUB="$<TARGET_FILE:aerial_test_media_stub>")
+add_dependencies(media_module_test aerial_test_media_stub)
+# Build-tree runpaths: relative to $ORIGIN, no empty entry (tests/abi/check_runpaths.cmake).
+add_test(NAME abi.runpaths
+         COMMAND ${CMAKE_COMMAND} "-DDIRS=${PROJECT_BINARY_DIR};${PROJECT_BINARY_DIR}/bin;${CMAKE_CURRENT_BINARY_DIR}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_runpaths.cmake)
+set_tests_properties(abi.runpaths PROPERTIES LABELS "c")
+
 # CLI contract tests (shell scripts driving bin/aerial). Their Python helpers run $AERIAL_PYTHON when
 # this is set (.ci/test.sh: the test venv, which has numpy/pvlib), else python3 on PATH (the cache
 # variable is defined in the top-level CMakeLists.txt, with AERIAL_TEST_PYTHON).

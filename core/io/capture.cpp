@@ -22,10 +22,16 @@ std::vector<std::string> capture_camera_ids() {
   aerial_media_error err{};
   int32_t count = 0;
   if (m.capture_camera_count(&count, &err) != 0) media_fail(err, "");
+  if (count < 0 || count > kMediaMaxCameras)
+    fail(ErrorKind::Io, "camera capture: the media component reports ", count, " cameras (0 to ",
+         kMediaMaxCameras, " expected)");
   std::vector<std::string> ids;
   for (int32_t i = 0; i < count; ++i) {
     char buf[512] = {};
     if (m.capture_camera_id(i, buf, sizeof buf, &err) != 0) media_fail(err, "");
+    if (!std::memchr(buf, '\0', sizeof buf))
+      fail(ErrorKind::Io, "camera capture: the media component's id of camera ", i,
+           " is not NUL-terminated within its ", sizeof buf, "-byte buffer");
     ids.emplace_back(buf);
   }
   return ids;
@@ -36,16 +42,7 @@ OwnedImage capture_frame(int index, int timeout_ms) {
   aerial_media_pixels px{};
   aerial_media_error err{};
   if (m.capture_frame(index, timeout_ms, &px, &err) != 0) media_fail(err, "");
-  OwnedImage img;
-  const std::size_t row = static_cast<std::size_t>(px.width) * 3;
-  img.bytes = MallocBytes::adopt(px.data, row * px.height);  // from malloc (media_api.h)
-  img.view.data = img.bytes.data();
-  img.view.width = px.width;
-  img.view.height = px.height;
-  img.view.stride_bytes = static_cast<std::int64_t>(row);
-  img.view.format = px.bgr ? PixelFormat::BGR8 : PixelFormat::RGB8;
-  img.view.transfer = Transfer::Srgb;
-  return img;
+  return adopt_media_pixels(m, px, "camera " + std::to_string(index) + ": ");
 }
 
 }  // namespace aerial

@@ -43,6 +43,9 @@ VideoReader::VideoReader(const std::string& source, std::int64_t max_pixels)
   int64_t declared = 0;
   if (impl_->media->video_open(source.c_str(), &impl_->video, &fps, &declared, &err) != 0)
     media_fail(err, "");
+  if (!impl_->video)
+    fail(ErrorKind::Io, "video '", source,
+         "': the media component opened it but returned no handle");
   fps_ = fps;
   declared_frames_ = declared;
   source_ = source;
@@ -71,16 +74,9 @@ bool VideoReader::read(OwnedImage* frame) {
            declared_frames_, " frames (the file is truncated or corrupt)");
     return false;
   }
-  // The module's frame comes from malloc (media_api.h) and is taken over as it is.
-  OwnedImage o;
-  const std::size_t row = static_cast<std::size_t>(px.width) * 3;
-  o.bytes = MallocBytes::adopt(px.data, row * px.height);
-  o.view.data = o.bytes.data();
-  o.view.width = px.width;
-  o.view.height = px.height;
-  o.view.stride_bytes = static_cast<std::int64_t>(row);
-  o.view.format = PixelFormat::RGB8;
-  o.view.transfer = Transfer::Srgb;
+  // The module's frame comes from malloc (media_api.h) and is taken over once checked.
+  OwnedImage o = adopt_media_pixels(
+      *impl_->media, px, "video '" + source_ + "': frame " + std::to_string(index_) + ": ");
   *frame = std::move(o);
   ++index_;
   return true;

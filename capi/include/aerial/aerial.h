@@ -943,8 +943,8 @@ AERIAL_API aerial_status aerial_tracker_atmosphere(const aerial_tracker* tracker
 
 /* Frames from a video file (OpenCV videoio, in the media component libaerial_media.so, which
  * libaerial loads on first use from $AERIAL_MEDIA_MODULE when set (that file only), else from its
- * own directory, else the default library search path; without it AERIAL_ERROR_UNSUPPORTED naming
- * it) or an image sequence given as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded
+ * own directory as resolved when libaerial loaded, never the working directory or the loader's
+ * search path; without it AERIAL_ERROR_UNSUPPORTED naming it and what failed) or an image sequence given as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded
  * and sorted; image frames need no media component).
  * One thread at a time: a call on a video while another runs on it returns AERIAL_ERROR_BUSY. */
 typedef struct aerial_video aerial_video;

@@ -94,6 +94,21 @@ aerial_status aerial_context_max_image_pixels(const aerial_context* context,
 }
 
 aerial_status aerial_context_destroy(aerial_context* context) {
+  if (!context) return AERIAL_OK;
+  // Idle → being changed, for good: a call that starts meanwhile gets BUSY, not a freed context.
+  // Not AERIAL_TRY: a destroy that succeeds leaves aerial_last_error() as it was.
+  std::int64_t idle = 0;
+  if (!context->users.compare_exchange_strong(idle, -1, std::memory_order_acquire,
+                                              std::memory_order_relaxed)) {
+    try {
+      throw BusyError{
+          std::string("context is in use by another thread (") +
+          (idle < 0 ? std::string("being changed") : std::to_string(idle) + " call(s)") +
+          "): not destroyed (destroy it once those calls have returned)"};
+    } catch (...) {
+      return handle_current_exception();
+    }
+  }
   delete context;
   return AERIAL_OK;
 }

@@ -131,6 +131,16 @@ class HandleUse {
   std::atomic<bool>& in_use_;
 };
 
+// The start of a handle's destruction: takes its in-use flag for good, so that a call on it from
+// another thread meanwhile gets BusyError; while a call runs on it, BusyError and the handle
+// stays as it is (destroy it again once that call has returned).
+inline void claim_for_destroy(std::atomic<bool>& in_use, const char* name) {
+  if (in_use.exchange(true, std::memory_order_acquire))
+    throw BusyError{std::string(name) +
+                    " is in use by another thread: not destroyed (destroy it once that call has "
+                    "returned)"};
+}
+
 // A count or index (int64_t in the ABI) for core's int fields: beyond int's range it is refused
 // naming `name`; within it, core checks its own bounds.
 inline int to_core_count(std::int64_t v, const char* name) {

@@ -120,6 +120,12 @@ aerial_status aerial_tracker_create(const aerial_context* context,
 }
 
 aerial_status aerial_tracker_destroy(aerial_tracker* tracker) {
+  if (!tracker) return AERIAL_OK;
+  try {  // not AERIAL_TRY: a destroy that succeeds leaves aerial_last_error() as it was
+    claim_for_destroy(tracker->in_use, "tracker");
+  } catch (...) {
+    return handle_current_exception();
+  }
   delete tracker;
   return AERIAL_OK;
 }
@@ -205,6 +211,12 @@ aerial_status aerial_video_open(const aerial_context* context, const char* sourc
 }
 
 aerial_status aerial_video_destroy(aerial_video* video) {
+  if (!video) return AERIAL_OK;
+  try {  // not AERIAL_TRY: a destroy that succeeds leaves aerial_last_error() as it was
+    claim_for_destroy(video->in_use, "video");
+  } catch (...) {
+    return handle_current_exception();
+  }
   delete video;
   return AERIAL_OK;
 }

@@ -3,9 +3,18 @@
 // checked), then renamed over the target (and the directory fsync'ed). On any failure the
 // temporary file is removed, the old target is untouched, and an Error (Io) is thrown.
 //
+// The temporary file is named .aerial-<pid>-<n>.tmp (short: it fits beside a target whose name
+// has NAME_MAX bytes) and is flock'ed while it is written. A writer that died mid-write (kill -9,
+// a crash) leaves its temporary file behind; the next write into that directory removes every
+// such file whose pid is no longer a process and which no one holds locked.
+//
 // Targets:
-//  - a regular file or a new name: replaced atomically; an existing file's permission bits are
-//    kept, a new one gets 0666 & ~umask;
+//  - a regular file or a new name: replaced atomically; an existing file's permission bits,
+//    owner and group are kept (owner and group where the writer may set them: root may, another
+//    writer keeps the group when it belongs to it, and otherwise the new file is the writer's);
+//    a new one gets 0666 & ~umask;
+//  - a file with several hard links: the rename gives the target's name a new file; its other
+//    names keep the old contents (the link is replaced, not written through);
 //  - a symlink: followed (realpath), so the file it points to is replaced in its own directory
 //    and the link stays a link;
 //  - anything that is not a regular file (a directory, /dev/full or another device, a FIFO, or a

@@ -1,6 +1,7 @@
 #include "core/io/video_reader.hpp"
 
 #include <glob.h>
+#include <sys/stat.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -21,7 +22,12 @@ struct VideoReader::Impl {
 
 VideoReader::VideoReader(const std::string& source, std::int64_t max_pixels)
     : impl_(std::make_unique<Impl>()), max_pixels_(max_pixels) {
-  if (source.find_first_of("*?[") != std::string::npos) {
+  // A source that names an existing file is that file, even when its name holds a pattern
+  // character ('clip[1].avi' is not a pattern that matches clip1.avi); otherwise a name with
+  // '*', '?' or '[' is a pattern.
+  struct stat st;
+  const bool exists = ::stat(source.c_str(), &st) == 0;
+  if (!exists && source.find_first_of("*?[") != std::string::npos) {
     glob_t g;
     std::memset(&g, 0, sizeof g);
     const int rc = ::glob(source.c_str(), 0, nullptr, &g);

@@ -1,6 +1,7 @@
 // Frames of a video file or an image sequence, for the tracker and the `aerial track` command.
-// Video files go through the media component (libaerial_media.so: OpenCV videoio, FFmpeg); a
-// pattern with '*' or '?' is expanded (sorted) into an image sequence read with load_image.
+// Video files go through the media component (libaerial_media.so: OpenCV videoio, FFmpeg). A
+// source that names an existing file is that file; otherwise a source with '*', '?' or '[' is a
+// glob(3) pattern, expanded (sorted) into an image sequence read with load_image.
 #pragma once
 
 #include <memory>

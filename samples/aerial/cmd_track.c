@@ -50,7 +50,9 @@ static const cli_command k_track = {
     "Preetham equivalent of each frame's fit). Poor fits print 'warning: frame N: ...' lines\n"
     "on stderr. Each frame also reports what to render it with: the atmosphere (T with\n"
     "--height-m and --model) and the filtered airlight (linear RGB), for 'aerial lut' and\n"
-    "'aerial apply'. --json prints one JSON object per frame per line.\n",
+    "'aerial apply'. --json prints one JSON object per frame per line.\n"
+    "A source that names an existing file is that file ('clip[1].avi' is never clip1.avi);\n"
+    "otherwise one with *, ? or [...] is a pattern of image files, read in sorted order.\n",
     est_defaults};
 
 int cmd_track(int argc, char** argv) {

@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -190,4 +192,118 @@ TEST(FileWrite, SymlinkToRegularFileIsWrittenThrough) {
   EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link stays a link";
   EXPECT_GT(read_all(real).size(), 1000u) << "the file it points to got the image";
   EXPECT_EQ(entries(dir.path).size(), 2u);
+}
+
+// Owner and group are kept. As root (CI runs as root): a file of nobody's (uid and gid 65534),
+// mode 0640, overwritten, is still nobody's and 0640. As another user, which may not give a file
+// away (fchown: EPERM, the documented outcome): the write succeeds and the file is the writer's.
+TEST(FileWrite, OverwriteKeepsOwnerGroupAndMode) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root (chown to another user)";
+  constexpr uid_t kNobody = 65534;
+  constexpr gid_t kNogroup = 65534;
+  TempDir dir;
+  Noise noise;
+  const std::string f = dir.path + "/theirs.png";
+  write_all(f, "old");
+  ASSERT_EQ(chown(f.c_str(), kNobody, kNogroup), 0);
+  ASSERT_EQ(chmod(f.c_str(), 0640), 0);
+  ASSERT_EQ(aerial_image_save(f.c_str(), &noise.view, nullptr), AERIAL_OK) << aerial_last_error();
+  struct stat st;
+  ASSERT_EQ(stat(f.c_str(), &st), 0);
+  EXPECT_EQ(st.st_uid, kNobody);
+  EXPECT_EQ(st.st_gid, kNogroup);
+  EXPECT_EQ(st.st_mode & 07777, 0640u);
+  EXPECT_GT(st.st_size, 1000);
+
+  // a writer that is not root, overwriting root's file in a folder open to it
+  constexpr uid_t kWriter = 65533;
+  const std::string g = dir.path + "/roots.png";
+  write_all(g, "old");
+  ASSERT_EQ(chmod(g.c_str(), 0666), 0);
+  ASSERT_EQ(chmod(dir.path.c_str(), 0777), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    if (setgid(kWriter) != 0 || setuid(kWriter) != 0) _exit(3);
+    _exit(aerial_image_save(g.c_str(), &noise.view, nullptr) == AERIAL_OK ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the non-root write failed";
+  ASSERT_EQ(stat(g.c_str(), &st), 0);
+  EXPECT_EQ(st.st_uid, kWriter) << "the file becomes its writer's";
+  EXPECT_EQ(st.st_mode & 0777, 0666u);
+  EXPECT_EQ(entries(dir.path).size(), 2u);
+}
+
+// A hard link is replaced, not written through: the named path gets the new file, the other
+// name keeps the old contents.
+TEST(FileWrite, HardLinkIsReplacedAndItsOtherNameKeepsTheOldFile) {
+  TempDir dir;
+  Noise noise;
+  const std::string a = dir.path + "/a.png", b = dir.path + "/b.png";
+  write_all(a, "old");
+  ASSERT_EQ(link(a.c_str(), b.c_str()), 0);
+  ASSERT_EQ(aerial_image_save(a.c_str(), &noise.view, nullptr), AERIAL_OK) << aerial_last_error();
+  EXPECT_GT(read_all(a).size(), 1000u);
+  EXPECT_EQ(read_all(b), "old");
+  struct stat st;
+  ASSERT_EQ(stat(b.c_str(), &st), 0);
+  EXPECT_EQ(st.st_nlink, 1u);
+}
+
+// The temporary name does not grow with the target's: names of 254 and 255 bytes (NAME_MAX) are
+// written.
+TEST(FileWrite, NamesOf254And255BytesAreWritten) {
+  TempDir dir;
+  Noise noise;
+  for (const std::size_t length : {254u, 255u}) {
+    SCOPED_TRACE(length);
+    const std::string name = std::string(length - 4, 'n') + ".png";
+    ASSERT_EQ(name.size(), length);
+    const std::string f = dir.path + "/" + name;
+    ASSERT_EQ(aerial_image_save(f.c_str(), &noise.view, nullptr), AERIAL_OK) << aerial_last_error();
+    ASSERT_EQ(aerial_image_save(f.c_str(), &noise.view, nullptr), AERIAL_OK) << aerial_last_error();
+    EXPECT_GT(read_all(f).size(), 1000u);
+  }
+  EXPECT_EQ(entries(dir.path).size(), 2u);
+}
+
+// A writer killed (SIGKILL) mid-write leaves its temporary file; the next write into the folder
+// removes it, and leaves the temporary file of a live writer alone. The child dies inside write():
+// past a 64 KiB file size limit the kernel raises SIGXFSZ, whose handler sends SIGKILL.
+extern "C" void kill_self_on_sigxfsz(int) { raise(SIGKILL); }
+
+TEST(FileWrite, TemporaryFileOfAWriterKilledMidWriteIsRemovedByTheNextWrite) {
+  TempDir dir;
+  Noise noise;
+  const std::string f = dir.path + "/out.png";
+  write_all(f, "old");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, kill_self_on_sigxfsz);
+    rlimit lim{64 << 10, 64 << 10};
+    setrlimit(RLIMIT_FSIZE, &lim);
+    aerial_image_save(f.c_str(), &noise.view, nullptr);
+    _exit(0);  // not reached: killed inside the write
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "status " << status;
+  std::vector<std::string> left = entries(dir.path);
+  ASSERT_EQ(left.size(), 2u) << "the killed writer left no temporary file";
+  EXPECT_EQ(read_all(f), "old");
+  // a live writer's temporary file (the test's parent is alive), which must stay
+  const std::string live = dir.path + "/.aerial-" + std::to_string(getppid()) + "-7.tmp";
+  write_all(live, "a live writer's bytes");
+  ASSERT_EQ(aerial_image_save((dir.path + "/other.png").c_str(), &noise.view, nullptr), AERIAL_OK)
+      << aerial_last_error();
+  left = entries(dir.path);
+  std::sort(left.begin(), left.end());
+  const std::vector<std::string> want = {".aerial-" + std::to_string(getppid()) + "-7.tmp",
+                                         "other.png", "out.png"};
+  EXPECT_EQ(left, want);
+  std::remove(live.c_str());
 }

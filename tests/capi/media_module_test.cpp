@@ -266,4 +266,42 @@ TEST(MediaModule, AnErrorMessageWithoutANulIsCutAtItsBuffer) {
   aerial_video_destroy(v);
 }
 
+// --- what a video source names ------------------------------------------------------------------
+
+// A source that names an existing file is that file, even when its name holds glob characters:
+// 'clip[1].avi' opens clip[1].avi (a video: the stub gives 25 fps), not the image sequence of
+// clip1.avi that the pattern would match. A source that names no file is a pattern.
+TEST(VideoSource, AnExistingFileNamedLikeAPatternIsTakenLiterally) {
+  use_module(kStub, "ok");
+  char t[] = "/tmp/aerial_video_source_XXXXXX";
+  const std::string dir = mkdtemp(t);
+  const std::string literal = dir + "/clip[1].avi", matched = dir + "/clip1.png";
+  write_all(literal, "stub video");
+  unsigned char px[4 * 4 * 3] = {};
+  aerial_image_view img{px, 4, 4, 12, AERIAL_PIXEL_FORMAT_RGB8, AERIAL_TRANSFER_FUNCTION_SRGB};
+  ASSERT_EQ(aerial_image_save(matched.c_str(), &img, nullptr), AERIAL_OK) << aerial_last_error();
+  std::rename(matched.c_str(), (dir + "/clip1.avi").c_str());
+  aerial_video* v = nullptr;
+  ASSERT_EQ(aerial_video_open(nullptr, literal.c_str(), &v), AERIAL_OK) << aerial_last_error();
+  double fps = 0;
+  ASSERT_EQ(aerial_video_fps(v, &fps), AERIAL_OK);
+  EXPECT_EQ(fps, 25.0) << "'clip[1].avi' was read as a pattern (an image sequence has no fps)";
+  aerial_video_destroy(v);
+  // no file of that name: a pattern, matching clip1.png as an image sequence
+  std::remove(literal.c_str());
+  std::rename((dir + "/clip1.avi").c_str(), matched.c_str());
+  const std::string pattern = dir + "/clip[1].png";
+  ASSERT_EQ(aerial_video_open(nullptr, pattern.c_str(), &v), AERIAL_OK) << aerial_last_error();
+  ASSERT_EQ(aerial_video_fps(v, &fps), AERIAL_OK);
+  EXPECT_EQ(fps, 0.0);
+  aerial_image* frame = nullptr;
+  int32_t has = 0;
+  ASSERT_EQ(aerial_video_read(v, &frame, &has), AERIAL_OK) << aerial_last_error();
+  EXPECT_EQ(has, 1);
+  aerial_image_destroy(frame);
+  aerial_video_destroy(v);
+  std::remove(matched.c_str());
+  rmdir(dir.c_str());
+}
+
 }  // namespace

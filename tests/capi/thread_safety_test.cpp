@@ -828,3 +828,158 @@ TEST(ThreadSafety, ChangingAContextInUseGetsBusy) {
   EXPECT_EQ(aerial_context_set_camera(ctx, "nikon-d5100"), AERIAL_OK) << aerial_last_error();
   aerial_context_destroy(ctx);
 }
+
+namespace {
+
+// A destroy while a call on the handle runs on another thread: AERIAL_ERROR_BUSY with a message,
+// the handle is not destroyed and the running call completes; once idle, the destroy succeeds.
+// make() gives a fresh handle, long_call(h) one long call on it (run on a thread), probe(h) a call
+// that is BUSY while long_call runs (so the destroy is tried only then). Tries up to 20 handles
+// until one destroy meets a running call; returns how many did.
+template <typename H>
+int destroy_while_in_use(const std::function<H*()>& make,
+                         const std::function<aerial_status(H*)>& long_call,
+                         const std::function<aerial_status(H*)>& probe,
+                         aerial_status (*destroy)(H*), const char* what) {
+  int busy = 0;
+  for (int attempt = 0; attempt < 20 && busy == 0; ++attempt) {
+    H* h = make();
+    if (!h) {
+      ADD_FAILURE() << what << ": no handle: " << aerial_last_error();
+      return busy;
+    }
+    std::atomic<bool> done{false};
+    aerial_status worker = AERIAL_OK;
+    std::string worker_error;
+    std::thread t([&] {
+      // BUSY while a probe holds the handle, before the long call began: tried again. (The destroy
+      // comes only after a probe saw this call running, so it never meets a retry.)
+      while ((worker = long_call(h)) == AERIAL_ERROR_BUSY) {
+      }
+      if (worker != AERIAL_OK) worker_error = aerial_last_error();
+      done = true;
+    });
+    bool destroyed = false;
+    while (!done.load()) {
+      if (probe(h) != AERIAL_ERROR_BUSY) continue;
+      const aerial_status s = destroy(h);
+      if (s == AERIAL_ERROR_BUSY) {
+        ++busy;
+        EXPECT_NE(std::string(aerial_last_error()).find("not destroyed"), std::string::npos)
+            << what << ": " << aerial_last_error();
+      } else {
+        EXPECT_EQ(s, AERIAL_OK) << what << ": " << aerial_last_error();
+        destroyed = true;  // the long call had just returned
+      }
+      break;
+    }
+    t.join();
+    EXPECT_EQ(worker, AERIAL_OK) << what << ": " << worker_error;
+    if (!destroyed) EXPECT_EQ(destroy(h), AERIAL_OK) << what << ": " << aerial_last_error();
+  }
+  std::printf("%s: a destroy during a running call got AERIAL_ERROR_BUSY %d time(s)\n", what, busy);
+  return busy;
+}
+
+}  // namespace
+
+TEST(ThreadSafety, DestroyingATrackerVideoOrContextInUseGetsBusy) {
+  Fixture& f = fx();
+  // tracker: a long update (a large frame, many samples)
+  const int n = 384;
+  std::vector<float> px(n * n * 3);
+  aerial_image_view frame{
+      px.data(), n, n, n * 12, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR};
+  aerial_projection proj;
+  aerial_projection_defaults(&proj);
+  proj.width = proj.height = n;
+  aerial_sky_render_desc d;
+  aerial_sky_render_desc_defaults(&d);
+  d.turbidity = 3.0;
+  d.sun = kSun;
+  ASSERT_EQ(aerial_sky_render(&d, &frame, nullptr), AERIAL_OK);
+  aerial_estimate_options eo;
+  aerial_estimate_options_defaults(&eo);
+  eo.sample_count = 20000;
+  EXPECT_GT(destroy_while_in_use<aerial_tracker>(
+                [&] {
+                  aerial_tracker* t = nullptr;
+                  aerial_tracker_create(f.ctx, nullptr, &t);
+                  return t;
+                },
+                [&](aerial_tracker* t) {
+                  aerial_tracker_result r;
+                  aerial_tracker_result_defaults(&r);
+                  return aerial_tracker_update(t, &frame, &proj, kSun, 0.0, &eo, &r, nullptr);
+                },
+                [](aerial_tracker* t) {
+                  aerial_atmosphere a;
+                  aerial_atmosphere_defaults(&a);
+                  return aerial_tracker_atmosphere(t, &a);
+                },
+                aerial_tracker_destroy, "tracker"),
+            0);
+
+  // video: an image sequence of large EXR frames (each read decodes one)
+  const int side = 1024;
+  std::vector<float> big(side * side * 4);
+  for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<float>(i % 1013) / 1013.0f;
+  aerial_image_view v{big.data(),
+                      side,
+                      side,
+                      side * 16,
+                      AERIAL_PIXEL_FORMAT_RGBA32F,
+                      AERIAL_TRANSFER_FUNCTION_LINEAR};
+  const std::string exr = f.dir + "/destroy_0.exr";
+  ASSERT_EQ(aerial_image_save(exr.c_str(), &v, nullptr), AERIAL_OK) << aerial_last_error();
+  const std::string pattern = f.dir + "/destroy_*.exr";
+  EXPECT_GT(destroy_while_in_use<aerial_video>(
+                [&] {
+                  aerial_video* video = nullptr;
+                  aerial_video_open(nullptr, pattern.c_str(), &video);
+                  return video;
+                },
+                [](aerial_video* video) {
+                  aerial_image* img = nullptr;
+                  int32_t has = 0;
+                  const aerial_status s = aerial_video_read(video, &img, &has);
+                  aerial_image_destroy(img);
+                  return s;
+                },
+                [](aerial_video* video) {
+                  double fps = 0;
+                  return aerial_video_fps(video, &fps);
+                },
+                aerial_video_destroy, "video"),
+            0);
+  std::remove(exr.c_str());
+
+  // context: a long exact apply uses it; a change (set_camera) is BUSY meanwhile
+  const int w = 512, h = 256;
+  std::vector<float> scene(w * h * 3, 0.4f), depth(w * h), out(w * h * 3);
+  for (int i = 0; i < w * h; ++i) depth[i] = 10.0f * i;
+  aerial_image_view src{
+      scene.data(), w, h, w * 12, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR};
+  aerial_image_view dv{
+      depth.data(), w, h, w * 4, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR};
+  aerial_image_view dst{
+      out.data(), w, h, w * 12, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR};
+  aerial_render_options ro;
+  aerial_render_options_defaults(&ro);
+  ro.exact = 1;
+  ro.thread_count = 1;
+  EXPECT_GT(destroy_while_in_use<aerial_context>(
+                [] {
+                  aerial_context* c = nullptr;
+                  aerial_context_create(nullptr, &c);
+                  return c;
+                },
+                [&](aerial_context* c) {
+                  aerial_atmosphere a;
+                  aerial_atmosphere_defaults(&a);
+                  return aerial_render_apply(c, &a, &src, &dv, &dst, &ro, nullptr);
+                },
+                [](aerial_context* c) { return aerial_context_set_camera(c, "srgb"); },
+                aerial_context_destroy, "context"),
+            0);
+}

@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Any, Optional, TypeVar
 
 from . import _native as N
-from .errors import InvalidArgumentError
+from .errors import BusyError, InvalidArgumentError
 
 _H = TypeVar("_H", bound="NativeHandle")
 
@@ -28,9 +28,15 @@ class NativeHandle:
         return self._handle
 
     def close(self) -> None:
+        """Destroy the handle. BusyError while a call on it runs on another thread (the handle
+        stays usable; close again once that call has returned)."""
         h, self._handle = self._handle, None
         if h is not None and h.value:
-            N.LIB.function(self._destroy)(h)
+            try:
+                N.call(self._destroy, h)
+            except BusyError:
+                self._handle = h
+                raise
 
     def __enter__(self: _H) -> _H:
         return self

@@ -177,8 +177,9 @@ class Tracker(NativeHandle):
 
 class Video(NativeHandle):
     """Frames from a video file (OpenCV videoio; uint8 RGB frames) or an image sequence given
-    as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded and sorted; each file
-    loaded as image_load() does: uint8 sRGB for PNG/JPEG, float32 linear for EXR).
+    as a glob pattern with *, ? or [...] (e.g. "frames/frame_*.png"; expanded and sorted; each
+    file loaded as image_load() does: uint8 sRGB for PNG/JPEG, float32 linear for EXR). A source
+    that names an existing file is that file ("clip[1].avi" is never clip1.avi).
 
     Iterating yields numpy arrays (each owns its decoded frame); `transfer` is the last frame's transfer ('srgb' or
     'linear'); `fps` is the file's frame rate, 0.0 when unknown (image sequences). Raises

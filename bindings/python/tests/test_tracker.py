@@ -180,3 +180,134 @@ def test_busy_status_is_its_own_exception():
     from aerial import errors
     e = errors.from_status(12, "tracker is in use by another thread")
     assert isinstance(e, aerial.BusyError) and e.status_name == "AERIAL_ERROR_BUSY"
+
+
+@requires(*TRACKER_SYMBOLS)
+def test_close_during_update_from_another_thread_is_a_clear_exception():
+    """Tracker.close() while other threads keep calling update(): no crash; each update either
+    ran before the close or raises InvalidArgumentError "used after close()"."""
+    import threading
+
+    tracker = aerial.Tracker()
+    frame = sky(3.0)
+    errors_seen, crashes = [], []
+    started = threading.Barrier(3)
+
+    def keep_updating(offset):
+        started.wait()
+        for k in range(200):
+            try:
+                tracker.update(frame, SUN, offset + k * DT_S)
+            except aerial.InvalidArgumentError as e:
+                errors_seen.append(e.message)
+                return
+            except Exception as e:  # any other outcome is a failure of the contract
+                crashes.append(repr(e))
+                return
+
+    workers = [threading.Thread(target=keep_updating, args=(1000.0 * i,)) for i in range(2)]
+    for w in workers:
+        w.start()
+    started.wait()
+    tracker.close()
+    for w in workers:
+        w.join()
+    assert not crashes
+    assert all("used after close" in m for m in errors_seen), errors_seen
+
+
+@requires(*VIDEO_SYMBOLS)
+def test_four_threads_reading_one_video_share_its_frames(tmp_path):
+    """Four threads read one Video (an image sequence) at once: each frame comes out exactly once
+    (the wrapper serialises reads with the video's lock; the C video answers a second concurrent
+    call with AERIAL_ERROR_BUSY), and a close() from a fifth thread meanwhile ends the reads with
+    a clear exception, never a crash or a double free."""
+    import threading
+
+    frames = 12
+    for k in range(frames):
+        img = np.full((16, 16, 3), k * 20, dtype=np.uint8)
+        aerial.image_save(str(tmp_path / ("f_%02d.png" % k)), img)
+    video = aerial.Video(str(tmp_path / "f_*.png"))
+    got, bad = [], []
+    lock = threading.Lock()
+
+    def reader():
+        try:
+            for a in video:
+                with lock:
+                    got.append(int(a[0, 0, 0]))
+        except Exception as e:
+            bad.append(repr(e))
+
+    threads = [threading.Thread(target=reader) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not bad
+    assert sorted(got) == [k * 20 for k in range(frames)]
+
+    video = aerial.Video(str(tmp_path / "f_*.png"))
+    closed = []
+
+    def reader_until_closed():
+        try:
+            while video.read() is not None:
+                pass
+        except aerial.InvalidArgumentError as e:
+            closed.append(e.message)
+        except Exception as e:
+            bad.append(repr(e))
+
+    threads = [threading.Thread(target=reader_until_closed) for _ in range(4)]
+    for t in threads:
+        t.start()
+    video.close()
+    for t in threads:
+        t.join()
+    assert not bad
+    assert all("used after close" in m for m in closed), closed
+
+
+@requires("aerial_context_create", "aerial_context_destroy", "aerial_render_apply")
+def test_context_close_while_a_call_uses_it_is_busy_and_keeps_the_context():
+    """Context.close() while a call on another thread uses the context: BusyError (the library's
+    destroy refuses), and the context stays usable; once idle, close() destroys it."""
+    import threading
+
+    ctx = aerial.Context()
+    depth = np.full((256, 512), 1000.0, dtype=np.float32)
+    scene = np.full((256, 512, 3), 0.4, dtype=np.float32)
+    busy_messages = []
+
+    def apply_once():
+        while True:  # BUSY while a probe below changes the context, before the apply began
+            try:
+                return aerial.apply(scene, depth, turbidity=3.0, context=ctx, exact=True,
+                                    thread_count=1)
+            except aerial.BusyError:
+                pass
+
+    for _ in range(20):
+        worker = threading.Thread(target=apply_once)
+        worker.start()
+        while worker.is_alive() and not busy_messages:
+            try:
+                ctx.set_camera("srgb")  # BUSY only while the apply uses the context
+            except aerial.BusyError:
+                try:
+                    ctx.close()
+                except aerial.BusyError as e:
+                    busy_messages.append(e.message)
+                else:
+                    break  # the apply had just returned: closed while idle
+        worker.join()
+        if busy_messages or ctx._handle is None:
+            break
+    assert busy_messages, "close() never met a running call"
+    assert "not destroyed" in busy_messages[0]
+    assert ctx.camera == "srgb"  # still alive and usable
+    ctx.close()
+    with pytest.raises(aerial.InvalidArgumentError, match="used after close"):
+        ctx.set_camera("srgb")

@@ -9,7 +9,8 @@
  * Conventions (docs/conventions.md states them in full)
  *  - Names: functions are aerial_<object>_<verb> (aerial_<object>_<property> for a pure accessor),
  *    conversions aerial_<to>_from_<from>; every handle is released by aerial_<object>_destroy (NULL
- *    allowed, always AERIAL_OK); every enum aerial_E has aerial_E_name (NULL for an unknown value)
+ *    allowed; AERIAL_OK, or AERIAL_ERROR_BUSY for a context, tracker or video that a call on
+ *    another thread uses, which then stays as it is); every enum aerial_E has aerial_E_name (NULL for an unknown value)
  *    and aerial_E_from_name (AERIAL_ERROR_NOT_FOUND for an unknown name); its constants are
  *    AERIAL_<E>_<VALUE>. Counts (of pixels, samples, distances, …) and indices into them are int64_t.
  *  - Every function returns aerial_status (AERIAL_OK = 0) unless it is a pure query (version, names);
@@ -247,7 +248,8 @@ AERIAL_API aerial_status aerial_context_create(const aerial_context_options* opt
 /* The context's decoder pixel limit (aerial_context_options.max_image_pixels, the default resolved). */
 AERIAL_API aerial_status aerial_context_max_image_pixels(const aerial_context* context,
                                                          int64_t* max_image_pixels);
-/* Destroy a context; NULL is allowed. Always AERIAL_OK. */
+/* Destroy a context; NULL is allowed (AERIAL_OK). While another thread's call uses the context,
+ * AERIAL_ERROR_BUSY and the context is not destroyed (destroy it once those calls returned). */
 AERIAL_API aerial_status aerial_context_destroy(aerial_context* context);
 
 /* Select a built-in camera sensitivity by name (see aerial_camera_info). Changes the context
@@ -517,7 +519,12 @@ AERIAL_API aerial_status aerial_image_save_options_defaults(aerial_image_save_op
  * file is unchanged and the temporary file is removed. A symlink is followed (the file it points to
  * is replaced, the link stays); a target that is not a regular file (a directory, /dev/full or
  * another device, a FIFO, a link to one, a dangling link) is refused with AERIAL_ERROR_IO and
- * nothing is written. An existing file keeps its permission bits; a new one gets 0666 & ~umask. */
+ * nothing is written. An existing file keeps its permission bits, and its owner and group where
+ * the caller may set them (root; another caller keeps the group it belongs to, else the file
+ * becomes the caller's); a new one gets 0666 & ~umask. A hard link is replaced: the target's name
+ * gets the new file, the file's other names keep the old one. The temporary file is
+ * .aerial-<pid>-<n>.tmp; one left by a writer that died mid-write is removed by the next write
+ * into that directory. */
 AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image,
                                            const aerial_image_save_options* options);
 
@@ -890,7 +897,8 @@ AERIAL_API aerial_status aerial_tracker_options_defaults(aerial_tracker_options*
 AERIAL_API aerial_status aerial_tracker_create(const aerial_context* context,
                                                const aerial_tracker_options* options,
                                                aerial_tracker** tracker);
-/* NULL is allowed. Always AERIAL_OK. */
+/* NULL is allowed (AERIAL_OK). While a call on the tracker runs on another thread,
+ * AERIAL_ERROR_BUSY and the tracker is not destroyed. */
 AERIAL_API aerial_status aerial_tracker_destroy(aerial_tracker* tracker);
 
 typedef struct aerial_tracker_result {
@@ -944,8 +952,11 @@ AERIAL_API aerial_status aerial_tracker_atmosphere(const aerial_tracker* tracker
 /* Frames from a video file (OpenCV videoio, in the media component libaerial_media.so, which
  * libaerial loads on first use from $AERIAL_MEDIA_MODULE when set (that file only), else from its
  * own directory as resolved when libaerial loaded, never the working directory or the loader's
- * search path; without it AERIAL_ERROR_UNSUPPORTED naming it and what failed) or an image sequence given as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded
- * and sorted; image frames need no media component).
+ * search path; without it AERIAL_ERROR_UNSUPPORTED naming it and what failed) or an image
+ * sequence given as a glob(3) pattern with *, ? or [...] (e.g. "frames/frame_*.png"; expanded and
+ * sorted; image frames need no media component). A source that names an existing file is that
+ * file, even when its name holds those characters ("clip[1].avi" opens clip[1].avi, never
+ * clip1.avi); a pattern is a source that names no file.
  * One thread at a time: a call on a video while another runs on it returns AERIAL_ERROR_BUSY. */
 typedef struct aerial_video aerial_video;
 
@@ -954,7 +965,8 @@ typedef struct aerial_video aerial_video;
  * limit is copied: the context may be destroyed first. */
 AERIAL_API aerial_status aerial_video_open(const aerial_context* context, const char* source,
                                            aerial_video** video);
-/* NULL is allowed. Always AERIAL_OK. */
+/* NULL is allowed (AERIAL_OK). While a call on the video runs on another thread,
+ * AERIAL_ERROR_BUSY and the video is not destroyed. */
 AERIAL_API aerial_status aerial_video_destroy(aerial_video* video);
 /* Frames per second of a video file, 0 when unknown (image sequences). */
 AERIAL_API aerial_status aerial_video_fps(const aerial_video* video, double* fps);

@@ -538,7 +538,8 @@ namespace Aerial
     }
 
     /// <summary>Frames from a video file (OpenCV videoio) or an image sequence given as a glob
-    /// pattern with * or ? (expanded and sorted).</summary>
+    /// pattern with *, ? or [...] (expanded and sorted). A source that names an existing file is
+    /// that file ("clip[1].avi" is never clip1.avi).</summary>
     public sealed class Video : IDisposable
     {
         readonly VideoHandle handle;

@@ -9,8 +9,10 @@
 // Each test sets the environment before libaerial's first use of the component; ctest runs each
 // in a process of its own. Run as one process, the tests whose module is refused come first (a
 // refused module is never kept), then those of a module that loads (kept for the process; the
-// stub reads its mode at each call).
+// stub reads its mode at each call); the two tests of a load that fails first and then succeeds
+// need a process in which no module has loaded yet, and skip otherwise.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -54,6 +56,9 @@ struct TempDir {
   }
   std::string file(const char* n) const { return path + "/" + n; }
 };
+
+// Set once a module has loaded in this process (it is then kept).
+bool g_module_loaded = false;
 
 void use_module(const std::string& path, const char* mode) {
   setenv("AERIAL_MEDIA_MODULE", path.c_str(), 1);
@@ -141,6 +146,8 @@ TEST(MediaModule, AForeignFileIsRefusedBeforeDlopen) {
 // --- a module that appears later ---------------------------------------------------------------
 
 TEST(MediaModule, AFailedLoadIsTriedAgainAndItsMessageSaysWhatFailed) {
+  if (g_module_loaded) GTEST_SKIP() << "a module loaded earlier in this process (run it alone)";
+  g_module_loaded = true;
   TempDir d;
   use_module(d.file("later.so"), "ok");
   int64_t count = -1;
@@ -149,6 +156,30 @@ TEST(MediaModule, AFailedLoadIsTriedAgainAndItsMessageSaysWhatFailed) {
   EXPECT_NE(m.find("later.so"), std::string::npos) << m;
   EXPECT_NE(m.find("No such file"), std::string::npos) << m;
   write_all(d.file("later.so"), read_all(kStub));
+  ASSERT_EQ(aerial_capture_camera_count(&count), AERIAL_OK) << aerial_last_error();
+  EXPECT_EQ(count, 1);
+}
+
+TEST(MediaModule, ALoadThatRanOutOfFileDescriptorsIsTriedAgain) {
+  if (g_module_loaded) GTEST_SKIP() << "a module loaded earlier in this process (run it alone)";
+  g_module_loaded = true;
+  use_module(kStub, "ok");
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &old), 0);
+  // the lowest free descriptor becomes the limit: the next open fails with EMFILE
+  const int probe = dup(0);
+  ASSERT_GE(probe, 0);
+  close(probe);
+  rlimit tight = old;
+  tight.rlim_cur = static_cast<rlim_t>(probe);
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &tight), 0);
+  int64_t count = -1;
+  const aerial_status first = aerial_capture_camera_count(&count);
+  const std::string m = aerial_last_error();
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &old), 0);
+  EXPECT_EQ(first, AERIAL_ERROR_UNSUPPORTED);
+  EXPECT_NE(m.find("Too many open files"), std::string::npos) << m;
+  EXPECT_NE(m.find("tried again on the next use"), std::string::npos) << m;
   ASSERT_EQ(aerial_capture_camera_count(&count), AERIAL_OK) << aerial_last_error();
   EXPECT_EQ(count, 1);
 }

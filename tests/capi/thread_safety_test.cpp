@@ -9,6 +9,7 @@
 // .ci/tsan.sh runs this program under ThreadSanitizer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -795,6 +797,63 @@ TEST(ThreadSafety, ASecondThreadOnOneVideoGetsBusy) {
   std::printf("video: fps from a second thread got AERIAL_ERROR_BUSY %d times\n", busy);
   for (int k = 0; k < frames; ++k)
     std::remove((f.dir + "/big_" + std::to_string(k) + ".exr").c_str());
+}
+
+// Four threads read one video at once: each read either gets its frame or AERIAL_ERROR_BUSY (a
+// loser, which tries again); every frame comes out exactly once, and nothing is freed twice.
+TEST(ThreadSafety, FourThreadsReadingOneVideoGetBusyOrTheirFrame) {
+  Fixture& f = fx();
+  const int n = 256, frames = 8;
+  std::vector<float> px(n * n * 4);
+  aerial_image_view v{
+      px.data(), n, n, n * 16, AERIAL_PIXEL_FORMAT_RGBA32F, AERIAL_TRANSFER_FUNCTION_LINEAR};
+  for (int k = 0; k < frames; ++k) {
+    std::fill(px.begin(), px.end(), static_cast<float>(k));
+    ASSERT_EQ(
+        aerial_image_save((f.dir + "/four_" + std::to_string(k) + ".exr").c_str(), &v, nullptr),
+        AERIAL_OK)
+        << aerial_last_error();
+  }
+  aerial_video* video = nullptr;
+  ASSERT_EQ(aerial_video_open(nullptr, (f.dir + "/four_*.exr").c_str(), &video), AERIAL_OK);
+  std::mutex m;
+  std::vector<int> seen;
+  std::atomic<int> busy{0}, other{0};
+  auto reader = [&] {
+    for (;;) {
+      aerial_image* img = nullptr;
+      int32_t has = 0;
+      const aerial_status s = aerial_video_read(video, &img, &has);
+      if (s == AERIAL_ERROR_BUSY) {
+        ++busy;
+        continue;
+      }
+      if (s != AERIAL_OK) {
+        ++other;
+        return;
+      }
+      if (!has) return;
+      aerial_image_view got;
+      aerial_image_borrow(img, &got);
+      {
+        std::lock_guard<std::mutex> l(m);
+        seen.push_back(static_cast<int>(static_cast<const float*>(got.data)[0]));
+      }
+      aerial_image_destroy(img);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) threads.emplace_back(reader);
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(aerial_video_destroy(video), AERIAL_OK);
+  EXPECT_EQ(other.load(), 0);
+  std::sort(seen.begin(), seen.end());
+  std::vector<int> want(frames);
+  for (int k = 0; k < frames; ++k) want[k] = k;
+  EXPECT_EQ(seen, want);
+  std::printf("video: four readers, %d BUSY answers to the losers\n", busy.load());
+  for (int k = 0; k < frames; ++k)
+    std::remove((f.dir + "/four_" + std::to_string(k) + ".exr").c_str());
 }
 
 TEST(ThreadSafety, ChangingAContextInUseGetsBusy) {

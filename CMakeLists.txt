@@ -258,6 +258,11 @@ else()
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aerial.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()
 
+# The tools library (tools/: response from exposure brackets, HDR merge; OpenCV photo), for the
+# CLI and its tests; never part of libaerial.
+if(AERIAL_BUILD_SAMPLES OR BUILD_TESTING)
+  add_subdirectory(tools)
+endif()
 if(AERIAL_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()

@@ -10,7 +10,7 @@ fmt="$(command -v clang-format-14 || command -v clang-format || true)"
 [ -n "$fmt" ] || { echo "format: clang-format-14 not found (bash .ci/setup.sh installs it)"; exit 2; }
 mapfile -t files < <(git ls-files 'core/*.cpp' 'core/*.hpp' 'core/*.h' 'core/*.inc' \
   'capi/*.cpp' 'capi/*.hpp' 'capi/*.h' 'tests/*.cpp' 'tests/*.hpp' 'tests/*.c' 'tests/*.h' \
-  'bench/*.cpp' 'bench/*.hpp' 'samples/*.c' 'samples/*.h')
+  'bench/*.cpp' 'bench/*.hpp' 'samples/*.c' 'samples/*.h' 'tools/*.cpp' 'tools/*.hpp' 'tools/*.h')
 if [ "${1:-}" = "--fix" ]; then
   "$fmt" -i "${files[@]}"
   echo "format: rewrote ${#files[@]} files in place"

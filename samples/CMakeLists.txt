@@ -2,7 +2,7 @@
 file(GLOB AERIAL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aerial/*.c)
 add_executable(aerial_cli ${AERIAL_CLI_SOURCES})
 set_target_properties(aerial_cli PROPERTIES OUTPUT_NAME aerial RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(aerial_cli PRIVATE aerial m)
+target_link_libraries(aerial_cli PRIVATE aerial aerial_tools m)
 # No printf-family call takes a format that is not a string literal (a user's -o pattern
 # handed to snprintf as the format would be a format-string hole): -Wformat=2 with the non-literal and security checks as
 # errors, for the CLI and every sample.

@@ -53,6 +53,8 @@ file(GLOB AERIAL_CAPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/*
 foreach(src ${AERIAL_CAPI_TESTS})
   aerial_add_gtest(${src} aerial)
 endforeach()
+# the tools library's response recovery and HDR merge (tools/)
+target_link_libraries(response_recovery_test PRIVATE aerial_tools)
 # writes crafted EXR files (a data window far from the origin) with OpenEXR's own API
 target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
 # reads the LUT EXR's header attributes and pixels back with OpenEXR

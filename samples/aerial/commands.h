@@ -16,6 +16,9 @@ int cmd_estimate(int argc, char** argv);
 int cmd_estimate_samples(int argc, char** argv);
 int cmd_sun(int argc, char** argv);
 int cmd_calibrate_geometry(int argc, char** argv);
+/* exposure brackets (the tools library) */
+int cmd_calibrate_response(int argc, char** argv);
+int cmd_merge_hdr(int argc, char** argv);
 int cmd_sky(int argc, char** argv);
 /* CPU rendering */
 int cmd_apply(int argc, char** argv);

@@ -25,6 +25,9 @@ static const command k_commands[] = {
     {"sun", cmd_sun, "solar position from UTC time and place (NREL SPA)"},
     {"calibrate-geometry", cmd_calibrate_geometry,
      "a fisheye's centre, scale, north and clock offset from suns in frames"},
+    {"calibrate-response", cmd_calibrate_response,
+     "a camera's inverse response from an exposure bracket (camera profile)"},
+    {"merge-hdr", cmd_merge_hdr, "merge an exposure bracket into a linear EXR"},
     {"sky", cmd_sky, "render a Preetham or Hosek–Wilkie sky into a projection"},
     /* CPU rendering */
     {"apply", cmd_apply, "add haze to an image with a depth map (Eq. 16)"},

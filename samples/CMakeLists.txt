@@ -1,4 +1,5 @@
-# C programs written only against the public header: they prove the ABI is enough.
+# C programs written only against the public header: they prove the ABI is enough. The CLI also
+# links the tools library (tools/: calibrate-response and merge-hdr), which is not part of the ABI.
 file(GLOB AERIAL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aerial/*.c)
 add_executable(aerial_cli ${AERIAL_CLI_SOURCES})
 set_target_properties(aerial_cli PROPERTIES OUTPUT_NAME aerial RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -4,7 +4,7 @@
 # (Debevec and Robertson), which the lean core does not (tests/abi/lean_core.cmake).
 find_package(OpenCV 4 CONFIG REQUIRED COMPONENTS core photo)
 add_library(aerial_tools STATIC src/bracket.cpp src/mitsunaga_nayar.cpp src/known_exposure.cpp
-            src/hdr_merge.cpp src/response_c_api.cpp)
+            src/hdr_merge.cpp src/pair_consistency.cpp src/response_c_api.cpp)
 target_include_directories(aerial_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aerial_tools PRIVATE opencv_core opencv_photo Eigen3::Eigen)

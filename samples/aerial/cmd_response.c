@@ -261,6 +261,37 @@ static const char* method_name(int32_t m) {
                                                 : "mitsunaga-nayar";
 }
 
+/* The "pairs" and "frames" arrays of calibrate-response and merge-hdr --json. */
+static void json_bracket(cli_json* j, const bracket* b, const aerial_tools_pair* pairs,
+                         int64_t pair_count, const double* exposure, const double* usable,
+                         const double* saturated) {
+  int i;
+  json_begin_array(j, "pairs");
+  for (i = 0; i < (int)pair_count; ++i) {
+    double fr[2];
+    fr[0] = (double)pairs[i].shorter;
+    fr[1] = (double)pairs[i].longer;
+    json_begin_object(j, NULL);
+    json_numbers(j, "frames", fr, 2);
+    json_int(j, "pixels", pairs[i].pixels);
+    json_number(j, "ratio", pairs[i].ratio);
+    json_number(j, "spread", pairs[i].spread);
+    json_number(j, "spread_srgb", pairs[i].spread_srgb);
+    json_end_object(j);
+  }
+  json_end_array(j);
+  json_begin_array(j, "frames");
+  for (i = 0; i < b->count; ++i) {
+    json_begin_object(j, NULL);
+    json_string(j, "file", b->paths[i]);
+    json_number(j, "exposure", exposure[i]);
+    json_number(j, "usable_fraction", usable[i]);
+    json_number(j, "saturated_fraction", saturated[i]);
+    json_end_object(j);
+  }
+  json_end_array(j);
+}
+
 int cmd_calibrate_response(int argc, char** argv) {
   const char* cmd = "calibrate-response";
   bracket b;
@@ -302,21 +333,16 @@ int cmd_calibrate_response(int argc, char** argv) {
     json_number(&j, "exponent", r.exponent);
     json_int(&j, "degree", r.degree);
     json_numbers(&j, "exposure_ratios", exposure, b.count);
-    json_begin_array(&j, "frames");
-    for (i = 0; i < b.count; ++i) {
-      json_begin_object(&j, NULL);
-      json_string(&j, "file", b.paths[i]);
-      json_number(&j, "exposure", exposure[i]);
-      json_number(&j, "usable_fraction", usable[i]);
-      json_number(&j, "saturated_fraction", saturated[i]);
-      json_end_object(&j);
-    }
-    json_end_array(&j);
+    json_bracket(&j, &b, r.pairs, r.pair_count, exposure, usable, saturated);
     json_end_object(&j);
     json_finish(&j);
   } else {
     printf("%s: response of %d of %d frames (%s), written to %s\n", cmd, (int)r.frames_used,
            b.count, method_name(b.options.method), out);
+    for (i = 0; i < (int)r.pair_count; ++i)
+      printf("  frames %d -> %d: ratio %.4g over %lld pixels, spread %.4f (sRGB decode %.4f)\n",
+             (int)r.pairs[i].shorter, (int)r.pairs[i].longer, r.pairs[i].ratio,
+             (long long)r.pairs[i].pixels, r.pairs[i].spread, r.pairs[i].spread_srgb);
     for (i = 0; i < b.count; ++i) {
       if (isnan(exposure[i]))
         printf("  %-40s left out    usable %5.1f%%  saturated %5.1f%%\n", b.paths[i],
@@ -408,6 +434,17 @@ int cmd_merge_hdr(int argc, char** argv) {
   }
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
+    aerial_tools_pair pairs[AERIAL_TOOLS_MAX_FRAMES - 1];
+    int64_t pair_count = 0;
+    double usable[AERIAL_TOOLS_MAX_FRAMES], saturated[AERIAL_TOOLS_MAX_FRAMES];
+    st = aerial_tools_bracket_report(
+        b.frames, b.count, (const double(*)[AERIAL_TOOLS_RESPONSE_CODES])inverse, exposure,
+        b.options.dark_code, b.options.clip_code, b.mask, b.options.min_frame_samples, pairs,
+        &pair_count, usable, saturated, message, sizeof message);
+    if (st != AERIAL_TOOLS_OK) {
+      rc = tools_error(cmd, st, message);
+      goto done;
+    }
     json_begin_object(&j, NULL);
     json_string(&j, "file", out);
     json_int(&j, "width", view.width);
@@ -416,6 +453,7 @@ int cmd_merge_hdr(int argc, char** argv) {
     json_string(&j, "response", profile ? profile : method_name(b.options.method));
     json_numbers(&j, "exposure_ratios", exposure, b.count);
     json_int(&j, "unmeasured", unmeasured);
+    json_bracket(&j, &b, pairs, pair_count, exposure, usable, saturated);
     json_end_object(&j);
     json_finish(&j);
   } else {

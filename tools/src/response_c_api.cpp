@@ -11,6 +11,7 @@
 #include "hdr_merge.hpp"
 #include "known_exposure.hpp"
 #include "mitsunaga_nayar.hpp"
+#include "pair_consistency.hpp"
 
 using namespace aerial_tools;
 
@@ -89,6 +90,43 @@ InverseTable to_table(const double inverse[3][AERIAL_TOOLS_RESPONSE_CODES]) {
   return t;
 }
 
+void report(const std::vector<Frame>& f, const InverseTable& inverse,
+            const std::vector<double>& exposure, const CodeRange& range, const uint8_t* mask,
+            std::int64_t min_pixels, aerial_tools_pair* out, int64_t* pair_count,
+            double* usable_fraction, double* saturated_fraction) {
+  const std::vector<PairConsistency> pairs =
+      pair_consistency(f, inverse, exposure, range, mask, min_pixels);
+  if (pair_count) *pair_count = static_cast<int64_t>(pairs.size());
+  for (std::size_t i = 0; out && i < pairs.size(); ++i) {
+    aerial_tools_pair& p = out[i];
+    p.shorter = pairs[i].shorter;
+    p.longer = pairs[i].longer;
+    p.pixels = pairs[i].pixels;
+    p.ratio = pairs[i].ratio;
+    p.spread = pairs[i].spread;
+    p.spread_srgb = pairs[i].spread_srgb;
+  }
+  if (!usable_fraction && !saturated_fraction) return;
+  const int W = f[0].width, H = f[0].height;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    std::int64_t n = 0, usable = 0, saturated = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        if (mask && !mask[static_cast<std::int64_t>(y) * W + x]) continue;
+        ++n;
+        int lo = 255, hi = 0;
+        for (int c = 0; c < 3; ++c) {
+          lo = std::min<int>(lo, f[i].code(x, y, c));
+          hi = std::max<int>(hi, f[i].code(x, y, c));
+        }
+        usable += lo >= range.dark && hi <= range.clip;
+        saturated += hi > range.clip;
+      }
+    if (usable_fraction) usable_fraction[i] = n ? double(usable) / n : 0.0;
+    if (saturated_fraction) saturated_fraction[i] = n ? double(saturated) / n : 0.0;
+  }
+}
+
 }  // namespace
 
 extern "C" {
@@ -159,26 +197,26 @@ int32_t aerial_tools_response_calibrate(const aerial_tools_frame* frames, int64_
     result->degree = fit.degree;
     if (exposure)
       for (int64_t i = 0; i < count; ++i) exposure[i] = fit.exposure[i];
-    if (usable_fraction || saturated_fraction) {
-      const int W = f[0].width, H = f[0].height;
-      for (int64_t i = 0; i < count; ++i) {
-        std::int64_t n = 0, usable = 0, saturated = 0;
-        for (int y = 0; y < H; ++y)
-          for (int x = 0; x < W; ++x) {
-            if (o.mask && !o.mask[static_cast<std::int64_t>(y) * W + x]) continue;
-            ++n;
-            int lo = 255, hi = 0;
-            for (int c = 0; c < 3; ++c) {
-              lo = std::min<int>(lo, f[i].code(x, y, c));
-              hi = std::max<int>(hi, f[i].code(x, y, c));
-            }
-            usable += lo >= range.dark && hi <= range.clip;
-            saturated += hi > range.clip;
-          }
-        if (usable_fraction) usable_fraction[i] = n ? double(usable) / n : 0.0;
-        if (saturated_fraction) saturated_fraction[i] = n ? double(saturated) / n : 0.0;
-      }
-    }
+    report(f, fit.inverse, fit.exposure, range, o.mask, o.min_frame_samples, result->pairs,
+           &result->pair_count, usable_fraction, saturated_fraction);
+  });
+}
+
+int32_t aerial_tools_bracket_report(const aerial_tools_frame* frames, int64_t count,
+                                    const double inverse[3][AERIAL_TOOLS_RESPONSE_CODES],
+                                    const double* exposure, int32_t dark_code, int32_t clip_code,
+                                    const uint8_t* mask, int64_t min_pixels,
+                                    aerial_tools_pair* pairs, int64_t* pair_count,
+                                    double* usable_fraction, double* saturated_fraction,
+                                    char* message, size_t capacity) {
+  return guarded(message, capacity, [&] {
+    if (!exposure) fail<InvalidArgument>("exposure is NULL");
+    if (min_pixels < 1) fail<InvalidArgument>("min_pixels = ", min_pixels, ": must be at least 1");
+    const std::vector<Frame> f = to_frames(frames, count);
+    const CodeRange range{dark_code, clip_code};
+    check_bracket(f, range);
+    report(f, to_table(inverse), std::vector<double>(exposure, exposure + count), range, mask,
+           min_pixels, pairs, pair_count, usable_fraction, saturated_fraction);
   });
 }
 

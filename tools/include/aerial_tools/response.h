@@ -72,6 +72,20 @@ typedef struct aerial_tools_response_options {
 
 void aerial_tools_response_options_defaults(aerial_tools_response_options* options);
 
+/* How constant the exposure ratio is across the frame once linearised, for two frames adjacent
+ * in exposure (tools/src/pair_consistency.hpp): over the pixels usable in both (all channels, in
+ * the mask), ratio is the median pixel-wise ratio of the linearised codes (longer / shorter);
+ * spread is 1.4826 × MAD(ln r) / |median ln r| (the same for every exponent of the response);
+ * spread_srgb the same with the sRGB decode instead of the recovered response. */
+typedef struct aerial_tools_pair {
+  int64_t shorter; /* frame index */
+  int64_t longer;
+  int64_t pixels;
+  double ratio;
+  double spread;
+  double spread_srgb;
+} aerial_tools_pair;
+
 typedef struct aerial_tools_response_result {
   uint32_t struct_size;
   double inverse[3][AERIAL_TOOLS_RESPONSE_CODES];
@@ -80,6 +94,10 @@ typedef struct aerial_tools_response_result {
   double residual_log_rms; /* RMS of ln(f(M_i)/e_i) − ln(f(M_j)/e_j) over the pairs used */
   double exponent; /* Mitsunaga–Nayar: the exponent applied for reference_gamma (1 else) */
   int32_t degree;  /* Mitsunaga–Nayar: the polynomial degree used (0 else) */
+  /* The pairs of used frames adjacent in exposure sharing at least min_frame_samples usable
+     pixels, shortest first. */
+  int64_t pair_count;
+  aerial_tools_pair pairs[AERIAL_TOOLS_MAX_FRAMES - 1];
 } aerial_tools_response_result;
 
 /* Per frame (arrays of count, any may be NULL): exposure (relative; NaN for a frame left out),
@@ -90,6 +108,19 @@ int32_t aerial_tools_response_calibrate(const aerial_tools_frame* frames, int64_
                                         aerial_tools_response_result* result, double* exposure,
                                         double* usable_fraction, double* saturated_fraction,
                                         char* message, size_t capacity);
+
+/* For a bracket, its inverse response and exposures (NaN: a frame left out): the adjacent pairs'
+ * consistency (pairs: capacity AERIAL_TOOLS_MAX_FRAMES - 1, *pair_count set; pairs sharing fewer
+ * than min_pixels usable pixels are not listed) and per frame (arrays of count, may be NULL) the
+ * usable and saturated fractions of the mask's pixels (mask NULL: all), as
+ * aerial_tools_response_calibrate reports them. */
+int32_t aerial_tools_bracket_report(const aerial_tools_frame* frames, int64_t count,
+                                    const double inverse[3][AERIAL_TOOLS_RESPONSE_CODES],
+                                    const double* exposure, int32_t dark_code, int32_t clip_code,
+                                    const uint8_t* mask, int64_t min_pixels,
+                                    aerial_tools_pair* pairs, int64_t* pair_count,
+                                    double* usable_fraction, double* saturated_fraction,
+                                    char* message, size_t capacity);
 
 /* The exposures of frames given their inverse response (Mitsunaga–Nayar's ratio step alone):
  * exposure[count] as above. */

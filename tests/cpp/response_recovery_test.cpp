@@ -1,10 +1,14 @@
 // The tools library's response recovery (tools/include/aerial_tools/response.h) on a synthetic
-// bracket: a known inverse response (gamma 2.2 above a linear toe) applied to a known radiance
-// field at five exposures with known, unequal ratios, rounded to 8-bit codes.
+// bracket: a known inverse response applied to a known radiance field at five exposures with
+// known, unequal ratios, rounded to 8-bit codes. The response is the sRGB decode (IEC 61966-2-1: a
+// 2.4 power of an offset code above a linear toe; about gamma 2.2 over the mid-tones), which is
+// not a power law: the ratio of two frames' codes changes with brightness, so the exposure ratios
+// have to be re-estimated with the curve.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "aerial_tools/response.h"
@@ -12,29 +16,36 @@
 namespace {
 
 constexpr int kSize = 200;
-constexpr double kToeCode = 0.04;  // below it the truth is linear in the code
-constexpr double kGamma = 2.2;     // above it, radiance = code^2.2
 // The exposures, longest = 1 (unequal steps: 2.5, 3, 2.67, 2.5).
 const std::vector<double> kExposure = {0.02, 0.05, 0.15, 0.4, 1.0};
 
-// The recovered curve is within half a code step of the truth: the truth's steepest step is at
-// the top code, 2.2/255 in radiance, so 0.5 · 2.2/255 ≈ 0.0043 is the precision of the codes the
-// curve is fitted from.
-constexpr double kCurveTolerance = 0.5 * kGamma / 255.0;
-// Ratios within 1 %: a 1 % error moves a merged radiance by 1 %, below the 8-bit step (2.2 % of
-// radiance per code at code 100) of any code above 100.
-constexpr double kRatioTolerance = 0.01;
-
 double inverse_truth(double M) {  // normalised code → relative radiance
-  const double toe = std::pow(kToeCode, kGamma);
-  return M < kToeCode ? M / kToeCode * toe : std::pow(M, kGamma);
+  return M <= 0.04045 ? M / 12.92 : std::pow((M + 0.055) / 1.055, 2.4);
 }
 
 double forward_truth(double L) {  // radiance → normalised code (clipped at 1)
-  const double toe = std::pow(kToeCode, kGamma);
-  const double M = L < toe ? L / toe * kToeCode : std::pow(L, 1.0 / kGamma);
+  const double M = L <= 0.0031308 ? 12.92 * L : 1.055 * std::pow(L, 1 / 2.4) - 0.055;
   return std::min(M, 1.0);
 }
+
+// The truth's log-log slope over codes 0.1–0.9 (least squares at 81 points, as the library
+// measures it): the one number no bracket gives (f^g with ratios R^g fit it as well), passed as
+// reference_gamma.
+double truth_mid_slope() {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int k = 0; k < 81; ++k) {
+    const double M = 0.1 + 0.8 * k / 80, lx = std::log(M), ly = std::log(inverse_truth(M));
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return (81 * sxy - sx * sy) / (81 * sxx - sx * sx);
+}
+
+// The truth's steepest radiance step per code is at the top, f'(1)/255 = 2.4/1.055/255; the
+// recovered curve is within half of it: the precision of the codes it is fitted from.
+const double kCurveTolerance = 0.5 * 2.4 / 1.055 / 255.0;
+// Ratios within 1 %: a 1 % error moves a merged radiance by 1 %, below the 8-bit step (about 2 %
+// of radiance per code at code 100) of any code above 100.
+constexpr double kRatioTolerance = 0.01;
 
 // A smooth radiance field spanning 6e-3 to 2 (log-uniform along x, a gentle bump along y): the
 // longest exposure clips every channel, the shortest sees the brightest pixels mid-range.
@@ -80,9 +91,7 @@ TEST(ResponseRecovery, MitsunagaNayarRecoversTheCurveAndTheRatiosWithoutBeingTol
   const Bracket b = make_bracket(kExposure);
   aerial_tools_response_options o;
   aerial_tools_response_options_defaults(&o);
-  // The one number no bracket gives (f^g with ratios R^g fit as well): the mid-tone slope. The
-  // truth's is 2.2, the default.
-  ASSERT_EQ(o.reference_gamma, kGamma);
+  o.reference_gamma = truth_mid_slope();
   std::vector<double> e;
   int32_t status;
   const aerial_tools_response_result r = calibrate(b, o, &e, &status);
@@ -103,11 +112,11 @@ TEST(ResponseRecovery, MitsunagaNayarRecoversTheCurveAndTheRatiosWithoutBeingTol
 }
 
 TEST(ResponseRecovery, TheExponentNoBracketFixesFollowsTheReferenceGamma) {
-  // Asked for half the slope, the same frames give the truth's square root and the ratios'.
+  // Asked for half the truth's slope, the same frames give its square root and the ratios'.
   const Bracket b = make_bracket(kExposure);
   aerial_tools_response_options o;
   aerial_tools_response_options_defaults(&o);
-  o.reference_gamma = kGamma / 2;
+  o.reference_gamma = truth_mid_slope() / 2;
   std::vector<double> e;
   int32_t status;
   const aerial_tools_response_result r = calibrate(b, o, &e, &status);
@@ -124,6 +133,7 @@ TEST(ResponseRecovery, TheMergeGivesTheRadianceWhereAFrameMeasuredIt) {
   const Bracket b = make_bracket(kExposure);
   aerial_tools_response_options o;
   aerial_tools_response_options_defaults(&o);
+  o.reference_gamma = truth_mid_slope();
   std::vector<double> e;
   int32_t status;
   aerial_tools_response_result r = calibrate(b, o, &e, &status);
@@ -138,8 +148,8 @@ TEST(ResponseRecovery, TheMergeGivesTheRadianceWhereAFrameMeasuredIt) {
       << message;
   EXPECT_EQ(unmeasured, 0);  // every radiance of the field is mid-range in some frame
   // Relative to the longest exposure's scale (e = 1): within half a code step of the pixel's best
-  // frame (the highest usable code c: 2.2 × 0.5/c of radiance, the rounding of the code the hat
-  // weight favours) plus the ratio tolerance.
+  // frame (the highest usable code c: at most 2.4 × 0.5/c of radiance, the rounding of the code
+  // the hat weight favours) plus the ratio tolerance.
   double worst = 0;
   for (int y = 0; y < kSize; y += 7)
     for (int x = 0; x < kSize; x += 3) {
@@ -149,7 +159,7 @@ TEST(ResponseRecovery, TheMergeGivesTheRadianceWhereAFrameMeasuredIt) {
         if (code >= o.dark_code && code <= o.clip_code) best = std::max(best, code);
       }
       ASSERT_GT(best, 0);
-      const double tolerance = kGamma * 0.5 / best + kRatioTolerance;
+      const double tolerance = 2.4 * 0.5 / best + kRatioTolerance;
       const double truth = radiance(x, y) * (1.0 - 0.15);  // channel 1
       worst = std::max(worst, std::fabs(out[(y * kSize + x) * 3 + 1] / truth - 1.0) / tolerance);
     }

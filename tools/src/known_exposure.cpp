@@ -9,6 +9,10 @@
 namespace aerial_tools {
 namespace {
 constexpr int kExtendFromCode = 235, kSlopeCodes = 20;
+// Robertson's alternation until the response moves by less than 1e-4 (OpenCV's defaults, 30
+// iterations and 0.01, stop before it settles on a bracket of five frames).
+constexpr int kRobertsonIterations = 200;
+constexpr float kRobertsonThreshold = 1e-4f;
 }  // namespace
 
 InverseTable calibrate_known_exposure(const std::vector<Frame>& frames,
@@ -35,7 +39,8 @@ InverseTable calibrate_known_exposure(const std::vector<Frame>& frames,
   if (method == KnownExposureMethod::Debevec)
     cv::createCalibrateDebevec()->process(images, response, t);
   else
-    cv::createCalibrateRobertson()->process(images, response, t);
+    cv::createCalibrateRobertson(kRobertsonIterations, kRobertsonThreshold)
+        ->process(images, response, t);
   InverseTable table{};
   for (int k = 0; k < kCodes; ++k)
     for (int c = 0; c < 3; ++c) table[c][k] = response.at<cv::Vec3f>(k, 0)[c];

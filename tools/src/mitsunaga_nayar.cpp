@@ -6,6 +6,8 @@
 #include <deque>
 #include <functional>
 #include <limits>
+#include <optional>
+#include <string>
 
 namespace aerial_tools {
 namespace {
@@ -20,6 +22,8 @@ constexpr int kSlopePoints = 81;
 // The degrees tried when none is given.
 constexpr int kAutoDegreeMin = 2, kAutoDegreeMax = 7;
 constexpr double kDegreeGain = 0.01;  // 1 % of the RMS log residual
+// The mid-tone slopes the alternation is run at (see mitsunaga_nayar below).
+constexpr double kWorkingSlopes[] = {1.0, 1.6, 2.2, 3.0};
 
 struct SplitMix64 {
   std::uint64_t s;
@@ -269,11 +273,12 @@ namespace {
 
 // One Mitsunaga–Nayar fit at a given degree.
 ResponseFit fit_degree(const Samples& s, const std::vector<int>& used,
-                       const MitsunagaNayarOptions& o, int N, std::size_t frame_count) {
+                       const MitsunagaNayarOptions& o, int N, double working_slope,
+                       std::size_t frame_count) {
   std::array<Eigen::VectorXd, 3> c;
   for (auto& ci : c) {
     ci = Eigen::VectorXd::Zero(N);
-    ci(0) = 1;  // f(M) = M: the working normalisation's slope
+    ci(0) = 1;  // f(M) = M to start
   }
   auto curve = [&](int ch, int code) { return poly(c[ch], code / 255.0); };
   auto slope = [&]() {
@@ -290,7 +295,7 @@ ResponseFit fit_degree(const Samples& s, const std::vector<int>& used,
     if (!(g > 0)) fail<NoData>("the fitted inverse response does not rise over codes 0.1-0.9");
     double moved = 0;
     for (std::size_t k = 0; k < next.size(); ++k) {
-      next[k] /= g;  // the working normalisation: slope 1 (f^(1/g) with ratios R^(1/g))
+      next[k] *= working_slope / g;  // f^(w/g) with ratios R^(w/g): the mid-tone slope w
       moved = std::max(moved, std::fabs(next[k] - x[k]));
     }
     x = next;
@@ -310,6 +315,14 @@ ResponseFit fit_degree(const Samples& s, const std::vector<int>& used,
   out.exposure = exposures_of(lx, used, frame_count);
   out.frames_used = static_cast<std::int64_t>(used.size());
   out.degree = N;
+  // The residual in units of the log-exposures' own spread: raising f and the ratios to any power
+  // scales both alike, so fits at different exponents compare by this, and a fit that collapsed
+  // to ratios near 1 (a curve flat over most codes) does not look good.
+  double mean = 0, var = 0;
+  for (double v : lx) mean += v / lx.size();
+  for (double v : lx) var += (v - mean) * (v - mean) / lx.size();
+  out.residual_relative =
+      var > 0 ? out.residual_log_rms / std::sqrt(var) : std::numeric_limits<double>::infinity();
   return out;
 }
 
@@ -319,18 +332,43 @@ ResponseFit mitsunaga_nayar(const std::vector<Frame>& frames, const MitsunagaNay
   check_options(frames, o);
   const Samples s = draw_samples(frames, o);
   const std::vector<int> used = require_frames(s, o);
-  if (o.degree != 0) return fit_degree(s, used, o, o.degree, frames.size());
-  // Mitsunaga and Nayar choose the order whose fit has the smallest error; here the error is the
-  // RMS log-ratio residual, the quantity the exposures are fitted to.
-  // A higher degree is taken only when it lowers that error by more than kDegreeGain: between
-  // fits that agree to the noise, the lower degree extrapolates more safely to the codes no frame
-  // shows in mid-range (above clip_code, where the table is normalised).
+  // The exponent the fit works at is free (the result is raised to the reference gamma's in the
+  // end, exactly: the ambiguity is exact), but a polynomial in M represents some exponents far
+  // better than others: a camera near a power law of the code best at slope 1 (a straight line),
+  // one with a linear toe (sRGB) best near its own slope. Each of kWorkingSlopes is tried and the
+  // fit with the smallest relative residual kept.
+  const int lowest = o.degree ? o.degree : kAutoDegreeMin;
+  const int highest = o.degree ? o.degree : kAutoDegreeMax;
   ResponseFit best;
-  for (int N = kAutoDegreeMin; N <= kAutoDegreeMax; ++N) {
-    ResponseFit f = fit_degree(s, used, o, N, frames.size());
-    if (N == kAutoDegreeMin || f.residual_log_rms < (1 - kDegreeGain) * best.residual_log_rms)
-      best = std::move(f);
+  bool first = true;
+  std::optional<std::string> failure;
+  for (double w : kWorkingSlopes) {
+    // Mitsunaga and Nayar choose the order whose fit has the smallest error; here the error is
+    // the RMS log-ratio residual (the quantity the exposures are fitted to) over the spread of
+    // the log-exposures. A higher degree is
+    // taken only when it lowers that error by more than kDegreeGain: between fits that agree to
+    // the noise, the lower degree extrapolates more safely to the codes no frame shows in
+    // mid-range (above clip_code, where the table is normalised).
+    ResponseFit at_w;
+    bool any = false;
+    for (int N = lowest; N <= highest; ++N) {
+      ResponseFit f;
+      try {
+        f = fit_degree(s, used, o, N, w, frames.size());
+      } catch (const NoData& e) {  // this degree at this exponent did not converge to a curve
+        if (!failure) failure = e.what();
+        continue;
+      }
+      if (!any || f.residual_relative < (1 - kDegreeGain) * at_w.residual_relative)
+        at_w = std::move(f);
+      any = true;
+    }
+    if (any && (first || at_w.residual_relative < best.residual_relative)) {
+      best = std::move(at_w);
+      first = false;
+    }
   }
+  if (first) throw NoData(*failure);
   return best;
 }
 

@@ -11,8 +11,10 @@
 //
 // The exponential ambiguity: f^g with ratios R^g fits a bracket exactly as well as f with R, for
 // every g (Grossberg & Nayar 2003), so no bracket alone gives g. The alternation runs with f's
-// log-log slope over codes 0.1–0.9 held at 1 (where a polynomial in M represents the curve best);
-// the result is then raised to the power that gives that slope the reference gamma.
+// log-log slope over codes 0.1–0.9 held at a working value (several are tried: a polynomial in M
+// represents a curve best at some exponents; the fit with the smallest residual relative to the
+// log-exposures' spread is kept); the result is then raised to the power that gives that slope
+// the reference gamma.
 #ifndef AERIAL_TOOLS_MITSUNAGA_NAYAR_HPP
 #define AERIAL_TOOLS_MITSUNAGA_NAYAR_HPP
 
@@ -39,6 +41,7 @@ struct ResponseFit {
   std::int64_t frames_used = 0;
   std::int64_t iterations = 0;
   double residual_log_rms = 0;
+  double residual_relative = 0;  // residual_log_rms over the sd of the log-exposures
   double exponent = 1;
   int degree = 0;  // the polynomial's
 };

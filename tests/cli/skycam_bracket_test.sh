@@ -33,7 +33,7 @@ if [ ! -f "$CAM/skycam_csem_alpnach/README.md" ]; then
 fi
 PY="${AERIAL_PYTHON:-python3}"
 exec "$PY" - "$A" "$CAM/skycam_csem_alpnach" <<'PY'
-import glob, json, math, os, statistics, struct, subprocess, sys, tempfile, zlib
+import atexit, glob, json, math, os, shutil, statistics, struct, subprocess, sys, tempfile, zlib
 
 aerial, folder = sys.argv[1], sys.argv[2]
 failures = []
@@ -130,6 +130,7 @@ def write_grey_png(path, rows):
 
 
 tmp = tempfile.mkdtemp(prefix="aerial_skycam_")
+atexit.register(shutil.rmtree, tmp, True)
 mask = os.path.join(tmp, "sky_mask.png")
 write_grey_png(mask, rows)
 

@@ -6,6 +6,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
 #include "core/io/exr.hpp"
@@ -51,8 +52,8 @@ OwnedImage load_image(const std::string& path, std::int64_t max_pixels, int thre
   const std::string e = extension(path);
   if (e == "exr") return read_exr(path, max_pixels, thread_count);  // into the returned buffer
   if (!is_8bit_ext(e))
-    fail(ErrorKind::Unsupported, "path '", path, "': unknown image extension '.", e,
-         "' (expected .png, .jpg, .jpeg or .exr)");
+    fail(ErrorKind::Unsupported, "path '", path_excerpt(path), "': unknown image extension '.",
+         excerpt(e), "' (expected .png, .jpg, .jpeg or .exr)");
   // The decoders check the size the header declares before they allocate (image_limits.hpp).
   return e == "png" ? decode_png(path, max_pixels) : decode_jpeg(path, max_pixels);
 }
@@ -101,8 +102,8 @@ void save_image(const std::string& path, const ImageView& img, const ImageSaveOp
     return;
   }
   if (!is_8bit_ext(e))
-    fail(ErrorKind::Unsupported, "path '", path, "': unknown image extension '.", e,
-         "' (expected .png, .jpg, .jpeg or .exr)");
+    fail(ErrorKind::Unsupported, "path '", path_excerpt(path), "': unknown image extension '.",
+         excerpt(e), "' (expected .png, .jpg, .jpeg or .exr)");
   // 8-bit rows that are packed go to the encoder as they are; float ones are encoded to 8 bits.
   std::vector<unsigned char> converted;
   const unsigned char* pixels = img.row<const unsigned char>(0);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
 
 namespace aerial {
@@ -40,8 +41,8 @@ void check_image_pixels(const std::string& path, std::int64_t width, std::int64_
                         std::int64_t limit) {
   // width, height < 2^32 each in every caller, so the product fits in 64 bits.
   if (width > 0 && height > 0 && width * height > limit)
-    fail(ErrorKind::InvalidArgument, "path '", path, "': the file declares ", width, "x", height,
-         " = ", width * height, " pixels, more than the limit of ", limit,
+    fail(ErrorKind::InvalidArgument, "path '", path_excerpt(path), "': the file declares ", width,
+         "x", height, " = ", width * height, " pixels, more than the limit of ", limit,
          " (aerial_context_options.max_image_pixels; without a context the default ",
          kDefaultMaxImagePixels, ")");
 }

@@ -11,7 +11,8 @@ namespace aerial {
 
 constexpr std::size_t kSignatureBytes = 12;  // enough for every format signature_format knows
 
-// "PNG", "JPEG", "EXR", "WebP", "GIF", "BMP", "TIFF", or "" for none of them.
+// "PNG", "JPEG", "EXR", "WebP", "GIF", "BMP", "TIFF", "JPEG 2000", "PSD", "Radiance HDR", "QOI",
+// "ICO", "PNM", or "" for none of them.
 const char* signature_format(const unsigned char* bytes, std::size_t size);
 
 // Throws naming the path, the format expected and what the bytes are instead: Unsupported for
@@ -19,9 +20,10 @@ const char* signature_format(const unsigned char* bytes, std::size_t size);
 [[noreturn]] void fail_signature(const std::string& path, const char* expected,
                                  const unsigned char* bytes, std::size_t size);
 
-// Opens path for reading and checks that its first bytes are `expected`'s signature (one of
-// signature_format's names): returns the file positioned at its start, or throws (Io when it
-// cannot be opened, else as fail_signature) with nothing left open.
+// Opens path for reading (a regular file of at most kMaxImageFileBytes, bounded_file.hpp) and
+// checks that its first bytes are `expected`'s signature (one of signature_format's names): returns
+// the file positioned at its start, or throws (as open_input_file, else as fail_signature) with
+// nothing left open.
 std::FILE* open_with_signature(const std::string& path, const char* expected);
 
 }  // namespace aerial

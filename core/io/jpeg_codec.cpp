@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/work_counters.hpp"
 #include "core/io/image_limits.hpp"
@@ -161,7 +162,7 @@ OwnedImage decode_jpeg(const std::string& path, std::int64_t max_pixels) {
     if (r.err.code == JWRN_JPEG_EOF)
       fail(ErrorKind::Parse, "path '", path,
            "': truncated JPEG (the file ends before its image data does)");
-    fail(ErrorKind::Parse, "path '", path, "': bad JPEG: ", r.err.message);
+    fail(ErrorKind::Parse, "path '", path_excerpt(path), "': bad JPEG: ", r.err.message);
   }
   OwnedImage o;
   const std::size_t row = static_cast<std::size_t>(width) * 3;

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/work_counters.hpp"
 #include "core/io/image_limits.hpp"
@@ -133,7 +134,8 @@ OwnedImage decode_png(const std::string& path, std::int64_t max_pixels) {
   if (!ok) {
     std::free(r.pixels);
     if (r.over_limit) check_image_pixels(path, r.width, r.height, max_pixels);
-    fail(ErrorKind::Parse, "path '", path, "': ", r.truncated ? "" : "bad PNG: ", r.message);
+    fail(ErrorKind::Parse, "path '", path_excerpt(path),
+         "': ", r.truncated ? "" : "bad PNG: ", r.message);
   }
   OwnedImage o;
   const std::size_t row = static_cast<std::size_t>(r.width) * r.channels;

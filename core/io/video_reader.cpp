@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
+#include "core/io/image_limits.hpp"
 #include "core/io/media.hpp"
 
 namespace aerial {
@@ -32,11 +34,7 @@ VideoReader::VideoReader(const std::string& source, std::int64_t max_pixels)
       fail(ErrorKind::NotFound, "frames '", source, "': the pattern matches no file");
     return;  // glob() returns the paths sorted
   }
-  {
-    std::FILE* f = std::fopen(source.c_str(), "rb");
-    if (!f) fail(ErrorKind::Io, "video '", source, "': cannot open for reading");
-    std::fclose(f);
-  }
+  std::fclose(open_input_file(source, "video", kMaxVideoFileBytes));  // a regular file, capped
   impl_->media = &require_media("video files need");
   aerial_media_error err{};
   double fps = 0;
@@ -61,13 +59,14 @@ bool VideoReader::read(OwnedImage* frame) {
   aerial_media_error err{};
   int32_t has_frame = 0;
   if (impl_->media->video_read(impl_->video, &px, &has_frame, &err) != 0)
-    media_fail(err, "video '" + source_ + "': frame " + std::to_string(index_) + ": ");
+    media_fail(err,
+               "video '" + path_excerpt(source_) + "': frame " + std::to_string(index_) + ": ");
   if (!has_frame) {
     // The container declares its frame count (AVI/MP4/MOV headers: exact; otherwise FFmpeg's
     // duration × fps, hence a 1 % slack on long videos). Ending before it is a file cut short or
     // corrupt, not the end of the video, so it is an error, not a shorter video.
     if (declared_frames_ > 0 && index_ < declared_frames_ - declared_frames_ / 100)
-      fail(ErrorKind::Parse, "video '", source_, "': ends after ", index_, " of its ",
+      fail(ErrorKind::Parse, "video '", path_excerpt(source_), "': ends after ", index_, " of its ",
            declared_frames_, " frames (the file is truncated or corrupt)");
     return false;
   }
@@ -75,6 +74,14 @@ bool VideoReader::read(OwnedImage* frame) {
   OwnedImage o;
   const std::size_t row = static_cast<std::size_t>(px.width) * 3;
   o.bytes = MallocBytes::adopt(px.data, row * px.height);
+  // The pixel limit holds for video frames as for image files (image_limits.hpp): a larger frame
+  // is refused (and freed) before any copy or estimate sees it.
+  if (static_cast<std::int64_t>(px.width) * px.height > max_pixels_)
+    fail(ErrorKind::InvalidArgument, "video '", path_excerpt(source_), "': frame ", index_, " is ",
+         px.width, "x", px.height, " = ", static_cast<std::int64_t>(px.width) * px.height,
+         " pixels, more than the limit of ", max_pixels_,
+         " (aerial_context_options.max_image_pixels; without a context the default ",
+         kDefaultMaxImagePixels, ")");
   o.view.data = o.bytes.data();
   o.view.width = px.width;
   o.view.height = px.height;

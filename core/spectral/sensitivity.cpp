@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/srgb.hpp"
 #include "core/spectral/embedded.hpp"
@@ -76,7 +76,8 @@ const CameraSensitivity& builtin_camera(const std::string& name) {
     if (c.name == name) return c;
   std::ostringstream names;
   for (const auto& c : builtin_cameras()) names << (names.tellp() > 0 ? ", " : "") << c.name;
-  fail(ErrorKind::NotFound, "camera '", name, "' is not built in (known: ", names.str(), ")");
+  fail(ErrorKind::NotFound, "camera '", excerpt(name), "' is not built in (known: ", names.str(),
+       ")");
 }
 
 // Published tables carry rounding noise around zero (the CIE 1931 z̄ of colour-science has
@@ -126,12 +127,13 @@ CameraSensitivity make_sensitivity(std::string name, std::vector<double> wl,
 
 CameraSensitivity parse_sensitivity_csv(const std::string& text, const std::string& origin) {
   std::vector<std::string> header;
-  auto cols = parse_numeric_csv(text, origin, 4, &header);
+  const std::string named = path_excerpt(origin);  // as messages name it
+  auto cols = parse_numeric_csv(text, named, 4, &header);
   static const char* expected[4] = {"wavelength_nm", "r", "g", "b"};
   for (int i = 0; i < 4; ++i)
     if (lower(header[i]) != expected[i])
-      fail(ErrorKind::Parse, origin, ": header column ", i + 1, " is '", header[i], "', expected '",
-           expected[i], "' (header: wavelength_nm,r,g,b)");
+      fail(ErrorKind::Parse, named, ": header column ", i + 1, " is '", excerpt(header[i]),
+           "', expected '", expected[i], "' (header: wavelength_nm,r,g,b)");
   std::vector<std::array<double, 3>> rgb(cols[0].size());
   for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = {cols[1][i], cols[2][i], cols[3][i]};
   try {
@@ -139,17 +141,14 @@ CameraSensitivity parse_sensitivity_csv(const std::string& text, const std::stri
     s.source = origin;
     return s;
   } catch (const Error& e) {
-    fail(ErrorKind::Parse, origin, ": ", e.what());
+    fail(ErrorKind::Parse, named, ": ", e.what());
   }
 }
 
 CameraSensitivity load_sensitivity_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(ErrorKind::Io, "path '", path, "': cannot open camera CSV for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) fail(ErrorKind::Io, "path '", path, "': read error");
-  return parse_sensitivity_csv(ss.str(), path);
+  // A regular file of at most kMaxCameraCsvBytes (bounded_file.hpp): /dev/zero or a FIFO is
+  // refused before anything is read.
+  return parse_sensitivity_csv(read_input_file(path, "camera CSV", kMaxCameraCsvBytes), path);
 }
 
 }  // namespace aerial

@@ -22,6 +22,7 @@
 #include <new>
 #include <thread>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/work_counters.hpp"
 #include "core/io/file_write.hpp"
@@ -102,9 +103,33 @@ void write_exr(const std::string& path, int width, int height, std::size_t raw_b
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
-    fail(ErrorKind::Io, "path '", path, "': encoding EXR failed: ", e.what());
+    fail(ErrorKind::Io, "path '", path_excerpt(path), "': encoding EXR failed: ", e.what());
   }
   write_file_replace(path, os->data(), os->size());
+}
+
+// The channels read as the image, by name (exr.hpp): R, G, B (and A); else Z; else Y; else the
+// file's one channel when it is not A. Anything else is refused as ambiguous, naming the channels.
+std::vector<std::string> exr_image_channels(const std::string& path, const Imf::ChannelList& ch) {
+  if (ch.findChannel("R") && ch.findChannel("G") && ch.findChannel("B")) {
+    std::vector<std::string> names = {"R", "G", "B"};
+    if (ch.findChannel("A")) names.push_back("A");
+    return names;
+  }
+  for (const char* single : {"Z", "Y"})
+    if (ch.findChannel(single)) return {single};
+  std::vector<std::string> all;
+  std::string listed;
+  for (auto it = ch.begin(); it != ch.end(); ++it) {
+    all.emplace_back(it.name());
+    if (all.size() <= 8) listed += (all.size() > 1 ? ", " : "") + excerpt(it.name());
+  }
+  if (all.size() > 8) listed += ", … (" + std::to_string(all.size()) + " channels)";
+  if (all.empty()) fail(ErrorKind::Parse, "path '", path_excerpt(path), "': EXR has no channels");
+  if (all.size() == 1 && all[0] != "A") return all;
+  fail(ErrorKind::Parse, "path '", path_excerpt(path), "': EXR channels ", listed,
+       ": no image channel by name (aerial reads R, G, B with an optional A; else Z (depth); else "
+       "Y; else a file's one channel other than A)");
 }
 
 }  // namespace
@@ -167,11 +192,7 @@ void write_exr_float(const std::string& path, int width, int height, int channel
 }
 
 OwnedImage read_exr(const std::string& path, std::int64_t max_pixels, int thread_count) {
-  {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) fail(ErrorKind::Io, "path '", path, "': cannot open for reading");
-    std::fclose(f);
-  }
+  std::fclose(open_input_file(path, "path", kMaxImageFileBytes));  // a regular file, capped
   try {
     check_exr_header_pixels(path, max_pixels);
     count_work(work_counters().image_decodes, 1);
@@ -182,21 +203,11 @@ OwnedImage read_exr(const std::string& path, std::int64_t max_pixels, int thread
     const std::int64_t w = static_cast<std::int64_t>(dw.max.x) - dw.min.x + 1;
     const std::int64_t h = static_cast<std::int64_t>(dw.max.y) - dw.min.y + 1;
     if (w <= 0 || h <= 0 || w > 65536 || h > 65536)
-      fail(ErrorKind::Parse, "path '", path, "': EXR data window ", w, "x", h,
+      fail(ErrorKind::Parse, "path '", path_excerpt(path), "': EXR data window ", w, "x", h,
            " unsupported (width and height must be in [1, 65536])");
     check_image_pixels(path, w, h, max_pixels);
     const Imf::ChannelList& ch = file.header().channels();
-    std::vector<std::string> names;
-    if (ch.findChannel("R") && ch.findChannel("G") && ch.findChannel("B")) {
-      names = {"R", "G", "B"};
-      if (ch.findChannel("A")) names.push_back("A");
-    } else {
-      for (auto it = ch.begin(); it != ch.end(); ++it) {
-        names.push_back(it.name());
-        break;
-      }
-    }
-    if (names.empty()) fail(ErrorKind::Parse, "path '", path, "': EXR has no channels");
+    const std::vector<std::string> names = exr_image_channels(path, ch);
     const int channels = static_cast<int>(names.size());
     const PixelFormat format = channels == 4   ? PixelFormat::RGBA32F
                                : channels == 3 ? PixelFormat::RGB32F
@@ -217,7 +228,7 @@ OwnedImage read_exr(const std::string& path, std::int64_t max_pixels, int thread
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {
-    fail(ErrorKind::Parse, "path '", path, "': not a readable EXR file: ", e.what());
+    fail(ErrorKind::Parse, "path '", path_excerpt(path), "': not a readable EXR file: ", e.what());
   }
 }
 

@@ -43,7 +43,9 @@ void write_exr_float(const std::string& path, int width, int height, int channel
                      const float* pixels, std::size_t row_stride_floats,
                      ExrCompression compression = ExrCompression::Zip, int thread_count = 0);
 
-// Reads an EXR: RGBA → RGBA32F, RGB → RGB32F, a single channel (Y, Z, R, depth…) → R32F, linear,
+// Reads an EXR: R, G, B and A → RGBA32F, R, G, B → RGB32F; otherwise one channel → R32F, chosen
+// by name: Z (depth), else Y, else the file's only channel unless it is A. Other channel sets (A
+// and a depth named "depth", say) are refused as ambiguous (Parse, naming the channels). Linear,
 // rows packed, decoded straight into the returned buffer on thread_count threads (0 = all cores).
 // max_pixels bounds the data window (checked on the header before OpenEXR allocates anything;
 // image_limits.hpp).

@@ -231,8 +231,8 @@ typedef struct aerial_context_options {
                                  400. Default 5 */
   int32_t thread_count;       /* worker threads for image kernels; 0 = all cores. Default 0 */
   /* --- appended after the first two fields (a shorter struct_size reads as the default) --- */
-  int64_t max_image_pixels;   /* pixel limit of the decoders (aerial_image_load, image-sequence
-                                 frames of aerial_video_open): in [1, 2^32], 0 = the default
+  int64_t max_image_pixels;   /* pixel limit of the decoders (aerial_image_load, the frames of
+                                 aerial_video_open): in [1, 2^32], 0 = the default
                                  AERIAL_DEFAULT_MAX_IMAGE_PIXELS (aerial/constants.h) = 2^27 =
                                  134217728: a 16384×8192 equirectangular frame fits, its RGBA float
                                  decode stays ≤ 2 GiB, and a small file claiming 20000×20000 pixels
@@ -457,7 +457,10 @@ AERIAL_API aerial_status aerial_image_create(int32_t width, int32_t height, int3
                                              int32_t transfer, aerial_image** image);
 
 /* Load PNG/JPEG (8-bit sRGB → RGB8 or RGBA8; palette, grey and 16-bit PNGs are converted) or EXR
- * (linear → RGB32F, RGBA32F or R32F for one channel) by extension into a new image. The file's first
+ * (linear → RGB32F, RGBA32F or R32F: channels R, G, B (and A); else Z; else Y; else a file's one
+ * channel other than A; other channel sets are AERIAL_ERROR_PARSE naming them) by extension into a
+ * new image. Input files must be regular files (AERIAL_ERROR_IO naming the type found: a FIFO, a
+ * device) of at most 4 GiB. The file's first
  * bytes must be its extension's format (another format, e.g. a WebP named .png:
  * AERIAL_ERROR_UNSUPPORTED; no known format: AERIAL_ERROR_PARSE). The size the file declares (PNG
  * IHDR, JPEG SOFn, EXR dataWindow) is checked against the context's pixel limit
@@ -949,9 +952,10 @@ AERIAL_API aerial_status aerial_tracker_atmosphere(const aerial_tracker* tracker
  * One thread at a time: a call on a video while another runs on it returns AERIAL_ERROR_BUSY. */
 typedef struct aerial_video aerial_video;
 
-/* Image-sequence frames are bounded by the context's pixel limit
- * (aerial_context_options.max_image_pixels; context NULL: AERIAL_DEFAULT_MAX_IMAGE_PIXELS). The
- * limit is copied: the context may be destroyed first. */
+/* Frames, of an image sequence or a video file, are bounded by the context's pixel limit
+ * (aerial_context_options.max_image_pixels; context NULL: AERIAL_DEFAULT_MAX_IMAGE_PIXELS): a larger
+ * frame is AERIAL_ERROR_INVALID_ARGUMENT from aerial_video_read. The limit is copied: the context
+ * may be destroyed first. A video file must be a regular file (AERIAL_ERROR_IO otherwise). */
 AERIAL_API aerial_status aerial_video_open(const aerial_context* context, const char* source,
                                            aerial_video** video);
 /* NULL is allowed. Always AERIAL_OK. */

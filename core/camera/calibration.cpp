@@ -1,18 +1,119 @@
 #include "core/camera/calibration.hpp"
 
+#include <cctype>
 #include <cmath>
-#include <fstream>
+#include <cstdint>
 #include <opencv2/core.hpp>
 
+#include "core/common/bounded_file.hpp"
+#include "core/common/constants.h"
 #include "core/common/error.hpp"
 
 namespace aerial {
 namespace {
 
-cv::Mat read_matrix(const cv::FileStorage& fs, const char* key1, const char* key2) {
+// A calibration's matrices: K is 3×3, D has 4 values; a declared matrix or list larger than this
+// is refused before OpenCV allocates it (a 1 KB file may declare rows: 100000, cols: 100000).
+constexpr int kMaxCalibrationMatrixValues = 16;
+
+[[noreturn]] void fail_file(const std::string& path, const std::string& why) {
+  fail(ErrorKind::Parse, "calibration file '", path_excerpt(path), "': ", why);
+}
+
+// OpenCV's FileStorage parsers recurse once per nesting level (a YAML/JSON [ or {, an indented
+// YAML block, an XML element) and overflow the stack on deep files: the nesting is measured here,
+// before any parser sees the text. Brackets inside quoted strings and YAML comments do not count.
+void check_calibration_nesting(const std::string& path, const std::string& text) {
+  int depth = 0, line = 1;
+  std::size_t indent = 0;
+  bool at_line_start = true;
+  const bool xml = text.find_first_not_of(" \t\r\n") != std::string::npos &&
+                   text[text.find_first_not_of(" \t\r\n")] == '<';
+  auto deep = [&](const char* what) {
+    fail_file(path, "line " + std::to_string(line) + ": " + what + " nested deeper than " +
+                        std::to_string(kMaxCalibrationNesting) +
+                        " levels (a calibration is a few matrices)");
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line, indent = 0, at_line_start = true;
+      continue;
+    }
+    if (at_line_start) {
+      // YAML block nesting: the indentation, with the "- " of sequence entries.
+      if (c == ' ' || c == '\t' || c == '-') {
+        if (++indent > kMaxCalibrationIndent)
+          fail_file(path, "line " + std::to_string(line) + ": indented more than " +
+                              std::to_string(kMaxCalibrationIndent) + " columns");
+        continue;
+      }
+      at_line_start = false;
+    }
+    if (xml) {
+      if (c != '<') continue;
+      const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+      if (next == '/') {
+        --depth;
+      } else if (next != '?' && next != '!') {
+        const std::size_t close = text.find('>', i);
+        if (close == std::string::npos || text[close - 1] != '/')
+          if (++depth > kMaxCalibrationNesting) deep("elements");
+      }
+      continue;
+    }
+    if (c == '"' || c == '\'') {  // a quoted string: to its closing quote, on this line
+      while (++i < text.size() && text[i] != c && text[i] != '\n')
+        if (c == '"' && text[i] == '\\') ++i;
+      if (i < text.size() && text[i] == '\n') --i;
+      continue;
+    }
+    if (c == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // a YAML comment
+      continue;
+    }
+    if (c == '[' || c == '{') {
+      if (++depth > kMaxCalibrationNesting) deep("[ and {");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+// The number of values a node holds, checked against kMaxCalibrationMatrixValues before OpenCV
+// reads (and allocates) them.
+void check_matrix_size(const std::string& path, const char* key, const cv::FileNode& node) {
+  std::int64_t values = 0;
+  if (node.isMap()) {
+    const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
+    if (!rows.isInt() || !cols.isInt())
+      fail_file(path, std::string(key) + ": an opencv-matrix needs integer rows and cols");
+    const std::int64_t r = static_cast<int>(rows), c = static_cast<int>(cols);
+    if (r < 1 || c < 1 || r * c > kMaxCalibrationMatrixValues)
+      fail_file(path, std::string(key) + ": rows = " + std::to_string(r) +
+                          ", cols = " + std::to_string(c) + " (at most " +
+                          std::to_string(kMaxCalibrationMatrixValues) + " values)");
+    if (!data.isSeq() || static_cast<std::int64_t>(data.size()) != r * c)
+      fail_file(path, std::string(key) + ": data holds " +
+                          std::to_string(data.isSeq() ? data.size() : 0) +
+                          " values, rows × cols = " + std::to_string(r * c));
+    return;
+  }
+  if (!node.isSeq()) return;
+  for (const auto& item : node) {
+    values += item.isSeq() ? static_cast<std::int64_t>(item.size()) : 1;
+    if (values > kMaxCalibrationMatrixValues)
+      fail_file(path, std::string(key) + ": more than " +
+                          std::to_string(kMaxCalibrationMatrixValues) + " values");
+  }
+}
+
+cv::Mat read_matrix(const std::string& path, const cv::FileStorage& fs, const char* key1,
+                    const char* key2) {
   for (const char* key : {key1, key2}) {
     cv::FileNode node = fs[key];
     if (node.empty() || node.isNone()) continue;
+    check_matrix_size(path, key, node);
     cv::Mat m;
     if (node.isMap()) {
       node >> m;  // !!opencv-matrix with rows, cols, dt, data
@@ -39,24 +140,24 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const char* key1, const char* key
 }  // namespace
 
 void load_kannala_brandt_calibration(const std::string& path, Projection* p) {
-  {
-    std::ifstream probe(path);
-    if (!probe) fail(ErrorKind::Io, "calibration file '", path, "': cannot be opened");
-  }
+  // Read once, bounded (a regular file of at most kMaxCalibrationFileBytes, its nesting checked),
+  // then parsed from memory: the parser never opens the path itself.
+  const std::string text = read_input_file(path, "calibration file", kMaxCalibrationFileBytes);
+  check_calibration_nesting(path, text);
   cv::FileStorage fs;
   try {
-    if (!fs.open(path, cv::FileStorage::READ))
-      fail(ErrorKind::Parse, "calibration file '", path,
-           "': not an OpenCV YAML/XML/JSON FileStorage document");
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos ||
+        !fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
+      fail_file(path, "not an OpenCV YAML/XML/JSON FileStorage document");
   } catch (const cv::Exception& e) {
-    fail(ErrorKind::Parse, "calibration file '", path, "': ", e.what());
+    fail_file(path, excerpt(e.what(), 256));
   }
   cv::Mat K, D;
   try {
-    K = read_matrix(fs, "K", "camera_matrix");
-    D = read_matrix(fs, "D", "distortion_coefficients");
+    K = read_matrix(path, fs, "K", "camera_matrix");
+    D = read_matrix(path, fs, "D", "distortion_coefficients");
   } catch (const cv::Exception& e) {
-    fail(ErrorKind::Parse, "calibration file '", path, "': ", e.what());
+    fail_file(path, excerpt(e.what(), 256));
   }
   if (K.empty())
     fail(ErrorKind::Parse, "calibration file '", path,
@@ -65,31 +166,39 @@ void load_kannala_brandt_calibration(const std::string& path, Projection* p) {
     fail(ErrorKind::Parse, "calibration file '", path,
          "': no distortion coefficients (key D or distortion_coefficients)");
   if (K.total() != 9)
-    fail(ErrorKind::Parse, "calibration file '", path, "': K has ", K.total(),
+    fail(ErrorKind::Parse, "calibration file '", path_excerpt(path), "': K has ", K.total(),
          " values, expected 9 (3x3)");
   if (D.total() != 4)
-    fail(ErrorKind::Parse, "calibration file '", path, "': D has ", D.total(),
+    fail(ErrorKind::Parse, "calibration file '", path_excerpt(path), "': D has ", D.total(),
          " values, expected 4 (k1..k4 of the Kannala-Brandt model)");
   for (int i = 0; i < 9; ++i) {
     const double v = K.at<double>(0, i);
     if (!std::isfinite(v))
-      fail(ErrorKind::Parse, "calibration file '", path, "': K[", i, "] = ", v);
+      fail(ErrorKind::Parse, "calibration file '", path_excerpt(path), "': K[", i, "] = ", v);
     p->camera_matrix[i] = v;
   }
   for (int i = 0; i < 4; ++i) {
     const double v = D.at<double>(0, i);
     if (!std::isfinite(v))
-      fail(ErrorKind::Parse, "calibration file '", path, "': D[", i, "] = ", v);
+      fail(ErrorKind::Parse, "calibration file '", path_excerpt(path), "': D[", i, "] = ", v);
     p->distortion[i] = v;
   }
   if (!(p->camera_matrix[0] > 0 && p->camera_matrix[4] > 0))
-    fail(ErrorKind::Parse, "calibration file '", path, "': K has fx = ", p->camera_matrix[0],
-         ", fy = ", p->camera_matrix[4], ", expected > 0");
+    fail(ErrorKind::Parse, "calibration file '", path_excerpt(path),
+         "': K has fx = ", p->camera_matrix[0], ", fy = ", p->camera_matrix[4], ", expected > 0");
   if (p->width <= 0 || p->height <= 0) {
     cv::FileNode w = fs["image_width"], h = fs["image_height"];
     if (w.isInt() && h.isInt()) {
-      p->width = static_cast<int>(w);
-      p->height = static_cast<int>(h);
+      // The image size a calibration declares is held to the default pixel limit, as an image
+      // file's is (core/io/image_limits.hpp), and to sides of at most 65536.
+      const std::int64_t width = static_cast<int>(w), height = static_cast<int>(h);
+      if (width < 1 || height < 1 || width > 65536 || height > 65536 ||
+          width * height > AERIAL_DEFAULT_MAX_IMAGE_PIXELS)
+        fail_file(path, "image_width × image_height = " + std::to_string(width) + " × " +
+                            std::to_string(height) + ": sides must be in [1, 65536] and the " +
+                            "pixels at most " + std::to_string(AERIAL_DEFAULT_MAX_IMAGE_PIXELS));
+      p->width = static_cast<int>(width);
+      p->height = static_cast<int>(height);
     }
   }
   p->kind = ProjectionKind::KannalaBrandt;

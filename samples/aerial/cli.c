@@ -1,10 +1,16 @@
+/* open, fstat, fcntl, fdopen */
+#define _POSIX_C_SOURCE 200809L
 #include "cli.h"
 
 #include <ctype.h>
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 static const char* match_flag(const char* arg, const char* name) {
   size_t n = strlen(name);
@@ -185,6 +191,10 @@ int cli_begin(const cli_command* spec, int argc, char** argv) {
   int i;
   g_current = spec;
   for (i = 1; i < argc; ++i)
+    if (strlen(argv[i]) > CLI_MAX_ARG_BYTES)
+      return cli_usage_error(spec->name, "argument %d ('%s') is longer than %d bytes", i,
+                             cli_excerpt(argv[i]), CLI_MAX_ARG_BYTES);
+  for (i = 1; i < argc; ++i)
     if (match_flag(argv[i], "--help")) {
       cli_print_help(spec, stdout);
       return CLI_EXIT_OK;
@@ -262,8 +272,8 @@ int cli_check_flags(const cli_command* spec, int argc, char** argv) {
     }
     known = known_flag(spec, a, buf, sizeof buf);
     if (!known)
-      return cli_usage_error(spec->name, "unknown flag '%s' (see 'aerial %s --help')", a,
-                             spec->name);
+      return cli_usage_error(spec->name, "unknown flag '%s' (see 'aerial %s --help')",
+                             cli_excerpt(a), spec->name);
     {
       /* a repeated flag would silently keep its first value */
       const size_t n = strlen(known);
@@ -274,6 +284,66 @@ int cli_check_flags(const cli_command* spec, int argc, char** argv) {
     }
   }
   return 0;
+}
+
+const char* cli_excerpt(const char* s) {
+  static char buffers[4][CLI_EXCERPT_BYTES + 32];
+  static int next = 0;
+  size_t n = strlen(s), head = CLI_EXCERPT_BYTES;
+  char* out;
+  if (n <= CLI_EXCERPT_BYTES) return s;
+  while (head > 0 && ((unsigned char)s[head] & 0xC0) == 0x80) --head; /* a UTF-8 boundary */
+  out = buffers[next];
+  next = (next + 1) % 4;
+  snprintf(out, sizeof buffers[0], "%.*s\xE2\x80\xA6 (%zu bytes)", (int)head, s, n);
+  return out;
+}
+
+FILE* cli_open_input(const char* command, const char* path, long long cap_bytes) {
+  struct stat st;
+  FILE* f;
+  /* O_NONBLOCK: a FIFO without a writer cannot block the open (it is refused below) */
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+  if (fd < 0) {
+    fprintf(stderr, "aerial %s: %s: cannot open for reading (%s)\n", command, path,
+            strerror(errno));
+    return NULL;
+  }
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    fprintf(stderr, "aerial %s: %s: not a regular file (%s)\n", command, path,
+            S_ISDIR(st.st_mode)    ? "a directory"
+            : S_ISCHR(st.st_mode)  ? "a character device"
+            : S_ISFIFO(st.st_mode) ? "a FIFO"
+                                   : "not a plain file");
+    close(fd);
+    return NULL;
+  }
+  if ((long long)st.st_size > cap_bytes) {
+    fprintf(stderr, "aerial %s: %s: %lld bytes, more than the limit of %lld for this file\n",
+            command, path, (long long)st.st_size, cap_bytes);
+    close(fd);
+    return NULL;
+  }
+  fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  f = fdopen(fd, "r");
+  if (!f) {
+    fprintf(stderr, "aerial %s: %s: cannot open for reading\n", command, path);
+    close(fd);
+  }
+  return f;
+}
+
+int cli_read_line(FILE* f, char* line, size_t capacity) {
+  size_t n = 0;
+  int c;
+  while ((c = getc(f)) != EOF && c != '\n') {
+    if (n + 1 >= capacity) return -1; /* longer than the buffer: an error, not two lines */
+    line[n++] = (char)c;
+  }
+  if (c == EOF && n == 0) return 0;
+  if (n > 0 && line[n - 1] == '\r') --n;
+  line[n] = '\0';
+  return 1;
 }
 
 int cli_usage_error(const char* command, const char* fmt, ...) {
@@ -342,7 +412,7 @@ int cli_double(const char* command, int argc, char** argv, const char* name, int
   }
   d = strtod(v, &end);
   if (end == v || *end != '\0' || !isfinite(d))
-    return cli_usage_error(command, "%s '%s': expected a finite number", name, v);
+    return cli_usage_error(command, "%s '%s': expected a finite number", name, cli_excerpt(v));
   *out = d;
   return 0;
 }
@@ -356,7 +426,7 @@ int cli_int(const char* command, int argc, char** argv, const char* name, int re
   if (!cli_flag(argc, argv, name)) return 0;
   if (d != floor(d) || d < -2147483648.0 || d > 2147483647.0)
     return cli_usage_error(command, "%s '%s': expected an integer in [-2147483648, 2147483647]",
-                           name, cli_flag(argc, argv, name));
+                           name, cli_excerpt(cli_flag(argc, argv, name)));
   *out = (int)d;
   return 0;
 }
@@ -370,7 +440,7 @@ int cli_double_list(const char* command, const char* flag, const char* text, dou
     double d = strtod(p, &end);
     if (end == p || !isfinite(d))
       return cli_usage_error(command, "%s '%s': expected comma-separated finite numbers", flag,
-                             text);
+                             cli_excerpt(text));
     if (n >= capacity) return cli_usage_error(command, "%s: more than %d values", flag, capacity);
     out[n++] = d;
     p = end;
@@ -378,7 +448,7 @@ int cli_double_list(const char* command, const char* flag, const char* text, dou
       ++p;
     else if (*p != '\0')
       return cli_usage_error(command, "%s '%s': expected comma-separated finite numbers", flag,
-                             text);
+                             cli_excerpt(text));
   }
   if (n == 0) return cli_usage_error(command, "%s: no values", flag);
   *count = n;
@@ -432,7 +502,7 @@ int cli_parse_image_save(const char* command, int argc, char** argv,
   if (compression &&
       aerial_exr_compression_from_name(compression, &options->exr_compression) != AERIAL_OK)
     return cli_usage_error(command, "--compression = '%s': expected none, rle, zips, zip or piz",
-                           compression);
+                           cli_excerpt(compression));
   level = options->png_level;
   if ((rc = cli_int(command, argc, argv, "--png-level", 0, &level))) return rc;
   if (level < 0 || level > 9)
@@ -532,7 +602,8 @@ int cli_parse_sky_model(const char* command, int argc, char** argv, int32_t* sky
     else if (strcmp(name, "hosek-wilkie") == 0)
       *sky_model = AERIAL_SKY_MODEL_HOSEK_WILKIE;
     else
-      return cli_usage_error(command, "--sky-model '%s': expected preetham or hosek-wilkie", name);
+      return cli_usage_error(command, "--sky-model '%s': expected preetham or hosek-wilkie",
+                             cli_excerpt(name));
   } else if (cli_has(argc, argv, "--sky-model")) {
     return cli_usage_error(command, "--sky-model needs a value (preetham or hosek-wilkie)");
   }

@@ -97,6 +97,24 @@ int cli_int(const char* command, int argc, char** argv, const char* name, int re
 int cli_double_list(const char* command, const char* flag, const char* text, double* out,
                     int capacity, int* count);
 
+/* Arguments longer than this are refused by cli_begin (naming the argument's position): no later
+ * message can echo more. A path is at most PATH_MAX (4096) bytes. */
+#define CLI_MAX_ARG_BYTES 4096
+/* An input as messages quote it: s itself when at most CLI_EXCERPT_BYTES long, else its first
+ * CLI_EXCERPT_BYTES bytes (at a UTF-8 boundary), "…" and its length. The result lives in one of
+ * four static buffers, reused in turn (enough for one message). */
+#define CLI_EXCERPT_BYTES 64
+const char* cli_excerpt(const char* s);
+
+/* Input files of the CLI's own readers (CSV tables): opened for reading, a regular file (not a
+ * FIFO, a device such as /dev/zero, or a directory) of at most cap_bytes bytes. NULL after printing
+ * "aerial CMD: PATH: why" (the exit code is then CLI_EXIT_USAGE). */
+FILE* cli_open_input(const char* command, const char* path, long long cap_bytes);
+/* The next line of f into line (capacity bytes, NUL-terminated, the newline removed): 1 for a line,
+ * 0 at the end of the file, -1 for a line longer than capacity - 1 bytes (never split: the caller
+ * reports it as an error with its line number). */
+int cli_read_line(FILE* f, char* line, size_t capacity);
+
 /* Print "aerial CMD: message" to stderr and return CLI_EXIT_USAGE. fmt is a literal (checked). */
 #if defined(__GNUC__)
 __attribute__((format(printf, 2, 3)))

@@ -10,6 +10,8 @@
 
 #define FIX_CAPACITY 100000
 #define LINE_CHARS 4096
+/* FIXES.csv: a regular file of at most FIX_CAPACITY lines of LINE_CHARS bytes */
+#define FIXES_FILE_BYTES ((long long)FIX_CAPACITY * LINE_CHARS)
 
 static int geo_defaults(const char* flag, char* buf, size_t cap) {
   aerial_sun_fit_options o;
@@ -42,25 +44,21 @@ static const cli_command k_geo = {
 
 /* Reads FIXES.csv (utc,x,y) into fixes; returns the count or -1 after printing the error. */
 static int read_fixes(const char* cmd, const char* path, aerial_sun_fix* fixes) {
-  FILE* f = fopen(path, "r");
+  FILE* f = cli_open_input(cmd, path, FIXES_FILE_BYTES);
   char line[LINE_CHARS];
-  int n = 0, row = 0;
-  if (!f) {
-    fprintf(stderr, "aerial %s: %s: cannot open for reading\n", cmd, path);
-    return -1;
-  }
-  while (fgets(line, sizeof line, f)) {
+  int n = 0, row = 0, got;
+  if (!f) return -1;
+  while ((got = cli_read_line(f, line, sizeof line)) != 0) {
     char utc[64];
     double x, y;
-    size_t len = strlen(line);
     ++row;
-    if (len == sizeof line - 1 && line[len - 1] != '\n') {
+    if (got < 0) {
       fprintf(stderr, "aerial %s: %s:%d: line longer than %d bytes\n", cmd, path, row,
               LINE_CHARS - 1);
       fclose(f);
       return -1;
     }
-    if (line[0] == '#' || line[0] == '\n' || line[0] == '\r') continue;
+    if (line[0] == '#' || line[0] == '\0') continue;
     if (row == 1 || (n == 0 && strncmp(line, "utc,", 4) == 0)) {
       if (strncmp(line, "utc,x,y", 7) != 0) {
         fprintf(stderr, "aerial %s: %s:%d: expected the header utc,x,y\n", cmd, path, row);

@@ -24,22 +24,29 @@ static int header_ok(const char* line) {
   return *want == '\0' && *line == '\0';
 }
 
+/* The samples CSV: a regular file of at most 256 MiB (about 8 million samples); a line, comments
+ * included, of at most SAMPLE_LINE_BYTES - 1 bytes. */
+#define SAMPLES_FILE_BYTES (256LL << 20)
+#define SAMPLE_LINE_BYTES 4096
+
 /* Reads the CSV; returns 0 or an exit code (message printed). */
 static int read_samples(const char* cmd, const char* path, aerial_direction** dirs, double** lum,
                         int* count) {
-  FILE* f = fopen(path, "r");
-  char line[1024];
-  int lineno = 0, have_header = 0, cap = 0;
+  FILE* f = cli_open_input(cmd, path, SAMPLES_FILE_BYTES);
+  char line[SAMPLE_LINE_BYTES];
+  int lineno = 0, have_header = 0, cap = 0, got;
   *dirs = NULL, *lum = NULL, *count = 0;
-  if (!f) {
-    fprintf(stderr, "aerial %s: %s: cannot be opened\n", cmd, path);
-    return CLI_EXIT_USAGE;
-  }
-  while (fgets(line, sizeof line, f)) {
+  if (!f) return CLI_EXIT_USAGE;
+  while ((got = cli_read_line(f, line, sizeof line)) != 0) {
     char* p = line;
     double z, a, y;
     char* end;
     ++lineno;
+    if (got < 0) {
+      fclose(f);
+      return cli_usage_error(cmd, "%s:%d: line longer than %d bytes", path, lineno,
+                             SAMPLE_LINE_BYTES - 1);
+    }
     while (isspace((unsigned char)*p)) ++p;
     if (*p == '\0' || *p == '#') continue;
     if (!have_header) {

@@ -67,6 +67,8 @@ target_link_libraries(video_truncated_test PRIVATE opencv_core opencv_videoio)
 if(TARGET aerial_cli)
   add_dependencies(video_truncated_test aerial_cli)
 endif()
+# writes its MJPG/AVI video with OpenCV's VideoWriter and its depth EXRs with OpenEXR
+target_link_libraries(hostile_inputs_test PRIVATE opencv_core opencv_videoio OpenEXR::OpenEXR)
 
 file(GLOB AERIAL_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c/*_test.c)
 foreach(src ${AERIAL_C_TESTS})
@@ -247,6 +249,16 @@ foreach(src ${AERIAL_FUZZ_TARGETS})
   add_test(NAME fuzz.${name} COMMAND ${name} -runs=${_runs} ${_corpus})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz")
 endforeach()
+
+# The hostile-input corpus (tests/fuzz/hostile_corpus.py): crafted images, videos, calibration
+# and CSV files, and files that are not regular files, each run through the CLI, which must refuse
+# it with a message within 5 s and 1 GB of peak RSS (in the ASan build too: labelled fuzz).
+if(TARGET aerial_cli)
+  add_test(NAME fuzz.hostile_corpus
+           COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/hostile_corpus.py
+                   --cli $<TARGET_FILE:aerial_cli> --sanitize "${AERIAL_SANITIZE}")
+  set_tests_properties(fuzz.hostile_corpus PROPERTIES LABELS "fuzz")
+endif()
 
 # The C samples run as tests (each exits non-zero when its own check fails).
 if(AERIAL_BUILD_SAMPLES)

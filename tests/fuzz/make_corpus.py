@@ -9,9 +9,11 @@ fuzz_attenuation and fuzz_camera_csv keep their hand-written seeds.
 """
 import os
 import struct
+import sys
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
 CORPUS = os.path.join(HERE, "corpus")
 
 
@@ -93,6 +95,21 @@ def image_seeds():
     for n in (20000, 65536, 100000):  # headers claiming n×n pixels
         write(t, "png_header_%d.png" % n, b"\x00" + png(n, n))
         write(t, "exr_header_%d.exr" % n, b"\x02" + exr(n, n, with_pixels=False))
+    # The classes of the hostile corpus (hostile_corpus.py, which holds their builders): stray
+    # bytes before a huge SOF, other formats under a PNG or JPEG name, a truncated image with its
+    # end marker, a depth EXR whose channels name no image.
+    import hostile_corpus as h
+    write(t, "jpg_sof_30000_stray_007f.jpg", b"\x01" + h.jpeg_sof(30000, 30000, 0xC0, b"\x00\x7f"))
+    write(t, "jpg_sof2_30000_stray_007f.jpg",
+          b"\x01" + h.jpeg_sof(30000, 30000, 0xC2, b"\x00\x7f"))
+    for kind, data in [("webp", h.webp_lossless()), ("bmp", h.bmp()), ("tiff", h.tiff()),
+                       ("jp2", h.jp2()), ("gif", h.gif())]:
+        write(t, "%s_named_png.png" % kind, b"\x00" + data)
+        write(t, "%s_named_jpg.jpg" % kind, b"\x01" + data)
+    write(t, "png_bad_ancillary_crc.png", b"\x00" + h.png_bad_ancillary_crc())
+    write(t, "jpg_truncated_with_eoi.jpg", b"\x01" + h.jpeg_sof(64, 64)[:120] + b"\xff\xd9")
+    write(t, "exr_channels_a_depth.exr", b"\x02" + h.exr_channels(4, 3, {"A": 1.0, "depth": 9.0}))
+    write(t, "exr_channels_a_z.exr", b"\x02" + h.exr_channels(4, 3, {"A": 1.0, "Z": 9.0}))
 
 
 # --- fuzz_cli_args: arguments separated by newlines ------------------------------------------------

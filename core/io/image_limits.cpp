@@ -52,6 +52,12 @@ void check_exr_header_pixels(const std::string& path, std::int64_t limit) {
   File f(path);
   unsigned char h[8];
   if (!f.read(h, 8) || be32(h) != 0x762F3101u) return;
+  // The version field's flags (byte 5): 0x08 deep data, 0x10 multi-part. aerial reads single-part
+  // scanline or tiled images; the other parts' headers, which OpenEXR reads and sizes its tables
+  // from, are not checked here, so such files are refused before OpenEXR opens them.
+  if (h[5] & 0x18)
+    fail(ErrorKind::Unsupported, "path '", path_excerpt(path), "': a ",
+         (h[5] & 0x10) ? "multi-part" : "deep", " EXR (aerial reads single-part EXR images)");
   for (int attributes = 0; attributes < 1024; ++attributes) {
     std::string name, type;
     for (std::string* s : {&name, &type}) {

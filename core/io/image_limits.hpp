@@ -28,8 +28,9 @@ std::int64_t checked_max_image_pixels(std::int64_t max_pixels, const char* name)
 void check_image_pixels(const std::string& path, std::int64_t width, std::int64_t height,
                         std::int64_t max_pixels);
 
-// Read only an EXR file's header (its dataWindow) and check the declared size. A header that cannot
-// be read is left to the decoder (which reports it as a parse error). The PNG and JPEG decoders
+// Read only an EXR file's header (its dataWindow) and check the declared size; a multi-part or deep
+// EXR is refused (Unsupported) before OpenEXR reads its other headers. A header that cannot be read
+// is left to the decoder (which reports it as a parse error). The PNG and JPEG decoders
 // check the size libpng / libjpeg read from the header (png_decode.hpp, jpeg_codec.hpp).
 void check_exr_header_pixels(const std::string& path, std::int64_t max_pixels);
 

@@ -149,6 +149,27 @@ def exr_channels(w, h, channels):
     return head + table + b"".join(struct.pack("<ii", y, line) + row for y in range(h))
 
 
+def exr_two_parts(w, h, h2):
+    """A multi-part EXR: part 0 is w×h, part 1's data window claims w×h2 lines (its offset table
+    alone would be 8·h2 bytes)."""
+    def part_header(name, hh):
+        ch = b"Y\0" + struct.pack("<i", 2) + b"\0\0\0\0" + struct.pack("<ii", 1, 1) + b"\0"
+        box = struct.pack("<iiii", 0, 0, w - 1, hh - 1)
+        display = struct.pack("<iiii", 0, 0, w - 1, h - 1)  # one display window for all parts
+        return (exr_attr(b"channels", b"chlist", ch) +
+                exr_attr(b"compression", b"compression", b"\x00") +
+                exr_attr(b"dataWindow", b"box2i", box) +
+                exr_attr(b"displayWindow", b"box2i", display) +
+                exr_attr(b"lineOrder", b"lineOrder", b"\0") +
+                exr_attr(b"name", b"string", name) +
+                exr_attr(b"pixelAspectRatio", b"float", struct.pack("<f", 1.0)) +
+                exr_attr(b"screenWindowCenter", b"v2f", b"\0" * 8) +
+                exr_attr(b"screenWindowWidth", b"float", struct.pack("<f", 1.0)) +
+                exr_attr(b"type", b"string", b"scanlineimage") + b"\0")
+    head = b"\x76\x2f\x31\x01\x02\x10\x00\x00" + part_header(b"a", h) + part_header(b"b", h2)
+    return head + b"\0" + struct.pack("<Q", 0) * (h + 64)
+
+
 def samples_csv(rows=59, pad_row=None, pad_to=0):
     """zenith_deg,azimuth_deg,luminance of a smooth sky; row pad_row padded with a comment."""
     lines = ["zenith_deg,azimuth_deg,luminance"]
@@ -229,6 +250,11 @@ def build(c):
             expect = (r"row02_%s\.%s.*(signature says %s|not a readable EXR)" %
                       (kind, ext, re.escape(names[kind])))
             c.refused("row02_%s_named_%s" % (kind, ext), image_args(f), expect)
+
+    # EXR: only single-part images; a second part's header cannot claim what the first does not.
+    f = c.file("row02_exr_two_parts.exr", exr_two_parts(4, 3, 1 << 28))
+    c.refused("row02_exr_multipart_second_part_2e28_lines", image_args(f),
+              r"row02_exr_two_parts\.exr.*multi-part")
 
     # Row 3: calibration files, capped in size and nesting before any parser sees them.
     calib = ["estimate", sky_png] + SUN + ["--projection", "kannala-brandt", "--calib"]

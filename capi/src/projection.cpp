@@ -6,6 +6,7 @@
 
 #include "capi/src/projection_convert.hpp"
 #include "core/camera/calibration.hpp"
+#include "core/common/bounded_file.hpp"
 #include "core/common/validate.hpp"
 
 namespace aerial::capi {
@@ -98,7 +99,7 @@ aerial_status aerial_projection_kind_from_name(const char* name, int32_t* kind) 
       *kind = k.kind;
       return AERIAL_OK;
     }
-  fail(ErrorKind::NotFound, "projection name '", name,
+  fail(ErrorKind::NotFound, "projection name '", excerpt(name),
        "': expected fisheye-equidistant, fisheye-equisolid, equirectangular, kannala-brandt, "
        "fisheye-polynomial or pinhole");
   AERIAL_CATCH

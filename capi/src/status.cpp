@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "capi/src/firewall.hpp"
+#include "core/common/bounded_file.hpp"
 #include "core/common/image_view_check.hpp"
 
 namespace aerial::capi {
@@ -94,7 +95,7 @@ void enum_from_name(const char* const* names, int n, const char* name, std::int3
     }
     known += (i ? ", '" : "'") + std::string(names[i]) + "'";
   }
-  fail(ErrorKind::NotFound, what, " name '", name, "': expected one of ", known);
+  fail(ErrorKind::NotFound, what, " name '", excerpt(name), "': expected one of ", known);
 }
 
 aerial_status handle_current_exception() {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/validate.hpp"
 
@@ -29,7 +30,8 @@ ScatteringModel scattering_model_from_name(const std::string& name) {
   if (name == "morales2014") return ScatteringModel::Morales2014;
   if (name == "zhao") return ScatteringModel::Zhao;
   if (name == "preetham1999") return ScatteringModel::Preetham1999;
-  fail(ErrorKind::NotFound, "model '", name, "': expected morales2014, zhao or preetham1999");
+  fail(ErrorKind::NotFound, "model '", excerpt(name),
+       "': expected morales2014, zhao or preetham1999");
 }
 
 const char* scattering_model_name(ScatteringModel m) {

@@ -170,6 +170,16 @@ TEST_F(HostileInputs, MessagesQuoteABoundedExcerpt) {
   TestImage img;
   expect_error(img.load((huge + ".png").c_str()), AERIAL_ERROR_IO, "(100004 bytes)");
   EXPECT_LT(std::string(aerial_last_error()).size(), kMaxMessageBytes);
+  int32_t value = 0;
+  expect_error(aerial_projection_kind_from_name(huge.c_str(), &value), AERIAL_ERROR_NOT_FOUND,
+               "(100000 bytes)");
+  EXPECT_LT(std::string(aerial_last_error()).size(), kMaxMessageBytes);
+  expect_error(aerial_scattering_model_from_name(huge.c_str(), &value), AERIAL_ERROR_NOT_FOUND,
+               "(100000 bytes)");
+  EXPECT_LT(std::string(aerial_last_error()).size(), kMaxMessageBytes);
+  expect_error(aerial_robust_mode_from_name(huge.c_str(), &value), AERIAL_ERROR_NOT_FOUND,
+               "(100000 bytes)");
+  EXPECT_LT(std::string(aerial_last_error()).size(), kMaxMessageBytes);
   const std::string csv = kDir + "/header.csv";
   std::ofstream(csv) << "wavelength_nm," << huge << ",g,b\n380,1,1,1\n780,1,1,1\n";
   expect_error(aerial_context_load_camera_csv(c.ctx, csv.c_str()), AERIAL_ERROR_PARSE,

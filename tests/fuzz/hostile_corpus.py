@@ -170,6 +170,33 @@ def exr_two_parts(w, h, h2):
     return head + b"\0" + struct.pack("<Q", 0) * (h + 64)
 
 
+def riff_chunk(fcc, data):
+    return fcc + struct.pack("<I", len(data)) + data + (b"\0" if len(data) % 2 else b"")
+
+
+def riff_list(kind, data):
+    return b"LIST" + struct.pack("<I", len(data) + 4) + kind + data
+
+
+def avi_mjpg(frames, w, h):
+    """An MJPG AVI (avih, one video stream, movi, idx1) of the given JPEG frames, declared w×h."""
+    n = len(frames)
+    avih = struct.pack("<14I", 100000, 0, 0, 0x10, n, 0, 1, 1 << 20, w, h, 0, 0, 0, 0)
+    strh = (b"vidsMJPG" + struct.pack("<IHHIIIIIIiI", 0, 0, 0, 0, 1, 10, 0, n, 1 << 20, -1, 0) +
+            struct.pack("<4H", 0, 0, min(w, 65535), min(h, 65535)))
+    strf = struct.pack("<IiiHH4sIiiII", 40, w, h, 1, 24, b"MJPG", 0, 0, 0, 0, 0)
+    hdrl = riff_list(b"hdrl", riff_chunk(b"avih", avih) +
+                     riff_list(b"strl", riff_chunk(b"strh", strh) + riff_chunk(b"strf", strf)))
+    movi, idx, off = b"", b"", 4
+    for f in frames:
+        c = riff_chunk(b"00dc", f)
+        idx += b"00dc" + struct.pack("<III", 0x10, off, len(f))
+        movi += c
+        off += len(c)
+    body = b"AVI " + hdrl + riff_list(b"movi", movi) + riff_chunk(b"idx1", idx)
+    return b"RIFF" + struct.pack("<I", len(body)) + body
+
+
 def samples_csv(rows=59, pad_row=None, pad_to=0):
     """zenith_deg,azimuth_deg,luminance of a smooth sky; row pad_row padded with a comment."""
     lines = ["zenith_deg,azimuth_deg,luminance"]
@@ -334,6 +361,10 @@ def build(c):
     track = ["track"]
     c.refused("row13_video_dev_zero", track + [c.link("row13_zero.avi", "/dev/zero")] + SUN,
               r"row13_zero\.avi.*not a regular file")
+    big = jpeg_resized(real_jpg, 16000, 16000)
+    f = c.file("row13_video_16000.avi", avi_mjpg([big, big], 16000, 16000))
+    c.refused("row13_video_mjpg_frames_claim_16000", track + [f] + SUN,
+              r"row13_video_16000\.avi")
     c.refused("row13_video_fifo", track + [c.fifo("row13_fifo.avi")] + SUN,
               r"row13_fifo\.avi.*not a regular file")
 

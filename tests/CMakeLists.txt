@@ -254,9 +254,10 @@ endforeach()
 # and CSV files, and files that are not regular files, each run through the CLI, which must refuse
 # it with a message within 5 s and 1 GB of peak RSS (in the ASan build too: labelled fuzz).
 if(TARGET aerial_cli)
+  string(REPLACE ";" "," _aerial_corpus_sanitize "${AERIAL_SANITIZE}")
   add_test(NAME fuzz.hostile_corpus
            COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/hostile_corpus.py
-                   --cli $<TARGET_FILE:aerial_cli> --sanitize "${AERIAL_SANITIZE}")
+                   --cli $<TARGET_FILE:aerial_cli> --sanitize=${_aerial_corpus_sanitize})
   set_tests_properties(fuzz.hostile_corpus PROPERTIES LABELS "fuzz")
 endif()
 

@@ -1,6 +1,5 @@
 #include "core/camera/calibration.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <opencv2/core.hpp>
@@ -22,13 +21,15 @@ constexpr int kMaxCalibrationMatrixValues = 16;
 
 // OpenCV's FileStorage parsers recurse once per nesting level (a YAML/JSON [ or {, an indented
 // YAML block, an XML element) and overflow the stack on deep files: the nesting is measured here,
-// before any parser sees the text. Brackets inside quoted strings and YAML comments do not count.
+// in one pass, before any parser sees the text. Every opener counts, wherever it stands (in a
+// quoted string or a comment too: a calibration needs few), and the depth never drops below 0, so
+// closers placed ahead cannot hide the openers that follow them.
 void check_calibration_nesting(const std::string& path, const std::string& text) {
   int depth = 0, line = 1;
   std::size_t indent = 0;
   bool at_line_start = true;
-  const bool xml = text.find_first_not_of(" \t\r\n") != std::string::npos &&
-                   text[text.find_first_not_of(" \t\r\n")] == '<';
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  const bool xml = first != std::string::npos && text[first] == '<';
   auto deep = [&](const char* what) {
     fail_file(path, "line " + std::to_string(line) + ": " + what + " nested deeper than " +
                         std::to_string(kMaxCalibrationNesting) +
@@ -36,6 +37,7 @@ void check_calibration_nesting(const std::string& path, const std::string& text)
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
+    const char next = i + 1 < text.size() ? text[i + 1] : '\0';
     if (c == '\n') {
       ++line, indent = 0, at_line_start = true;
       continue;
@@ -50,33 +52,16 @@ void check_calibration_nesting(const std::string& path, const std::string& text)
       }
       at_line_start = false;
     }
+    bool open = false, close = false;
     if (xml) {
-      if (c != '<') continue;
-      const char next = i + 1 < text.size() ? text[i + 1] : '\0';
-      if (next == '/') {
-        --depth;
-      } else if (next != '?' && next != '!') {
-        const std::size_t close = text.find('>', i);
-        if (close == std::string::npos || text[close - 1] != '/')
-          if (++depth > kMaxCalibrationNesting) deep("elements");
-      }
-      continue;
+      open = c == '<' && next != '/' && next != '?' && next != '!';
+      close = (c == '<' && next == '/') || (c == '/' && next == '>');
+    } else {
+      open = c == '[' || c == '{';
+      close = c == ']' || c == '}';
     }
-    if (c == '"' || c == '\'') {  // a quoted string: to its closing quote, on this line
-      while (++i < text.size() && text[i] != c && text[i] != '\n')
-        if (c == '"' && text[i] == '\\') ++i;
-      if (i < text.size() && text[i] == '\n') --i;
-      continue;
-    }
-    if (c == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) {
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // a YAML comment
-      continue;
-    }
-    if (c == '[' || c == '{') {
-      if (++depth > kMaxCalibrationNesting) deep("[ and {");
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
+    if (open && ++depth > kMaxCalibrationNesting) deep(xml ? "elements" : "[ and {");
+    if (close && depth > 0) --depth;
   }
 }
 

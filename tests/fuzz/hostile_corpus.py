@@ -294,6 +294,11 @@ def build(c):
         b"".join(b" " * i + b"a:\n" for i in range(1, 400)),
         "yaml_dash_sequence.yaml": b"%YAML:1.0\nK:\n" + b"- " * 50000 + b"1\n",
         "xml_elements.xml": b'<?xml version="1.0"?>\n<opencv_storage>\n' + b"<a>" * 100000,
+        "yaml_closers_in_comment.yaml": b"%YAML:1.0\n# " + b"]" * 100000 + b"\nK: " +
+        b"[" * 100000 + b"\n",
+        "json_closers_in_string.json": b'{"c": "' + b"}" * 100000 + b'", "K": ' + b"[" * 100000,
+        "xml_closers_ahead.xml": b'<?xml version="1.0"?>\n<opencv_storage>\n' + b"</a>" * 50000 +
+        b"<a>" * 50000,
     }
     for name, data in deep.items():
         c.refused("row03_deep_" + name.split(".")[0], calib + [c.file("row03_" + name, data)],

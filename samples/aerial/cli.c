@@ -338,6 +338,7 @@ int cli_read_line(FILE* f, char* line, size_t capacity) {
   int c;
   while ((c = getc(f)) != EOF && c != '\n') {
     if (n + 1 >= capacity) return -1; /* longer than the buffer: an error, not two lines */
+    if (c == '\0') return -2;         /* text after it would be silently ignored */
     line[n++] = (char)c;
   }
   if (c == EOF && n == 0) return 0;

@@ -111,8 +111,8 @@ const char* cli_excerpt(const char* s);
  * "aerial CMD: PATH: why" (the exit code is then CLI_EXIT_USAGE). */
 FILE* cli_open_input(const char* command, const char* path, long long cap_bytes);
 /* The next line of f into line (capacity bytes, NUL-terminated, the newline removed): 1 for a line,
- * 0 at the end of the file, -1 for a line longer than capacity - 1 bytes (never split: the caller
- * reports it as an error with its line number). */
+ * 0 at the end of the file, -1 for a line longer than capacity - 1 bytes (never split), -2 for a
+ * line holding a NUL byte; the caller reports -1 and -2 as errors with the line number. */
 int cli_read_line(FILE* f, char* line, size_t capacity);
 
 /* Print "aerial CMD: message" to stderr and return CLI_EXIT_USAGE. fmt is a literal (checked). */

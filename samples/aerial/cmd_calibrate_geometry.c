@@ -53,8 +53,11 @@ static int read_fixes(const char* cmd, const char* path, aerial_sun_fix* fixes) 
     double x, y;
     ++row;
     if (got < 0) {
-      fprintf(stderr, "aerial %s: %s:%d: line longer than %d bytes\n", cmd, path, row,
-              LINE_CHARS - 1);
+      if (got == -2)
+        fprintf(stderr, "aerial %s: %s:%d: the line holds a NUL byte\n", cmd, path, row);
+      else
+        fprintf(stderr, "aerial %s: %s:%d: line longer than %d bytes\n", cmd, path, row,
+                LINE_CHARS - 1);
       fclose(f);
       return -1;
     }

@@ -44,6 +44,7 @@ static int read_samples(const char* cmd, const char* path, aerial_direction** di
     ++lineno;
     if (got < 0) {
       fclose(f);
+      if (got == -2) return cli_usage_error(cmd, "%s:%d: the line holds a NUL byte", path, lineno);
       return cli_usage_error(cmd, "%s:%d: line longer than %d bytes", path, lineno,
                              SAMPLE_LINE_BYTES - 1);
     }

@@ -335,6 +335,9 @@ def build(c):
     f = c.file("row08_long_line.csv", samples_csv(59, pad_row=20, pad_to=5000))
     c.refused("row08_samples_line_5000_bytes", samples + [f] + SUN,
               r"row08_long_line\.csv:22: line longer than")
+    nul = samples_csv(59).replace(b"\n", b"\0garbage,1,2\n", 5)
+    c.refused("row08_samples_nul_byte", samples + [c.file("row08_nul.csv", nul)] + SUN,
+              r"row08_nul\.csv:\d+: the line holds a NUL byte")
     c.refused("row08_samples_dev_zero", samples + [c.link("row08_zero.csv", "/dev/zero")] + SUN,
               r"row08_zero\.csv: not a regular file")
     c.refused("row08_samples_fifo", samples + [c.fifo("row08_fifo.csv")] + SUN,

@@ -260,6 +260,15 @@ def build(c):
                                ("sof_16384_fill_ff", 16384, 16384, b"\xff\xff\xff")]:
         f = c.file("row01_%s.jpg" % label, jpeg_resized(real_jpg, w, h, extra))
         c.refused("row01_real_jpeg_" + label, image_args(f), r"row01_.*\.jpg")
+    # Under the pixel limit: a real 160² JPEG made progressive (SOF2, a DC-only first scan) that
+    # claims 11500²: its scan data ends long before the image does.
+    prog = bytearray(jpeg_resized(real_jpg, 11500, 11500).replace(b"\xff\xc0", b"\xff\xc2", 1))
+    for off, m, _ in jpeg_markers(bytes(prog)):
+        if m == 0xDA:
+            prog[off + 4 + 1 + 2 * prog[off + 4] + 1] = 0  # Se = 0
+    f = c.file("row01_progressive_11500.jpg", bytes(prog))
+    c.refused("row01_progressive_11500_under_the_limit", image_args(f),
+              r"row01_progressive_11500\.jpg.*JPEG")
     for sof in (0xC0, 0xC1, 0xC2):
         for extra in (b"", b"\x00\x7f"):
             name = "row01_synthetic_sof%x_%s.jpg" % (sof, "stray" if extra else "plain")

@@ -159,6 +159,12 @@ add_test(NAME abi.versions
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_versions.cmake)
 set_tests_properties(abi.versions PROPERTIES LABELS "c")
 
+# No decoder of arbitrary bytes (cv::imdecode, cv::imread) in the product's sources.
+add_test(NAME abi.no_generic_decoders
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/no_generic_decoders.cmake)
+set_tests_properties(abi.no_generic_decoders PROPERTIES LABELS "c")
+
 # A lean core: `ldd libaerial.so` printed, at most 40 entries.
 set(_aerial_media_file)
 if(TARGET aerial_media)

@@ -399,6 +399,8 @@ def build(c):
                                          "--sun-azimuth-deg", "135"], r"longer than 4096 bytes")
     c.refused("row15_100kB_number", ["estimate", sky_png, "--sun-zenith-deg", "1" + "x" * 3000,
                                      "--sun-azimuth-deg", "135"], r"--sun-zenith-deg '1x+")
+    c.refused("row15_4000_byte_path", image_args("/" + "p" * 3990 + ".png"),
+              r"\(3995 bytes\)")
     header = b"wavelength_nm," + b"r" * 100000 + b",g,b\n380,1,1,1\n780,1,1,1\n"
     c.refused("row15_100kB_csv_header", atten + [c.file("row15_header.csv", header)],
               r"header column 2")

@@ -53,6 +53,8 @@ file(GLOB AERIAL_CAPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/*
 foreach(src ${AERIAL_CAPI_TESTS})
   aerial_add_gtest(${src} aerial)
 endforeach()
+# the tools library's response recovery and HDR merge (tools/)
+target_link_libraries(response_recovery_test PRIVATE aerial_tools)
 # writes crafted EXR files (a data window far from the origin) with OpenEXR's own API
 target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
 # reads the LUT EXR's header attributes and pixels back with OpenEXR
@@ -67,6 +69,8 @@ target_link_libraries(video_truncated_test PRIVATE opencv_core opencv_videoio)
 if(TARGET aerial_cli)
   add_dependencies(video_truncated_test aerial_cli)
 endif()
+# writes its MJPG/AVI video with OpenCV's VideoWriter and its depth EXRs with OpenEXR
+target_link_libraries(hostile_inputs_test PRIVATE opencv_core opencv_videoio OpenEXR::OpenEXR)
 
 file(GLOB AERIAL_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c/*_test.c)
 foreach(src ${AERIAL_C_TESTS})
@@ -157,6 +161,12 @@ add_test(NAME abi.versions
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_versions.cmake)
 set_tests_properties(abi.versions PROPERTIES LABELS "c")
 
+# No decoder of arbitrary bytes (cv::imdecode, cv::imread) in the product's sources.
+add_test(NAME abi.no_generic_decoders
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/no_generic_decoders.cmake)
+set_tests_properties(abi.no_generic_decoders PROPERTIES LABELS "c")
+
 # A lean core: `ldd libaerial.so` printed, at most 40 entries.
 set(_aerial_media_file)
 if(TARGET aerial_media)
@@ -176,6 +186,40 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/media-absent)
 add_test(NAME c.media_absent COMMAND c_media_absent ${CMAKE_CURRENT_BINARY_DIR}/media-absent)
 set_tests_properties(c.media_absent PROPERTIES LABELS "c"
   ENVIRONMENT "AERIAL_MEDIA_MODULE=${CMAKE_CURRENT_BINARY_DIR}/media-absent/no-such-libaerial_media.so")
+
+# The module search (tests/media/media_search.c): libaerial loaded through a relative path, then
+# a chdir to a folder holding booby-trapped libaerial_media.so files; and a copy of libaerial in a
+# folder of its own with an empty LD_LIBRARY_PATH entry. No trap is loaded.
+add_library(aerial_test_media_trap MODULE media/media_trap.c)
+add_library(aerial_test_media_stub MODULE media/media_stub.c)
+target_include_directories(aerial_test_media_stub PRIVATE ${PROJECT_SOURCE_DIR})
+add_executable(c_media_search media/media_search.c)
+target_link_libraries(c_media_search PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(c_media_search PRIVATE -Wall -Wextra -Werror)
+add_dependencies(c_media_search aerial aerial_test_media_trap)
+set(_aerial_real_media)
+if(TARGET aerial_media)
+  set(_aerial_real_media $<TARGET_FILE:aerial_media>)
+endif()
+add_test(NAME c.media_search_relative_library
+         COMMAND c_media_search relative $<TARGET_FILE:aerial> $<TARGET_FILE:aerial_test_media_trap>
+                 ${CMAKE_CURRENT_BINARY_DIR}/media-search-relative ${_aerial_real_media})
+add_test(NAME c.media_search_empty_ld_library_path
+         COMMAND c_media_search lonely $<TARGET_FILE:aerial> $<TARGET_FILE:aerial_test_media_trap>
+                 ${CMAKE_CURRENT_BINARY_DIR}/media-search-lonely)
+set_tests_properties(c.media_search_relative_library PROPERTIES LABELS "c")
+set_tests_properties(c.media_search_empty_ld_library_path PROPERTIES LABELS "c"
+                     ENVIRONMENT "LD_LIBRARY_PATH=:")
+# A media component is checked, not trusted (tests/capi/media_module_test.cpp, with the stub module
+# tests/media/media_stub.c).
+target_compile_definitions(media_module_test PRIVATE
+                           AERIAL_TEST_MEDIA_STUB="$<TARGET_FILE:aerial_test_media_stub>")
+add_dependencies(media_module_test aerial_test_media_stub)
+# Build-tree runpaths: relative to $ORIGIN, no empty entry (tests/abi/check_runpaths.cmake).
+add_test(NAME abi.runpaths
+         COMMAND ${CMAKE_COMMAND} "-DDIRS=${PROJECT_BINARY_DIR};${PROJECT_BINARY_DIR}/bin;${CMAKE_CURRENT_BINARY_DIR}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_runpaths.cmake)
+set_tests_properties(abi.runpaths PROPERTIES LABELS "c")
 
 # CLI contract tests (shell scripts driving bin/aerial). Their Python helpers run $AERIAL_PYTHON when
 # this is set (.ci/test.sh: the test venv, which has numpy/pvlib), else python3 on PATH (the cache
@@ -247,6 +291,17 @@ foreach(src ${AERIAL_FUZZ_TARGETS})
   add_test(NAME fuzz.${name} COMMAND ${name} -runs=${_runs} ${_corpus})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz")
 endforeach()
+
+# The hostile-input corpus (tests/fuzz/hostile_corpus.py): crafted images, videos, calibration
+# and CSV files, and files that are not regular files, each run through the CLI, which must refuse
+# it with a message within 5 s and 1 GB of peak RSS (in the ASan build too: labelled fuzz).
+if(TARGET aerial_cli)
+  string(REPLACE ";" "," _aerial_corpus_sanitize "${AERIAL_SANITIZE}")
+  add_test(NAME fuzz.hostile_corpus
+           COMMAND ${AERIAL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/hostile_corpus.py
+                   --cli $<TARGET_FILE:aerial_cli> --sanitize=${_aerial_corpus_sanitize})
+  set_tests_properties(fuzz.hostile_corpus PROPERTIES LABELS "fuzz")
+endif()
 
 # The C samples run as tests (each exits non-zero when its own check fails).
 if(AERIAL_BUILD_SAMPLES)

@@ -58,6 +58,7 @@ AERIAL_STRUCT_NAME(aerial_render_report)
 AERIAL_STRUCT_NAME(aerial_sun_fit_options)
 AERIAL_STRUCT_NAME(aerial_sun_fit_result)
 AERIAL_STRUCT_NAME(aerial_camera_profile_info)
+AERIAL_STRUCT_NAME(aerial_sky_mask_options)
 #undef AERIAL_STRUCT_NAME
 
 // Structs with a struct_size (input or output): non-NULL, struct_size at least the 1.0 size
@@ -131,6 +132,16 @@ class HandleUse {
  private:
   std::atomic<bool>& in_use_;
 };
+
+// The start of a handle's destruction: takes its in-use flag for good, so that a call on it from
+// another thread meanwhile gets BusyError; while a call runs on it, BusyError and the handle
+// stays as it is (destroy it again once that call has returned).
+inline void claim_for_destroy(std::atomic<bool>& in_use, const char* name) {
+  if (in_use.exchange(true, std::memory_order_acquire))
+    throw BusyError{std::string(name) +
+                    " is in use by another thread: not destroyed (destroy it once that call has "
+                    "returned)"};
+}
 
 // A count or index (int64_t in the ABI) for core's int fields: beyond int's range it is refused
 // naming `name`; within it, core checks its own bounds.

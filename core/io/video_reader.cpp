@@ -1,11 +1,14 @@
 #include "core/io/video_reader.hpp"
 
 #include <glob.h>
+#include <sys/stat.h>
 
 #include <cstdlib>
 #include <cstring>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/error.hpp"
+#include "core/io/image_limits.hpp"
 #include "core/io/media.hpp"
 
 namespace aerial {
@@ -21,7 +24,12 @@ struct VideoReader::Impl {
 
 VideoReader::VideoReader(const std::string& source, std::int64_t max_pixels)
     : impl_(std::make_unique<Impl>()), max_pixels_(max_pixels) {
-  if (source.find_first_of("*?[") != std::string::npos) {
+  // A source that names an existing file is that file, even when its name holds a pattern
+  // character ('clip[1].avi' is not a pattern that matches clip1.avi); otherwise a name with
+  // '*', '?' or '[' is a pattern.
+  struct stat st;
+  const bool exists = ::stat(source.c_str(), &st) == 0;
+  if (!exists && source.find_first_of("*?[") != std::string::npos) {
     glob_t g;
     std::memset(&g, 0, sizeof g);
     const int rc = ::glob(source.c_str(), 0, nullptr, &g);
@@ -32,17 +40,16 @@ VideoReader::VideoReader(const std::string& source, std::int64_t max_pixels)
       fail(ErrorKind::NotFound, "frames '", source, "': the pattern matches no file");
     return;  // glob() returns the paths sorted
   }
-  {
-    std::FILE* f = std::fopen(source.c_str(), "rb");
-    if (!f) fail(ErrorKind::Io, "video '", source, "': cannot open for reading");
-    std::fclose(f);
-  }
+  std::fclose(open_input_file(source, "video", kMaxVideoFileBytes));  // a regular file, capped
   impl_->media = &require_media("video files need");
   aerial_media_error err{};
   double fps = 0;
   int64_t declared = 0;
   if (impl_->media->video_open(source.c_str(), &impl_->video, &fps, &declared, &err) != 0)
     media_fail(err, "");
+  if (!impl_->video)
+    fail(ErrorKind::Io, "video '", source,
+         "': the media component opened it but returned no handle");
   fps_ = fps;
   declared_frames_ = declared;
   source_ = source;
@@ -61,26 +68,28 @@ bool VideoReader::read(OwnedImage* frame) {
   aerial_media_error err{};
   int32_t has_frame = 0;
   if (impl_->media->video_read(impl_->video, &px, &has_frame, &err) != 0)
-    media_fail(err, "video '" + source_ + "': frame " + std::to_string(index_) + ": ");
+    media_fail(err,
+               "video '" + path_excerpt(source_) + "': frame " + std::to_string(index_) + ": ");
   if (!has_frame) {
     // The container declares its frame count (AVI/MP4/MOV headers: exact; otherwise FFmpeg's
     // duration × fps, hence a 1 % slack on long videos). Ending before it is a file cut short or
     // corrupt, not the end of the video, so it is an error, not a shorter video.
     if (declared_frames_ > 0 && index_ < declared_frames_ - declared_frames_ / 100)
-      fail(ErrorKind::Parse, "video '", source_, "': ends after ", index_, " of its ",
+      fail(ErrorKind::Parse, "video '", path_excerpt(source_), "': ends after ", index_, " of its ",
            declared_frames_, " frames (the file is truncated or corrupt)");
     return false;
   }
-  // The module's frame comes from malloc (media_api.h) and is taken over as it is.
-  OwnedImage o;
-  const std::size_t row = static_cast<std::size_t>(px.width) * 3;
-  o.bytes = MallocBytes::adopt(px.data, row * px.height);
-  o.view.data = o.bytes.data();
-  o.view.width = px.width;
-  o.view.height = px.height;
-  o.view.stride_bytes = static_cast<std::int64_t>(row);
-  o.view.format = PixelFormat::RGB8;
-  o.view.transfer = Transfer::Srgb;
+  // The module's frame comes from malloc (media_api.h) and is taken over once checked.
+  OwnedImage o = adopt_media_pixels(
+      *impl_->media, px, "video '" + source_ + "': frame " + std::to_string(index_) + ": ");
+  // The pixel limit holds for video frames as for image files (image_limits.hpp): a larger frame
+  // is refused (and freed) before any copy or estimate sees it.
+  if (static_cast<std::int64_t>(px.width) * px.height > max_pixels_)
+    fail(ErrorKind::InvalidArgument, "video '", path_excerpt(source_), "': frame ", index_, " is ",
+         px.width, "x", px.height, " = ", static_cast<std::int64_t>(px.width) * px.height,
+         " pixels, more than the limit of ", max_pixels_,
+         " (aerial_context_options.max_image_pixels; without a context the default ",
+         kDefaultMaxImagePixels, ")");
   *frame = std::move(o);
   ++index_;
   return true;

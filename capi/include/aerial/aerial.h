@@ -9,7 +9,8 @@
  * Conventions (docs/conventions.md states them in full)
  *  - Names: functions are aerial_<object>_<verb> (aerial_<object>_<property> for a pure accessor),
  *    conversions aerial_<to>_from_<from>; every handle is released by aerial_<object>_destroy (NULL
- *    allowed, always AERIAL_OK); every enum aerial_E has aerial_E_name (NULL for an unknown value)
+ *    allowed; AERIAL_OK, or AERIAL_ERROR_BUSY for a context, tracker or video that a call on
+ *    another thread uses, which then stays as it is); every enum aerial_E has aerial_E_name (NULL for an unknown value)
  *    and aerial_E_from_name (AERIAL_ERROR_NOT_FOUND for an unknown name); its constants are
  *    AERIAL_<E>_<VALUE>. Counts (of pixels, samples, distances, …) and indices into them are int64_t.
  *  - Every function returns aerial_status (AERIAL_OK = 0) unless it is a pure query (version, names);
@@ -231,8 +232,8 @@ typedef struct aerial_context_options {
                                  400. Default 5 */
   int32_t thread_count;       /* worker threads for image kernels; 0 = all cores. Default 0 */
   /* --- appended after the first two fields (a shorter struct_size reads as the default) --- */
-  int64_t max_image_pixels;   /* pixel limit of the decoders (aerial_image_load, image-sequence
-                                 frames of aerial_video_open): in [1, 2^32], 0 = the default
+  int64_t max_image_pixels;   /* pixel limit of the decoders (aerial_image_load, the frames of
+                                 aerial_video_open): in [1, 2^32], 0 = the default
                                  AERIAL_DEFAULT_MAX_IMAGE_PIXELS (aerial/constants.h) = 2^27 =
                                  134217728: a 16384×8192 equirectangular frame fits, its RGBA float
                                  decode stays ≤ 2 GiB, and a small file claiming 20000×20000 pixels
@@ -247,7 +248,8 @@ AERIAL_API aerial_status aerial_context_create(const aerial_context_options* opt
 /* The context's decoder pixel limit (aerial_context_options.max_image_pixels, the default resolved). */
 AERIAL_API aerial_status aerial_context_max_image_pixels(const aerial_context* context,
                                                          int64_t* max_image_pixels);
-/* Destroy a context; NULL is allowed. Always AERIAL_OK. */
+/* Destroy a context; NULL is allowed (AERIAL_OK). While another thread's call uses the context,
+ * AERIAL_ERROR_BUSY and the context is not destroyed (destroy it once those calls returned). */
 AERIAL_API aerial_status aerial_context_destroy(aerial_context* context);
 
 /* Select a built-in camera sensitivity by name (see aerial_camera_info). Changes the context
@@ -457,7 +459,10 @@ AERIAL_API aerial_status aerial_image_create(int32_t width, int32_t height, int3
                                              int32_t transfer, aerial_image** image);
 
 /* Load PNG/JPEG (8-bit sRGB → RGB8 or RGBA8; palette, grey and 16-bit PNGs are converted) or EXR
- * (linear → RGB32F, RGBA32F or R32F for one channel) by extension into a new image. The file's first
+ * (linear → RGB32F, RGBA32F or R32F: channels R, G, B (and A); else Z; else Y; else a file's one
+ * channel other than A; other channel sets are AERIAL_ERROR_PARSE naming them) by extension into a
+ * new image. Input files must be regular files (AERIAL_ERROR_IO naming the type found: a FIFO, a
+ * device) of at most 4 GiB. The file's first
  * bytes must be its extension's format (another format, e.g. a WebP named .png:
  * AERIAL_ERROR_UNSUPPORTED; no known format: AERIAL_ERROR_PARSE). The size the file declares (PNG
  * IHDR, JPEG SOFn, EXR dataWindow) is checked against the context's pixel limit
@@ -517,7 +522,12 @@ AERIAL_API aerial_status aerial_image_save_options_defaults(aerial_image_save_op
  * file is unchanged and the temporary file is removed. A symlink is followed (the file it points to
  * is replaced, the link stays); a target that is not a regular file (a directory, /dev/full or
  * another device, a FIFO, a link to one, a dangling link) is refused with AERIAL_ERROR_IO and
- * nothing is written. An existing file keeps its permission bits; a new one gets 0666 & ~umask. */
+ * nothing is written. An existing file keeps its permission bits, and its owner and group where
+ * the caller may set them (root; another caller keeps the group it belongs to, else the file
+ * becomes the caller's); a new one gets 0666 & ~umask. A hard link is replaced: the target's name
+ * gets the new file, the file's other names keep the old one. The temporary file is
+ * .aerial-<pid>-<n>.tmp; one left by a writer that died mid-write is removed by the next write
+ * into that directory. */
 AERIAL_API aerial_status aerial_image_save(const char* path, const aerial_image_view* image,
                                            const aerial_image_save_options* options);
 
@@ -937,6 +947,37 @@ AERIAL_API aerial_status aerial_airlight_ring_estimate(const aerial_image_view* 
                                                        double band_rad, double percentile,
                                                        int64_t ring_count, float* ring_rgb);
 
+/* Occluder mask of a whole-sky camera (core/estimate/sky_mask.hpp): which pixels of its frames see
+ * the sky, for aerial_estimate_options.sky_mask. Not sky: outside the projection or below
+ * min_elevation_rad; dark and not blue (luminance below dark_ratio times the sky's upper quartile
+ * at that zenith angle, blue at most blue_ratio times max(R, G): trees, buildings, masts, the
+ * housing); green (G above foliage_ratio times
+ * max(R, B), linear: vegetation). Clouds are sky (the fit's RANSAC rejects them). A series of
+ * frames of one camera keeps a pixel as sky when at least min_sky_fraction of them see it there,
+ * so static occluders are masked and what passes over the sky is not. Occluders then grow by
+ * margin_px pixels (their mixed edge pixels). */
+typedef struct aerial_sky_mask_options {
+  uint32_t struct_size;
+  double dark_ratio;           /* ∈ [0, 1]. Default 0.2 */
+  double foliage_ratio;        /* ≥ 1. Default 1.4 (the Preetham sky's greenest: 1.30) */
+  double blue_ratio;           /* ≥ 1: a dark pixel whose B is above this times max(R, G) is still
+                                  sky (the deep blue opposite the sun). Default 1.1 */
+  double min_sky_fraction;     /* ∈ (0, 1]. Default 0.5 */
+  int32_t margin_px;           /* ∈ [0, 64]. Default 2 */
+  double min_elevation_rad;    /* Default 0 (the horizon) */
+  double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix. Default Rec.709 */
+} aerial_sky_mask_options;
+
+AERIAL_API aerial_status aerial_sky_mask_options_defaults(aerial_sky_mask_options* options);
+
+/* frames: frame_count (≥ 1) colour sky frames, as aerial_turbidity_estimate takes them, of one
+ * camera, all of the projection's size. mask: an R8 view of that size, written 255 (sky) or 0.
+ * options NULL = defaults. Reads every pixel of every frame. */
+AERIAL_API aerial_status aerial_sky_mask_compute(const aerial_image_view* frames, int64_t frame_count,
+                                                 const aerial_projection* projection,
+                                                 const aerial_sky_mask_options* options,
+                                                 aerial_image_view* mask);
+
 /* ---------------------------------------------------------------------------------------------- */
 /* Video: the turbidity tracker and frame sources                                                  */
 /* ---------------------------------------------------------------------------------------------- */
@@ -987,7 +1028,8 @@ AERIAL_API aerial_status aerial_tracker_options_defaults(aerial_tracker_options*
 AERIAL_API aerial_status aerial_tracker_create(const aerial_context* context,
                                                const aerial_tracker_options* options,
                                                aerial_tracker** tracker);
-/* NULL is allowed. Always AERIAL_OK. */
+/* NULL is allowed (AERIAL_OK). While a call on the tracker runs on another thread,
+ * AERIAL_ERROR_BUSY and the tracker is not destroyed. */
 AERIAL_API aerial_status aerial_tracker_destroy(aerial_tracker* tracker);
 
 typedef struct aerial_tracker_result {
@@ -1045,18 +1087,23 @@ AERIAL_API aerial_status aerial_tracker_atmosphere(const aerial_tracker* tracker
 
 /* Frames from a video file (OpenCV videoio, in the media component libaerial_media.so, which
  * libaerial loads on first use from $AERIAL_MEDIA_MODULE when set (that file only), else from its
- * own directory, else the default library search path; without it AERIAL_ERROR_UNSUPPORTED naming
- * it) or an image sequence given as a glob pattern with * or ? (e.g. "frames/frame_*.png"; expanded
- * and sorted; image frames need no media component).
+ * own directory as resolved when libaerial loaded, never the working directory or the loader's
+ * search path; without it AERIAL_ERROR_UNSUPPORTED naming it and what failed) or an image
+ * sequence given as a glob(3) pattern with *, ? or [...] (e.g. "frames/frame_*.png"; expanded and
+ * sorted; image frames need no media component). A source that names an existing file is that
+ * file, even when its name holds those characters ("clip[1].avi" opens clip[1].avi, never
+ * clip1.avi); a pattern is a source that names no file.
  * One thread at a time: a call on a video while another runs on it returns AERIAL_ERROR_BUSY. */
 typedef struct aerial_video aerial_video;
 
-/* Image-sequence frames are bounded by the context's pixel limit
- * (aerial_context_options.max_image_pixels; context NULL: AERIAL_DEFAULT_MAX_IMAGE_PIXELS). The
- * limit is copied: the context may be destroyed first. */
+/* Frames, of an image sequence or a video file, are bounded by the context's pixel limit
+ * (aerial_context_options.max_image_pixels; context NULL: AERIAL_DEFAULT_MAX_IMAGE_PIXELS): a larger
+ * frame is AERIAL_ERROR_INVALID_ARGUMENT from aerial_video_read. The limit is copied: the context
+ * may be destroyed first. A video file must be a regular file (AERIAL_ERROR_IO otherwise). */
 AERIAL_API aerial_status aerial_video_open(const aerial_context* context, const char* source,
                                            aerial_video** video);
-/* NULL is allowed. Always AERIAL_OK. */
+/* NULL is allowed (AERIAL_OK). While a call on the video runs on another thread,
+ * AERIAL_ERROR_BUSY and the video is not destroyed. */
 AERIAL_API aerial_status aerial_video_destroy(aerial_video* video);
 /* Frames per second of a video file, 0 when unknown (image sequences). */
 AERIAL_API aerial_status aerial_video_fps(const aerial_video* video, double* fps);

@@ -69,6 +69,7 @@ namespace Aerial.Tests
             { "aerial_image_save_options", typeof(ImageSaveOptions) }, { "aerial_sun_fix", typeof(SunFix) },
             { "aerial_sun_fit_options", typeof(SunFitOptions) }, { "aerial_sun_fit_result", typeof(SunFitResult) },
             { "aerial_camera_profile_info", typeof(CameraProfileInfo) },
+            { "aerial_sky_mask_options", typeof(SkyMaskOptions) },
         };
 
         static string Pascal(string snake)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # --camera FILE (a camera profile, docs/camera_profile.md) on estimate, track and apply: the profile's
 # response replaces the fitted exponent, its geometry replaces the projection flags (which are then
-# refused), its errors name the file and the key (exit 2, one line). A real frame (the Kider rig's,
+# refused), its errors name the file and the key (exit 2, one line); a profile written by
+# calibrate-response is read. A real frame (the Kider rig's,
 # read from ../shared/data/cam when present) estimated through tests/data/cam's profile for that
 # lens gives what the same geometry and response given as flags give.
 set -u
@@ -60,6 +61,22 @@ python3 - "$TMP/track" <<'PY' && ok || bad "track through the profile: $(cat "$T
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
 assert len(rows) == 2 and abs(rows[-1]["turbidity"] - 4) < 0.08, rows
+PY
+
+# a profile written by calibrate-response (its response section) is read as it is written: a
+# rendered T = 3 sky at four exposures, the recovered response, one frame estimated through it.
+# 8-bit rounding and the recovered curve move T by a few hundredths; 0.05 as response_cli_test.sh.
+SUN2="--sun-zenith-deg 50 --sun-azimuth-deg 160"
+for e in 0.001 0.003 0.01 0.03; do
+  "$AERIAL" sky --turbidity 3 $SUN2 --size 256 --exposure $e -o "$TMP/b_$e.png" >/dev/null || bad "sky $e"
+done
+"$AERIAL" calibrate-response "$TMP"/b_0.001.png "$TMP"/b_0.003.png "$TMP"/b_0.01.png "$TMP"/b_0.03.png \
+  -o "$TMP/resp.json" --exposure-times 0.001,0.003,0.01,0.03 >/dev/null 2>"$TMP/e9" || bad "calibrate-response: $(cat "$TMP/e9")"
+"$AERIAL" estimate "$TMP/b_0.01.png" $SUN2 --camera "$TMP/resp.json" --samples 1000 --json >"$TMP/r9" 2>"$TMP/e10" || bad "estimate through a calibrated response: $(cat "$TMP/e10")"
+python3 - "$TMP/r9" <<'PY' && ok || bad "estimate through a calibrated response: $(cat "$TMP/r9")"
+import json, sys
+r = json.load(open(sys.argv[1]))["runs"][0]
+assert r["response_exponent"] == 1 and abs(r["turbidity"] - 3) <= 0.05, r
 PY
 
 # --- a real frame: the Kider rig's photo through its lens profile ---------------------------------

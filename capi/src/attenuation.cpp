@@ -23,15 +23,11 @@ static_assert(AERIAL_LUT_ROW_ORDER_BOTTOM_UP == static_cast<int>(LutRowOrder::Bo
 
 namespace {
 
-// The first published aerial_lut_desc ended at elevation_max_rad (row_order appended).
-constexpr std::size_t kLutDescV1 = offsetof(aerial_lut_desc, elevation_max_rad) + sizeof(double);
-
 LutDesc to_core_lut(const aerial_lut_desc* desc) {
-  check_struct(desc, "desc", kLutDescV1);
+  check_struct(desc, "desc");
   aerial_lut_desc defaults;
   aerial_lut_desc_defaults(&defaults);
-  const aerial_lut_desc full = read_struct(
-      desc, defaults, {kLutDescV1, offsetof(aerial_lut_desc, row_order) + sizeof(int32_t)});
+  const aerial_lut_desc full = read_struct(desc, defaults);
   const aerial_lut_desc* d = &full;
   LutDesc o;
   o.layout = static_cast<LutLayout>(d->layout);

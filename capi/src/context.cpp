@@ -75,10 +75,8 @@ aerial_status aerial_context_create(const aerial_context_options* options,
   aerial_context_options_defaults(&d);
   aerial_context_options o = d;
   if (options) {
-    constexpr std::size_t kV1 = offsetof(aerial_context_options, thread_count) + sizeof(int32_t);
-    check_struct(options, "options", kV1);
-    o = read_struct(options, d,
-                    {kV1, offsetof(aerial_context_options, max_image_pixels) + sizeof(int64_t)});
+    check_struct(options, "options");
+    o = read_struct(options, d);
   }
   *context = new aerial_context(o.wavelength_step_nm, o.thread_count, o.max_image_pixels);
   AERIAL_CATCH

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "aerial/aerial.h"
+#include "capi/src/struct_versions.hpp"
 #include "core/common/error.hpp"
 #include "core/common/image_view.hpp"
 
@@ -59,11 +60,11 @@ AERIAL_STRUCT_NAME(aerial_sun_fit_options)
 AERIAL_STRUCT_NAME(aerial_sun_fit_result)
 #undef AERIAL_STRUCT_NAME
 
-// Structs with a struct_size (input or output): non-NULL, struct_size at least the 1.0 size
-// (min_size: the prefix up to and including the field before the first appended one) and at most
-// this library's (a larger one comes from a newer aerial.h: refused, nothing is read or written).
+// Structs with a struct_size (input or output): non-NULL, struct_size at least min_size (default:
+// the end of T's first version, struct_versions.hpp) and at most this library's (a larger one comes
+// from a newer aerial.h: refused, nothing is read or written).
 template <typename T>
-void check_struct(const T* p, const char* name, std::size_t min_size = sizeof(T)) {
+void check_struct(const T* p, const char* name, std::size_t min_size = min_struct_size<T>()) {
   check_not_null(p, name);
   const std::uint32_t size = p->struct_size;
   if (size > sizeof(T))
@@ -71,30 +72,43 @@ void check_struct(const T* p, const char* name, std::size_t min_size = sizeof(T)
          " is larger than this library's ", sizeof(T),
          ": the program was built against a newer aerial.h (AERIAL_VERSION ", AERIAL_VERSION_STRING,
          "); run it with that library");
-  if (size < min_size)
-    fail(ErrorKind::InvalidArgument, name, "->struct_size = ", size, ": expected ", sizeof(T),
+  if (size < min_size) {
+    if (min_size == sizeof(T))
+      fail(ErrorKind::InvalidArgument, name, "->struct_size = ", size, ": expected ", sizeof(T),
+           " (fill it with the matching aerial_*_defaults())");
+    fail(ErrorKind::InvalidArgument, name, "->struct_size = ", size, ": expected ", min_size,
+         " (the first version's) to ", sizeof(T),
          " (fill it with the matching aerial_*_defaults())");
+  }
 }
 
-// Copy a caller struct of possibly smaller (older) size over defaults. For a struct that takes
-// older sizes (check_struct's min_size below sizeof), `field_ends` lists the end offset of the
-// first version and of each field appended after it, ascending: only whole fields are read, so a
-// size that cuts a field leaves that field at its default instead of mixing the caller's bytes
-// into it (tests/c/struct_size_probe_test.c).
+// The part of a struct_size that holds whole versions of T (struct_versions.hpp): the largest
+// version end not above it (sizeof for a size ≥ sizeof).
 template <typename T>
-T read_struct(const T* p, const T& defaults, std::initializer_list<std::size_t> field_ends = {}) {
+std::size_t whole_versions(std::size_t size) {
+  std::size_t whole = 0;
+  for (std::size_t e : StructVersions<T>::ends)
+    if (e <= size) whole = e;
+  return whole;
+}
+
+// Copy a caller input struct of possibly smaller (older) size over defaults: only whole versions
+// are read, so a size that cuts a version leaves its fields at their defaults instead of mixing the
+// caller's bytes into them (tests/c/struct_size_probe_test.c).
+template <typename T>
+T read_struct(const T* p, const T& defaults) {
   T out = defaults;
-  const std::size_t size = p->struct_size;
-  std::size_t n = size < sizeof(T) ? size : sizeof(T);
-  if (n < sizeof(T) && field_ends.size() > 0) {
-    std::size_t whole = 0;
-    for (std::size_t e : field_ends)
-      if (e <= n) whole = e;
-    n = whole;
-  }
-  std::memcpy(&out, p, n);
+  std::memcpy(&out, p, whole_versions<T>(p->struct_size));
   out.struct_size = sizeof(T);
   return out;
+}
+
+// Copy a filled output struct into the caller's, whole versions inside its struct_size (kept).
+template <typename T>
+void write_struct(const T& filled, T* p) {
+  const std::uint32_t size = p->struct_size;
+  std::memcpy(p, &filled, whole_versions<T>(size));
+  p->struct_size = size;
 }
 
 // aerial_image_view → aerial::ImageView: the enums checked and mapped, then every field validated

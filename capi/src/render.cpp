@@ -10,14 +10,6 @@
 namespace aerial::capi {
 namespace {
 
-// The first published aerial_render_options ended at target_airlight_rgb.
-constexpr std::size_t kRenderOptionsV1 =
-    offsetof(aerial_render_options, target_airlight_rgb) + sizeof(double[3]);
-constexpr std::size_t kRenderOptionsV2 =
-    offsetof(aerial_render_options, remove_fail_below_floor) + sizeof(std::int32_t);
-constexpr std::size_t kRenderReportV1 =
-    offsetof(aerial_render_report, pixels_below_floor) + sizeof(std::int64_t);
-
 // Holds the translated optional views so RenderOptions can point at them.
 struct Options {
   RenderOptions core;
@@ -29,8 +21,8 @@ void translate_options(const aerial_render_options* options, Options* out) {
   aerial_render_options_defaults(&d);
   aerial_render_options o = d;
   if (options) {
-    check_struct(options, "options", kRenderOptionsV1);
-    o = read_struct(options, d, {kRenderOptionsV1, kRenderOptionsV2});
+    check_struct(options, "options");
+    o = read_struct(options, d);
   }
   RenderOptions& c = out->core;
   if (o.exact != 0 && o.exact != 1)
@@ -64,17 +56,15 @@ void translate_options(const aerial_render_options* options, Options* out) {
 void write_report(const RenderReport& r, aerial_render_report* report) {
   if (report == nullptr) return;
   aerial_render_report out{};
-  out.struct_size = report->struct_size;
   out.pixels_processed = r.pixels_processed;
   out.pixels_skipped = r.pixels_skipped;
   out.skip_distance_m = r.skip_distance_m;
   out.pixels_below_floor = r.pixels_below_floor;
-  const std::size_t n = report->struct_size < sizeof(out) ? report->struct_size : sizeof(out);
-  std::memcpy(report, &out, n);
+  write_struct(out, report);
 }
 
 void check_report(const aerial_render_report* report) {
-  if (report != nullptr) check_struct(report, "report", kRenderReportV1);
+  if (report != nullptr) check_struct(report, "report");
 }
 
 // Shared body of aerial_render_apply and aerial_render_remove: translate, run `op` (a core

@@ -30,16 +30,6 @@ using namespace aerial::capi;
 
 namespace {
 
-#define AERIAL_OPTIONS_END(f) \
-  (offsetof(aerial_tracker_options, f) + sizeof(aerial_tracker_options::f))
-// Tracker options: the first version ends at reset_sigma; then the fields appended since, in order.
-constexpr std::size_t kOptionsV1 = AERIAL_OPTIONS_END(reset_sigma);
-constexpr std::size_t kOptionsTimeConstantEnd = AERIAL_OPTIONS_END(airlight_time_constant_s);
-constexpr std::size_t kOptionsOutlierRatioEnd = AERIAL_OPTIONS_END(airlight_outlier_ratio);
-static_assert(kOptionsOutlierRatioEnd == sizeof(aerial_tracker_options),
-              "the tracker options' field ends must end with its last field");
-#undef AERIAL_OPTIONS_END
-
 aerial_tracker_options tracker_defaults() {
   const TrackerOptions c;
   aerial_tracker_options o;
@@ -111,9 +101,8 @@ aerial_status aerial_tracker_create(const aerial_context* context,
   const ContextUse c(context, "context");
   aerial_tracker_options o = tracker_defaults();
   if (options) {
-    check_struct(options, "options", kOptionsV1);
-    o = read_struct(options, tracker_defaults(),
-                    {kOptionsV1, kOptionsTimeConstantEnd, kOptionsOutlierRatioEnd});
+    check_struct(options, "options");
+    o = read_struct(options, tracker_defaults());
   }
   *tracker = new aerial_tracker(c->response(), to_core_tracker_options(o));
   AERIAL_CATCH

@@ -39,6 +39,31 @@ typedef struct old_lut_desc {
   double max_distance_m, turbidity_min, turbidity_max, elevation_min_rad, elevation_max_rad;
 } old_lut_desc;
 
+/* aerial_sky_render_desc before the sky models (48 bytes on LP64). */
+typedef struct old_sky_render_desc {
+  uint32_t struct_size;
+  double turbidity;
+  aerial_direction sun;
+  double exposure;
+  const aerial_projection* projection;
+} old_sky_render_desc;
+
+/* aerial_estimate_options before the sky models: up to and including sky_mask (136 on LP64; 120
+ * falls inside luminance_weights, below the first version, and stays refused). */
+typedef struct old_estimate_options {
+  uint32_t struct_size;
+  int64_t sample_count;
+  uint64_t seed;
+  int32_t robust_mode;
+  int64_t ransac_iterations;
+  double ransac_threshold;
+  int32_t refine_sun;
+  double min_elevation_rad, sun_exclusion_rad, saturation_level, dark_level;
+  double turbidity_min, turbidity_max;
+  double luminance_weights[3];
+  const aerial_image_view* sky_mask;
+} old_estimate_options;
+
 /* aerial_estimate_result as a newer header might grow it. */
 typedef struct grown_estimate_result {
   aerial_estimate_result v1_0;
@@ -114,6 +139,74 @@ static void older_inputs_read_defaults(void) {
   CHECK(aerial_lut_params_to_uv(&full, 1000.0, full.turbidity_min, &u, &v_full) == AERIAL_OK, "%s",
         aerial_last_error());
   CHECK(v_old == v_full && v_old < 0.5, "old v %g, top-down v %g", v_old, v_full);
+}
+
+/* The sky-model versions' older sizes (their sizeof before the sky models) are accepted and read
+ * as the older struct: the appended fields at their defaults (Preetham). */
+static void older_sky_model_structs_accepted(void) {
+  old_sky_render_desc d;
+  aerial_sky_render_desc full;
+  old_estimate_options o;
+  aerial_estimate_options o_full;
+  aerial_estimate_result r_old, r_full;
+  static float a[SKY * SKY * 3], b[SKY * SKY * 3];
+  aerial_image_view va = g_view, vb = g_view;
+  double lmax_old = 0, lmax_full = 0;
+  aerial_status s;
+  va.data = a;
+  vb.data = b;
+  CHECK(offsetof(aerial_sky_render_desc, sky_model) == sizeof d,
+        "sky_model follows the old prefix");
+  CHECK(offsetof(aerial_estimate_options, sky_model) == sizeof o,
+        "sky_model follows the old options prefix");
+  if (sizeof(void*) == 8) {
+    CHECK(sizeof d == 48, "old sky render desc %zu bytes", sizeof d);
+    CHECK(sizeof o == 136, "old estimate options %zu bytes", sizeof o);
+  }
+  aerial_sky_render_desc_defaults(&full);
+  full.turbidity = 3.0;
+  full.sun = g_sun;
+  memcpy(&d, &full, sizeof d);
+  d.struct_size = (uint32_t)sizeof d;
+  s = aerial_sky_render((const aerial_sky_render_desc*)&d, &va, &lmax_old);
+  CHECK(s == AERIAL_OK, "aerial_sky_render_desc at its older size %zu: status %d '%s'", sizeof d,
+        (int)s, aerial_last_error());
+  CHECK(aerial_sky_render(&full, &vb, &lmax_full) == AERIAL_OK, "%s", aerial_last_error());
+  CHECK(lmax_old == lmax_full && memcmp(a, b, sizeof a) == 0,
+        "older desc renders as the defaults (Preetham): peak %g vs %g", lmax_old, lmax_full);
+
+  aerial_estimate_options_defaults(&o_full);
+  memcpy(&o, &o_full, sizeof o);
+  o.struct_size = (uint32_t)sizeof o;
+  aerial_estimate_result_defaults(&r_old);
+  aerial_estimate_result_defaults(&r_full);
+  s = aerial_turbidity_estimate(&g_view, &g_proj, g_sun, (const aerial_estimate_options*)&o,
+                                &r_old);
+  CHECK(s == AERIAL_OK, "aerial_estimate_options at its older size %zu: status %d '%s'", sizeof o,
+        (int)s, aerial_last_error());
+  CHECK(aerial_turbidity_estimate(&g_view, &g_proj, g_sun, &o_full, &r_full) == AERIAL_OK, "%s",
+        aerial_last_error());
+  CHECK(r_old.turbidity == r_full.turbidity && r_old.sky_model == AERIAL_SKY_MODEL_PREETHAM,
+        "older options estimate as the defaults: T %g vs %g", r_old.turbidity, r_full.turbidity);
+  /* below the first version (one byte short; 120, inside luminance_weights): refused, naming the
+   * field and the accepted range */
+  {
+    const uint32_t short_sizes[2] = {(uint32_t)sizeof o - 1, 120};
+    char want[160];
+    int i;
+    snprintf(want, sizeof want, "expected %zu (the first version's) to %zu", sizeof o,
+             sizeof(aerial_estimate_options));
+    for (i = 0; i < 2; ++i) {
+      o.struct_size = short_sizes[i];
+      s = aerial_turbidity_estimate(&g_view, &g_proj, g_sun, (const aerial_estimate_options*)&o,
+                                    &r_old);
+      CHECK(s == AERIAL_ERROR_INVALID_ARGUMENT &&
+                strstr(aerial_last_error(), "options->struct_size") &&
+                strstr(aerial_last_error(), want),
+            "struct_size %u below the first version: status %d '%s'", short_sizes[i], (int)s,
+            aerial_last_error());
+    }
+  }
 }
 
 static void older_outputs_not_written_beyond(void) {
@@ -220,6 +313,7 @@ int main(void) {
     return 1;
   }
   older_inputs_read_defaults();
+  older_sky_model_structs_accepted();
   older_outputs_not_written_beyond();
   newer_structs_refused();
   tracker_result_layout_is_frozen();

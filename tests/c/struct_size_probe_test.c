@@ -392,6 +392,12 @@ static size_t min_accepted(const aerial_probe_struct* S) {
   return S->v1_end;
 }
 
+/* 1 if fields were appended after the first version (the header's "--- appended ... ---"). */
+static int has_appended(const aerial_probe_struct* S) {
+  const aerial_probe_field* last = &S->fields[S->field_count - 1];
+  return S->v1_end < last->offset + last->size;
+}
+
 /* size rounded down to whole fields: the largest field boundary (a field's end, the next field's
  * offset after padding, or sizeof) not above it. */
 static size_t whole_end(const aerial_probe_struct* S, size_t size) {
@@ -470,6 +476,12 @@ static void probe_use(const aerial_probe_struct* S, const char* fn, int param, i
       continue;
     }
     if (st == AERIAL_OK && accepted++ == 0) first_ok = size;
+    /* every documented older size (from the first version's end up, for a struct with appended
+     * fields) is accepted */
+    if (size >= min_accepted(S) && (size == S->size || has_appended(S)) &&
+        st == AERIAL_ERROR_INVALID_ARGUMENT && strstr(aerial_last_error(), "struct_size"))
+      FAIL("%s: %s.struct_size %zu refused, at or above the first version's %zu: '%s'", fn, S->name,
+           size, min_accepted(S), aerial_last_error());
     if (st == AERIAL_OK && size < min_accepted(S))
       FAIL("%s: %s.struct_size %zu accepted, below the first version's %zu", fn, S->name, size,
            min_accepted(S));

@@ -53,13 +53,20 @@ void translate_options(const aerial_render_options* options, Options* out) {
   }
 }
 
+// The report into the caller's (whole versions inside its struct_size); pixels whose result
+// exceeds FLT_MAX are also a warning in the thread's message (the call succeeds).
 void write_report(const RenderReport& r, aerial_render_report* report) {
+  if (r.pixels_overflowed > 0)
+    set_error(AERIAL_OK, std::to_string(r.pixels_overflowed) +
+                             " pixels: their result exceeds FLT_MAX (the largest float) and was "
+                             "written as FLT_MAX (report->pixels_overflowed)");
   if (report == nullptr) return;
   aerial_render_report out{};
   out.pixels_processed = r.pixels_processed;
   out.pixels_skipped = r.pixels_skipped;
   out.skip_distance_m = r.skip_distance_m;
   out.pixels_below_floor = r.pixels_below_floor;
+  out.pixels_overflowed = r.pixels_overflowed;
   write_struct(out, report);
 }
 

@@ -168,16 +168,27 @@ template <RenderOp kOp, int kC, bool kBgr, bool kAll>
 }
 
 // Pass C (vectorised over all lanes): out = K ≠ kKeep ? I·K + C0 : I, bit-exact where kept.
+// Remove and transfer: returns non-zero when a processed lane's I·K + C0 is not finite (its
+// exponent bits all set), for fix_overflow (render_plan.hpp).
 template <RenderOp kOp, bool kAll>
-[[gnu::always_inline]] inline void pass_c_float(const float* __restrict in, float* __restrict out,
-                                                int lanes, const Block& blk) {
+[[gnu::always_inline]] inline std::uint32_t pass_c_float(const float* __restrict in,
+                                                         float* __restrict out, int lanes,
+                                                         const Block& blk) {
   const float* __restrict kb = blk.k;
   const float* __restrict cb = blk.c0;
+  std::uint32_t nonfinite = 0;
   for (int j = 0; j < lanes; ++j) {
     const float v = in[j];
     const float kj = kb[j];
     float r = v * kj + cb[j];
-    if (kOp != RenderOp::Apply) r = r > 0.0f ? r : 0.0f;
+    if (kOp != RenderOp::Apply) {
+      std::uint32_t rb, kjb;
+      std::memcpy(&rb, &r, 4);
+      std::memcpy(&kjb, &kj, 4);
+      const std::uint32_t processed = kAll ? 1u : static_cast<std::uint32_t>(kjb != kKeepBits);
+      nonfinite |= static_cast<std::uint32_t>((rb & kInfBits) == kInfBits) & processed;
+      r = r > 0.0f ? r : 0.0f;
+    }
     if (kAll) {
       out[j] = r;
     } else {
@@ -190,6 +201,7 @@ template <RenderOp kOp, bool kAll>
       std::memcpy(out + j, &o, 4);
     }
   }
+  return nonfinite;
 }
 
 // Apply, RGB float, every pixel of the block processed: passes B and C in one loop over 8 pixels
@@ -327,6 +339,16 @@ void apply_rgb_all(const FastParams& q, const float* __restrict in, float* __res
   for (; i < n; ++i) pixel(i);
 }
 
+// Remove and transfer: the block's lanes that overflowed (pass C's flag), redone in double by
+// fix_overflow (render_plan.hpp), as the reference kernel does. Outside the vector loops: rare.
+[[gnu::noinline]] inline void fix_block_overflow(const FastParams& q, const float* in, float* out,
+                                                 int n, int kC, Block& blk) {
+  const float* kb = blk.k;
+  blk.overflowed += fix_overflow(
+      in, out, n, kC, [&](int j) { return kb[j]; }, [&](int j) { return q.a[j % kC]; },
+      [&](int j) { return q.b[j % kC]; });
+}
+
 template <RenderOp kOp, int kC, bool kMask>
 void block_float(const FastParams& q, const std::uint32_t* __restrict d,
                  const std::uint8_t* __restrict m, const float* __restrict in,
@@ -346,10 +368,12 @@ void block_float(const FastParams& q, const std::uint32_t* __restrict d,
       apply_rgb_all<false, true>(q, in, out, n, blk);
   } else if (kC == 3 && count == n) {
     pass_b<kOp, kC, false, true>(q, n, blk);
-    pass_c_float<kOp, true>(in, out, kC * n, blk);
+    if (pass_c_float<kOp, true>(in, out, kC * n, blk) != 0)
+      fix_block_overflow(q, in, out, n, kC, blk);
   } else {
     pass_b<kOp, kC, false, false>(q, n, blk);
-    pass_c_float<kOp, false>(in, out, kC * n, blk);
+    if (pass_c_float<kOp, false>(in, out, kC * n, blk) != 0)
+      fix_block_overflow(q, in, out, n, kC, blk);
   }
 }
 

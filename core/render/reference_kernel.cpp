@@ -92,19 +92,31 @@ void gamma_block(const Plan& p, int y, int x, int n, Block& blk) {
 }
 
 // ---- the flat per-lane update I' = on ? I·K + (B − A·K) : I ------------------------------------
+// Returns the pixels written as FLT_MAX: a processed lane whose result is not finite from a finite
+// input is redone by overflow_lane (render_plan.hpp), as the fast kernels' fix_overflow does.
 template <RenderOp kOp>
-void update_float(const float* in, float* out, const Block& blk, int lanes) {
+std::int64_t update_float(const float* in, float* out, const Block& blk, int lanes, int kC) {
   const float* k = blk.k;
   const float* a = blk.a;
   const float* b = blk.b;
   const std::uint8_t* on = blk.on;
+  std::int64_t overflowed = 0;
+  int last = -1;  // the last pixel counted
   for (int j = 0; j < lanes; ++j) {
     const float v = in[j];
     // I·K + (B − A·K): the fast kernels' operations in their order, so the same bits.
     float r = v * k[j] + (b[j] - a[j] * k[j]);
-    if (kOp != RenderOp::Apply) r = r > 0.0f ? r : 0.0f;  // NaN → 0, as the fast kernels
+    if (kOp != RenderOp::Apply) {
+      if (on[j] && !std::isfinite(r) && std::isfinite(v)) {
+        bool over = false;
+        r = overflow_lane(v, k[j], a[j], b[j], &over);
+        if (over && j / kC != last) ++overflowed, last = j / kC;
+      }
+      r = r > 0.0f ? r : 0.0f;  // NaN → 0, as the fast kernels
+    }
     out[j] = on[j] ? r : v;
   }
+  return overflowed;
 }
 
 template <bool kSrgb>
@@ -145,8 +157,9 @@ void render_rows(const Plan& p, int y_begin, int y_end, Block& blk) {
       gamma_block<kOp, kC>(p, y, x, n, blk);
       const int lanes = n * lanes_per_px;
       if (kFloat) {
-        update_float<kOp>(reinterpret_cast<const float*>(srow) + x * kC,
-                          reinterpret_cast<float*>(drow) + x * kC, blk, lanes);
+        blk.overflowed +=
+            update_float<kOp>(reinterpret_cast<const float*>(srow) + x * kC,
+                              reinterpret_cast<float*>(drow) + x * kC, blk, lanes, kC);
       } else {
         update_u8<kSrgb>(srow + x * kC, drow + x * kC, blk, lanes, decode, enc);
       }

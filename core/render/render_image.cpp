@@ -4,6 +4,7 @@
 #include "core/render/render_image.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <opencv2/core.hpp>
 #include <thread>
 #include <vector>
@@ -47,7 +48,8 @@ class ScanBody : public cv::ParallelLoopBody {
 
 class RenderBody : public cv::ParallelLoopBody {
  public:
-  RenderBody(const Plan& p, RowsFn fn, int stripes) : p_(p), fn_(fn), stripes_(stripes) {}
+  RenderBody(const Plan& p, RowsFn fn, int stripes, std::atomic<std::int64_t>* overflowed)
+      : p_(p), fn_(fn), stripes_(stripes), overflowed_(overflowed) {}
   void operator()(const cv::Range& r) const override {
     Block blk;
     // Constant airlight: fill the A/B lane patterns once (the ring overwrites them per block).
@@ -73,12 +75,14 @@ class RenderBody : public cv::ParallelLoopBody {
         for (int k = ob; k < oe; ++k) fn_(p_, row_of(k), row_of(k) + 1, blk);
       }
     }
+    if (blk.overflowed != 0) overflowed_->fetch_add(blk.overflowed, std::memory_order_relaxed);
   }
 
  private:
   const Plan& p_;
   RowsFn fn_;
   int stripes_;
+  std::atomic<std::int64_t>* overflowed_;
 };
 
 void run_parallel(const cv::ParallelLoopBody& body, int stripes) {
@@ -160,7 +164,9 @@ RenderReport render_aerial_perspective(RenderOp op, const RenderAtmosphere& from
   const bool fast = !p.exact && p.ring == nullptr;
   const KernelSet& kernels = fast ? fast_kernels() : reference_kernels();
   const RowsFn fn = kernels.rows(op, src.format, src.transfer);
-  run_parallel(RenderBody(p, fn, stripes), stripes);
+  std::atomic<std::int64_t> overflowed{0};
+  run_parallel(RenderBody(p, fn, stripes, &overflowed), stripes);
+  report.pixels_overflowed = overflowed.load();
   return report;
 }
 

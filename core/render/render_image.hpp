@@ -51,6 +51,9 @@ struct RenderReport {
   std::int64_t pixels_skipped = 0;  // no geometry, masked, nearer than skip_distance_m
   double skip_distance_m = 0.0;
   std::int64_t pixels_below_floor = 0;  // remove, transfer: pixels beyond the clamp's distance
+  // remove, transfer (float images): pixels with a channel whose result exceeds FLT_MAX, written
+  // as FLT_MAX (render_plan.hpp, overflow_lane)
+  std::int64_t pixels_overflowed = 0;
 };
 
 // Context-free form: atmospheres as RenderAtmosphere (to is used by Transfer only).

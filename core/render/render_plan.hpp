@@ -10,6 +10,8 @@
 // kernel is tested against, bit for bit).
 #pragma once
 
+#include <cfloat>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -129,7 +131,48 @@ struct Block {
   alignas(64) std::uint16_t redo[kChunk / 16];
   alignas(64) float f1[kChunk], f2[kChunk];
   alignas(64) float scratch[4 * kChunk];  // in place: the block's input pixels
+  // Pixels this thread's blocks wrote as FLT_MAX because their result exceeds it (overflow_lane).
+  std::int64_t overflowed = 0;
 };
+
+// Remove and transfer amplify (K up to 1/floor, times transfer's gain), so finite float pixels
+// near float's range can make the kernels' I·K + (B − A·K) overflow (I·K, or A·K, beyond FLT_MAX:
+// +inf, or inf − inf = NaN, which the clamp would turn into 0). The kernels flag a block where a
+// processed lane's result is not finite and every kernel redoes those lanes here, in the same
+// way: the update B + (I − A)·K in double, finite wherever the exact result is. A result above
+// FLT_MAX is no float: it is written as FLT_MAX and its pixel counted
+// (RenderReport::pixels_overflowed); a result ≤ 0 is 0, as the kernels clamp it.
+inline float overflow_lane(float v, float k, float a, float b, bool* over) {
+  const double r = static_cast<double>(b) + (static_cast<double>(v) - a) * k;
+  if (!(r > 0.0)) return 0.0f;
+  if (r > FLT_MAX) {
+    *over = true;
+    return FLT_MAX;
+  }
+  return static_cast<float>(r);
+}
+
+// The lanes of a float block (n pixels of kC lanes, colour lanes 0–2) whose update
+// I·K + (B − A·K) is not finite from a finite input, redone by overflow_lane; returns the pixels
+// written as FLT_MAX. k_of(j) is lane j's K (a NaN for a lane left alone), a_of(j) and b_of(j) its
+// A and B.
+template <typename K, typename A, typename B>
+std::int64_t fix_overflow(const float* in, float* out, int n, int kC, K k_of, A a_of, B b_of) {
+  std::int64_t pixels = 0;
+  for (int i = 0; i < n; ++i) {
+    bool over = false;
+    for (int l = 0; l < 3; ++l) {
+      const int j = kC * i + l;
+      const float v = in[j], k = k_of(j);
+      if (!std::isfinite(v) || std::isnan(k)) continue;
+      const float a = a_of(j), b = b_of(j);
+      if (std::isfinite(v * k + (b - a * k))) continue;
+      out[j] = overflow_lane(v, k, a, b, &over);
+    }
+    pixels += over ? 1 : 0;
+  }
+  return pixels;
+}
 
 // Rows [y_begin, y_end) of the plan, the bounding box's columns processed, the rest copied.
 using RowsFn = void (*)(const Plan&, int y_begin, int y_end, Block&);

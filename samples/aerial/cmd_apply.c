@@ -261,6 +261,8 @@ static int run(enum render_kind kind, int argc, char** argv) {
     s = aerial_render_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
   seconds = now_s() - t0;
   if (s != AERIAL_OK) goto status_error;
+  if (kind != RENDER_APPLY && rep.pixels_overflowed > 0) /* before the save clears the message */
+    fprintf(stderr, "%s: warning: %s\n", cmd, aerial_last_error());
   if ((s = aerial_image_save(out_path, &out, &save)) != AERIAL_OK) goto status_error;
 
   if (cli_has(argc, argv, "--json")) {
@@ -272,6 +274,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
     json_number(&j, "seconds", seconds);
     json_number(&j, "skip_distance_m", rep.skip_distance_m);
     if (kind != RENDER_APPLY) json_int(&j, "pixels_below_floor", (long long)rep.pixels_below_floor);
+    if (kind != RENDER_APPLY) json_int(&j, "pixels_overflowed", (long long)rep.pixels_overflowed);
     json_numbers(&j, "airlight_rgb", opt.airlight_rgb, 3);
     json_end_object(&j);
     json_finish(&j);

@@ -97,6 +97,63 @@ TEST_F(RenderApi, ApplyRemoveRoundTripAndReport) {
   EXPECT_TRUE(hazy.guard_intact());
 }
 
+// HDR pixels of 1e34 through T = 100 with floor 1e-6 (issue class: finite in, +inf out): remove
+// divides by Γ ≥ 1e-6, so 1e34 / 1e-6 = 1e40 is no float: written as FLT_MAX, counted, a warning
+// in the message; 1e28 / 1e-6 = 1e34 is a float and is written as computed. Transfer likewise
+// (with a gain of 1e6: 1e34 overflows, 1e20 does not).
+TEST_F(RenderApi, HugeHdrPixelsStayFiniteAndOverflowIsCounted) {
+  const int w = 16, h = 2;
+  Buffer src(w, h, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  Buffer depth(w, h, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  Buffer out(w, h, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) src.frow(y)[3 * x + c] = x < w / 2 ? 1e34f : 1e28f;
+      depth.frow(y)[x] = 1e5f;  // 100 km at T = 100: Γ far below the floor
+    }
+  atm.turbidity = 100;
+  opt.airlight_rgb[0] = opt.airlight_rgb[1] = opt.airlight_rgb[2] = 0.0;
+  opt.remove_gamma_floor = 1e-6;
+  for (int op = 0; op < 2; ++op) {
+    aerial_atmosphere to = atm;
+    to.turbidity = 2;
+    ASSERT_EQ(aerial_render_report_defaults(&rep), AERIAL_OK);
+    if (op == 1) {  // transfer: a positive source airlight, and a gain of 1e6 towards the target
+      opt.airlight_rgb[0] = opt.airlight_rgb[1] = opt.airlight_rgb[2] = 1e-30;
+      opt.target_airlight_rgb[0] = opt.target_airlight_rgb[1] = opt.target_airlight_rgb[2] = 1e-24;
+      for (int y = 0; y < h; ++y)  // K ≤ 1e6 · 1/floor = 1e12: 1e20 stays a float
+        for (int x = 3 * w / 2; x < 3 * w; ++x) src.frow(y)[x] = 1e20f;
+    }
+    const aerial_status s =
+        op == 0
+            ? aerial_render_remove(ctx, &atm, &src.view, &depth.view, &out.view, &opt, &rep)
+            : aerial_render_transfer(ctx, &atm, &to, &src.view, &depth.view, &out.view, &opt, &rep);
+    ASSERT_EQ(s, AERIAL_OK) << aerial_last_error();
+    EXPECT_EQ(rep.pixels_overflowed, (w / 2) * h) << "op " << op;
+    EXPECT_NE(std::string(aerial_last_error()).find("exceeds FLT_MAX"), std::string::npos)
+        << aerial_last_error();
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < 3 * w; ++x) {
+        const float v = out.frow(y)[x];
+        ASSERT_TRUE(std::isfinite(v)) << "op " << op << " lane " << x << " = " << v;
+        if (x < 3 * w / 2)
+          EXPECT_EQ(v, std::numeric_limits<float>::max()) << "op " << op << " lane " << x;
+        else if (op == 0)  // 1e28 / floor = 1e34 (float K and product: within 1e-6 relative)
+          EXPECT_NEAR(v / 1e34, 1.0, 1e-6) << "lane " << x;
+        else  // 1e20 · gain 1e6 · min(Γ²/Γ¹, 1/floor) (Γ²/Γ¹ > 1): amplified, and a float
+          EXPECT_TRUE(v > 1e26f && v < std::numeric_limits<float>::max())
+              << "lane " << x << " = " << v;
+      }
+  }
+  // Ordinary values: no overflow, no message.
+  fill(src, 0.1f);
+  opt.airlight_rgb[0] = opt.airlight_rgb[1] = opt.airlight_rgb[2] = 0.5;
+  ASSERT_EQ(aerial_render_remove(ctx, &atm, &src.view, &depth.view, &out.view, &opt, &rep),
+            AERIAL_OK);
+  EXPECT_EQ(rep.pixels_overflowed, 0);
+  EXPECT_STREQ(aerial_last_error(), "");
+}
+
 TEST_F(RenderApi, TransferEqualIsIdentityInPlace) {
   Buffer img(31, 7, AERIAL_PIXEL_FORMAT_RGBA8, AERIAL_TRANSFER_FUNCTION_SRGB, 3);
   Buffer depth(31, 7, AERIAL_PIXEL_FORMAT_R32F, AERIAL_TRANSFER_FUNCTION_LINEAR);

@@ -491,6 +491,77 @@ TEST(RenderKernels, RequiredInstructionSetsAreCompiledIn) {
               std::getenv("AERIAL_REQUIRE_ISAS") ? std::getenv("AERIAL_REQUIRE_ISAS") : "(unset)");
 }
 
+// Remove and transfer amplify by up to 1/floor (and transfer's gain): float pixels near float's
+// range must come out finite — as computed where the exact result B + (I − A)·K is a float, as
+// FLT_MAX (counted) where it exceeds FLT_MAX — the same bits and the same count on every kernel.
+// The depths put most pixels beyond the floor's distance (K = 1/floor = 1e6 at floor 1e-6).
+// One float step above the red airlight 2.9e38 of run_overflow: (I − A)·1e6 ≈ 2e37.
+float near_airlight() { return std::nextafter(2.9e38f, kInf); }
+
+struct OverflowRun {
+  std::vector<float> out, in;
+  std::int64_t overflowed = 0;
+};
+
+OverflowRun run_overflow(RenderOp op, PixelFormat f, bool in_place, bool mask,
+                         const std::string& isa) {
+  const int w = 67, h = 5, kc = channel_count(f);
+  std::mt19937 rng(4242);
+  Buffer src(w, h, f, Transfer::Linear, 1), depth(w, h, PixelFormat::R32F, Transfer::Linear, 1);
+  Buffer dst(w, h, f, Transfer::Linear, 1), m(w, h, PixelFormat::R8, Transfer::Linear, 1);
+  const float huge[] = {1e34f, 3e38f, FLT_MAX, near_airlight(), 1e28f, 0.5f, -1e34f};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < kc; ++c) src.view.row<float>(y)[kc * x + c] = huge[rng() % 7];
+      depth.view.row<float>(y)[x] = rng() % 5 == 0 ? 3000.0f : 1e12f;
+      m.view.row<unsigned char>(y)[x] = rng() % 4 != 0;
+    }
+  OverflowRun r;
+  r.in = src.storage;
+  RenderOptions o;
+  // A near the pixels: I − A small, I·K and A·K both beyond FLT_MAX
+  o.airlight_rgb = {2.9e38, 1e-3, 1.0};
+  o.target_airlight_rgb = {2.9e38, 1e-3, 3.0};
+  o.remove_gamma_floor = 1e-6;
+  o.mask = mask ? &m.view : nullptr;
+  render::set_render_kernels_for_testing(isa);
+  const ImageView& out = in_place ? src.view : dst.view;
+  r.overflowed =
+      render_aerial_perspective(op, atm_a(), op == RenderOp::Transfer ? &atm_b() : nullptr,
+                                src.view, depth.view, out, o, 1)
+          .pixels_overflowed;
+  render::set_render_kernels_for_testing("");
+  r.out = in_place ? src.storage : dst.storage;
+  return r;
+}
+
+TEST(RenderKernels, HugeFloatsStayFiniteAndAgreeOnEveryKernel) {
+  for (RenderOp op : {RenderOp::Remove, RenderOp::Transfer})
+    for (PixelFormat f : {PixelFormat::RGB32F, PixelFormat::RGBA32F})
+      for (bool in_place : {false, true})
+        for (bool mask : {false, true}) {
+          const Case c{op, f, Transfer::Linear, 67, 5, 1, in_place, mask, Geometry::Full};
+          const OverflowRun ref = run_overflow(op, f, in_place, mask, "reference");
+          EXPECT_GT(ref.overflowed, 0) << describe(c, "reference");
+          int finite_from_overflow = 0;
+          for (std::size_t i = 0; i < ref.out.size(); ++i) {
+            EXPECT_TRUE(std::isfinite(ref.out[i])) << describe(c, "reference") << ": lane " << i
+                                                   << " = " << ref.out[i] << " from " << ref.in[i];
+            // I one step above A = 2.9e38: the float update overflows (I·K, A·K > FLT_MAX), the
+            // exact A + (I − A)·K ≈ 3.1e38 is a float and is written
+            if (ref.in[i] == near_airlight() && ref.out[i] > 3.0e38f && ref.out[i] < FLT_MAX)
+              ++finite_from_overflow;
+          }
+          if (op == RenderOp::Remove) EXPECT_GT(finite_from_overflow, 0) << describe(c, "");
+          for (const std::string& isa : fast_isas()) {
+            const OverflowRun got = run_overflow(op, f, in_place, mask, isa);
+            EXPECT_EQ(got.overflowed, ref.overflowed) << describe(c, isa);
+            EXPECT_EQ(0, std::memcmp(got.out.data(), ref.out.data(), ref.out.size() * 4))
+                << describe(c, isa);
+          }
+        }
+}
+
 class RenderInstructionSet : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RenderInstructionSet, IsComparedWithTheReference) {

@@ -316,7 +316,7 @@ class RenderOptions_c(_Struct):
 class RenderReport_c(_Struct):
     _fields_ = [("struct_size", ctypes.c_uint32), ("pixels_processed", ctypes.c_int64),
                 ("pixels_skipped", ctypes.c_int64), ("skip_distance_m", ctypes.c_double),
-                ("pixels_below_floor", ctypes.c_int64)]
+                ("pixels_below_floor", ctypes.c_int64), ("pixels_overflowed", ctypes.c_int64)]
 
 
 class ImageSaveOptions_c(_Struct):

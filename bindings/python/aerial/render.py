@@ -35,6 +35,8 @@ class RenderReport:
     pixels_skipped: int
     skip_distance_m: float
     pixels_below_floor: int
+    # float remove/transfer: pixels whose result exceeds the largest float, written as it
+    pixels_overflowed: int = 0
 
 
 def render_options(airlight_rgb: Optional[RGBLike] = None, *, exact: Optional[bool] = None,
@@ -108,7 +110,7 @@ class _Call:
     def result(self, return_report):
         r = self.report
         rep = RenderReport(r.pixels_processed, r.pixels_skipped, r.skip_distance_m,
-                           r.pixels_below_floor)
+                           r.pixels_below_floor, r.pixels_overflowed)
         return (self.out_array, rep) if return_report else self.out_array
 
 

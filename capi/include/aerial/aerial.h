@@ -18,7 +18,8 @@
  *    clears the calling thread's message on entry; a failing call sets it (naming the argument and
  *    its value). A successful call sets it only to describe a warning it also reports in a result
  *    flag: aerial_turbidity_estimate and aerial_turbidity_estimate_samples with
- *    AERIAL_ESTIMATE_NO_STRUCTURE. The pointer stays valid until the thread's next aerial_* call.
+ *    AERIAL_ESTIMATE_NO_STRUCTURE; aerial_render_remove and aerial_render_transfer with
+ *    aerial_render_report.pixels_overflowed > 0. The pointer stays valid until the thread's next aerial_* call.
  *  - Units are in names: _m metres, _nm nanometres, _rad radians, _deg degrees, _per_m per metre,
  *    _s seconds. Zenith angle θ is measured from straight up; azimuth φ clockwise from north
  *    (east = π/2), as in solar-position practice.
@@ -1025,6 +1026,10 @@ typedef struct aerial_render_report {
                                       (transfer with different airlights: 0, nothing is skipped) */
   int64_t pixels_below_floor;      /* remove()/transfer(): pixels beyond the distance where the
                                       floor clamps */
+  /* --- appended for the float range (a shorter struct_size is accepted, not written) --- */
+  int64_t pixels_overflowed;       /* remove()/transfer() on float images: pixels with a channel
+                                      whose result exceeds FLT_MAX, written as FLT_MAX (the call
+                                      succeeds and aerial_last_error() says how many) */
 } aerial_render_report;
 
 /* Zero a report and set its struct_size (a report passed to the calls below needs it). */
@@ -1041,6 +1046,9 @@ AERIAL_API aerial_status aerial_render_report_defaults(aerial_render_report* rep
  *  - A pixel is processed where it has geometry, the mask is non-zero and its depth exceeds
  *    skip_distance_m; every other pixel is left bit-identical (copied into dst when dst ≠ src).
  *  - options may be NULL (defaults); report may be NULL. On failure report is untouched.
+ *  - Float results stay finite: remove and transfer compute a value the float update cannot hold
+ *    (I·K or I∞·K beyond FLT_MAX) again in double, so a representable result is written as it is;
+ *    a result above FLT_MAX is written as FLT_MAX and counted in report->pixels_overflowed.
  *  - Thread-safe on one context; per call nothing is allocated once the atmosphere's table is
  *    cached (the context keeps the last 16 atmospheres). */
 

@@ -647,6 +647,7 @@ namespace Aerial
         public long PixelsSkipped;
         public double SkipDistanceM;
         public long PixelsBelowFloor;
+        public long PixelsOverflowed; // float remove/transfer: results above float.MaxValue, written as it
 
         public static RenderReport Defaults()
         {

@@ -11,7 +11,7 @@ from . import _native as N
 from .atmosphere import AtmosphereLike, as_atmosphere
 from ._keywords import unknown_keyword
 from .context import Context, context_for
-from .errors import InvalidArgumentError
+from .errors import BufferTooSmallError, InvalidArgumentError
 from ._keywords import check_keywords
 from ._types import ArrayLike, PathLike
 from .images import output_array
@@ -200,7 +200,9 @@ def lut(desc: LutDescLike = None, atmosphere: AtmosphereLike = None, *,
 
     fields: any LutDesc field (layout='distance-turbidity', width=, height=, max_distance_m=, ...,
     half=) and atmosphere fields (turbidity=, observer_height_m=, model=). `out` may be a
-    caller array to fill (its byte size is passed as the capacity).
+    caller array to fill: exactly the LUT's shape (H, W, 4), its dtype, C-contiguous and writable
+    (InvalidArgumentError, BufferTooSmallError for a smaller one, TypeError for another dtype,
+    naming `out` and the expected and given shapes).
     """
     check_keywords("lut", fields, LutDesc._FIELDS + ("half",) + _ATM_FIELDS,
                    ("desc", "atmosphere", "context", "camera", "out"))
@@ -210,10 +212,17 @@ def lut(desc: LutDescLike = None, atmosphere: AtmosphereLike = None, *,
     atm = as_atmosphere(atmosphere, **atm_kw).to_c()
     height = 1 if c.layout == N.LUT_LAYOUT_DISTANCE else c.height
     dtype = np.float16 if c.texel_format == N.TEXEL_FORMAT_RGBA16F else np.float32
+    shape = (max(height, 0), max(c.width, 0), 4)
     if out is None:
-        out = np.empty((max(height, 0), max(c.width, 0), 4), dtype=dtype)
+        out = np.empty(shape, dtype=dtype)
     else:
         output_array(out, "out", dtype)
+        if out.shape != shape:
+            # smaller than the LUT: the capacity is too small (as the C call would say)
+            error = BufferTooSmallError if out.size < int(np.prod(shape)) else InvalidArgumentError
+            raise error("out: shape %s, expected %s (height, width, RGBA) for this LUT; the "
+                        "capacity of %d bytes needs %d" % (tuple(out.shape), shape, out.nbytes,
+                                                           int(np.prod(shape)) * out.itemsize))
         if not out.flags.c_contiguous:
             raise InvalidArgumentError("out: expected a writable C-contiguous numpy array")
     with context_for(context, camera) as ctx:

@@ -104,6 +104,27 @@ def test_lut_out_float64_refused():
     assert good[0, 0, 0] == pytest.approx(1.0, abs=1e-3)
 
 
+def test_lut_out_shape_checked_exactly():
+    # a float32 array merely big enough, of another shape, was filled as if it were the LUT's
+    for shape in [(1, 300, 4), (300, 4), (64, 4, 1), (1, 64, 3), (2, 64, 4), (1, 63, 4)]:
+        out = np.zeros(shape, dtype=np.float32)
+        with pytest.raises(ValueError, match=r"out: shape \(%s\), expected \(1, 64, 4\)"
+                           % ", ".join(str(n) for n in shape)):
+            aerial.lut(width=64, out=out)
+        assert not out.any()
+    out = np.zeros((8, 32, 4), dtype=np.float32)
+    with pytest.raises(ValueError, match=r"expected \(4, 32, 4\)"):
+        aerial.lut(layout="distance-turbidity", width=32, height=4, out=out)
+    strided = np.zeros((1, 128, 4), dtype=np.float32)[:, ::2]
+    with pytest.raises(ValueError, match="out.*C-contiguous"):
+        aerial.lut(width=64, out=strided)
+    with pytest.raises(TypeError, match="out.*float64.*float16"):
+        aerial.lut(width=64, half=True, out=np.zeros((1, 64, 4)))
+    good = np.zeros((4, 32, 4), dtype=np.float16)
+    aerial.lut(layout="distance-turbidity", width=32, height=4, half=True, out=good)
+    assert good[0, 0, 0] == pytest.approx(1.0, abs=1e-3)
+
+
 # ---- a NUL in a path or name is refused, not cut short -----------------------------------
 def test_nul_in_path_refused(tmp_path):
     img = (np.ones((4, 4, 3)) * 128).astype(np.uint8)

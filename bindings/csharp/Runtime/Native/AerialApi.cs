@@ -25,9 +25,17 @@ namespace Aerial
             return Encoding.UTF8.GetString(bytes);
         }
 
-        public static byte[] Utf8(string s)
+        // A string argument as a NUL-terminated UTF-8 C string. A NUL inside would end the C string
+        // there (a path naming another file: "a.png\0junk" loading a.png): ArgumentException naming
+        // the parameter.
+        public static byte[] Utf8(string s, string paramName)
         {
             if (s == null) return null;
+            int nul = s.IndexOf('\0');
+            if (nul >= 0)
+                throw new ArgumentException(string.Format(System.Globalization.CultureInfo.InvariantCulture,
+                    "{0} contains a NUL character at index {1} (a C string would end there)", paramName, nul),
+                    paramName);
             var b = Encoding.UTF8.GetBytes(s);
             var z = new byte[b.Length + 1];
             Array.Copy(b, z, b.Length);
@@ -275,12 +283,12 @@ namespace Aerial
 
         public void SetCamera(string name)
         {
-            Api.Check(Native.aerial_context_set_camera(Handle, Api.Utf8(name)), "aerial_context_set_camera");
+            Api.Check(Native.aerial_context_set_camera(Handle, Api.Utf8(name, "name")), "aerial_context_set_camera");
         }
 
         public void LoadCameraCsv(string path)
         {
-            Api.Check(Native.aerial_context_load_camera_csv(Handle, Api.Utf8(path)), "aerial_context_load_camera_csv");
+            Api.Check(Native.aerial_context_load_camera_csv(Handle, Api.Utf8(path, "path")), "aerial_context_load_camera_csv");
         }
 
         /// <summary>rgb: count×3 interleaved r,g,b.</summary>
@@ -290,7 +298,7 @@ namespace Aerial
             if (rgb == null || rgb.Length != 3 * wavelengthNm.Length)
                 throw new ArgumentException("rgb must hold 3 values per wavelength", "rgb");
             Api.Check(Native.aerial_context_set_camera_sensitivity(Handle, wavelengthNm, rgb, wavelengthNm.Length,
-                                                                   Api.Utf8(label)),
+                                                                   Api.Utf8(label, "label")),
                       "aerial_context_set_camera_sensitivity");
         }
 
@@ -549,7 +557,7 @@ namespace Aerial
         {
             if (source == null) throw new ArgumentNullException("source");
             Loader.EnsureLoaded();
-            Api.Check(Native.aerial_video_open_default(IntPtr.Zero, Api.Utf8(source), out handle), "aerial_video_open");
+            Api.Check(Native.aerial_video_open_default(IntPtr.Zero, Api.Utf8(source, "source"), out handle), "aerial_video_open");
         }
 
         /// <summary>Image-sequence frames bounded by the context's MaxImagePixels (the limit is
@@ -558,7 +566,7 @@ namespace Aerial
         {
             if (source == null) throw new ArgumentNullException("source");
             if (context == null) throw new ArgumentNullException("context");
-            Api.Check(Native.aerial_video_open(context.Handle, Api.Utf8(source), out handle), "aerial_video_open");
+            Api.Check(Native.aerial_video_open(context.Handle, Api.Utf8(source, "source"), out handle), "aerial_video_open");
         }
 
         public VideoHandle Handle
@@ -788,7 +796,7 @@ namespace Aerial
             if (path == null) throw new ArgumentNullException("path");
             Loader.EnsureLoaded();
             ImageHandle image;
-            Api.Check(Native.aerial_image_load_default(IntPtr.Zero, Api.Utf8(path), out image), "aerial_image_load");
+            Api.Check(Native.aerial_image_load_default(IntPtr.Zero, Api.Utf8(path, "path"), out image), "aerial_image_load");
             using (image) return FromNative(image.Borrow());
         }
 
@@ -799,7 +807,7 @@ namespace Aerial
             if (path == null) throw new ArgumentNullException("path");
             if (context == null) throw new ArgumentNullException("context");
             ImageHandle image;
-            Api.Check(Native.aerial_image_load(context.Handle, Api.Utf8(path), out image), "aerial_image_load");
+            Api.Check(Native.aerial_image_load(context.Handle, Api.Utf8(path, "path"), out image), "aerial_image_load");
             using (image) return FromNative(image.Borrow());
         }
 
@@ -831,7 +839,7 @@ namespace Aerial
             using (var pin = Pin())
             {
                 var v = pin.View;
-                Api.Check(Native.aerial_image_save(Api.Utf8(path), ref v, ref options), "aerial_image_save");
+                Api.Check(Native.aerial_image_save(Api.Utf8(path, "path"), ref v, ref options), "aerial_image_save");
             }
         }
 
@@ -1032,7 +1040,7 @@ namespace Aerial
             if (utc == null) throw new ArgumentNullException("utc");
             Loader.EnsureLoaded();
             double t;
-            Api.Check(Native.aerial_utc_parse(Api.Utf8(utc), out t), "aerial_utc_parse");
+            Api.Check(Native.aerial_utc_parse(Api.Utf8(utc, "utc"), out t), "aerial_utc_parse");
             return t;
         }
 
@@ -1041,7 +1049,7 @@ namespace Aerial
         {
             if (path == null) throw new ArgumentNullException("path");
             Loader.EnsureLoaded();
-            Api.Check(Native.aerial_projection_load_calibration(ref projection, Api.Utf8(path)),
+            Api.Check(Native.aerial_projection_load_calibration(ref projection, Api.Utf8(path, "path")),
                       "aerial_projection_load_calibration");
             return projection;
         }
@@ -1071,7 +1079,7 @@ namespace Aerial
         {
             Loader.EnsureLoaded();
             int m;
-            Api.Check(Native.aerial_scattering_model_from_name(Api.Utf8(name), out m), "aerial_scattering_model_from_name");
+            Api.Check(Native.aerial_scattering_model_from_name(Api.Utf8(name, "name"), out m), "aerial_scattering_model_from_name");
             return (ScatteringModel)m;
         }
 
@@ -1079,7 +1087,7 @@ namespace Aerial
         {
             Loader.EnsureLoaded();
             int m;
-            Api.Check(Native.aerial_lut_layout_from_name(Api.Utf8(name), out m), "aerial_lut_layout_from_name");
+            Api.Check(Native.aerial_lut_layout_from_name(Api.Utf8(name, "name"), out m), "aerial_lut_layout_from_name");
             return (LutLayout)m;
         }
 
@@ -1087,7 +1095,7 @@ namespace Aerial
         {
             Loader.EnsureLoaded();
             int m;
-            Api.Check(Native.aerial_projection_kind_from_name(Api.Utf8(name), out m), "aerial_projection_kind_from_name");
+            Api.Check(Native.aerial_projection_kind_from_name(Api.Utf8(name, "name"), out m), "aerial_projection_kind_from_name");
             return (ProjectionKind)m;
         }
 
@@ -1120,7 +1128,7 @@ namespace Aerial
             if ((ulong)texels.Length * 4 < need)
                 throw new ArgumentException(string.Format("texels holds {0} floats; the LUT needs {1}", texels.Length, need / 4), "texels");
             using (var pins = new PinSet())
-                Api.Check(Native.aerial_lut_write_exr(ref desc, pins.Array(texels), Api.Utf8(path)), "aerial_lut_write_exr");
+                Api.Check(Native.aerial_lut_write_exr(ref desc, pins.Array(texels), Api.Utf8(path, "path")), "aerial_lut_write_exr");
         }
     }
 

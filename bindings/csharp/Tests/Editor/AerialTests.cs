@@ -368,7 +368,7 @@ namespace Aerial.Tests
         public void SunPositionIsSane()
         {
             double t;
-            Api.Check(Native.aerial_utc_parse(Api.Utf8("2013-05-27T03:00:00Z"), out t), "aerial_utc_parse");
+            Api.Check(Native.aerial_utc_parse(Api.Utf8("2013-05-27T03:00:00Z", "utc"), out t), "aerial_utc_parse");
             Assert.AreEqual(1369623600.0, t);
             var q = SunQuery.Defaults();
             Assert.AreEqual(1013.25, q.PressureMbar);
@@ -529,6 +529,52 @@ namespace Aerial.Tests
             finally { Directory.Delete(dir, true); }
         }
 
+        // A NUL inside a string argument would end the C string there ("a.png\0junk" loaded a.png):
+        // every string marshalled to the library is refused with ArgumentException naming its
+        // parameter, and nothing is loaded, written or opened.
+        [Test]
+        public void StringArgumentsWithANulAreRefused()
+        {
+            string dir = Path.Combine(Path.GetTempPath(), "aerial-cs-nul-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(dir);
+            try
+            {
+                string png = Path.Combine(dir, "a.png");
+                var img = Image.Load(WriteTinyPng(png));
+                Assert.AreEqual("path", Assert.Throws<ArgumentException>(() => Image.Load(png + "\0junk")).ParamName);
+                using (var ctx = new Context())
+                {
+                    Assert.AreEqual("path", Assert.Throws<ArgumentException>(() => Image.Load(png + "\0junk", ctx)).ParamName);
+                    Assert.AreEqual("name", Assert.Throws<ArgumentException>(() => ctx.SetCamera("cie1931\0x")).ParamName);
+                    Assert.AreEqual("path", Assert.Throws<ArgumentException>(() => ctx.LoadCameraCsv(png + "\0.csv")).ParamName);
+                    var e = Assert.Throws<ArgumentException>(() => new Video(png + "\0*.png", ctx));
+                    Assert.AreEqual("source", e.ParamName);
+                    StringAssert.Contains("NUL", e.Message);
+                }
+                string exr = Path.Combine(dir, "b.exr");
+                Assert.AreEqual("path", Assert.Throws<ArgumentException>(() => img.Save(exr + "\0.png")).ParamName);
+                Assert.That(!File.Exists(exr), "nothing written");
+                Assert.AreEqual("source", Assert.Throws<ArgumentException>(() => new Video(png + "\0*.png")).ParamName);
+                Assert.AreEqual("label", Assert.Throws<ArgumentException>(() => Api.Utf8("zhao\0x", "label")).ParamName);
+            }
+            finally { Directory.Delete(dir, true); }
+        }
+
+        static string WriteTinyPng(string path)
+        {
+            var px = new byte[4 * 2 * 3];
+            var pin = GCHandle.Alloc(px, GCHandleType.Pinned);
+            try
+            {
+                var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = 4, Height = 2, StrideBytes = 12,
+                                        Format = (int)PixelFormat.Rgb8, Transfer = (int)TransferFunction.Srgb };
+                var so = ImageSaveOptions.Defaults();
+                Api.Check(Native.aerial_image_save(Api.Utf8(path, "path"), ref v, ref so), "aerial_image_save");
+            }
+            finally { pin.Free(); }
+            return path;
+        }
+
         [Test]
         public void VideoReadsAGlobInSortedOrder()
         {
@@ -548,7 +594,7 @@ namespace Aerial.Tests
                         var v = new ImageView { Data = pin.AddrOfPinnedObject(), Width = w, Height = h, StrideBytes = w * 3,
                                                 Format = (int)PixelFormat.Rgb8, Transfer = (int)TransferFunction.Srgb };
                         var so = ImageSaveOptions.Defaults();
-                        Api.Check(Native.aerial_image_save(Api.Utf8(Path.Combine(dir, name)), ref v, ref so), "aerial_image_save");
+                        Api.Check(Native.aerial_image_save(Api.Utf8(Path.Combine(dir, name), "path"), ref v, ref so), "aerial_image_save");
                     }
                     finally { pin.Free(); }
                 }

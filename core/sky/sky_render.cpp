@@ -17,11 +17,14 @@ double render_sky(const SkyRenderParams& params, const Projection& projection,
                   const ImageView& image) {
   check_sky_model(params.sky_model);
   const bool hosek = params.sky_model == SkyModel::HosekWilkie;
-  check_above_horizon(params.sun, "sun");
-  if (hosek)
+  if (hosek) {  // its domain: suns from the horizon (zenith π/2 included) to the zenith
+    require_finite(params.sun.zenith_rad, "sun.zenith_rad");
+    require_finite(params.sun.azimuth_rad, "sun.azimuth_rad");
     check_hosek_domain(params.turbidity, params.ground_albedo, M_PI / 2 - params.sun.zenith_rad);
-  else
+  } else {
+    check_above_horizon(params.sun, "sun");
     check_sky_turbidity(params.turbidity);
+  }
   require_positive(params.exposure, "exposure");
   // linear RGB = exposure · XYZ (kcd/m²; a clear sky's peak is ~1e2): beyond kMaxSkyExposure the
   // texels would overflow float (1e39 gave inf).
@@ -35,6 +38,12 @@ double render_sky(const SkyRenderParams& params, const Projection& projection,
   const PixelFormat f = image.format;
   if (f == PixelFormat::R32F || f == PixelFormat::R8)
     fail(ErrorKind::InvalidArgument, "image.format: the sky needs an RGB(A) format");
+  // Float texels are linear radiance (as the renderer takes them): a float view tagged sRGB would
+  // be written linear values under an sRGB tag, so it is refused, as aerial_render_* refuse it.
+  if (is_float(f) && image.transfer == Transfer::Srgb)
+    fail(ErrorKind::Unsupported,
+         "image.transfer = srgb with a float format: float sky images are linear (use "
+         "AERIAL_TRANSFER_FUNCTION_LINEAR, or an 8-bit format for sRGB)");
   const Projector projector(projection);
 
   // Everything that depends only on T and the sun, once (Eq. 6: Y = Y_z·F(θ,γ)/F(0,θ_s)).

@@ -2,6 +2,7 @@
 // and every bad input answered with a status and a message naming the argument.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -293,6 +294,48 @@ TEST(SkyCapi, RenderRejectsBadDesc) {
   EXPECT_GT(airlight[0], 0);
   expect_error(aerial_airlight_estimate(&sky.view, &p, 10 * kDeg, 0, airlight),
                AERIAL_ERROR_INVALID_ARGUMENT, "percentile");
+}
+
+// A float view tagged sRGB would get linear values under an sRGB tag: refused (UNSUPPORTED naming
+// image.transfer), nothing written. Hosek–Wilkie's domain is elevation [0, π/2]: a sun on the
+// horizon (zenith π/2) renders; beyond it is OUT_OF_DOMAIN; Preetham needs zenith < π/2.
+TEST(SkyCapi, FloatSrgbRefusedAndHosekSunOnTheHorizonRendered) {
+  const int n = 32;
+  aerial_sky_render_desc d;
+  aerial_sky_render_desc_defaults(&d);
+  for (int32_t f : {AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_PIXEL_FORMAT_RGBA32F}) {
+    Image img(n, n, f, AERIAL_TRANSFER_FUNCTION_SRGB);
+    std::fill(img.bytes.begin(), img.bytes.end(), 0x5A);
+    expect_error(aerial_sky_render(&d, &img.view, nullptr), AERIAL_ERROR_UNSUPPORTED,
+                 "image.transfer = srgb");
+    EXPECT_TRUE(
+        std::all_of(img.bytes.begin(), img.bytes.end(), [](unsigned char b) { return b == 0x5A; }));
+  }
+  d.sky_model = AERIAL_SKY_MODEL_HOSEK_WILKIE;
+  d.turbidity = 3.0;
+  for (double zenith : {M_PI / 2, 0.0}) {
+    d.sun.zenith_rad = zenith;
+    Image img(n, n, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+    double lmax = -1;
+    ASSERT_EQ(aerial_sky_render(&d, &img.view, &lmax), AERIAL_OK)
+        << "sun zenith " << zenith << ": " << aerial_last_error();
+    EXPECT_GT(lmax, 0.0);
+    const float* px = reinterpret_cast<const float*>(img.bytes.data());
+    float peak = 0;
+    for (int i = 0; i < n * n * 3; ++i) {
+      ASSERT_TRUE(std::isfinite(px[i]) && px[i] >= 0) << i;
+      peak = std::max(peak, px[i]);
+    }
+    EXPECT_GT(peak, 0.0f);
+  }
+  Image img(n, n, AERIAL_PIXEL_FORMAT_RGB32F, AERIAL_TRANSFER_FUNCTION_LINEAR);
+  d.sun.zenith_rad = std::nextafter(M_PI / 2, 4.0);
+  expect_error(aerial_sky_render(&d, &img.view, nullptr), AERIAL_ERROR_OUT_OF_DOMAIN,
+               "sun elevation");
+  d.sky_model = AERIAL_SKY_MODEL_PREETHAM;
+  d.sun.zenith_rad = M_PI / 2;
+  expect_error(aerial_sky_render(&d, &img.view, nullptr), AERIAL_ERROR_OUT_OF_DOMAIN,
+               "sun.zenith_rad");
 }
 
 }  // namespace

@@ -983,8 +983,11 @@ typedef struct aerial_sky_render_desc {
 AERIAL_API aerial_status aerial_sky_render_desc_defaults(aerial_sky_render_desc* desc);
 
 /* Render a sky (Preetham or Hosek–Wilkie) into image (RGB8/RGBA8/BGR8 sRGB-encoded, or RGB32F/RGBA32F linear; negative
- * out-of-gamut values clamped to 0; alpha opaque). Pixels outside the projection's domain or below
- * the horizon are black. *luminance_max (may be NULL) gets the peak Y in cd/m². */
+ * out-of-gamut values clamped to 0; alpha opaque). A float image tagged sRGB is
+ * AERIAL_ERROR_UNSUPPORTED (float sky texels are linear). Pixels outside the projection's domain or
+ * below the horizon are black. The sun: above the horizon for Preetham (zenith < π/2); for
+ * Hosek–Wilkie its domain, zenith in [0, π/2] (elevation 0, a sun on the horizon, included).
+ * *luminance_max (may be NULL) gets the peak Y in cd/m². */
 AERIAL_API aerial_status aerial_sky_render(const aerial_sky_render_desc* desc,
                                            aerial_image_view* image, double* luminance_max);
 

@@ -58,7 +58,11 @@ std::vector<SkySample> sample_sky(const ImageView& frame, const Projector& proje
   require_range(o.sun_exclusion_rad, 0, M_PI, "sun_exclusion_rad");
   require_finite(o.saturation_level, "saturation_level");
   require_finite(o.dark_level, "dark_level");
-  for (int c = 0; c < 3; ++c) require_finite(o.luminance_weights[c], "luminance_weights");
+  for (int c = 0; c < 3; ++c)
+    if (!(std::fabs(o.luminance_weights[c]) <= kMaxLuminanceWeight))
+      fail(ErrorKind::InvalidArgument, "luminance_weights[", c, "] = ", o.luminance_weights[c],
+           ": must be finite with |w| <= ", kMaxLuminanceWeight,
+           " (the Y row of the camera's RGB to XYZ matrix; Rec. 709: 0.2126, 0.7152, 0.0722)");
   if (o.mask) {
     if (o.mask->data == nullptr) fail(ErrorKind::InvalidArgument, "sky_mask->data is NULL");
     if (o.mask->format != PixelFormat::R8)

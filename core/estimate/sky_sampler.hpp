@@ -38,6 +38,11 @@ struct SkySample {
   std::array<double, 3> rgb;  // linear RGB
 };
 
+// Largest |luminance weight| accepted: the weights are a luminance matrix row, of order 1 (683 for
+// photometric units); far beyond, w·RGB and the quantisation σ of Y (w² terms) leave double's
+// range.
+constexpr double kMaxLuminanceWeight = 1e6;
+
 struct SkySamplerOptions {
   int sample_count = 100;
   std::uint64_t seed = 1;

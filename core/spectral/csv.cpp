@@ -43,7 +43,12 @@ std::vector<std::vector<double>> parse_numeric_csv(const std::string& text,
                                                    std::size_t expected_columns,
                                                    std::vector<std::string>* header) {
   std::vector<std::vector<double>> columns(expected_columns);
-  std::istringstream is(text);
+  // A UTF-8 byte-order mark (EF BB BF, as some spreadsheet exports start a file) is skipped: it is
+  // not part of the first cell.
+  const bool bom = text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
+                   static_cast<unsigned char>(text[1]) == 0xBB &&
+                   static_cast<unsigned char>(text[2]) == 0xBF;
+  std::istringstream is(bom ? text.substr(3) : text);
   std::string line;
   int line_no = 0;
   bool have_header = false;
@@ -69,9 +74,15 @@ std::vector<std::vector<double>> parse_numeric_csv(const std::string& text,
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(begin, &end);
-      if (cells[c].empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+      // ERANGE with a finite result is an underflow (a subnormal, or a value rounded to 0): a
+      // finite number, accepted. Beyond ±DBL_MAX strtod gives ±inf: named as out of range.
+      if (cells[c].empty() || end == begin || *end != '\0')
         fail(ErrorKind::Parse, origin, ":", line_no, ": column ", c + 1, " '", echo(cells[c]),
-             "' is not a finite number");
+             "' is not a number");
+      if (!std::isfinite(v))
+        fail(ErrorKind::Parse, origin, ":", line_no, ": column ", c + 1, " '", echo(cells[c]),
+             errno == ERANGE ? "' is beyond the range of a double (|x| > 1.8e308)"
+                             : "' is not a finite number");
       columns[c].push_back(v);
     }
   }

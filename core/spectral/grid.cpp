@@ -38,12 +38,19 @@ double interpolate_linear(const std::vector<double>& x, const std::vector<double
   return y[i - 1] + t * (y[i] - y[i - 1]);
 }
 
+std::vector<double> channel_scaled_to_max(const CameraSensitivity& camera, int c) {
+  double peak = 0;
+  for (const auto& v : camera.rgb) peak = std::max(peak, v[c]);
+  std::vector<double> ch(camera.rgb.size());
+  for (std::size_t i = 0; i < ch.size(); ++i) ch[i] = peak > 0 ? camera.rgb[i][c] / peak : 0.0;
+  return ch;
+}
+
 CameraResponse make_response(const CameraSensitivity& camera, const SpectralGrid& grid) {
   CameraResponse r;
   r.wavelength_nm = grid.wavelength_nm;
   for (int c = 0; c < 3; ++c) {
-    std::vector<double> ch(camera.wavelength_nm.size());
-    for (std::size_t i = 0; i < ch.size(); ++i) ch[i] = camera.rgb[i][c];
+    const std::vector<double> ch = channel_scaled_to_max(camera, c);
     std::vector<double>& w = r.weight[c];
     w.resize(grid.wavelength_nm.size());
     double total = 0;

@@ -31,4 +31,9 @@ struct CameraResponse {
 
 CameraResponse make_response(const CameraSensitivity& camera, const SpectralGrid& grid);
 
+// Channel c of a camera's sensitivity divided by its largest value (so in [0, 1]; all 0 for a
+// channel without a positive value). The normalisation makes q_c's scale irrelevant; dividing by
+// the peak first keeps the sums finite for any finite table (1e308 and 1e300 give the same Γ).
+std::vector<double> channel_scaled_to_max(const CameraSensitivity& camera, int c);
+
 }  // namespace aerial

@@ -105,11 +105,13 @@ CameraSensitivity make_sensitivity(std::string name, std::vector<double> wl,
       rgb[i][c] = std::max(rgb[i][c], 0.0);
     }
   }
-  // Each channel needs a positive integral over the visible band (else Γ_c is 0/0).
+  // Each channel needs a positive integral over the visible band (else Γ_c is 0/0); scaled to its
+  // peak first, so that values near DBL_MAX cannot overflow the sum.
   const SpectralGrid g = make_grid(1.0);
+  CameraSensitivity scaled;
+  scaled.rgb = rgb;
   for (int c = 0; c < 3; ++c) {
-    std::vector<double> ch(wl.size());
-    for (std::size_t i = 0; i < wl.size(); ++i) ch[i] = rgb[i][c];
+    const std::vector<double> ch = channel_scaled_to_max(scaled, c);
     double integral = 0;
     for (std::size_t i = 0; i < g.wavelength_nm.size(); ++i)
       integral += interpolate_linear(wl, ch, g.wavelength_nm[i]) * g.trapezoid_weight_nm[i];

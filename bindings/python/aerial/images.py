@@ -148,9 +148,12 @@ class View:
         if a.dtype != dtype or a.ndim != expected_ndim or (channels > 1 and a.shape[2] != channels):
             raise InvalidArgumentError("%s: dtype %s shape %s does not fit format %d (%s, %d channels)"
                                        % (name, a.dtype, a.shape, fmt, np.dtype(dtype).name, channels))
+        if a.size == 0:
+            raise InvalidArgumentError("%s: empty image (%d×%d, shape %s): expected at least 1×1 "
+                                       "pixels" % (name, a.shape[1], a.shape[0], a.shape))
         itemsize = a.dtype.itemsize
         bpp = itemsize * channels
-        if not _rows_compatible(a, bpp, itemsize) or a.size == 0:
+        if not _rows_compatible(a, bpp, itemsize):
             if writable:
                 raise InvalidArgumentError(
                     "%s: output array rows are not contiguous (strides %s); pass a C-contiguous array"
@@ -160,10 +163,10 @@ class View:
             raise InvalidArgumentError("%s: the output array is read-only" % name)
         self.array = a
         self.c = N.ImageView_c()
-        self.c.data = a.ctypes.data if a.size else None
+        self.c.data = a.ctypes.data
         self.c.height = a.shape[0]
         self.c.width = a.shape[1]
-        self.c.stride_bytes = a.strides[0] if a.size else 0
+        self.c.stride_bytes = a.strides[0]
         self.c.format = fmt
         self.c.transfer = _transfer_code(transfer, fmt)
 

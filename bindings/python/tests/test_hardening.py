@@ -125,6 +125,23 @@ def test_lut_out_shape_checked_exactly():
     assert good[0, 0, 0] == pytest.approx(1.0, abs=1e-3)
 
 
+# ---- a zero-size array is named as an empty image, not as a stride problem --------------------
+@pytest.mark.parametrize("shape", [(0, 0, 3), (0, 8, 3), (8, 0, 3)])
+def test_zero_size_arrays_named_empty(shape):
+    h, w = shape[0], shape[1]
+    empty = np.zeros(shape, dtype=np.float32)
+    want = r"empty image \(%d×%d" % (w, h)
+    with pytest.raises(ValueError, match=r"src: " + want):
+        aerial.apply(empty, np.zeros((h, w), np.float32), turbidity=3)
+    with pytest.raises(ValueError, match=r"out: " + want):
+        aerial.apply(_image(), _depth(), turbidity=3, out=np.zeros(shape, np.float32))
+    with pytest.raises(ValueError, match=r"out: " + want):
+        aerial.sky_render(out=empty)
+    with pytest.raises(ValueError, match=want):
+        aerial.image_save("never-written.png", empty.astype(np.uint8))
+    assert not os.path.exists("never-written.png")
+
+
 # ---- a NUL in a path or name is refused, not cut short -----------------------------------
 def test_nul_in_path_refused(tmp_path):
     img = (np.ones((4, 4, 3)) * 128).astype(np.uint8)

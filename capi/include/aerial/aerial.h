@@ -256,16 +256,19 @@ AERIAL_API aerial_status aerial_context_destroy(aerial_context* context);
 AERIAL_API aerial_status aerial_context_set_camera(aerial_context* context, const char* name);
 
 /* Use caller sensitivities: count samples of wavelength_nm (strictly increasing, within [300, 1000])
- * and rgb (count×3, interleaved r,g,b, ≥ 0, each channel with a positive integral over 380–780 nm).
- * They are linearly interpolated onto the grid and taken as 0 outside their range. label may be NULL.
- * Changes the context. */
+ * and rgb (count×3, interleaved r,g,b, finite, ≥ 0, each channel with a positive integral over
+ * 380–780 nm). They are linearly interpolated onto the grid and taken as 0 outside their range. Only
+ * each channel's shape matters (Γ_c is normalised): any finite scale, up to DBL_MAX, gives the same
+ * Γ. label may be NULL. Changes the context. */
 AERIAL_API aerial_status aerial_context_set_camera_sensitivity(aerial_context* context,
                                                                const double* wavelength_nm,
                                                                const double* rgb, int64_t count,
                                                                const char* label);
 
-/* Load sensitivities from a CSV file: header "wavelength_nm,r,g,b" (any case), '#' comment lines.
- * Changes the context. */
+/* Load sensitivities from a CSV file: header "wavelength_nm,r,g,b" (any case), '#' comment lines; a
+ * UTF-8 byte-order mark (EF BB BF) at the start of the file is skipped. Cells are decimal numbers
+ * within double's range (subnormals are finite numbers; beyond ±1.8e308 is AERIAL_ERROR_PARSE
+ * naming the cell). Changes the context. */
 AERIAL_API aerial_status aerial_context_load_camera_csv(aerial_context* context, const char* path);
 
 /* Name of the context's camera (built-in name, the label, or the CSV path) into buffer. */
@@ -752,7 +755,8 @@ typedef struct aerial_estimate_options {
   double turbidity_min;        /* solver bounds; 0 = the sky model's bound (Preetham 1.7 and 25,
                                   Hosek–Wilkie 1 and 10). Default 0 */
   double turbidity_max;        /* Default 0 */
-  double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix. Default Rec.709 */
+  double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix, each |w| ≤ 1e6. Default
+                                  Rec.709 */
   const aerial_image_view* sky_mask; /* optional R8 mask, same size as the frame; NULL = all */
   /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   int32_t sky_model;           /* aerial_sky_model. Default PREETHAM */

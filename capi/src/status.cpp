@@ -74,6 +74,8 @@ static aerial_status status_of(ErrorKind kind) {
       return AERIAL_ERROR_NOT_CONVERGED;
     case ErrorKind::Unsupported:
       return AERIAL_ERROR_UNSUPPORTED;
+    case ErrorKind::OutOfMemory:
+      return AERIAL_ERROR_OUT_OF_MEMORY;
   }
   return AERIAL_ERROR_INTERNAL;
 }
@@ -107,6 +109,9 @@ aerial_status handle_current_exception() {
   } catch (const std::bad_alloc&) {
     return set_error(AERIAL_ERROR_OUT_OF_MEMORY, "out of memory");
   } catch (const cv::Exception& e) {
+    if (e.code == cv::Error::StsNoMem)  // OpenCV's allocator failed
+      return set_error(AERIAL_ERROR_OUT_OF_MEMORY,
+                       std::string("out of memory (OpenCV: ") + e.what() + ")");
     return set_error(AERIAL_ERROR_INTERNAL, std::string("OpenCV: ") + e.what());
   } catch (const std::exception& e) {
     return set_error(AERIAL_ERROR_INTERNAL, std::string("internal error: ") + e.what());

@@ -49,6 +49,8 @@ void load_kannala_brandt_calibration(const std::string& path, Projection* p) {
       fail(ErrorKind::Parse, "calibration file '", path,
            "': not an OpenCV YAML/XML/JSON FileStorage document");
   } catch (const cv::Exception& e) {
+    if (e.code == cv::Error::StsNoMem)
+      fail(ErrorKind::OutOfMemory, "calibration file '", path, "': ", e.what());
     fail(ErrorKind::Parse, "calibration file '", path, "': ", e.what());
   }
   cv::Mat K, D;
@@ -56,6 +58,8 @@ void load_kannala_brandt_calibration(const std::string& path, Projection* p) {
     K = read_matrix(fs, "K", "camera_matrix");
     D = read_matrix(fs, "D", "distortion_coefficients");
   } catch (const cv::Exception& e) {
+    if (e.code == cv::Error::StsNoMem)
+      fail(ErrorKind::OutOfMemory, "calibration file '", path, "': ", e.what());
     fail(ErrorKind::Parse, "calibration file '", path, "': ", e.what());
   }
   if (K.empty())

@@ -17,6 +17,7 @@ enum class ErrorKind {
   NoData,
   NotConverged,
   Unsupported,
+  OutOfMemory,  // an allocation failed (std::bad_alloc where the message can say what was asked)
 };
 
 class Error : public std::runtime_error {

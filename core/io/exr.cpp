@@ -216,6 +216,8 @@ OwnedImage read_exr(const std::string& path, std::int64_t max_pixels, int thread
     return img;
   } catch (const Error&) {
     throw;
+  } catch (const std::bad_alloc&) {
+    throw;  // out of memory, not a malformed file
   } catch (const std::exception& e) {
     fail(ErrorKind::Parse, "path '", path, "': not a readable EXR file: ", e.what());
   }

@@ -47,6 +47,7 @@ void install(ErrorSink* e) {
 // Everything the decode writes lives here, outside the function that calls setjmp.
 struct JpegRead {
   ErrorSink err;
+  bool out_of_memory = false;  // the pixel buffer's allocation failed
   jpeg_decompress_struct cinfo;
   bool created = false;
   std::FILE* file = nullptr;
@@ -89,6 +90,7 @@ bool decode(JpegRead* r) {
   if (!r->pixels || (cmyk && !r->cmyk_row)) {
     std::snprintf(r->err.message, sizeof r->err.message, "out of memory for %zu bytes of pixels",
                   row * h);
+    r->out_of_memory = true;
     return false;
   }
   count_work(work_counters().image_bytes, static_cast<std::int64_t>(row * h));
@@ -158,6 +160,8 @@ OwnedImage decode_jpeg(const std::string& path, std::int64_t max_pixels) {
   if (!ok) {
     std::free(r.pixels);
     if (r.over_limit) check_image_pixels(path, width, height, max_pixels);
+    if (r.out_of_memory || r.err.code == JERR_OUT_OF_MEMORY)  // ours, or libjpeg's own pools
+      fail(ErrorKind::OutOfMemory, "path '", path, "': ", r.err.message);
     if (r.err.code == JWRN_JPEG_EOF)
       fail(ErrorKind::Parse, "path '", path,
            "': truncated JPEG (the file ends before its image data does)");

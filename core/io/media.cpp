@@ -93,7 +93,7 @@ const aerial_media_api& require_media(const char* what) {
 
 void media_fail(const aerial_media_error& err, const std::string& context) {
   ErrorKind kind = ErrorKind::Io;
-  if (err.kind >= 0 && err.kind <= static_cast<int>(ErrorKind::Unsupported))
+  if (err.kind >= 0 && err.kind <= static_cast<int>(ErrorKind::OutOfMemory))
     kind = static_cast<ErrorKind>(err.kind);
   fail(kind, context, err.message);
 }

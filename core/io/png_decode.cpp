@@ -28,6 +28,7 @@ struct PngRead {
   std::int64_t max_pixels = 0;
   png_uint_32 width = 0, height = 0;
   bool over_limit = false;
+  bool out_of_memory = false;  // an allocation of ours or libpng's structs failed
   int channels = 0;
   unsigned char* pixels = nullptr;  // malloc
   png_bytep* rows = nullptr;        // malloc
@@ -62,11 +63,13 @@ bool decode(PngRead* r) {
   r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r, on_error, on_warning);
   if (!r->png) {
     std::snprintf(r->message, sizeof r->message, "libpng: out of memory");
+    r->out_of_memory = true;
     return false;
   }
   r->info = png_create_info_struct(r->png);
   if (!r->info) {
     std::snprintf(r->message, sizeof r->message, "libpng: out of memory");
+    r->out_of_memory = true;
     return false;
   }
   if (setjmp(r->jump)) return false;
@@ -109,6 +112,7 @@ bool decode(PngRead* r) {
   r->rows = static_cast<png_bytep*>(std::malloc(sizeof(png_bytep) * r->height));
   if (!r->pixels || !r->rows) {
     std::snprintf(r->message, sizeof r->message, "out of memory for %zu bytes of pixels", bytes);
+    r->out_of_memory = true;
     return false;
   }
   count_work(work_counters().image_bytes, static_cast<std::int64_t>(bytes));
@@ -133,6 +137,7 @@ OwnedImage decode_png(const std::string& path, std::int64_t max_pixels) {
   if (!ok) {
     std::free(r.pixels);
     if (r.over_limit) check_image_pixels(path, r.width, r.height, max_pixels);
+    if (r.out_of_memory) fail(ErrorKind::OutOfMemory, "path '", path, "': ", r.message);
     fail(ErrorKind::Parse, "path '", path, "': ", r.truncated ? "" : "bad PNG: ", r.message);
   }
   OwnedImage o;

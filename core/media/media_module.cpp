@@ -43,9 +43,10 @@ int32_t guarded(aerial_media_error* err, F&& f) {
   } catch (const aerial::Error& e) {
     set_error(err, e.kind(), e.what());
   } catch (const cv::Exception& e) {
-    set_error(err, ErrorKind::Io, e.what());
+    set_error(err, e.code == cv::Error::StsNoMem ? ErrorKind::OutOfMemory : ErrorKind::Io,
+              e.what());
   } catch (const std::bad_alloc&) {
-    set_error(err, ErrorKind::Io, "out of memory");
+    set_error(err, ErrorKind::OutOfMemory, "out of memory");
   } catch (const std::exception& e) {
     set_error(err, ErrorKind::Io, e.what());
   } catch (...) {

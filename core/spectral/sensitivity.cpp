@@ -141,6 +141,7 @@ CameraSensitivity parse_sensitivity_csv(const std::string& text, const std::stri
     s.source = origin;
     return s;
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::OutOfMemory) throw;
     fail(ErrorKind::Parse, origin, ": ", e.what());
   }
 }

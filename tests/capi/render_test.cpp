@@ -97,7 +97,7 @@ TEST_F(RenderApi, ApplyRemoveRoundTripAndReport) {
   EXPECT_TRUE(hazy.guard_intact());
 }
 
-// HDR pixels of 1e34 through T = 100 with floor 1e-6 (issue class: finite in, +inf out): remove
+// HDR pixels of 1e34 through T = 100 with floor 1e-6 (finite in, never +inf out): remove
 // divides by Γ ≥ 1e-6, so 1e34 / 1e-6 = 1e40 is no float: written as FLT_MAX, counted, a warning
 // in the message; 1e28 / 1e-6 = 1e34 is a float and is written as computed. Transfer likewise
 // (with a gain of 1e6: 1e34 overflows, 1e20 does not).

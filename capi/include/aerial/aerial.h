@@ -78,7 +78,8 @@ typedef enum aerial_status {
   AERIAL_ERROR_NO_DATA = 7,           /* not enough usable input (no sky pixels, empty mask) */
   AERIAL_ERROR_NOT_CONVERGED = 8,     /* a solver gave up; the result's fields say how far it got */
   AERIAL_ERROR_UNSUPPORTED = 9,       /* a component absent (media, libcamera) or a format not handled */
-  AERIAL_ERROR_OUT_OF_MEMORY = 10,
+  AERIAL_ERROR_OUT_OF_MEMORY = 10,    /* an allocation failed (decode buffer, LUT, OpenCV, the media
+                                         component): never reported as IO or PARSE */
   AERIAL_ERROR_INTERNAL = 11,         /* a bug: please report the message */
   AERIAL_ERROR_BUSY = 12              /* a tracker or video used from a second thread while a call on
                                          it runs, or a context changed while in use (or used while

@@ -135,6 +135,8 @@ void load_kannala_brandt_calibration(const std::string& path, Projection* p) {
         !fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
       fail_file(path, "not an OpenCV YAML/XML/JSON FileStorage document");
   } catch (const cv::Exception& e) {
+    if (e.code == cv::Error::StsNoMem)
+      fail(ErrorKind::OutOfMemory, "calibration file '", path_excerpt(path), "': ", e.what());
     fail_file(path, excerpt(e.what(), 256));
   }
   cv::Mat K, D;
@@ -142,6 +144,8 @@ void load_kannala_brandt_calibration(const std::string& path, Projection* p) {
     K = read_matrix(path, fs, "K", "camera_matrix");
     D = read_matrix(path, fs, "D", "distortion_coefficients");
   } catch (const cv::Exception& e) {
+    if (e.code == cv::Error::StsNoMem)
+      fail(ErrorKind::OutOfMemory, "calibration file '", path_excerpt(path), "': ", e.what());
     fail_file(path, excerpt(e.what(), 256));
   }
   if (K.empty())

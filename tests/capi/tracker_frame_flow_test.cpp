@@ -353,7 +353,8 @@ TEST(TrackerFrameFlow, ResultStructSizeProbe) {
         aerial_tracker_update(tr, &f.view, &proj, sun, 0.1 * frame++, nullptr,
                               reinterpret_cast<aerial_tracker_result*>(buf.data()), nullptr);
     // Accepted: the 1.0 size (up to airlight_rgb) through this library's; written: the whole
-    // fields inside the size (the appended int32 fields end at v1_0 + 4 and v1_0 + 8).
+    // versions inside the size (1.0, then the one that appended measurement_held and
+    // filter_restarted together).
     const std::size_t v1_0 = offsetof(aerial_tracker_result, measurement_held);
     if (size < v1_0 || size > sizeof(aerial_tracker_result)) {
       EXPECT_EQ(s, AERIAL_ERROR_INVALID_ARGUMENT) << "struct_size " << size;
@@ -361,7 +362,7 @@ TEST(TrackerFrameFlow, ResultStructSizeProbe) {
       continue;
     }
     ASSERT_EQ(s, AERIAL_OK) << "struct_size " << size << ": " << aerial_last_error();
-    const std::size_t whole = size >= v1_0 + 8 ? v1_0 + 8 : size >= v1_0 + 4 ? v1_0 + 4 : v1_0;
+    const std::size_t whole = size >= sizeof(aerial_tracker_result) ? size : v1_0;
     for (std::size_t i = whole; i < buf.size(); ++i)
       ASSERT_EQ(buf[i], kPattern) << "struct_size " << size << ": byte " << i << " written";
     ASSERT_NE(buf[whole - 1], kPattern) << "struct_size " << size << ": last whole field unwritten";

@@ -73,12 +73,8 @@ aerial_estimate_result estimate_result_defaults() {
 
 aerial_estimate_options read_estimate_options(const aerial_estimate_options* options) {
   if (options == nullptr) return estimate_options_defaults();
-  // Accepted down to the size before camera_profile (whole fields only): a program built against
-  // the header before it reads NULL there.
-  constexpr std::size_t kBeforeProfile = offsetof(aerial_estimate_options, response_exponent) +
-                                         sizeof(aerial_estimate_options::response_exponent);
-  check_struct(options, "options", kBeforeProfile);
-  return read_struct(options, estimate_options_defaults(), {kBeforeProfile, sizeof *options});
+  check_struct(options, "options");
+  return read_struct(options, estimate_options_defaults());
 }
 
 TurbidityEstimateOptions to_core_estimate_options(const aerial_estimate_options& o) {

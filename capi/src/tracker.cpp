@@ -33,17 +33,6 @@ using namespace aerial::capi;
 
 namespace {
 
-#define AERIAL_OPTIONS_END(f) \
-  (offsetof(aerial_tracker_options, f) + sizeof(aerial_tracker_options::f))
-// Tracker options: the first version ends at reset_sigma; then the fields appended since, in order.
-constexpr std::size_t kOptionsV1 = AERIAL_OPTIONS_END(reset_sigma);
-constexpr std::size_t kOptionsTimeConstantEnd = AERIAL_OPTIONS_END(airlight_time_constant_s);
-constexpr std::size_t kOptionsOutlierRatioEnd = AERIAL_OPTIONS_END(airlight_outlier_ratio);
-constexpr std::size_t kOptionsProfileEnd = AERIAL_OPTIONS_END(camera_profile);
-static_assert(kOptionsProfileEnd == sizeof(aerial_tracker_options),
-              "the tracker options' field ends must end with its last field");
-#undef AERIAL_OPTIONS_END
-
 aerial_tracker_options tracker_defaults() {
   const TrackerOptions c;
   aerial_tracker_options o;
@@ -96,25 +85,6 @@ aerial_tracker_result tracker_result_defaults() {
   return r;
 }
 
-// aerial_tracker_result's 1.0 size and the end of each field appended after it.
-constexpr std::size_t kResultV1 =
-    offsetof(aerial_tracker_result, airlight_rgb) + 3 * sizeof(double);
-constexpr std::size_t kResultFieldEnds[] = {
-    kResultV1, offsetof(aerial_tracker_result, measurement_held) + sizeof(int32_t),
-    offsetof(aerial_tracker_result, filter_restarted) + sizeof(int32_t)};
-static_assert(std::end(kResultFieldEnds)[-1] == sizeof(aerial_tracker_result),
-              "kResultFieldEnds must end with aerial_tracker_result's last field");
-
-// r into the caller's result: the whole fields inside its struct_size, nothing past them.
-void write_tracker_result(const aerial_tracker_result& r, aerial_tracker_result* out) {
-  const std::uint32_t size = out->struct_size;
-  std::size_t n = 0;
-  for (std::size_t end : kResultFieldEnds)
-    if (end <= size) n = end;
-  std::memcpy(out, &r, n);
-  out->struct_size = size;
-}
-
 }  // namespace
 
 extern "C" {
@@ -135,10 +105,8 @@ aerial_status aerial_tracker_create(const aerial_context* context,
   const ContextUse c(context, "context");
   aerial_tracker_options o = tracker_defaults();
   if (options) {
-    check_struct(options, "options", kOptionsV1);
-    o = read_struct(
-        options, tracker_defaults(),
-        {kOptionsV1, kOptionsTimeConstantEnd, kOptionsOutlierRatioEnd, kOptionsProfileEnd});
+    check_struct(options, "options");
+    o = read_struct(options, tracker_defaults());
   }
   *tracker = new aerial_tracker(c->response(), to_core_tracker_options(o));
   if (o.camera_profile) (*tracker)->profile = o.camera_profile->impl;
@@ -172,7 +140,7 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
   check_not_null(tracker, "tracker");
   const HandleUse use(tracker->in_use, "tracker");
   const ImageView f = to_core_image(frame, "frame");
-  check_struct(result, "result", kResultV1);
+  check_struct(result, "result");
   if (estimate) check_struct(estimate, "estimate", kEstimateResultFieldEnds[1]);
   const aerial_estimate_options o = read_estimate_options(options);
   const TurbidityEstimateOptions eo = to_core_estimate_options(o);
@@ -197,7 +165,7 @@ aerial_status aerial_tracker_update(aerial_tracker* tracker, const aerial_image_
   for (int c = 0; c < 3; ++c) r.airlight_rgb[c] = u.airlight_rgb[c];
   r.measurement_held = u.measurement_held ? 1 : 0;
   r.filter_restarted = u.filter_restarted ? 1 : 0;
-  write_tracker_result(r, result);
+  write_struct(r, result);
   if (estimate)
     write_estimate_result(
         u.measurement

@@ -281,7 +281,7 @@ const aerial_media_api& require_media(const char* what) {
 
 void media_fail(aerial_media_error& err, const std::string& context) {
   ErrorKind kind = ErrorKind::Io;
-  if (err.kind >= 0 && err.kind <= static_cast<int>(ErrorKind::Unsupported))
+  if (err.kind >= 0 && err.kind <= static_cast<int>(ErrorKind::OutOfMemory))
     kind = static_cast<ErrorKind>(err.kind);
   err.message[sizeof err.message - 1] = '\0';  // the module's text, cut at its buffer's end
   fail(kind, context, err.message);

@@ -104,6 +104,44 @@ def test_lut_out_float64_refused():
     assert good[0, 0, 0] == pytest.approx(1.0, abs=1e-3)
 
 
+def test_lut_out_shape_checked_exactly():
+    # a float32 array merely big enough, of another shape, was filled as if it were the LUT's
+    for shape in [(1, 300, 4), (300, 4), (64, 4, 1), (1, 64, 3), (2, 64, 4), (1, 63, 4)]:
+        out = np.zeros(shape, dtype=np.float32)
+        with pytest.raises(ValueError, match=r"out: shape \(%s\), expected \(1, 64, 4\)"
+                           % ", ".join(str(n) for n in shape)):
+            aerial.lut(width=64, out=out)
+        assert not out.any()
+    out = np.zeros((8, 32, 4), dtype=np.float32)
+    with pytest.raises(ValueError, match=r"expected \(4, 32, 4\)"):
+        aerial.lut(layout="distance-turbidity", width=32, height=4, out=out)
+    strided = np.zeros((1, 128, 4), dtype=np.float32)[:, ::2]
+    with pytest.raises(ValueError, match="out.*C-contiguous"):
+        aerial.lut(width=64, out=strided)
+    with pytest.raises(TypeError, match="out.*float64.*float16"):
+        aerial.lut(width=64, half=True, out=np.zeros((1, 64, 4)))
+    good = np.zeros((4, 32, 4), dtype=np.float16)
+    aerial.lut(layout="distance-turbidity", width=32, height=4, half=True, out=good)
+    assert good[0, 0, 0] == pytest.approx(1.0, abs=1e-3)
+
+
+# ---- a zero-size array is named as an empty image, not as a stride problem --------------------
+@pytest.mark.parametrize("shape", [(0, 0, 3), (0, 8, 3), (8, 0, 3)])
+def test_zero_size_arrays_named_empty(shape):
+    h, w = shape[0], shape[1]
+    empty = np.zeros(shape, dtype=np.float32)
+    want = r"empty image \(%d×%d" % (w, h)
+    with pytest.raises(ValueError, match=r"src: " + want):
+        aerial.apply(empty, np.zeros((h, w), np.float32), turbidity=3)
+    with pytest.raises(ValueError, match=r"out: " + want):
+        aerial.apply(_image(), _depth(), turbidity=3, out=np.zeros(shape, np.float32))
+    with pytest.raises(ValueError, match=r"out: " + want):
+        aerial.sky_render(out=empty)
+    with pytest.raises(ValueError, match=want):
+        aerial.image_save("never-written.png", empty.astype(np.uint8))
+    assert not os.path.exists("never-written.png")
+
+
 # ---- a NUL in a path or name is refused, not cut short -----------------------------------
 def test_nul_in_path_refused(tmp_path):
     img = (np.ones((4, 4, 3)) * 128).astype(np.uint8)

@@ -19,7 +19,8 @@
  *    clears the calling thread's message on entry; a failing call sets it (naming the argument and
  *    its value). A successful call sets it only to describe a warning it also reports in a result
  *    flag: aerial_turbidity_estimate and aerial_turbidity_estimate_samples with
- *    AERIAL_ESTIMATE_NO_STRUCTURE. The pointer stays valid until the thread's next aerial_* call.
+ *    AERIAL_ESTIMATE_NO_STRUCTURE; aerial_render_remove and aerial_render_transfer with
+ *    aerial_render_report.pixels_overflowed > 0. The pointer stays valid until the thread's next aerial_* call.
  *  - Units are in names: _m metres, _nm nanometres, _rad radians, _deg degrees, _per_m per metre,
  *    _s seconds. Zenith angle θ is measured from straight up; azimuth φ clockwise from north
  *    (east = π/2), as in solar-position practice.
@@ -78,7 +79,8 @@ typedef enum aerial_status {
   AERIAL_ERROR_NO_DATA = 7,           /* not enough usable input (no sky pixels, empty mask) */
   AERIAL_ERROR_NOT_CONVERGED = 8,     /* a solver gave up; the result's fields say how far it got */
   AERIAL_ERROR_UNSUPPORTED = 9,       /* a component absent (media, libcamera) or a format not handled */
-  AERIAL_ERROR_OUT_OF_MEMORY = 10,
+  AERIAL_ERROR_OUT_OF_MEMORY = 10,    /* an allocation failed (decode buffer, LUT, OpenCV, the media
+                                         component): never reported as IO or PARSE */
   AERIAL_ERROR_INTERNAL = 11,         /* a bug: please report the message */
   AERIAL_ERROR_BUSY = 12              /* a tracker or video used from a second thread while a call on
                                          it runs, or a context changed while in use (or used while
@@ -257,16 +259,19 @@ AERIAL_API aerial_status aerial_context_destroy(aerial_context* context);
 AERIAL_API aerial_status aerial_context_set_camera(aerial_context* context, const char* name);
 
 /* Use caller sensitivities: count samples of wavelength_nm (strictly increasing, within [300, 1000])
- * and rgb (count×3, interleaved r,g,b, ≥ 0, each channel with a positive integral over 380–780 nm).
- * They are linearly interpolated onto the grid and taken as 0 outside their range. label may be NULL.
- * Changes the context. */
+ * and rgb (count×3, interleaved r,g,b, finite, ≥ 0, each channel with a positive integral over
+ * 380–780 nm). They are linearly interpolated onto the grid and taken as 0 outside their range. Only
+ * each channel's shape matters (Γ_c is normalised): any finite scale, up to DBL_MAX, gives the same
+ * Γ. label may be NULL. Changes the context. */
 AERIAL_API aerial_status aerial_context_set_camera_sensitivity(aerial_context* context,
                                                                const double* wavelength_nm,
                                                                const double* rgb, int64_t count,
                                                                const char* label);
 
-/* Load sensitivities from a CSV file: header "wavelength_nm,r,g,b" (any case), '#' comment lines.
- * Changes the context. */
+/* Load sensitivities from a CSV file: header "wavelength_nm,r,g,b" (any case), '#' comment lines; a
+ * UTF-8 byte-order mark (EF BB BF) at the start of the file is skipped. Cells are decimal numbers
+ * within double's range (subnormals are finite numbers; beyond ±1.8e308 is AERIAL_ERROR_PARSE
+ * naming the cell). Changes the context. */
 AERIAL_API aerial_status aerial_context_load_camera_csv(aerial_context* context, const char* path);
 
 /* Name of the context's camera (built-in name, the label, or the CSV path) into buffer. */
@@ -844,7 +849,8 @@ typedef struct aerial_estimate_options {
   double turbidity_min;        /* solver bounds; 0 = the sky model's bound (Preetham 1.7 and 25,
                                   Hosek–Wilkie 1 and 10). Default 0 */
   double turbidity_max;        /* Default 0 */
-  double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix. Default Rec.709 */
+  double luminance_weights[3]; /* Y row of the camera RGB→XYZ matrix, each |w| ≤ 1e6. Default
+                                  Rec.709 */
   const aerial_image_view* sky_mask; /* optional R8 mask, same size as the frame; NULL = all */
   /* --- appended for the sky models (a shorter struct_size is accepted) --- */
   int32_t sky_model;           /* aerial_sky_model. Default PREETHAM */
@@ -1131,8 +1137,11 @@ typedef struct aerial_sky_render_desc {
 AERIAL_API aerial_status aerial_sky_render_desc_defaults(aerial_sky_render_desc* desc);
 
 /* Render a sky (Preetham or Hosek–Wilkie) into image (RGB8/RGBA8/BGR8 sRGB-encoded, or RGB32F/RGBA32F linear; negative
- * out-of-gamut values clamped to 0; alpha opaque). Pixels outside the projection's domain or below
- * the horizon are black. *luminance_max (may be NULL) gets the peak Y in cd/m². */
+ * out-of-gamut values clamped to 0; alpha opaque). A float image tagged sRGB is
+ * AERIAL_ERROR_UNSUPPORTED (float sky texels are linear). Pixels outside the projection's domain or
+ * below the horizon are black. The sun: above the horizon for Preetham (zenith < π/2); for
+ * Hosek–Wilkie its domain, zenith in [0, π/2] (elevation 0, a sun on the horizon, included).
+ * *luminance_max (may be NULL) gets the peak Y in cd/m². */
 AERIAL_API aerial_status aerial_sky_render(const aerial_sky_render_desc* desc,
                                            aerial_image_view* image, double* luminance_max);
 
@@ -1174,6 +1183,10 @@ typedef struct aerial_render_report {
                                       (transfer with different airlights: 0, nothing is skipped) */
   int64_t pixels_below_floor;      /* remove()/transfer(): pixels beyond the distance where the
                                       floor clamps */
+  /* --- appended for the float range (a shorter struct_size is accepted, not written) --- */
+  int64_t pixels_overflowed;       /* remove()/transfer() on float images: pixels with a channel
+                                      whose result exceeds FLT_MAX, written as FLT_MAX (the call
+                                      succeeds and aerial_last_error() says how many) */
 } aerial_render_report;
 
 /* Zero a report and set its struct_size (a report passed to the calls below needs it). */
@@ -1190,6 +1203,9 @@ AERIAL_API aerial_status aerial_render_report_defaults(aerial_render_report* rep
  *  - A pixel is processed where it has geometry, the mask is non-zero and its depth exceeds
  *    skip_distance_m; every other pixel is left bit-identical (copied into dst when dst ≠ src).
  *  - options may be NULL (defaults); report may be NULL. On failure report is untouched.
+ *  - Float results stay finite: remove and transfer compute a value the float update cannot hold
+ *    (I·K or I∞·K beyond FLT_MAX) again in double, so a representable result is written as it is;
+ *    a result above FLT_MAX is written as FLT_MAX and counted in report->pixels_overflowed.
  *  - Thread-safe on one context; per call nothing is allocated once the atmosphere's table is
  *    cached (the context keeps the last 16 atmospheres). */
 

@@ -55,6 +55,8 @@ foreach(src ${AERIAL_CAPI_TESTS})
 endforeach()
 # writes crafted EXR files (a data window far from the origin) with OpenEXR's own API
 target_link_libraries(image_overflow_test PRIVATE OpenEXR::OpenEXR)
+# writes and reads its reference files with OpenEXR's own API
+target_link_libraries(exr_uncompressed_test PRIVATE OpenEXR::OpenEXR)
 # reads the LUT EXR's header attributes and pixels back with OpenEXR
 target_link_libraries(lut_exr_test PRIVATE OpenEXR::OpenEXR)
 # writes PNGs of every colour type with libpng itself, and fixes a CRC with zlib's crc32

@@ -9,6 +9,11 @@
 // asked for, so a host that set its own pool keeps at least what it set; a host that wants the
 // library to leave the pool alone passes thread_count = 1 (the file then runs in the calling
 // thread's pipeline, on whatever pool the host configured).
+//
+// Uncompressed scanline files are the exception: OpenEXR converts their values one at a time, so
+// they are written, and read where the channels read are FLOAT at full resolution, by copying
+// whole rows, on thread_count threads of their own (std::thread, not the pool). The files are
+// byte for byte those Imf::OutputFile writes.
 #pragma once
 
 #include <cstdint>

@@ -13,6 +13,7 @@
 #include "core/io/jpeg_codec.hpp"
 #include "core/io/png_decode.hpp"
 #include "core/io/png_encode.hpp"
+#include "core/io/png_strips.hpp"
 
 namespace aerial {
 namespace {
@@ -26,6 +27,11 @@ std::string extension(const std::string& path) {
 }
 
 bool is_8bit_ext(const std::string& e) { return e == "png" || e == "jpg" || e == "jpeg"; }
+
+int worker_threads(int thread_count) {
+  return thread_count > 0 ? thread_count
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 OwnedImage make_view(MallocBytes bytes, int w, int h, PixelFormat f, Transfer t) {
   OwnedImage o;
@@ -54,7 +60,12 @@ OwnedImage load_image(const std::string& path, std::int64_t max_pixels, int thre
     fail(ErrorKind::Unsupported, "path '", path, "': unknown image extension '.", e,
          "' (expected .png, .jpg, .jpeg or .exr)");
   // The decoders check the size the header declares before they allocate (image_limits.hpp).
-  return e == "png" ? decode_png(path, max_pixels) : decode_jpeg(path, max_pixels);
+  if (e == "png") {
+    OwnedImage img;  // the strips of our own files on threads (png_strips.hpp), else libpng
+    if (decode_png_strips(path, max_pixels, worker_threads(thread_count), &img)) return img;
+    return decode_png(path, max_pixels);
+  }
+  return decode_jpeg(path, max_pixels);
 }
 
 void check_image_save_options(const ImageSaveOptions& o) {
@@ -130,10 +141,8 @@ void save_image(const std::string& path, const ImageView& img, const ImageSaveOp
   const bool bgr = img.format == PixelFormat::BGR8;
   std::vector<unsigned char> encoded;
   if (e == "png") {
-    const int threads = options.thread_count > 0
-                            ? options.thread_count
-                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    encoded = encode_png(pixels, img.width, img.height, ch, bgr, options.png_level, threads);
+    encoded = encode_png(pixels, img.width, img.height, ch, bgr, options.png_level,
+                         worker_threads(options.thread_count));
   } else {
     encoded = encode_jpeg(pixels, img.width, img.height, ch, bgr, options.jpeg_quality);
   }

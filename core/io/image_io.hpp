@@ -59,8 +59,8 @@ struct OwnedImage {
 OwnedImage make_owned_image(int width, int height, PixelFormat format, Transfer transfer);
 
 // Loads by extension. max_pixels bounds the size the file declares (checked before anything is
-// allocated; image_limits.hpp); thread_count: EXR decode threads (0 = all cores; exr.hpp says
-// how OpenEXR's pool is used).
+// allocated; image_limits.hpp); thread_count: the decode threads of an EXR (0 = all cores; exr.hpp
+// says how OpenEXR's pool is used) and of a PNG that png_encode wrote (png_strips.hpp).
 OwnedImage load_image(const std::string& path, std::int64_t max_pixels, int thread_count = 0);
 inline OwnedImage load_image(const std::string& path) {
   return load_image(path, kDefaultMaxImagePixels);
@@ -69,11 +69,12 @@ inline OwnedImage load_image(const std::string& path) {
 // OpenEXR's lossless compressions (the values of aerial_exr_compression).
 enum class ExrCompression : int { None = 0, Rle = 1, Zips = 2, Zip = 3, Piz = 4 };
 
-// The zlib level PNGs are written with unless the caller picks one: 1 (Z_BEST_SPEED), the
-// fastest level that compresses. On photographic content its files are about 15% larger than
-// level 6's for a fraction of the encode time (levels 7 to 9 cost several times more for a few
-// percent); level 0 stores the filtered rows (files about 5 times larger). bench/RESULTS.md has
-// the measured table (bench/cli_wall.py --png-levels).
+// The zlib level PNGs are written with unless the caller picks one: 1, the fastest that
+// compresses, which png_encode runs with zlib's Z_RLE strategy (matches one pixel back only). On
+// photographic content, Sub-filtered, the residuals repeat in runs and little else: its files are
+// as small as level 6's or smaller, for a fraction of the encode time; levels 2 to 9 (zlib's
+// default strategy) cost more for no gain there. Level 0 stores the filtered rows (files about 5
+// times larger). bench/cli_wall.py --png-levels measures them.
 constexpr int kDefaultPngLevel = 1;
 constexpr int kDefaultJpegQuality = 95;
 

@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <exception>
 #include <new>
@@ -66,8 +67,10 @@ void encode_strip(const unsigned char* pixels, int width, int channels, bool bgr
   strip->filtered_bytes = filtered.size();
   strip->adler = adler32(1L, filtered.data(), static_cast<uInt>(filtered.size()));
   z_stream z{};
-  if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::bad_alloc();
+  // Level 1 looks for runs only (Z_RLE: matches one pixel back, which the Sub filter's residuals
+  // repeat): faster than zlib's level 1 and, on photographic content, smaller too.
+  const int strategy = level == 1 ? Z_RLE : Z_DEFAULT_STRATEGY;
+  if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, strategy) != Z_OK) throw std::bad_alloc();
   strip->deflated.resize(deflateBound(&z, static_cast<uLong>(filtered.size())) + 64);
   z.next_in = filtered.data();
   z.avail_in = static_cast<uInt>(filtered.size());
@@ -89,28 +92,34 @@ std::vector<unsigned char> encode_png(const unsigned char* pixels, int width, in
   if (width < 1 || height < 1) fail(ErrorKind::InvalidArgument, "empty image");
   if (level < 0 || level > 9)
     fail(ErrorKind::InvalidArgument, "png_level = ", level, ": expected a zlib level 0 to 9");
-  // Strips of at least 64 rows: each starts with an empty 32 KiB window, which costs little
+  // The strips do not depend on the thread count (the file is the same on any number of threads).
+  // Each is at least 64 rows: it starts with an empty 32 KiB window, which costs little
   // compression once a strip is many windows long.
-  const int strips = std::max(1, std::min(std::max(threads, 1), height / 64));
+  const int strips = std::max(1, std::min(kPngMaxStrips, height / 64));
+  const auto first_row = [&](int s) {
+    return static_cast<int>(static_cast<std::int64_t>(height) * s / strips);
+  };
   std::vector<Strip> parts(static_cast<std::size_t>(strips));
-  auto run = [&](int s) {
-    const int y0 = static_cast<int>(static_cast<std::int64_t>(height) * s / strips);
-    const int y1 = static_cast<int>(static_cast<std::int64_t>(height) * (s + 1) / strips);
-    try {
-      encode_strip(pixels, width, channels, bgr, level, y0, y1, s == strips - 1,
-                   &parts[static_cast<std::size_t>(s)]);
-    } catch (...) {
-      parts[static_cast<std::size_t>(s)].error = std::current_exception();
+  std::atomic<int> next{0};
+  auto run = [&] {
+    for (int s; (s = next.fetch_add(1)) < strips;) {
+      try {
+        encode_strip(pixels, width, channels, bgr, level, first_row(s), first_row(s + 1),
+                     s == strips - 1, &parts[static_cast<std::size_t>(s)]);
+      } catch (...) {
+        parts[static_cast<std::size_t>(s)].error = std::current_exception();
+      }
     }
   };
   std::vector<std::thread> workers;
   try {
-    for (int s = 1; s < strips; ++s) workers.emplace_back(run, s);
+    for (int t = 1; t < std::min(std::max(threads, 1), strips); ++t) workers.emplace_back(run);
   } catch (...) {
+    next = strips;
     for (auto& w : workers) w.join();
     throw;
   }
-  run(0);
+  run();
   for (auto& w : workers) w.join();
   for (const Strip& p : parts)
     if (p.error) std::rethrow_exception(p.error);
@@ -123,11 +132,16 @@ std::vector<unsigned char> encode_png(const unsigned char* pixels, int width, in
   idat.push_back(0x78);
   idat.push_back(level <= 1 ? 0x01 : level <= 5 ? 0x5e : level == 6 ? 0x9c : 0xda);
   uLong adler = 1;
-  for (const Strip& p : parts) {
+  std::vector<unsigned char> restarts;  // the aeRS chunk (png_encode.hpp)
+  for (int s = 0; s < strips; ++s) {
+    const Strip& p = parts[static_cast<std::size_t>(s)];
+    put_u32(restarts, static_cast<std::uint32_t>(first_row(s)));
+    put_u32(restarts, static_cast<std::uint32_t>(idat.size()));
     idat.insert(idat.end(), p.deflated.begin(), p.deflated.end());
     adler = adler32_combine(adler, p.adler, static_cast<z_off_t>(p.filtered_bytes));
   }
   put_u32(idat, static_cast<std::uint32_t>(adler));
+  if (strips == 1 || idat.size() > 0xffffffffu) restarts.clear();  // nothing to restart at
 
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   static const unsigned char kColourType[5] = {0, 0, 4, 2, 6};  // by channel count
@@ -139,6 +153,7 @@ std::vector<unsigned char> encode_png(const unsigned char* pixels, int width, in
   const unsigned char rest[5] = {8, kColourType[channels], 0, 0, 0};  // depth, type, deflate, …
   ihdr.insert(ihdr.end(), rest, rest + 5);
   put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
+  if (!restarts.empty()) put_chunk(out, kPngRestartChunk, restarts.data(), restarts.size());
   for (std::size_t pos = 0; pos < idat.size(); pos += (1u << 30))  // chunks under 2^31 bytes
     put_chunk(out, "IDAT", idat.data() + pos, std::min<std::size_t>(1u << 30, idat.size() - pos));
   put_chunk(out, "IEND", nullptr, 0);

@@ -154,10 +154,12 @@ TEST(ImageSaveOptions, PngLevelsAndStripThreadsAreLossless) {
                              << " threads";
         if (threads == 1) sizes.push_back(file_size(path));
       }
-    // the level reaches the file: 0 stores, 1 deflates, 9 deflates hardest
+    // the level reaches the file: 0 stores; 1 deflates with runs only (Z_RLE), 9 with the
+    // longest matches zlib finds, a different file of either size
     ASSERT_EQ(sizes.size(), 3u);
     EXPECT_GT(sizes[0], sizes[1]) << "format " << format;
-    EXPECT_GE(sizes[1], sizes[2]) << "format " << format;
+    EXPECT_GT(sizes[0], sizes[2]) << "format " << format;
+    EXPECT_NE(sizes[1], sizes[2]) << "format " << format;
   }
   std::remove(path.c_str());
 }

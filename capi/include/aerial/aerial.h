@@ -466,7 +466,8 @@ AERIAL_API aerial_status aerial_image_create(int32_t width, int32_t height, int3
  * (cut short, a bad CRC, corrupt compressed data) is AERIAL_ERROR_PARSE naming it, never a partly
  * decoded image; the decoders print nothing. aerial_video_read of an image sequence loads the same
  * way. All three formats are in the core library (no media component needed). EXR decodes on the context's thread_count threads (context NULL: all cores; OpenEXR's
- * worker pool as aerial_image_save_options describes). */
+ * worker pool as aerial_image_save_options describes), and so do the PNG files aerial_image_save
+ * writes (by their strips). */
 AERIAL_API aerial_status aerial_image_load(const aerial_context* context, const char* path,
                                            aerial_image** image);
 
@@ -495,13 +496,15 @@ AERIAL_API aerial_status aerial_exr_compression_from_name(const char* name, int3
  * program sets it). An EXR save or load on N > 1 threads keeps N blocks in flight and, when that
  * pool is smaller than N, grows it to N (Imf::setGlobalThreadCount); it never shrinks it. A host
  * that manages the pool itself passes thread_count = 1 and sets its own size. PNG is encoded by
- * horizontal strips, one per thread (each strip's deflate stream starts afresh: files grow by well
- * under 1%). */
+ * horizontal strips (up to 32, the same file on any number of threads) on thread_count threads;
+ * each strip's deflate stream starts afresh (files grow by well under 1%), and an ancillary chunk
+ * records where, so that aerial_image_load decodes the strips on several threads too (other
+ * decoders skip the chunk). */
 typedef struct aerial_image_save_options {
   uint32_t struct_size;
   int32_t exr_compression;  /* aerial_exr_compression. Default AERIAL_EXR_COMPRESSION_ZIP */
-  int32_t png_level;        /* zlib level, [0, 9] (0: stored, 9: smallest). Default 1: a fast level
-                               (photographs gain little from higher ones) */
+  int32_t png_level;        /* zlib level, [0, 9] (0: stored). Default 1: the fastest, runs only
+                               (zlib's Z_RLE), on photographs as small as higher levels */
   int32_t jpeg_quality;     /* [1, 100]. Default 95 */
   int32_t thread_count;     /* EXR encode and PNG encode threads, [0, 1024]; 0 = all cores.
                                Default 0 */

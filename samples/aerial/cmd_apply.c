@@ -159,7 +159,7 @@ static int run(enum render_kind kind, int argc, char** argv) {
   const char *path, *depth_path, *mask_path, *out_path, *sky_path;
   const cli_command* spec = &k_render[kind];
   int rc = 0, threads;
-  double t0, seconds, floor;
+  double t0, seconds, floor, image_seconds, depth_seconds, save_seconds;
   aerial_status s;
 
   memset(&img, 0, sizeof img);
@@ -213,10 +213,14 @@ static int run(enum render_kind kind, int argc, char** argv) {
   if ((s = aerial_context_create(&copt, &ctx)) != AERIAL_OK) return cli_status_error(cmd, s);
   if ((rc = cli_apply_camera(cmd, argc, argv, ctx))) goto done;
 
-  /* through the context: its pixel limit and its threads (EXR decoding) */
+  /* through the context: its pixel limit and its threads (EXR and PNG decoding) */
+  t0 = now_s();
   if ((s = cli_image_load(ctx, path, &img_image, &img)) != AERIAL_OK) goto status_error;
+  image_seconds = now_s() - t0;
+  t0 = now_s();
   if ((s = cli_image_load(ctx, depth_path, &depth_file_image, &depth_file)) != AERIAL_OK)
     goto status_error;
+  depth_seconds = now_s() - t0;
   if (depth_file.format != AERIAL_PIXEL_FORMAT_R32F &&
       depth_file.format != AERIAL_PIXEL_FORMAT_RGB32F &&
       depth_file.format != AERIAL_PIXEL_FORMAT_RGBA32F) {
@@ -261,7 +265,9 @@ static int run(enum render_kind kind, int argc, char** argv) {
     s = aerial_render_transfer(ctx, &atm, &atm_to, &img, &depth, &out, &opt, &rep);
   seconds = now_s() - t0;
   if (s != AERIAL_OK) goto status_error;
+  t0 = now_s();
   if ((s = aerial_image_save(out_path, &out, &save)) != AERIAL_OK) goto status_error;
+  save_seconds = now_s() - t0;
 
   if (cli_has(argc, argv, "--json")) {
     cli_json j = {0, {0}};
@@ -270,6 +276,9 @@ static int run(enum render_kind kind, int argc, char** argv) {
     json_int(&j, "pixels_processed", (long long)rep.pixels_processed);
     json_int(&j, "pixels_skipped", (long long)rep.pixels_skipped);
     json_number(&j, "seconds", seconds);
+    json_number(&j, "image_load_seconds", image_seconds);
+    json_number(&j, "depth_load_seconds", depth_seconds);
+    json_number(&j, "save_seconds", save_seconds);
     json_number(&j, "skip_distance_m", rep.skip_distance_m);
     if (kind != RENDER_APPLY) json_int(&j, "pixels_below_floor", (long long)rep.pixels_below_floor);
     json_numbers(&j, "airlight_rgb", opt.airlight_rgb, 3);

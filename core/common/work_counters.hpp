@@ -13,6 +13,7 @@ struct WorkCounters {
   std::atomic<std::int64_t> sky_draws{0};      // pixels drawn by sample_sky (estimate.cpp)
   std::atomic<std::int64_t> image_decodes{0};  // PNG/JPEG/EXR decodes started (past the header)
   std::atomic<std::int64_t> image_bytes{0};    // bytes of decoded-image buffers allocated
+  std::atomic<std::int64_t> file_syncs{0};     // fsync calls of write_file_replace (file_write.hpp)
 };
 
 WorkCounters& work_counters();

@@ -11,11 +11,18 @@
 #include <cstring>
 
 #include "core/common/error.hpp"
+#include "core/common/work_counters.hpp"
 
 namespace aerial {
 namespace {
 
 std::string errno_text(int e) { return std::strerror(e); }
+
+// Power-loss durability, asked for with AERIAL_FSYNC=1 (file_write.hpp).
+bool durability_asked() {
+  const char* v = std::getenv("AERIAL_FSYNC");
+  return v && std::strcmp(v, "1") == 0;
+}
 
 std::string dir_of(const std::string& p) {
   const auto slash = p.find_last_of('/');
@@ -96,14 +103,19 @@ void write_file_replace(const std::string& path, const void* data, std::size_t s
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (fsync(fd) != 0) give_up("fsync failed", errno);
+  const bool durable = durability_asked();
+  if (durable) {
+    count_work(work_counters().file_syncs, 1);
+    if (fsync(fd) != 0) give_up("fsync failed", errno);
+  }
   const int closed = close(fd);
   fd = -1;
   if (closed != 0) give_up("close failed", errno);
   if (rename(tmp.c_str(), target.c_str()) != 0) give_up("rename failed", errno);
   // Make the rename itself durable (best effort: not every file system syncs directories).
-  const int dfd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int dfd = durable ? open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
   if (dfd >= 0) {
+    count_work(work_counters().file_syncs, 1);
     fsync(dfd);
     close(dfd);
   }

@@ -1,7 +1,15 @@
 // Writing output files so that they are never lost: the bytes go to a new temporary
-// file in the target's directory, every write is checked, the file is fsync'ed and closed (both
-// checked), then renamed over the target (and the directory fsync'ed). On any failure the
-// temporary file is removed, the old target is untouched, and an Error (Io) is thrown.
+// file in the target's directory, every write is checked, the file is closed (checked), then
+// renamed over the target. On any failure the temporary file is removed, the old target is
+// untouched, and an Error (Io) is thrown.
+//
+// What this guarantees: the target holds the old file or the whole new one, never a part, whatever
+// happens to the process (a crash, a full disk, a write error). What it does not by default: that
+// the new file survives a crash of the whole system (power loss) right after the call; the file
+// system writes it back in its own time, as for most programs' output. With AERIAL_FSYNC=1 in the
+// environment the file is also fsync'ed (checked) before the rename and its directory after it, so
+// the new file is on the disk when the call returns; that waits for a disk write of the whole
+// file, which for a large uncompressed image takes longer than encoding it.
 //
 // Targets:
 //  - a regular file or a new name: replaced atomically; an existing file's permission bits are

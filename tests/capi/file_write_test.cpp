@@ -1,6 +1,6 @@
 // Files are never lost. Every writer (aerial_image_save for PNG,
 // JPEG and EXR; aerial_lut_write_exr) writes a temporary file beside the target, checks every
-// write, the fsync and the close, then renames it over the target. A failure leaves the old file
+// write and the close, then renames it over the target. A failure leaves the old file
 // intact, no temporary file behind, and a non-zero status. A full disk is simulated with
 // RLIMIT_FSIZE (writes past it fail with EFBIG), which needs no mount; the tmpfs variant is in
 // tests/cli/file_write_test.sh.

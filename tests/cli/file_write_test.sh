@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Files are never lost. `lut`, `apply` and `sky` write through a
-# temporary file + fsync + rename: a full disk leaves an existing file intact and exits non-zero; a
+# temporary file + rename: a full disk leaves an existing file intact and exits non-zero; a
 # symlink to /dev/full (not a regular file) is refused with a non-zero exit. The full disk is a
 # 96 KiB tmpfs when this machine allows mounting (root); otherwise that part is skipped with a
 # message. $1 = path of the aerial binary.

@@ -515,8 +515,10 @@ AERIAL_API aerial_status aerial_image_save_options_defaults(aerial_image_save_op
 /* Save a view: PNG/JPEG (8-bit formats, or float encoded to sRGB 8-bit) or EXR (float, or 8-bit
  * decoded to linear float) by extension; options NULL: the defaults. Like every file the library
  * writes (aerial_lut_write_exr too), the file is never lost: it is encoded in memory, written to a
- * temporary file in the target's directory (every write checked), fsync'ed, closed and renamed over
- * the target. On any failure (a full disk, EFBIG, EIO) the status is AERIAL_ERROR_IO, an existing
+ * temporary file in the target's directory (every write checked), closed and renamed over the
+ * target, so the target holds the old file or the whole new one. Power-loss durability is asked for
+ * with AERIAL_FSYNC=1 in the environment: the file is then fsync'ed (checked) before the rename and
+ * its directory after it. On any failure (a full disk, EFBIG, EIO) the status is AERIAL_ERROR_IO, an existing
  * file is unchanged and the temporary file is removed. A symlink is followed (the file it points to
  * is replaced, the link stays); a target that is not a regular file (a directory, /dev/full or
  * another device, a FIFO, a link to one, a dangling link) is refused with AERIAL_ERROR_IO and

@@ -11,7 +11,9 @@ like a photograph) and a depth map (200 m to 20 km), both written as uncompresse
 script; the EXR input of each compression row is that image re-saved by `aerial apply
 --compression C`, and the PNG input by `aerial apply -o in.png`. The depth map stays uncompressed
 in every row. Each row prints the median wall time, the median kernel time, their ratio and the
-output's size. Timings are printed, not asserted (ctest bench.cli_wall_smoke only checks that the
+output's size; a second table splits each row's wall time into stages (the run's --json stage
+times, and the output's bytes written and fsync'ed apart: fsync is what AERIAL_FSYNC=1 adds).
+Timings are printed, not asserted (ctest bench.cli_wall_smoke only checks that the
 runs succeed and their reports parse).
 """
 import argparse
@@ -121,8 +123,34 @@ def run(cmd):
     return p.stdout
 
 
+def time_write(path, repetitions):
+    """Median seconds to write the bytes of `path` to a new file beside it (to the page cache, as
+    the library does by default) and, apart, to fsync that file (what AERIAL_FSYNC=1 adds)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    writes, syncs = [], []
+    for _ in range(repetitions):
+        copy = path + ".copy"
+        t0 = time.perf_counter()
+        fd = os.open(copy, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+        view = memoryview(data)
+        while view:
+            view = view[os.write(fd, view):]
+        t1 = time.perf_counter()
+        os.fsync(fd)
+        t2 = time.perf_counter()
+        os.close(fd)
+        os.unlink(copy)
+        writes.append(t1 - t0)
+        syncs.append(t2 - t1)
+    return statistics.median(writes), statistics.median(syncs)
+
+
+STAGES = ("image_load_seconds", "depth_load_seconds", "seconds", "save_seconds")
+
+
 def time_apply(aerial, image, depth, out, extra, repetitions, threads):
-    walls, kernels = [], []
+    walls, kernels, stages = [], [], []
     for _ in range(repetitions):
         cmd = [aerial, "apply", image, "--depth", depth] + APPLY_ARGS + extra + \
             ["--threads", str(threads), "-o", out, "--json"]
@@ -131,9 +159,11 @@ def time_apply(aerial, image, depth, out, extra, repetitions, threads):
         walls.append(time.perf_counter() - t0)
         report = json.loads(stdout)
         kernels.append(float(report["seconds"]))
+        stages.append([float(report[k]) for k in STAGES])
         if report["pixels_processed"] + report["pixels_skipped"] <= 0:
             sys.exit("cli_wall: %s: the report counts no pixels" % " ".join(cmd))
-    return statistics.median(walls), statistics.median(kernels), os.path.getsize(out)
+    medians = [statistics.median(column) for column in zip(*stages)]
+    return statistics.median(walls), statistics.median(kernels), os.path.getsize(out), medians
 
 
 def main():
@@ -157,13 +187,25 @@ def main():
         if a.png_levels:
             rows += [("png level %d" % k, inputs["png"], ".png", ["--png-level", str(k)])
                      for k in range(10)]
+        breakdown = []
         for name, image, ext, extra in rows:
             out = os.path.join(folder, "out" + ext)
-            wall, kernel, size = time_apply(a.aerial, image, depth, out, extra, a.repetitions,
-                                            a.threads)
+            wall, kernel, size, stages = time_apply(a.aerial, image, depth, out, extra,
+                                                    a.repetitions, a.threads)
             ratio = wall / kernel if kernel > 0 else float("inf")
             print("%-16s %9.4f %9.4f %7.1f %9.2f" % (name, wall, kernel, ratio, size / 1e6))
             sys.stdout.flush()
+            breakdown.append((name, wall, stages, time_write(out, a.repetitions)))
+        # Where the wall time goes (medians, seconds): the run's own --json stage times; write and
+        # fsync timed apart on the output's bytes (encode = save − write); other = wall − stages
+        # (process start, allocation, parsing).
+        print("\nstages (s)       %7s %7s %7s %7s %7s %7s %7s %7s" %
+              ("image", "depth", "kernel", "save", "encode", "write", "other", "fsync"))
+        for name, wall, (image_s, depth_s, kernel_s, save_s), (write_s, sync_s) in breakdown:
+            other = wall - image_s - depth_s - kernel_s - save_s
+            print("%-16s %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f" %
+                  (name, image_s, depth_s, kernel_s, save_s, save_s - write_s, write_s, other,
+                   sync_s))
     return 0
 
 

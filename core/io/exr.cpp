@@ -60,6 +60,7 @@ class MemoryOStream : public Imf::OStream {
   void grow(std::size_t n) {
     void* p = std::realloc(bytes_.release(), n == 0 ? 1 : n);
     if (!p) throw std::bad_alloc();
+    advise_huge_pages(p, n);
     bytes_ = MallocBytes::adopt(p, n);
   }
   MallocBytes bytes_;

@@ -3,6 +3,9 @@
 // first bytes are not its extension's format is refused (image_signature.hpp).
 #pragma once
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +18,24 @@
 
 namespace aerial {
 
+// Asks the kernel to back a large block (an image's pixels, an encoded file) with huge pages where
+// it can (Linux madvise MADV_HUGEPAGE; elsewhere nothing): the first touch of a 4K frame's buffer
+// then faults a few hundred times instead of tens of thousands. Blocks under 4 MiB are left alone.
+inline void advise_huge_pages(void* p, std::size_t n) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::size_t kLarge = std::size_t{4} << 20;
+  const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  if (n < kLarge || page == 0) return;
+  // the whole pages inside the block; a refusal (no THP in this kernel) changes nothing
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) / page * page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + n) / page * page;
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)n;
+#endif
+}
+
 // Pixels in one malloc'd block, so that the C ABI can hand them to its caller as they are (freed
 // with free() by aerial_image_destroy): a decoder writes into the buffer it returns, with no copy
 // between the decoder and the caller.
@@ -25,6 +46,7 @@ class MallocBytes {
   static MallocBytes zeroed(std::size_t n) {
     void* p = std::calloc(n == 0 ? 1 : n, 1);
     if (!p) throw std::bad_alloc();
+    advise_huge_pages(p, n);
     return adopt(p, n);
   }
   // Takes over p (from malloc) holding n bytes.

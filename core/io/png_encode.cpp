@@ -38,46 +38,59 @@ struct Strip {
   std::exception_ptr error;
 };
 
-// Rows [y0, y1) filtered (Sub) and deflated as raw deflate data; `last` ends the stream.
+// Row y filtered (Sub) into dst (row + 1 bytes: the filter type, then the residuals).
+void filter_row(const unsigned char* pixels, int width, int channels, bool bgr, int y,
+                unsigned char* dst) {
+  const std::size_t row = static_cast<std::size_t>(width) * channels;
+  const unsigned char* src = pixels + row * static_cast<std::size_t>(y);
+  dst[0] = 1;  // filter type Sub
+  ++dst;
+  if (channels == 3 && bgr) {
+    unsigned char prev[3] = {0, 0, 0};
+    for (int x = 0; x < width; ++x) {
+      const unsigned char* p = src + 3 * static_cast<std::size_t>(x);
+      const unsigned char rgb[3] = {p[2], p[1], p[0]};
+      for (int c = 0; c < 3; ++c) {
+        dst[3 * static_cast<std::size_t>(x) + c] = static_cast<unsigned char>(rgb[c] - prev[c]);
+        prev[c] = rgb[c];
+      }
+    }
+  } else {
+    for (int i = 0; i < channels; ++i) dst[i] = src[i];
+    for (std::size_t i = static_cast<std::size_t>(channels); i < row; ++i)
+      dst[i] = static_cast<unsigned char>(src[i] - src[i - channels]);
+  }
+}
+
+// Rows [y0, y1) filtered and deflated as raw deflate data, a few rows at a time (a buffer that
+// stays in cache; zlib keeps its own window); `last` ends the stream.
 void encode_strip(const unsigned char* pixels, int width, int channels, bool bgr, int level, int y0,
                   int y1, bool last, Strip* strip) {
-  const std::size_t row = static_cast<std::size_t>(width) * channels;
-  std::vector<unsigned char> filtered((row + 1) * static_cast<std::size_t>(y1 - y0));
-  for (int y = y0; y < y1; ++y) {
-    const unsigned char* src = pixels + row * static_cast<std::size_t>(y);
-    unsigned char* dst = filtered.data() + (row + 1) * static_cast<std::size_t>(y - y0);
-    dst[0] = 1;  // filter type Sub
-    ++dst;
-    if (channels == 3 && bgr) {
-      unsigned char prev[3] = {0, 0, 0};
-      for (int x = 0; x < width; ++x) {
-        const unsigned char* p = src + 3 * static_cast<std::size_t>(x);
-        const unsigned char rgb[3] = {p[2], p[1], p[0]};
-        for (int c = 0; c < 3; ++c) {
-          dst[3 * static_cast<std::size_t>(x) + c] = static_cast<unsigned char>(rgb[c] - prev[c]);
-          prev[c] = rgb[c];
-        }
-      }
-    } else {
-      for (int i = 0; i < channels; ++i) dst[i] = src[i];
-      for (std::size_t i = static_cast<std::size_t>(channels); i < row; ++i)
-        dst[i] = static_cast<unsigned char>(src[i] - src[i - channels]);
-    }
-  }
-  strip->filtered_bytes = filtered.size();
-  strip->adler = adler32(1L, filtered.data(), static_cast<uInt>(filtered.size()));
+  constexpr int kRowsAtATime = 8;
+  const std::size_t filtered_row = static_cast<std::size_t>(width) * channels + 1;
+  std::vector<unsigned char> filtered(filtered_row * kRowsAtATime);
+  strip->filtered_bytes = filtered_row * static_cast<std::size_t>(y1 - y0);
   z_stream z{};
-  // Level 1 looks for runs only (Z_RLE: matches one pixel back, which the Sub filter's residuals
-  // repeat): faster than zlib's level 1 and, on photographic content, smaller too.
+  // Level 1 looks for runs only (Z_RLE: matches of one repeated byte, which the Sub filter's
+  // residuals make): faster than zlib's level 1 and, on photographic content, smaller too.
   const int strategy = level == 1 ? Z_RLE : Z_DEFAULT_STRATEGY;
   if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, strategy) != Z_OK) throw std::bad_alloc();
-  strip->deflated.resize(deflateBound(&z, static_cast<uLong>(filtered.size())) + 64);
-  z.next_in = filtered.data();
-  z.avail_in = static_cast<uInt>(filtered.size());
+  strip->deflated.resize(deflateBound(&z, static_cast<uLong>(strip->filtered_bytes)) + 64);
   z.next_out = strip->deflated.data();
   z.avail_out = static_cast<uInt>(strip->deflated.size());
-  const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
-  const bool done = last ? rc == Z_STREAM_END : (rc == Z_OK && z.avail_in == 0);
+  int rc = Z_OK;
+  for (int y = y0; rc == Z_OK && y < y1; y += kRowsAtATime) {
+    const int n = std::min(kRowsAtATime, y1 - y);
+    for (int i = 0; i < n; ++i)
+      filter_row(pixels, width, channels, bgr, y + i, filtered.data() + filtered_row * i);
+    z.next_in = filtered.data();
+    z.avail_in = static_cast<uInt>(filtered_row * n);
+    strip->adler = adler32(strip->adler, z.next_in, z.avail_in);
+    rc = deflate(&z, Z_NO_FLUSH);
+    if (z.avail_in != 0) rc = Z_BUF_ERROR;  // the output is deflateBound's: never full
+  }
+  if (rc == Z_OK) rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool done = last ? rc == Z_STREAM_END : rc == Z_OK && z.avail_out > 0;
   strip->deflated.resize(strip->deflated.size() - z.avail_out);
   deflateEnd(&z);
   if (!done) fail(ErrorKind::Io, "PNG: deflate failed (zlib status ", rc, ")");

@@ -1,6 +1,5 @@
 #include "core/io/png_strips.hpp"
 
-#include <sys/stat.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -11,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/common/bounded_file.hpp"
 #include "core/common/work_counters.hpp"
 #include "core/io/png_encode.hpp"
 
@@ -22,14 +22,14 @@ std::uint32_t get_u32(const unsigned char* p) {
          std::uint32_t{p[3]};
 }
 
-// The whole file, or empty when it cannot be read (libpng then says why).
+// The whole file, opened as every input is (a regular file within kMaxImageFileBytes, else the
+// bounded open's error), or empty when it cannot be read in full (libpng then says why).
 std::vector<unsigned char> read_file(const std::string& path) {
   std::vector<unsigned char> bytes;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return bytes;
-  struct stat st;
-  if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-    bytes.resize(static_cast<std::size_t>(st.st_size));
+  std::int64_t size = 0;
+  std::FILE* f = open_input_file(path, "path", kMaxImageFileBytes, &size);
+  if (size > 0) {
+    bytes.resize(static_cast<std::size_t>(size));
     if (std::fread(bytes.data(), 1, bytes.size(), f) != bytes.size()) bytes.clear();
   }
   std::fclose(f);

@@ -406,7 +406,7 @@ def build(c):
               r"header column 2")
     field = b"wavelength_nm,r,g,b\n380," + b"9" * 100000 + b"x,1,1\n780,1,1,1\n"
     c.refused("row15_100kB_csv_field", atten + [c.file("row15_field.csv", field)],
-              r"not a finite number")
+              r"\(100001 bytes\)' is not a number")
     c.refused("row15_100kB_camera_name", ["attenuation", "--turbidity", "2", "--distance-m",
                                           "1000", "--camera", "c" * 3000], r"camera 'c+")
 

@@ -726,9 +726,9 @@ TEST(ThreadSafety, ThreadSafeFunctionsGiveTheSameResultsFromSeveralThreadsAtOnce
 
 namespace {
 
-// Runs `busy_call` on a second thread while the first runs `long_call` repeatedly, until the
-// second saw AERIAL_ERROR_BUSY (or 20 s passed). Returns how many BUSY the second saw; every
-// other status of either must be one of `allowed`.
+// Runs `busy_call` on a second thread while the first runs `long_call` repeatedly, until the two
+// saw AERIAL_ERROR_BUSY three times between them (or 20 s passed). Returns how many BUSY they saw;
+// every other status of either must be one of `allowed`.
 int drive_two_threads(const std::function<aerial_status()>& long_call,
                       const std::function<aerial_status()>& busy_call,
                       const std::set<aerial_status>& allowed, const char* what) {
@@ -759,7 +759,11 @@ int drive_two_threads(const std::function<aerial_status()>& long_call,
     }
   });
   const auto t0 = std::chrono::steady_clock::now();
-  while (busy_seen.load() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
+  // Which of the two threads finds the handle in use is the scheduler's choice (a fast second call
+  // in a tight loop can hold the flag whenever the first one starts): a collision seen by either
+  // counts.
+  while (busy_seen.load() + first_busy.load() < 3 &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
     if (check(busy_call(), "second")) ++busy_seen;
   }
   stop = true;
@@ -767,7 +771,7 @@ int drive_two_threads(const std::function<aerial_status()>& long_call,
   for (const auto& b : bad) ADD_FAILURE() << what << ": " << b;
   std::printf("%s: the second thread got AERIAL_ERROR_BUSY %d times, the first %d\n", what,
               busy_seen.load(), first_busy.load());
-  return busy_seen.load();
+  return busy_seen.load() + first_busy.load();
 }
 
 }  // namespace

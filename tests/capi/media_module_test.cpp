@@ -25,6 +25,15 @@
 
 #include "aerial/aerial.h"
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define AERIAL_MEDIA_TEST_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define AERIAL_MEDIA_TEST_SANITIZED 1
+#endif
+
 namespace {
 
 const char* const kStub = AERIAL_TEST_MEDIA_STUB;
@@ -161,6 +170,10 @@ TEST(MediaModule, AFailedLoadIsTriedAgainAndItsMessageSaysWhatFailed) {
 }
 
 TEST(MediaModule, ALoadThatRanOutOfFileDescriptorsIsTriedAgain) {
+#ifdef AERIAL_MEDIA_TEST_SANITIZED
+  GTEST_SKIP() << "the sanitizer runtimes open descriptors themselves (UBSan's memory probe is a "
+                  "pipe): with none left they report errors of their own";
+#endif
   if (g_module_loaded) GTEST_SKIP() << "a module loaded earlier in this process (run it alone)";
   g_module_loaded = true;
   use_module(kStub, "ok");

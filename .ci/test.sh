@@ -89,9 +89,15 @@ if [ "${AERIAL_SKIP_SANITIZERS:-0}" != "1" ]; then
     env AERIAL_BUILD_DIR=build-asan bash .ci/build.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DAERIAL_SANITIZE="address;undefined" -DAERIAL_BUILD_BENCH=OFF -DBUILD_TESTING=ON \
     -DAERIAL_PYTHON="$python"
+  # One test runs without leak detection: at the exit of its process (106 functions called from 4
+  # threads), run by ctest, LeakSanitizer's own tracer thread crashes (SIGSEGV while it stops the
+  # other threads) after the test passed; run directly, the same binary exits cleanly. Leaks of
+  # those functions are checked by their single-thread tests in this stage.
+  local_lsan_exception='^ThreadSafety\.ThreadSafeFunctionsGiveTheSameResultsFromSeveralThreadsAtOnce$'
   asan_tests() {
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
-    ctest_stage build-asan -LE "python|install"
+    ctest_stage build-asan -LE "python|install" -E "$local_lsan_exception" || return
+    ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ctest_stage build-asan -R "$local_lsan_exception"
   }
   stage "ASan + UBSan native tests" asan_tests
   stage "ThreadSanitizer build and run of the concurrency tests" bash .ci/tsan.sh
